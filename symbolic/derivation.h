@@ -1,0 +1,86 @@
+// The result of the multiple-scales engine: amplitude equations and corrections.
+//
+// Plain data, so that printers, analysis and code generation depend on this header
+// only, not on how the engine works (symbolic/multiple_scales.h).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+// An internal failure of the engine, or a self-check that did not pass, with context
+// (which order, which coordinate, which harmonic). The CLI exits with status 3.
+class EngineError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The spec asks for something the engine cannot do consistently (a secular term with
+// no time scale to absorb it, a rotor appearing non-periodically...). Exit status 2:
+// the input must change.
+class ExpansionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// dA/dT_k = rhs. Expressions use the printing symbols of Derivation::amplitudes:
+// a complex symbol A and conjugate(A); a rotor rate A0 is a real symbol.
+struct AmplitudeEquation {
+    std::string amplitude;  // A
+    int timescale = 1;      // k of T_k
+    GiNaC::ex rhs;          // dA/dT_k = rhs
+    // The paper's way of writing it: natural_factor * dA/dT_k = natural_factor * rhs,
+    // with natural_factor = 2 i w for an oscillator of frequency w, 1 for a rotor rate.
+    GiNaC::ex natural_factor;
+};
+
+// A correction to the expansion (u1, Y2...): fast harmonics written exp(I*k*T0).
+struct Correction {
+    std::string unknown;
+    GiNaC::ex value;
+};
+
+// The epsilon expansion of a rotor rate fixed by its initial condition: A0 = 1 - eps^2 + ...
+struct RotorRate {
+    std::string amplitude;  // A0
+    GiNaC::ex expansion;    // in eps
+};
+
+// One order of the expansion, as processed (for reports and benchmarks).
+struct OrderReport {
+    GiNaC::numeric eps_power;          // the order, as a power of epsilon
+    std::vector<std::string> solved;   // unknowns whose equation is at this order
+    std::vector<std::string> checks;   // self-checks passed, in words
+    double seconds = 0;                // time spent on this order
+};
+
+struct AmplitudeInfo {
+    std::string name;        // A
+    std::string unknown;     // u0
+    std::string coordinate;  // u
+    bool rotor = false;      // a real rate A0 rather than a complex amplitude
+    GiNaC::numeric frequency;  // oscillator frequency (0 for a rotor)
+    GiNaC::ex symbol;        // the printing symbol (complex symbol, or realsymbol for a rotor)
+};
+
+struct Derivation {
+    std::string name;  // the spec's name
+    std::string title;
+    GiNaC::ex small;   // epsilon (printing symbol)
+    std::vector<GiNaC::ex> timescales;      // T0, T1, ... as symbols
+    std::vector<AmplitudeInfo> amplitudes;  // in the order of the spec's `leading`
+    std::vector<AmplitudeEquation> equations;  // per amplitude, per slow time scale, in order
+    std::vector<Correction> corrections;       // in order of the expansion
+    std::vector<RotorRate> rotor_rates;
+    std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0)
+    std::vector<OrderReport> orders;
+
+    [[nodiscard]] const AmplitudeEquation* equation(const std::string& amplitude, int timescale) const;
+};
+
+}  // namespace secular

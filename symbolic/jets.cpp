@@ -1,0 +1,157 @@
+#include "symbolic/jets.h"
+
+#include "symbolic/derivation.h"
+
+namespace secular {
+
+using GiNaC::ex;
+
+Jets::Jets(const Scales& scales) : scales_(scales) {}
+
+int Jets::add_amplitude(const std::string& name, bool real, int rotor) {
+    amps_.push_back({name, real, rotor});
+    const int amp = static_cast<int>(amps_.size()) - 1;
+    jet(amp, false, zero_alpha());
+    if (!real) jet(amp, true, zero_alpha());
+    return amp;
+}
+
+ex Jets::jet(int amp, bool conj, const std::vector<int>& alpha) {
+    if (is_real(amp)) conj = false;
+    Key key{amp, conj, alpha};
+    if (auto it = index_.find(key); it != index_.end()) return entries_[it->second].symbol;
+    std::string label = name(amp) + (conj ? "b" : "");
+    std::string tex = conj ? "\\bar{" + name(amp) + "}" : name(amp);
+    bool any = false;
+    for (std::size_t p = 1; p < alpha.size(); ++p) {
+        for (int n = 0; n < alpha[p]; ++n) {
+            label += (any ? "" : "_") + std::string("T") + std::to_string(scales_.timescales[p]);
+            any = true;
+        }
+    }
+    // A rotor's rate is the very symbol the harmonics use (P drifts with it).
+    const int rotor = amps_[static_cast<std::size_t>(amp)].rotor;
+    const bool base_rate = rotor >= 0 && !any;
+    entries_.push_back(
+        {amp, conj, alpha, base_rate ? scales_.rotors[static_cast<std::size_t>(rotor)].rate : GiNaC::realsymbol(label, tex)});
+    index_.emplace(std::move(key), entries_.size() - 1);
+    return entries_.back().symbol;
+}
+
+ex Jets::base(int amp, bool conj) { return jet(amp, conj, zero_alpha()); }
+
+ex Jets::first(int amp, bool conj, int position) {
+    auto alpha = zero_alpha();
+    alpha[static_cast<std::size_t>(position)] = 1;
+    return jet(amp, conj, alpha);
+}
+
+ex Jets::d0(const ex& e) const {
+    ex r = e.diff(scales_.z) * GiNaC::I * scales_.wb * scales_.z + e.diff(scales_.T0());
+    for (const auto& rot : scales_.rotors) {
+        r += e.diff(rot.drift) * GiNaC::I * (rot.rate - rot.r0) * rot.drift;
+    }
+    return r.expand();
+}
+
+ex Jets::d(int position, const ex& e) {
+    const auto p = static_cast<std::size_t>(position);
+    ex r = e.diff(scales_.T[p]);
+    // Snapshot: jet() below may grow entries_.
+    const std::size_t n = entries_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!e.has(entries_[i].symbol)) continue;
+        auto alpha = entries_[i].alpha;
+        alpha[p] += 1;
+        const ex next = jet(entries_[i].amp, entries_[i].conj, alpha);
+        r += e.diff(entries_[i].symbol) * next;
+    }
+    // P = exp(I*(A0 - r0)*T0) drifts on slow scales only through A0.
+    for (std::size_t k = 0; k < scales_.rotors.size(); ++k) {
+        const auto& rot = scales_.rotors[k];
+        if (!e.has(rot.drift)) continue;
+        int amp = -1;
+        for (std::size_t a = 0; a < amps_.size(); ++a) {
+            if (amps_[a].rotor == static_cast<int>(k)) amp = static_cast<int>(a);
+        }
+        r += e.diff(rot.drift) * GiNaC::I * scales_.T0() * first(amp, false, position) * rot.drift;
+    }
+    return r.expand();
+}
+
+ex Jets::apply(const std::vector<int>& alpha, const ex& e) {
+    ex r = e;
+    for (int n = 0; n < alpha[0]; ++n) r = d0(r);
+    for (std::size_t p = 1; p < alpha.size(); ++p) {
+        for (int n = 0; n < alpha[p]; ++n) r = d(static_cast<int>(p), r);
+    }
+    return r;
+}
+
+void Jets::set_equation(int amp, bool conj, int position, const ex& rhs) {
+    if (is_real(amp)) conj = false;
+    equations_[{amp, conj, position}] = rhs;
+    reduced_.clear();
+}
+
+std::optional<ex> Jets::equation(int amp, bool conj, int position) const {
+    if (is_real(amp)) conj = false;
+    if (auto it = equations_.find({amp, conj, position}); it != equations_.end()) return it->second;
+    return std::nullopt;
+}
+
+ex Jets::reduce_entry(std::size_t index) {
+    if (auto it = reduced_.find(index); it != reduced_.end()) return it->second;
+    const Entry entry = entries_[index];  // copy: entries_ may grow
+    for (std::size_t p = 1; p < entry.alpha.size(); ++p) {
+        if (entry.alpha[p] == 0) continue;
+        auto eq = equation(entry.amp, entry.conj, static_cast<int>(p));
+        if (!eq) continue;
+        auto rest = entry.alpha;
+        rest[p] -= 1;
+        ex value = reduce(apply(rest, *eq));
+        reduced_[index] = value;
+        return value;
+    }
+    return entry.symbol;
+}
+
+ex Jets::reduce(const ex& e) {
+    GiNaC::exmap subs;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+        bool derivative = false;
+        for (int a : entries_[i].alpha) derivative = derivative || a != 0;
+        if (!derivative || !e.has(entries_[i].symbol)) continue;
+        const ex v = reduce_entry(i);
+        if (!v.is_equal(entries_[i].symbol)) subs[entries_[i].symbol] = v;
+    }
+    if (subs.empty()) return e;
+    return e.subs(subs, GiNaC::subs_options::no_pattern).expand();
+}
+
+std::vector<ex> Jets::unknown_jets(const ex& e) const {
+    std::vector<ex> out;
+    for (const auto& entry : entries_) {
+        bool derivative = false;
+        for (int a : entry.alpha) derivative = derivative || a != 0;
+        if (derivative && e.has(entry.symbol)) out.push_back(entry.symbol);
+    }
+    return out;
+}
+
+ex Jets::conjugate(const ex& e) {
+    GiNaC::exmap swap;
+    const std::size_t n = entries_.size();  // snapshot: jet() may grow entries_
+    for (std::size_t i = 0; i < n; ++i) {
+        const Entry entry = entries_[i];
+        if (is_real(entry.amp) || !e.has(entry.symbol)) continue;
+        const ex other = jet(entry.amp, !entry.conj, entry.alpha);
+        swap[entry.symbol] = other;
+        swap[other] = entry.symbol;
+    }
+    swap[scales_.z] = 1 / scales_.z;
+    for (const auto& rot : scales_.rotors) swap[rot.drift] = 1 / rot.drift;
+    return e.subs(swap, GiNaC::subs_options::no_pattern).conjugate().expand();
+}
+
+}  // namespace secular

@@ -1,0 +1,78 @@
+// Slow amplitudes, their derivatives ("jets") and the time-derivative operators.
+//
+// An amplitude A(T1, T2, ...) and its conjugate are independent real symbols A, Ab; a
+// derivative such as d2A/dT1^2 is a symbol of its own. Once dA/dTk = f is known, every
+// jet containing a Tk derivative is reduced with it (this is how second slow
+// derivatives are eliminated with lower-order equations).
+#pragma once
+
+#include "symbolic/scales.h"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+class Jets {
+public:
+    explicit Jets(const Scales& scales);
+
+    // Registers an amplitude; a rotor rate is real (its conjugate is itself).
+    int add_amplitude(const std::string& name, bool real, int rotor = -1);
+    [[nodiscard]] std::size_t amplitude_count() const { return amps_.size(); }
+    [[nodiscard]] const std::string& name(int amp) const { return amps_[static_cast<std::size_t>(amp)].name; }
+    [[nodiscard]] bool is_real(int amp) const { return amps_[static_cast<std::size_t>(amp)].real; }
+
+    // d^alpha A (alpha over the slow time scales, positions 1..n-1 of Scales::T; alpha[0] unused).
+    GiNaC::ex jet(int amp, bool conj, const std::vector<int>& alpha);
+    GiNaC::ex base(int amp, bool conj);                  // A or Ab
+    GiNaC::ex first(int amp, bool conj, int position);   // dA/dT_position
+    [[nodiscard]] std::vector<int> zero_alpha() const { return std::vector<int>(scales_.T.size(), 0); }
+
+    // d/dT0 and d/dT_position (position >= 1) of an expression in z, P, T0, slow symbols.
+    [[nodiscard]] GiNaC::ex d0(const GiNaC::ex& e) const;
+    GiNaC::ex d(int position, const GiNaC::ex& e);
+    // prod_p d/dT_p^alpha[p] of e, alpha over all positions including 0.
+    GiNaC::ex apply(const std::vector<int>& alpha, const GiNaC::ex& e);
+
+    // Records dA/dT_position = rhs (rhs in base amplitudes, slow factors, parameters).
+    void set_equation(int amp, bool conj, int position, const GiNaC::ex& rhs);
+    [[nodiscard]] std::optional<GiNaC::ex> equation(int amp, bool conj, int position) const;
+
+    // Substitutes every jet that known equations determine.
+    GiNaC::ex reduce(const GiNaC::ex& e);
+    // Jets still present in e (the unknown slow derivatives).
+    [[nodiscard]] std::vector<GiNaC::ex> unknown_jets(const GiNaC::ex& e) const;
+
+    // Complex conjugate: A <-> Ab (and their jets), z -> 1/z, P -> 1/P, I -> -I.
+    GiNaC::ex conjugate(const GiNaC::ex& e);
+
+private:
+    struct Amplitude {
+        std::string name;
+        bool real = false;
+        int rotor = -1;
+    };
+    struct Entry {
+        int amp;
+        bool conj;
+        std::vector<int> alpha;
+        GiNaC::realsymbol symbol;
+    };
+    using Key = std::tuple<int, bool, std::vector<int>>;
+
+    GiNaC::ex reduce_entry(std::size_t index);
+
+    const Scales& scales_;
+    std::vector<Amplitude> amps_;
+    std::vector<Entry> entries_;
+    std::map<Key, std::size_t> index_;
+    std::map<std::tuple<int, bool, int>, GiNaC::ex> equations_;
+    std::map<std::size_t, GiNaC::ex> reduced_;  // memo, cleared when an equation is added
+};
+
+}  // namespace secular

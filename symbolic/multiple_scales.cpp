@@ -1,0 +1,563 @@
+#include "symbolic/multiple_scales.h"
+
+#include "symbolic/harmonics.h"
+#include "symbolic/jets.h"
+#include "symbolic/order_equations.h"
+
+#include <chrono>
+#include <optional>
+#include <sstream>
+
+namespace secular {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+std::string str(const ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
+}
+
+std::string eps_order(const numeric& p, const std::string& eps) {
+    if (p.is_zero()) return "order one";
+    return "order " + eps + (p == 1 ? std::string() : "^" + str(p));
+}
+
+// The leading mode of one coordinate, as the engine uses it.
+struct Mode {
+    const LeadingMode* spec = nullptr;
+    int amp = -1;      // index in Jets
+    int rotor = -1;    // index in Scales::rotors
+    int n = 0;         // frequency / wb (oscillator)
+    numeric w;         // frequency (0 for a rotor)
+    std::size_t leading_unknown = 0;
+};
+
+// Orders the engine has left to see for one coordinate.
+struct CoordinatePlan {
+    Mode mode;
+    int first = 0;  // mu order of the leading unknown
+    int last = 0;   // mu order of the last unknown
+    std::map<int, std::size_t> unknown_at;  // mu order -> unknown index
+};
+
+class Engine {
+public:
+    Engine(const Spec& spec, const DeriveOptions& options)
+        : spec_(spec), options_(options), scales_(make_scales(spec)), eqs_(expand_orders(spec, scales_)), jets_(scales_) {}
+
+    Derivation run();
+
+private:
+    // One solvability condition: the resonant part of one coordinate's forcing.
+    struct Condition {
+        std::size_t coordinate;
+        int sign;            // +1: harmonic of A, -1: of conj(A), 0: mean of a rotor
+        ex secular;          // the resonant forcing with its slow phase factors
+        std::optional<ex> unknown;  // the slow derivative it determines
+        std::string harmonic;       // for messages
+    };
+
+    void plan();
+    ex placeholder_value(const Placeholders::Entry& entry, std::size_t current);
+    ex forcing(std::size_t c, int m, std::optional<std::size_t> current);
+    void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
+    bool resonant(const Mode& mode, const HarmonicKey& key, int sign) const;
+    ex slow_factor(const HarmonicKey& key, int m);
+    ex rotor_phase(std::size_t r, int m);
+    std::vector<Condition> conditions(std::size_t c, int m, const HarmonicSum& h);
+    void solve_order(int m, OrderReport& report);
+    ex particular(std::size_t c, int m, const HarmonicSum& h);
+    Derivation result();
+    std::string where(std::size_t c, int m) const {
+        return "in the equation for " + spec_.coordinates[c].name + " at " + eps_order(numeric(m) / scales_.d, spec_.small_name);
+    }
+
+    const Spec& spec_;
+    DeriveOptions options_;
+    Scales scales_;
+    OrderEquations eqs_;
+    Jets jets_;
+    std::vector<CoordinatePlan> plans_;
+    std::map<std::size_t, ex> solutions_;   // unknown index -> correction (internal form)
+    std::map<std::size_t, ex> phase_;       // rotor -> slow phase sum c_k T_k
+    std::map<std::size_t, ex> rate_;        // rotor -> expansion of its rate in eps
+    std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
+};
+
+void Engine::plan() {
+    plans_.resize(spec_.coordinates.size());
+    int rotor = 0;
+    std::map<std::string, int> amp_of;
+    for (const auto& mode : spec_.leading) {
+        const bool is_rotor = mode.kind == ModeKind::rotor;
+        amp_of[mode.unknown] = jets_.add_amplitude(mode.amplitude, is_rotor, is_rotor ? rotor++ : -1);
+    }
+    rotor = 0;
+    for (std::size_t i = 0; i < eqs_.unknowns.size(); ++i) {
+        const auto& u = eqs_.unknowns[i];
+        auto& p = plans_[u.coordinate];
+        p.unknown_at[u.order] = i;
+        p.last = std::max(p.last, u.order);
+        if (!u.leading) continue;
+        p.first = u.order;
+        const LeadingMode* lead = spec_.leading_of(u.name);
+        if (!lead) throw EngineError("no leading mode for " + u.name + " (the loader should have caught this)");
+        p.mode.spec = lead;
+        p.mode.amp = amp_of.at(u.name);
+        p.mode.leading_unknown = i;
+        if (lead->kind == ModeKind::rotor) {
+            p.mode.rotor = rotor++;
+            p.mode.w = 0;
+        } else {
+            p.mode.w = lead->frequency;
+            p.mode.n = (lead->frequency / scales_.wb).to_int();
+        }
+    }
+}
+
+ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t current) {
+    const auto& u = eqs_.unknowns[entry.unknown];
+    if (entry.unknown == current) return 0;
+    auto slow = entry.alpha;
+    const int a0 = slow[0];
+    slow[0] = 0;
+    if (u.leading) {
+        const Mode& mode = plans_[u.coordinate].mode;
+        if (mode.rotor >= 0) {  // X0 = A0*T0 + v
+            const auto& rot = scales_.rotors[static_cast<std::size_t>(mode.rotor)];
+            bool derivative = false;
+            for (int a : slow) derivative = derivative || a != 0;
+            if (a0 == 0) return derivative ? scales_.T0() * jets_.jet(mode.amp, false, slow) : scales_.T0() * rot.rate + rot.offset;
+            if (a0 == 1) return jets_.jet(mode.amp, false, slow);
+            return 0;
+        }
+        const ex iw = GiNaC::I * mode.w;
+        return pow(iw, a0) * jets_.jet(mode.amp, false, slow) * pow(scales_.z, mode.n) +
+               pow(-iw, a0) * jets_.jet(mode.amp, true, slow) * pow(scales_.z, -mode.n);
+    }
+    auto it = solutions_.find(entry.unknown);
+    if (it == solutions_.end()) {
+        throw ExpansionError("the unknown " + u.name + " is needed before the order at which it is solved");
+    }
+    return jets_.apply(entry.alpha, it->second);
+}
+
+void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const {
+    const auto& ph = eqs_.placeholders;
+    const Mode& mode = plans_[c].mode;
+    std::vector<int> two(scales_.T.size(), 0);
+    two[0] = 2;
+    const ex u = ph.find(unknown, std::vector<int>(scales_.T.size(), 0));
+    const ex utt = ph.find(unknown, two);
+    const ex rest = (residual - utt - mode.w * mode.w * u).expand();
+    bool bad = false;
+    for (const auto& e : eqs_.placeholders.entries()) bad = bad || (e.unknown == unknown && rest.has(e.symbol));
+    const auto& name = eqs_.unknowns[unknown].name;
+    if (bad) {
+        const ex k = residual.expand().coeff(u, 1);
+        std::ostringstream os;
+        os << where(c, m) << ": the linear operator acting on " << name << " is not d^2/dT0^2 + " << mode.w * mode.w;
+        if (eqs_.unknowns[unknown].leading) {
+            os << "; the leading frequency " << mode.w << " of " << name
+               << " does not solve the order-one equation (" << name << "'' + (" << k << ")*" << name
+               << " = 0 there)";
+            throw InputError(mode.spec->where, os.str());
+        }
+        throw ExpansionError(os.str() + " (damping or coupling at order one is not weak)");
+    }
+    for (const auto& e : eqs_.placeholders.entries()) {
+        const auto& other = eqs_.unknowns[e.unknown];
+        if (e.unknown != unknown && other.order >= m && rest.has(e.symbol)) {
+            throw ExpansionError(where(c, m) + ": " + other.name + " enters linearly at its own order; the modes are "
+                                 "coupled at order one (use normal modes as coordinates)");
+        }
+    }
+    if (eqs_.unknowns[unknown].leading && !rest.is_zero()) {
+        throw ExpansionError(where(c, m) + ": the order-one equation is not linear and homogeneous, extra terms " +
+                             str(rest) + " (the expansion does not make the nonlinearity weak)");
+    }
+}
+
+ex Engine::forcing(std::size_t c, int m, std::optional<std::size_t> current) {
+    const ex residual = eqs_.residual[c].at(m);
+    if (current) check_operator(c, m, *current, residual);
+    GiNaC::exmap values;
+    for (const auto& entry : eqs_.placeholders.entries()) {
+        if (!residual.has(entry.symbol)) continue;
+        values[entry.symbol] = placeholder_value(entry, current.value_or(eqs_.unknowns.size()));
+    }
+    return jets_.reduce(residual.subs(values, GiNaC::subs_options::no_pattern).expand());
+}
+
+bool Engine::resonant(const Mode& mode, const HarmonicKey& key, int sign) const {
+    for (std::size_t r = 0; r < key.drift.size(); ++r) {
+        if (key.drift[r] != 0 && !scales_.rotors[r].has_rate) return false;  // frequency m*A0 is never resonant
+    }
+    return key.z == sign * mode.n;
+}
+
+ex Engine::rotor_phase(std::size_t r, int m) {
+    if (auto it = phase_.find(r); it != phase_.end()) return it->second;
+    const auto& rot = scales_.rotors[r];
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < plans_.size(); ++i) {
+        if (plans_[i].mode.rotor == static_cast<int>(r)) c = i;
+    }
+    const int kmax = scales_.timescales.back();
+    const int needed = scales_.d * kmax;
+    // The rate at T = 0: sum over orders of d/dt of the expansion, with known corrections.
+    ex rate = 0;
+    for (const auto& [order, index] : plans_[c].unknown_at) {
+        if (order > needed + plans_[c].first) continue;
+        if (order >= m && index != plans_[c].mode.leading_unknown) {
+            throw ExpansionError("the rate of the rotor " + rot.amplitude + " is needed " + where(c, m) +
+                                 " to the order " + spec_.small_name + "^" + std::to_string(kmax) + ", which needs " +
+                                 eqs_.unknowns[index].name + ", solved only later");
+        }
+        for (std::size_t p = 0; p < scales_.T.size(); ++p) {
+            std::vector<int> alpha(scales_.T.size(), 0);
+            alpha[p] = 1;
+            const int mp = order + scales_.d * scales_.timescales[p];
+            Placeholders::Entry e{index, alpha, GiNaC::realsymbol()};
+            rate += pow(scales_.mu, mp) * jets_.reduce(placeholder_value(e, eqs_.unknowns.size()));
+        }
+    }
+    GiNaC::exmap at_zero{{scales_.z, 1}, {rot.drift, 1}};
+    for (const auto& T : scales_.T) at_zero[T] = 0;
+    for (const auto& other : scales_.rotors) at_zero[other.drift] = 1;
+    rate = rate.subs(at_zero).expand();
+    if (!jets_.unknown_jets(rate).empty() || rate.has(scales_.z)) {
+        throw ExpansionError("the initial rate of " + rot.amplitude + " depends on other amplitudes: " + str(rate));
+    }
+    for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
+        const int amp = static_cast<int>(a);
+        if (jets_.name(amp) != rot.amplitude &&
+            (rate.has(jets_.base(amp, false)) || rate.has(jets_.base(amp, true)))) {
+            throw ExpansionError("the initial rate of the rotor " + rot.amplitude + " depends on the amplitude " +
+                                 jets_.name(amp) + ": " + str(rate) + "; not supported");
+        }
+    }
+    // Solve rate(A0 = r0 + sum c_i mu^i) = r0 order by order.
+    ex a0 = rot.r0;
+    for (int i = 1; i <= needed; ++i) {
+        GiNaC::realsymbol ci("c");
+        const ex trial = a0 + ci * pow(scales_.mu, i);
+        const ex f = GiNaC::series_to_poly(
+            (rate.subs(rot.rate == trial) - rot.r0).series(scales_.mu == 0, i + 1));
+        const ex coeff = f.expand().coeff(scales_.mu, i);
+        const ex lin = coeff.coeff(ci, 1);
+        if (lin.is_zero() || coeff.degree(ci) > 1) {
+            throw ExpansionError("cannot fix the rate of the rotor " + rot.amplitude + " at order mu^" +
+                                 std::to_string(i) + " from its initial condition");
+        }
+        a0 += (-coeff.coeff(ci, 0) / lin).normal() * pow(scales_.mu, i);
+    }
+    a0 = a0.expand();
+    ex phase = 0;
+    for (int i = 1; i <= needed; ++i) {
+        const ex ci = a0.coeff(scales_.mu, i);
+        if (ci.is_zero()) continue;
+        const int pos = (i % scales_.d == 0) ? scales_.position_of(i / scales_.d) : -1;
+        if (pos < 0) {
+            throw ExpansionError("the rate of the rotor " + rot.amplitude + " drifts at order mu^" + std::to_string(i) +
+                                 " (eps = mu^" + std::to_string(scales_.d) + ") but there is no time scale for it");
+        }
+        phase += ci * scales_.T[static_cast<std::size_t>(pos)];
+    }
+    const GiNaC::realsymbol& eps = spec_.small();
+    rate_[r] = a0.subs(scales_.mu == pow(eps, numeric(1, scales_.d)));
+    phase_[r] = phase;
+    return phase;
+}
+
+ex Engine::slow_factor(const HarmonicKey& key, int m) {
+    ex f = 1;
+    for (std::size_t r = 0; r < key.drift.size(); ++r) {
+        if (key.drift[r] != 0) f *= exp(GiNaC::I * key.drift[r] * rotor_phase(r, m));
+    }
+    return f;
+}
+
+std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const HarmonicSum& h) {
+    const auto& plan = plans_[c];
+    const Mode& mode = plan.mode;
+    std::vector<Condition> out;
+    const numeric k = numeric(m - plan.first) / scales_.d;
+    const int pos = k.is_integer() ? scales_.position_of(k.to_int()) : -1;
+    const std::vector<int> signs = mode.rotor >= 0 ? std::vector<int>{0} : std::vector<int>{1, -1};
+    for (int sign : signs) {
+        Condition cond{c, sign, 0, std::nullopt, ""};
+        const numeric freq = sign * mode.w;
+        cond.harmonic = "exp(" + (freq.is_zero() ? std::string("0") : str(GiNaC::I * freq) + "*T0") + ")";
+        for (const auto& [key, coeff] : h) {
+            if (key.t0 != 0 || !resonant(mode, key, sign)) continue;
+            cond.secular += coeff * slow_factor(key, m);
+        }
+        cond.secular = cond.secular.expand();
+        if (pos > 0) cond.unknown = jets_.first(mode.amp, sign < 0, pos);
+        out.push_back(cond);
+    }
+    return out;
+}
+
+ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
+    const Mode& mode = plans_[c].mode;
+    ex u = 0;
+    for (const auto& [key, coeff] : h) {
+        if (key.t0 != 0) {
+            throw ExpansionError(where(c, m) + ": secular growth in T0 that no amplitude equation removes (" +
+                                 str(coeff) + " * T0^" + std::to_string(key.t0) +
+                                 "); a rotor rate that varies on the slow scales is not of the form X0 = A0*T0");
+        }
+        const bool is_resonant = mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1));
+        if (is_resonant) continue;
+        const ex omega = harmonic_frequency(key, scales_);
+        const ex denom = (mode.w * mode.w - omega * omega).expand();
+        if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
+        u += -coeff / denom * harmonic_monomial(key, scales_);
+    }
+    return u.expand();
+}
+
+void Engine::solve_order(int m, OrderReport& report) {
+    std::vector<std::pair<std::size_t, std::optional<std::size_t>>> active;  // coordinate, unknown at m
+    for (std::size_t c = 0; c < plans_.size(); ++c) {
+        const auto& plan = plans_[c];
+        if (m < plan.first) {
+            const ex r = eqs_.residual[c].at(m);
+            if (!r.is_zero()) {
+                throw ExpansionError(where(c, m) + ": terms " + str(r) + " below the order of the leading unknown " +
+                                     eqs_.unknowns[plan.mode.leading_unknown].name);
+            }
+            continue;
+        }
+        if (m > plan.last) continue;
+        std::optional<std::size_t> current;
+        if (auto it = plan.unknown_at.find(m); it != plan.unknown_at.end()) current = it->second;
+        active.emplace_back(c, current);
+        if (current) report.solved.push_back(eqs_.unknowns[*current].name);
+    }
+
+    // Forcing of every active coordinate, then the solvability conditions of this order.
+    std::vector<HarmonicSum> forcings;
+    std::vector<Condition> conds;
+    for (const auto& [c, current] : active) {
+        const ex g = forcing(c, m, current);
+        forcings.push_back(split_harmonics(g, scales_));
+        if (m == plans_[c].first) continue;  // order one: nothing secular by construction
+        for (auto& cond : conditions(c, m, forcings.back())) conds.push_back(std::move(cond));
+    }
+    GiNaC::lst equations;
+    GiNaC::lst unknowns;
+    for (const auto& cond : conds) {
+        if (!cond.unknown) {
+            if (!cond.secular.is_zero()) {
+                throw ExpansionError(where(cond.coordinate, m) + ": the secular terms " + str(cond.secular) +
+                                     " at the harmonic " + cond.harmonic +
+                                     " cannot be removed: there is no time scale to absorb them (add it to `timescales`)");
+            }
+            continue;
+        }
+        if (cond.secular.degree(*cond.unknown) != 1) {
+            throw EngineError(where(cond.coordinate, m) + ": the solvability condition at " + cond.harmonic +
+                              " is not linear in " + str(*cond.unknown) + ": " + str(cond.secular));
+        }
+        equations.append(cond.secular == 0);
+        unknowns.append(*cond.unknown);
+    }
+    if (equations.nops() > 0) {
+        const ex sol = GiNaC::lsolve(equations, unknowns);
+        if (sol.nops() != unknowns.nops()) throw EngineError("the solvability conditions at " + eps_order(numeric(m) / scales_.d, spec_.small_name) + " have no solution");
+        // Record the equations (the lsolve order follows `unknowns`).
+        std::size_t i = 0;
+        for (const auto& cond : conds) {
+            if (!cond.unknown) continue;
+            const ex value = sol.op(i++).rhs().expand();
+            if (!jets_.unknown_jets(value).empty()) {
+                throw EngineError(where(cond.coordinate, m) + ": slow derivative left unresolved in " + str(value));
+            }
+            const Mode& mode = plans_[cond.coordinate].mode;
+            const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
+            const int pos = scales_.position_of(k.to_int());
+            jets_.set_equation(mode.amp, cond.sign < 0, pos, value);
+            if (cond.sign >= 0) equations_found_.emplace_back(mode.amp, pos);
+        }
+        if (options_.self_checks) {
+            for (const auto& cond : conds) {
+                if (!cond.unknown || cond.sign < 0) continue;
+                const Mode& mode = plans_[cond.coordinate].mode;
+                const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
+                const int pos = scales_.position_of(k.to_int());
+                const ex f = *jets_.equation(mode.amp, false, pos);
+                const ex fb = jets_.is_real(mode.amp) ? f : *jets_.equation(mode.amp, true, pos);
+                if (!(jets_.conjugate(f) - fb).expand().normal().is_zero()) {
+                    throw EngineError(where(cond.coordinate, m) + ": conjugate symmetry fails for d" + jets_.name(mode.amp) +
+                                      "/dT" + std::to_string(k.to_int()) + ": " + str(f) + " vs conjugate " + str(fb));
+                }
+            }
+            report.checks.push_back("conjugate symmetry of the amplitude equations");
+        }
+    }
+
+    // With the amplitude equations in, the secular terms must vanish; the rest is solved.
+    for (std::size_t i = 0; i < active.size(); ++i) {
+        const auto& [c, current] = active[i];
+        HarmonicSum h = forcings[i];
+        if (equations.nops() > 0) {
+            HarmonicSum reduced;
+            for (auto& [key, coeff] : h) {
+                const ex v = jets_.reduce(coeff).expand();
+                if (!v.is_zero()) reduced[key] = v;
+            }
+            h = std::move(reduced);
+        }
+        if (options_.self_checks && m > plans_[c].first) {
+            for (const auto& cond : conditions(c, m, h)) {
+                if (!cond.secular.normal().is_zero()) {
+                    throw EngineError(where(c, m) + ": secular terms remain at " + cond.harmonic +
+                                      " after the amplitude equations: " + str(cond.secular));
+                }
+            }
+        }
+        const ex u = particular(c, m, h);
+        if (!current) {
+            if (!u.is_zero()) {
+                throw ExpansionError(where(c, m) + ": non-resonant forcing " + str(u) +
+                                     " but the expansion of " + spec_.coordinates[c].name +
+                                     " has no unknown at this order (add one to `expansion`)");
+            }
+            continue;
+        }
+        if (eqs_.unknowns[*current].leading) continue;
+        if (options_.self_checks && !(jets_.conjugate(u) - u).expand().normal().is_zero()) {
+            throw EngineError(where(c, m) + ": the correction " + eqs_.unknowns[*current].name + " is not real: " + str(u));
+        }
+        solutions_[*current] = u;
+    }
+    if (options_.self_checks && m > 0) {
+        report.checks.push_back("secular terms vanish; corrections real");
+    }
+}
+
+Derivation Engine::run() {
+    plan();
+    Derivation out;
+    for (int m = 0; m <= eqs_.max_order; ++m) {
+        const auto start = std::chrono::steady_clock::now();
+        OrderReport report;
+        report.eps_power = numeric(m) / scales_.d;
+        solve_order(m, report);
+        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        out.orders.push_back(std::move(report));
+    }
+    Derivation r = result();
+    r.orders = std::move(out.orders);
+    return r;
+}
+
+Derivation Engine::result() {
+    Derivation out;
+    out.name = spec_.name;
+    out.title = spec_.title;
+    out.small = spec_.small();
+    for (const auto& T : scales_.T) out.timescales.push_back(T);
+
+    // Public symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.
+    GiNaC::exmap pub;
+    std::map<int, ex> symbol_of;
+    for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
+        const int amp = static_cast<int>(a);
+        if (jets_.is_real(amp)) {
+            symbol_of[amp] = jets_.base(amp, false);
+            continue;
+        }
+        const GiNaC::symbol s(jets_.name(amp));
+        symbol_of[amp] = s;
+        pub[jets_.base(amp, false)] = s;
+        pub[jets_.base(amp, true)] = GiNaC::conjugate(s);
+    }
+    auto publish = [&](const ex& e) {
+        ex total = 0;
+        for (const auto& [key, coeff] : split_harmonics(e, scales_)) {
+            ex freq = harmonic_frequency(key, scales_).expand();
+            ex fast = freq.is_zero() ? ex(1) : exp(GiNaC::I * (freq * scales_.T0()).expand());
+            total += coeff.subs(pub, GiNaC::subs_options::no_pattern) * pow(scales_.T0(), key.t0) * fast;
+        }
+        return total;
+    };
+
+    for (const auto& p : plans_) {
+        const Mode& mode = p.mode;
+        AmplitudeInfo info;
+        info.name = jets_.name(mode.amp);
+        info.unknown = eqs_.unknowns[mode.leading_unknown].name;
+        info.coordinate = spec_.coordinates[eqs_.unknowns[mode.leading_unknown].coordinate].name;
+        info.rotor = mode.rotor >= 0;
+        info.frequency = mode.w;
+        info.symbol = symbol_of.at(mode.amp);
+        out.amplitudes.push_back(info);
+        if (mode.rotor >= 0) {
+            const auto& rot = scales_.rotors[static_cast<std::size_t>(mode.rotor)];
+            out.leading_solutions[info.unknown] = rot.rate * scales_.T0() + rot.offset;
+        } else {
+            out.leading_solutions[info.unknown] =
+                info.symbol * exp(GiNaC::I * mode.w * scales_.T0()) + GiNaC::conjugate(info.symbol) * exp(-GiNaC::I * mode.w * scales_.T0());
+        }
+    }
+    // Keep the order of `leading` in the spec.
+    std::stable_sort(out.amplitudes.begin(), out.amplitudes.end(), [&](const AmplitudeInfo& a, const AmplitudeInfo& b) {
+        auto rank = [&](const std::string& n) {
+            for (std::size_t i = 0; i < spec_.leading.size(); ++i) {
+                if (spec_.leading[i].amplitude == n) return i;
+            }
+            return spec_.leading.size();
+        };
+        return rank(a.name) < rank(b.name);
+    });
+    for (const auto& info : out.amplitudes) {
+        int amp = -1;
+        for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
+            if (jets_.name(static_cast<int>(a)) == info.name) amp = static_cast<int>(a);
+        }
+        for (std::size_t p = 1; p < scales_.T.size(); ++p) {
+            auto f = jets_.equation(amp, false, static_cast<int>(p));
+            if (!f) continue;
+            AmplitudeEquation eq;
+            eq.amplitude = info.name;
+            eq.timescale = scales_.timescales[p];
+            eq.rhs = publish(*f);
+            eq.natural_factor = info.rotor ? ex(1) : ex(2 * GiNaC::I * info.frequency);
+            out.equations.push_back(eq);
+        }
+    }
+    for (const auto& [index, value] : solutions_) {
+        out.corrections.push_back({eqs_.unknowns[index].name, publish(value)});
+    }
+    for (const auto& [r, expansion] : rate_) {
+        out.rotor_rates.push_back({scales_.rotors[r].amplitude, expansion});
+    }
+    // Rates not needed by any near-resonance are still worth reporting.
+    for (std::size_t r = 0; r < scales_.rotors.size(); ++r) {
+        if (rate_.count(r) || !scales_.rotors[r].has_rate) continue;
+        try {
+            rotor_phase(r, eqs_.max_order + 1);
+            out.rotor_rates.push_back({scales_.rotors[r].amplitude, rate_.at(r)});
+        } catch (const ExpansionError&) {
+            // A rate that cannot be fixed is only an error where a near-resonance needs it.
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+Derivation derive(const Spec& spec, const DeriveOptions& options) {
+    Engine engine(spec, options);
+    return engine.run();
+}
+
+}  // namespace secular

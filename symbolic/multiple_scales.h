@@ -1,0 +1,22 @@
+// The multiple-scales engine: spec -> amplitude equations and corrections.
+//
+// Order by order in epsilon it substitutes the expansion, splits the forcing into fast
+// harmonics, removes the secular (resonant and near-resonant) ones by solvability
+// conditions, and solves for the corrections that feed the next order. Self-checks
+// after each order (conjugate symmetry, vanishing secular terms) throw EngineError.
+#pragma once
+
+#include "symbolic/derivation.h"
+#include "symbolic/spec.h"
+
+namespace secular {
+
+struct DeriveOptions {
+    bool self_checks = true;  // conjugate symmetry and secular-term removal after each order
+};
+
+// Throws InputError/ExpansionError for specs the method cannot handle, EngineError on
+// an internal inconsistency.
+Derivation derive(const Spec& spec, const DeriveOptions& options = {});
+
+}  // namespace secular

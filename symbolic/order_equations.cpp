@@ -1,0 +1,323 @@
+#include "symbolic/order_equations.h"
+
+#include "symbolic/harmonics.h"
+
+#include <sstream>
+
+namespace secular {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+std::string str(const ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
+}
+
+bool is_function(const ex& e, const char* name) {
+    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
+}
+
+bool is_trig(const ex& e) { return is_function(e, "sin") || is_function(e, "cos"); }
+
+// Splits arg = c*s + b with c free of s; false if arg is not linear in s.
+bool linear_in(const ex& arg, const GiNaC::symbol& s, ex& c, ex& b) {
+    const ex a = arg.expand();
+    if (!a.diff(s, 2).expand().is_zero()) return false;
+    c = a.diff(s).expand();
+    if (c.has(s)) return false;
+    b = a.subs(s == 0).expand();
+    return true;
+}
+
+// exp(I*phase) as a harmonic: cos and sin through it.
+ex trig_from_phase(const ex& trig, const ex& phasor) {
+    if (is_function(trig, "sin")) return (phasor - 1 / phasor) / (2 * GiNaC::I);
+    return (phasor + 1 / phasor) / 2;
+}
+
+// Collects the order-one frequencies of the explicit forcing (sin/cos of c*t + b).
+void forcing_frequencies(const Coordinate& coord, const Spec& spec, std::vector<numeric>& out) {
+    const auto t = spec.time();
+    const auto eps = spec.small();
+    for (GiNaC::const_preorder_iterator it = coord.rhs.preorder_begin(); it != coord.rhs.preorder_end(); ++it) {
+        if (!is_trig(*it) || !it->op(0).has(t)) continue;
+        ex c;
+        ex b;
+        if (!linear_in(it->op(0), t, c, b)) {
+            throw InputError(coord.rhs_where, "the forcing " + str(*it) + " in the equation for " + coord.name +
+                                                  " is not periodic in " + spec.time_name +
+                                                  " (its argument must be linear in " + spec.time_name + ")");
+        }
+        const ex c0 = c.subs(eps == 0);
+        if (!GiNaC::is_a<numeric>(c0) || !GiNaC::ex_to<numeric>(c0).is_rational()) {
+            throw InputError(coord.rhs_where, "the forcing frequency " + str(c0) + " of " + str(*it) +
+                                                  " in the equation for " + coord.name +
+                                                  " must be a rational number at order one");
+        }
+        out.push_back(GiNaC::ex_to<numeric>(c0));
+    }
+}
+
+// Rewrites sin/cos of the explicit time as harmonics in z with slow phase factors:
+// cos((w0 + eps*w1)*t) -> (z^(w0/wb) exp(I*w1*T1) + c.c.)/2.
+class TimeToHarmonics : public GiNaC::map_function {
+public:
+    TimeToHarmonics(const Spec& spec, const Coordinate& coord, const Scales& scales)
+        : spec_(spec), coord_(coord), scales_(scales) {}
+
+    ex operator()(const ex& e) override {
+        const auto t = spec_.time();
+        if (!e.has(t)) return e;
+        if (!is_trig(e)) return e.map(*this);
+        ex c;
+        ex b;
+        linear_in(e.op(0), t, c, b);  // checked by forcing_frequencies
+        for (const auto& q : spec_.coordinates) {
+            if (b.has(spec_.symbols.at(q.name)) || b.has(spec_.symbols.at(q.derivative_name))) {
+                throw InputError(coord_.rhs_where, "the forcing " + str(e) + " in the equation for " + coord_.name +
+                                                       " mixes the time with a coordinate; write it as a product");
+            }
+        }
+        const auto eps = spec_.small();
+        const ex cc = c.expand();
+        const ex c0 = cc.subs(eps == 0);
+        ex slow = b;
+        ex remainder = cc - c0;
+        const int degree = remainder.degree(eps);
+        for (int k = 1; k <= degree; ++k) {
+            const ex ck = remainder.coeff(eps, k);
+            if (ck.is_zero()) continue;
+            const int pos = scales_.position_of(k);
+            if (pos < 0) {
+                throw InputError(coord_.rhs_where, "the forcing " + str(e) + " is detuned at order " + spec_.small_name +
+                                                       "^" + std::to_string(k) + ", which needs the time scale T" +
+                                                       std::to_string(k) + " in `timescales`");
+            }
+            slow += ck * scales_.T[static_cast<std::size_t>(pos)];
+        }
+        remainder = (remainder - [&] {
+                        ex s = 0;
+                        for (int k = 1; k <= degree; ++k) s += remainder.coeff(eps, k) * pow(eps, k);
+                        return s;
+                    }())
+                        .expand();
+        if (!remainder.is_zero() || slow.has(eps)) {
+            throw InputError(coord_.rhs_where, "the forcing frequency of " + str(e) +
+                                                   " must be a polynomial in " + spec_.small_name);
+        }
+        const numeric n = GiNaC::ex_to<numeric>(c0) / scales_.wb;
+        const ex phasor = pow(scales_.z, n) * exp(GiNaC::I * slow);
+        return trig_from_phase(e, phasor);
+    }
+
+private:
+    const Spec& spec_;
+    const Coordinate& coord_;
+    const Scales& scales_;
+};
+
+// Rewrites sin/cos of integer multiples of a rotor phase X0 = A0*T0 + v as harmonics:
+// exp(I*m*X0) = exp(I*m*v) z^(m*r0/wb) P^m.
+class RotorToHarmonics : public GiNaC::map_function {
+public:
+    RotorToHarmonics(const std::vector<std::pair<ex, const RotorSymbols*>>& rotors, const Scales& scales,
+                     const Coordinate& coord)
+        : rotors_(rotors), scales_(scales), coord_(coord) {}
+
+    ex operator()(const ex& e) override {
+        bool any = false;
+        for (const auto& [x0, rot] : rotors_) any = any || e.has(x0);
+        if (!any) return e;
+        if (!is_trig(e)) {
+            if (GiNaC::is_a<GiNaC::function>(e)) {
+                throw InputError(coord_.rhs_where, "a rotor coordinate enters " + str(e) + " in the equation for " +
+                                                       coord_.name + "; only sin and cos of integer multiples of a "
+                                                       "rotor phase are periodic");
+            }
+            return e.map(*this);
+        }
+        ex phasor = 1;
+        ex rest = e.op(0).expand();
+        for (const auto& [x0, rot] : rotors_) {
+            ex m;
+            ex b;
+            if (!linear_in(rest, GiNaC::ex_to<GiNaC::symbol>(x0), m, b) || !GiNaC::is_a<numeric>(m) ||
+                !GiNaC::ex_to<numeric>(m).is_integer()) {
+                throw InputError(coord_.rhs_where, "in the equation for " + coord_.name + ", " + str(e) +
+                                                       " is not a sin or cos of an integer multiple of the rotor phase");
+            }
+            const int mi = GiNaC::ex_to<numeric>(m).to_int();
+            phasor *= exp(GiNaC::I * mi * rot->offset) * pow(scales_.z, mi * rot->z_power) * pow(rot->drift, mi);
+            rest = b;
+        }
+        phasor *= exp(GiNaC::I * rest);
+        return trig_from_phase(e, phasor);
+    }
+
+private:
+    const std::vector<std::pair<ex, const RotorSymbols*>>& rotors_;
+    const Scales& scales_;
+    const Coordinate& coord_;
+};
+
+}  // namespace
+
+void Placeholders::set_names(std::vector<std::string> names, std::vector<int> timescales) {
+    names_ = std::move(names);
+    timescales_ = std::move(timescales);
+}
+
+ex Placeholders::get(std::size_t unknown, const std::vector<int>& alpha) {
+    auto key = std::make_pair(unknown, alpha);
+    if (auto it = index_.find(key); it != index_.end()) return entries_[it->second].symbol;
+    std::string label = names_[unknown];
+    std::string sep = "_";
+    for (std::size_t p = 0; p < alpha.size(); ++p) {
+        for (int n = 0; n < alpha[p]; ++n) {
+            label += sep + "T" + std::to_string(timescales_[p]);
+            sep = "";
+        }
+    }
+    entries_.push_back({unknown, alpha, GiNaC::realsymbol(label)});
+    index_.emplace(std::move(key), entries_.size() - 1);
+    return entries_.back().symbol;
+}
+
+ex Placeholders::find(std::size_t unknown, const std::vector<int>& alpha) const {
+    auto it = index_.find(std::make_pair(unknown, alpha));
+    return it == index_.end() ? ex(0) : ex(entries_[it->second].symbol);
+}
+
+Scales make_scales(const Spec& spec) {
+    Scales scales;
+    numeric d = 1;
+    for (const auto& c : spec.coordinates) {
+        for (const auto& term : c.expansion) d = lcm(d, term.power.denom());
+    }
+    scales.d = d.to_int();
+    scales.timescales = spec.timescales;
+    for (int k : spec.timescales) {
+        scales.T.emplace_back("T" + std::to_string(k), "T_{" + std::to_string(k) + "}");
+    }
+    std::vector<numeric> freqs;
+    for (const auto& mode : spec.leading) {
+        if (mode.kind == ModeKind::oscillator) {
+            freqs.push_back(mode.frequency);
+            continue;
+        }
+        RotorSymbols rot;
+        rot.amplitude = mode.amplitude;
+        rot.rate = GiNaC::realsymbol(mode.amplitude);
+        rot.drift = GiNaC::realsymbol("P_" + mode.amplitude);
+        rot.offset = 0;
+        if (mode.initial) {
+            rot.has_rate = true;
+            rot.r0 = GiNaC::ex_to<numeric>(mode.initial->rate);
+            rot.offset = mode.initial->value;
+            freqs.push_back(rot.r0);
+        }
+        scales.rotors.push_back(rot);
+    }
+    for (const auto& c : spec.coordinates) forcing_frequencies(c, spec, freqs);
+    scales.wb = rational_gcd(freqs);
+    for (auto& rot : scales.rotors) rot.z_power = (rot.r0 / scales.wb).to_int();
+    return scales;
+}
+
+OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
+    OrderEquations out;
+    std::vector<std::string> names;
+    for (std::size_t c = 0; c < spec.coordinates.size(); ++c) {
+        const auto& coord = spec.coordinates[c];
+        for (std::size_t j = 0; j < coord.expansion.size(); ++j) {
+            const numeric m = coord.expansion[j].power * scales.d;
+            out.unknowns.push_back({coord.expansion[j].unknown, c, m.to_int(), j == 0});
+            names.push_back(coord.expansion[j].unknown);
+            out.max_order = std::max(out.max_order, m.to_int());
+        }
+    }
+    out.placeholders.set_names(names, scales.timescales);
+
+    const std::size_t npos = scales.timescales.size();
+    const int top = out.max_order;
+    auto unit = [&](std::size_t p) {
+        std::vector<int> a(npos, 0);
+        a[p] = 1;
+        return a;
+    };
+
+    // The expansion of each coordinate and of its time derivative, truncated at mu^top.
+    GiNaC::exmap coordinate_subs;
+    std::vector<ex> second_derivative(spec.coordinates.size(), 0);
+    for (std::size_t i = 0; i < out.unknowns.size(); ++i) {
+        const auto& u = out.unknowns[i];
+        const auto& coord = spec.coordinates[u.coordinate];
+        ex& q = coordinate_subs[spec.symbols.at(coord.name)];
+        ex& qdot = coordinate_subs[spec.symbols.at(coord.derivative_name)];
+        q += pow(scales.mu, u.order) * out.placeholders.get(i, std::vector<int>(npos, 0));
+        for (std::size_t p = 0; p < npos; ++p) {
+            const int mp = u.order + scales.d * scales.timescales[p];
+            if (mp <= top) qdot += pow(scales.mu, mp) * out.placeholders.get(i, unit(p));
+            for (std::size_t p2 = 0; p2 < npos; ++p2) {
+                const int mpp = mp + scales.d * scales.timescales[p2];
+                if (mpp > top) continue;
+                auto alpha = unit(p);
+                alpha[p2] += 1;
+                second_derivative[u.coordinate] += pow(scales.mu, mpp) * out.placeholders.get(i, alpha);
+            }
+        }
+    }
+    coordinate_subs[spec.small()] = pow(scales.mu, scales.d);
+
+    std::vector<std::pair<ex, const RotorSymbols*>> rotors;
+    for (std::size_t i = 0, r = 0; i < out.unknowns.size(); ++i) {
+        const auto* mode = spec.leading_of(out.unknowns[i].name);
+        if (mode && mode->kind == ModeKind::rotor) {
+            rotors.emplace_back(out.placeholders.get(i, std::vector<int>(npos, 0)), &scales.rotors[r++]);
+        }
+    }
+
+    out.residual.resize(spec.coordinates.size());
+    for (std::size_t c = 0; c < spec.coordinates.size(); ++c) {
+        const auto& coord = spec.coordinates[c];
+        TimeToHarmonics to_harmonics(spec, coord, scales);
+        const ex rhs = to_harmonics(coord.rhs);
+        if (rhs.has(spec.time())) {
+            throw InputError(coord.rhs_where, "the time " + spec.time_name + " appears in the equation for " +
+                                                  coord.name + " outside sin/cos: " + str(rhs) +
+                                                  " (only periodic forcing is allowed)");
+        }
+        const ex residual = second_derivative[c] - rhs.subs(coordinate_subs, GiNaC::subs_options::no_pattern);
+        ex poly;
+        try {
+            poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));
+        } catch (const std::exception& err) {
+            throw InputError(coord.rhs_where, "cannot Taylor-expand the equation for " + coord.name + " in " +
+                                                  spec.small_name + ": " + err.what());
+        }
+        poly = poly.expand();
+        if (poly.ldegree(scales.mu) < 0) {
+            throw InputError(coord.rhs_where, "the equation for " + coord.name + " has terms of negative order in " +
+                                                  spec.small_name + " once expanded");
+        }
+        RotorToHarmonics rotor_harmonics(rotors, scales, coord);
+        for (int m = 0; m <= top; ++m) {
+            ex coeff = poly.coeff(scales.mu, m);
+            if (!rotors.empty()) coeff = rotor_harmonics(coeff);
+            out.residual[c][m] = coeff.expand();
+        }
+        for (int m = 0; m <= top; ++m) {
+            if (out.residual[c][m].has(scales.mu)) {
+                throw InputError(coord.rhs_where, "the equation for " + coord.name + " has a non-integral power of " +
+                                                      spec.small_name + " once the expansion is substituted");
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace secular

@@ -1,0 +1,143 @@
+// The validated model of a spec file: what `derive` and the later stages read.
+//
+// A spec is loaded once (symbolic/spec_loader.cpp) and is immutable afterwards.
+// All GiNaC symbols of a spec live in its Symbols table, so that two mentions of
+// `u` in different strings are the same GiNaC object.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+// Where a piece of input came from; line and column are 1-based, 0 when unknown.
+struct SourceLocation {
+    std::string file;
+    int line = 0;
+    int column = 0;
+    [[nodiscard]] std::string str() const;  // "file:line:column" (parts omitted when unknown)
+};
+
+// An error in the user's input: a bad spec, a bad option. The CLI exits with status 2.
+class InputError : public std::runtime_error {
+public:
+    InputError(SourceLocation where, const std::string& message);
+    [[nodiscard]] const SourceLocation& where() const { return where_; }
+    [[nodiscard]] const std::string& message() const { return message_; }
+
+private:
+    SourceLocation where_;
+    std::string message_;
+};
+
+// Owns the GiNaC symbols of one spec, by name. All symbols are real: parameters,
+// coordinates, time, epsilon (amplitudes are handled by the engine separately).
+class Symbols {
+public:
+    // Returns the symbol of that name, creating it on first use.
+    const GiNaC::realsymbol& get(const std::string& name, const std::string& tex_name = "");
+    [[nodiscard]] bool contains(const std::string& name) const;
+    [[nodiscard]] const GiNaC::realsymbol& at(const std::string& name) const;  // throws std::out_of_range
+    // A GiNaC parser symbol table holding exactly the given names.
+    [[nodiscard]] GiNaC::symtab table(const std::vector<std::string>& names) const;
+
+private:
+    std::map<std::string, GiNaC::realsymbol> by_name_;
+};
+
+enum class ModeKind { oscillator, rotor };
+
+// {rotor: A0, initial: {value: 0, rate: 1}}: the physical initial position and velocity
+// of the rotor coordinate, which fix the epsilon expansion of its rate A0.
+struct RotorInitial {
+    GiNaC::ex value;  // a real number
+    GiNaC::ex rate;   // a nonzero rational number
+};
+
+// One entry of `leading:`.
+struct LeadingMode {
+    std::string unknown;     // u0
+    std::string coordinate;  // u (the coordinate whose expansion starts with `unknown`)
+    ModeKind kind = ModeKind::oscillator;
+    GiNaC::numeric frequency;  // oscillator: positive rational; rotor: 0
+    std::string amplitude;     // A (complex, oscillator) or A0 (real rate, rotor)
+    std::optional<RotorInitial> initial;  // rotor only
+    SourceLocation where;
+};
+
+// eps^power * unknown, one term of a coordinate's expansion.
+struct ExpansionTerm {
+    std::string unknown;
+    GiNaC::numeric power;  // rational, e.g. 1/2 for sqrt(eps)*u0
+};
+
+// One equation of motion, q'' = rhs, with its expansion.
+struct Coordinate {
+    std::string name;              // u
+    std::string derivative_name;   // the symbol standing for diff(u,t) inside rhs
+    std::string rhs_text;          // as written in the spec
+    GiNaC::ex rhs;                 // in the coordinates, their derivatives, time, eps, parameters
+    SourceLocation rhs_where;
+    std::string expansion_text;
+    std::vector<ExpansionTerm> expansion;  // sorted by increasing power; front() is the leading unknown
+    SourceLocation expansion_where;
+};
+
+// analysis.tongue: {parameter: delta1} or {parameter: Kt, about: {B: 0}}
+struct TongueRequest {
+    std::string parameter;
+    std::map<std::string, GiNaC::ex> about;  // amplitude name -> value it is linearised about
+    SourceLocation where;
+};
+
+// certify.initial.<coordinate>: physical initial position and velocity (expressions in eps).
+struct InitialCondition {
+    GiNaC::ex value;
+    GiNaC::ex rate;
+};
+
+// The optional `certify:` section.
+struct CertifyRequest {
+    std::map<std::string, GiNaC::ex> parameters;  // parameter -> value (may contain eps)
+    std::map<std::string, InitialCondition> initial;  // coordinate -> initial condition
+    std::vector<double> eps;                      // the sequence of epsilon
+    double horizon = 0;                           // in the slowest time scale of the spec
+    SourceLocation where;
+};
+
+struct Spec {
+    std::string file;  // path as given, for messages
+    std::string name;
+    std::string title;
+    std::string source;
+
+    Symbols symbols;
+    std::string time_name = "t";
+    std::string small_name = "eps";
+    std::vector<std::string> parameters;
+
+    std::vector<Coordinate> coordinates;  // in the order of the spec
+    std::vector<int> timescales;          // k of each Tk, increasing, front() == 0
+    std::vector<LeadingMode> leading;     // in the order of the spec
+
+    std::vector<TongueRequest> tongues;
+    std::optional<CertifyRequest> certify;
+
+    [[nodiscard]] GiNaC::realsymbol time() const { return symbols.at(time_name); }
+    [[nodiscard]] GiNaC::realsymbol small() const { return symbols.at(small_name); }
+    [[nodiscard]] const Coordinate& coordinate(const std::string& name) const;  // throws std::out_of_range
+    [[nodiscard]] const LeadingMode* leading_of(const std::string& unknown) const;  // nullptr if none
+};
+
+// Load and validate a spec; throws InputError naming file, line and problem.
+Spec load_spec(const std::filesystem::path& path);
+// Same, from text already in memory; `file` is used in messages.
+Spec parse_spec(const std::string& yaml_text, const std::string& file);
+
+}  // namespace secular
