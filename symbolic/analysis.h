@@ -1,0 +1,103 @@
+// Analysis of the slow flow: polar form, reduced phase variables, rotating frames,
+// constants of motion, fixed points and their stability, instability tongues.
+#pragma once
+
+#include "symbolic/derivation.h"
+#include "symbolic/slow_flow.h"
+#include "symbolic/spec.h"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+// A real equation d(variable)/dT = rhs.
+struct RealEquation {
+    std::string variable;
+    GiNaC::ex symbol;
+    GiNaC::ex rhs;
+};
+
+// Polar form A_j = R_j exp(I*phi_j): 2 real equations per amplitude.
+struct PolarForm {
+    std::vector<RealEquation> equations;     // dR_A, dphi_A, dR_B, dphi_B, ...
+    std::vector<GiNaC::realsymbol> radius;   // per amplitude
+    std::vector<GiNaC::realsymbol> phase;    // per amplitude
+};
+struct PolarNames {
+    std::vector<std::string> radius;  // empty: R (one amplitude) or R_A, R_B...
+    std::vector<std::string> phase;   // empty: phi or phi_A, phi_B...
+};
+PolarForm polar_form(const SlowFlow& flow, const PolarNames& names = {});
+
+// Where only phase differences enter: theta = k . phi (the paper's theta = 2(psi - phi)),
+// and with a quadratic invariant N, chi = weight_2 R_2^2 / N.
+struct ReducedForm {
+    bool found = false;
+    std::vector<int> theta_coefficients;   // theta = sum k_j phi_j
+    GiNaC::realsymbol theta{"theta", "\\theta"};
+    std::vector<RealEquation> equations;   // the radii and theta
+    bool has_chi = false;
+    GiNaC::realsymbol chi{"chi", "\\chi"};
+    GiNaC::realsymbol norm{"N"};
+    std::vector<RealEquation> chi_equations;  // chi and theta, N kept symbolic
+};
+ReducedForm reduce_phases(const SlowFlow& flow, const PolarForm& polar);
+
+struct Invariant {
+    std::string name;     // H, N...
+    std::string origin;   // "Hamiltonian", "phase symmetry (Noether)"
+    GiNaC::ex expression; // in the internal amplitude symbols
+    bool conserved = false;  // checked: its derivative along the flow vanishes
+};
+std::vector<Invariant> find_invariants(const SlowFlow& flow);
+
+// A fixed point of a real system, with its linearisation.
+struct FixedPoint {
+    std::map<std::string, GiNaC::ex> values;   // variable -> value (cos/sin of angles given as c_theta/s_theta)
+    std::vector<GiNaC::ex> conditions;         // expressions that must be >= 0 for the point to exist
+    GiNaC::matrix jacobian{1, 1};
+    GiNaC::ex trace;
+    GiNaC::ex determinant;
+    std::string classification;                // saddle, centre, node, focus, or "depends: ..."
+};
+
+// Fixed points of a 2-dimensional real system in (x, angle) or (x, y) variables; angles
+// are handled through their cosine and sine.
+std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<GiNaC::ex>& angles);
+
+// Classification of a planar linearisation from its trace and determinant (symbolic;
+// "depends" when the sign is not fixed).
+std::string classify(const GiNaC::ex& trace, const GiNaC::ex& determinant);
+
+struct Tongue {
+    std::string parameter;
+    std::string about;            // "trivial state" or "B = 0"
+    GiNaC::ex lower;
+    GiNaC::ex upper;
+    GiNaC::ex determinant;        // of the linearisation; negative inside the tongue
+    std::vector<std::string> steps;  // how it was found (frame, partial state), for the report
+};
+
+// Linearisation about the trivial state or a partial state (`about` amplitudes at zero,
+// the others on their nonlinear solution a0*exp(I*Omega*T)). Throws ExpansionError when
+// the state is not of that form.
+Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request);
+
+struct Analysis {
+    SlowFlow flow;                 // as derived
+    RotatingFrame frame;
+    SlowFlow autonomous;           // in the rotating frame (== flow when none is needed)
+    PolarForm polar;
+    ReducedForm reduced;
+    std::vector<Invariant> invariants;
+    std::vector<FixedPoint> fixed_points;  // of the planar (reduced) system, when there is one
+    std::vector<Tongue> tongues;
+};
+
+Analysis analyze(const Spec& spec, const Derivation& derivation);
+
+}  // namespace secular

@@ -1,0 +1,222 @@
+#include "symbolic/polynomial_system.h"
+
+#include <sstream>
+
+namespace secular {
+
+using GiNaC::ex;
+
+namespace {
+
+std::vector<ex> factors_of(const ex& p) {
+    std::vector<ex> out;
+    const ex f = factor(p.expand());
+    auto add = [&](const ex& x) {
+        if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::numeric>(x.op(1))) {
+            out.push_back(x.op(0));
+        } else {
+            out.push_back(x);
+        }
+    };
+    if (GiNaC::is_a<GiNaC::mul>(f)) {
+        for (std::size_t i = 0; i < f.nops(); ++i) add(f.op(i));
+    } else {
+        add(f);
+    }
+    return out;
+}
+
+bool depends(const ex& e, const std::vector<GiNaC::realsymbol>& vars) {
+    for (const auto& v : vars) {
+        if (e.has(v)) return true;
+    }
+    return false;
+}
+
+ex numerator_of(const ex& e) { return e.normal().numer().expand(); }
+
+// A solution under construction: square roots are symbols s with s^2 = radicand, so that
+// zero tests are polynomial remainders instead of radical simplification.
+struct Partial {
+    GiNaC::exmap values;
+    std::vector<ex> conditions;
+    std::vector<std::pair<GiNaC::realsymbol, ex>> radicals;
+};
+
+ex reduce_radicals(const ex& e, const Partial& p) {
+    ex r = e.expand();
+    for (auto it = p.radicals.rbegin(); it != p.radicals.rend(); ++it) {
+        if (r.has(it->first)) r = rem(r, pow(it->first, 2) - it->second, it->first).expand();
+    }
+    return r;
+}
+
+ex residual(const ex& e, const Partial& p) { return reduce_radicals(numerator_of(e.subs(p.values)), p); }
+
+struct Root {
+    ex value;
+    std::vector<ex> conditions;
+    std::vector<std::pair<GiNaC::realsymbol, ex>> radicals;
+};
+
+// Roots of a factor in v if it is linear, quadratic or biquadratic in v.
+bool roots_in(const ex& f, const GiNaC::realsymbol& v, std::vector<Root>& roots) {
+    const ex p = f.expand();
+    const int deg = p.degree(v);
+    if (deg == 1) {
+        roots.push_back({(-p.coeff(v, 0) / p.coeff(v, 1)).normal(), {}});
+        return true;
+    }
+    auto quadratic = [&](const ex& a, const ex& b, const ex& c, std::vector<Root>& out) {
+        const ex disc = (b * b - 4 * a * c).expand();
+        if (disc.is_zero()) {
+            out.push_back({(-b / (2 * a)).normal(), {}, {}});
+            return;
+        }
+        const GiNaC::realsymbol s("sqrt_" + std::to_string(out.size()));
+        out.push_back({((-b + s) / (2 * a)).normal(), {disc}, {{s, disc}}});
+        out.push_back({((-b - s) / (2 * a)).normal(), {disc}, {{s, disc}}});
+    };
+    if (deg == 2) {
+        quadratic(p.coeff(v, 2), p.coeff(v, 1), p.coeff(v, 0), roots);
+        return true;
+    }
+    if (deg == 4 && p.coeff(v, 3).is_zero() && p.coeff(v, 1).is_zero()) {
+        std::vector<Root> squares;
+        quadratic(p.coeff(v, 4), p.coeff(v, 2), p.coeff(v, 0), squares);
+        for (const auto& s : squares) {
+            auto cond = s.conditions;
+            cond.push_back(s.value);
+            auto rads = s.radicals;
+            const GiNaC::realsymbol t("sqrt_sq");
+            rads.emplace_back(t, s.value);
+            roots.push_back({t, cond, rads});
+            roots.push_back({-t, cond, rads});
+        }
+        return true;
+    }
+    return false;
+}
+
+// A variable the factor can be solved for without square roots of other unknowns:
+// degree one in it, or univariate and (bi)quadratic.
+const GiNaC::realsymbol* solvable(const ex& f, const std::vector<GiNaC::realsymbol>& vars, const Partial& partial) {
+    const GiNaC::realsymbol* best = nullptr;
+    int others = 0;
+    for (const auto& v : vars) {
+        if (partial.values.count(v) == 0 && f.has(v)) ++others;
+    }
+    for (const auto& v : vars) {
+        if (partial.values.count(v) || !f.has(v)) continue;
+        const int deg = f.degree(v);
+        if (deg == 1) return &v;
+        const ex p = f.expand();
+        const bool biquadratic = deg == 4 && p.coeff(v, 3).is_zero() && p.coeff(v, 1).is_zero();
+        if (others == 1 && (deg == 2 || biquadratic)) best = &v;
+    }
+    return best;
+}
+
+void solve_rec(std::vector<ex> eqs, const std::vector<GiNaC::realsymbol>& vars, Partial partial,
+               std::vector<Partial>& out, std::vector<std::string>& unsolved, int depth) {
+    std::vector<ex> live;
+    for (const auto& e : eqs) {
+        const ex n = residual(e, partial);
+        if (n.is_zero()) continue;
+        // A nonzero expression in the parameters alone: no solution for generic parameters.
+        if (!depends(n, vars)) return;
+        live.push_back(n);
+    }
+    if (live.empty()) {
+        out.push_back(partial);
+        return;
+    }
+    if (depth > 12) {
+        unsolved.push_back("recursion limit");
+        return;
+    }
+    std::sort(live.begin(), live.end(), [](const ex& a, const ex& b) { return a.nops() < b.nops(); });
+    // Branch on the simplest equation whose factors can all be solved.
+    for (std::size_t i = 0; i < live.size(); ++i) {
+        const auto factors = factors_of(live[i]);
+        bool all = true;
+        for (const auto& f : factors) all = all && (!depends(f, vars) || solvable(f, vars, partial));
+        if (!all) continue;
+        std::vector<ex> rest;
+        for (std::size_t k = 0; k < live.size(); ++k) {
+            if (k != i) rest.push_back(live[k]);
+        }
+        for (const auto& f : factors) {
+            if (!depends(f, vars)) continue;  // nonzero for generic parameters
+            const GiNaC::realsymbol* v = solvable(f, vars, partial);
+            std::vector<Root> roots;
+            if (!roots_in(f, *v, roots)) continue;
+            for (const auto& r : roots) {
+                Partial next = partial;
+                for (const auto& rad : r.radicals) next.radicals.push_back(rad);
+                for (auto& [var, val] : next.values) val = val.subs(GiNaC::exmap{{*v, r.value}}).normal();
+                next.values[*v] = r.value;
+                for (const auto& cond : r.conditions) next.conditions.push_back(cond);
+                solve_rec(rest, vars, next, out, unsolved, depth + 1);
+            }
+        }
+        return;
+    }
+    // None can be solved directly: eliminate a variable between the two simplest
+    // equations with a resultant (necessary condition; solutions are verified at the end).
+    for (std::size_t i = 0; i + 1 < live.size(); ++i) {
+        for (std::size_t k = i + 1; k < live.size(); ++k) {
+            for (const auto& v : vars) {
+                if (partial.values.count(v) || !live[i].has(v) || !live[k].has(v)) continue;
+                const ex r = resultant(live[i], live[k], v).expand();
+                if (r.is_zero()) continue;
+                std::vector<ex> next = live;
+                next.push_back(r);
+                solve_rec(next, vars, partial, out, unsolved, depth + 1);
+                return;
+            }
+        }
+    }
+    std::ostringstream os;
+    for (const auto& e : live) os << e << " = 0; ";
+    unsolved.push_back(os.str());
+}
+
+}  // namespace
+
+PolynomialSolutions solve_polynomials(const std::vector<ex>& equations, const std::vector<GiNaC::realsymbol>& variables) {
+    PolynomialSolutions out;
+    std::vector<Partial> found;
+    try {
+        solve_rec(equations, variables, {}, found, out.unsolved, 0);
+    } catch (const std::exception& err) {
+        out.unsolved.push_back(std::string("GiNaC: ") + err.what());
+    }
+    for (const auto& p : found) {
+        // Keep only solutions of the original system (the resultant step only narrows).
+        bool ok = true;
+        for (const auto& e : equations) ok = ok && residual(e, p).is_zero();
+        if (!ok) continue;
+        // Radical symbols back to square roots, innermost last.
+        auto radicals_out = [&](ex e) {
+            for (auto it = p.radicals.rbegin(); it != p.radicals.rend(); ++it) e = e.subs(it->first == sqrt(it->second));
+            return e.normal();
+        };
+        PolynomialSolution s;
+        for (const auto& [v, val] : p.values) s.values[v] = radicals_out(val);
+        for (const auto& c : p.conditions) s.conditions.push_back(radicals_out(c));
+        bool seen = false;
+        for (const auto& u : out.solutions) {
+            bool same = u.values.size() == s.values.size();
+            for (const auto& [v, val] : s.values) {
+                auto it = u.values.find(v);
+                same = same && it != u.values.end() && (it->second - val).normal().is_zero();
+            }
+            seen = seen || same;
+        }
+        if (!seen) out.solutions.push_back(std::move(s));
+    }
+    return out;
+}
+
+}  // namespace secular

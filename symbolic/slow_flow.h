@@ -1,0 +1,70 @@
+// The slow flow: a system dA_j/dT = f_j(A, conj(A), T) of complex amplitudes, as the
+// analysis sees it. Each amplitude and its conjugate are independent real symbols, so
+// that polynomial manipulations (monomials, derivatives, integration) are plain.
+#pragma once
+
+#include "symbolic/derivation.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace secular {
+
+struct SlowAmplitude {
+    std::string name;          // A
+    GiNaC::realsymbol a;       // A
+    GiNaC::realsymbol ab;      // conj(A)
+    GiNaC::numeric weight;     // symplectic weight 2*w: weight * I * dA/dT = dH/dconj(A)
+    GiNaC::ex rhs;             // dA/dT = rhs, in a, ab, parameters, T
+};
+
+struct SlowFlow {
+    std::vector<SlowAmplitude> amps;
+    GiNaC::realsymbol T;       // the slow time of the flow
+    int timescale = 1;         // k of T_k
+    std::vector<std::string> notes;  // what was left out (other time scales, rotor rates)
+
+    [[nodiscard]] GiNaC::ex conjugate(const GiNaC::ex& e) const;  // a <-> ab, I -> -I
+    // d e/dT along the flow (explicit T dependence included).
+    [[nodiscard]] GiNaC::ex derivative(const GiNaC::ex& e) const;
+    [[nodiscard]] int index(const std::string& name) const;  // -1 if absent
+    // From public form (complex symbol A, conjugate(A)) to a, ab, and back.
+    [[nodiscard]] GiNaC::ex internal(const GiNaC::ex& e, const std::vector<GiNaC::ex>& public_symbols) const;
+    [[nodiscard]] GiNaC::ex to_public(const GiNaC::ex& e) const;
+};
+
+// The flow at the first slow time scale where an oscillator amplitude moves. Rotor rates
+// that are constant at that order are left out (noted).
+SlowFlow slow_flow(const Derivation& d);
+
+// Multiplies the exponentials of each term into one, exp(a)*exp(b) -> exp(a+b), exp(0) -> 1.
+GiNaC::ex combine_exponentials(const GiNaC::ex& e);
+// exp(I*x) -> cos(x) + I*sin(x) for real x, then expand.
+GiNaC::ex exponentials_to_trig(const GiNaC::ex& e);
+// A canonical sign choice between x and -x (used to write sin(-x) as -sin(x)).
+bool looks_negative(const GiNaC::ex& e);
+
+// A_j = D_j exp(I*omega_j*T), chosen to remove the explicit T dependence.
+struct RotatingFrame {
+    std::vector<GiNaC::ex> omega;        // one per amplitude (0 where none is needed)
+    std::vector<std::string> new_names;  // D for B, ... (same name where omega = 0)
+    bool found = false;                  // false: no frame makes the flow autonomous
+    bool needed = false;
+};
+
+// Finds the frame (a linear system in omega from the phases of the monomials) and
+// rewrites the flow in it; throws nothing, `found` says whether it worked.
+RotatingFrame find_rotating_frame(const SlowFlow& flow);
+SlowFlow apply_frame(const SlowFlow& flow, const RotatingFrame& frame);
+
+// Terms of an expanded polynomial in the amplitudes: exponents of a_j and ab_j.
+struct Monomial {
+    std::vector<int> a;
+    std::vector<int> ab;
+    GiNaC::ex coeff;  // free of the amplitudes
+};
+std::vector<Monomial> monomials(const GiNaC::ex& e, const SlowFlow& flow);
+
+}  // namespace secular

@@ -1,0 +1,289 @@
+// Fixed points, linear stability and instability tongues of slow flows.
+#include "symbolic/analysis.h"
+
+#include "symbolic/polynomial_system.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace secular {
+
+using GiNaC::ex;
+
+namespace {
+
+std::string str(const ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
+}
+
+// cos(m x), sin(m x) as polynomials in c = cos x, s = sin x.
+ex trig_to_polynomial(const ex& e, const ex& x, const GiNaC::realsymbol& c, const GiNaC::realsymbol& s) {
+    struct Map : GiNaC::map_function {
+        const ex& x;
+        const GiNaC::realsymbol& c;
+        const GiNaC::realsymbol& s;
+        Map(const ex& xx, const GiNaC::realsymbol& cc, const GiNaC::realsymbol& ss) : x(xx), c(cc), s(ss) {}
+        ex operator()(const ex& e) override {
+            if (GiNaC::is_a<GiNaC::function>(e) && e.op(0).has(x)) {
+                const auto& name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+                const ex m = (e.op(0) / x).normal();
+                if ((name == "sin" || name == "cos") && GiNaC::is_a<GiNaC::numeric>(m) &&
+                    GiNaC::ex_to<GiNaC::numeric>(m).is_integer()) {
+                    const ex z = pow(c + GiNaC::I * s, GiNaC::ex_to<GiNaC::numeric>(m).to_int()).expand();
+                    return name == "cos" ? z.real_part().expand() : z.imag_part().expand();
+                }
+            }
+            return e.map(*this);
+        }
+    } map(x, c, s);
+    return map(e).expand();
+}
+
+}  // namespace
+
+std::string classify(const ex& trace, const ex& determinant) {
+    const ex tr = trace.normal();
+    const ex det = determinant.normal();
+    auto sign = [](const ex& e) -> int {
+        if (GiNaC::is_a<GiNaC::numeric>(e)) {
+            const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+            return n.is_zero() ? 0 : (n > 0 ? 1 : -1);
+        }
+        return 2;  // unknown
+    };
+    const int sd = sign(det);
+    const int st = sign(tr);
+    if (sd == -1) return "saddle";
+    if (st == 0) {
+        if (sd == 1) return "centre";
+        if (sd == 0) return "degenerate (zero eigenvalues)";
+        return "saddle where det < 0, centre where det > 0 (det = " + str(det) + ")";
+    }
+    if (sd == 1 && st != 2) {
+        const ex disc = (tr * tr - 4 * det).normal();
+        const int sdisc = sign(disc);
+        const std::string kind = st < 0 ? "stable" : "unstable";
+        if (sdisc == -1) return kind + " focus";
+        if (sdisc >= 0 && sdisc != 2) return kind + " node";
+        return kind + " node or focus (disc = " + str(disc) + ")";
+    }
+    return "depends on the parameters (trace = " + str(tr) + ", det = " + str(det) + ")";
+}
+
+std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<ex>& angles) {
+    std::vector<FixedPoint> out;
+    if (system.size() != 2) return out;
+    std::vector<GiNaC::realsymbol> vars;
+    std::vector<ex> eqs;
+    std::vector<std::pair<ex, std::pair<GiNaC::realsymbol, GiNaC::realsymbol>>> trig;
+    for (const auto& angle : angles) {
+        const std::string n = GiNaC::ex_to<GiNaC::symbol>(angle).get_name();
+        trig.push_back({angle, {GiNaC::realsymbol("cos_" + n), GiNaC::realsymbol("sin_" + n)}});
+    }
+    for (const auto& eq : system) {
+        bool is_angle = false;
+        for (const auto& t : trig) is_angle = is_angle || eq.symbol.is_equal(t.first);
+        if (!is_angle) vars.push_back(GiNaC::ex_to<GiNaC::realsymbol>(eq.symbol));
+    }
+    for (const auto& eq : system) {
+        ex p = eq.rhs;
+        for (const auto& t : trig) p = trig_to_polynomial(p, t.first, t.second.first, t.second.second);
+        eqs.push_back(p);
+    }
+    for (const auto& t : trig) {
+        vars.push_back(t.second.first);
+        vars.push_back(t.second.second);
+        eqs.push_back(pow(t.second.first, 2) + pow(t.second.second, 2) - 1);
+    }
+    const auto sols = solve_polynomials(eqs, vars);
+    // Jacobian in the original variables.
+    GiNaC::matrix jac(2, 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        for (std::size_t j = 0; j < 2; ++j) jac(i, j) = system[i].rhs.diff(GiNaC::ex_to<GiNaC::symbol>(system[j].symbol));
+    }
+    for (const auto& s : sols.solutions) {
+        FixedPoint fp;
+        fp.conditions = s.conditions;
+        GiNaC::exmap at;
+        for (const auto& [v, val] : s.values) {
+            fp.values[GiNaC::ex_to<GiNaC::symbol>(v).get_name()] = val;
+            at[v] = val;
+        }
+        GiNaC::matrix j(2, 2);
+        for (std::size_t a = 0; a < 2; ++a) {
+            for (std::size_t b = 0; b < 2; ++b) {
+                ex e = jac(a, b);
+                for (const auto& t : trig) e = trig_to_polynomial(e, t.first, t.second.first, t.second.second);
+                j(a, b) = e.subs(at).normal();
+            }
+        }
+        fp.jacobian = j;
+        fp.trace = (j(0, 0) + j(1, 1)).normal();
+        fp.determinant = (j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0)).normal();
+        fp.classification = classify(fp.trace, fp.determinant);
+        out.push_back(std::move(fp));
+    }
+    return out;
+}
+
+namespace {
+
+// The linear part (degree one in the given amplitudes) of an expression.
+ex linear_part(const ex& e, const std::vector<const SlowAmplitude*>& amps) {
+    GiNaC::symbol h("h");
+    GiNaC::exmap scale;
+    for (const auto* a : amps) {
+        scale[a->a] = h * a->a;
+        scale[a->ab] = h * a->ab;
+    }
+    return e.subs(scale, GiNaC::subs_options::no_pattern).expand().coeff(h, 1).expand();
+}
+
+// The real 2n x 2n matrix of a linear complex flow dA = alpha A + beta conj(A), A = x + I y.
+GiNaC::matrix real_matrix(const SlowFlow& lin) {
+    const std::size_t n = lin.amps.size();
+    GiNaC::matrix m(2 * n, 2 * n);
+    std::vector<GiNaC::realsymbol> x;
+    std::vector<GiNaC::realsymbol> y;
+    GiNaC::exmap cart;
+    for (std::size_t j = 0; j < n; ++j) {
+        x.emplace_back("x" + std::to_string(j));
+        y.emplace_back("y" + std::to_string(j));
+        cart[lin.amps[j].a] = x[j] + GiNaC::I * y[j];
+        cart[lin.amps[j].ab] = x[j] - GiNaC::I * y[j];
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+        const ex f = lin.amps[j].rhs.subs(cart, GiNaC::subs_options::no_pattern).expand();
+        const ex re = f.real_part().expand();
+        const ex im = f.imag_part().expand();
+        for (std::size_t l = 0; l < n; ++l) {
+            m(2 * j, 2 * l) = re.coeff(x[l], 1).expand();
+            m(2 * j, 2 * l + 1) = re.coeff(y[l], 1).expand();
+            m(2 * j + 1, 2 * l) = im.coeff(x[l], 1).expand();
+            m(2 * j + 1, 2 * l + 1) = im.coeff(y[l], 1).expand();
+        }
+    }
+    return m;
+}
+
+// Sorts roots by their value with every other symbol set to 1 (the parameters of
+// a tongue are positive scales such as a0).
+double sample(const ex& e, const GiNaC::realsymbol& p) {
+    GiNaC::exmap ones;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && !it->is_equal(p)) ones[*it] = 1;
+    }
+    const ex v = GiNaC::evalf(e.subs(ones));
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return 0;
+    return GiNaC::ex_to<GiNaC::numeric>(v).real().to_double();
+}
+
+}  // namespace
+
+Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
+    Tongue out;
+    out.parameter = request.parameter;
+    std::vector<const SlowAmplitude*> perturbed;
+    std::vector<const SlowAmplitude*> carried;
+    for (const auto& a : flow.amps) {
+        const bool about = request.about.count(a.name) > 0;
+        if (request.about.empty() || about) {
+            perturbed.push_back(&a);
+        } else {
+            carried.push_back(&a);
+        }
+    }
+    for (const auto& [name, value] : request.about) {
+        if (flow.index(name) < 0) throw ExpansionError("tongue: no amplitude named " + name + " in the slow flow");
+        if (!value.is_zero()) throw ExpansionError("tongue: only a partial state with " + name + " = 0 is supported");
+    }
+    if (request.about.empty()) {
+        out.about = "trivial state";
+    } else {
+        for (const auto& [name, value] : request.about) out.about += (out.about.empty() ? "" : ", ") + name + " = " + str(value);
+    }
+
+    // The carried amplitudes on their own nonlinear solution a0*exp(I*Omega*T).
+    GiNaC::exmap zero;
+    for (const auto* a : perturbed) {
+        zero[a->a] = 0;
+        zero[a->ab] = 0;
+    }
+    GiNaC::exmap state;
+    for (const auto* a : carried) {
+        const ex f = a->rhs.subs(zero, GiNaC::subs_options::no_pattern).expand();
+        std::string lower = a->name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
+        const GiNaC::realsymbol r(lower + "0", lower + "_0");
+        GiNaC::realsymbol phase("phase");
+        const ex g = combine_exponentials((f / a->a).subs(GiNaC::exmap{{a->a, r * exp(GiNaC::I * phase)}, {a->ab, r * exp(-GiNaC::I * phase)}}, GiNaC::subs_options::no_pattern).expand());
+        const ex omega = (g / GiNaC::I).expand();
+        if (g.has(phase) || g.has(flow.T) || !(omega.conjugate() - omega).expand().is_zero()) {
+            throw ExpansionError("tongue about " + out.about + ": the equation of " + a->name + " alone, d" + a->name +
+                                 "/dT = " + str(f) + ", has no solution of the form " + lower + "0*exp(I*Omega*T)");
+        }
+        const ex sol = r * exp(GiNaC::I * omega * flow.T);
+        state[a->a] = sol;
+        state[a->ab] = r * exp(-GiNaC::I * omega * flow.T);
+        out.steps.push_back(a->name + " = " + str(sol) + " (with " + out.about + ")");
+    }
+
+    // The linearised flow of the perturbed amplitudes, made autonomous.
+    SlowFlow lin;
+    lin.T = flow.T;
+    lin.timescale = flow.timescale;
+    for (const auto* a : perturbed) {
+        SlowAmplitude la = *a;
+        la.rhs = combine_exponentials(linear_part(a->rhs, perturbed).subs(state, GiNaC::subs_options::no_pattern));
+        lin.amps.push_back(la);
+    }
+    const RotatingFrame frame = find_rotating_frame(lin);
+    if (!frame.found) throw ExpansionError("tongue about " + out.about + ": no rotating frame makes the linearised flow autonomous");
+    if (frame.needed) {
+        for (std::size_t j = 0; j < lin.amps.size(); ++j) {
+            if (frame.omega[j].is_zero()) continue;
+            out.steps.push_back(lin.amps[j].name + " = " + frame.new_names[j] + "*" + str(exp(GiNaC::I * frame.omega[j] * flow.T)));
+        }
+        lin = apply_frame(lin, frame);
+    }
+    for (const auto& a : lin.amps) {
+        if (a.rhs.has(flow.T)) throw ExpansionError("tongue about " + out.about + ": linearised flow still depends on " + str(flow.T));
+    }
+    const GiNaC::matrix m = real_matrix(lin);
+    if (m.rows() != 2) throw ExpansionError("tongue: only one perturbed amplitude (a 2 x 2 linearisation) is supported");
+    const ex tr = (m(0, 0) + m(1, 1)).normal();
+    out.determinant = (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)).expand();
+    if (!tr.is_zero()) throw ExpansionError("tongue: the linearisation has trace " + str(tr) + "; only conservative (trace-free) flows are supported");
+    if (!request.parameter.empty()) {
+        GiNaC::realsymbol p;
+        bool found = false;
+        for (GiNaC::const_preorder_iterator it = out.determinant.preorder_begin(); it != out.determinant.preorder_end(); ++it) {
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == request.parameter) {
+                p = GiNaC::ex_to<GiNaC::realsymbol>(*it);
+                found = true;
+            }
+        }
+        if (!found) {
+            throw ExpansionError("tongue: the linearisation about " + out.about + " does not depend on " + request.parameter +
+                                 " (det = " + str(out.determinant) + ")");
+        }
+        const auto sols = solve_polynomials({out.determinant}, {p});
+        std::vector<ex> roots;
+        for (const auto& s : sols.solutions) roots.push_back(s.values.at(p));
+        if (roots.size() != 2) {
+            throw ExpansionError("tongue: det = " + str(out.determinant) + " does not have two roots in " + request.parameter);
+        }
+        std::sort(roots.begin(), roots.end(), [&](const ex& a, const ex& b) { return sample(a, p) < sample(b, p); });
+        const ex mid = (roots[0] + roots[1]) / 2;
+        if (sample(out.determinant.subs(p == mid), p) >= 0) {
+            throw ExpansionError("tongue: the linearisation is unstable outside (" + str(roots[0]) + ", " + str(roots[1]) + "), not inside");
+        }
+        out.lower = roots[0];
+        out.upper = roots[1];
+    }
+    return out;
+}
+
+}  // namespace secular
