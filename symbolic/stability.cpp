@@ -122,7 +122,14 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
         fp.jacobian = j;
         fp.trace = (j(0, 0) + j(1, 1)).normal();
         fp.determinant = (j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0)).normal();
-        fp.classification = classify(fp.trace, fp.determinant);
+        // Where the point exists (condition c > 0), det = q*c with a numeric q has the sign of q.
+        ex proxy = fp.determinant;
+        for (const auto& cond : fp.conditions) {
+            const ex q = (fp.determinant / cond).normal();
+            if (GiNaC::is_a<GiNaC::numeric>(q) && !q.is_zero()) proxy = q;
+        }
+        fp.classification = classify(fp.trace, proxy);
+        if (!proxy.is_equal(fp.determinant)) fp.classification += " (wherever it exists)";
         out.push_back(std::move(fp));
     }
     return out;

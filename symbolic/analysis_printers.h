@@ -1,0 +1,17 @@
+// Printers of an Analysis: text, LaTeX and the JSON of design.md (`tongues`,
+// `invariants`, `fixed_points`, plus the forms the analysis went through).
+#pragma once
+
+#include "symbolic/analysis.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace secular {
+
+std::string format_text(const Analysis& analysis, const std::string& title);
+std::string format_latex(const Analysis& analysis, const std::string& title);
+nlohmann::json to_json(const Analysis& analysis);
+
+}  // namespace secular
