@@ -11,6 +11,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SECULAR_WERROR "Treat warnings as errors" OFF)
 set(SECULAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+# GCC 12 reports a false -Wrestrict on `"literal" + std::string` at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND SECULAR_WARNINGS -Wno-restrict)
+endif()
 if(SECULAR_WERROR)
   list(APPEND SECULAR_WARNINGS -Werror)
 endif()

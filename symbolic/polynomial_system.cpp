@@ -64,7 +64,7 @@ bool roots_in(const ex& f, const GiNaC::realsymbol& v, std::vector<Root>& roots)
     const ex p = f.expand();
     const int deg = p.degree(v);
     if (deg == 1) {
-        roots.push_back({(-p.coeff(v, 0) / p.coeff(v, 1)).normal(), {}});
+        roots.push_back({(-p.coeff(v, 0) / p.coeff(v, 1)).normal(), {}, {}});
         return true;
     }
     auto quadratic = [&](const ex& a, const ex& b, const ex& c, std::vector<Root>& out) {

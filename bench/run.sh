@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Engine timings: builds Release in $BUILD_DIR (default build/), runs bench/derive_orders (a
+# per-order table) and bench/bench_derive (Google Benchmark), then times whole processes of
+# `secular derive` on the paper's three specs (hyperfine if installed, else a bash loop).
+#
+#   bench/run.sh                       # from anywhere; RUNS=20 BUILD_DIR=build-bench bench/run.sh
+#   bench/run.sh --benchmark_filter=dimer   # extra arguments go to bench_derive
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+build=${BUILD_DIR:-build}
+runs=${RUNS:-10}
+jobs=${JOBS:-$(nproc)}
+paper_specs=(derivations/parametric_duffing.yaml derivations/dimer_well.yaml derivations/dimer_sliding.yaml)
+
+echo "== configure and build (Release) in $build"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+if ! cmake --build "$build" -j"$jobs" --target bench_derive derive_orders; then
+    echo "bench/run.sh: cannot build the benchmarks (is libbenchmark-dev installed? find_package(benchmark) adds bench/)" >&2
+    exit 3
+fi
+
+echo
+echo "== per-order seconds: $build/bench/derive_orders"
+"$build/bench/derive_orders" 7
+
+echo "== Google Benchmark: $build/bench/bench_derive $*"
+"$build/bench/bench_derive" "$@"
+
+echo
+echo "== whole processes: $build/secular derive SPEC ($runs runs each)"
+if ! cmake --build "$build" -j"$jobs" --target secular >/dev/null 2>&1 || [[ ! -x $build/secular ]]; then
+    echo "skipped: the secular CLI does not build (yet) in $build"
+else
+    if command -v hyperfine >/dev/null; then
+        commands=()
+        for spec in "${paper_specs[@]}"; do commands+=("$build/secular derive $spec"); done
+        hyperfine --warmup 2 --runs "$runs" "${commands[@]}"
+    else
+        echo "(hyperfine not installed: bash loop with date +%s.%N; seconds per process)"
+        printf '  %-38s %10s %10s %10s\n' spec mean min max
+        for spec in "${paper_specs[@]}"; do
+            "$build/secular" derive "$spec" >/dev/null  # warm the page cache
+            times=()
+            for ((i = 0; i < runs; ++i)); do
+                start=$(date +%s.%N)
+                "$build/secular" derive "$spec" >/dev/null
+                end=$(date +%s.%N)
+                times+=("$start $end")
+            done
+            printf '%s\n' "${times[@]}" | awk -v spec="$spec" '
+                { t = $2 - $1; s += t; if (NR == 1 || t < lo) lo = t; if (t > hi) hi = t }
+                END { printf "  %-38s %10.4f %10.4f %10.4f\n", spec, s / NR, lo, hi }'
+        done
+    fi
+fi
+
+echo
+echo "== reference (published figures for another tool, not measured here)"
+echo "  OSCILATE (SymPy): ~45 s for the parametric Duffing to third order,"
+echo "                    ~11 s for the free Duffing to fifth order, on this kind of machine."

@@ -1,0 +1,25 @@
+// The systems the benchmarks time, relative to the source tree, and the published timings of
+// another tool on the same systems, printed for comparison only (never measured here).
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace secular::bench {
+
+struct System {
+    std::string_view name;
+    std::string_view spec;       // relative to SECULAR_SOURCE_DIR
+    std::string_view reference;  // what another tool takes, or empty
+};
+
+inline constexpr std::array<System, 5> systems{{
+    {"parametric_duffing", "derivations/parametric_duffing.yaml", ""},
+    {"dimer_well", "derivations/dimer_well.yaml", ""},
+    {"dimer_sliding", "derivations/dimer_sliding.yaml", ""},
+    {"parametric_duffing_third_order", "tests/specs/textbook/parametric_duffing_third_order.yaml",
+     "OSCILATE (SymPy): ~45 s"},
+    {"duffing_fifth_order", "tests/specs/textbook/duffing_fifth_order.yaml", "OSCILATE (SymPy): ~11 s"},
+}};
+
+}  // namespace secular::bench

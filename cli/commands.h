@@ -1,0 +1,52 @@
+// The bodies of the `secular` subcommands; cli/main.cpp holds only the command-line
+// grammar. The library does the work; these functions load, call and print.
+#pragma once
+
+#include <exception>
+#include <iosfwd>
+#include <string>
+
+namespace secular::cli {
+
+// SECULAR_VERSION may be given by the build; the fallback keeps the source buildable alone.
+#ifdef SECULAR_VERSION
+inline constexpr const char* version = SECULAR_VERSION;
+#else
+inline constexpr const char* version = "0.1.0";
+#endif
+
+// Exit statuses of design.md.
+enum ExitStatus : int { ok = 0, findings = 1, bad_input = 2, internal_failure = 3 };
+
+struct DeriveCommand {
+    std::string spec;
+    std::string format = "text";  // text | latex | json
+};
+
+struct PaperCommand {
+    std::string output = "out/paper";
+    std::string derivations = "derivations";  // relative to the current directory
+};
+
+// `secular derive SPEC`: the derivation printed to `out`.
+int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& err);
+
+// `secular paper`: derive the paper's three systems, write <name>.txt/.tex/.json and
+// report.md/report.json in the output folder, progress on `err`.
+int run_paper(const PaperCommand& command, std::ostream& err);
+
+// Subcommands of the contract that are later work: a message and status 3.
+int not_implemented(const std::string& command, std::ostream& err);
+
+// An exception as a message and an exit status: 2 for input the user must change
+// (InputError, ExpansionError), 3 otherwise ("internal error: ...").
+struct Failure {
+    int status = internal_failure;
+    std::string message;
+};
+Failure classify(const std::exception_ptr& error, const std::string& context);
+
+// classify(), print the message on `err`, return the status.
+int report_failure(const std::exception_ptr& error, const std::string& context, std::ostream& err);
+
+}  // namespace secular::cli

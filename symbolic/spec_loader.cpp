@@ -1,0 +1,964 @@
+// Loading and validating a spec (the format is fixed in design.md, "The spec format").
+//
+// Every problem in the input becomes an InputError naming the file, the line and column
+// of the offending YAML value and what is wrong; nothing else escapes parse_spec.
+// Expressions are scanned here before GiNaC's parser sees them: that gives exact
+// columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
+// into exact rationals, and keeps GiNaC from crashing on calls like sin().
+#include "symbolic/spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+namespace secular {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+constexpr std::size_t whole_value = std::string::npos;  // error offset: the value as a whole
+
+// An error inside one expression string, at a byte offset of that string.
+struct PieceError {
+    PieceError(std::size_t at, std::string what, std::string more = "")
+        : offset(at), message(std::move(what)), detail(std::move(more)) {}
+    std::size_t offset;
+    std::string message;
+    std::string detail;  // appended after the context, e.g. GiNaC's own words
+};
+
+// ---------------------------------------------------------------------------------------
+// Names
+
+const std::set<std::string>& reserved_names() {
+    // GiNaC constants, the allowed functions, and what the engine prints around amplitudes.
+    static const std::set<std::string> names{"I",   "Pi",   "Euler", "Catalan",   "sin", "cos",
+                                             "exp", "sqrt", "diff",  "conjugate", "abs"};
+    return names;
+}
+
+bool is_identifier(const std::string& name) {
+    if (name.empty() || std::isalpha(static_cast<unsigned char>(name[0])) == 0) return false;
+    const bool word = std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+    });
+    // "__" is kept for internal aliases such as u__dot.
+    return word && name.find("__") == std::string::npos;
+}
+
+bool is_timescale_name(const std::string& name) {
+    return name.size() >= 2 && name[0] == 'T' &&
+           std::all_of(name.begin() + 1, name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+}
+
+std::string derivative_symbol_name(const std::string& coordinate, const std::string& time) {
+    return "diff(" + coordinate + "," + time + ")";
+}
+
+std::string derivative_alias(const std::string& coordinate) { return coordinate + "__dot"; }
+
+std::string to_text(const ex& e) {
+    std::ostringstream out;
+    out << e;
+    return out.str();
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Numbers
+
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// The exact value of a decimal literal: GiNaC would read 0.158 as a float, the spec means 79/500.
+numeric exact_decimal(std::string_view literal, std::size_t offset) {
+    std::string digits;
+    long scale = 0;
+    std::size_t i = 0;
+    for (; i < literal.size() && is_digit(literal[i]); ++i) digits += literal[i];
+    if (i < literal.size() && literal[i] == '.') {
+        for (++i; i < literal.size() && is_digit(literal[i]); ++i, --scale) digits += literal[i];
+    }
+    if (i < literal.size()) {  // exponent, already checked to be [eE][+-]?digits
+        ++i;
+        const bool negative = literal[i] == '-';
+        if (literal[i] == '+' || literal[i] == '-') ++i;
+        const std::string_view exponent = literal.substr(i);
+        if (exponent.size() > 4) throw PieceError(offset, "number '" + std::string(literal) + "' out of range");
+        const long value = std::stol(std::string(exponent));
+        scale += negative ? -value : value;
+    }
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));
+    return numeric(digits.c_str()) * numeric(10).power(numeric(scale));
+}
+
+// ---------------------------------------------------------------------------------------
+// Expressions
+
+// What an expression of one context may contain.
+struct ExprRules {
+    GiNaC::symtab symbols;                      // identifier -> symbol (and diff aliases)
+    std::set<std::string> names;                // identifiers the user may write
+    std::set<std::string> functions;            // one-argument functions allowed
+    std::map<std::string, std::string> diffs;   // coordinate -> alias of diff(q,time)
+    std::string time;
+    bool free_unknowns = false;                 // other identifiers are unknowns (expansions)
+    bool allow_pi = false;
+};
+
+struct ParsedExpr {
+    ex value;
+    std::vector<std::pair<std::string, std::size_t>> unknowns;  // name, offset of first use
+    std::map<std::string, ex> unknown_symbols;
+};
+
+// Rewrites an expression for GiNaC's parser: checks every character and name, replaces
+// diff(q,t) by its alias and decimals by exact rationals. It also checks the order of
+// operands and operators, so that most syntax errors get an exact column (GiNaC's own
+// parse errors carry none); GiNaC's parser remains the final judge.
+class Rewriter {
+public:
+    Rewriter(std::string_view source, const ExprRules& rules) : src_(source), rules_(rules) {}
+
+    ParsedExpr run() {
+        while (skip_space(), pos_ < src_.size()) step();
+        if (!open_.empty()) throw PieceError(open_.back(), "unmatched '('");
+        if (last_ == Last::op) throw PieceError(last_at_, "incomplete expression (it ends with '" + std::string(1, src_[last_at_]) + "')");
+        return std::move(out_);
+    }
+
+    [[nodiscard]] const std::string& text() const { return text_; }
+
+private:
+    // What the previous token was, to catch "u +* 2", "2 u", "u (v)".
+    enum class Last { start, operand, op, open, function };
+
+    void skip_space() {
+        while (pos_ < src_.size() && std::isspace(static_cast<unsigned char>(src_[pos_])) != 0) text_ += src_[pos_++];
+    }
+
+    [[nodiscard]] std::size_t after_space(std::size_t i) const {
+        while (i < src_.size() && std::isspace(static_cast<unsigned char>(src_[i])) != 0) ++i;
+        return i;
+    }
+
+    void operand_starts(std::size_t at) const {
+        if (last_ == Last::operand)
+            throw PieceError(at, "missing operator before '" + std::string(src_.substr(at, 1)) + "' (write products with '*')");
+    }
+
+    void step() {
+        const char c = src_[pos_];
+        if (std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_') return word();
+        if (is_digit(c) || (c == '.' && pos_ + 1 < src_.size() && is_digit(src_[pos_ + 1]))) return number();
+        punctuation(c);
+    }
+
+    void punctuation(char c) {
+        if (std::string_view("+-*/^()").find(c) == std::string_view::npos) {
+            const bool printable = std::isprint(static_cast<unsigned char>(c)) != 0;
+            throw PieceError(pos_, printable ? "unexpected character '" + std::string(1, c) + "'"
+                                             : "unexpected non-ASCII or control character");
+        }
+        if (c == '*' && pos_ + 1 < src_.size() && src_[pos_ + 1] == '*')
+            throw PieceError(pos_, "'**' is not an operator (write ^ for powers)");
+        if (c == '(') opening();
+        else if (c == ')') closing();
+        else binary_or_sign(c);
+        text_ += c;
+        last_at_ = pos_++;
+    }
+
+    void opening() {
+        operand_starts(pos_);
+        open_.push_back(pos_);
+        last_ = Last::open;
+    }
+
+    void closing() {
+        if (open_.empty()) throw PieceError(pos_, "unmatched ')'");
+        if (last_ != Last::operand) throw PieceError(pos_, "unexpected ')'");
+        open_.pop_back();
+        last_ = Last::operand;
+    }
+
+    void binary_or_sign(char c) {
+        const bool sign = c == '+' || c == '-';
+        if (!sign && last_ != Last::operand) throw PieceError(pos_, "unexpected '" + std::string(1, c) + "'");
+        last_ = Last::op;
+    }
+
+    void number() {
+        const std::size_t start = pos_;
+        operand_starts(start);
+        bool exact_integer = true;
+        while (pos_ < src_.size() && is_digit(src_[pos_])) ++pos_;
+        if (pos_ < src_.size() && src_[pos_] == '.') {
+            exact_integer = false;
+            for (++pos_; pos_ < src_.size() && is_digit(src_[pos_]);) ++pos_;
+        }
+        exact_integer = !exponent() && exact_integer;
+        const std::string_view literal = src_.substr(start, pos_ - start);
+        if (pos_ < src_.size() && (src_[pos_] == '.' || src_[pos_] == '_' || std::isalnum(static_cast<unsigned char>(src_[pos_])) != 0))
+            throw PieceError(start, "malformed number '" + std::string(src_.substr(start, pos_ + 1 - start)) +
+                                        "' (write products with '*')");
+        text_ += exact_integer ? std::string(literal) : "(" + to_text(exact_decimal(literal, start)) + ")";
+        last_ = Last::operand;
+    }
+
+    // Consumes [eE][+-]?digits after a mantissa, if present.
+    bool exponent() {
+        if (pos_ >= src_.size() || (src_[pos_] != 'e' && src_[pos_] != 'E')) return false;
+        std::size_t i = pos_ + 1;
+        if (i < src_.size() && (src_[i] == '+' || src_[i] == '-')) ++i;
+        if (i >= src_.size() || !is_digit(src_[i])) return false;
+        while (i < src_.size() && is_digit(src_[i])) ++i;
+        pos_ = i;
+        return true;
+    }
+
+    void word() {
+        const std::size_t start = pos_;
+        operand_starts(start);
+        while (pos_ < src_.size() && (std::isalnum(static_cast<unsigned char>(src_[pos_])) != 0 || src_[pos_] == '_')) ++pos_;
+        const std::string name(src_.substr(start, pos_ - start));
+        const std::size_t next = after_space(pos_);
+        const bool call = next < src_.size() && src_[next] == '(';
+        if (name == "diff" && call) return diff_call(start, next);
+        if (call) return function_call(name, start, next);
+        symbol(name, start);
+    }
+
+    void function_call(const std::string& name, std::size_t start, std::size_t paren) {
+        if (rules_.functions.count(name) == 0) {
+            const std::string allowed = rules_.functions.empty() ? "none here" : "allowed: " + join({rules_.functions.begin(), rules_.functions.end()});
+            throw PieceError(start, "unknown function '" + name + "' (" + allowed + ")");
+        }
+        const std::size_t inside = after_space(paren + 1);
+        if (inside < src_.size() && src_[inside] == ')') throw PieceError(start, "'" + name + "()' needs one argument");
+        text_ += name;
+        last_ = Last::function;
+    }
+
+    // diff ( q , t ) with optional spaces: the derivative of coordinate q.
+    void diff_call(std::size_t start, std::size_t paren) {
+        std::size_t i = paren + 1;
+        const std::string coordinate = next_word(i);
+        const bool comma = (i = after_space(i)) < src_.size() && src_[i] == ',';
+        ++i;
+        const std::string variable = comma ? next_word(i) : "";
+        const bool closed = comma && (i = after_space(i)) < src_.size() && src_[i] == ')';
+        if (!closed || coordinate.empty() || variable.empty())
+            throw PieceError(start, "malformed derivative: write diff(q," + rules_.time + ") for a coordinate q");
+        if (rules_.diffs.empty()) throw PieceError(start, "derivatives are not allowed");
+        if (variable != rules_.time)
+            throw PieceError(start, "diff(" + coordinate + "," + variable + "): derivatives are with respect to the time '" + rules_.time + "'");
+        auto alias = rules_.diffs.find(coordinate);
+        if (alias == rules_.diffs.end())
+            throw PieceError(start, "diff(" + coordinate + "," + variable + "): '" + coordinate + "' is not a coordinate");
+        text_ += alias->second;
+        pos_ = i + 1;
+        last_ = Last::operand;
+    }
+
+    std::string next_word(std::size_t& i) const {
+        i = after_space(i);
+        const std::size_t start = i;
+        while (i < src_.size() && (std::isalnum(static_cast<unsigned char>(src_[i])) != 0 || src_[i] == '_')) ++i;
+        return std::string(src_.substr(start, i - start));
+    }
+
+    void symbol(const std::string& name, std::size_t start) {
+        text_ += name;
+        last_ = Last::operand;
+        if (rules_.names.count(name) != 0 || (rules_.allow_pi && name == "Pi")) return;
+        if (reserved_names().count(name) != 0 && name != "diff") throw PieceError(start, "'" + name + "' is not allowed");
+        if (rules_.free_unknowns && is_identifier(name)) return note_unknown(name, start);
+        throw PieceError(start, "unknown symbol '" + name + "'");
+    }
+
+    void note_unknown(const std::string& name, std::size_t start) {
+        if (out_.unknown_symbols.count(name) != 0) return;
+        out_.unknowns.emplace_back(name, start);
+        out_.unknown_symbols.emplace(name, GiNaC::realsymbol(name));
+    }
+
+    std::string_view src_;
+    const ExprRules& rules_;
+    std::size_t pos_ = 0;
+    std::string text_;
+    std::vector<std::size_t> open_;  // offsets of unmatched '('
+    Last last_ = Last::start;
+    std::size_t last_at_ = 0;  // offset of the last punctuation
+    ParsedExpr out_;
+};
+
+// GiNaC's message without its "parse error at line 0, column 0:" prefix and source trailer.
+std::string ginac_detail(const std::string& what) {
+    std::string detail = what;
+    if (auto colon = detail.find("column"); colon != std::string::npos) {
+        if (auto start = detail.find(": ", colon); start != std::string::npos) detail = detail.substr(start + 2);
+    }
+    if (auto end = detail.find('\n'); end != std::string::npos) detail.resize(end);
+    return detail;
+}
+
+GiNaC::prototype_table function_table(const std::set<std::string>& functions) {
+    GiNaC::prototype_table table;
+    for (const auto& name : functions) {
+        auto it = GiNaC::get_default_reader().find(GiNaC::prototype(name, 1));
+        if (it != GiNaC::get_default_reader().end()) table.insert(*it);
+    }
+    return table;
+}
+
+ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
+    Rewriter rewriter(source, rules);
+    ParsedExpr parsed = rewriter.run();
+    if (rewriter.text().find_first_not_of(" \t\r\n") == std::string::npos) throw PieceError(whole_value, "empty expression");
+    GiNaC::symtab table = rules.symbols;
+    for (const auto& [name, symbol] : parsed.unknown_symbols) table[name] = symbol;
+    try {
+        GiNaC::parser reader(table, true, function_table(rules.functions));
+        parsed.value = reader(rewriter.text());
+    } catch (const GiNaC::parse_error& e) {
+        throw PieceError(whole_value, "syntax error", ginac_detail(e.what()));
+    } catch (const std::exception& e) {  // e.g. pole_error for 1/0
+        throw PieceError(whole_value, "cannot evaluate", e.what());
+    }
+    if (parsed.value.has(GiNaC::I)) throw PieceError(whole_value, "complex value '" + to_text(parsed.value) + "'");
+    return parsed;
+}
+
+// ---------------------------------------------------------------------------------------
+// Expansions
+
+bool is_power_of(const ex& e, const ex& eps, numeric& power) {
+    if (e.is_equal(1)) return (power = 0), true;
+    if (e.is_equal(eps)) return (power = 1), true;
+    if (!GiNaC::is_a<GiNaC::power>(e) || !e.op(0).is_equal(eps) || !GiNaC::is_a<numeric>(e.op(1))) return false;
+    power = GiNaC::ex_to<numeric>(e.op(1));
+    return power.is_rational();
+}
+
+// The numeric factor of a product (1 if none): GiNaC keeps it as the last operand.
+numeric numeric_factor(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) return GiNaC::ex_to<numeric>(e);
+    if (GiNaC::is_a<GiNaC::mul>(e) && GiNaC::is_a<numeric>(e.op(e.nops() - 1))) return GiNaC::ex_to<numeric>(e.op(e.nops() - 1));
+    return 1;
+}
+
+ExpansionTerm expansion_term(const ex& term, const ParsedExpr& parsed, const ex& eps) {
+    std::vector<std::string> present;
+    for (const auto& [name, symbol] : parsed.unknown_symbols)
+        if (term.has(symbol)) present.push_back(name);
+    if (present.empty()) throw PieceError(whole_value, "term '" + to_text(term) + "' has no unknown");
+    if (present.size() > 1) throw PieceError(whole_value, "term '" + to_text(term) + "' is not linear in the unknowns");
+    const ex u = parsed.unknown_symbols.at(present.front());
+    const ex coefficient = term.coeff(u, 1);
+    if (coefficient.has(u) || !(coefficient * u - term).expand().is_zero())
+        throw PieceError(whole_value, "term '" + to_text(term) + "' is not linear in " + present.front());
+    numeric power;
+    if (is_power_of(coefficient, eps, power)) return {present.front(), power};
+    const numeric factor = numeric_factor(coefficient);
+    if (!factor.is_equal(1) && is_power_of(coefficient / factor, eps, power))
+        throw PieceError(whole_value, "coefficient " + to_text(factor) + " of " + present.front() +
+                                          ": write the coefficient into the unknown (use " + to_text(u * coefficient / factor) + ")");
+    throw PieceError(whole_value, "the coefficient of " + present.front() + " must be a power of " + to_text(eps) +
+                                      ", got '" + to_text(coefficient) + "'");
+}
+
+std::vector<ExpansionTerm> expansion_terms(const ParsedExpr& parsed, const ex& eps) {
+    const ex expanded = parsed.value.expand();
+    std::vector<ExpansionTerm> terms;
+    const bool sum = GiNaC::is_a<GiNaC::add>(expanded);
+    for (std::size_t i = 0; i < (sum ? expanded.nops() : 1); ++i) {
+        const ex term = sum ? expanded.op(i) : expanded;
+        if (term.is_zero()) continue;
+        ExpansionTerm found = expansion_term(term, parsed, eps);
+        if (found.power.is_negative()) throw PieceError(whole_value, found.unknown + " has a negative power of " + to_text(eps));
+        for (const auto& other : terms) {
+            if (other.unknown == found.unknown) throw PieceError(whole_value, found.unknown + " appears in two terms");
+            if (other.power == found.power)
+                throw PieceError(whole_value, other.unknown + " and " + found.unknown + " are both at order " + to_text(GiNaC::pow(eps, found.power)));
+        }
+        terms.push_back(std::move(found));
+    }
+    if (terms.empty()) throw PieceError(whole_value, "no unknown");
+    std::sort(terms.begin(), terms.end(), [](const ExpansionTerm& a, const ExpansionTerm& b) { return a.power < b.power; });
+    return terms;
+}
+
+// ---------------------------------------------------------------------------------------
+// Raw text
+
+int line_of(const std::string& text, std::size_t offset) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+// Length of the UTF-8 sequence at i, 0 if invalid.
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3 : (lead >> 3) == 0x1e ? 4 : 0;
+    if (length == 0 || i + length > text.size()) return 0;
+    for (std::size_t k = 1; k < length; ++k)
+        if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
+    return length;
+}
+
+// yaml-cpp accepts binary junk as a scalar; a spec must be UTF-8 text.
+void check_text(const std::string& text, const std::string& file) {
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == 0) throw InputError({file, line_of(text, i), 0}, "not a text file (NUL byte)");
+        if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+            throw InputError({file, line_of(text, i), 0}, "not a text file (control character " + std::to_string(c) + ")");
+        const std::size_t length = utf8_length(text, i);
+        if (length == 0) throw InputError({file, line_of(text, i), 0}, "not UTF-8 text");
+        i += length;
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The loader
+
+using Entry = std::pair<YAML::Node, YAML::Node>;  // key, value
+
+class Loader {
+public:
+    Loader(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
+
+    Spec run() {
+        spec_.file = file_;
+        const YAML::Node root = load_root();
+        check_duplicates(root);
+        check_keys(root, {"name", "title", "source", "time", "small", "parameters", "equations", "expansion",
+                          "timescales", "leading", "analysis", "certify"}, "the spec");
+        read_header(root);
+        read_names(root);
+        read_timescales(require(root, "timescales", "the spec"));
+        read_coordinates(root);
+        read_equations(require(root, "equations", "the spec"));
+        read_expansions(require(root, "expansion", "the spec"));
+        read_leading(require(root, "leading", "the spec"));
+        if (auto analysis = find(root, "analysis")) read_analysis(analysis->second);
+        if (auto certify = find(root, "certify")) read_certify(certify->second);
+        return std::move(spec_);
+    }
+
+private:
+    // --- locations and errors
+
+    [[nodiscard]] SourceLocation at(const YAML::Node& node) const {
+        const YAML::Mark mark = node.Mark();
+        if (mark.is_null()) return {file_, 0, 0};
+        return {file_, mark.line + 1, mark.column + 1};
+    }
+
+    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
+
+    // The column of a piece of a scalar, when the scalar is written on one line as is.
+    [[nodiscard]] SourceLocation piece_at(const YAML::Node& node, std::size_t offset) const {
+        SourceLocation where = at(node);
+        const int pos = node.Mark().pos;
+        if (offset == whole_value || pos < 0 || static_cast<std::size_t>(pos) >= text_.size()) return where;
+        const char style = text_[static_cast<std::size_t>(pos)];
+        if (style == '|' || style == '>') return where;
+        const std::size_t shift = (style == '"' || style == '\'') ? 1 : 0;
+        const std::string& value = node.Scalar();
+        const std::string_view raw = std::string_view(text_).substr(static_cast<std::size_t>(pos) + shift);
+        if (offset > value.size() || raw.substr(0, offset) != std::string_view(value).substr(0, offset)) return where;
+        where.column += static_cast<int>(shift + offset);
+        return where;
+    }
+
+    [[noreturn]] void fail(const YAML::Node& node, const PieceError& e, const std::string& context) const {
+        throw InputError(piece_at(node, e.offset), e.message + " " + context + (e.detail.empty() ? "" : ": " + e.detail));
+    }
+
+    // --- YAML structure
+
+    YAML::Node load_root() {
+        check_text(text_, file_);
+        std::vector<YAML::Node> documents;
+        try {
+            documents = YAML::LoadAll(text_);
+        } catch (const YAML::Exception& e) {
+            throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+        }
+        if (documents.empty() || documents.front().IsNull()) throw InputError({file_, 1, 0}, "empty spec");
+        if (documents.size() > 1) fail(documents[1], "more than one YAML document (a spec is one map)");
+        if (!documents.front().IsMap()) fail(documents.front(), "the spec must be a map of keys (name, equations, expansion, ...), got " + kind(documents.front()));
+        return documents.front();
+    }
+
+    static std::string kind(const YAML::Node& node) {
+        if (node.IsSequence()) return "a list";
+        if (node.IsMap()) return "a map";
+        if (node.IsScalar()) return "'" + node.Scalar() + "'";
+        return "nothing";
+    }
+
+    // yaml-cpp keeps both entries of a duplicated key; a spec must not.
+    void check_duplicates(const YAML::Node& node) const {
+        if (node.IsSequence())
+            for (const auto& item : node) check_duplicates(item);
+        if (!node.IsMap()) return;
+        std::set<std::string> seen;
+        for (const auto& entry : node) {
+            if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name, got " + kind(entry.first));
+            if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
+            check_duplicates(entry.second);
+        }
+    }
+
+    void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
+        for (const auto& entry : map) {
+            const std::string& key = entry.first.Scalar();
+            if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+            std::string message = "unknown key '" + key + "' in " + what;
+            auto nearest = std::min_element(allowed.begin(), allowed.end(), [&](const std::string& a, const std::string& b) {
+                return edit_distance(key, a) < edit_distance(key, b);
+            });
+            if (edit_distance(key, *nearest) <= 2) message += " (did you mean '" + *nearest + "'?)";
+            else message += " (allowed: " + join(allowed) + ")";
+            fail(entry.first, message);
+        }
+    }
+
+    static std::optional<Entry> find(const YAML::Node& map, const std::string& key) {
+        for (const auto& entry : map)
+            if (entry.first.Scalar() == key) return Entry{entry.first, entry.second};
+        return std::nullopt;
+    }
+
+    Entry require(const YAML::Node& map, const std::string& key, const std::string& what) const {
+        auto entry = find(map, key);
+        if (!entry) fail(map, "missing key '" + key + "' in " + what);
+        return *entry;
+    }
+
+    void expect_map(const Entry& entry, const std::string& what) const {
+        if (!entry.second.IsMap()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a map, got " + kind(entry.second));
+    }
+
+    void expect_list(const Entry& entry, const std::string& what) const {
+        if (!entry.second.IsSequence()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a list, got " + kind(entry.second));
+    }
+
+    std::string scalar(const Entry& entry, const std::string& what) const {
+        if (!entry.second.IsScalar()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a single value, got " + kind(entry.second));
+        return entry.second.Scalar();
+    }
+
+    // --- names
+
+    // Every name of the spec has one role; a second use is a clash.
+    void claim(const std::string& name, const std::string& role, const YAML::Node& node, std::size_t offset = whole_value) {
+        auto fail_here = [&](const std::string& message) { throw InputError(piece_at(node, offset), message); };
+        if (!is_identifier(name)) fail_here("'" + name + "' is not a valid name for " + role + " (letters, digits and single '_', starting with a letter)");
+        if (reserved_names().count(name) != 0) fail_here("'" + name + "' is reserved and cannot name " + role);
+        if (is_timescale_name(name)) fail_here("'" + name + "' looks like a time scale and cannot name " + role);
+        auto [it, fresh] = roles_.emplace(name, role);
+        if (!fresh) fail_here("'" + name + "' names both " + it->second + " and " + role);
+    }
+
+    void read_header(const YAML::Node& root) {
+        const auto name = require(root, "name", "the spec");
+        spec_.name = scalar(name, "name");
+        if (!is_identifier(spec_.name)) fail(name.second, "name '" + spec_.name + "' must be an identifier (letters, digits, '_')");
+        if (auto title = find(root, "title")) spec_.title = scalar(*title, "title");
+        if (auto source = find(root, "source")) spec_.source = scalar(*source, "source");
+    }
+
+    void read_names(const YAML::Node& root) {
+        if (auto time = find(root, "time")) spec_.time_name = scalar(*time, "time");
+        if (auto small = find(root, "small")) spec_.small_name = scalar(*small, "small");
+        claim(spec_.time_name, "the time", find(root, "time") ? find(root, "time")->second : root);
+        claim(spec_.small_name, "the small parameter", find(root, "small") ? find(root, "small")->second : root);
+        spec_.symbols.get(spec_.time_name);
+        spec_.symbols.get(spec_.small_name, spec_.small_name == "eps" ? "\\varepsilon" : "");
+        auto parameters = find(root, "parameters");
+        if (!parameters || parameters->second.IsNull()) return;
+        expect_list(*parameters, "parameters");
+        for (const auto& item : parameters->second) {
+            if (!item.IsScalar()) fail(item, "a parameter must be a name, got " + kind(item));
+            claim(item.Scalar(), "a parameter", item);
+            spec_.parameters.push_back(item.Scalar());
+            spec_.symbols.get(item.Scalar());
+        }
+    }
+
+    void read_timescales(const Entry& entry) {
+        expect_list(entry, "timescales");
+        for (const auto& item : entry.second) {
+            const std::string name = item.IsScalar() ? item.Scalar() : "";
+            const bool canonical = is_timescale_name(name) && (name.size() == 2 || name[1] != '0');
+            if (!canonical) fail(item, "a time scale must be written T<k> with k = 0, 1, 2, ..., got " + kind(item));
+            if (name.size() > 4) fail(item, "time scale '" + name + "' is too large");
+            const int k = std::stoi(name.substr(1));
+            if (spec_.timescales.empty() && k != 0) fail(item, "the time scales must start with T0, the fast time");
+            if (!spec_.timescales.empty() && k <= spec_.timescales.back())
+                fail(item, "time scales must be strictly increasing: " + name + " after T" + std::to_string(spec_.timescales.back()));
+            spec_.timescales.push_back(k);
+        }
+        if (spec_.timescales.empty()) fail(entry.first, "timescales must list at least T0");
+    }
+
+    // --- equations and expansions
+
+    void read_coordinates(const YAML::Node& root) {
+        const auto equations = require(root, "equations", "the spec");
+        const auto expansion = require(root, "expansion", "the spec");
+        expect_map(equations, "equations");
+        expect_map(expansion, "expansion");
+        if (equations.second.size() == 0) fail(equations.first, "equations is empty");
+        for (const auto& entry : equations.second) {
+            const std::string& name = entry.first.Scalar();
+            claim(name, "a coordinate", entry.first);
+            if (!find(expansion.second, name)) fail(entry.first, "coordinate '" + name + "' has an equation but no expansion");
+            Coordinate coordinate;
+            coordinate.name = name;
+            coordinate.derivative_name = derivative_symbol_name(name, spec_.time_name);
+            spec_.symbols.get(name);
+            spec_.symbols.get(coordinate.derivative_name, "\\dot{" + name + "}");
+            spec_.coordinates.push_back(std::move(coordinate));
+        }
+        for (const auto& entry : expansion.second)
+            if (!find(equations.second, entry.first.Scalar()))
+                fail(entry.first, "expansion of '" + entry.first.Scalar() + "', which has no equation");
+    }
+
+    [[nodiscard]] ExprRules base_rules(const std::vector<std::string>& names, std::set<std::string> functions) const {
+        ExprRules rules;
+        rules.symbols = spec_.symbols.table(names);
+        rules.names = {names.begin(), names.end()};
+        rules.functions = std::move(functions);
+        rules.time = spec_.time_name;
+        return rules;
+    }
+
+    [[nodiscard]] ExprRules equation_rules() const {
+        std::vector<std::string> names{spec_.time_name, spec_.small_name};
+        names.insert(names.end(), spec_.parameters.begin(), spec_.parameters.end());
+        for (const auto& c : spec_.coordinates) names.push_back(c.name);
+        ExprRules rules = base_rules(names, {"sqrt", "sin", "cos", "exp"});
+        for (const auto& c : spec_.coordinates) {
+            rules.diffs[c.name] = derivative_alias(c.name);
+            rules.symbols[derivative_alias(c.name)] = spec_.symbols.at(c.derivative_name);
+        }
+        return rules;
+    }
+
+    // `what` names the value in messages: "the equation for y".
+    ParsedExpr expression(const Entry& entry, const ExprRules& rules, const std::string& what) const {
+        const std::string text = scalar(entry, what);
+        try {
+            return parse_expression(text, rules);
+        } catch (const PieceError& e) {
+            fail(entry.second, e, "in " + what);
+        }
+    }
+
+    void read_equations(const Entry& equations) {
+        const ExprRules rules = equation_rules();
+        for (const auto& item : equations.second) {
+            Coordinate& coordinate = coordinate_named(item.first.Scalar());
+            const Entry entry{item.first, item.second};
+            coordinate.rhs_text = scalar(entry, "the equation for " + coordinate.name);
+            coordinate.rhs = expression(entry, rules, "the equation for " + coordinate.name).value;
+            coordinate.rhs_where = at(item.second);
+        }
+    }
+
+    Coordinate& coordinate_named(const std::string& name) {
+        return *std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(), [&](const Coordinate& c) { return c.name == name; });
+    }
+
+    void read_expansions(const Entry& expansion) {
+        std::vector<std::string> names{spec_.small_name};
+        names.insert(names.end(), spec_.parameters.begin(), spec_.parameters.end());
+        ExprRules rules = base_rules(names, {"sqrt"});
+        rules.free_unknowns = true;
+        for (auto& coordinate : spec_.coordinates) {
+            const Entry entry = *find(expansion.second, coordinate.name);
+            const std::string what = "the expansion of " + coordinate.name;
+            const ParsedExpr parsed = expression(entry, rules, what);
+            for (const auto& [unknown, offset] : parsed.unknowns) claim(unknown, "an unknown of " + coordinate.name, entry.second, offset);
+            try {
+                coordinate.expansion = expansion_terms(parsed, spec_.small());
+            } catch (const PieceError& e) {
+                fail(entry.second, e, "in " + what);
+            }
+            coordinate.expansion_text = entry.second.Scalar();
+            coordinate.expansion_where = at(entry.second);
+        }
+    }
+
+    // --- numbers
+
+    [[nodiscard]] ex number(const Entry& entry, const std::string& what, bool allow_pi = true) const {
+        ExprRules rules = base_rules({}, {"sqrt", "sin", "cos", "exp"});
+        rules.allow_pi = allow_pi;
+        const ex value = expression(entry, rules, what).value;
+        if (!GiNaC::is_a<numeric>(value.evalf()) || !GiNaC::ex_to<numeric>(value.evalf()).is_real())
+            fail(entry.second, what + " must be a real number, got '" + entry.second.Scalar() + "'");
+        return value;
+    }
+
+    [[nodiscard]] numeric rational(const Entry& entry, const std::string& what, const std::string& hint) const {
+        if (!entry.second.IsScalar()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be " + hint + ", got " + kind(entry.second));
+        ex value;
+        try {
+            value = parse_expression(entry.second.Scalar(), base_rules({}, {"sqrt"})).value;
+        } catch (const PieceError&) {
+            fail(entry.second, what + " must be " + hint + ", got '" + entry.second.Scalar() + "'");
+        }
+        if (!GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_rational())
+            fail(entry.second, what + " must be " + hint + ", got '" + entry.second.Scalar() + "'");
+        return GiNaC::ex_to<numeric>(value);
+    }
+
+    [[nodiscard]] double positive_double(const Entry& entry, const std::string& what) const {
+        const ex value = number(entry, what);
+        const double x = GiNaC::ex_to<numeric>(value.evalf()).to_double();
+        if (!(x > 0) || !std::isfinite(x)) fail(entry.second, what + " must be a positive number, got '" + entry.second.Scalar() + "'");
+        return x;
+    }
+
+    // --- leading modes
+
+    void read_leading(const Entry& leading) {
+        expect_map(leading, "leading");
+        for (const auto& item : leading.second) spec_.leading.push_back(read_mode({item.first, item.second}));
+        for (const auto& coordinate : spec_.coordinates) {
+            const std::string& unknown = coordinate.expansion.front().unknown;
+            if (spec_.leading_of(unknown) == nullptr)
+                fail(leading.first, "no entry for " + unknown + ", the leading unknown of " + coordinate.name);
+        }
+    }
+
+    LeadingMode read_mode(const Entry& entry) {
+        LeadingMode mode;
+        mode.unknown = entry.first.Scalar();
+        mode.coordinate = coordinate_led_by(entry.first);
+        mode.where = at(entry.first);
+        const std::string what = "leading." + mode.unknown;
+        expect_map(entry, what);
+        const bool oscillator = find(entry.second, "oscillator").has_value();
+        if (oscillator == find(entry.second, "rotor").has_value())
+            fail(entry.second, what + " needs exactly one of oscillator: <frequency> or rotor: <rate name>");
+        if (oscillator) read_oscillator(entry, what, mode);
+        else read_rotor(entry, what, mode);
+        return mode;
+    }
+
+    std::string coordinate_led_by(const YAML::Node& key) const {
+        const std::string& unknown = key.Scalar();
+        for (const auto& coordinate : spec_.coordinates) {
+            if (coordinate.expansion.front().unknown == unknown) return coordinate.name;
+            for (const auto& term : coordinate.expansion)
+                if (term.unknown == unknown)
+                    fail(key, "'" + unknown + "' is not the leading unknown of " + coordinate.name + " (that is " +
+                                  coordinate.expansion.front().unknown + ", the lowest power of " + spec_.small_name + ")");
+        }
+        fail(key, "'" + unknown + "' is a leading unknown missing from the expansion (no coordinate's expansion starts with it)");
+    }
+
+    void read_oscillator(const Entry& entry, const std::string& what, LeadingMode& mode) {
+        check_keys(entry.second, {"oscillator", "amplitude"}, what);
+        mode.kind = ModeKind::oscillator;
+        mode.frequency = rational(*find(entry.second, "oscillator"), "the frequency of " + mode.unknown, "a positive rational number such as 1, 1/2 or 3/2");
+        if (!mode.frequency.is_positive())
+            fail(find(entry.second, "oscillator")->second, "the frequency of " + mode.unknown + " must be positive, got " + to_text(mode.frequency));
+        mode.amplitude = amplitude(require(entry.second, "amplitude", what), mode.unknown);
+    }
+
+    void read_rotor(const Entry& entry, const std::string& what, LeadingMode& mode) {
+        check_keys(entry.second, {"rotor", "initial"}, what);
+        mode.kind = ModeKind::rotor;
+        mode.frequency = 0;
+        mode.amplitude = amplitude(*find(entry.second, "rotor"), mode.unknown);
+        auto initial = find(entry.second, "initial");
+        if (!initial) return;
+        expect_map(*initial, what + ".initial");
+        check_keys(initial->second, {"value", "rate"}, what + ".initial");
+        RotorInitial start;
+        start.value = number(require(initial->second, "value", what + ".initial"), what + ".initial.value");
+        const Entry rate = require(initial->second, "rate", what + ".initial");
+        const numeric r = rational(rate, what + ".initial.rate", "a nonzero rational number");
+        if (r.is_zero()) fail(rate.second, what + ".initial.rate must be nonzero (a rotor that does not turn is an oscillator)");
+        start.rate = r;
+        mode.initial = start;
+    }
+
+    std::string amplitude(const Entry& entry, const std::string& unknown) {
+        const std::string name = scalar(entry, "the amplitude of " + unknown);
+        claim(name, "the amplitude of " + unknown, entry.second);
+        return name;
+    }
+
+    // --- analysis
+
+    void read_analysis(const YAML::Node& node) {
+        if (node.IsNull()) return;
+        if (!node.IsMap()) fail(node, "analysis must be a map, got " + kind(node));
+        check_keys(node, {"tongue"}, "analysis");
+        auto tongue = find(node, "tongue");
+        if (!tongue) return;
+        if (tongue->second.IsSequence()) {
+            for (const auto& item : tongue->second) spec_.tongues.push_back(read_tongue({tongue->first, item}));
+            return;
+        }
+        spec_.tongues.push_back(read_tongue(*tongue));
+    }
+
+    TongueRequest read_tongue(const Entry& entry) {
+        expect_map(entry, "analysis.tongue");
+        check_keys(entry.second, {"parameter", "about"}, "analysis.tongue");
+        TongueRequest tongue;
+        tongue.where = at(entry.second);
+        const Entry parameter = require(entry.second, "parameter", "analysis.tongue");
+        tongue.parameter = scalar(parameter, "analysis.tongue.parameter");
+        if (std::find(spec_.parameters.begin(), spec_.parameters.end(), tongue.parameter) == spec_.parameters.end())
+            fail(parameter.second, "tongue parameter '" + tongue.parameter + "' is not one of the parameters (" + join(spec_.parameters) + ")");
+        auto about = find(entry.second, "about");
+        if (!about) return tongue;
+        expect_map(*about, "analysis.tongue.about");
+        for (const auto& item : about->second) {
+            const std::string& name = item.first.Scalar();
+            if (!is_amplitude(name)) fail(item.first, "'" + name + "' in analysis.tongue.about is not an amplitude of leading");
+            tongue.about[name] = number({item.first, item.second}, "analysis.tongue.about." + name);
+        }
+        return tongue;
+    }
+
+    [[nodiscard]] bool is_amplitude(const std::string& name) const {
+        return std::any_of(spec_.leading.begin(), spec_.leading.end(), [&](const LeadingMode& m) { return m.amplitude == name; });
+    }
+
+    // --- certify
+
+    void read_certify(const YAML::Node& node) {
+        if (!node.IsMap()) fail(node, "certify must be a map, got " + kind(node));
+        check_keys(node, {"parameters", "initial", "eps", "horizon"}, "certify");
+        CertifyRequest request;
+        request.where = at(node);
+        read_certify_parameters(node, request);
+        read_certify_initial(require(node, "initial", "certify"), request);
+        read_certify_eps(require(node, "eps", "certify"), request);
+        request.horizon = positive_double(require(node, "horizon", "certify"), "certify.horizon");
+        spec_.certify = std::move(request);
+    }
+
+    [[nodiscard]] ExprRules eps_rules() const {
+        ExprRules rules = base_rules({spec_.small_name}, {"sqrt", "sin", "cos", "exp"});
+        rules.allow_pi = true;
+        return rules;
+    }
+
+    void read_certify_parameters(const YAML::Node& node, CertifyRequest& request) const {
+        auto parameters = find(node, "parameters");
+        if (parameters && !parameters->second.IsNull()) {
+            expect_map(*parameters, "certify.parameters");
+            for (const auto& item : parameters->second) {
+                const std::string& name = item.first.Scalar();
+                if (std::find(spec_.parameters.begin(), spec_.parameters.end(), name) == spec_.parameters.end())
+                    fail(item.first, "'" + name + "' in certify.parameters is not one of the parameters (" + join(spec_.parameters) + ")");
+                request.parameters[name] = expression({item.first, item.second}, eps_rules(), "certify.parameters." + name).value;
+            }
+        }
+        for (const auto& name : spec_.parameters)
+            if (request.parameters.count(name) == 0) fail(parameters ? parameters->first : node, "certify.parameters has no value for '" + name + "'");
+    }
+
+    void read_certify_initial(const Entry& initial, CertifyRequest& request) const {
+        expect_map(initial, "certify.initial");
+        for (const auto& item : initial.second) {
+            const std::string& name = item.first.Scalar();
+            if (!spec_.symbols.contains(name) || std::none_of(spec_.coordinates.begin(), spec_.coordinates.end(), [&](const Coordinate& c) { return c.name == name; }))
+                fail(item.first, "'" + name + "' in certify.initial is not a coordinate");
+            const std::string what = "certify.initial." + name;
+            const Entry entry{item.first, item.second};
+            expect_map(entry, what);
+            check_keys(item.second, {"value", "rate"}, what);
+            InitialCondition condition;
+            condition.value = expression(require(item.second, "value", what), eps_rules(), what + ".value").value;
+            condition.rate = expression(require(item.second, "rate", what), eps_rules(), what + ".rate").value;
+            request.initial[name] = condition;
+        }
+        for (const auto& coordinate : spec_.coordinates)
+            if (request.initial.count(coordinate.name) == 0) fail(initial.first, "certify.initial has no entry for '" + coordinate.name + "'");
+    }
+
+    void read_certify_eps(const Entry& entry, CertifyRequest& request) const {
+        expect_list(entry, "certify.eps");
+        for (const auto& item : entry.second) {
+            const double eps = positive_double({entry.first, item}, "each value of certify.eps");
+            if (eps >= 1) fail(item, "certify.eps values must be small (below 1), got '" + item.Scalar() + "'");
+            if (std::find(request.eps.begin(), request.eps.end(), eps) != request.eps.end()) fail(item, "certify.eps lists " + item.Scalar() + " twice");
+            request.eps.push_back(eps);
+        }
+        if (request.eps.size() < 2) fail(entry.first, "certify.eps needs at least two values to fit an order");
+    }
+
+    std::string text_;
+    std::string file_;
+    Spec spec_;
+    std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
+};
+
+}  // namespace
+
+Spec parse_spec(const std::string& yaml_text, const std::string& file) {
+    try {
+        return Loader(yaml_text, file).run();
+    } catch (const InputError&) {
+        throw;
+    } catch (const YAML::Exception& e) {
+        throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML: " + e.msg);
+    } catch (const std::exception& e) {
+        throw InputError({file, 0, 0}, std::string("cannot read the spec: ") + e.what());
+    }
+}
+
+Spec load_spec(const std::filesystem::path& path) {
+    const std::string file = path.string();
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw InputError({file, 0, 0}, "is a directory, not a spec file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError({file, 0, 0}, "cannot open the spec file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw InputError({file, 0, 0}, "cannot read the spec file");
+    return parse_spec(text.str(), file);
+}
+
+}  // namespace secular

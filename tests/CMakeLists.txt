@@ -1,0 +1,20 @@
+# One GoogleTest executable per tests/test_*.cpp, so that a test file that does not
+# compile (work in progress elsewhere) does not hide the others' results.
+include(GoogleTest)
+
+file(GLOB SECULAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE secular_symbolic GTest::gtest_main)
+  target_compile_options(${test_name} PRIVATE ${SECULAR_WARNINGS})
+  # Tests read derivations/ and tests/specs/ from the source tree.
+  target_compile_definitions(${test_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+
+# test_cli runs the built executable end to end.
+if(TARGET test_cli)
+  target_compile_definitions(test_cli PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
+  add_dependencies(test_cli secular)
+endif()

@@ -1,0 +1,16 @@
+# certify gives no value for the parameter k.
+name: duffing
+parameters: [k]
+equations:
+  u: "-u - k*u^3"
+expansion:
+  u: "eps*u1"
+timescales: [T0, T2]
+leading:
+  u1: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {}
+  initial:
+    u: {value: eps, rate: 0}
+  eps: [0.1, 0.05]
+  horizon: 10

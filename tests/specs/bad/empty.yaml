@@ -1,0 +1,1 @@
+# Empty: nothing but this comment, so there is no spec at all.

@@ -1,0 +1,8 @@
+# The required key `name` is missing.
+equations:
+  u: "-u - u^3"
+expansion:
+  u: "eps*u1"
+timescales: [T0, T2]
+leading:
+  u1: {oscillator: 1, amplitude: A}

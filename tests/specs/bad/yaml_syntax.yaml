@@ -1,0 +1,9 @@
+# YAML syntax error: the flow list of timescales is never closed.
+name: duffing
+equations:
+  u: "-u - u^3"
+expansion:
+  u: "eps*u1"
+timescales: [T0, T2
+leading:
+  u1: {oscillator: 1, amplitude: A}

@@ -1,0 +1,186 @@
+// End-to-end tests of the built `secular` executable: exit statuses, messages, JSON.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path source_dir = SECULAR_SOURCE_DIR;
+
+struct Result {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+// A fresh scratch folder per test (and purpose), so that tests may run in parallel.
+fs::path scratch(const std::string& purpose = "work") {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    fs::path dir = fs::temp_directory_path() / ("secular_test_cli_" + std::string(info->name()) + "_" + purpose);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    return os.str();
+}
+
+// Runs `secular ARGS` in `cwd` (the source tree unless given), stdout and stderr apart.
+Result secular(const std::string& args, const fs::path& cwd = source_dir) {
+    const fs::path err_file = scratch("run") / "stderr.txt";
+    const std::string command =
+        "cd " + quoted(cwd.string()) + " && " + quoted(SECULAR_EXE) + " " + args + " 2>" + quoted(err_file.string());
+    Result run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return run;
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+    const int raw = pclose(pipe);
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.err = slurp(err_file);
+    return run;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+    return haystack.find(needle) != std::string::npos;
+}
+
+TEST(Cli, HelpListsTheCommands) {
+    const Result r = secular("--help");
+    EXPECT_EQ(r.status, 0) << r.err;
+    for (const char* command :
+         {"derive", "analyze", "verify", "codegen", "simulate", "certify", "compare", "figures", "paper"}) {
+        EXPECT_TRUE(contains(r.out, command)) << command << " missing from\n" << r.out;
+    }
+}
+
+TEST(Cli, Version) {
+    const Result r = secular("--version");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_TRUE(contains(r.out, "secular ")) << r.out;
+}
+
+TEST(Cli, UsageErrorsExit2) {
+    EXPECT_EQ(secular("").status, 2);
+    EXPECT_EQ(secular("frobnicate").status, 2);
+    EXPECT_EQ(secular("derive").status, 2);
+    EXPECT_EQ(secular("derive derivations/parametric_duffing.yaml --format pdf").status, 2);
+}
+
+TEST(Cli, MissingFileExits2NamingIt) {
+    const Result r = secular("derive no/such/spec_file.yaml");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "spec_file.yaml")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(Cli, BadSpecsExit2WithALocatedMessage) {
+    std::vector<fs::path> bad;
+    const fs::path folder = source_dir / "tests/specs/bad";
+    if (fs::is_directory(folder)) {
+        for (const auto& entry : fs::directory_iterator(folder)) {
+            if (entry.path().extension() == ".yaml") bad.push_back(entry.path());
+        }
+    }
+    if (bad.empty()) GTEST_SKIP() << "no specs in " << folder;
+    for (const auto& spec : bad) {
+        const Result r = secular("derive " + quoted(spec.string()));
+        EXPECT_EQ(r.status, 2) << spec << ":\n" << r.err;
+        EXPECT_TRUE(contains(r.err, spec.filename().string())) << spec << ":\n" << r.err;
+        EXPECT_FALSE(contains(r.err, "internal error")) << spec << ":\n" << r.err;
+    }
+}
+
+// The commands of the contract that are later work. Remove a command from this list
+// when it is implemented.
+TEST(Cli, LaterCommandsSayNotImplemented) {
+    for (const char* args : {"analyze derivations/parametric_duffing.yaml", "verify",
+                             "codegen derivations/parametric_duffing.yaml -o /tmp/secular_unused",
+                             "simulate derivations/parametric_duffing.yaml", "certify derivations/parametric_duffing.yaml",
+                             "compare derivations/parametric_duffing.yaml", "figures -o /tmp/secular_unused"}) {
+        const Result r = secular(args);
+        EXPECT_EQ(r.status, 3) << args;
+        EXPECT_TRUE(contains(r.err, "not implemented yet")) << args << ": " << r.err;
+    }
+}
+
+TEST(Cli, DeriveJsonOfTheParametricDuffing) {
+    const Result r = secular("derive derivations/parametric_duffing.yaml --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("name"), "parametric_duffing");
+    const auto& eqs = j.at("amplitude_equations");
+    ASSERT_TRUE(eqs.is_array());
+    bool found = false;
+    for (const auto& eq : eqs) {
+        if (eq.at("amplitude") == "A" && eq.at("timescale") == "T1") {
+            found = true;
+            const std::string rhs = eq.at("rhs");
+            EXPECT_TRUE(contains(rhs, "conjugate(A)")) << rhs;
+            EXPECT_TRUE(contains(rhs, "delta1")) << rhs;
+        }
+    }
+    EXPECT_TRUE(found) << eqs.dump(2);
+    EXPECT_TRUE(j.at("corrections").contains("u1")) << j.dump(2);
+}
+
+TEST(Cli, DeriveTextAndLatex) {
+    const Result text = secular("derive derivations/parametric_duffing.yaml");
+    ASSERT_EQ(text.status, 0) << text.err;
+    EXPECT_TRUE(contains(text.out, "2*I*dA/dT1 = ")) << text.out;
+    const Result tex = secular("derive derivations/parametric_duffing.yaml --format latex");
+    ASSERT_EQ(tex.status, 0) << tex.err;
+    EXPECT_TRUE(contains(tex.out, "\\frac{\\partial A}{\\partial T_1}")) << tex.out;
+    EXPECT_TRUE(contains(tex.out, "\\end{aligned}")) << tex.out;
+}
+
+TEST(Cli, PaperWritesOneFileOfEachKindPerSystemAndAReport) {
+    const fs::path out = scratch() / "paper";
+    const fs::path cwd = fs::temp_directory_path();  // outside the source tree: --derivations is needed
+    const Result r = secular("paper --derivations " + quoted((source_dir / "derivations").string()) + " -o " +
+                              quoted(out.string()),
+                          cwd);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "[1/3]")) << "progress on stderr:\n" << r.err;
+    for (const char* name : {"parametric_duffing", "dimer_well", "dimer_sliding"}) {
+        for (const char* ext : {".txt", ".tex", ".json"}) {
+            EXPECT_TRUE(fs::exists(out / (std::string(name) + ext))) << name << ext;
+        }
+        EXPECT_TRUE(nlohmann::json::accept(slurp(out / (std::string(name) + ".json")))) << name;
+    }
+    const std::string report = slurp(out / "report.md");
+    EXPECT_TRUE(contains(report, "2*I*dA/dT1 = ")) << report;
+    EXPECT_TRUE(contains(report, "\\frac{\\partial A}{\\partial T_1}")) << report;
+    EXPECT_TRUE(contains(report, "Dimer sliding")) << report;
+}
+
+TEST(Cli, PaperWithoutDerivationsFolderExits2) {
+    const fs::path dir = scratch();
+    const Result r = secular("paper -o out", dir);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "derivations")) << r.err;
+}
+
+}  // namespace
