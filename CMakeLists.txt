@@ -30,7 +30,10 @@ find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 
+find_package(Boost 1.74 REQUIRED)
+
 add_subdirectory(symbolic)
+add_subdirectory(numeric)
 add_subdirectory(cli)
 
 include(CTest)

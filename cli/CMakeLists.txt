@@ -1,7 +1,7 @@
 file(GLOB SECULAR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(secular ${SECULAR_CLI_SOURCES})
 target_include_directories(secular PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(secular PRIVATE secular_symbolic)
+target_link_libraries(secular PRIVATE secular_symbolic secular_numeric)
 target_compile_options(secular PRIVATE ${SECULAR_WARNINGS})
 set_target_properties(secular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(secular PRIVATE SECULAR_VERSION="${PROJECT_VERSION}")

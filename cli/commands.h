@@ -23,6 +23,14 @@ struct DeriveCommand {
     std::string format = "text";  // text | latex | json
 };
 
+struct AnalyzeCommand {
+    std::string spec;
+    std::string format = "text";  // text | latex | json
+};
+
+// `secular analyze SPEC`: polar form, frames, invariants, fixed points, tongues.
+int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& err);
+
 struct PaperCommand {
     std::string output = "out/paper";
     std::string derivations = "derivations";  // relative to the current directory

@@ -16,7 +16,6 @@ using secular::cli::ExitStatus;
 // The contract's subcommands that are later work: registered with their options so that
 // `--help` documents them, and answered with "not implemented yet".
 struct LaterCommands {
-    CLI::App* analyze = nullptr;
     CLI::App* verify = nullptr;
     CLI::App* codegen = nullptr;
     CLI::App* simulate = nullptr;
@@ -27,10 +26,6 @@ struct LaterCommands {
 
 LaterCommands add_later_commands(CLI::App& app) {
     LaterCommands c;
-    c.analyze = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
-    c.analyze->add_option("spec", "Spec file (YAML)")->required();
-    c.analyze->add_option("--format", "Output format")->check(CLI::IsMember({"text", "latex", "json"}));
-
     c.verify = app.add_subcommand("verify", "A computed verdict on every claim of the paper");
     c.verify->add_option("specs", "Spec files or folders (default: derivations/)");
     c.verify->add_option("--report", "Write the verdicts as Markdown to this file");
@@ -82,6 +77,13 @@ int run(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::IsMember({"text", "latex", "json"}));
 
+    secular::cli::AnalyzeCommand analyze;
+    CLI::App* analyze_app = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
+    analyze_app->add_option("spec", analyze.spec, "Spec file (YAML)")->required();
+    analyze_app->add_option("--format", analyze.format, "Output format")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"text", "latex", "json"}));
+
     const LaterCommands later = add_later_commands(app);
 
     secular::cli::PaperCommand paper;
@@ -97,8 +99,9 @@ int run(int argc, char** argv) {
     }
 
     if (derive_app->parsed()) return secular::cli::run_derive(derive, std::cout, std::cerr);
+    if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, std::cout, std::cerr);
     if (paper_app->parsed()) return secular::cli::run_paper(paper, std::cerr);
-    for (const CLI::App* sub : {later.analyze, later.verify, later.codegen, later.simulate, later.certify,
+    for (const CLI::App* sub : {later.verify, later.codegen, later.simulate, later.certify,
                                 later.compare, later.figures}) {
         if (sub->parsed()) return secular::cli::not_implemented(sub->get_name(), std::cerr);
     }

@@ -27,7 +27,15 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
     out.autonomous = (out.frame.needed && out.frame.found) ? apply_frame(out.flow, out.frame) : out.flow;
     out.polar = polar_form(out.autonomous);
     out.reduced = reduce_phases(out.autonomous, out.polar);
-    out.invariants = find_invariants(out.autonomous);
+    // Candidates come from structure; only those whose derivative along the flow
+    // vanishes are constants of motion.
+    for (auto& inv : find_invariants(out.autonomous)) {
+        if (inv.conserved) {
+            out.invariants.push_back(std::move(inv));
+        } else {
+            out.flow.notes.push_back("the candidate " + inv.name + " (" + inv.origin + ") is not conserved: rejected");
+        }
+    }
     bool autonomous = true;
     for (const auto& a : out.autonomous.amps) autonomous = autonomous && !a.rhs.has(out.autonomous.T);
     if (autonomous) {

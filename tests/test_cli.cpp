@@ -116,7 +116,7 @@ TEST(Cli, BadSpecsExit2WithALocatedMessage) {
 // The commands of the contract that are later work. Remove a command from this list
 // when it is implemented.
 TEST(Cli, LaterCommandsSayNotImplemented) {
-    for (const char* args : {"analyze derivations/parametric_duffing.yaml", "verify",
+    for (const char* args : {"verify",
                              "codegen derivations/parametric_duffing.yaml -o /tmp/secular_unused",
                              "simulate derivations/parametric_duffing.yaml", "certify derivations/parametric_duffing.yaml",
                              "compare derivations/parametric_duffing.yaml", "figures -o /tmp/secular_unused"}) {
@@ -124,6 +124,37 @@ TEST(Cli, LaterCommandsSayNotImplemented) {
         EXPECT_EQ(r.status, 3) << args;
         EXPECT_TRUE(contains(r.err, "not implemented yet")) << args << ": " << r.err;
     }
+}
+
+// The tongues of the three paper systems, from the specs alone (the paper's
+// eq:stabAzero, the (A0, 0) state of sec:wellparametric, eq:resparadim).
+TEST(Cli, AnalyzeGivesThePaperTongues) {
+    struct Case {
+        const char* spec;
+        const char* parameter;
+        const char* about;
+        const char* lower;
+        const char* upper;
+    };
+    for (const Case& c : {Case{"derivations/parametric_duffing.yaml", "delta1", "trivial state", "-1/2", "1/2"},
+                          Case{"derivations/dimer_well.yaml", "Kt", "B = 0", "0", "1/2*a0^2"},
+                          Case{"derivations/dimer_sliding.yaml", "eta", "trivial state", "0", "1"}}) {
+        const Result r = secular(std::string("analyze ") + c.spec + " --format json");
+        ASSERT_EQ(r.status, 0) << c.spec << ": " << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        ASSERT_EQ(j.at("tongues").size(), 1u) << c.spec;
+        const auto& t = j.at("tongues").at(0);
+        EXPECT_EQ(t.at("parameter"), c.parameter);
+        EXPECT_EQ(t.at("about"), c.about);
+        EXPECT_EQ(t.at("lower"), c.lower) << c.spec;
+        EXPECT_EQ(t.at("upper"), c.upper) << c.spec;
+    }
+}
+
+TEST(Cli, AnalyzeOfAMissingSpecIsAnInputError) {
+    const Result r = secular("analyze derivations/no_such_system.yaml");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "no_such_system.yaml")) << r.err;
 }
 
 TEST(Cli, DeriveJsonOfTheParametricDuffing) {

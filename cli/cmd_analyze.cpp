@@ -1,0 +1,33 @@
+// `secular analyze SPEC`: the analysis of the slow flow (symbolic/analysis.h).
+#include "cli/commands.h"
+
+#include "symbolic/analysis.h"
+#include "symbolic/analysis_printers.h"
+#include "symbolic/multiple_scales.h"
+
+#include <ostream>
+
+namespace secular::cli {
+
+int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& err) {
+    try {
+        const Spec spec = load_spec(command.spec);
+        const Analysis analysis = analyze(spec, derive(spec));
+        const std::string title = spec.title.empty() ? spec.name : spec.title + " (" + spec.name + ")";
+        if (command.format == "json") {
+            nlohmann::json j = to_json(analysis);
+            j["name"] = spec.name;
+            out << j.dump(2) << '\n';
+        } else if (command.format == "latex") {
+            out << format_latex(analysis, title);
+        } else {
+            out << format_text(analysis, title);
+        }
+        out.flush();
+        return ok;
+    } catch (...) {
+        return report_failure(std::current_exception(), command.spec, err);
+    }
+}
+
+}  // namespace secular::cli
