@@ -1,6 +1,8 @@
 // Per-order timings of the engine: for each system (bench/systems.h), load_spec + derive run
 // R times (default 7, `derive_orders R`); prints the median seconds of loading, of each order
 // of Derivation::orders and of the whole derivation, with what each order solved.
+//
+//   build/bench/derive_orders [R]
 #include "bench/systems.h"
 #include "symbolic/multiple_scales.h"
 
@@ -52,10 +54,16 @@ void time_system(const secular::bench::System& system, int runs) {
                 system.spec.data(), runs);
     std::printf("  %-10s %12s  %s\n", "order", "seconds", "solved");
     std::printf("  %-10s %12.6f\n", "load_spec", median(load_s));
+    double in_orders = 0;
     for (std::size_t i = 0; i < last.orders.size(); ++i) {
+        in_orders += median(order_s[i]);
         std::printf("  %-10s %12.6f  %s\n", ("eps^" + text(last.orders[i].eps_power)).c_str(), median(order_s[i]),
                     joined(last.orders[i].solved).c_str());
     }
+    // What Derivation::orders does not time: substituting the expansion, collecting orders,
+    // publishing the result.
+    std::printf("  %-10s %12.6f  (expansion and publishing, outside the orders)\n", "other",
+                median(derive_s) - in_orders);
     std::printf("  %-10s %12.6f  (%zu amplitude equations, %zu corrections)\n", "derive", median(derive_s),
                 last.equations.size(), last.corrections.size());
     if (!system.reference.empty()) {

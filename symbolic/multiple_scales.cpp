@@ -3,6 +3,7 @@
 #include "symbolic/harmonics.h"
 #include "symbolic/jets.h"
 #include "symbolic/order_equations.h"
+#include "symbolic/slow_flow.h"
 
 #include <chrono>
 #include <optional>
@@ -72,6 +73,9 @@ private:
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
     Derivation result();
+    // Internal form (A, Ab, z, P) to the printed one (A, conjugate(A), exp(I*k*T0)).
+    ex publish(const ex& e) const;
+    std::string show(const ex& e) const;
     std::string where(std::size_t c, int m) const {
         return "in the equation for " + spec_.coordinates[c].name + " at " + eps_order(numeric(m) / scales_.d, spec_.small_name);
     }
@@ -86,6 +90,8 @@ private:
     std::map<std::size_t, ex> phase_;       // rotor -> slow phase sum c_k T_k
     std::map<std::size_t, ex> rate_;        // rotor -> expansion of its rate in eps
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
+    GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
+    std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
 };
 
 void Engine::plan() {
@@ -116,6 +122,38 @@ void Engine::plan() {
             p.mode.w = lead->frequency;
             p.mode.n = (lead->frequency / scales_.wb).to_int();
         }
+    }
+    // Printed symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.
+    for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
+        const int amp = static_cast<int>(a);
+        if (jets_.is_real(amp)) {
+            public_symbol_[amp] = jets_.base(amp, false);
+            continue;
+        }
+        const GiNaC::symbol s(jets_.name(amp));
+        public_symbol_[amp] = s;
+        public_[jets_.base(amp, false)] = s;
+        public_[jets_.base(amp, true)] = GiNaC::conjugate(s);
+    }
+}
+
+ex Engine::publish(const ex& e) const {
+    ex total = 0;
+    for (const auto& [key, coeff] : split_harmonics(e, scales_)) {
+        const ex freq = harmonic_frequency(key, scales_).expand();
+        const ex fast = freq.is_zero() ? ex(1) : exp(GiNaC::I * (freq * scales_.T0()).expand());
+        // The slow phase factors as one exponential (exp(a)*exp(b)^(-1) -> exp(a-b)), kept
+        // apart from the fast harmonic exp(I*k*T0).
+        total += combine_exponentials(coeff.subs(public_, GiNaC::subs_options::no_pattern)) * pow(scales_.T0(), key.t0) * fast;
+    }
+    return total;
+}
+
+std::string Engine::show(const ex& e) const {
+    try {
+        return str(publish(e));
+    } catch (const std::exception&) {
+        return str(e.subs(public_, GiNaC::subs_options::no_pattern));
     }
 }
 
@@ -178,7 +216,7 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     }
     if (eqs_.unknowns[unknown].leading && !rest.is_zero()) {
         throw ExpansionError(where(c, m) + ": the order-one equation is not linear and homogeneous, extra terms " +
-                             str(rest) + " (the expansion does not make the nonlinearity weak)");
+                             show(rest) + " (the expansion does not make the nonlinearity weak)");
     }
 }
 
@@ -231,14 +269,14 @@ ex Engine::rotor_phase(std::size_t r, int m) {
     for (const auto& other : scales_.rotors) at_zero[other.drift] = 1;
     rate = rate.subs(at_zero).expand();
     if (!jets_.unknown_jets(rate).empty() || rate.has(scales_.z)) {
-        throw ExpansionError("the initial rate of " + rot.amplitude + " depends on other amplitudes: " + str(rate));
+        throw ExpansionError("the initial rate of " + rot.amplitude + " depends on other amplitudes: " + show(rate));
     }
     for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
         const int amp = static_cast<int>(a);
         if (jets_.name(amp) != rot.amplitude &&
             (rate.has(jets_.base(amp, false)) || rate.has(jets_.base(amp, true)))) {
             throw ExpansionError("the initial rate of the rotor " + rot.amplitude + " depends on the amplitude " +
-                                 jets_.name(amp) + ": " + str(rate) + "; not supported");
+                                 jets_.name(amp) + ": " + show(rate) + "; not supported");
         }
     }
     // Solve rate(A0 = r0 + sum c_i mu^i) = r0 order by order.
@@ -310,7 +348,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
     for (const auto& [key, coeff] : h) {
         if (key.t0 != 0) {
             throw ExpansionError(where(c, m) + ": secular growth in T0 that no amplitude equation removes (" +
-                                 str(coeff) + " * T0^" + std::to_string(key.t0) +
+                                 show(coeff) + " * T0^" + std::to_string(key.t0) +
                                  "); a rotor rate that varies on the slow scales is not of the form X0 = A0*T0");
         }
         const bool is_resonant = mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1));
@@ -330,7 +368,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         if (m < plan.first) {
             const ex r = eqs_.residual[c].at(m);
             if (!r.is_zero()) {
-                throw ExpansionError(where(c, m) + ": terms " + str(r) + " below the order of the leading unknown " +
+                throw ExpansionError(where(c, m) + ": terms " + show(r) + " below the order of the leading unknown " +
                                      eqs_.unknowns[plan.mode.leading_unknown].name);
             }
             continue;
@@ -348,7 +386,11 @@ void Engine::solve_order(int m, OrderReport& report) {
     for (const auto& [c, current] : active) {
         const ex g = forcing(c, m, current);
         forcings.push_back(split_harmonics(g, scales_));
-        if (m == plans_[c].first) continue;  // order one: nothing secular by construction
+        if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
+            if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
+                                    ": d^2/dT0^2 + " + str(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
+            continue;
+        }
         for (auto& cond : conditions(c, m, forcings.back())) conds.push_back(std::move(cond));
     }
     GiNaC::lst equations;
@@ -356,7 +398,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     for (const auto& cond : conds) {
         if (!cond.unknown) {
             if (!cond.secular.is_zero()) {
-                throw ExpansionError(where(cond.coordinate, m) + ": the secular terms " + str(cond.secular) +
+                throw ExpansionError(where(cond.coordinate, m) + ": the secular terms " + show(cond.secular) +
                                      " at the harmonic " + cond.harmonic +
                                      " cannot be removed: there is no time scale to absorb them (add it to `timescales`)");
             }
@@ -364,7 +406,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (cond.secular.degree(*cond.unknown) != 1) {
             throw EngineError(where(cond.coordinate, m) + ": the solvability condition at " + cond.harmonic +
-                              " is not linear in " + str(*cond.unknown) + ": " + str(cond.secular));
+                              " is not linear in " + str(*cond.unknown) + ": " + show(cond.secular));
         }
         equations.append(cond.secular == 0);
         unknowns.append(*cond.unknown);
@@ -378,7 +420,7 @@ void Engine::solve_order(int m, OrderReport& report) {
             if (!cond.unknown) continue;
             const ex value = sol.op(i++).rhs().expand();
             if (!jets_.unknown_jets(value).empty()) {
-                throw EngineError(where(cond.coordinate, m) + ": slow derivative left unresolved in " + str(value));
+                throw EngineError(where(cond.coordinate, m) + ": slow derivative left unresolved in " + show(value));
             }
             const Mode& mode = plans_[cond.coordinate].mode;
             const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
@@ -396,7 +438,7 @@ void Engine::solve_order(int m, OrderReport& report) {
                 const ex fb = jets_.is_real(mode.amp) ? f : *jets_.equation(mode.amp, true, pos);
                 if (!(jets_.conjugate(f) - fb).expand().normal().is_zero()) {
                     throw EngineError(where(cond.coordinate, m) + ": conjugate symmetry fails for d" + jets_.name(mode.amp) +
-                                      "/dT" + std::to_string(k.to_int()) + ": " + str(f) + " vs conjugate " + str(fb));
+                                      "/dT" + std::to_string(k.to_int()) + ": " + show(f) + " vs conjugate " + show(fb));
                 }
             }
             report.checks.push_back("conjugate symmetry of the amplitude equations");
@@ -404,6 +446,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     }
 
     // With the amplitude equations in, the secular terms must vanish; the rest is solved.
+    bool corrections_real = false;
     for (std::size_t i = 0; i < active.size(); ++i) {
         const auto& [c, current] = active[i];
         HarmonicSum h = forcings[i];
@@ -419,14 +462,14 @@ void Engine::solve_order(int m, OrderReport& report) {
             for (const auto& cond : conditions(c, m, h)) {
                 if (!cond.secular.normal().is_zero()) {
                     throw EngineError(where(c, m) + ": secular terms remain at " + cond.harmonic +
-                                      " after the amplitude equations: " + str(cond.secular));
+                                      " after the amplitude equations: " + show(cond.secular));
                 }
             }
         }
         const ex u = particular(c, m, h);
         if (!current) {
             if (!u.is_zero()) {
-                throw ExpansionError(where(c, m) + ": non-resonant forcing " + str(u) +
+                throw ExpansionError(where(c, m) + ": non-resonant forcing " + show(u) +
                                      " but the expansion of " + spec_.coordinates[c].name +
                                      " has no unknown at this order (add one to `expansion`)");
             }
@@ -434,13 +477,13 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (eqs_.unknowns[*current].leading) continue;
         if (options_.self_checks && !(jets_.conjugate(u) - u).expand().normal().is_zero()) {
-            throw EngineError(where(c, m) + ": the correction " + eqs_.unknowns[*current].name + " is not real: " + str(u));
+            throw EngineError(where(c, m) + ": the correction " + eqs_.unknowns[*current].name + " is not real: " + show(u));
         }
         solutions_[*current] = u;
+        corrections_real = options_.self_checks;
     }
-    if (options_.self_checks && m > 0) {
-        report.checks.push_back("secular terms vanish; corrections real");
-    }
+    if (options_.self_checks && !conds.empty()) report.checks.push_back("secular terms vanish with the amplitude equations");
+    if (options_.self_checks && corrections_real) report.checks.push_back("corrections are real");
 }
 
 Derivation Engine::run() {
@@ -466,30 +509,6 @@ Derivation Engine::result() {
     out.small = spec_.small();
     for (const auto& T : scales_.T) out.timescales.push_back(T);
 
-    // Public symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.
-    GiNaC::exmap pub;
-    std::map<int, ex> symbol_of;
-    for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
-        const int amp = static_cast<int>(a);
-        if (jets_.is_real(amp)) {
-            symbol_of[amp] = jets_.base(amp, false);
-            continue;
-        }
-        const GiNaC::symbol s(jets_.name(amp));
-        symbol_of[amp] = s;
-        pub[jets_.base(amp, false)] = s;
-        pub[jets_.base(amp, true)] = GiNaC::conjugate(s);
-    }
-    auto publish = [&](const ex& e) {
-        ex total = 0;
-        for (const auto& [key, coeff] : split_harmonics(e, scales_)) {
-            ex freq = harmonic_frequency(key, scales_).expand();
-            ex fast = freq.is_zero() ? ex(1) : exp(GiNaC::I * (freq * scales_.T0()).expand());
-            total += coeff.subs(pub, GiNaC::subs_options::no_pattern) * pow(scales_.T0(), key.t0) * fast;
-        }
-        return total;
-    };
-
     for (const auto& p : plans_) {
         const Mode& mode = p.mode;
         AmplitudeInfo info;
@@ -498,7 +517,7 @@ Derivation Engine::result() {
         info.coordinate = spec_.coordinates[eqs_.unknowns[mode.leading_unknown].coordinate].name;
         info.rotor = mode.rotor >= 0;
         info.frequency = mode.w;
-        info.symbol = symbol_of.at(mode.amp);
+        info.symbol = public_symbol_.at(mode.amp);
         out.amplitudes.push_back(info);
         if (mode.rotor >= 0) {
             const auto& rot = scales_.rotors[static_cast<std::size_t>(mode.rotor)];

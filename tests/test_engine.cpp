@@ -8,7 +8,8 @@
 //    "(1/2*I)*p*A-(1/2*I)*p*conjugate(A)";
 //  - SecularTermsWithoutTimeScale expecting the harmonic "exp(-I*T0)" fails, printing the
 //    engine's message, which names exp(I*T0);
-//  - is_real() is itself checked on a complex expression in CorrectionsAreReal.
+//  - ConjugateSlowPhase with exp(I*sigma*T1) for exp(-I*sigma*T1) in the A^2 term fails;
+//  - is_real() is itself checked on a complex expression in EngineCorrections.AreReal.
 #include "derivation_checks.h"
 
 #include <gtest/gtest.h>
@@ -54,9 +55,41 @@ testing::AssertionResult mentions(const std::string& message, const std::string&
     return testing::AssertionFailure() << "the message does not mention \"" << part << "\":\n  " << message;
 }
 
+bool is_exp(const GiNaC::ex& e) {
+    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "exp";
+}
+
+// exp(x)^n -> exp(n*x) and exp(x)*exp(y) -> exp(x + y), arguments expanded, so that
+// exp(x)^(-1) and exp(-x) compare equal. Apply to an expanded expression.
+struct CombineExps : GiNaC::map_function {
+    GiNaC::ex operator()(const GiNaC::ex& e) override {
+        if (GiNaC::is_a<GiNaC::power>(e) && is_exp(e.op(0))) {
+            return GiNaC::exp((e.op(1) * e.op(0).op(0)).expand());
+        }
+        if (is_exp(e)) return GiNaC::exp(e.op(0).expand());
+        if (!GiNaC::is_a<GiNaC::mul>(e)) return e.map(*this);
+        GiNaC::ex argument = 0;
+        GiNaC::ex rest = 1;
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+            const GiNaC::ex f = (*this)(e.op(i));
+            if (is_exp(f)) {
+                argument += f.op(0);
+            } else {
+                rest *= f;
+            }
+        }
+        return rest * GiNaC::exp(argument.expand());
+    }
+};
+
+GiNaC::ex combine_exps(const GiNaC::ex& e) {
+    CombineExps combine;
+    return combine(e.expand()).expand();
+}
+
 // e equals its complex conjugate (GiNaC: A <-> conjugate(A), I -> -I, real symbols fixed).
 testing::AssertionResult is_real(const GiNaC::ex& e) {
-    const GiNaC::ex difference = (e.conjugate() - e).expand();
+    const GiNaC::ex difference = combine_exps(e.conjugate() - e);
     if (difference.is_zero()) return testing::AssertionSuccess();
     return testing::AssertionFailure() << "not real: " << e << "\n  conjugate minus itself: " << difference;
 }
@@ -164,12 +197,20 @@ TEST(EngineSelfChecks, EveryOrderListsItsChecks) {
         std::size_t first = 0;
         while (first < d.derivation.orders.size() && d.derivation.orders[first].solved.empty()) ++first;
         ASSERT_LT(first, d.derivation.orders.size());
+        // The order-one operator of every leading unknown is checked where it stands.
+        EXPECT_EQ(d.derivation.orders[first].checks.front().rfind("order-one equation of ", 0), 0u);
         for (std::size_t i = first + 1; i < d.derivation.orders.size(); ++i) {
             const auto& order = d.derivation.orders[i];
             SCOPED_TRACE("order eps^" + secular::test::str(order.eps_power));
+            auto listed = [&](const char* check) {
+                return std::find(order.checks.begin(), order.checks.end(), check) != order.checks.end();
+            };
             EXPECT_FALSE(order.checks.empty());
-            EXPECT_NE(std::find(order.checks.begin(), order.checks.end(), "secular terms vanish; corrections real"),
-                      order.checks.end());
+            // Wherever an unknown is solved there are secular terms to remove and a correction to check.
+            if (!order.solved.empty()) {
+                EXPECT_TRUE(listed("secular terms vanish with the amplitude equations"));
+                EXPECT_TRUE(listed("corrections are real"));
+            }
             EXPECT_GE(order.seconds, 0.0);
         }
         // Conjugate symmetry is checked at each order that produced amplitude equations: at least
@@ -279,7 +320,21 @@ leading:
         u1->value, parse("-(h + p*A)/4*exp(3/2*I*T0) - (h + p*conjugate(A))/4*exp(-3/2*I*T0)", d.symbols)));
 }
 
-// (h) The corrections are real functions of the physical time: each equals its conjugate.
+// u'' + u = eps k cos((3 + eps s) t): by hand u1 = -k/16 exp(I s T1) exp(3 I T0) + c.c.
+const char* const detuned_nonresonant_spec = R"yaml(
+name: detuned_nonresonant
+parameters: [k, s]
+equations:
+  u: "-u + eps*k*cos((3 + eps*s)*t)"
+expansion:
+  u: "u0 + eps*u1"
+timescales: [T0, T1]
+leading:
+  u0: {oscillator: 1, amplitude: A}
+)yaml";
+
+// (h) The corrections are real functions of the physical time: each equals its conjugate
+// (after exp(x)^n -> exp(n x), see DISABLED_PublishedSlowFactorsAreExponentials).
 TEST(EngineCorrections, AreReal) {
     for (const char* file : {"tests/specs/textbook/van_der_pol.yaml", "tests/specs/textbook/forced_duffing.yaml",
                              "tests/specs/textbook/internal_resonance.yaml", "tests/specs/textbook/pendulum.yaml",
@@ -290,9 +345,57 @@ TEST(EngineCorrections, AreReal) {
         EXPECT_FALSE(d.derivation.corrections.empty());
         for (const auto& c : d.derivation.corrections) EXPECT_TRUE(is_real(c.value)) << c.unknown;
     }
+    // With a detuned, non-resonant forcing the correction carries a slow phase factor.
+    const auto forced = derive_text(detuned_nonresonant_spec);
+    const auto* u1 = secular::test::find_correction(forced.derivation, "u1");
+    ASSERT_NE(u1, nullptr);
+    EXPECT_TRUE(is_real(u1->value));
     // The check itself can fail: half of a real harmonic is not real.
     const auto d = derive_file("tests/specs/textbook/van_der_pol.yaml");
     EXPECT_FALSE(is_real(parse("I/8*A^3*exp(3*I*T0)", d.symbols)));
+}
+
+// A resonant term with a conjugate slow phase: u'' + u = eps k cos((1 + eps sigma) t) u^2.
+// By hand, the forcing at exp(I T0) is k A conj(A) exp(I sigma T1) + k/2 A^2 exp(-I sigma T1),
+// so dA/dT1 = -I/2 k A conj(A) exp(I sigma T1) - I/4 k A^2 exp(-I sigma T1). Compared after
+// combining exponentials: the engine publishes exp(2 I sigma T1) exp(I sigma T1)^(-1) for the
+// first phase (see DISABLED_PublishedSlowFactorsAreExponentials).
+const char* const combination_spec = R"yaml(
+name: combination
+parameters: [k, sigma]
+equations:
+  u: "-u + eps*k*cos((1 + eps*sigma)*t)*u^2"
+expansion:
+  u: "u0 + eps*u1"
+timescales: [T0, T1]
+leading:
+  u0: {oscillator: 1, amplitude: A}
+)yaml";
+
+TEST(EngineHarmonics, ConjugateSlowPhase) {
+    const auto d = derive_text(combination_spec);
+    ASSERT_TRUE(has_equation(d.derivation, "A", 1));
+    const GiNaC::ex expected =
+        parse("-I/2*k*A*conjugate(A)*exp(I*sigma*T1) - I/4*k*A^2*exp(-I*sigma*T1)", d.symbols);
+    EXPECT_TRUE(same_expression(combine_exps(d.derivation.equation("A", 1)->rhs), combine_exps(expected)));
+}
+
+// Pins a presentation bug reported to the engine's owner (disabled until fixed): slow phase
+// factors of the corrections are published as exp(I*T1*s)^(-1) instead of exp(-I*T1*s), so
+// the public expressions are not in the documented form and GiNaC's conjugate() does not
+// recognise them as real without rewriting.
+TEST(EngineCorrections, PublishedSlowFactorsAreExponentials) {
+    const auto d = derive_text(detuned_nonresonant_spec);
+    const auto* u1 = secular::test::find_correction(d.derivation, "u1");
+    ASSERT_NE(u1, nullptr);
+    EXPECT_FALSE(u1->value.has(GiNaC::pow(GiNaC::exp(GiNaC::wild(0)), GiNaC::wild(1)))) << u1->value;
+    EXPECT_TRUE(same_expression(
+        u1->value, parse("-k/16*exp(I*s*T1)*exp(3*I*T0) - k/16*exp(-I*s*T1)*exp(-3*I*T0)", d.symbols)));
+    EXPECT_TRUE((u1->value.conjugate() - u1->value).expand().is_zero()) << "conjugate(u1) - u1 does not vanish";
+    const auto c = derive_text(combination_spec);
+    ASSERT_TRUE(has_equation(c.derivation, "A", 1));
+    const GiNaC::ex rhs = c.derivation.equation("A", 1)->rhs;
+    EXPECT_FALSE(rhs.has(GiNaC::pow(GiNaC::exp(GiNaC::wild(0)), GiNaC::wild(1)))) << rhs;
 }
 
 // The leading solutions are the declared modes: A exp(I w T0) + c.c., and A0 T0 for a rotor.

@@ -7,7 +7,7 @@
 // writes Abar for the conjugate amplitude; it is read as conjugate(A).
 //
 // Skipped (GTEST_SKIP) when /usr/bin/python3 or its sympy is missing. The whole file takes
-// about 10 s (1 s of it per run importing sympy).
+// about 12 s (most of it importing sympy, once per run).
 #include "derivation_checks.h"
 
 #include <gtest/gtest-spi.h>

@@ -81,10 +81,11 @@ class MultipleScales:
         self.equations = {}   # k -> rhs of dA/dT_k (in A, Abar)
         self.corrections = {}  # n -> u_n (in E, A, Abar)
 
-    # Truncated power series in mu: {power: coefficient}, powers <= top.
     def D0(self, f):
+        """d/dT0 of a Laurent polynomial in E = exp(i w T0)."""
         return sp.expand(sp.I * self.w * self.E * sp.diff(f, self.E))
 
+    # Truncated power series in mu are dicts {power: coefficient}, powers <= top.
     def Dt(self, series, top):
         """d/dt = D_0 + sum_k mu^(d k) D_k on a series, truncated at mu^top."""
         out = {}
@@ -164,16 +165,23 @@ class MultipleScales:
         except sp.PolynomialError:
             raise SystemExit("the right-hand side must be a polynomial in u, u' and eps: %s" % self.rhs)
         cache_u, cache_ud = {}, {}
-        rhs = 0
+        rhs = {}
         for (i, j, k), c in poly.terms():
             shift = self.d * k
             if shift > top:
                 continue
             # (the powers are cached truncated at mu^top, whatever the shift)
             term = self.times(self.power(u, i, top, cache_u), self.power(ud, j, top, cache_ud), top - shift)
-            rhs += c * term.get(top - shift, 0)
+            for p, value in term.items():
+                rhs[p + shift] = rhs.get(p + shift, 0) + c * value
+        # Between two orders of the expansion nothing may be left over (an inconsistent
+        # expansion); the leading order is checked by check_order_one.
+        for p in range(max(0, top - self.d + 1), top):
+            left = sp.expand(rhs.get(p, 0) - udd.get(p, 0))
+            if n > 0 and left != 0:
+                raise SystemExit("terms at mu^%d, between two orders of the expansion: %s" % (p, left))
         # The unknown u_n enters only through D0^2 u_n + w^2 u_n, the left-hand side.
-        return sp.expand(rhs - udd.get(top, 0))
+        return sp.expand(rhs.get(top, 0) - udd.get(top, 0))
 
     def harmonics(self, f):
         """f = sum_m c_m E^m as {m: c_m}."""
