@@ -67,8 +67,10 @@ private:
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
     bool resonant(const Mode& mode, const HarmonicKey& key, int sign) const;
-    ex slow_factor(const HarmonicKey& key, int m);
-    ex rotor_phase(std::size_t r, int m);
+    // The slow phase sum_j c_j T_j (j <= k) of a rotor's drift away from its order-one
+    // rate, from its initial condition; at order m only corrections below m are known.
+    ex slow_factor(const HarmonicKey& key, int m, int k);
+    ex rotor_phase(std::size_t r, int m, int k);
     std::vector<Condition> conditions(std::size_t c, int m, const HarmonicSum& h);
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
@@ -87,8 +89,8 @@ private:
     Jets jets_;
     std::vector<CoordinatePlan> plans_;
     std::map<std::size_t, ex> solutions_;   // unknown index -> correction (internal form)
-    std::map<std::size_t, ex> phase_;       // rotor -> slow phase sum c_k T_k
-    std::map<std::size_t, ex> rate_;        // rotor -> expansion of its rate in eps
+    std::map<std::pair<std::size_t, int>, ex> phase_;  // (rotor, k) -> slow phase sum c_j T_j, j <= k
+    std::map<std::size_t, std::pair<int, ex>> rate_;   // rotor -> (k, expansion of its rate to eps^k)
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
     GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
     std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
@@ -238,14 +240,14 @@ bool Engine::resonant(const Mode& mode, const HarmonicKey& key, int sign) const 
     return key.z == sign * mode.n;
 }
 
-ex Engine::rotor_phase(std::size_t r, int m) {
-    if (auto it = phase_.find(r); it != phase_.end()) return it->second;
+ex Engine::rotor_phase(std::size_t r, int m, int k) {
+    if (auto it = phase_.find({r, k}); it != phase_.end()) return it->second;
     const auto& rot = scales_.rotors[r];
     std::size_t c = 0;
     for (std::size_t i = 0; i < plans_.size(); ++i) {
         if (plans_[i].mode.rotor == static_cast<int>(r)) c = i;
     }
-    const int kmax = scales_.timescales.back();
+    const int kmax = k;
     const int needed = scales_.d * kmax;
     // The rate at T = 0: sum over orders of d/dt of the expansion, with known corrections.
     ex rate = 0;
@@ -307,15 +309,15 @@ ex Engine::rotor_phase(std::size_t r, int m) {
         phase += ci * scales_.T[static_cast<std::size_t>(pos)];
     }
     const GiNaC::realsymbol& eps = spec_.small();
-    rate_[r] = a0.subs(scales_.mu == pow(eps, numeric(1, scales_.d)));
-    phase_[r] = phase;
+    if (!rate_.count(r) || rate_[r].first < k) rate_[r] = {k, a0.subs(scales_.mu == pow(eps, numeric(1, scales_.d)))};
+    phase_[{r, k}] = phase;
     return phase;
 }
 
-ex Engine::slow_factor(const HarmonicKey& key, int m) {
+ex Engine::slow_factor(const HarmonicKey& key, int m, int k) {
     ex f = 1;
     for (std::size_t r = 0; r < key.drift.size(); ++r) {
-        if (key.drift[r] != 0) f *= exp(GiNaC::I * key.drift[r] * rotor_phase(r, m));
+        if (key.drift[r] != 0) f *= exp(GiNaC::I * key.drift[r] * rotor_phase(r, m, k));
     }
     return f;
 }
@@ -333,7 +335,7 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
         cond.harmonic = "exp(" + (freq.is_zero() ? std::string("0") : str(GiNaC::I * freq) + "*T0") + ")";
         for (const auto& [key, coeff] : h) {
             if (key.t0 != 0 || !resonant(mode, key, sign)) continue;
-            cond.secular += coeff * slow_factor(key, m);
+            cond.secular += coeff * slow_factor(key, m, std::max(1, k.is_integer() ? k.to_int() : (k.numer() / k.denom()).to_int()));
         }
         cond.secular = cond.secular.expand();
         if (pos > 0) cond.unknown = jets_.first(mode.amp, sign < 0, pos);
@@ -556,18 +558,15 @@ Derivation Engine::result() {
     for (const auto& [index, value] : solutions_) {
         out.corrections.push_back({eqs_.unknowns[index].name, publish(value)});
     }
-    for (const auto& [r, expansion] : rate_) {
-        out.rotor_rates.push_back({scales_.rotors[r].amplitude, expansion});
-    }
-    // Rates not needed by any near-resonance are still worth reporting.
+    // The rates to the last time scale, now that every correction is known.
     for (std::size_t r = 0; r < scales_.rotors.size(); ++r) {
-        if (rate_.count(r) || !scales_.rotors[r].has_rate) continue;
+        if (!scales_.rotors[r].has_rate) continue;
         try {
-            rotor_phase(r, eqs_.max_order + 1);
-            out.rotor_rates.push_back({scales_.rotors[r].amplitude, rate_.at(r)});
+            rotor_phase(r, eqs_.max_order + 1, scales_.timescales.back());
         } catch (const ExpansionError&) {
             // A rate that cannot be fixed is only an error where a near-resonance needs it.
         }
+        if (rate_.count(r)) out.rotor_rates.push_back({scales_.rotors[r].amplitude, rate_.at(r).second});
     }
     return out;
 }
