@@ -7,12 +7,14 @@
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -199,6 +201,7 @@ private:
     void opening() {
         operand_starts(pos_);
         open_.push_back(pos_);
+        power_.push_back(false);
         last_ = Last::open;
     }
 
@@ -206,12 +209,16 @@ private:
         if (open_.empty()) throw PieceError(pos_, "unmatched ')'");
         if (last_ != Last::operand) throw PieceError(pos_, "unexpected ')'");
         open_.pop_back();
+        power_.pop_back();
         last_ = Last::operand;
     }
 
     void binary_or_sign(char c) {
         const bool sign = c == '+' || c == '-';
         if (!sign && last_ != Last::operand) throw PieceError(pos_, "unexpected '" + std::string(1, c) + "'");
+        // GiNaC rejects a^b^c (with an obscure message); say so here, with the column.
+        if (c == '^' && power_.back()) throw PieceError(pos_, "a^b^c is ambiguous: add parentheses");
+        power_.back() = c == '^';
         last_ = Last::op;
     }
 
@@ -314,7 +321,8 @@ private:
     const ExprRules& rules_;
     std::size_t pos_ = 0;
     std::string text_;
-    std::vector<std::size_t> open_;  // offsets of unmatched '('
+    std::vector<std::size_t> open_;   // offsets of unmatched '('
+    std::vector<bool> power_{false};  // per nesting level: the last operator was '^'
     Last last_ = Last::start;
     std::size_t last_at_ = 0;  // offset of the last punctuation
     ParsedExpr out_;
@@ -360,12 +368,13 @@ ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
 // ---------------------------------------------------------------------------------------
 // Expansions
 
-bool is_power_of(const ex& e, const ex& eps, numeric& power) {
-    if (e.is_equal(1)) return (power = 0), true;
-    if (e.is_equal(eps)) return (power = 1), true;
-    if (!GiNaC::is_a<GiNaC::power>(e) || !e.op(0).is_equal(eps) || !GiNaC::is_a<numeric>(e.op(1))) return false;
-    power = GiNaC::ex_to<numeric>(e.op(1));
-    return power.is_rational();
+// eps^p with p rational (1 and eps included): its p, else nullopt.
+std::optional<numeric> power_of(const ex& e, const ex& eps) {
+    if (e.is_equal(1)) return numeric(0);
+    if (e.is_equal(eps)) return numeric(1);
+    if (!GiNaC::is_a<GiNaC::power>(e) || !e.op(0).is_equal(eps) || !GiNaC::is_a<numeric>(e.op(1))) return std::nullopt;
+    const numeric p = GiNaC::ex_to<numeric>(e.op(1));
+    return p.is_rational() ? std::optional<numeric>(p) : std::nullopt;
 }
 
 // The numeric factor of a product (1 if none): GiNaC keeps it as the last operand.
@@ -385,10 +394,9 @@ ExpansionTerm expansion_term(const ex& term, const ParsedExpr& parsed, const ex&
     const ex coefficient = term.coeff(u, 1);
     if (coefficient.has(u) || !(coefficient * u - term).expand().is_zero())
         throw PieceError(whole_value, "term '" + to_text(term) + "' is not linear in " + present.front());
-    numeric power;
-    if (is_power_of(coefficient, eps, power)) return {present.front(), power};
+    if (auto power = power_of(coefficient, eps)) return {present.front(), *power};
     const numeric factor = numeric_factor(coefficient);
-    if (!factor.is_equal(1) && is_power_of(coefficient / factor, eps, power))
+    if (!factor.is_equal(1) && power_of(coefficient / factor, eps))
         throw PieceError(whole_value, "coefficient " + to_text(factor) + " of " + present.front() +
                                           ": write the coefficient into the unknown (use " + to_text(u * coefficient / factor) + ")");
     throw PieceError(whole_value, "the coefficient of " + present.front() + " must be a power of " + to_text(eps) +
@@ -451,6 +459,25 @@ void check_text(const std::string& text, const std::string& file) {
 
 using Entry = std::pair<YAML::Node, YAML::Node>;  // key, value
 
+// Records where each YAML document starts, ignoring its content.
+class DocumentStarts final : public YAML::EventHandler {
+public:
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  const std::string& /*value*/) override {}
+    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                         YAML::EmitterStyle::value /*style*/) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                    YAML::EmitterStyle::value /*style*/) override {}
+    void OnMapEnd() override {}
+
+    std::vector<YAML::Mark> marks;
+};
+
 class Loader {
 public:
     Loader(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
@@ -476,11 +503,12 @@ public:
 private:
     // --- locations and errors
 
-    [[nodiscard]] SourceLocation at(const YAML::Node& node) const {
-        const YAML::Mark mark = node.Mark();
+    [[nodiscard]] SourceLocation at(const YAML::Mark& mark) const {
         if (mark.is_null()) return {file_, 0, 0};
         return {file_, mark.line + 1, mark.column + 1};
     }
+
+    [[nodiscard]] SourceLocation at(const YAML::Node& node) const { return at(node.Mark()); }
 
     [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
@@ -507,16 +535,37 @@ private:
 
     YAML::Node load_root() {
         check_text(text_, file_);
-        std::vector<YAML::Node> documents;
+        check_documents();
+        YAML::Node root;
         try {
-            documents = YAML::LoadAll(text_);
+            root = YAML::Load(text_);
         } catch (const YAML::Exception& e) {
-            throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+            throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
         }
-        if (documents.empty() || documents.front().IsNull()) throw InputError({file_, 1, 0}, "empty spec");
-        if (documents.size() > 1) fail(documents[1], "more than one YAML document (a spec is one map)");
-        if (!documents.front().IsMap()) fail(documents.front(), "the spec must be a map of keys (name, equations, expansion, ...), got " + kind(documents.front()));
-        return documents.front();
+        if (root.IsNull()) throw InputError({file_, 1, 0}, "empty spec");
+        if (!root.IsMap()) fail(root, "the spec must be a map of keys (name, equations, expansion, ...), got " + kind(root));
+        return root;
+    }
+
+    // A spec is one YAML document. YAML::LoadAll is not used to check this: in yaml-cpp 0.7
+    // it loops forever, allocating, on input such as "," (jbeder/yaml-cpp#1040), where the
+    // parser keeps returning empty documents at the same place.
+    void check_documents() const {
+        std::istringstream in(text_);
+        YAML::Parser parser(in);
+        DocumentStarts starts;
+        try {
+            if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
+        } catch (const YAML::Exception& e) {
+            throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
+        }
+        if (starts.marks.size() < 2) return;
+        const YAML::Mark second = starts.marks[1];
+        if (second.pos == starts.marks[0].pos) {
+            const auto pos = static_cast<std::size_t>(std::max(second.pos, 0));
+            throw InputError(at(second), "YAML syntax error: unexpected '" + text_.substr(pos, 1) + "'");
+        }
+        throw InputError(at(second), "more than one YAML document (a spec is one map)");
     }
 
     static std::string kind(const YAML::Node& node) {
@@ -598,11 +647,16 @@ private:
         if (auto source = find(root, "source")) spec_.source = scalar(*source, "source");
     }
 
+    // time: and small: are optional, with the defaults of Spec.
+    void read_symbol_name(const YAML::Node& root, const std::string& key, const std::string& role, std::string& name) {
+        auto entry = find(root, key);
+        if (entry) name = scalar(*entry, key);
+        claim(name, role, entry ? entry->second : root);
+    }
+
     void read_names(const YAML::Node& root) {
-        if (auto time = find(root, "time")) spec_.time_name = scalar(*time, "time");
-        if (auto small = find(root, "small")) spec_.small_name = scalar(*small, "small");
-        claim(spec_.time_name, "the time", find(root, "time") ? find(root, "time")->second : root);
-        claim(spec_.small_name, "the small parameter", find(root, "small") ? find(root, "small")->second : root);
+        read_symbol_name(root, "time", "the time", spec_.time_name);
+        read_symbol_name(root, "small", "the small parameter", spec_.small_name);
         spec_.symbols.get(spec_.time_name);
         spec_.symbols.get(spec_.small_name, spec_.small_name == "eps" ? "\\varepsilon" : "");
         auto parameters = find(root, "parameters");
