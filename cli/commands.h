@@ -2,9 +2,15 @@
 // grammar. The library does the work; these functions load, call and print.
 #pragma once
 
+#include "numeric/certify.h"
+#include "symbolic/error_order.h"
+
+#include <nlohmann/json.hpp>
+
 #include <exception>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace secular::cli {
 
@@ -30,6 +36,24 @@ struct AnalyzeCommand {
 
 // `secular analyze SPEC`: polar form, frames, invariants, fixed points, tongues.
 int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& err);
+
+struct CertifyCommand {
+    std::string spec;
+    std::string eps;   // comma-separated override of the spec's list
+    std::string json;  // write the JSON here
+    bool strict = false;
+};
+
+// The certification of one spec (numeric/certify.h) with its predicted order and JSON.
+struct CertifyOutcome {
+    PredictedOrder predicted;
+    numeric::CertifyResult result;
+    nlohmann::json json;
+};
+CertifyOutcome certify_spec(const std::string& path, const std::vector<double>& eps_override, bool show_progress,
+                            std::ostream& err);
+std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
+int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);
 
 struct PaperCommand {
     std::string output = "out/paper";

@@ -1,6 +1,7 @@
 // `secular`: the command-line grammar of design.md. The command bodies are in
 // cli/commands.cpp; exit statuses: 0 ok, 1 findings with --strict, 2 bad input or
 // usage, 3 internal or numerical failure.
+#include "cli/cmd_simulate.h"
 #include "cli/commands.h"
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,16 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
+
+// Bodies in cli/cmd_codegen.cpp and cli/cmd_compare.cpp.
+namespace secular::cli {
+int run_codegen(const std::string& spec, const std::string& output, std::ostream& out, std::ostream& err);
+int run_compare(const std::string& spec, const std::string& format, std::ostream& out, std::ostream& err);
+// Body in cli/cmd_verify.cpp.
+int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict,
+               std::ostream& out, std::ostream& err);
+}  // namespace secular::cli
 
 namespace {
 
@@ -16,45 +27,12 @@ using secular::cli::ExitStatus;
 // The contract's subcommands that are later work: registered with their options so that
 // `--help` documents them, and answered with "not implemented yet".
 struct LaterCommands {
-    CLI::App* verify = nullptr;
-    CLI::App* codegen = nullptr;
-    CLI::App* simulate = nullptr;
-    CLI::App* certify = nullptr;
-    CLI::App* compare = nullptr;
     CLI::App* figures = nullptr;
 };
 
 LaterCommands add_later_commands(CLI::App& app) {
     LaterCommands c;
-    c.verify = app.add_subcommand("verify", "A computed verdict on every claim of the paper");
-    c.verify->add_option("specs", "Spec files or folders (default: derivations/)");
-    c.verify->add_option("--report", "Write the verdicts as Markdown to this file");
-    c.verify->add_option("--json", "Write the verdicts as JSON to this file");
-    c.verify->add_flag("--strict")->description("Exit 1 when a claim fails");
 
-    c.codegen = app.add_subcommand("codegen", "Generated C++ right-hand sides, Jacobians, maps");
-    c.codegen->add_option("spec", "Spec file (YAML)")->required();
-    c.codegen->add_option("-o,--output", "Output folder")->required();
-
-    c.simulate = app.add_subcommand("simulate", "Integrate the full equations");
-    c.simulate->add_option("spec", "Spec file (YAML)")->required();
-    c.simulate->add_option("--eps", "The small parameter");
-    c.simulate->add_option("--set", "Parameter value P=V (repeatable)");
-    c.simulate->add_option("--initial", "Initial condition Q=V or diff(Q,t)=V (repeatable)");
-    c.simulate->add_option("--t-end", "Final time");
-    c.simulate->add_option("--rtol", "Relative tolerance");
-    c.simulate->add_option("--atol", "Absolute tolerance");
-    c.simulate->add_option("--format", "Output format")->check(CLI::IsMember({"json", "csv"}));
-
-    c.certify = app.add_subcommand("certify", "Numerical certification of the amplitude equations");
-    c.certify->add_option("spec", "Spec file (YAML)")->required();
-    c.certify->add_option("--eps", "Comma-separated list of epsilon");
-    c.certify->add_option("--json", "Write the certification as JSON to this file");
-    c.certify->add_flag("--strict")->description("Exit 1 when the certification does not hold");
-
-    c.compare = app.add_subcommand("compare", "Generated against hand-written right-hand sides");
-    c.compare->add_option("spec", "Spec file (YAML)")->required();
-    c.compare->add_option("--format", "Output format")->check(CLI::IsMember({"text", "json"}));
 
     c.figures = app.add_subcommand("figures", "Regenerate the paper's figures");
     c.figures->add_option("spec", "Spec file or folder (default: derivations/)");
@@ -84,6 +62,35 @@ int run(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::IsMember({"text", "latex", "json"}));
 
+    std::string codegen_spec, codegen_output;
+    CLI::App* codegen_app = app.add_subcommand("codegen", "Generated C++ right-hand sides, Jacobians, maps");
+    codegen_app->add_option("spec", codegen_spec, "Spec file (YAML)")->required();
+    codegen_app->add_option("-o,--output", codegen_output, "Output folder")->required();
+
+    std::string compare_spec, compare_format = "text";
+    CLI::App* compare_app = app.add_subcommand("compare", "Generated against hand-written right-hand sides");
+    compare_app->add_option("spec", compare_spec, "Spec file (YAML)")->required();
+    compare_app->add_option("--format", compare_format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+
+    secular::cli::CertifyCommand certify;
+    CLI::App* certify_app = app.add_subcommand("certify", "Numerical certification of the amplitude equations");
+    certify_app->add_option("spec", certify.spec, "Spec file (YAML) with a `certify` section")->required();
+    certify_app->add_option("--eps", certify.eps, "Comma-separated list of epsilon (default: the spec's)");
+    certify_app->add_option("--json", certify.json, "Write the certification as JSON to this file");
+    certify_app->add_flag("--strict", certify.strict, "Exit 1 when the certification does not hold");
+
+    std::vector<std::string> verify_inputs;
+    std::string verify_report, verify_json;
+    bool verify_strict = false;
+    CLI::App* verify_app = app.add_subcommand("verify", "A computed verdict on every claim of the paper");
+    verify_app->add_option("specs", verify_inputs, "Spec files, claims files or folders (default: derivations/)");
+    verify_app->add_option("--report", verify_report, "Write the verdicts as Markdown to this file");
+    verify_app->add_option("--json", verify_json, "Write the verdicts as JSON to this file");
+    verify_app->add_flag("--strict", verify_strict, "Exit 1 when a claim fails");
+
+    secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
+    CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
+
     const LaterCommands later = add_later_commands(app);
 
     secular::cli::PaperCommand paper;
@@ -99,10 +106,14 @@ int run(int argc, char** argv) {
     }
 
     if (derive_app->parsed()) return secular::cli::run_derive(derive, std::cout, std::cerr);
+    if (certify_app->parsed()) return secular::cli::run_certify(certify, std::cout, std::cerr);
     if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, std::cout, std::cerr);
     if (paper_app->parsed()) return secular::cli::run_paper(paper, std::cerr);
-    for (const CLI::App* sub : {later.verify, later.codegen, later.simulate, later.certify,
-                                later.compare, later.figures}) {
+    if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, std::cout, std::cerr);
+    if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
+    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
+    if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
+    for (const CLI::App* sub : {later.figures}) {
         if (sub->parsed()) return secular::cli::not_implemented(sub->get_name(), std::cerr);
     }
     return secular::cli::not_implemented("(no command)", std::cerr);  // require_subcommand prevents this

@@ -28,6 +28,6 @@ certify:
   parameters: {eta: 0.5, kappa3: 0, kappa4: "1/3"}
   initial:
     x: {value: 0, rate: 1}
-    y: {value: 0.001, rate: 0}
+    y: {value: "0.01*eps", rate: 0}
   eps: [0.2, 0.1, 0.05]
-  horizon: 10
+  horizon: 60

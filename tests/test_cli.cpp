@@ -116,10 +116,7 @@ TEST(Cli, BadSpecsExit2WithALocatedMessage) {
 // The commands of the contract that are later work. Remove a command from this list
 // when it is implemented.
 TEST(Cli, LaterCommandsSayNotImplemented) {
-    for (const char* args : {"verify",
-                             "codegen derivations/parametric_duffing.yaml -o /tmp/secular_unused",
-                             "simulate derivations/parametric_duffing.yaml", "certify derivations/parametric_duffing.yaml",
-                             "compare derivations/parametric_duffing.yaml", "figures -o /tmp/secular_unused"}) {
+    for (const char* args : {"figures -o /tmp/secular_unused"}) {
         const Result r = secular(args);
         EXPECT_EQ(r.status, 3) << args;
         EXPECT_TRUE(contains(r.err, "not implemented yet")) << args << ": " << r.err;

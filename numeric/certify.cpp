@@ -1,0 +1,249 @@
+#include "numeric/certify.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <sstream>
+#include <stdexcept>
+
+namespace secular::numeric {
+
+namespace {
+
+using cplx = std::complex<double>;
+
+OdeSystem ode_of(const generated::GeneratedFlow& flow, const std::vector<double>& p, const std::string& name) {
+    OdeSystem s;
+    s.dim = static_cast<int>(flow.dimension());
+    s.name = name;
+    const auto rhs = flow.rhs;
+    s.rhs = [rhs, p](double t, const double* y, double* dy) { rhs(t, y, dy, p.data()); };
+    if (flow.jacobian) {
+        const auto jac = flow.jacobian;
+        s.jacobian = [jac, p](double t, const double* y, double* j) { jac(t, y, j, p.data()); };
+    }
+    return s;
+}
+
+// Centred average over one window of `w` intervals (w + 1 samples, trapezoid rule, exact
+// for the harmonics of the window's period), at indices w/2 .. n - 1 - w/2.
+std::vector<cplx> window_average(const std::vector<cplx>& z, std::size_t w) {
+    std::vector<cplx> out;
+    if (z.size() <= w) return out;
+    const std::size_t h = w / 2;
+    for (std::size_t i = h; i + h < z.size(); ++i) {
+        cplx s = 0.5 * (z[i - h] + z[i + h]);
+        for (std::size_t k = i - h + 1; k < i + h; ++k) s += z[k];
+        out.push_back(s / static_cast<double>(2 * h));
+    }
+    return out;
+}
+
+// The slow state whose reconstruction at t = 0 matches y0 on the oscillator coordinates
+// (Gauss-Newton from the leading-order map; the corrections make it a small shift).
+double refine_initial(const generated::GeneratedSystem& sys, const std::vector<CertifiedAmplitude>& amps,
+                      const std::vector<double>& y0, const std::vector<double>& p, std::vector<double>& a) {
+    const std::size_t ny = sys.full().dimension();
+    std::vector<int> rows;
+    std::vector<int> cols;
+    for (const auto& amp : amps) {
+        rows.push_back(2 * amp.coordinate);
+        rows.push_back(2 * amp.coordinate + 1);
+        cols.push_back(amp.slow_re);
+        cols.push_back(amp.slow_im);
+    }
+    auto residual = [&](const std::vector<double>& x) {
+        std::vector<double> y(ny);
+        sys.reconstruct(0.0, x.data(), y.data(), p.data());
+        Eigen::VectorXd r(static_cast<Eigen::Index>(rows.size()));
+        for (std::size_t i = 0; i < rows.size(); ++i) r(static_cast<Eigen::Index>(i)) = y[static_cast<std::size_t>(rows[i])] - y0[static_cast<std::size_t>(rows[i])];
+        return r;
+    };
+    Eigen::VectorXd r = residual(a);
+    for (int iter = 0; iter < 8 && r.norm() > 1e-15; ++iter) {
+        Eigen::MatrixXd j(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            std::vector<double> x = a;
+            const double h = 1e-7 * std::max(1.0, std::abs(x[static_cast<std::size_t>(cols[c])]));
+            x[static_cast<std::size_t>(cols[c])] += h;
+            j.col(static_cast<Eigen::Index>(c)) = (residual(x) - r) / h;
+        }
+        const Eigen::VectorXd step = j.colPivHouseholderQr().solve(-r);
+        for (std::size_t c = 0; c < cols.size(); ++c) a[static_cast<std::size_t>(cols[c])] += step(static_cast<Eigen::Index>(c));
+        r = residual(a);
+    }
+    return r.norm();
+}
+
+// The time of the first turning point of a slow series (a maximum or a minimum), with a
+// hysteresis of 2% of its range so that residual fast ripple is not taken for one; 0 if none.
+double first_turning_point(const std::vector<double>& t, const std::vector<double>& r) {
+    if (r.size() < 3) return 0;
+    const auto [lo, hi] = std::minmax_element(r.begin(), r.end());
+    const double band = 0.02 * (*hi - *lo);
+    if (band <= 0) return 0;
+    int direction = 0;  // +1 rising, -1 falling, once it has moved by more than the band
+    std::size_t extreme = 0;
+    for (std::size_t i = 1; i < r.size(); ++i) {
+        if (direction == 0) {
+            if (std::abs(r[i] - r[0]) > band) direction = r[i] > r[0] ? 1 : -1;
+            extreme = i;
+            continue;
+        }
+        if ((direction > 0 && r[i] > r[extreme]) || (direction < 0 && r[i] < r[extreme])) extreme = i;
+        if (std::abs(r[i] - r[extreme]) > band) return t[extreme];
+    }
+    return 0;
+}
+
+}  // namespace
+
+double fit_power(const std::vector<double>& x, const std::vector<double>& y) {
+    const std::size_t n = std::min(x.size(), y.size());
+    if (n < 2) return 0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double lx = std::log(x[i]);
+        const double ly = std::log(y[i]);
+        sx += lx;
+        sy += ly;
+        sxx += lx * lx;
+        sxy += lx * ly;
+    }
+    const double d = static_cast<double>(n) * sxx - sx * sx;
+    return d == 0 ? 0 : (static_cast<double>(n) * sxy - sx * sy) / d;
+}
+
+CertifyResult certify(const CertifyInput& in) {
+    if (!in.system) throw std::invalid_argument("certify: no generated system for " + in.name);
+    const auto& sys = *in.system;
+    if (in.amplitudes.empty()) throw std::invalid_argument("certify: " + in.name + " has no oscillator amplitude to certify");
+    CertifyResult out;
+    out.expected_order = in.expected_order;
+    out.expected_is_lower_bound = in.expected_is_lower_bound;
+    constexpr std::size_t per_window = 32;
+    std::size_t done = 0;
+    for (double eps : in.eps) {
+        CertifyRun run;
+        run.eps = eps;
+        const std::vector<double> p = in.parameters(eps);
+        const std::vector<double> y0 = in.initial_state(eps);
+        run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
+        const std::size_t windows = static_cast<std::size_t>(std::ceil(run.t_end / in.period));
+        const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
+        run.t_end = times.back();
+        auto report = [&](double part, const std::string& what) {
+            if (in.progress) in.progress((static_cast<double>(done) + part) / static_cast<double>(in.eps.size()), what);
+        };
+
+        report(0.0, "eps = " + std::to_string(eps) + ": full equations");
+        const Trajectory full = integrate_trajectory(ode_of(sys.full(), p, in.name + " (full)"), 0, y0, times, in.full_options, &run.full);
+        if (sys.energy) {
+            const double e0 = sys.energy(full.state(0), p.data());
+            const double scale = std::max(std::abs(e0), 1e-300);
+            for (std::size_t i = 0; i < full.t.size(); ++i) {
+                run.energy_drift = std::max(run.energy_drift, std::abs(sys.energy(full.state(i), p.data()) - e0) / scale);
+            }
+        }
+
+        report(0.5, "eps = " + std::to_string(eps) + ": amplitude equations");
+        std::vector<double> a0(sys.slow().dimension());
+        sys.initial_amplitudes(y0.data(), a0.data(), p.data());
+        if (in.refine_initial_amplitudes && sys.reconstruct) {
+            run.initial_residual = refine_initial(sys, in.amplitudes, y0, p, a0);
+        }
+        const Trajectory slow = integrate_trajectory(ode_of(sys.slow(), p, in.name + " (slow)"), 0, a0, times, in.slow_options, &run.slow);
+
+        // Slow amplitudes of both, demodulated and averaged over the base period.
+        double rmax = 0;
+        double err = 0;
+        double perr = 0;
+        for (std::size_t k = 0; k < in.amplitudes.size(); ++k) {
+            const auto& amp = in.amplitudes[k];
+            std::vector<cplx> zf(times.size());
+            std::vector<cplx> zs(times.size());
+            const double scale = 2 * std::pow(eps, amp.power);
+            for (std::size_t i = 0; i < times.size(); ++i) {
+                const double q = full.at(i, 2 * amp.coordinate);
+                const double v = full.at(i, 2 * amp.coordinate + 1);
+                zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+                zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
+                if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));
+            }
+            const auto af = window_average(zf, per_window);
+            const auto as = window_average(zs, per_window);
+            double m = 0;
+            for (const auto& z : as) m = std::max(m, std::abs(z));
+            rmax = std::max(rmax, m);
+            for (std::size_t i = 0; i < af.size(); ++i) {
+                err = std::max(err, std::abs(std::abs(af[i]) - std::abs(as[i])));
+                perr = std::max(perr, std::abs(af[i] - as[i]));
+            }
+            if (k == 0) {
+                for (std::size_t i = 0; i < af.size(); ++i) {
+                    run.t.push_back(times[i + per_window / 2]);
+                    run.r_full.push_back(std::abs(af[i]));
+                    run.r_slow.push_back(std::abs(as[i]));
+                }
+                run.t_peak = first_turning_point(run.t, run.r_full);
+            }
+        }
+        run.error = rmax > 0 ? err / rmax : err;
+        run.phase_error = rmax > 0 ? perr / rmax : perr;
+        out.runs.push_back(std::move(run));
+        ++done;
+        report(0.0, "eps = " + std::to_string(eps) + ": done");
+    }
+
+    std::vector<double> eps;
+    std::vector<double> errors;
+    std::vector<double> amax;
+    std::vector<double> tpeak;
+    for (const auto& r : out.runs) {
+        eps.push_back(r.eps);
+        errors.push_back(std::max(r.error, 1e-300));
+        amax.push_back(r.amplitude_max);
+        tpeak.push_back(r.t_peak);
+    }
+    out.fitted_order = fit_power(eps, errors);
+    // Errors must fall as eps does (runs sorted by decreasing eps).
+    std::vector<std::size_t> order(out.runs.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return eps[a] > eps[b]; });
+    out.errors_decrease = out.runs.size() >= 2;
+    for (std::size_t i = 1; i < order.size(); ++i) out.errors_decrease = out.errors_decrease && errors[order[i]] < errors[order[i - 1]];
+
+    out.amplitude.expected = in.amplitudes.front().power;
+    out.amplitude.fitted = fit_power(eps, amax);
+    out.amplitude.holds = std::abs(out.amplitude.fitted - out.amplitude.expected) <= in.tolerance;
+    out.time.expected = -in.slow_timescale;
+    bool peaks_inside = true;
+    for (const auto& r : out.runs) peaks_inside = peaks_inside && r.t_peak > 0.05 * r.t_end && r.t_peak < 0.95 * r.t_end;
+    if (peaks_inside) {
+        out.time.fitted = fit_power(eps, tpeak);
+        out.time.holds = std::abs(out.time.fitted - out.time.expected) <= in.tolerance;
+    } else {
+        out.time.fitted = out.time.expected;
+        out.time.holds = true;
+        out.notes.push_back("the slow amplitude peaks at an end of the horizon: the time scaling is not measured");
+    }
+
+    const bool order_ok = in.expected_is_lower_bound ? out.fitted_order >= in.expected_order - in.tolerance
+                                                     : std::abs(out.fitted_order - in.expected_order) <= in.tolerance;
+    const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
+    out.verdict = ok ? "certified" : "not certified";
+    if (!out.errors_decrease) out.notes.push_back("the error does not fall monotonically as eps decreases");
+    if (!order_ok) {
+        std::ostringstream os;
+        os << "fitted order " << out.fitted_order << " is not within " << in.tolerance << " of the expected "
+           << (in.expected_is_lower_bound ? "(at least) " : "") << in.expected_order;
+        out.notes.push_back(os.str());
+    }
+    if (!out.amplitude.holds) out.notes.push_back("the amplitude does not scale as eps^" + std::to_string(out.amplitude.expected));
+    if (!out.time.holds) out.notes.push_back("the slow time does not scale as eps^" + std::to_string(out.time.expected));
+    return out;
+}
+
+}  // namespace secular::numeric

@@ -1,0 +1,88 @@
+// Numerical certification of amplitude equations: for a sequence of epsilon, integrate
+// the full equations and the (reconstituted) amplitude equations, measure the slow
+// amplitude of the full solution, and fit the order at which their difference falls.
+//
+// Plain data in, plain data out: the caller (cli/cmd_certify.cpp) supplies the generated
+// system, the parameter values and initial states per epsilon, and the predicted order.
+#pragma once
+
+#include "numeric/generated_registry.h"
+#include "numeric/integrator.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace secular::numeric {
+
+// One oscillator amplitude: where it sits in the full and the slow state.
+struct CertifiedAmplitude {
+    std::string name;      // A
+    int coordinate = 0;    // index of q in the full state (q at 2c, dq/dt at 2c + 1)
+    double frequency = 1;  // w of q = eps^power (A exp(I w t) + c.c.)
+    double power = 1;      // the leading power of eps of its coordinate
+    int slow_re = 0;       // indices of Re(A), Im(A) in the slow state
+    int slow_im = 1;
+};
+
+struct CertifyInput {
+    std::string name;
+    const generated::GeneratedSystem* system = nullptr;
+    std::vector<double> eps;
+    // The parameter array of the generated system (p[0] = eps) and the full initial state.
+    std::function<std::vector<double>(double eps)> parameters;
+    std::function<std::vector<double>(double eps)> initial_state;
+    std::vector<CertifiedAmplitude> amplitudes;
+    double horizon = 1;          // in the slow time T_k: t_end = horizon / eps^k
+    int slow_timescale = 1;      // k
+    double period = 6.283185307179586;  // of the base frequency: the averaging window
+    double expected_order = 1;   // predicted order of the error in eps
+    bool expected_is_lower_bound = false;
+    double tolerance = 0.35;     // |fitted - expected| allowed for `certified`
+    IntegratorOptions full_options;
+    IntegratorOptions slow_options;
+    bool refine_initial_amplitudes = true;  // Newton on the reconstruction at t = 0
+    std::function<void(double fraction, const std::string& what)> progress;  // may be empty
+};
+
+struct CertifyRun {
+    double eps = 0;
+    double error = 0;          // max |R_full - R_slow| / max R_slow over the horizon
+    double phase_error = 0;    // max |Z_full - A_slow| / max R_slow (amplitude and phase)
+    double t_end = 0;
+    double amplitude_max = 0;  // max |q| of the full solution (first amplitude's coordinate)
+    double t_peak = 0;         // time of the maximum of the slow amplitude of the full solution
+    double energy_drift = 0;   // max relative drift of the energy (conservative systems), else 0
+    double initial_residual = 0;  // |reconstruct(0, a0) - y0| after the initial map
+    IntegrationStats full;
+    IntegrationStats slow;
+    // The averaged slow amplitude of the first amplitude, for reports and figures.
+    std::vector<double> t;
+    std::vector<double> r_full;
+    std::vector<double> r_slow;
+};
+
+struct Scaling {
+    double expected = 0;
+    double fitted = 0;
+    bool holds = false;
+};
+
+struct CertifyResult {
+    std::vector<CertifyRun> runs;
+    double expected_order = 0;
+    bool expected_is_lower_bound = false;
+    double fitted_order = 0;
+    bool errors_decrease = false;
+    Scaling amplitude;  // max |q| ~ eps^power
+    Scaling time;       // t_peak ~ eps^-k
+    std::string verdict;  // "certified" or "not certified"
+    std::vector<std::string> notes;
+};
+
+// Least-squares slope of log(y) against log(x).
+double fit_power(const std::vector<double>& x, const std::vector<double>& y);
+
+CertifyResult certify(const CertifyInput& input);
+
+}  // namespace secular::numeric
