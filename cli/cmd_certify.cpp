@@ -87,6 +87,7 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
                              {"t_peak", run.t_peak},
                              {"energy_drift", run.energy_drift},
                              {"initial_residual", run.initial_residual},
+                             {"peak_ratio", run.peak_ratio},
                              {"full", {{"method", run.full.method}, {"rhs_evals", run.full.rhs_evals}, {"steps", run.full.steps}, {"wall_s", run.full.wall_s}}},
                              {"slow", {{"method", run.slow.method}, {"rhs_evals", run.slow.rhs_evals}, {"steps", run.slow.steps}, {"wall_s", run.slow.wall_s}}},
                              {"series", series_json(run)}});
@@ -217,12 +218,12 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
     os << "  expected order " << (r.expected_is_lower_bound ? ">= " : "") << r.expected_order << " (" << o.predicted.reason
        << ")\n\n";
     os << "  " << std::setw(8) << "eps" << std::setw(14) << "error" << std::setw(14) << "with phase" << std::setw(12) << "t_end"
-       << std::setw(12) << "max|q|" << std::setw(12) << "t_peak" << std::setw(12) << "energy" << std::setw(10) << "wall s\n";
+       << std::setw(12) << "max|q|" << std::setw(12) << "t_peak" << std::setw(12) << "energy" << std::setw(8) << "peaks" << std::setw(10) << "wall s\n";
     for (const auto& run : r.runs) {
         os << "  " << std::setw(8) << run.eps << std::setw(14) << std::setprecision(4) << std::scientific << run.error
            << std::setw(14) << run.phase_error << std::defaultfloat << std::setprecision(6) << std::setw(12) << run.t_end
            << std::setw(12) << run.amplitude_max << std::setw(12) << run.t_peak << std::setw(12) << std::setprecision(2)
-           << std::scientific << run.energy_drift << std::defaultfloat << std::setprecision(3) << std::setw(9)
+           << std::scientific << run.energy_drift << std::defaultfloat << std::setprecision(3) << std::setw(8) << run.peak_ratio << std::setw(9)
            << run.full.wall_s + run.slow.wall_s << "\n";
     }
     os << std::setprecision(3) << "\n  fitted order " << r.fitted_order << " (expected " << (r.expected_is_lower_bound ? ">= " : "")

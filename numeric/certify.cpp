@@ -188,6 +188,9 @@ CertifyResult certify(const CertifyInput& in) {
                     run.r_slow.push_back(std::abs(as[i]));
                 }
                 run.t_peak = first_turning_point(run.t, run.r_full);
+                const double full_max = *std::max_element(run.r_full.begin(), run.r_full.end());
+                const double slow_max = *std::max_element(run.r_slow.begin(), run.r_slow.end());
+                run.peak_ratio = slow_max > 0 ? full_max / slow_max : 0;
             }
         }
         run.error = rmax > 0 ? err / rmax : err;
@@ -235,6 +238,18 @@ CertifyResult certify(const CertifyInput& in) {
     const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
     out.verdict = ok ? "certified" : "not certified";
     if (!out.errors_decrease) out.notes.push_back("the error does not fall monotonically as eps decreases");
+    // A ratio of the peaks that does not tend to 1 is a systematic error of the amplitude
+    // equation (a coefficient), not an accumulated phase error.
+    if (!ok && out.runs.size() >= 2) {
+        const double last = out.runs[order.back()].peak_ratio;
+        if (std::abs(last - 1) > 0.05) {
+            std::ostringstream os;
+            os << "the peak of the full solution's slow amplitude stays at " << last
+               << " times that of the amplitude equation at the smallest eps: a systematic O(1) error of the amplitude "
+                  "equation (a missing or wrong term), not an accumulated phase error";
+            out.notes.push_back(os.str());
+        }
+    }
     if (!order_ok) {
         std::ostringstream os;
         os << "fitted order " << out.fitted_order << " is not within " << in.tolerance << " of the expected "
