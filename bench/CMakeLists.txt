@@ -7,3 +7,14 @@ foreach(bench_name bench_derive derive_orders)
   target_compile_definitions(${bench_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 target_link_libraries(bench_derive PRIVATE benchmark::benchmark)
+
+# The integrators on the paper's dimer (docs/numerics.md quotes its table).
+add_executable(bench_integrate bench_integrate.cpp)
+target_link_libraries(bench_integrate PRIVATE secular_numeric benchmark::benchmark)
+target_compile_options(bench_integrate PRIVATE ${SECULAR_WARNINGS})
+target_compile_definitions(bench_integrate PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Generated against hand-written right-hand sides, side by side (docs/codegen.md quotes it).
+add_executable(bench_rhs bench_rhs.cpp)
+target_link_libraries(bench_rhs PRIVATE secular_numeric benchmark::benchmark)
+target_compile_options(bench_rhs PRIVATE ${SECULAR_WARNINGS})

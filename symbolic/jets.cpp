@@ -32,8 +32,12 @@ ex Jets::jet(int amp, bool conj, const std::vector<int>& alpha) {
     // A rotor's rate is the very symbol the harmonics use (P drifts with it).
     const int rotor = amps_[static_cast<std::size_t>(amp)].rotor;
     const bool base_rate = rotor >= 0 && !any;
-    entries_.push_back(
-        {amp, conj, alpha, base_rate ? scales_.rotors[static_cast<std::size_t>(rotor)].rate : GiNaC::realsymbol(label, tex)});
+    GiNaC::realsymbol symbol(label, tex);
+    if (base_rate) {
+        const auto& rot = scales_.rotors[static_cast<std::size_t>(rotor)];
+        symbol = rot.slow_phase ? rot.phase : rot.rate;
+    }
+    entries_.push_back({amp, conj, alpha, symbol});
     index_.emplace(std::move(key), entries_.size() - 1);
     return entries_.back().symbol;
 }
@@ -94,6 +98,16 @@ void Jets::set_equation(int amp, bool conj, int position, const ex& rhs) {
     reduced_.clear();
 }
 
+void Jets::set_second_equation(int amp, int position, const ex& rhs) {
+    second_equations_[{amp, position}] = rhs;
+    reduced_.clear();
+}
+
+std::optional<ex> Jets::second_equation(int amp, int position) const {
+    if (auto it = second_equations_.find({amp, position}); it != second_equations_.end()) return it->second;
+    return std::nullopt;
+}
+
 std::optional<ex> Jets::equation(int amp, bool conj, int position) const {
     if (is_real(amp)) conj = false;
     if (auto it = equations_.find({amp, conj, position}); it != equations_.end()) return it->second;
@@ -109,6 +123,16 @@ ex Jets::reduce_entry(std::size_t index) {
         if (!eq) continue;
         auto rest = entry.alpha;
         rest[p] -= 1;
+        ex value = reduce(apply(rest, *eq));
+        reduced_[index] = value;
+        return value;
+    }
+    for (std::size_t p = 1; p < entry.alpha.size(); ++p) {
+        if (entry.alpha[p] < 2) continue;
+        auto eq = second_equation(entry.amp, static_cast<int>(p));
+        if (!eq) continue;
+        auto rest = entry.alpha;
+        rest[p] -= 2;
         ex value = reduce(apply(rest, *eq));
         reduced_[index] = value;
         return value;
@@ -132,9 +156,10 @@ ex Jets::reduce(const ex& e) {
 std::vector<ex> Jets::unknown_jets(const ex& e) const {
     std::vector<ex> out;
     for (const auto& entry : entries_) {
-        bool derivative = false;
-        for (int a : entry.alpha) derivative = derivative || a != 0;
-        if (derivative && e.has(entry.symbol)) out.push_back(entry.symbol);
+        int order = 0;
+        for (int a : entry.alpha) order += a;
+        if (order == 1 && rates_are_states(entry.amp)) continue;  // a state of the slow flow
+        if (order > 0 && e.has(entry.symbol)) out.push_back(entry.symbol);
     }
     return out;
 }

@@ -23,6 +23,10 @@ public:
 
     // Registers an amplitude; a rotor rate is real (its conjugate is itself).
     int add_amplitude(const std::string& name, bool real, int rotor = -1);
+    // A slow phase: its first derivatives (the rates) are states of the slow flow, with
+    // second-order equations, not unknowns to eliminate.
+    void mark_rates_as_states(int amp) { amps_[static_cast<std::size_t>(amp)].rates_are_states = true; }
+    [[nodiscard]] bool rates_are_states(int amp) const { return amps_[static_cast<std::size_t>(amp)].rates_are_states; }
     [[nodiscard]] std::size_t amplitude_count() const { return amps_.size(); }
     [[nodiscard]] const std::string& name(int amp) const { return amps_[static_cast<std::size_t>(amp)].name; }
     [[nodiscard]] bool is_real(int amp) const { return amps_[static_cast<std::size_t>(amp)].real; }
@@ -42,6 +46,10 @@ public:
     // Records dA/dT_position = rhs (rhs in base amplitudes, slow factors, parameters).
     void set_equation(int amp, bool conj, int position, const GiNaC::ex& rhs);
     [[nodiscard]] std::optional<GiNaC::ex> equation(int amp, bool conj, int position) const;
+    // Records d2A/dT_position^2 = rhs for a real amplitude whose first derivative is a state
+    // of its own (a rotor's slow phase).
+    void set_second_equation(int amp, int position, const GiNaC::ex& rhs);
+    [[nodiscard]] std::optional<GiNaC::ex> second_equation(int amp, int position) const;
 
     // Substitutes every jet that known equations determine.
     GiNaC::ex reduce(const GiNaC::ex& e);
@@ -56,6 +64,7 @@ private:
         std::string name;
         bool real = false;
         int rotor = -1;
+        bool rates_are_states = false;
     };
     struct Entry {
         int amp;
@@ -72,6 +81,7 @@ private:
     std::vector<Entry> entries_;
     std::map<Key, std::size_t> index_;
     std::map<std::tuple<int, bool, int>, GiNaC::ex> equations_;
+    std::map<std::pair<int, int>, GiNaC::ex> second_equations_;
     std::map<std::size_t, GiNaC::ex> reduced_;  // memo, cleared when an equation is added
 };
 

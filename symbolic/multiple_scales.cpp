@@ -60,6 +60,8 @@ private:
         ex secular;          // the resonant forcing with its slow phase factors
         std::optional<ex> unknown;  // the slow derivative it determines
         std::string harmonic;       // for messages
+        int position = -1;          // of the time scale whose (first or second) derivative it determines
+        bool second = false;        // a slow phase: the unknown is its second derivative
     };
 
     void plan();
@@ -71,6 +73,9 @@ private:
     // rate, from its initial condition; at order m only corrections below m are known.
     ex slow_factor(const HarmonicKey& key, int m, int k);
     ex rotor_phase(std::size_t r, int m, int k);
+    // A slow-phase rotor: the initial values of its rates d(phase)/dTk from its initial
+    // velocity, as "phase_Tk(0) = value".
+    std::vector<RotorRate> phase_initial_rates(std::size_t r);
     std::vector<Condition> conditions(std::size_t c, int m, const HarmonicSum& h);
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
@@ -102,7 +107,9 @@ void Engine::plan() {
     std::map<std::string, int> amp_of;
     for (const auto& mode : spec_.leading) {
         const bool is_rotor = mode.kind == ModeKind::rotor;
-        amp_of[mode.unknown] = jets_.add_amplitude(mode.amplitude, is_rotor, is_rotor ? rotor++ : -1);
+        const bool phase = is_rotor && !mode.phase.empty();
+        amp_of[mode.unknown] = jets_.add_amplitude(phase ? mode.phase : mode.amplitude, is_rotor, is_rotor ? rotor++ : -1);
+        if (phase) jets_.mark_rates_as_states(amp_of[mode.unknown]);
     }
     rotor = 0;
     for (std::size_t i = 0; i < eqs_.unknowns.size(); ++i) {
@@ -167,10 +174,15 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
     slow[0] = 0;
     if (u.leading) {
         const Mode& mode = plans_[u.coordinate].mode;
-        if (mode.rotor >= 0) {  // X0 = A0*T0 + v
+        if (mode.rotor >= 0) {  // X0 = A0*T0 + v, or r0*T0 + v + phase
             const auto& rot = scales_.rotors[static_cast<std::size_t>(mode.rotor)];
             bool derivative = false;
             for (int a : slow) derivative = derivative || a != 0;
+            if (rot.slow_phase) {
+                if (a0 == 0) return derivative ? jets_.jet(mode.amp, false, slow) : rot.r0 * scales_.T0() + rot.offset + rot.phase;
+                if (a0 == 1 && !derivative) return rot.r0;
+                return 0;
+            }
             if (a0 == 0) return derivative ? scales_.T0() * jets_.jet(mode.amp, false, slow) : scales_.T0() * rot.rate + rot.offset;
             if (a0 == 1) return jets_.jet(mode.amp, false, slow);
             return 0;
@@ -314,6 +326,46 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
     return phase;
 }
 
+std::vector<RotorRate> Engine::phase_initial_rates(std::size_t r) {
+    const auto& rot = scales_.rotors[r];
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < plans_.size(); ++i) {
+        if (plans_[i].mode.rotor == static_cast<int>(r)) c = i;
+    }
+    const int amp = plans_[c].mode.amp;
+    ex rate = 0;
+    for (const auto& [order, index] : plans_[c].unknown_at) {
+        if (index != plans_[c].mode.leading_unknown && !solutions_.count(index)) continue;
+        for (std::size_t p = 0; p < scales_.T.size(); ++p) {
+            std::vector<int> alpha(scales_.T.size(), 0);
+            alpha[p] = 1;
+            Placeholders::Entry e{index, alpha, GiNaC::realsymbol()};
+            rate += pow(scales_.mu, order + scales_.d * scales_.timescales[p]) * jets_.reduce(placeholder_value(e, eqs_.unknowns.size()));
+        }
+    }
+    // At T = 0, with the phase itself zero there (the initial value is in the offset).
+    GiNaC::exmap at_zero{{scales_.z, 1}, {rot.phase, 0}};
+    for (const auto& T : scales_.T) at_zero[T] = 0;
+    rate = rate.subs(at_zero).expand();
+    std::vector<RotorRate> out;
+    GiNaC::exmap known;
+    const GiNaC::realsymbol& eps = spec_.small();
+    ex total = rot.r0;
+    for (std::size_t p = 1; p < scales_.T.size(); ++p) {
+        const int mp = scales_.d * scales_.timescales[p];
+        const ex omega = jets_.first(amp, false, static_cast<int>(p));
+        const ex coeff = rate.subs(known).expand().coeff(scales_.mu, mp);
+        const ex lin = coeff.coeff(omega, 1);
+        if (lin.is_zero()) continue;
+        const ex value = (-coeff.coeff(omega, 0) / lin).normal();
+        known[omega] = value;
+        out.push_back({GiNaC::ex_to<GiNaC::symbol>(omega).get_name() + "(0)", value});
+        total += pow(eps, scales_.timescales[p]) * omega;
+    }
+    out.push_back({rot.amplitude, total});
+    return out;
+}
+
 ex Engine::slow_factor(const HarmonicKey& key, int m, int k) {
     ex f = 1;
     for (std::size_t r = 0; r < key.drift.size(); ++r) {
@@ -338,7 +390,22 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
             cond.secular += coeff * slow_factor(key, m, std::max(1, k.is_integer() ? k.to_int() : (k.numer() / k.denom()).to_int()));
         }
         cond.secular = cond.secular.expand();
-        if (pos > 0) cond.unknown = jets_.first(mode.amp, sign < 0, pos);
+        const bool phase = mode.rotor >= 0 && scales_.rotors[static_cast<std::size_t>(mode.rotor)].slow_phase;
+        if (phase) {
+            // The mean of a slow-phase rotor's equation gives d2(phase)/dTj^2 at k = 2j.
+            const numeric half = k / 2;
+            const int hpos = half.is_integer() ? scales_.position_of(half.to_int()) : -1;
+            if (hpos > 0) {
+                auto alpha = jets_.zero_alpha();
+                alpha[static_cast<std::size_t>(hpos)] = 2;
+                cond.unknown = jets_.jet(mode.amp, false, alpha);
+                cond.position = hpos;
+                cond.second = true;
+            }
+        } else if (pos > 0) {
+            cond.unknown = jets_.first(mode.amp, sign < 0, pos);
+            cond.position = pos;
+        }
         out.push_back(cond);
     }
     return out;
@@ -425,17 +492,22 @@ void Engine::solve_order(int m, OrderReport& report) {
                 throw EngineError(where(cond.coordinate, m) + ": slow derivative left unresolved in " + show(value));
             }
             const Mode& mode = plans_[cond.coordinate].mode;
-            const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
-            const int pos = scales_.position_of(k.to_int());
-            jets_.set_equation(mode.amp, cond.sign < 0, pos, value);
-            if (cond.sign >= 0) equations_found_.emplace_back(mode.amp, pos);
+            if (cond.second) {
+                if (options_.self_checks && !(jets_.conjugate(value) - value).expand().normal().is_zero()) {
+                    throw EngineError(where(cond.coordinate, m) + ": the equation of the slow phase is not real: " + show(value));
+                }
+                jets_.set_second_equation(mode.amp, cond.position, value);
+                continue;
+            }
+            jets_.set_equation(mode.amp, cond.sign < 0, cond.position, value);
+            if (cond.sign >= 0) equations_found_.emplace_back(mode.amp, cond.position);
         }
         if (options_.self_checks) {
             for (const auto& cond : conds) {
-                if (!cond.unknown || cond.sign < 0) continue;
+                if (!cond.unknown || cond.sign < 0 || cond.second) continue;
                 const Mode& mode = plans_[cond.coordinate].mode;
                 const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
-                const int pos = scales_.position_of(k.to_int());
+                const int pos = cond.position;
                 const ex f = *jets_.equation(mode.amp, false, pos);
                 const ex fb = jets_.is_real(mode.amp) ? f : *jets_.equation(mode.amp, true, pos);
                 if (!(jets_.conjugate(f) - fb).expand().normal().is_zero()) {
@@ -523,7 +595,8 @@ Derivation Engine::result() {
         out.amplitudes.push_back(info);
         if (mode.rotor >= 0) {
             const auto& rot = scales_.rotors[static_cast<std::size_t>(mode.rotor)];
-            out.leading_solutions[info.unknown] = rot.rate * scales_.T0() + rot.offset;
+            out.leading_solutions[info.unknown] =
+                rot.slow_phase ? rot.r0 * scales_.T0() + rot.offset + rot.phase : rot.rate * scales_.T0() + rot.offset;
         } else {
             out.leading_solutions[info.unknown] =
                 info.symbol * exp(GiNaC::I * mode.w * scales_.T0()) + GiNaC::conjugate(info.symbol) * exp(-GiNaC::I * mode.w * scales_.T0());
@@ -533,7 +606,7 @@ Derivation Engine::result() {
     std::stable_sort(out.amplitudes.begin(), out.amplitudes.end(), [&](const AmplitudeInfo& a, const AmplitudeInfo& b) {
         auto rank = [&](const std::string& n) {
             for (std::size_t i = 0; i < spec_.leading.size(); ++i) {
-                if (spec_.leading[i].amplitude == n) return i;
+                if (spec_.leading[i].amplitude == n || spec_.leading[i].phase == n) return i;
             }
             return spec_.leading.size();
         };
@@ -545,6 +618,14 @@ Derivation Engine::result() {
             if (jets_.name(static_cast<int>(a)) == info.name) amp = static_cast<int>(a);
         }
         for (std::size_t p = 1; p < scales_.T.size(); ++p) {
+            if (auto g = jets_.second_equation(amp, static_cast<int>(p))) {
+                // A slow phase: d(phase)/dTk = its rate, a state; d(rate)/dTk = g.
+                const ex rate = jets_.first(amp, false, static_cast<int>(p));
+                const std::string k = std::to_string(scales_.timescales[p]);
+                out.equations.push_back({info.name, scales_.timescales[p], rate, ex(1)});
+                out.equations.push_back({info.name + "_T" + k, scales_.timescales[p], publish(*g), ex(1)});
+                continue;
+            }
             auto f = jets_.equation(amp, false, static_cast<int>(p));
             if (!f) continue;
             AmplitudeEquation eq;
@@ -560,6 +641,10 @@ Derivation Engine::result() {
     }
     // The rates to the last time scale, now that every correction is known.
     for (std::size_t r = 0; r < scales_.rotors.size(); ++r) {
+        if (scales_.rotors[r].slow_phase) {
+            for (auto& rate : phase_initial_rates(r)) out.rotor_rates.push_back(std::move(rate));
+            continue;
+        }
         if (!scales_.rotors[r].has_rate) continue;
         try {
             rotor_phase(r, eqs_.max_order + 1, scales_.timescales.back());

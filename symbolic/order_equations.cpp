@@ -151,7 +151,8 @@ public:
                                                        " is not a sin or cos of an integer multiple of the rotor phase");
             }
             const int mi = GiNaC::ex_to<numeric>(m).to_int();
-            phasor *= exp(GiNaC::I * mi * rot->offset) * pow(scales_.z, mi * rot->z_power) * pow(rot->drift, mi);
+            const ex slow = rot->slow_phase ? exp(GiNaC::I * mi * rot->phase) : pow(rot->drift, mi);
+            phasor *= exp(GiNaC::I * mi * rot->offset) * pow(scales_.z, mi * rot->z_power) * slow;
             rest = b;
         }
         phasor *= exp(GiNaC::I * rest);
@@ -214,6 +215,10 @@ Scales make_scales(const Spec& spec) {
         rot.rate = GiNaC::realsymbol(mode.amplitude);
         rot.drift = GiNaC::realsymbol("P_" + mode.amplitude);
         rot.offset = 0;
+        if (!mode.phase.empty()) {
+            rot.slow_phase = true;
+            rot.phase = GiNaC::realsymbol(mode.phase);
+        }
         if (mode.initial) {
             rot.has_rate = true;
             rot.r0 = GiNaC::ex_to<numeric>(mode.initial->rate);

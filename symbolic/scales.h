@@ -21,6 +21,10 @@ struct RotorSymbols {
     bool has_rate = false;       // near-resonances through P are recognised only with a rate
     GiNaC::ex offset;            // X0 = A0*T0 + offset
     int z_power = 0;             // exp(I*r0*T0) = z^z_power
+    // X0 = r0*T0 + offset + phase(T1, ...) instead: exp(I*X0) = z^z_power exp(I*(offset + phase)),
+    // the phase a slow real unknown (no P, no A0).
+    bool slow_phase = false;
+    GiNaC::realsymbol phase;
 };
 
 struct Scales {

@@ -68,6 +68,11 @@ struct LeadingMode {
     GiNaC::numeric frequency;  // oscillator: positive rational; rotor: 0
     std::string amplitude;     // A (complex, oscillator) or A0 (real rate, rotor)
     std::optional<RotorInitial> initial;  // rotor only
+    // Rotor only, optional: the name of a slow phase, X0 = r0*T0 + value + phase(T1, T2, ...)
+    // with the rate r0 of `initial`, instead of X0 = A0*T0. The phase's rates dphase/dTk are
+    // slow unknowns with second-order equations from the mean of the rotor's equation, so
+    // that the rate may change on the slow scales (energy exchange with the oscillators).
+    std::string phase;
     SourceLocation where;
 };
 

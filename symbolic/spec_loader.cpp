@@ -856,12 +856,17 @@ private:
     }
 
     void read_rotor(const Entry& entry, const std::string& what, LeadingMode& mode) {
-        check_keys(entry.second, {"rotor", "initial"}, what);
+        check_keys(entry.second, {"rotor", "initial", "phase"}, what);
         mode.kind = ModeKind::rotor;
         mode.frequency = 0;
         mode.amplitude = amplitude(*find(entry.second, "rotor"), mode.unknown);
+        auto phase = find(entry.second, "phase");
+        if (phase) mode.phase = amplitude(*phase, mode.unknown);
         auto initial = find(entry.second, "initial");
-        if (!initial) return;
+        if (!initial) {
+            if (phase) fail(phase->second, what + ".phase needs `initial` (the order-one rate the phase drifts from)");
+            return;
+        }
         expect_map(*initial, what + ".initial");
         check_keys(initial->second, {"value", "rate"}, what + ".initial");
         RotorInitial start;

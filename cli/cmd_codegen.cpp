@@ -1,0 +1,52 @@
+// `secular codegen SPEC -o DIR`: the generated C++ of one spec (symbolic/codegen.h), the same
+// files the build generates from derivations/*.yaml (numeric/generated.cmake).
+#include "cli/commands.h"
+
+#include "symbolic/codegen.h"
+#include "symbolic/multiple_scales.h"
+#include "symbolic/spec.h"
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+namespace secular::cli {
+
+namespace fs = std::filesystem;
+
+int run_codegen(const std::string& spec_path, const std::string& output, std::ostream& out, std::ostream& err) {
+    try {
+        if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
+        if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
+        std::ifstream in(spec_path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (fs::exists(output) && !fs::is_directory(output)) throw InputError({output, 0, 0}, "exists and is not a directory");
+        const Spec spec = parse_spec(text.str(), spec_path);
+        codegen::Options options;
+        options.spec_text = text.str();
+        const codegen::Model model = codegen::build_model(spec, derive(spec), options);
+        const codegen::Files files = codegen::emit(model);
+        fs::create_directories(output);
+        codegen::write_if_changed(fs::path(output) / files.header_name, files.header);
+        codegen::write_if_changed(fs::path(output) / files.source_name, files.source);
+        out << "wrote " << (fs::path(output) / files.header_name).string() << " and " << (fs::path(output) / files.source_name).string()
+            << " (namespace secular::generated::" << model.name << "; compile with -I <repository root> for "
+            << "numeric/generated_registry.h)\n";
+        for (const auto& f : model.flows) {
+            out << "  " << f.name << "_rhs, " << f.name << "_jacobian: d/d" << f.time_name << " of (";
+            for (std::size_t i = 0; i < f.state_names.size(); ++i) out << (i ? ", " : "") << f.state_names[i];
+            out << ")\n";
+        }
+        for (const auto& r : model.rate_names) out << "  rotor_rate_" << r << "\n";
+        out << "  initial_amplitudes, reconstruct" << (model.force ? ", energy" : "") << "\n";
+        for (const auto& note : model.notes) out << "  note: " << note << "\n";
+        out.flush();
+        return ok;
+    } catch (...) {
+        return report_failure(std::current_exception(), spec_path, err);
+    }
+}
+
+}  // namespace secular::cli

@@ -1,0 +1,127 @@
+// `secular compare SPEC [--format text|json]`: the code generated at build time for SPEC's
+// system against the functions typed by hand from the paper (numeric/compare.h). Sampling
+// ranges come from the spec's `certify` section (parameters around its values, eps over its
+// list), and so does the side-by-side integration (the largest eps, the whole horizon).
+#include "cli/commands.h"
+
+#include "numeric/compare.h"
+#include "numeric/generated_registry.h"
+#include "numeric/handwritten/handwritten.h"
+#include "symbolic/codegen.h"
+#include "symbolic/spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+namespace secular::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double value_at(const GiNaC::ex& e, const GiNaC::realsymbol& eps, double eps_value, const std::string& what) {
+    const GiNaC::ex v = GiNaC::evalf(e.subs(eps == eps_value));
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+        std::ostringstream os;
+        os << e;
+        throw InputError({}, "the certify value of " + what + " is not a real number: " + os.str());
+    }
+    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+}  // namespace
+
+int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {
+    try {
+        if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
+        if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
+        std::ifstream in(spec_path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        const Spec spec = parse_spec(text.str(), spec_path);
+
+        const auto* system = generated::find_generated_system(spec.name);
+        if (system == nullptr) {
+            std::string known;
+            for (const auto& s : generated::generated_systems()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+            throw InputError({spec_path, 0, 0}, "no generated code for the system `" + spec.name +
+                                                    "`: the build generates it from derivations/*.yaml (generated: " + known + ")");
+        }
+        bool any = false;
+        for (const auto& h : handwritten::paper_functions()) any = any || h.system == spec.name;
+        if (!any) {
+            throw InputError({spec_path, 0, 0}, "no hand-written functions for the system `" + spec.name +
+                                                    "` (numeric/handwritten/ types the paper's: parametric_duffing, dimer_well, dimer_sliding)");
+        }
+
+        numeric::CompareOptions options;
+        const GiNaC::realsymbol eps = spec.small();
+        std::vector<double> eps_list = spec.certify ? spec.certify->eps : std::vector<double>{};
+        if (eps_list.empty()) eps_list = {0.01, 0.1};
+        const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
+        const double eps_hi = *std::max_element(eps_list.begin(), eps_list.end());
+        const double eps_mid = (eps_lo + eps_hi) / 2;
+        // Parameters around the certify values: c +- max(|c|, 1)/2; eps over the certify list.
+        std::vector<double> centre;
+        for (const auto& name : system->parameters) {
+            if (name == system->parameters.front()) {
+                options.parameter_ranges.push_back({eps_lo == eps_hi ? eps_lo / 2 : eps_lo, eps_hi});
+                continue;
+            }
+            double c = 0;
+            if (spec.certify && spec.certify->parameters.count(std::string(name))) {
+                c = value_at(spec.certify->parameters.at(std::string(name)), eps, eps_mid, std::string(name));
+            }
+            const double w = std::max(std::abs(c), 1.0) / 2;
+            options.parameter_ranges.push_back({c - w, c + w});
+        }
+
+        // The side-by-side integration: the largest eps, the certify initial conditions.
+        std::vector<std::string> notes;
+        if (spec.certify) {
+            options.parameters.push_back(eps_hi);
+            for (std::size_t i = 1; i < system->parameters.size(); ++i) {
+                const std::string name(system->parameters[i]);
+                options.parameters.push_back(spec.certify->parameters.count(name)
+                                                 ? value_at(spec.certify->parameters.at(name), eps, eps_hi, name)
+                                                 : 0.0);
+            }
+            const auto& full = system->full();
+            options.initial.assign(full.dimension(), 0.0);
+            for (const auto& [coordinate, ic] : spec.certify->initial) {
+                for (std::size_t i = 0; i < full.dimension(); ++i) {
+                    if (full.state[i] == coordinate) {
+                        options.initial[i] = value_at(ic.value, eps, eps_hi, coordinate);
+                        options.initial[i + 1] = value_at(ic.rate, eps, eps_hi, "diff(" + coordinate + ")");
+                    }
+                }
+            }
+            const double horizon = spec.certify->horizon > 0 ? spec.certify->horizon : 1.0;
+            options.t_end = horizon / std::pow(eps_hi, system->slow_timescale);
+        }
+
+        numeric::Comparison c = numeric::compare(*system, handwritten::paper_functions(), options);
+        if (!system->spec_hash.empty() && system->spec_hash != codegen::hash_text(text.str())) {
+            c.notes.insert(c.notes.begin(), "the spec " + spec_path + " differs from the one the compiled code was generated from (" +
+                                                std::string(system->spec_file) + "); rebuild to regenerate");
+        }
+        if (format == "json") {
+            nlohmann::json j = numeric::to_json(c);
+            j["spec"] = spec_path;
+            j["generated_from"] = system->spec_file;
+            out << j.dump(2) << '\n';
+        } else {
+            out << numeric::format_text(c);
+        }
+        out.flush();
+        return ok;
+    } catch (...) {
+        return report_failure(std::current_exception(), spec_path, err);
+    }
+}
+
+}  // namespace secular::cli

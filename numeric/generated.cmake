@@ -1,0 +1,36 @@
+# Code generated from derivations/*.yaml at build time (symbolic/codegen.h), into
+# ${CMAKE_BINARY_DIR}/generated/ (never committed), compiled into secular_generated, which
+# secular_numeric links. A change to a spec (or to the generator) regenerates and rebuilds.
+#
+# The generator is a small tool linking only secular_symbolic, so there is no cycle with the
+# `secular` executable, which links secular_numeric.
+add_executable(secular_codegen_tool ${PROJECT_SOURCE_DIR}/cli/codegen_tool.cpp)
+target_link_libraries(secular_codegen_tool PRIVATE secular_symbolic)
+target_compile_options(secular_codegen_tool PRIVATE ${SECULAR_WARNINGS})
+
+set(SECULAR_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+file(GLOB SECULAR_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derivations/*.yaml)
+list(FILTER SECULAR_SPECS EXCLUDE REGEX "\\.claims\\.yaml$")
+set(SECULAR_GENERATED_SOURCES)
+foreach(spec IN LISTS SECULAR_SPECS)
+  get_filename_component(stem ${spec} NAME_WLE)
+  set(header ${SECULAR_GENERATED_DIR}/generated_${stem}.h)
+  set(source ${SECULAR_GENERATED_DIR}/generated_${stem}.cpp)
+  add_custom_command(OUTPUT ${header} ${source}
+                     COMMAND secular_codegen_tool ${spec} ${SECULAR_GENERATED_DIR}
+                     DEPENDS ${spec} secular_codegen_tool
+                     COMMENT "Generating C++ from derivations/${stem}.yaml"
+                     VERBATIM)
+  list(APPEND SECULAR_GENERATED_SOURCES ${header} ${source})
+endforeach()
+set(SECULAR_GENERATED_REGISTRY ${SECULAR_GENERATED_DIR}/generated_registry.cpp)
+add_custom_command(OUTPUT ${SECULAR_GENERATED_REGISTRY}
+                   COMMAND secular_codegen_tool --registry ${SECULAR_GENERATED_REGISTRY} ${SECULAR_SPECS}
+                   DEPENDS ${SECULAR_SPECS} secular_codegen_tool
+                   COMMENT "Generating the table of generated systems"
+                   VERBATIM)
+
+add_library(secular_generated STATIC ${SECULAR_GENERATED_SOURCES} ${SECULAR_GENERATED_REGISTRY})
+target_include_directories(secular_generated PUBLIC ${PROJECT_SOURCE_DIR} ${SECULAR_GENERATED_DIR})
+target_compile_options(secular_generated PRIVATE ${SECULAR_WARNINGS})
+target_link_libraries(secular_numeric PUBLIC secular_generated)

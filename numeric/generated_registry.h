@@ -1,0 +1,100 @@
+// The interface the generated code implements (symbolic/codegen.h writes it, CMake compiles
+// it from derivations/*.yaml at build time, numeric/generated.cmake).
+//
+// Each system is described by a constant GeneratedSystem: its parameters (the small
+// parameter first), its real flows with state names and kinds, and plain function pointers.
+// Every function is pure: all inputs are arguments, outputs go to the arrays given (which
+// must not alias the inputs). Parameters are passed as an array in the order of
+// GeneratedSystem::parameters; the typed versions in generated_<name>.h take a Parameters
+// struct instead.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace secular::generated {
+
+// dx/dT = f(T, x; p)
+using RhsFunction = void (*)(double time, const double* x, double* dxdt, const double* p);
+// J[i*dim + j] = d f_i / d x_j (row-major)
+using JacobianFunction = void (*)(double time, const double* x, double* jacobian, const double* p);
+
+enum class StateKind {
+    coordinate,    // q
+    velocity,      // dq/dt
+    amplitude_re,  // Re(A) of a complex amplitude
+    amplitude_im,  // Im(A)
+    rate,          // a rotor rate A0 (real)
+    radius,        // R of A = R exp(I phi)
+    angle,         // phi, theta (radians)
+    fraction,      // chi in [0, 1]
+    norm,          // a conserved norm N (dN/dT = 0)
+};
+
+struct GeneratedFlow {
+    std::string_view name;         // full, slow, slow_autonomous, slow_polar, slow_reduced, slow_chi
+    std::string_view time;         // the independent variable: t or a slow time T_k
+    std::string_view description;  // one line
+    std::span<const std::string_view> state;
+    std::span<const StateKind> kinds;
+    RhsFunction rhs = nullptr;
+    JacobianFunction jacobian = nullptr;
+
+    [[nodiscard]] constexpr std::size_t dimension() const { return state.size(); }
+};
+
+struct GeneratedSystem {
+    std::string_view name;       // the spec's name
+    std::string_view title;
+    std::string_view spec_file;  // as given to the generator
+    std::string_view spec_hash;  // FNV-1a 64 of the spec text (hex)
+    int slow_timescale = 1;      // k of T_k, the slow time of the slow_* flows
+
+    std::span<const std::string_view> parameters;  // parameters[0] is the small parameter
+    // flows[0] is "full" (q1, dq1/dt, q2, ...) in t, flows[1] "slow" (the amplitudes, real
+    // Cartesian form) in t; then the analysis' forms in the slow time.
+    std::span<const GeneratedFlow> flows;
+
+    // Constant rotor rates from their epsilon expansion (A0 = 1 - eps^2 at the given eps).
+    std::span<const std::string_view> rotor_rate_names;
+    void (*rotor_rates)(const double* p, double* rates) = nullptr;
+
+    // Slow state at t = 0 from the full state (leading order, the paper's App. B).
+    void (*initial_amplitudes)(const double* y0, double* a, const double* p) = nullptr;
+    // Full state from the slow state at time t (leading order plus corrections).
+    void (*reconstruct)(double t, const double* a, double* y, const double* p) = nullptr;
+    // Kinetic plus potential energy; nullptr when the system is not conservative.
+    double (*energy)(const double* y, const double* p) = nullptr;
+
+    [[nodiscard]] constexpr const GeneratedFlow* flow(std::string_view flow_name) const {
+        for (const auto& f : flows) {
+            if (f.name == flow_name) return &f;
+        }
+        return nullptr;
+    }
+    [[nodiscard]] constexpr const GeneratedFlow& full() const { return flows[0]; }
+    [[nodiscard]] constexpr const GeneratedFlow& slow() const { return flows[1]; }
+};
+
+// All systems generated from derivations/*.yaml, sorted by name.
+std::span<const GeneratedSystem> generated_systems();
+// nullptr when there is none of that name.
+const GeneratedSystem* find_generated_system(std::string_view name);
+
+[[nodiscard]] constexpr std::string_view kind_name(StateKind k) {
+    switch (k) {
+        case StateKind::coordinate: return "coordinate";
+        case StateKind::velocity: return "velocity";
+        case StateKind::amplitude_re: return "amplitude_re";
+        case StateKind::amplitude_im: return "amplitude_im";
+        case StateKind::rate: return "rate";
+        case StateKind::radius: return "radius";
+        case StateKind::angle: return "angle";
+        case StateKind::fraction: return "fraction";
+        case StateKind::norm: return "norm";
+    }
+    return "?";
+}
+
+}  // namespace secular::generated
