@@ -85,7 +85,7 @@ TEST(SpecLoaderPaper, ParametricDuffingLeadingAndCertify) {
     EXPECT_TRUE(spec.tongues[0].about.empty());
     ASSERT_TRUE(spec.certify.has_value());
     EXPECT_EQ(spec.certify->eps, (std::vector<double>{0.04, 0.02, 0.01}));
-    EXPECT_EQ(spec.certify->horizon, 20);
+    EXPECT_EQ(spec.certify->horizon, 60);
     EXPECT_TRUE(same(spec.certify->parameters.at("delta1"), q(1, 4)));
     // "2*sqrt(eps)*0.00816" read exactly: 0.00816 = 51/6250.
     EXPECT_TRUE(same(spec.certify->initial.at("u").value, q(51, 3125) * sqrt(spec.small())));
@@ -139,7 +139,8 @@ TEST(SpecLoaderPaper, DimerSliding) {
     EXPECT_EQ(b->frequency, q(1, 2));
     EXPECT_EQ(b->amplitude, "B");
     ASSERT_TRUE(spec.certify.has_value());
-    EXPECT_TRUE(same(spec.certify->initial.at("y").value, q(1, 1000)));
+    // y(0) = 0.01*eps: the amplitude scales with eps (R(0) = y(0)/(2 eps) = 1/200).
+    EXPECT_TRUE(same(spec.certify->initial.at("y").value, q(1, 100) * spec.small()));
 }
 
 // --- details of the format, on inline variants
