@@ -18,3 +18,10 @@ target_compile_definitions(bench_integrate PRIVATE SECULAR_SOURCE_DIR="${PROJECT
 add_executable(bench_rhs bench_rhs.cpp)
 target_link_libraries(bench_rhs PRIVATE secular_numeric benchmark::benchmark)
 target_compile_options(bench_rhs PRIVATE ${SECULAR_WARNINGS})
+
+# The Floquet stability charts, 200 x 200 on one and two threads (docs/figures.md quotes it).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_floquet.cpp)
+  add_executable(bench_floquet bench_floquet.cpp)
+  target_link_libraries(bench_floquet PRIVATE secular_numeric benchmark::benchmark)
+  target_compile_options(bench_floquet PRIVATE ${SECULAR_WARNINGS})
+endif()

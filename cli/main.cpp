@@ -15,6 +15,9 @@
 namespace secular::cli {
 int run_codegen(const std::string& spec, const std::string& output, std::ostream& out, std::ostream& err);
 int run_compare(const std::string& spec, const std::string& format, std::ostream& out, std::ostream& err);
+// Body in cli/cmd_figures.cpp.
+int run_figures(const std::string& spec, const std::string& output, bool no_render, const std::vector<std::string>& only,
+                std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
 int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict,
                std::ostream& out, std::ostream& err);
@@ -23,22 +26,6 @@ int run_verify(const std::vector<std::string>& inputs, const std::string& report
 namespace {
 
 using secular::cli::ExitStatus;
-
-// The contract's subcommands that are later work: registered with their options so that
-// `--help` documents them, and answered with "not implemented yet".
-struct LaterCommands {
-    CLI::App* figures = nullptr;
-};
-
-LaterCommands add_later_commands(CLI::App& app) {
-    LaterCommands c;
-
-
-    c.figures = app.add_subcommand("figures", "Regenerate the paper's figures");
-    c.figures->add_option("spec", "Spec file or folder (default: derivations/)");
-    c.figures->add_option("-o,--output", "Output folder")->required();
-    return c;
-}
 
 int run(int argc, char** argv) {
     CLI::App app{"secular: the method of multiple scales for weakly nonlinear oscillators, "
@@ -91,7 +78,14 @@ int run(int argc, char** argv) {
     secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
     CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
 
-    const LaterCommands later = add_later_commands(app);
+    std::string figures_spec, figures_output;
+    bool figures_no_render = false;
+    std::vector<std::string> figures_only;
+    CLI::App* figures_app = app.add_subcommand("figures", "The paper's figures, drawn again from the tool's data (PNG, SVG, JSON)");
+    figures_app->add_option("spec", figures_spec, "Spec file or folder (default: derivations/)");
+    figures_app->add_option("-o,--output", figures_output, "Output folder")->required();
+    figures_app->add_flag("--no-render", figures_no_render, "Write the data, gnuplot scripts and sidecars only");
+    figures_app->add_option("--only", figures_only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
 
     secular::cli::PaperCommand paper;
     CLI::App* paper_app = app.add_subcommand("paper", "The paper's three systems, report in out/paper/ (for now: derive only)");
@@ -113,9 +107,7 @@ int run(int argc, char** argv) {
     if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
     if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
-    for (const CLI::App* sub : {later.figures}) {
-        if (sub->parsed()) return secular::cli::not_implemented(sub->get_name(), std::cerr);
-    }
+    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_no_render, figures_only, std::cout, std::cerr);
     return secular::cli::not_implemented("(no command)", std::cerr);  // require_subcommand prevents this
 }
 

@@ -420,7 +420,18 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
             const ex v0 = (scale * u.diff(T0).subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
             const ex q = full.state[2 * ci], v = full.state[2 * ci + 1];
             GiNaC::lst eqs, unknowns;
-            if (s.info->rotor) {
+            // A slow phase's rate starts where the rotor's initial velocity puts it.
+            const RotorRate* start = nullptr;
+            for (const auto& r : d.rotor_rates) start = r.amplitude == s.info->name + "(0)" ? &r : start;
+            if (s.info->rotor && start) {
+                m.initial_amplitudes.push_back(start->expansion);
+                continue;
+            }
+            if (s.info->rotor && !v0.has(s.re)) {
+                // A slow phase: X0 = r0*T0 + value + phase, fixed by the position.
+                eqs.append(split(q0, eps).first == q);
+                unknowns.append(s.re);
+            } else if (s.info->rotor) {
                 eqs.append(split(v0, eps).first == v);
                 unknowns.append(s.re);
             } else {

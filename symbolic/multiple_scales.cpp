@@ -602,11 +602,29 @@ Derivation Engine::result() {
                 info.symbol * exp(GiNaC::I * mode.w * scales_.T0()) + GiNaC::conjugate(info.symbol) * exp(-GiNaC::I * mode.w * scales_.T0());
         }
     }
+    // A slow phase's rates are states of their own: one real "amplitude" each.
+    const std::size_t listed = out.amplitudes.size();
+    for (std::size_t i = 0; i < listed; ++i) {
+        const AmplitudeInfo info = out.amplitudes[i];
+        int amp = -1;
+        for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
+            if (jets_.name(static_cast<int>(a)) == info.name) amp = static_cast<int>(a);
+        }
+        if (amp < 0 || !jets_.rates_are_states(amp)) continue;
+        for (std::size_t p = 1; p < scales_.T.size(); ++p) {
+            if (!jets_.second_equation(amp, static_cast<int>(p))) continue;
+            AmplitudeInfo rate = info;
+            rate.symbol = jets_.first(amp, false, static_cast<int>(p));
+            rate.name = GiNaC::ex_to<GiNaC::symbol>(rate.symbol).get_name();
+            out.amplitudes.push_back(rate);
+        }
+    }
     // Keep the order of `leading` in the spec.
     std::stable_sort(out.amplitudes.begin(), out.amplitudes.end(), [&](const AmplitudeInfo& a, const AmplitudeInfo& b) {
         auto rank = [&](const std::string& n) {
             for (std::size_t i = 0; i < spec_.leading.size(); ++i) {
-                if (spec_.leading[i].amplitude == n || spec_.leading[i].phase == n) return i;
+                const auto& phase = spec_.leading[i].phase;
+                if (spec_.leading[i].amplitude == n || (!phase.empty() && n.rfind(phase, 0) == 0)) return i;
             }
             return spec_.leading.size();
         };
@@ -617,6 +635,7 @@ Derivation Engine::result() {
         for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
             if (jets_.name(static_cast<int>(a)) == info.name) amp = static_cast<int>(a);
         }
+        if (amp < 0) continue;  // a slow phase's rate: its equation is listed with the phase
         for (std::size_t p = 1; p < scales_.T.size(); ++p) {
             if (auto g = jets_.second_equation(amp, static_cast<int>(p))) {
                 // A slow phase: d(phase)/dTk = its rate, a state; d(rate)/dTk = g.

@@ -19,8 +19,14 @@ if(TARGET test_cli)
   add_dependencies(test_cli secular)
 endif()
 
+# test_verify also runs `secular verify` end to end (exit statuses, reports).
+if(TARGET test_verify)
+  target_compile_definitions(test_verify PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
+  add_dependencies(test_verify secular)
+endif()
+
 # The numeric module's tests (integrators, envelopes, simulate end to end).
-foreach(test_name test_integrator test_envelope test_simulate)
+foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet)
   if(TARGET ${test_name})
     target_link_libraries(${test_name} PRIVATE secular_numeric)
   endif()

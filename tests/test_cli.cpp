@@ -113,14 +113,12 @@ TEST(Cli, BadSpecsExit2WithALocatedMessage) {
     }
 }
 
-// The commands of the contract that are later work. Remove a command from this list
-// when it is implemented.
-TEST(Cli, LaterCommandsSayNotImplemented) {
-    for (const char* args : {"figures -o /tmp/secular_unused"}) {
-        const Result r = secular(args);
-        EXPECT_EQ(r.status, 3) << args;
-        EXPECT_TRUE(contains(r.err, "not implemented yet")) << args << ": " << r.err;
-    }
+// Every command of the contract is implemented (`figures` was the last); a missing spec
+// for `figures` is bad input, named in the message.
+TEST(Cli, FiguresRejectsAMissingSpec) {
+    const Result r = secular("figures /nonexistent/spec.yaml -o /tmp/secular_unused");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "/nonexistent/spec.yaml")) << r.err;
 }
 
 // The tongues of the three paper systems, from the specs alone (the paper's

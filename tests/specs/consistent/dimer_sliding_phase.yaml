@@ -20,3 +20,10 @@ timescales: [T0, T2]
 leading:
   X0: {rotor: A0, phase: Theta, initial: {value: 0, rate: 1}}
   Y1: {oscillator: 1/2, amplitude: B}
+certify:
+  parameters: {eta: 0.5, kappa3: 0, kappa4: "1/3"}
+  initial:
+    x: {value: 0, rate: 1}
+    y: {value: "0.01*eps", rate: 0}
+  eps: [0.2, 0.1, 0.05]
+  horizon: 60

@@ -1,0 +1,74 @@
+// `secular verify`: dispatches each claim to the check of its kind (verify_*.cpp).
+#include "symbolic/verify.h"
+
+#include "symbolic/verify_internal.h"
+
+#include <functional>
+#include <map>
+
+namespace secular {
+
+namespace {
+
+using namespace verify_detail;
+
+const std::map<std::string, std::function<ClaimVerdict(Context&)>>& checks() {
+    static const std::map<std::string, std::function<ClaimVerdict(Context&)>> table{
+        {"amplitude_equation", check_amplitude_equation},
+        {"change_of_variables", check_change_of_variables},
+        {"identity", check_identity},
+        {"conserved", check_conserved},
+        {"lagrangian", check_lagrangian},
+        {"lagrangian_quantity", check_lagrangian_quantity},
+        {"solution", check_solution},
+        {"fixed_point", check_fixed_point},
+        {"linearisation", check_linearisation},
+        {"eigenvalue", check_eigenvalue},
+        {"tongue", check_tongue},
+        {"taylor", check_taylor},
+        {"potential", check_potential},
+        {"full_equations", check_full_equations},
+        {"energy_rate", check_energy_rate},
+        {"average", check_average},
+        {"value", check_value},
+        {"trajectory", check_trajectory},
+        {"sign", check_sign},
+        {"implication", check_implication},
+        {"extremum", check_extremum},
+        {"correction", check_correction},
+        {"rotor_rate", check_rotor_rate},
+        {"reconstruction", check_reconstruction},
+    };
+    return table;
+}
+
+}  // namespace
+
+ClaimVerdict verify_claim(const Spec& spec, const Derivation& derivation, const Analysis& analysis, const Claim& claim,
+                          const VerifyOptions& options) {
+    (void)options;
+    auto it = checks().find(claim.kind);
+    if (it == checks().end()) throw InputError(claim.location, "claim " + claim.label + ": unknown kind '" + claim.kind + "'");
+    Context context(spec, derivation, analysis, claim);
+    try {
+        return it->second(context);
+    } catch (const ClaimMismatch& m) {
+        return make_verdict(context, "fails", "", "", m.what());
+    } catch (const InputError&) {
+        throw;
+    } catch (const ExpansionError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw EngineError("verifying claim " + claim.label + " (" + claim.location.str() + "): " + e.what());
+    }
+}
+
+std::vector<ClaimVerdict> verify_claims(const Spec& spec, const Derivation& derivation, const Analysis& analysis, const ClaimsFile& claims,
+                                        const VerifyOptions& options) {
+    std::vector<ClaimVerdict> out;
+    out.reserve(claims.claims.size());
+    for (const auto& claim : claims.claims) out.push_back(verify_claim(spec, derivation, analysis, claim, options));
+    return out;
+}
+
+}  // namespace secular

@@ -1,0 +1,1 @@
+spec: ../../../../derivations/parametric_duffing.yaml

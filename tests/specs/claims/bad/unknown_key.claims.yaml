@@ -1,0 +1,5 @@
+spec: ../../../../derivations/parametric_duffing.yaml
+claims:
+  - label: eq:one
+    kind: amplitude_equation
+    statment: "2*I*diff(A,T1) = -delta1*A"

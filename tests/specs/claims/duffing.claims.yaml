@@ -1,0 +1,192 @@
+# Test claims on the parametric Duffing spec: for every kind, one that holds (label
+# test:holds-...), one deliberately corrupted (test:fails-...), and where a kind can
+# find one, a transformation (test:equivalent-...). tests/test_verify.cpp reads the
+# expected verdict from the label.
+spec: ../../../derivations/parametric_duffing.yaml
+context:
+  variables: [R, phi, Ar, Ai, dAr, dAi]
+  constants: [H, delta]
+  ranges:
+    delta1: [-0.45, 0.45]
+claims:
+  - label: test:holds-amplitude_equation
+    kind: amplitude_equation
+    statement: "2*I*diff(A,T1) = -delta1*A + 1/2*conjugate(A) + 3*abs(A)^2*A"
+  - label: test:fails-amplitude_equation
+    kind: amplitude_equation
+    statement: "2*I*diff(A,T1) = -delta1*A + 1/3*conjugate(A) + 3*abs(A)^2*A"
+  - label: test:equivalent-amplitude_equation-conjugate
+    kind: amplitude_equation
+    statement: "-2*I*diff(A,T1) = -delta1*A + 1/2*conjugate(A) + 3*abs(A)^2*A"
+  - label: test:equivalent-amplitude_equation-rotation
+    kind: amplitude_equation
+    statement: "2*I*diff(A,T1) = -delta1*A - 1/2*conjugate(A) + 3*abs(A)^2*A"
+  - label: test:equivalent-amplitude_equation-scaling
+    kind: amplitude_equation
+    statement: "2*I*diff(A,T1) = -delta1*A + 1/2*conjugate(A) + 12*abs(A)^2*A"
+
+  - label: test:holds-change_of_variables
+    kind: change_of_variables
+    where: ["A = R*exp(I*phi)"]
+    statement: ["diff(R,T1) = -R/4*sin(2*phi)", "diff(phi,T1) = delta1/2 - 1/4*cos(2*phi) - 3/2*R^2"]
+  - label: test:fails-change_of_variables
+    kind: change_of_variables
+    where: ["A = R*exp(I*phi)"]
+    statement: ["diff(R,T1) = R/4*sin(2*phi)", "diff(phi,T1) = delta1/2 - 1/4*cos(2*phi) - 3*R^2"]
+  - label: test:equivalent-change_of_variables
+    kind: change_of_variables
+    where: ["A = R*exp(I*phi)"]
+    statement: ["diff(R,T1) = R/4*sin(2*phi)", "diff(phi,T1) = delta1/2 + 1/4*cos(2*phi) - 3/2*R^2"]
+
+  - label: test:holds-identity
+    kind: identity
+    where: ["A = R*exp(I*phi)"]
+    statement: "3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2 = R^2*(3/2*R^2 + 1/2*cos(2*phi) - delta1)"
+  - label: test:fails-identity
+    kind: identity
+    where: ["A = R*exp(I*phi)"]
+    statement: "3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2 = R^2*(3/2*R^2 + 1/4*cos(2*phi) - delta1)"
+
+  - label: test:holds-conserved
+    kind: conserved
+    statement: "H = 3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2"
+    compare_with: H
+  - label: test:fails-conserved
+    kind: conserved
+    statement: "H = 3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) + delta1*abs(A)^2"
+  - label: test:equivalent-conserved
+    kind: conserved
+    statement: "H = -3/2*abs(A)^4 - 1/4*(A^2 + conjugate(A)^2) + delta1*abs(A)^2 + 7"
+    compare_with: H
+
+  - label: test:holds-lagrangian
+    kind: lagrangian
+    statement: "L = I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+  - label: test:fails-lagrangian
+    kind: lagrangian
+    statement: "L = I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) - delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+  - label: test:equivalent-lagrangian
+    kind: lagrangian
+    statement: "L = -I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+
+  - label: test:holds-lagrangian_quantity
+    kind: lagrangian_quantity
+    lagrangian: "I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+    quantity: energy
+    statement: "H = 3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2"
+  - label: test:fails-lagrangian_quantity
+    kind: lagrangian_quantity
+    lagrangian: "I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+    quantity: energy
+    statement: "H = 3/2*abs(A)^4 + 1/2*(A^2 + conjugate(A)^2) - delta1*abs(A)^2"
+  - label: test:equivalent-lagrangian_quantity
+    kind: lagrangian_quantity
+    lagrangian: "I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
+    quantity: energy
+    sign: -1
+    statement: "H = 3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2"
+
+  - label: test:holds-solution
+    kind: solution
+    where: ["A = R*exp(I*phi)"]
+    equation: "derived_H = H"
+    statement: "R^2 = 1/3*(delta1 - cos(2*phi)/2 + ((delta1 - cos(2*phi)/2)^2 + 6*H)^(1/2))"
+  - label: test:fails-solution
+    kind: solution
+    where: ["A = R*exp(I*phi)"]
+    equation: "derived_H = H"
+    statement: "R^2 = 1/3*(delta1 - cos(2*phi)/2 + ((delta1 - cos(2*phi)/2)^2 + 3*H)^(1/2))"
+
+  - label: test:holds-fixed_point
+    kind: fixed_point
+    where: ["A = R*exp(I*phi)"]
+    point: ["R = sqrt((delta1 - 1/2)/3)", "phi = 0"]
+    system: [R, phi]
+    type: saddle
+    ranges: {delta1: [0.55, 2]}
+  - label: test:fails-fixed_point
+    kind: fixed_point
+    where: ["A = R*exp(I*phi)"]
+    point: ["R = sqrt((delta1 - 1/2)/2)", "phi = 0"]
+    system: [R, phi]
+    ranges: {delta1: [0.55, 2]}
+  - label: test:fails-fixed_point-type
+    kind: fixed_point
+    where: ["A = R*exp(I*phi)"]
+    point: ["R = sqrt((delta1 + 1/2)/3)", "phi = Pi/2"]
+    system: [R, phi]
+    type: node
+
+  - label: test:holds-linearisation
+    kind: linearisation
+    where: ["A = Ar + I*Ai"]
+    point: ["Ar = 0", "Ai = 0"]
+    perturbations: {dAr: Ar, dAi: Ai}
+    statement: "diff(dAr,T1,2) = -(delta1^2 - 1/4)*dAr/4"
+  - label: test:fails-linearisation
+    kind: linearisation
+    where: ["A = Ar + I*Ai"]
+    point: ["Ar = 0", "Ai = 0"]
+    perturbations: {dAr: Ar, dAi: Ai}
+    statement: "diff(dAr,T1,2) = -(delta1^2 - 1/4)*dAr/2"
+
+  - label: test:holds-tongue
+    kind: tongue
+    statement: "-1/2 < delta1 < 1/2"
+  - label: test:fails-tongue
+    kind: tongue
+    statement: "-1 < delta1 < 1"
+
+  - label: test:holds-energy_rate
+    kind: energy_rate
+    lagrangian: "diff(u,t)^2/2 - (1 + delta - eps*cos(2*t))*u^2/2 + u^4/4"
+    where: ["delta = eps*delta1"]
+    statement: "diff(calH,t) = eps*u^2*sin(2*t)"
+  - label: test:fails-energy_rate
+    kind: energy_rate
+    lagrangian: "diff(u,t)^2/2 - (1 + delta - eps*cos(2*t))*u^2/2 + u^4/4"
+    where: ["delta = eps*delta1"]
+    statement: "diff(calH,t) = eps*u^2*cos(2*t)"
+
+  - label: test:holds-average
+    kind: average
+    integrand: "2*eps^2*R^2*(sin(2*t) + 1/2*sin(4*t + 2*phi) - 1/2*sin(2*phi))"
+    over: t
+    statement: "average = -eps^2*R^2*sin(2*phi)"
+  - label: test:fails-average
+    kind: average
+    integrand: "2*eps^2*R^2*(sin(2*t) + 1/2*sin(4*t + 2*phi) - 1/2*sin(2*phi))"
+    over: t
+    statement: "average = -eps^2*R^2*sin(2*phi)/2"
+  - label: test:fails-average-numeric
+    kind: average
+    integrand: "-eps^2*R^2*cos(2*phi)"
+    where: ["R = sqrt(1/3*(delta1 - cos(2*phi)/2 + ((delta1 - cos(2*phi)/2)^2 + 6*H)^(1/2)))"]
+    over: phi
+    statement: "average = 0"
+
+  - label: test:holds-value
+    kind: value
+    where: ["A = R*exp(I*phi)", "phi = 0", "delta1 = 0.25"]
+    equation: "derived_H = 1e-4/6"
+    unknown: R
+    near: "0.008"
+    statement: "R = 8.16e-3"
+  - label: test:fails-value
+    kind: value
+    where: ["A = R*exp(I*phi)", "phi = 0", "delta1 = 0.25"]
+    equation: "derived_H = 1e-4/6"
+    unknown: R
+    near: "0.008"
+    statement: "R = 8.17e-3"
+
+  - label: test:holds-sign
+    kind: sign
+    where: ["A = R*exp(I*phi)"]
+    statement: "diff(R,T1) > 0"
+    ranges: {phi: [1.5708, 3.14159], R: [0.01, 1]}
+  - label: test:fails-sign
+    kind: sign
+    where: ["A = R*exp(I*phi)"]
+    statement: "diff(R,T1) > 0"
+    ranges: {phi: [0.1, 3.1], R: [0.01, 1]}

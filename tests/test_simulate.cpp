@@ -1,0 +1,317 @@
+// The full equations of a spec at run time (numeric/runtime_rhs.h), the energy of
+// conservative systems (numeric/energy.h), and `secular simulate` end to end.
+#include "numeric/energy.h"
+#include "numeric/integrator.h"
+#include "numeric/runtime_rhs.h"
+#include "symbolic/spec.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace secular::numeric;
+using secular::Spec;
+
+const fs::path source_dir = SECULAR_SOURCE_DIR;
+
+Spec spec_file(const std::string& relative) { return secular::load_spec(source_dir / relative); }
+
+// The spec's right-hand sides evaluated by GiNaC directly, at a state.
+std::vector<double> ginac_rhs(const Spec& spec, double eps, const std::map<std::string, double>& parameters, double t,
+                              const std::vector<double>& y) {
+    GiNaC::exmap m;
+    m[spec.small()] = GiNaC::numeric(eps);
+    for (const auto& [name, value] : parameters) m[spec.symbols.at(name)] = GiNaC::numeric(value);
+    m[spec.time()] = GiNaC::numeric(t);
+    std::size_t k = 0;
+    for (const auto& c : spec.coordinates) {
+        m[spec.symbols.at(c.name)] = GiNaC::numeric(y[k++]);
+        m[spec.symbols.at(c.derivative_name)] = GiNaC::numeric(y[k++]);
+    }
+    std::vector<double> out;
+    k = 0;
+    for (const auto& c : spec.coordinates) {
+        out.push_back(y[2 * k + 1]);
+        out.push_back(GiNaC::ex_to<GiNaC::numeric>(c.rhs.subs(m).evalf()).to_double());
+        ++k;
+    }
+    return out;
+}
+
+TEST(RuntimeRhs, AgreesWithGiNaCEvaluation) {
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> u(-0.7, 0.7);
+    struct Case {
+        std::string file;
+        double eps;
+        std::map<std::string, double> parameters;
+    };
+    for (const Case& c : {Case{"derivations/dimer_well.yaml", 0.224, {{"Kt", 0.158}}},
+                          Case{"derivations/parametric_duffing.yaml", 0.04, {{"delta1", 0.25}}},
+                          Case{"derivations/dimer_sliding.yaml", 0.2, {{"eta", 0.5}, {"kappa3", 0.1}, {"kappa4", 1.0 / 3}}},
+                          Case{"tests/specs/textbook/damped_linear.yaml", 0.1, {{"mu", 0.3}}}}) {
+        const Spec spec = spec_file(c.file);
+        const RuntimeRhs compiled(spec, c.eps, c.parameters);
+        RuntimeRhsOptions no_compile;
+        no_compile.allow_compile = false;
+        const RuntimeRhs evalf(spec, c.eps, c.parameters, no_compile);
+        EXPECT_EQ(compiled.backend(), RhsBackend::compiled) << c.file << ": " << compiled.fallback_reason();
+        EXPECT_EQ(evalf.backend(), RhsBackend::evalf);
+        EXPECT_EQ(compiled.dim(), static_cast<int>(2 * spec.coordinates.size()));
+        for (int trial = 0; trial < 5; ++trial) {
+            std::vector<double> y(static_cast<std::size_t>(compiled.dim()));
+            for (auto& v : y) v = u(random);
+            const double t = 10 * u(random);
+            const std::vector<double> expected = ginac_rhs(spec, c.eps, c.parameters, t, y);
+            std::vector<double> a(y.size()), b(y.size());
+            compiled.rhs(t, y.data(), a.data());
+            evalf.rhs(t, y.data(), b.data());
+            for (std::size_t i = 0; i < y.size(); ++i) {
+                EXPECT_NEAR(a[i], expected[i], 1e-14 * (1 + std::abs(expected[i]))) << c.file << " component " << i;
+                EXPECT_NEAR(b[i], expected[i], 1e-14 * (1 + std::abs(expected[i]))) << c.file << " component " << i;
+            }
+            // The Jacobian against centred differences.
+            const int n = compiled.dim();
+            std::vector<double> jac(static_cast<std::size_t>(n * n));
+            compiled.jacobian(t, y.data(), jac.data());
+            for (int j = 0; j < n; ++j) {
+                std::vector<double> yp = y, ym = y, fp(y.size()), fm(y.size());
+                const double h = 1e-6;
+                yp[static_cast<std::size_t>(j)] += h;
+                ym[static_cast<std::size_t>(j)] -= h;
+                compiled.rhs(t, yp.data(), fp.data());
+                compiled.rhs(t, ym.data(), fm.data());
+                for (int i = 0; i < n; ++i)
+                    EXPECT_NEAR(jac[static_cast<std::size_t>(i * n + j)], (fp[static_cast<std::size_t>(i)] - fm[static_cast<std::size_t>(i)]) / (2 * h), 1e-7)
+                        << c.file << " d f" << i << "/d y" << j;
+            }
+        }
+        EXPECT_EQ(compiled.autonomous(), c.file.find("parametric") == std::string::npos) << c.file;
+    }
+}
+
+TEST(RuntimeRhs, NamesAndErrors) {
+    const Spec spec = spec_file("derivations/dimer_well.yaml");
+    const RuntimeRhs rhs(spec, 0.224, {{"Kt", 0.158}});
+    EXPECT_EQ(rhs.state_names(), (std::vector<std::string>{"x", "diff(x,t)", "y", "diff(y,t)"}));
+    EXPECT_THROW(RuntimeRhs(spec, 0.224, {}), secular::InputError);
+    EXPECT_THROW(RuntimeRhs(spec, 0.224, {{"Kt", 0.1}, {"K", 1.0}}), secular::InputError);
+}
+
+TEST(RuntimeRhs, TheEvalfFallbackIntegrates) {
+    const Spec spec = spec_file("derivations/dimer_well.yaml");
+    RuntimeRhsOptions no_compile;
+    no_compile.allow_compile = false;
+    const RuntimeRhs slow(spec, 0.224, {{"Kt", 0.158}}, no_compile);
+    const RuntimeRhs fast(spec, 0.224, {{"Kt", 0.158}});
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-10;
+    std::vector<double> a{0, 0.3, 0, 0.3}, b = a;
+    integrate(slow.system(), 0, 5, a, o);
+    integrate(fast.system(), 0, 5, b, o);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(a[static_cast<std::size_t>(i)], b[static_cast<std::size_t>(i)], 1e-13);
+}
+
+// eq:FuscoExact: E = (x'^2 + y'^2)/2 + 1 - cos x cos y + K y^2 (the paper's U/2; zero at rest).
+double dimer_energy(const double* s, double K) {
+    return 0.5 * (s[1] * s[1] + s[3] * s[3]) + 1 - std::cos(s[0]) * std::cos(s[2]) + K * s[2] * s[2];
+}
+
+TEST(Energy, DimerEnergyIsTheExactOne) {
+    const Spec spec = spec_file("derivations/dimer_well.yaml");
+    const double eps = 0.224, K = 0.158 * eps * eps;
+    const RuntimeRhs rhs(spec, eps, {{"Kt", 0.158}});
+    const ConservativeCheck check = check_conservative(rhs);
+    EXPECT_TRUE(check.conservative) << check.reason;
+    const EnergyFunction energy(rhs);
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> u(-3, 3);
+    for (int trial = 0; trial < 20; ++trial) {
+        const std::array<double, 4> s{u(random), u(random), u(random), u(random)};
+        EXPECT_NEAR(energy(s.data()), dimer_energy(s.data(), K), 1e-13) << trial;
+    }
+}
+
+TEST(Energy, DriftAlongTheDimerIsSmall) {
+    const Spec spec = spec_file("derivations/dimer_well.yaml");
+    const double eps = 0.224;
+    const RuntimeRhs rhs(spec, eps, {{"Kt", 0.158}});
+    const std::vector<double> y0{0, 2 * eps * std::sqrt(0.52), 0, 2 * eps * std::sqrt(0.48)};
+    EnergyMonitor monitor(EnergyFunction(rhs), y0.data());
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-12;
+    std::vector<double> y = y0;
+    integrate(rhs.system(), 0, 2000, y, o, uniform_times(0, 2000, 501), [&](double, const double* s) { monitor.observe(s); });
+    EXPECT_EQ(monitor.observations(), 501);
+    EXPECT_NEAR(monitor.initial(), 2 * eps * eps, 1e-15);  // all kinetic: (x'^2 + y'^2)/2 = 2 eps^2
+    EXPECT_LT(monitor.max_relative_drift(), 1e-9);
+    EXPECT_GT(monitor.max_relative_drift(), 0);
+}
+
+TEST(Energy, NonConservativeSystemsAreRecognised) {
+    const Spec duffing = spec_file("derivations/parametric_duffing.yaml");
+    EXPECT_FALSE(check_conservative(RuntimeRhs(duffing, 0.04, {{"delta1", 0.25}})).conservative);
+    const Spec damped = spec_file("tests/specs/textbook/damped_linear.yaml");
+    const ConservativeCheck c = check_conservative(RuntimeRhs(damped, 0.1, {{"mu", 1.0}}));
+    EXPECT_FALSE(c.conservative);
+    EXPECT_NE(c.reason.find("velocity"), std::string::npos) << c.reason;
+    const Spec circulatory = secular::parse_spec(R"(name: circulatory
+time: t
+small: eps
+equations:
+  x: "-x + eps*y"
+  y: "-y - eps*x"
+expansion:
+  x: "eps*x1"
+  y: "eps*y1"
+timescales: [T0, T1]
+leading:
+  x1: {oscillator: 1, amplitude: A}
+  y1: {oscillator: 1, amplitude: B}
+)",
+                                                 "circulatory.yaml");
+    const ConservativeCheck d = check_conservative(RuntimeRhs(circulatory, 0.1, {}));
+    EXPECT_FALSE(d.conservative);
+    EXPECT_NE(d.reason.find("gradient"), std::string::npos) << d.reason;
+    EXPECT_THROW(EnergyFunction(RuntimeRhs(circulatory, 0.1, {})), std::invalid_argument);
+}
+
+// ---- the CLI
+
+struct Result {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+Result secular_run(const std::string& args) {
+    const fs::path err_file = fs::temp_directory_path() / ("secular_test_simulate_" +
+                                                           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".err");
+    const std::string command = "cd '" + source_dir.string() + "' && '" + std::string(SECULAR_EXE) + "' " + args + " 2>'" + err_file.string() + "'";
+    Result r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return r;
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+    const int raw = pclose(pipe);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::ifstream in(err_file);
+    std::ostringstream os;
+    os << in.rdbuf();
+    r.err = os.str();
+    return r;
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+TEST(SimulateCli, ParametricDuffingJson) {
+    const Result r = secular_run("simulate derivations/parametric_duffing.yaml --t-end 200");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("method"), "dop853");  // the default for small systems
+    EXPECT_DOUBLE_EQ(j.at("eps").get<double>(), 0.04);  // the first of certify.eps
+    EXPECT_DOUBLE_EQ(j.at("initial").at("u").get<double>(), 2 * std::sqrt(0.04) * 0.00816);
+    EXPECT_TRUE(j.at("final").contains("u"));
+    EXPECT_TRUE(j.at("final").contains("diff(u,t)"));
+    EXPECT_GT(j.at("rhs_evals").get<long>(), 0);
+    EXPECT_GT(j.at("steps").get<long>(), 0);
+    EXPECT_GE(j.at("wall_s").get<double>(), 0);
+    EXPECT_EQ(j.at("conservative"), false);
+    EXPECT_EQ(j.at("rhs_backend"), "compiled");
+    // Against the same integration in process.
+    const Spec spec = spec_file("derivations/parametric_duffing.yaml");
+    const RuntimeRhs rhs(spec, 0.04, {{"delta1", 0.25}});
+    std::vector<double> y{2 * std::sqrt(0.04) * 0.00816, 0};
+    IntegratorOptions o;
+    o.rtol = 1e-10;
+    o.atol = 1e-12;
+    integrate(rhs.system(), 0, 200, y, o);
+    // (the CLI lands steps on its output times, so the step sequences differ)
+    EXPECT_NEAR(j.at("final").at("u").get<double>(), y[0], 1e-8);
+}
+
+TEST(SimulateCli, DimerWellConservesEnergy) {
+    const Result r = secular_run("simulate derivations/dimer_well.yaml --t-end 1000 --rtol 1e-11 --atol 1e-13");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("conservative"), true);
+    EXPECT_LT(j.at("energy").at("max_relative_drift").get<double>(), 1e-8);
+    EXPECT_NEAR(j.at("initial").at("diff(y,t)").get<double>(), 2 * 0.224 * std::sqrt(0.48), 1e-15);
+    EXPECT_DOUBLE_EQ(j.at("rtol").get<double>(), 1e-11);
+}
+
+TEST(SimulateCli, OptionsOverrideTheSpec) {
+    const Result r = secular_run(
+        "simulate derivations/dimer_well.yaml --eps 0.1 --set Kt=0.2 --initial x=0.01 --initial 'diff(y,t)=2*eps*0.5' "
+        "--t-end 10 --method cvode-adams");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_DOUBLE_EQ(j.at("eps").get<double>(), 0.1);
+    EXPECT_DOUBLE_EQ(j.at("parameters").at("Kt").get<double>(), 0.2);
+    EXPECT_DOUBLE_EQ(j.at("initial").at("x").get<double>(), 0.01);
+    EXPECT_NEAR(j.at("initial").at("diff(y,t)").get<double>(), 0.1, 1e-15);
+    EXPECT_EQ(j.at("method"), "cvode-adams");
+    EXPECT_DOUBLE_EQ(j.at("t_end").get<double>(), 10);
+}
+
+TEST(SimulateCli, CsvTrajectory) {
+    const Result r = secular_run("simulate derivations/dimer_well.yaml --t-end 10 --format csv --samples 11");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::string header, line;
+    std::getline(lines, header);
+    EXPECT_EQ(header, "t,x,diff(x,t),y,diff(y,t)");
+    int rows = 0;
+    std::string last;
+    while (std::getline(lines, line)) {
+        ++rows;
+        last = line;
+    }
+    EXPECT_EQ(rows, 11);
+    EXPECT_EQ(last.rfind("10,", 0), 0u) << last;
+    EXPECT_TRUE(contains(r.err, "energy drift")) << r.err;
+}
+
+TEST(SimulateCli, BadInputIsExitTwo) {
+    for (const char* args :
+         {"simulate derivations/dimer_well.yaml --set K=1", "simulate derivations/dimer_well.yaml --initial z=1",
+          "simulate derivations/dimer_well.yaml --initial 'diff(z,t)=1'", "simulate derivations/dimer_well.yaml --method euler",
+          "simulate derivations/dimer_well.yaml --set Kt=abc", "simulate derivations/dimer_well.yaml --rtol -1",
+          "simulate derivations/no_such.yaml", "simulate tests/specs/textbook/damped_linear.yaml --set mu=1"}) {
+        const Result r = secular_run(args);
+        EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+        EXPECT_FALSE(r.err.empty()) << args;
+        EXPECT_FALSE(contains(r.err, "internal error")) << args << ": " << r.err;
+    }
+    const Result unknown = secular_run("simulate derivations/dimer_well.yaml --set K=1");
+    EXPECT_TRUE(contains(unknown.err, "unknown parameter 'K'")) << unknown.err;
+    EXPECT_TRUE(contains(unknown.err, "Kt")) << unknown.err;
+    const Result missing = secular_run("simulate tests/specs/textbook/damped_linear.yaml --set mu=1 --eps 0.1 --t-end 1");
+    EXPECT_TRUE(contains(missing.err, "no initial value for 'u'")) << missing.err;
+}
+
+TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
+    // u'' = -u + u^3 from u = 2 at rest: beyond the barrier at u = 1, it blows up in finite time.
+    const fs::path spec = fs::temp_directory_path() / "secular_test_blowup.yaml";
+    std::ofstream(spec) << "name: blowup\ntime: t\nsmall: eps\nequations:\n  u: \"-u + u^3\"\n"
+                           "expansion:\n  u: \"sqrt(eps)*(u0 + eps*u1)\"\ntimescales: [T0, T1]\n"
+                           "leading:\n  u0: {oscillator: 1, amplitude: A}\n";
+    const Result b = secular_run("simulate '" + spec.string() + "' --eps 0.1 --initial u=2 --initial 'diff(u,t)=0' --t-end 10");
+    EXPECT_EQ(b.status, 3) << b.err << b.out;
+    EXPECT_TRUE(contains(b.err, "integration failed at t = ")) << b.err;
+    EXPECT_TRUE(b.out.empty()) << b.out;
+}
+
+}  // namespace

@@ -1,0 +1,540 @@
+// `secular verify`: claims files, verdicts, reports.
+//
+// - For each kind of claim, a claim that holds is not flagged and a deliberately corrupted
+//   one is (tests/specs/claims/*.claims.yaml; the expected verdict is in the label).
+// - Verdicts on the paper's claims are pinned (derivations/*.claims.yaml).
+// - Malformed claims files are rejected with file:line.
+// - Every claim of the paper that does not hold is checked by a second route here:
+//   plain numbers at sample points, finite differences, or a short integration with
+//   Boost.Odeint of the amplitude equations.
+#include "symbolic/analysis.h"
+#include "symbolic/claims.h"
+#include "symbolic/multiple_scales.h"
+#include "symbolic/verify.h"
+#include "symbolic/verify_report.h"
+
+#include <boost/numeric/odeint.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+
+#ifndef SECULAR_SOURCE_DIR
+#define SECULAR_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace secular;
+
+std::string source(const std::string& relative) { return std::string(SECULAR_SOURCE_DIR) + "/" + relative; }
+
+// A spec derived and analysed once per test run.
+struct Prepared {
+    Spec spec;
+    Derivation derivation;
+    Analysis analysis;
+};
+
+const Prepared& prepared(const std::string& spec_path) {
+    static std::map<std::string, std::unique_ptr<Prepared>> cache;
+    auto it = cache.find(spec_path);
+    if (it == cache.end()) {
+        auto p = std::make_unique<Prepared>();
+        p->spec = load_spec(spec_path);
+        p->derivation = derive(p->spec);
+        p->analysis = analyze(p->spec, p->derivation);
+        it = cache.emplace(spec_path, std::move(p)).first;
+    }
+    return *it->second;
+}
+
+std::vector<ClaimVerdict> verify_file(const std::string& claims_path) {
+    const ClaimsFile claims = load_claims(claims_path);
+    const Prepared& p = prepared(claims.spec.lexically_normal().string());
+    return verify_claims(p.spec, p.derivation, p.analysis, claims);
+}
+
+const std::vector<ClaimVerdict>& paper(const std::string& name) {
+    static std::map<std::string, std::vector<ClaimVerdict>> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) it = cache.emplace(name, verify_file(source("derivations/" + name + ".claims.yaml"))).first;
+    return it->second;
+}
+
+const ClaimVerdict& verdict_of(const std::vector<ClaimVerdict>& verdicts, const std::string& label) {
+    for (const auto& v : verdicts) {
+        if (v.label == label) return v;
+    }
+    static ClaimVerdict none;
+    ADD_FAILURE() << "no claim labelled " << label;
+    return none;
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// ---------------------------------------------------------------------------------------
+// Each kind: holds / fails / equivalent, as the label says.
+
+TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
+    std::map<std::string, std::set<std::string>> seen;  // kind -> expected verdicts exercised
+    for (const char* file : {"tests/specs/claims/duffing.claims.yaml", "tests/specs/claims/well.claims.yaml",
+                             "tests/specs/claims/sliding.claims.yaml"}) {
+        for (const auto& v : verify_file(source(file))) {
+            const std::string expected = v.label.substr(5, v.label.find('-') - 5);  // test:<verdict>-...
+            EXPECT_EQ(v.verdict, expected) << v.label << ": " << v.derived << " | " << v.detail;
+            seen[v.kind].insert(expected);
+        }
+    }
+    for (const auto& [kind, description] : claim_kinds()) {
+        const auto& s = seen[kind];
+        // Every kind is exercised by a failing claim, and by one that holds or is equivalent.
+        EXPECT_TRUE(s.count("fails") == 1) << kind << " has no corrupted claim in tests/specs/claims";
+        EXPECT_TRUE(s.count("holds") + s.count("equivalent") >= 1) << kind << " has no good claim in tests/specs/claims";
+    }
+}
+
+TEST(VerifyKinds, EquivalencesNameTheirTransformation) {
+    const auto v = verify_file(source("tests/specs/claims/duffing.claims.yaml"));
+    const std::string conj = verdict_of(v, "test:equivalent-amplitude_equation-conjugate").detail;
+    EXPECT_TRUE(contains(conj, "equivalent under time reversal") || contains(conj, "equivalent under complex conjugation")) << conj;
+    EXPECT_TRUE(contains(verdict_of(v, "test:equivalent-amplitude_equation-rotation").detail, "phase rotation"));
+    EXPECT_TRUE(contains(verdict_of(v, "test:equivalent-amplitude_equation-scaling").detail, "rescaling A_derived = 2*A_stated"));
+    EXPECT_TRUE(contains(verdict_of(v, "test:equivalent-conserved").detail, "H = -H_derived + const"));
+    EXPECT_TRUE(contains(verdict_of(v, "test:equivalent-change_of_variables").detail, "angle shift"));
+    // A failure says where the two differ.
+    EXPECT_TRUE(contains(verdict_of(v, "test:fails-amplitude_equation").detail, "printed - derived"));
+    EXPECT_TRUE(contains(verdict_of(v, "test:fails-amplitude_equation").detail, "conjugate(A)"));
+}
+
+// ---------------------------------------------------------------------------------------
+// The paper's claims: pinned verdicts.
+
+TEST(VerifyPaper, DuffingVerdicts) {
+    const auto& v = paper("parametric_duffing");
+    EXPECT_EQ(verdict_of(v, "eq:amplitudeparametric").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:equaparametric").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:hamiltonianparametric").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:portraitparametric").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:stabAzero").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:derivHamMathieu").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "fig:compaMathieu#R0").verdict, "holds");
+    const auto& node = verdict_of(v, "sec:mathieuamplitude#nodal-point-half-pi");
+    EXPECT_EQ(node.verdict, "fails");
+    EXPECT_EQ(node.derived, "centre");
+    EXPECT_EQ(verdict_of(v, "sec:mathieuamplitude#A0-node-above").derived, "centre");
+    EXPECT_EQ(verdict_of(v, "sec:mathieuamplitude#effective-detuning-half").verdict, "fails");
+}
+
+TEST(VerifyPaper, DimerWellVerdicts) {
+    const auto& v = paper("dimer_well");
+    EXPECT_EQ(verdict_of(v, "eq:Amplitude").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:FuscoExact").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:FuscoStiff").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:equaampldim3").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:equaamplchi").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:Horak").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:fpsepa").verdict, "holds");
+    const auto& fpnode = verdict_of(v, "eq:fpnode");
+    EXPECT_EQ(fpnode.verdict, "fails");
+    EXPECT_EQ(fpnode.derived, "centre");
+    EXPECT_EQ(verdict_of(v, "eq:stabfpsepa").verdict, "fails");
+    const std::string stab = verdict_of(v, "eq:stabfpsepa").detail;
+    EXPECT_TRUE(contains(stab, "coefficient of dtheta in ddtheta: printed sin(theta), derived 1/2*sin(theta)")) << stab;
+    EXPECT_TRUE(contains(stab, "coefficient of dchi in ddtheta: printed 0, derived 4*Kt")) << stab;
+    const auto& D = verdict_of(v, "eq:parametricD");
+    EXPECT_EQ(D.verdict, "equivalent");
+    EXPECT_TRUE(contains(D.detail, "D_derived = exp(I*Pi/2)*D_stated"));
+    EXPECT_EQ(verdict_of(v, "eq:potadim").verdict, "equivalent");
+    EXPECT_EQ(verdict_of(v, "eq:constW").verdict, "equivalent");
+    EXPECT_EQ(verdict_of(v, "sec:wellparametric#B-solution").verdict, "fails");
+    EXPECT_EQ(verdict_of(v, "eq:solchiplusmoins#condition").verdict, "fails");
+    EXPECT_EQ(verdict_of(v, "eq:solchiplusmoins#condition").derived, "J <= 1/8 - Kt");
+    EXPECT_EQ(verdict_of(v, "fig:PortraitPhaseCalc#chi0-0.64-J").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "fig:PortraitPhaseCalc#chi0-0.001-J").verdict, "fails");
+    EXPECT_EQ(verdict_of(v, "fig:evoltimedata#chi0-J").verdict, "fails");
+    EXPECT_EQ(verdict_of(v, "fig:evoltimedata#open").derived, "closed");
+}
+
+TEST(VerifyPaper, SlidingDimerVerdicts) {
+    const auto& v = paper("dimer_sliding");
+    EXPECT_EQ(verdict_of(v, "eq:formenormaleB").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:formenormaleD").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:dimereO3").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:dimereO2Ysolu").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:hamiltonianparametricmod").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "eq:resparadim").verdict, "holds");
+    EXPECT_EQ(verdict_of(v, "sec:sliding#A0").verdict, "holds");
+}
+
+TEST(VerifyPaper, NoVerdictIsWrittenInTheClaimsFiles) {
+    for (const char* name : {"parametric_duffing", "dimer_well", "dimer_sliding"}) {
+        const ClaimsFile f = load_claims(source(std::string("derivations/") + name + ".claims.yaml"));
+        for (const auto& c : f.claims) {
+            EXPECT_FALSE(c.has("verdict")) << c.label;
+            EXPECT_FALSE(c.statement.empty() && c.kind != "fixed_point" && c.kind != "extremum") << c.label;
+        }
+    }
+}
+
+TEST(VerifyPaper, ReportsCarryTheContractKeys) {
+    SystemVerification s;
+    s.name = "dimer_well";
+    s.claims_file = "derivations/dimer_well.claims.yaml";
+    s.verdicts = paper("dimer_well");
+    const nlohmann::json j = verification_json({s});
+    ASSERT_TRUE(j.contains("claims"));
+    ASSERT_FALSE(j["claims"].empty());
+    for (const auto& c : j["claims"]) {
+        for (const char* key : {"label", "kind", "verdict", "statement", "derived", "detail"}) EXPECT_TRUE(c.contains(key)) << key;
+    }
+    const std::string md = verification_markdown({s});
+    // Failures first, then equivalents, then holds.
+    const auto f = md.find("## Claims that fail");
+    const auto e = md.find("## Claims that hold up to a transformation");
+    const auto h = md.find("## Claims that hold\n");
+    ASSERT_NE(f, std::string::npos);
+    EXPECT_LT(f, e);
+    EXPECT_LT(e, h);
+    EXPECT_TRUE(contains(md.substr(f, e - f), "eq:fpnode"));
+    EXPECT_TRUE(contains(md, "| LaTeX | $"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Malformed claims files.
+
+struct BadCase {
+    const char* file;
+    int line;
+    const char* message;
+};
+
+TEST(VerifyClaimsFile, MalformedFilesAreRejectedWithFileAndLine) {
+    const BadCase cases[] = {
+        {"unknown_kind", 4, "did you mean 'amplitude_equation'"},
+        {"missing_statement", 6, "missing key 'statement'"},
+        {"bad_label", 3, "must be the paper's label"},
+        {"unknown_key", 5, "did you mean 'statement'"},
+        {"expression_syntax", 5, "syntax error"},
+        {"duplicate_label", 6, "duplicate label"},
+        {"bad_ranges", 6, "lower bound"},
+        {"not_a_relation", 5, "expected a relation"},
+        {"value_not_number", 6, "printed number"},
+        {"bad_type", 6, "type must be"},
+        {"no_claims", 1, "missing key 'claims'"},
+        {"yaml_syntax", 0, "YAML"},
+    };
+    for (const auto& c : cases) {
+        const std::string path = source(std::string("tests/specs/claims/bad/") + c.file + ".claims.yaml");
+        try {
+            (void)load_claims(path);
+            ADD_FAILURE() << c.file << ": accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.where().file, path) << c.file;
+            if (c.line > 0) {
+                EXPECT_EQ(e.where().line, c.line) << c.file << ": " << e.what();
+            } else {
+                EXPECT_GT(e.where().line, 0) << c.file << ": " << e.what();
+            }
+            EXPECT_TRUE(contains(e.what(), c.message)) << c.file << ": " << e.what();
+            EXPECT_TRUE(contains(e.what(), path + ":")) << e.what();
+        }
+    }
+}
+
+TEST(VerifyClaimsFile, UnknownNamesAreRejectedAtTheirLine) {
+    const std::string path = source("tests/specs/claims/bad/unknown_name.claims.yaml");
+    try {
+        (void)verify_file(path);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().line, 8) << e.what();
+        EXPECT_TRUE(contains(e.what(), "unknown name 'delta2'")) << e.what();
+    }
+}
+
+TEST(VerifyClaimsFile, ExpressionsAreRewrittenExactly) {
+    const RewrittenExpression r = rewrite_claim_expression("2*I*diff(A,T1) + 0.158*x + 1e-4/6 + diff(chi,t,2)");
+    EXPECT_TRUE(contains(r.text, "(158/1000)"));
+    EXPECT_TRUE(contains(r.text, "(1/10000)"));
+    ASSERT_EQ(r.derivatives.size(), 2U);
+    EXPECT_EQ(r.derivatives[1].order, 2);
+    EXPECT_EQ(r.identifiers, std::set<std::string>{"x"});  // diff's arguments are not symbols of the expression
+    EXPECT_THROW(rewrite_claim_expression("sinus(x)"), std::invalid_argument);
+    const Relation rel = split_relation("-1/2 <= delta1 < 1/2");
+    ASSERT_EQ(rel.parts.size(), 3U);
+    EXPECT_EQ(rel.ops[0], "<=");
+    EXPECT_EQ(rel.ops[1], "<");
+}
+
+// ---------------------------------------------------------------------------------------
+// Second routes for the paper's claims that do not hold.
+
+using State2 = std::array<double, 2>;
+
+// eq:fpnode and the Duffing "nodal points": centres, not nodes. Integrating the flow from
+// near the fixed point, the distance neither decays nor grows: it oscillates about its
+// initial size and comes back (a node would approach or leave monotonically).
+TEST(SecondRoute, FpnodeIsACentreByIntegration) {
+    const double K = 0.2;
+    auto rhs = [K](const State2& s, State2& d, double) {
+        const double chi = s[0], th = s[1];
+        d[0] = -0.5 * chi * (1 - chi) * std::sin(th);
+        d[1] = 2 * K + 0.5 * (2 * chi - 1) * (1 + std::cos(th));
+    };
+    const double chi_star = 0.5 - K;
+    State2 s{chi_star + 0.01, 0.0};
+    double min_r = 1, max_r = 0;
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 40.0, 0.01,
+                                            [&](const State2& x, double) {
+                                                const double r = std::hypot(x[0] - chi_star, 0.1 * x[1]);
+                                                min_r = std::min(min_r, r);
+                                                max_r = std::max(max_r, r);
+                                            });
+    // Period 2 pi / sqrt(1/4 - K^2) ~ 13.7: about three turns; the orbit stays at a finite
+    // distance from the fixed point and never escapes.
+    EXPECT_GT(min_r, 1e-3);
+    EXPECT_LT(max_r, 0.05);
+}
+
+TEST(SecondRoute, DuffingNodalPointIsACentreByIntegration) {
+    const double d1 = 0.25;
+    auto rhs = [d1](const State2& s, State2& d, double) {
+        d[0] = -s[0] / 4 * std::sin(2 * s[1]);
+        d[1] = d1 / 2 - std::cos(2 * s[1]) / 4 - 1.5 * s[0] * s[0];
+    };
+    const double R_star = std::sqrt((d1 + 0.5) / 3);
+    State2 s{R_star * 1.02, M_PI / 2};
+    double min_r = 1, max_r = 0;
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 60.0, 0.01,
+                                            [&](const State2& x, double) {
+                                                const double r = std::hypot(x[0] - R_star, R_star * (x[1] - M_PI / 2));
+                                                min_r = std::min(min_r, r);
+                                                max_r = std::max(max_r, r);
+                                            });
+    EXPECT_GT(min_r, 1e-3);
+    EXPECT_LT(max_r, 0.1);
+}
+
+// eq:stabfpsepa: finite differences of the (chi, theta) flow at chi = 0, cos theta = 4K - 1.
+TEST(SecondRoute, StabfpsepaByFiniteDifferences) {
+    const double K = 0.2;
+    const double th = std::acos(4 * K - 1);
+    auto f = [K](double chi, double t, int i) {
+        return i == 0 ? -0.5 * chi * (1 - chi) * std::sin(t) : 2 * K + 0.5 * (2 * chi - 1) * (1 + std::cos(t));
+    };
+    const double h = 1e-6;
+    const double dth_dth = (f(0, th + h, 1) - f(0, th - h, 1)) / (2 * h);
+    const double dth_dchi = (f(h, th, 1) - f(-h, th, 1)) / (2 * h);
+    const double dchi_dchi = (f(h, th, 0) - f(-h, th, 0)) / (2 * h);
+    EXPECT_NEAR(dchi_dchi, -0.5 * std::sin(th), 1e-8);   // as printed
+    EXPECT_NEAR(dth_dth, 0.5 * std::sin(th), 1e-8);      // printed: sin(theta*)
+    EXPECT_GT(std::abs(dth_dth - std::sin(th)), 0.1);
+    EXPECT_NEAR(dth_dchi, 4 * K, 1e-6);                  // the printed linearisation drops it
+}
+
+// eq:parametricD: B from the amplitude equation with A = a0 exp(-i a0^2 T/4), integrated;
+// D = B exp(i a0^2 T/4) follows the derived equation, whose conj(D) term is -i a0^2/4.
+TEST(SecondRoute, ParametricDByIntegration) {
+    using C = std::complex<double>;
+    using State = std::array<double, 2>;
+    const double K = 0.1, a0 = 0.8;
+    auto b_rhs = [=](const State& s, State& d, double T) {
+        const C B(s[0], s[1]);
+        const C A = a0 * std::exp(C(0, -a0 * a0 * T / 4));
+        const C dB = (-2 * K * B + 0.5 * std::norm(B) * B + std::norm(A) * B + 0.5 * A * A * std::conj(B)) / C(0, 2);
+        d[0] = dB.real();
+        d[1] = dB.imag();
+    };
+    auto d_rhs = [=](const State& s, State& d, double, double sign) {
+        const C D(s[0], s[1]);
+        const C dD = C(0, 1) * (K - a0 * a0 / 4) * D + sign * C(0, 1) * (a0 * a0 / 4) * std::conj(D) - C(0, 0.25) * std::norm(D) * D;
+        d[0] = dD.real();
+        d[1] = dD.imag();
+    };
+    State b{0.3, 0.1};
+    State dd{0.3, 0.1};
+    State dp{0.3, 0.1};
+    const double T = 5;
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(), b_rhs, b, 0.0, T, 1e-3);
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
+                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, -1.0); }, dd, 0.0, T, 1e-3);
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
+                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dp, 0.0, T, 1e-3);
+    const C D_from_B = C(b[0], b[1]) * std::exp(C(0, a0 * a0 * T / 4));
+    EXPECT_LT(std::abs(D_from_B - C(dd[0], dd[1])), 1e-8);   // derived: -i a0^2/4 conj(D)
+    EXPECT_GT(std::abs(D_from_B - C(dp[0], dp[1])), 1e-2);   // printed: +i a0^2/4 conj(D)
+    // ... and the printed one is the derived one for i D (a constant phase rotation by pi/2).
+    State dq{0.1, -0.3};  // -i * (0.3 + 0.1 i)
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
+                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dq, 0.0, T, 1e-3);
+    EXPECT_LT(std::abs(C(0, 1) * C(dq[0], dq[1]) - D_from_B), 1e-8);
+}
+
+// sec:wellparametric#B-solution: 4 i dB/dT2 = -4 K B + |B|^2 B integrated from b0 e^{i psi0}.
+TEST(SecondRoute, BSolutionByIntegration) {
+    using C = std::complex<double>;
+    using State = std::array<double, 2>;
+    const double K = 0.3, b0 = 0.5, psi0 = 0.4, T = 3;
+    auto rhs = [=](const State& s, State& d, double) {
+        const C B(s[0], s[1]);
+        const C dB = (-4 * K * B + std::norm(B) * B) / C(0, 4);
+        d[0] = dB.real();
+        d[1] = dB.imag();
+    };
+    State s{b0 * std::cos(psi0), b0 * std::sin(psi0)};
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(), rhs, s, 0.0, T, 1e-3);
+    const C B(s[0], s[1]);
+    const C printed = b0 * std::exp(C(0, -1) * ((K - b0 * b0 / 4) * T + psi0));
+    const C derived = b0 * std::exp(C(0, 1) * ((K - b0 * b0 / 4) * T + psi0));
+    EXPECT_LT(std::abs(B - derived), 1e-9);
+    EXPECT_GT(std::abs(B - printed), 0.1);
+}
+
+// The J of the captions from eq:valJ (Kt = 0.158, theta0 = 0) in plain arithmetic, and the
+// open/closed classification against J_sep = 1/8 - Kt.
+TEST(SecondRoute, CaptionValuesOfJ) {
+    const double K = 0.158;
+    auto J = [K](double chi) { return 0.125 - 0.5 * chi * (1 - chi) - K * (1 - chi); };
+    EXPECT_NEAR(J(0.8), 0.013, 5e-4);
+    EXPECT_NEAR(J(0.64), -0.047, 5e-4);
+    EXPECT_NEAR(J(0.48), -0.082, 5e-4);
+    EXPECT_NEAR(J(0.32), -0.091, 5e-4);
+    EXPECT_NEAR(J(0.16), -0.075, 5e-4);
+    EXPECT_NEAR(J(0.001), -0.0333, 1e-4);      // printed -0.034
+    EXPECT_NEAR(J(0.52), -0.0756, 1e-4);       // printed -0.082 (that is J(0.48))
+    EXPECT_NEAR(J(0.999), 0.1243, 1e-4);       // printed -0.034 (that is about J(0.001))
+    const double sep = 0.125 - K;
+    EXPECT_LT(J(0.52), sep);                   // closed, printed "open"
+    EXPECT_GT(J(0.999), sep);                  // open, printed "closed"
+    EXPECT_LT(J(0.001), sep);                  // chi0 = 0.001 is (barely) closed
+}
+
+// eq:solchiplusmoins#condition: chi_-^+ >= 0 goes with J <= 1/8 - Kt.
+TEST(SecondRoute, ChiMinusConditionByNumbers) {
+    const double K = 0.2;
+    auto chi_minus = [K](double J) { return 0.5 - K - std::sqrt((K + 0.5) * (K + 0.5) - 0.25 + 2 * J); };
+    EXPECT_GE(chi_minus(0.125 - K - 0.01), 0.0);
+    EXPECT_LT(chi_minus(0.125 - K + 0.01), 0.0);
+}
+
+// sec:wellportrait#theta-increases: dtheta/dT2 < 0 near chi = 0, theta = 0 in the AP regime.
+TEST(SecondRoute, ThetaDecreasesSomewhere) {
+    const double K = 0.2;
+    const double dtheta = 2 * K + 0.5 * (2 * 0.1 - 1) * (1 + std::cos(0.0));
+    EXPECT_LT(dtheta, 0);
+}
+
+// sec:wellportrait#J-local-minimum: around chi = 0, cos theta* = 4K - 1, J takes values
+// below and above J_sep = 1/8 - K (a saddle of J, not a minimum).
+TEST(SecondRoute, JIsNotMinimalOnTheSeparatrixPoints) {
+    const double K = 0.2;
+    const double th = std::acos(4 * K - 1);
+    auto J = [K](double chi, double t) { return 0.125 - 0.25 * chi * (1 - chi) * (1 + std::cos(t)) - K * (1 - chi); };
+    const double sep = 0.125 - K;
+    EXPECT_NEAR(J(0, th), sep, 1e-12);
+    EXPECT_LT(J(0.01, th - 0.3), sep);
+    EXPECT_GT(J(0.01, th + 0.3), sep);
+}
+
+// eq:potadim: -grad U by finite differences is twice the right-hand side of eq:FuscoExact.
+TEST(SecondRoute, PotentialGradientIsTwiceTheForce) {
+    const double K = 0.05;
+    auto U = [K](double x, double y) { return 2 * (1 - std::cos(x) * std::cos(y) + K * y * y); };
+    const double x = 0.3, y = -0.2, h = 1e-6;
+    const double fx = -(U(x + h, y) - U(x - h, y)) / (2 * h);
+    const double fy = -(U(x, y + h) - U(x, y - h)) / (2 * h);
+    EXPECT_NEAR(fx, 2 * (-std::sin(x) * std::cos(y)), 1e-8);
+    EXPECT_NEAR(fy, 2 * (-2 * K * y - std::cos(x) * std::sin(y)), 1e-8);
+}
+
+// eq:constW: with the stated convention -H = sum qdot dL/dqdot - L, the Lagrangian's energy
+// function is +V; the printed H is -V. Numbers at a point.
+TEST(SecondRoute, ConstWSign) {
+    using C = std::complex<double>;
+    const double K = 0.2;
+    const C A(0.3, -0.2), B(0.1, 0.4);
+    const double V = (std::pow(std::norm(A), 2) + std::pow(std::norm(B), 2)) / 4 + std::norm(A) * std::norm(B) - 2 * K * std::norm(B) +
+                     ((B * B * std::conj(A) * std::conj(A) + A * A * std::conj(B) * std::conj(B)) / 4.0).real();
+    // L = kinetic (linear and homogeneous in the velocities) + V, so sum qdot dL/dqdot - L = -V,
+    // and -H = -V gives H = V.
+    const double printed = 2 * K * std::norm(B) - std::norm(A) * std::norm(B) - (std::pow(std::norm(A), 2) + std::pow(std::norm(B), 2)) / 4 -
+                           ((B * B * std::conj(A) * std::conj(A) + A * A * std::conj(B) * std::conj(B)) / 4.0).real();
+    EXPECT_NEAR(printed, -V, 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------
+// The command line: `secular verify` end to end.
+
+#ifdef SECULAR_EXE
+struct CliRun {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+CliRun run_secular(const std::string& args) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "secular_test_verify";
+    fs::create_directories(dir);
+    const fs::path err = dir / "stderr.txt";
+    const std::string command = "cd '" + std::string(SECULAR_SOURCE_DIR) + "' && '" + SECULAR_EXE + "' " + args + " 2>'" + err.string() + "'";
+    CliRun r;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (pipe == nullptr) return r;
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+    const int raw = pclose(pipe);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::ifstream in(err);
+    std::ostringstream os;
+    os << in.rdbuf();
+    r.err = os.str();
+    return r;
+}
+
+TEST(VerifyCli, DefaultRunReportsAndExitStatuses) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "secular_test_verify_reports";
+    fs::remove_all(dir);
+    const CliRun r = run_secular("verify --report '" + (dir / "verify.md").string() + "' --json '" + (dir / "verify.json").string() + "'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "eq:fpnode"));
+    EXPECT_TRUE(contains(r.out, "claims:"));
+    std::ifstream in(dir / "verify.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_GT(j["claims"].size(), 100U);
+    EXPECT_GT(j["summary"]["fails"].get<int>(), 0);
+    EXPECT_TRUE(fs::exists(dir / "verify.md"));
+    // Failures are findings: exit 1 only with --strict.
+    EXPECT_EQ(run_secular("verify derivations/dimer_well.yaml --strict").status, 1);
+    EXPECT_EQ(run_secular("verify tests/specs/claims/sliding.claims.yaml").status, 0);
+}
+
+TEST(VerifyCli, BadClaimsFileExitsTwoWithFileAndLine) {
+    const CliRun r = run_secular("verify tests/specs/claims/bad/unknown_kind.claims.yaml");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "tests/specs/claims/bad/unknown_kind.claims.yaml:4:")) << r.err;
+    const CliRun u = run_secular("verify tests/specs/claims/bad/unknown_name.claims.yaml");
+    EXPECT_EQ(u.status, 2);
+    EXPECT_TRUE(contains(u.err, "unknown_name.claims.yaml:8:")) << u.err;
+    EXPECT_EQ(run_secular("verify no/such/dir").status, 2);
+    EXPECT_EQ(run_secular("verify tests/specs/textbook").status, 2);  // no claims files there
+}
+#endif
+
+}  // namespace
