@@ -469,16 +469,6 @@ ClaimVerdict check_lagrangian_quantity(Context& c) {
 // ---------------------------------------------------------------------------------------
 // Solutions
 
-namespace {
-
-struct SolutionCheck {
-    bool ode = true;
-    bool initial = true;
-    std::string residual;
-};
-
-}  // namespace
-
 ClaimVerdict check_solution(Context& c) {
     const ClaimField* eqf = c.claim.field("equation");
     std::vector<ClaimDerivative> eq_derivs;

@@ -1,6 +1,13 @@
 #include "symbolic/verify_report.h"
 
+#include "symbolic/multiple_scales.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <iomanip>
+#include <map>
+#include <ostream>
 #include <sstream>
 
 namespace secular {
@@ -150,6 +157,85 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
     const VerdictCounts t = count_verdicts(systems);
     out << t.total() << " claims: " << t.holds << " hold, " << t.equivalent << " equivalent, " << t.fails << " fail\n";
     return out.str();
+}
+
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<std::filesystem::path> claims_files(const std::vector<std::string>& inputs) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> out;
+    for (const auto& input : inputs) {
+        const fs::path p = input;
+        if (!fs::exists(p)) throw InputError({input, 0, 0}, "no such file or directory");
+        if (fs::is_directory(p)) {
+            std::vector<fs::path> found;
+            for (const auto& entry : fs::directory_iterator(p)) {
+                if (entry.is_regular_file() && ends_with(entry.path().filename().string(), ".claims.yaml")) found.push_back(entry.path());
+            }
+            std::sort(found.begin(), found.end());
+            if (found.empty()) throw InputError({input, 0, 0}, "no *.claims.yaml in this directory");
+            out.insert(out.end(), found.begin(), found.end());
+            continue;
+        }
+        const std::string name = p.filename().string();
+        if (ends_with(name, ".claims.yaml")) {
+            out.push_back(p);
+            continue;
+        }
+        std::string stem = name;
+        for (const std::string ext : {".yaml", ".yml"}) {
+            if (ends_with(stem, ext)) stem = stem.substr(0, stem.size() - ext.size());
+        }
+        const fs::path claims = p.parent_path() / (stem + ".claims.yaml");
+        if (!fs::exists(claims)) throw InputError({input, 0, 0}, "no claims file beside this spec (expected " + claims.string() + ")");
+        out.push_back(claims);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress) {
+    namespace fs = std::filesystem;
+    std::vector<ClaimsFile> files;
+    for (const auto& f : claims_files(inputs)) files.push_back(load_claims(f));
+    struct Prepared {
+        Spec spec;
+        Derivation derivation;
+        Analysis analysis;
+    };
+    std::map<std::string, Prepared> prepared;  // by spec path
+    std::vector<SystemVerification> systems;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const ClaimsFile& cf = files[i];
+        const std::string spec_path = cf.spec.lexically_normal().string();
+        const std::string step = "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] ";
+        const auto start = std::chrono::steady_clock::now();
+        auto it = prepared.find(spec_path);
+        if (it == prepared.end()) {
+            if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
+            if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
+            Prepared p{load_spec(cf.spec), {}, {}};
+            p.derivation = derive(p.spec);
+            p.analysis = analyze(p.spec, p.derivation);
+            it = prepared.emplace(spec_path, std::move(p)).first;
+        }
+        if (progress != nullptr) *progress << "secular verify: " << step << cf.file << ": " << cf.claims.size() << " claims..." << std::endl;
+        SystemVerification sv;
+        sv.name = it->second.spec.name;
+        sv.title = it->second.spec.title;
+        sv.spec_file = spec_path;
+        sv.claims_file = cf.file;
+        sv.verdicts = verify_claims(it->second.spec, it->second.derivation, it->second.analysis, cf);
+        sv.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        systems.push_back(std::move(sv));
+    }
+    return systems;
 }
 
 }  // namespace secular

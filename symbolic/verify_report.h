@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct VerdictCounts {
     [[nodiscard]] int total() const { return holds + equivalent + fails; }
 };
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
+
+// Everything `secular verify` does before printing: each input is a claims file, a spec
+// (its claims file beside it) or a folder (every *.claims.yaml in it); every claims file is
+// loaded first (a bad one throws InputError before any work), each spec is derived and
+// analysed once, every claim gets its verdict. Progress lines go to `progress` if given.
+std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr);
 
 std::string verification_markdown(const std::vector<SystemVerification>& systems);
 nlohmann::json verification_json(const std::vector<SystemVerification>& systems);

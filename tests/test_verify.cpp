@@ -329,6 +329,30 @@ TEST(SecondRoute, DuffingNodalPointIsACentreByIntegration) {
     EXPECT_LT(max_r, 0.1);
 }
 
+// sec:mathieuamplitude#A0-node-*: outside the tongue, A = 0 of eq:amplitudeparametric is
+// surrounded by closed orbits (a centre): a small orbit keeps its size.
+TEST(SecondRoute, DuffingOriginOutsideTheTongueIsACentre) {
+    using C = std::complex<double>;
+    for (const double d1 : {0.8, -0.8}) {
+        auto rhs = [d1](const State2& s, State2& d, double) {
+            const C A(s[0], s[1]);
+            const C dA = (-d1 * A + 0.5 * std::conj(A) + 3.0 * std::norm(A) * A) / C(0, 2);
+            d[0] = dA.real();
+            d[1] = dA.imag();
+        };
+        State2 s{1e-3, 0};
+        double min_r = 1, max_r = 0;
+        boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 100.0, 0.01,
+                                                [&](const State2& x, double) {
+                                                    const double r = std::hypot(x[0], x[1]);
+                                                    min_r = std::min(min_r, r);
+                                                    max_r = std::max(max_r, r);
+                                                });
+        EXPECT_GT(min_r, 1e-4) << d1;  // neither attracted (a stable node would be)...
+        EXPECT_LT(max_r, 1e-2) << d1;  // ...nor repelled
+    }
+}
+
 // eq:stabfpsepa: finite differences of the (chi, theta) flow at chi = 0, cos theta = 4K - 1.
 TEST(SecondRoute, StabfpsepaByFiniteDifferences) {
     const double K = 0.2;
@@ -448,6 +472,21 @@ TEST(SecondRoute, JIsNotMinimalOnTheSeparatrixPoints) {
     EXPECT_NEAR(J(0, th), sep, 1e-12);
     EXPECT_LT(J(0.01, th - 0.3), sep);
     EXPECT_GT(J(0.01, th + 0.3), sep);
+}
+
+// sec:wellparametric#dA-prime: the part of 2i dA/dT2 (eq:Amplitude) linear in A, with
+// B = b0 exp(i psi), at a small random A: b0^2 A + (b0^2/2) e^{2 i psi} conj(A), not the printed
+// b0^2/4 A + (a b0^2/2) e^{2 i psi} conj(A).
+TEST(SecondRoute, LinearisedAEquationByNumbers) {
+    using C = std::complex<double>;
+    const double b0 = 0.7, psi = 0.3, a = 0.9;
+    const C B = b0 * std::exp(C(0, psi));
+    const C A(1e-7, -2e-7);
+    const C full = 0.5 * std::norm(A) * A + std::norm(B) * A + 0.5 * B * B * std::conj(A);
+    const C derived = b0 * b0 * A + 0.5 * b0 * b0 * std::exp(C(0, 2 * psi)) * std::conj(A);
+    const C printed = b0 * b0 / 4 * A + a * b0 * b0 / 2 * std::exp(C(0, 2 * psi)) * std::conj(A);
+    EXPECT_LT(std::abs(full - derived), 1e-6 * std::abs(full));
+    EXPECT_GT(std::abs(full - printed), 0.1 * std::abs(full));
 }
 
 // eq:potadim: -grad U by finite differences is twice the right-hand side of eq:FuscoExact.
