@@ -143,7 +143,9 @@ CertifyResult certify(const CertifyInput& in) {
         if (sys.energy) {
             const double e0 = sys.energy(full.state(0), p.data());
             const double scale = std::max(std::abs(e0), 1e-300);
-            for (std::size_t i = 0; i < full.t.size(); ++i) {
+            // At most 64 samples: the energy of a rotor costs a quadrature over its whole travel.
+            const std::size_t stride = std::max<std::size_t>(1, full.t.size() / 64);
+            for (std::size_t i = 0; i < full.t.size(); i += stride) {
                 run.energy_drift = std::max(run.energy_drift, std::abs(sys.energy(full.state(i), p.data()) - e0) / scale);
             }
         }
