@@ -15,6 +15,8 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
@@ -529,7 +531,8 @@ CliRun run_secular(const std::string& args) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / "secular_test_verify";
     fs::create_directories(dir);
-    const fs::path err = dir / "stderr.txt";
+    // One file per test process: ctest runs the tests of this file in parallel.
+    const fs::path err = dir / ("stderr." + std::to_string(getpid()) + ".txt");
     const std::string command = "cd '" + std::string(SECULAR_SOURCE_DIR) + "' && '" + SECULAR_EXE + "' " + args + " 2>'" + err.string() + "'";
     CliRun r;
     FILE* pipe = popen(command.c_str(), "r");
