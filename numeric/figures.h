@@ -1,0 +1,83 @@
+// The paper's figures drawn again from data the tool computes (`secular figures`).
+//
+// For each spec of the paper (parametric_duffing, dimer_well, dimer_sliding, recognised by
+// the spec's name) the figures are computed from the DERIVED objects: the amplitude
+// equations and their polar/reduced forms, the invariants and the fixed points of
+// symbolic/analysis.h, and the full equations of the spec integrated numerically. Each
+// figure panel gets:
+//   LABEL_PANEL.png, LABEL_PANEL.svg   the images (gnuplot, pngcairo 1000x700 and svg)
+//   LABEL_PANEL.gp                     the gnuplot script (run from the output folder)
+//   LABEL_PANEL.json                   the sidecar: what was measured, the paper's numbers,
+//                                      where the tool's result differs from the paper's
+//   data/LABEL_PANEL_*.dat             the plotted data
+// and the folder gets figures.json, the list of all panels (label, panel, files, caption,
+// measured, differences, notes). Beyond the paper: Floquet stability charts of the full
+// linearised equations (numeric/floquet.h) with the amplitude equations' tongues overlaid.
+//
+// Specs that are not the paper's get a generic phase portrait when their slow flow has one
+// amplitude and a Hamiltonian (contours of H in the polar plane), and are otherwise listed
+// as skipped.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace secular::figures {
+
+struct FigureRecord {
+    std::string label;    // the paper's label, e.g. "fig:portraitmathieu"; "floquet:mathieu" beyond the paper
+    std::string panel;    // "a", "left", "top", ... ("" for a single panel)
+    std::string name;     // the file stem, e.g. "portraitmathieu_a"
+    std::string system;   // the spec's name
+    std::string caption;  // the paper's caption (LaTeX source as printed), or ours beyond the paper
+    std::string shows;    // one line: what the panel shows, as drawn by the tool
+    std::vector<std::string> files;  // relative to the output folder
+    nlohmann::json measured = nlohmann::json::object();  // the numbers quoted in the caption, measured
+    std::vector<std::string> differences;  // where the tool's result differs from the paper's
+    std::vector<std::string> notes;        // choices made (parameters, sampling, conventions)
+    double compute_s = 0;
+};
+
+struct FiguresOptions {
+    std::filesystem::path output;           // created if missing
+    bool render = true;                     // run gnuplot (false: data, scripts and sidecars only)
+    std::string gnuplot = "gnuplot";
+    int threads = 0;                        // 0: std::thread::hardware_concurrency()
+    bool floquet = true;                    // the stability charts beyond the paper
+    int floquet_grid = 200;                 // n x n
+    // Only the panels whose file stem starts with one of these (e.g. "portraitmathieu",
+    // "compaMathieu_left"); empty: all. A task drawing several panels draws them all.
+    std::vector<std::string> only;
+    // Progress lines ("figures: ..."), e.g. to stderr; may be empty.
+    std::function<void(const std::string&)> progress;
+};
+
+struct FiguresResult {
+    std::vector<FigureRecord> figures;
+    std::vector<std::string> systems;  // the spec names drawn
+    std::vector<std::string> skipped;  // "file: why"
+    bool rendered = false;             // every image exists
+    std::string render_message;        // gnuplot's complaints, if any
+    std::vector<std::string> missing;  // images not produced
+    double symbolic_s = 0;             // load, derive, analyze, compile
+    double compute_s = 0;              // numerics and data files (wall, threads in parallel)
+    double render_s = 0;               // gnuplot
+    double wall_s = 0;
+    int threads = 1;
+    [[nodiscard]] nlohmann::json to_json() const;  // what figures.json holds
+    [[nodiscard]] const FigureRecord* find(const std::string& name) const;
+};
+
+// The spec files of `spec_or_dir` (a file, or every *.yaml of a folder except *.claims.yaml,
+// sorted). Throws InputError when it is neither.
+std::vector<std::filesystem::path> spec_files(const std::filesystem::path& spec_or_dir);
+
+// Computes, writes and renders everything; writes figures.json. Throws InputError for a bad
+// spec, std::runtime_error for a numerical or file failure (the message says where).
+FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options);
+
+}  // namespace secular::figures

@@ -1,0 +1,494 @@
+// The shared pieces of the figures (numeric/figures_internal.h) and make_figures().
+#include "numeric/figures_internal.h"
+
+#include "symbolic/multiple_scales.h"
+#include "symbolic/slow_flow.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace secular::figures {
+
+namespace detail {
+
+void Context::progress(const std::string& line) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (progress_sink) progress_sink(line);
+}
+
+SystemModel load_model(const fs::path& file) {
+    SystemModel m;
+    m.file = file;
+    m.spec = load_spec(file);
+    m.derivation = derive(m.spec);
+    m.analysis = analyze(m.spec, m.derivation);
+    std::vector<GiNaC::ex> state, rhs, params;
+    for (const auto& c : m.spec.coordinates) {
+        const GiNaC::ex q = m.spec.symbols.at(c.name);
+        const GiNaC::ex v = m.spec.symbols.at(c.derivative_name);
+        state.push_back(q);
+        state.push_back(v);
+        rhs.push_back(v);
+        rhs.push_back(c.rhs);
+        m.state_names.push_back(c.name);
+        m.state_names.push_back("diff(" + c.name + "," + m.spec.time_name + ")");
+    }
+    params.push_back(m.spec.small());
+    m.parameter_names.push_back(m.spec.small_name);
+    for (const auto& p : m.spec.parameters) {
+        params.push_back(m.spec.symbols.at(p));
+        m.parameter_names.push_back(p);
+    }
+    m.full = CompiledSystem(rhs, state, params, m.spec.time());
+    return m;
+}
+
+std::vector<double> full_parameters(const SystemModel& m, double eps, const std::map<std::string, double>& values) {
+    std::vector<double> p{eps};
+    for (const auto& name : m.spec.parameters) {
+        const auto it = values.find(name);
+        if (it == values.end()) throw std::runtime_error("figures: no value for the parameter " + name + " of " + m.spec.name);
+        p.push_back(it->second);
+    }
+    return p;
+}
+
+const Invariant& invariant(const Analysis& a, const std::string& name) {
+    for (const auto& inv : a.invariants) {
+        if (inv.name == name) return inv;
+    }
+    throw std::runtime_error("figures: analyze found no invariant " + name);
+}
+
+std::string classify_numeric(double trace, double det) {
+    const double scale = std::max({std::abs(trace) * std::abs(trace), std::abs(det), 1e-300});
+    if (std::abs(det) <= 1e-12 * std::max(scale, 1.0)) return "degenerate";
+    if (det < 0) return "saddle";
+    const double disc = trace * trace - 4 * det;
+    if (std::abs(trace) <= 1e-12 * std::sqrt(std::abs(det))) return "centre";
+    const std::string kind = trace < 0 ? "stable " : "unstable ";
+    return kind + (disc < 0 ? "focus" : "node");
+}
+
+namespace {
+
+// A number from an expression that should be numeric at the point; NaN when not real.
+double real_value(const GiNaC::ex& e, const GiNaC::exmap& at) {
+    const GiNaC::ex v = GiNaC::evalf(e.subs(at, GiNaC::subs_options::no_pattern));
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::numeric_limits<double>::quiet_NaN();
+    const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(v);
+    const double re = GiNaC::real(n).to_double();
+    const double im = GiNaC::imag(n).to_double();
+    if (std::abs(im) > 1e-12 * std::max(1.0, std::abs(re))) return std::numeric_limits<double>::quiet_NaN();
+    return re;
+}
+
+}  // namespace
+
+std::vector<FixedPointValue> evaluate_fixed_points(const std::vector<FixedPoint>& points, const GiNaC::exmap& at) {
+    std::vector<FixedPointValue> out;
+    for (const auto& fp : points) {
+        FixedPointValue v;
+        v.symbolic = fp.classification;
+        for (const auto& [name, value] : fp.values) {
+            v.values[name] = real_value(value, at);
+            v.exists = v.exists && std::isfinite(v.values[name]);
+        }
+        for (const auto& c : fp.conditions) {
+            const double x = real_value(c, at);
+            v.exists = v.exists && std::isfinite(x) && x >= 0;
+        }
+        v.trace = real_value(fp.trace, at);
+        v.det = real_value(fp.determinant, at);
+        v.kind = (std::isfinite(v.trace) && std::isfinite(v.det)) ? classify_numeric(v.trace, v.det) : "undetermined";
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+GiNaC::ex polar_real(const SlowFlow& flow, const GiNaC::ex& e, const GiNaC::ex& R, const GiNaC::ex& phi) {
+    if (flow.amps.size() != 1) throw std::runtime_error("figures: a polar invariant needs a single amplitude");
+    const auto& a = flow.amps.front();
+    const GiNaC::exmap polar{{a.a, R * GiNaC::exp(GiNaC::I * phi)}, {a.ab, R * GiNaC::exp(-GiNaC::I * phi)}};
+    const GiNaC::ex z = exponentials_to_trig(e.subs(polar, GiNaC::subs_options::no_pattern));
+    const GiNaC::ex im = z.imag_part().expand();
+    if (!im.is_zero()) {
+        std::ostringstream os;
+        os << "figures: the polar form of an invariant is not real (imaginary part " << im << ")";
+        throw std::runtime_error(os.str());
+    }
+    return z.real_part().expand();
+}
+
+numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name) {
+    numeric::OdeSystem o;
+    o.dim = s.dim();
+    o.name = name;
+    o.rhs = [s, p = std::move(p)](double t, const double* y, double* dy) { s(t, y, dy, p); };
+    return o;
+}
+
+numeric::Trajectory integrate_uniform(const CompiledSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
+                                      double t_end, std::size_t n, double rtol, double atol, const std::string& name) {
+    numeric::IntegratorOptions opt;
+    opt.method = "rkf78";
+    opt.rtol = rtol;
+    opt.atol = atol;
+    return numeric::integrate_trajectory(ode_of(s, p, name), 0, y0, numeric::uniform_times(0, t_end, n), opt);
+}
+
+Demodulated demodulate(const numeric::Trajectory& tr, int coordinate, double w, double scale, std::size_t per_period) {
+    Demodulated d;
+    const std::size_t n = tr.t.size();
+    if (n <= per_period) return d;
+    std::vector<cplx> z(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double q = tr.at(i, 2 * coordinate);
+        const double v = tr.at(i, 2 * coordinate + 1);
+        z[i] = cplx(q, -v / w) * std::exp(cplx(0, -w * tr.t[i])) / scale;
+    }
+    const std::size_t h = per_period / 2;
+    // Running trapezoid sums over the window [i - h, i + h].
+    cplx s = 0;
+    for (std::size_t k = 0; k <= 2 * h && k < n; ++k) s += z[k];
+    for (std::size_t i = h; i + h < n; ++i) {
+        if (i > h) s += z[i + h] - z[i - h - 1];
+        const cplx trap = s - 0.5 * (z[i - h] + z[i + h]);
+        d.t.push_back(tr.t[i]);
+        d.z.push_back(trap / static_cast<double>(2 * h));
+    }
+    return d;
+}
+
+std::vector<double> maxima_times(const std::vector<double>& t, const std::vector<double>& v, double min_separation) {
+    std::vector<double> out;
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+        if (v[i] > v[i - 1] && v[i] >= v[i + 1]) {
+            const double a = v[i - 1], b = v[i], c = v[i + 1];
+            const double den = a - 2 * b + c;
+            const double off = den != 0 ? 0.5 * (a - c) / den : 0;
+            const double ti = t[i] + off * (t[i + 1] - t[i - 1]) / 2;
+            if (!out.empty() && ti - out.back() < min_separation) {
+                continue;
+            }
+            out.push_back(ti);
+        }
+    }
+    return out;
+}
+
+double mean_spacing(const std::vector<double>& times) {
+    if (times.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
+}
+
+double upper_root(const std::function<double(double)>& f, double level, double r_max, int scan) {
+    double hi = r_max;
+    double fhi = f(hi) - level;
+    for (int k = scan - 1; k >= 1; --k) {
+        const double lo = r_max * k / scan;
+        const double flo = f(lo) - level;
+        if ((flo <= 0) != (fhi <= 0)) {
+            double a = lo, b = hi, fa = flo;
+            for (int it = 0; it < 80; ++it) {
+                const double m = 0.5 * (a + b);
+                const double fm = f(m) - level;
+                if ((fm <= 0) == (fa <= 0)) {
+                    a = m;
+                    fa = fm;
+                } else {
+                    b = m;
+                }
+            }
+            return 0.5 * (a + b);
+        }
+        hi = lo;
+        fhi = flo;
+    }
+    // Below the first scan point: bisect on (0, r_max/scan] if there is a sign change.
+    const double lo = r_max * 1e-9;
+    const double flo = f(lo) - level;
+    if ((flo <= 0) != (fhi <= 0)) {
+        double a = lo, b = hi, fa = flo;
+        for (int it = 0; it < 100; ++it) {
+            const double m = std::sqrt(a * b);
+            const double fm = f(m) - level;
+            if ((fm <= 0) == (fa <= 0)) {
+                a = m;
+                fa = fm;
+            } else {
+                b = m;
+            }
+        }
+        return std::sqrt(a * b);
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+void add_arrow(DataTable& table, Point q, const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy,
+              double aspect, double length) {
+    auto [dx, dy] = flow(q.x, q.y);
+    // Screen units: x over the width, y over the height (times the aspect).
+    const double ux = dx / sx, uy = dy / sy * aspect;
+    const double norm = std::hypot(ux, uy);
+    if (!(norm > 0) || !std::isfinite(norm)) return;
+    const double ax = ux / norm * length * sx, ay = uy / norm * length * sy / aspect;
+    table.row({q.x - ax / 2, q.y - ay / 2, ax, ay});
+}
+
+void add_arrows(DataTable& table, const Polyline& line, const std::vector<double>& fractions,
+                const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy, double aspect,
+                double length) {
+    const auto& p = line.points;
+    if (p.size() < 3) return;
+    std::vector<double> s(p.size(), 0);
+    for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + std::hypot((p[i].x - p[i - 1].x) / sx, (p[i].y - p[i - 1].y) / sy * aspect);
+    for (double f : fractions) {
+        const double target = f * s.back();
+        const std::size_t i = static_cast<std::size_t>(std::lower_bound(s.begin(), s.end(), target) - s.begin());
+        add_arrow(table, p[std::min(i, p.size() - 1)], flow, sx, sy, aspect, length);
+    }
+}
+
+void add_arrows_at_x(DataTable& table, const Polyline& line, const std::vector<double>& xs,
+                     const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy, double aspect,
+                     double length) {
+    if (line.points.size() < 3) return;
+    for (double x : xs) {
+        std::size_t best = 0;
+        for (std::size_t i = 0; i < line.points.size(); ++i) {
+            if (std::abs(line.points[i].x - x) < std::abs(line.points[best].x - x)) best = i;
+        }
+        if (std::abs(line.points[best].x - x) > 0.02 * sx) continue;
+        add_arrow(table, line.points[best], flow, sx, sy, aspect, length);
+    }
+}
+
+void add_minmax_bins(DataTable& table, const std::vector<double>& t, const std::vector<double>& v, int bins) {
+    if (t.empty()) return;
+    const double t0 = t.front(), t1 = t.back();
+    const double w = (t1 - t0) / bins;
+    std::size_t i = 0;
+    for (int b = 0; b < bins; ++b) {
+        const double end = t0 + w * (b + 1);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        while (i < t.size() && (t[i] <= end || b == bins - 1)) {
+            lo = std::min(lo, v[i]);
+            hi = std::max(hi, v[i]);
+            ++i;
+        }
+        if (lo > hi) continue;
+        const double tc = t0 + w * (b + 0.5);
+        if (b % 2 == 0) {
+            table.row({tc, lo});
+            table.row({tc, hi});
+        } else {
+            table.row({tc, hi});
+            table.row({tc, lo});
+        }
+    }
+}
+
+std::string pi_tics(const char* axis) {
+    return std::string("set ") + axis + "tics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n";
+}
+
+std::string num(double v, int digits) {
+    if (!std::isfinite(v)) return "nan";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+std::string esc(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '^' || c == '_' || c == '@' || c == '&' || c == '{' || c == '}') out += "\\\\";
+        out += c;
+    }
+    return out;
+}
+
+nlohmann::json to_json(const FigureRecord& r) {
+    nlohmann::json j;
+    j["label"] = r.label;
+    j["panel"] = r.panel;
+    j["name"] = r.name;
+    j["system"] = r.system;
+    j["caption"] = r.caption;
+    j["shows"] = r.shows;
+    j["files"] = r.files;
+    j["measured"] = r.measured;
+    j["differences"] = r.differences;
+    j["notes"] = r.notes;
+    j["compute_s"] = r.compute_s;
+    return j;
+}
+
+void finish(Context& ctx, FigureRecord& r, const PlotScript& script, const std::vector<std::string>& data_files) {
+    write_script(ctx.out, script);
+    r.files.clear();
+    r.files.push_back(r.name + ".png");
+    r.files.push_back(r.name + ".svg");
+    r.files.push_back(r.name + ".json");
+    r.files.push_back(r.name + ".gp");
+    for (const auto& d : data_files) r.files.push_back("data/" + d);
+    write_sidecar(ctx, r);
+}
+
+void write_sidecar(Context& ctx, const FigureRecord& r) {
+    std::ofstream out(ctx.out / (r.name + ".json"));
+    out << to_json(r).dump(2) << '\n';
+    if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / (r.name + ".json")).string());
+}
+
+}  // namespace detail
+
+nlohmann::json FiguresResult::to_json() const {
+    nlohmann::json j;
+    j["systems"] = systems;
+    j["skipped"] = skipped;
+    j["rendered"] = rendered;
+    j["render_message"] = render_message;
+    j["missing"] = missing;
+    j["timing"] = {{"symbolic_s", symbolic_s}, {"compute_s", compute_s}, {"render_s", render_s}, {"wall_s", wall_s}, {"threads", threads}};
+    j["figures"] = nlohmann::json::array();
+    for (const auto& f : figures) j["figures"].push_back(detail::to_json(f));
+    return j;
+}
+
+const FigureRecord* FiguresResult::find(const std::string& name) const {
+    for (const auto& f : figures) {
+        if (f.name == name) return &f;
+    }
+    return nullptr;
+}
+
+std::vector<std::filesystem::path> spec_files(const std::filesystem::path& p) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return {p};
+    if (!fs::is_directory(p, ec)) throw InputError({p.string(), 0, 0}, "no such spec file or folder");
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(p)) {
+        const std::string n = e.path().filename().string();
+        if (!e.is_regular_file()) continue;
+        if (e.path().extension() != ".yaml" && e.path().extension() != ".yml") continue;
+        if (n.find(".claims.") != std::string::npos) continue;
+        out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    if (out.empty()) throw InputError({p.string(), 0, 0}, "the folder holds no spec (*.yaml)");
+    return out;
+}
+
+FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options) {
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    FiguresResult result;
+    detail::Context ctx;
+    ctx.out = options.output;
+    ctx.data = options.output / "data";
+    ctx.progress_sink = options.progress;
+    std::filesystem::create_directories(ctx.data);
+
+    // Symbolic stage, in this thread (GiNaC is not thread-safe).
+    std::vector<detail::Task> tasks;
+    for (const auto& file : specs) {
+        ctx.progress("figures: " + file.string() + ": derive, analyze");
+        detail::SystemModel m = detail::load_model(file);
+        const std::string& name = m.spec.name;
+        if (name == "parametric_duffing") {
+            detail::duffing_tasks(m, tasks, options.floquet, options.floquet_grid);
+        } else if (name == "dimer_well") {
+            detail::well_tasks(m, tasks);
+        } else if (name == "dimer_sliding") {
+            detail::sliding_tasks(m, tasks, options.floquet, options.floquet_grid);
+        } else {
+            std::string why;
+            if (!detail::generic_tasks(m, tasks, why)) {
+                result.skipped.push_back(file.string() + ": " + why);
+                continue;
+            }
+        }
+        result.systems.push_back(name);
+    }
+    if (!options.only.empty()) {
+        // Keep the tasks that produce a wanted panel: a stem starting with an `only` entry.
+        std::vector<detail::Task> kept;
+        for (auto& t : tasks) {
+            bool want = false;
+            for (const auto& stem : t.produces) {
+                for (const auto& w : options.only) want = want || stem.rfind(w, 0) == 0;
+            }
+            if (want) kept.push_back(std::move(t));
+        }
+        for (const auto& w : options.only) {
+            bool any = false;
+            for (const auto& t : kept) {
+                for (const auto& stem : t.produces) any = any || stem.rfind(w, 0) == 0;
+            }
+            if (!any) result.skipped.push_back("--only " + w + ": no panel of these specs has a name starting with it");
+        }
+        tasks = std::move(kept);
+    }
+    const auto t1 = clock::now();
+    result.symbolic_s = std::chrono::duration<double>(t1 - t0).count();
+
+    // Numeric stage: the tasks in parallel.
+    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(tasks.size())));
+    result.threads = threads;
+    std::vector<std::vector<FigureRecord>> produced(tasks.size());
+    std::vector<std::exception_ptr> errors(tasks.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < tasks.size(); i = next++) {
+            try {
+                produced[i] = tasks[i].run(ctx);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const auto& e : errors) {
+        if (e) std::rethrow_exception(e);
+    }
+    for (auto& p : produced) {
+        for (auto& r : p) result.figures.push_back(std::move(r));
+    }
+    const auto t2 = clock::now();
+    result.compute_s = std::chrono::duration<double>(t2 - t1).count();
+
+    if (options.render) {
+        ctx.progress("figures: gnuplot, " + std::to_string(result.figures.size()) + " figures");
+        std::vector<std::string> names;
+        for (const auto& f : result.figures) names.push_back(f.name);
+        const RenderResult r = render(ctx.out, names, threads, options.gnuplot);
+        result.rendered = r.ok;
+        result.render_message = r.message;
+        result.missing = r.missing;
+    }
+    const auto t3 = clock::now();
+    result.render_s = std::chrono::duration<double>(t3 - t2).count();
+    result.wall_s = std::chrono::duration<double>(t3 - t0).count();
+    std::ofstream out(ctx.out / "figures.json");
+    out << result.to_json().dump(2) << '\n';
+    if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / "figures.json").string());
+    return result;
+}
+
+}  // namespace secular::figures

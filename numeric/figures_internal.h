@@ -1,0 +1,213 @@
+// Shared pieces of the figures (numeric/figures.h): the loaded system, numeric fixed points,
+// integration and demodulation helpers, plotting helpers, and the per-system builders.
+//
+// Threading: GiNaC is not thread-safe, so every builder does its symbolic work (derived
+// expressions compiled with figures_eval.h, fixed points evaluated) in the calling thread
+// and returns Tasks that touch only plain numbers; the tasks run in parallel.
+#pragma once
+
+#include "numeric/figures.h"
+#include "numeric/figures_contour.h"
+#include "numeric/figures_eval.h"
+#include "numeric/gnuplot.h"
+#include "numeric/integrator.h"
+#include "symbolic/analysis.h"
+#include "symbolic/derivation.h"
+#include "symbolic/spec.h"
+
+#include <complex>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace secular::figures::detail {
+
+namespace fs = std::filesystem;
+using cplx = std::complex<double>;
+
+const std::map<std::string, std::string>& paper_captions();
+
+struct Context {
+    fs::path out;   // the output folder
+    fs::path data;  // out / "data"
+    std::function<void(const std::string&)> progress_sink;
+    std::mutex mutex;
+    void progress(const std::string& line);
+};
+
+// One task computes one or more panels: numerics only (no GiNaC), writes its data files,
+// scripts and sidecars, returns the records. `produces`: the file stems (or their common
+// prefix, e.g. "compaMathieu") it writes, for FiguresOptions::only.
+struct Task {
+    std::vector<std::string> produces;
+    std::function<std::vector<FigureRecord>(Context&)> run;
+};
+
+struct SystemModel {
+    fs::path file;
+    Spec spec;
+    Derivation derivation;
+    Analysis analysis;
+    // The full equations in first-order form: state (q1, q1', q2, q2', ...), parameters
+    // (eps, then the spec's parameters in order), time the spec's.
+    CompiledSystem full;
+    std::vector<std::string> state_names;
+    std::vector<std::string> parameter_names;  // eps first
+};
+SystemModel load_model(const fs::path& file);
+
+// The parameter array of `full` (eps first); `values` must give every spec parameter.
+std::vector<double> full_parameters(const SystemModel& m, double eps, const std::map<std::string, double>& values);
+
+// A derived invariant by name ("H", "N"); throws std::runtime_error when absent.
+const Invariant& invariant(const Analysis& a, const std::string& name);
+
+// A derived fixed point evaluated at given parameter values.
+struct FixedPointValue {
+    std::map<std::string, double> values;  // x, y (Cartesian) or chi, cos_theta, sin_theta
+    bool exists = true;                    // real, and its conditions hold
+    double trace = 0, det = 0;
+    std::string kind;                      // saddle, centre, node, focus, degenerate
+    std::string symbolic;                  // analyze's classification
+};
+std::vector<FixedPointValue> evaluate_fixed_points(const std::vector<FixedPoint>& points, const GiNaC::exmap& at);
+std::string classify_numeric(double trace, double det);
+
+// The polar form of a derived single-amplitude invariant: A = R exp(I phi) substituted
+// into an expression in the internal amplitude symbols; the result must be real.
+GiNaC::ex polar_real(const SlowFlow& flow, const GiNaC::ex& e, const GiNaC::ex& R, const GiNaC::ex& phi);
+
+// ---- numerics ----------------------------------------------------------------------------
+
+numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name);
+
+// The state at n equally spaced times from 0 to t_end (rkf78, rtol/atol given).
+numeric::Trajectory integrate_uniform(const CompiledSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
+                                      double t_end, std::size_t n, double rtol = 1e-10, double atol = 1e-13,
+                                      const std::string& name = "");
+
+// Slow complex amplitude of coordinate c of a full trajectory sampled at `per_period`
+// samples per period 2 pi / w:  Z = (q - i q'/w) exp(-i w t) / scale, averaged over one
+// period (trapezoid rule, exact for the harmonics of w). t: the window centres.
+struct Demodulated {
+    std::vector<double> t;
+    std::vector<cplx> z;
+};
+Demodulated demodulate(const numeric::Trajectory& tr, int coordinate, double w, double scale, std::size_t per_period);
+
+// Times of the local maxima of a sampled series (parabolic interpolation), ignoring
+// maxima closer than `min_separation` to the previous one.
+std::vector<double> maxima_times(const std::vector<double>& t, const std::vector<double>& v, double min_separation = 0);
+double mean_spacing(const std::vector<double>& times);  // NaN with fewer than two
+
+// Phase-portrait helpers on a derived planar flow.
+// The largest r in (0, r_max] with f(r) = level (scan from the top, then bisection); NaN if none.
+double upper_root(const std::function<double(double)>& f, double level, double r_max, int scan = 400);
+
+// Arrows for gnuplot's `with vectors`: at the points of the polyline at the given fractions
+// of its arc length, the direction of (dx, dy) = flow(x, y), of a fixed length in screen
+// units (fraction `length` of the plot's width; sx, sy are the axis ranges and aspect the
+// plot's height/width). Rows: x, y, dx, dy (centred on the point).
+void add_arrows(DataTable& table, const Polyline& line, const std::vector<double>& fractions,
+                const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy, double aspect,
+                double length = 0.03);
+
+// One arrow centred on q.
+void add_arrow(DataTable& table, Point q, const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy,
+               double aspect, double length = 0.03);
+
+// Same, at the points of the polyline nearest to the given abscissae (for open curves that
+// are graphs over x, e.g. R(phi)).
+void add_arrows_at_x(DataTable& table, const Polyline& line, const std::vector<double>& xs,
+                     const std::function<std::pair<double, double>(double, double)>& flow, double sx, double sy, double aspect,
+                     double length = 0.03);
+
+// A fast signal too dense for the plot's width: min and max in each of `bins` time bins,
+// as a line through (t, min), (t, max) (what a raster image of the signal shows).
+void add_minmax_bins(DataTable& table, const std::vector<double>& t, const std::vector<double>& v, int bins);
+
+// gnuplot: x tics at multiples of pi/2 on [-pi, pi].
+std::string pi_tics(const char* axis = "x");
+// A number for labels, with `digits` significant digits.
+std::string num(double v, int digits = 3);
+// gnuplot enhanced-text escaping of a label fragment (for ^, _, @, &, {, }).
+std::string esc(const std::string& s);
+
+// Writes NAME.json (the record as JSON) and NAME.gp; fills record.files.
+void finish(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files);
+nlohmann::json to_json(const FigureRecord& r);
+void write_sidecar(Context& ctx, const FigureRecord& record);  // NAME.json only
+
+// ---- phase portraits as level curves of an invariant --------------------------------------
+
+struct PortraitInput {
+    std::function<double(double, double)> invariant;                     // f(x, y)
+    std::function<std::pair<double, double>(double, double)> flow;       // (dx/dT, dy/dT)
+    double x0 = -3.141592653589793, x1 = 3.141592653589793, y0 = 0, y1 = 1;
+    int nx = 481, ny = 321;
+    std::vector<double> levels;             // ordinary trajectories
+    std::vector<double> separatrix_levels;  // drawn in red
+    std::vector<double> highlight_levels;   // drawn apart (e.g. the green trajectory)
+    double aspect = 0.62;                   // plot height / width, for the arrows
+};
+
+struct LevelCurve {
+    double level = 0;
+    Polyline line;
+};
+
+struct PortraitCurves {
+    std::vector<LevelCurve> closed, open, separatrix, highlight;
+    Grid grid;
+};
+
+// Contours of the invariant at the levels, classified by shape: closed loops and open
+// curves (ending on the border); separatrix and highlighted levels kept apart.
+PortraitCurves trace_portrait(const PortraitInput& in);
+
+// Writes STEM_{closed,open,sep,hl}.dat and STEM_arrows_{...}.dat (arrows at 30% and 70% of
+// each curve's length, direction from the flow); returns the files written (names only).
+std::vector<std::string> write_portrait(const fs::path& data_dir, const std::string& stem, const PortraitInput& in,
+                                        const PortraitCurves& curves);
+
+// Levels from seed points: the invariant at each seed, sorted, with levels closer than
+// `min_gap` (relative to their range) to each other or to an `avoid` level dropped.
+std::vector<double> seed_levels(const std::function<double(double, double)>& f, const std::vector<Point>& seeds,
+                                const std::vector<double>& avoid, double min_gap);
+
+// ---- the systems -------------------------------------------------------------------------
+
+void duffing_tasks(const SystemModel& m, std::vector<Task>& tasks, bool floquet, int floquet_grid);
+void well_tasks(const SystemModel& m, std::vector<Task>& tasks);
+void sliding_tasks(const SystemModel& m, std::vector<Task>& tasks, bool floquet, int floquet_grid);
+// Any other spec: a phase portrait when the slow flow has one amplitude and a Hamiltonian.
+// Returns false (nothing added) otherwise, with the reason.
+bool generic_tasks(const SystemModel& m, std::vector<Task>& tasks, std::string& why_not);
+
+// Floquet charts (numeric/floquet.h), with the derived tongue of the amplitude equations
+// overlaid: tongue_lower/upper in the row parameter as functions of eps.
+struct FloquetPlot {
+    std::string system;
+    std::string family;  // mathieu, sliding_dimer
+    std::string name;    // file stem
+    std::string parameter_label;  // gnuplot text for the row axis
+    std::string tongue_text;      // how the asymptotic tongue was obtained (for the key)
+    std::function<double(double)> tongue_lower, tongue_upper;
+    double p_min = -1, p_max = 1, eps_min = 0, eps_max = 1;
+    int grid = 200;
+    std::string reference_text;   // a known next-order correction of the edges, if any
+    std::function<double(double)> reference_lower, reference_upper;  // the edges' gap, predicted
+    double centre = 0;                 // the derived tongue's centre (its parameter at eps -> 0)
+    double growth_centre = 0;          // the amplitude equation's growth rate there, sqrt(-det)
+    double time_power = 1;             // the slow time T_k of the amplitude equation
+    std::string display;               // the linearised equation, for the title (gnuplot text)
+    std::string eps_label = "forcing ε (dimensionless)";
+    std::string extra_text;            // another boundary to draw, p = extra_line(eps)
+    std::function<double(double)> extra_line;
+};
+std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot);
+
+}  // namespace secular::figures::detail

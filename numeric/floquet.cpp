@@ -1,0 +1,253 @@
+#include "numeric/floquet.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+namespace secular::floquet {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+Monodromy monodromy(const Column& c, double p) {
+    // Two solutions at once: (y, v) from (1, 0) and from (0, 1); y' = v, v' = -q y.
+    double y1 = 1, v1 = 0, y2 = 0, v2 = 1;
+    const double h = c.period / c.steps;
+    const double s = c.slope * p;
+    const double* q = c.q0.data();
+    for (int k = 0; k < c.steps; ++k) {
+        const double qa = q[2 * k] + s, qm = q[2 * k + 1] + s, qb = q[2 * k + 2] + s;
+        // RK4 for the linear system, applied to both solutions.
+        auto step = [&](double& y, double& v) {
+            const double k1y = v, k1v = -qa * y;
+            const double y2m = y + 0.5 * h * k1y, v2m = v + 0.5 * h * k1v;
+            const double k2y = v2m, k2v = -qm * y2m;
+            const double y3m = y + 0.5 * h * k2y, v3m = v + 0.5 * h * k2v;
+            const double k3y = v3m, k3v = -qm * y3m;
+            const double y4 = y + h * k3y, v4 = v + h * k3v;
+            const double k4y = v4, k4v = -qb * y4;
+            y += h / 6 * (k1y + 2 * k2y + 2 * k3y + k4y);
+            v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        };
+        step(y1, v1);
+        step(y2, v2);
+    }
+    Monodromy m;
+    m.m[0] = y1;
+    m.m[1] = y2;
+    m.m[2] = v1;
+    m.m[3] = v2;
+    return m;
+}
+
+double max_multiplier(double trace) {
+    const double a = std::abs(trace) / 2;
+    if (!unstable_trace(trace)) return 1;
+    return a + std::sqrt(a * a - 1);
+}
+
+Family mathieu_family() {
+    Family f;
+    f.name = "mathieu";
+    f.parameter = "delta";
+    f.equation = "u'' + (1 + delta - eps cos 2t) u = 0";
+    f.column = [](double eps, int steps) {
+        Column c;
+        c.eps = eps;
+        c.period = std::numbers::pi;
+        c.steps = steps;
+        c.slope = 1;
+        c.q0.resize(static_cast<std::size_t>(2 * steps + 1));
+        const double h = c.period / steps;
+        for (int k = 0; k <= 2 * steps; ++k) c.q0[static_cast<std::size_t>(k)] = 1 - eps * std::cos(2 * (0.5 * h * k));
+        return c;
+    };
+    f.asymptotic_lower = [](double eps) { return -eps / 2; };
+    f.asymptotic_upper = [](double eps) { return eps / 2; };
+    f.time_scale_power = 1;
+    return f;
+}
+
+namespace {
+
+// The sliding solution of x'' = -eps^2 sin x, x(0) = 0, x'(0) = 1 (energy 1/2): the period
+// of x mod 2 pi by the trapezoid rule on the periodic integrand (exponentially accurate).
+double sliding_period(double eps) {
+    const int n = 512;
+    double s = 0;
+    for (int k = 0; k < n; ++k) {
+        const double x = 2 * std::numbers::pi * k / n;
+        s += 1 / std::sqrt(1 - 2 * eps * eps * (1 - std::cos(x)));
+    }
+    return s * 2 * std::numbers::pi / n;
+}
+
+}  // namespace
+
+Family sliding_dimer_family() {
+    Family f;
+    f.name = "sliding_dimer";
+    f.parameter = "eta";
+    f.equation = "y'' + (1/4 - eta eps^2 + eps^2 cos x(tau)) y = 0,  x'' = -eps^2 sin x, x(0) = 0, x'(0) = 1";
+    f.column = [](double eps, int steps) {
+        Column c;
+        c.eps = eps;
+        c.steps = steps;
+        c.slope = -eps * eps;
+        c.q0.assign(static_cast<std::size_t>(2 * steps + 1), nan);
+        if (!(2 * eps * eps * 2 < 1)) {  // the dimer does not slide over the top (x = pi)
+            c.period = nan;
+            return c;
+        }
+        c.period = sliding_period(eps);
+        // x at the half-step nodes, RK4 with 4 substeps per half step.
+        const int sub = 4;
+        const double dt = c.period / steps / 2 / sub;
+        const double e2 = eps * eps;
+        double x = 0, v = 1;
+        c.q0[0] = 0.25 + e2 * std::cos(x);
+        for (int k = 1; k <= 2 * steps; ++k) {
+            for (int r = 0; r < sub; ++r) {
+                const double k1x = v, k1v = -e2 * std::sin(x);
+                const double k2x = v + 0.5 * dt * k1v, k2v = -e2 * std::sin(x + 0.5 * dt * k1x);
+                const double k3x = v + 0.5 * dt * k2v, k3v = -e2 * std::sin(x + 0.5 * dt * k2x);
+                const double k4x = v + dt * k3v, k4v = -e2 * std::sin(x + dt * k3x);
+                x += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+                v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+            }
+            c.q0[static_cast<std::size_t>(k)] = 0.25 + e2 * std::cos(x);
+        }
+        return c;
+    };
+    f.asymptotic_lower = [](double) { return 0.0; };
+    f.asymptotic_upper = [](double) { return 1.0; };
+    f.time_scale_power = 2;
+    return f;
+}
+
+std::pair<double, double> tongue_edges(const Column& column, double centre, double step, double reach, int bisections) {
+    if (!std::isfinite(column.period)) return {nan, nan};
+    auto unstable = [&](double p) { return unstable_trace(monodromy(column, p).trace()); };
+    if (!unstable(centre)) return {nan, nan};
+    auto edge = [&](double dir) {
+        double inside = centre;
+        double outside = nan;
+        for (double d = step; d <= reach + 1e-12; d += step) {
+            const double p = centre + dir * d;
+            if (!unstable(p)) {
+                outside = p;
+                break;
+            }
+            inside = p;
+        }
+        if (std::isnan(outside)) return nan;
+        for (int k = 0; k < bisections; ++k) {
+            const double mid = 0.5 * (inside + outside);
+            if (std::abs(monodromy(column, mid).trace()) > 2) inside = mid;
+            else outside = mid;
+        }
+        return 0.5 * (inside + outside);
+    };
+    return {edge(-1), edge(+1)};
+}
+
+Chart compute_chart(const Family& family, const ChartOptions& o) {
+    if (o.n_p < 2 || o.n_eps < 2 || o.steps < 8) throw std::invalid_argument("floquet: the chart needs at least 2 x 2 points and 8 steps");
+    const auto start = std::chrono::steady_clock::now();
+    Chart ch;
+    ch.family = family.name;
+    ch.parameter = family.parameter;
+    ch.options = o;
+    for (int i = 0; i < o.n_p; ++i) ch.p.push_back(o.p_min + (o.p_max - o.p_min) * i / (o.n_p - 1));
+    for (int j = 0; j < o.n_eps; ++j) ch.eps.push_back(o.eps_min + (o.eps_max - o.eps_min) * j / (o.n_eps - 1));
+    const std::size_t cells = static_cast<std::size_t>(o.n_p) * static_cast<std::size_t>(o.n_eps);
+    ch.trace.assign(cells, nan);
+    ch.multiplier.assign(cells, nan);
+    ch.exponent.assign(cells, nan);
+    ch.period.assign(static_cast<std::size_t>(o.n_eps), nan);
+    ch.lower_edge.assign(static_cast<std::size_t>(o.n_eps), nan);
+    ch.upper_edge.assign(static_cast<std::size_t>(o.n_eps), nan);
+    ch.asymptotic_lower.resize(static_cast<std::size_t>(o.n_eps));
+    ch.asymptotic_upper.resize(static_cast<std::size_t>(o.n_eps));
+    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, o.n_eps);
+    ch.threads = threads;
+    std::atomic<int> next{0};
+    std::atomic<long> count{0};
+    const double dp = (o.p_max - o.p_min) / (o.n_p - 1);
+    auto work = [&] {
+        long local = 0;
+        for (int j = next++; j < o.n_eps; j = next++) {
+            const std::size_t uj = static_cast<std::size_t>(j);
+            const double eps = ch.eps[uj];
+            const Column col = family.column(eps, o.steps);
+            ch.period[uj] = col.period;
+            ch.asymptotic_lower[uj] = family.asymptotic_lower(eps);
+            ch.asymptotic_upper[uj] = family.asymptotic_upper(eps);
+            if (!std::isfinite(col.period)) continue;
+            for (int i = 0; i < o.n_p; ++i) {
+                const double tr = monodromy(col, ch.p[static_cast<std::size_t>(i)]).trace();
+                const std::size_t k = uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i);
+                ch.trace[k] = tr;
+                ch.multiplier[k] = max_multiplier(tr);
+                ch.exponent[k] = std::log(ch.multiplier[k]) / col.period;
+                ++local;
+            }
+            if (o.edges) {
+                const double centre = 0.5 * (ch.asymptotic_lower[uj] + ch.asymptotic_upper[uj]);
+                auto unstable_at = [&](int i) { return unstable_trace(ch.trace[uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i)]); };
+                auto bisect = [&](double inside, double outside) {
+                    for (int k = 0; k < o.bisections; ++k) {
+                        const double mid = 0.5 * (inside + outside);
+                        // The plain sign of |tr| - 2 (no margin): a margin would bias the edge by
+                        // margin / (d|tr|/dp), large where the tongue's growth is slow.
+                        if (std::abs(monodromy(col, mid).trace()) > 2) inside = mid;
+                        else outside = mid;
+                        ++local;
+                    }
+                    return 0.5 * (inside + outside);
+                };
+                const int i0 = static_cast<int>(std::lround((centre - o.p_min) / dp));
+                // Where the centre's |tr| - 2 is under 1e-8 the growth is below what the
+                // integration resolves: the edges are left NaN.
+                const double tr_centre = monodromy(col, centre).trace();
+                if (!(std::abs(tr_centre) - 2 > 1e-8)) continue;
+                if (i0 >= 0 && i0 < o.n_p && unstable_at(i0)) {
+                    // Bracket on the grid, then bisect.
+                    int r = i0;
+                    while (r + 1 < o.n_p && unstable_at(r + 1)) ++r;
+                    int l = i0;
+                    while (l - 1 >= 0 && unstable_at(l - 1)) --l;
+                    if (r + 1 < o.n_p) ch.upper_edge[uj] = bisect(ch.p[static_cast<std::size_t>(r)], ch.p[static_cast<std::size_t>(r + 1)]);
+                    if (l - 1 >= 0) ch.lower_edge[uj] = bisect(ch.p[static_cast<std::size_t>(l)], ch.p[static_cast<std::size_t>(l - 1)]);
+                } else {
+                    // A tongue narrower than the grid: walk from its centre in fine steps.
+                    const double width = std::abs(ch.asymptotic_upper[uj] - ch.asymptotic_lower[uj]);
+                    const double step = std::max(width / 16, 1e-12);
+                    const auto [lo, hi] = tongue_edges(col, centre, step, 4 * width + 2 * dp, o.bisections);
+                    ch.lower_edge[uj] = lo;
+                    ch.upper_edge[uj] = hi;
+                    local += 2L * o.bisections + 64;
+                }
+            }
+        }
+        count += local;
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    ch.monodromies = count;
+    ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ch;
+}
+
+}  // namespace secular::floquet
