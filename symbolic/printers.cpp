@@ -234,7 +234,7 @@ std::pair<ex, ex> split_monomial(const ex& term, const Derivation& d) {
 }
 
 // The terms of an expression, expanded and collected by amplitude monomial, so that
-// `-(3*kappa4 - 40/3*kappa3^2)*B^2*conjugate(B)` reads as in the paper; sorted by
+// `-(a + 2*b)*B^2*conjugate(B)` reads as a paper would write it; sorted by
 // amplitude degree then by text, which also makes the order independent of GiNaC's
 // hash-based ordering.
 std::vector<Piece> sorted_pieces(const ex& e, const Derivation& d, Style style) {
@@ -271,7 +271,7 @@ std::vector<Piece> sorted_pieces(const ex& e, const Derivation& d, Style style) 
             inner.push_back({{{0, 0}, "", p.text}, p});
         }
         std::stable_sort(inner.begin(), inner.end(), by_key);
-        // The leading sign goes outside: -(3*kappa4 - 40/3*kappa3^2)*B^2*conjugate(B).
+        // The leading sign goes outside: -(a + 2*b)*B^2*conjugate(B).
         const bool negative = inner.front().second.negative;
         std::vector<Piece> parts;
         for (auto& [key, p] : inner) {
