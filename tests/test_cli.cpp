@@ -210,3 +210,38 @@ TEST(Cli, PaperWithoutDerivationsFolderExits2) {
 }
 
 }  // namespace
+
+namespace {
+
+nlohmann::json certify_json(const std::string& spec, const std::string& extra = "") {
+    const fs::path json = scratch("certify") / "certify.json";
+    const Result r = secular("certify " + spec + " --json " + quoted(json.string()) + " " + extra);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(slurp(json));
+}
+
+TEST(CertifyCli, TheConsistentSlidingDimerCertifiesAtOrderTwo) {
+    // The rotor phase as a slow unknown (derivations/dimer_sliding_phase.yaml): the expected
+    // order comes from carrying the expansion to T4 in steps of two scales.
+    const auto j = certify_json("derivations/dimer_sliding_phase.yaml");
+    EXPECT_EQ(j.at("expected_order").get<double>(), 2);
+    EXPECT_FALSE(j.at("expected_order_is_lower_bound").get<bool>());
+    EXPECT_NEAR(j.at("fitted_order").get<double>(), 2, 0.35);
+    EXPECT_EQ(j.at("verdict").get<std::string>(), "certified");
+    ASSERT_EQ(j.at("runs").size(), 3U);
+    for (std::size_t i = 1; i < j.at("runs").size(); ++i) {
+        EXPECT_LT(j["runs"][i]["error"].get<double>(), j["runs"][i - 1]["error"].get<double>());
+    }
+}
+
+TEST(CertifyCli, ThePapersSlidingDimerDoesNotCertifyAndStrictSaysSo) {
+    // The paper's expansion fixes the rotor rate (docs/findings.md): the error decreases
+    // like eps^0.5, not eps^2. --strict turns that verdict into exit status 1.
+    const auto j = certify_json("derivations/dimer_sliding.yaml");
+    EXPECT_EQ(j.at("verdict").get<std::string>(), "not certified");
+    EXPECT_LT(j.at("fitted_order").get<double>(), 1.0);
+    const Result strict = secular("certify derivations/dimer_sliding.yaml --strict");
+    EXPECT_EQ(strict.status, 1) << strict.err;
+}
+
+}  // namespace

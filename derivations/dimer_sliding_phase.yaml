@@ -2,7 +2,7 @@
 # is X0 = T0 + Theta(T2), a slow unknown, and x is carried to eps^4 so that the mean of its
 # equation gives d2 Theta/dT2^2: the sliding rate changes as the relative motion takes
 # energy (docs/findings.md). The paper's expansion (derivations/dimer_sliding.yaml) fixes
-# the rate at 1 - eps^2 instead.
+# the rate at 1 - eps^2 instead and does not certify; this one does (order 1.93, expected 2).
 # Expected, from energy conservation: dTheta_T2/dT2 = -(1/2) d|B|^2/dT2, Theta_T2(0) = -1.
 name: dimer_sliding_phase
 title: Dimer sliding on a periodic potential, rotor phase as a slow unknown
