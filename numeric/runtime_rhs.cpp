@@ -1,7 +1,10 @@
 #include "numeric/runtime_rhs.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
+#include <system_error>
+#include <unistd.h>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -80,16 +83,31 @@ GiNaC::FUNCP_CUBA compile(const std::vector<ex>& exprs, const lst& variables) {
     const char* old = std::getenv("CXXFLAGS");
     const std::string saved = old ? old : "";
     setenv("CXXFLAGS", (saved + " -O2").c_str(), 1);
+    // Left to itself compile_ex writes ./GiNaCXXXXXX.so into the current directory and
+    // removes it only at normal exit: an interrupted run litters the user's folder. Give it a
+    // name in the temporary directory and remove the source and the library once loaded
+    // (a dlopen'ed library may be unlinked).
+    std::string name = (std::filesystem::temp_directory_path() / "secular-rhs-XXXXXX").string();
+    const int fd = mkstemp(name.data());
+    if (fd < 0) throw std::runtime_error("cannot create a temporary file for the compiled right-hand side in " + name);
+    close(fd);
+    const auto remove_files = [&name] {
+        std::error_code ignored;
+        std::filesystem::remove(name, ignored);
+        std::filesystem::remove(name + ".so", ignored);
+    };
     GiNaC::FUNCP_CUBA fp = nullptr;
     try {
         lst list;
         for (const auto& e : exprs) list.append(e);
-        GiNaC::compile_ex(list, variables, fp);
+        GiNaC::compile_ex(list, variables, fp, name);
     } catch (...) {
         if (old) setenv("CXXFLAGS", saved.c_str(), 1); else unsetenv("CXXFLAGS");
+        remove_files();
         throw;
     }
     if (old) setenv("CXXFLAGS", saved.c_str(), 1); else unsetenv("CXXFLAGS");
+    remove_files();
     if (fp == nullptr) throw std::runtime_error("compile_ex returned no function");
     return fp;
 }
