@@ -28,17 +28,27 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
     out.polar = polar_form(out.autonomous);
     out.reduced = reduce_phases(out.autonomous, out.polar);
     // Candidates come from structure; only those whose derivative along the flow
-    // vanishes are constants of motion.
+    // (with its real states, when it has some) vanishes are constants of motion.
+    const std::string states = out.autonomous.state_names();
     for (auto& inv : find_invariants(out.autonomous)) {
         if (inv.conserved) {
             out.invariants.push_back(std::move(inv));
         } else {
-            out.flow.notes.push_back("the candidate " + inv.name + " (" + inv.origin + ") is not conserved: rejected");
+            out.flow.notes.push_back("the candidate " + inv.name + " (" + inv.origin + ") is not conserved" +
+                                     (states.empty() ? std::string() : " along the full flow, with " + states + " moving") +
+                                     ": rejected");
         }
     }
+    // Fixed points and tongues of the amplitudes alone would freeze the real states the
+    // amplitudes' equations depend on: not computed then.
+    const bool closed = out.autonomous.amplitudes_closed();
     bool autonomous = true;
     for (const auto& a : out.autonomous.amps) autonomous = autonomous && !a.rhs.has(out.autonomous.T);
-    if (autonomous) {
+    for (const auto& s : out.autonomous.states) autonomous = autonomous && !s.rhs.has(out.autonomous.T);
+    if (!closed) {
+        out.fixed_points_skipped = "the amplitude equations depend on the real states " + states +
+                                   ", which move: the fixed points of the amplitudes alone would freeze them";
+    } else if (autonomous) {
         if (out.autonomous.amps.size() == 1) {
             out.fixed_points = fixed_points(cartesian(out.autonomous), {});
         } else if (out.reduced.has_chi) {
@@ -48,7 +58,14 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
             out.fixed_points = fixed_points(sys, {out.reduced.theta});
         }
     }
-    for (const auto& request : spec.tongues) out.tongues.push_back(find_tongue(out.flow, request));
+    for (const auto& request : spec.tongues) {
+        if (!out.flow.amplitudes_closed()) {
+            out.flow.notes.push_back("tongue in " + request.parameter + " not computed: the amplitude equations depend on the real states " +
+                                     out.flow.state_names() + ", which move (a linearisation of the amplitudes alone would freeze them)");
+            continue;
+        }
+        out.tongues.push_back(find_tongue(out.flow, request));
+    }
     return out;
 }
 

@@ -26,6 +26,7 @@ struct PolarForm {
     std::vector<RealEquation> equations;     // dR_A, dphi_A, dR_B, dphi_B, ...
     std::vector<GiNaC::realsymbol> radius;   // per amplitude
     std::vector<GiNaC::realsymbol> phase;    // per amplitude
+    std::vector<RealEquation> states;        // the flow's real states (SlowFlow::states), in R and phi
 };
 struct PolarNames {
     std::vector<std::string> radius;  // empty: R (one amplitude) or R_A, R_B...
@@ -53,7 +54,13 @@ struct Invariant {
     GiNaC::ex expression; // in the internal amplitude symbols
     bool conserved = false;  // checked: its derivative along the flow vanishes
 };
+// Candidates from structure: a Hamiltonian H and Noether charges N of the amplitudes; with
+// real states (SlowFlow::states), also the conserved combinations of a linear ansatz
+// over H, |A|^2, the states that are not angles (p), p^2/2, p*p', p*|A|^2. Each is
+// checked along the full flow (`conserved`); the caller keeps only the checked ones.
 std::vector<Invariant> find_invariants(const SlowFlow& flow);
+// d e/dT along the flow vanishes identically (exponentials combined, then normal()).
+bool is_conserved(const SlowFlow& flow, const GiNaC::ex& e);
 
 // A fixed point of a real system, with its linearisation.
 struct FixedPoint {
@@ -95,6 +102,7 @@ struct Analysis {
     ReducedForm reduced;
     std::vector<Invariant> invariants;
     std::vector<FixedPoint> fixed_points;  // of the planar (reduced) system, when there is one
+    std::string fixed_points_skipped;      // why none were computed, when skipped on purpose
     std::vector<Tongue> tongues;
 };
 

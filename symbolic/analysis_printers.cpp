@@ -38,6 +38,9 @@ std::string format_text(const Analysis& a, const std::string& title) {
     for (const auto& n : a.flow.notes) os << "  note: " << n << "\n";
     os << "\nAmplitude equations\n";
     for (const auto& amp : a.flow.amps) os << "  d" << amp.name << "/d" << tname(a.flow) << " = " << to_string(pub(a.flow, amp.rhs)) << "\n";
+    for (const auto& st : a.flow.states) {
+        os << "  d" << st.name << "/d" << tname(a.flow) << " = " << to_string(pub(a.flow, st.rhs)) << "   [real state]\n";
+    }
     if (a.frame.needed) {
         os << "\nRotating frame (makes the flow autonomous)\n";
         if (!a.frame.found) os << "  none found\n";
@@ -47,6 +50,9 @@ std::string format_text(const Analysis& a, const std::string& title) {
         for (const auto& amp : a.autonomous.amps) {
             os << "  d" << amp.name << "/d" << tname(a.flow) << " = " << to_string(pub(a.autonomous, amp.rhs)) << "\n";
         }
+        for (const auto& st : a.autonomous.states) {
+            os << "  d" << st.name << "/d" << tname(a.flow) << " = " << to_string(pub(a.autonomous, st.rhs)) << "\n";
+        }
     }
     os << "\nPolar form";
     for (std::size_t j = 0; j < a.polar.radius.size(); ++j) {
@@ -54,6 +60,7 @@ std::string format_text(const Analysis& a, const std::string& title) {
     }
     os << "\n";
     for (const auto& eq : a.polar.equations) os << "  d" << eq.variable << "/d" << tname(a.flow) << " = " << to_string(eq.rhs) << "\n";
+    for (const auto& eq : a.polar.states) os << "  d" << eq.variable << "/d" << tname(a.flow) << " = " << to_string(eq.rhs) << "\n";
     if (a.reduced.found) {
         os << "\nReduced phase: theta =";
         for (std::size_t j = 0; j < a.reduced.theta_coefficients.size(); ++j) {
@@ -76,7 +83,11 @@ std::string format_text(const Analysis& a, const std::string& title) {
     if (a.reduced.has_chi) os << " (of the (chi, theta) system with N = 1)";
     else if (a.autonomous.amps.size() == 1) os << " (" << a.autonomous.amps[0].name << " = x + I*y)";
     os << "\n";
-    if (a.fixed_points.empty()) os << "  none computed\n";
+    if (!a.fixed_points_skipped.empty()) {
+        os << "  not computed: " << a.fixed_points_skipped << "\n";
+    } else if (a.fixed_points.empty()) {
+        os << "  none computed\n";
+    }
     for (const auto& fp : a.fixed_points) {
         os << "  " << fixed_point_values(fp, false) << ": " << fp.classification << "; trace " << to_string(fp.trace)
            << ", det " << to_string(fp.determinant);
@@ -100,7 +111,13 @@ std::string format_latex(const Analysis& a, const std::string& title) {
     for (const auto& amp : a.autonomous.amps) {
         os << "\\frac{\\partial " << amp.name << "}{\\partial " << T << "} &= " << to_latex(pub(a.autonomous, amp.rhs)) << "\\\\\n";
     }
+    for (const auto& st : a.autonomous.states) {
+        os << "\\frac{\\partial " << to_latex(st.symbol) << "}{\\partial " << T << "} &= " << to_latex(pub(a.autonomous, st.rhs)) << "\\\\\n";
+    }
     for (const auto& eq : a.polar.equations) {
+        os << "\\frac{\\partial " << to_latex(eq.symbol) << "}{\\partial " << T << "} &= " << to_latex(eq.rhs) << "\\\\\n";
+    }
+    for (const auto& eq : a.polar.states) {
         os << "\\frac{\\partial " << to_latex(eq.symbol) << "}{\\partial " << T << "} &= " << to_latex(eq.rhs) << "\\\\\n";
     }
     if (a.reduced.has_chi) {
@@ -120,6 +137,14 @@ json to_json(const Analysis& a) {
     j["notes"] = a.flow.notes;
     j["flow"] = json::array();
     for (const auto& amp : a.flow.amps) j["flow"].push_back({{"amplitude", amp.name}, {"rhs", to_string(pub(a.flow, amp.rhs))}});
+    j["real_states"] = json::array();
+    for (std::size_t k = 0; k < a.autonomous.states.size(); ++k) {
+        const auto& st = a.autonomous.states[k];
+        json e = {{"state", st.name}, {"rhs", to_string(pub(a.autonomous, st.rhs))}};
+        if (k < a.polar.states.size()) e["polar_rhs"] = to_string(a.polar.states[k].rhs);
+        j["real_states"].push_back(e);
+    }
+    if (!a.fixed_points_skipped.empty()) j["fixed_points_skipped"] = a.fixed_points_skipped;
     j["rotating_frame"] = json::array();
     for (std::size_t k = 0; a.frame.found && k < a.frame.omega.size(); ++k) {
         if (a.frame.omega[k].is_zero()) continue;

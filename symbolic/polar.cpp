@@ -28,6 +28,12 @@ PolarForm polar_form(const SlowFlow& flow, const PolarNames& names) {
         out.equations.push_back({out.radius[j].get_name(), out.radius[j], g.real_part().expand()});
         out.equations.push_back({out.phase[j].get_name(), out.phase[j], (g.imag_part() / out.radius[j]).expand()});
     }
+    // The real states, with the amplitudes in polar form (their rhs are real).
+    for (const auto& s : flow.states) {
+        const ex g = exponentials_to_trig(s.rhs.subs(subs, GiNaC::subs_options::no_pattern));
+        const ex im = g.imag_part().expand();
+        out.states.push_back({s.name, s.symbol, im.is_zero() || im.normal().is_zero() ? g.real_part().expand() : g});
+    }
     return out;
 }
 
@@ -58,6 +64,9 @@ ReducedForm reduce_phases(const SlowFlow& flow, const PolarForm& polar) {
     ReducedForm out;
     const std::size_t n = polar.phase.size();
     if (n < 2) return out;
+    // Amplitude equations that depend on moving real states are not a closed system of
+    // the radii and one phase combination.
+    if (!flow.amplitudes_closed()) return out;
     // Every trig argument must be a multiple m * g of one integer vector g.
     std::vector<std::vector<int>> args;
     for (const auto& eq : polar.equations) {
@@ -152,7 +161,6 @@ ReducedForm reduce_phases(const SlowFlow& flow, const PolarForm& polar) {
     out.has_chi = true;
     out.chi_equations.push_back({"chi", out.chi, dchi.expand()});
     out.chi_equations.push_back({"theta", out.theta, dth});
-    (void)flow;
     return out;
 }
 

@@ -91,7 +91,23 @@ ex SlowFlow::conjugate(const ex& e) const {
 ex SlowFlow::derivative(const ex& e) const {
     ex r = e.diff(T);
     for (const auto& amp : amps) r += e.diff(amp.a) * amp.rhs + e.diff(amp.ab) * conjugate(amp.rhs);
+    for (const auto& s : states) r += e.diff(GiNaC::ex_to<GiNaC::symbol>(s.symbol)) * s.rhs;
     return r.expand();
+}
+
+bool SlowFlow::amplitudes_closed() const {
+    for (const auto& amp : amps) {
+        for (const auto& s : states) {
+            if (amp.rhs.has(s.symbol)) return false;
+        }
+    }
+    return true;
+}
+
+std::string SlowFlow::state_names() const {
+    std::string out;
+    for (const auto& s : states) out += (out.empty() ? "" : ", ") + s.name;
+    return out;
 }
 
 int SlowFlow::index(const std::string& name) const {
@@ -139,10 +155,18 @@ SlowFlow slow_flow(const Derivation& d) {
         }
     }
     std::vector<ex> publics;
+    std::vector<const AmplitudeEquation*> state_equations;
     for (const auto& info : d.amplitudes) {
         if (info.rotor) {
+            // A rotor state that moves on the flow's scale (a slow phase Theta, its rate
+            // Theta_T2) is a real state of the flow; one that moves on another scale is
+            // left out, noted.
             for (const auto& eq : d.equations) {
-                if (eq.amplitude == info.name && !eq.rhs.is_zero()) {
+                if (eq.amplitude != info.name || eq.rhs.is_zero()) continue;
+                if (eq.timescale == k && GiNaC::is_a<GiNaC::symbol>(info.symbol)) {
+                    flow.states.push_back({info.name, info.symbol, 0});
+                    state_equations.push_back(&eq);
+                } else {
                     flow.notes.push_back("the rotor rate " + info.name + " varies on T" + std::to_string(eq.timescale) +
                                          "; left out of the analysis");
                 }
@@ -164,6 +188,12 @@ SlowFlow slow_flow(const Derivation& d) {
                                      " (a higher-order correction) is not part of the analysed flow");
             }
         }
+    }
+    for (std::size_t i = 0; i < flow.states.size(); ++i) flow.states[i].rhs = flow.internal(state_equations[i]->rhs, publics).expand();
+    if (!flow.states.empty()) {
+        flow.notes.push_back("the rotor state" + std::string(flow.states.size() > 1 ? "s " : " ") + flow.state_names() + " var" +
+                             (flow.states.size() > 1 ? "y" : "ies") + " on T" + std::to_string(k) +
+                             ": real state" + (flow.states.size() > 1 ? "s" : "") + " of the flow");
     }
     return flow;
 }
@@ -269,6 +299,7 @@ SlowFlow apply_frame(const SlowFlow& flow, const RotatingFrame& frame) {
         out.amps[j].rhs =
             combine_exponentials(exp(-GiNaC::I * frame.omega[j] * flow.T) * f - GiNaC::I * frame.omega[j] * out.amps[j].a);
     }
+    for (auto& s : out.states) s.rhs = combine_exponentials(s.rhs.subs(subs, GiNaC::subs_options::no_pattern));
     return out;
 }
 

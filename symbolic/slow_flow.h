@@ -20,23 +20,42 @@ struct SlowAmplitude {
     GiNaC::ex rhs;             // dA/dT = rhs, in a, ab, parameters, T
 };
 
+// A real state of the flow besides the amplitudes: a slow rotor phase Theta and its
+// rate Theta_T2 (X0 = T0 + Theta(T2)), with d(state)/dT = rhs. The symbol is the
+// derivation's own (a real symbol), used as is in the amplitudes' equations.
+struct SlowState {
+    std::string name;  // Theta, Theta_T2
+    GiNaC::ex symbol;  // a realsymbol
+    GiNaC::ex rhs;     // in the internal amplitude symbols, the states, parameters, T
+};
+
 struct SlowFlow {
     std::vector<SlowAmplitude> amps;
+    // Real states that move at the flow's order (their rhs is not zero). Rotor rates
+    // constant at that order are not states: they enter the equations as parameters.
+    std::vector<SlowState> states;
     GiNaC::realsymbol T;       // the slow time of the flow
     int timescale = 1;         // k of T_k
     std::vector<std::string> notes;  // what was left out (other time scales, rotor rates)
 
     [[nodiscard]] GiNaC::ex conjugate(const GiNaC::ex& e) const;  // a <-> ab, I -> -I
-    // d e/dT along the flow (explicit T dependence included).
+    // d e/dT along the flow: explicit T dependence, the amplitudes and the real states.
     [[nodiscard]] GiNaC::ex derivative(const GiNaC::ex& e) const;
+    // Whether the amplitudes' equations are free of the real states (then the amplitudes
+    // alone are a closed system: fixed points, tongues and frames of them make sense).
+    [[nodiscard]] bool amplitudes_closed() const;
+    // "Theta, Theta_T2" (empty without states).
+    [[nodiscard]] std::string state_names() const;
     [[nodiscard]] int index(const std::string& name) const;  // -1 if absent
     // From public form (complex symbol A, conjugate(A)) to a, ab, and back.
     [[nodiscard]] GiNaC::ex internal(const GiNaC::ex& e, const std::vector<GiNaC::ex>& public_symbols) const;
     [[nodiscard]] GiNaC::ex to_public(const GiNaC::ex& e) const;
 };
 
-// The flow at the first slow time scale where an oscillator amplitude moves. Rotor rates
-// that are constant at that order are left out (noted).
+// The flow at the first slow time scale where an oscillator amplitude moves. A rotor
+// state (a slow phase, its rate) whose equation at that scale is not zero is a real
+// state of the flow; rotor rates that are constant at that order are left out, and
+// those that vary on another scale are left out with a note.
 SlowFlow slow_flow(const Derivation& d);
 
 // Multiplies the exponentials of each term into one, exp(a)*exp(b) -> exp(a+b), exp(0) -> 1.

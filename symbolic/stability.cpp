@@ -192,6 +192,10 @@ double sample(const ex& e, const GiNaC::realsymbol& p) {
 Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
     Tongue out;
     out.parameter = request.parameter;
+    if (!flow.amplitudes_closed()) {
+        throw ExpansionError("tongue in " + request.parameter + ": the amplitude equations depend on the real states " + flow.state_names() +
+                             ", which move; a linearisation of the amplitudes alone would freeze them");
+    }
     std::vector<const SlowAmplitude*> perturbed;
     std::vector<const SlowAmplitude*> carried;
     for (const auto& a : flow.amps) {

@@ -1,6 +1,7 @@
 // The analysis of slow flows (symbolic/analysis.h) on the paper's systems and on
 // textbook systems with known answers: tongues, frames, invariants, fixed points.
 #include "symbolic/analysis.h"
+#include "symbolic/analysis_printers.h"
 #include "symbolic/multiple_scales.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@ namespace {
 
 using GiNaC::ex;
 using secular::Analysis;
+using secular::Invariant;
 
 Analysis analyze_file(const std::string& relative) {
     const secular::Spec spec = secular::load_spec(std::string(SECULAR_SOURCE_DIR) + "/" + relative);
@@ -81,6 +83,122 @@ TEST(Analysis, SlidingDimerNeedsTheRotatingFrameOfThePaper) {
     ASSERT_EQ(a.tongues.size(), 1u);
     expect_same(a.tongues[0].lower, "0");
     expect_same(a.tongues[0].upper, "1");
+    // A0 is constant on T1 and T2: no real state, the analysis of the paper's expansion.
+    EXPECT_TRUE(a.flow.states.empty());
+    EXPECT_TRUE(a.fixed_points_skipped.empty());
+    EXPECT_EQ(a.fixed_points.size(), 5u);
+    ASSERT_EQ(a.invariants.size(), 1u);
+    EXPECT_EQ(a.invariants[0].name, "H");
+}
+
+const Invariant* invariant(const Analysis& a, const std::string& name) {
+    for (const auto& inv : a.invariants) {
+        if (inv.name == name) return &inv;
+    }
+    return nullptr;
+}
+
+TEST(Analysis, SlidingPhaseFlowCarriesTheRotorStatesAsRealStates) {
+    // X0 = T0 + Theta(T2): Theta and Theta_T2 move on T2, with dTheta/dT2 = Theta_T2 and
+    // dTheta_T2/dT2 = I/4 (exp(-I Theta) B^2 - c.c.).
+    const Analysis a = analyze_file("derivations/dimer_sliding_phase.yaml");
+    ASSERT_EQ(a.flow.timescale, 2);
+    ASSERT_EQ(a.flow.amps.size(), 1u);
+    ASSERT_EQ(a.flow.states.size(), 2u);
+    EXPECT_EQ(a.flow.states[0].name, "Theta");
+    EXPECT_EQ(a.flow.states[1].name, "Theta_T2");
+    EXPECT_FALSE(a.flow.amplitudes_closed());
+    const ex theta = a.flow.states[0].symbol;
+    const ex p = a.flow.states[1].symbol;
+    EXPECT_TRUE((a.flow.states[0].rhs - p).is_zero());
+    expect_same(a.flow.states[1].rhs, "I/4*(exp(-I*Theta)*B^2 - exp(I*Theta)*Bb^2)");
+    // The derivative along the flow moves Theta: d/dT2 exp(I*Theta) = I*Theta_T2*exp(I*Theta).
+    EXPECT_TRUE((a.flow.derivative(exp(GiNaC::I * theta)) - GiNaC::I * p * exp(GiNaC::I * theta)).expand().is_zero());
+    // The polar form carries the states: dTheta_T2/dT2 = -R^2/2 sin(2 phi - Theta).
+    ASSERT_EQ(a.polar.states.size(), 2u);
+    expect_same(a.polar.states[1].rhs, "-R^2/2*sin(2*phi - Theta)");
+    // Fixed points of B alone would freeze Theta: skipped, said so.
+    EXPECT_TRUE(a.fixed_points.empty());
+    EXPECT_FALSE(a.fixed_points_skipped.empty());
+    for (const auto& note : a.flow.notes) EXPECT_EQ(note.find("left out of the analysis"), std::string::npos) << note;
+}
+
+TEST(Analysis, SlidingPhaseTongueIsNotComputedWithThetaFrozen) {
+    // A tongue of B alone would freeze Theta: a note from analyze, an error from find_tongue.
+    secular::Spec spec = secular::load_spec(std::string(SECULAR_SOURCE_DIR) + "/derivations/dimer_sliding_phase.yaml");
+    secular::TongueRequest request;
+    request.parameter = "eta";
+    spec.tongues.push_back(request);
+    const Analysis a = secular::analyze(spec, secular::derive(spec));
+    EXPECT_TRUE(a.tongues.empty());
+    bool noted = false;
+    for (const auto& note : a.flow.notes) noted = noted || note.rfind("tongue in eta not computed", 0) == 0;
+    EXPECT_TRUE(noted);
+    EXPECT_THROW(secular::find_tongue(a.flow, request), secular::ExpansionError);
+}
+
+TEST(Analysis, SlidingPhaseInvariantsAreTheMomentumAndTheEnergyNotH) {
+    const Analysis a = analyze_file("derivations/dimer_sliding_phase.yaml");
+    // H of the B equation depends on Theta, which moves: rejected.
+    EXPECT_EQ(invariant(a, "H"), nullptr);
+    bool rejected = false;
+    for (const auto& note : a.flow.notes) rejected = rejected || note.rfind("the candidate H ", 0) == 0;
+    EXPECT_TRUE(rejected);
+    ASSERT_EQ(a.invariants.size(), 2u);
+    const Invariant* P = invariant(a, "P");
+    const Invariant* K = invariant(a, "K");
+    ASSERT_NE(P, nullptr);
+    ASSERT_NE(K, nullptr);
+    // dTheta_T2/dT2 = -(1/2) d|B|^2/dT2.
+    expect_same(P->expression, "Theta_T2 + B*Bb/2");
+    // K = Theta_T2^2/2 - H, H the Hamiltonian of the B equation at fixed Theta.
+    expect_same(K->expression, "Theta_T2^2/2 + 1/4*B^2*exp(-I*Theta) + 1/4*Bb^2*exp(I*Theta) - eta*B*Bb"
+                               " - 20/3*kappa3^2*B^2*Bb^2 + 3/2*kappa4*B^2*Bb^2");
+    for (const auto& inv : a.invariants) {
+        EXPECT_TRUE(inv.conserved) << inv.name;
+        EXPECT_TRUE(secular::is_conserved(a.autonomous, inv.expression)) << inv.name;
+        // Real, as constants of motion of a real flow must be.
+        EXPECT_TRUE((a.autonomous.conjugate(inv.expression) - inv.expression).expand().is_zero()) << inv.name;
+    }
+}
+
+TEST(Analysis, CorruptedSlidingPhaseFlowFailsTheInvariantCheck) {
+    const Analysis a = analyze_file("derivations/dimer_sliding_phase.yaml");
+    const Invariant* P = invariant(a, "P");
+    const Invariant* K = invariant(a, "K");
+    ASSERT_NE(P, nullptr);
+    ASSERT_NE(K, nullptr);
+    // The equation of Theta_T2 with the wrong sign, and with a wrong factor.
+    for (const ex& factor : {ex(-1), ex(2)}) {
+        secular::SlowFlow bad = a.autonomous;
+        bad.states[1].rhs = (factor * bad.states[1].rhs).expand();
+        EXPECT_FALSE(secular::is_conserved(bad, P->expression)) << factor;
+        EXPECT_FALSE(secular::is_conserved(bad, K->expression)) << factor;
+        // Whatever the ansatz finds on the corrupted flow is checked on it, and is neither P nor K.
+        for (const auto& inv : secular::find_invariants(bad)) {
+            if (!inv.conserved) continue;
+            EXPECT_TRUE(secular::is_conserved(bad, inv.expression)) << inv.name;
+            EXPECT_FALSE((inv.expression - P->expression).expand().is_zero());
+            EXPECT_FALSE((inv.expression - K->expression).expand().is_zero());
+        }
+    }
+    // A term that no energy accounts for (eta |B|^2 in dTheta_T2/dT2): nothing is conserved.
+    secular::SlowFlow broken = a.autonomous;
+    const auto& B = broken.amps[0];
+    ex eta;
+    for (GiNaC::const_preorder_iterator it = B.rhs.preorder_begin(); it != B.rhs.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == "eta") eta = *it;
+    }
+    ASSERT_FALSE(eta.is_zero());
+    broken.states[1].rhs = (broken.states[1].rhs + eta * B.a * B.ab).expand();
+    for (const auto& inv : secular::find_invariants(broken)) EXPECT_FALSE(inv.conserved) << inv.name << " = " << inv.expression;
+    // Theta frozen (the old analysis): H passes, which is why the states must be in the flow.
+    secular::SlowFlow frozen = a.autonomous;
+    frozen.states.clear();
+    bool h_frozen = false;
+    for (const auto& inv : secular::find_invariants(frozen)) h_frozen = h_frozen || (inv.name == "H" && inv.conserved);
+    EXPECT_TRUE(h_frozen);
+    EXPECT_FALSE(secular::is_conserved(a.autonomous, K->expression - pow(a.autonomous.states[1].symbol, 2) / 2));
 }
 
 // The trace of the monodromy matrix of u'' + (delta + 2 eps cos 2t) u = 0 over one
