@@ -28,6 +28,14 @@
 
 namespace secular::figures {
 
+// One number of a figure's caption or text set against the tool's measurement of it.
+struct PaperComparison {
+    std::string quantity;  // e.g. "y_max/y(0), eps = 0.2"
+    std::string paper;     // as the paper prints it ("200", "node", "open"); "" when the paper gives none
+    std::string measured;  // the tool's figure, with its precision
+    bool agrees = false;   // within the paper's printed precision (or the same word)
+};
+
 struct FigureRecord {
     std::string label;    // the paper's label, e.g. "fig:portraitmathieu"; "floquet:mathieu" beyond the paper
     std::string panel;    // "a", "left", "top", ... ("" for a single panel)
@@ -39,6 +47,7 @@ struct FigureRecord {
     nlohmann::json measured = nlohmann::json::object();  // the numbers quoted in the caption, measured
     std::vector<std::string> differences;  // where the tool's result differs from the paper's
     std::vector<std::string> notes;        // choices made (parameters, sampling, conventions)
+    std::vector<PaperComparison> against_paper;  // the caption's and text's numbers, measured
     double compute_s = 0;
 };
 
@@ -71,6 +80,23 @@ struct FiguresResult {
     [[nodiscard]] nlohmann::json to_json() const;  // what figures.json holds
     [[nodiscard]] const FigureRecord* find(const std::string& name) const;
 };
+
+// The error of the slow amplitude against eps of one certified system (`secular certify`),
+// for the certification figure of `secular paper`.
+struct ErrorSeries {
+    std::string system;
+    std::vector<double> eps;
+    std::vector<double> error;
+    double expected_order = 0;
+    bool lower_bound = false;  // expected order is "at least"
+    double fitted_order = 0;
+    std::string verdict;       // "certified" / "not certified"
+};
+
+// certification_errors.{png,svg,gp,json} and data/ in options.output: log-log error against
+// eps, one series per system, with the slope of the expected order through the smallest eps
+// drawn dashed beside each. Renders when options.render.
+FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options);
 
 // The spec files of `spec_or_dir` (a file, or every *.yaml of a folder except *.claims.yaml,
 // sorted). Throws InputError when it is neither.

@@ -318,6 +318,46 @@ std::string esc(const std::string& s) {
     return out;
 }
 
+void compare(FigureRecord& record, const std::string& quantity, const std::string& paper, const std::string& measured, bool agrees) {
+    record.against_paper.push_back({quantity, paper, measured, agrees});
+}
+
+bool agrees_to_printed(double measured, const std::string& paper) {
+    if (!std::isfinite(measured)) return false;
+    std::string mantissa = paper;
+    int exponent = 0;
+    const std::size_t e = paper.find_first_of("eE");
+    try {
+        if (e != std::string::npos) {
+            mantissa = paper.substr(0, e);
+            exponent = std::stoi(paper.substr(e + 1));
+        }
+        std::size_t used = 0;
+        const double value = std::stod(paper, &used);
+        if (used != paper.size()) return false;
+        // The unit of the last printed digit.
+        double unit = 1;
+        const std::size_t dot = mantissa.find('.');
+        if (dot != std::string::npos) {
+            unit = std::pow(10.0, -static_cast<double>(mantissa.size() - dot - 1));
+        } else {
+            std::size_t zeros = 0;
+            for (std::size_t i = mantissa.size(); i > 0 && mantissa[i - 1] == '0' && i > 1; --i) ++zeros;
+            unit = std::pow(10.0, static_cast<double>(zeros));
+        }
+        unit *= std::pow(10.0, exponent);
+        return std::abs(measured - value) <= 0.5 * unit * (1 + 1e-9);
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+bool within(double a, double b, double rel) { return std::isfinite(a) && std::isfinite(b) && b != 0 && std::abs(a / b - 1) <= rel; }
+
+nlohmann::json to_json(const PaperComparison& c) {
+    return {{"quantity", c.quantity}, {"paper", c.paper}, {"measured", c.measured}, {"agrees", c.agrees}};
+}
+
 nlohmann::json to_json(const FigureRecord& r) {
     nlohmann::json j;
     j["label"] = r.label;
@@ -330,6 +370,8 @@ nlohmann::json to_json(const FigureRecord& r) {
     j["measured"] = r.measured;
     j["differences"] = r.differences;
     j["notes"] = r.notes;
+    j["against_paper"] = nlohmann::json::array();
+    for (const auto& c : r.against_paper) j["against_paper"].push_back(to_json(c));
     j["compute_s"] = r.compute_s;
     return j;
 }

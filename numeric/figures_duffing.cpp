@@ -223,6 +223,84 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
         const double r0 = upper_root([&](double R) { return H(0, R); }, h_green, 1.0);
         r.measured["green"] = {{"H", h_green}, {"R_at_phi0", r0}, {"paper_R0", 8.16e-3}};
     }
+    // Against the paper's text (Sec. II.B), item by item.
+    {
+        const std::string ctx_d1 = " (delta1 = " + num(d1, 3) + ")";
+        compare(r, "type of the fixed point A = 0" + ctx_d1, std::abs(d1) < 0.5 ? "saddle" : "node", origin_kind.empty() ? "not found" : origin_kind,
+                origin_kind == (std::abs(d1) < 0.5 ? "saddle" : "node"));
+        auto positions = [&](const std::vector<PolarPoint>& v) {
+            std::string s;
+            for (const auto& p : v) {
+                if (p.R < 1e-12) continue;
+                s += (s.empty() ? "" : ", ") + std::string("[") + num(p.R, 4) + ", " + num(p.phi, 4) + "]";
+            }
+            return s.empty() ? std::string("none") : s;
+        };
+        auto kinds = [&](const std::vector<PolarPoint>& v) {
+            std::string s;
+            for (const auto& p : v) {
+                if (p.R < 1e-12 || s.find(p.kind) != std::string::npos) continue;
+                s += (s.empty() ? "" : ", ") + p.kind;
+            }
+            return s.empty() ? std::string("none") : s;
+        };
+        // The same point on the circle (3 pi/2 is -pi/2 on [-pi, pi]).
+        auto at = [&](const std::vector<PolarPoint>& v, double R, double phi) {
+            for (const auto& p : v) {
+                if (std::abs(p.R - R) < 1e-9 && std::abs(std::remainder(p.phi - phi, 2 * pi)) < 1e-9) return true;
+            }
+            return false;
+        };
+        std::vector<PolarPoint> others;
+        for (const auto& p : pts) {
+            if (p.R > 1e-12) others.push_back(p);
+        }
+        auto h_range = [](const std::vector<LevelCurve>& v) {
+            double lo = 1e300, hi = -1e300;
+            for (const auto& c : v) {
+                lo = std::min(lo, c.level);
+                hi = std::max(hi, c.level);
+            }
+            return std::pair<double, double>{lo, hi};
+        };
+        const auto [clo, chi] = h_range(curves.closed);
+        const auto [olo, ohi] = h_range(curves.open);
+        const std::string closed_text = curves.closed.empty() ? "no closed curve" : std::to_string(curves.closed.size()) + " closed curves, H in [" + num(clo, 4) + ", " + num(chi, 4) + "]";
+        const std::string open_text = curves.open.empty() ? "no open curve" : std::to_string(curves.open.size()) + " open curves, H in [" + num(olo, 4) + ", " + num(ohi, 4) + "]";
+        if (d1 < -0.5) {
+            compare(r, "fixed points besides A = 0" + ctx_d1, "none", positions(others), others.empty());
+            compare(r, "trajectories" + ctx_d1, "all open (R_+, H > 0)", open_text + "; " + closed_text, curves.closed.empty() && !curves.open.empty() && olo > 0);
+        } else {
+            const double Rn = std::sqrt((d1 + 0.5) / 3);
+            compare(r, "nodal points (R, phi)" + ctx_d1, "[sqrt((delta1+1/2)/3), pi/2], [.., 3pi/2] = [" + num(Rn, 4) + ", 1.571], [" + num(Rn, 4) + ", 4.712]",
+                    positions(centres), at(centres, Rn, pi / 2) && at(centres, Rn, 3 * pi / 2));
+            double h_centre = NAN;
+            for (const auto& c : centres) {
+                if (c.R > 1e-12) h_centre = c.H;
+            }
+            compare(r, "H at the nodal points, H_NP" + ctx_d1, "-(delta1+1/2)^2/6 = " + num(hnp, 5), num(h_centre, 6), std::abs(h_centre - hnp) < 1e-9);
+            compare(r, "type of the nodal points" + ctx_d1, "node", kinds(centres), kinds(centres) == "node");
+            if (d1 < 0.5) {
+                compare(r, "separatrix" + ctx_d1, "H = 0, through A = 0", sep_levels.size() == 1 ? "H = " + num(sep_levels[0], 3) + " (the level of the saddle A = 0)" : std::to_string(sep_levels.size()) + " separatrix levels",
+                        sep_levels.size() == 1 && std::abs(sep_levels[0]) < 1e-12);
+                compare(r, "closed trajectories" + ctx_d1, "H_NP < H < 0 (" + num(hnp, 4) + " < H < 0)", closed_text, !curves.closed.empty() && clo > hnp && chi < 0);
+                compare(r, "open trajectories" + ctx_d1, "H > 0", open_text, !curves.open.empty() && olo > 0);
+                if (green) {
+                    const double r0 = upper_root([&](double R) { return H(0, R); }, h_green, 1.0);
+                    compare(r, "green trajectory H = 1e-4/6: R(phi = 0)", "8.16e-3", num(r0, 5), agrees_to_printed(r0, "8.16e-3"));
+                }
+            } else {
+                const double Rs = std::sqrt((d1 - 0.5) / 3);
+                compare(r, "saddle points (R, phi)" + ctx_d1, "[sqrt((delta1-1/2)/3), 0], [.., pi] = [" + num(Rs, 4) + ", 0], [" + num(Rs, 4) + ", 3.142]", positions(saddles),
+                        at(saddles, Rs, 0) && at(saddles, Rs, pi));
+                double h_saddle = NAN;
+                for (const auto& c : saddles) h_saddle = c.H;
+                compare(r, "H at the saddle points, H_SP" + ctx_d1, "-(delta1-1/2)^2/6 = " + num(hsp, 5), num(h_saddle, 6), std::abs(h_saddle - hsp) < 1e-9);
+                compare(r, "closed trajectories" + ctx_d1, "H_NP < H < H_SP (" + num(hnp, 4) + " < H < " + num(hsp, 4) + ")", closed_text, !curves.closed.empty() && clo > hnp && chi < hsp);
+                compare(r, "open trajectories" + ctx_d1, "H > H_SP (" + num(hsp, 4) + ")", open_text, !curves.open.empty() && olo > hsp);
+            }
+        }
+    }
     r.notes.push_back("trajectories are level curves of the derived H(R, phi) (analyze's Hamiltonian in polar form), traced by marching squares on a 481 x 321 grid; closed/open is read from each curve's shape (a loop, or a curve ending on the border), not from the level");
     r.notes.push_back("levels: H at seed points on phi = pi/2 and phi = 0; separatrices: H at the derived saddle points");
     r.notes.push_back("arrows: the derived flow (dphi/dT1, dR/dT1) at 30% and 70% of each curve's length");
@@ -378,6 +456,14 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         r.notes.push_back("horizon: the first maximum plus 1.25 slow periods of the amplitude equation");
         r.shows = "u(t) (gray) and 2 sqrt(eps) R(eps t) (thick black), eps = " + num(eps, 3);
         if (std::abs(r0 - 8.16e-3) > 0.5e-5) r.differences.push_back("R(0) = " + num(r0, 5) + " where the paper gives 8.16e-3");
+        {
+            const double rmax_paper = std::sqrt((2 * d1 + 1) / 3);
+            compare(r, "R(0) on H = 1e-4/6, phi(0) = 0", "8.16e-3", num(r0, 5), agrees_to_printed(r0, "8.16e-3"));
+            compare(r, "R_max of the amplitude equation (paper: ≈, taken as within 1%)", "sqrt((2 delta1+1)/3) = " + num(rmax_paper, 4), num(run.R_max_slow, 5), within(run.R_max_slow, rmax_paper, 0.01));
+            compare(r, "R_max of the full solution, demodulated (paper: ≈, taken as within 1%)", "sqrt((2 delta1+1)/3) = " + num(rmax_paper, 4), num(run.R_max_full, 5), within(run.R_max_full, rmax_paper, 0.01));
+            compare(r, "slow amplitude of u(t) against the amplitude equation (taken as: max relative error < 5%)", "well described by the amplitude equation",
+                    "max relative error " + num(run.error, 2), run.error < 0.05);
+        }
 
         std::ostringstream gp;
         gp << "set encoding utf8\n";
@@ -409,6 +495,8 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         r.measured["scaling_left_right"] = scaling;
         if (std::abs(amp_ratio / std::sqrt(10.0) - 1) > 0.05) r.differences.push_back("the amplitude ratio between the panels is " + num(amp_ratio, 4) + ", not sqrt(10)");
         if (std::abs(time_ratio / 10 - 1) > 0.05) r.differences.push_back("the peak-time ratio between the panels is " + num(time_ratio, 4) + ", not 10");
+        compare(r, "amplitude scales as sqrt(eps): max|u| at eps = 0.01 over eps = 0.001 (taken as within 1%)", "sqrt(10) = 3.162", num(amp_ratio, 4), within(amp_ratio, std::sqrt(10.0), 0.01));
+        compare(r, "time scales as 1/eps: first peak time at eps = 0.001 over eps = 0.01 (taken as within 1%)", "10", num(time_ratio, 4), within(time_ratio, 10, 0.01));
         write_sidecar(ctx, r);
     }
     return out;
@@ -475,6 +563,17 @@ FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
     for (std::size_t k = 1; k < maxima.size(); ++k) increasing = increasing && maxima[k] < maxima[k - 1];
     r.measured = {{"R0", R0}, {"phi0", 0}, {"trajectories", per}, {"maximum_increases_with_delta1", increasing},
                   {"travelled_right_to_left", all_left}};
+    for (std::size_t k = 0; k < d1s.size(); ++k) {
+        const double sep_max = std::sqrt((2 * d1s[k] + 1) / 3);
+        compare(r, "R(pi/2) at delta1 = " + num(d1s[k], 2) + " (paper: very close to R_max; taken as within 1%)", "≈ sqrt((2 delta1+1)/3) = " + num(sep_max, 4), num(maxima[k], 5),
+                within(maxima[k], sep_max, 0.01));
+    }
+    {
+        std::string list;
+        for (std::size_t k = maxima.size(); k > 0; --k) list += (k == maxima.size() ? "" : increasing ? " < " : ", ") + num(maxima[k - 1], 4);
+        compare(r, "R(±pi/2) against delta1 in [-1/2, 1/2]", "increasing", std::string(increasing ? "increasing: " : "not increasing: ") + list + " for delta1 = -0.49 ... 0.49", increasing);
+        compare(r, "travel direction for increasing time", "decreasing phi (right to left)", all_left ? "dphi/dT1 < 0 at every point of the six curves" : "dphi/dT1 >= 0 somewhere", all_left);
+    }
     if (!increasing) r.differences.push_back("R(pi/2) does not increase with delta1");
     if (!all_left) r.differences.push_back("dphi/dT1 is not negative along every trajectory");
     r.notes.push_back("each curve: the largest root R of the derived H(R, phi) = H(1e-4, 0) at each phi (the branch R_+)");
@@ -577,6 +676,19 @@ FigureRecord energy_transfer(Context& ctx, const DuffingModel& m) {
                   {"mean_of_-R^2_sin2phi_over_phi", avg_phi},
                   {"mean_of_-R^2_sin2phi_over_one_slow_period", avg_time},
                   {"slow_period_T1", mean_spacing(peaks)}};
+    {
+        bool left = true;
+        for (const auto& p : curve) left = left && m.flow(p.x, p.y, d1).first < 0;
+        compare(r, "R increases (energy from the source) where", "sin 2phi < 0",
+                "dR/dT1 > 0 exactly where sin 2phi < 0 at " + std::to_string(agree) + " of " + std::to_string(total) + " sampled phi", total > 0 && agree == total);
+        compare(r, "travel direction on R_+(phi)", "dphi/dT1 < 0", left ? "dphi/dT1 < 0 at every sampled phi" : "dphi/dT1 >= 0 somewhere", left);
+        compare(r, "largest R reached at", "phi = pi/2 (and -pi/2)", "|phi| = " + num(std::abs(phimax), 4) + " (grid step " + num(2 * pi / (n - 1), 2) + ")",
+                std::abs(std::abs(phimax) - pi / 2) <= 2 * pi / (n - 1));
+        compare(r, "<<dH/dt>>: -R^2 sin 2phi averaged over phi along R_+", "0", num(avg_phi, 2), std::abs(avg_phi) < 1e-9);
+        compare(r, "-R^2 sin 2phi averaged over one slow period (time average)", "0 ('on the average, the energy is conserved')", num(avg_time, 2), std::abs(avg_time) < 1e-6);
+        compare(r, "H of this trajectory, said to be the green line of fig:portraitmathieu (b)", "caption: 1e-3/6; text and fig:compaMathieu: 1e-4/6 for that green line",
+                "the two differ: drawn here H = 1e-3/6 (black) and the green line's 1e-4/6 (green dashed)", false);
+    }
     r.differences.push_back("the caption calls this trajectory (H = 1e-3/6) the green line of fig:portraitmathieu (b), but the text and fig:compaMathieu put H = 1e-4/6 on that green line; both are drawn (the green dashed one is H = 1e-4/6); the text's 'solid green line in Fig. compaMathieu-(b)' refers to a panel that does not exist");
     if (agree != total) r.differences.push_back("the sign of the derived dR/dT1 does not match sin 2phi < 0 everywhere");
     r.notes.push_back("gray shading from the sign of the derived dR/dT1 (medium gray: increasing, energy from the source; light gray: decreasing); the caption's sin 2phi < 0 criterion agrees at the fraction of points given");

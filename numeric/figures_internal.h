@@ -136,6 +136,18 @@ std::string num(double v, int digits = 3);
 // gnuplot enhanced-text escaping of a label fragment (for ^, _, @, &, {, }).
 std::string esc(const std::string& s);
 
+// ---- the paper's numbers against the tool's (FigureRecord::against_paper) ---------------
+
+// Appends one comparison to record.against_paper.
+void compare(FigureRecord& record, const std::string& quantity, const std::string& paper, const std::string& measured, bool agrees);
+// Whether `measured` rounds to the number the paper prints, to its last printed digit:
+// "0.013" to 1e-3, "8.16e-3" to 1e-5, "350" to 10, "200" and "100" to 100 (trailing zeros
+// of an integer are not digits). False when `paper` is not a number.
+bool agrees_to_printed(double measured, const std::string& paper);
+// Whether a / b - 1 is within rel (for the paper's qualitative "≈", "scales as", ...).
+bool within(double a, double b, double rel);
+nlohmann::json to_json(const PaperComparison& c);
+
 // Writes NAME.json (the record as JSON) and NAME.gp; fills record.files.
 void finish(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files);
 nlohmann::json to_json(const FigureRecord& r);

@@ -163,6 +163,50 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
     for (const auto& p : pts) {
         if (p.kind == "centre") r.differences.push_back("the paper calls the fixed point (chi = " + num(p.chi, 4) + ", theta = 0) a node; the derived linearisation has trace 0 and det " + num(p.det, 4) + " > 0: a centre");
     }
+    {
+        auto lrange = [](const std::vector<LevelCurve>& v) {
+            double lo = 1e300, hi = -1e300;
+            for (const auto& c : v) {
+                lo = std::min(lo, c.level);
+                hi = std::max(hi, c.level);
+            }
+            return std::pair<double, double>{lo, hi};
+        };
+        const auto [clo, chi_] = lrange(curves.closed);
+        const auto [olo, ohi] = lrange(curves.open);
+        const std::string closed_text = curves.closed.empty() ? "no closed curve" : std::to_string(curves.closed.size()) + " closed curves, J in [" + num(clo, 4) + ", " + num(chi_, 4) + "]";
+        const std::string open_text = curves.open.empty() ? "no open curve" : std::to_string(curves.open.size()) + " open curves, J in [" + num(olo, 4) + ", " + num(ohi, 4) + "]";
+        const std::string k = " (K̃ = " + num(kt, 3) + ")";
+        const double jsep = 0.125 - kt, jnode = -kt * (kt + 1) / 2;
+        if (ap) {
+            std::vector<ChiPoint> sad, cen;
+            for (const auto& p : pts) (p.kind == "saddle" ? sad : cen).push_back(p);
+            std::string sad_text, cen_text, cen_kinds;
+            bool sad_ok = !sad.empty(), cen_ok = cen.size() == 1;
+            for (const auto& p : sad) {
+                sad_text += (sad_text.empty() ? "" : ", ") + std::string("(chi = ") + num(p.chi, 4) + ", theta = " + num(p.theta, 4) + ", J = " + num(p.J, 5) + ")";
+                sad_ok = sad_ok && std::abs(p.J - jsep) < 1e-9;
+            }
+            for (const auto& p : cen) {
+                cen_text += (cen_text.empty() ? "" : ", ") + std::string("(chi = ") + num(p.chi, 4) + ", theta = " + num(p.theta, 4) + ", J = " + num(p.J, 5) + ")";
+                if (cen_kinds.find(p.kind) == std::string::npos) cen_kinds += (cen_kinds.empty() ? "" : ", ") + p.kind;
+                cen_ok = cen_ok && std::abs(p.J - jnode) < 1e-9 && std::abs(p.chi - (0.5 - kt)) < 1e-9 && std::abs(p.theta) < 1e-9;
+            }
+            compare(r, "saddle points on the separatrix" + k, "J = 1/8 - K̃ = " + num(jsep, 4), sad_text.empty() ? "none" : sad_text, sad_ok);
+            compare(r, "type of the saddle points" + k, "saddle", sad.empty() ? "none" : "saddle", !sad.empty());
+            compare(r, "the fixed point eq:fpnode" + k, "chi = 1/2 - K̃ = " + num(0.5 - kt, 4) + ", theta = 0, J = -K̃(K̃+1)/2 = " + num(jnode, 4), cen_text.empty() ? "none" : cen_text, cen_ok);
+            compare(r, "type of the fixed point eq:fpnode" + k, "node", cen_kinds.empty() ? "none" : cen_kinds, cen_kinds == "node");
+            compare(r, "closed trajectories" + k, num(jnode, 4) + " < J < " + num(jsep, 4), closed_text, !curves.closed.empty() && clo > jnode && chi_ < jsep);
+            compare(r, "open trajectories" + k, num(jsep, 4) + " < J < 1/8", open_text, !curves.open.empty() && olo > jsep && ohi < 0.125);
+            const double chi_top = upper_root([&](double c) { return m.j(0, c, kt); }, jsep, 1 - 1e-9);
+            r.measured["separatrix_chi_max"] = chi_top;
+            compare(r, "largest chi on the separatrix" + k, "1 - 2K̃ = " + num(1 - 2 * kt, 4), num(chi_top, 6), std::abs(chi_top - (1 - 2 * kt)) < 1e-6);
+        } else {
+            compare(r, "fixed points in 0 <= chi <= 1 (NR)" + k, "none", pts.empty() ? "none" : std::to_string(pts.size()), pts.empty());
+            compare(r, "trajectories (NR)" + k, "all open, " + num(jsep, 4) + " < J < 1/8", open_text + "; " + closed_text,
+                    curves.closed.empty() && !curves.open.empty() && olo > jsep && ohi < 0.125);
+        }
+    }
     for (const auto& p : outside) r.notes.push_back("the derived " + p.kind + " at chi = " + num(p.chi, 4) + " lies outside [0, 1]: not drawn");
     if (!ap && !curves.closed.empty()) r.differences.push_back("closed trajectories found in the NR case");
     r.notes.push_back("trajectories: level curves of the derived J(chi, theta) (from analyze's H and N), marching squares on 481 x 321; closed/open from each curve's shape");
@@ -375,6 +419,9 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
         e["period_t_numerics"] = runs[k].period_t;
         e["chi_max_numerics"] = f.chi_max;
         per.push_back(e);
+        compare(top, "J of the trajectory chi0 = " + num(chi0s[k], 3) + ", theta0 = 0", num(paper_J[k], 3), num(th.J, 4), j_agrees);
+        compare(top, "chi0 = " + num(chi0s[k], 3) + ": amplitude equations (dotted) against eq:FuscoExact (solid), closed or open", "the same ('a very good agreement')",
+                std::string(closed_theory ? "closed" : "open") + " / " + (f.open ? "open" : "closed"), closed_theory != f.open);
         if (!j_agrees) {
             top.differences.push_back("chi0 = " + num(chi0s[k], 3) + ": the derived J(chi0, theta0 = 0) = " + num(th.J, 5) + " rounds to " + num(rounded, 3) + ", the caption prints J = " + num(paper_J[k], 3));
         }
@@ -436,6 +483,49 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     }
     DataTable dp({"chi_max_theory", "period_theory", "chi_max_numerics", "period_numerics", "k"});
     for (std::size_t k = 0; k < chi0s.size(); ++k) dp.row({theory[k].chi_max, theory[k].period_T2 / (eps * eps), runs[k].chi_max, runs[k].period_t, static_cast<double>(k)});
+    for (std::size_t k = 0; k < chi0s.size(); ++k) {
+        const double tt = theory[k].period_T2 / (eps * eps), tn = runs[k].period_t;
+        compare(bottom, "slow period T, chi0 = " + num(chi0s[k], 3) + ": eq:FuscoExact against the amplitude equations (taken as within 5%)", "the same ('an excellent agreement')",
+                num(tn, 4) + " / " + num(tt, 4) + " (" + (std::isfinite(tn / tt) ? num(100 * (tn / tt - 1), 2) + "%" : std::string("no period measured")) + ")", within(tn, tt, 0.05));
+    }
+    {
+        // The period along each branch of the sweep, ordered by J: on both branches chi_max (on
+        // theta = 0, where dchi/dT2 vanishes) grows with J, and J is exact where the sampled
+        // chi_max of orbits near the separatrix is not (they all reach 0.6840 to 4 digits).
+        auto by_J = [](std::vector<std::array<double, 4>> b) {
+            std::sort(b.begin(), b.end(), [](const auto& u, const auto& v) { return u[2] < v[2]; });
+            return b;
+        };
+        const auto cb = by_J(closed_branch), ob = by_J(open_branch);
+        auto monotone = [](const std::vector<std::array<double, 4>>& b, int sign) {
+            for (std::size_t i = 1; i < b.size(); ++i) {
+                if (sign * (b[i][1] - b[i - 1][1]) < -1e-3 * b[i][1]) return false;
+            }
+            return b.size() >= 3;
+        };
+        const bool closed_up = monotone(cb, 1), open_down = monotone(ob, -1);
+        auto ends = [](const std::vector<std::array<double, 4>>& b) {
+            return b.empty() ? std::string("none")
+                             : "T = " + num(b.front()[1], 4) + " at chi_max = " + num(b.front()[0], 4) + " ... " + num(b.back()[1], 4) + " at " + num(b.back()[0], 4) + " (" +
+                                   std::to_string(b.size()) + " orbits of the sweep, ordered by J)";
+        };
+        compare(bottom, "T against chi_max, closed trajectories", "increasing", std::string(closed_up ? "increasing: " : "not monotone: ") + ends(cb), closed_up);
+        compare(bottom, "T against chi_max, open trajectories", "decreasing", std::string(open_down ? "decreasing: " : "not monotone: ") + ends(ob), open_down);
+        double near_T = 0, near_dj = 0, far_T = 1e300;
+        for (const auto* b : {&closed_branch, &open_branch}) {
+            for (const auto& row : *b) {
+                if (row[1] > near_T) {
+                    near_T = row[1];
+                    near_dj = row[2] - j_sep;
+                }
+                far_T = std::min(far_T, row[1]);
+            }
+        }
+        compare(bottom, "T at the separatrix", "diverges",
+                "T = " + num(near_T, 4) + " at J - J_sep = " + num(near_dj, 2) + ", " + num(near_T / far_T, 3) + " times the shortest period of the sweep (growing like log 1/|J - J_sep|)",
+                near_T > 3 * far_T && std::abs(near_dj) < 1e-4);
+        compare(bottom, "largest chi on the separatrix", "1 - 2K̃ = " + num(1 - 2 * kt, 4), num(chi_sep_max, 6), std::abs(chi_sep_max - (1 - 2 * kt)) < 1e-6);
+    }
     ds.write(ctx.data / "PortraitPhaseCalc_bottom_sweep.dat");
     dp.write(ctx.data / "PortraitPhaseCalc_bottom_points.dat");
     bottom_files = {"PortraitPhaseCalc_bottom_sweep.dat", "PortraitPhaseCalc_bottom_points.dat"};
@@ -527,6 +617,20 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
         } else {
             r.measured["paper"] = {{"J", -0.034}, {"trajectory", "closed"}, {"centre_zoom", "phase difference < pi/2"}};
             if (closed == f.open) r.differences.push_back("J = " + num(J, 5) + " is " + num(j_sep - J, 2) + " below the separatrix " + num(j_sep, 4) + ": closed for the amplitude equations, but the full solution at eps = 0.224 runs open (theta winds)");
+        }
+        {
+            const bool paper_open = ev.panel == "upper" || ev.panel == "upper_by_J";
+            const std::string printed_J = paper_open ? "-0.082" : "-0.034";
+            compare(r, "J of chi0 = " + num(ev.chi0, 3) + ", theta0 = 0", printed_J, num(J, 4), agrees_to_printed(J, printed_J));
+            const std::string topo = std::string(closed ? "closed" : "open") + " (amplitude equations), " + (f.open ? "open" : "closed") + " (eq:FuscoExact)";
+            compare(r, "trajectory in fig:PortraitPhaseCalc", paper_open ? "open" : "closed", topo, paper_open ? (!closed && f.open) : (closed && !f.open));
+            if (paper_open) {
+                compare(r, "right-hand zoom: theta (quadrature; taken as within 5% of pi)", "pi", "largest |theta| of the first slow period: " + num(std::abs(z2.theta), 3),
+                        std::abs(std::abs(z2.theta) - pi) <= 0.05 * pi);
+            } else {
+                compare(r, "centre zoom: phase difference theta/2", "< pi/2", "largest |theta|/2 of the first slow period: " + num(std::abs(z2.theta) / 2, 3),
+                        std::abs(z2.theta) / 2 < pi / 2 - 0.05);
+            }
         }
         r.notes.push_back(ev.why);
         r.notes.push_back("x(t), y(t): eq:FuscoExact, x = y = 0, x' = 2 eps sqrt(1 - chi0), y' = 2 eps sqrt(chi0); dashed: +-2 eps sqrt(1 - chi(T2)) (magenta) and +-2 eps sqrt(chi(T2)) (cyan) from the derived reduced flow");

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -287,4 +288,115 @@ TEST(Figures, SpecFilesOfAFolder) {
     }
     EXPECT_TRUE(has_duffing);
     EXPECT_THROW(fg::spec_files("/nonexistent/folder"), secular::InputError);
+}
+
+// ---- against_paper: the paper's numbers beside the tool's --------------------------------------
+
+TEST(Figures, DimereSlidingAgainstThePaper) {
+    const auto r = run({sliding}, {"DimereSliding_"}, "against_paper");
+    const std::map<std::string, std::string> paper{{"DimereSliding_top", "200"}, {"DimereSliding_middle", "100"}, {"DimereSliding_bottom", "350"}};
+    for (const auto& [name, value] : paper) {
+        const auto& f = get(r, name);
+        ASSERT_FALSE(f.against_paper.empty()) << name;
+        bool found = false;
+        for (const auto& c : f.against_paper) {
+            if (c.quantity.rfind("y_max/y(0) of the full solution", 0) != 0) continue;
+            found = true;
+            EXPECT_EQ(c.paper, value) << name;
+            EXPECT_FALSE(c.agrees) << name << ": " << c.measured;
+            // The full solution peaks near 355, 178, 572.
+            EXPECT_GT(std::stod(c.measured), 1.5 * std::stod(value)) << name;
+        }
+        EXPECT_TRUE(found) << name;
+        // Serialized in the sidecar.
+        std::ifstream in(fs::temp_directory_path() / "secular_test_figures_against_paper" / (name + ".json"));
+        const auto j = nlohmann::json::parse(in);
+        ASSERT_TRUE(j.contains("against_paper"));
+        ASSERT_FALSE(j["against_paper"].empty());
+        const auto& c0 = j["against_paper"][0];
+        EXPECT_TRUE(c0.contains("quantity") && c0.contains("paper") && c0.contains("measured") && c0.contains("agrees"));
+        // The consistent expansion (rotor phase Theta(T2)), when compiled in, follows the full solution.
+        if (!f.measured["consistent_expansion"].is_null()) {
+            EXPECT_NEAR(f.measured["consistent_expansion"]["R_max_full_over_consistent"].get<double>(), 1, 0.03) << name;
+        }
+    }
+}
+
+TEST(Figures, AgreesToPrintedDigits) {
+    using fg::detail::agrees_to_printed;
+    EXPECT_TRUE(agrees_to_printed(0.01340, "0.013"));
+    EXPECT_FALSE(agrees_to_printed(-0.03334, "-0.034"));
+    EXPECT_TRUE(agrees_to_printed(8.1633e-3, "8.16e-3"));
+    EXPECT_FALSE(agrees_to_printed(355, "200"));   // 200 is printed to the hundred
+    EXPECT_TRUE(agrees_to_printed(149, "100"));
+    EXPECT_FALSE(agrees_to_printed(178, "100"));
+    EXPECT_TRUE(agrees_to_printed(354.9, "350"));  // 350 to the ten
+    EXPECT_FALSE(agrees_to_printed(572, "350"));
+    EXPECT_FALSE(agrees_to_printed(1, "node"));
+}
+
+// ---- the certification figure of `secular paper` ------------------------------------------------
+
+namespace {
+
+std::vector<std::vector<double>> data_blocks(const fs::path& file, int column) {
+    std::ifstream in(file);
+    std::vector<std::vector<double>> blocks(1);
+    std::string line;
+    int blank = 0;
+    while (std::getline(in, line)) {
+        if (line.empty()) {
+            if (++blank == 2) blocks.emplace_back();
+            continue;
+        }
+        blank = 0;
+        if (line[0] == '#') continue;
+        std::istringstream ss(line);
+        std::vector<double> v(3);
+        ss >> v[0] >> v[1] >> v[2];
+        blocks.back().push_back(v[static_cast<std::size_t>(column)]);
+    }
+    while (!blocks.empty() && blocks.back().empty()) blocks.pop_back();
+    return blocks;
+}
+
+}  // namespace
+
+TEST(Figures, CertificationFigure) {
+    fg::FiguresOptions o;
+    o.output = temp_dir("certify");
+    o.render = false;
+    // Error ~ eps^2 for the first; the second claims order 2 but its error goes as eps^1.
+    fg::ErrorSeries good{"parametric_duffing", {0.04, 0.02, 0.01}, {1.6e-3, 4e-4, 1e-4}, 2, false, 2.0, "certified"};
+    fg::ErrorSeries bad{"dimer_sliding", {0.2, 0.1, 0.05}, {0.2, 0.1, 0.05}, 2, false, 1.0, "not certified"};
+    const fg::FigureRecord f = fg::certification_figure({good, bad}, o);
+    EXPECT_EQ(f.label, "certify:errors");
+    EXPECT_EQ(f.name, "certification_errors");
+    for (const auto& file : f.files) {
+        if (file.ends_with(".png") || file.ends_with(".svg")) continue;
+        EXPECT_TRUE(fs::exists(o.output / file)) << file;
+    }
+    EXPECT_TRUE(fs::exists(o.output / "certification_errors.gp"));
+    std::ifstream in(o.output / "certification_errors.json");
+    const auto j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["measured"]["series"].size(), 2u);
+    EXPECT_EQ(j["measured"]["series"][0]["system"], "parametric_duffing");
+    EXPECT_EQ(j["measured"]["series"][1]["verdict"], "not certified");
+    EXPECT_DOUBLE_EQ(j["measured"]["series"][0]["expected_order"].get<double>(), 2);
+    // The dashed reference through the smallest eps: on the data where the order is right,
+    // far from it where it is wrong.
+    const auto err = data_blocks(o.output / "data/certification_errors.dat", 1);
+    const auto ref = data_blocks(o.output / "data/certification_errors.dat", 2);
+    ASSERT_EQ(err.size(), 2u);
+    ASSERT_EQ(ref.size(), 2u);
+    for (std::size_t i = 0; i < err[0].size(); ++i) EXPECT_NEAR(ref[0][i] / err[0][i], 1, 1e-9);
+    EXPECT_NEAR(ref[1][0] / err[1][0], 1, 1e-9);                 // through the smallest eps
+    EXPECT_NEAR(ref[1].back() / err[1].back(), 4, 1e-9);         // 4x off at eps = 0.2: slope 2 against 1
+    // The legend carries the fitted and expected orders and the verdict.
+    std::ifstream gp(o.output / "certification_errors.gp");
+    std::stringstream s;
+    s << gp.rdbuf();
+    EXPECT_NE(s.str().find("fitted p = 2.00, expected 2 (certified)"), std::string::npos);
+    EXPECT_NE(s.str().find("fitted p = 1.00, expected 2 (not certified)"), std::string::npos);
+    EXPECT_THROW(fg::certification_figure({}, o), std::invalid_argument);
 }

@@ -1,0 +1,156 @@
+// The certification figure of `secular paper` (numeric/figures.h, certification_figure):
+// the error of the slow amplitude against eps on log-log axes, one series per certified
+// system, each with a dashed line of the slope of its expected order through its point at
+// the smallest eps, so that a fitted order that misses the expected one shows as a fan.
+#include "numeric/figures_internal.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace secular::figures {
+
+namespace {
+
+const char* colour(std::size_t k) {
+    static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
+    return colours[k % 8];
+}
+
+std::string fixed(double v, int decimals) {
+    if (!std::isfinite(v)) return "nan";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+}  // namespace
+
+FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options) {
+    using detail::num;
+    const auto start = std::chrono::steady_clock::now();
+    if (series.empty()) throw std::invalid_argument("certification_figure: no series");
+    detail::Context ctx;
+    ctx.out = options.output;
+    ctx.data = options.output / "data";
+    ctx.progress_sink = options.progress;
+    std::filesystem::create_directories(ctx.data);
+
+    FigureRecord r;
+    r.label = "certify:errors";
+    r.panel = "";
+    r.name = "certification_errors";
+    r.caption =
+        "Error of the slow amplitude against the small parameter, one series per certified system (secular certify): the full equations "
+        "integrated numerically against the amplitude equations, on log-log axes. Each dashed line has the slope of the order the "
+        "expansion predicts, drawn through the point at the smallest epsilon; a series parallel to its dashed line has the expected order.";
+    r.shows = "log-log error of the slow amplitude against eps, per system, with the expected slope dashed";
+    for (const auto& s : series) r.system += (r.system.empty() ? "" : ", ") + s.system;
+
+    // One data block per series (gnuplot `index k`): eps, error, reference.
+    DataTable table({"eps", "error", "reference_expected_order"});
+    nlohmann::json js = nlohmann::json::array();
+    std::vector<std::size_t> drawn;  // the series with at least one point on the log axes
+    double e_lo = 1e300, e_hi = 0, y_lo = 1e300, y_hi = 0;
+    for (std::size_t k = 0; k < series.size(); ++k) {
+        const ErrorSeries& s = series[k];
+        if (s.eps.size() != s.error.size()) throw std::invalid_argument("certification_figure: " + s.system + ": eps and error differ in length");
+        std::vector<std::pair<double, double>> pts;
+        for (std::size_t i = 0; i < s.eps.size(); ++i) {
+            if (s.eps[i] > 0 && s.error[i] > 0 && std::isfinite(s.eps[i]) && std::isfinite(s.error[i])) pts.push_back({s.eps[i], s.error[i]});
+        }
+        std::sort(pts.begin(), pts.end());
+        nlohmann::json reference = nlohmann::json::array();
+        if (!pts.empty()) {
+            const auto [e0, err0] = pts.front();  // the smallest eps
+            for (const auto& [e, err] : pts) {
+                const double ref = err0 * std::pow(e / e0, s.expected_order);
+                table.row({e, err, ref});
+                reference.push_back(ref);
+                e_lo = std::min(e_lo, e);
+                e_hi = std::max(e_hi, e);
+                y_lo = std::min({y_lo, err, ref});
+                y_hi = std::max({y_hi, err, ref});
+            }
+            drawn.push_back(k);
+        } else {
+            table.row({NAN, NAN, NAN});  // keeps the block, so that index k is series k
+            r.notes.push_back(s.system + ": no point with eps > 0 and error > 0, not drawn");
+        }
+        // Two blank lines end a gnuplot data block.
+        table.gap();
+        table.gap();
+        js.push_back({{"system", s.system},
+                      {"eps", s.eps},
+                      {"error", s.error},
+                      {"expected_order", s.expected_order},
+                      {"lower_bound", s.lower_bound},
+                      {"fitted_order", s.fitted_order},
+                      {"verdict", s.verdict},
+                      {"reference", reference},
+                      {"data_index", k}});
+    }
+    const std::string data_file = r.name + ".dat";
+    table.write(ctx.data / data_file);
+    r.measured["series"] = js;
+    r.notes.push_back("points: the error of each certified eps, joined by a line; dashed: error(eps_min) (eps/eps_min)^p with p the expected order, in the series' colour");
+    r.notes.push_back("legend: the order fitted by secular certify (least squares of log error on log eps), the expected order ('>=' when only a lower bound is known) and the verdict");
+
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    g << "set title 'Certification: error of the slow amplitude against ε' font ',12'\n";
+    g << "set xlabel 'epsilon'\nset ylabel 'error of the slow amplitude (relative)'\n";
+    g << "set logscale xy\nset format y '10^{%L}'\nset grid xtics ytics mxtics mytics lc rgb '#dddddd'\n";
+    if (!drawn.empty()) {
+        g << "set xrange [" << e_lo / 1.4 << ":" << e_hi * 1.4 << "]\n";
+        // The data in the lower 70% of the height (log scale), the key above them.
+        const double lo = y_lo / 3, top = lo * std::pow(y_hi * 1.5 / lo, 1 / 0.7);
+        g << "set yrange [" << lo << ":" << top << "]\n";
+        // Tics at 1, 2, 5 times the powers of ten in the range (every eps would crowd: 0.1, 0.112).
+        g << "set xtics (";
+        bool any = false;
+        for (int p = -6; p <= 1; ++p) {
+            for (double m : {1.0, 2.0, 5.0}) {
+                const double t = m * std::pow(10.0, p);
+                if (t < e_lo / 1.4 || t > e_hi * 1.4) continue;
+                g << (any ? ", " : "") << "'" << num(t, 3) << "' " << t;
+                any = true;
+            }
+        }
+        g << ")\n";
+    }
+    g << "set key top left opaque box spacing 1.2 samplen 2\n";
+    if (drawn.empty()) {
+        g << "set xrange [0.01:1]\nset yrange [1e-6:1]\nset label 1 'no error data to draw' at graph 0.5, graph 0.5 center\nplot 1e-300 notitle\n";
+    } else {
+        g << "plot ";
+        bool first = true;
+        for (const std::size_t k : drawn) {
+            const ErrorSeries& s = series[k];
+            const std::string legend = detail::esc(s.system) + ": fitted p = " + fixed(s.fitted_order, 2) + ", expected " + (s.lower_bound ? "≥ " : "") +
+                                       num(s.expected_order, 3) + " (" + detail::esc(s.verdict) + ")";
+            g << (first ? "" : ", \\\n     ") << quote("data/" + data_file) << " index " << k << " using 1:2 with linespoints lc rgb '" << colour(k)
+              << "' lw 2 pt 7 ps 1.4 title \"" << legend << "\"";
+            g << ", \\\n     " << quote("data/" + data_file) << " index " << k << " using 1:3 with lines lc rgb '" << colour(k) << "' lw 1.5 dt 2 notitle";
+            first = false;
+        }
+        g << ", \\\n     keyentry with lines lc 'black' lw 1.5 dt 2 title 'dashed: the expected order through the smallest ε'\n";
+    }
+    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
+    if (options.render) {
+        const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
+        r.measured["rendered"] = rr.ok;
+        if (!rr.ok) {
+            r.measured["render_message"] = rr.message;
+            r.notes.push_back("gnuplot did not render: " + rr.message);
+        }
+        detail::write_sidecar(ctx, r);
+    }
+    return r;
+}
+
+}  // namespace secular::figures
