@@ -5,17 +5,31 @@
 // (about 3200 fast periods), to an end-state accuracy of 1e-8.
 //
 // 1. A reference in long double (odeint rkf78 at rtol = atol = 1e-17), checked against 1e-18.
-// 2. For each method, the loosest tolerance (rtol = atol, half decades) whose end state is
-//    within 1e-8 of the reference (max norm).
-// 3. Google Benchmark timings of each method at its tolerance, and of one evaluation of the
-//    right-hand side (hand-written, and GiNaC-excompiled from derivations/dimer_well.yaml).
-// 4. The table: method, tolerance, error, wall time, rhs evaluations, ratio to the floor
-//    (the fewest evaluations of an adequate method times the cost of one evaluation).
+// 2. For each method of integrate() (OdeSystem, std::function), the loosest tolerance
+//    (rtol = atol, half decades) whose end state is within 1e-8 of the reference (max norm).
+// 3. Timings (CPU time of the thread, best of several runs) of each method at its tolerance,
+//    and of one evaluation of the right-hand side (hand-written inlined, through OdeSystem's
+//    std::function, GiNaC-excompiled from derivations/dimer_well.yaml).
+// 4. The table: method, tolerance, error, time, rhs evaluations, ratio to the floor (the
+//    fewest evaluations of an adequate method times the cost of one inlined evaluation).
+// 5. Side by side, in interleaved rounds (so that a change of load on a shared machine hits
+//    all alike), with the floor's evaluation cost measured in the same rounds: the default
+//    path for generated systems (the templated integrate_dop853 of numeric/dop853.h on the
+//    build-time generated dimer_well full_rhs, inlined through LTO with GCC), the same on an
+//    inlined hand-written rhs and on the registry's function pointer, dop853 through
+//    integrate(), Odeint's rkf78 through integrate() and called directly (std::array state,
+//    inlined rhs, integrate_adaptive), bulirsch-stoer, and the default path with output
+//    times.
 //
-// Run: build/bench/bench_integrate [--benchmark_min_time=...]; docs/numerics.md quotes it.
+// Run: build/bench/bench_integrate [--rounds=N] [--benchmark_filter=...]; docs/numerics.md
+// quotes it.
+#include "numeric/dop853.h"
+#include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
+
+#include "generated_dimer_well.h"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
@@ -25,8 +39,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <time.h>
@@ -158,10 +176,74 @@ Row scan(const std::string& method, const OdeSystem& system, double loosest, dou
     return none;
 }
 
+// Odeint's rkf78 at its best: std::array state, the rhs inlined, integrate_adaptive (no
+// per-step driver of ours, no std::function, no std::vector).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+IntegrationStats odeint_rkf78_direct(double tol, std::vector<double>& y) {
+    namespace odeint = boost::numeric::odeint;
+    using State = std::array<double, 4>;
+    State x{y[0], y[1], y[2], y[3]};
+    long evals = 0;
+    auto sys = [&evals](const State& s, State& f, double) {
+        ++evals;
+        dimer(s.data(), f.data(), K);
+    };
+    odeint::runge_kutta_fehlberg78<State> stepper;
+    // The first step as our drivers choose it (0.01 * max|y| / max|f| = 0.01 here).
+    const std::size_t steps = odeint::integrate_adaptive(odeint::make_controlled(tol, tol, stepper), sys, x, 0.0, t_end, 0.01);
+    std::copy(x.begin(), x.end(), y.begin());
+    IntegrationStats st;
+    st.method = "rkf78-direct";
+    st.rhs_evals = evals;
+    st.steps = static_cast<long>(steps);
+    return st;
+}
+#pragma GCC diagnostic pop
+
+// One configuration of the side-by-side comparison.
+struct Path {
+    Path(std::string n, double t, std::function<IntegrationStats(std::vector<double>&)> f)
+        : name(std::move(n)), tol(t), integrate(std::move(f)) {}
+    std::string name;
+    double tol = 0;
+    std::function<IntegrationStats(std::vector<double>&)> integrate;
+    double best_s = 1e300;
+    IntegrationStats stats;
+    double error = 0;
+};
+
+void run_once(Path& p) {
+    std::vector<double> y = initial_state();
+    const double start = cpu_seconds();
+    p.stats = p.integrate(y);
+    p.best_s = std::min(p.best_s, cpu_seconds() - start);
+    p.error = end_error(y);
+}
+
+// The cost of one evaluation, f(y, out), in a loop the compiler cannot fold.
+template <class F>
+double ns_per_eval(F&& f, long n = 20'000'000) {
+    double y[4] = {0.1, 0.2, 0.3, 0.4}, out[4];
+    const double start = cpu_seconds();
+    for (long i = 0; i < n; ++i) {
+        y[0] += 1e-9;
+        y[2] -= 1e-9;
+        f(y, out);
+        y[1] = out[1] * 1e-30 + 0.2;  // a dependency, so that the loop is not folded
+    }
+    benchmark::DoNotOptimize(out);
+    return (cpu_seconds() - start) * 1e9 / static_cast<double>(n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
+    int rounds = 10;
+    for (int i = 1; i < argc; ++i)
+        if (std::strncmp(argv[i], "--rounds=", 9) == 0) rounds = std::max(1, std::atoi(argv[i] + 9));
     const auto t0 = std::chrono::steady_clock::now();
     ref = reference(1e-17L);
     const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -198,19 +280,6 @@ int main(int argc, char** argv) {
     for (auto& r : rows) r.wall_s = best_time(r.method, r.tol, hand);
 
     // The cost of one evaluation: raw (inlined) and through OdeSystem's std::function.
-    auto ns_per_eval = [](auto&& f) {
-        double y[4] = {0.1, 0.2, 0.3, 0.4}, out[4];
-        const long n = 20'000'000;
-        const double start = cpu_seconds();
-        for (long i = 0; i < n; ++i) {
-            y[0] += 1e-9;
-            y[2] -= 1e-9;
-            f(y, out);
-            y[1] = out[1] * 1e-30 + 0.2;  // a dependency, so that the loop is not folded
-        }
-        benchmark::DoNotOptimize(out);
-        return (cpu_seconds() - start) * 1e9 / static_cast<double>(n);
-    };
     const double raw_ns = ns_per_eval([](const double* y, double* f) { dimer(y, f, K); });
     const double fn_ns = ns_per_eval([&hand](const double* y, double* f) { hand.rhs(0, y, f); });
     const double compiled_ns = ns_per_eval([&compiled](const double* y, double* f) { compiled.rhs(0, y, f); });
@@ -246,6 +315,93 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
 
+    // Side by side, interleaved rounds. The default path for generated systems: the templated
+    // stepper on the generated full_rhs (typed parameters), at dop853's tolerance.
+    const Row* dop = nullptr;
+    const Row* rkf = nullptr;
+    const Row* bs = nullptr;
+    for (const auto& r : rows) {
+        if (r.method == "dop853") dop = &r;
+        if (r.method == "rkf78") rkf = &r;
+        if (r.method == "bulirsch-stoer") bs = &r;
+    }
+    namespace gen = secular::generated::dimer_well;
+    static const gen::Parameters gen_p{eps, 0.158};
+    static const double gen_array[2] = {eps, 0.158};
+    const secular::generated::GeneratedSystem* gen_sys = secular::generated::find_generated_system("dimer_well");
+    const std::vector<double> few_times = uniform_times(0, t_end, 1001);
+    const std::vector<double> many_times = uniform_times(0, t_end, 64001);  // simulate's ~20 per fast period
+    auto options_at = [](double tol) {
+        IntegratorOptions o;
+        o.rtol = tol;
+        o.atol = tol;
+        return o;
+    };
+    auto with_outputs = [&](const std::vector<double>& times) {
+        return [&times, o = options_at(dop->tol)](std::vector<double>& y) {
+            std::vector<double> samples;
+            samples.reserve(times.size() * 4);
+            auto keep = [&samples](double, const double* s) { samples.insert(samples.end(), s, s + 4); };
+            auto rhs = [](double t, const double* x, double* f) { gen::full_rhs(t, x, f, gen_p); };
+            return integrate_dop853(rhs, 4, 0, t_end, y, o, times, keep);
+        };
+    };
+    std::vector<Path> paths;
+    paths.emplace_back("dop853 templated, generated rhs (default path)", dop->tol, [o = options_at(dop->tol)](std::vector<double>& y) {
+                         return integrate_dop853([](double t, const double* x, double* f) { gen::full_rhs(t, x, f, gen_p); }, 4, 0, t_end, y, o);
+                     });
+    paths.emplace_back("dop853 templated, hand-written rhs inlined", dop->tol, [o = options_at(dop->tol)](std::vector<double>& y) {
+                         return integrate_dop853([](double, const double* x, double* f) { dimer(x, f, K); }, 4, 0, t_end, y, o);
+                     });
+    paths.emplace_back("dop853 templated, registry function pointer", dop->tol, [o = options_at(dop->tol), gen_sys](std::vector<double>& y) {
+                         return integrate_dop853(GeneratedRhs{gen_sys->full().rhs, gen_array}, 4, 0, t_end, y, o);
+                     });
+    paths.emplace_back("dop853 via integrate() (OdeSystem std::function)", dop->tol, [o = options_at(dop->tol), &hand](std::vector<double>& y) {
+                         IntegratorOptions oo = o;
+                         oo.method = "dop853";
+                         return integrate(hand, 0, t_end, y, oo);
+                     });
+    paths.emplace_back("rkf78 via integrate() (Odeint, our driver)", rkf->tol, [o = options_at(rkf->tol), &hand](std::vector<double>& y) {
+                         IntegratorOptions oo = o;
+                         oo.method = "rkf78";
+                         return integrate(hand, 0, t_end, y, oo);
+                     });
+    paths.emplace_back("rkf78 Odeint direct (std::array, inlined rhs)", rkf->tol, [tol = rkf->tol](std::vector<double>& y) { return odeint_rkf78_direct(tol, y); });
+    paths.emplace_back("bulirsch-stoer via integrate()", bs->tol, [o = options_at(bs->tol), &hand](std::vector<double>& y) {
+                         IntegratorOptions oo = o;
+                         oo.method = "bulirsch-stoer";
+                         return integrate(hand, 0, t_end, y, oo);
+                     });
+    paths.emplace_back("default path, 1001 output times", dop->tol, with_outputs(few_times));
+    paths.emplace_back("default path, 64001 output times", dop->tol, with_outputs(many_times));
+    double round_raw_ns = 1e300, round_fn_ns = 1e300;
+    for (int round = 0; round < rounds; ++round) {
+        for (auto& p : paths) run_once(p);
+        round_raw_ns = std::min(round_raw_ns, ns_per_eval([](const double* y, double* f) { dimer(y, f, K); }, 4'000'000));
+        round_fn_ns = std::min(round_fn_ns, ns_per_eval([&hand](const double* y, double* f) { hand.rhs(0, y, f); }, 4'000'000));
+    }
+    const double side_floor_s = static_cast<double>(fewest) * round_raw_ns * 1e-9;
+    double rkf_best = 1e300;
+    for (const auto& p : paths)
+        if (p.name.rfind("rkf78", 0) == 0) rkf_best = std::min(rkf_best, p.best_s);
+    std::printf("\nSide by side, best of %d interleaved rounds (CPU time)%s:\n", rounds,
+#ifdef SECULAR_GENERATED_INLINED
+                ", generated code linked with LTO (inlined)"
+#else
+                ", generated code not inlined (no LTO)"
+#endif
+    );
+    std::printf("one rhs evaluation: %.1f ns inlined, %.1f ns through OdeSystem (std::function)\n", round_raw_ns, round_fn_ns);
+    std::printf("floor: %ld evaluations (%s) x %.1f ns = %.1f ms\n\n", fewest, cheapest.c_str(), round_raw_ns, side_floor_s * 1e3);
+    std::printf("| configuration | rtol = atol | end-state error | time (ms, CPU) | rhs evals | steps | ratio to floor | ratio to best rkf78 |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const auto& p : paths) {
+        std::printf("| %s | %.1e | %.1e%s | %.1f | %ld | %ld | %.2f | %.2f |\n", p.name.c_str(), p.tol, p.error,
+                    p.error <= target_error ? "" : " (not reached)", p.best_s * 1e3, p.stats.rhs_evals, p.stats.steps,
+                    p.best_s / side_floor_s, p.best_s / rkf_best);
+    }
+    std::fflush(stdout);
+
     // Google Benchmark registrations, for --benchmark_filter and its usual reports.
     static const OdeSystem* hand_ptr = &hand;
     static const OdeSystem* compiled_ptr = &compiled;
@@ -256,6 +412,13 @@ int main(int argc, char** argv) {
             for (auto _ : state) benchmark::DoNotOptimize(run(method, tol, *hand_ptr).error);
         })->Unit(benchmark::kMillisecond);
     }
+    static Path* default_path = &paths.front();
+    benchmark::RegisterBenchmark("dimer/dop853-templated-generated (default path)", [](benchmark::State& state) {
+        for (auto _ : state) {
+            std::vector<double> y = initial_state();
+            benchmark::DoNotOptimize(default_path->integrate(y).rhs_evals);
+        }
+    })->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("rhs/handwritten", [](benchmark::State& state) {
         double y[4] = {0.1, 0.2, 0.3, 0.4}, out[4];
         for (auto _ : state) {

@@ -5,6 +5,9 @@
 #
 #   bench/run.sh                       # from anywhere; RUNS=20 BUILD_DIR=build-bench bench/run.sh
 #   bench/run.sh --benchmark_filter=dimer   # extra arguments go to bench_derive
+#   bench/run.sh integrate [--rounds=N]      # only the integrators: bench/bench_integrate
+#                                            # (docs/numerics.md; a few minutes, most of it in
+#                                            # the slow methods' tolerance scans)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,6 +19,15 @@ paper_specs=(derivations/parametric_duffing.yaml derivations/dimer_well.yaml der
 
 echo "== configure and build (Release) in $build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [[ ${1:-} == integrate ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target bench_integrate; then
+        echo "bench/run.sh: cannot build bench_integrate (is libbenchmark-dev installed?)" >&2
+        exit 3
+    fi
+    echo "== integrators on the dimer: $build/bench/bench_integrate --benchmark_filter=NONE $*"
+    exec "$build/bench/bench_integrate" --benchmark_filter=NONE "$@"
+fi
 if ! cmake --build "$build" -j"$jobs" --target bench_derive derive_orders; then
     echo "bench/run.sh: cannot build the benchmarks (is libbenchmark-dev installed? find_package(benchmark) adds bench/)" >&2
     exit 3

@@ -2,8 +2,9 @@
 //
 // Methods, chosen by name (IntegratorOptions::method; `secular simulate --method`):
 //   dop853             our own Dormand-Prince 8(5,3) (Hairer's dop853), FSAL, fixed-size state
-//                      for dim <= 8, steps shortened to land on the output times
-//                      (numeric/explicit_integrator.cpp).
+//                      for small dims, steps shortened to land on the output times
+//                      (numeric/dop853.h: header-only, templated on the right-hand side;
+//                      integrate_dop853 there takes any callable and skips the std::function).
 //   rkf78              Boost.Odeint runge_kutta_fehlberg78, controlled (8th order, 7th-order
 //                      error estimate), steps shortened to land on the output times.
 //   dopri5             Boost.Odeint runge_kutta_dopri5, controlled, same driver.

@@ -1,9 +1,13 @@
-// The integrators of numeric/integrator.h: order, tolerance, output times, failures.
+// The integrators of numeric/integrator.h: order, tolerance, output times, failures; and the
+// templated DOP853 of numeric/dop853.h against the same through integrate().
+#include "numeric/dop853.h"
+#include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -222,6 +226,152 @@ TEST(Integrator, BdfHandlesAStiffProblem) {
     const IntegrationStats rk = integrate(s, 0, 10, y, o);
     EXPECT_NEAR(y[0], std::cos(10.0), 1e-6);
     EXPECT_LT(bdf.steps * 5, rk.steps) << "bdf " << bdf.steps << " rkf78 " << rk.steps;
+}
+
+// The templated stepper (numeric/dop853.h) on a concrete callable against integrate()'s
+// dop853 on the same function behind OdeSystem's std::function: the same arithmetic, so the
+// same numbers to rounding and exactly the same counts.
+void expect_same_run(const OdeSystem& system, const std::vector<double>& y0, double t_end, double tol,
+                     const std::vector<double>& times = {}) {
+    IntegratorOptions o;
+    o.method = "dop853";
+    o.rtol = tol;
+    o.atol = tol;
+    std::vector<double> y_erased = y0, y_direct = y0;
+    std::vector<double> samples_erased, samples_direct;
+    const IntegrationStats erased = integrate(system, 0, t_end, y_erased, o, times, [&](double t, const double* y) {
+        samples_erased.push_back(t);
+        samples_erased.insert(samples_erased.end(), y, y + system.dim);
+    });
+    const RhsFunction& f = system.rhs;
+    const IntegrationStats direct = integrate_dop853([&f](double t, const double* y, double* dydt) { f(t, y, dydt); }, system.dim, 0,
+                                                     t_end, y_direct, o, times, [&](double t, const double* y) {
+                                                         samples_direct.push_back(t);
+                                                         samples_direct.insert(samples_direct.end(), y, y + system.dim);
+                                                     });
+    EXPECT_EQ(direct.method, "dop853");
+    EXPECT_EQ(direct.rhs_evals, erased.rhs_evals);
+    EXPECT_EQ(direct.steps, erased.steps);
+    EXPECT_EQ(direct.failed_steps, erased.failed_steps);
+    EXPECT_EQ(direct.t_reached, erased.t_reached);
+    EXPECT_GT(direct.steps, 10);
+    for (std::size_t i = 0; i < y0.size(); ++i) EXPECT_NEAR(y_direct[i], y_erased[i], 1e-14 * (1 + std::abs(y_erased[i]))) << i;
+    ASSERT_EQ(samples_direct.size(), samples_erased.size());
+    ASSERT_EQ(samples_direct.size(), times.size() * (1 + y0.size()));
+    for (std::size_t i = 0; i < samples_direct.size(); ++i)
+        EXPECT_NEAR(samples_direct[i], samples_erased[i], 1e-14 * (1 + std::abs(samples_erased[i]))) << i;
+}
+
+// A pendulum pair in the style of the paper's dimer, dim 4 (fixed-size storage) and, with a
+// fifth, decoupled linear unknown, dim 5 (storage sized at run time).
+OdeSystem coupled_pendula(int dim) {
+    OdeSystem s;
+    s.dim = dim;
+    s.rhs = [dim](double, const double* y, double* f) {
+        f[0] = y[1];
+        f[1] = -std::sin(y[0]) * std::cos(y[2]);
+        f[2] = y[3];
+        f[3] = -0.02 * y[2] - std::cos(y[0]) * std::sin(y[2]);
+        if (dim == 5) f[4] = -0.1 * y[4];
+    };
+    return s;
+}
+
+TEST(Dop853Template, SameResultAsThroughIntegrate) {
+    expect_same_run(harmonic(), {0, 1}, 20, 1e-10);
+    expect_same_run(coupled_pendula(4), {0.3, 0.2, 0.1, 0.25}, 200, 1e-12);
+    expect_same_run(coupled_pendula(5), {0.3, 0.2, 0.1, 0.25, 1.0}, 200, 1e-12);
+    // Output times: landed on exactly by both.
+    expect_same_run(coupled_pendula(4), {0.3, 0.2, 0.1, 0.25}, 50, 1e-11, uniform_times(0, 50, 37));
+}
+
+TEST(Dop853Template, SameResultOnTheGeneratedRightHandSide) {
+    // The build-time generated dimer (numeric/generated_registry.h) handed over as a plain
+    // function pointer, against the same function behind an OdeSystem.
+    const auto* dimer = secular::generated::find_generated_system("dimer_well");
+    ASSERT_NE(dimer, nullptr);
+    const auto& full = dimer->full();
+    ASSERT_EQ(full.dimension(), 4u);
+    const double eps = 0.224;
+    static const double p[2] = {eps, 0.158};
+    OdeSystem system;
+    system.dim = 4;
+    system.rhs = [&full](double t, const double* y, double* f) { full.rhs(t, y, f, p); };
+    const std::vector<double> y0{0, 2 * eps * std::sqrt(0.52), 0, 2 * eps * std::sqrt(0.48)};
+    IntegratorOptions o;
+    o.rtol = o.atol = 1e-12;
+    std::vector<double> y_erased = y0, y_direct = y0;
+    const IntegrationStats erased = integrate(system, 0, 500, y_erased, o);
+    const IntegrationStats direct = integrate_dop853(GeneratedRhs{full.rhs, p}, 4, 0, 500, y_direct, o);
+    EXPECT_EQ(erased.method, "dop853");
+    EXPECT_EQ(direct.rhs_evals, erased.rhs_evals);
+    EXPECT_EQ(direct.steps, erased.steps);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(y_direct[static_cast<std::size_t>(i)], y_erased[static_cast<std::size_t>(i)], 1e-14) << i;
+}
+
+// The error of the templated stepper with steps fixed at h on y'' = -y up to t = 10.
+double templated_fixed_step_error(double h) {
+    IntegratorOptions o;
+    o.rtol = 1e3;
+    o.atol = 1e3;
+    o.initial_step = h;
+    o.max_step = h;
+    std::vector<double> y{0, 1};
+    integrate_dop853(
+        [](double, const double* x, double* f) {
+            f[0] = x[1];
+            f[1] = -x[0];
+        },
+        2, 0, 10, y, o);
+    return harmonic_error(y, 10);
+}
+
+TEST(Dop853Template, ReachesItsOrder) {
+    // Order 8 from halving the step, at two step sizes (steps 0.5/0.25 and 0.25/0.125); a
+    // wrong coefficient in the unrolled stage sums drops it to 1-5.
+    const double e1 = templated_fixed_step_error(0.5), e2 = templated_fixed_step_error(0.25), e3 = templated_fixed_step_error(0.125);
+    EXPECT_NEAR(std::log2(e1 / e2), 8, 0.6) << e1 << " " << e2;
+    EXPECT_NEAR(std::log2(e2 / e3), 8, 0.6) << e2 << " " << e3;
+    EXPECT_LT(e3, 1e-9);
+    // The error estimators: loose tolerance, few steps; tight, many and accurate.
+    for (double tol : {1e-6, 1e-12}) {
+        IntegratorOptions o;
+        o.rtol = o.atol = tol;
+        std::vector<double> y{0, 1};
+        integrate_dop853(
+            [](double, const double* x, double* f) {
+                f[0] = x[1];
+                f[1] = -x[0];
+            },
+            2, 0, 20, y, o);
+        EXPECT_LT(harmonic_error(y, 20), 100 * tol) << tol;
+    }
+}
+
+TEST(Dop853Template, FailuresAndBadArguments) {
+    IntegratorOptions o;
+    std::vector<double> y{1};
+    auto blow_up = [](double, const double* x, double* f) { f[0] = x[0] * x[0]; };
+    try {
+        integrate_dop853(blow_up, 1, 0, 2, y, o);
+        ADD_FAILURE() << "integrated through the blow-up of y' = y^2 at t = 1";
+    } catch (const IntegrationError& e) {
+        EXPECT_EQ(e.method(), "dop853");
+        EXPECT_GT(e.t(), 0.99);
+        EXPECT_LE(e.t(), 1.0 + 1e-6);
+    }
+    y = {1};
+    auto throws = [](double t, const double* x, double* f) {
+        if (t > 0.5) throw std::runtime_error("no values beyond 0.5");
+        f[0] = -x[0];
+    };
+    EXPECT_THROW(integrate_dop853(throws, 1, 0, 1, y, o), IntegrationError);
+    y = {1};
+    EXPECT_THROW(integrate_dop853(blow_up, 1, 1, 0, y, o), std::invalid_argument);
+    EXPECT_THROW(integrate_dop853(blow_up, 2, 0, 1, y, o), std::invalid_argument);
+    EXPECT_THROW(integrate_dop853(blow_up, 1, 0, 1, y, o, {2.0}), std::invalid_argument);
+    y = {std::numeric_limits<double>::quiet_NaN()};
+    EXPECT_THROW(integrate_dop853(blow_up, 1, 0, 1, y, o), std::invalid_argument);
 }
 
 }  // namespace
