@@ -63,6 +63,12 @@ std::string spec_hash(const std::string& path) {
     return os.str();
 }
 
+std::string format_drift(double drift) {
+    std::ostringstream os;
+    os << std::scientific << std::setprecision(2) << drift;
+    return os.str();
+}
+
 // The averaged slow amplitude of both solutions, at most 400 points (for reports, figures).
 nlohmann::json series_json(const numeric::CertifyRun& run) {
     nlohmann::json s = {{"t", nlohmann::json::array()}, {"r_full", nlohmann::json::array()}, {"r_slow", nlohmann::json::array()}};
@@ -85,7 +91,8 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
                              {"t_end", run.t_end},
                              {"amplitude_max", run.amplitude_max},
                              {"t_peak", run.t_peak},
-                             {"energy_drift", run.energy_drift},
+                             {"energy_drift", run.conservative ? nlohmann::json(run.energy_drift) : nlohmann::json(nullptr)},
+                             {"conservative", run.conservative},
                              {"initial_residual", run.initial_residual},
                              {"peak_ratio", run.peak_ratio},
                              {"full", {{"method", run.full.method}, {"rhs_evals", run.full.rhs_evals}, {"steps", run.full.steps}, {"wall_s", run.full.wall_s}}},
@@ -223,7 +230,7 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
         os << "  " << std::setw(8) << run.eps << std::setw(14) << std::setprecision(4) << std::scientific << run.error
            << std::setw(14) << run.phase_error << std::defaultfloat << std::setprecision(6) << std::setw(12) << run.t_end
            << std::setw(12) << run.amplitude_max << std::setw(12) << run.t_peak << std::setw(12) << std::setprecision(2)
-           << std::scientific << run.energy_drift << std::defaultfloat << std::setprecision(3) << std::setw(8) << run.peak_ratio << std::setw(9)
+           << std::scientific << (run.conservative ? format_drift(run.energy_drift) : std::string("n/a")) << std::defaultfloat << std::setprecision(3) << std::setw(8) << run.peak_ratio << std::setw(9)
            << run.full.wall_s + run.slow.wall_s << "\n";
     }
     os << std::setprecision(3) << "\n  fitted order " << r.fitted_order << " (expected " << (r.expected_is_lower_bound ? ">= " : "")

@@ -35,8 +35,8 @@ double value_at(const GiNaC::ex& e, const GiNaC::realsymbol& eps, double eps_val
 
 }  // namespace
 
-int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {
-    try {
+CompareOutcome compare_spec(const std::string& spec_path) {
+    {
         if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
         if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
         std::ifstream in(spec_path, std::ios::binary);
@@ -104,18 +104,27 @@ int run_compare(const std::string& spec_path, const std::string& format, std::os
             options.t_end = horizon / std::pow(eps_hi, system->slow_timescale);
         }
 
-        numeric::Comparison c = numeric::compare(*system, handwritten::paper_functions(), options);
+        CompareOutcome outcome;
+        outcome.comparison = numeric::compare(*system, handwritten::paper_functions(), options);
+        auto& c = outcome.comparison;
         if (!system->spec_hash.empty() && system->spec_hash != codegen::hash_text(text.str())) {
             c.notes.insert(c.notes.begin(), "the spec " + spec_path + " differs from the one the compiled code was generated from (" +
                                                 std::string(system->spec_file) + "); rebuild to regenerate");
         }
+        outcome.json = numeric::to_json(c);
+        outcome.json["spec"] = spec_path;
+        outcome.json["generated_from"] = system->spec_file;
+        return outcome;
+    }
+}
+
+int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {
+    try {
+        const CompareOutcome outcome = compare_spec(spec_path);
         if (format == "json") {
-            nlohmann::json j = numeric::to_json(c);
-            j["spec"] = spec_path;
-            j["generated_from"] = system->spec_file;
-            out << j.dump(2) << '\n';
+            out << outcome.json.dump(2) << '\n';
         } else {
-            out << numeric::format_text(c);
+            out << numeric::format_text(outcome.comparison);
         }
         out.flush();
         return ok;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "numeric/certify.h"
+#include "numeric/compare.h"
 #include "symbolic/error_order.h"
 
 #include <nlohmann/json.hpp>
@@ -54,6 +55,15 @@ CertifyOutcome certify_spec(const std::string& path, const std::vector<double>& 
                             std::ostream& err);
 std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);
+
+// The generated code of one spec's system against the hand-written paper functions, with
+// sampling ranges and the side-by-side integration from the spec's `certify` section.
+// Throws InputError when there is no generated or no hand-written code for the system.
+struct CompareOutcome {
+    numeric::Comparison comparison;
+    nlohmann::json json;
+};
+CompareOutcome compare_spec(const std::string& spec_path);
 
 struct PaperCommand {
     std::string output = "out/paper";

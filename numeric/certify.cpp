@@ -140,6 +140,7 @@ CertifyResult certify(const CertifyInput& in) {
 
         report(0.0, "eps = " + std::to_string(eps) + ": full equations");
         const Trajectory full = integrate_trajectory(ode_of(sys.full(), p, in.name + " (full)"), 0, y0, times, in.full_options, &run.full);
+        run.conservative = static_cast<bool>(sys.energy);
         if (sys.energy) {
             const double e0 = sys.energy(full.state(0), p.data());
             const double scale = std::max(std::abs(e0), 1e-300);

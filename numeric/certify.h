@@ -52,6 +52,7 @@ struct CertifyRun {
     double t_end = 0;
     double amplitude_max = 0;  // max |q| of the full solution (first amplitude's coordinate)
     double t_peak = 0;         // time of the maximum of the slow amplitude of the full solution
+    bool conservative = false; // the system has an energy (its drift is then measured)
     double energy_drift = 0;   // max relative drift of the energy (conservative systems), else 0
     double initial_residual = 0;  // |reconstruct(0, a0) - y0| after the initial map
     double peak_ratio = 0;     // max R_full / max R_slow: tends to 1 unless the amplitude equation errs at O(1)

@@ -107,6 +107,29 @@ std::string verification_markdown(const std::vector<SystemVerification>& systems
     return md.str();
 }
 
+std::string verification_table_markdown(const std::vector<SystemVerification>& systems) {
+    std::ostringstream md;
+    md << "| verdict | label | system | kind | the paper | derived (the correct form where it fails) | why |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    for (const char* verdict : {"fails", "equivalent", "holds"}) {
+        for (const auto& s : systems) {
+            for (const auto& v : s.verdicts) {
+                if (v.verdict != verdict) continue;
+                const std::string paper = v.statement_latex.empty() ? "`" + text_cell(v.statement) + "`" : math_cell(v.statement_latex);
+                std::string derived;
+                if (!v.derived_latex.empty()) {
+                    derived = math_cell(v.derived_latex);
+                } else if (!v.derived.empty()) {
+                    derived = "`" + text_cell(v.derived) + "`";
+                }
+                md << "| " << (v.verdict == "fails" ? "**fails**" : v.verdict) << " | `" << v.label << "` | " << v.system << " | " << v.kind
+                   << " | " << paper << " | " << derived << " | " << text_cell(v.verdict == "holds" ? "" : v.detail) << " |\n";
+            }
+        }
+    }
+    return md.str();
+}
+
 nlohmann::json verification_json(const std::vector<SystemVerification>& systems) {
     nlohmann::json j;
     j["claims"] = nlohmann::json::array();

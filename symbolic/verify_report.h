@@ -39,6 +39,10 @@ std::vector<SystemVerification> run_verification(const std::vector<std::string>&
 
 std::string verification_markdown(const std::vector<SystemVerification>& systems);
 nlohmann::json verification_json(const std::vector<SystemVerification>& systems);
+// One table row per claim, failures first, then equivalents, then what holds: verdict,
+// label, system, kind, the paper's form and the derived (correct) one, and why. For
+// `secular paper`'s report; the long form with every detail is verification_markdown.
+std::string verification_table_markdown(const std::vector<SystemVerification>& systems);
 // One line per claim and the counts, for the terminal.
 std::string verification_text(const std::vector<SystemVerification>& systems);
 

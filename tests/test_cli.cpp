@@ -182,24 +182,62 @@ TEST(Cli, DeriveTextAndLatex) {
     EXPECT_TRUE(contains(tex.out, "\\end{aligned}")) << tex.out;
 }
 
-TEST(Cli, PaperWritesOneFileOfEachKindPerSystemAndAReport) {
+TEST(Cli, PaperWritesEveryStageFigureAndTableIntoTheReport) {
     const fs::path out = scratch() / "paper";
     const fs::path cwd = fs::temp_directory_path();  // outside the source tree: --derivations is needed
     const Result r = secular("paper --derivations " + quoted((source_dir / "derivations").string()) + " -o " +
                               quoted(out.string()),
                           cwd);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(contains(r.err, "[1/3]")) << "progress on stderr:\n" << r.err;
-    for (const char* name : {"parametric_duffing", "dimer_well", "dimer_sliding"}) {
-        for (const char* ext : {".txt", ".tex", ".json"}) {
+    EXPECT_TRUE(contains(r.err, "[1/4]")) << "progress on stderr:\n" << r.err;
+    for (const char* name : {"parametric_duffing", "dimer_well", "dimer_sliding", "dimer_sliding_phase"}) {
+        for (const char* ext : {".txt", ".tex", ".json", ".certify.json"}) {
             EXPECT_TRUE(fs::exists(out / (std::string(name) + ext))) << name << ext;
         }
         EXPECT_TRUE(nlohmann::json::accept(slurp(out / (std::string(name) + ".json")))) << name;
+    }
+    for (const char* name : {"parametric_duffing", "dimer_well", "dimer_sliding"}) {
+        EXPECT_TRUE(fs::exists(out / (std::string(name) + ".compare.json"))) << name;
     }
     const std::string report = slurp(out / "report.md");
     EXPECT_TRUE(contains(report, "2*I*dA/dT1 = ")) << report;
     EXPECT_TRUE(contains(report, "\\frac{\\partial A}{\\partial T_1}")) << report;
     EXPECT_TRUE(contains(report, "Dimer sliding")) << report;
+
+    // Every figure of the paper under its label, each panel an image that exists.
+    for (const char* label : {"fig:portraitmathieu", "fig:compaMathieu", "fig:Tonguenonlin", "fig:energtrans", "fig:PortraitPhaseTheo",
+                              "fig:PortraitPhaseCalc", "fig:evoltimedata", "fig:DimereSlidingRP", "fig:DimereSliding"}) {
+        const std::string heading = std::string("### ") + label + "\n";
+        const auto at = report.find(heading);
+        ASSERT_NE(at, std::string::npos) << label;
+        const auto next = report.find("\n### ", at + heading.size());
+        const std::string section = report.substr(at, next == std::string::npos ? std::string::npos : next - at);
+        EXPECT_FALSE(contains(section, "**Missing**")) << section;
+        std::size_t images = 0;
+        for (auto p = section.find("](figures/"); p != std::string::npos; p = section.find("](figures/", p + 1)) {
+            const auto end = section.find(')', p);
+            const std::string file = section.substr(p + 2, end - p - 2);
+            if (file.size() > 4 && file.substr(file.size() - 4) == ".png") {
+                ++images;
+                EXPECT_TRUE(fs::exists(out / file)) << file;
+            }
+        }
+        EXPECT_GE(images, 1U) << section;
+    }
+    // The tables: claims with the failures first, certification, comparison.
+    const auto claims = report.find("| verdict | label |");
+    ASSERT_NE(claims, std::string::npos);
+    const auto first_row = report.find("\n| ", report.find("\n|---", claims) + 1);
+    EXPECT_EQ(report.substr(first_row, 12), "\n| **fails**") << report.substr(first_row, 80);
+    EXPECT_TRUE(contains(report, "| dimer_sliding_phase | 0.2 |")) << report;
+    EXPECT_TRUE(contains(report, "| generated function | paper |")) << report;
+    EXPECT_TRUE(fs::exists(out / "figures" / "certification_errors.png"));
+    EXPECT_TRUE(fs::exists(out / "claims.md"));
+
+    const auto j = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_GT(j.at("verify").at("summary").at("fails").get<int>(), 0);
+    EXPECT_GE(j.at("figures").at("figures").size(), 25U);
+    EXPECT_EQ(j.at("systems").size(), 4U);
 }
 
 TEST(Cli, PaperWithoutDerivationsFolderExits2) {
