@@ -127,12 +127,13 @@ void error_handler(int /*code*/, const char* module, const char* function, char*
 // Throws IntegrationError naming the call; a stored callback exception takes precedence.
 class Checker {
 public:
-    Checker(std::string method, CallbackData& data, double& t) : method_(std::move(method)), data_(data), t_(t) {}
+    Checker(std::string method, CallbackData& data, double& t, char* (*flag_name)(long))
+        : method_(std::move(method)), data_(data), t_(t), flag_name_(flag_name) {}
     // Once the integrator exists: where it is (the end of its last accepted step).
     void attach(std::function<double()> time_reached) { time_reached_ = std::move(time_reached); }
     [[nodiscard]] double time_reached() const { return time_reached_ ? time_reached_() : t_; }
 
-    int flag(int value, const char* call, char* (*flag_name)(long)) const {
+    int flag(int value, const char* call) const {
         if (value >= 0) return value;
         if (data_.error) {
             std::ostringstream at;
@@ -147,8 +148,8 @@ public:
             }
         }
         std::string name = std::to_string(value);
-        if (flag_name) {
-            if (char* s = flag_name(value)) {
+        if (flag_name_) {
+            if (char* s = flag_name_(value)) {
                 name = s;
                 std::free(s);  // NOLINT: SUNDIALS allocates it with malloc
             }
@@ -167,11 +168,86 @@ private:
     std::string method_;
     CallbackData& data_;
     double& t_;
+    char* (*flag_name_)(long);  // the integrator's name of a return flag
     std::function<double()> time_reached_;
 };
 
-#define SECULAR_SUN(call) check.flag((call), #call, flag_name)
+#define SECULAR_SUN(call) check.flag((call), #call)
 #define SECULAR_SUN_PTR(call) check.pointer((call), #call)
+
+// The step controls of Run::options, for CVODE and ERKStep alike (Prefix: CVode or ERKStep);
+// each call is spelled out so that an error names it.
+#define SECULAR_SUN_STEP_OPTIONS(Prefix, mem, options)                                                     \
+    do {                                                                                                \
+        SECULAR_SUN(Prefix##SStolerances(mem, options.rtol, options.atol));                             \
+        SECULAR_SUN(Prefix##SetMaxNumSteps(mem, options.max_steps));                                    \
+        if (options.initial_step > 0) SECULAR_SUN(Prefix##SetInitStep(mem, options.initial_step));      \
+        if (options.max_step > 0) SECULAR_SUN(Prefix##SetMaxStep(mem, options.max_step));               \
+    } while (false)
+
+// ---- what both drivers share
+
+// One integration: the callback data, the checker, the context and the state vector, made
+// before the integrator memory; then the loop over the output times.
+class Session {
+public:
+    Session(std::string method, Run& run, char* (*flag_name)(long))
+        : check(std::move(method), data, t_, flag_name), run_(run), t_(run.t0) {
+        data.system = &run.system;
+        data.rhs_evals = &run.stats.rhs_evals;
+        data.jacobian_evals = &run.stats.jacobian_evals;
+        const int n = run.system.dim;
+        y.reset(SECULAR_SUN_PTR(N_VNew_Serial(n, ctx)));
+        std::copy(run.y.begin(), run.y.end(), N_VGetArrayPointer(y.get()));
+        SECULAR_SUN(N_VEnableFusedOps_Serial(y.get(), SUNTRUE));
+    }
+
+    // Once the integrator memory exists: its current time (the end of its last accepted step).
+    void track(std::function<double()> now) {
+        check.attach(now);
+        now_ = std::move(now);
+    }
+
+    // Takes the integrator to each output time in turn (advance(tout, tret)), sampling there,
+    // then on to t_end. The state, the time and the statistics reached (stats()) go into the
+    // run, also when an IntegrationError propagates.
+    template <class Advance, class Stats>
+    void drive(const Advance& advance, const Stats& stats) {
+        const double* state = N_VGetArrayPointer(y.get());
+        auto finish = [&] {
+            std::copy(state, state + run_.system.dim, run_.y.begin());
+            t_ = now_();
+            run_.stats.t_reached = t_;
+            stats();
+        };
+        try {
+            double tret = run_.t0;
+            for (double tout : run_.times) {
+                if (tout > tret) {
+                    advance(tout, tret);
+                    t_ = tret;
+                }
+                if (run_.sampler) run_.sampler(tout, state);
+            }
+            if (tret < run_.t_end) advance(run_.t_end, tret);
+            t_ = tret;
+        } catch (const IntegrationError&) {
+            finish();
+            throw;
+        }
+        finish();
+    }
+
+    CallbackData data;
+    Checker check;  // what SECULAR_SUN calls in the drivers
+    Context ctx;
+    Vector y;  // the state
+
+private:
+    Run& run_;
+    double t_;  // the time reached, for errors before the integrator memory exists
+    std::function<double()> now_;
+};
 
 // ---- tables
 
@@ -228,22 +304,15 @@ void fill_stats_erk(void* mem, Run& run) {
 }  // namespace
 
 void integrate_cvode(bool bdf, Run& run) {
-    const std::string method = bdf ? "cvode-bdf" : "cvode-adams";
     const int n = run.system.dim;
-    CallbackData data;
-    data.system = &run.system;
-    data.rhs_evals = &run.stats.rhs_evals;
-    data.jacobian_evals = &run.stats.jacobian_evals;
-    double t = run.t0;
-    Checker check(method, data, t);
-    char* (*flag_name)(long) = CVodeGetReturnFlagName;
+    Session session(bdf ? "cvode-bdf" : "cvode-adams", run, CVodeGetReturnFlagName);
+    CallbackData& data = session.data;
+    Checker& check = session.check;
+    Context& ctx = session.ctx;
+    Vector& y = session.y;
 
-    Context ctx;
-    Vector y(SECULAR_SUN_PTR(N_VNew_Serial(n, ctx)));
-    std::copy(run.y.begin(), run.y.end(), N_VGetArrayPointer(y.get()));
-    SECULAR_SUN(N_VEnableFusedOps_Serial(y.get(), SUNTRUE));
     CvodeMemory mem(SECULAR_SUN_PTR(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx)));
-    check.attach([&mem] {
+    session.track([&mem] {
         double now = 0;
         CVodeGetCurrentTime(mem.get(), &now);
         return now;
@@ -251,11 +320,8 @@ void integrate_cvode(bool bdf, Run& run) {
     SECULAR_SUN(CVodeSetErrHandlerFn(mem.get(), error_handler, &data));
     SECULAR_SUN(CVodeInit(mem.get(), rhs_callback, run.t0, y.get()));
     SECULAR_SUN(CVodeSetUserData(mem.get(), &data));
-    SECULAR_SUN(CVodeSStolerances(mem.get(), run.options.rtol, run.options.atol));
-    SECULAR_SUN(CVodeSetMaxNumSteps(mem.get(), run.options.max_steps));
+    SECULAR_SUN_STEP_OPTIONS(CVode, mem.get(), run.options);
     SECULAR_SUN(CVodeSetStopTime(mem.get(), run.t_end));
-    if (run.options.initial_step > 0) SECULAR_SUN(CVodeSetInitStep(mem.get(), run.options.initial_step));
-    if (run.options.max_step > 0) SECULAR_SUN(CVodeSetMaxStep(mem.get(), run.options.max_step));
 
     // Newton iteration with a dense linear solver for both Adams and BDF. The fixed-point
     // iteration, usual for Adams, is not used: in SUNDIALS 6.4.1 an unrecoverable failure
@@ -267,64 +333,35 @@ void integrate_cvode(bool bdf, Run& run) {
     SECULAR_SUN(CVodeSetLinearSolver(mem.get(), ls.get(), a.get()));
     if (run.system.jacobian) SECULAR_SUN(CVodeSetJacFn(mem.get(), jacobian_callback));
 
-    const double* state = N_VGetArrayPointer(y.get());
-    auto finish = [&] {
-        std::copy(state, state + n, run.y.begin());
-        CVodeGetCurrentTime(mem.get(), &t);
-        run.stats.t_reached = t;
-        fill_stats_cvode(mem.get(), run);
-        if (!run.system.jacobian) {
-            long j = 0;
-            CVodeGetNumJacEvals(mem.get(), &j);
-            run.stats.jacobian_evals = j;
-        }
-    };
-    try {
-        double tret = run.t0;
-        for (double tout : run.times) {
-            if (tout > tret) {
-                SECULAR_SUN(CVode(mem.get(), tout, y.get(), &tret, CV_NORMAL));
-                t = tret;
-            }
-            if (run.sampler) run.sampler(tout, state);
-        }
-        if (tret < run.t_end) SECULAR_SUN(CVode(mem.get(), run.t_end, y.get(), &tret, CV_NORMAL));
-        t = tret;
-    } catch (const IntegrationError&) {
-        finish();
-        throw;
-    }
-    finish();
+    session.drive([&](double tout, double& tret) { SECULAR_SUN(CVode(mem.get(), tout, y.get(), &tret, CV_NORMAL)); },
+                  [&] {
+                      fill_stats_cvode(mem.get(), run);
+                      if (!run.system.jacobian) {
+                          long j = 0;
+                          CVodeGetNumJacEvals(mem.get(), &j);
+                          run.stats.jacobian_evals = j;
+                      }
+                  });
 }
 
 void integrate_arkode(const std::string& method, Run& run) {
-    const int n = run.system.dim;
-    CallbackData data;
-    data.system = &run.system;
-    data.rhs_evals = &run.stats.rhs_evals;
-    data.jacobian_evals = &run.stats.jacobian_evals;
-    double t = run.t0;
-    Checker check(method, data, t);
-    char* (*flag_name)(long) = ERKStepGetReturnFlagName;
+    Session session(method, run, ERKStepGetReturnFlagName);
+    CallbackData& data = session.data;
+    Checker& check = session.check;
+    Context& ctx = session.ctx;
+    Vector& y = session.y;
 
-    Context ctx;
-    Vector y(SECULAR_SUN_PTR(N_VNew_Serial(n, ctx)));
-    std::copy(run.y.begin(), run.y.end(), N_VGetArrayPointer(y.get()));
-    SECULAR_SUN(N_VEnableFusedOps_Serial(y.get(), SUNTRUE));
     ErkMemory mem(SECULAR_SUN_PTR(ERKStepCreate(rhs_callback, run.t0, y.get(), ctx)));
     // No ERKStepSetPostprocessStepFn to track the last accepted step: with one, ARKODE
     // re-evaluates f at every step start (one more evaluation per step of an FSAL table).
-    check.attach([&mem] {
+    session.track([&mem] {
         double now = 0;
         ERKStepGetCurrentTime(mem.get(), &now);
         return now;
     });
     SECULAR_SUN(ERKStepSetErrHandlerFn(mem.get(), error_handler, &data));
     SECULAR_SUN(ERKStepSetUserData(mem.get(), &data));
-    SECULAR_SUN(ERKStepSStolerances(mem.get(), run.options.rtol, run.options.atol));
-    SECULAR_SUN(ERKStepSetMaxNumSteps(mem.get(), run.options.max_steps));
-    if (run.options.initial_step > 0) SECULAR_SUN(ERKStepSetInitStep(mem.get(), run.options.initial_step));
-    if (run.options.max_step > 0) SECULAR_SUN(ERKStepSetMaxStep(mem.get(), run.options.max_step));
+    SECULAR_SUN_STEP_OPTIONS(ERKStep, mem.get(), run.options);
     if (method == "arkode-rkf78") {
         const Table table(SECULAR_SUN_PTR(fehlberg78_fsal_table().release()));
         SECULAR_SUN(ERKStepSetTable(mem.get(), table.get()));  // ERKStep keeps a copy
@@ -338,35 +375,14 @@ void integrate_arkode(const std::string& method, Run& run) {
         throw std::invalid_argument("unknown ARKODE method '" + method + "'");
     }
 
-    const double* state = N_VGetArrayPointer(y.get());
-    auto finish = [&] {
-        std::copy(state, state + n, run.y.begin());
-        ERKStepGetCurrentTime(mem.get(), &t);
-        run.stats.t_reached = t;
-        fill_stats_erk(mem.get(), run);
-    };
-    try {
-        // Steps land on the output times (a stop time at each), so samples are step values,
-        // not interpolated.
-        double tret = run.t0;
-        for (double tout : run.times) {
-            if (tout > tret) {
-                SECULAR_SUN(ERKStepSetStopTime(mem.get(), tout));
-                SECULAR_SUN(ERKStepEvolve(mem.get(), tout, y.get(), &tret, ARK_NORMAL));
-                t = tret;
-            }
-            if (run.sampler) run.sampler(tout, state);
-        }
-        if (tret < run.t_end) {
-            SECULAR_SUN(ERKStepSetStopTime(mem.get(), run.t_end));
-            SECULAR_SUN(ERKStepEvolve(mem.get(), run.t_end, y.get(), &tret, ARK_NORMAL));
-        }
-        t = tret;
-    } catch (const IntegrationError&) {
-        finish();
-        throw;
-    }
-    finish();
+    // Steps land on the output times (a stop time at each), so samples are step values,
+    // not interpolated.
+    session.drive(
+        [&](double tout, double& tret) {
+            SECULAR_SUN(ERKStepSetStopTime(mem.get(), tout));
+            SECULAR_SUN(ERKStepEvolve(mem.get(), tout, y.get(), &tret, ARK_NORMAL));
+        },
+        [&] { fill_stats_erk(mem.get(), run); });
 }
 
 }  // namespace secular::numeric::detail

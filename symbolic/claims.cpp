@@ -3,6 +3,8 @@
 // names are checked against the spec by the verifier (which knows the spec).
 #include "symbolic/claims.h"
 
+#include "symbolic/yaml_source.h"
+
 #include <ginac/ginac.h>
 #include <yaml-cpp/yaml.h>
 
@@ -67,40 +69,22 @@ const std::vector<std::string>& common_keys() {
     return keys;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& sep = ", ") {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
-    return out;
-}
+using yaml::Entry;
+using yaml::value_or_key;
 
 bool is_name(const std::string& s) {
     if (s.empty() || (std::isalpha(static_cast<unsigned char>(s[0])) == 0)) return false;
     return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; });
 }
 
-class Loader {
+class Loader : private yaml::Reader {
 public:
     Loader(std::string text, std::string file, std::filesystem::path directory)
-        : text_(std::move(text)), file_(std::move(file)), directory_(std::move(directory)) {}
+        : Reader(std::move(file), Found::unnamed), text_(std::move(text)), directory_(std::move(directory)) {}
 
     ClaimsFile run() {
         ClaimsFile out;
-        out.file = file_;
+        out.file = file();
         const YAML::Node root = load_root();
         check_keys(root, {"spec", "paper", "context", "claims"}, "the claims file");
         if (auto s = find(root, "spec")) {
@@ -116,7 +100,7 @@ public:
         }
         auto claims = find(root, "claims");
         if (!claims) fail(root, "missing key 'claims' (the list of claims)");
-        if (!claims->second.IsSequence()) fail(claims->second.IsNull() ? claims->first : claims->second, "claims must be a list");
+        expect_list(*claims, "claims");
         std::set<std::string> labels;
         for (const auto& node : claims->second) {
             Claim c = read_claim(node, context);
@@ -127,77 +111,25 @@ public:
         return out;
     }
 
-private:
-    using Entry = std::pair<YAML::Node, YAML::Node>;
-
-    [[nodiscard]] SourceLocation at(const YAML::Node& node) const {
-        const YAML::Mark mark = node.Mark();
-        if (mark.is_null()) return {file_, 0, 0};
-        return {file_, mark.line + 1, mark.column + 1};
-    }
-    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
     YAML::Node load_root() {
         for (std::size_t i = 0; i < text_.size(); ++i) {
             const auto c = static_cast<unsigned char>(text_[i]);
             if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t')) {
-                const int line = 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(i), '\n'));
-                throw InputError({file_, line, 0}, "not a text file (control character)");
+                throw InputError({file(), yaml::line_of(text_, i), 0}, "not a text file (control character)");
             }
         }
         std::vector<YAML::Node> docs;
         try {
             docs = YAML::LoadAll(text_);
         } catch (const YAML::Exception& e) {
-            throw InputError({file_, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+            throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
         }
-        if (docs.empty() || docs.front().IsNull()) throw InputError({file_, 1, 0}, "empty claims file");
+        if (docs.empty() || docs.front().IsNull()) throw InputError({file(), 1, 0}, "empty claims file");
         if (docs.size() > 1) fail(docs[1], "more than one YAML document");
         if (!docs.front().IsMap()) fail(docs.front(), "a claims file must be a map with keys spec, paper, context, claims");
         check_duplicates(docs.front());
         return docs.front();
-    }
-
-    void check_duplicates(const YAML::Node& node) const {
-        if (node.IsSequence()) {
-            for (const auto& item : node) check_duplicates(item);
-        }
-        if (!node.IsMap()) return;
-        std::set<std::string> seen;
-        for (const auto& entry : node) {
-            if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name");
-            if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
-            check_duplicates(entry.second);
-        }
-    }
-
-    void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
-        for (const auto& entry : map) {
-            const std::string& key = entry.first.Scalar();
-            if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-            std::string message = "unknown key '" + key + "' in " + what;
-            auto nearest = std::min_element(allowed.begin(), allowed.end(), [&](const std::string& a, const std::string& b) {
-                return edit_distance(key, a) < edit_distance(key, b);
-            });
-            if (nearest != allowed.end() && edit_distance(key, *nearest) <= 2) {
-                message += " (did you mean '" + *nearest + "'?)";
-            } else {
-                message += " (allowed: " + join(allowed) + ")";
-            }
-            fail(entry.first, message);
-        }
-    }
-
-    static std::optional<Entry> find(const YAML::Node& map, const std::string& key) {
-        for (const auto& entry : map) {
-            if (entry.first.Scalar() == key) return Entry{entry.first, entry.second};
-        }
-        return std::nullopt;
-    }
-
-    std::string scalar(const Entry& e, const std::string& what) const {
-        if (!e.second.IsScalar()) fail(e.second.IsNull() ? e.first : e.second, what + " must be a single value");
-        return e.second.Scalar();
     }
 
     std::vector<std::string> names(const Entry& e, const std::string& what) const {
@@ -207,7 +139,7 @@ private:
             out.push_back(e.second.Scalar());
             return out;
         }
-        if (!e.second.IsSequence()) fail(e.second.IsNull() ? e.first : e.second, what + " must be a list of names");
+        if (!e.second.IsSequence()) fail(value_or_key(e), what + " must be a list of names");
         for (const auto& item : e.second) {
             if (!item.IsScalar() || !is_name(item.Scalar())) fail(item, what + ": expected a name");
             out.push_back(item.Scalar());
@@ -225,7 +157,7 @@ private:
         if (auto v = find(map, "complex")) append(scope.complex, names(*v, "complex"));
         if (auto v = find(map, "constants")) append(scope.constants, names(*v, "constants"));
         if (auto r = find(map, "ranges")) {
-            if (!r->second.IsMap()) fail(r->second.IsNull() ? r->first : r->second, "ranges must be a map name: [lower, upper]");
+            if (!r->second.IsMap()) fail(value_or_key(*r), "ranges must be a map name: [lower, upper]");
             for (const auto& entry : r->second) {
                 const std::string& name = entry.first.Scalar();
                 if (!is_name(name)) fail(entry.first, "ranges: '" + name + "' is not a name");
@@ -300,13 +232,7 @@ private:
         if (info == nullptr) {
             std::vector<std::string> all;
             for (const auto& k : kind_table()) all.push_back(k.name);
-            auto nearest = std::min_element(all.begin(), all.end(), [&](const std::string& a, const std::string& b) {
-                return edit_distance(c.kind, a) < edit_distance(c.kind, b);
-            });
-            std::string msg = "claim " + c.label + ": unknown kind '" + c.kind + "'";
-            if (edit_distance(c.kind, *nearest) <= 3) msg += " (did you mean '" + *nearest + "'?)";
-            else msg += " (kinds: " + join(all) + ")";
-            fail(kind->second, msg);
+            fail(kind->second, "claim " + c.label + ": unknown kind '" + c.kind + "'" + yaml::suggestion(c.kind, all, 3, "kinds"));
         }
         std::vector<std::string> allowed = common_keys();
         allowed.insert(allowed.end(), info->required.begin(), info->required.end());
@@ -330,7 +256,7 @@ private:
                     c.statement.push_back(text_of(item));
                 }
             } else {
-                fail(st->second.IsNull() ? st->first : st->second, "claim " + c.label + ": statement must be text or a list of texts");
+                fail(value_or_key(*st), "claim " + c.label + ": statement must be text or a list of texts");
             }
         }
         const bool words = c.kind == "trajectory";  // statement is "open" or "closed"
@@ -356,7 +282,7 @@ private:
         }
 
         if (auto w = find(node, "where")) {
-            if (!w->second.IsSequence()) fail(w->second.IsNull() ? w->first : w->second, "claim " + c.label + ": where must be a list of definitions \"X = expr\"");
+            if (!w->second.IsSequence()) fail(value_or_key(*w), "claim " + c.label + ": where must be a list of definitions \"X = expr\"");
             for (const auto& item : w->second) {
                 if (!item.IsScalar()) fail(item, "claim " + c.label + ": a definition must be text \"X = expr\"");
                 const Relation rel = split_relation(item.Scalar());
@@ -390,7 +316,7 @@ private:
 
     ClaimField read_field(const Entry& e, const std::string& label) const {
         ClaimField f;
-        f.where = at(e.second.IsNull() ? e.first : e.second);
+        f.where = at(value_or_key(e));
         if (e.second.IsScalar()) {
             f.shape = ClaimField::Shape::scalar;
             f.scalar = text_of(e.second);
@@ -415,7 +341,7 @@ private:
     void validate_fields(const Claim& c, const YAML::Node& node) const {
         auto node_of = [&](const std::string& key) {
             auto e = find(node, key);
-            return e ? (e->second.IsNull() ? e->first : e->second) : node;
+            return e ? value_or_key(*e) : node;
         };
         auto want = [&](const std::string& key, ClaimField::Shape shape, const std::string& what) {
             const ClaimField* f = c.field(key);
@@ -428,12 +354,15 @@ private:
             if (f->shape != ClaimField::Shape::scalar) fail(node_of(key), "claim " + c.label + ": " + key + " must be an expression");
             check_relation(f->scalar.text, node_of(key), "claim " + c.label + ": " + key, false);
         };
+        // The texts of a field that is a list or a single value; `what` says what the list holds.
+        auto list_items = [&](const ClaimField& f, const std::string& key, const std::string& what) {
+            if (f.shape == ClaimField::Shape::map) fail(node_of(key), "claim " + c.label + ": " + key + " must be a list of " + what);
+            return f.shape == ClaimField::Shape::list ? f.list : std::vector<ClaimText>{f.scalar};
+        };
         auto relations_field = [&](const std::string& key) {
             const ClaimField* f = c.field(key);
             if (f == nullptr) return;
-            std::vector<ClaimText> items = f->shape == ClaimField::Shape::list ? f->list : std::vector<ClaimText>{f->scalar};
-            if (f->shape == ClaimField::Shape::map) fail(node_of(key), "claim " + c.label + ": " + key + " must be a list of \"X = value\"");
-            for (const auto& item : items) {
+            for (const auto& item : list_items(*f, key, "\"X = value\"")) {
                 const Relation rel = split_relation(item.text);
                 if (rel.ops.size() != 1 || rel.ops.front() != "=") fail(node_of(key), "claim " + c.label + ": " + key + ": expected \"X = value\", got '" + item.text + "'");
                 check_relation(item.text, node_of(key), "claim " + c.label + ": " + key, true);
@@ -451,9 +380,7 @@ private:
         auto names_list = [&](const std::string& key) {
             const ClaimField* f = c.field(key);
             if (f == nullptr) return;
-            std::vector<ClaimText> items = f->shape == ClaimField::Shape::list ? f->list : std::vector<ClaimText>{f->scalar};
-            if (f->shape == ClaimField::Shape::map) fail(node_of(key), "claim " + c.label + ": " + key + " must be a list of names");
-            for (const auto& item : items) {
+            for (const auto& item : list_items(*f, key, "names")) {
                 if (!is_name(item.text)) fail(node_of(key), "claim " + c.label + ": " + key + ": '" + item.text + "' is not a name");
             }
         };
@@ -520,7 +447,6 @@ private:
     }
 
     std::string text_;
-    std::string file_;
     std::filesystem::path directory_;
 };
 
@@ -571,7 +497,7 @@ ClaimsFile parse_claims(const std::string& yaml_text, const std::string& file, c
     try {
         return Loader(yaml_text, file, directory).run();
     } catch (const YAML::Exception& e) {
-        throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML: " + e.msg);
+        throw InputError(yaml::location(file, e.mark), "YAML: " + e.msg);
     }
 }
 

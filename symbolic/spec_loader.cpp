@@ -6,6 +6,7 @@
 // columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
+#include "symbolic/yaml_source.h"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -25,6 +26,11 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using yaml::Entry;
+using yaml::join;
+using yaml::kind;
+using yaml::line_of;
+using yaml::value_or_key;
 
 constexpr std::size_t whole_value = std::string::npos;  // error offset: the value as a whole
 
@@ -71,27 +77,6 @@ std::string to_text(const ex& e) {
     std::ostringstream out;
     out << e;
     return out.str();
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
-
-std::string join(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
-    return out;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -427,10 +412,6 @@ std::vector<ExpansionTerm> expansion_terms(const ParsedExpr& parsed, const ex& e
 // ---------------------------------------------------------------------------------------
 // Raw text
 
-int line_of(const std::string& text, std::size_t offset) {
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
 // Length of the UTF-8 sequence at i, 0 if invalid.
 std::size_t utf8_length(const std::string& text, std::size_t i) {
     const auto lead = static_cast<unsigned char>(text[i]);
@@ -457,8 +438,6 @@ void check_text(const std::string& text, const std::string& file) {
 // ---------------------------------------------------------------------------------------
 // The loader
 
-using Entry = std::pair<YAML::Node, YAML::Node>;  // key, value
-
 // Records where each YAML document starts, ignoring its content.
 class DocumentStarts final : public YAML::EventHandler {
 public:
@@ -478,12 +457,12 @@ public:
     std::vector<YAML::Mark> marks;
 };
 
-class Loader {
+class Loader : private yaml::Reader {
 public:
-    Loader(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
+    Loader(std::string text, std::string file) : Reader(std::move(file), Found::named), text_(std::move(text)) {}
 
     Spec run() {
-        spec_.file = file_;
+        spec_.file = file();
         const YAML::Node root = load_root();
         check_duplicates(root);
         check_keys(root, {"name", "title", "source", "time", "small", "parameters", "equations", "expansion",
@@ -503,14 +482,7 @@ public:
 private:
     // --- locations and errors
 
-    [[nodiscard]] SourceLocation at(const YAML::Mark& mark) const {
-        if (mark.is_null()) return {file_, 0, 0};
-        return {file_, mark.line + 1, mark.column + 1};
-    }
-
-    [[nodiscard]] SourceLocation at(const YAML::Node& node) const { return at(node.Mark()); }
-
-    [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
+    using Reader::fail;
 
     // The column of a piece of a scalar, when the scalar is written on one line as is.
     [[nodiscard]] SourceLocation piece_at(const YAML::Node& node, std::size_t offset) const {
@@ -534,7 +506,7 @@ private:
     // --- YAML structure
 
     YAML::Node load_root() {
-        check_text(text_, file_);
+        check_text(text_, file());
         check_documents();
         YAML::Node root;
         try {
@@ -542,7 +514,7 @@ private:
         } catch (const YAML::Exception& e) {
             throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
         }
-        if (root.IsNull()) throw InputError({file_, 1, 0}, "empty spec");
+        if (root.IsNull()) throw InputError({file(), 1, 0}, "empty spec");
         if (!root.IsMap()) fail(root, "the spec must be a map of keys (name, equations, expansion, ...), got " + kind(root));
         return root;
     }
@@ -566,65 +538,6 @@ private:
             throw InputError(at(second), "YAML syntax error: unexpected '" + text_.substr(pos, 1) + "'");
         }
         throw InputError(at(second), "more than one YAML document (a spec is one map)");
-    }
-
-    static std::string kind(const YAML::Node& node) {
-        if (node.IsSequence()) return "a list";
-        if (node.IsMap()) return "a map";
-        if (node.IsScalar()) return "'" + node.Scalar() + "'";
-        return "nothing";
-    }
-
-    // yaml-cpp keeps both entries of a duplicated key; a spec must not.
-    void check_duplicates(const YAML::Node& node) const {
-        if (node.IsSequence())
-            for (const auto& item : node) check_duplicates(item);
-        if (!node.IsMap()) return;
-        std::set<std::string> seen;
-        for (const auto& entry : node) {
-            if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name, got " + kind(entry.first));
-            if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
-            check_duplicates(entry.second);
-        }
-    }
-
-    void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
-        for (const auto& entry : map) {
-            const std::string& key = entry.first.Scalar();
-            if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-            std::string message = "unknown key '" + key + "' in " + what;
-            auto nearest = std::min_element(allowed.begin(), allowed.end(), [&](const std::string& a, const std::string& b) {
-                return edit_distance(key, a) < edit_distance(key, b);
-            });
-            if (edit_distance(key, *nearest) <= 2) message += " (did you mean '" + *nearest + "'?)";
-            else message += " (allowed: " + join(allowed) + ")";
-            fail(entry.first, message);
-        }
-    }
-
-    static std::optional<Entry> find(const YAML::Node& map, const std::string& key) {
-        for (const auto& entry : map)
-            if (entry.first.Scalar() == key) return Entry{entry.first, entry.second};
-        return std::nullopt;
-    }
-
-    Entry require(const YAML::Node& map, const std::string& key, const std::string& what) const {
-        auto entry = find(map, key);
-        if (!entry) fail(map, "missing key '" + key + "' in " + what);
-        return *entry;
-    }
-
-    void expect_map(const Entry& entry, const std::string& what) const {
-        if (!entry.second.IsMap()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a map, got " + kind(entry.second));
-    }
-
-    void expect_list(const Entry& entry, const std::string& what) const {
-        if (!entry.second.IsSequence()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a list, got " + kind(entry.second));
-    }
-
-    std::string scalar(const Entry& entry, const std::string& what) const {
-        if (!entry.second.IsScalar()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be a single value, got " + kind(entry.second));
-        return entry.second.Scalar();
     }
 
     // --- names
@@ -788,7 +701,7 @@ private:
     }
 
     [[nodiscard]] numeric rational(const Entry& entry, const std::string& what, const std::string& hint) const {
-        if (!entry.second.IsScalar()) fail(entry.second.IsNull() ? entry.first : entry.second, what + " must be " + hint + ", got " + kind(entry.second));
+        if (!entry.second.IsScalar()) fail(value_or_key(entry), what + " must be " + hint + ", got " + kind(entry.second));
         ex value;
         try {
             value = parse_expression(entry.second.Scalar(), base_rules({}, {"sqrt"})).value;
@@ -989,7 +902,6 @@ private:
     }
 
     std::string text_;
-    std::string file_;
     Spec spec_;
     std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
 };
@@ -1002,7 +914,7 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file) {
     } catch (const InputError&) {
         throw;
     } catch (const YAML::Exception& e) {
-        throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML: " + e.msg);
+        throw InputError(yaml::location(file, e.mark), "YAML: " + e.msg);
     } catch (const std::exception& e) {
         throw InputError({file, 0, 0}, std::string("cannot read the spec: ") + e.what());
     }

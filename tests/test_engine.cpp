@@ -55,6 +55,23 @@ testing::AssertionResult mentions(const std::string& message, const std::string&
     return testing::AssertionFailure() << "the message does not mention \"" << part << "\":\n  " << message;
 }
 
+// A spec of one oscillator u = u0 + eps*u1, its mode u0 of amplitude A.
+struct OneMode {
+    std::string name{};
+    std::string parameters{};  // "k, sigma"; none when empty
+    std::string equation{};    // the right-hand side of u'' = ...
+    std::string timescales = "T0, T1";
+    std::string frequency = "1";
+};
+
+std::string spec_text(const OneMode& m) {
+    return "\nname: " + m.name + "\n" + (m.parameters.empty() ? "" : "parameters: [" + m.parameters + "]\n") +
+           "equations:\n  u: \"" + m.equation + "\"\n"
+           "expansion:\n  u: \"u0 + eps*u1\"\n"
+           "timescales: [" + m.timescales + "]\n"
+           "leading:\n  u0: {oscillator: " + m.frequency + ", amplitude: A}\n";
+}
+
 bool is_exp(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "exp";
 }
@@ -97,16 +114,8 @@ testing::AssertionResult is_real(const GiNaC::ex& e) {
 // (a) Duffing with the T1 scale left out: the cubic term is secular at order eps and nothing
 // can absorb it. The message names the coordinate, the order and the harmonic.
 TEST(EngineRejects, SecularTermsWithoutTimeScale) {
-    const std::string message = derive_error<secular::ExpansionError>(R"yaml(
-name: duffing_gap
-equations:
-  u: "-u - eps*u^3"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T2]
-leading:
-  u0: {oscillator: 1, amplitude: A}
-)yaml");
+    const std::string message = derive_error<secular::ExpansionError>(
+        spec_text({.name = "duffing_gap", .equation = "-u - eps*u^3", .timescales = "T0, T2"}));
     EXPECT_TRUE(mentions(message, "equation for u"));
     EXPECT_TRUE(mentions(message, "order eps"));
     EXPECT_TRUE(mentions(message, "exp(I*T0)"));
@@ -131,16 +140,8 @@ TEST(EngineRejects, WrongLeadingFrequencyFile) {
 
 // ...and inline: u'' = -u declared as an oscillator of frequency 2.
 TEST(EngineRejects, WrongLeadingFrequencyInline) {
-    const std::string message = derive_error<secular::InputError>(R"yaml(
-name: wrong_frequency
-equations:
-  u: "-u"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T1]
-leading:
-  u0: {oscillator: 2, amplitude: A}
-)yaml");
+    const std::string message =
+        derive_error<secular::InputError>(spec_text({.name = "wrong_frequency", .equation = "-u", .frequency = "2"}));
     EXPECT_TRUE(mentions(message, "inline.yaml"));
     EXPECT_TRUE(mentions(message, "frequency 2"));
     EXPECT_TRUE(mentions(message, "order-one equation"));
@@ -168,17 +169,8 @@ leading:
 
 // (d) Forcing detuned at order eps, cos((1 + eps sigma) t), with no T1 to carry exp(I sigma T1).
 TEST(EngineRejects, DetunedForcingWithoutT1) {
-    const std::string message = derive_error<secular::InputError>(R"yaml(
-name: detuned
-parameters: [k, sigma]
-equations:
-  u: "-u + eps*k*cos((1 + eps*sigma)*t)"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T2]
-leading:
-  u0: {oscillator: 1, amplitude: A}
-)yaml");
+    const std::string message = derive_error<secular::InputError>(spec_text(
+        {.name = "detuned", .parameters = "k, sigma", .equation = "-u + eps*k*cos((1 + eps*sigma)*t)", .timescales = "T0, T2"}));
     EXPECT_TRUE(mentions(message, "inline.yaml"));
     EXPECT_TRUE(mentions(message, "T1"));
     EXPECT_TRUE(mentions(message, "detuned"));
@@ -299,17 +291,10 @@ TEST(EngineRotor, InitialRateMakesNearResonance) {
 //   + (h/2 + p/2 A) E^3 + c.c., so dA/dT1 = -I k/2 - I p conj(A)/2 and
 // u1 = (h/2 + p A/2) E^3/(1/4 - 9/4) + c.c. = -(h + p A)/4 E^3 + c.c.
 TEST(EngineHarmonics, RationalBaseFrequency) {
-    const auto d = derive_text(R"yaml(
-name: half
-parameters: [k, h, p]
-equations:
-  u: "-u/4 + eps*(k*cos(t/2) + h*cos(3*t/2) + p*cos(t)*u)"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T1]
-leading:
-  u0: {oscillator: 1/2, amplitude: A}
-)yaml");
+    const auto d = derive_text(spec_text({.name = "half",
+                                          .parameters = "k, h, p",
+                                          .equation = "-u/4 + eps*(k*cos(t/2) + h*cos(3*t/2) + p*cos(t)*u)",
+                                          .frequency = "1/2"}));
     ASSERT_TRUE(has_equation(d.derivation, "A", 1));
     const auto& eq = *d.derivation.equation("A", 1);
     EXPECT_TRUE(same_expression(eq.rhs, parse("-I*k/2 - I*p*conjugate(A)/2", d.symbols)));
@@ -321,17 +306,8 @@ leading:
 }
 
 // u'' + u = eps k cos((3 + eps s) t): by hand u1 = -k/16 exp(I s T1) exp(3 I T0) + c.c.
-const char* const detuned_nonresonant_spec = R"yaml(
-name: detuned_nonresonant
-parameters: [k, s]
-equations:
-  u: "-u + eps*k*cos((3 + eps*s)*t)"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T1]
-leading:
-  u0: {oscillator: 1, amplitude: A}
-)yaml";
+const std::string detuned_nonresonant_spec =
+    spec_text({.name = "detuned_nonresonant", .parameters = "k, s", .equation = "-u + eps*k*cos((3 + eps*s)*t)"});
 
 // (h) The corrections are real functions of the physical time: each equals its conjugate
 // (after exp(x)^n -> exp(n x), see DISABLED_PublishedSlowFactorsAreExponentials).
@@ -360,17 +336,8 @@ TEST(EngineCorrections, AreReal) {
 // so dA/dT1 = -I/2 k A conj(A) exp(I sigma T1) - I/4 k A^2 exp(-I sigma T1). Compared after
 // combining exponentials: the engine publishes exp(2 I sigma T1) exp(I sigma T1)^(-1) for the
 // first phase (see DISABLED_PublishedSlowFactorsAreExponentials).
-const char* const combination_spec = R"yaml(
-name: combination
-parameters: [k, sigma]
-equations:
-  u: "-u + eps*k*cos((1 + eps*sigma)*t)*u^2"
-expansion:
-  u: "u0 + eps*u1"
-timescales: [T0, T1]
-leading:
-  u0: {oscillator: 1, amplitude: A}
-)yaml";
+const std::string combination_spec =
+    spec_text({.name = "combination", .parameters = "k, sigma", .equation = "-u + eps*k*cos((1 + eps*sigma)*t)*u^2"});
 
 TEST(EngineHarmonics, ConjugateSlowPhase) {
     const auto d = derive_text(combination_spec);

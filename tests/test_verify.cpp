@@ -88,6 +88,11 @@ const ClaimVerdict& verdict_of(const std::vector<ClaimVerdict>& verdicts, const 
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// The claims of these labels have that verdict.
+void expect_verdict(const std::vector<ClaimVerdict>& verdicts, const std::string& verdict, const std::vector<std::string>& labels) {
+    for (const auto& label : labels) EXPECT_EQ(verdict_of(verdicts, label).verdict, verdict) << label;
+}
+
 // ---------------------------------------------------------------------------------------
 // Each kind: holds / fails / equivalent, as the label says.
 
@@ -127,59 +132,33 @@ TEST(VerifyKinds, EquivalencesNameTheirTransformation) {
 
 TEST(VerifyPaper, DuffingVerdicts) {
     const auto& v = paper("parametric_duffing");
-    EXPECT_EQ(verdict_of(v, "eq:amplitudeparametric").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:equaparametric").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:hamiltonianparametric").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:portraitparametric").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:stabAzero").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:derivHamMathieu").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "fig:compaMathieu#R0").verdict, "holds");
-    const auto& node = verdict_of(v, "sec:mathieuamplitude#nodal-point-half-pi");
-    EXPECT_EQ(node.verdict, "fails");
-    EXPECT_EQ(node.derived, "centre");
+    expect_verdict(v, "holds", {"eq:amplitudeparametric", "eq:equaparametric", "eq:hamiltonianparametric", "eq:portraitparametric",
+                                "eq:stabAzero", "eq:derivHamMathieu", "fig:compaMathieu#R0"});
+    expect_verdict(v, "fails", {"sec:mathieuamplitude#nodal-point-half-pi", "sec:mathieuamplitude#effective-detuning-half"});
+    EXPECT_EQ(verdict_of(v, "sec:mathieuamplitude#nodal-point-half-pi").derived, "centre");
     EXPECT_EQ(verdict_of(v, "sec:mathieuamplitude#A0-node-above").derived, "centre");
-    EXPECT_EQ(verdict_of(v, "sec:mathieuamplitude#effective-detuning-half").verdict, "fails");
 }
 
 TEST(VerifyPaper, DimerWellVerdicts) {
     const auto& v = paper("dimer_well");
-    EXPECT_EQ(verdict_of(v, "eq:Amplitude").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:FuscoExact").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:FuscoStiff").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:equaampldim3").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:equaamplchi").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:Horak").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:fpsepa").verdict, "holds");
-    const auto& fpnode = verdict_of(v, "eq:fpnode");
-    EXPECT_EQ(fpnode.verdict, "fails");
-    EXPECT_EQ(fpnode.derived, "centre");
-    EXPECT_EQ(verdict_of(v, "eq:stabfpsepa").verdict, "fails");
+    expect_verdict(v, "holds", {"eq:Amplitude", "eq:FuscoExact", "eq:FuscoStiff", "eq:equaampldim3", "eq:equaamplchi", "eq:Horak",
+                                "eq:fpsepa", "fig:PortraitPhaseCalc#chi0-0.64-J"});
+    expect_verdict(v, "fails", {"eq:fpnode", "eq:stabfpsepa", "sec:wellparametric#B-solution", "eq:solchiplusmoins#condition",
+                                "fig:PortraitPhaseCalc#chi0-0.001-J", "fig:evoltimedata#chi0-J"});
+    expect_verdict(v, "equivalent", {"eq:parametricD", "eq:potadim", "eq:constW"});
+    EXPECT_EQ(verdict_of(v, "eq:fpnode").derived, "centre");
     const std::string stab = verdict_of(v, "eq:stabfpsepa").detail;
     EXPECT_TRUE(contains(stab, "coefficient of dtheta in ddtheta: printed sin(theta), derived 1/2*sin(theta)")) << stab;
     EXPECT_TRUE(contains(stab, "coefficient of dchi in ddtheta: printed 0, derived 4*Kt")) << stab;
-    const auto& D = verdict_of(v, "eq:parametricD");
-    EXPECT_EQ(D.verdict, "equivalent");
-    EXPECT_TRUE(contains(D.detail, "D_derived = exp(I*Pi/2)*D_stated"));
-    EXPECT_EQ(verdict_of(v, "eq:potadim").verdict, "equivalent");
-    EXPECT_EQ(verdict_of(v, "eq:constW").verdict, "equivalent");
-    EXPECT_EQ(verdict_of(v, "sec:wellparametric#B-solution").verdict, "fails");
-    EXPECT_EQ(verdict_of(v, "eq:solchiplusmoins#condition").verdict, "fails");
+    EXPECT_TRUE(contains(verdict_of(v, "eq:parametricD").detail, "D_derived = exp(I*Pi/2)*D_stated"));
     EXPECT_EQ(verdict_of(v, "eq:solchiplusmoins#condition").derived, "J <= 1/8 - Kt");
-    EXPECT_EQ(verdict_of(v, "fig:PortraitPhaseCalc#chi0-0.64-J").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "fig:PortraitPhaseCalc#chi0-0.001-J").verdict, "fails");
-    EXPECT_EQ(verdict_of(v, "fig:evoltimedata#chi0-J").verdict, "fails");
     EXPECT_EQ(verdict_of(v, "fig:evoltimedata#open").derived, "closed");
 }
 
 TEST(VerifyPaper, SlidingDimerVerdicts) {
     const auto& v = paper("dimer_sliding");
-    EXPECT_EQ(verdict_of(v, "eq:formenormaleB").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:formenormaleD").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:dimereO3").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:dimereO2Ysolu").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:hamiltonianparametricmod").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "eq:resparadim").verdict, "holds");
-    EXPECT_EQ(verdict_of(v, "sec:sliding#A0").verdict, "holds");
+    expect_verdict(v, "holds", {"eq:formenormaleB", "eq:formenormaleD", "eq:dimereO3", "eq:dimereO2Ysolu", "eq:hamiltonianparametricmod",
+                                "eq:resparadim", "sec:sliding#A0"});
 }
 
 TEST(VerifyPaper, NoVerdictIsWrittenInTheClaimsFiles) {
@@ -287,6 +266,25 @@ TEST(VerifyClaimsFile, ExpressionsAreRewrittenExactly) {
 
 using State2 = std::array<double, 2>;
 
+// Integrates s from 0 to t_end with fixed RK4 steps dt, observing each step.
+template <class Rhs, class Observer = boost::numeric::odeint::null_observer>
+void rk4(const Rhs& rhs, State2& s, double t_end, double dt, Observer observe = {}) {
+    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, t_end, dt, observe);
+}
+
+// The smallest and the largest distance(x) along the trajectory from s over [0, t_end]
+// (RK4, step 0.01); min starts at 1, max at 0.
+template <class Rhs, class Distance>
+std::pair<double, double> distance_range(const Rhs& rhs, State2 s, double t_end, const Distance& distance) {
+    double min_r = 1, max_r = 0;
+    rk4(rhs, s, t_end, 0.01, [&](const State2& x, double) {
+        const double r = distance(x);
+        min_r = std::min(min_r, r);
+        max_r = std::max(max_r, r);
+    });
+    return {min_r, max_r};
+}
+
 // eq:fpnode and the Duffing "nodal points": centres, not nodes. Integrating the flow from
 // near the fixed point, the distance neither decays nor grows: it oscillates about its
 // initial size and comes back (a node would approach or leave monotonically).
@@ -298,14 +296,8 @@ TEST(SecondRoute, FpnodeIsACentreByIntegration) {
         d[1] = 2 * K + 0.5 * (2 * chi - 1) * (1 + std::cos(th));
     };
     const double chi_star = 0.5 - K;
-    State2 s{chi_star + 0.01, 0.0};
-    double min_r = 1, max_r = 0;
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 40.0, 0.01,
-                                            [&](const State2& x, double) {
-                                                const double r = std::hypot(x[0] - chi_star, 0.1 * x[1]);
-                                                min_r = std::min(min_r, r);
-                                                max_r = std::max(max_r, r);
-                                            });
+    const auto [min_r, max_r] = distance_range(rhs, {chi_star + 0.01, 0.0}, 40.0,
+                                               [&](const State2& x) { return std::hypot(x[0] - chi_star, 0.1 * x[1]); });
     // Period 2 pi / sqrt(1/4 - K^2) ~ 13.7: about three turns; the orbit stays at a finite
     // distance from the fixed point and never escapes.
     EXPECT_GT(min_r, 1e-3);
@@ -319,14 +311,8 @@ TEST(SecondRoute, DuffingNodalPointIsACentreByIntegration) {
         d[1] = d1 / 2 - std::cos(2 * s[1]) / 4 - 1.5 * s[0] * s[0];
     };
     const double R_star = std::sqrt((d1 + 0.5) / 3);
-    State2 s{R_star * 1.02, M_PI / 2};
-    double min_r = 1, max_r = 0;
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 60.0, 0.01,
-                                            [&](const State2& x, double) {
-                                                const double r = std::hypot(x[0] - R_star, R_star * (x[1] - M_PI / 2));
-                                                min_r = std::min(min_r, r);
-                                                max_r = std::max(max_r, r);
-                                            });
+    const auto [min_r, max_r] = distance_range(rhs, {R_star * 1.02, M_PI / 2}, 60.0,
+                                               [&](const State2& x) { return std::hypot(x[0] - R_star, R_star * (x[1] - M_PI / 2)); });
     EXPECT_GT(min_r, 1e-3);
     EXPECT_LT(max_r, 0.1);
 }
@@ -342,14 +328,7 @@ TEST(SecondRoute, DuffingOriginOutsideTheTongueIsACentre) {
             d[0] = dA.real();
             d[1] = dA.imag();
         };
-        State2 s{1e-3, 0};
-        double min_r = 1, max_r = 0;
-        boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State2>(), rhs, s, 0.0, 100.0, 0.01,
-                                                [&](const State2& x, double) {
-                                                    const double r = std::hypot(x[0], x[1]);
-                                                    min_r = std::min(min_r, r);
-                                                    max_r = std::max(max_r, r);
-                                                });
+        const auto [min_r, max_r] = distance_range(rhs, {1e-3, 0}, 100.0, [](const State2& x) { return std::hypot(x[0], x[1]); });
         EXPECT_GT(min_r, 1e-4) << d1;  // neither attracted (a stable node would be)...
         EXPECT_LT(max_r, 1e-2) << d1;  // ...nor repelled
     }
@@ -395,18 +374,15 @@ TEST(SecondRoute, ParametricDByIntegration) {
     State dd{0.3, 0.1};
     State dp{0.3, 0.1};
     const double T = 5;
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(), b_rhs, b, 0.0, T, 1e-3);
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
-                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, -1.0); }, dd, 0.0, T, 1e-3);
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
-                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dp, 0.0, T, 1e-3);
+    rk4(b_rhs, b, T, 1e-3);
+    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, -1.0); }, dd, T, 1e-3);
+    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dp, T, 1e-3);
     const C D_from_B = C(b[0], b[1]) * std::exp(C(0, a0 * a0 * T / 4));
     EXPECT_LT(std::abs(D_from_B - C(dd[0], dd[1])), 1e-8);   // derived: -i a0^2/4 conj(D)
     EXPECT_GT(std::abs(D_from_B - C(dp[0], dp[1])), 1e-2);   // printed: +i a0^2/4 conj(D)
     // ... and the printed one is the derived one for i D (a constant phase rotation by pi/2).
     State dq{0.1, -0.3};  // -i * (0.3 + 0.1 i)
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(),
-                                            [&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dq, 0.0, T, 1e-3);
+    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dq, T, 1e-3);
     EXPECT_LT(std::abs(C(0, 1) * C(dq[0], dq[1]) - D_from_B), 1e-8);
 }
 
@@ -422,7 +398,7 @@ TEST(SecondRoute, BSolutionByIntegration) {
         d[1] = dB.imag();
     };
     State s{b0 * std::cos(psi0), b0 * std::sin(psi0)};
-    boost::numeric::odeint::integrate_const(boost::numeric::odeint::runge_kutta4<State>(), rhs, s, 0.0, T, 1e-3);
+    rk4(rhs, s, T, 1e-3);
     const C B(s[0], s[1]);
     const C printed = b0 * std::exp(C(0, -1) * ((K - b0 * b0 / 4) * T + psi0));
     const C derived = b0 * std::exp(C(0, 1) * ((K - b0 * b0 / 4) * T + psi0));

@@ -1,0 +1,105 @@
+// Reading YAML with the place of every value in the errors (see yaml_source.h).
+#include "symbolic/yaml_source.h"
+
+#include <algorithm>
+#include <iterator>
+#include <set>
+
+namespace secular::yaml {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+    std::string out;
+    for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
+    return out;
+}
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates, std::size_t within,
+                       const std::string& label) {
+    auto nearest = std::min_element(candidates.begin(), candidates.end(), [&](const std::string& a, const std::string& b) {
+        return edit_distance(word, a) < edit_distance(word, b);
+    });
+    if (nearest != candidates.end() && edit_distance(word, *nearest) <= within) return " (did you mean '" + *nearest + "'?)";
+    return " (" + label + ": " + join(candidates) + ")";
+}
+
+int line_of(const std::string& text, std::size_t offset) {
+    return 1 + static_cast<int>(std::count(text.begin(), std::next(text.begin(), static_cast<std::ptrdiff_t>(offset)), '\n'));
+}
+
+std::string kind(const YAML::Node& node) {
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a map";
+    if (node.IsScalar()) return "'" + node.Scalar() + "'";
+    return "nothing";
+}
+
+SourceLocation location(const std::string& file, const YAML::Mark& mark) {
+    if (mark.is_null()) return {file, 0, 0};
+    return {file, mark.line + 1, mark.column + 1};
+}
+
+std::optional<Entry> find(const YAML::Node& map, const std::string& key) {
+    for (const auto& entry : map)
+        if (entry.first.Scalar() == key) return Entry{entry.first, entry.second};
+    return std::nullopt;
+}
+
+YAML::Node value_or_key(const Entry& entry) { return entry.second.IsNull() ? entry.first : entry.second; }
+
+void Reader::fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
+
+void Reader::check_duplicates(const YAML::Node& node) const {
+    if (node.IsSequence())
+        for (const auto& item : node) check_duplicates(item);
+    if (!node.IsMap()) return;
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+        if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name" + got(entry.first));
+        if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
+        check_duplicates(entry.second);
+    }
+}
+
+void Reader::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
+    for (const auto& entry : map) {
+        const std::string& key = entry.first.Scalar();
+        if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+        fail(entry.first, "unknown key '" + key + "' in " + what + suggestion(key, allowed, 2, "allowed"));
+    }
+}
+
+Entry Reader::require(const YAML::Node& map, const std::string& key, const std::string& what) const {
+    auto entry = find(map, key);
+    if (!entry) fail(map, "missing key '" + key + "' in " + what);
+    return *entry;
+}
+
+void Reader::expect_map(const Entry& entry, const std::string& what) const {
+    if (!entry.second.IsMap()) fail(value_or_key(entry), what + " must be a map" + got(entry.second));
+}
+
+void Reader::expect_list(const Entry& entry, const std::string& what) const {
+    if (!entry.second.IsSequence()) fail(value_or_key(entry), what + " must be a list" + got(entry.second));
+}
+
+std::string Reader::scalar(const Entry& entry, const std::string& what) const {
+    if (!entry.second.IsScalar()) fail(value_or_key(entry), what + " must be a single value" + got(entry.second));
+    return entry.second.Scalar();
+}
+
+}  // namespace secular::yaml
