@@ -119,17 +119,17 @@ public:
                 throw InputError({file(), yaml::line_of(text_, i), 0}, "not a text file (control character)");
             }
         }
-        std::vector<YAML::Node> docs;
+        yaml::check_single_document(text_, file(), "more than one YAML document");
+        YAML::Node root;
         try {
-            docs = YAML::LoadAll(text_);
+            root = YAML::Load(text_);
         } catch (const YAML::Exception& e) {
             throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
         }
-        if (docs.empty() || docs.front().IsNull()) throw InputError({file(), 1, 0}, "empty claims file");
-        if (docs.size() > 1) fail(docs[1], "more than one YAML document");
-        if (!docs.front().IsMap()) fail(docs.front(), "a claims file must be a map with keys spec, paper, context, claims");
-        check_duplicates(docs.front());
-        return docs.front();
+        if (root.IsNull()) throw InputError({file(), 1, 0}, "empty claims file");
+        if (!root.IsMap()) fail(root, "a claims file must be a map with keys spec, paper, context, claims");
+        check_duplicates(root);
+        return root;
     }
 
     std::vector<std::string> names(const Entry& e, const std::string& what) const {

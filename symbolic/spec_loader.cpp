@@ -8,7 +8,6 @@
 #include "symbolic/spec.h"
 #include "symbolic/yaml_source.h"
 
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -439,24 +438,6 @@ void check_text(const std::string& text, const std::string& file) {
 // The loader
 
 // Records where each YAML document starts, ignoring its content.
-class DocumentStarts final : public YAML::EventHandler {
-public:
-    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                  const std::string& /*value*/) override {}
-    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                         YAML::EmitterStyle::value /*style*/) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                    YAML::EmitterStyle::value /*style*/) override {}
-    void OnMapEnd() override {}
-
-    std::vector<YAML::Mark> marks;
-};
-
 class Loader : private yaml::Reader {
 public:
     Loader(std::string text, std::string file) : Reader(std::move(file), Found::named), text_(std::move(text)) {}
@@ -519,26 +500,8 @@ private:
         return root;
     }
 
-    // A spec is one YAML document. YAML::LoadAll is not used to check this: in yaml-cpp 0.7
-    // it loops forever, allocating, on input such as "," (jbeder/yaml-cpp#1040), where the
-    // parser keeps returning empty documents at the same place.
-    void check_documents() const {
-        std::istringstream in(text_);
-        YAML::Parser parser(in);
-        DocumentStarts starts;
-        try {
-            if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
-        } catch (const YAML::Exception& e) {
-            throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
-        }
-        if (starts.marks.size() < 2) return;
-        const YAML::Mark second = starts.marks[1];
-        if (second.pos == starts.marks[0].pos) {
-            const auto pos = static_cast<std::size_t>(std::max(second.pos, 0));
-            throw InputError(at(second), "YAML syntax error: unexpected '" + text_.substr(pos, 1) + "'");
-        }
-        throw InputError(at(second), "more than one YAML document (a spec is one map)");
-    }
+    // A spec is one YAML document.
+    void check_documents() const { yaml::check_single_document(text_, file(), "more than one YAML document (a spec is one map)"); }
 
     // --- names
 

@@ -1,9 +1,12 @@
 // Reading YAML with the place of every value in the errors (see yaml_source.h).
 #include "symbolic/yaml_source.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <iterator>
 #include <set>
+#include <sstream>
 
 namespace secular::yaml {
 
@@ -100,6 +103,47 @@ void Reader::expect_list(const Entry& entry, const std::string& what) const {
 std::string Reader::scalar(const Entry& entry, const std::string& what) const {
     if (!entry.second.IsScalar()) fail(value_or_key(entry), what + " must be a single value" + got(entry.second));
     return entry.second.Scalar();
+}
+
+namespace {
+
+// Records where each document starts; the rest of the events are not needed.
+class DocumentStarts final : public YAML::EventHandler {
+public:
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  const std::string& /*value*/) override {}
+    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                         YAML::EmitterStyle::value /*style*/) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                    YAML::EmitterStyle::value /*style*/) override {}
+    void OnMapEnd() override {}
+
+    std::vector<YAML::Mark> marks;
+};
+
+}  // namespace
+
+void check_single_document(const std::string& text, const std::string& file, const std::string& more) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    try {
+        if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
+    } catch (const YAML::Exception& e) {
+        throw InputError(location(file, e.mark), "YAML syntax error: " + e.msg);
+    }
+    if (starts.marks.size() < 2) return;
+    const YAML::Mark second = starts.marks[1];
+    if (second.pos == starts.marks[0].pos) {
+        const auto pos = static_cast<std::size_t>(std::max(second.pos, 0));
+        throw InputError(location(file, second), "YAML syntax error: unexpected '" + text.substr(pos, 1) + "'");
+    }
+    throw InputError(location(file, second), more);
 }
 
 }  // namespace secular::yaml

@@ -42,6 +42,13 @@ std::optional<Entry> find(const YAML::Node& map, const std::string& key);
 // The node an error about an entry's value points at: the key when the value is empty.
 YAML::Node value_or_key(const Entry& entry);
 
+// Throws unless text holds at most one YAML document: InputError at the second document
+// with "<more>" as the message, or "YAML syntax error: ..." where the parser stops. Use this
+// and YAML::Load, never YAML::LoadAll: in yaml-cpp 0.7 LoadAll loops forever, allocating, on
+// input such as "," (jbeder/yaml-cpp#1040), where the parser keeps returning empty
+// documents at the same place.
+void check_single_document(const std::string& text, const std::string& file, const std::string& more);
+
 // The reading of one file: places and the structural checks, with the messages of both
 // loaders. `Found::named` appends ", got <kind>" to the structural messages (the spec
 // loader), `Found::unnamed` does not (the claims loader).

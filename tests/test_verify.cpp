@@ -217,6 +217,8 @@ TEST(VerifyClaimsFile, MalformedFilesAreRejectedWithFileAndLine) {
         {"bad_type", 6, "type must be"},
         {"no_claims", 1, "missing key 'claims'"},
         {"yaml_syntax", 0, "YAML"},
+        {"stray_comma", 2, "YAML syntax error"},  // used to hang (YAML::LoadAll)
+        {"two_documents", 5, "more than one YAML document"},
     };
     for (const auto& c : cases) {
         const std::string path = source(std::string("tests/specs/claims/bad/") + c.file + ".claims.yaml");
