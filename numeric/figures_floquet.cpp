@@ -166,7 +166,7 @@ std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot)
     std::ostringstream gg;
     gg << "set encoding utf8\nset title 'Exact minus asymptotic tongue edges'\n";
     gg << "set xlabel " << quote(plot.eps_label) << "\nset ylabel " << quote("gap in " + plot.parameter_label) << "\n";
-    gg << "set xrange [" << plot.eps_min << ":" << plot.eps_max << "]\nset key top left opaque box\nset grid\n";
+    gg << "set xrange [" << plot.eps_min << ":" << plot.eps_max << "]\nset key outside below center vertical\nset grid\n";
     // The largest gap where the tongue's growth is resolved (eps >= 0.1 eps_max: below, the
     // edges' error is the trace's integration error over d|tr|/dp, which vanishes with eps).
     double max_gap = 0;

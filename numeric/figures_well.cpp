@@ -449,7 +449,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     top.shows = "phase trajectories in (theta, chi), theory dotted and full numerics solid, Kt = 0.158, eps = 0.224";
 
     std::ostringstream gt;
-    gt << "set encoding utf8\nset title 'Phase trajectories, K̃ = 0.158, ε = 0.224, θ_0 = 0:  dotted, amplitude equations;  solid, eq:FuscoExact' font ',12'\n";
+    gt << "set encoding utf8\nset title \"Phase trajectories, K̃ = 0.158, ε = 0.224, θ_0 = 0\\ndotted: amplitude equations; solid: eq:FuscoExact\" font ',12'\n";
     gt << "set xlabel 'phase difference θ (rad)'\nset ylabel 'χ (dimensionless)'\nset xrange [-pi:pi]\nset yrange [0:1]\n" << pi_tics();
     gt << "set key outside right top vertical font ',11' spacing 1.15 width -4\n" << plot_top.str();
     top.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
