@@ -8,17 +8,10 @@ foreach(bench_name bench_derive derive_orders)
 endforeach()
 target_link_libraries(bench_derive PRIVATE benchmark::benchmark)
 
-# The integrators on the paper's dimer (docs/numerics.md quotes its table). With GCC the
-# generated code is linked as LTO objects (numeric/CMakeLists.txt: secular_generated_lto), so
-# that its right-hand side is inlined into the templated stepper, the default path for
-# generated systems; SECULAR_GENERATED_INLINED tells the bench which it measures.
+# The integrators on the paper's dimer (docs/numerics.md quotes its table), among them the
+# tool's default path for generated systems: the generated flow's compiled-in DOP853, whose
+# right-hand side is inlined in the generated source (no LTO needed).
 add_executable(bench_integrate bench_integrate.cpp)
-if(TARGET secular_generated_lto)
-  target_link_libraries(bench_integrate PRIVATE secular_generated_lto)
-  target_compile_options(bench_integrate PRIVATE -flto=auto)
-  target_link_options(bench_integrate PRIVATE -flto=auto)
-  target_compile_definitions(bench_integrate PRIVATE SECULAR_GENERATED_INLINED=1)
-endif()
 target_link_libraries(bench_integrate PRIVATE secular_numeric benchmark::benchmark)
 target_compile_options(bench_integrate PRIVATE ${SECULAR_WARNINGS})
 target_compile_definitions(bench_integrate PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,23 +13,23 @@
 // 4. The table: method, tolerance, error, time, rhs evaluations, ratio to the floor (the
 //    fewest evaluations of an adequate method times the cost of one inlined evaluation).
 // 5. Side by side, in interleaved rounds (so that a change of load on a shared machine hits
-//    all alike), with the floor's evaluation cost measured in the same rounds: the default
-//    path for generated systems (the templated integrate_dop853 of numeric/dop853.h on the
-//    build-time generated dimer_well full_rhs, inlined through LTO with GCC), the same on an
-//    inlined hand-written rhs and on the registry's function pointer, dop853 through
-//    integrate(), Odeint's rkf78 through integrate() and called directly (std::array state,
-//    inlined rhs, integrate_adaptive), bulirsch-stoer, and the default path with output
-//    times.
+//    all alike), with the floor's evaluation cost measured in the same rounds: the tool's
+//    default path for generated systems (numeric/generated_integrate.h: the build-time
+//    generated dimer_well full flow's compiled-in DOP853, GeneratedFlow::integrate_dop853,
+//    whose rhs is inlined in the generated source), the templated integrate_dop853 of
+//    numeric/dop853.h on an inlined hand-written rhs and on the registry's function pointer,
+//    dop853 through integrate(), Odeint's rkf78 through integrate() and called directly
+//    (std::array state, inlined rhs, integrate_adaptive), bulirsch-stoer, and the default
+//    path with output times (through a Sampler, as certify samples).
 //
 // Run: build/bench/bench_integrate [--rounds=N] [--benchmark_filter=...]; docs/numerics.md
 // quotes it.
 #include "numeric/dop853.h"
+#include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
-
-#include "generated_dimer_well.h"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
@@ -325,8 +325,6 @@ int main(int argc, char** argv) {
         if (r.method == "rkf78") rkf = &r;
         if (r.method == "bulirsch-stoer") bs = &r;
     }
-    namespace gen = secular::generated::dimer_well;
-    static const gen::Parameters gen_p{eps, 0.158};
     static const double gen_array[2] = {eps, 0.158};
     const secular::generated::GeneratedSystem* gen_sys = secular::generated::find_generated_system("dimer_well");
     const std::vector<double> few_times = uniform_times(0, t_end, 1001);
@@ -337,18 +335,21 @@ int main(int argc, char** argv) {
         o.atol = tol;
         return o;
     };
-    auto with_outputs = [&](const std::vector<double>& times) {
-        return [&times, o = options_at(dop->tol)](std::vector<double>& y) {
+    static const std::vector<double> gen_vector{eps, 0.158};
+    const secular::generated::GeneratedFlow& gen_full = gen_sys->full();
+    auto default_with_outputs = [&](const std::vector<double>& times) {
+        return [&times, &gen_full, o = options_at(dop->tol)](std::vector<double>& y) {
             std::vector<double> samples;
             samples.reserve(times.size() * 4);
-            auto keep = [&samples](double, const double* s) { samples.insert(samples.end(), s, s + 4); };
-            auto rhs = [](double t, const double* x, double* f) { gen::full_rhs(t, x, f, gen_p); };
-            return integrate_dop853(rhs, 4, 0, t_end, y, o, times, keep);
+            const Sampler keep = [&samples](double, const double* s) { samples.insert(samples.end(), s, s + 4); };
+            return integrate_flow(gen_full, gen_vector, 0, t_end, y, o, times, keep);
         };
     };
     std::vector<Path> paths;
-    paths.emplace_back("dop853 templated, generated rhs (default path)", dop->tol, [o = options_at(dop->tol)](std::vector<double>& y) {
-                         return integrate_dop853([](double t, const double* x, double* f) { gen::full_rhs(t, x, f, gen_p); }, 4, 0, t_end, y, o);
+    // What certify, compare and the figures run for a generated flow with method auto:
+    // numeric/generated_integrate.h, the flow's compiled-in DOP853 (GeneratedFlow::integrate_dop853).
+    paths.emplace_back("tool default path: generated flow's compiled-in dop853", dop->tol, [o = options_at(dop->tol), &gen_full](std::vector<double>& y) {
+                         return integrate_flow(gen_full, gen_vector, 0, t_end, y, o);
                      });
     paths.emplace_back("dop853 templated, hand-written rhs inlined", dop->tol, [o = options_at(dop->tol)](std::vector<double>& y) {
                          return integrate_dop853([](double, const double* x, double* f) { dimer(x, f, K); }, 4, 0, t_end, y, o);
@@ -372,8 +373,8 @@ int main(int argc, char** argv) {
                          oo.method = "bulirsch-stoer";
                          return integrate(hand, 0, t_end, y, oo);
                      });
-    paths.emplace_back("default path, 1001 output times", dop->tol, with_outputs(few_times));
-    paths.emplace_back("default path, 64001 output times", dop->tol, with_outputs(many_times));
+    paths.emplace_back("tool default path, 1001 output times (Sampler)", dop->tol, default_with_outputs(few_times));
+    paths.emplace_back("tool default path, 64001 output times (Sampler)", dop->tol, default_with_outputs(many_times));
     double round_raw_ns = 1e300, round_fn_ns = 1e300;
     for (int round = 0; round < rounds; ++round) {
         for (auto& p : paths) run_once(p);
@@ -381,24 +382,18 @@ int main(int argc, char** argv) {
         round_fn_ns = std::min(round_fn_ns, ns_per_eval([&hand](const double* y, double* f) { hand.rhs(0, y, f); }, 4'000'000));
     }
     const double side_floor_s = static_cast<double>(fewest) * round_raw_ns * 1e-9;
-    double rkf_best = 1e300;
+    double rkf_direct = 1e300;
     for (const auto& p : paths)
-        if (p.name.rfind("rkf78", 0) == 0) rkf_best = std::min(rkf_best, p.best_s);
-    std::printf("\nSide by side, best of %d interleaved rounds (CPU time)%s:\n", rounds,
-#ifdef SECULAR_GENERATED_INLINED
-                ", generated code linked with LTO (inlined)"
-#else
-                ", generated code not inlined (no LTO)"
-#endif
-    );
+        if (p.name.rfind("rkf78 Odeint direct", 0) == 0) rkf_direct = p.best_s;
+    std::printf("\nSide by side, best of %d interleaved rounds (CPU time):\n", rounds);
     std::printf("one rhs evaluation: %.1f ns inlined, %.1f ns through OdeSystem (std::function)\n", round_raw_ns, round_fn_ns);
     std::printf("floor: %ld evaluations (%s) x %.1f ns = %.1f ms\n\n", fewest, cheapest.c_str(), round_raw_ns, side_floor_s * 1e3);
-    std::printf("| configuration | rtol = atol | end-state error | time (ms, CPU) | rhs evals | steps | ratio to floor | ratio to best rkf78 |\n");
+    std::printf("| configuration | rtol = atol | end-state error | time (ms, CPU) | rhs evals | steps | ratio to floor | ratio to Odeint rkf78 direct |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     for (const auto& p : paths) {
         std::printf("| %s | %.1e | %.1e%s | %.1f | %ld | %ld | %.2f | %.2f |\n", p.name.c_str(), p.tol, p.error,
                     p.error <= target_error ? "" : " (not reached)", p.best_s * 1e3, p.stats.rhs_evals, p.stats.steps,
-                    p.best_s / side_floor_s, p.best_s / rkf_best);
+                    p.best_s / side_floor_s, p.best_s / rkf_direct);
     }
     std::fflush(stdout);
 
@@ -413,7 +408,7 @@ int main(int argc, char** argv) {
         })->Unit(benchmark::kMillisecond);
     }
     static Path* default_path = &paths.front();
-    benchmark::RegisterBenchmark("dimer/dop853-templated-generated (default path)", [](benchmark::State& state) {
+    benchmark::RegisterBenchmark("dimer/tool-default-path (compiled-in dop853)", [](benchmark::State& state) {
         for (auto _ : state) {
             std::vector<double> y = initial_state();
             benchmark::DoNotOptimize(default_path->integrate(y).rhs_evals);

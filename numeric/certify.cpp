@@ -1,5 +1,7 @@
 #include "numeric/certify.h"
 
+#include "numeric/generated_integrate.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -13,19 +15,6 @@ namespace secular::numeric {
 namespace {
 
 using cplx = std::complex<double>;
-
-OdeSystem ode_of(const generated::GeneratedFlow& flow, const std::vector<double>& p, const std::string& name) {
-    OdeSystem s;
-    s.dim = static_cast<int>(flow.dimension());
-    s.name = name;
-    const auto rhs = flow.rhs;
-    s.rhs = [rhs, p](double t, const double* y, double* dy) { rhs(t, y, dy, p.data()); };
-    if (flow.jacobian) {
-        const auto jac = flow.jacobian;
-        s.jacobian = [jac, p](double t, const double* y, double* j) { jac(t, y, j, p.data()); };
-    }
-    return s;
-}
 
 // Centred average over one window of `w` intervals (w + 1 samples, trapezoid rule, exact
 // for the harmonics of the window's period), at indices w/2 .. n - 1 - w/2.
@@ -139,7 +128,8 @@ CertifyResult certify(const CertifyInput& in) {
         };
 
         report(0.0, "eps = " + std::to_string(eps) + ": full equations");
-        const Trajectory full = integrate_trajectory(ode_of(sys.full(), p, in.name + " (full)"), 0, y0, times, in.full_options, &run.full);
+        // The flows' compiled-in DOP853 for dop853 and auto (numeric/generated_integrate.h).
+        const Trajectory full = integrate_flow_trajectory(sys.full(), p, 0, y0, times, in.full_options, &run.full, in.name + " (full)");
         run.conservative = static_cast<bool>(sys.energy);
         if (sys.energy) {
             const double e0 = sys.energy(full.state(0), p.data());
@@ -157,7 +147,7 @@ CertifyResult certify(const CertifyInput& in) {
         if (in.refine_initial_amplitudes && sys.reconstruct) {
             run.initial_residual = refine_initial(sys, in.amplitudes, y0, p, a0);
         }
-        const Trajectory slow = integrate_trajectory(ode_of(sys.slow(), p, in.name + " (slow)"), 0, a0, times, in.slow_options, &run.slow);
+        const Trajectory slow = integrate_flow_trajectory(sys.slow(), p, 0, a0, times, in.slow_options, &run.slow, in.name + " (slow)");
 
         // Slow amplitudes of both, demodulated and averaged over the base period.
         double rmax = 0;

@@ -1,6 +1,6 @@
 #include "numeric/compare.h"
 
-#include <boost/numeric/odeint.hpp>
+#include "numeric/integrator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -131,10 +131,11 @@ std::vector<Range> parameter_ranges(const GeneratedSystem& s, const CompareOptio
     return r;
 }
 
+constexpr const char* integration_method = "dop853 through integrate() (OdeSystem), the same path on both sides";
+
 IntegrationComparison integrate_side_by_side(const std::string& name, const std::string& label, const std::vector<std::string>& state,
                                              const Function& g, const Function& h, const std::vector<double>& parameters,
                                              const std::vector<double>& initial, const CompareOptions& o) {
-    namespace odeint = boost::numeric::odeint;
     using State = std::vector<double>;
     IntegrationComparison r;
     r.name = name;
@@ -142,11 +143,21 @@ IntegrationComparison integrate_side_by_side(const std::string& name, const std:
     r.state = state;
     r.t_end = o.t_end;
     r.initial = initial;
+    // Both sides the same way (integration_method): the tool's DOP853 through integrate() on
+    // an OdeSystem, i.e. one out-of-line call per evaluation on either side. (The generated
+    // flow's compiled-in DOP853, the tool's default path, inlines its rhs; the hand-written
+    // side has no such entry, so using it here would time the two unfairly.)
     auto run = [&](const Function& f, State& x, long& steps, double& wall) {
+        OdeSystem system;
+        system.dim = static_cast<int>(x.size());
+        system.name = name;
+        system.rhs = [&f, &parameters](double t, const double* y, double* dydt) { f(t, y, dydt, parameters.data()); };
+        IntegratorOptions options;
+        options.method = "dop853";
+        options.rtol = o.rtol;
+        options.atol = o.atol;
         const auto start = std::chrono::steady_clock::now();
-        auto system = [&](const State& y, State& dydt, double t) { f(t, y.data(), dydt.data(), parameters.data()); };
-        auto stepper = odeint::make_controlled(o.atol, o.rtol, odeint::runge_kutta_fehlberg78<State>());
-        steps = static_cast<long>(odeint::integrate_adaptive(stepper, system, x, 0.0, o.t_end, o.t_end / 1e4));
+        steps = integrate(system, 0.0, o.t_end, x, options).steps;
         wall = seconds_since(start);
     };
     try {
@@ -361,7 +372,7 @@ nlohmann::json to_json(const Comparison& c) {
     for (const auto& r : c.integrations) {
         nlohmann::json e{{"name", r.name},
                          {"label", r.label},
-                         {"method", "Boost.Odeint runge_kutta_fehlberg78, controlled"},
+                         {"method", integration_method},
                          {"state", r.state},
                          {"t_end", r.t_end},
                          {"initial", r.initial},
@@ -403,7 +414,7 @@ std::string format_text(const Comparison& c) {
         if (!f.problem.empty()) os << "    NOT COMPARED: " << f.problem << "\n";
     }
     if (!c.integrations.empty()) {
-        os << "\nIntegrated side by side (Boost.Odeint runge_kutta_fehlberg78, controlled), parameters "
+        os << "\nIntegrated side by side (" << integration_method << "), parameters "
            << vector_text(c.integration_parameters) << ":\n";
     }
     for (const auto& r : c.integrations) {

@@ -9,8 +9,10 @@
 //
 // takes any callable rhs(double t, const double* y, double* dydt) and calls it directly, so
 // a right-hand side whose definition is visible (a lambda, an inline function) is inlined
-// into the stages, and one defined elsewhere (the build-time generated code,
-// numeric/generated_registry.h; see GeneratedRhs below) costs a plain call. `sample(t, y)`
+// into the stages, and one defined elsewhere (a registry function pointer, see GeneratedRhs
+// below) costs a plain call. The build-time generated code instantiates the stepper in its own
+// sources on each flow's inline rhs (integrate_dop853_fixed; GeneratedFlow::integrate_dop853,
+// numeric/generated_registry.h), which is the tool's default path for generated flows. `sample(t, y)`
 // is any callable too. integrate() (numeric/integrator.h) with method "dop853" runs the same
 // template on the OdeSystem's std::function (numeric/explicit_integrator.cpp), so both paths
 // give the same numbers, bit for bit, for the same right-hand side.
@@ -356,10 +358,18 @@ struct NoSample {
 void check_arguments(int dim, double t0, double t_end, const std::vector<double>& y, const IntegratorOptions& options,
                      const std::vector<double>& times);
 
+// The storage run<N> uses for a system of dimension dim: fixed size for the dimensions
+// below, run-time sized (N = 0) otherwise. run_any and integrate_dop853_fixed both follow it,
+// so a system integrated either way runs the same code on the same storage.
+constexpr int storage_for(int dim) {
+    return dim == 1 || dim == 2 || dim == 3 || dim == 4 || dim == 6 || dim == 8 ? dim : 0;
+}
+
 // Dispatch on the dimension: the fixed sizes, else run-time sized storage.
 template <class Rhs, class Sample>
 void run_any(Rhs& f, int dim, double t0, double t_end, double* y, const IntegratorOptions& options,
              const std::vector<double>& times, Sample& sample, IntegrationStats& stats) {
+    static_assert(storage_for(5) == 0 && storage_for(8) == 8, "keep the cases below in step with storage_for");
     switch (dim) {
         case 1: return run<1>(f, dim, t0, t_end, y, options, times, sample, stats);
         case 2: return run<2>(f, dim, t0, t_end, y, options, times, sample, stats);
@@ -386,6 +396,25 @@ IntegrationStats integrate_dop853(Rhs&& rhs, int dim, double t0, double t_end, s
     stats.t_reached = t0;
     const auto start = std::chrono::steady_clock::now();
     dop853_detail::run_any(rhs, dim, t0, t_end, y.data(), options, times, sample, stats);
+    stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return stats;
+}
+
+// The same with the dimension known at compile time: one instantiation of the stepper (the
+// storage of storage_for(Dim)) instead of one per supported size. The build-time generated
+// code instantiates it once per flow, on its own right-hand side, in its own translation unit
+// (GeneratedFlow::integrate_dop853, numeric/generated_registry.h), so that the right-hand
+// side is inlined without LTO.
+template <int Dim, class Rhs, class Sample = dop853_detail::NoSample>
+IntegrationStats integrate_dop853_fixed(Rhs&& rhs, double t0, double t_end, std::vector<double>& y,
+                                        const IntegratorOptions& options, const std::vector<double>& times = {},
+                                        Sample&& sample = {}) {
+    dop853_detail::check_arguments(Dim, t0, t_end, y, options, times);
+    IntegrationStats stats;
+    stats.method = "dop853";
+    stats.t_reached = t0;
+    const auto start = std::chrono::steady_clock::now();
+    dop853_detail::run<dop853_detail::storage_for(Dim)>(rhs, Dim, t0, t_end, y.data(), options, times, sample, stats);
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return stats;
 }

@@ -8,6 +8,7 @@
 // the consistent expansion derivations/dimer_sliding_phase.yaml (the rotor phase Theta(T2) a
 // slow unknown) through its generated code (numeric/generated_registry.h), when compiled in.
 #include "numeric/figures_internal.h"
+#include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 
 #include <algorithm>
@@ -63,15 +64,13 @@ ConsistentRun consistent_run(const SlidingModel& m, double eps, double eta, doub
     const std::vector<double> full0{0, 1, y0, 0};
     std::vector<double> a0(flow.dimension());
     g.initial_amplitudes(full0.data(), a0.data(), p.data());
-    numeric::OdeSystem o;
-    o.dim = static_cast<int>(flow.dimension());
-    o.name = "dimer_sliding_phase slow flow";
-    o.rhs = [rhs = flow.rhs, p](double t, const double* y, double* dy) { rhs(t, y, dy, p.data()); };
     numeric::IntegratorOptions opt;
     opt.method = "rkf78";
     opt.rtol = 1e-11;
     opt.atol = 1e-15;
-    const numeric::Trajectory tr = numeric::integrate_trajectory(o, 0, a0, numeric::uniform_times(0, t_end, n), opt);
+    // rkf78: integrate() on an OdeSystem; dop853 or auto would take the flow's compiled-in DOP853.
+    const numeric::Trajectory tr = numeric::integrate_flow_trajectory(flow, p, 0, a0, numeric::uniform_times(0, t_end, n), opt,
+                                                                      nullptr, "dimer_sliding_phase slow flow");
     ConsistentRun c;
     std::vector<double> rb;
     for (std::size_t i = 0; i < tr.t.size(); ++i) {

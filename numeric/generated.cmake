@@ -33,4 +33,9 @@ add_custom_command(OUTPUT ${SECULAR_GENERATED_REGISTRY}
 add_library(secular_generated STATIC ${SECULAR_GENERATED_SOURCES} ${SECULAR_GENERATED_REGISTRY})
 target_include_directories(secular_generated PUBLIC ${PROJECT_SOURCE_DIR} ${SECULAR_GENERATED_DIR})
 target_compile_options(secular_generated PRIVATE ${SECULAR_WARNINGS})
+# Each generated flow carries its DOP853 integrator, instantiated in the generated source on
+# the flow's own right-hand side (numeric/dop853.h, GeneratedFlow::integrate_dop853): it needs
+# secular_numeric's argument checks and IntegrationError. The two static libraries depend on
+# each other; CMake repeats them on the link line.
+target_link_libraries(secular_generated PRIVATE secular_numeric)
 target_link_libraries(secular_numeric PUBLIC secular_generated)

@@ -7,11 +7,20 @@
 // must not alias the inputs). Parameters are passed as an array in the order of
 // GeneratedSystem::parameters; the typed versions in generated_<name>.h take a Parameters
 // struct instead.
+//
+// Each flow also carries its own DOP853 integrator (integrate_dop853): the stepper of
+// numeric/dop853.h instantiated, in the generated translation unit, on that flow's right-hand
+// side, which the compiler sees there and inlines. It is what the tool integrates generated
+// flows with by default (numeric/generated_integrate.h); it gives the same numbers as
+// integrate() with "dop853" on an OdeSystem around `rhs`, faster.
 #pragma once
+
+#include "numeric/integrator.h"
 
 #include <cstddef>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace secular::generated {
 
@@ -19,6 +28,13 @@ namespace secular::generated {
 using RhsFunction = void (*)(double time, const double* x, double* dxdt, const double* p);
 // J[i*dim + j] = d f_i / d x_j (row-major)
 using JacobianFunction = void (*)(double time, const double* x, double* jacobian, const double* p);
+
+// DOP853 on this flow, as numeric::integrate_dop853 (numeric/dop853.h) with the flow's rhs
+// and the parameter array p: the same arguments, checks, counts and IntegrationErrors
+// (options.method is ignored; sampler may be empty).
+using IntegrateFunction = numeric::IntegrationStats (*)(const double* p, double t0, double t_end, std::vector<double>& y,
+                                                       const numeric::IntegratorOptions& options,
+                                                       const std::vector<double>& times, const numeric::Sampler& sampler);
 
 enum class StateKind {
     coordinate,    // q
@@ -40,6 +56,15 @@ struct GeneratedFlow {
     std::span<const StateKind> kinds;
     RhsFunction rhs = nullptr;
     JacobianFunction jacobian = nullptr;
+    // DOP853 on `rhs` with the rhs inlined (never null in generated code). It integrates the
+    // function it was generated with, integrated_rhs: a copy of the flow whose rhs was
+    // replaced (a test's wrong coefficient) has rhs != integrated_rhs, and
+    // numeric::integrate_flow then integrates rhs through integrate() instead.
+    IntegrateFunction integrate_dop853 = nullptr;
+    RhsFunction integrated_rhs = nullptr;
+    [[nodiscard]] constexpr bool has_compiled_integrator() const {
+        return integrate_dop853 != nullptr && rhs != nullptr && rhs == integrated_rhs;
+    }
 
     [[nodiscard]] constexpr std::size_t dimension() const { return state.size(); }
 };

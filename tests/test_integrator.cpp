@@ -1,11 +1,13 @@
 // The integrators of numeric/integrator.h: order, tolerance, output times, failures; and the
 // templated DOP853 of numeric/dop853.h against the same through integrate().
 #include "numeric/dop853.h"
+#include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -307,6 +309,150 @@ TEST(Dop853Template, SameResultOnTheGeneratedRightHandSide) {
     EXPECT_EQ(direct.rhs_evals, erased.rhs_evals);
     EXPECT_EQ(direct.steps, erased.steps);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(y_direct[static_cast<std::size_t>(i)], y_erased[static_cast<std::size_t>(i)], 1e-14) << i;
+}
+
+// The generated flows' compiled-in DOP853 (GeneratedFlow::integrate_dop853, the stepper
+// instantiated in the generated source on the flow's inlined rhs), the tool's default path
+// (numeric/generated_integrate.h), against integrate() with dop853 on an OdeSystem around
+// the same flow's rhs: the same template, so the same steps, counts and numbers.
+TEST(GeneratedIntegrate, CompiledInEntryMatchesIntegrateOnTheDimer) {
+    const auto* dimer = secular::generated::find_generated_system("dimer_well");
+    ASSERT_NE(dimer, nullptr);
+    const auto& full = dimer->full();
+    ASSERT_NE(full.integrate_dop853, nullptr);
+    const double eps = 0.224;
+    const std::vector<double> p{eps, 0.158};
+    const std::vector<double> y0{0, 2 * eps * std::sqrt(0.52), 0, 2 * eps * std::sqrt(0.48)};
+    IntegratorOptions o;
+    o.method = "dop853";
+    o.rtol = o.atol = 1e-12;
+    const std::vector<double> times = uniform_times(0, 500, 101);
+    std::vector<double> y_erased = y0, y_compiled = y0;
+    std::vector<double> s_erased, s_compiled;
+    const IntegrationStats erased = integrate(ode_of(full, p), 0, 500, y_erased, o, times, [&](double t, const double* y) {
+        s_erased.push_back(t);
+        s_erased.insert(s_erased.end(), y, y + 4);
+    });
+    const IntegrationStats compiled = full.integrate_dop853(p.data(), 0, 500, y_compiled, o, times, [&](double t, const double* y) {
+        s_compiled.push_back(t);
+        s_compiled.insert(s_compiled.end(), y, y + 4);
+    });
+    EXPECT_EQ(compiled.method, "dop853");
+    EXPECT_EQ(compiled.rhs_evals, erased.rhs_evals);
+    EXPECT_EQ(compiled.steps, erased.steps);
+    EXPECT_EQ(compiled.failed_steps, erased.failed_steps);
+    EXPECT_EQ(compiled.t_reached, erased.t_reached);
+    EXPECT_GT(compiled.steps, 1000);
+    double scale = 0;
+    for (double v : y_erased) scale = std::max(scale, std::abs(v));
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(y_compiled[i], y_erased[i], 1e-12 * scale) << i;
+    ASSERT_EQ(s_compiled.size(), s_erased.size());
+    for (std::size_t i = 0; i < s_compiled.size(); ++i) EXPECT_NEAR(s_compiled[i], s_erased[i], 1e-12 * (1 + std::abs(s_erased[i]))) << i;
+
+    // Through the helper: auto and dop853 take the compiled-in entry, the same run (here
+    // without output times).
+    std::vector<double> y_plain = y0;
+    const IntegrationStats plain = integrate(ode_of(full, p), 0, 500, y_plain, o);
+    for (const char* method : {"auto", "dop853"}) {
+        IntegratorOptions om = o;
+        om.method = method;
+        EXPECT_TRUE(uses_compiled_in(full, om)) << method;
+        std::vector<double> y = y0;
+        const IntegrationStats s = integrate_flow(full, p, 0, 500, y, om);
+        EXPECT_EQ(s.method, "dop853");
+        EXPECT_EQ(s.rhs_evals, plain.rhs_evals) << method;
+        EXPECT_EQ(s.steps, plain.steps) << method;
+        for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(y[i], y_plain[i], 1e-12 * scale) << method << " " << i;
+    }
+    // The trajectory helper against integrate_trajectory (t0 among the times: the initial state).
+    IntegrationStats st_erased, st_compiled;
+    const Trajectory tr_erased = integrate_trajectory(ode_of(full, p), 0, y0, times, o, &st_erased);
+    const Trajectory tr_compiled = integrate_flow_trajectory(full, p, 0, y0, times, o, &st_compiled);
+    EXPECT_EQ(st_compiled.rhs_evals, st_erased.rhs_evals);
+    ASSERT_EQ(tr_compiled.t, tr_erased.t);
+    ASSERT_EQ(tr_compiled.y.size(), tr_erased.y.size());
+    for (std::size_t i = 0; i < tr_compiled.y.size(); ++i) EXPECT_NEAR(tr_compiled.y[i], tr_erased.y[i], 1e-12 * scale) << i;
+}
+
+TEST(GeneratedIntegrate, OtherMethodsFallBackToIntegrate) {
+    const auto* dimer = secular::generated::find_generated_system("dimer_well");
+    ASSERT_NE(dimer, nullptr);
+    const auto& full = dimer->full();
+    const std::vector<double> p{0.224, 0.158};
+    const std::vector<double> y0{0, 0.3, 0, 0.3};
+    for (const char* method : {"rkf78", "cvode-adams"}) {
+        IntegratorOptions o;
+        o.method = method;
+        o.rtol = o.atol = 1e-10;
+        EXPECT_FALSE(uses_compiled_in(full, o)) << method;
+        std::vector<double> y_helper = y0, y_direct = y0;
+        const IntegrationStats helper = integrate_flow(full, p, 0, 100, y_helper, o);
+        const IntegrationStats direct = integrate(ode_of(full, p), 0, 100, y_direct, o);
+        EXPECT_EQ(helper.method, method);
+        EXPECT_EQ(helper.rhs_evals, direct.rhs_evals) << method;
+        EXPECT_EQ(helper.steps, direct.steps) << method;
+        for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(y_helper[i], y_direct[i]) << method << " " << i;
+    }
+    // A copy of the flow with another rhs: the compiled-in entry (of the original) is not used.
+    secular::generated::GeneratedFlow other = full;
+    other.rhs = [](double, const double* x, double* f, const double*) {
+        f[0] = x[1];
+        f[1] = -x[0];
+        f[2] = x[3];
+        f[3] = -x[2];
+    };
+    IntegratorOptions dop;
+    dop.method = "dop853";
+    EXPECT_TRUE(full.has_compiled_integrator());
+    EXPECT_FALSE(other.has_compiled_integrator());
+    EXPECT_FALSE(uses_compiled_in(other, dop));
+    std::vector<double> y_other{0, 1, 0, 1};
+    integrate_flow(other, p, 0, 1, y_other, dop);
+    EXPECT_NEAR(y_other[0], std::sin(1.0), 1e-8);  // the harmonic oscillator, not the dimer
+    IntegratorOptions bad;
+    bad.method = "no-such-method";
+    std::vector<double> y = y0;
+    EXPECT_THROW(integrate_flow(full, p, 0, 1, y, bad), std::invalid_argument);
+    // The compiled-in entry checks its arguments as integrate() does.
+    IntegratorOptions o;
+    EXPECT_THROW(full.integrate_dop853(p.data(), 1, 0, y, o, {}, {}), std::invalid_argument);
+    std::vector<double> short_state{0, 0.3};
+    EXPECT_THROW(full.integrate_dop853(p.data(), 0, 1, short_state, o, {}, {}), std::invalid_argument);
+}
+
+TEST(GeneratedIntegrate, EveryFlowHasItsCompiledInEntry) {
+    // Every flow of every generated system, a short run from a generic state: the compiled-in
+    // entry and integrate() on the OdeSystem agree (or both fail).
+    ASSERT_FALSE(secular::generated::generated_systems().empty());
+    for (const auto& sys : secular::generated::generated_systems()) {
+        const std::vector<double> p(sys.parameters.size(), 0.1);
+        for (const auto& flow : sys.flows) {
+            ASSERT_TRUE(flow.has_compiled_integrator()) << sys.name << " " << flow.name;
+            if (flow.dimension() == 0) continue;
+            const std::vector<double> y0(flow.dimension(), 0.3);
+            IntegratorOptions o;
+            o.method = "dop853";
+            o.rtol = o.atol = 1e-11;
+            std::vector<double> y_erased = y0, y_compiled = y0;
+            bool erased_ok = true, compiled_ok = true;
+            IntegrationStats erased, compiled;
+            try {
+                erased = integrate(ode_of(flow, p), 0, 2, y_erased, o);
+            } catch (const IntegrationError&) {
+                erased_ok = false;
+            }
+            try {
+                compiled = flow.integrate_dop853(p.data(), 0, 2, y_compiled, o, {}, {});
+            } catch (const IntegrationError&) {
+                compiled_ok = false;
+            }
+            const std::string what = std::string(sys.name) + " " + std::string(flow.name);
+            ASSERT_EQ(compiled_ok, erased_ok) << what;
+            EXPECT_EQ(compiled.rhs_evals, erased.rhs_evals) << what;
+            EXPECT_EQ(compiled.steps, erased.steps) << what;
+            for (std::size_t i = 0; i < y0.size(); ++i) EXPECT_NEAR(y_compiled[i], y_erased[i], 1e-12 * (1 + std::abs(y_erased[i]))) << what << " " << i;
+        }
+    }
 }
 
 // The error of the templated stepper with steps fixed at h on y'' = -y up to t = 10.

@@ -1,0 +1,64 @@
+#include "numeric/generated_integrate.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace secular::numeric {
+
+OdeSystem ode_of(const generated::GeneratedFlow& flow, std::vector<double> parameters, const std::string& name) {
+    OdeSystem s;
+    s.dim = static_cast<int>(flow.dimension());
+    s.name = name;
+    if (flow.jacobian) {
+        s.jacobian = [jac = flow.jacobian, parameters](double t, const double* y, double* j) { jac(t, y, j, parameters.data()); };
+    }
+    s.rhs = [rhs = flow.rhs, p = std::move(parameters)](double t, const double* y, double* dy) { rhs(t, y, dy, p.data()); };
+    return s;
+}
+
+bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOptions& options) {
+    if (!flow.has_compiled_integrator()) return false;  // none, or the rhs was replaced
+    if (options.method == "dop853") return true;
+    // What integrate() resolves "auto" to, for a system of this dimension.
+    if (options.method != "auto") return false;
+    OdeSystem probe;
+    probe.dim = static_cast<int>(flow.dimension());
+    return default_method(probe) == "dop853";
+}
+
+IntegrationStats integrate_flow(const generated::GeneratedFlow& flow, const std::vector<double>& parameters, double t0,
+                                double t_end, std::vector<double>& y, const IntegratorOptions& options,
+                                const std::vector<double>& times, const Sampler& sampler, const std::string& name) {
+    if (uses_compiled_in(flow, options)) return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, sampler);
+    return integrate(ode_of(flow, parameters, name), t0, t_end, y, options, times, sampler);
+}
+
+Trajectory integrate_flow_trajectory(const generated::GeneratedFlow& flow, const std::vector<double>& parameters, double t0,
+                                     const std::vector<double>& y0, const std::vector<double>& times,
+                                     const IntegratorOptions& options, IntegrationStats* stats, const std::string& name) {
+    if (!uses_compiled_in(flow, options)) return integrate_trajectory(ode_of(flow, parameters, name), t0, y0, times, options, stats);
+    // As integrate_trajectory (numeric/integrator.cpp), on the compiled-in entry.
+    if (times.size() < 2) throw std::invalid_argument("integrate_trajectory: need at least two output times");
+    const int dim = static_cast<int>(flow.dimension());
+    Trajectory out;
+    out.dim = dim;
+    out.t.reserve(times.size());
+    out.y.reserve(times.size() * static_cast<std::size_t>(dim));
+    std::vector<double> y = y0;
+    // A time equal to t0 is the initial state, exactly.
+    std::size_t first = 0;
+    while (first < times.size() && times[first] == t0) {
+        out.t.push_back(t0);
+        out.y.insert(out.y.end(), y0.begin(), y0.end());
+        ++first;
+    }
+    const std::vector<double> rest(times.begin() + static_cast<std::ptrdiff_t>(first), times.end());
+    const IntegrationStats s = flow.integrate_dop853(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
+        out.t.push_back(t);
+        out.y.insert(out.y.end(), state, state + dim);
+    });
+    if (stats) *stats = s;
+    return out;
+}
+
+}  // namespace secular::numeric
