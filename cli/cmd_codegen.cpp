@@ -33,7 +33,8 @@ int run_codegen(const std::string& spec_path, const std::string& output, std::os
         codegen::write_if_changed(fs::path(output) / files.source_name, files.source);
         out << "wrote " << (fs::path(output) / files.header_name).string() << " and " << (fs::path(output) / files.source_name).string()
             << " (namespace secular::generated::" << model.name << "; compile with -I <repository root> for "
-            << "numeric/generated_registry.h)\n";
+            << "numeric/generated_registry.h and numeric/dop853.h, and link with the secular_numeric library for the "
+            << "compiled-in integrators)\n";
         for (const auto& f : model.flows) {
             out << "  " << f.name << "_rhs, " << f.name << "_jacobian: d/d" << f.time_name << " of (";
             for (std::size_t i = 0; i < f.state_names.size(); ++i) out << (i ? ", " : "") << f.state_names[i];

@@ -2,6 +2,7 @@
 #include "symbolic/codegen.h"
 
 #include "symbolic/analysis.h"
+#include "symbolic/potential.h"
 #include "symbolic/slow_flow.h"
 
 #include <algorithm>
@@ -477,6 +478,17 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         }
         if (conservative) {
             m.force = f;
+            m.potential = closed_form_potential(f, q);
+            // Real code only: a potential left with complex exponentials (arguments not known
+            // to be real) goes to the quadrature.
+            const auto has_complex = [](const ex& e) {
+                for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+                    if (GiNaC::is_a<GiNaC::numeric>(*it) && !GiNaC::ex_to<GiNaC::numeric>(*it).is_real()) return true;
+                }
+                return false;
+            };
+            if (m.potential && has_complex(*m.potential)) m.potential.reset();
+            if (!m.potential) m.notes.push_back("energy: no closed-form potential found, V(q) by Gauss-Legendre quadrature of the force");
         } else {
             m.notes.push_back("no energy: " + why);
         }
@@ -770,9 +782,17 @@ std::string unused(const std::string& declaration) { return "[[maybe_unused]] " 
 std::string rhs_signature(const Flow& f, const std::string& suffix, const std::string& params, bool maybe_unused) {
     const FlowNames n = flow_names(f);
     auto arg = [&](const std::string& d) { return maybe_unused ? unused(d) : d; };
-    const std::string out = suffix == "rhs" ? n.out : "jacobian";
+    const std::string out = suffix == "jacobian" ? "jacobian" : n.out;
     return "void " + f.name + "_" + suffix + "(" + arg("double " + n.time) + ", " + arg("const double* " + n.in) + ", " +
            arg("double* " + out) + ", " + arg(params) + ")";
+}
+
+// The flow's DOP853 entry (GeneratedFlow::integrate_dop853), in namespace erased.
+std::string integrator_signature(const Flow& f) {
+    return "secular::numeric::IntegrationStats " + f.name +
+           "_integrate_dop853(const double* p, double t0, double t_end, std::vector<double>& y, "
+           "const secular::numeric::IntegratorOptions& options, const std::vector<double>& times, "
+           "const secular::numeric::Sampler& sampler)";
 }
 
 std::string rhs_comment(const Flow& f) {
@@ -813,7 +833,7 @@ Files emit(const Model& m, const std::string& basename) {
 
     // ---- header
     std::ostringstream h;
-    h << banner.str() << "#pragma once\n\n#include \"numeric/generated_registry.h\"\n\n#include <cstddef>\n#include <string_view>\n\n";
+    h << banner.str() << "#pragma once\n\n#include \"numeric/generated_registry.h\"\n\n#include <cstddef>\n#include <string_view>\n#include <vector>\n\n";
     h << "namespace " << ns << " {\n\n";
     h << "// The parameters, the small parameter first (all doubles).\nstruct Parameters {\n";
     for (const auto& f : fields) h << "    double " << f << " = 0;\n";
@@ -834,14 +854,21 @@ Files emit(const Model& m, const std::string& basename) {
          "void initial_amplitudes(const double* y, double* a, const Parameters& p);\n";
     h << "// The full state at time t from the slow state (leading order plus corrections).\n"
          "void reconstruct(double t, const double* a, double* y, const Parameters& p);\n";
-    if (m.force) h << "// Kinetic plus potential energy, V(q) = -int_0^1 f(s q).q ds (composite Gauss-Legendre, " << m.quadrature_points
-                      << " nodes per panel).\n"
-                      "double energy(const double* y, const Parameters& p);\n";
+    if (m.force && m.potential) {
+        h << "// Kinetic plus potential energy, V(q) in closed form (-dV/dq = the force, V(0) = 0).\n"
+             "double energy(const double* y, const Parameters& p);\n";
+    } else if (m.force) {
+        h << "// Kinetic plus potential energy, V(q) = -int_0^1 f(s q).q ds (composite Gauss-Legendre, " << m.quadrature_points
+          << " nodes per panel).\n"
+             "double energy(const double* y, const Parameters& p);\n";
+    }
     h << "\n// The same with the parameters as an array (numeric/generated_registry.h).\nnamespace erased {\n";
     for (const auto& f : m.flows) {
         h << "void " << f.name << "_rhs(double time, const double* x, double* dxdt, const double* p);\n";
         h << "void " << f.name << "_jacobian(double time, const double* x, double* jacobian, const double* p);\n";
     }
+    h << "// DOP853 (numeric/dop853.h) on each flow, its right-hand side inlined (generated_registry.h).\n";
+    for (const auto& f : m.flows) h << integrator_signature(f) << ";\n";
     if (!m.rate_names.empty()) h << "void rotor_rates(const double* p, double* rates);\n";
     h << "void initial_amplitudes(const double* y, double* a, const double* p);\n";
     h << "void reconstruct(double t, const double* a, double* y, const double* p);\n";
@@ -863,7 +890,8 @@ Files emit(const Model& m, const std::string& basename) {
     for (const auto& f : m.flows) {
         h << "    {.name = " << quoted(f.name) << ", .time = " << quoted(f.time_name) << ", .description = " << quoted(f.description)
           << ",\n     .state = " << f.name << "_state, .kinds = " << f.name << "_kinds, .rhs = &erased::" << f.name
-          << "_rhs, .jacobian = &erased::" << f.name << "_jacobian},\n";
+          << "_rhs, .jacobian = &erased::" << f.name << "_jacobian,\n     .integrate_dop853 = &erased::" << f.name
+          << "_integrate_dop853, .integrated_rhs = &erased::" << f.name << "_rhs},\n";
     }
     h << "};\n";
     h << "inline constexpr GeneratedSystem descriptor{\n"
@@ -879,7 +907,7 @@ Files emit(const Model& m, const std::string& basename) {
 
     // ---- source
     std::ostringstream c;
-    c << banner.str() << "#include \"" << files.header_name << "\"\n\n#include <algorithm>\n#include <cmath>\n#include <limits>\n\nnamespace " << ns << " {\n\n";
+    c << banner.str() << "#include \"" << files.header_name << "\"\n\n#include \"numeric/dop853.h\"\n\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <vector>\n\nnamespace " << ns << " {\n\n";
     for (const auto& f : m.flows) {
         const FlowNames n = flow_names(f);
         Spelling sp;
@@ -894,7 +922,13 @@ Files emit(const Model& m, const std::string& basename) {
                 jac.emplace_back("jacobian[" + std::to_string(i * dim + j) + "]", f.rhs[i].diff(f.state[j]));
             }
         }
-        c << rhs_comment(f) << rhs_signature(f, "rhs", "const Parameters& p", true) << " {\n" << body(rhs, sp.map) << "}\n\n";
+        // The body once, inline in this translation unit, so that the integrator below (and
+        // the compiler's inliner) sees it; the external function calls it.
+        const std::string inline_name = f.name + "_rhs_inline";
+        c << rhs_comment(f) << "namespace {\ninline " << rhs_signature(f, "rhs_inline", "const Parameters& p", true) << " {\n"
+          << body(rhs, sp.map) << "}\n}  // namespace\n"
+          << rhs_signature(f, "rhs", "const Parameters& p", false) << " {\n    " << inline_name << "(" << n.time << ", " << n.in
+          << ", " << n.out << ", p);\n}\n\n";
         c << rhs_signature(f, "jacobian", "const Parameters& p", true) << " {\n" << body(jac, sp.map) << "}\n\n";
     }
     for (std::size_t i = 0; i < m.rate_names.size(); ++i) {
@@ -921,7 +955,17 @@ Files emit(const Model& m, const std::string& basename) {
         c << "void reconstruct([[maybe_unused]] double t, [[maybe_unused]] const double* a, [[maybe_unused]] double* y, [[maybe_unused]] const Parameters& p) {\n"
           << body(y, sp.map) << "}\n\n";
     }
-    if (m.force) {
+    if (m.force && m.potential) {
+        Spelling sp;
+        sp.parameters(m, fields);
+        sp.state(m.flows[0].state, "y");
+        ex kinetic = 0;
+        for (std::size_t i = 0; i < m.force->size(); ++i) kinetic += pow(m.flows[0].state[2 * i + 1], 2) / 2;
+        c << "// V(q) in closed form, found by symbolic/potential.cpp and checked there: -dV/dq = the force.\n"
+          << "double energy(const double* y, [[maybe_unused]] const Parameters& p) {\n"
+          << body({{"const double kinetic", kinetic}, {"const double potential", *m.potential}}, sp.map)
+          << "    return kinetic + potential;\n}\n\n";
+    } else if (m.force) {
         std::vector<double> nodes, weights;
         gauss_legendre(m.quadrature_points, nodes, weights);
         const GiNaC::realsymbol s("s");
@@ -963,6 +1007,15 @@ Files emit(const Model& m, const std::string& basename) {
           << ns << "::" << f.name << "_rhs(time, x, dxdt, parameters_from(p));\n}\n";
         c << "void " << f.name << "_jacobian(double time, const double* x, double* jacobian, const double* p) {\n    "
           << ns << "::" << f.name << "_jacobian(time, x, jacobian, parameters_from(p));\n}\n";
+    }
+    for (const auto& f : m.flows) {
+        // One instantiation of the stepper per flow, at the flow's dimension, with the inline
+        // right-hand side: the tool's default path for generated systems (numeric/generated_integrate.h).
+        c << integrator_signature(f) << " {\n"
+          << "    const Parameters q = parameters_from(p);\n"
+          << "    auto rhs = [&q](double time, const double* x, double* dxdt) { " << f.name << "_rhs_inline(time, x, dxdt, q); };\n"
+          << "    auto sample = [&sampler](double time, const double* x) {\n        if (sampler) sampler(time, x);\n    };\n"
+          << "    return secular::numeric::integrate_dop853_fixed<" << f.state.size() << ">(rhs, t0, t_end, y, options, times, sample);\n}\n";
     }
     if (!m.rate_names.empty()) {
         c << "void rotor_rates(const double* p, double* rates) {\n";

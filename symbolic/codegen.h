@@ -64,6 +64,9 @@ struct Model {
     // Conservative systems (no explicit time, no velocities, symmetric force Jacobian):
     // the force f(q) in the coordinate symbols (flows[0].state at even indices).
     std::optional<std::vector<GiNaC::ex>> force;
+    // V(q) in closed form when symbolic/potential.h finds it (checked: -dV/dq = force);
+    // otherwise the generated energy integrates the force numerically.
+    std::optional<GiNaC::ex> potential;
     // Gauss-Legendre nodes per panel for V(q) = -int_0^1 f(s q).q ds; the generated code uses
     // 1 + max_i |q_i|/2 panels, so that a coordinate that slides far (a rotor) stays accurate.
     int quadrature_points = 20;

@@ -174,8 +174,8 @@ constexpr HandwrittenFunction table[] = {
      .fixed = well_at_rest,
      .evaluate = &well_energy,
      .tolerance = 1e-10,
-     .tolerance_reason = "the printed 1 - cos x cos y cancels near the bottom of the well (relative rounding "
-                         "1e-16/(x^2 + y^2)); the generated quadrature does not"},
+     .tolerance_reason = "1 - cos x cos y cancels near the bottom of the well (relative rounding "
+                         "1e-16/(x^2 + y^2)), in the printed form and in the generated closed form alike"},
     {.system = "dimer_well",
      .function = "slow_rhs",
      .label = "eq:Amplitude",
