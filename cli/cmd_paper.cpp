@@ -185,10 +185,16 @@ std::string figure_panel_markdown(const figures::FigureRecord& f, const std::str
     md << "![" << f.label << (f.panel.empty() ? "" : " " + f.panel) << "](" << folder << "/" << f.name << ".png)\n\n";
     if (!f.shows.empty()) md << f.shows << ". Files: ";
     bool first = true;
+    int data_files = 0;
     for (const auto& file : f.files) {
+        if (file.rfind("data/", 0) == 0) {
+            ++data_files;  // the plotted data: counted, not listed
+            continue;
+        }
         md << (first ? "" : ", ") << "[`" << fs::path(file).filename().string() << "`](" << folder << "/" << file << ")";
         first = false;
     }
+    if (data_files > 0) md << (first ? "" : ", and ") << data_files << " data file" << (data_files > 1 ? "s" : "") << " in `" << folder << "/data/`";
     md << ".\n\n";
     if (!f.against_paper.empty()) {
         md << "| quantity | the paper | measured | agrees |\n|---|---|---|---|\n";
