@@ -3,6 +3,7 @@
 // usage, 3 internal or numerical failure.
 #include "cli/cmd_simulate.h"
 #include "cli/commands.h"
+#include "symbolic/reproducible.h"
 
 #include <CLI/CLI.hpp>
 
@@ -114,6 +115,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    secular::reexec_for_reproducible_order(argv);  // the same text on every run (symbolic/reproducible.h)
     // Nothing escapes: every failure becomes a message and an exit status.
     try {
         return run(argc, argv);

@@ -283,3 +283,18 @@ TEST(CertifyCli, ThePapersSlidingDimerDoesNotCertifyAndStrictSaysSo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, TheSameSpecPrintsTheSameTextOnEveryRun) {
+    // GiNaC orders terms by hashes seeded with addresses; secular re-executes itself without
+    // address randomisation (symbolic/reproducible.h), so runs agree to the byte.
+    const Result first = secular("derive derivations/dimer_sliding.yaml");
+    ASSERT_EQ(first.status, 0) << first.err;
+    for (int run = 0; run < 3; ++run) {
+        const Result again = secular("derive derivations/dimer_sliding.yaml");
+        EXPECT_EQ(again.out, first.out) << "run " << run;
+    }
+}
+
+}  // namespace
