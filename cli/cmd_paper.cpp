@@ -8,6 +8,7 @@
 #include "numeric/figures.h"
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
+#include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
 #include "symbolic/verify_report.h"
@@ -59,20 +60,7 @@ std::string sci(double value, int digits = 2) {
     return os.str();
 }
 
-// A Markdown table cell: no pipes, no line breaks.
-std::string cell(const std::string& text) {
-    std::string s;
-    for (char c : text) {
-        if (c == '|') {
-            s += "\\|";
-        } else if (c == '\n') {
-            s += ' ';
-        } else {
-            s += c;
-        }
-    }
-    return s;
-}
+std::string cell(const std::string& text) { return markdown::text_cell(text); }
 
 std::string code_block(const std::string& lang, const std::string& body) {
     return "```" + lang + "\n" + body + (body.empty() || body.back() == '\n' ? "" : "\n") + "```\n";

@@ -1,5 +1,6 @@
 #include "symbolic/verify_report.h"
 
+#include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 
 #include <algorithm>
@@ -20,36 +21,8 @@ std::string fixed(double v, int digits) {
     return os.str();
 }
 
-// Inline math for a Markdown table cell.
-std::string math_cell(const std::string& latex) {
-    if (latex.empty()) return "";
-    std::string s;
-    for (char c : latex) {
-        if (c == '|') {
-            s += "\\vert ";
-        } else if (c == '\n') {
-            s += ' ';
-        } else {
-            s += c;
-        }
-    }
-    if (s.find("\\\\") != std::string::npos) s = "\\begin{gathered}" + s + "\\end{gathered}";
-    return "$" + s + "$";
-}
-
-std::string text_cell(const std::string& text) {
-    std::string s;
-    for (char c : text) {
-        if (c == '|') {
-            s += "\\|";
-        } else if (c == '\n') {
-            s += ' ';
-        } else {
-            s += c;
-        }
-    }
-    return s;
-}
+using markdown::math_cell;
+using markdown::text_cell;
 
 void claim_section(std::ostringstream& md, const ClaimVerdict& v) {
     md << "#### `" << v.label << "` (" << v.kind << ", " << v.system << "): **" << v.verdict << "**\n\n";

@@ -1,0 +1,33 @@
+#include "symbolic/markdown.h"
+
+namespace secular::markdown {
+
+namespace {
+
+// Each character of text, '|' and '\n' replaced.
+std::string replaced(const std::string& text, const char* bar) {
+    std::string s;
+    for (char c : text) {
+        if (c == '|') {
+            s += bar;
+        } else if (c == '\n') {
+            s += ' ';
+        } else {
+            s += c;
+        }
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string text_cell(const std::string& text) { return replaced(text, "\\|"); }
+
+std::string math_cell(const std::string& latex) {
+    if (latex.empty()) return "";
+    std::string s = replaced(latex, "\\vert ");
+    if (s.find("\\\\") != std::string::npos) s = "\\begin{gathered}" + s + "\\end{gathered}";
+    return "$" + s + "$";
+}
+
+}  // namespace secular::markdown
