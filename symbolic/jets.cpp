@@ -2,6 +2,8 @@
 
 #include "symbolic/derivation.h"
 
+#include <sstream>
+
 namespace secular {
 
 using GiNaC::ex;
@@ -23,11 +25,20 @@ ex Jets::jet(int amp, bool conj, const std::vector<int>& alpha) {
     std::string label = name(amp) + (conj ? "b" : "");
     std::string tex = conj ? "\\bar{" + name(amp) + "}" : name(amp);
     bool any = false;
+    std::string tex_scales;
     for (std::size_t p = 1; p < alpha.size(); ++p) {
         for (int n = 0; n < alpha[p]; ++n) {
             label += (any ? "" : "_") + std::string("T") + std::to_string(scales_.timescales[p]);
+            tex_scales += (any ? " " : "") + std::string("T_{") + std::to_string(scales_.timescales[p]) + "}";
             any = true;
         }
+    }
+    if (any) {
+        // A derivative that is printed (a slow phase's rate, Theta_T2): the base as GiNaC
+        // writes it (Theta -> \Theta), subscripted with its scales.
+        std::ostringstream base;
+        base << GiNaC::latex << GiNaC::realsymbol(name(amp));
+        tex = (conj ? "\\bar{" + base.str() + "}" : base.str()) + "_{" + tex_scales + "}";
     }
     // A rotor's rate is the very symbol the harmonics use (P drifts with it).
     const int rotor = amps_[static_cast<std::size_t>(amp)].rotor;

@@ -427,6 +427,24 @@ std::string amplitude_latex(const Derivation& d, const std::string& name) {
     return latex_name(name);
 }
 
+// A rotor rate or a slow phase's rate (Theta_T2, no amplitude of its own) as it prints:
+// GiNaC's name of the base with the scales as subscripts.
+std::string rate_latex(const Derivation& d, const std::string& name) {
+    if (amplitude_info(d, name) != nullptr) return amplitude_latex(d, name);
+    const auto cut = name.find("_T");
+    if (cut == std::string::npos || cut == 0) return latex_name(name);
+    std::ostringstream base;
+    base << GiNaC::latex << GiNaC::realsymbol(name.substr(0, cut));
+    std::string scales;
+    for (std::size_t pos = cut + 1; pos < name.size();) {
+        std::size_t next = name.find('T', pos + 1);
+        if (next == std::string::npos) next = name.size();
+        scales += (scales.empty() ? "" : " ") + std::string("T_{") + name.substr(pos + 1, next - pos - 1) + "}";
+        pos = next;
+    }
+    return base.str() + "_{" + scales + "}";
+}
+
 ex factor_of(const AmplitudeEquation& eq) { return eq.natural_factor.is_zero() ? ex(1) : eq.natural_factor; }
 
 // Appended rather than `"T" + std::to_string(k)`, which trips a GCC 12 -Wrestrict false positive.
@@ -491,7 +509,14 @@ std::vector<std::string> latex_amplitude_lines(const Derivation& d) {
 std::vector<std::string> latex_rotor_lines(const Derivation& d) {
     std::vector<std::string> lines;
     for (const auto& r : d.rotor_rates) {
-        lines.push_back(amplitude_latex(d, r.amplitude) + " &= " + format_plain_sum(r.expansion, d, Style::latex));
+        // "Theta_T2(0)": a slow phase's rate at T = 0, written as its symbol prints.
+        std::string name = r.amplitude;
+        std::string at;
+        if (name.size() > 3 && name.compare(name.size() - 3, 3, "(0)") == 0) {
+            name.resize(name.size() - 3);
+            at = "(0)";
+        }
+        lines.push_back(rate_latex(d, name) + at + " &= " + format_plain_sum(r.expansion, d, Style::latex));
     }
     return lines;
 }

@@ -162,3 +162,17 @@ TEST(Printers, CollectsParametersOfOneAmplitudeMonomial) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Printers, ASlowPhaseRateAtZeroPrintsAsItsSymbol) {
+    // A slow phase's initial rate "Theta_T2(0) = -1" has no amplitude entry of its own:
+    // LaTeX writes it as GiNaC writes Theta, with its scale as a subscript.
+    Toy t;
+    t.d.rotor_rates.push_back({"Theta_T2(0)", ex(-1)});
+    const std::string tex = secular::format_latex(t.d);
+    EXPECT_TRUE(contains(tex, "\\Theta_{T_{2}}(0) &= -1")) << tex;
+    EXPECT_FALSE(contains(tex, "Theta_T2")) << tex;
+}
+
+}  // namespace
