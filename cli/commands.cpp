@@ -74,8 +74,8 @@ int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& er
     }
 }
 
-int not_implemented(const std::string& command, std::ostream& err) {
-    err << "secular " << command << ": not implemented yet\n";
+int no_command(std::ostream& err) {
+    err << "secular: internal error: no command was run\n";
     return internal_failure;
 }
 

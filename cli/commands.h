@@ -73,12 +73,13 @@ struct PaperCommand {
 // `secular derive SPEC`: the derivation printed to `out`.
 int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& err);
 
-// `secular paper`: derive the paper's three systems, write <name>.txt/.tex/.json and
-// report.md/report.json in the output folder, progress on `err`.
+// `secular paper`: derive, analyze, certify and compare the paper's systems (and the
+// consistent sliding dimer), verify the claims, draw the figures; report.md/report.json and
+// every stage's files in the output folder, progress on `err` (cli/cmd_paper.cpp).
 int run_paper(const PaperCommand& command, std::ostream& err);
 
-// Subcommands of the contract that are later work: a message and status 3.
-int not_implemented(const std::string& command, std::ostream& err);
+// No subcommand was parsed (CLI11's require_subcommand prevents it): a message and status 3.
+int no_command(std::ostream& err);
 
 // An exception as a message and an exit status: 2 for input the user must change
 // (InputError, ExpansionError), 3 otherwise ("internal error: ...").

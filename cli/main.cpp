@@ -89,7 +89,7 @@ int run(int argc, char** argv) {
     figures_app->add_option("--only", figures_only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
 
     secular::cli::PaperCommand paper;
-    CLI::App* paper_app = app.add_subcommand("paper", "The paper's three systems, report in out/paper/ (for now: derive only)");
+    CLI::App* paper_app = app.add_subcommand("paper", "The whole paper: derive, analyze, verify, certify, compare and figures for its systems; report in out/paper/report.md");
     paper_app->add_option("-o,--output", paper.output, "Output folder")->capture_default_str();
     paper_app->add_option("--derivations", paper.derivations, "Folder of the specs")->capture_default_str();
 
@@ -109,7 +109,7 @@ int run(int argc, char** argv) {
     if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
     if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_no_render, figures_only, std::cout, std::cerr);
-    return secular::cli::not_implemented("(no command)", std::cerr);  // require_subcommand prevents this
+    return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }
 
 }  // namespace
