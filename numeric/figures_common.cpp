@@ -129,6 +129,36 @@ GiNaC::ex polar_real(const SlowFlow& flow, const GiNaC::ex& e, const GiNaC::ex& 
     return z.real_part().expand();
 }
 
+std::string ex_text(const GiNaC::ex& e) {
+    std::ostringstream os;
+    os << e;
+    return os.str();
+}
+
+double ex_double(const GiNaC::ex& e) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double(); }
+
+PolarRates polar_rates(const Analysis& a, const GiNaC::ex& R, const GiNaC::ex& phi) {
+    PolarRates r;
+    for (const auto& eq : a.polar.equations) {
+        if (eq.symbol.is_equal(R)) r.dR = eq.rhs;
+        if (eq.symbol.is_equal(phi)) r.dphi = eq.rhs;
+    }
+    return r;
+}
+
+TongueBounds tongue_bounds(const Tongue& t, const std::string& parameter) {
+    TongueBounds b;
+    b.lower = ex_double(t.lower);
+    b.upper = ex_double(t.upper);
+    b.text = ex_text(t.lower) + " < " + parameter + " < " + ex_text(t.upper);
+    return b;
+}
+
+double tongue_growth_at_centre(const Tongue& t, const GiNaC::ex& parameter) {
+    const GiNaC::ex det = t.determinant.subs(parameter == (t.lower + t.upper) / 2);
+    return std::sqrt(-ex_double(det));
+}
+
 numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name) {
     numeric::OdeSystem o;
     o.dim = s.dim();
@@ -169,6 +199,13 @@ Demodulated demodulate(const numeric::Trajectory& tr, int coordinate, double w, 
     return d;
 }
 
+double interpolate_uniform(const std::vector<double>& v, double fraction) {
+    const double pos = fraction * (static_cast<double>(v.size()) - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(pos), v.size() - 2);
+    const double f = pos - static_cast<double>(i);
+    return v[i] * (1 - f) + v[i + 1] * f;
+}
+
 std::vector<double> maxima_times(const std::vector<double>& t, const std::vector<double>& v, double min_separation) {
     std::vector<double> out;
     for (std::size_t i = 1; i + 1 < v.size(); ++i) {
@@ -191,46 +228,44 @@ double mean_spacing(const std::vector<double>& times) {
     return (times.back() - times.front()) / static_cast<double>(times.size() - 1);
 }
 
+namespace {
+
+// f(r) = level between a and b (fa = f(a) - level, of the other sign than at b): `iterations`
+// bisections at mid(a, b), then mid of the last bracket.
+double bisect_level(const std::function<double(double)>& f, double level, double a, double b, double fa, int iterations,
+                    double (*mid)(double, double)) {
+    for (int it = 0; it < iterations; ++it) {
+        const double m = mid(a, b);
+        const double fm = f(m) - level;
+        if ((fm <= 0) == (fa <= 0)) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    return mid(a, b);
+}
+
+double arithmetic_mid(double a, double b) { return 0.5 * (a + b); }
+double geometric_mid(double a, double b) { return std::sqrt(a * b); }
+
+}  // namespace
+
 double upper_root(const std::function<double(double)>& f, double level, double r_max, int scan) {
     double hi = r_max;
     double fhi = f(hi) - level;
     for (int k = scan - 1; k >= 1; --k) {
         const double lo = r_max * k / scan;
         const double flo = f(lo) - level;
-        if ((flo <= 0) != (fhi <= 0)) {
-            double a = lo, b = hi, fa = flo;
-            for (int it = 0; it < 80; ++it) {
-                const double m = 0.5 * (a + b);
-                const double fm = f(m) - level;
-                if ((fm <= 0) == (fa <= 0)) {
-                    a = m;
-                    fa = fm;
-                } else {
-                    b = m;
-                }
-            }
-            return 0.5 * (a + b);
-        }
+        if ((flo <= 0) != (fhi <= 0)) return bisect_level(f, level, lo, hi, flo, 80, arithmetic_mid);
         hi = lo;
         fhi = flo;
     }
     // Below the first scan point: bisect on (0, r_max/scan] if there is a sign change.
     const double lo = r_max * 1e-9;
     const double flo = f(lo) - level;
-    if ((flo <= 0) != (fhi <= 0)) {
-        double a = lo, b = hi, fa = flo;
-        for (int it = 0; it < 100; ++it) {
-            const double m = std::sqrt(a * b);
-            const double fm = f(m) - level;
-            if ((fm <= 0) == (fa <= 0)) {
-                a = m;
-                fa = fm;
-            } else {
-                b = m;
-            }
-        }
-        return std::sqrt(a * b);
-    }
+    if ((flo <= 0) != (fhi <= 0)) return bisect_level(f, level, lo, hi, flo, 100, geometric_mid);
     return std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -318,6 +353,82 @@ std::string esc(const std::string& s) {
     return out;
 }
 
+std::string quoted_panel_data(const std::string& name, const std::string& suffix) { return quote("data/" + name + "_" + suffix + ".dat"); }
+
+std::string arrows_plot(const std::string& quoted_file, const std::string& colour) {
+    return quoted_file + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc '" + colour + "' notitle";
+}
+
+std::string ringed_points_plot(const std::string& quoted_file, const std::string& ring_size, const std::string& dot_size,
+                               const std::string& colour, const std::string& quoted_title) {
+    return quoted_file + " using 1:2 with points pt 7 ps " + ring_size + " lc 'black' notitle, " + quoted_file + " using 1:2 with points pt 7 ps " +
+           dot_size + " lc '" + colour + "' title " + quoted_title;
+}
+
+void write_plot_command(std::ostream& gp, const std::vector<std::string>& plots) {
+    gp << "plot ";
+    for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
+    gp << "\n";
+}
+
+void write_phase_plane_axes(std::ostream& gp, double y0, double y1) {
+    gp << "set xlabel 'phase φ (rad)'\nset ylabel 'amplitude R (dimensionless)'\n";
+    gp << "set xrange [-pi:pi]\nset yrange [" << y0 << ":" << y1 << "]\n" << pi_tics();
+}
+
+std::pair<double, double> level_range(const std::vector<LevelCurve>& curves) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& c : curves) {
+        lo = std::min(lo, c.level);
+        hi = std::max(hi, c.level);
+    }
+    return {lo, hi};
+}
+
+nlohmann::json level_range_json(const std::vector<LevelCurve>& curves) {
+    const auto [lo, hi] = level_range(curves);
+    return curves.empty() ? nlohmann::json(nullptr) : nlohmann::json::array({lo, hi});
+}
+
+std::string level_curves_text(const std::vector<LevelCurve>& curves, const std::string& kind, const std::string& invariant) {
+    if (curves.empty()) return "no " + kind + " curve";
+    const auto [lo, hi] = level_range(curves);
+    return std::to_string(curves.size()) + " " + kind + " curves, " + invariant + " in [" + num(lo, 4) + ", " + num(hi, 4) + "]";
+}
+
+void add_distinct_level(std::vector<double>& levels, double level) {
+    bool dup = false;
+    for (double s : levels) dup = dup || std::abs(s - level) < 1e-12;
+    if (!dup) levels.push_back(level);
+}
+
+void add_portrait_curve_plots(std::vector<std::string>& plots, const std::string& name, const PortraitCurves& curves,
+                              const std::string& separatrix_style) {
+    auto d = [&](const std::string& suffix) { return quoted_panel_data(name, suffix); };
+    if (!curves.open.empty()) {
+        plots.push_back(d("open") + " using 1:2 with lines lc 'black' lw 1.2 title 'open'");
+        plots.push_back(arrows_plot(d("arrows_open"), "black"));
+    }
+    if (!curves.closed.empty()) {
+        plots.push_back(d("closed") + " using 1:2 with lines lc 'blue' lw 1.2 title 'closed'");
+        plots.push_back(arrows_plot(d("arrows_closed"), "blue"));
+    }
+    if (!curves.separatrix.empty()) {
+        plots.push_back(d("sep") + " using 1:2 with lines lc 'red' " + separatrix_style);
+        plots.push_back(arrows_plot(d("arrows_sep"), "red"));
+    }
+}
+
+FigureRecord paper_record(const std::string& system, const std::string& label, const std::string& panel, const std::string& name) {
+    FigureRecord r;
+    r.label = label;
+    r.panel = panel;
+    r.name = name;
+    r.system = system;
+    r.caption = paper_captions().at(label);
+    return r;
+}
+
 void compare(FigureRecord& record, const std::string& quantity, const std::string& paper, const std::string& measured, bool agrees) {
     record.against_paper.push_back({quantity, paper, measured, agrees});
 }
@@ -391,6 +502,17 @@ void write_sidecar(Context& ctx, const FigureRecord& r) {
     std::ofstream out(ctx.out / (r.name + ".json"));
     out << to_json(r).dump(2) << '\n';
     if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / (r.name + ".json")).string());
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void finish_panel(Context& ctx, FigureRecord& r, const PlotScript& script, const std::vector<std::string>& data_files,
+                  std::chrono::steady_clock::time_point start) {
+    r.compute_s = seconds_since(start);
+    finish(ctx, r, script, data_files);
+    ctx.progress("figures: " + r.name + " done");
 }
 
 }  // namespace detail

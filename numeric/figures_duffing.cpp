@@ -76,22 +76,12 @@ std::vector<Point> upper_branch(const DuffingModel& m, double d1, double level, 
     return pts;
 }
 
-FigureRecord record(const DuffingModel& m, const std::string& label, const std::string& panel, const std::string& name) {
-    FigureRecord r;
-    r.label = label;
-    r.panel = panel;
-    r.name = name;
-    r.system = m.system;
-    r.caption = paper_captions().at(label);
-    return r;
-}
-
 // ---- fig:portraitmathieu --------------------------------------------------------------
 
 FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std::string& panel) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "portraitmathieu_" + panel;
-    FigureRecord r = record(m, "fig:portraitmathieu", panel, name);
+    FigureRecord r = paper_record(m.system, "fig:portraitmathieu", panel, name);
     const auto pts = polar_points(m, d1);
     auto H = [&](double phi, double R) { return m.h(phi, R, d1); };
 
@@ -100,9 +90,7 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
     for (const auto& p : pts) {
         if (p.kind == "saddle") {
             saddles.push_back(p);
-            bool dup = false;
-            for (double s : sep_levels) dup = dup || std::abs(s - p.H) < 1e-12;
-            if (!dup) sep_levels.push_back(p.H);
+            add_distinct_level(sep_levels, p.H);
         } else {
             centres.push_back(p);
         }
@@ -169,19 +157,11 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
         if (!curves.separatrix.empty() && p.kind == "saddle") f["separatrix_distance"] = dist;
         jfp.push_back(f);
     }
-    auto range = [](const std::vector<LevelCurve>& v) {
-        double lo = 1e300, hi = -1e300;
-        for (const auto& c : v) {
-            lo = std::min(lo, c.level);
-            hi = std::max(hi, c.level);
-        }
-        return v.empty() ? nlohmann::json(nullptr) : nlohmann::json::array({lo, hi});
-    };
     r.measured["delta1"] = d1;
     r.measured["fixed_points"] = jfp;
     r.measured["separatrix_levels"] = sep_levels;
-    r.measured["closed_H_range"] = range(curves.closed);
-    r.measured["open_H_range"] = range(curves.open);
+    r.measured["closed_H_range"] = level_range_json(curves.closed);
+    r.measured["open_H_range"] = level_range_json(curves.open);
     r.measured["curves"] = {{"closed", curves.closed.size()}, {"open", curves.open.size()}, {"separatrix", curves.separatrix.size()}};
     r.measured["H"] = m.H_text;
     r.measured["flow"] = {{"dR/dT1", m.dR_text}, {"dphi/dT1", m.dphi_text}};
@@ -255,18 +235,10 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
         for (const auto& p : pts) {
             if (p.R > 1e-12) others.push_back(p);
         }
-        auto h_range = [](const std::vector<LevelCurve>& v) {
-            double lo = 1e300, hi = -1e300;
-            for (const auto& c : v) {
-                lo = std::min(lo, c.level);
-                hi = std::max(hi, c.level);
-            }
-            return std::pair<double, double>{lo, hi};
-        };
-        const auto [clo, chi] = h_range(curves.closed);
-        const auto [olo, ohi] = h_range(curves.open);
-        const std::string closed_text = curves.closed.empty() ? "no closed curve" : std::to_string(curves.closed.size()) + " closed curves, H in [" + num(clo, 4) + ", " + num(chi, 4) + "]";
-        const std::string open_text = curves.open.empty() ? "no open curve" : std::to_string(curves.open.size()) + " open curves, H in [" + num(olo, 4) + ", " + num(ohi, 4) + "]";
+        const auto [clo, chi] = level_range(curves.closed);
+        const auto [olo, ohi] = level_range(curves.open);
+        const std::string closed_text = level_curves_text(curves.closed, "closed", "H");
+        const std::string open_text = level_curves_text(curves.open, "open", "H");
         if (d1 < -0.5) {
             compare(r, "fixed points besides A = 0" + ctx_d1, "none", positions(others), others.empty());
             compare(r, "trajectories" + ctx_d1, "all open (R_+, H > 0)", open_text + "; " + closed_text, curves.closed.empty() && !curves.open.empty() && olo > 0);
@@ -311,42 +283,24 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
     std::ostringstream gp;
     gp << "set encoding utf8\n";
     { char b[32]; std::snprintf(b, sizeof b, "%.2f", d1); gp << "set title \"(" << panel << ")  δ_1 = " << b << "\"\n"; }
-    gp << "set xlabel 'phase φ (rad)'\nset ylabel 'amplitude R (dimensionless)'\n";
-    gp << "set xrange [-pi:pi]\nset yrange [" << -0.015 * r_top << ":" << r_top << "]\n" << pi_tics();
+    write_phase_plane_axes(gp, -0.015 * r_top, r_top);
     gp << "set key outside below center horizontal maxcols 3 spacing 1.1 width 1\nset border lw 1\n";
     std::vector<std::string> plots;
-    auto add = [&](const std::string& s) { plots.push_back(s); };
-    auto d = [&](const std::string& f) { return quote("data/" + name + "_" + f + ".dat"); };
-    if (!curves.open.empty()) {
-        add(d("open") + " using 1:2 with lines lc 'black' lw 1.2 title 'open'");
-        add(d("arrows_open") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'black' notitle");
-    }
-    if (!curves.closed.empty()) {
-        add(d("closed") + " using 1:2 with lines lc 'blue' lw 1.2 title 'closed'");
-        add(d("arrows_closed") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'blue' notitle");
-    }
-    if (!curves.separatrix.empty()) {
-        std::string levels;
-        for (double s : sep_levels) levels += (levels.empty() ? "" : ", ") + num(s, 3);
-        add(d("sep") + " using 1:2 with lines lc 'red' lw 4.5 title 'separatrix H = " + levels + "'");
-        add(d("arrows_sep") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'red' notitle");
-    }
+    auto d = [&](const std::string& f) { return quoted_panel_data(name, f); };
+    std::string levels;
+    for (double s : sep_levels) levels += (levels.empty() ? "" : ", ") + num(s, 3);
+    add_portrait_curve_plots(plots, name, curves, "lw 4.5 title 'separatrix H = " + levels + "'");
     if (!curves.highlight.empty()) {
-        add(d("hl") + " using 1:2 with lines lc '#00a000' lw 1.8 title 'H = 10^{-4}/6'");
-        add(d("arrows_hl") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc '#009900' notitle");
+        plots.push_back(d("hl") + " using 1:2 with lines lc '#00a000' lw 1.8 title 'H = 10^{-4}/6'");
+        plots.push_back(arrows_plot(d("arrows_hl"), "#009900"));
     }
     if (!origin_kind.empty()) {
-        add(d("origin") + " using 1:2 with lines lc '" + gp_color(origin_kind) + "' lw 6 title 'A = 0 (R = 0): " + origin_kind + "'");
+        plots.push_back(d("origin") + " using 1:2 with lines lc '" + gp_color(origin_kind) + "' lw 6 title 'A = 0 (R = 0): " + origin_kind + "'");
     }
-    if (fs_saddle.rows()) add(d("saddles") + " using 1:2 with points pt 7 ps 2.5 lc 'black' notitle, " + d("saddles") + " using 1:2 with points pt 7 ps 1.7 lc 'red' title 'saddle points'");
-    if (fs_centre.rows()) add(d("centres") + " using 1:2 with points pt 7 ps 2.5 lc 'black' notitle, " + d("centres") + " using 1:2 with points pt 7 ps 1.7 lc 'blue' title \"centres (paper: 'nodal points')\"");
-    gp << "plot ";
-    for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
-    gp << "\n";
-    PlotScript script{name, 1000, 700, gp.str()};
-    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    finish(ctx, r, script, files);
-    ctx.progress("figures: " + name + " done");
+    if (fs_saddle.rows()) plots.push_back(ringed_points_plot(d("saddles"), "2.5", "1.7", "red", "'saddle points'"));
+    if (fs_centre.rows()) plots.push_back(ringed_points_plot(d("centres"), "2.5", "1.7", "blue", "\"centres (paper: 'nodal points')\""));
+    write_plot_command(gp, plots);
+    finish_panel(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files, start);
     return r;
 }
 
@@ -380,7 +334,7 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         const auto start = std::chrono::steady_clock::now();
         const std::string panel = eps == 0.01 ? "left" : "right";
         const std::string name = "compaMathieu_" + panel;
-        FigureRecord r = record(m, "fig:compaMathieu", panel, name);
+        FigureRecord r = paper_record(m.system, "fig:compaMathieu", panel, name);
         CompaRun run;
         run.eps = eps;
         const double t_end_raw = horizon_T1 / eps;
@@ -397,13 +351,7 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         for (double x : rs) run.R_max_slow = std::max(run.R_max_slow, x);
         run.envelope_max = 2 * se * run.R_max_slow;
         // Slow R at the demodulation times (linear interpolation on the fine T1 grid).
-        auto r_slow_at = [&](double t) {
-            const double T = eps * t;
-            const double pos = T / (eps * t_end) * (static_cast<double>(rs.size()) - 1);
-            const std::size_t i = std::min(static_cast<std::size_t>(pos), rs.size() - 2);
-            const double f = pos - static_cast<double>(i);
-            return rs[i] * (1 - f) + rs[i + 1] * f;
-        };
+        auto r_slow_at = [&](double t) { return interpolate_uniform(rs, eps * t / (eps * t_end)); };
         std::vector<double> rf;
         for (std::size_t i = 0; i < dm.t.size(); ++i) {
             rf.push_back(std::abs(dm.z[i]));
@@ -479,10 +427,8 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
            << "     " << quote("data/" + name + "_envelope.dat") << " using 1:2 with lines lc 'black' lw 3.5 title '±2√ε R(εt), amplitude equation', \\\n"
            << "     " << quote("data/" + name + "_envelope.dat") << " using 1:3 with lines lc 'black' lw 3.5 notitle, \\\n"
            << "     " << quote("data/" + name + "_demodulated.dat") << " using 1:2 with lines lc rgb '#e07000' lw 1.5 dt 2 title 'slow amplitude measured on u(t)'\n";
-        r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        finish(ctx, r, PlotScript{name, 1000, 700, gp.str()}, {name + "_u.dat", name + "_envelope.dat", name + "_demodulated.dat"});
+        finish_panel(ctx, r, PlotScript{name, 1000, 700, gp.str()}, {name + "_u.dat", name + "_envelope.dat", name + "_demodulated.dat"}, start);
         out.push_back(std::move(r));
-        ctx.progress("figures: " + name + " done");
     }
     // The scalings between the two panels.
     const double amp_ratio = runs[0].u_max / runs[1].u_max;
@@ -507,7 +453,7 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
 FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "Tonguenonlin";
-    FigureRecord r = record(m, "fig:Tonguenonlin", "", name);
+    FigureRecord r = paper_record(m.system, "fig:Tonguenonlin", "", name);
     const std::vector<double> d1s{0.49, 0.25, 0, -0.25, -0.4, -0.49};
     const double R0 = 1e-4;
     const int n = 1441;
@@ -582,8 +528,7 @@ FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
 
     std::ostringstream gp;
     gp << "set encoding utf8\nset title 'Trajectories R_+(φ) through (R_0 = 10^{-4}, φ_0 = 0)'\n";
-    gp << "set xlabel 'phase φ (rad)'\nset ylabel 'amplitude R (dimensionless)'\n";
-    gp << "set xrange [-pi:pi]\nset yrange [0:0.95]\n" << pi_tics();
+    write_phase_plane_axes(gp, 0, 0.95);
     gp << "set key top left\n" << labels.str();
     gp << "plot ";
     for (std::size_t k = 0; k < d1s.size(); ++k) {
@@ -591,11 +536,9 @@ FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
         gp << (k ? ", \\\n     " : "") << quote("data/" + files[k]) << " using 1:2 with lines lc '" << (red ? "red" : "black") << "' lw "
            << (red ? 2.5 : 1.5) << " " << (k == 0 ? "title 'δ_1 ≠ 0'" : red ? "title 'δ_1 = 0'" : "notitle");
     }
-    gp << ", \\\n     " << quote("data/" + name + "_arrows_black.dat") << " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'black' notitle";
-    gp << ", \\\n     " << quote("data/" + name + "_arrows_red.dat") << " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'red' notitle\n";
-    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    finish(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files);
-    ctx.progress("figures: " + name + " done");
+    gp << ", \\\n     " << arrows_plot(quoted_panel_data(name, "arrows_black"), "black");
+    gp << ", \\\n     " << arrows_plot(quoted_panel_data(name, "arrows_red"), "red") << "\n";
+    finish_panel(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files, start);
     return r;
 }
 
@@ -604,7 +547,7 @@ FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
 FigureRecord energy_transfer(Context& ctx, const DuffingModel& m) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "energtrans";
-    FigureRecord r = record(m, "fig:energtrans", "", name);
+    FigureRecord r = paper_record(m.system, "fig:energtrans", "", name);
     const double d1 = 0.25, h = 1e-3 / 6, h_green = 1e-4 / 6;
     const int n = 1441;
     const auto curve = upper_branch(m, d1, h, 1.2, n);
@@ -697,17 +640,14 @@ FigureRecord energy_transfer(Context& ctx, const DuffingModel& m) {
 
     std::ostringstream gp;
     gp << "set encoding utf8\nset title 'Energy transfer along R_+(φ),  δ_1 = 0.25,  H = 10^{-3}/6'\n";
-    gp << "set xlabel 'phase φ (rad)'\nset ylabel 'amplitude R (dimensionless)'\n";
-    gp << "set xrange [-pi:pi]\nset yrange [0:0.85]\n" << pi_tics();
+    write_phase_plane_axes(gp, 0, 0.85);
     gp << "set key top left opaque box\n";
     gp << "plot " << quote("data/" + files[2]) << " using 1:2:3 with filledcurves fc rgb '#909090' fs solid 1.0 noborder title 'R increases: sin 2φ < 0, energy from the source', \\\n"
        << "     " << quote("data/" + files[3]) << " using 1:2:3 with filledcurves fc rgb '#d8d8d8' fs solid 1.0 noborder title 'R decreases: sin 2φ > 0, energy back to the source', \\\n"
        << "     " << quote("data/" + files[0]) << " using 1:2 with lines lc 'black' lw 2.5 title 'R_+(φ), H = 10^{-3}/6', \\\n"
        << "     " << quote("data/" + files[1]) << " using 1:2 with lines lc '#009900' lw 1.5 dt 2 title 'H = 10^{-4}/6 (the green curve of fig. portraitmathieu (b))', \\\n"
-       << "     " << quote("data/" + files[4]) << " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'black' notitle\n";
-    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    finish(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files);
-    ctx.progress("figures: " + name + " done");
+       << "     " << arrows_plot(quote("data/" + files[4]), "black") << "\n";
+    finish_panel(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files, start);
     return r;
 }
 
@@ -723,28 +663,20 @@ void duffing_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     const GiNaC::ex Hp = polar_real(a.autonomous, invariant(a, "H").expression, R, phi);
     m->system = sm.spec.name;
     m->H = CompiledExpr(Hp, vars);
-    GiNaC::ex eR, ephi;
-    for (const auto& eq : a.polar.equations) {
-        if (eq.symbol.is_equal(R)) eR = eq.rhs;
-        if (eq.symbol.is_equal(phi)) ephi = eq.rhs;
-    }
+    const auto [eR, ephi] = polar_rates(a, R, phi);
     m->dR = CompiledExpr(eR, vars);
     m->dphi = CompiledExpr(ephi, vars);
     m->polar = CompiledSystem({eR, ephi}, {R, phi}, {d1});
     m->full = sm.full;
-    auto str = [](const GiNaC::ex& e) {
-        std::ostringstream os;
-        os << e;
-        return os.str();
-    };
-    m->H_text = str(Hp);
-    m->dR_text = str(eR);
-    m->dphi_text = str(ephi);
+    m->H_text = ex_text(Hp);
+    m->dR_text = ex_text(eR);
+    m->dphi_text = ex_text(ephi);
     for (double v : {-0.6, 0.25, 0.75}) m->fixed[v] = evaluate_fixed_points(a.fixed_points, {{d1, v}});
     if (!a.tongues.empty()) {
-        m->tongue_lower = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(a.tongues[0].lower)).to_double();
-        m->tongue_upper = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(a.tongues[0].upper)).to_double();
-        m->tongue_text = str(a.tongues[0].lower) + " < delta1 < " + str(a.tongues[0].upper);
+        const TongueBounds t = tongue_bounds(a.tongues[0], "delta1");
+        m->tongue_lower = t.lower;
+        m->tongue_upper = t.upper;
+        m->tongue_text = t.text;
     }
     tasks.push_back({{"portraitmathieu_a"}, [m](Context& ctx) { return std::vector<FigureRecord>{portrait(ctx, *m, -0.6, "a")}; }});
     tasks.push_back({{"portraitmathieu_b"}, [m](Context& ctx) { return std::vector<FigureRecord>{portrait(ctx, *m, 0.25, "b")}; }});
@@ -770,8 +702,7 @@ void duffing_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
         fp.display = "u'' + (1 + δ − ε cos 2t) u = 0  (eq:pendulum linearised about u = 0)";
         fp.centre = 0;
         fp.time_power = a.flow.timescale;
-        const GiNaC::ex det = a.tongues[0].determinant.subs(d1 == (a.tongues[0].lower + a.tongues[0].upper) / 2);
-        fp.growth_centre = std::sqrt(-GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(det)).to_double());
+        fp.growth_centre = tongue_growth_at_centre(a.tongues[0], d1);
         fp.reference_text = "next order (Mathieu a_1, b_1 = 1 ± q - q^2/8, q = ε/2): -ε^2/32";
         fp.reference_lower = [](double eps) { return -eps * eps / 32; };
         fp.reference_upper = [](double eps) { return -eps * eps / 32; };

@@ -79,22 +79,18 @@ FigureRecord generic_portrait(Context& ctx, const GenericModel& m) {
     r.shows = "phase portrait of the slow flow (level curves of H)";
     std::ostringstream g;
     g << "set encoding utf8\nset title " << quote(m.title + ": " + m.values_text) << "\n";
-    g << "set xlabel 'phase φ (rad)'\nset ylabel 'amplitude R (dimensionless)'\nset xrange [-pi:pi]\nset yrange [" << -0.015 * r_top << ":" << r_top << "]\n" << pi_tics();
+    write_phase_plane_axes(g, -0.015 * r_top, r_top);
     g << "set key outside right top\n";
     std::vector<std::string> plots;
-    auto d = [&](const std::string& f) { return quote("data/" + name + "_" + f + ".dat"); };
-    if (!curves.open.empty()) plots.push_back(d("open") + " using 1:2 with lines lc 'black' title 'open', " + d("arrows_open") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'black' notitle");
-    if (!curves.closed.empty()) plots.push_back(d("closed") + " using 1:2 with lines lc 'blue' title 'closed', " + d("arrows_closed") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'blue' notitle");
-    if (!curves.separatrix.empty()) plots.push_back(d("sep") + " using 1:2 with lines lc 'red' lw 2.5 title 'separatrix', " + d("arrows_sep") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'red' notitle");
-    if (ds.rows()) plots.push_back(d("saddles") + " using 1:2 with points pt 7 ps 2.5 lc 'black' notitle, " + d("saddles") + " using 1:2 with points pt 7 ps 1.7 lc 'red' title 'saddles'");
-    if (dc.rows()) plots.push_back(d("centres") + " using 1:2 with points pt 7 ps 2.5 lc 'black' notitle, " + d("centres") + " using 1:2 with points pt 7 ps 1.7 lc 'blue' title 'centres'");
+    auto d = [&](const std::string& f) { return quoted_panel_data(name, f); };
+    if (!curves.open.empty()) plots.push_back(d("open") + " using 1:2 with lines lc 'black' title 'open', " + arrows_plot(d("arrows_open"), "black"));
+    if (!curves.closed.empty()) plots.push_back(d("closed") + " using 1:2 with lines lc 'blue' title 'closed', " + arrows_plot(d("arrows_closed"), "blue"));
+    if (!curves.separatrix.empty()) plots.push_back(d("sep") + " using 1:2 with lines lc 'red' lw 2.5 title 'separatrix', " + arrows_plot(d("arrows_sep"), "red"));
+    if (ds.rows()) plots.push_back(ringed_points_plot(d("saddles"), "2.5", "1.7", "red", "'saddles'"));
+    if (dc.rows()) plots.push_back(ringed_points_plot(d("centres"), "2.5", "1.7", "blue", "'centres'"));
     if (plots.empty()) plots.push_back("NaN notitle");
-    g << "plot ";
-    for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", \\\n     " : "") << plots[i];
-    g << "\n";
-    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    finish(ctx, r, PlotScript{name, 1000, 700, g.str()}, files);
-    ctx.progress("figures: " + name + " done");
+    write_plot_command(g, plots);
+    finish_panel(ctx, r, PlotScript{name, 1000, 700, g.str()}, files, start);
     return r;
 }
 
@@ -135,11 +131,7 @@ bool generic_tasks(const SystemModel& sm, std::vector<Task>& tasks, std::string&
         vt << (vt.tellp() > 0 ? ", " : "") << p << " = " << GiNaC::evalf(v);
     }
     const GiNaC::ex R = a.polar.radius[0], phi = a.polar.phase[0];
-    GiNaC::ex eR, ephi;
-    for (const auto& eq : a.polar.equations) {
-        if (eq.symbol.is_equal(R)) eR = eq.rhs;
-        if (eq.symbol.is_equal(phi)) ephi = eq.rhs;
-    }
+    const auto [eR, ephi] = polar_rates(a, R, phi);
     auto m = std::make_shared<GenericModel>();
     m->system = sm.spec.name;
     m->title = sm.spec.title.empty() ? sm.spec.name : sm.spec.title;
@@ -149,9 +141,7 @@ bool generic_tasks(const SystemModel& sm, std::vector<Task>& tasks, std::string&
         m->H = CompiledExpr(Hp, vars);
         m->dR = CompiledExpr(eR.subs(values), vars);
         m->dphi = CompiledExpr(ephi.subs(values), vars);
-        std::ostringstream os;
-        os << Hp;
-        m->H_text = os.str();
+        m->H_text = ex_text(Hp);
     } catch (const std::exception& e) {
         std::string what = e.what();
         if (what.rfind("figures: ", 0) == 0) what = what.substr(9);

@@ -15,11 +15,13 @@
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
 
+#include <chrono>
 #include <complex>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <mutex>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,27 @@ std::string classify_numeric(double trace, double det);
 // into an expression in the internal amplitude symbols; the result must be real.
 GiNaC::ex polar_real(const SlowFlow& flow, const GiNaC::ex& e, const GiNaC::ex& R, const GiNaC::ex& phi);
 
+// A GiNaC expression as the text the sidecars quote.
+std::string ex_text(const GiNaC::ex& e);
+// A numeric GiNaC expression (after evalf) as a double.
+double ex_double(const GiNaC::ex& e);
+
+// The right-hand sides dR/dT and dphi/dT of analyze's polar form for the radius R and phase phi.
+struct PolarRates {
+    GiNaC::ex dR, dphi;
+};
+PolarRates polar_rates(const Analysis& a, const GiNaC::ex& R, const GiNaC::ex& phi);
+
+// A tongue of analyze in numbers: its edges, and "lower < parameter < upper" as text.
+struct TongueBounds {
+    double lower = 0, upper = 0;
+    std::string text;
+};
+TongueBounds tongue_bounds(const Tongue& t, const std::string& parameter);
+// sqrt(-det) of the tongue's linearisation at its centre (the parameter halfway between its
+// edges): the amplitude equation's growth rate there.
+double tongue_growth_at_centre(const Tongue& t, const GiNaC::ex& parameter);
+
 // ---- numerics ----------------------------------------------------------------------------
 
 numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name);
@@ -97,6 +120,11 @@ struct Demodulated {
     std::vector<cplx> z;
 };
 Demodulated demodulate(const numeric::Trajectory& tr, int coordinate, double w, double scale, std::size_t per_period);
+
+// Linear interpolation in samples v (at least two) taken at equal steps over [0, 1], at
+// `fraction` of the way (the samples' positions fraction * (size - 1)); past the last sample
+// the last interval is extended.
+double interpolate_uniform(const std::vector<double>& v, double fraction);
 
 // Times of the local maxima of a sampled series (parabolic interpolation), ignoring
 // maxima closer than `min_separation` to the previous one.
@@ -138,6 +166,9 @@ std::string esc(const std::string& s);
 
 // ---- the paper's numbers against the tool's (FigureRecord::against_paper) ---------------
 
+// A panel of the paper: label, panel, name, system and the paper's caption of `label`.
+FigureRecord paper_record(const std::string& system, const std::string& label, const std::string& panel, const std::string& name);
+
 // Appends one comparison to record.against_paper.
 void compare(FigureRecord& record, const std::string& quantity, const std::string& paper, const std::string& measured, bool agrees);
 // Whether `measured` rounds to the number the paper prints, to its last printed digit:
@@ -152,6 +183,28 @@ nlohmann::json to_json(const PaperComparison& c);
 void finish(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files);
 nlohmann::json to_json(const FigureRecord& r);
 void write_sidecar(Context& ctx, const FigureRecord& record);  // NAME.json only
+
+// Seconds of wall time since `start` (FigureRecord::compute_s).
+double seconds_since(std::chrono::steady_clock::time_point start);
+// The end of a panel: compute_s since `start`, finish(), and "figures: NAME done" to the progress.
+void finish_panel(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files,
+                  std::chrono::steady_clock::time_point start);
+
+// ---- gnuplot script pieces ----------------------------------------------------------------
+
+// A panel's data file, quoted for gnuplot: "data/NAME_SUFFIX.dat".
+std::string quoted_panel_data(const std::string& name, const std::string& suffix);
+// The arrows of add_arrows (columns x, y, dx, dy) of a quoted data file, in `colour`, untitled.
+std::string arrows_plot(const std::string& quoted_file, const std::string& colour);
+// Points of a quoted data file as dots of `colour` ringed in black; sizes and title
+// (quoted for gnuplot) as they are to be printed.
+std::string ringed_points_plot(const std::string& quoted_file, const std::string& ring_size, const std::string& dot_size,
+                               const std::string& colour, const std::string& quoted_title);
+// Writes the plot command: "plot " and the plots, one a line (continued with a backslash).
+void write_plot_command(std::ostream& gp, const std::vector<std::string>& plots);
+// The axes of a plot in the polar plane: the labels phase phi and amplitude R, x over
+// [-pi, pi] with pi_tics(), y over [y0, y1].
+void write_phase_plane_axes(std::ostream& gp, double y0, double y1);
 
 // ---- phase portraits as level curves of an invariant --------------------------------------
 
@@ -184,6 +237,19 @@ PortraitCurves trace_portrait(const PortraitInput& in);
 // each curve's length, direction from the flow); returns the files written (names only).
 std::vector<std::string> write_portrait(const fs::path& data_dir, const std::string& stem, const PortraitInput& in,
                                         const PortraitCurves& curves);
+
+// The lowest and highest level of the curves (1e300, -1e300 when there are none).
+std::pair<double, double> level_range(const std::vector<LevelCurve>& curves);
+// The same for a sidecar: [lowest, highest], null when there are no curves.
+nlohmann::json level_range_json(const std::vector<LevelCurve>& curves);
+// "no closed curve", or "3 closed curves, H in [lo, hi]" (kind "closed", invariant "H").
+std::string level_curves_text(const std::vector<LevelCurve>& curves, const std::string& kind, const std::string& invariant);
+// Appends `level` unless it is within 1e-12 of one already there (saddles on one separatrix).
+void add_distinct_level(std::vector<double>& levels, double level);
+// The plots of write_portrait's curves and their arrows: open (black) and closed (blue),
+// line width 1.2, and the separatrix (red) with `separatrix_style` (its width and title).
+void add_portrait_curve_plots(std::vector<std::string>& plots, const std::string& name, const PortraitCurves& curves,
+                              const std::string& separatrix_style);
 
 // Levels from seed points: the invariant at each seed, sorted, with levels closer than
 // `min_gap` (relative to their range) to each other or to an `avoid` level dropped.

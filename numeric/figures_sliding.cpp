@@ -128,23 +128,8 @@ SlidingRun run(const SlidingModel& m, double eps, double eta, double y0, double 
     const auto ps = maxima_times(ts, rs, 0.25 * te);
     r.t_peak_full = pf.empty() ? NAN : pf.front();
     r.t_peak_slow = ps.empty() ? NAN : ps.front();
-    for (std::size_t i = 0; i < r.z.t.size(); ++i) {
-        const double pos = r.z.t[i] / te * (static_cast<double>(rs.size()) - 1);
-        const std::size_t k = std::min(static_cast<std::size_t>(pos), rs.size() - 2);
-        const double f = pos - static_cast<double>(k);
-        r.error = std::max(r.error, std::abs(rd[i] - (rs[k] * (1 - f) + rs[k + 1] * f)));
-    }
+    for (std::size_t i = 0; i < r.z.t.size(); ++i) r.error = std::max(r.error, std::abs(rd[i] - interpolate_uniform(rs, r.z.t[i] / te)));
     if (r.amp_R_max > 0) r.error /= r.amp_R_max;
-    return r;
-}
-
-FigureRecord record(const SlidingModel& m, const std::string& label, const std::string& panel, const std::string& name) {
-    FigureRecord r;
-    r.label = label;
-    r.panel = panel;
-    r.name = name;
-    r.system = m.system;
-    r.caption = paper_captions().at(label);
     return r;
 }
 
@@ -162,7 +147,7 @@ std::vector<FigureRecord> sliding_rp(Context& ctx, const SlidingModel& m) {
     for (const auto& pn : panels) {
         const auto start = std::chrono::steady_clock::now();
         const std::string name = "DimereSlidingRP_" + pn.panel;
-        FigureRecord r = record(m, "fig:DimereSlidingRP", pn.panel, name);
+        FigureRecord r = paper_record(m.system, "fig:DimereSlidingRP", pn.panel, name);
         const SlidingRun s = run(m, eps, pn.eta, y0, t_end);
         const double spring = 0.25 - eps * eps * pn.eta;
         const bool inside = pn.eta > m.tongue_lower && pn.eta < m.tongue_upper;
@@ -218,10 +203,8 @@ std::vector<FigureRecord> sliding_rp(Context& ctx, const SlidingModel& m) {
         g << "set yrange [" << -ytop << ":" << ytop << "]\nset key top left opaque box\n";
         g << "set label 1 \"y_{max}/y(0) = " << num(amp, 3) << (pn.eta == 0.5 ? " (paper: ≈ 100)" : "") << "\" at graph 0.98, graph 0.07 right front boxed\n";
         g << "plot " << quote("data/" + name + "_y.dat") << " using 1:2 with lines lc rgb '#0050d0' lw 1 title '10^3 y(t), eq:eqmvyanhaadim'\n";
-        r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        finish(ctx, r, PlotScript{name, 1000, 700, g.str()}, {name + "_y.dat"});
+        finish_panel(ctx, r, PlotScript{name, 1000, 700, g.str()}, {name + "_y.dat"}, start);
         out.push_back(std::move(r));
-        ctx.progress("figures: " + name + " done");
     }
     return out;
 }
@@ -240,7 +223,7 @@ std::vector<FigureRecord> sliding(Context& ctx, const SlidingModel& m) {
     for (const auto& pn : panels) {
         const auto start = std::chrono::steady_clock::now();
         const std::string name = "DimereSliding_" + pn.panel;
-        FigureRecord r = record(m, "fig:DimereSliding", pn.panel, name);
+        FigureRecord r = paper_record(m.system, "fig:DimereSliding", pn.panel, name);
         const double R0 = pn.y0 / (2 * pn.eps);
         const auto [first, period] = slow_period(m, 0.5, R0);
         const double t_end = (first + 1.0 * period) / (pn.eps * pn.eps);
@@ -358,10 +341,8 @@ std::vector<FigureRecord> sliding(Context& ctx, const SlidingModel& m) {
           << "     " << quote("data/" + name + "_R.dat") << " using 1:(-$2) with lines lc rgb '#e00000' lw 2.5 notitle, \\\n"
           << "     " << quote("data/" + name + "_R.dat") << " using 1:3 with lines lc rgb '#c000c0' lw 1.8 dt 2 title '2ε|B|, " << third << "', \\\n"
           << "     " << quote("data/" + name + "_R.dat") << " using 1:(-$3) with lines lc rgb '#c000c0' lw 1.8 dt 2 notitle\n";
-        r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        finish(ctx, r, PlotScript{name, 1000, 700, g.str()}, {name + "_y.dat", name + "_R.dat"});
+        finish_panel(ctx, r, PlotScript{name, 1000, 700, g.str()}, {name + "_y.dat", name + "_R.dat"}, start);
         out.push_back(std::move(r));
-        ctx.progress("figures: " + name + " done");
     }
     // The scalings the text states, across the three panels.
     auto spread = [](const std::vector<double>& v) {
@@ -395,26 +376,17 @@ void sliding_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     if (a.polar.radius.size() != 1) throw std::runtime_error("figures: dimer_sliding: expected one amplitude");
     const GiNaC::ex R = a.polar.radius[0], phi = a.polar.phase[0];
     const GiNaC::ex eta = sm.spec.symbols.at("eta"), k3 = sm.spec.symbols.at("kappa3"), k4 = sm.spec.symbols.at("kappa4");
-    GiNaC::ex eR, ephi;
-    for (const auto& eq : a.polar.equations) {
-        if (eq.symbol.is_equal(R)) eR = eq.rhs;
-        if (eq.symbol.is_equal(phi)) ephi = eq.rhs;
-    }
+    const auto [eR, ephi] = polar_rates(a, R, phi);
     m->system = sm.spec.name;
     m->polar = CompiledSystem({eR, ephi}, {R, phi}, {eta, k3, k4});
     m->full = sm.full;
-    auto str = [](const GiNaC::ex& e) {
-        std::ostringstream os;
-        os << e;
-        return os.str();
-    };
-    m->dR_text = str(eR);
-    m->dphi_text = str(ephi);
+    m->dR_text = ex_text(eR);
+    m->dphi_text = ex_text(ephi);
     const GiNaC::ex kappa = (ephi.diff(GiNaC::ex_to<GiNaC::symbol>(R), 2) / 2).subs(R == 0).subs(GiNaC::lst{k3 == 0, k4 == GiNaC::numeric(1, 3)});
-    m->kappa = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(kappa)).to_double();
+    m->kappa = ex_double(kappa);
     const GiNaC::ex kappa_sym = (ephi.diff(GiNaC::ex_to<GiNaC::symbol>(R), 2) / 2).subs(R == 0);
-    m->dkappa_dkappa4 = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(kappa_sym.diff(GiNaC::ex_to<GiNaC::symbol>(k4)).subs(GiNaC::lst{k3 == 0, k4 == GiNaC::numeric(1, 3)}))).to_double();
-    m->H_text = str(polar_real(a.autonomous, invariant(a, "H").expression, R, phi));
+    m->dkappa_dkappa4 = ex_double(kappa_sym.diff(GiNaC::ex_to<GiNaC::symbol>(k4)).subs(GiNaC::lst{k3 == 0, k4 == GiNaC::numeric(1, 3)}));
+    m->H_text = ex_text(polar_real(a.autonomous, invariant(a, "H").expression, R, phi));
     m->timescale = a.flow.timescale;
     if (const generated::GeneratedSystem* g = generated::find_generated_system("dimer_sliding_phase"); g && g->flows.size() >= 2 && g->initial_amplitudes) {
         const generated::GeneratedFlow& slow = g->slow();
@@ -427,11 +399,11 @@ void sliding_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
         if (m->phase_re >= 0 && m->phase_im >= 0 && names && g->parameters.size() == 4) m->phase = g;
     }
     if (!a.tongues.empty()) {
-        m->tongue_lower = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(a.tongues[0].lower)).to_double();
-        m->tongue_upper = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(a.tongues[0].upper)).to_double();
-        m->tongue_text = str(a.tongues[0].lower) + " < eta < " + str(a.tongues[0].upper);
-        const GiNaC::ex det = a.tongues[0].determinant.subs(eta == (a.tongues[0].lower + a.tongues[0].upper) / 2);
-        m->growth_centre = std::sqrt(-GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(det)).to_double());
+        const TongueBounds t = tongue_bounds(a.tongues[0], "eta");
+        m->tongue_lower = t.lower;
+        m->tongue_upper = t.upper;
+        m->tongue_text = t.text;
+        m->growth_centre = tongue_growth_at_centre(a.tongues[0], eta);
     }
     tasks.push_back({{"DimereSlidingRP_left", "DimereSlidingRP_center", "DimereSlidingRP_right"}, [m](Context& ctx) { return sliding_rp(ctx, *m); }});
     tasks.push_back({{"DimereSliding_top", "DimereSliding_middle", "DimereSliding_bottom"}, [m](Context& ctx) { return sliding(ctx, *m); }});

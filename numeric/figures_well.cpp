@@ -59,16 +59,6 @@ std::vector<ChiPoint> chi_points(const WellModel& m, double kt) {
     return out;
 }
 
-FigureRecord record(const WellModel& m, const std::string& label, const std::string& panel, const std::string& name) {
-    FigureRecord r;
-    r.label = label;
-    r.panel = panel;
-    r.name = name;
-    r.system = m.system;
-    r.caption = paper_captions().at(label);
-    return r;
-}
-
 double wrap(double a) { return std::remainder(a, 2 * pi); }
 
 // ---- fig:PortraitPhaseTheo --------------------------------------------------------------
@@ -76,17 +66,14 @@ double wrap(double a) { return std::remainder(a, 2 * pi); }
 FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::string& panel) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "PortraitPhaseTheo_" + panel;
-    FigureRecord r = record(m, "fig:PortraitPhaseTheo", panel, name);
+    FigureRecord r = paper_record(m.system, "fig:PortraitPhaseTheo", panel, name);
     const auto all = chi_points(m, kt);
     std::vector<ChiPoint> pts, outside;
     for (const auto& p : all) (p.chi >= 0 && p.chi <= 1 ? pts : outside).push_back(p);
     auto J = [&](double th, double chi) { return m.j(th, chi, kt); };
     std::vector<double> sep;
     for (const auto& p : pts) {
-        if (p.kind != "saddle") continue;
-        bool dup = false;
-        for (double s : sep) dup = dup || std::abs(s - p.J) < 1e-12;
-        if (!dup) sep.push_back(p.J);
+        if (p.kind == "saddle") add_distinct_level(sep, p.J);
     }
     PortraitInput in;
     in.invariant = J;
@@ -130,14 +117,6 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
     files.push_back(name + "_saddles.dat");
     files.push_back(name + "_centres.dat");
 
-    auto range = [](const std::vector<LevelCurve>& v) {
-        double lo = 1e300, hi = -1e300;
-        for (const auto& c : v) {
-            lo = std::min(lo, c.level);
-            hi = std::max(hi, c.level);
-        }
-        return v.empty() ? nlohmann::json(nullptr) : nlohmann::json::array({lo, hi});
-    };
     nlohmann::json jfp = nlohmann::json::array();
     for (const auto& p : all) {
         nlohmann::json f{{"chi", p.chi}, {"theta", p.theta}, {"J", p.J}, {"kind", p.kind}, {"in_[0,1]", p.chi >= 0 && p.chi <= 1}};
@@ -153,8 +132,8 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
                   {"regime", ap ? "AP" : "NR"},
                   {"fixed_points", jfp},
                   {"separatrix_levels", sep},
-                  {"closed_J_range", range(curves.closed)},
-                  {"open_J_range", range(curves.open)},
+                  {"closed_J_range", level_range_json(curves.closed)},
+                  {"open_J_range", level_range_json(curves.open)},
                   {"curves", {{"closed", curves.closed.size()}, {"open", curves.open.size()}, {"separatrix", curves.separatrix.size()}}},
                   {"J", m.J_text},
                   {"J_equals_eq:valJ", m.J_matches_paper},
@@ -164,18 +143,10 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
         if (p.kind == "centre") r.differences.push_back("the paper calls the fixed point (chi = " + num(p.chi, 4) + ", theta = 0) a node; the derived linearisation has trace 0 and det " + num(p.det, 4) + " > 0: a centre");
     }
     {
-        auto lrange = [](const std::vector<LevelCurve>& v) {
-            double lo = 1e300, hi = -1e300;
-            for (const auto& c : v) {
-                lo = std::min(lo, c.level);
-                hi = std::max(hi, c.level);
-            }
-            return std::pair<double, double>{lo, hi};
-        };
-        const auto [clo, chi_] = lrange(curves.closed);
-        const auto [olo, ohi] = lrange(curves.open);
-        const std::string closed_text = curves.closed.empty() ? "no closed curve" : std::to_string(curves.closed.size()) + " closed curves, J in [" + num(clo, 4) + ", " + num(chi_, 4) + "]";
-        const std::string open_text = curves.open.empty() ? "no open curve" : std::to_string(curves.open.size()) + " open curves, J in [" + num(olo, 4) + ", " + num(ohi, 4) + "]";
+        const auto [clo, chi_] = level_range(curves.closed);
+        const auto [olo, ohi] = level_range(curves.open);
+        const std::string closed_text = level_curves_text(curves.closed, "closed", "J");
+        const std::string open_text = level_curves_text(curves.open, "open", "J");
         const std::string k = " (K̃ = " + num(kt, 3) + ")";
         const double jsep = 0.125 - kt, jnode = -kt * (kt + 1) / 2;
         if (ap) {
@@ -220,29 +191,14 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
     gp << "set xrange [-pi:pi]\nset yrange [-0.02:1.02]\n" << pi_tics();
     gp << "set key outside below center horizontal maxcols 3 spacing 1.1 width 1\n";
     std::vector<std::string> plots;
-    auto d = [&](const std::string& f) { return quote("data/" + name + "_" + f + ".dat"); };
-    if (!curves.open.empty()) {
-        plots.push_back(d("open") + " using 1:2 with lines lc 'black' lw 1.2 title 'open'");
-        plots.push_back(d("arrows_open") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'black' notitle");
-    }
-    if (!curves.closed.empty()) {
-        plots.push_back(d("closed") + " using 1:2 with lines lc 'blue' lw 1.2 title 'closed'");
-        plots.push_back(d("arrows_closed") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'blue' notitle");
-    }
-    if (!curves.separatrix.empty()) {
-        plots.push_back(d("sep") + " using 1:2 with lines lc 'red' lw 2.5 title 'separatrix J = " + num(sep.front(), 3) + " = 1/8 - K̃'");
-        plots.push_back(d("arrows_sep") + " using 1:2:3:4 with vectors head filled size screen 0.012,25 lw 1.2 lc 'red' notitle");
-    }
+    auto d = [&](const std::string& f) { return quoted_panel_data(name, f); };
+    add_portrait_curve_plots(plots, name, curves, curves.separatrix.empty() ? "" : "lw 2.5 title 'separatrix J = " + num(sep.front(), 3) + " = 1/8 - K̃'");
     if (chi0line.rows()) plots.push_back(d("chi0") + " using 1:2 with lines lc 'red' lw 2.5 notitle");
     if (nzero) plots.push_back(d("dtheta0") + " using 1:2 with lines lc 'black' lw 2 dt 3 title 'dθ/dT_2 = 0'");
-    if (saddles.rows()) plots.push_back(d("saddles") + " using 1:2 with points pt 7 ps 2.6 lc 'black' notitle, " + d("saddles") + " using 1:2 with points pt 7 ps 1.8 lc 'red' title 'saddle points'");
-    if (centres.rows()) plots.push_back(d("centres") + " using 1:2 with points pt 7 ps 2.6 lc 'black' notitle, " + d("centres") + " using 1:2 with points pt 7 ps 1.8 lc 'blue' title \"centre (paper: 'node')\"");
-    gp << "plot ";
-    for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
-    gp << "\n";
-    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    finish(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files);
-    ctx.progress("figures: " + name + " done");
+    if (saddles.rows()) plots.push_back(ringed_points_plot(d("saddles"), "2.6", "1.8", "red", "'saddle points'"));
+    if (centres.rows()) plots.push_back(ringed_points_plot(d("centres"), "2.6", "1.8", "blue", "\"centre (paper: 'node')\""));
+    write_plot_command(gp, plots);
+    finish_panel(ctx, r, PlotScript{name, 1000, 700, gp.str()}, files, start);
     return r;
 }
 
@@ -379,8 +335,8 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     };
 
     std::vector<FigureRecord> out;
-    FigureRecord top = record(m, "fig:PortraitPhaseCalc", "top", "PortraitPhaseCalc_top");
-    FigureRecord bottom = record(m, "fig:PortraitPhaseCalc", "bottom", "PortraitPhaseCalc_bottom");
+    FigureRecord top = paper_record(m.system, "fig:PortraitPhaseCalc", "top", "PortraitPhaseCalc_top");
+    FigureRecord bottom = paper_record(m.system, "fig:PortraitPhaseCalc", "bottom", "PortraitPhaseCalc_bottom");
     std::vector<std::string> top_files, bottom_files;
     nlohmann::json per = nlohmann::json::array();
     DataTable squares({"theta", "chi"});
@@ -452,7 +408,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     gt << "set encoding utf8\nset title \"Phase trajectories, K̃ = 0.158, ε = 0.224, θ_0 = 0\\ndotted: amplitude equations; solid: eq:FuscoExact\" font ',12'\n";
     gt << "set xlabel 'phase difference θ (rad)'\nset ylabel 'χ (dimensionless)'\nset xrange [-pi:pi]\nset yrange [0:1]\n" << pi_tics();
     gt << "set key outside right top vertical font ',11' spacing 1.15 width -4\n" << plot_top.str();
-    top.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    top.compute_s = seconds_since(start);
     finish(ctx, top, PlotScript{top.name, 1100, 700, gt.str()}, top_files);
     out.push_back(top);
 
@@ -546,7 +502,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
         gb << ", \\\n     " << quote("data/PortraitPhaseCalc_bottom_points.dat") << " every ::" << k << "::" << k << " using 3:4 with points pt 6 ps 2.5 lw 2 lc rgb '" << palette(k) << "' " << (k == 0 ? "title 'eq:FuscoExact (open circles)'" : "notitle");
     }
     gb << "\n";
-    bottom.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bottom.compute_s = seconds_since(start);
     finish(ctx, bottom, PlotScript{bottom.name, 1000, 700, gb.str()}, bottom_files);
     out.push_back(bottom);
     ctx.progress("figures: PortraitPhaseCalc done");
@@ -564,7 +520,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     for (const auto& ev : evols) {
         const auto t0 = std::chrono::steady_clock::now();
         const std::string name = "evoltimedata_" + ev.panel;
-        FigureRecord r = record(m, "fig:evoltimedata", ev.panel, name);
+        FigureRecord r = paper_record(m.system, "fig:evoltimedata", ev.panel, name);
         const TheoryOrbit th = theory_orbit(m, kt, ev.chi0);
         const double T_t = th.period_T2 / (eps * eps);
         const double t_end = 2 * T_t;
@@ -662,7 +618,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
           << "     " << quote("data/" + name + "_envelopes.dat") << " using 1:2 with lines lc rgb 'magenta' lw 2 dt 2 title 'x amplitude (ampl. eq.)', '' using 1:(-$2) with lines lc rgb 'magenta' lw 2 dt 2 notitle, \\\n"
           << "     '' using 1:3 with lines lc rgb 'cyan' lw 2 dt 2 title 'y amplitude (ampl. eq.)', '' using 1:(-$3) with lines lc rgb 'cyan' lw 2 dt 2 notitle\n";
         g << "unset multiplot\n";
-        r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.compute_s = seconds_since(t0);
         finish(ctx, r, PlotScript{name, 1100, 850, g.str()}, {name + "_xy.dat", name + "_envelopes.dat", name + "_zoom.dat"});
         out.push_back(std::move(r));
     }
@@ -711,14 +667,9 @@ void well_tasks(const SystemModel& sm, std::vector<Task>& tasks) {
     const GiNaC::ex paper = GiNaC::numeric(1, 8) - chi * (1 - chi) * (1 + GiNaC::cos(theta)) / 4 - kt * (1 - chi);
     m->J_matches_paper = (J - paper).expand().is_zero();
     m->J = CompiledExpr(J, vars);
-    auto str = [](const GiNaC::ex& e) {
-        std::ostringstream os;
-        os << e;
-        return os.str();
-    };
-    m->J_text = str(J);
-    m->dchi_text = str(echi);
-    m->dtheta_text = str(etheta);
+    m->J_text = ex_text(J);
+    m->dchi_text = ex_text(echi);
+    m->dtheta_text = ex_text(etheta);
     for (double v : {0.2, 0.7, 0.158}) m->fixed[v] = evaluate_fixed_points(a.fixed_points, {{kt, v}});
     tasks.push_back({{"PortraitPhaseTheo_left", "PortraitPhaseTheo_right"}, [m](Context& ctx) { return std::vector<FigureRecord>{portrait(ctx, *m, 0.2, "left"), portrait(ctx, *m, 0.7, "right")}; }});
     tasks.push_back({{"PortraitPhaseCalc_top", "PortraitPhaseCalc_bottom", "evoltimedata_upper", "evoltimedata_lower", "evoltimedata_upper_by_J", "evoltimedata_lower_by_J"},

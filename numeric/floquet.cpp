@@ -15,6 +15,17 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// A column's header: eps, steps and slope, its coefficient at the 2 steps + 1 half-step nodes
+// NaN until filled in.
+Column unfilled_column(double eps, int steps, double slope) {
+    Column c;
+    c.eps = eps;
+    c.steps = steps;
+    c.slope = slope;
+    c.q0.assign(static_cast<std::size_t>(2 * steps + 1), nan);
+    return c;
+}
+
 }  // namespace
 
 Monodromy monodromy(const Column& c, double p) {
@@ -60,12 +71,8 @@ Family mathieu_family() {
     f.parameter = "delta";
     f.equation = "u'' + (1 + delta - eps cos 2t) u = 0";
     f.column = [](double eps, int steps) {
-        Column c;
-        c.eps = eps;
+        Column c = unfilled_column(eps, steps, 1);
         c.period = std::numbers::pi;
-        c.steps = steps;
-        c.slope = 1;
-        c.q0.resize(static_cast<std::size_t>(2 * steps + 1));
         const double h = c.period / steps;
         for (int k = 0; k <= 2 * steps; ++k) c.q0[static_cast<std::size_t>(k)] = 1 - eps * std::cos(2 * (0.5 * h * k));
         return c;
@@ -77,6 +84,18 @@ Family mathieu_family() {
 }
 
 namespace {
+
+// The edge |tr M| = 2 between a parameter `inside` the tongue and one `outside`, by
+// `bisections` bisections on the plain sign of |tr M| - 2 (no margin: a margin would bias
+// the edge by margin / (d|tr|/dp), large where the tongue's growth is slow).
+double bisect_edge(const Column& column, double inside, double outside, int bisections) {
+    for (int k = 0; k < bisections; ++k) {
+        const double mid = 0.5 * (inside + outside);
+        if (std::abs(monodromy(column, mid).trace()) > 2) inside = mid;
+        else outside = mid;
+    }
+    return 0.5 * (inside + outside);
+}
 
 // The sliding solution of x'' = -eps^2 sin x, x(0) = 0, x'(0) = 1 (energy 1/2): the period
 // of x mod 2 pi by the trapezoid rule on the periodic integrand (exponentially accurate).
@@ -98,11 +117,7 @@ Family sliding_dimer_family() {
     f.parameter = "eta";
     f.equation = "y'' + (1/4 - eta eps^2 + eps^2 cos x(tau)) y = 0,  x'' = -eps^2 sin x, x(0) = 0, x'(0) = 1";
     f.column = [](double eps, int steps) {
-        Column c;
-        c.eps = eps;
-        c.steps = steps;
-        c.slope = -eps * eps;
-        c.q0.assign(static_cast<std::size_t>(2 * steps + 1), nan);
+        Column c = unfilled_column(eps, steps, -eps * eps);
         if (!(2 * eps * eps * 2 < 1)) {  // the dimer does not slide over the top (x = pi)
             c.period = nan;
             return c;
@@ -149,12 +164,7 @@ std::pair<double, double> tongue_edges(const Column& column, double centre, doub
             inside = p;
         }
         if (std::isnan(outside)) return nan;
-        for (int k = 0; k < bisections; ++k) {
-            const double mid = 0.5 * (inside + outside);
-            if (std::abs(monodromy(column, mid).trace()) > 2) inside = mid;
-            else outside = mid;
-        }
-        return 0.5 * (inside + outside);
+        return bisect_edge(column, inside, outside, bisections);
     };
     return {edge(-1), edge(+1)};
 }
@@ -205,15 +215,8 @@ Chart compute_chart(const Family& family, const ChartOptions& o) {
                 const double centre = 0.5 * (ch.asymptotic_lower[uj] + ch.asymptotic_upper[uj]);
                 auto unstable_at = [&](int i) { return unstable_trace(ch.trace[uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i)]); };
                 auto bisect = [&](double inside, double outside) {
-                    for (int k = 0; k < o.bisections; ++k) {
-                        const double mid = 0.5 * (inside + outside);
-                        // The plain sign of |tr| - 2 (no margin): a margin would bias the edge by
-                        // margin / (d|tr|/dp), large where the tongue's growth is slow.
-                        if (std::abs(monodromy(col, mid).trace()) > 2) inside = mid;
-                        else outside = mid;
-                        ++local;
-                    }
-                    return 0.5 * (inside + outside);
+                    local += std::max(o.bisections, 0);
+                    return bisect_edge(col, inside, outside, o.bisections);
                 };
                 const int i0 = static_cast<int>(std::lround((centre - o.p_min) / dp));
                 // Where the centre's |tr| - 2 is under 1e-8 the growth is below what the
