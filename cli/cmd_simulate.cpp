@@ -6,8 +6,11 @@
 
 #include "cli/commands.h"
 #include "numeric/energy.h"
+#include "numeric/generated_integrate.h"
+#include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
+#include "symbolic/codegen.h"
 #include "symbolic/spec.h"
 
 #include <CLI/CLI.hpp>
@@ -18,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -200,6 +204,25 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     return sub;
 }
 
+// The spec's system as compiled at build time, when the spec is the very text it was generated
+// from (derivations/*.yaml) and its full state is laid out as the run-time one: then the run
+// takes the flow's compiled-in integrator (numeric/generated_integrate.h), the same numbers as
+// the run-time compiled rhs for the same method, faster (docs/numerics.md).
+const generated::GeneratedFlow* compiled_full_flow(const std::string& path, const Spec& spec, const std::vector<std::string>& names) {
+    const auto* system = generated::find_generated_system(spec.name);
+    if (system == nullptr || system->spec_hash.empty()) return nullptr;
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (system->spec_hash != codegen::hash_text(text.str())) return nullptr;
+    const auto& full = system->full();
+    if (full.dimension() != names.size()) return nullptr;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (full.state[i] != names[i]) return nullptr;
+    }
+    return &full;
+}
+
 int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err) {
     try {
         if (!fs::exists(c.spec)) throw InputError({c.spec, 0, 0}, "no such file");
@@ -208,6 +231,14 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         const numeric::RuntimeRhs rhs(spec, s.eps, s.parameters);
         const numeric::OdeSystem system = rhs.system();
         const auto& names = rhs.state_names();
+        const generated::GeneratedFlow* compiled = compiled_full_flow(c.spec, spec, names);
+        std::vector<double> compiled_parameters;
+        if (compiled != nullptr) {
+            const auto* generated_system = generated::find_generated_system(spec.name);
+            for (const auto& p : generated_system->parameters) {
+                compiled_parameters.push_back(p == spec.small_name ? s.eps : s.parameters.at(std::string(p)));
+            }
+        }
 
         const numeric::ConservativeCheck conservative = numeric::check_conservative(rhs);
         std::optional<numeric::EnergyMonitor> energy;
@@ -250,7 +281,11 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         std::vector<double> y = s.y0;
         numeric::IntegrationStats stats;
         try {
-            stats = numeric::integrate(system, 0, s.t_end, y, options, times, sampler);
+            if (compiled != nullptr) {
+                stats = numeric::integrate_flow(*compiled, compiled_parameters, 0, s.t_end, y, options, times, sampler, spec.name);
+            } else {
+                stats = numeric::integrate(system, 0, s.t_end, y, options, times, sampler);
+            }
         } catch (const IntegrationError& e) {
             err << "secular simulate: " << c.spec << ": numerical failure: " << e.what() << '\n';
             return internal_failure;
@@ -281,7 +316,9 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         j["method"] = stats.method;
         j["rtol"] = c.rtol;
         j["atol"] = c.atol;
-        j["rhs_backend"] = rhs.backend_name();
+        j["rhs_backend"] = compiled != nullptr && numeric::uses_compiled_in(*compiled, options)
+                               ? std::string("generated at build time (compiled-in dop853)")
+                               : compiled != nullptr ? std::string("generated at build time") : rhs.backend_name();
         if (!rhs.fallback_reason().empty()) j["rhs_backend_note"] = rhs.fallback_reason();
         j["final"] = nlohmann::ordered_json::object();
         for (std::size_t i = 0; i < names.size(); ++i) j["final"][names[i]] = y[i];

@@ -229,7 +229,8 @@ TEST(SimulateCli, ParametricDuffingJson) {
     EXPECT_GT(j.at("steps").get<long>(), 0);
     EXPECT_GE(j.at("wall_s").get<double>(), 0);
     EXPECT_EQ(j.at("conservative"), false);
-    EXPECT_EQ(j.at("rhs_backend"), "compiled");
+    // derivations/ is compiled in at build time: the run takes the flow's own integrator.
+    EXPECT_EQ(j.at("rhs_backend"), "generated at build time (compiled-in dop853)");
     // Against the same integration in process.
     const Spec spec = spec_file("derivations/parametric_duffing.yaml");
     const RuntimeRhs rhs(spec, 0.04, {{"delta1", 0.25}});
@@ -312,6 +313,37 @@ TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
     EXPECT_EQ(b.status, 3) << b.err << b.out;
     EXPECT_TRUE(contains(b.err, "integration failed at t = ")) << b.err;
     EXPECT_TRUE(b.out.empty()) << b.out;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimulateCli, ACopyOfACompiledSpecRunsOnTheRuntimeRhsWithTheSameResult) {
+    // The same equations in a file that is not the text compiled in (one comment more): the
+    // run-time compiled rhs; the same method lands on the same steps, to rounding.
+    const fs::path copy = fs::temp_directory_path() / "secular_test_simulate_dimer_well_copy.yaml";
+    {
+        std::ifstream in(source_dir / "derivations/dimer_well.yaml");
+        std::ofstream out(copy);
+        out << "# a copy\n" << in.rdbuf();
+    }
+    const Result compiled = secular_run("simulate derivations/dimer_well.yaml --t-end 1000");
+    const Result runtime = secular_run("simulate '" + copy.string() + "' --t-end 1000");
+    ASSERT_EQ(compiled.status, 0) << compiled.err;
+    ASSERT_EQ(runtime.status, 0) << runtime.err;
+    const auto a = nlohmann::json::parse(compiled.out);
+    const auto b = nlohmann::json::parse(runtime.out);
+    EXPECT_EQ(a.at("rhs_backend"), "generated at build time (compiled-in dop853)");
+    EXPECT_EQ(b.at("rhs_backend"), "compiled");
+    EXPECT_EQ(a.at("rhs_evals"), b.at("rhs_evals"));
+    for (const auto& [name, value] : a.at("final").items()) {
+        EXPECT_NEAR(value.get<double>(), b.at("final").at(name).get<double>(), 1e-10) << name;
+    }
+    // Another method goes through integrate() on the generated rhs.
+    const Result rkf = secular_run("simulate derivations/dimer_well.yaml --t-end 1000 --method rkf78");
+    ASSERT_EQ(rkf.status, 0) << rkf.err;
+    EXPECT_EQ(nlohmann::json::parse(rkf.out).at("rhs_backend"), "generated at build time");
 }
 
 }  // namespace
