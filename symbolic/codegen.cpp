@@ -2,6 +2,7 @@
 #include "symbolic/codegen.h"
 
 #include "symbolic/analysis.h"
+#include "symbolic/ginac_util.h"
 #include "symbolic/potential.h"
 #include "symbolic/slow_flow.h"
 
@@ -97,15 +98,6 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
 
 namespace {
 
-std::string str(const ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
-}
-
-bool is_function(const ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
 
 // A C++ identifier from a spec name: invalid characters become '_', keywords get a '_'.
 std::string identifier(const std::string& name) {
@@ -139,11 +131,11 @@ void check_real_code(const ex& e, const GiNaC::lst& allowed, const std::string& 
         if (GiNaC::is_a<GiNaC::symbol>(*it)) {
             bool ok = false;
             for (const auto& s : allowed) ok = ok || s.is_equal(*it);
-            if (!ok) throw EngineError("codegen: " + where + " depends on `" + str(*it) + "`, which is neither the time, a state component nor a parameter: " + str(e));
+            if (!ok) throw EngineError("codegen: " + where + " depends on `" + to_string(*it) + "`, which is neither the time, a state component nor a parameter: " + to_string(e));
         } else if (GiNaC::is_a<GiNaC::numeric>(*it) && !GiNaC::ex_to<numeric>(*it).is_real()) {
-            throw EngineError("codegen: " + where + " is not real: " + str(e));
+            throw EngineError("codegen: " + where + " is not real: " + to_string(e));
         } else if (is_function(*it, "conjugate") || is_function(*it, "real_part") || is_function(*it, "imag_part")) {
-            throw EngineError("codegen: " + where + " keeps " + str(*it) + ": " + str(e));
+            throw EngineError("codegen: " + where + " keeps " + to_string(*it) + ": " + to_string(e));
         }
     }
 }
@@ -336,7 +328,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
                     continue;
                 }
                 const auto [re, im] = split(total, eps);
-                if (!im.is_zero()) throw EngineError("codegen: the equation of the rotor rate " + s.info->name + " is not real: " + str(total));
+                if (!im.is_zero()) throw EngineError("codegen: the equation of the rotor rate " + s.info->name + " is not real: " + to_string(total));
                 f.state_names.push_back(s.info->name);
                 f.kinds.push_back(Kind::rate);
                 f.state.push_back(s.re);
@@ -393,7 +385,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
                 const ex physical = e->subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
                 const auto [re, im] = split(physical, eps);
                 if (!im.is_zero() && !im.normal().is_zero()) {
-                    throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + str(physical));
+                    throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + to_string(physical));
                 }
                 check_real_code(re, allowed, "the reconstruction of " + c.name);
                 m.reconstruct.push_back(re);
@@ -515,7 +507,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         for (std::size_t j = 0; j < flow.amps.size(); ++j) {
             if (frame.omega[j].is_zero()) continue;
             frame_text += (frame_text.empty() ? "" : ", ") + flow.amps[j].name + " = " + frame.new_names[j] + "*" +
-                          str(exp(GiNaC::I * frame.omega[j] * flow.T));
+                          to_string(exp(GiNaC::I * frame.omega[j] * flow.T));
         }
     }
     auto add_flow = [&](Flow f) {
@@ -707,7 +699,7 @@ private:
         if (GiNaC::is_a<GiNaC::function>(e)) {
             const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
             auto f = c_functions().find(name);
-            if (f == c_functions().end() || e.nops() != 1) throw EngineError("codegen: no C++ function for " + str(e));
+            if (f == c_functions().end() || e.nops() != 1) throw EngineError("codegen: no C++ function for " + to_string(e));
             return temp(e, f->second + "(" + csrc(hoist(e.op(0))) + ")");
         }
         if (GiNaC::is_a<GiNaC::power>(e)) {

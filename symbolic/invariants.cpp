@@ -4,6 +4,8 @@
 // terms. Each is kept only if its derivative along the full flow vanishes.
 #include "symbolic/analysis.h"
 
+#include "symbolic/ginac_util.h"
+
 #include <optional>
 #include <sstream>
 
@@ -120,9 +122,6 @@ bool is_angle(const SlowFlow& flow, const ex& s) {
     return false;
 }
 
-bool is_exp(const ex& e) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "exp";
-}
 
 // The conditions that a linear combination sum c_i D_i vanishes identically in the
 // variables of the flow: one linear equation in the c_i per (monomial, exponential).

@@ -1,5 +1,6 @@
 #include "symbolic/multiple_scales.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/jets.h"
 #include "symbolic/order_equations.h"
@@ -16,15 +17,9 @@ using GiNaC::numeric;
 
 namespace {
 
-std::string str(const ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
-}
-
 std::string eps_order(const numeric& p, const std::string& eps) {
     if (p.is_zero()) return "order one";
-    return "order " + eps + (p == 1 ? std::string() : "^" + str(p));
+    return "order " + eps + (p == 1 ? std::string() : "^" + to_string(p));
 }
 
 // The leading mode of one coordinate, as the engine uses it.
@@ -160,9 +155,9 @@ ex Engine::publish(const ex& e) const {
 
 std::string Engine::show(const ex& e) const {
     try {
-        return str(publish(e));
+        return to_string(publish(e));
     } catch (const std::exception&) {
-        return str(e.subs(public_, GiNaC::subs_options::no_pattern));
+        return to_string(e.subs(public_, GiNaC::subs_options::no_pattern));
     }
 }
 
@@ -384,7 +379,7 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
     for (int sign : signs) {
         Condition cond{c, sign, 0, std::nullopt, ""};
         const numeric freq = sign * mode.w;
-        cond.harmonic = "exp(" + (freq.is_zero() ? std::string("0") : str(GiNaC::I * freq) + "*T0") + ")";
+        cond.harmonic = "exp(" + (freq.is_zero() ? std::string("0") : to_string(GiNaC::I * freq) + "*T0") + ")";
         for (const auto& [key, coeff] : h) {
             if (key.t0 != 0 || !resonant(mode, key, sign)) continue;
             cond.secular += coeff * slow_factor(key, m, std::max(1, k.is_integer() ? k.to_int() : (k.numer() / k.denom()).to_int()));
@@ -457,7 +452,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         forcings.push_back(split_harmonics(g, scales_));
         if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
             if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
-                                    ": d^2/dT0^2 + " + str(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
+                                    ": d^2/dT0^2 + " + to_string(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
             continue;
         }
         for (auto& cond : conditions(c, m, forcings.back())) conds.push_back(std::move(cond));
@@ -475,7 +470,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (cond.secular.degree(*cond.unknown) != 1) {
             throw EngineError(where(cond.coordinate, m) + ": the solvability condition at " + cond.harmonic +
-                              " is not linear in " + str(*cond.unknown) + ": " + show(cond.secular));
+                              " is not linear in " + to_string(*cond.unknown) + ": " + show(cond.secular));
         }
         equations.append(cond.secular == 0);
         unknowns.append(*cond.unknown);

@@ -1,5 +1,6 @@
 #include "symbolic/order_equations.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 
 #include <sstream>
@@ -11,15 +12,6 @@ using GiNaC::numeric;
 
 namespace {
 
-std::string str(const ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
-}
-
-bool is_function(const ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
 
 bool is_trig(const ex& e) { return is_function(e, "sin") || is_function(e, "cos"); }
 
@@ -48,13 +40,13 @@ void forcing_frequencies(const Coordinate& coord, const Spec& spec, std::vector<
         ex c;
         ex b;
         if (!linear_in(it->op(0), t, c, b)) {
-            throw InputError(coord.rhs_where, "the forcing " + str(*it) + " in the equation for " + coord.name +
+            throw InputError(coord.rhs_where, "the forcing " + to_string(*it) + " in the equation for " + coord.name +
                                                   " is not periodic in " + spec.time_name +
                                                   " (its argument must be linear in " + spec.time_name + ")");
         }
         const ex c0 = c.subs(eps == 0);
         if (!GiNaC::is_a<numeric>(c0) || !GiNaC::ex_to<numeric>(c0).is_rational()) {
-            throw InputError(coord.rhs_where, "the forcing frequency " + str(c0) + " of " + str(*it) +
+            throw InputError(coord.rhs_where, "the forcing frequency " + to_string(c0) + " of " + to_string(*it) +
                                                   " in the equation for " + coord.name +
                                                   " must be a rational number at order one");
         }
@@ -78,7 +70,7 @@ public:
         linear_in(e.op(0), t, c, b);  // checked by forcing_frequencies
         for (const auto& q : spec_.coordinates) {
             if (b.has(spec_.symbols.at(q.name)) || b.has(spec_.symbols.at(q.derivative_name))) {
-                throw InputError(coord_.rhs_where, "the forcing " + str(e) + " in the equation for " + coord_.name +
+                throw InputError(coord_.rhs_where, "the forcing " + to_string(e) + " in the equation for " + coord_.name +
                                                        " mixes the time with a coordinate; write it as a product");
             }
         }
@@ -93,7 +85,7 @@ public:
             if (ck.is_zero()) continue;
             const int pos = scales_.position_of(k);
             if (pos < 0) {
-                throw InputError(coord_.rhs_where, "the forcing " + str(e) + " is detuned at order " + spec_.small_name +
+                throw InputError(coord_.rhs_where, "the forcing " + to_string(e) + " is detuned at order " + spec_.small_name +
                                                        "^" + std::to_string(k) + ", which needs the time scale T" +
                                                        std::to_string(k) + " in `timescales`");
             }
@@ -106,7 +98,7 @@ public:
                     }())
                         .expand();
         if (!remainder.is_zero() || slow.has(eps)) {
-            throw InputError(coord_.rhs_where, "the forcing frequency of " + str(e) +
+            throw InputError(coord_.rhs_where, "the forcing frequency of " + to_string(e) +
                                                    " must be a polynomial in " + spec_.small_name);
         }
         const numeric n = GiNaC::ex_to<numeric>(c0) / scales_.wb;
@@ -134,7 +126,7 @@ public:
         if (!any) return e;
         if (!is_trig(e)) {
             if (GiNaC::is_a<GiNaC::function>(e)) {
-                throw InputError(coord_.rhs_where, "a rotor coordinate enters " + str(e) + " in the equation for " +
+                throw InputError(coord_.rhs_where, "a rotor coordinate enters " + to_string(e) + " in the equation for " +
                                                        coord_.name + "; only sin and cos of integer multiples of a "
                                                        "rotor phase are periodic");
             }
@@ -147,7 +139,7 @@ public:
             ex b;
             if (!linear_in(rest, GiNaC::ex_to<GiNaC::symbol>(x0), m, b) || !GiNaC::is_a<numeric>(m) ||
                 !GiNaC::ex_to<numeric>(m).is_integer()) {
-                throw InputError(coord_.rhs_where, "in the equation for " + coord_.name + ", " + str(e) +
+                throw InputError(coord_.rhs_where, "in the equation for " + coord_.name + ", " + to_string(e) +
                                                        " is not a sin or cos of an integer multiple of the rotor phase");
             }
             const int mi = GiNaC::ex_to<numeric>(m).to_int();
@@ -293,7 +285,7 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
         const ex rhs = to_harmonics(coord.rhs);
         if (rhs.has(spec.time())) {
             throw InputError(coord.rhs_where, "the time " + spec.time_name + " appears in the equation for " +
-                                                  coord.name + " outside sin/cos: " + str(rhs) +
+                                                  coord.name + " outside sin/cos: " + to_string(rhs) +
                                                   " (only periodic forcing is allowed)");
         }
         const ex residual = second_derivative[c] - rhs.subs(coordinate_subs, GiNaC::subs_options::no_pattern);

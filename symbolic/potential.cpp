@@ -1,5 +1,6 @@
 #include "symbolic/potential.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/slow_flow.h"
 
 #include <functional>
@@ -10,9 +11,6 @@ using GiNaC::ex;
 
 namespace {
 
-bool is_function(const ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
 
 // sin, cos, sinh, cosh as exponentials, everywhere in the expression.
 struct ToExponentials : GiNaC::map_function {

@@ -525,12 +525,6 @@ std::string header(const Derivation& d) { return d.title.empty() ? d.name : d.na
 
 }  // namespace
 
-std::string to_string(const GiNaC::ex& e) {
-    std::ostringstream os;
-    os << GiNaC::dflt << e;
-    return os.str();
-}
-
 namespace {
 
 // The TeX name papers use for a symbol name: Greek letters get a backslash, trailing

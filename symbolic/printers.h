@@ -6,6 +6,7 @@
 #pragma once
 
 #include "symbolic/derivation.h"
+#include "symbolic/ginac_util.h"  // to_string
 
 #include <nlohmann/json.hpp>
 
@@ -32,8 +33,6 @@ std::string format_latex_amplitude_equations(const Derivation& derivation);
 // strings in GiNaC's default print syntax.
 nlohmann::json to_json(const Derivation& derivation);
 
-// An expression in GiNaC's default print syntax (`3/2*I*A^2*conjugate(A)`).
-std::string to_string(const GiNaC::ex& e);
 // An expression in GiNaC's LaTeX syntax, with runs of blanks collapsed.
 std::string to_latex(const GiNaC::ex& e);
 

@@ -1,5 +1,7 @@
 #include "symbolic/slow_flow.h"
 
+#include "symbolic/ginac_util.h"
+
 #include <sstream>
 
 namespace secular {
@@ -9,9 +11,6 @@ using GiNaC::numeric;
 
 namespace {
 
-bool is_exp(const ex& e) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "exp";
-}
 
 // One term of an expanded sum with its exponentials merged.
 ex combine_term(const ex& term) {

@@ -1,6 +1,7 @@
 // Fixed points, linear stability and instability tongues of slow flows.
 #include "symbolic/analysis.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/polynomial_system.h"
 
 #include <algorithm>
@@ -11,12 +12,6 @@ namespace secular {
 using GiNaC::ex;
 
 namespace {
-
-std::string str(const ex& e) {
-    std::ostringstream os;
-    os << e;
-    return os.str();
-}
 
 // cos(m x), sin(m x) as polynomials in c = cos x, s = sin x.
 ex trig_to_polynomial(const ex& e, const ex& x, const GiNaC::realsymbol& c, const GiNaC::realsymbol& s) {
@@ -59,7 +54,7 @@ std::string classify(const ex& trace, const ex& determinant) {
     if (st == 0) {
         if (sd == 1) return "centre";
         if (sd == 0) return "degenerate (zero eigenvalues)";
-        return "saddle where det < 0, centre where det > 0 (det = " + str(det) + ")";
+        return "saddle where det < 0, centre where det > 0 (det = " + to_string(det) + ")";
     }
     if (sd == 1 && st != 2) {
         const ex disc = (tr * tr - 4 * det).normal();
@@ -67,9 +62,9 @@ std::string classify(const ex& trace, const ex& determinant) {
         const std::string kind = st < 0 ? "stable" : "unstable";
         if (sdisc == -1) return kind + " focus";
         if (sdisc >= 0 && sdisc != 2) return kind + " node";
-        return kind + " node or focus (disc = " + str(disc) + ")";
+        return kind + " node or focus (disc = " + to_string(disc) + ")";
     }
-    return "depends on the parameters (trace = " + str(tr) + ", det = " + str(det) + ")";
+    return "depends on the parameters (trace = " + to_string(tr) + ", det = " + to_string(det) + ")";
 }
 
 std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<ex>& angles) {
@@ -213,7 +208,7 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
     if (request.about.empty()) {
         out.about = "trivial state";
     } else {
-        for (const auto& [name, value] : request.about) out.about += (out.about.empty() ? "" : ", ") + name + " = " + str(value);
+        for (const auto& [name, value] : request.about) out.about += (out.about.empty() ? "" : ", ") + name + " = " + to_string(value);
     }
 
     // The carried amplitudes on their own nonlinear solution a0*exp(I*Omega*T).
@@ -233,12 +228,12 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
         const ex omega = (g / GiNaC::I).expand();
         if (g.has(phase) || g.has(flow.T) || !(omega.conjugate() - omega).expand().is_zero()) {
             throw ExpansionError("tongue about " + out.about + ": the equation of " + a->name + " alone, d" + a->name +
-                                 "/dT = " + str(f) + ", has no solution of the form " + lower + "0*exp(I*Omega*T)");
+                                 "/dT = " + to_string(f) + ", has no solution of the form " + lower + "0*exp(I*Omega*T)");
         }
         const ex sol = r * exp(GiNaC::I * omega * flow.T);
         state[a->a] = sol;
         state[a->ab] = r * exp(-GiNaC::I * omega * flow.T);
-        out.steps.push_back(a->name + " = " + str(sol) + " (with " + out.about + ")");
+        out.steps.push_back(a->name + " = " + to_string(sol) + " (with " + out.about + ")");
     }
 
     // The linearised flow of the perturbed amplitudes, made autonomous.
@@ -255,18 +250,18 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
     if (frame.needed) {
         for (std::size_t j = 0; j < lin.amps.size(); ++j) {
             if (frame.omega[j].is_zero()) continue;
-            out.steps.push_back(lin.amps[j].name + " = " + frame.new_names[j] + "*" + str(exp(GiNaC::I * frame.omega[j] * flow.T)));
+            out.steps.push_back(lin.amps[j].name + " = " + frame.new_names[j] + "*" + to_string(exp(GiNaC::I * frame.omega[j] * flow.T)));
         }
         lin = apply_frame(lin, frame);
     }
     for (const auto& a : lin.amps) {
-        if (a.rhs.has(flow.T)) throw ExpansionError("tongue about " + out.about + ": linearised flow still depends on " + str(flow.T));
+        if (a.rhs.has(flow.T)) throw ExpansionError("tongue about " + out.about + ": linearised flow still depends on " + to_string(flow.T));
     }
     const GiNaC::matrix m = real_matrix(lin);
     if (m.rows() != 2) throw ExpansionError("tongue: only one perturbed amplitude (a 2 x 2 linearisation) is supported");
     const ex tr = (m(0, 0) + m(1, 1)).normal();
     out.determinant = (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)).expand();
-    if (!tr.is_zero()) throw ExpansionError("tongue: the linearisation has trace " + str(tr) + "; only conservative (trace-free) flows are supported");
+    if (!tr.is_zero()) throw ExpansionError("tongue: the linearisation has trace " + to_string(tr) + "; only conservative (trace-free) flows are supported");
     if (!request.parameter.empty()) {
         GiNaC::realsymbol p;
         bool found = false;
@@ -278,18 +273,18 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
         }
         if (!found) {
             throw ExpansionError("tongue: the linearisation about " + out.about + " does not depend on " + request.parameter +
-                                 " (det = " + str(out.determinant) + ")");
+                                 " (det = " + to_string(out.determinant) + ")");
         }
         const auto sols = solve_polynomials({out.determinant}, {p});
         std::vector<ex> roots;
         for (const auto& s : sols.solutions) roots.push_back(s.values.at(p));
         if (roots.size() != 2) {
-            throw ExpansionError("tongue: det = " + str(out.determinant) + " does not have two roots in " + request.parameter);
+            throw ExpansionError("tongue: det = " + to_string(out.determinant) + " does not have two roots in " + request.parameter);
         }
         std::sort(roots.begin(), roots.end(), [&](const ex& a, const ex& b) { return sample(a, p) < sample(b, p); });
         const ex mid = (roots[0] + roots[1]) / 2;
         if (sample(out.determinant.subs(p == mid), p) >= 0) {
-            throw ExpansionError("tongue: the linearisation is unstable outside (" + str(roots[0]) + ", " + str(roots[1]) + "), not inside");
+            throw ExpansionError("tongue: the linearisation is unstable outside (" + to_string(roots[0]) + ", " + to_string(roots[1]) + "), not inside");
         }
         out.lower = roots[0];
         out.upper = roots[1];

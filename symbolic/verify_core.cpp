@@ -2,6 +2,7 @@
 // tests, linear solves, and the derived flow carried through a claim's definitions.
 #include "symbolic/verify_internal.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/printers.h"
 #include "symbolic/slow_flow.h"
 
@@ -30,9 +31,6 @@ std::string join(const std::vector<std::string>& items, const std::string& sep) 
 namespace {
 const std::string bar_suffix = "__bar";
 
-bool is_function(const ex& e, const char* name) {
-    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
-}
 }  // namespace
 
 ex Pool::real(const std::string& name) {
