@@ -16,6 +16,13 @@ namespace secular::verify_detail {
 using GiNaC::ex;
 using GiNaC::numeric;
 
+std::string number(double v, int digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    return os.str();
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
     std::string out;
     for (const auto& s : items) {

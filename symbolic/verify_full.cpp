@@ -16,13 +16,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string number(double v, int digits = 6) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    return os.str();
-}
-
 std::string placeholder_name(const std::string& var, const std::string& time, int order) {
     return "DIFF" + std::to_string(order) + "__" + var + "__" + time;
 }

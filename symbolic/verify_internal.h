@@ -241,5 +241,7 @@ GiNaC::matrix jacobian_at(Context& c, const std::vector<ex>& vars, const GiNaC::
 std::string classify_numeric(double trace, double det);
 
 std::string join(const std::vector<std::string>& items, const std::string& sep);
+// v with `digits` significant digits, for the verdicts' details.
+std::string number(double v, int digits = 6);
 
 }  // namespace secular::verify_detail

@@ -14,13 +14,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string number(double v, int digits = 6) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    return os.str();
-}
-
 std::vector<ex> system_vars(Context& c) {
     Flow& f = c.flow();
     std::vector<ex> vars;
