@@ -11,25 +11,14 @@ using GiNaC::ex;
 
 namespace {
 
-
-// sin, cos, sinh, cosh as exponentials, everywhere in the expression.
-struct ToExponentials : GiNaC::map_function {
-    ex operator()(const ex& e) override {
-        const ex x = e.map(*this);
-        if (!GiNaC::is_a<GiNaC::function>(x) || x.nops() != 1) return x;
-        const ex u = x.op(0);
-        const ex I = GiNaC::I;
-        if (is_function(x, "sin")) return (GiNaC::exp(I * u) - GiNaC::exp(-I * u)) / (2 * I);
-        if (is_function(x, "cos")) return (GiNaC::exp(I * u) + GiNaC::exp(-I * u)) / 2;
-        if (is_function(x, "sinh")) return (GiNaC::exp(u) - GiNaC::exp(-u)) / 2;
-        if (is_function(x, "cosh")) return (GiNaC::exp(u) + GiNaC::exp(-u)) / 2;
-        return x;
-    }
-};
-
+// sin, cos, sinh, cosh as exponentials, merged term by term.
 ex exponential_form(const ex& e) {
-    ToExponentials to_exp;
-    return combine_exponentials(to_exp(e).expand());
+    const ex u = GiNaC::wild(0);
+    const GiNaC::lst rules{GiNaC::sinh(u) == (GiNaC::exp(u) - GiNaC::exp(-u)) / 2,
+                           GiNaC::cosh(u) == (GiNaC::exp(u) + GiNaC::exp(-u)) / 2};
+    ex x = e;
+    while (x.has(GiNaC::sinh(u)) || x.has(GiNaC::cosh(u))) x = x.subs(rules);  // nested ones too
+    return combine_exponentials(trig_to_exponentials(x).expand());
 }
 
 // One term c * q^n * exp(a): its antiderivative, or nullopt.

@@ -78,6 +78,23 @@ ex exponentials_to_trig(const ex& e) {
     return to_trig(combine_exponentials(e)).expand();
 }
 
+ex trig_to_exponentials(const ex& e) {
+    struct ToExponentials : GiNaC::map_function {
+        ex operator()(const ex& x) override {
+            if (is_function(x, "sin")) {
+                const ex a = (*this)(x.op(0));
+                return (exp(GiNaC::I * a) - exp(-GiNaC::I * a)) / (2 * GiNaC::I);
+            }
+            if (is_function(x, "cos")) {
+                const ex a = (*this)(x.op(0));
+                return (exp(GiNaC::I * a) + exp(-GiNaC::I * a)) / 2;
+            }
+            return x.map(*this);
+        }
+    } to_exp;
+    return to_exp(e);
+}
+
 ex SlowFlow::conjugate(const ex& e) const {
     GiNaC::exmap swap;
     for (const auto& amp : amps) {

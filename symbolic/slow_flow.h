@@ -62,6 +62,8 @@ SlowFlow slow_flow(const Derivation& d);
 GiNaC::ex combine_exponentials(const GiNaC::ex& e);
 // exp(I*x) -> cos(x) + I*sin(x) for real x, then expand.
 GiNaC::ex exponentials_to_trig(const GiNaC::ex& e);
+// The inverse: sin(x) and cos(x), everywhere in e, written with exp(I*x) and exp(-I*x).
+GiNaC::ex trig_to_exponentials(const GiNaC::ex& e);
 // A canonical sign choice between x and -x (used to write sin(-x) as -sin(x)).
 bool looks_negative(const GiNaC::ex& e);
 

@@ -309,23 +309,6 @@ ZeroTest test_equal(const ex& a, const ex& b, const Pool& pool, const Sampler& s
 // Simplification
 
 namespace {
-ex trig_to_exp(const ex& e) {
-    struct Map : GiNaC::map_function {
-        ex operator()(const ex& x) override {
-            if (is_function(x, "sin")) {
-                const ex a = (*this)(x.op(0));
-                return (exp(GiNaC::I * a) - exp(-GiNaC::I * a)) / (2 * GiNaC::I);
-            }
-            if (is_function(x, "cos")) {
-                const ex a = (*this)(x.op(0));
-                return (exp(GiNaC::I * a) + exp(-GiNaC::I * a)) / 2;
-            }
-            return x.map(*this);
-        }
-    } m;
-    return m(e);
-}
-
 bool has_trig_or_exp(const ex& e) {
     for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         if (is_function(*it, "sin") || is_function(*it, "cos") || is_function(*it, "exp")) return true;
@@ -340,11 +323,9 @@ std::size_t printed_size(const ex& e) {
 }
 }  // namespace
 
-ex trig_to_exponentials(const ex& e) { return trig_to_exp(e); }
-
 ex trig_canonical(const ex& e) {
     if (!has_trig_or_exp(e)) return e.expand();
-    return exponentials_to_trig(combine_exponentials(trig_to_exp(e).expand()));
+    return exponentials_to_trig(combine_exponentials(trig_to_exponentials(e).expand()));
 }
 
 ex tidy(const ex& e) {

@@ -94,8 +94,6 @@ ZeroTest test_equal(const ex& a, const ex& b, const Pool& pool, const Sampler& s
 // Trigonometric canonical form: sin/cos/exp of linear phases written with sums of
 // sin(k x), cos(k x); expanded.
 ex trig_canonical(const ex& e);
-// sin and cos written with exponentials.
-ex trig_to_exponentials(const ex& e);
 // The shortest of a few equivalent forms, for display.
 ex tidy(const ex& e);
 // 1/e for a product of powers, exponentials and numbers (exponentials stay combined).

@@ -47,6 +47,11 @@ TEST(Potential, PolynomialTimesTrigonometric) {
     ASSERT_TRUE(v);
     EXPECT_LT(worst_residual(*v, {f}, {q}), 1e-12) << *v;
     EXPECT_NEAR(value(v->subs(q == 0)), 0, 1e-15);
+    // Hyperbolic terms.
+    const ex g = -sinh(q) + q * cosh(2 * q);
+    const auto w = secular::closed_form_potential({g}, {q});
+    ASSERT_TRUE(w);
+    EXPECT_LT(worst_residual(*w, {g}, {q}), 1e-12) << *w;
 }
 
 TEST(Potential, ThePapersDimers) {
