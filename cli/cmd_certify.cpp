@@ -4,6 +4,7 @@
 #include "cli/commands.h"
 
 #include "numeric/certify.h"
+#include "symbolic/codegen.h"
 #include "symbolic/error_order.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/multiple_scales.h"
@@ -46,21 +47,6 @@ std::vector<double> parse_eps_list(const std::string& text) {
     }
     if (out.size() < 2) throw InputError({"--eps", 0, 0}, "give at least two values of eps, comma-separated");
     return out;
-}
-
-// FNV-1a 64 of the spec file, as the generator stamps it on the compiled code.
-std::string spec_hash(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::uint64_t h = 14695981039346656037ull;
-    for (const unsigned char c : text.str()) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    std::ostringstream os;
-    os << std::hex << std::setw(16) << std::setfill('0') << h;
-    return os.str();
 }
 
 std::string format_drift(double drift) {
@@ -125,7 +111,7 @@ CertifyOutcome certify_spec(const std::string& path, const std::vector<double>& 
         throw InputError({path, 0, 0}, "no compiled code for the system '" + spec.name +
                                            "': certify runs on the specs of derivations/, generated at build time");
     }
-    if (sys->spec_hash != spec_hash(path)) {
+    if (sys->spec_hash != codegen::hash_text(spec.text)) {
         outcome.result.notes.push_back("the compiled code of " + spec.name + " was generated from another version of " +
                                        std::string(sys->spec_file) + "; rebuild to certify this file");
     }

@@ -7,9 +7,7 @@
 #include "symbolic/spec.h"
 
 #include <filesystem>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 
 namespace secular::cli {
 
@@ -19,14 +17,9 @@ int run_codegen(const std::string& spec_path, const std::string& output, std::os
     try {
         if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
         if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
-        std::ifstream in(spec_path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
         if (fs::exists(output) && !fs::is_directory(output)) throw InputError({output, 0, 0}, "exists and is not a directory");
-        const Spec spec = parse_spec(text.str(), spec_path);
-        codegen::Options options;
-        options.spec_text = text.str();
-        const codegen::Model model = codegen::build_model(spec, derive(spec), options);
+        const Spec spec = load_spec(spec_path);
+        const codegen::Model model = codegen::build_model(spec, derive(spec));
         const codegen::Files files = codegen::emit(model);
         fs::create_directories(output);
         codegen::write_if_changed(fs::path(output) / files.header_name, files.header);

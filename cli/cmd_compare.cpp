@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -36,86 +35,81 @@ double value_at(const GiNaC::ex& e, const GiNaC::realsymbol& eps, double eps_val
 }  // namespace
 
 CompareOutcome compare_spec(const std::string& spec_path) {
-    {
-        if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
-        if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
-        std::ifstream in(spec_path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        const Spec spec = parse_spec(text.str(), spec_path);
+    if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
+    if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
+    const Spec spec = load_spec(spec_path);
 
-        const auto* system = generated::find_generated_system(spec.name);
-        if (system == nullptr) {
-            std::string known;
-            for (const auto& s : generated::generated_systems()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-            throw InputError({spec_path, 0, 0}, "no generated code for the system `" + spec.name +
-                                                    "`: the build generates it from derivations/*.yaml (generated: " + known + ")");
-        }
-        bool any = false;
-        for (const auto& h : handwritten::paper_functions()) any = any || h.system == spec.name;
-        if (!any) {
-            throw InputError({spec_path, 0, 0}, "no hand-written functions for the system `" + spec.name +
-                                                    "` (numeric/handwritten/ types the paper's: parametric_duffing, dimer_well, dimer_sliding)");
-        }
+    const auto* system = generated::find_generated_system(spec.name);
+    if (system == nullptr) {
+        std::string known;
+        for (const auto& s : generated::generated_systems()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+        throw InputError({spec_path, 0, 0}, "no generated code for the system `" + spec.name +
+                                                "`: the build generates it from derivations/*.yaml (generated: " + known + ")");
+    }
+    bool any = false;
+    for (const auto& h : handwritten::paper_functions()) any = any || h.system == spec.name;
+    if (!any) {
+        throw InputError({spec_path, 0, 0}, "no hand-written functions for the system `" + spec.name +
+                                                "` (numeric/handwritten/ types the paper's: parametric_duffing, dimer_well, dimer_sliding)");
+    }
 
-        numeric::CompareOptions options;
-        const GiNaC::realsymbol eps = spec.small();
-        std::vector<double> eps_list = spec.certify ? spec.certify->eps : std::vector<double>{};
-        if (eps_list.empty()) eps_list = {0.01, 0.1};
-        const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
-        const double eps_hi = *std::max_element(eps_list.begin(), eps_list.end());
-        const double eps_mid = (eps_lo + eps_hi) / 2;
-        // Parameters around the certify values: c +- max(|c|, 1)/2; eps over the certify list.
-        std::vector<double> centre;
-        for (const auto& name : system->parameters) {
-            if (name == system->parameters.front()) {
-                options.parameter_ranges.push_back({eps_lo == eps_hi ? eps_lo / 2 : eps_lo, eps_hi});
-                continue;
-            }
-            double c = 0;
-            if (spec.certify && spec.certify->parameters.count(std::string(name))) {
-                c = value_at(spec.certify->parameters.at(std::string(name)), eps, eps_mid, std::string(name));
-            }
-            const double w = std::max(std::abs(c), 1.0) / 2;
-            options.parameter_ranges.push_back({c - w, c + w});
+    numeric::CompareOptions options;
+    const GiNaC::realsymbol eps = spec.small();
+    std::vector<double> eps_list = spec.certify ? spec.certify->eps : std::vector<double>{};
+    if (eps_list.empty()) eps_list = {0.01, 0.1};
+    const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
+    const double eps_hi = *std::max_element(eps_list.begin(), eps_list.end());
+    const double eps_mid = (eps_lo + eps_hi) / 2;
+    // Parameters around the certify values: c +- max(|c|, 1)/2; eps over the certify list.
+    std::vector<double> centre;
+    for (const auto& name : system->parameters) {
+        if (name == system->parameters.front()) {
+            options.parameter_ranges.push_back({eps_lo == eps_hi ? eps_lo / 2 : eps_lo, eps_hi});
+            continue;
         }
+        double c = 0;
+        if (spec.certify && spec.certify->parameters.count(std::string(name))) {
+            c = value_at(spec.certify->parameters.at(std::string(name)), eps, eps_mid, std::string(name));
+        }
+        const double w = std::max(std::abs(c), 1.0) / 2;
+        options.parameter_ranges.push_back({c - w, c + w});
+    }
 
-        // The side-by-side integration: the largest eps, the certify initial conditions.
-        std::vector<std::string> notes;
-        if (spec.certify) {
-            options.parameters.push_back(eps_hi);
-            for (std::size_t i = 1; i < system->parameters.size(); ++i) {
-                const std::string name(system->parameters[i]);
-                options.parameters.push_back(spec.certify->parameters.count(name)
-                                                 ? value_at(spec.certify->parameters.at(name), eps, eps_hi, name)
-                                                 : 0.0);
-            }
-            const auto& full = system->full();
-            options.initial.assign(full.dimension(), 0.0);
-            for (const auto& [coordinate, ic] : spec.certify->initial) {
-                for (std::size_t i = 0; i < full.dimension(); ++i) {
-                    if (full.state[i] == coordinate) {
-                        options.initial[i] = value_at(ic.value, eps, eps_hi, coordinate);
-                        options.initial[i + 1] = value_at(ic.rate, eps, eps_hi, "diff(" + coordinate + ")");
-                    }
+    // The side-by-side integration: the largest eps, the certify initial conditions.
+    std::vector<std::string> notes;
+    if (spec.certify) {
+        options.parameters.push_back(eps_hi);
+        for (std::size_t i = 1; i < system->parameters.size(); ++i) {
+            const std::string name(system->parameters[i]);
+            options.parameters.push_back(spec.certify->parameters.count(name)
+                                             ? value_at(spec.certify->parameters.at(name), eps, eps_hi, name)
+                                             : 0.0);
+        }
+        const auto& full = system->full();
+        options.initial.assign(full.dimension(), 0.0);
+        for (const auto& [coordinate, ic] : spec.certify->initial) {
+            for (std::size_t i = 0; i < full.dimension(); ++i) {
+                if (full.state[i] == coordinate) {
+                    options.initial[i] = value_at(ic.value, eps, eps_hi, coordinate);
+                    options.initial[i + 1] = value_at(ic.rate, eps, eps_hi, "diff(" + coordinate + ")");
                 }
             }
-            const double horizon = spec.certify->horizon > 0 ? spec.certify->horizon : 1.0;
-            options.t_end = horizon / std::pow(eps_hi, system->slow_timescale);
         }
-
-        CompareOutcome outcome;
-        outcome.comparison = numeric::compare(*system, handwritten::paper_functions(), options);
-        auto& c = outcome.comparison;
-        if (!system->spec_hash.empty() && system->spec_hash != codegen::hash_text(text.str())) {
-            c.notes.insert(c.notes.begin(), "the spec " + spec_path + " differs from the one the compiled code was generated from (" +
-                                                std::string(system->spec_file) + "); rebuild to regenerate");
-        }
-        outcome.json = numeric::to_json(c);
-        outcome.json["spec"] = spec_path;
-        outcome.json["generated_from"] = system->spec_file;
-        return outcome;
+        const double horizon = spec.certify->horizon > 0 ? spec.certify->horizon : 1.0;
+        options.t_end = horizon / std::pow(eps_hi, system->slow_timescale);
     }
+
+    CompareOutcome outcome;
+    outcome.comparison = numeric::compare(*system, handwritten::paper_functions(), options);
+    auto& c = outcome.comparison;
+    if (!system->spec_hash.empty() && system->spec_hash != codegen::hash_text(spec.text)) {
+        c.notes.insert(c.notes.begin(), "the spec " + spec_path + " differs from the one the compiled code was generated from (" +
+                                            std::string(system->spec_file) + "); rebuild to regenerate");
+    }
+    outcome.json = numeric::to_json(c);
+    outcome.json["spec"] = spec_path;
+    outcome.json["generated_from"] = system->spec_file;
+    return outcome;
 }
 
 int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {

@@ -21,7 +21,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -208,13 +207,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
 // from (derivations/*.yaml) and its full state is laid out as the run-time one: then the run
 // takes the flow's compiled-in integrator (numeric/generated_integrate.h), the same numbers as
 // the run-time compiled rhs for the same method, faster (docs/numerics.md).
-const generated::GeneratedFlow* compiled_full_flow(const std::string& path, const Spec& spec, const std::vector<std::string>& names) {
+const generated::GeneratedFlow* compiled_full_flow(const Spec& spec, const std::vector<std::string>& names) {
     const auto* system = generated::find_generated_system(spec.name);
-    if (system == nullptr || system->spec_hash.empty()) return nullptr;
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (system->spec_hash != codegen::hash_text(text.str())) return nullptr;
+    if (system == nullptr || system->spec_hash.empty() || system->spec_hash != codegen::hash_text(spec.text)) return nullptr;
     const auto& full = system->full();
     if (full.dimension() != names.size()) return nullptr;
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -231,7 +226,7 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         const numeric::RuntimeRhs rhs(spec, s.eps, s.parameters);
         const numeric::OdeSystem system = rhs.system();
         const auto& names = rhs.state_names();
-        const generated::GeneratedFlow* compiled = compiled_full_flow(c.spec, spec, names);
+        const generated::GeneratedFlow* compiled = compiled_full_flow(spec, names);
         std::vector<double> compiled_parameters;
         if (compiled != nullptr) {
             const auto* generated_system = generated::find_generated_system(spec.name);

@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,14 +25,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw secular::InputError({path.string(), 0, 0}, "cannot read the spec");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 void write_text(const fs::path& path, const std::string& content) {
     fs::create_directories(path.parent_path());
@@ -44,12 +35,9 @@ void write_text(const fs::path& path, const std::string& content) {
 }
 
 int generate(const fs::path& spec_path, const fs::path& out_dir) {
-    const std::string text = read_text(spec_path);
-    const secular::Spec spec = secular::parse_spec(text, spec_path.string());
+    const secular::Spec spec = secular::load_spec(spec_path);
     const secular::Derivation d = secular::derive(spec);
-    secular::codegen::Options options;
-    options.spec_text = text;
-    const auto model = secular::codegen::build_model(spec, d, options);
+    const auto model = secular::codegen::build_model(spec, d);
     const auto files = secular::codegen::emit(model, spec_path.stem().string());
     write_text(out_dir / files.header_name, files.header);
     write_text(out_dir / files.source_name, files.source);

@@ -266,7 +266,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
     m.name = identifier(spec.name);
     m.title = spec.title;
     m.spec_file = spec.file;
-    if (!options.spec_text.empty()) m.spec_hash = hash_text(options.spec_text);
+    if (!spec.text.empty()) m.spec_hash = hash_text(spec.text);  // stamps the descriptor
     m.quadrature_points = options.quadrature_points;
     const GiNaC::realsymbol eps = spec.small();
     m.parameter_names.push_back(spec.small_name);

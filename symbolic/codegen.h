@@ -77,7 +77,6 @@ struct Model {
 };
 
 struct Options {
-    std::string spec_text;  // when given, its hash goes into the descriptor
     int quadrature_points = 20;
 };
 

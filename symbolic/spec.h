@@ -118,6 +118,7 @@ struct CertifyRequest {
 
 struct Spec {
     std::string file;  // path as given, for messages
+    std::string text;  // the YAML as read: its hash (codegen::hash_text) stamps the generated code
     std::string name;
     std::string title;
     std::string source;

@@ -873,7 +873,9 @@ private:
 
 Spec parse_spec(const std::string& yaml_text, const std::string& file) {
     try {
-        return Loader(yaml_text, file).run();
+        Spec spec = Loader(yaml_text, file).run();
+        spec.text = yaml_text;
+        return spec;
     } catch (const InputError&) {
         throw;
     } catch (const YAML::Exception& e) {

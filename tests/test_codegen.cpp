@@ -360,7 +360,7 @@ leading:
   u0: {oscillator: 1, amplitude: A}
 )yaml",
                                                    "small.yaml");
-    const auto model = codegen::build_model(spec, secular::derive(spec), {.spec_text = "x", .quadrature_points = 20});
+    const auto model = codegen::build_model(spec, secular::derive(spec), {.quadrature_points = 20});
     const auto files = codegen::emit(model);
     EXPECT_EQ(files.header_name, "generated_small.h");
     EXPECT_EQ(files.source_name, "generated_small.cpp");
