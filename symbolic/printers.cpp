@@ -427,22 +427,17 @@ std::string amplitude_latex(const Derivation& d, const std::string& name) {
     return latex_name(name);
 }
 
-// A rotor rate or a slow phase's rate (Theta_T2, no amplitude of its own) as it prints:
-// GiNaC's name of the base with the scales as subscripts.
+// A rotor rate or a slow phase's rate (Theta_T2, no amplitude of its own) as it prints: the
+// symbol of that name in the amplitude equations (dTheta/dT2 = Theta_T2), with the TeX name
+// the engine gave it.
 std::string rate_latex(const Derivation& d, const std::string& name) {
     if (amplitude_info(d, name) != nullptr) return amplitude_latex(d, name);
-    const auto cut = name.find("_T");
-    if (cut == std::string::npos || cut == 0) return latex_name(name);
-    std::ostringstream base;
-    base << GiNaC::latex << GiNaC::realsymbol(name.substr(0, cut));
-    std::string scales;
-    for (std::size_t pos = cut + 1; pos < name.size();) {
-        std::size_t next = name.find('T', pos + 1);
-        if (next == std::string::npos) next = name.size();
-        scales += (scales.empty() ? "" : " ") + std::string("T_{") + name.substr(pos + 1, next - pos - 1) + "}";
-        pos = next;
+    for (const auto& eq : d.equations) {
+        for (auto it = eq.rhs.preorder_begin(); it != eq.rhs.preorder_end(); ++it) {
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == name) return to_latex(*it);
+        }
     }
-    return base.str() + "_{" + scales + "}";
+    return latex_name(name);
 }
 
 ex factor_of(const AmplitudeEquation& eq) { return eq.natural_factor.is_zero() ? ex(1) : eq.natural_factor; }

@@ -298,3 +298,17 @@ TEST(Cli, TheSameSpecPrintsTheSameTextOnEveryRun) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ASlowPhaseRatePrintsAsThetaWithItsScaleInLatex) {
+    // The engine gives the rate Theta_T2 its TeX name; the printer writes the rate and its
+    // initial value with it.
+    const Result r = secular("derive derivations/dimer_sliding_phase.yaml --format latex");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "\\frac{\\partial \\Theta_{T_{2}}}{\\partial T_2}")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\\Theta_{T_{2}}(0) &= -1")) << r.out;
+    EXPECT_FALSE(contains(r.out, "Theta_T2")) << r.out;
+}
+
+}  // namespace

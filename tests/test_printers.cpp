@@ -167,8 +167,11 @@ namespace {
 
 TEST(Printers, ASlowPhaseRateAtZeroPrintsAsItsSymbol) {
     // A slow phase's initial rate "Theta_T2(0) = -1" has no amplitude entry of its own:
-    // LaTeX writes it as GiNaC writes Theta, with its scale as a subscript.
+    // LaTeX writes it as its symbol in the equations prints.
     Toy t;
+    // As the engine publishes a slow phase: dTheta/dT2 = Theta_T2, the rate a symbol with its TeX name.
+    const GiNaC::realsymbol theta_t2("Theta_T2", "\\Theta_{T_{2}}");
+    t.d.equations.push_back({"Theta", 1, theta_t2, 1});
     t.d.rotor_rates.push_back({"Theta_T2(0)", ex(-1)});
     const std::string tex = secular::format_latex(t.d);
     EXPECT_TRUE(contains(tex, "\\Theta_{T_{2}}(0) &= -1")) << tex;
