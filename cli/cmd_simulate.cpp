@@ -205,9 +205,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
 
 // The spec's system as compiled at build time, when the spec is the very text it was generated
 // from (derivations/*.yaml) and its full state is laid out as the run-time one: then the run
-// takes the flow's compiled-in integrator (numeric/generated_integrate.h), the same numbers as
+// takes its full flow's compiled-in integrator (numeric/generated_integrate.h), the same numbers as
 // the run-time compiled rhs for the same method, faster (docs/numerics.md).
-const generated::GeneratedFlow* compiled_full_flow(const Spec& spec, const std::vector<std::string>& names) {
+const generated::GeneratedSystem* compiled_system(const Spec& spec, const std::vector<std::string>& names) {
     const auto* system = generated::find_generated_system(spec.name);
     if (system == nullptr || system->spec_hash.empty() || system->spec_hash != codegen::hash_text(spec.text)) return nullptr;
     const auto& full = system->full();
@@ -215,7 +215,7 @@ const generated::GeneratedFlow* compiled_full_flow(const Spec& spec, const std::
     for (std::size_t i = 0; i < names.size(); ++i) {
         if (full.state[i] != names[i]) return nullptr;
     }
-    return &full;
+    return system;
 }
 
 int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err) {
@@ -226,10 +226,10 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         const numeric::RuntimeRhs rhs(spec, s.eps, s.parameters);
         const numeric::OdeSystem system = rhs.system();
         const auto& names = rhs.state_names();
-        const generated::GeneratedFlow* compiled = compiled_full_flow(spec, names);
+        const generated::GeneratedSystem* generated_system = compiled_system(spec, names);
+        const generated::GeneratedFlow* compiled = generated_system != nullptr ? &generated_system->full() : nullptr;
         std::vector<double> compiled_parameters;
-        if (compiled != nullptr) {
-            const auto* generated_system = generated::find_generated_system(spec.name);
+        if (generated_system != nullptr) {
             for (const auto& p : generated_system->parameters) {
                 compiled_parameters.push_back(p == spec.small_name ? s.eps : s.parameters.at(std::string(p)));
             }
