@@ -48,11 +48,7 @@ void write_text(const fs::path& path, const std::string& content) {
     if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-std::string fixed(double value, int digits) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(digits) << value;
-    return os.str();
-}
+using markdown::fixed;
 
 std::string sci(double value, int digits = 2) {
     std::ostringstream os;

@@ -1,5 +1,8 @@
 #include "symbolic/markdown.h"
 
+#include <iomanip>
+#include <sstream>
+
 namespace secular::markdown {
 
 namespace {
@@ -20,6 +23,12 @@ std::string replaced(const std::string& text, const char* bar) {
 }
 
 }  // namespace
+
+std::string fixed(double value, int digits) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(digits) << value;
+    return os.str();
+}
 
 std::string text_cell(const std::string& text) { return replaced(text, "\\|"); }
 

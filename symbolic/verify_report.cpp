@@ -15,12 +15,7 @@ namespace secular {
 
 namespace {
 
-std::string fixed(double v, int digits) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(digits) << v;
-    return os.str();
-}
-
+using markdown::fixed;
 using markdown::math_cell;
 using markdown::text_cell;
 
