@@ -34,6 +34,7 @@ find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
+add_subdirectory(study)
 add_subdirectory(cli)
 
 include(CTest)

@@ -12,13 +12,13 @@ target_link_libraries(bench_derive PRIVATE benchmark::benchmark)
 # tool's default path for generated systems: the generated flow's compiled-in DOP853, whose
 # right-hand side is inlined in the generated source (no LTO needed).
 add_executable(bench_integrate bench_integrate.cpp)
-target_link_libraries(bench_integrate PRIVATE secular_numeric benchmark::benchmark)
+target_link_libraries(bench_integrate PRIVATE secular_generated benchmark::benchmark)
 target_compile_options(bench_integrate PRIVATE ${SECULAR_WARNINGS})
 target_compile_definitions(bench_integrate PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Generated against hand-written right-hand sides, side by side (docs/codegen.md quotes it).
 add_executable(bench_rhs bench_rhs.cpp)
-target_link_libraries(bench_rhs PRIVATE secular_numeric benchmark::benchmark)
+target_link_libraries(bench_rhs PRIVATE secular_generated benchmark::benchmark)
 target_compile_options(bench_rhs PRIVATE ${SECULAR_WARNINGS})
 
 # The Floquet stability charts, 200 x 200 on one and two threads (docs/figures.md quotes it).

@@ -28,6 +28,9 @@
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
+#include "numeric/jit/compiled_system.h"
+#include "symbolic/codegen.h"
+#include "symbolic/multiple_scales.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
 
@@ -345,7 +348,16 @@ int main(int argc, char** argv) {
             return integrate_flow(gen_full, gen_vector, 0, t_end, y, o, times, keep);
         };
     };
+    // The same spec's code compiled at run time (numeric/jit/: what `secular simulate` and
+    // `certify` run for any spec), loaded from the user's cache or compiled now.
+    const secular::Spec well_spec = secular::load_spec(std::string(SECULAR_SOURCE_DIR) + "/derivations/dimer_well.yaml");
+    static const secular::numeric::CompiledSystem jit = secular::numeric::CompiledSystem::load(
+        well_spec, [&well_spec] { return secular::codegen::build_model(well_spec, secular::derive(well_spec)); });
+    for (const auto& note : jit.notes()) std::fprintf(stderr, "%s\n", note.c_str());
+    const secular::generated::GeneratedFlow& jit_full = jit.system().full();
     std::vector<Path> paths;
+    paths.emplace_back("run-time compiled (numeric/jit): compiled-in dop853, what simulate runs", dop->tol,
+                       [o = options_at(dop->tol), &jit_full](std::vector<double>& y) { return integrate_flow(jit_full, gen_vector, 0, t_end, y, o); });
     // What certify, compare and the figures run for a generated flow with method auto:
     // numeric/generated_integrate.h, the flow's compiled-in DOP853 (GeneratedFlow::integrate_dop853).
     paths.emplace_back("tool default path: generated flow's compiled-in dop853", dop->tol, [o = options_at(dop->tol), &gen_full](std::vector<double>& y) {
@@ -407,7 +419,7 @@ int main(int argc, char** argv) {
             for (auto _ : state) benchmark::DoNotOptimize(run(method, tol, *hand_ptr).error);
         })->Unit(benchmark::kMillisecond);
     }
-    static Path* default_path = &paths.front();
+    static Path* default_path = &paths[1];
     benchmark::RegisterBenchmark("dimer/tool-default-path (compiled-in dop853)", [](benchmark::State& state) {
         for (auto _ : state) {
             std::vector<double> y = initial_state();

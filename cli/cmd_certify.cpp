@@ -1,18 +1,8 @@
-// `secular certify SPEC`: the amplitude equations against the full equations, over the
-// spec's sequence of epsilon (numeric/certify.h), with the order predicted by carrying
-// the expansion one order further (symbolic/error_order.h).
+// `secular certify SPEC`: parses the options, runs study/certification.h, prints.
 #include "cli/commands.h"
 
-#include "numeric/certify.h"
-#include "symbolic/codegen.h"
-#include "symbolic/error_order.h"
-#include "symbolic/harmonics.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/printers.h"
+#include "study/certification.h"
 
-#include <nlohmann/json.hpp>
-
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -22,14 +12,6 @@
 namespace secular::cli {
 
 namespace {
-
-double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::string& what) {
-    const GiNaC::ex v = GiNaC::evalf(e.subs(spec.small() == eps));
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        throw InputError(spec.certify->where, what + " does not evaluate to a real number: " + to_string(e));
-    }
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
 
 std::vector<double> parse_eps_list(const std::string& text) {
     std::vector<double> out;
@@ -49,191 +31,19 @@ std::vector<double> parse_eps_list(const std::string& text) {
     return out;
 }
 
-std::string format_drift(double drift) {
-    std::ostringstream os;
-    os << std::scientific << std::setprecision(2) << drift;
-    return os.str();
-}
-
-// The averaged slow amplitude of both solutions, at most 400 points (for reports, figures).
-nlohmann::json series_json(const numeric::CertifyRun& run) {
-    nlohmann::json s = {{"t", nlohmann::json::array()}, {"r_full", nlohmann::json::array()}, {"r_slow", nlohmann::json::array()}};
-    const std::size_t stride = std::max<std::size_t>(1, run.t.size() / 400);
-    for (std::size_t i = 0; i < run.t.size(); i += stride) {
-        s["t"].push_back(run.t[i]);
-        s["r_full"].push_back(run.r_full[i]);
-        s["r_slow"].push_back(run.r_slow[i]);
-    }
-    return s;
-}
-
-nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& predicted) {
-    nlohmann::json j;
-    j["runs"] = nlohmann::json::array();
-    for (const auto& run : r.runs) {
-        j["runs"].push_back({{"eps", run.eps},
-                             {"error", run.error},
-                             {"phase_error", run.phase_error},
-                             {"t_end", run.t_end},
-                             {"amplitude_max", run.amplitude_max},
-                             {"t_peak", run.t_peak},
-                             {"energy_drift", run.conservative ? nlohmann::json(run.energy_drift) : nlohmann::json(nullptr)},
-                             {"conservative", run.conservative},
-                             {"initial_residual", run.initial_residual},
-                             {"peak_ratio", run.peak_ratio},
-                             {"full", {{"method", run.full.method}, {"rhs_evals", run.full.rhs_evals}, {"steps", run.full.steps}, {"wall_s", run.full.wall_s}}},
-                             {"slow", {{"method", run.slow.method}, {"rhs_evals", run.slow.rhs_evals}, {"steps", run.slow.steps}, {"wall_s", run.slow.wall_s}}},
-                             {"series", series_json(run)}});
-    }
-    j["expected_order"] = r.expected_order;
-    j["expected_order_is_lower_bound"] = r.expected_is_lower_bound;
-    j["expected_order_reason"] = predicted.reason;
-    j["fitted_order"] = r.fitted_order;
-    j["errors_decrease"] = r.errors_decrease;
-    j["scalings"] = {{"amplitude", {{"expected", r.amplitude.expected}, {"fitted", r.amplitude.fitted}, {"holds", r.amplitude.holds}}},
-                     {"time", {{"expected", r.time.expected}, {"fitted", r.time.fitted}, {"holds", r.time.holds}}}};
-    j["verdict"] = r.verdict;
-    j["notes"] = r.notes;
-    return j;
-}
-
 }  // namespace
-
-CertifyOutcome certify_spec(const std::string& path, const std::vector<double>& eps_override, bool show_progress, std::ostream& err) {
-    const Spec spec = load_spec(path);
-    if (!spec.certify) throw InputError({path, 0, 0}, "no `certify` section: nothing to certify");
-    const Derivation d = derive(spec);
-    CertifyOutcome outcome;
-    outcome.predicted = predict_error_order(spec, d);
-
-    const auto* sys = generated::find_generated_system(spec.name);
-    if (!sys) {
-        throw InputError({path, 0, 0}, "no compiled code for the system '" + spec.name +
-                                           "': certify runs on the specs of derivations/, generated at build time");
-    }
-    if (sys->spec_hash != codegen::hash_text(spec.text)) {
-        outcome.result.notes.push_back("the compiled code of " + spec.name + " was generated from another version of " +
-                                       std::string(sys->spec_file) + "; rebuild to certify this file");
-    }
-
-    numeric::CertifyInput in;
-    in.name = spec.name;
-    in.system = sys;
-    in.eps = eps_override.empty() ? spec.certify->eps : eps_override;
-    in.horizon = spec.certify->horizon;
-    in.expected_order = GiNaC::ex_to<GiNaC::numeric>(outcome.predicted.order).to_double();
-    in.expected_is_lower_bound = outcome.predicted.lower_bound;
-    in.slow_timescale = outcome.predicted.flow_timescale;
-    in.full_options.rtol = 1e-11;
-    in.full_options.atol = 1e-13;
-    in.slow_options.rtol = 1e-11;
-    in.slow_options.atol = 1e-13;
-
-    const auto& certify = *spec.certify;
-    in.parameters = [&spec, &certify, sys](double eps) {
-        std::vector<double> p;
-        for (std::size_t i = 0; i < sys->parameters.size(); ++i) {
-            const std::string name(sys->parameters[i]);
-            if (i == 0) {
-                p.push_back(eps);
-                continue;
-            }
-            auto it = certify.parameters.find(name);
-            if (it == certify.parameters.end()) throw InputError(certify.where, "no value for the parameter " + name);
-            p.push_back(evaluate(it->second, spec, eps, "the parameter " + name));
-        }
-        return p;
-    };
-    in.initial_state = [&spec, &certify](double eps) {
-        std::vector<double> y;
-        for (const auto& c : spec.coordinates) {
-            auto it = certify.initial.find(c.name);
-            if (it == certify.initial.end()) throw InputError(certify.where, "no initial condition for " + c.name);
-            y.push_back(evaluate(it->second.value, spec, eps, "the initial value of " + c.name));
-            y.push_back(evaluate(it->second.rate, spec, eps, "the initial rate of " + c.name));
-        }
-        return y;
-    };
-
-    // The oscillator amplitudes, their coordinates and their place in the slow state.
-    std::vector<GiNaC::numeric> freqs;
-    std::vector<int> re_slots;
-    std::vector<int> im_slots;
-    const auto& slow = sys->slow();
-    for (std::size_t i = 0; i < slow.dimension(); ++i) {
-        if (slow.kinds[i] == generated::StateKind::amplitude_re) re_slots.push_back(static_cast<int>(i));
-        if (slow.kinds[i] == generated::StateKind::amplitude_im) im_slots.push_back(static_cast<int>(i));
-    }
-    std::size_t k = 0;
-    for (const auto& info : d.amplitudes) {
-        freqs.push_back(info.rotor ? spec.leading_of(info.unknown)->initial ? GiNaC::ex_to<GiNaC::numeric>(spec.leading_of(info.unknown)->initial->rate) : GiNaC::numeric(0) : info.frequency);
-        if (info.rotor) continue;
-        if (k >= re_slots.size() || k >= im_slots.size()) throw EngineError("certify: the slow state of " + spec.name + " has fewer amplitudes than the derivation");
-        numeric::CertifiedAmplitude amp;
-        amp.name = info.name;
-        for (std::size_t c = 0; c < spec.coordinates.size(); ++c) {
-            if (spec.coordinates[c].name == info.coordinate) {
-                amp.coordinate = static_cast<int>(c);
-                amp.power = GiNaC::ex_to<GiNaC::numeric>(spec.coordinates[c].expansion.front().power).to_double();
-            }
-        }
-        amp.frequency = info.frequency.to_double();
-        amp.slow_re = re_slots[k];
-        amp.slow_im = im_slots[k];
-        ++k;
-        in.amplitudes.push_back(amp);
-    }
-    in.period = 2 * M_PI / rational_gcd(freqs).to_double();
-    if (show_progress) {
-        in.progress = [&err, name = spec.name](double fraction, const std::string& what) {
-            const int width = 30;
-            const int filled = static_cast<int>(fraction * width + 0.5);
-            err << "\r" << name << " [" << std::string(static_cast<std::size_t>(filled), '#')
-                << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << std::setw(3)
-                << static_cast<int>(fraction * 100 + 0.5) << "% " << what << "        " << std::flush;
-        };
-    }
-    auto notes = outcome.result.notes;
-    outcome.result = numeric::certify(in);
-    if (show_progress) err << "\n";
-    outcome.result.notes.insert(outcome.result.notes.end(), notes.begin(), notes.end());
-    outcome.json = to_json(outcome.result, outcome.predicted);
-    outcome.json["name"] = spec.name;
-    outcome.json["horizon"] = in.horizon;
-    outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);
-    return outcome;
-}
-
-std::string format_certification(const std::string& name, const CertifyOutcome& o) {
-    std::ostringstream os;
-    const auto& r = o.result;
-    os << name << ": certification of the amplitude equations\n";
-    os << "  expected order " << (r.expected_is_lower_bound ? ">= " : "") << r.expected_order << " (" << o.predicted.reason
-       << ")\n\n";
-    os << "  " << std::setw(8) << "eps" << std::setw(14) << "error" << std::setw(14) << "with phase" << std::setw(12) << "t_end"
-       << std::setw(12) << "max|q|" << std::setw(12) << "t_peak" << std::setw(12) << "energy" << std::setw(8) << "peaks" << std::setw(10) << "wall s\n";
-    for (const auto& run : r.runs) {
-        os << "  " << std::setw(8) << run.eps << std::setw(14) << std::setprecision(4) << std::scientific << run.error
-           << std::setw(14) << run.phase_error << std::defaultfloat << std::setprecision(6) << std::setw(12) << run.t_end
-           << std::setw(12) << run.amplitude_max << std::setw(12) << run.t_peak << std::setw(12) << std::setprecision(2)
-           << std::scientific << (run.conservative ? format_drift(run.energy_drift) : std::string("n/a")) << std::defaultfloat << std::setprecision(3) << std::setw(8) << run.peak_ratio << std::setw(9)
-           << run.full.wall_s + run.slow.wall_s << "\n";
-    }
-    os << std::setprecision(3) << "\n  fitted order " << r.fitted_order << " (expected " << (r.expected_is_lower_bound ? ">= " : "")
-       << r.expected_order << "), errors " << (r.errors_decrease ? "decrease" : "do NOT decrease") << "\n";
-    os << "  amplitude ~ eps^" << r.amplitude.fitted << " (expected " << r.amplitude.expected << ")"
-       << (r.amplitude.holds ? "" : "  FAILS") << "\n";
-    os << "  slow time ~ eps^" << r.time.fitted << " (expected " << r.time.expected << ")" << (r.time.holds ? "" : "  FAILS") << "\n";
-    for (const auto& n : r.notes) os << "  note: " << n << "\n";
-    os << "  verdict: " << r.verdict << "\n";
-    return os.str();
-}
 
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<double> eps = command.eps.empty() ? std::vector<double>{} : parse_eps_list(command.eps);
         const bool tty = isatty(fileno(stderr)) != 0;
-        const CertifyOutcome o = certify_spec(command.spec, eps, tty, err);
+        const Study study = load_study(command.spec);
+        CertifyOptions options;
+        options.eps = eps;
+        if (tty) options.progress = progress_bar(study.name(), err);
+        const CertifyOutcome o = certify(study, options);
+        if (tty) err << "\n";
+        for (const auto& note : study.compiled().notes()) err << "secular certify: " << note << "\n";
         if (!command.json.empty()) {
             std::ofstream f(command.json);
             if (!f) throw InputError({command.json, 0, 0}, "cannot write");

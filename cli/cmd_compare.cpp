@@ -1,11 +1,10 @@
-// `secular compare SPEC [--format text|json]`: the code generated at build time for SPEC's
+// `secular compare SPEC [--format text|json]`: the code generated (and compiled at run time) for SPEC's
 // system against the functions typed by hand from the paper (numeric/compare.h). Sampling
 // ranges come from the spec's `certify` section (parameters around its values, eps over its
 // list), and so does the side-by-side integration (the largest eps, the whole horizon).
 #include "cli/commands.h"
 
 #include "numeric/compare.h"
-#include "numeric/generated_registry.h"
 #include "numeric/handwritten/handwritten.h"
 #include "symbolic/codegen.h"
 #include "symbolic/spec.h"
@@ -34,24 +33,17 @@ double value_at(const GiNaC::ex& e, const GiNaC::realsymbol& eps, double eps_val
 
 }  // namespace
 
-CompareOutcome compare_spec(const std::string& spec_path) {
-    if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
-    if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
-    const Spec spec = load_spec(spec_path);
-
-    const auto* system = generated::find_generated_system(spec.name);
-    if (system == nullptr) {
-        std::string known;
-        for (const auto& s : generated::generated_systems()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-        throw InputError({spec_path, 0, 0}, "no generated code for the system `" + spec.name +
-                                                "`: the build generates it from derivations/*.yaml (generated: " + known + ")");
-    }
+CompareOutcome compare_spec(const Study& study) {
+    const Spec& spec = study.spec();
+    const std::string& spec_path = spec.file;
     bool any = false;
     for (const auto& h : handwritten::paper_functions()) any = any || h.system == spec.name;
     if (!any) {
         throw InputError({spec_path, 0, 0}, "no hand-written functions for the system `" + spec.name +
                                                 "` (numeric/handwritten/ types the paper's: parametric_duffing, dimer_well, dimer_sliding)");
     }
+    // The spec's own generated code, compiled at run time or from the cache (numeric/jit/).
+    const auto* system = &study.compiled().system();
 
     numeric::CompareOptions options;
     const GiNaC::realsymbol eps = spec.small();
@@ -102,19 +94,18 @@ CompareOutcome compare_spec(const std::string& spec_path) {
     CompareOutcome outcome;
     outcome.comparison = numeric::compare(*system, handwritten::paper_functions(), options);
     auto& c = outcome.comparison;
-    if (!system->spec_hash.empty() && system->spec_hash != codegen::hash_text(spec.text)) {
-        c.notes.insert(c.notes.begin(), "the spec " + spec_path + " differs from the one the compiled code was generated from (" +
-                                            std::string(system->spec_file) + "); rebuild to regenerate");
-    }
     outcome.json = numeric::to_json(c);
     outcome.json["spec"] = spec_path;
     outcome.json["generated_from"] = system->spec_file;
+    outcome.json["compiled_code"] = study.compiled().library().string();
     return outcome;
 }
 
 int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {
     try {
-        const CompareOutcome outcome = compare_spec(spec_path);
+        const Study study = load_study(spec_path);
+        const CompareOutcome outcome = compare_spec(study);
+        for (const auto& note : study.compiled().notes()) err << "secular compare: " << note << "\n";
         if (format == "json") {
             out << outcome.json.dump(2) << '\n';
         } else {

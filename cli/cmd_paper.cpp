@@ -5,6 +5,8 @@
 // run goes on.
 #include "cli/commands.h"
 
+#include "study/certification.h"
+
 #include "numeric/figures.h"
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
@@ -250,15 +252,16 @@ int run_paper(const PaperCommand& command, std::ostream& err) {
             sys.paper = report_systems[i].paper;
             sys.spec = (derivations / (sys.name + ".yaml")).string();
             const std::string tag = "[" + std::to_string(i + 1) + "/" + std::to_string(total) + "] " + sys.name;
-            std::optional<Spec> spec;
-            std::optional<Derivation> derivation;
+            // One study per system: loaded and derived once, handed to every stage.
+            std::optional<Study> study;
+            const Derivation* derivation = nullptr;
 
             err << "secular paper: " << tag << ": derive" << std::endl;
             sys.stages.push_back(run_stage("derive", sys.spec, err, [&](Stage& st) {
-                spec = load_spec(sys.spec);
-                sys.title = spec->title;
-                sys.source = spec->source;
-                derivation = derive(*spec);
+                study = load_study(sys.spec);
+                sys.title = study->spec().title;
+                sys.source = study->spec().source;
+                derivation = &study->derivation();
                 st.json = to_json(*derivation);
                 write_text(output / (sys.name + ".txt"), format_text(*derivation));
                 write_text(output / (sys.name + ".tex"), format_latex(*derivation));
@@ -274,7 +277,7 @@ int run_paper(const PaperCommand& command, std::ostream& err) {
 
             err << "secular paper: " << tag << ": analyze" << std::endl;
             sys.stages.push_back(run_stage("analyze", sys.spec, err, [&](Stage& st) {
-                const Analysis a = analyze(*spec, *derivation);
+                const Analysis& a = study->analysis();
                 st.json = to_json(a);
                 const std::string text = format_text(a, sys.title);
                 write_text(output / (sys.name + ".analysis.txt"), text);
@@ -295,7 +298,7 @@ int run_paper(const PaperCommand& command, std::ostream& err) {
 
             err << "secular paper: " << tag << ": certify" << std::endl;
             sys.stages.push_back(run_stage("certify", sys.spec, err, [&](Stage& st) {
-                CertifyOutcome o = certify_spec(sys.spec, {}, false, err);
+                CertifyOutcome o = certify(*study);
                 st.json = o.json;
                 write_text(output / (sys.name + ".certify.json"), o.json.dump(2) + "\n");
                 st.markdown = "Certification (`" + sys.name + ".certify.json`):\n\n" + code_block("text", format_certification(sys.name, o));
@@ -305,7 +308,7 @@ int run_paper(const PaperCommand& command, std::ostream& err) {
             if (sys.paper) {
                 err << "secular paper: " << tag << ": compare" << std::endl;
                 sys.stages.push_back(run_stage("compare", sys.spec, err, [&](Stage& st) {
-                    CompareOutcome o = compare_spec(sys.spec);
+                    CompareOutcome o = compare_spec(*study);
                     st.json = o.json;
                     write_text(output / (sys.name + ".compare.json"), o.json.dump(2) + "\n");
                     write_text(output / (sys.name + ".compare.txt"), numeric::format_text(o.comparison));

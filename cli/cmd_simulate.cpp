@@ -1,13 +1,15 @@
 // `secular simulate SPEC [--eps E] [--set P=V ...] [--initial Q=V ...] [--t-end T] [--rtol R]
 //  [--atol A] [--method M] [--format json|csv] [--samples N]`: the full equations of the spec
-// (numeric/runtime_rhs.h), integrated by numeric/integrator.h; the energy is monitored when
-// the system is conservative (numeric/energy.h).
+// in the spec's generated code compiled at run time (numeric/jit/; numeric/runtime_rhs.h when
+// there is none), integrated by numeric/integrator.h; the energy is monitored when the system
+// is conservative (numeric/energy.h).
 #include "cli/cmd_simulate.h"
 
 #include "cli/commands.h"
 #include "numeric/energy.h"
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
+#include "numeric/jit/compiled_system.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/codegen.h"
@@ -203,31 +205,56 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     return sub;
 }
 
-// The spec's system as compiled at build time, when the spec is the very text it was generated
-// from (derivations/*.yaml) and its full state is laid out as the run-time one: then the run
-// takes its full flow's compiled-in integrator (numeric/generated_integrate.h), the same numbers as
-// the run-time compiled rhs for the same method, faster (docs/numerics.md).
-const generated::GeneratedSystem* compiled_system(const Spec& spec, const std::vector<std::string>& names) {
-    const auto* system = generated::find_generated_system(spec.name);
-    if (system == nullptr || system->spec_hash.empty() || system->spec_hash != codegen::hash_text(spec.text)) return nullptr;
-    const auto& full = system->full();
-    if (full.dimension() != names.size()) return nullptr;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        if (full.state[i] != names[i]) return nullptr;
+// The spec's generated code, compiled at run time or from the cache (numeric/jit/), when its
+// full state is laid out as the run-time one: then the run takes its full flow's compiled-in
+// DOP853 (numeric/generated_integrate.h), the right-hand side inlined. When the spec cannot be
+// derived (the code model needs the amplitude equations) or compiled, `why` says so and the
+// caller integrates RuntimeRhs instead.
+std::optional<numeric::CompiledSystem> compiled_system(const Study& study, const std::vector<std::string>& names, std::string& why) {
+    try {
+        numeric::CompiledSystem compiled = study.compiled();
+        const auto& full = compiled.system().full();
+        if (full.dimension() != names.size()) {
+            why = "the generated full state differs from the spec's";
+            return std::nullopt;
+        }
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            if (full.state[i] != names[i]) {
+                why = "the generated full state differs from the spec's";
+                return std::nullopt;
+            }
+        }
+        return compiled;
+    } catch (const std::exception& e) {
+        why = std::string("no generated code: ") + e.what();
+        return std::nullopt;
     }
-    return system;
 }
 
 int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err) {
     try {
         if (!fs::exists(c.spec)) throw InputError({c.spec, 0, 0}, "no such file");
-        const Spec spec = load_spec(c.spec);
+        const Study study = load_study(c.spec);
+        const Spec& spec = study.spec();
         const Setup s = resolve(c, spec);
-        const numeric::RuntimeRhs rhs(spec, s.eps, s.parameters);
-        const numeric::OdeSystem system = rhs.system();
-        const auto& names = rhs.state_names();
-        const generated::GeneratedSystem* generated_system = compiled_system(spec, names);
+        // The run-time rhs without its own compilation: it serves the energy check (and is
+        // integrated only when the generated code is not available).
+        numeric::RuntimeRhsOptions rhs_options;
+        std::string not_compiled;
+        const numeric::RuntimeRhs evaluated(spec, s.eps, s.parameters, {.allow_compile = false, .jacobian = false});
+        const auto& names = evaluated.state_names();
+        const std::optional<numeric::CompiledSystem> compiled_code = compiled_system(study, names, not_compiled);
+        if (compiled_code) {
+            for (const auto& note : compiled_code->notes()) err << "secular simulate: " << note << '\n';
+        } else {
+            err << "secular simulate: " << not_compiled << "; integrating the run-time right-hand side\n";
+        }
+        const generated::GeneratedSystem* generated_system = compiled_code ? &compiled_code->system() : nullptr;
         const generated::GeneratedFlow* compiled = generated_system != nullptr ? &generated_system->full() : nullptr;
+        std::optional<numeric::RuntimeRhs> runtime;
+        if (compiled == nullptr) runtime.emplace(spec, s.eps, s.parameters, rhs_options);
+        const numeric::RuntimeRhs& rhs = runtime ? *runtime : evaluated;
+        const numeric::OdeSystem system = rhs.system();
         std::vector<double> compiled_parameters;
         if (generated_system != nullptr) {
             for (const auto& p : generated_system->parameters) {
@@ -237,7 +264,11 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
 
         const numeric::ConservativeCheck conservative = numeric::check_conservative(rhs);
         std::optional<numeric::EnergyMonitor> energy;
-        if (conservative.conservative) energy.emplace(numeric::EnergyFunction(rhs), s.y0.data());
+        if (conservative.conservative) {
+            energy.emplace(compiled != nullptr ? numeric::EnergyFunction(rhs, numeric::ode_of(*compiled, compiled_parameters))
+                                               : numeric::EnergyFunction(rhs),
+                           s.y0.data());
+        }
 
         const std::size_t samples = c.samples > 0 ? c.samples : automatic_samples(spec, s.t_end);
         const std::vector<double> times = numeric::uniform_times(0, s.t_end, samples);
@@ -311,10 +342,14 @@ int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err)
         j["method"] = stats.method;
         j["rtol"] = c.rtol;
         j["atol"] = c.atol;
-        j["rhs_backend"] = compiled != nullptr && numeric::uses_compiled_in(*compiled, options)
-                               ? std::string("generated at build time (compiled-in dop853)")
-                               : compiled != nullptr ? std::string("generated at build time") : rhs.backend_name();
-        if (!rhs.fallback_reason().empty()) j["rhs_backend_note"] = rhs.fallback_reason();
+        j["rhs_backend"] = compiled != nullptr ? std::string("compiled") : rhs.backend_name();
+        if (compiled != nullptr) {
+            j["compiled_code"] = {{"library", compiled_code->library().string()},
+                                  {"from_cache", compiled_code->origin() == numeric::CompiledOrigin::cache},
+                                  {"integrator", numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853" : "through the generated rhs"}};
+        } else {
+            j["rhs_backend_note"] = not_compiled + (rhs.fallback_reason().empty() ? "" : "; " + rhs.fallback_reason());
+        }
         j["final"] = nlohmann::ordered_json::object();
         for (std::size_t i = 0; i < names.size(); ++i) j["final"][names[i]] = y[i];
         j["rhs_evals"] = stats.rhs_evals;

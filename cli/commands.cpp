@@ -4,6 +4,7 @@
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
 #include "symbolic/spec.h"
+#include "numeric/jit/compiled_system.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,10 +30,19 @@ Spec load(const std::string& path) {
     return load_spec(path);
 }
 
-
-
-
 }  // namespace
+
+Study load_study(const std::string& path) { return Study::from_spec(load(path)); }
+
+std::function<void(double, const std::string&)> progress_bar(const std::string& name, std::ostream& err) {
+    return [&err, name](double fraction, const std::string& what) {
+        const int width = 30;
+        const int filled = static_cast<int>(fraction * width + 0.5);
+        err << "\r" << name << " [" << std::string(static_cast<std::size_t>(filled), '#')
+            << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << std::setw(3)
+            << static_cast<int>(fraction * 100 + 0.5) << "% " << what << "        " << std::flush;
+    };
+}
 
 Failure classify(const std::exception_ptr& error, const std::string& context) {
     const std::string where = context.empty() ? "" : context + ": ";
@@ -44,6 +54,8 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         return {bad_input, where + "cannot expand: " + e.what()};
     } catch (const EngineError& e) {
         return {internal_failure, "internal error: " + where + e.what()};
+    } catch (const numeric::CompileError& e) {
+        return {internal_failure, where + "cannot compile the generated code: " + e.what()};
     } catch (const std::exception& e) {
         return {internal_failure, "internal error: " + where + e.what()};
     } catch (...) {

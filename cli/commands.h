@@ -3,12 +3,14 @@
 #pragma once
 
 #include "numeric/certify.h"
+#include "study/study.h"
 #include "numeric/compare.h"
 #include "symbolic/error_order.h"
 
 #include <nlohmann/json.hpp>
 
 #include <exception>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -45,15 +47,11 @@ struct CertifyCommand {
     bool strict = false;
 };
 
-// The certification of one spec (numeric/certify.h) with its predicted order and JSON.
-struct CertifyOutcome {
-    PredictedOrder predicted;
-    numeric::CertifyResult result;
-    nlohmann::json json;
-};
-CertifyOutcome certify_spec(const std::string& path, const std::vector<double>& eps_override, bool show_progress,
-                            std::ostream& err);
-std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
+// The spec at `path` loaded as a study (a missing file or a folder is an InputError).
+Study load_study(const std::string& path);
+
+// A progress bar on `err` for long runs: "NAME [#####     ]  50% what".
+std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);
 
 // The generated code of one spec's system against the hand-written paper functions, with
@@ -63,7 +61,7 @@ struct CompareOutcome {
     numeric::Comparison comparison;
     nlohmann::json json;
 };
-CompareOutcome compare_spec(const std::string& spec_path);
+CompareOutcome compare_spec(const Study& study);
 
 struct PaperCommand {
     std::string output = "out/paper";

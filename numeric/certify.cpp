@@ -204,6 +204,9 @@ CertifyResult certify(const CertifyInput& in) {
         tpeak.push_back(r.t_peak);
     }
     out.fitted_order = fit_power(eps, errors);
+    std::vector<double> phase_errors;
+    for (const auto& r : out.runs) phase_errors.push_back(std::max(r.phase_error, 1e-300));
+    out.phase_fitted_order = fit_power(eps, phase_errors);
     // Errors must fall as eps does (runs sorted by decreasing eps).
     std::vector<std::size_t> order(out.runs.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -226,8 +229,21 @@ CertifyResult certify(const CertifyInput& in) {
         out.notes.push_back("the slow amplitude peaks at an end of the horizon: the time scaling is not measured");
     }
 
-    const bool order_ok = in.expected_is_lower_bound ? out.fitted_order >= in.expected_order - in.tolerance
-                                                     : std::abs(out.fitted_order - in.expected_order) <= in.tolerance;
+    // The predicted order is that of the complex amplitude: the omitted scale changes A by
+    // O(eps^order) over the horizon. Its modulus may do better (a frequency correction leaves
+    // |A| alone in a rotation-invariant flow: van der Pol, Duffing): an amplitude error that
+    // falls faster than predicted certifies when the error with the phase falls as predicted.
+    const bool amplitude_order_ok = in.expected_is_lower_bound ? out.fitted_order >= in.expected_order - in.tolerance
+                                                               : std::abs(out.fitted_order - in.expected_order) <= in.tolerance;
+    const bool phase_order_ok = !in.expected_is_lower_bound && out.fitted_order > in.expected_order &&
+                                std::abs(out.phase_fitted_order - in.expected_order) <= in.tolerance;
+    const bool order_ok = amplitude_order_ok || phase_order_ok;
+    if (!amplitude_order_ok && phase_order_ok) {
+        std::ostringstream os;
+        os << "the amplitude error falls faster than predicted (order " << out.fitted_order << "); the error with the phase falls at order "
+           << out.phase_fitted_order << ", as predicted: the omitted scale corrects the phase, not the modulus";
+        out.notes.push_back(os.str());
+    }
     const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
     out.verdict = ok ? "certified" : "not certified";
     if (!out.errors_decrease) out.notes.push_back("the error does not fall monotonically as eps decreases");

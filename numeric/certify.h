@@ -74,7 +74,8 @@ struct CertifyResult {
     std::vector<CertifyRun> runs;
     double expected_order = 0;
     bool expected_is_lower_bound = false;
-    double fitted_order = 0;
+    double fitted_order = 0;        // of the amplitude error (the modulus)
+    double phase_fitted_order = 0;  // of the error with the phase
     bool errors_decrease = false;
     Scaling amplitude;  // max |q| ~ eps^power
     Scaling time;       // t_peak ~ eps^-k

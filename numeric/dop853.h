@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <exception>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -354,9 +355,23 @@ struct NoSample {
     void operator()(double, const double*) const {}
 };
 
-// Throws std::invalid_argument as integrate() does (defined in numeric/explicit_integrator.cpp).
-void check_arguments(int dim, double t0, double t_end, const std::vector<double>& y, const IntegratorOptions& options,
-                     const std::vector<double>& times);
+// Throws std::invalid_argument as integrate() does, with the same messages. Inline, so that
+// generated code compiled at run time (numeric/jit/) needs nothing of the tool's library.
+inline void check_arguments(int dim, double t0, double t_end, const std::vector<double>& y, const IntegratorOptions& options,
+                            const std::vector<double>& times) {
+    if (dim <= 0) throw std::invalid_argument("integrate: empty system");
+    if (static_cast<int>(y.size()) != dim) throw std::invalid_argument("integrate: the initial state has the wrong size");
+    if (!(t_end > t0) || !std::isfinite(t0) || !std::isfinite(t_end))
+        throw std::invalid_argument("integrate: need finite t0 < t_end");
+    if (!(options.rtol > 0) || !(options.atol > 0)) throw std::invalid_argument("integrate: rtol and atol must be positive");
+    for (const double v : y) {
+        if (!std::isfinite(v)) throw std::invalid_argument("integrate: the initial state is not finite");
+    }
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        if (times[i] < t0 || times[i] > t_end || (i > 0 && times[i] < times[i - 1]))
+            throw std::invalid_argument("integrate: output times must be non-decreasing and within [t0, t_end]");
+    }
+}
 
 // The storage run<N> uses for a system of dimension dim: fixed size for the dimensions
 // below, run-time sized (N = 0) otherwise. run_any and integrate_dop853_fixed both follow it,

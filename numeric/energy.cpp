@@ -104,20 +104,23 @@ ConservativeCheck check_conservative(const RuntimeRhs& rhs) {
     return out;
 }
 
-EnergyFunction::EnergyFunction(RuntimeRhs rhs) : rhs_(std::move(rhs)) {
-    const ConservativeCheck c = check_conservative(rhs_);
+EnergyFunction::EnergyFunction(const RuntimeRhs& rhs) : EnergyFunction(rhs, rhs.system()) {}
+
+EnergyFunction::EnergyFunction(const RuntimeRhs& rhs, OdeSystem same_system) : system_(std::move(same_system)) {
+    const ConservativeCheck c = check_conservative(rhs);
     if (!c.conservative) throw std::invalid_argument("not a conservative system: " + c.reason);
+    if (system_.dim != rhs.dim()) throw std::invalid_argument("EnergyFunction: the two systems differ in dimension");
 }
 
 double EnergyFunction::kinetic(const double* y) const {
     double k = 0;
-    const int n = rhs_.dim() / 2;
+    const int n = system_.dim / 2;
     for (int i = 0; i < n; ++i) k += 0.5 * y[2 * i + 1] * y[2 * i + 1];
     return k;
 }
 
 double EnergyFunction::potential(const double* y) const {
-    const int dim = rhs_.dim();
+    const int dim = system_.dim;
     const int n = dim / 2;
     double qmax = 0;
     for (int i = 0; i < n; ++i) qmax = std::max(qmax, std::abs(y[2 * i]));
@@ -131,7 +134,7 @@ double EnergyFunction::potential(const double* y) const {
         for (int k = 0; k < gauss_points; ++k) {
             const double s = (p + g.x[static_cast<std::size_t>(k)]) / panels;
             for (int i = 0; i < n; ++i) state[static_cast<std::size_t>(2 * i)] = s * y[2 * i];
-            rhs_.rhs(0.0, state.data(), force.data());
+            system_.rhs(0.0, state.data(), force.data());
             double dot = 0;
             for (int i = 0; i < n; ++i) dot += force[static_cast<std::size_t>(2 * i + 1)] * y[2 * i];
             integral += g.w[static_cast<std::size_t>(k)] / panels * dot;

@@ -10,6 +10,7 @@
 //   E = sum_i q_i'^2 / 2 + V(q).
 #pragma once
 
+#include "numeric/ode_system.h"
 #include "numeric/runtime_rhs.h"
 
 #include <string>
@@ -26,14 +27,17 @@ ConservativeCheck check_conservative(const RuntimeRhs& rhs);
 class EnergyFunction {
 public:
     // Throws std::invalid_argument when the system is not conservative.
-    explicit EnergyFunction(RuntimeRhs rhs);
+    explicit EnergyFunction(const RuntimeRhs& rhs);
+    // The force evaluated by `same_system` (e.g. the spec's generated code, compiled), the
+    // conservative check made on `rhs`: both must be the same equations.
+    EnergyFunction(const RuntimeRhs& rhs, OdeSystem same_system);
     // The state y = (q1, q1', q2, q2', ...).
     [[nodiscard]] double operator()(const double* y) const;
     [[nodiscard]] double kinetic(const double* y) const;
     [[nodiscard]] double potential(const double* y) const;  // uses only the positions of y
 
 private:
-    RuntimeRhs rhs_;
+    OdeSystem system_;
 };
 
 // max |E(t) - E(0)| / scale over the observed states, scale = max(|E(0)|, kinetic(0) + |V(0)|).

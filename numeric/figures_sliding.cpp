@@ -10,6 +10,11 @@
 #include "numeric/figures_internal.h"
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
+#include "numeric/jit/compiled_system.h"
+#include "symbolic/multiple_scales.h"
+
+#include <filesystem>
+#include <optional>
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +44,7 @@ struct SlidingModel {
     // The consistent expansion (derivations/dimer_sliding_phase.yaml: the rotor phase
     // Theta(T2) a slow unknown), compiled in from its generated code; null when absent.
     const generated::GeneratedSystem* phase = nullptr;
+    std::optional<numeric::CompiledSystem> phase_code;  // keeps `phase` loaded
     int phase_re = -1, phase_im = -1;  // Re(B), Im(B) in its slow state
 };
 
@@ -323,7 +329,7 @@ std::vector<FigureRecord> sliding(Context& ctx, const SlidingModel& m) {
             r.notes.push_back("magenta dashed (not in the paper): 2 eps |B| from the consistent expansion derivations/dimer_sliding_phase.yaml, whose rotor phase X0 = T0 + Theta(T2) is a slow unknown (the sliding rate changes as the relative motion takes energy, docs/findings.md); its generated slow flow (Theta, Theta_T2, Re B, Im B) integrated in tau from its generated initial_amplitudes at x = 0, x' = 1, y = y(0), y' = 0; it certifies at order 1.93 (secular certify), the paper's expansion does not");
             r.notes.push_back("the earlier ad-hoc model, the paper's amplitude equation with kappa + 1/4, is kept as a number: amplification_with_kappa_plus_quarter = " + num(amp_shift, 4));
         } else {
-            r.notes.push_back("magenta dashed (not in the paper): the same derived amplitude equation with kappa + 1/4. This is the prediction of docs/findings.md (energy conservation): the relative motion's energy eps^2 R^2/2 is taken from the sliding motion, x' = 1 - eps^2 - eps^2 R^2/2 + ..., so the forcing phase (A0 - 1) T0 drifts by an extra -R^2 T2/2, which adds R^2/4 to dphi/dT2. The expansion with A0 constant on T2 (eq:formenormaleB, and the engine's) leaves this term out. It is a hypothesis that this figure checks against the full numerics, not a derivation (the generated code of dimer_sliding_phase is not compiled in)");
+            r.notes.push_back("magenta dashed (not in the paper): the same derived amplitude equation with kappa + 1/4. This is the prediction of docs/findings.md (energy conservation): the relative motion's energy eps^2 R^2/2 is taken from the sliding motion, x' = 1 - eps^2 - eps^2 R^2/2 + ..., so the forcing phase (A0 - 1) T0 drifts by an extra -R^2 T2/2, which adds R^2/4 to dphi/dT2. The expansion with A0 constant on T2 (eq:formenormaleB, and the engine's) leaves this term out. It is a hypothesis that this figure checks against the full numerics, not a derivation (derivations/dimer_sliding_phase.yaml was not found beside the spec)");
         }
         r.shows = "y(t) (blue) and 2 eps R(eps^2 t) (red), eta = 1/2, eps = " + num(pn.eps, 3) + (have_phase ? "; consistent expansion 2 eps |B| (magenta dashed)" : "; kappa + 1/4 (magenta dashed)");
         std::ostringstream g;
@@ -388,7 +394,14 @@ void sliding_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     m->dkappa_dkappa4 = ex_double(kappa_sym.diff(GiNaC::ex_to<GiNaC::symbol>(k4)).subs(GiNaC::lst{k3 == 0, k4 == GiNaC::numeric(1, 3)}));
     m->H_text = ex_text(polar_real(a.autonomous, invariant(a, "H").expression, R, phi));
     m->timescale = a.flow.timescale;
-    if (const generated::GeneratedSystem* g = generated::find_generated_system("dimer_sliding_phase"); g && g->flows.size() >= 2 && g->initial_amplitudes) {
+    // The consistent expansion beside the spec, its generated code compiled at run time
+    // (numeric/jit/), when it is there.
+    const std::filesystem::path consistent = std::filesystem::path(sm.spec.file).parent_path() / "dimer_sliding_phase.yaml";
+    if (std::filesystem::exists(consistent)) {
+        const Spec phase_spec = load_spec(consistent);
+        m->phase_code = numeric::CompiledSystem::load(phase_spec, [&phase_spec] { return codegen::build_model(phase_spec, derive(phase_spec)); });
+    }
+    if (const generated::GeneratedSystem* g = m->phase_code ? &m->phase_code->system() : nullptr; g && g->flows.size() >= 2 && g->initial_amplitudes) {
         const generated::GeneratedFlow& slow = g->slow();
         for (std::size_t i = 0; i < slow.kinds.size(); ++i) {
             if (slow.kinds[i] == generated::StateKind::amplitude_re && m->phase_re < 0) m->phase_re = static_cast<int>(i);

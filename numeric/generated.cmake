@@ -1,6 +1,8 @@
 # Code generated from derivations/*.yaml at build time (symbolic/codegen.h), into
-# ${CMAKE_BINARY_DIR}/generated/ (never committed), compiled into secular_generated, which
-# secular_numeric links. A change to a spec (or to the generator) regenerates and rebuilds.
+# ${CMAKE_BINARY_DIR}/generated/ (never committed), compiled into secular_generated, which the
+# tests of the generator and the benchmarks link. The tool itself compiles generated code at
+# run time (numeric/jit/); it does not link this library. A change to a spec (or to the
+# generator) regenerates and rebuilds.
 #
 # The generator is a small tool linking only secular_symbolic, so there is no cycle with the
 # `secular` executable, which links secular_numeric.
@@ -34,8 +36,6 @@ add_library(secular_generated STATIC ${SECULAR_GENERATED_SOURCES} ${SECULAR_GENE
 target_include_directories(secular_generated PUBLIC ${PROJECT_SOURCE_DIR} ${SECULAR_GENERATED_DIR})
 target_compile_options(secular_generated PRIVATE ${SECULAR_WARNINGS})
 # Each generated flow carries its DOP853 integrator, instantiated in the generated source on
-# the flow's own right-hand side (numeric/dop853.h, GeneratedFlow::integrate_dop853): it needs
-# secular_numeric's argument checks and IntegrationError. The two static libraries depend on
-# each other; CMake repeats them on the link line.
-target_link_libraries(secular_generated PRIVATE secular_numeric)
-target_link_libraries(secular_numeric PUBLIC secular_generated)
+# the flow's own right-hand side (numeric/dop853.h, header-only); the tests that link this
+# fixture link secular_numeric through it.
+target_link_libraries(secular_generated PUBLIC secular_numeric)

@@ -9,19 +9,7 @@
 
 namespace secular::numeric {
 
-namespace {
 
-std::string describe_failure(const std::string& method, double t, const std::string& message) {
-    std::ostringstream os;
-    os.precision(17);
-    os << method << ": integration failed at t = " << t << ": " << message;
-    return os.str();
-}
-
-}  // namespace
-
-IntegrationError::IntegrationError(const std::string& method, double t, const std::string& message)
-    : std::runtime_error(describe_failure(method, t, message)), method_(method), t_(t), reason_(message) {}
 
 std::vector<double> Trajectory::component(int index) const {
     std::vector<double> out(t.size());

@@ -29,6 +29,7 @@
 #include "numeric/ode_system.h"
 
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,12 +60,21 @@ struct IntegrationStats {
 // last accepted step (odeint, CVODE), ARKODE's current time (possibly a stage time).
 class IntegrationError : public std::runtime_error {
 public:
-    IntegrationError(const std::string& method, double t, const std::string& message);
+    // Inline (as the class), so that generated code compiled at run time needs nothing of
+    // the tool's library (numeric/jit/).
+    IntegrationError(const std::string& method, double t, const std::string& message)
+        : std::runtime_error(describe(method, t, message)), method_(method), t_(t), reason_(message) {}
     [[nodiscard]] double t() const { return t_; }
     [[nodiscard]] const std::string& method() const { return method_; }
     [[nodiscard]] const std::string& reason() const { return reason_; }
 
 private:
+    static std::string describe(const std::string& method, double t, const std::string& message) {
+        std::ostringstream os;
+        os.precision(17);
+        os << method << ": integration failed at t = " << t << ": " << message;
+        return os.str();
+    }
     std::string method_;
     double t_;
     std::string reason_;

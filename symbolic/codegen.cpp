@@ -96,9 +96,6 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
     if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-namespace {
-
-
 // A C++ identifier from a spec name: invalid characters become '_', keywords get a '_'.
 std::string identifier(const std::string& name) {
     static const std::set<std::string> keywords = {
@@ -115,6 +112,8 @@ std::string identifier(const std::string& name) {
     if (keywords.count(out)) out += "_";
     return out;
 }
+
+namespace {
 
 std::string quoted(const std::string& s) {
     std::string out = "\"";

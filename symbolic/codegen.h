@@ -105,6 +105,11 @@ std::string emit_registry(const std::vector<RegistryEntry>& systems);
 // a regenerated but identical file does not trigger a rebuild.
 void write_if_changed(const std::filesystem::path& path, const std::string& content);
 
+// A C++ identifier from a name: invalid characters become '_', keywords (and the names the
+// generated code uses itself) get a trailing '_'. The generated namespace of a spec is
+// secular::generated::identifier(spec.name).
+std::string identifier(const std::string& name);
+
 // FNV-1a 64, 16 hex digits.
 std::string hash_text(const std::string& text);
 

@@ -6,11 +6,14 @@ file(GLOB SECULAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE secular_numeric GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE secular_study GTest::gtest_main)
   target_compile_options(${test_name} PRIVATE ${SECULAR_WARNINGS})
   # Tests read derivations/ and tests/specs/ from the source tree.
   target_compile_definitions(${test_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Generated code compiled at run time (numeric/jit/) is cached in the build tree, not in the
+  # user's ~/.cache: the tests share it, and a second ctest run reuses it.
+  gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
 endforeach()
 
 # test_cli runs the built executable end to end.
@@ -36,10 +39,11 @@ if(TARGET test_simulate)
   add_dependencies(test_simulate secular)
 endif()
 
-# Code generation and compare: the generated code is compiled into secular_numeric.
-foreach(test_name test_codegen test_compare)
+# The build-time generated systems (numeric/generated.cmake): a test of the generator, and
+# fixtures for the tests of certification, comparison and the integrators.
+foreach(test_name test_codegen test_compare test_certify test_integrator)
   if(TARGET ${test_name})
-    target_link_libraries(${test_name} PRIVATE secular_numeric)
+    target_link_libraries(${test_name} PRIVATE secular_generated)
   endif()
 endforeach()
 if(TARGET test_compare)

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -256,6 +257,69 @@ nlohmann::json certify_json(const std::string& spec, const std::string& extra = 
     const Result r = secular("certify " + spec + " --json " + quoted(json.string()) + " " + extra);
     EXPECT_EQ(r.status, 0) << r.err;
     return nlohmann::json::parse(slurp(json));
+}
+
+// A user's own spec, outside derivations/, certifies without a rebuild: its generated code is
+// compiled at run time into a fresh cache, and a second run takes it from there.
+struct TextbookCertification {
+    const char* spec;
+    double expected_order;
+};
+
+class CertifyTextbook : public ::testing::TestWithParam<TextbookCertification> {};
+
+TEST_P(CertifyTextbook, CertifiesAtItsPredictedOrderOnCodeCompiledAtRunTimeThenCached) {
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const std::string spec = std::string("tests/specs/textbook/") + GetParam().spec + ".yaml";
+    const fs::path json = scratch("certify") / "certify.json";
+    const Result first = secular("certify " + spec + " --strict --json " + quoted(json.string()));
+    EXPECT_EQ(first.status, 0) << first.out << first.err;
+    EXPECT_TRUE(contains(first.err, "compiled the generated code of")) << first.err;
+    const auto j = nlohmann::json::parse(slurp(json));
+    EXPECT_EQ(j.at("verdict").get<std::string>(), "certified") << first.out;
+    EXPECT_EQ(j.at("expected_order").get<double>(), GetParam().expected_order);
+    EXPECT_FALSE(j.at("compiled_code").at("from_cache").get<bool>());
+    EXPECT_TRUE(contains(j.at("compiled_code").at("library").get<std::string>(), cache.string()));
+
+    const Result second = secular("certify " + spec + " --strict --json " + quoted(json.string()));
+    EXPECT_EQ(second.status, 0) << second.err;
+    EXPECT_TRUE(contains(second.err, "from the cache")) << second.err;
+    EXPECT_TRUE(nlohmann::json::parse(slurp(json)).at("compiled_code").at("from_cache").get<bool>());
+    const auto again = nlohmann::json::parse(slurp(json));
+    for (std::size_t i = 0; i < j.at("runs").size(); ++i)
+        EXPECT_EQ(again.at("runs").at(i).at("error"), j.at("runs").at(i).at("error")) << "the cached library gives the same numbers";
+    unsetenv("XDG_CACHE_HOME");
+}
+
+INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
+                         ::testing::Values(TextbookCertification{"van_der_pol", 1}, TextbookCertification{"damped_linear", 1},
+                                           TextbookCertification{"forced_duffing", 1}, TextbookCertification{"pendulum", 2},
+                                           TextbookCertification{"mathieu_second_tongue", 2}),
+                         [](const auto& p) { return std::string(p.param.spec); });
+
+TEST(CertifyCli, ASpecEditedUnderTheSameNameIsCompiledAgainNotTakenForTheOld) {
+    // The reproducer of a wrong verdict: a copy of a spec keeping its name, with its cubic
+    // changed. The code integrated must be the copy's own (another library), never the
+    // original's.
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path dir = scratch("spec");
+    std::string text = slurp(source_dir / "derivations/parametric_duffing.yaml");
+    const auto at = text.find("+ u^3");
+    ASSERT_NE(at, std::string::npos);
+    const fs::path original_json = dir / "original.json", edited_json = dir / "edited.json";
+    const Result original = secular("certify derivations/parametric_duffing.yaml --json " + quoted(original_json.string()));
+    ASSERT_EQ(original.status, 0) << original.err;
+    text.replace(at, 5, "- 100*u^3");
+    std::ofstream(dir / "parametric_duffing.yaml") << text;
+    const Result edited = secular("certify " + quoted((dir / "parametric_duffing.yaml").string()) + " --json " + quoted(edited_json.string()));
+    EXPECT_TRUE(contains(edited.err, "compiled the generated code of parametric_duffing")) << edited.err;
+    const auto a = nlohmann::json::parse(slurp(original_json));
+    const auto b = nlohmann::json::parse(slurp(edited_json));
+    EXPECT_NE(a.at("compiled_code").at("library"), b.at("compiled_code").at("library"));
+    EXPECT_NE(a.at("runs").at(0).at("amplitude_max"), b.at("runs").at(0).at("amplitude_max"));
+    unsetenv("XDG_CACHE_HOME");
 }
 
 TEST(CertifyCli, TheConsistentSlidingDimerCertifiesAtOrderTwo) {

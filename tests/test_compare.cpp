@@ -183,8 +183,9 @@ TEST(Handwritten, PrintedConstants) {
 }
 
 #ifdef SECULAR_EXE
-std::string run(const std::string& args, int& status) {
-    const std::string command = std::string(SECULAR_EXE) + " " + args + " 2>&1";
+// stdout and stderr together, or stdout alone (JSON; stderr has the notes on compiled code).
+std::string run(const std::string& args, int& status, bool with_stderr = true) {
+    const std::string command = std::string(SECULAR_EXE) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
     std::string out;
     std::array<char, 4096> buf{};
@@ -195,7 +196,7 @@ std::string run(const std::string& args, int& status) {
 
 TEST(CompareCli, JsonForASpec) {
     int status = -1;
-    const std::string out = run("compare derivations/dimer_well.yaml --format json", status);
+    const std::string out = run("compare derivations/dimer_well.yaml --format json", status, false);
     ASSERT_EQ(status, 0) << out;
     const auto j = nlohmann::json::parse(out);
     EXPECT_EQ(j["system"], "dimer_well");
@@ -211,9 +212,11 @@ TEST(CompareCli, BadInputGetsStatusTwo) {
     std::string out = run("compare derivations/no_such.yaml", status);
     EXPECT_EQ(status, 2) << out;
     EXPECT_NE(out.find("no such file"), std::string::npos) << out;
+    // Any spec gets its generated code (compiled at run time); what a spec beyond the paper
+    // lacks is the other side, hand-written functions.
     out = run("compare tests/specs/textbook/van_der_pol.yaml", status);
     EXPECT_EQ(status, 2) << out;
-    EXPECT_NE(out.find("no generated code"), std::string::npos) << out;
+    EXPECT_NE(out.find("no hand-written functions"), std::string::npos) << out;
 }
 
 TEST(CodegenCli, WritesTheFiles) {

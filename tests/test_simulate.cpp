@@ -229,8 +229,9 @@ TEST(SimulateCli, ParametricDuffingJson) {
     EXPECT_GT(j.at("steps").get<long>(), 0);
     EXPECT_GE(j.at("wall_s").get<double>(), 0);
     EXPECT_EQ(j.at("conservative"), false);
-    // derivations/ is compiled in at build time: the run takes the flow's own integrator.
-    EXPECT_EQ(j.at("rhs_backend"), "generated at build time (compiled-in dop853)");
+    // The spec's generated code, compiled at run time: the run takes the flow's own integrator.
+    EXPECT_EQ(j.at("rhs_backend"), "compiled");
+    EXPECT_EQ(j.at("compiled_code").at("integrator"), "compiled-in dop853");
     // Against the same integration in process.
     const Spec spec = spec_file("derivations/parametric_duffing.yaml");
     const RuntimeRhs rhs(spec, 0.04, {{"delta1", 0.25}});
@@ -290,7 +291,7 @@ TEST(SimulateCli, BadInputIsExitTwo) {
          {"simulate derivations/dimer_well.yaml --set K=1", "simulate derivations/dimer_well.yaml --initial z=1",
           "simulate derivations/dimer_well.yaml --initial 'diff(z,t)=1'", "simulate derivations/dimer_well.yaml --method euler",
           "simulate derivations/dimer_well.yaml --set Kt=abc", "simulate derivations/dimer_well.yaml --rtol -1",
-          "simulate derivations/no_such.yaml", "simulate tests/specs/textbook/damped_linear.yaml --set mu=1"}) {
+          "simulate derivations/no_such.yaml", "simulate tests/specs/textbook/internal_resonance.yaml --set a1=1 --set a2=1"}) {
         const Result r = secular_run(args);
         EXPECT_EQ(r.status, 2) << args << ": " << r.err;
         EXPECT_FALSE(r.err.empty()) << args;
@@ -299,8 +300,9 @@ TEST(SimulateCli, BadInputIsExitTwo) {
     const Result unknown = secular_run("simulate derivations/dimer_well.yaml --set K=1");
     EXPECT_TRUE(contains(unknown.err, "unknown parameter 'K'")) << unknown.err;
     EXPECT_TRUE(contains(unknown.err, "Kt")) << unknown.err;
-    const Result missing = secular_run("simulate tests/specs/textbook/damped_linear.yaml --set mu=1 --eps 0.1 --t-end 1");
-    EXPECT_TRUE(contains(missing.err, "no initial value for 'u'")) << missing.err;
+    // A spec without a `certify` section gives no initial state.
+    const Result missing = secular_run("simulate tests/specs/textbook/internal_resonance.yaml --set a1=1 --set a2=1 --eps 0.1 --t-end 1");
+    EXPECT_TRUE(contains(missing.err, "no initial value for 'x'")) << missing.err;
 }
 
 TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
@@ -319,31 +321,35 @@ TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
 
 namespace {
 
-TEST(SimulateCli, ACopyOfACompiledSpecRunsOnTheRuntimeRhsWithTheSameResult) {
-    // The same equations in a file that is not the text compiled in (one comment more): the
-    // run-time compiled rhs; the same method lands on the same steps, to rounding.
+TEST(SimulateCli, ACopyOfASpecIsCompiledIntoItsOwnLibraryWithTheSameResult) {
+    // The same equations in another text (one comment more): another cache key, so its own
+    // library, compiled at run time; the same generated code lands on the same steps.
     const fs::path copy = fs::temp_directory_path() / "secular_test_simulate_dimer_well_copy.yaml";
     {
         std::ifstream in(source_dir / "derivations/dimer_well.yaml");
         std::ofstream out(copy);
         out << "# a copy\n" << in.rdbuf();
     }
-    const Result compiled = secular_run("simulate derivations/dimer_well.yaml --t-end 1000");
-    const Result runtime = secular_run("simulate '" + copy.string() + "' --t-end 1000");
-    ASSERT_EQ(compiled.status, 0) << compiled.err;
-    ASSERT_EQ(runtime.status, 0) << runtime.err;
-    const auto a = nlohmann::json::parse(compiled.out);
-    const auto b = nlohmann::json::parse(runtime.out);
-    EXPECT_EQ(a.at("rhs_backend"), "generated at build time (compiled-in dop853)");
+    const Result original = secular_run("simulate derivations/dimer_well.yaml --t-end 1000");
+    const Result copied = secular_run("simulate '" + copy.string() + "' --t-end 1000");
+    ASSERT_EQ(original.status, 0) << original.err;
+    ASSERT_EQ(copied.status, 0) << copied.err;
+    const auto a = nlohmann::json::parse(original.out);
+    const auto b = nlohmann::json::parse(copied.out);
+    EXPECT_EQ(a.at("rhs_backend"), "compiled");
     EXPECT_EQ(b.at("rhs_backend"), "compiled");
+    EXPECT_NE(a.at("compiled_code").at("library"), b.at("compiled_code").at("library"));
     EXPECT_EQ(a.at("rhs_evals"), b.at("rhs_evals"));
     for (const auto& [name, value] : a.at("final").items()) {
-        EXPECT_NEAR(value.get<double>(), b.at("final").at(name).get<double>(), 1e-10) << name;
+        EXPECT_EQ(value.get<double>(), b.at("final").at(name).get<double>()) << name;
     }
     // Another method goes through integrate() on the generated rhs.
     const Result rkf = secular_run("simulate derivations/dimer_well.yaml --t-end 1000 --method rkf78");
     ASSERT_EQ(rkf.status, 0) << rkf.err;
-    EXPECT_EQ(nlohmann::json::parse(rkf.out).at("rhs_backend"), "generated at build time");
+    const auto r = nlohmann::json::parse(rkf.out);
+    EXPECT_EQ(r.at("rhs_backend"), "compiled");
+    EXPECT_EQ(r.at("compiled_code").at("integrator"), "through the generated rhs");
+    EXPECT_TRUE(r.at("compiled_code").at("from_cache").get<bool>());
 }
 
 }  // namespace

@@ -12,3 +12,9 @@ expansion:
 timescales: [T0, T1]
 leading:
   u0: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {mu: 0.5, alpha: 1, k: 1, sigma: 0.5}
+  initial:
+    u: {value: 0, rate: 0}
+  eps: [0.1, 0.05, 0.025]
+  horizon: 6

@@ -17,3 +17,9 @@ leading:
   u0: {oscillator: 2, amplitude: A}
 analysis:
   tongue: {parameter: delta2}
+certify:
+  parameters: {delta2: 2}
+  initial:
+    u: {value: 1, rate: 0}
+  eps: [0.2, 0.1, 0.05]
+  horizon: 2

@@ -12,3 +12,9 @@ expansion:
 timescales: [T0, T2]
 leading:
   u1: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {}
+  initial:
+    u: {value: "2*eps", rate: 0}
+  eps: [0.2, 0.1, 0.05]
+  horizon: 2

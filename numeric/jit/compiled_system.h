@@ -1,0 +1,80 @@
+// The generated code of any spec, compiled at run time and loaded (dlopen), cached.
+//
+// symbolic/codegen.h writes the C++ of a spec's system (numeric/generated_registry.h's
+// GeneratedSystem: full and slow flows, each with its DOP853 compiled against its inline
+// right-hand side, the initial map, the reconstruction, the energy). CompiledSystem::load()
+// compiles that source with the system's C++ compiler into a shared object and loads it.
+//
+// Cache. Libraries are kept under $XDG_CACHE_HOME/secular (or ~/.cache/secular), one folder
+// per key: the hash of the spec's text, the tool's version, its build id (a hash of the
+// generator's sources and of the headers the generated code includes), the compiler and its
+// flags. So a second run reuses the library and an edited spec, or a rebuilt tool, compiles
+// anew. A cache folder that cannot be created or written falls back to the temporary
+// directory (with a note). The loaded library is checked against the spec (its stamp: the
+// hash of the very text it was generated from, and the build id) before it is used; a
+// mismatch is an error, never a result.
+//
+// The library needs nothing of the tool's: the headers it includes are header-only
+// (the DOP853 stepper, its argument checks, IntegrationError), so it loads into any program
+// linking secular_numeric.
+#pragma once
+
+#include "numeric/generated_registry.h"
+#include "symbolic/codegen.h"
+#include "symbolic/spec.h"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace secular::numeric {
+
+struct CompileOptions {
+    std::filesystem::path cache_dir;  // empty: default_cache_dir()
+    std::string compiler;             // empty: $SECULAR_CXX, else the compiler that built the tool
+    // Hidden visibility and no STB_GNU_UNIQUE: the generated inline variables (the descriptor,
+    // its flows) stay the library's own, so two versions of one spec's code (the same names)
+    // can be loaded side by side without one resolving to the other's.
+    std::string flags = "-std=c++20 -O2 -fPIC -shared -fvisibility=hidden -fno-gnu-unique";
+};
+
+enum class CompiledOrigin { cache, compiled };
+
+// A failure of the run-time compilation (no compiler, a compiler error): exit status 3 in
+// the CLI, with the compiler's last lines.
+class CompileError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class CompiledSystem {
+public:
+    // The system of `spec`, from the cache or compiled now. `model` builds the code model
+    // (codegen::build_model on the spec's derivation); it is called only when the cache has
+    // no library for this spec. Throws CompileError, or whatever `model` throws.
+    static CompiledSystem load(const Spec& spec, const std::function<codegen::Model()>& model,
+                               const CompileOptions& options = {});
+
+    [[nodiscard]] const generated::GeneratedSystem& system() const;
+    [[nodiscard]] CompiledOrigin origin() const;
+    [[nodiscard]] const std::filesystem::path& library() const;
+    // Things the user should know: the cache fell back to the temporary directory, and
+    // where the library came from ("compiled ... in 3.1 s", "from the cache ...").
+    [[nodiscard]] const std::vector<std::string>& notes() const;
+    [[nodiscard]] double compile_seconds() const;  // 0 when taken from the cache
+
+    struct Impl;
+
+private:
+    std::shared_ptr<const Impl> impl_;  // keeps the library loaded while copies live
+};
+
+// $XDG_CACHE_HOME/secular, or $HOME/.cache/secular, or "" when neither is set.
+std::filesystem::path default_cache_dir();
+
+// The cache key of a spec under these options (16 hex digits).
+std::string cache_key(const Spec& spec, const CompileOptions& options);
+
+}  // namespace secular::numeric

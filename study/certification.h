@@ -1,0 +1,37 @@
+// The certification of one study: its amplitude equations against its full equations over the
+// spec's sequence of epsilon (numeric/certify.h), on the spec's code compiled at run time
+// (numeric/jit/), with the order predicted by carrying the expansion one order further
+// (symbolic/error_order.h).
+#pragma once
+
+#include "numeric/certify.h"
+#include "study/study.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+struct CertifyOptions {
+    std::vector<double> eps;  // empty: the spec's certify.eps
+    // Progress of the integrations, fraction in [0, 1]; may be empty.
+    std::function<void(double fraction, const std::string& what)> progress;
+};
+
+struct CertifyOutcome {
+    PredictedOrder predicted;
+    numeric::CertifyResult result;
+    nlohmann::json json;  // what `secular certify --json` writes
+};
+
+// Throws InputError when the spec has no `certify` section or a value there does not
+// evaluate, numeric::CompileError when its code does not compile, IntegrationError.
+CertifyOutcome certify(const Study& study, const CertifyOptions& options = {});
+
+// Text summary of a certification (the `secular certify` output).
+std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
+
+}  // namespace secular

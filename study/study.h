@@ -1,0 +1,56 @@
+// One loaded study of a spec: the object every stage takes.
+//
+//     auto s = Study::load("my.yaml");
+//     certify(s, {});            // study/certification.h
+//     s.analysis();              // symbolic/analysis.h
+//
+// The spec is read and validated once; the derivation, the analysis, the predicted order of
+// the certification error and the compiled code (numeric/jit/) are computed on first use and
+// then shared by every stage that asks for them, so that `secular paper` derives each system
+// once. Copies share the same state; a Study is not meant to be used from several threads at
+// once.
+#pragma once
+
+#include "numeric/jit/compiled_system.h"
+#include "symbolic/analysis.h"
+#include "symbolic/derivation.h"
+#include "symbolic/error_order.h"
+#include "symbolic/spec.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace secular {
+
+struct StudyOptions {
+    numeric::CompileOptions compile;
+};
+
+class Study {
+public:
+    // Throws InputError naming the file, the line and the problem.
+    static Study load(const std::filesystem::path& spec_file, const StudyOptions& options = {});
+    static Study from_spec(Spec spec, const StudyOptions& options = {});
+
+    [[nodiscard]] const Spec& spec() const;
+    [[nodiscard]] const std::string& name() const { return spec().name; }
+    [[nodiscard]] const std::string& file() const { return spec().file; }
+
+    // Each computed once, on first use (exceptions of the stage propagate, and are thrown
+    // again on the next call).
+    [[nodiscard]] const Derivation& derivation() const;
+    [[nodiscard]] const Analysis& analysis() const;
+    [[nodiscard]] const PredictedOrder& predicted_order() const;
+    [[nodiscard]] const codegen::Model& model() const;
+    // The spec's generated code, compiled at run time or taken from the cache.
+    [[nodiscard]] const numeric::CompiledSystem& compiled() const;
+    [[nodiscard]] bool has_compiled() const;  // compiled() was called and succeeded
+
+    struct State;
+
+private:
+    std::shared_ptr<State> state_;
+};
+
+}  // namespace secular
