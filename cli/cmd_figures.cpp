@@ -3,12 +3,19 @@
 #include "cli/commands.h"
 
 #include "numeric/figures.h"
+#include "study/figures.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace secular::cli {
+
+namespace fs = std::filesystem;
 
 int run_figures(const std::string& spec, const std::string& output, bool no_render, const std::vector<std::string>& only,
                 std::ostream& out, std::ostream& err) {
@@ -20,7 +27,24 @@ int run_figures(const std::string& spec, const std::string& output, bool no_rend
         options.only = only;
         options.progress = [&err](const std::string& line) { err << line << '\n' << std::flush; };
         const auto files = figures::spec_files(source);
-        const figures::FiguresResult result = figures::make_figures(files, options);
+        figures::FiguresResult result = figures::make_figures(files, options);
+        // Every spec with a `certify` section, the paper's or a user's: its envelope and its
+        // error against eps, from the runs of its certification (study/figures.h).
+        for (const auto& file : files) {
+            const Study study = load_study(file.string());
+            if (!study.spec().certify) continue;
+            err << "figures: " << study.name() << ": certification runs for the envelope and the error figures" << std::endl;
+            for (auto& record : certification_figures(study, options)) result.figures.push_back(std::move(record));
+            for (const auto& note : study.compiled().notes()) err << "figures: " << note << '\n';
+            if (std::find(result.systems.begin(), result.systems.end(), study.name()) == result.systems.end()) {
+                result.systems.push_back(study.name());
+                std::erase_if(result.skipped, [&file](const std::string& s) { return s.rfind(file.string(), 0) == 0; });
+            }
+        }
+        {
+            std::ofstream json(fs::path(output) / "figures.json");
+            json << result.to_json().dump(2) << '\n';
+        }
         for (const auto& f : result.figures) {
             out << f.name << ": " << f.shows << '\n';
             for (const auto& d : f.differences) out << "  differs from the paper: " << d << '\n';

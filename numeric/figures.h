@@ -96,7 +96,19 @@ struct ErrorSeries {
 // certification_errors.{png,svg,gp,json} and data/ in options.output: log-log error against
 // eps, one series per system, with the slope of the expected order through the smallest eps
 // drawn dashed beside each. Renders when options.render.
-FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options);
+// `name` is the file stem (several specs in one folder each get their own).
+FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options,
+                                  const std::string& name = "certification_errors");
+
+// envelope_<system>.{png,svg,gp,json}: the slow amplitude of the full solution (measured) and
+// of the amplitude equations against the slow time, one pair of curves per eps of a
+// certification (the same runs as `secular certify`). Renders when options.render.
+struct EnvelopeSeries {
+    double eps = 0;
+    int slow_timescale = 1;  // t is drawn as eps^k t
+    std::vector<double> t, r_full, r_slow;
+};
+FigureRecord envelope_figure(const std::string& system, const std::vector<EnvelopeSeries>& runs, const FiguresOptions& options);
 
 // The spec files of `spec_or_dir` (a file, or every *.yaml of a folder except *.claims.yaml,
 // sorted). Throws InputError when it is neither.

@@ -29,7 +29,7 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options) {
+FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options, const std::string& name) {
     using detail::num;
     const auto start = std::chrono::steady_clock::now();
     if (series.empty()) throw std::invalid_argument("certification_figure: no series");
@@ -42,7 +42,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
     FigureRecord r;
     r.label = "certify:errors";
     r.panel = "";
-    r.name = "certification_errors";
+    r.name = name;
     r.caption =
         "Error of the slow amplitude against the small parameter, one series per certified system (secular certify): the full equations "
         "integrated numerically against the amplitude equations, on log-log axes. Each dashed line has the slope of the order the "
@@ -139,6 +139,68 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
         }
         g << ", \\\n     keyentry with lines lc 'black' lw 1.5 dt 2 title 'dashed: the expected order through the smallest ε'\n";
     }
+    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
+    if (options.render) {
+        const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
+        r.measured["rendered"] = rr.ok;
+        if (!rr.ok) {
+            r.measured["render_message"] = rr.message;
+            r.notes.push_back("gnuplot did not render: " + rr.message);
+        }
+        detail::write_sidecar(ctx, r);
+    }
+    return r;
+}
+
+FigureRecord envelope_figure(const std::string& system, const std::vector<EnvelopeSeries>& runs, const FiguresOptions& options) {
+    using detail::num;
+    const auto start = std::chrono::steady_clock::now();
+    if (runs.empty()) throw std::invalid_argument("envelope_figure: no runs");
+    detail::Context ctx;
+    ctx.out = options.output;
+    ctx.data = options.output / "data";
+    ctx.progress_sink = options.progress;
+    std::filesystem::create_directories(ctx.data);
+
+    FigureRecord r;
+    r.label = "envelope:" + system;
+    r.name = "envelope_" + system;
+    r.system = system;
+    const std::string k = std::to_string(runs.front().slow_timescale);
+    r.caption = "Slow amplitude of " + system + ": measured from the full equations integrated numerically (solid) against the amplitude "
+                "equations (dashed), one colour per epsilon, over the slow time eps^" + k + " t (the runs of secular certify).";
+    r.shows = "slow amplitude |A| of the full solution (solid) and of the amplitude equations (dashed) against the slow time, per eps";
+    DataTable table({"slow_time", "r_full", "r_slow"});
+    double t_hi = 0, r_hi = 0;
+    nlohmann::json js = nlohmann::json::array();
+    for (const auto& run : runs) {
+        const std::size_t stride = std::max<std::size_t>(1, run.t.size() / 2000);
+        const double scale = std::pow(run.eps, run.slow_timescale);
+        for (std::size_t i = 0; i < run.t.size(); i += stride) {
+            table.row({run.t[i] * scale, run.r_full[i], run.r_slow[i]});
+            t_hi = std::max(t_hi, run.t[i] * scale);
+            r_hi = std::max({r_hi, run.r_full[i], run.r_slow[i]});
+        }
+        table.gap();
+        table.gap();
+        js.push_back({{"eps", run.eps}, {"points", run.t.size()}});
+    }
+    const std::string data_file = r.name + ".dat";
+    table.write(ctx.data / data_file);
+    r.measured["runs"] = js;
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    g << "set title \"" << detail::esc(system) << ": slow amplitude, full equations (solid) against amplitude equations (dashed)\" font ',12'\n";
+    g << "set xlabel 'slow time ε^" << k << " t'\nset ylabel '|A| (slow amplitude)'\n";
+    g << "set grid lc rgb '#dddddd'\nset xrange [0:" << (t_hi > 0 ? t_hi : 1) << "]\nset yrange [0:" << (r_hi > 0 ? 1.25 * r_hi : 1) << "]\n";
+    g << "set key top right opaque box\nplot ";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        g << (i ? ", \\\n     " : "") << quote("data/" + data_file) << " index " << i << " using 1:2 with lines lc rgb '" << colour(i)
+          << "' lw 2 title 'ε = " << num(runs[i].eps, 3) << "', \\\n     " << quote("data/" + data_file) << " index " << i
+          << " using 1:3 with lines lc rgb '" << colour(i) << "' lw 1.5 dt 2 notitle";
+    }
+    g << "\n";
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
     if (options.render) {

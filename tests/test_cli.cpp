@@ -298,6 +298,25 @@ INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
                                            TextbookCertification{"mathieu_second_tongue", 2}),
                          [](const auto& p) { return std::string(p.param.spec); });
 
+TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {
+    // A spec beyond the paper, with a `certify` section: the same runs as certify, drawn.
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path out = scratch("figures");
+    const Result r = secular("figures tests/specs/textbook/pendulum.yaml -o " + quoted(out.string()));
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    for (const char* file : {"envelope_pendulum.png", "envelope_pendulum.svg", "errors_pendulum.png", "errors_pendulum.svg"}) {
+        EXPECT_TRUE(fs::exists(out / file)) << file;
+        EXPECT_GT(fs::file_size(out / file), 1000U) << file;
+    }
+    const auto j = nlohmann::json::parse(slurp(out / "figures.json"));
+    std::string names;
+    for (const auto& f : j.at("figures")) names += f.at("name").get<std::string>() + " ";
+    EXPECT_TRUE(contains(names, "envelope_pendulum")) << names;
+    EXPECT_TRUE(contains(names, "errors_pendulum")) << names;
+    unsetenv("XDG_CACHE_HOME");
+}
+
 TEST(CertifyCli, ASpecEditedUnderTheSameNameIsCompiledAgainNotTakenForTheOld) {
     // The reproducer of a wrong verdict: a copy of a spec keeping its name, with its cubic
     // changed. The code integrated must be the copy's own (another library), never the
