@@ -32,9 +32,13 @@ find_package(SUNDIALS REQUIRED)
 
 find_package(Boost 1.74 REQUIRED)
 
+# The tool's version, for --version, reports and the cache key of compiled code.
+add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
+
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(study)
+add_subdirectory(paper)
 add_subdirectory(cli)
 
 include(CTest)

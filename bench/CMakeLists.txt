@@ -18,12 +18,12 @@ target_compile_definitions(bench_integrate PRIVATE SECULAR_SOURCE_DIR="${PROJECT
 
 # Generated against hand-written right-hand sides, side by side (docs/codegen.md quotes it).
 add_executable(bench_rhs bench_rhs.cpp)
-target_link_libraries(bench_rhs PRIVATE secular_generated benchmark::benchmark)
+target_link_libraries(bench_rhs PRIVATE secular_generated secular_paper benchmark::benchmark)
 target_compile_options(bench_rhs PRIVATE ${SECULAR_WARNINGS})
 
 # The Floquet stability charts, 200 x 200 on one and two threads (docs/figures.md quotes it).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_floquet.cpp)
   add_executable(bench_floquet bench_floquet.cpp)
-  target_link_libraries(bench_floquet PRIVATE secular_numeric benchmark::benchmark)
+  target_link_libraries(bench_floquet PRIVATE secular_paper benchmark::benchmark)
   target_compile_options(bench_floquet PRIVATE ${SECULAR_WARNINGS})
 endif()

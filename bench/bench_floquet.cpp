@@ -3,6 +3,7 @@
 // on one and on two threads (RK4, 512 steps per period, tongue edges by bisection).
 // The contract: a 200 x 200 chart in under 10 s on this machine (2 cores).
 #include "numeric/floquet.h"
+#include "paper/floquet_families.h"
 
 #include <benchmark/benchmark.h>
 
@@ -31,11 +32,11 @@ void chart(benchmark::State& state, const fl::Family& family, double p_min, doub
                                                             benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_MathieuChart200(benchmark::State& state) { chart(state, fl::mathieu_family(), -0.8, 0.8, 1.2); }
-void BM_SlidingDimerChart200(benchmark::State& state) { chart(state, fl::sliding_dimer_family(), -1.5, 2.5, 0.45); }
+void BM_MathieuChart200(benchmark::State& state) { chart(state, secular::paper::mathieu_family(), -0.8, 0.8, 1.2); }
+void BM_SlidingDimerChart200(benchmark::State& state) { chart(state, secular::paper::sliding_dimer_family(), -1.5, 2.5, 0.45); }
 
 void BM_Monodromy(benchmark::State& state) {
-    const fl::Column c = fl::mathieu_family().column(0.3, static_cast<int>(state.range(0)));
+    const fl::Column c = secular::paper::mathieu_family().column(0.3, static_cast<int>(state.range(0)));
     double p = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(fl::monodromy(c, p));

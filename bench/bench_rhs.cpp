@@ -8,7 +8,7 @@
 #include "generated_dimer_sliding.h"
 #include "generated_dimer_well.h"
 #include "generated_parametric_duffing.h"
-#include "numeric/handwritten/paper_equations.h"
+#include "paper/handwritten/paper_equations.h"
 
 #include <benchmark/benchmark.h>
 

@@ -3,6 +3,7 @@
 #include "cli/commands.h"
 
 #include "numeric/figures.h"
+#include "paper/figures/paper_figures.h"
 #include "study/figures.h"
 
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace secular::cli {
 
 namespace fs = std::filesystem;
 
-int run_figures(const std::string& spec, const std::string& output, bool no_render, const std::vector<std::string>& only,
+int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 std::ostream& out, std::ostream& err) {
     try {
         const std::string source = spec.empty() ? std::string("derivations") : spec;
@@ -25,6 +26,9 @@ int run_figures(const std::string& spec, const std::string& output, bool no_rend
         options.output = output;
         options.render = !no_render;
         options.only = only;
+        // The paper's specs get its figures (paper/figures/), with its captions when its source is given.
+        options.drivers = {paper::figure_driver()};
+        if (!tex.empty()) options.captions = paper::read_captions(tex);
         options.progress = [&err](const std::string& line) { err << line << '\n' << std::flush; };
         const auto files = figures::spec_files(source);
         figures::FiguresResult result = figures::make_figures(files, options);

@@ -44,25 +44,6 @@ std::function<void(double, const std::string&)> progress_bar(const std::string& 
     };
 }
 
-Failure classify(const std::exception_ptr& error, const std::string& context) {
-    const std::string where = context.empty() ? "" : context + ": ";
-    try {
-        std::rethrow_exception(error);
-    } catch (const InputError& e) {
-        return {bad_input, e.what()};  // already "file:line:col: message"
-    } catch (const ExpansionError& e) {
-        return {bad_input, where + "cannot expand: " + e.what()};
-    } catch (const EngineError& e) {
-        return {internal_failure, "internal error: " + where + e.what()};
-    } catch (const numeric::CompileError& e) {
-        return {internal_failure, where + "cannot compile the generated code: " + e.what()};
-    } catch (const std::exception& e) {
-        return {internal_failure, "internal error: " + where + e.what()};
-    } catch (...) {
-        return {internal_failure, "internal error: " + where + "unknown exception"};
-    }
-}
-
 int report_failure(const std::exception_ptr& error, const std::string& context, std::ostream& err) {
     const Failure f = classify(error, context);
     err << f.message << '\n';

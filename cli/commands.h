@@ -3,8 +3,8 @@
 #pragma once
 
 #include "numeric/certify.h"
+#include "study/failure.h"
 #include "study/study.h"
-#include "numeric/compare.h"
 #include "symbolic/error_order.h"
 
 #include <nlohmann/json.hpp>
@@ -17,15 +17,14 @@
 
 namespace secular::cli {
 
-// SECULAR_VERSION may be given by the build; the fallback keeps the source buildable alone.
-#ifdef SECULAR_VERSION
-inline constexpr const char* version = SECULAR_VERSION;
-#else
-inline constexpr const char* version = "0.1.0";
-#endif
+using secular::version;
 
-// Exit statuses of design.md.
-enum ExitStatus : int { ok = 0, findings = 1, bad_input = 2, internal_failure = 3 };
+// Exit statuses of design.md (study/failure.h).
+using secular::ExitStatus;
+using secular::ok;
+using secular::findings;
+using secular::bad_input;
+using secular::internal_failure;
 
 struct DeriveCommand {
     std::string spec;
@@ -54,18 +53,10 @@ Study load_study(const std::string& path);
 std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);
 
-// The generated code of one spec's system against the hand-written paper functions, with
-// sampling ranges and the side-by-side integration from the spec's `certify` section.
-// Throws InputError when there is no generated or no hand-written code for the system.
-struct CompareOutcome {
-    numeric::Comparison comparison;
-    nlohmann::json json;
-};
-CompareOutcome compare_spec(const Study& study);
-
 struct PaperCommand {
     std::string output = "out/paper";
     std::string derivations = "derivations";  // relative to the current directory
+    std::string tex;                          // the paper's LaTeX source (--tex)
 };
 
 // `secular derive SPEC`: the derivation printed to `out`.
@@ -79,13 +70,8 @@ int run_paper(const PaperCommand& command, std::ostream& err);
 // No subcommand was parsed (CLI11's require_subcommand prevents it): a message and status 3.
 int no_command(std::ostream& err);
 
-// An exception as a message and an exit status: 2 for input the user must change
-// (InputError, ExpansionError), 3 otherwise ("internal error: ...").
-struct Failure {
-    int status = internal_failure;
-    std::string message;
-};
-Failure classify(const std::exception_ptr& error, const std::string& context);
+using secular::Failure;
+using secular::classify;
 
 // classify(), print the message on `err`, return the status.
 int report_failure(const std::exception_ptr& error, const std::string& context, std::ostream& err);

@@ -17,7 +17,7 @@ namespace secular::cli {
 int run_codegen(const std::string& spec, const std::string& output, std::ostream& out, std::ostream& err);
 int run_compare(const std::string& spec, const std::string& format, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_figures.cpp.
-int run_figures(const std::string& spec, const std::string& output, bool no_render, const std::vector<std::string>& only,
+int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
 int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict,
@@ -79,19 +79,21 @@ int run(int argc, char** argv) {
     secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
     CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
 
-    std::string figures_spec, figures_output;
+    std::string figures_spec, figures_output, figures_tex;
     bool figures_no_render = false;
     std::vector<std::string> figures_only;
-    CLI::App* figures_app = app.add_subcommand("figures", "The paper's figures, drawn again from the tool's data (PNG, SVG, JSON)");
+    CLI::App* figures_app = app.add_subcommand("figures", "Figures from the tool's data (PNG, SVG, JSON): the paper's for its specs, envelope and error for any spec with a certify section");
     figures_app->add_option("spec", figures_spec, "Spec file or folder (default: derivations/)");
     figures_app->add_option("-o,--output", figures_output, "Output folder")->required();
     figures_app->add_flag("--no-render", figures_no_render, "Write the data, gnuplot scripts and sidecars only");
+    figures_app->add_option("--tex", figures_tex, "The paper's LaTeX source: quote its figure captions")->check(CLI::ExistingFile);
     figures_app->add_option("--only", figures_only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
 
     secular::cli::PaperCommand paper;
     CLI::App* paper_app = app.add_subcommand("paper", "The whole paper: derive, analyze, verify, certify, compare and figures for its systems; report in out/paper/report.md");
     paper_app->add_option("-o,--output", paper.output, "Output folder")->capture_default_str();
     paper_app->add_option("--derivations", paper.derivations, "Folder of the specs")->capture_default_str();
+    paper_app->add_option("--tex", paper.tex, "The paper's LaTeX source: its figure captions are quoted in the report")->check(CLI::ExistingFile);
 
     try {
         app.parse(argc, argv);
@@ -108,7 +110,7 @@ int run(int argc, char** argv) {
     if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
     if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
-    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_no_render, figures_only, std::cout, std::cerr);
+    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, std::cout, std::cerr);
     return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }
 

@@ -1,8 +1,7 @@
 # The numeric module: integration (SUNDIALS, Boost.Odeint), envelopes, certification,
 # and the run-time compilation of generated code (numeric/jit/).
 file(GLOB SECULAR_NUMERIC_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/handwritten/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/jit/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/jit/*.cpp)
 
 # The headers that generated code includes, embedded for run-time compilation, and the build
 # id that stamps cached libraries (numeric/jit/embed.cmake): it changes with the generator.
@@ -28,7 +27,7 @@ target_link_libraries(secular_numeric PUBLIC secular_symbolic Eigen3::Eigen
                       SUNDIALS::cvode_shared SUNDIALS::arkode_shared Boost::headers ${CMAKE_DL_LIBS})
 target_compile_options(secular_numeric PRIVATE ${SECULAR_WARNINGS})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/jit/compiled_system.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "SECULAR_VERSION=\"${PROJECT_VERSION}\";SECULAR_DEFAULT_CXX=\"${CMAKE_CXX_COMPILER}\"")
+                            "SECULAR_DEFAULT_CXX=\"${CMAKE_CXX_COMPILER}\"")
 
 # The build-time generated systems of derivations/*.yaml (secular_generated): a test of the
 # same generator and a fixture for benchmarks; no command needs them.

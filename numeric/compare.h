@@ -11,7 +11,7 @@
 #pragma once
 
 #include "numeric/generated_registry.h"
-#include "numeric/handwritten/handwritten.h"
+#include "numeric/handwritten.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,28 +1,28 @@
-// The paper's figures drawn again from data the tool computes (`secular figures`).
+// Figures drawn from data the tool computes (`secular figures`).
 //
-// For each spec of the paper (parametric_duffing, dimer_well, dimer_sliding, recognised by
-// the spec's name) the figures are computed from the DERIVED objects: the amplitude
-// equations and their polar/reduced forms, the invariants and the fixed points of
-// symbolic/analysis.h, and the full equations of the spec integrated numerically. Each
-// figure panel gets:
+// For each spec, the figure tasks come from the first driver (FiguresOptions::drivers) that
+// knows the system: a paper's figure drivers (paper/figures/paper_figures.h) compute its
+// figures from the DERIVED objects (the amplitude equations and their polar/reduced forms,
+// the invariants and fixed points of symbolic/analysis.h) and the full equations integrated
+// numerically. Each figure panel gets:
 //   LABEL_PANEL.png, LABEL_PANEL.svg   the images (gnuplot, pngcairo 1000x700 and svg)
 //   LABEL_PANEL.gp                     the gnuplot script (run from the output folder)
 //   LABEL_PANEL.json                   the sidecar: what was measured, the paper's numbers,
 //                                      where the tool's result differs from the paper's
 //   data/LABEL_PANEL_*.dat             the plotted data
 // and the folder gets figures.json, the list of all panels (label, panel, files, caption,
-// measured, differences, notes). Beyond the paper: Floquet stability charts of the full
-// linearised equations (numeric/floquet.h) with the amplitude equations' tongues overlaid.
+// measured, differences, notes).
 //
-// Specs that are not the paper's get a generic phase portrait when their slow flow has one
-// amplitude and a Hamiltonian (contours of H in the polar plane), and are otherwise listed
-// as skipped.
+// A spec no driver knows gets a generic phase portrait when its slow flow has one amplitude
+// and a Hamiltonian (contours of H in the polar plane), and is otherwise listed as skipped;
+// the envelope and error figures of any spec with a `certify` section are study/figures.h's.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,6 +51,16 @@ struct FigureRecord {
     double compute_s = 0;
 };
 
+struct FiguresOptions;
+namespace detail {
+struct SystemModel;
+struct Task;
+}  // namespace detail
+
+// Adds the figure tasks of a system it knows and returns true; otherwise leaves `tasks` alone
+// and returns false. Called in the symbolic stage (one thread).
+using FigureDriver = std::function<bool(const detail::SystemModel& model, std::vector<detail::Task>& tasks, const FiguresOptions& options)>;
+
 struct FiguresOptions {
     std::filesystem::path output;           // created if missing
     bool render = true;                     // run gnuplot (false: data, scripts and sidecars only)
@@ -61,6 +71,10 @@ struct FiguresOptions {
     // Only the panels whose file stem starts with one of these (e.g. "portraitmathieu",
     // "compaMathieu_left"); empty: all. A task drawing several panels draws them all.
     std::vector<std::string> only;
+    // The drivers of a paper's systems, tried in order (empty: every spec gets the generic figures).
+    std::vector<FigureDriver> drivers;
+    // Figure captions by label, from a paper's LaTeX source (empty: none quoted).
+    std::map<std::string, std::string> captions;
     // Progress lines ("figures: ..."), e.g. to stderr; may be empty.
     std::function<void(const std::string&)> progress;
 };

@@ -419,13 +419,16 @@ void add_portrait_curve_plots(std::vector<std::string>& plots, const std::string
     }
 }
 
-FigureRecord paper_record(const std::string& system, const std::string& label, const std::string& panel, const std::string& name) {
+FigureRecord paper_record(const Context& ctx, const std::string& system, const std::string& label, const std::string& panel,
+                          const std::string& name) {
     FigureRecord r;
     r.label = label;
     r.panel = panel;
     r.name = name;
     r.system = system;
-    r.caption = paper_captions().at(label);
+    if (ctx.captions != nullptr) {
+        if (const auto it = ctx.captions->find(label); it != ctx.captions->end()) r.caption = it->second;
+    }
     return r;
 }
 
@@ -563,6 +566,7 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     ctx.out = options.output;
     ctx.data = options.output / "data";
     ctx.progress_sink = options.progress;
+    ctx.captions = &options.captions;
     std::filesystem::create_directories(ctx.data);
 
     // Symbolic stage, in this thread (GiNaC is not thread-safe).
@@ -571,13 +575,14 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
         ctx.progress("figures: " + file.string() + ": derive, analyze");
         detail::SystemModel m = detail::load_model(file);
         const std::string& name = m.spec.name;
-        if (name == "parametric_duffing") {
-            detail::duffing_tasks(m, tasks, options.floquet, options.floquet_grid);
-        } else if (name == "dimer_well") {
-            detail::well_tasks(m, tasks);
-        } else if (name == "dimer_sliding") {
-            detail::sliding_tasks(m, tasks, options.floquet, options.floquet_grid);
-        } else {
+        bool driven = false;
+        for (const auto& driver : options.drivers) {
+            if (driver(m, tasks, options)) {
+                driven = true;
+                break;
+            }
+        }
+        if (!driven) {
             std::string why;
             if (!detail::generic_tasks(m, tasks, why)) {
                 result.skipped.push_back(file.string() + ": " + why);

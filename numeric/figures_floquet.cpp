@@ -14,7 +14,7 @@ namespace secular::figures::detail {
 
 std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot) {
     const auto start = std::chrono::steady_clock::now();
-    floquet::Family family = plot.family == "mathieu" ? floquet::mathieu_family() : floquet::sliding_dimer_family();
+    floquet::Family family = plot.family;
     family.asymptotic_lower = plot.tongue_lower;
     family.asymptotic_upper = plot.tongue_upper;
     floquet::ChartOptions o;
@@ -30,7 +30,7 @@ std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot)
 
     const std::string name = plot.name;
     const std::string gap_name = plot.name + "_gap";
-    DataTable grid({plot.family == "mathieu" ? "delta" : "eta", "eps", "growth_rate_slow_time"});
+    DataTable grid({family.parameter, "eps", "growth_rate_slow_time"});
     for (std::size_t j = 0; j < ch.eps.size(); ++j) {
         for (std::size_t i = 0; i < ch.p.size(); ++i) {
             const double mu = ch.exponent[j * ch.p.size() + i];
@@ -121,7 +121,7 @@ std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot)
                                {"edges", at},
                                {"gap_power_fit_small_eps", {{"lower", fit_l}, {"upper", fit_u}}}};
     FigureRecord chart;
-    chart.label = "floquet:" + plot.family;
+    chart.label = "floquet:" + family.name;
     chart.panel = "chart";
     chart.name = name;
     chart.system = plot.system;

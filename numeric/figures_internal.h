@@ -7,6 +7,7 @@
 #pragma once
 
 #include "numeric/figures.h"
+#include "numeric/floquet.h"
 #include "numeric/figures_contour.h"
 #include "numeric/figures_eval.h"
 #include "numeric/gnuplot.h"
@@ -30,11 +31,12 @@ namespace secular::figures::detail {
 namespace fs = std::filesystem;
 using cplx = std::complex<double>;
 
-const std::map<std::string, std::string>& paper_captions();
-
 struct Context {
     fs::path out;   // the output folder
     fs::path data;  // out / "data"
+    // Figure captions by label, read from a paper's LaTeX source (FiguresOptions::captions);
+    // never null inside make_figures().
+    const std::map<std::string, std::string>* captions = nullptr;
     std::function<void(const std::string&)> progress_sink;
     std::mutex mutex;
     void progress(const std::string& line);
@@ -166,8 +168,10 @@ std::string esc(const std::string& s);
 
 // ---- the paper's numbers against the tool's (FigureRecord::against_paper) ---------------
 
-// A panel of the paper: label, panel, name, system and the paper's caption of `label`.
-FigureRecord paper_record(const std::string& system, const std::string& label, const std::string& panel, const std::string& name);
+// A panel of a paper's figure: label, panel, name, system, and the caption of `label` from
+// ctx.captions (empty when the source was not given: the record's `shows` says what it is).
+FigureRecord paper_record(const Context& ctx, const std::string& system, const std::string& label, const std::string& panel,
+                          const std::string& name);
 
 // Appends one comparison to record.against_paper.
 void compare(FigureRecord& record, const std::string& quantity, const std::string& paper, const std::string& measured, bool agrees);
@@ -257,10 +261,9 @@ std::vector<double> seed_levels(const std::function<double(double, double)>& f, 
                                 const std::vector<double>& avoid, double min_gap);
 
 // ---- the systems -------------------------------------------------------------------------
+// The figures of a paper's systems come from drivers (FiguresOptions::drivers, e.g.
+// paper/figures/paper_figures.h); any other spec gets these.
 
-void duffing_tasks(const SystemModel& m, std::vector<Task>& tasks, bool floquet, int floquet_grid);
-void well_tasks(const SystemModel& m, std::vector<Task>& tasks);
-void sliding_tasks(const SystemModel& m, std::vector<Task>& tasks, bool floquet, int floquet_grid);
 // Any other spec: a phase portrait when the slow flow has one amplitude and a Hamiltonian.
 // Returns false (nothing added) otherwise, with the reason.
 bool generic_tasks(const SystemModel& m, std::vector<Task>& tasks, std::string& why_not);
@@ -269,7 +272,7 @@ bool generic_tasks(const SystemModel& m, std::vector<Task>& tasks, std::string& 
 // overlaid: tongue_lower/upper in the row parameter as functions of eps.
 struct FloquetPlot {
     std::string system;
-    std::string family;  // mathieu, sliding_dimer
+    floquet::Family family;  // the linearised equation (its asymptotic tongue is replaced by the one below)
     std::string name;    // file stem
     std::string parameter_label;  // gnuplot text for the row axis
     std::string tongue_text;      // how the asymptotic tongue was obtained (for the key)

@@ -13,14 +13,7 @@
 // instability tongue (the unstable interval in p that contains the asymptotic tongue's
 // centre) are located in each column by bisection on |tr M| - 2.
 //
-// Two families are provided, from the paper's equations linearised about a solution:
-//  - mathieu_family(): the parametrically forced Duffing equation (eq:pendulum) linearised
-//    about u = 0, the Mathieu equation u'' + (1 + delta - eps cos 2t) u = 0; p = delta,
-//    period pi.
-//  - sliding_dimer_family(): the sliding dimer (eq:eqmvyanhaadim) linearised about y = 0,
-//    y'' + (1/4 - eta eps^2 + eps^2 cos x(tau)) y = 0 on the sliding solution
-//    x'' = -eps^2 sin x, x(0) = 0, x'(0) = 1; p = eta, period that of x mod 2 pi,
-//    P = int_0^{2 pi} dx / sqrt(1 - 2 eps^2 (1 - cos x)).
+// The families themselves are the caller's (the paper's two are in paper/floquet_families.h).
 #pragma once
 
 #include <cmath>
@@ -42,8 +35,8 @@ struct Column {
 };
 
 struct Family {
-    std::string name;       // mathieu, sliding_dimer
-    std::string parameter;  // the row parameter p (delta, eta)
+    std::string name;       // for files and captions
+    std::string parameter;  // the row parameter p
     std::string equation;   // one line, for captions
     // The column at eps with `steps` Runge-Kutta steps per period.
     std::function<Column(double eps, int steps)> column;
@@ -53,8 +46,9 @@ struct Family {
     double time_scale_power = 1;  // mu / eps^k is the growth rate in the slow time T_k
 };
 
-Family mathieu_family();
-Family sliding_dimer_family();
+// A column's header: eps, steps and slope, its coefficient at the 2 steps + 1 half-step nodes
+// NaN until the family fills them in.
+Column unfilled_column(double eps, int steps, double slope);
 
 // The monodromy of y'' + (q0 + slope * p) y = 0 over the column's period (row-major 2x2).
 struct Monodromy {

@@ -23,6 +23,13 @@
 
 namespace secular {
 
+// The tool's version (the build defines SECULAR_VERSION; the fallback keeps a source buildable alone).
+#ifdef SECULAR_VERSION
+inline constexpr const char* version = SECULAR_VERSION;
+#else
+inline constexpr const char* version = "0.1.0";
+#endif
+
 struct StudyOptions {
     numeric::CompileOptions compile;
 };

@@ -134,6 +134,8 @@ struct Spec {
 
     std::vector<TongueRequest> tongues;
     std::optional<CertifyRequest> certify;
+    // `tex:`: how names print in LaTeX (a parameter Kt as \widetilde{K}), by name.
+    std::map<std::string, std::string> tex;
 
     [[nodiscard]] GiNaC::realsymbol time() const { return symbols.at(time_name); }
     [[nodiscard]] GiNaC::realsymbol small() const { return symbols.at(small_name); }

@@ -447,8 +447,9 @@ public:
         const YAML::Node root = load_root();
         check_duplicates(root);
         check_keys(root, {"name", "title", "source", "time", "small", "parameters", "equations", "expansion",
-                          "timescales", "leading", "analysis", "certify"}, "the spec");
+                          "timescales", "leading", "analysis", "certify", "tex"}, "the spec");
         read_header(root);
+        read_tex(root);
         read_names(root);
         read_timescales(require(root, "timescales", "the spec"));
         read_coordinates(root);
@@ -457,6 +458,7 @@ public:
         read_leading(require(root, "leading", "the spec"));
         if (auto analysis = find(root, "analysis")) read_analysis(analysis->second);
         if (auto certify = find(root, "certify")) read_certify(certify->second);
+        check_tex(root);
         return std::move(spec_);
     }
 
@@ -530,6 +532,32 @@ private:
         claim(name, role, entry ? entry->second : root);
     }
 
+    // tex: {Kt: "\\widetilde{K}"}: how names print in LaTeX (checked against the names the spec
+    // declares once they are known, check_tex()).
+    void read_tex(const YAML::Node& root) {
+        auto tex = find(root, "tex");
+        if (!tex || tex->second.IsNull()) return;
+        expect_map(*tex, "tex");
+        for (const auto& entry : tex->second) {
+            if (!entry.second.IsScalar() || entry.second.Scalar().empty())
+                fail(entry.second, "the TeX name of '" + entry.first.Scalar() + "' must be a non-empty string, got " + kind(entry.second));
+            spec_.tex[entry.first.Scalar()] = entry.second.Scalar();
+        }
+    }
+
+    void check_tex(const YAML::Node& root) {
+        auto tex = find(root, "tex");
+        if (!tex || tex->second.IsNull()) return;
+        for (const auto& entry : tex->second) {
+            const std::string& name = entry.first.Scalar();
+            bool known = std::find(spec_.parameters.begin(), spec_.parameters.end(), name) != spec_.parameters.end() ||
+                         name == spec_.small_name || name == spec_.time_name;
+            for (const auto& c : spec_.coordinates) known = known || c.name == name;
+            for (const auto& l : spec_.leading) known = known || l.amplitude == name || l.unknown == name || l.phase == name;
+            if (!known) fail(entry.first, "tex: '" + name + "' is not a name of the spec (a parameter, coordinate, unknown or amplitude)");
+        }
+    }
+
     void read_names(const YAML::Node& root) {
         read_symbol_name(root, "time", "the time", spec_.time_name);
         read_symbol_name(root, "small", "the small parameter", spec_.small_name);
@@ -542,7 +570,8 @@ private:
             if (!item.IsScalar()) fail(item, "a parameter must be a name, got " + kind(item));
             claim(item.Scalar(), "a parameter", item);
             spec_.parameters.push_back(item.Scalar());
-            spec_.symbols.get(item.Scalar());
+            const auto tex = spec_.tex.find(item.Scalar());
+            spec_.symbols.get(item.Scalar(), tex == spec_.tex.end() ? "" : tex->second);
         }
     }
 

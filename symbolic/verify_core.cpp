@@ -43,13 +43,13 @@ const std::string bar_suffix = "__bar";
 ex Pool::real(const std::string& name) {
     if (auto it = complex_.find(name); it != complex_.end()) return it->second.first;
     auto it = reals_.find(name);
-    if (it == reals_.end()) it = reals_.emplace(name, GiNaC::realsymbol(name, tex_name(name))).first;
+    if (it == reals_.end()) it = reals_.emplace(name, GiNaC::realsymbol(name, tex(name))).first;
     return it->second;
 }
 
 void Pool::make_complex(const std::string& name) {
     if (complex_.count(name) != 0) return;
-    complex_.emplace(name, std::make_pair(GiNaC::realsymbol(name, tex_name(name)), GiNaC::realsymbol(name + bar_suffix, "\\bar{" + tex_name(name) + "}")));
+    complex_.emplace(name, std::make_pair(GiNaC::realsymbol(name, tex(name)), GiNaC::realsymbol(name + bar_suffix, "\\bar{" + tex(name) + "}")));
 }
 
 ex Pool::z(const std::string& name) {
@@ -64,7 +64,7 @@ ex Pool::zbar(const std::string& name) {
 
 ex Pool::public_symbol(const std::string& name) {
     auto it = public_.find(name);
-    if (it == public_.end()) it = public_.emplace(name, GiNaC::symbol(name, tex_name(name))).first;
+    if (it == public_.end()) it = public_.emplace(name, GiNaC::symbol(name, tex(name))).first;
     return it->second;
 }
 
@@ -142,16 +142,19 @@ std::optional<ex> Pool::partner(const ex& s) const {
 
 void Pool::set_display(const std::string& key, const std::string& name, const std::string& tex) { display_[key] = {name, tex}; }
 
-std::string tex_name(const std::string& name) {
+std::string Pool::tex(const std::string& name) const { return tex_name(name, tex_names_); }
+
+std::string tex_name(const std::string& name, const std::map<std::string, std::string>& names) {
+    if (const auto it = names.find(name); it != names.end()) return it->second;
     // Perturbations dchi, dAr: \delta\chi, \delta A_r; theta_s: \theta^*.
-    if (name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0) return tex_name(name.substr(0, name.size() - 2)) + "^*";
+    if (name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0) return tex_name(name.substr(0, name.size() - 2), names) + "^*";
     if (name.size() > 1 && name[0] == 'd' && name != "delta" && name.rfind("delta", 0) != 0) {
         const std::string rest = name.substr(1);
-        if (std::isupper(static_cast<unsigned char>(rest[0])) != 0 || tex_name(rest) != rest) {
+        if (std::isupper(static_cast<unsigned char>(rest[0])) != 0 || tex_name(rest, names) != rest) {
             if (rest.size() == 2 && std::isupper(static_cast<unsigned char>(rest[0])) != 0 && std::islower(static_cast<unsigned char>(rest[1])) != 0) {
                 return "\\delta " + rest.substr(0, 1) + "_" + rest.substr(1);
             }
-            return "\\delta " + tex_name(rest);
+            return "\\delta " + tex_name(rest, names);
         }
     }
     static const std::set<std::string> greek{"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota",
@@ -162,8 +165,8 @@ std::string tex_name(const std::string& name) {
     while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1])) != 0) --digits;
     std::string head = name.substr(0, digits);
     const std::string sub = name.substr(digits);
-    if (head == "eps") head = "\\varepsilon";
-    else if (head == "Kt") head = "\\widetilde{K}";
+    if (const auto it = names.find(head); it != names.end()) head = it->second;
+    else if (head == "eps") head = "\\varepsilon";
     else if (greek.count(head) != 0) head = "\\" + head;
     return sub.empty() ? head : head + "_{" + sub + "}";
 }
@@ -471,6 +474,7 @@ unsigned seed_of(const std::string& label) { return static_cast<unsigned>(hash_n
 
 Context::Context(const Spec& s, const Derivation& d, const Analysis& a, const Claim& c)
     : spec(s), derivation(d), analysis(a), claim(c), sampler(c.scope.ranges, seed_of(c.label)) {
+    pool.set_tex_names(spec.tex);
     for (const auto& p : spec.parameters) declare(p, "parameter");
     declare(spec.small_name, "small parameter");
     declare(spec.time_name, "time");
@@ -542,8 +546,8 @@ ex Context::parse(const std::string& text, const SourceLocation& where, std::vec
         table[d.placeholder] = pool.real(d.placeholder);
         placeholders_[d.placeholder] = d;
         std::string shown = "diff(" + std::string(conj ? "conjugate(" + var + ")" : var) + "," + d.time + (d.order == 2 ? ",2" : "") + ")";
-        std::string tex = d.order == 2 ? "\\frac{d^2 " + tex_name(var) + "}{d " + tex_name(d.time) + "^2}"
-                                       : "\\frac{d " + (conj ? "\\bar{" + tex_name(var) + "}" : tex_name(var)) + "}{d " + tex_name(d.time) + "}";
+        std::string tex = d.order == 2 ? "\\frac{d^2 " + pool.tex(var) + "}{d " + pool.tex(d.time) + "^2}"
+                                       : "\\frac{d " + (conj ? "\\bar{" + pool.tex(var) + "}" : pool.tex(var)) + "}{d " + pool.tex(d.time) + "}";
         pool.set_display(d.placeholder, shown, tex);
         if (derivatives != nullptr) {
             bool seen = false;

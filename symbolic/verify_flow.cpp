@@ -78,7 +78,7 @@ std::string rate_lhs_text(Context& c, const ex& factor, const ex& var, const std
 }
 
 std::string rate_lhs_latex(Context& c, const ex& factor, const ex& var, const std::string& time) {
-    const std::string d = "\\frac{d " + c.latex(var) + "}{d " + tex_name(time) + "}";
+    const std::string d = "\\frac{d " + c.latex(var) + "}{d " + c.pool.tex(time) + "}";
     if (factor.is_equal(1)) return d;
     if (factor.is_equal(-1)) return "-" + d;
     return c.latex(factor) + " " + d;
@@ -283,7 +283,7 @@ ClaimVerdict check_conserved(Context& c) {
     if (!z.zero) {
         const ex shown = tidy(rate);
         return make_verdict(c, "fails", "diff(" + name + "," + f.time_name + ") = " + c.text(shown),
-                            "\\frac{d " + name + "}{d " + tex_name(f.time_name) + "} = " + c.latex(shown),
+                            "\\frac{d " + name + "}{d " + c.pool.tex(f.time_name) + "} = " + c.latex(shown),
                             "not conserved: its derivative along the derived flow is " + c.text(shown) + "." + steps);
     }
     std::string detail = "conserved: d" + name + "/d" + f.time_name + " = 0 along the derived flow" +
@@ -391,7 +391,7 @@ ClaimVerdict check_lagrangian(Context& c) {
         if (c.pool.is_bar(v.vars[i])) continue;
         const ex el = display_form(c, (*rates)[i]);
         dtext.push_back("Euler-Lagrange: diff(" + c.text(v.vars[i]) + "," + f.time_name + ") = " + c.text(el));
-        dlatex.push_back("\\frac{d " + c.latex(v.vars[i]) + "}{d " + tex_name(f.time_name) + "} = " + c.latex(el));
+        dlatex.push_back("\\frac{d " + c.latex(v.vars[i]) + "}{d " + c.pool.tex(f.time_name) + "} = " + c.latex(el));
         if (!test_equal((*rates)[i], f.rhs.at(v.vars[i]), c.pool, c.sampler).zero) {
             all = false;
             diffs.push_back("d" + c.text(v.vars[i]) + ": Euler-Lagrange - derived = " + c.text(display_form(c, (*rates)[i] - f.rhs.at(v.vars[i]))));

@@ -35,7 +35,7 @@ FullSystem full_system(Context& c) {
     GiNaC::exmap vel;
     for (const auto& q : c.spec.coordinates) {
         const std::string ph = placeholder_name(q.name, c.spec.time_name, 1);
-        c.pool.set_display(ph, "diff(" + q.name + "," + c.spec.time_name + ")", "\\dot{" + tex_name(q.name) + "}");
+        c.pool.set_display(ph, "diff(" + q.name + "," + c.spec.time_name + ")", "\\dot{" + c.pool.tex(q.name) + "}");
         vel[c.pool.canon(c.spec.symbols.at(q.derivative_name))] = c.pool.real(ph);
     }
     for (const auto& q : c.spec.coordinates) {
@@ -84,7 +84,7 @@ ClaimVerdict check_taylor(Context& c) {
         const ex series = GiNaC::series_to_poly(f.series(h == 0, order + 1)).subs(h == 1).expand();
         const ex stated = c.with_definitions(rel.parts[1]).expand();
         dtext.push_back("diff(" + q + "," + c.spec.time_name + ",2) = " + c.text(series));
-        dlatex.push_back("\\ddot{" + tex_name(q) + "} = " + c.latex(series));
+        dlatex.push_back("\\ddot{" + c.pool.tex(q) + "} = " + c.latex(series));
         if (!test_equal(stated, series, c.pool, c.sampler).zero) {
             all = false;
             diffs.push_back("for " + q + ": printed - Taylor = " + c.text((stated - series).expand()));
@@ -107,7 +107,7 @@ ClaimVerdict check_potential(Context& c) {
     for (std::size_t i = 0; i < s.coords.size(); ++i) {
         const ex force = -U.diff(GiNaC::ex_to<GiNaC::symbol>(s.coords[i]));
         forces.push_back("-dU/d" + s.names[i] + " = " + c.text(tidy(force)));
-        forces_tex.push_back("-\\frac{\\partial U}{\\partial " + tex_name(s.names[i]) + "} = " + c.latex(tidy(force)));
+        forces_tex.push_back("-\\frac{\\partial U}{\\partial " + c.pool.tex(s.names[i]) + "} = " + c.latex(tidy(force)));
         for (int k = 0; k < 5; ++k) {
             const GiNaC::exmap m = c.sampler.point(c.pool, force + s.rhs[i], 20 + k);
             const auto a = evaluate(force, m);
@@ -199,7 +199,7 @@ ClaimVerdict check_full_equations(Context& c) {
         const ex stated = named_subs(rel.parts[1]);
         const ex shown = tidy(derived);
         dtext.push_back("diff(" + q + "," + c.spec.time_name + ",2) = " + c.text(shown));
-        dlatex.push_back("\\ddot{" + tex_name(q) + "} = " + c.latex(shown));
+        dlatex.push_back("\\ddot{" + c.pool.tex(q) + "} = " + c.latex(shown));
         if (!test_equal(stated, derived, c.pool, c.sampler).zero) {
             all = false;
             diffs.push_back("for " + q + ": printed - derived = " + c.text(tidy(stated - derived)));
@@ -447,7 +447,7 @@ ClaimVerdict check_correction(Context& c) {
         }
         const ex stated = c.with_definitions(rel.parts[1]);
         dtext.push_back(name + " = " + c.text(derived));
-        dlatex.push_back(tex_name(name) + " = " + c.latex(derived));
+        dlatex.push_back(c.pool.tex(name) + " = " + c.latex(derived));
         if (!test_equal(stated, derived, c.pool, c.sampler).zero) {
             all = false;
             diffs.push_back(name + ": printed - derived = " + c.text(tidy(stated - derived)));
@@ -478,7 +478,7 @@ ClaimVerdict check_rotor_rate(Context& c) {
         how = "up to O(" + c.spec.small_name + "^" + o->scalar.text + ")";
     }
     const bool ok = test_zero(diff, c.pool, c.sampler).zero;
-    return make_verdict(c, ok ? "holds" : "fails", name + " = " + c.text(derived), tex_name(name) + " = " + c.latex(derived),
+    return make_verdict(c, ok ? "holds" : "fails", name + " = " + c.text(derived), c.pool.tex(name) + " = " + c.latex(derived),
                         std::string(ok ? "the derived rate, " : "differs from the derived rate, ") + how + (ok ? "." : ": " + c.text(diff) + "."));
 }
 
@@ -535,7 +535,7 @@ ClaimVerdict check_reconstruction(Context& c) {
         const ex shown = tidy(derived);
         const std::string lhs = derivative ? "diff(" + coordinate + "," + c.spec.time_name + ")" : coordinate;
         dtext.push_back(lhs + " = " + c.text(shown));
-        dlatex.push_back((derivative ? "\\dot{" + tex_name(coordinate) + "}" : tex_name(coordinate)) + " = " + c.latex(shown));
+        dlatex.push_back((derivative ? "\\dot{" + c.pool.tex(coordinate) + "}" : c.pool.tex(coordinate)) + " = " + c.latex(shown));
         pairs.emplace_back(stated, derived);
         if (!test_equal(stated, derived, c.pool, c.sampler).zero) {
             all = false;

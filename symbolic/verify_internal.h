@@ -47,15 +47,21 @@ public:
     [[nodiscard]] std::optional<ex> partner(const ex& s) const;  // z <-> zbar
 
     void set_display(const std::string& key, const std::string& name, const std::string& tex);
+    // The spec's TeX names (its `tex:` map) take precedence over the built-in rules.
+    void set_tex_names(std::map<std::string, std::string> names) { tex_names_ = std::move(names); }
+    [[nodiscard]] std::string tex(const std::string& name) const;
 
 private:
+    std::map<std::string, std::string> tex_names_;
     std::map<std::string, GiNaC::realsymbol> reals_;
     std::map<std::string, std::pair<GiNaC::realsymbol, GiNaC::realsymbol>> complex_;
     std::map<std::string, GiNaC::symbol> public_;
     std::map<std::string, std::pair<std::string, std::string>> display_;  // placeholder -> (name, tex)
 };
 
-std::string tex_name(const std::string& name);
+// The TeX name of a symbol: the spec's own name for it (`names`, from `tex:`) or, for the
+// name's head before trailing digits, a Greek letter, eps as \varepsilon; digits a subscript.
+std::string tex_name(const std::string& name, const std::map<std::string, std::string>& names = {});
 
 // Sample values by symbol name: reals uniform in their range, complex pairs x + I y and
 // its conjugate. Deterministic (the seed comes from the claim's label).

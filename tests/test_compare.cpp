@@ -3,8 +3,8 @@
 // error, defined here, must be flagged; names that do not match are reported, not compared.
 #include "numeric/compare.h"
 #include "numeric/generated_registry.h"
-#include "numeric/handwritten/handwritten.h"
-#include "numeric/handwritten/paper_equations.h"
+#include "paper/handwritten/handwritten.h"
+#include "paper/handwritten/paper_equations.h"
 
 #include <gtest/gtest.h>
 

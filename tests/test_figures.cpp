@@ -7,6 +7,7 @@
 #include "numeric/figures_contour.h"
 #include "numeric/figures_eval.h"
 #include "numeric/figures_internal.h"
+#include "paper/figures/paper_figures.h"
 #include "numeric/gnuplot.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +40,7 @@ fg::FiguresResult run(const std::vector<fs::path>& specs, const std::vector<std:
     o.output = temp_dir(dir);
     o.render = render;
     o.only = only;
+    o.drivers = {secular::paper::figure_driver()};
     return fg::make_figures(specs, o);
 }
 
@@ -400,3 +402,33 @@ TEST(Figures, CertificationFigure) {
     EXPECT_NE(s.str().find("fitted p = 1.00, expected 2 (not certified)"), std::string::npos);
     EXPECT_THROW(fg::certification_figure({}, o), std::invalid_argument);
 }
+
+namespace {
+
+TEST(PaperCaptions, ReadFromTheLatexSourceWithNestedBracesAndShortForms) {
+    const std::string tex = "text\n\\begin{figure}[htb]\n\\includegraphics{}\n"
+                            "\\caption{Phase portraits of~\\eqref{eq:a} for $\\delta_{1} = 0.25$ % a comment }\n and {nested} text.}\n"
+                            "\\label{fig:one}\n\\end{figure}\n"
+                            "\\begin{figure}\\caption[short]{Long \\{escaped\\} caption.}\\label{fig:two}\\end{figure}\n"
+                            "\\begin{figure}\\includegraphics{}\\end{figure}\n";
+    const auto c = secular::paper::parse_captions(tex, "paper.tex");
+    ASSERT_EQ(c.size(), 2U);
+    EXPECT_EQ(c.at("fig:one"), "Phase portraits of~\\eqref{eq:a} for $\\delta_{1} = 0.25$ % a comment }\n and {nested} text.");
+    EXPECT_EQ(c.at("fig:two"), "Long \\{escaped\\} caption.");
+    EXPECT_THROW(secular::paper::parse_captions("\\begin{figure}\\caption{open {brace}\\label{fig:x}\\end{figure}", "bad.tex"),
+                 secular::InputError);
+    EXPECT_THROW(secular::paper::parse_captions("\\begin{figure}\\caption{x}", "bad.tex"), secular::InputError);
+}
+
+TEST(PaperCaptions, ThePapersNineFiguresAreFoundInItsSource) {
+    const fs::path tex = SECULAR_SOURCE_DIR "/../shared/paper/000_eda5bf1ee8af256e.txt";
+    if (!fs::exists(tex)) GTEST_SKIP() << "the paper's source is not beside the repository";
+    const auto c = secular::paper::read_captions(tex);
+    for (const char* label : {"fig:portraitmathieu", "fig:compaMathieu", "fig:Tonguenonlin", "fig:energtrans", "fig:PortraitPhaseTheo",
+                              "fig:PortraitPhaseCalc", "fig:evoltimedata", "fig:DimereSlidingRP", "fig:DimereSliding"}) {
+        ASSERT_TRUE(c.count(label)) << label;
+        EXPECT_GT(c.at(label).size(), 40U) << label;
+    }
+}
+
+}  // namespace

@@ -3,6 +3,7 @@
 // order, the sliding dimer's exact tongue edges, agreement with the specs' linearisation,
 // and a wrong tongue that the check must reject.
 #include "numeric/floquet.h"
+#include "paper/floquet_families.h"
 
 #include "symbolic/spec.h"
 
@@ -58,7 +59,7 @@ TEST(Floquet, ConstantCoefficientKnownAnswer) {
 }
 
 TEST(Floquet, MathieuMonodromyHasUnitDeterminant) {
-    const fl::Family f = fl::mathieu_family();
+    const fl::Family f = secular::paper::mathieu_family();
     for (double eps : {0.1, 0.5, 1.0}) {
         const fl::Column c = f.column(eps, 512);
         for (double delta : {-0.5, 0.0, 0.3}) EXPECT_NEAR(fl::monodromy(c, delta).determinant(), 1, 1e-9) << eps << " " << delta;
@@ -76,7 +77,7 @@ TEST(Floquet, MathieuFirstTongueAtSmallEps) {
     o.n_p = 61;
     o.n_eps = 21;
     o.steps = 256;
-    const fl::Chart ch = fl::compute_chart(fl::mathieu_family(), o);
+    const fl::Chart ch = fl::compute_chart(secular::paper::mathieu_family(), o);
     EXPECT_EQ(disagreements(ch, half_eps_lower, half_eps_upper, 0.2, 0.15), 0);
     // A wrong tongue (twice too wide) is caught: the check can fail.
     EXPECT_GT(disagreements(ch, wrong_lower, wrong_upper, 0.2, 0.15), 50);
@@ -85,7 +86,7 @@ TEST(Floquet, MathieuFirstTongueAtSmallEps) {
 // The exact edges depart from +-eps/2 by -eps^2/32 (the Mathieu characteristic values
 // a1, b1 = 1 +- q - q^2/8 + ..., q = eps/2).
 TEST(Floquet, MathieuEdgesNextOrder) {
-    const fl::Family f = fl::mathieu_family();
+    const fl::Family f = secular::paper::mathieu_family();
     for (double eps : {0.1, 0.2, 0.4}) {
         const fl::Column c = f.column(eps, 512);
         const auto [lo, hi] = fl::tongue_edges(c, 0.0, eps / 40, eps, 50);
@@ -97,7 +98,7 @@ TEST(Floquet, MathieuEdgesNextOrder) {
 
 TEST(Floquet, MathieuGrowthRateMatchesTheAmplitudeEquation) {
     // At delta = 0 the amplitude equation grows as exp(T1/4): mu/eps -> 1/4.
-    const fl::Column c = fl::mathieu_family().column(0.01, 512);
+    const fl::Column c = secular::paper::mathieu_family().column(0.01, 512);
     const double mu = std::log(fl::max_multiplier(fl::monodromy(c, 0).trace())) / c.period;
     EXPECT_NEAR(mu / 0.01, 0.25, 1e-3);
 }
@@ -105,7 +106,7 @@ TEST(Floquet, MathieuGrowthRateMatchesTheAmplitudeEquation) {
 // y = sin(x/2) solves the linearised sliding dimer at eta = 0, y = cos(x/2) at eta = 1
 // (both antiperiodic: multipliers -1), so the tongue 0 < eta < 1 is exact for every eps.
 TEST(Floquet, SlidingDimerTongueEdgesAreExact) {
-    const fl::Family f = fl::sliding_dimer_family();
+    const fl::Family f = secular::paper::sliding_dimer_family();
     for (double eps : {0.1, 0.3, 0.45}) {
         const fl::Column c = f.column(eps, 512);
         EXPECT_NEAR(fl::monodromy(c, 0.0).trace(), -2, 1e-8) << eps;
@@ -130,9 +131,9 @@ TEST(Floquet, ChartIsTheSameOnOneOrTwoThreads) {
     o.n_eps = 9;
     o.steps = 128;
     o.threads = 1;
-    const fl::Chart a = fl::compute_chart(fl::sliding_dimer_family(), o);
+    const fl::Chart a = fl::compute_chart(secular::paper::sliding_dimer_family(), o);
     o.threads = 2;
-    const fl::Chart b = fl::compute_chart(fl::sliding_dimer_family(), o);
+    const fl::Chart b = fl::compute_chart(secular::paper::sliding_dimer_family(), o);
     ASSERT_EQ(a.trace.size(), b.trace.size());
     for (std::size_t k = 0; k < a.trace.size(); ++k) {
         if (std::isnan(a.trace[k])) EXPECT_TRUE(std::isnan(b.trace[k]));
@@ -149,7 +150,7 @@ TEST(Floquet, FamiliesAreTheSpecsLinearised) {
         const secular::Spec s = secular::load_spec(SECULAR_SOURCE_DIR "/derivations/parametric_duffing.yaml");
         const auto& u = s.coordinate("u");
         const GiNaC::ex q = -u.rhs.diff(s.symbols.at("u")).subs(s.symbols.at("u") == 0);
-        const fl::Family f = fl::mathieu_family();
+        const fl::Family f = secular::paper::mathieu_family();
         for (int k = 0; k < 5; ++k) {
             const double eps = 0.5 + 0.4 * U(rng), d1 = U(rng);
             const fl::Column c = f.column(eps, 64);

@@ -305,6 +305,8 @@ const std::vector<BadSpec>& bad_specs() {
         {"certify_eps_negative.yaml", 13, "must be a positive number, got '-0.05'"},
         {"certify_missing_parameter.yaml", 12, "no value for 'k'"},
         {"certify_initial_symbol.yaml", 14, "unknown symbol 'k' in certify.initial.u.value"},
+        {"tex_unknown_name.yaml", 12, "tex: 'K' is not a name of the spec"},
+        {"tex_not_a_string.yaml", 12, "the TeX name of 'Kt' must be a non-empty string"},
     };
     return specs;
 }

@@ -8,6 +8,8 @@
 // the consistent expansion derivations/dimer_sliding_phase.yaml (the rotor phase Theta(T2) a
 // slow unknown) through its generated code (numeric/generated_registry.h), when compiled in.
 #include "numeric/figures_internal.h"
+#include "paper/figures/paper_figures.h"
+#include "paper/floquet_families.h"
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 #include "numeric/jit/compiled_system.h"
@@ -153,7 +155,7 @@ std::vector<FigureRecord> sliding_rp(Context& ctx, const SlidingModel& m) {
     for (const auto& pn : panels) {
         const auto start = std::chrono::steady_clock::now();
         const std::string name = "DimereSlidingRP_" + pn.panel;
-        FigureRecord r = paper_record(m.system, "fig:DimereSlidingRP", pn.panel, name);
+        FigureRecord r = paper_record(ctx, m.system, "fig:DimereSlidingRP", pn.panel, name);
         const SlidingRun s = run(m, eps, pn.eta, y0, t_end);
         const double spring = 0.25 - eps * eps * pn.eta;
         const bool inside = pn.eta > m.tongue_lower && pn.eta < m.tongue_upper;
@@ -229,7 +231,7 @@ std::vector<FigureRecord> sliding(Context& ctx, const SlidingModel& m) {
     for (const auto& pn : panels) {
         const auto start = std::chrono::steady_clock::now();
         const std::string name = "DimereSliding_" + pn.panel;
-        FigureRecord r = paper_record(m.system, "fig:DimereSliding", pn.panel, name);
+        FigureRecord r = paper_record(ctx, m.system, "fig:DimereSliding", pn.panel, name);
         const double R0 = pn.y0 / (2 * pn.eps);
         const auto [first, period] = slow_period(m, 0.5, R0);
         const double t_end = (first + 1.0 * period) / (pn.eps * pn.eps);
@@ -423,7 +425,7 @@ void sliding_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     if (floquet && !a.tongues.empty()) {
         FloquetPlot fp;
         fp.system = sm.spec.name;
-        fp.family = "sliding_dimer";
+        fp.family = paper::sliding_dimer_family();
         fp.name = "floquet_sliding_dimer";
         fp.parameter_label = "detuning η (K_2/V_0^2 = 1/4 - ηε^2)";
         const double lo = m->tongue_lower, hi = m->tongue_upper;

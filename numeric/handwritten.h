@@ -1,5 +1,6 @@
-// The table of hand-written functions (numeric/handwritten/paper_equations.h), each adapted to
-// the variables of one generated function, for `secular compare` (numeric/compare.h).
+// Hand-written functions, each adapted to the variables of one generated function, for
+// `secular compare` (numeric/compare.h): the interface. A case study supplies its table (the
+// paper's: paper/handwritten/handwritten.h).
 //
 // An adapter takes what the generated function takes (its time, its inputs in the engine's
 // order, the engine's parameters in the order of GeneratedSystem::parameters), maps them to
@@ -24,11 +25,11 @@ struct FixedInput {
 };
 
 struct HandwrittenFunction {
-    std::string_view system;    // the spec's name: parametric_duffing, dimer_well, dimer_sliding
+    std::string_view system;    // the spec's name
     // The generated function it stands for: <flow>_rhs (full_rhs, slow_rhs, slow_polar_rhs, ...),
     // initial_amplitudes, rotor_rates or energy.
     std::string_view function;
-    std::string_view label;     // the paper's label (eq:pendulum; text: nearest label + #name)
+    std::string_view label;     // where it is printed (a paper's label; text: nearest label + #name)
     std::string_view printed;   // the equation as printed, in words
     std::string_view mapping;   // engine variables -> the paper's
     std::span<const std::string_view> parameters;  // the engine's parameters it expects, in order
@@ -40,8 +41,5 @@ struct HandwrittenFunction {
     double tolerance = 0;
     std::string_view tolerance_reason = {};
 };
-
-// All of them, in the order of the paper.
-std::span<const HandwrittenFunction> paper_functions();
 
 }  // namespace secular::handwritten

@@ -1,5 +1,5 @@
 // The paper's equations, typed from the printed text (see paper_equations.h).
-#include "numeric/handwritten/paper_equations.h"
+#include "paper/handwritten/paper_equations.h"
 
 #include <cmath>
 

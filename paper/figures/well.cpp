@@ -6,6 +6,7 @@
 // (App. A: J = (N^2/2 - 2 Kt N - H)/2 with the engine's H, which is minus the paper's
 // eq:constW), the derived fixed points, and the spec's full equations.
 #include "numeric/figures_internal.h"
+#include "paper/figures/paper_figures.h"
 
 #include "symbolic/slow_flow.h"
 
@@ -66,7 +67,7 @@ double wrap(double a) { return std::remainder(a, 2 * pi); }
 FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::string& panel) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "PortraitPhaseTheo_" + panel;
-    FigureRecord r = paper_record(m.system, "fig:PortraitPhaseTheo", panel, name);
+    FigureRecord r = paper_record(ctx, m.system, "fig:PortraitPhaseTheo", panel, name);
     const auto all = chi_points(m, kt);
     std::vector<ChiPoint> pts, outside;
     for (const auto& p : all) (p.chi >= 0 && p.chi <= 1 ? pts : outside).push_back(p);
@@ -335,8 +336,8 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     };
 
     std::vector<FigureRecord> out;
-    FigureRecord top = paper_record(m.system, "fig:PortraitPhaseCalc", "top", "PortraitPhaseCalc_top");
-    FigureRecord bottom = paper_record(m.system, "fig:PortraitPhaseCalc", "bottom", "PortraitPhaseCalc_bottom");
+    FigureRecord top = paper_record(ctx, m.system, "fig:PortraitPhaseCalc", "top", "PortraitPhaseCalc_top");
+    FigureRecord bottom = paper_record(ctx, m.system, "fig:PortraitPhaseCalc", "bottom", "PortraitPhaseCalc_bottom");
     std::vector<std::string> top_files, bottom_files;
     nlohmann::json per = nlohmann::json::array();
     DataTable squares({"theta", "chi"});
@@ -520,7 +521,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     for (const auto& ev : evols) {
         const auto t0 = std::chrono::steady_clock::now();
         const std::string name = "evoltimedata_" + ev.panel;
-        FigureRecord r = paper_record(m.system, "fig:evoltimedata", ev.panel, name);
+        FigureRecord r = paper_record(ctx, m.system, "fig:evoltimedata", ev.panel, name);
         const TheoryOrbit th = theory_orbit(m, kt, ev.chi0);
         const double T_t = th.period_T2 / (eps * eps);
         const double t_end = 2 * T_t;

@@ -6,6 +6,8 @@
 // form dR/dT1, dphi/dT1 and the Hamiltonian H of analyze (in polar form), its fixed points
 // and their classification, its tongue in delta1, and the spec's full equation.
 #include "numeric/figures_internal.h"
+#include "paper/figures/paper_figures.h"
+#include "paper/floquet_families.h"
 
 #include "numeric/floquet.h"
 
@@ -81,7 +83,7 @@ std::vector<Point> upper_branch(const DuffingModel& m, double d1, double level, 
 FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std::string& panel) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "portraitmathieu_" + panel;
-    FigureRecord r = paper_record(m.system, "fig:portraitmathieu", panel, name);
+    FigureRecord r = paper_record(ctx, m.system, "fig:portraitmathieu", panel, name);
     const auto pts = polar_points(m, d1);
     auto H = [&](double phi, double R) { return m.h(phi, R, d1); };
 
@@ -334,7 +336,7 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         const auto start = std::chrono::steady_clock::now();
         const std::string panel = eps == 0.01 ? "left" : "right";
         const std::string name = "compaMathieu_" + panel;
-        FigureRecord r = paper_record(m.system, "fig:compaMathieu", panel, name);
+        FigureRecord r = paper_record(ctx, m.system, "fig:compaMathieu", panel, name);
         CompaRun run;
         run.eps = eps;
         const double t_end_raw = horizon_T1 / eps;
@@ -453,7 +455,7 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
 FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "Tonguenonlin";
-    FigureRecord r = paper_record(m.system, "fig:Tonguenonlin", "", name);
+    FigureRecord r = paper_record(ctx, m.system, "fig:Tonguenonlin", "", name);
     const std::vector<double> d1s{0.49, 0.25, 0, -0.25, -0.4, -0.49};
     const double R0 = 1e-4;
     const int n = 1441;
@@ -547,7 +549,7 @@ FigureRecord tongue_portrait(Context& ctx, const DuffingModel& m) {
 FigureRecord energy_transfer(Context& ctx, const DuffingModel& m) {
     const auto start = std::chrono::steady_clock::now();
     const std::string name = "energtrans";
-    FigureRecord r = paper_record(m.system, "fig:energtrans", "", name);
+    FigureRecord r = paper_record(ctx, m.system, "fig:energtrans", "", name);
     const double d1 = 0.25, h = 1e-3 / 6, h_green = 1e-4 / 6;
     const int n = 1441;
     const auto curve = upper_branch(m, d1, h, 1.2, n);
@@ -687,7 +689,7 @@ void duffing_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     if (floquet && !a.tongues.empty()) {
         FloquetPlot fp;
         fp.system = sm.spec.name;
-        fp.family = "mathieu";
+        fp.family = paper::mathieu_family();
         fp.name = "floquet_mathieu";
         fp.parameter_label = "detuning δ = ε δ_1";
         const double lo = m->tongue_lower, hi = m->tongue_upper;

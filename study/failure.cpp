@@ -1,0 +1,28 @@
+#include "study/failure.h"
+
+#include "numeric/jit/compiled_system.h"
+#include "symbolic/derivation.h"
+#include "symbolic/spec.h"
+
+namespace secular {
+
+Failure classify(const std::exception_ptr& error, const std::string& context) {
+    const std::string where = context.empty() ? "" : context + ": ";
+    try {
+        std::rethrow_exception(error);
+    } catch (const InputError& e) {
+        return {bad_input, e.what()};  // already "file:line:col: message"
+    } catch (const ExpansionError& e) {
+        return {bad_input, where + "cannot expand: " + e.what()};
+    } catch (const EngineError& e) {
+        return {internal_failure, "internal error: " + where + e.what()};
+    } catch (const numeric::CompileError& e) {
+        return {internal_failure, where + "cannot compile the generated code: " + e.what()};
+    } catch (const std::exception& e) {
+        return {internal_failure, "internal error: " + where + e.what()};
+    } catch (...) {
+        return {internal_failure, "internal error: " + where + "unknown exception"};
+    }
+}
+
+}  // namespace secular
