@@ -49,6 +49,15 @@ struct CertifyCommand {
 // The spec at `path` loaded as a study (a missing file or a folder is an InputError).
 Study load_study(const std::string& path);
 
+struct FloquetCommand {
+    std::string spec, x, y, eps, output;
+    std::vector<std::string> about, set;
+    int grid = 100;
+    int steps = 256;
+    bool no_render = false;
+};
+int run_floquet(const FloquetCommand& command, std::ostream& out, std::ostream& err);
+
 // A progress bar on `err` for long runs: "NAME [#####     ]  50% what".
 std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);

@@ -317,6 +317,49 @@ TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {
     unsetenv("XDG_CACHE_HOME");
 }
 
+TEST(FloquetCli, ChartsTheParametricTongueWithTheAmplitudeEquationsOverIt) {
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path out = scratch("floquet");
+    const Result r = secular("floquet derivations/parametric_duffing.yaml --x delta1:-1.5:1.5 --y eps:0:0.3 --grid 31 -o " + quoted(out.string()));
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    for (const char* file : {"floquet_parametric_duffing.png", "floquet_parametric_duffing.svg", "floquet_parametric_duffing.json"}) {
+        EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
+    const auto j = nlohmann::json::parse(slurp(out / "floquet_parametric_duffing.json"));
+    ASSERT_EQ(j.at("tongues").size(), 1U);
+    EXPECT_EQ(j.at("tongues")[0].at("lower")[0].get<double>(), -0.5);
+    // The unstable cells at eps > 0 lie within the amplitude equations' tongue, up to its O(eps) shift.
+    const auto& x = j.at("x").at("values");
+    const auto& y = j.at("y").at("values");
+    const auto& mu = j.at("exponent");
+    int inside = 0;
+    for (std::size_t jy = 1; jy < y.size(); ++jy) {
+        for (std::size_t ix = 0; ix < x.size(); ++ix) {
+            const double m = mu[jy * x.size() + ix].get<double>(), d = x[ix].get<double>();
+            if (m > 1e-6) {
+                EXPECT_LT(std::abs(d), 0.5 + 0.1) << "unstable at delta1 = " << d << ", eps = " << y[jy];
+                ++inside;
+            }
+        }
+    }
+    EXPECT_GT(inside, 100);
+    unsetenv("XDG_CACHE_HOME");
+}
+
+TEST(FloquetCli, BadRequestsAreExitTwoWithTheReason) {
+    const fs::path out = scratch("floquet");
+    const Result unknown = secular("floquet derivations/parametric_duffing.yaml --x delta:-1:1 --y eps:0:0.3 --no-render -o " + quoted(out.string()));
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_TRUE(contains(unknown.err, "'delta' is not a parameter")) << unknown.err;
+    const fs::path damped = out / "secular_damped.yaml";
+    std::ofstream(damped) << "name: damped\nparameters: [mu]\nequations:\n  u: \"-u - eps*mu*diff(u,t) + eps*t*u\"\nexpansion:\n"
+                             "  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n  u0: {oscillator: 1, amplitude: A}\n";
+    const Result not_periodic = secular("floquet " + quoted(damped.string()) + " --x mu:0:1 --y eps:0:0.2 --no-render -o " + quoted(out.string()));
+    EXPECT_EQ(not_periodic.status, 2) << not_periodic.err;
+    EXPECT_TRUE(contains(not_periodic.err, "other than periodically")) << not_periodic.err;
+}
+
 TEST(CertifyCli, ASpecEditedUnderTheSameNameIsCompiledAgainNotTakenForTheOld) {
     // The reproducer of a wrong verdict: a copy of a spec keeping its name, with its cubic
     // changed. The code integrated must be the copy's own (another library), never the

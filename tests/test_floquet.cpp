@@ -178,3 +178,46 @@ TEST(Floquet, FamiliesAreTheSpecsLinearised) {
         }
     }
 }
+
+// The chart of any spec (numeric/floquet_system.h) on its code compiled at run time, against
+// the paper's hand-typed Hill family and against the amplitude equations.
+#include "numeric/floquet_system.h"
+#include "numeric/jit/compiled_system.h"
+#include "symbolic/codegen.h"
+#include "symbolic/multiple_scales.h"
+
+namespace {
+
+secular::numeric::CompiledSystem compiled_duffing() {
+    const secular::Spec spec = secular::load_spec(SECULAR_SOURCE_DIR "/derivations/parametric_duffing.yaml");
+    return secular::numeric::CompiledSystem::load(spec, [&spec] { return secular::codegen::build_model(spec, secular::derive(spec)); });
+}
+
+TEST(SpecFloquet, AgreesWithTheHandTypedMathieuFamily) {
+    // u'' + (1 + eps delta1 - eps cos 2t) u = 0 both ways: the spec linearised about u = 0, and
+    // the family of the paper's wing with delta = eps delta1.
+    const auto code = compiled_duffing();
+    const auto family = secular::paper::mathieu_family();
+    for (const auto& [eps, delta1] : std::vector<std::pair<double, double>>{{0.2, 0.3}, {0.2, 0.7}, {0.4, -0.45}, {0.1, 0.0}}) {
+        const secular::floquet::Multipliers m =
+            secular::floquet::multipliers(code.system().full(), {eps, delta1}, {0, 0}, std::numbers::pi, 512);
+        const double trace = fl::monodromy(family.column(eps, 512), eps * delta1).trace();
+        EXPECT_NEAR(m.max_abs, fl::max_multiplier(trace), 1e-9) << "eps " << eps << ", delta1 " << delta1;
+        EXPECT_NEAR(m.determinant, 1, 1e-9) << "Liouville: no damping, det = 1";
+        EXPECT_EQ(m.orbit_gap, 0) << "u = 0 is a solution";
+    }
+}
+
+TEST(SpecFloquet, TheCentreGrowsAtTheAmplitudeEquationsRate) {
+    // 2i A' = -delta1 A + conj(A)/2 grows like exp(T1/4) at delta1 = 0: exponent eps/4.
+    const auto code = compiled_duffing();
+    for (const double eps : {0.02, 0.01}) {
+        const auto m = secular::floquet::multipliers(code.system().full(), {eps, 0.0}, {0, 0}, std::numbers::pi, 256);
+        EXPECT_NEAR(m.exponent / eps, 0.25, 0.02 * 0.25) << eps;
+    }
+    // Outside the tongue the trivial state is stable (|lambda| = 1, a centre of the map).
+    const auto outside = secular::floquet::multipliers(code.system().full(), {0.02, 1.0}, {0, 0}, std::numbers::pi, 256);
+    EXPECT_NEAR(outside.max_abs, 1, 1e-9);
+}
+
+}  // namespace

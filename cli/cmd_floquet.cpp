@@ -1,0 +1,96 @@
+// `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
+//  [--eps E] [--grid N] [--steps N] -o DIR`: parses, runs study/floquet.h, prints a summary.
+#include "cli/commands.h"
+
+#include "study/floquet.h"
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+#include <sstream>
+
+namespace secular::cli {
+
+namespace {
+
+double number(const std::string& text, const std::string& option) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
+}
+
+FloquetAxis axis(const std::string& text, const std::string& option) {
+    // NAME:LO:HI
+    const auto a = text.find(':');
+    const auto b = a == std::string::npos ? a : text.find(':', a + 1);
+    if (a == std::string::npos || b == std::string::npos || a == 0)
+        throw InputError({option, 0, 0}, "expected NAME:LO:HI, e.g. delta1:-1:1, got '" + text + "'");
+    return {text.substr(0, a), number(text.substr(a + 1, b - a - 1), option), number(text.substr(b + 1), option)};
+}
+
+std::map<std::string, double> assignments(const std::vector<std::string>& items, const std::string& option) {
+    std::map<std::string, double> out;
+    for (const auto& item : items) {
+        const auto eq = item.rfind('=');
+        if (eq == std::string::npos || eq == 0) throw InputError({option, 0, 0}, "expected NAME=VALUE, got '" + item + "'");
+        out[item.substr(0, eq)] = number(item.substr(eq + 1), option);
+    }
+    return out;
+}
+
+}  // namespace
+
+CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
+    CLI::App* sub = app.add_subcommand("floquet", "Floquet chart of the linearised full equations over two parameters (PNG, SVG, JSON)");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    sub->add_option("--x", c.x, "The horizontal axis NAME:LO:HI (a parameter, or eps)")->required();
+    sub->add_option("--y", c.y, "The vertical axis NAME:LO:HI")->required();
+    sub->add_option("--about", c.about, "The state linearised about, Q=V or \"diff(Q,t)=V\" at t = 0 (default: the trivial state)");
+    sub->add_option("--set", c.set, "Parameter value P=V (default: the spec's certify section)");
+    sub->add_option("--eps", c.eps, "eps when it is not an axis (default: the first of certify.eps)");
+    sub->add_option("--grid", c.grid, "Cells a side")->capture_default_str()->check(CLI::Range(2, 2000));
+    sub->add_option("--steps", c.steps, "Runge-Kutta steps per period")->capture_default_str()->check(CLI::Range(8, 100000));
+    sub->add_option("-o,--output", c.output, "Output folder")->required();
+    sub->add_flag("--no-render", c.no_render, "Write the data, gnuplot script and JSON only");
+    return sub;
+}
+
+int run_floquet(const FloquetCommand& c, std::ostream& out, std::ostream& err) {
+    try {
+        FloquetRequest r;
+        r.x = axis(c.x, "--x");
+        r.y = axis(c.y, "--y");
+        r.about = assignments(c.about, "--about");
+        r.set = assignments(c.set, "--set");
+        if (!c.eps.empty()) r.eps = number(c.eps, "--eps");
+        r.grid = c.grid;
+        r.steps = c.steps;
+        r.output = c.output;
+        r.render = !c.no_render;
+        const Study study = load_study(c.spec);
+        const FloquetOutcome o = floquet_chart(study, r);
+        for (const auto& note : study.compiled().notes()) err << "secular floquet: " << note << '\n';
+        const auto& j = o.json;
+        out << study.name() << ": Floquet chart over " << r.x.name << " in [" << r.x.lo << ", " << r.x.hi << "] and " << r.y.name << " in ["
+            << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s\n";
+        out << "  unstable: " << 100 * j.at("unstable_fraction").get<double>() << "% of the cells\n";
+        for (const auto& t : j.at("tongues")) out << "  drawn over it: " << t.at("text").get<std::string>() << '\n';
+        for (const auto& n : j.at("notes")) out << "  note: " << n.get<std::string>() << '\n';
+        out << "  files in " << c.output << ": ";
+        for (const auto& f : o.files) out << f << ' ';
+        out << '\n';
+        if (r.render && !o.rendered) {
+            err << "secular floquet: gnuplot did not render: " << o.render_message << '\n';
+            return internal_failure;
+        }
+        return ok;
+    } catch (...) {
+        return report_failure(std::current_exception(), c.spec, err);
+    }
+}
+
+}  // namespace secular::cli

@@ -1,0 +1,118 @@
+#include "numeric/floquet_system.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace secular::floquet {
+
+namespace {
+
+// z' = F(t, z) for z = (y, Phi row-major): y' = f(t, y), Phi' = J(t, y) Phi.
+struct Augmented {
+    const generated::GeneratedFlow& flow;
+    const double* p;
+    std::size_t n;
+    mutable std::vector<double> jac;
+
+    void operator()(double t, const double* z, double* dz) const {
+        flow.rhs(t, z, dz, p);
+        flow.jacobian(t, z, jac.data(), p);
+        const double* phi = z + n;
+        double* dphi = dz + n;
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t j = 0; j < n; ++j) {
+                double s = 0;
+                for (std::size_t k = 0; k < n; ++k) s += jac[i * n + k] * phi[k * n + j];
+                dphi[i * n + j] = s;
+            }
+        }
+    }
+};
+
+}  // namespace
+
+Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, const std::vector<double>& y0,
+                        double period, int steps) {
+    const std::size_t n = flow.dimension();
+    if (flow.rhs == nullptr || flow.jacobian == nullptr) throw std::invalid_argument("floquet: the flow has no rhs or Jacobian");
+    if (y0.size() != n) throw std::invalid_argument("floquet: the state has the wrong size");
+    if (!(period > 0) || !std::isfinite(period)) throw std::invalid_argument("floquet: the period must be positive and finite");
+    if (steps < 1) throw std::invalid_argument("floquet: at least one step per period");
+    const std::size_t m = n + n * n;
+    std::vector<double> z(m, 0.0), k1(m), k2(m), k3(m), k4(m), tmp(m);
+    std::copy(y0.begin(), y0.end(), z.begin());
+    for (std::size_t i = 0; i < n; ++i) z[n + i * n + i] = 1;
+    const Augmented f{flow, p.data(), n, std::vector<double>(n * n)};
+    const double h = period / steps;
+    for (int s = 0; s < steps; ++s) {
+        const double t = s * h;
+        f(t, z.data(), k1.data());
+        for (std::size_t i = 0; i < m; ++i) tmp[i] = z[i] + 0.5 * h * k1[i];
+        f(t + 0.5 * h, tmp.data(), k2.data());
+        for (std::size_t i = 0; i < m; ++i) tmp[i] = z[i] + 0.5 * h * k2[i];
+        f(t + 0.5 * h, tmp.data(), k3.data());
+        for (std::size_t i = 0; i < m; ++i) tmp[i] = z[i] + h * k3[i];
+        f(t + h, tmp.data(), k4.data());
+        for (std::size_t i = 0; i < m; ++i) z[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    Eigen::MatrixXd phi(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) phi(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = z[n + i * n + j];
+    Multipliers out;
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(phi, false);
+    for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
+        const std::complex<double> l = es.eigenvalues()[i];
+        out.values.push_back(l);
+        out.max_abs = std::max(out.max_abs, std::abs(l));
+    }
+    out.exponent = std::log(out.max_abs) / period;
+    out.determinant = phi.determinant();
+    for (std::size_t i = 0; i < n; ++i) out.orbit_gap = std::max(out.orbit_gap, std::abs(z[i] - y0[i]));
+    if (!std::isfinite(out.max_abs)) out.exponent = std::numeric_limits<double>::infinity();
+    return out;
+}
+
+SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const SystemChartOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t nx = o.x.size(), ny = o.y.size(), cells = nx * ny;
+    if (o.periods.size() != cells) throw std::invalid_argument("floquet: one period per cell");
+    if (o.x_index >= o.parameters.size() || o.y_index >= o.parameters.size() || o.x_index == o.y_index)
+        throw std::invalid_argument("floquet: the two chart parameters must be distinct entries of the parameter array");
+    SystemChart ch;
+    ch.x = o.x;
+    ch.y = o.y;
+    ch.max_abs.assign(cells, std::numeric_limits<double>::quiet_NaN());
+    ch.exponent.assign(cells, std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> gaps(cells, 0.0);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        std::vector<double> p = o.parameters;
+        for (std::size_t c = next++; c < cells; c = next++) {
+            if (!std::isfinite(o.periods[c])) continue;
+            p[o.x_index] = o.x[c % nx];
+            p[o.y_index] = o.y[c / nx];
+            const Multipliers m = multipliers(flow, p, o.about, o.periods[c], o.steps);
+            ch.max_abs[c] = m.max_abs;
+            ch.exponent[c] = m.exponent;
+            gaps[c] = m.orbit_gap;
+        }
+    };
+    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, 64);
+    std::vector<std::thread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (const double g : gaps) ch.max_orbit_gap = std::max(ch.max_orbit_gap, g);
+    ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return ch;
+}
+
+}  // namespace secular::floquet

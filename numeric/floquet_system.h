@@ -1,0 +1,54 @@
+// Floquet multipliers of any spec's full equations, linearised about a state, from its
+// generated code (numeric/generated_registry.h: the full flow's rhs and Jacobian, which take
+// the parameters as an array), and charts of them over two parameters.
+//
+// For a state y(t) of y' = f(t, y; p) with f periodic of period P in t, the fundamental
+// matrix Phi of the variational equation Phi' = J(t, y(t); p) Phi, Phi(0) = I, is integrated
+// together with y by the classical Runge-Kutta method of order 4 on a fixed grid of `steps`
+// steps per period; the multipliers are the eigenvalues of Phi(P) (Eigen). The state is
+// unstable when the largest |multiplier| exceeds 1 (the Floquet exponent log|lambda|/P > 0).
+// When y(0) is not on a solution of period P (y(P) != y(0)), orbit_gap says by how much: the
+// multipliers are then those of the map over one period, not of a periodic orbit.
+#pragma once
+
+#include "numeric/generated_registry.h"
+
+#include <complex>
+#include <vector>
+
+namespace secular::floquet {
+
+struct Multipliers {
+    std::vector<std::complex<double>> values;  // eigenvalues of Phi(P)
+    double max_abs = 0;                        // the largest |lambda|
+    double exponent = 0;                       // log(max_abs) / P
+    double orbit_gap = 0;                      // max_i |y_i(P) - y_i(0)|
+    double determinant = 0;                    // det Phi(P) (Liouville: exp of the integral of tr J)
+};
+
+// `p`: the flow's parameter array; y0: the state at t = 0 (full state, flow.dimension()).
+Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, const std::vector<double>& y0,
+                        double period, int steps);
+
+struct SystemChartOptions {
+    std::size_t x_index = 0, y_index = 1;  // which entries of the parameter array vary
+    std::vector<double> x, y;              // the grid values
+    std::vector<double> parameters;        // the others (and p[0] = eps unless it varies)
+    std::vector<double> about;             // the state at t = 0
+    // The period of each cell (row-major, y outer): computed by the caller, which may need
+    // GiNaC (not thread-safe) to find it; NaN: the cell is skipped.
+    std::vector<double> periods;
+    int steps = 256;
+    int threads = 0;  // 0: hardware concurrency
+};
+
+struct SystemChart {
+    std::vector<double> x, y;
+    std::vector<double> max_abs, exponent;  // row-major, y outer
+    double max_orbit_gap = 0;
+    double wall_s = 0;
+};
+
+SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const SystemChartOptions& options);
+
+}  // namespace secular::floquet

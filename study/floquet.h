@@ -1,0 +1,51 @@
+// `secular floquet`: the Floquet chart of any spec's full equations, linearised about a state
+// (the trivial state by default), over two parameters (numeric/floquet_system.h), on the
+// spec's code compiled at run time, with the instability tongues of `analyze` drawn over it.
+//
+// The period is that of the equations' explicit time dependence: every function of t must be
+// sin, cos or exp of an argument linear in t; the frequencies (numbers at each cell, they may
+// depend on eps and the parameters) must be commensurate, and the period is 2 pi over their
+// greatest common divisor. An autonomous system is charted over 2 pi / w, w its lowest
+// leading frequency (the multipliers are then exp(2 pi lambda / w), lambda the eigenvalues).
+#pragma once
+
+#include "study/study.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+struct FloquetAxis {
+    std::string name;  // a parameter of the spec, or its small parameter
+    double lo = 0, hi = 1;
+};
+
+struct FloquetRequest {
+    FloquetAxis x, y;
+    int grid = 100;                          // n x n cells
+    int steps = 256;                         // Runge-Kutta steps per period
+    std::map<std::string, double> set;       // parameter values (default: the certify section)
+    double eps = std::numeric_limits<double>::quiet_NaN();  // when eps is not an axis (default: certify's first)
+    std::map<std::string, double> about;     // "u" or "diff(u,t)" -> value at t = 0 (default 0)
+    std::filesystem::path output;            // created if missing
+    bool render = true;
+    int threads = 0;
+};
+
+struct FloquetOutcome {
+    nlohmann::json json;             // what floquet_<name>.json holds
+    std::vector<std::string> files;  // written, relative to the output folder
+    bool rendered = false;
+    std::string render_message;
+};
+
+// Throws InputError for a bad request (an unknown parameter, a missing value, a time
+// dependence that is not periodic), numeric::CompileError when the code does not compile.
+FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& request);
+
+}  // namespace secular
