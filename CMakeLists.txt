@@ -34,6 +34,8 @@ find_package(Boost 1.74 REQUIRED)
 
 # The tool's version, for --version, reports and the cache key of compiled code.
 add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
+# The build's read-only cache of compiled code for derivations/ (cli/precompile_tool.cpp).
+set(SECULAR_PREBUILT_CACHE ${CMAKE_BINARY_DIR}/jit-cache)
 
 add_subdirectory(symbolic)
 add_subdirectory(numeric)

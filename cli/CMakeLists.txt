@@ -1,8 +1,25 @@
 file(GLOB SECULAR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # codegen_tool.cpp is the build-time generator (numeric/generated.cmake), not part of `secular`.
-list(FILTER SECULAR_CLI_SOURCES EXCLUDE REGEX "/codegen_tool\\.cpp$")
+list(FILTER SECULAR_CLI_SOURCES EXCLUDE REGEX "/(codegen|precompile)_tool\\.cpp$")
 add_executable(secular ${SECULAR_CLI_SOURCES})
 target_include_directories(secular PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(secular PRIVATE secular_paper)
 target_compile_options(secular PRIVATE ${SECULAR_WARNINGS})
 set_target_properties(secular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The build's own cache of compiled code for the specs it ships (derivations/*.yaml), made by
+# the same code as at run time (numeric/jit/); `secular` reads it first (SECULAR_PREBUILT_CACHE),
+# so that the first run after a build compiles nothing.
+add_executable(secular_precompile ${CMAKE_CURRENT_SOURCE_DIR}/precompile_tool.cpp)
+target_link_libraries(secular_precompile PRIVATE secular_study)
+target_compile_options(secular_precompile PRIVATE ${SECULAR_WARNINGS})
+file(GLOB SECULAR_SHIPPED_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derivations/*.yaml)
+list(FILTER SECULAR_SHIPPED_SPECS EXCLUDE REGEX "\\.claims\\.yaml$")
+add_custom_command(OUTPUT ${SECULAR_PREBUILT_CACHE}/stamp
+                   COMMAND secular_precompile ${SECULAR_PREBUILT_CACHE} ${SECULAR_SHIPPED_SPECS}
+                   COMMAND ${CMAKE_COMMAND} -E touch ${SECULAR_PREBUILT_CACHE}/stamp
+                   DEPENDS secular_precompile ${SECULAR_SHIPPED_SPECS}
+                   COMMENT "Compiling the generated code of derivations/ into the build's cache"
+                   VERBATIM)
+add_custom_target(secular_prebuilt ALL DEPENDS ${SECULAR_PREBUILT_CACHE}/stamp)
+add_dependencies(secular secular_prebuilt)

@@ -27,7 +27,7 @@ target_link_libraries(secular_numeric PUBLIC secular_symbolic Eigen3::Eigen
                       SUNDIALS::cvode_shared SUNDIALS::arkode_shared Boost::headers ${CMAKE_DL_LIBS})
 target_compile_options(secular_numeric PRIVATE ${SECULAR_WARNINGS})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/jit/compiled_system.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "SECULAR_DEFAULT_CXX=\"${CMAKE_CXX_COMPILER}\"")
+                            "SECULAR_DEFAULT_CXX=\"${CMAKE_CXX_COMPILER}\";SECULAR_PREBUILT_CACHE=\"${SECULAR_PREBUILT_CACHE}\"")
 
 # The build-time generated systems of derivations/*.yaml (secular_generated): a test of the
 # same generator and a fixture for benchmarks; no command needs them.

@@ -152,6 +152,14 @@ struct CompiledSystem::Impl {
     double compile_seconds = 0;
 };
 
+std::vector<fs::path> default_read_only_caches() {
+#ifdef SECULAR_PREBUILT_CACHE
+    return {fs::path(SECULAR_PREBUILT_CACHE)};
+#else
+    return {};
+#endif
+}
+
 fs::path default_cache_dir() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg == '/') return fs::path(xdg) / "secular";
     if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') return fs::path(home) / ".cache" / "secular";
@@ -173,14 +181,27 @@ std::string cache_key(const Spec& spec, const CompileOptions& options) {
 
 CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codegen::Model()>& model, const CompileOptions& options) {
     auto impl = std::make_shared<Impl>();
-    const fs::path root = writable_root(options, impl->notes);
     const std::string key = cache_key(spec, options);
     const std::string stem = codegen::identifier(spec.name);
-    const fs::path dir = root / (stem + "-" + key);
-    const fs::path library = dir / ("lib" + stem + ".so");
+    const std::string folder = stem + "-" + key;
+    const std::string library_name = "lib" + stem + ".so";
+    // The read-only caches first (the build's own, for the specs it ships), then the user's.
+    fs::path prebuilt;
+    for (const auto& ro : options.read_only_caches) {
+        std::error_code ec;
+        if (!ro.empty() && fs::exists(ro / folder / library_name, ec)) {
+            prebuilt = ro / folder / library_name;
+            break;
+        }
+    }
+    const fs::path root = prebuilt.empty() ? writable_root(options, impl->notes) : prebuilt.parent_path().parent_path();
+    const fs::path dir = root / folder;
+    const fs::path library = dir / library_name;
     impl->path = library;
 
-    if (!fs::exists(library)) {
+    if (!prebuilt.empty()) {
+        impl->notes.push_back("generated code of " + spec.name + " from the build's cache (" + library.string() + ")");
+    } else if (!fs::exists(library)) {
         const auto start = std::chrono::steady_clock::now();
         codegen::Model m = model();
         m.spec_hash = codegen::hash_text(spec.text);

@@ -31,13 +31,19 @@
 
 namespace secular::numeric {
 
+// The build's own cache (SECULAR_PREBUILT_CACHE, set by the build), or none.
+std::vector<std::filesystem::path> default_read_only_caches();
+
 struct CompileOptions {
     std::filesystem::path cache_dir;  // empty: default_cache_dir()
     std::string compiler;             // empty: $SECULAR_CXX, else the compiler that built the tool
     // Hidden visibility and no STB_GNU_UNIQUE: the generated inline variables (the descriptor,
     // its flows) stay the library's own, so two versions of one spec's code (the same names)
     // can be loaded side by side without one resolving to the other's.
-    std::string flags = "-std=c++20 -O2 -fPIC -shared -fvisibility=hidden -fno-gnu-unique";
+    std::string flags = "-std=c++20 -O3 -fPIC -shared -fvisibility=hidden -fno-gnu-unique";
+    // Searched first, never written: the build's cache of the specs it ships (derivations/,
+    // compiled at build time by the same code, study/precompile.cpp), when it exists.
+    std::vector<std::filesystem::path> read_only_caches = default_read_only_caches();
 };
 
 enum class CompiledOrigin { cache, compiled };
