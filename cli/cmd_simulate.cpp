@@ -1,189 +1,20 @@
 // `secular simulate SPEC [--eps E] [--set P=V ...] [--initial Q=V ...] [--t-end T] [--rtol R]
-//  [--atol A] [--method M] [--format json|csv] [--samples N]`: the full equations of the spec
-// in the spec's generated code compiled at run time (numeric/jit/; numeric/runtime_rhs.h when
-// there is none), integrated by numeric/integrator.h; the energy is monitored when the system
-// is conservative (numeric/energy.h).
+//  [--atol A] [--method M] [--format json|csv] [--samples N]`: parses, runs study/simulation.h,
+// prints the JSON or the CSV.
 #include "cli/cmd_simulate.h"
 
 #include "cli/commands.h"
-#include "numeric/energy.h"
-#include "numeric/generated_integrate.h"
-#include "numeric/generated_registry.h"
-#include "numeric/jit/compiled_system.h"
 #include "numeric/integrator.h"
-#include "numeric/runtime_rhs.h"
-#include "symbolic/codegen.h"
-#include "symbolic/spec.h"
+#include "study/simulation.h"
 
 #include <CLI/CLI.hpp>
-#include <ginac/ginac.h>
-#include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
-#include <iomanip>
-#include <map>
-#include <optional>
 #include <ostream>
-#include <sstream>
 
 namespace secular::cli {
 
-namespace {
-
 namespace fs = std::filesystem;
-using numeric::IntegrationError;
-
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
-
-// A number, or an expression in epsilon (2*eps*sqrt(0.52), Pi/4).
-double evaluate(const std::string& text, const Spec& spec, double eps, const std::string& what) {
-    const SourceLocation where{spec.file, 0, 0};
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    GiNaC::ex e;
-    try {
-        GiNaC::symtab table;
-        table[spec.small_name] = spec.small();
-        table["Pi"] = GiNaC::Pi;
-        table["pi"] = GiNaC::Pi;
-        GiNaC::parser reader(table, true);  // strict: unknown names are errors
-        e = reader(text);
-    } catch (const std::exception& ex) {
-        throw InputError(where, what + ": cannot read '" + text + "' as a number or an expression in " + spec.small_name +
-                                    " (" + ex.what() + ")");
-    }
-    const GiNaC::ex v = e.subs(spec.small() == GiNaC::numeric(eps)).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        throw InputError(where, what + ": '" + text + "' is not a real number");
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
-double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::string& what) {
-    const GiNaC::ex v = e.subs(spec.small() == GiNaC::numeric(eps)).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        std::ostringstream os;
-        os << what << " = " << e << " is not a real number at " << spec.small_name << " = " << eps;
-        throw InputError(spec.certify ? spec.certify->where : SourceLocation{spec.file, 0, 0}, os.str());
-    }
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
-std::pair<std::string, std::string> split_assignment(const std::string& text, const std::string& option, const Spec& spec) {
-    const auto eq = text.rfind('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        throw InputError({spec.file, 0, 0}, option + " '" + text + "': expected NAME=VALUE");
-    auto trim = [](std::string s) {
-        const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-        return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-    };
-    return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
-}
-
-// The run, resolved from the spec and the options.
-struct Setup {
-    double eps = 0;
-    std::map<std::string, double> parameters;
-    std::vector<double> y0;  // in the order of RuntimeRhs::state_names()
-    double t_end = 0;
-};
-
-Setup resolve(const SimulateCommand& c, const Spec& spec) {
-    const SourceLocation where{spec.file, 0, 0};
-    Setup s;
-    // epsilon
-    if (!std::isnan(c.eps)) {
-        s.eps = c.eps;
-    } else if (spec.certify && !spec.certify->eps.empty()) {
-        s.eps = spec.certify->eps.front();
-    } else {
-        throw InputError(where, "no value of " + spec.small_name + ": give --eps (the spec has no certify.eps)");
-    }
-    if (!std::isfinite(s.eps)) throw InputError(where, "--eps must be a finite number");
-
-    // parameters
-    if (spec.certify)
-        for (const auto& [name, value] : spec.certify->parameters)
-            s.parameters[name] = evaluate(value, spec, s.eps, "certify.parameters." + name);
-    for (const auto& text : c.set) {
-        const auto [name, value] = split_assignment(text, "--set", spec);
-        if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
-            throw InputError(where, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
-                                        (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
-        s.parameters[name] = evaluate(value, spec, s.eps, "--set " + name);
-    }
-    for (const auto& name : spec.parameters)
-        if (s.parameters.count(name) == 0)
-            throw InputError(where, "no value for the parameter '" + name + "': give --set " + name + "=V");
-
-    // initial conditions: (coordinate index, 0 position / 1 velocity) -> value
-    std::map<std::string, std::size_t> slot;  // state name -> index in y
-    std::vector<std::string> names;
-    for (const auto& coordinate : spec.coordinates) {
-        slot[coordinate.name] = names.size();
-        names.push_back(coordinate.name);
-        slot[coordinate.derivative_name] = names.size();
-        names.push_back(coordinate.derivative_name);
-    }
-    std::vector<std::optional<double>> y(names.size());
-    if (spec.certify) {
-        for (const auto& [name, ic] : spec.certify->initial) {
-            y[slot.at(name)] = evaluate(ic.value, spec, s.eps, "certify.initial." + name + ".value");
-            y[slot.at(name) + 1] = evaluate(ic.rate, spec, s.eps, "certify.initial." + name + ".rate");
-        }
-    }
-    for (const auto& text : c.initial) {
-        auto [name, value] = split_assignment(text, "--initial", spec);
-        name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
-        const auto it = slot.find(name);
-        if (it == slot.end())
-            throw InputError(where, "--initial " + text + ": '" + name + "' is neither a coordinate nor the derivative of one (" +
-                                        join(names) + ")");
-        y[it->second] = evaluate(value, spec, s.eps, "--initial " + name);
-    }
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        if (!y[i]) throw InputError(where, "no initial value for '" + names[i] + "': give --initial \"" + names[i] + "=V\"");
-        s.y0.push_back(*y[i]);
-    }
-
-    // final time
-    if (!std::isnan(c.t_end)) {
-        s.t_end = c.t_end;
-    } else if (spec.certify) {
-        const int k = spec.timescales.empty() ? 0 : spec.timescales.back();
-        s.t_end = spec.certify->horizon / std::pow(s.eps, k);
-    } else {
-        throw InputError(where, "no final time: give --t-end (the spec has no certify.horizon)");
-    }
-    if (!(s.t_end > 0) || !std::isfinite(s.t_end)) throw InputError(where, "--t-end must be a positive number");
-    if (!(c.rtol > 0) || !(c.atol > 0)) throw InputError(where, "--rtol and --atol must be positive");
-    return s;
-}
-
-// About 20 points per fast period (the slowest oscillator of `leading`), within [1001, 200001].
-std::size_t automatic_samples(const Spec& spec, double t_end) {
-    double slowest = 0;
-    for (const auto& m : spec.leading)
-        if (m.kind == ModeKind::oscillator) {
-            const double w = GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double();
-            slowest = slowest == 0 ? w : std::min(slowest, w);
-        }
-    const double period = slowest > 0 ? 2 * M_PI / slowest : 2 * M_PI;
-    const double n = std::ceil(20 * t_end / period) + 1;
-    return static_cast<std::size_t>(std::clamp(n, 1001.0, 200001.0));
-}
-
-}  // namespace
 
 CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     CLI::App* sub = app.add_subcommand("simulate", "Integrate the full equations");
@@ -205,167 +36,37 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     return sub;
 }
 
-// The spec's generated code, compiled at run time or from the cache (numeric/jit/), when its
-// full state is laid out as the run-time one: then the run takes its full flow's compiled-in
-// DOP853 (numeric/generated_integrate.h), the right-hand side inlined. When the spec cannot be
-// derived (the code model needs the amplitude equations) or compiled, `why` says so and the
-// caller integrates RuntimeRhs instead.
-std::optional<numeric::CompiledSystem> compiled_system(const Study& study, const std::vector<std::string>& names, std::string& why) {
-    try {
-        numeric::CompiledSystem compiled = study.compiled();
-        const auto& full = compiled.system().full();
-        if (full.dimension() != names.size()) {
-            why = "the generated full state differs from the spec's";
-            return std::nullopt;
-        }
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            if (full.state[i] != names[i]) {
-                why = "the generated full state differs from the spec's";
-                return std::nullopt;
-            }
-        }
-        return compiled;
-    } catch (const std::exception& e) {
-        why = std::string("no generated code: ") + e.what();
-        return std::nullopt;
-    }
-}
-
 int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err) {
     try {
         if (!fs::exists(c.spec)) throw InputError({c.spec, 0, 0}, "no such file");
         const Study study = load_study(c.spec);
-        const Spec& spec = study.spec();
-        const Setup s = resolve(c, spec);
-        // The run-time rhs without its own compilation: it serves the energy check (and is
-        // integrated only when the generated code is not available).
-        numeric::RuntimeRhsOptions rhs_options;
-        std::string not_compiled;
-        const numeric::RuntimeRhs evaluated(spec, s.eps, s.parameters, {.allow_compile = false, .jacobian = false});
-        const auto& names = evaluated.state_names();
-        const std::optional<numeric::CompiledSystem> compiled_code = compiled_system(study, names, not_compiled);
-        if (compiled_code) {
-            for (const auto& note : compiled_code->notes()) err << "secular simulate: " << note << '\n';
-        } else {
-            err << "secular simulate: " << not_compiled << "; integrating the run-time right-hand side\n";
-        }
-        const generated::GeneratedSystem* generated_system = compiled_code ? &compiled_code->system() : nullptr;
-        const generated::GeneratedFlow* compiled = generated_system != nullptr ? &generated_system->full() : nullptr;
-        std::optional<numeric::RuntimeRhs> runtime;
-        if (compiled == nullptr) runtime.emplace(spec, s.eps, s.parameters, rhs_options);
-        const numeric::RuntimeRhs& rhs = runtime ? *runtime : evaluated;
-        const numeric::OdeSystem system = rhs.system();
-        std::vector<double> compiled_parameters;
-        if (generated_system != nullptr) {
-            for (const auto& p : generated_system->parameters) {
-                compiled_parameters.push_back(p == spec.small_name ? s.eps : s.parameters.at(std::string(p)));
-            }
-        }
-
-        const numeric::ConservativeCheck conservative = numeric::check_conservative(rhs);
-        std::optional<numeric::EnergyMonitor> energy;
-        if (conservative.conservative) {
-            energy.emplace(compiled != nullptr ? numeric::EnergyFunction(rhs, numeric::ode_of(*compiled, compiled_parameters))
-                                               : numeric::EnergyFunction(rhs),
-                           s.y0.data());
-        }
-
-        const std::size_t samples = c.samples > 0 ? c.samples : automatic_samples(spec, s.t_end);
-        const std::vector<double> times = numeric::uniform_times(0, s.t_end, samples);
-        numeric::IntegratorOptions options;
-        options.method = c.method;
-        options.rtol = c.rtol;
-        options.atol = c.atol;
-
-        const bool csv = c.format == "csv";
-        std::ostringstream table;  // the csv, written only when the run succeeded
-        table << std::setprecision(17);
-        if (csv) {
-            table << "t";
-            for (const auto& n : names) table << ',' << n;
-            table << '\n';
-        }
-        std::vector<double> observed;
-        if (energy) observed.reserve(times.size() * names.size());
-        const auto start = std::chrono::steady_clock::now();
-        auto last_report = start;
-        const numeric::Sampler sampler = [&](double t, const double* y) {
-            if (csv) {
-                table << t;
-                for (std::size_t i = 0; i < names.size(); ++i) table << ',' << y[i];
-                table << '\n';
-            }
-            if (energy) observed.insert(observed.end(), y, y + names.size());  // energy afterwards, not timed
-            const auto now = std::chrono::steady_clock::now();
-            if (now - last_report > std::chrono::seconds(2)) {  // long runs show progress
-                last_report = now;
-                err << "secular simulate: t = " << t << " of " << s.t_end << " (" << static_cast<int>(100 * t / s.t_end)
-                    << "%)" << std::endl;
-            }
-        };
-
-        std::vector<double> y = s.y0;
-        numeric::IntegrationStats stats;
+        SimulationRequest r;
+        r.eps = c.eps;
+        r.set = c.set;
+        r.initial = c.initial;
+        r.t_end = c.t_end;
+        r.rtol = c.rtol;
+        r.atol = c.atol;
+        r.method = c.method;
+        r.format = c.format;
+        r.samples = c.samples;
+        r.message = [&err](const std::string& line) { err << "secular simulate: " << line << std::endl; };
+        SimulationResult result;
         try {
-            if (compiled != nullptr) {
-                stats = numeric::integrate_flow(*compiled, compiled_parameters, 0, s.t_end, y, options, times, sampler, spec.name);
-            } else {
-                stats = numeric::integrate(system, 0, s.t_end, y, options, times, sampler);
-            }
-        } catch (const IntegrationError& e) {
+            result = simulate(study, r);
+        } catch (const numeric::IntegrationError& e) {
             err << "secular simulate: " << c.spec << ": numerical failure: " << e.what() << '\n';
             return internal_failure;
         }
-
-        if (energy)
-            for (std::size_t k = 0; k + names.size() <= observed.size(); k += names.size()) energy->observe(&observed[k]);
-
-        if (csv) {
-            out << table.str();
-            err << "secular simulate: " << stats.method << ", " << stats.rhs_evals << " rhs evaluations, " << stats.steps
-                << " steps, " << stats.wall_s << " s";
-            if (energy) err << ", max relative energy drift " << energy->max_relative_drift();
+        if (c.format == "csv") {
+            out << result.csv;
+            err << "secular simulate: " << result.stats.method << ", " << result.stats.rhs_evals << " rhs evaluations, "
+                << result.stats.steps << " steps, " << result.stats.wall_s << " s";
+            if (result.energy_drift) err << ", max relative energy drift " << *result.energy_drift;
             err << '\n';
-            out.flush();
-            return ok;
-        }
-
-        nlohmann::ordered_json j;
-        j["spec"] = c.spec;
-        j["name"] = spec.name;
-        j["eps"] = s.eps;
-        j["parameters"] = nlohmann::ordered_json::object();
-        for (const auto& p : spec.parameters) j["parameters"][p] = s.parameters.at(p);
-        j["initial"] = nlohmann::ordered_json::object();
-        for (std::size_t i = 0; i < names.size(); ++i) j["initial"][names[i]] = s.y0[i];
-        j["t_end"] = s.t_end;
-        j["method"] = stats.method;
-        j["rtol"] = c.rtol;
-        j["atol"] = c.atol;
-        j["rhs_backend"] = compiled != nullptr ? std::string("compiled") : rhs.backend_name();
-        if (compiled != nullptr) {
-            j["compiled_code"] = {{"library", compiled_code->library().string()},
-                                  {"from_cache", compiled_code->origin() == numeric::CompiledOrigin::cache},
-                                  {"integrator", numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853" : "through the generated rhs"}};
         } else {
-            j["rhs_backend_note"] = not_compiled + (rhs.fallback_reason().empty() ? "" : "; " + rhs.fallback_reason());
+            out << result.json.dump(2) << '\n';
         }
-        j["final"] = nlohmann::ordered_json::object();
-        for (std::size_t i = 0; i < names.size(); ++i) j["final"][names[i]] = y[i];
-        j["rhs_evals"] = stats.rhs_evals;
-        j["steps"] = stats.steps;
-        j["failed_steps"] = stats.failed_steps;
-        j["wall_s"] = stats.wall_s;
-        j["conservative"] = conservative.conservative;
-        if (energy) {
-            j["energy"] = {{"initial", energy->initial()},
-                           {"final", energy->last()},
-                           {"max_relative_drift", energy->max_relative_drift()},
-                           {"checks", energy->observations()}};
-        } else {
-            j["energy_note"] = "not monitored: " + conservative.reason;
-        }
-        out << j.dump(2) << '\n';
         out.flush();
         return ok;
     } catch (...) {

@@ -1,0 +1,43 @@
+// Integrating the full equations of a study (`secular simulate`), on the spec's generated code
+// compiled at run time (numeric/jit/; numeric/runtime_rhs.h when the spec cannot be derived or
+// compiled), with the energy monitored when the system is conservative.
+#pragma once
+
+#include "numeric/integrator.h"
+#include "study/study.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+struct SimulationRequest {
+    double eps = std::numeric_limits<double>::quiet_NaN();    // NaN: the first of certify.eps
+    std::vector<std::string> set;                              // P=V, V a number or an expression in eps
+    std::vector<std::string> initial;                          // Q=V or diff(Q,t)=V
+    double t_end = std::numeric_limits<double>::quiet_NaN();  // NaN: certify.horizon in t
+    double rtol = 1e-10;
+    double atol = 1e-12;
+    std::string method = "auto";
+    std::string format = "json";  // json | csv (the trajectory)
+    std::size_t samples = 0;      // output points (csv) / energy checks (json); 0: about 20 per fast period
+    std::function<void(const std::string&)> message;  // notes and progress lines; may be empty
+};
+
+struct SimulationResult {
+    nlohmann::ordered_json json;  // format json: what `secular simulate` prints
+    std::string csv;              // format csv: the trajectory
+    numeric::IntegrationStats stats;
+    std::optional<double> energy_drift;  // max relative drift, conservative systems
+};
+
+// Throws InputError for bad options, numeric::IntegrationError when the integration fails.
+SimulationResult simulate(const Study& study, const SimulationRequest& request);
+
+}  // namespace secular
