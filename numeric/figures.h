@@ -18,6 +18,8 @@
 // the envelope and error figures of any spec with a `certify` section are study/figures.h's.
 #pragma once
 
+#include "symbolic/prepared.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -73,6 +75,8 @@ struct FiguresOptions {
     std::vector<std::string> only;
     // The drivers of a paper's systems, tried in order (empty: every spec gets the generic figures).
     std::vector<FigureDriver> drivers;
+    // Specs the caller has loaded, derived and analysed already (by path): not loaded again.
+    PreparedSpecs prepared;
     // Figure captions by label, from a paper's LaTeX source (empty: none quoted).
     std::map<std::string, std::string> captions;
     // Progress lines ("figures: ..."), e.g. to stderr; may be empty.

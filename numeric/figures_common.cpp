@@ -25,12 +25,18 @@ void Context::progress(const std::string& line) {
     if (progress_sink) progress_sink(line);
 }
 
-SystemModel load_model(const fs::path& file) {
+SystemModel load_model(const fs::path& file, const PreparedSpec* prepared) {
     SystemModel m;
     m.file = file;
-    m.spec = load_spec(file);
-    m.derivation = derive(m.spec);
-    m.analysis = analyze(m.spec, m.derivation);
+    if (prepared != nullptr && prepared->spec != nullptr) {
+        m.spec = *prepared->spec;
+        m.derivation = *prepared->derivation;
+        m.analysis = *prepared->analysis;
+    } else {
+        m.spec = load_spec(file);
+        m.derivation = derive(m.spec);
+        m.analysis = analyze(m.spec, m.derivation);
+    }
     std::vector<GiNaC::ex> state, rhs, params;
     for (const auto& c : m.spec.coordinates) {
         const GiNaC::ex q = m.spec.symbols.at(c.name);
@@ -572,8 +578,9 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     // Symbolic stage, in this thread (GiNaC is not thread-safe).
     std::vector<detail::Task> tasks;
     for (const auto& file : specs) {
-        ctx.progress("figures: " + file.string() + ": derive, analyze");
-        detail::SystemModel m = detail::load_model(file);
+        const auto given = options.prepared.find(file.lexically_normal().string());
+        ctx.progress("figures: " + file.string() + (given == options.prepared.end() ? ": derive, analyze" : ": as derived and analysed already"));
+        detail::SystemModel m = detail::load_model(file, given == options.prepared.end() ? nullptr : &given->second);
         const std::string& name = m.spec.name;
         bool driven = false;
         for (const auto& driver : options.drivers) {

@@ -61,7 +61,8 @@ struct SystemModel {
     std::vector<std::string> state_names;
     std::vector<std::string> parameter_names;  // eps first
 };
-SystemModel load_model(const fs::path& file);
+// From `prepared` when given (copies), else loaded, derived and analysed here.
+SystemModel load_model(const fs::path& file, const PreparedSpec* prepared = nullptr);
 
 // The parameter array of `full` (eps first); `values` must give every spec parameter.
 std::vector<double> full_parameters(const SystemModel& m, double eps, const std::map<std::string, double>& values);

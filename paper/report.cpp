@@ -103,6 +103,7 @@ struct SystemReport {
     std::vector<Stage> stages;
     std::optional<CertifyOutcome> certification;
     std::optional<CompareOutcome> comparison;
+    std::optional<Study> study;  // loaded once; handed to verification and figures too
     [[nodiscard]] const Stage* stage(const std::string& n) const {
         for (const auto& st : stages) {
             if (st.name == n) return &st;
@@ -326,14 +327,25 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                     sys.comparison = std::move(o);
                 }));
             }
+            sys.study = std::move(study);
             systems.push_back(std::move(sys));
+        }
+        // The studies, for the stages that take specs by path: nothing is loaded or derived twice.
+        PreparedSpecs prepared;
+        for (const auto& s : systems) {
+            if (!s.study) continue;
+            try {
+                prepared[fs::path(s.spec).lexically_normal().string()] = s.study->prepared();
+            } catch (...) {
+                // Its analysis failed (the analyze stage says so); the stages load it themselves.
+            }
         }
 
         // 2. The paper's claims.
         err << "secular paper: verify the claims of " << (derivations / "*.claims.yaml").string() << std::endl;
         std::vector<SystemVerification> verification;
         Stage verify = run_stage("verify", derivations.string(), err, [&](Stage& st) {
-            verification = run_verification({derivations.string()}, &err);
+            verification = run_verification({derivations.string()}, &err, prepared);
             st.json = verification_json(verification);
             write_text(output / "claims.md", verification_markdown(verification));
             write_text(output / "claims.json", st.json.dump(2) + "\n");
@@ -349,6 +361,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             options.output = figures_dir;
             options.drivers = {figure_driver()};
             options.captions = captions;
+            options.prepared = prepared;
             options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
             drawn = figures::make_figures(figures::spec_files(derivations), options);
             std::vector<figures::ErrorSeries> series;

@@ -59,4 +59,6 @@ const numeric::CompiledSystem& Study::compiled() const {
 
 bool Study::has_compiled() const { return state_->compiled.has_value(); }
 
+PreparedSpec Study::prepared() const { return {&spec(), &derivation(), &analysis()}; }
+
 }  // namespace secular

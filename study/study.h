@@ -15,6 +15,7 @@
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/error_order.h"
+#include "symbolic/prepared.h"
 #include "symbolic/spec.h"
 
 #include <filesystem>
@@ -53,6 +54,9 @@ public:
     // The spec's generated code, compiled at run time or taken from the cache.
     [[nodiscard]] const numeric::CompiledSystem& compiled() const;
     [[nodiscard]] bool has_compiled() const;  // compiled() was called and succeeded
+    // Spec, derivation and analysis for the stages that take them by path (derives and
+    // analyses now if not done yet).
+    [[nodiscard]] PreparedSpec prepared() const;
 
     struct State;
 

@@ -191,7 +191,8 @@ std::vector<std::filesystem::path> claims_files(const std::vector<std::string>& 
 
 }  // namespace
 
-std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress) {
+std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress,
+                                                 const PreparedSpecs& given) {
     namespace fs = std::filesystem;
     std::vector<ClaimsFile> files;
     for (const auto& f : claims_files(inputs)) files.push_back(load_claims(f));
@@ -208,6 +209,9 @@ std::vector<SystemVerification> run_verification(const std::vector<std::string>&
         const std::string step = "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] ";
         const auto start = std::chrono::steady_clock::now();
         auto it = prepared.find(spec_path);
+        if (const auto g = given.find(spec_path); it == prepared.end() && g != given.end() && g->second.spec != nullptr) {
+            it = prepared.emplace(spec_path, Prepared{*g->second.spec, *g->second.derivation, *g->second.analysis}).first;
+        }
         if (it == prepared.end()) {
             if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
             if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;

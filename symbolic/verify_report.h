@@ -3,6 +3,7 @@
 // scripts (design.md: `claims`: [{label, kind, verdict, statement, derived, detail}]).
 #pragma once
 
+#include "symbolic/prepared.h"
 #include "symbolic/verify.h"
 
 #include <nlohmann/json.hpp>
@@ -35,7 +36,9 @@ VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 // (its claims file beside it) or a folder (every *.claims.yaml in it); every claims file is
 // loaded first (a bad one throws InputError before any work), each spec is derived and
 // analysed once, every claim gets its verdict. Progress lines go to `progress` if given.
-std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr);
+// Specs in `prepared` (by path) are used as they are instead of being loaded and derived again.
+std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr,
+                                                 const PreparedSpecs& prepared = {});
 
 std::string verification_markdown(const std::vector<SystemVerification>& systems);
 nlohmann::json verification_json(const std::vector<SystemVerification>& systems);
