@@ -39,6 +39,7 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
             if (!study.spec().certify) continue;
             err << "figures: " << study.name() << ": certification runs for the envelope and the error figures" << std::endl;
             for (auto& record : certification_figures(study, options)) result.figures.push_back(std::move(record));
+            for (auto& record : slow_portrait_figures(study, options)) result.figures.push_back(std::move(record));
             for (const auto& note : study.compiled().notes()) err << "figures: " << note << '\n';
             if (std::find(result.systems.begin(), result.systems.end(), study.name()) == result.systems.end()) {
                 result.systems.push_back(study.name());

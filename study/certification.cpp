@@ -70,6 +70,39 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
 
 }  // namespace
 
+std::vector<double> certify_parameters(const Study& study, double eps) {
+    const Spec& spec = study.spec();
+    if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no parameter values");
+    const auto& certify = *spec.certify;
+    const auto& sys = study.compiled().system();
+    std::vector<double> p;
+    for (std::size_t i = 0; i < sys.parameters.size(); ++i) {
+        const std::string name(sys.parameters[i]);
+        if (i == 0) {
+            p.push_back(eps);
+            continue;
+        }
+        auto it = certify.parameters.find(name);
+        if (it == certify.parameters.end()) throw InputError(certify.where, "no value for the parameter " + name);
+        p.push_back(evaluate(it->second, spec, eps, "the parameter " + name));
+    }
+    return p;
+}
+
+std::vector<double> certify_initial_state(const Study& study, double eps) {
+    const Spec& spec = study.spec();
+    if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no initial state");
+    const auto& certify = *spec.certify;
+    std::vector<double> y;
+    for (const auto& c : spec.coordinates) {
+        auto it = certify.initial.find(c.name);
+        if (it == certify.initial.end()) throw InputError(certify.where, "no initial condition for " + c.name);
+        y.push_back(evaluate(it->second.value, spec, eps, "the initial value of " + c.name));
+        y.push_back(evaluate(it->second.rate, spec, eps, "the initial rate of " + c.name));
+    }
+    return y;
+}
+
 CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     const Spec& spec = study.spec();
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: nothing to certify");
@@ -93,31 +126,8 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     in.slow_options.rtol = 1e-11;
     in.slow_options.atol = 1e-13;
 
-    const auto& certify = *spec.certify;
-    in.parameters = [&spec, &certify, sys](double eps) {
-        std::vector<double> p;
-        for (std::size_t i = 0; i < sys->parameters.size(); ++i) {
-            const std::string name(sys->parameters[i]);
-            if (i == 0) {
-                p.push_back(eps);
-                continue;
-            }
-            auto it = certify.parameters.find(name);
-            if (it == certify.parameters.end()) throw InputError(certify.where, "no value for the parameter " + name);
-            p.push_back(evaluate(it->second, spec, eps, "the parameter " + name));
-        }
-        return p;
-    };
-    in.initial_state = [&spec, &certify](double eps) {
-        std::vector<double> y;
-        for (const auto& c : spec.coordinates) {
-            auto it = certify.initial.find(c.name);
-            if (it == certify.initial.end()) throw InputError(certify.where, "no initial condition for " + c.name);
-            y.push_back(evaluate(it->second.value, spec, eps, "the initial value of " + c.name));
-            y.push_back(evaluate(it->second.rate, spec, eps, "the initial rate of " + c.name));
-        }
-        return y;
-    };
+    in.parameters = [&study](double eps) { return certify_parameters(study, eps); };
+    in.initial_state = [&study](double eps) { return certify_initial_state(study, eps); };
 
     // The oscillator amplitudes, their coordinates and their place in the slow state.
     std::vector<GiNaC::numeric> freqs;

@@ -1,8 +1,23 @@
 #include "study/figures.h"
 
+#include "numeric/gnuplot.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
 #include <optional>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 
 namespace secular {
+
+namespace fs = std::filesystem;
 
 std::vector<figures::FigureRecord> certification_figures(const Study& study, const figures::FiguresOptions& options,
                                                          const CertifyOutcome* done) {
@@ -28,6 +43,233 @@ std::vector<figures::FigureRecord> certification_figures(const Study& study, con
     out.push_back(figures::envelope_figure(study.name(), runs, options));
     out.push_back(figures::certification_figure({errors}, options, "errors_" + study.name()));
     return out;
+}
+
+namespace {
+
+struct PlaneFlow {
+    const generated::GeneratedFlow& flow;
+    const std::vector<double>& p;
+    std::array<double, 2> f(double x, double y) const {
+        const double s[2] = {x, y};
+        double d[2] = {0, 0};
+        flow.rhs(0, s, d, p.data());
+        return {d[0], d[1]};
+    }
+    std::array<double, 4> jac(double x, double y) const {
+        const double s[2] = {x, y};
+        std::array<double, 4> j{};
+        flow.jacobian(0, s, j.data(), p.data());
+        return j;
+    }
+};
+
+struct FixedPointFound {
+    double x = 0, y = 0;
+    std::complex<double> l1, l2;
+    std::string type;
+    std::optional<bool> stable;
+};
+
+// The type from the eigenvalues of the 2x2 Jacobian (trace, determinant, discriminant).
+void classify(FixedPointFound& fp, const std::array<double, 4>& j) {
+    const double tr = j[0] + j[3], det = j[0] * j[3] - j[1] * j[2], disc = tr * tr - 4 * det;
+    const std::complex<double> root = std::sqrt(std::complex<double>(disc, 0));
+    fp.l1 = (tr + root) / 2.0;
+    fp.l2 = (tr - root) / 2.0;
+    const double scale = std::max({std::abs(j[0]), std::abs(j[1]), std::abs(j[2]), std::abs(j[3]), 1e-300});
+    const double eps_tr = 1e-9 * scale, eps_det = 1e-12 * scale * scale;
+    if (det < -eps_det) {
+        fp.type = "saddle";
+        fp.stable = false;
+    } else if (std::abs(tr) <= eps_tr && det > eps_det) {
+        fp.type = "centre";
+        fp.stable = std::nullopt;  // linear stability does not decide
+    } else if (std::abs(det) <= eps_det) {
+        fp.type = "degenerate";
+        fp.stable = std::nullopt;
+    } else {
+        fp.type = std::string(tr < 0 ? "stable " : "unstable ") + (disc < 0 ? "focus" : "node");
+        fp.stable = tr < 0;
+    }
+}
+
+std::string num(double v) {
+    std::ostringstream os;
+    os << std::setprecision(4) << v;
+    return os.str();
+}
+
+}  // namespace
+
+std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, const figures::FiguresOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto& sys = study.compiled().system();
+    const generated::GeneratedFlow* flow = sys.flow("slow_autonomous");
+    if (flow == nullptr || flow->dimension() != 2 || flow->kinds[0] != generated::StateKind::amplitude_re || !study.spec().certify ||
+        study.spec().certify->eps.empty())
+        return {};
+    const double eps = study.spec().certify->eps.front();
+    const std::vector<double> p = certify_parameters(study, eps);
+    const PlaneFlow pf{*flow, p};
+    // The certify start in the slow state (the frame is the identity at T = 0).
+    const std::vector<double> y0 = certify_initial_state(study, eps);
+    std::vector<double> a0(sys.slow().dimension(), 0.0);
+    sys.initial_amplitudes(y0.data(), a0.data(), p.data());
+    const double sx = a0.size() >= 2 ? a0[0] : 0, sy = a0.size() >= 2 ? a0[1] : 0;
+
+    // Fixed points: Newton from grids of starts over three ranges (the slow amplitude is of order
+    // one in the expansion's scaling, the start may be anywhere).
+    std::vector<FixedPointFound> fixed;
+    const double base = std::max(1.0, 2 * std::hypot(sx, sy));
+    for (const double reach : {0.25 * base, base, 4 * base}) {
+        const int n = 15;
+        for (int i = 0; i < n; ++i) {
+            for (int k = 0; k < n; ++k) {
+                double x = -reach + 2 * reach * i / (n - 1), y = -reach + 2 * reach * k / (n - 1);
+                bool converged = false;
+                for (int it = 0; it < 60; ++it) {
+                    const auto f = pf.f(x, y);
+                    const auto j = pf.jac(x, y);
+                    const double det = j[0] * j[3] - j[1] * j[2];
+                    if (!std::isfinite(det) || std::abs(det) < 1e-300) break;
+                    const double dx = (j[3] * f[0] - j[1] * f[1]) / det, dy = (-j[2] * f[0] + j[0] * f[1]) / det;
+                    x -= dx;
+                    y -= dy;
+                    if (!std::isfinite(x) || !std::isfinite(y) || std::hypot(x, y) > 100 * reach) break;
+                    if (std::hypot(dx, dy) < 1e-13 * std::max(1.0, std::hypot(x, y))) {
+                        const auto r = pf.f(x, y);
+                        converged = std::hypot(r[0], r[1]) < 1e-10 * std::max(1.0, std::hypot(x, y));
+                        break;
+                    }
+                }
+                if (!converged) continue;
+                FixedPointFound fp{x, y, {}, {}, {}, {}};
+                classify(fp, pf.jac(x, y));
+                // A circle of fixed points (the phase is free: a limit cycle of the full
+                // equations): one entry per circle, by its radius.
+                const bool circle = fp.type == "degenerate" && std::abs(fp.l2) > 1e-6 && std::hypot(x, y) > 1e-9;
+                if (circle) {
+                    fp.type = "circle";
+                    fp.stable = fp.l2.real() < 0;
+                }
+                bool seen = false;
+                for (const auto& q : fixed) {
+                    seen = seen || std::hypot(q.x - x, q.y - y) < 1e-7 * std::max(1.0, reach) ||
+                           (circle && q.type == "circle" && std::abs(std::hypot(q.x, q.y) - std::hypot(x, y)) < 1e-7 * std::max(1.0, reach));
+                }
+                if (!seen) fixed.push_back(fp);
+            }
+        }
+    }
+    double far = std::hypot(sx, sy);
+    for (const auto& q : fixed) far = std::max(far, std::hypot(q.x, q.y));
+    const double L = far > 0 ? 1.4 * far : 1.0;
+
+    // Trajectories by RK4 in the slow time, forward from a grid of starts and from the certify start.
+    auto trajectory = [&](double x, double y, double span, int steps) {
+        std::vector<std::array<double, 2>> pts{{x, y}};
+        const double h = span / steps;
+        for (int s = 0; s < steps; ++s) {
+            const auto k1 = pf.f(x, y);
+            const auto k2 = pf.f(x + 0.5 * h * k1[0], y + 0.5 * h * k1[1]);
+            const auto k3 = pf.f(x + 0.5 * h * k2[0], y + 0.5 * h * k2[1]);
+            const auto k4 = pf.f(x + h * k3[0], y + h * k3[1]);
+            x += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
+            y += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
+            if (!std::isfinite(x) || !std::isfinite(y) || std::max(std::abs(x), std::abs(y)) > 3 * L) break;
+            pts.push_back({x, y});
+        }
+        return pts;
+    };
+    // The time span: a few times the slowest rate of the flow at its range.
+    double rate = 0;
+    for (int i = 0; i < 5; ++i) {
+        for (int k = 0; k < 5; ++k) {
+            const auto f = pf.f(-L + 2 * L * i / 4, -L + 2 * L * k / 4);
+            rate = std::max(rate, std::hypot(f[0], f[1]));
+        }
+    }
+    const double span = rate > 0 ? 6 * L / rate : 10.0;
+    const fs::path out = options.output;
+    fs::create_directories(out / "data");
+    const std::string stem = "slowportrait_" + study.name();
+    figures::DataTable curves({"x", "y"}), arrows({"x", "y", "dx", "dy"}), start_curve({"x", "y"}), points({"x", "y", "kind"});
+    const int n = 7;
+    for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < n; ++k) {
+            const auto pts = trajectory(-L + 2 * L * i / (n - 1), -L + 2 * L * k / (n - 1), span, 2000);
+            for (const auto& q : pts) curves.row({q[0], q[1]});
+            curves.gap();
+            if (pts.size() > 20) {
+                const auto& q = pts[pts.size() / 4];
+                const auto f = pf.f(q[0], q[1]);
+                const double norm = std::hypot(f[0], f[1]);
+                if (norm > 0) arrows.row({q[0], q[1], 0.06 * L * f[0] / norm, 0.06 * L * f[1] / norm});
+            }
+        }
+    }
+    for (const auto& q : trajectory(sx, sy, span, 4000)) start_curve.row({q[0], q[1]});
+    nlohmann::json fps = nlohmann::json::array();
+    figures::DataTable circles({"x", "y", "stable"});
+    for (const auto& q : fixed) {
+        if (q.type == "circle") {
+            const double rad = std::hypot(q.x, q.y);
+            for (int k = 0; k <= 200; ++k) circles.row({rad * std::cos(2 * M_PI * k / 200), rad * std::sin(2 * M_PI * k / 200), *q.stable ? 0.0 : 1.0});
+            circles.gap();
+        }
+        points.row({q.x, q.y, q.stable.has_value() ? (*q.stable ? 0.0 : 1.0) : 2.0});
+        fps.push_back({{"re", q.x}, {"im", q.y}, {"modulus", std::hypot(q.x, q.y)}, {"type", q.type},
+                       {"note", q.type == "circle" ? "every point at this modulus is fixed: a limit cycle of the full equations" : ""},
+                       {"stable", q.stable ? nlohmann::json(*q.stable) : nlohmann::json(nullptr)},
+                       {"eigenvalues", {{{"re", q.l1.real()}, {"im", q.l1.imag()}}, {{"re", q.l2.real()}, {"im", q.l2.imag()}}}}});
+    }
+    curves.write(out / "data" / (stem + "_curves.dat"));
+    arrows.write(out / "data" / (stem + "_arrows.dat"));
+    start_curve.write(out / "data" / (stem + "_start.dat"));
+    points.write(out / "data" / (stem + "_fixed.dat"));
+    circles.row({NAN, NAN, NAN});  // never empty: gnuplot refuses an empty file
+    circles.write(out / "data" / (stem + "_circles.dat"));
+
+    const std::string re = std::string(flow->state[0]), im = std::string(flow->state[1]);
+    std::ostringstream g;
+    g << "set encoding utf8\nset title " << figures::quote("Slow flow of " + study.name() + " in its rotating frame (" + std::string(flow->time) +
+                                                          "), eps = " + num(eps) + ": trajectories, fixed points")
+      << " noenhanced\n";
+    g << "set xlabel " << figures::quote(re) << " noenhanced\nset ylabel " << figures::quote(im) << " noenhanced\n";
+    g << "set size ratio -1\nset xrange [" << -L << ":" << L << "]\nset yrange [" << -L << ":" << L << "]\nset grid lc rgb '#eeeeee'\n";
+    g << "set key below\n";
+    g << "plot " << figures::quote("data/" + stem + "_curves.dat") << " using 1:2 with lines lc rgb '#7f7f7f' lw 1 notitle, \\\n"
+      << "     " << figures::quote("data/" + stem + "_arrows.dat") << " using 1:2:3:4 with vectors head filled size screen 0.012,20 lc rgb '#404040' notitle, \\\n"
+      << "     " << figures::quote("data/" + stem + "_start.dat") << " using 1:2 with lines lc rgb '#1f77b4' lw 3 title 'from the certify initial state', \\\n"
+      << "     " << figures::quote("data/" + stem + "_circles.dat") << " using 1:2 with lines lc rgb '#2ca02c' lw 3 dt 2 title 'circle of fixed points (a limit cycle)', \\\n"
+      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 0 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#2ca02c' title 'stable fixed point', \\\n"
+      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 1 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#d62728' title 'unstable fixed point', \\\n"
+      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 2 ? $2 : 1/0) with points pt 6 ps 2 lw 2 lc rgb '#000000' title 'centre or degenerate'\n";
+    figures::write_script(out, figures::PlotScript{stem, 900, 900, g.str()});
+
+    figures::FigureRecord r;
+    r.label = "slowportrait:" + study.name();
+    r.name = stem;
+    r.system = study.name();
+    r.shows = "the slow flow's trajectories in its rotating frame, its fixed points by type, the certify start's trajectory";
+    r.files = {stem + ".png", stem + ".svg", stem + ".gp", "data/" + stem + "_curves.dat", "data/" + stem + "_fixed.dat"};
+    r.measured["fixed_points"] = fps;
+    r.measured["eps"] = eps;
+    r.measured["range"] = L;
+    r.measured["start"] = {sx, sy};
+    r.notes.push_back("fixed points by Newton's method from a 15 x 15 grid of starts on the generated slow flow and its Jacobian; type from the Jacobian's eigenvalues");
+    if (options.render) {
+        const figures::RenderResult rr = figures::render(out, {stem}, 1, options.gnuplot);
+        r.measured["rendered"] = rr.ok;
+        if (!rr.ok) r.notes.push_back("gnuplot did not render: " + rr.message);
+    }
+    r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ofstream(out / (stem + ".json")) << nlohmann::json{{"label", r.label}, {"name", r.name}, {"system", r.system}, {"shows", r.shows},
+                                                             {"measured", r.measured}, {"notes", r.notes}}
+                                                 .dump(2)
+                                          << '\n';
+    return {r};
 }
 
 }  // namespace secular

@@ -317,6 +317,37 @@ TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {
     unsetenv("XDG_CACHE_HOME");
 }
 
+TEST(FiguresCli, VanDerPolsSlowFlowPortraitShowsTheUnstableOriginAndTheStableCycle) {
+    // dA/dT1 = A/2 - |A|^2 A/2: the origin an unstable node, the circle |A| = 1 (amplitude 2)
+    // a circle of fixed points, stable: the limit cycle.
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path out = scratch("figures");
+    const Result r = secular("figures tests/specs/textbook/van_der_pol.yaml -o " + quoted(out.string()));
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_TRUE(fs::exists(out / "slowportrait_van_der_pol.png"));
+    const auto j = nlohmann::json::parse(slurp(out / "slowportrait_van_der_pol.json"));
+    const auto& fps = j.at("measured").at("fixed_points");
+    ASSERT_EQ(fps.size(), 2U) << fps.dump(1);
+    int seen = 0;
+    for (const auto& f : fps) {
+        if (f.at("type") == "unstable node") {
+            EXPECT_NEAR(f.at("modulus").get<double>(), 0, 1e-12);
+            EXPECT_FALSE(f.at("stable").get<bool>());
+            ++seen;
+        }
+        if (f.at("type") == "circle") {
+            EXPECT_NEAR(f.at("modulus").get<double>(), 1, 1e-9);
+            EXPECT_TRUE(f.at("stable").get<bool>());
+            ++seen;
+        }
+    }
+    EXPECT_EQ(seen, 2) << fps.dump(1);
+    // The range holds every fixed point (no clipping).
+    EXPECT_GT(j.at("measured").at("range").get<double>(), 1.0);
+    unsetenv("XDG_CACHE_HOME");
+}
+
 TEST(FloquetCli, ChartsTheParametricTongueWithTheAmplitudeEquationsOverIt) {
     const fs::path cache = scratch("cache");
     setenv("XDG_CACHE_HOME", cache.c_str(), 1);
