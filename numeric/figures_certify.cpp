@@ -29,6 +29,22 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
+namespace {
+
+// Renders one figure when options.render, recording the outcome in its sidecar.
+void render_one(detail::Context& ctx, FigureRecord& r, const FiguresOptions& options) {
+    if (!options.render) return;
+    const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
+    r.measured["rendered"] = rr.ok;
+    if (!rr.ok) {
+        r.measured["render_message"] = rr.message;
+        r.notes.push_back("gnuplot did not render: " + rr.message);
+    }
+    detail::write_sidecar(ctx, r);
+}
+
+}  // namespace
+
 FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options, const std::string& name) {
     using detail::num;
     const auto start = std::chrono::steady_clock::now();
@@ -141,15 +157,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
     }
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
-    if (options.render) {
-        const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
-        r.measured["rendered"] = rr.ok;
-        if (!rr.ok) {
-            r.measured["render_message"] = rr.message;
-            r.notes.push_back("gnuplot did not render: " + rr.message);
-        }
-        detail::write_sidecar(ctx, r);
-    }
+    render_one(ctx, r, options);
     return r;
 }
 
@@ -203,15 +211,7 @@ FigureRecord envelope_figure(const std::string& system, const std::vector<Envelo
     g << "\n";
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
-    if (options.render) {
-        const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
-        r.measured["rendered"] = rr.ok;
-        if (!rr.ok) {
-            r.measured["render_message"] = rr.message;
-            r.notes.push_back("gnuplot did not render: " + rr.message);
-        }
-        detail::write_sidecar(ctx, r);
-    }
+    render_one(ctx, r, options);
     return r;
 }
 
