@@ -1,5 +1,5 @@
 // `compare` (numeric/compare.h): the generated code against the paper's printed equations
-// (numeric/handwritten/). Tests that can fail: a hand-written function with a deliberate
+// (paper/handwritten/). Tests that can fail: a hand-written function with a deliberate
 // error, defined here, must be flagged; names that do not match are reported, not compared.
 #include "numeric/compare.h"
 #include "numeric/generated_registry.h"
