@@ -1,6 +1,6 @@
 // Google Benchmark: the time per right-hand-side evaluation of the generated code
 // (build/generated/, from derivations/*.yaml) and of the code typed by hand from the paper
-// (numeric/handwritten/), side by side in one run, through their typed interfaces (no
+// (paper/handwritten/), side by side in one run, through their typed interfaces (no
 // function pointers, parameters prepared once). Each iteration evaluates one of 1024 random
 // states, in turn.
 //

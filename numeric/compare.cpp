@@ -394,7 +394,7 @@ nlohmann::json to_json(const Comparison& c) {
 
 std::string format_text(const Comparison& c) {
     std::ostringstream os;
-    os << "Generated code against the paper's printed equations (numeric/handwritten/): " << c.system << "\n"
+    os << "Generated code against the functions typed by hand from the printed equations: " << c.system << "\n"
        << c.points << " random points per function (seed " << c.seed << "); difference = " << difference_definition
        << "; agree when <= " << number(c.tolerance) << ".\nSampled: ";
     for (std::size_t i = 0; i < c.parameter_names.size(); ++i) {

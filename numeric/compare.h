@@ -1,5 +1,5 @@
 // `secular compare`: the generated code (numeric/generated_registry.h) against the functions
-// typed by hand from the paper (numeric/handwritten/handwritten.h).
+// typed by hand from a paper's printed equations (numeric/handwritten.h; the paper's: paper/handwritten/).
 //
 // Each hand-written function is evaluated beside the generated function it stands for at many
 // random points (fixed seed), in the engine's variables; the difference at a point is

@@ -459,7 +459,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
 
         md << "## Generated code against the paper's printed equations\n\n"
            << "The code generated from the derivation against the functions typed by hand from the paper's equations "
-              "(`numeric/handwritten/`), at random points (`secular compare`).\n\n"
+              "(`paper/handwritten/`), at random points (`secular compare`).\n\n"
            << comparison_tables(systems) << "\n";
 
         md << "## The paper's figures\n\n";
