@@ -149,6 +149,17 @@ CertifyResult certify(const CertifyInput& in) {
         }
         const Trajectory slow = integrate_flow_trajectory(sys.slow(), p, 0, a0, times, in.slow_options, &run.slow, in.name + " (slow)");
 
+        // The asymptotic solution in the physical variables (leading order plus corrections),
+        // so that it is measured exactly as the full solution is: the demodulation at the
+        // unperturbed frequency biases both alike (an O(eps^k) frequency shift weighs the
+        // velocity wrongly by as much), and the bias cancels in the difference.
+        std::vector<double> reconstructed;
+        if (in.measure_reconstruction && sys.reconstruct) {
+            const std::size_t n = sys.full().dimension();
+            reconstructed.resize(times.size() * n);
+            for (std::size_t i = 0; i < times.size(); ++i) sys.reconstruct(times[i], slow.state(i), &reconstructed[i * n], p.data());
+        }
+
         // Slow amplitudes of both, demodulated and averaged over the base period.
         double rmax = 0;
         double err = 0;
@@ -162,7 +173,14 @@ CertifyResult certify(const CertifyInput& in) {
                 const double q = full.at(i, 2 * amp.coordinate);
                 const double v = full.at(i, 2 * amp.coordinate + 1);
                 zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
-                zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
+                if (reconstructed.empty()) {
+                    zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
+                } else {
+                    const std::size_t n = sys.full().dimension();
+                    const double qs = reconstructed[i * n + 2 * static_cast<std::size_t>(amp.coordinate)];
+                    const double vs = reconstructed[i * n + 2 * static_cast<std::size_t>(amp.coordinate) + 1];
+                    zs[i] = cplx(qs, -vs / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+                }
                 if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));
             }
             const auto af = window_average(zf, per_window);

@@ -42,6 +42,9 @@ struct CertifyInput {
     IntegratorOptions full_options;
     IntegratorOptions slow_options;
     bool refine_initial_amplitudes = true;  // Newton on the reconstruction at t = 0
+    // Measure the amplitude equations' solution as the full one is: demodulate its
+    // reconstruction in the physical variables (false: take |A| from the slow state).
+    bool measure_reconstruction = true;
     std::function<void(double fraction, const std::string& what)> progress;  // may be empty
 };
 

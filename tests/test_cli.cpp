@@ -295,7 +295,9 @@ TEST_P(CertifyTextbook, CertifiesAtItsPredictedOrderOnCodeCompiledAtRunTimeThenC
 INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
                          ::testing::Values(TextbookCertification{"van_der_pol", 1}, TextbookCertification{"damped_linear", 1},
                                            TextbookCertification{"forced_duffing", 1}, TextbookCertification{"pendulum", 2},
-                                           TextbookCertification{"mathieu_second_tongue", 2}),
+                                           TextbookCertification{"mathieu_second_tongue", 2},
+                                           // Its first slow scale shifts the frequency at O(eps): measured alike on both sides.
+                                           TextbookCertification{"duffing_second_order", 2}),
                          [](const auto& p) { return std::string(p.param.spec); });
 
 TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {

@@ -14,3 +14,9 @@ expansion:
 timescales: [T0, T1, T2]
 leading:
   u0: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {}
+  initial:
+    u: {value: 1, rate: 0}
+  eps: [0.1, 0.05, 0.025]
+  horizon: 3
