@@ -96,14 +96,15 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
     const SourceLocation where{spec.file, 0, 0};
     Setup s;
     // epsilon
-    if (!std::isnan(c.eps)) {
-        s.eps = c.eps;
+    // A value given is used as given (NaN is not "not given"): checked below.
+    if (c.eps) {
+        s.eps = *c.eps;
     } else if (spec.certify && !spec.certify->eps.empty()) {
         s.eps = spec.certify->eps.front();
     } else {
         throw InputError(where, "no value of " + spec.small_name + ": give --eps (the spec has no certify.eps)");
     }
-    if (!std::isfinite(s.eps)) throw InputError(where, "--eps must be a finite number");
+    if (!std::isfinite(s.eps) || !(s.eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number, got " + std::to_string(s.eps));
 
     // parameters
     if (spec.certify)
@@ -151,8 +152,8 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
     }
 
     // final time
-    if (!std::isnan(c.t_end)) {
-        s.t_end = c.t_end;
+    if (c.t_end) {
+        s.t_end = *c.t_end;
     } else if (spec.certify) {
         const int k = spec.timescales.empty() ? 0 : spec.timescales.back();
         s.t_end = spec.certify->horizon / std::pow(s.eps, k);
@@ -160,7 +161,8 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
         throw InputError(where, "no final time: give --t-end (the spec has no certify.horizon)");
     }
     if (!(s.t_end > 0) || !std::isfinite(s.t_end)) throw InputError(where, "--t-end must be a positive number");
-    if (!(c.rtol > 0) || !(c.atol > 0)) throw InputError(where, "--rtol and --atol must be positive");
+    if (!(c.rtol > 0) || !(c.atol > 0) || !std::isfinite(c.rtol) || !std::isfinite(c.atol))
+        throw InputError({"--rtol", 0, 0}, "--rtol and --atol must be finite positive numbers");
     return s;
 }
 

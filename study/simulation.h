@@ -18,10 +18,10 @@
 namespace secular {
 
 struct SimulationRequest {
-    double eps = std::numeric_limits<double>::quiet_NaN();    // NaN: the first of certify.eps
+    std::optional<double> eps;                                 // none: the first of certify.eps
     std::vector<std::string> set;                              // P=V, V a number or an expression in eps
     std::vector<std::string> initial;                          // Q=V or diff(Q,t)=V
-    double t_end = std::numeric_limits<double>::quiet_NaN();  // NaN: certify.horizon in t
+    std::optional<double> t_end;                               // none: certify.horizon in t
     double rtol = 1e-10;
     double atol = 1e-12;
     std::string method = "auto";

@@ -300,6 +300,17 @@ TEST(SimulateCli, BadInputIsExitTwo) {
     const Result unknown = secular_run("simulate derivations/dimer_well.yaml --set K=1");
     EXPECT_TRUE(contains(unknown.err, "unknown parameter 'K'")) << unknown.err;
     EXPECT_TRUE(contains(unknown.err, "Kt")) << unknown.err;
+    // Values given are checked as given: NaN is not "not given", inf is no tolerance, and eps = 0
+    // is a problem of eps (the reliability reproducer F_simulate_nan_inf_options.sh).
+    for (const auto& [args, phrase] : std::vector<std::pair<std::string, std::string>>{
+             {"--eps nan", "eps must be a finite positive number"},
+             {"--eps 0", "eps must be a finite positive number"},
+             {"--t-end nan", "--t-end must be a positive number"},
+             {"--rtol inf --atol inf", "--rtol and --atol must be finite positive numbers"}}) {
+        const Result r = secular_run("simulate derivations/parametric_duffing.yaml " + args);
+        EXPECT_EQ(r.status, 2) << args << ": " << r.out << r.err;
+        EXPECT_TRUE(contains(r.err, phrase)) << args << ": " << r.err;
+    }
     // A spec without a `certify` section gives no initial state.
     const Result missing = secular_run("simulate tests/specs/textbook/internal_resonance.yaml --set a1=1 --set a2=1 --eps 0.1 --t-end 1");
     EXPECT_TRUE(contains(missing.err, "no initial value for 'x'")) << missing.err;
