@@ -477,11 +477,7 @@ ClaimsFile load_claims(const std::filesystem::path& path) {
     const std::string file = path.string();
     if (!std::filesystem::exists(path)) throw InputError({file, 0, 0}, "no such file");
     if (std::filesystem::is_directory(path)) throw InputError({file, 0, 0}, "is a directory, expected a claims file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({file, 0, 0}, "cannot read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    ClaimsFile out = parse_claims(ss.str(), file, path.parent_path());
+    ClaimsFile out = parse_claims(yaml::read_input(path, "a claims file"), file, path.parent_path());
     if (out.spec.empty()) {
         std::string name = path.filename().string();
         const std::string suffix = ".claims.yaml";

@@ -915,15 +915,7 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file) {
 }
 
 Spec load_spec(const std::filesystem::path& path) {
-    const std::string file = path.string();
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error)) throw InputError({file, 0, 0}, "is a directory, not a spec file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({file, 0, 0}, "cannot open the spec file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError({file, 0, 0}, "cannot read the spec file");
-    return parse_spec(text.str(), file);
+    return parse_spec(yaml::read_input(path, "a spec file"), path.string());
 }
 
 }  // namespace secular

@@ -1,6 +1,9 @@
 // Reading YAML with the place of every value in the errors (see yaml_source.h).
 #include "symbolic/yaml_source.h"
 
+#include <fstream>
+#include <vector>
+
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
@@ -144,6 +147,24 @@ void check_single_document(const std::string& text, const std::string& file, con
         throw InputError(location(file, second), "YAML syntax error: unexpected '" + text.substr(pos, 1) + "'");
     }
     throw InputError(location(file, second), more);
+}
+
+std::string read_input(const std::filesystem::path& path, const std::string& what) {
+    const std::string file = path.string();
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw InputError({file, 0, 0}, "is a directory, not " + what);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError({file, 0, 0}, "cannot open " + what);
+    std::string text;
+    std::vector<char> buffer(1 << 16);
+    while (in) {
+        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+        if (text.size() > input_limit)
+            throw InputError({file, 0, 0}, what + " is larger than 16 MiB (a device, or not a text file): not read further");
+    }
+    if (in.bad()) throw InputError({file, 0, 0}, "cannot read " + what);
+    return text;
 }
 
 }  // namespace secular::yaml

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -48,6 +49,12 @@ YAML::Node value_or_key(const Entry& entry);
 // input such as "," (jbeder/yaml-cpp#1040), where the parser keeps returning empty
 // documents at the same place.
 void check_single_document(const std::string& text, const std::string& file, const std::string& more);
+
+// The text of an input file (a spec, a claims file), read up to a limit: a device, a pipe that
+// never ends or a huge file is an InputError ("larger than 16 MiB"), not an exhausted memory.
+// `what` names it in messages ("the spec file").
+inline constexpr std::size_t input_limit = 16u << 20;
+std::string read_input(const std::filesystem::path& path, const std::string& what);
 
 // The reading of one file: places and the structural checks, with the messages of both
 // loaders. `Found::named` appends ", got <kind>" to the structural messages (the spec

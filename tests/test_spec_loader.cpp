@@ -1,5 +1,6 @@
 // The spec loader: the paper's specs load with the fields the engine relies on, and each
 // malformed spec in tests/specs/bad/ is rejected with its file, its line and a clear phrase.
+#include "symbolic/claims.h"
 #include "symbolic/spec.h"
 
 #include <gtest/gtest.h>
@@ -355,6 +356,27 @@ TEST(SpecLoaderBadFiles, WrongFrequencyLoadsForTheEngine) {
     const Spec spec = secular::load_spec(bad_dir() / "wrong_frequency.yaml");
     ASSERT_EQ(spec.leading.size(), 1U);
     EXPECT_EQ(spec.leading[0].frequency, q(2));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SpecLoaderLimits, ADeviceIsReadOnlyUpToTheLimitAndRefused) {
+    // /dev/zero never ends: read until memory ran out before (issue 13's F_spec_dev_zero).
+    try {
+        secular::load_spec("/dev/zero");
+        FAIL() << "/dev/zero loaded";
+    } catch (const secular::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("larger than 16 MiB"), std::string::npos) << e.what();
+        EXPECT_EQ(e.where().file, "/dev/zero");
+    }
+    try {
+        secular::load_claims("/dev/zero");
+        FAIL() << "/dev/zero loaded as claims";
+    } catch (const secular::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("larger than 16 MiB"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
