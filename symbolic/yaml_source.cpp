@@ -2,6 +2,9 @@
 #include "symbolic/yaml_source.h"
 
 #include <fstream>
+#include <optional>
+#include <map>
+#include <cstdint>
 #include <vector>
 
 #include <yaml-cpp/eventhandler.h>
@@ -110,23 +113,64 @@ std::string Reader::scalar(const Entry& entry, const std::string& what) const {
 
 namespace {
 
-// Records where each document starts; the rest of the events are not needed.
+// Records where each document starts, and the size of the document with its aliases
+// expanded: a few lines of anchors and aliases can stand for 10^10 nodes (a "billion laughs"),
+// which any walk over the tree would visit. The events themselves are linear in the text.
 class DocumentStarts final : public YAML::EventHandler {
 public:
-    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    static constexpr std::uint64_t limit = 1'000'000;  // nodes, aliases expanded
+
+    void OnDocumentStart(const YAML::Mark& mark) override {
+        marks.push_back(mark);
+        open_.assign(1, {0, 0});
+    }
     void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-    void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                  const std::string& /*value*/) override {}
-    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                         YAML::EmitterStyle::value /*style*/) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
-                    YAML::EmitterStyle::value /*style*/) override {}
-    void OnMapEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const auto it = sizes_.find(anchor);
+        add(mark, it == sizes_.end() ? 1 : it->second);
+    }
+    void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor, const std::string& /*value*/) override {
+        leaf(mark, anchor);
+    }
+    void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value /*style*/) override {
+        open_.push_back({anchor, 1});
+    }
+    void OnSequenceEnd() override { close(); }
+    void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value /*style*/) override {
+        open_.push_back({anchor, 1});
+    }
+    void OnMapEnd() override { close(); }
 
     std::vector<YAML::Mark> marks;
+    std::optional<YAML::Mark> too_large;  // where the expanded size passed the limit
+
+private:
+    struct Open {
+        YAML::anchor_t anchor;
+        std::uint64_t size;
+    };
+    void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        if (anchor != YAML::NullAnchor) sizes_[anchor] = 1;
+        add(mark, 1);
+    }
+    void add(const YAML::Mark& mark, std::uint64_t n) {
+        if (open_.empty()) open_.push_back({0, 0});
+        auto& top = open_.back().size;
+        top = std::min<std::uint64_t>(top + n, limit + 1);
+        if (top > limit && !too_large) too_large = mark;
+    }
+    void close() {
+        if (open_.size() < 2) return;
+        const Open done = open_.back();
+        open_.pop_back();
+        if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = done.size;
+        open_.back().size = std::min<std::uint64_t>(open_.back().size + done.size, limit + 1);
+    }
+    std::vector<Open> open_{{0, 0}};
+    std::map<YAML::anchor_t, std::uint64_t> sizes_;
 };
 
 }  // namespace
@@ -139,6 +183,10 @@ void check_single_document(const std::string& text, const std::string& file, con
         if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
     } catch (const YAML::Exception& e) {
         throw InputError(location(file, e.mark), "YAML syntax error: " + e.msg);
+    }
+    if (starts.too_large) {
+        throw InputError(location(file, *starts.too_large),
+                         "the YAML, its aliases expanded, has more than a million nodes (an alias bomb?): not read");
     }
     if (starts.marks.size() < 2) return;
     const YAML::Mark second = starts.marks[1];

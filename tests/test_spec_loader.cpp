@@ -308,6 +308,7 @@ const std::vector<BadSpec>& bad_specs() {
         {"certify_initial_symbol.yaml", 14, "unknown symbol 'k' in certify.initial.u.value"},
         {"tex_unknown_name.yaml", 12, "tex: 'K' is not a name of the spec"},
         {"tex_not_a_string.yaml", 12, "the TeX name of 'Kt' must be a non-empty string"},
+        {"yaml_alias_bomb.yaml", 15, "has more than a million nodes"},
     };
     return specs;
 }
@@ -377,6 +378,20 @@ TEST(SpecLoaderLimits, ADeviceIsReadOnlyUpToTheLimitAndRefused) {
     } catch (const secular::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("larger than 16 MiB"), std::string::npos) << e.what();
     }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SpecLoaderLimits, ModestAliasesStillLoad) {
+    // An anchor used twice is ordinary YAML; only an explosive expansion is refused.
+    const secular::Spec spec = secular::parse_spec(
+        "name: aliased\nparameters: &p [mu]\nequations:\n  u: \"-u - eps*mu*u^3\"\nexpansion:\n  u: \"eps*u1\"\n"
+        "timescales: [T0, T2]\nleading:\n  u1: {oscillator: 1, amplitude: A}\n"
+        "certify:\n  parameters: {mu: 1}\n  initial: {u: {value: 0.1, rate: 0}}\n  eps: &e [0.1, 0.05]\n  horizon: 1\n",
+        "aliased.yaml");
+    EXPECT_EQ(spec.parameters, std::vector<std::string>{"mu"});
 }
 
 }  // namespace
