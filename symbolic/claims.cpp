@@ -2,6 +2,7 @@
 // InputError naming the file, the line and what is wrong; GiNaC syntax is checked here,
 // names are checked against the spec by the verifier (which knows the spec).
 #include "symbolic/claims.h"
+#include "symbolic/ginac_util.h"
 
 #include "symbolic/yaml_source.h"
 
@@ -183,6 +184,9 @@ public:
         } catch (const std::invalid_argument& e) {
             fail(node, what + ": " + e.what());
         }
+        if (const int depth = expression_nesting(r.text); depth > max_expression_nesting)
+            fail(node, what + ": nested " + std::to_string(depth) + " deep (parentheses and signs); at most " +
+                           std::to_string(max_expression_nesting) + " are read");
         GiNaC::symtab table;
         for (const auto& name : r.identifiers) table[name] = GiNaC::symbol(name);
         for (const auto& d : r.derivatives) table[d.placeholder] = GiNaC::symbol(d.placeholder);

@@ -3,6 +3,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -21,5 +22,32 @@ inline bool is_function(const GiNaC::ex& e, const char* name) {
 }
 
 inline bool is_exp(const GiNaC::ex& e) { return is_function(e, "exp"); }
+
+// GiNaC's parser is recursive descent: each '(' and each unary sign costs stack, and from
+// about 7800 levels it overflows the default 8 MiB stack (SIGSEGV). Texts are checked against
+// this limit before they are parsed; no expression a user writes comes near it.
+inline constexpr int max_expression_nesting = 500;
+
+// The deepest nesting of a text: open parentheses plus the run of unary signs at that point.
+inline int expression_nesting(const std::string& text) {
+    int depth = 0, deepest = 0, signs = 0;
+    char previous = '(';  // the last non-blank character: a sign after it is unary
+    for (const char c : text) {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
+        if ((c == '-' || c == '+') && (previous == '(' || previous == '-' || previous == '+' || previous == '*' ||
+                                       previous == '/' || previous == '^' || previous == ',' || previous == '=' ||
+                                       previous == '<' || previous == '>')) {
+            ++signs;
+        } else if (c == '(') {
+            ++depth;
+        } else {
+            signs = 0;
+            if (c == ')') --depth;
+        }
+        deepest = std::max(deepest, depth + signs);
+        previous = c;
+    }
+    return deepest;
+}
 
 }  // namespace secular

@@ -6,6 +6,7 @@
 // columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
+#include "symbolic/ginac_util.h"
 #include "symbolic/yaml_source.h"
 
 #include <yaml-cpp/yaml.h>
@@ -335,6 +336,9 @@ ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
     Rewriter rewriter(source, rules);
     ParsedExpr parsed = rewriter.run();
     if (rewriter.text().find_first_not_of(" \t\r\n") == std::string::npos) throw PieceError(whole_value, "empty expression");
+    if (const int depth = expression_nesting(rewriter.text()); depth > max_expression_nesting)
+        throw PieceError(whole_value, "nested " + std::to_string(depth) + " deep (parentheses and signs); at most " +
+                                          std::to_string(max_expression_nesting) + " are read");
     GiNaC::symtab table = rules.symbols;
     for (const auto& [name, symbol] : parsed.unknown_symbols) table[name] = symbol;
     try {

@@ -395,3 +395,42 @@ TEST(SpecLoaderLimits, ModestAliasesStillLoad) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string nested(const std::string& open, const std::string& inner, const std::string& close, int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += open;
+    s += inner;
+    for (int i = 0; i < n; ++i) s += close;
+    return s;
+}
+
+std::string spec_with(const std::string& rhs) {
+    return "name: deep\nequations:\n  u: \"" + rhs + "\"\nexpansion:\n  u: \"eps*u1\"\ntimescales: [T0, T2]\nleading:\n"
+           "  u1: {oscillator: 1, amplitude: A}\n";
+}
+
+TEST(SpecLoaderLimits, DeepNestingIsRefusedBeforeTheParserOverflowsItsStack) {
+    // 10000 levels crashed GiNaC's recursive parser (SIGSEGV, issue 13's F2_deep_nesting_segv).
+    for (const std::string& rhs : {"-u - " + nested("(", "u", ")", 10000), "-u " + nested("-", "u", "", 10000),
+                                   "-u + eps*" + nested("sin(", "u", ")", 10000)}) {
+        try {
+            secular::parse_spec(spec_with(rhs), "deep.yaml");
+            FAIL() << "a 10000-deep expression loaded";
+        } catch (const secular::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("deep (parentheses and signs)"), std::string::npos) << e.what();
+            EXPECT_EQ(e.where().line, 3);
+        }
+    }
+    // 300 levels are ordinary and load.
+    EXPECT_NO_THROW(secular::parse_spec(spec_with("-u - " + nested("(", "u", ")", 300)), "deep.yaml"));
+}
+
+TEST(SpecLoaderLimits, DeepNestingInAClaimIsRefusedToo) {
+    const std::string claims = "spec: ../../derivations/parametric_duffing.yaml\nclaims:\n  - label: eq:deep\n"
+                               "    kind: identity\n    statement: \"" + nested("(", "x", ")", 10000) + " = x\"\n";
+    EXPECT_THROW(secular::parse_claims(claims, "deep.claims.yaml", SECULAR_SOURCE_DIR "/tests/specs"), secular::InputError);
+}
+
+}  // namespace
