@@ -80,8 +80,11 @@ void split_term(const ex& term, const Scales& scales, HarmonicSum& out) {
         if (!absorb_factor(f, scales, key)) {
             if (has_fast(f, scales)) {
                 std::ostringstream os;
-                os << "fast variable inside a coefficient (not a Laurent monomial): " << f;
-                throw EngineError(os.str());
+                os << "the term " << f << " (z = exp(i w T0)) is a non-polynomial function of the leading-order solution (an order-one "
+                   << "coordinate inside sqrt, a negative or fractional power, exp or a trigonometric function of it): "
+                   << "it has no expansion in powers of the small parameter; scale the coordinate so that it is small, "
+                   << "or write the term as a polynomial";
+                throw ExpansionError(os.str());
             }
             coeff *= f;
         }

@@ -124,7 +124,7 @@ void Engine::plan() {
             p.mode.w = 0;
         } else {
             p.mode.w = lead->frequency;
-            p.mode.n = (lead->frequency / scales_.wb).to_int();
+            p.mode.n = harmonic_number(lead->frequency / scales_.wb, "the frequency of " + lead->unknown);
         }
     }
     // Printed symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.

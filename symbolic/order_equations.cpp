@@ -1,5 +1,6 @@
 #include "symbolic/order_equations.h"
 
+#include "symbolic/derivation.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 
@@ -185,6 +186,16 @@ ex Placeholders::find(std::size_t unknown, const std::vector<int>& alpha) const 
     return it == index_.end() ? ex(0) : ex(entries_[it->second].symbol);
 }
 
+int harmonic_number(const GiNaC::numeric& ratio, const std::string& what) {
+    // Harmonics are exponents of z = exp(I w_b T0) in machine integers; a ratio beyond a
+    // million is no weakly nonlinear oscillator the engine can expand (and would overflow).
+    if (!ratio.is_integer() || GiNaC::abs(ratio) > 1000000) {
+        throw ExpansionError(what + " is " + to_string(ratio) + " times the base frequency " +
+                             "(the greatest common divisor of the spec's frequencies): harmonics beyond the millionth are not supported");
+    }
+    return ratio.to_int();
+}
+
 Scales make_scales(const Spec& spec) {
     Scales scales;
     numeric d = 1;
@@ -221,7 +232,7 @@ Scales make_scales(const Spec& spec) {
     }
     for (const auto& c : spec.coordinates) forcing_frequencies(c, spec, freqs);
     scales.wb = rational_gcd(freqs);
-    for (auto& rot : scales.rotors) rot.z_power = (rot.r0 / scales.wb).to_int();
+    for (auto& rot : scales.rotors) rot.z_power = harmonic_number(rot.r0 / scales.wb, "the rotor rate " + to_string(rot.r0));
     return scales;
 }
 

@@ -315,7 +315,7 @@ const std::vector<BadSpec>& bad_specs() {
 
 // Files of bad/ that load: their error is the engine's to find.
 const std::set<std::string>& engine_rejects() {
-    static const std::set<std::string> files{"wrong_frequency.yaml"};
+    static const std::set<std::string> files{"wrong_frequency.yaml", "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml"};
     return files;
 }
 
