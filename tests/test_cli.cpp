@@ -72,7 +72,7 @@ TEST(Cli, HelpListsTheCommands) {
     const Result r = secular("--help");
     EXPECT_EQ(r.status, 0) << r.err;
     for (const char* command :
-         {"derive", "analyze", "verify", "codegen", "simulate", "certify", "compare", "figures", "paper"}) {
+         {"derive", "analyze", "verify", "codegen", "simulate", "certify", "compare", "figures", "floquet", "paper"}) {
         EXPECT_TRUE(contains(r.out, command)) << command << " missing from\n" << r.out;
     }
 }
