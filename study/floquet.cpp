@@ -247,8 +247,16 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
                     std::map<std::string, double> at = values;
                     at[other] = v;
                     ov.other.push_back(v);
-                    ov.lower.push_back(value_by_name(t.lower, at, "the tongue's lower edge"));
-                    ov.upper.push_back(value_by_name(t.upper, at, "the tongue's upper edge"));
+                    // A damped tongue closes: beyond, its edges are not real (NaN: not drawn).
+                    const auto edge = [&](const ex& e, const char* what) {
+                        try {
+                            return value_by_name(e, at, what);
+                        } catch (const InputError&) {
+                            return std::numeric_limits<double>::quiet_NaN();
+                        }
+                    };
+                    ov.lower.push_back(edge(t.lower, "the tongue's lower edge"));
+                    ov.upper.push_back(edge(t.upper, "the tongue's upper edge"));
                 }
                 overlays.push_back(std::move(ov));
             }

@@ -86,6 +86,7 @@ struct Tongue {
     GiNaC::ex lower;
     GiNaC::ex upper;
     GiNaC::ex determinant;        // of the linearisation; negative inside the tongue
+    GiNaC::ex trace = 0;          // of the linearisation: 0 conservative, negative damped
     std::vector<std::string> steps;  // how it was found (frame, partial state), for the report
 };
 

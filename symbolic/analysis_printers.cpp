@@ -205,6 +205,7 @@ json to_json(const Analysis& a) {
                                 {"lower", to_string(t.lower)},
                                 {"upper", to_string(t.upper)},
                                 {"determinant", to_string(t.determinant)},
+                                {"trace", to_string(t.trace)},
                                 {"steps", t.steps}});
     }
     return j;

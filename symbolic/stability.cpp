@@ -5,6 +5,7 @@
 #include "symbolic/polynomial_system.h"
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 namespace secular {
@@ -171,11 +172,13 @@ GiNaC::matrix real_matrix(const SlowFlow& lin) {
 }
 
 // Sorts roots by their value with every other symbol set to 1 (the parameters of
-// a tongue are positive scales such as a0).
-double sample(const ex& e, const GiNaC::realsymbol& p) {
+// a tongue are positive scales such as a0), and those of the damping (`small`, the symbols of
+// the linearisation's trace) to 0.01: the edges of a damped tongue, for small damping.
+double sample(const ex& e, const GiNaC::realsymbol& p, const std::set<std::string>& small = {}) {
     GiNaC::exmap ones;
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (GiNaC::is_a<GiNaC::symbol>(*it) && !it->is_equal(p)) ones[*it] = 1;
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && !it->is_equal(p))
+            ones[*it] = small.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()) ? GiNaC::numeric(1, 100) : GiNaC::numeric(1);
     }
     const ex v = GiNaC::evalf(e.subs(ones));
     if (!GiNaC::is_a<GiNaC::numeric>(v)) return 0;
@@ -261,7 +264,27 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
     if (m.rows() != 2) throw ExpansionError("tongue: only one perturbed amplitude (a 2 x 2 linearisation) is supported");
     const ex tr = (m(0, 0) + m(1, 1)).normal();
     out.determinant = (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)).expand();
-    if (!tr.is_zero()) throw ExpansionError("tongue: the linearisation has trace " + to_string(tr) + "; only conservative (trace-free) flows are supported");
+    // A damped linearisation (trace tr, independent of the parameter): the eigenvalues are
+    // tr/2 +- sqrt(tr^2/4 - det), so for tr <= 0 the state is unstable exactly where det < 0,
+    // as without damping; the edges are still the roots of det. A trace that depends on the
+    // parameter (or is positive: self-excitation, unstable everywhere) is not a tongue.
+    std::set<std::string> damping;
+    out.trace = tr;
+    if (!tr.is_zero()) {
+        for (GiNaC::const_preorder_iterator it = tr.preorder_begin(); it != tr.preorder_end(); ++it) {
+            if (GiNaC::is_a<GiNaC::symbol>(*it)) damping.insert(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+        }
+        if (!request.parameter.empty() && damping.count(request.parameter)) {
+            throw ExpansionError("tongue in " + request.parameter + ": the linearisation's trace " + to_string(tr) + " depends on " +
+                                 request.parameter + "; the instability is then not bounded by det = 0 alone");
+        }
+        if (damping.empty() && GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(tr)).to_double() > 0) {
+            throw ExpansionError("tongue: the linearisation has trace " + to_string(tr) + " > 0: the state is unstable for every " +
+                                 request.parameter + " (self-excited), there is no tongue");
+        }
+        out.steps.push_back("damped: trace " + to_string(tr) + "; for trace <= 0 the state is unstable where det < 0, edges at det = 0" +
+                            " (real only where the damping is small enough: the tongue closes beyond)");
+    }
     if (!request.parameter.empty()) {
         GiNaC::realsymbol p;
         bool found = false;
@@ -281,9 +304,9 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
         if (roots.size() != 2) {
             throw ExpansionError("tongue: det = " + to_string(out.determinant) + " does not have two roots in " + request.parameter);
         }
-        std::sort(roots.begin(), roots.end(), [&](const ex& a, const ex& b) { return sample(a, p) < sample(b, p); });
+        std::sort(roots.begin(), roots.end(), [&](const ex& a, const ex& b) { return sample(a, p, damping) < sample(b, p, damping); });
         const ex mid = (roots[0] + roots[1]) / 2;
-        if (sample(out.determinant.subs(p == mid), p) >= 0) {
+        if (sample(out.determinant.subs(p == mid), p, damping) >= 0) {
             throw ExpansionError("tongue: the linearisation is unstable outside (" + to_string(roots[0]) + ", " + to_string(roots[1]) + "), not inside");
         }
         out.lower = roots[0];

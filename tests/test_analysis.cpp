@@ -2,11 +2,13 @@
 // textbook systems with known answers: tongues, frames, invariants, fixed points.
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
+#include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace {
@@ -269,6 +271,42 @@ TEST(Analysis, TheInvariantCheckCatchesAWrongInvariant) {
     const ex wrong = h + amp.a * amp.ab * amp.a * amp.ab / 10;  // a changed |A|^4 coefficient
     EXPECT_TRUE(a.autonomous.derivative(h).normal().is_zero());
     EXPECT_FALSE(a.autonomous.derivative(wrong).normal().is_zero());
+}
+
+}  // namespace
+
+namespace {
+
+double at(const GiNaC::ex& e, const std::map<std::string, double>& values) {
+    GiNaC::exmap m;
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) m[*it] = values.at(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+    }
+    return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
+}
+
+TEST(Analysis, TheDampedMathieuTongueClosesAtMuEqualsFOverFour) {
+    // Nayfeh & Mook 5.4.2: unstable where delta1^2 < F^2/4 - 4 mu^2 (the linearisation's trace
+    // is -2 mu; before, a damped tongue was refused).
+    const Analysis a = analyze_file("tests/specs/textbook/damped_mathieu.yaml");
+    ASSERT_EQ(a.tongues.size(), 1u);
+    const auto& t = a.tongues[0];
+    EXPECT_EQ(secular::to_string(t.trace), "-2*mu");
+    for (const double mu : {0.0, 0.1, 0.2}) {
+        const double edge = 0.5 * std::sqrt(1 - 16 * mu * mu);
+        EXPECT_NEAR(at(t.lower, {{"F", 1.0}, {"mu", mu}}), -edge, 1e-12) << mu;
+        EXPECT_NEAR(at(t.upper, {{"F", 1.0}, {"mu", mu}}), edge, 1e-12) << mu;
+    }
+}
+
+TEST(Analysis, ATraceThatDependsOnTheTongueParameterIsNoTongue) {
+    // Damping proportional to the detuning: det = 0 alone does not bound the instability.
+    const secular::Spec spec = secular::parse_spec(
+        "name: odd\nparameters: [delta1]\nequations:\n  u: \"-2*eps*delta1*diff(u,t) - (1 + eps*delta1 - eps*cos(2*t))*u\"\n"
+        "expansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n  u0: {oscillator: 1, amplitude: A}\n"
+        "analysis:\n  tongue: {parameter: delta1}\n",
+        "odd.yaml");
+    EXPECT_THROW((void)secular::analyze(spec, secular::derive(spec)), secular::ExpansionError);
 }
 
 }  // namespace

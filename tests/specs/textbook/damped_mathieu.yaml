@@ -13,3 +13,5 @@ expansion:
 timescales: [T0, T1]
 leading:
   u0: {oscillator: 1, amplitude: A}
+analysis:
+  tongue: {parameter: delta1}
