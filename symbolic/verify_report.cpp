@@ -216,8 +216,15 @@ std::vector<SystemVerification> run_verification(const std::vector<std::string>&
             if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
             if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
             Prepared p{load_spec(cf.spec), {}, {}};
-            p.derivation = derive(p.spec);
-            p.analysis = analyze(p.spec, p.derivation);
+            // The spec's own failures name it: a folder of specs says which one could not be expanded.
+            try {
+                p.derivation = derive(p.spec);
+                p.analysis = analyze(p.spec, p.derivation);
+            } catch (const ExpansionError& e) {
+                throw ExpansionError(spec_path + ": " + e.what());
+            } catch (const EngineError& e) {
+                throw EngineError(spec_path + ": " + e.what());
+            }
             it = prepared.emplace(spec_path, std::move(p)).first;
         }
         if (progress != nullptr) *progress << "secular verify: " << step << cf.file << ": " << cf.claims.size() << " claims..." << std::endl;

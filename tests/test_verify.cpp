@@ -555,6 +555,20 @@ TEST(VerifyCli, BadClaimsFileExitsTwoWithFileAndLine) {
     EXPECT_EQ(run_secular("verify no/such/dir").status, 2);
     EXPECT_EQ(run_secular("verify tests/specs/textbook").status, 2);  // no claims files there
 }
+TEST(VerifyCli, ASpecOfAFolderThatCannotBeExpandedIsNamed) {
+    // A folder of claims whose spec the engine cannot expand: exit 2, and the message says which spec.
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("secular_test_verify_unexpandable_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(fs::path(SECULAR_SOURCE_DIR) / "tests/specs/bad/sqrt_of_coordinate.yaml", dir / "sq.yaml");
+    std::ofstream(dir / "sq.claims.yaml") << "spec: sq.yaml\nclaims:\n  - label: eq:x\n    kind: identity\n    statement: \"x = x\"\n";
+    const CliRun r = run_secular("verify '" + dir.string() + "'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find((dir / "sq.yaml").string()), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    fs::remove_all(dir);
+}
 #endif
 
 }  // namespace
