@@ -29,31 +29,13 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-namespace {
-
-// Renders one figure when options.render, recording the outcome in its sidecar.
-void render_one(detail::Context& ctx, FigureRecord& r, const FiguresOptions& options) {
-    if (!options.render) return;
-    const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
-    r.measured["rendered"] = rr.ok;
-    if (!rr.ok) {
-        r.measured["render_message"] = rr.message;
-        r.notes.push_back("gnuplot did not render: " + rr.message);
-    }
-    detail::write_sidecar(ctx, r);
-}
-
-}  // namespace
 
 FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options, const std::string& name) {
     using detail::num;
     const auto start = std::chrono::steady_clock::now();
     if (series.empty()) throw std::invalid_argument("certification_figure: no series");
     detail::Context ctx;
-    ctx.out = options.output;
-    ctx.data = options.output / "data";
-    ctx.progress_sink = options.progress;
-    std::filesystem::create_directories(ctx.data);
+    detail::init_context(ctx, options);
 
     FigureRecord r;
     r.label = "certify:errors";
@@ -157,7 +139,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
     }
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
-    render_one(ctx, r, options);
+    detail::render_one(ctx, r, options);
     return r;
 }
 
@@ -166,10 +148,7 @@ FigureRecord envelope_figure(const std::string& system, const std::vector<Envelo
     const auto start = std::chrono::steady_clock::now();
     if (runs.empty()) throw std::invalid_argument("envelope_figure: no runs");
     detail::Context ctx;
-    ctx.out = options.output;
-    ctx.data = options.output / "data";
-    ctx.progress_sink = options.progress;
-    std::filesystem::create_directories(ctx.data);
+    detail::init_context(ctx, options);
 
     FigureRecord r;
     r.label = "envelope:" + system;
@@ -211,7 +190,7 @@ FigureRecord envelope_figure(const std::string& system, const std::vector<Envelo
     g << "\n";
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});
-    render_one(ctx, r, options);
+    detail::render_one(ctx, r, options);
     return r;
 }
 

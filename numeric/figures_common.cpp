@@ -20,6 +20,14 @@ namespace secular::figures {
 
 namespace detail {
 
+void init_context(Context& ctx, const FiguresOptions& options) {
+    ctx.out = options.output;
+    ctx.data = options.output / "data";
+    ctx.progress_sink = options.progress;
+    ctx.captions = &options.captions;
+    std::filesystem::create_directories(ctx.data);
+}
+
 void Context::progress(const std::string& line) {
     std::lock_guard<std::mutex> lock(mutex);
     if (progress_sink) progress_sink(line);
@@ -513,6 +521,17 @@ void write_sidecar(Context& ctx, const FigureRecord& r) {
     if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / (r.name + ".json")).string());
 }
 
+void render_one(Context& ctx, FigureRecord& r, const FiguresOptions& options) {
+    if (!options.render) return;
+    const RenderResult rr = render(ctx.out, {r.name}, 1, options.gnuplot);
+    r.measured["rendered"] = rr.ok;
+    if (!rr.ok) {
+        r.measured["render_message"] = rr.message;
+        r.notes.push_back("gnuplot did not render: " + rr.message);
+    }
+    write_sidecar(ctx, r);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -569,11 +588,7 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     const auto t0 = clock::now();
     FiguresResult result;
     detail::Context ctx;
-    ctx.out = options.output;
-    ctx.data = options.output / "data";
-    ctx.progress_sink = options.progress;
-    ctx.captions = &options.captions;
-    std::filesystem::create_directories(ctx.data);
+    detail::init_context(ctx, options);
 
     // Symbolic stage, in this thread (GiNaC is not thread-safe).
     std::vector<detail::Task> tasks;

@@ -42,6 +42,9 @@ struct Context {
     void progress(const std::string& line);
 };
 
+// ctx writing into options.output (and its data/ folder, created), with its progress sink and captions.
+void init_context(Context& ctx, const FiguresOptions& options);
+
 // One task computes one or more panels: numerics only (no GiNaC), writes its data files,
 // scripts and sidecars, returns the records. `produces`: the file stems (or their common
 // prefix, e.g. "compaMathieu") it writes, for FiguresOptions::only.
@@ -188,6 +191,9 @@ nlohmann::json to_json(const PaperComparison& c);
 void finish(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files);
 nlohmann::json to_json(const FigureRecord& r);
 void write_sidecar(Context& ctx, const FigureRecord& record);  // NAME.json only
+// Renders one figure with gnuplot when options.render, recording the outcome (`rendered`, the
+// message) in the record and its sidecar.
+void render_one(Context& ctx, FigureRecord& record, const FiguresOptions& options);
 
 // Seconds of wall time since `start` (FigureRecord::compute_s).
 double seconds_since(std::chrono::steady_clock::time_point start);

@@ -1,5 +1,6 @@
 #include "study/figures.h"
 
+#include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
 
 #include <Eigen/Dense>
@@ -94,12 +95,6 @@ void classify(FixedPointFound& fp, const std::array<double, 4>& j) {
     }
 }
 
-std::string num(double v) {
-    std::ostringstream os;
-    os << std::setprecision(4) << v;
-    return os.str();
-}
-
 }  // namespace
 
 std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, const figures::FiguresOptions& options) {
@@ -191,8 +186,9 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
         }
     }
     const double span = rate > 0 ? 6 * L / rate : 10.0;
-    const fs::path out = options.output;
-    fs::create_directories(out / "data");
+    figures::detail::Context ctx;
+    figures::detail::init_context(ctx, options);
+    const fs::path& out = ctx.out;
     const std::string stem = "slowportrait_" + study.name();
     figures::DataTable curves({"x", "y"}), arrows({"x", "y", "dx", "dy"}), start_curve({"x", "y"}), points({"x", "y", "kind"});
     const int n = 7;
@@ -234,7 +230,7 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     const std::string re = std::string(flow->state[0]), im = std::string(flow->state[1]);
     std::ostringstream g;
     g << "set encoding utf8\nset title " << figures::quote("Slow flow of " + study.name() + " in its rotating frame (" + std::string(flow->time) +
-                                                          "), eps = " + num(eps) + ": trajectories, fixed points")
+                                                          "), eps = " + figures::detail::num(eps, 4) + ": trajectories, fixed points")
       << " noenhanced\n";
     g << "set xlabel " << figures::quote(re) << " noenhanced\nset ylabel " << figures::quote(im) << " noenhanced\n";
     g << "set size ratio -1\nset xrange [" << -L << ":" << L << "]\nset yrange [" << -L << ":" << L << "]\nset grid lc rgb '#eeeeee'\n";
@@ -246,29 +242,20 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
       << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 0 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#2ca02c' title 'stable fixed point', \\\n"
       << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 1 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#d62728' title 'unstable fixed point', \\\n"
       << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 2 ? $2 : 1/0) with points pt 6 ps 2 lw 2 lc rgb '#000000' title 'centre or degenerate'\n";
-    figures::write_script(out, figures::PlotScript{stem, 900, 900, g.str()});
-
     figures::FigureRecord r;
     r.label = "slowportrait:" + study.name();
     r.name = stem;
     r.system = study.name();
     r.shows = "the slow flow's trajectories in its rotating frame, its fixed points by type, the certify start's trajectory";
-    r.files = {stem + ".png", stem + ".svg", stem + ".gp", "data/" + stem + "_curves.dat", "data/" + stem + "_fixed.dat"};
     r.measured["fixed_points"] = fps;
     r.measured["eps"] = eps;
     r.measured["range"] = L;
     r.measured["start"] = {sx, sy};
     r.notes.push_back("fixed points by Newton's method from a 15 x 15 grid of starts on the generated slow flow and its Jacobian; type from the Jacobian's eigenvalues");
-    if (options.render) {
-        const figures::RenderResult rr = figures::render(out, {stem}, 1, options.gnuplot);
-        r.measured["rendered"] = rr.ok;
-        if (!rr.ok) r.notes.push_back("gnuplot did not render: " + rr.message);
-    }
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::ofstream(out / (stem + ".json")) << nlohmann::json{{"label", r.label}, {"name", r.name}, {"system", r.system}, {"shows", r.shows},
-                                                             {"measured", r.measured}, {"notes", r.notes}}
-                                                 .dump(2)
-                                          << '\n';
+    figures::detail::finish(ctx, r, figures::PlotScript{stem, 900, 900, g.str()},
+                            {stem + "_curves.dat", stem + "_arrows.dat", stem + "_start.dat", stem + "_fixed.dat", stem + "_circles.dat"});
+    figures::detail::render_one(ctx, r, options);
     return {r};
 }
 

@@ -1,6 +1,7 @@
 #include "study/floquet.h"
 
 #include "numeric/floquet_system.h"
+#include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
 #include "symbolic/ginac_util.h"
 
@@ -29,15 +30,14 @@ void collect(const ex& e, const GiNaC::realsymbol& t, std::vector<ex>& frequenci
         const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
         if (name != "sin" && name != "cos" && name != "exp")
             throw InputError(where, "floquet: the equations depend on the time through " + name + "(): not periodic");
-        const ex arg = e.op(0).expand();
-        ex w = arg.coeff(t, 1);
+        const ex arg = e.op(0);
+        ex w, phase;
+        if (!linear_in(arg, t, w, phase)) throw InputError(where, "floquet: the argument " + to_string(arg) + " is not linear in time");
         if (name == "exp") {
             // exp(I w t + ...): periodic only for an imaginary exponent.
             w = (w / GiNaC::I).expand();
             if (w.has(GiNaC::I)) throw InputError(where, "floquet: exp(" + to_string(arg) + ") is not periodic in time");
         }
-        if ((arg - arg.coeff(t, 1) * t).expand().has(t) || w.has(t))
-            throw InputError(where, "floquet: the argument " + to_string(arg) + " is not linear in time");
         frequencies.push_back(w);
         return;
     }
@@ -121,11 +121,6 @@ std::vector<double> linspace(double lo, double hi, int n) {
     return v;
 }
 
-std::string num(double v) {
-    std::ostringstream os;
-    os << std::setprecision(4) << v;
-    return os.str();
-}
 
 }  // namespace
 
@@ -332,7 +327,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     j["y"] = {{"name", r.y.name}, {"lo", r.y.lo}, {"hi", r.y.hi}, {"values", ch.y}};
     j["parameters"] = values;
     j["about"] = r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
-    j["period"] = td.frequencies.empty() ? "2 pi / " + num(lowest > 0 ? lowest : 1.0) + " (autonomous: the lowest leading frequency)"
+    j["period"] = td.frequencies.empty() ? "2 pi / " + figures::detail::num(lowest > 0 ? lowest : 1.0, 4) + " (autonomous: the lowest leading frequency)"
                                          : std::string("2 pi / gcd of the forcing frequencies");
     j["steps_per_period"] = r.steps;
     j["exponent"] = ch.exponent;  // row-major, y outer
@@ -340,7 +335,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     j["unstable_fraction"] = counted > 0 ? static_cast<double>(unstable) / static_cast<double>(counted) : 0.0;
     j["max_orbit_gap"] = ch.max_orbit_gap;
     if (ch.max_orbit_gap > 1e-8)
-        notes.push_back("the state is not periodic with the equations (|y(P) - y(0)| up to " + num(ch.max_orbit_gap) +
+        notes.push_back("the state is not periodic with the equations (|y(P) - y(0)| up to " + figures::detail::num(ch.max_orbit_gap, 4) +
                         "): the multipliers are those of the map over one period");
     j["tongues"] = nlohmann::json::array();
     for (const auto& ov : overlays) j["tongues"].push_back({{"parameter", ov.parameter}, {"text", ov.text}, {"other", ov.other}, {"lower", ov.lower}, {"upper", ov.upper}});

@@ -23,6 +23,16 @@ inline bool is_function(const GiNaC::ex& e, const char* name) {
 
 inline bool is_exp(const GiNaC::ex& e) { return is_function(e, "exp"); }
 
+// Splits arg = c*s + b with c free of s; false if arg is not linear in s.
+inline bool linear_in(const GiNaC::ex& arg, const GiNaC::symbol& s, GiNaC::ex& c, GiNaC::ex& b) {
+    const GiNaC::ex a = arg.expand();
+    if (!a.diff(s, 2).expand().is_zero()) return false;
+    c = a.diff(s).expand();
+    if (c.has(s)) return false;
+    b = a.subs(s == 0).expand();
+    return true;
+}
+
 // GiNaC's parser is recursive descent: each '(' and each unary sign costs stack, and from
 // about 7800 levels it overflows the default 8 MiB stack (SIGSEGV). Texts are checked against
 // this limit before they are parsed; no expression a user writes comes near it.

@@ -16,16 +16,6 @@ namespace {
 
 bool is_trig(const ex& e) { return is_function(e, "sin") || is_function(e, "cos"); }
 
-// Splits arg = c*s + b with c free of s; false if arg is not linear in s.
-bool linear_in(const ex& arg, const GiNaC::symbol& s, ex& c, ex& b) {
-    const ex a = arg.expand();
-    if (!a.diff(s, 2).expand().is_zero()) return false;
-    c = a.diff(s).expand();
-    if (c.has(s)) return false;
-    b = a.subs(s == 0).expand();
-    return true;
-}
-
 // exp(I*phase) as a harmonic: cos and sin through it.
 ex trig_from_phase(const ex& trig, const ex& phasor) {
     if (is_function(trig, "sin")) return (phasor - 1 / phasor) / (2 * GiNaC::I);

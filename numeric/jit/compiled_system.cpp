@@ -215,7 +215,6 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
         // A private folder per attempt, renamed into place when complete: two runs compiling
         // the same spec at once, or an interrupted one, never leave a half-written library.
         std::error_code ec;
-        fs::create_directories(root, ec);
         std::string work_template = (root / (stem + "-" + key + ".tmp-XXXXXX")).string();
         if (mkdtemp(work_template.data()) == nullptr)
             throw CompileError("cannot create a folder in " + root.string() + ": " + std::strerror(errno));
