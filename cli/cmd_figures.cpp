@@ -31,11 +31,22 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         if (!tex.empty()) options.captions = paper::read_captions(tex);
         options.progress = [&err](const std::string& line) { err << line << '\n' << std::flush; };
         const auto files = figures::spec_files(source);
+        // Each spec loaded, derived and analysed once, for make_figures and the figures below.
+        std::vector<Study> studies;
+        for (const auto& file : files) {
+            studies.push_back(load_study(file.string()));
+            try {
+                options.prepared[file.lexically_normal().string()] = studies.back().prepared();
+            } catch (...) {
+                // make_figures derives it again and reports the failure with its place.
+            }
+        }
         figures::FiguresResult result = figures::make_figures(files, options);
         // Every spec with a `certify` section, the paper's or a user's: its envelope and its
         // error against eps, from the runs of its certification (study/figures.h).
-        for (const auto& file : files) {
-            const Study study = load_study(file.string());
+        for (std::size_t i = 0; i < files.size(); ++i) {
+            const auto& file = files[i];
+            const Study& study = studies[i];
             if (!study.spec().certify) continue;
             err << "figures: " << study.name() << ": certification runs for the envelope and the error figures" << std::endl;
             for (auto& record : certification_figures(study, options)) result.figures.push_back(std::move(record));
