@@ -2,13 +2,25 @@
 
 #include "symbolic/derivation.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace secular {
 
 using GiNaC::ex;
 
-Jets::Jets(const Scales& scales) : scales_(scales) {}
+Jets::Jets(const Scales& scales, MixedDerivatives mixed) : scales_(scales), mixed_(mixed) {}
+
+namespace {
+
+// The slow positions of a multi-index as a sorted word (alpha[0], the fast time, left out).
+std::vector<int> slow_word(const std::vector<int>& alpha) {
+    std::vector<int> word;
+    for (std::size_t p = 1; p < alpha.size(); ++p) word.insert(word.end(), static_cast<std::size_t>(alpha[p]), static_cast<int>(p));
+    return word;
+}
+
+}  // namespace
 
 int Jets::add_amplitude(const std::string& name, bool real, int rotor) {
     amps_.push_back({name, real, rotor});
@@ -70,6 +82,11 @@ ex Jets::d0(const ex& e) const {
 }
 
 ex Jets::d(int position, const ex& e) {
+    if (mixed_ == MixedDerivatives::lowest_scale_first) return chain(position, e);
+    return reduce(chain(position, reduce(e)));
+}
+
+ex Jets::chain(int position, const ex& e) {
     const auto p = static_cast<std::size_t>(position);
     ex r = e.diff(scales_.T[p]);
     // Snapshot: jet() below may grow entries_.
@@ -96,11 +113,22 @@ ex Jets::d(int position, const ex& e) {
 
 ex Jets::apply(const std::vector<int>& alpha, const ex& e) {
     ex r = e;
-    for (int n = 0; n < alpha[0]; ++n) r = d0(r);
-    for (std::size_t p = 1; p < alpha.size(); ++p) {
-        for (int n = 0; n < alpha[p]; ++n) r = d(static_cast<int>(p), r);
+    for (int n = 0; n < alpha[0]; ++n) r = d0(r);  // d/dT0 commutes with every D_k
+    std::vector<int> word = slow_word(alpha);
+    if (mixed_ == MixedDerivatives::lowest_scale_first || word.empty() || word.front() == word.back()) {
+        for (int p : word) r = d(p, r);
+        return r;
     }
-    return r;
+    // The mean over the distinct orders (next_permutation visits each once from the sorted word).
+    ex sum = 0;
+    int count = 0;
+    do {
+        ex v = r;
+        for (auto it = word.rbegin(); it != word.rend(); ++it) v = d(*it, v);
+        sum += v;
+        ++count;
+    } while (std::next_permutation(word.begin(), word.end()));
+    return (sum / count).expand();
 }
 
 void Jets::set_equation(int amp, bool conj, int position, const ex& rhs) {
@@ -125,9 +153,30 @@ std::optional<ex> Jets::equation(int amp, bool conj, int position) const {
     return std::nullopt;
 }
 
+ex Jets::reduce_ordered(const Entry& entry) {
+    std::vector<int> word = slow_word(entry.alpha);
+    ex sum = 0;
+    int count = 0;
+    do {
+        // D_w1 ... D_wn A = D_w1 ... D_w(n-1) g_wn: the innermost derivative first.
+        auto eq = equation(entry.amp, entry.conj, word.back());
+        if (!eq) return entry.symbol;  // an order whose equation is not known yet
+        ex v = *eq;
+        for (auto it = word.rbegin() + 1; it != word.rend(); ++it) v = d(*it, v);
+        sum += v;
+        ++count;
+    } while (std::next_permutation(word.begin(), word.end()));
+    return count == 1 ? sum : (sum / count).expand();
+}
+
 ex Jets::reduce_entry(std::size_t index) {
     if (auto it = reduced_.find(index); it != reduced_.end()) return it->second;
     const Entry entry = entries_[index];  // copy: entries_ may grow
+    if (mixed_ == MixedDerivatives::ordered && !rates_are_states(entry.amp)) {
+        ex value = reduce_ordered(entry);
+        reduced_[index] = value;
+        return value;
+    }
     for (std::size_t p = 1; p < entry.alpha.size(); ++p) {
         if (entry.alpha[p] == 0) continue;
         auto eq = equation(entry.amp, entry.conj, static_cast<int>(p));

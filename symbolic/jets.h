@@ -1,9 +1,15 @@
 // Slow amplitudes, their derivatives ("jets") and the time-derivative operators.
 //
 // An amplitude A(T1, T2, ...) and its conjugate are independent real symbols A, Ab; a
-// derivative such as d2A/dT1^2 is a symbol of its own. Once dA/dTk = f is known, every
+// derivative such as d2A/dT1^2 is a symbol of its own. Once dA/dTk = g_k is known, every
 // jet containing a Tk derivative is reduced with it (this is how second slow
 // derivatives are eliminated with lower-order equations).
+//
+// The slow derivatives are derivations along the flows, D_k F = dF/dTk + g_k . grad F,
+// and do not commute when the flows do not: D_j D_k A = D_j g_k differs from D_k g_j.
+// d/dt = sum eps^k D_k, so d^2/dt^2 holds both orders of each mixed pair; a symmetric
+// jet such as A_T1T2 (and apply() with a multi-index) stands for the mean over the
+// distinct orders of its derivatives (docs/higher-orders.md).
 #pragma once
 
 #include "symbolic/scales.h"
@@ -17,9 +23,17 @@
 
 namespace secular {
 
+// How mixed slow derivatives are reduced.
+enum class MixedDerivatives {
+    ordered,             // each order of the derivations as the chain rule composes them (consistent)
+    lowest_scale_first,  // D_j D_k A as D_k g_j for j < k, the classical reduction: wrong at
+                         // order three and beyond where the flows do not commute; kept to show
+                         // that the engine's reconstitution check catches it
+};
+
 class Jets {
 public:
-    explicit Jets(const Scales& scales);
+    explicit Jets(const Scales& scales, MixedDerivatives mixed = MixedDerivatives::ordered);
 
     // Registers an amplitude; a rotor rate is real (its conjugate is itself).
     int add_amplitude(const std::string& name, bool real, int rotor = -1);
@@ -37,10 +51,13 @@ public:
     GiNaC::ex first(int amp, bool conj, int position);   // dA/dT_position
     [[nodiscard]] std::vector<int> zero_alpha() const { return std::vector<int>(scales_.T.size(), 0); }
 
-    // d/dT0 and d/dT_position (position >= 1) of an expression in z, P, T0, slow symbols.
+    // d/dT0 and D_position (position >= 1) of an expression in z, P, T0, slow symbols. With
+    // ordered mixed derivatives, d() reduces e with the known equations first, so that D_p
+    // acts on the flows themselves, and reduces its result.
     [[nodiscard]] GiNaC::ex d0(const GiNaC::ex& e) const;
     GiNaC::ex d(int position, const GiNaC::ex& e);
-    // prod_p d/dT_p^alpha[p] of e, alpha over all positions including 0.
+    // prod_p D_p^alpha[p] of e, alpha over all positions including 0; with ordered mixed
+    // derivatives, the mean over the distinct orders of the slow derivations.
     GiNaC::ex apply(const std::vector<int>& alpha, const GiNaC::ex& e);
 
     // Records dA/dT_position = rhs (rhs in base amplitudes, slow factors, parameters).
@@ -75,8 +92,12 @@ private:
     using Key = std::tuple<int, bool, std::vector<int>>;
 
     GiNaC::ex reduce_entry(std::size_t index);
+    GiNaC::ex reduce_ordered(const Entry& entry);
+    // The chain rule for D_position, jets of jets left as symbols.
+    GiNaC::ex chain(int position, const GiNaC::ex& e);
 
     const Scales& scales_;
+    MixedDerivatives mixed_;
     std::vector<Amplitude> amps_;
     std::vector<Entry> entries_;
     std::map<Key, std::size_t> index_;

@@ -43,7 +43,7 @@ struct CoordinatePlan {
 class Engine {
 public:
     Engine(const Spec& spec, const DeriveOptions& options)
-        : spec_(spec), options_(options), scales_(make_scales(spec)), eqs_(expand_orders(spec, scales_)), jets_(scales_) {}
+        : spec_(spec), options_(options), scales_(make_scales(spec)), eqs_(expand_orders(spec, scales_)), jets_(scales_, options.mixed) {}
 
     Derivation run();
 

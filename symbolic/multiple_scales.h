@@ -7,12 +7,15 @@
 #pragma once
 
 #include "symbolic/derivation.h"
+#include "symbolic/jets.h"
 #include "symbolic/spec.h"
 
 namespace secular {
 
 struct DeriveOptions {
-    bool self_checks = true;  // conjugate symmetry and secular-term removal after each order
+    bool self_checks = true;  // conjugate symmetry, secular-term removal and the reconstituted
+                              // equation of motion after each order
+    MixedDerivatives mixed = MixedDerivatives::ordered;
 };
 
 // Throws InputError/ExpansionError for specs the method cannot handle, EngineError on

@@ -1,6 +1,7 @@
 // The engine against an independent implementation of the method of multiple scales in SymPy
-// (tests/sympy/multiple_scales.py: the textbook procedure, with sympy Functions A(T1, T2, ...)
-// and the chain rule for the slow derivatives; no code shared with symbolic/).
+// (tests/sympy/multiple_scales.py: d/dt composed as one operator on truncated series along
+// the reconstituted flow dA/dt = sum eps^k g_k; no code shared with symbolic/, which reduces
+// derivative placeholders instead).
 //
 // For each single-coordinate spec the script is run on the same equation, expansion and time
 // scales, and every amplitude equation and every correction must agree exactly. The script
@@ -205,6 +206,27 @@ TEST(SympyCrosscheck, ParametricDuffingThirdOrder) {
 
 TEST(SympyCrosscheck, DuffingFifthOrder) {
     crosscheck(secular::test::derive_file("tests/specs/textbook/duffing_fifth_order.yaml"));
+}
+
+// Flows that do not commute: the order-1 flow of the Mathieu equation couples A to conj(A),
+// the order-2 one rotates A, and the mixed derivatives decide every order from the third.
+TEST(SympyCrosscheck, MathieuFirstTongueFourthOrder) {
+    crosscheck(secular::test::derive_text(R"yaml(
+name: mathieu_first_tongue_fourth_order
+parameters: [delta1, F]
+equations:
+  u: "-(1 + eps*delta1 - eps*F*cos(2*t))*u"
+expansion:
+  u: "u0 + eps*u1 + eps^2*u2 + eps^3*u3 + eps^4*u4"
+timescales: [T0, T1, T2, T3, T4]
+leading:
+  u0: {oscillator: 1, amplitude: A}
+)yaml"));
+}
+
+// The van der Pol growth (order 1) and its amplitude-dependent frequency (order 2) do not commute.
+TEST(SympyCrosscheck, VanDerPolThirdOrder) {
+    crosscheck(secular::test::derive_file("tests/specs/textbook/van_der_pol_third_order.yaml"));
 }
 
 // The comparison can fail: the script run on a Duffing with twice the cubic coefficient

@@ -1,33 +1,38 @@
 #!/usr/bin/python3
 """An independent implementation of the method of multiple scales, in SymPy.
 
-It shares no code and no algorithm with the C++ engine (symbolic/): it follows the
-textbook procedure (Nayfeh, Introduction to Perturbation Techniques, 1981, ch. 6)
-literally, for one coordinate
+It shares no code and no algorithm with the C++ engine (symbolic/): it composes d/dt as
+one operator on truncated power series, where the engine reduces derivative placeholders
+("jets"). For one coordinate
 
     u'' + w^2 u = f(u, u', t, eps)        (f polynomial in u and u', cos(n t) allowed)
 
 with the expansion and the time scales
 
     u   = mu^a * (u_0 + mu^d u_1 + mu^(2d) u_2 + ... + mu^(Nd) u_N),   eps = mu^d,
-    T_k = eps^k t,   d/dt = D_0 + eps D_1 + eps^2 D_2 + ...,
+    dA/dt = sum_k eps^k g_k(A, Abar)   (g_k = dA/dT_k),
 
-and the leading solution u_0 = A(T_1, T_2, ...) exp(i w T_0) + c.c.:
+and the leading solution u_0 = A exp(i w T0) + c.c., every u_j a function of A, Abar and
+E = exp(i w T0), the time derivative of such a function is
+
+    d/dt F = D_0 F + sum_k mu^(d k) (g_k dF/dA + conj(g_k) dF/dAbar),   D_0 = i w E d/dE,
+
+and u'' is that operator applied twice: the slow derivatives compose in the order the
+chain rule gives them (D_j D_k A = D_j g_k, not D_k g_j), as the reconstituted flow
+requires once g_1 and g_2 do not commute (Krylov-Bogoliubov-Mitropolsky; Nayfeh,
+Introduction to Perturbation Techniques, 1981, ch. 5-6). Order by order:
 
   1. substitute the expansion (u_j, j >= n, set to zero while order n is processed: the
-     unknown u_n only enters through D_0^2 u_n + w^2 u_n),
+     unknown u_n only enters through D_0^2 u_n + w^2 u_n), with g_n an unknown symbol,
   2. collect the coefficient of mu^(a + n d): D_0^2 u_n + w^2 u_n = R_n,
   3. remove the secular terms: the coefficient of exp(i w T_0) in R_n vanishes; it holds
-     D_n A linearly, and the slow derivatives D_k A (k < n), D_j D_k A of the lower orders
-     are eliminated with the amplitude equations already found (chain rule),
+     g_n linearly,
   4. solve for the particular solution, homogeneous part zero:
      u_n = sum_{m != +-1} R_{n,m} exp(i m w T_0) / (w^2 - m^2 w^2).
 
-A and Abar are sympy Functions of the slow times, so the slow derivatives are sympy
-Derivative objects; the fast dependence is carried by the symbol E = exp(i w T_0) with
-D_0 = i w E d/dE. Output: JSON with the amplitude equations dA/dT_k = rhs and the
-corrections u_n (fast harmonics written exp(k*I*T0)), expressions in A, Abar, the
-parameters, '^' for powers (GiNaC's parser syntax).
+Output: JSON with the amplitude equations dA/dT_k = rhs and the corrections u_n (fast
+harmonics written exp(k*I*T0)), expressions in A, Abar, the parameters, '^' for powers
+(GiNaC's parser syntax).
 
 Usage:
   multiple_scales.py --rhs "-u - eps*u^3" [--omega 1] [--a 0] [--d 1] --orders 2
@@ -69,9 +74,8 @@ class MultipleScales:
         self.mu = sp.Symbol("mu", positive=True)
         self.E = sp.Symbol("E")  # exp(i w T0)
         self.T = {k: sp.Symbol("T%d" % k, real=True) for k in self.ks if k > 0}
-        slow = tuple(self.T[k] for k in sorted(self.T))
-        self.A = sp.Function("A")(*slow) if slow else sp.Symbol("A")
-        self.Abar = sp.Function("Abar")(*slow) if slow else sp.Symbol("Abar")
+        self.A, self.Abar = sp.symbols("A Abar")
+        self.g, self.gbar = sp.symbols("g gbar")  # the unknown g_n and its conjugate
         self.params = {n: sp.Symbol(n, real=True) for n in args.parameters.split(",") if n}
         self.u, self.ud, self.t, self.eps = sp.symbols("u ud t eps")
         local = dict(self.params)
@@ -85,15 +89,23 @@ class MultipleScales:
         """d/dT0 of a Laurent polynomial in E = exp(i w T0)."""
         return sp.expand(sp.I * self.w * self.E * sp.diff(f, self.E))
 
+    def flow(self, k, n):
+        """g_k and its conjugate while order n is solved (g_n unknown)."""
+        if k in self.equations:
+            return self.equations[k], self.conjugate(self.equations[k])
+        return (self.g, self.gbar) if k == n else (0, 0)
+
     # Truncated power series in mu are dicts {power: coefficient}, powers <= top.
-    def Dt(self, series, top):
-        """d/dt = D_0 + sum_k mu^(d k) D_k on a series, truncated at mu^top."""
+    def Dt(self, series, top, n):
+        """d/dt = D_0 + sum_k mu^(d k) (g_k d/dA + conj(g_k) d/dAbar), truncated at mu^top."""
         out = {}
         for p, c in series.items():
             out[p] = out.get(p, 0) + self.D0(c)
-            for k, Tk in self.T.items():
+            for k in self.T:
                 if p + self.d * k <= top:
-                    out[p + self.d * k] = out.get(p + self.d * k, 0) + sp.expand(sp.diff(c, Tk))
+                    g, gbar = self.flow(k, n)
+                    slow = sp.expand(g * sp.diff(c, self.A) + gbar * sp.diff(c, self.Abar))
+                    out[p + self.d * k] = out.get(p + self.d * k, 0) + slow
         return out
 
     def times(self, s1, s2, top):
@@ -123,28 +135,9 @@ class MultipleScales:
         return f
 
     def conjugate(self, f):
-        """A <-> Abar, E -> 1/E, I -> -I (parameters and time scales are real)."""
-        swap = sp.Dummy("swap")
-        f = f.subs(self.A, swap).subs(self.Abar, self.A).subs(swap, self.Abar)
+        """A <-> Abar, g <-> gbar, E -> 1/E, I -> -I (parameters are real)."""
+        f = f.xreplace({self.A: self.Abar, self.Abar: self.A, self.g: self.gbar, self.gbar: self.g})
         return sp.expand(f.subs(self.E, 1 / self.E).subs(sp.I, -sp.I))
-
-    def eliminate_slow_derivatives(self, f):
-        """Replace D_k A, D_j D_k A ... by the amplitude equations found so far."""
-        while True:
-            rules = {}
-            for der in f.atoms(sp.Derivative):
-                vars_ = [v for v, count in der.variable_count for _ in range(count)]
-                k = next((k for k in self.equations if self.T[k] in vars_), None)
-                if k is None:
-                    continue
-                vars_.remove(self.T[k])
-                value = self.equations[k] if der.expr == self.A else self.conjugate(self.equations[k])
-                for v in vars_:
-                    value = sp.diff(value, v)
-                rules[der] = value
-            if not rules:
-                return sp.expand(f)
-            f = sp.expand(f.xreplace(rules))
 
     def solution(self, upto):
         """u = mu^a sum_{j<upto} mu^(d j) u_j, u_0 the leading solution, as a series in mu."""
@@ -157,8 +150,8 @@ class MultipleScales:
         """R_n: minus the coefficient of mu^(a + n d) in u'' - rhs, with u_n, u_(n+1)... = 0."""
         top = self.a + self.d * n
         u = self.solution(n)
-        ud = self.Dt(u, top)
-        udd = self.Dt(ud, top)
+        ud = self.Dt(u, top, n)
+        udd = self.Dt(ud, top, n)
         f = self.fast_forcing(self.rhs)
         try:
             poly = sp.Poly(sp.expand(f), self.u, self.ud, self.eps)
@@ -200,22 +193,22 @@ class MultipleScales:
             raise SystemExit("u0 = A exp(i w T0) + c.c. does not solve the order-one equation: %s" % r0)
 
     def solve_order(self, n):
-        R = self.eliminate_slow_derivatives(self.residual_at(n))
+        R = self.residual_at(n)
         h = self.harmonics(R)
         secular = h.get(1, 0)
         if n in self.T:
-            dA = sp.diff(self.A, self.T[n])
-            sol = sp.solve(sp.Eq(secular, 0), dA, dict=True)
+            sol = sp.solve(sp.Eq(secular, 0), self.g, dict=True)
             if len(sol) != 1:
                 raise SystemExit("cannot solve the secular condition at order %d: %s" % (n, secular))
-            self.equations[n] = sp.expand(sol[0][dA])
-            if self.equations[n].has(sp.Derivative):
-                raise SystemExit("slow derivative left in dA/dT%d = %s" % (n, self.equations[n]))
-            h = self.harmonics(self.eliminate_slow_derivatives(R))
+            self.equations[n] = sp.expand(sol[0][self.g])
+            if self.equations[n].has(self.g, self.gbar):
+                raise SystemExit("the unknown left in dA/dT%d = %s" % (n, self.equations[n]))
+            gbar = self.conjugate(self.equations[n])
+            h = self.harmonics(sp.expand(R.xreplace({self.g: self.equations[n], self.gbar: gbar})))
             # The condition from exp(-i w T0) must be the conjugate one.
             if sp.expand(h.get(1, 0)) != 0 or sp.expand(h.get(-1, 0)) != 0:
                 raise SystemExit("secular terms remain at order %d: %s" % (n, h))
-        elif secular != 0:
+        elif secular != 0 or R.has(self.g, self.gbar):
             raise SystemExit("secular terms at order %d but no time scale T%d" % (n, n))
         u = 0
         for m, c in h.items():
