@@ -13,13 +13,16 @@ struct System {
     std::string_view reference;  // what another tool takes, or empty
 };
 
-inline constexpr std::array<System, 5> systems{{
+inline constexpr std::array<System, 8> systems{{
     {"parametric_duffing", "derivations/parametric_duffing.yaml", ""},
     {"dimer_well", "derivations/dimer_well.yaml", ""},
     {"dimer_sliding", "derivations/dimer_sliding.yaml", ""},
     {"parametric_duffing_third_order", "tests/specs/textbook/parametric_duffing_third_order.yaml",
      "OSCILATE (SymPy): ~45 s"},
     {"duffing_fifth_order", "tests/specs/textbook/duffing_fifth_order.yaml", "OSCILATE (SymPy): ~11 s"},
+    {"duffing_eleventh_order", "bench/specs/duffing_eleventh_order.yaml", "OSCILATE (SymPy): ~279 s"},
+    {"mathieu_first_tongue", "tests/specs/textbook/mathieu_first_tongue.yaml", ""},
+    {"van_der_pol_third_order", "tests/specs/textbook/van_der_pol_third_order.yaml", ""},
 }};
 
 }  // namespace secular::bench

@@ -62,7 +62,19 @@ ex Jets::jet(int amp, bool conj, const std::vector<int>& alpha) {
     }
     entries_.push_back({amp, conj, alpha, symbol});
     index_.emplace(std::move(key), entries_.size() - 1);
+    by_symbol_.emplace(symbol, entries_.size() - 1);
     return entries_.back().symbol;
+}
+
+std::vector<std::size_t> Jets::entries_in(const ex& e) const {
+    std::vector<std::size_t> out;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        if (auto found = by_symbol_.find(*it); found != by_symbol_.end()) out.push_back(found->second);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
 }
 
 ex Jets::base(int amp, bool conj) { return jet(amp, conj, zero_alpha()); }
@@ -83,16 +95,16 @@ ex Jets::d0(const ex& e) const {
 
 ex Jets::d(int position, const ex& e) {
     if (mixed_ == MixedDerivatives::lowest_scale_first) return chain(position, e);
-    return reduce(chain(position, reduce(e)));
+    return along(position, e);
 }
+
+ex Jets::along(int position, const ex& e) { return reduce(chain(position, reduce(e))); }
 
 ex Jets::chain(int position, const ex& e) {
     const auto p = static_cast<std::size_t>(position);
     ex r = e.diff(scales_.T[p]);
-    // Snapshot: jet() below may grow entries_.
-    const std::size_t n = entries_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!e.has(entries_[i].symbol)) continue;
+    // A snapshot of the entries in e: jet() below may grow entries_.
+    for (std::size_t i : entries_in(e)) {
         auto alpha = entries_[i].alpha;
         alpha[p] += 1;
         const ex next = jet(entries_[i].amp, entries_[i].conj, alpha);
@@ -202,10 +214,10 @@ ex Jets::reduce_entry(std::size_t index) {
 
 ex Jets::reduce(const ex& e) {
     GiNaC::exmap subs;
-    for (std::size_t i = 0; i < entries_.size(); ++i) {
+    for (std::size_t i : entries_in(e)) {
         bool derivative = false;
         for (int a : entries_[i].alpha) derivative = derivative || a != 0;
-        if (!derivative || !e.has(entries_[i].symbol)) continue;
+        if (!derivative) continue;
         const ex v = reduce_entry(i);
         if (!v.is_equal(entries_[i].symbol)) subs[entries_[i].symbol] = v;
     }
@@ -215,21 +227,21 @@ ex Jets::reduce(const ex& e) {
 
 std::vector<ex> Jets::unknown_jets(const ex& e) const {
     std::vector<ex> out;
-    for (const auto& entry : entries_) {
+    for (std::size_t i : entries_in(e)) {
+        const auto& entry = entries_[i];
         int order = 0;
         for (int a : entry.alpha) order += a;
         if (order == 1 && rates_are_states(entry.amp)) continue;  // a state of the slow flow
-        if (order > 0 && e.has(entry.symbol)) out.push_back(entry.symbol);
+        if (order > 0) out.push_back(entry.symbol);
     }
     return out;
 }
 
 ex Jets::conjugate(const ex& e) {
     GiNaC::exmap swap;
-    const std::size_t n = entries_.size();  // snapshot: jet() may grow entries_
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i : entries_in(e)) {  // a snapshot: jet() may grow entries_
         const Entry entry = entries_[i];
-        if (is_real(entry.amp) || !e.has(entry.symbol)) continue;
+        if (is_real(entry.amp)) continue;
         const ex other = jet(entry.amp, !entry.conj, entry.alpha);
         swap[entry.symbol] = other;
         swap[other] = entry.symbol;

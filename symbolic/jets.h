@@ -56,6 +56,9 @@ public:
     // acts on the flows themselves, and reduces its result.
     [[nodiscard]] GiNaC::ex d0(const GiNaC::ex& e) const;
     GiNaC::ex d(int position, const GiNaC::ex& e);
+    // D_position along the flows whatever the reduction: e reduced, the chain rule, reduced
+    // again (the engine's reconstitution check composes d/dt with it).
+    GiNaC::ex along(int position, const GiNaC::ex& e);
     // prod_p D_p^alpha[p] of e, alpha over all positions including 0; with ordered mixed
     // derivatives, the mean over the distinct orders of the slow derivations.
     GiNaC::ex apply(const std::vector<int>& alpha, const GiNaC::ex& e);
@@ -92,6 +95,8 @@ private:
     using Key = std::tuple<int, bool, std::vector<int>>;
 
     GiNaC::ex reduce_entry(std::size_t index);
+    // The entries whose symbols occur in e, in index order (one traversal of e).
+    [[nodiscard]] std::vector<std::size_t> entries_in(const GiNaC::ex& e) const;
     GiNaC::ex reduce_ordered(const Entry& entry);
     // The chain rule for D_position, jets of jets left as symbols.
     GiNaC::ex chain(int position, const GiNaC::ex& e);
@@ -101,6 +106,7 @@ private:
     std::vector<Amplitude> amps_;
     std::vector<Entry> entries_;
     std::map<Key, std::size_t> index_;
+    std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_symbol_;
     std::map<std::tuple<int, bool, int>, GiNaC::ex> equations_;
     std::map<std::pair<int, int>, GiNaC::ex> second_equations_;
     std::map<std::size_t, GiNaC::ex> reduced_;  // memo, cleared when an equation is added

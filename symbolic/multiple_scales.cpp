@@ -63,6 +63,9 @@ private:
     ex placeholder_value(const Placeholders::Entry& entry, std::size_t current);
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
+    // The equation of coordinate c at order m, with every unknown up to m and d^2/dt^2
+    // composed as (sum_k eps^k D_k)^2 along the flows; it must vanish.
+    void check_reconstituted(std::size_t c, int m);
     bool resonant(const Mode& mode, const HarmonicKey& key, int sign) const;
     // The slow phase sum_j c_j T_j (j <= k) of a rotor's drift away from its order-one
     // rate, from its initial condition; at order m only corrections below m are known.
@@ -191,6 +194,52 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
         throw ExpansionError("the unknown " + u.name + " is needed before the order at which it is solved");
     }
     return jets_.apply(entry.alpha, it->second);
+}
+
+void Engine::check_reconstituted(std::size_t c, int m) {
+    const std::size_t npos = scales_.T.size();
+    const std::size_t none = eqs_.unknowns.size();
+    const ex residual = eqs_.residual[c].at(m);
+    // The first-derivative and plain placeholders take their values; the second-derivative
+    // ones, which hold the symmetric jets, are replaced by the composed operator below.
+    GiNaC::exmap values;
+    for (const auto& entry : eqs_.placeholders.entries()) {
+        if (!residual.has(entry.symbol)) continue;
+        int order = 0;
+        for (int a : entry.alpha) order += a;
+        values[entry.symbol] = order >= 2 ? ex(0) : placeholder_value(entry, none);
+    }
+    ex total = residual.subs(values, GiNaC::subs_options::no_pattern);
+    auto along = [&](std::size_t p, const ex& e) { return p == 0 ? jets_.d0(e) : jets_.along(static_cast<int>(p), e); };
+    for (const auto& [order, index] : plans_[c].unknown_at) {
+        if (order > m) continue;
+        if (index != plans_[c].mode.leading_unknown && !solutions_.count(index)) continue;
+        const ex u = placeholder_value({index, std::vector<int>(npos, 0), GiNaC::realsymbol()}, none);
+        for (std::size_t p2 = 0; p2 < npos; ++p2) {
+            const int m2 = order + scales_.d * scales_.timescales[p2];
+            if (m2 > m) continue;
+            const ex du = along(p2, u);
+            for (std::size_t p = 0; p < npos; ++p) {
+                if (m2 + scales_.d * scales_.timescales[p] == m) total += along(p, du);
+            }
+        }
+    }
+    // Harmonic by harmonic; the resonant ones with their slow phase factors, as the
+    // solvability conditions see them (a rotor's drift P is slow there).
+    const HarmonicSum h = split_harmonics(jets_.reduce(total.expand()), scales_);
+    const Mode& mode = plans_[c].mode;
+    ex left = 0;
+    for (const auto& [key, coeff] : h) {
+        const bool secular = key.t0 == 0 && (mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1)));
+        if (!secular && !coeff.normal().is_zero()) left += coeff * harmonic_monomial(key, scales_);
+    }
+    for (const auto& cond : conditions(c, m, h)) {
+        if (!cond.secular.normal().is_zero()) left += cond.secular;
+    }
+    if (!left.is_zero()) {
+        throw EngineError(where(c, m) + ": the equation of motion is not satisfied once d/dt is composed along the "
+                          "slow flows (the reconstitution check); left over: " + show(left));
+    }
 }
 
 void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const {
@@ -552,6 +601,15 @@ void Engine::solve_order(int m, OrderReport& report) {
         corrections_real = options_.self_checks;
     }
     if (options_.self_checks && !conds.empty()) report.checks.push_back("secular terms vanish with the amplitude equations");
+    if (options_.self_checks) {
+        bool checked = false;
+        for (const auto& [c, current] : active) {
+            if (m <= plans_[c].first) continue;
+            check_reconstituted(c, m);
+            checked = true;
+        }
+        if (checked) report.checks.push_back("the equations of motion hold with d/dt composed along the slow flows");
+    }
     if (options_.self_checks && corrections_real) report.checks.push_back("corrections are real");
 }
 
