@@ -37,7 +37,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 // One derivation per mode per round, the two modes interleaved so that both see the same
 // machine state: `ordered` is the engine's reduction, `classical` the lowest-scale-first one
-// it replaced (MixedDerivatives::lowest_scale_first), the "before" of the per-order times.
+// it replaced (MixedDerivatives::lowest_scale_first) with the self-checks it had (without the
+// reconstitution check, which it fails), the "before" of the per-order times.
 struct Timings {
     std::vector<double> load_s, derive_s;
     std::vector<std::vector<double>> order_s;
@@ -51,6 +52,8 @@ void run_once(const secular::bench::System& system, const std::string& path, sec
     const auto t1 = std::chrono::steady_clock::now();
     secular::DeriveOptions options;
     options.mixed = mixed;
+    // The classical reduction fails the reconstitution check; timed without it, as it ran.
+    options.reconstitution_check = mixed == secular::MixedDerivatives::ordered;
     t.last = secular::derive(spec, options);
     const auto t2 = std::chrono::steady_clock::now();
     t.load_s.push_back(std::chrono::duration<double>(t1 - t0).count());

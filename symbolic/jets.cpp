@@ -98,7 +98,13 @@ ex Jets::d(int position, const ex& e) {
     return along(position, e);
 }
 
-ex Jets::along(int position, const ex& e) { return reduce(chain(position, reduce(e))); }
+ex Jets::along(int position, const ex& e) {
+    std::pair<int, ex> key{position, e};
+    if (auto it = along_.find(key); it != along_.end()) return it->second;
+    ex value = reduce(chain(position, reduce(e)));
+    along_.emplace(std::move(key), value);
+    return value;
+}
 
 ex Jets::chain(int position, const ex& e) {
     const auto p = static_cast<std::size_t>(position);
@@ -147,11 +153,13 @@ void Jets::set_equation(int amp, bool conj, int position, const ex& rhs) {
     if (is_real(amp)) conj = false;
     equations_[{amp, conj, position}] = rhs;
     reduced_.clear();
+    along_.clear();
 }
 
 void Jets::set_second_equation(int amp, int position, const ex& rhs) {
     second_equations_[{amp, position}] = rhs;
     reduced_.clear();
+    along_.clear();
 }
 
 std::optional<ex> Jets::second_equation(int amp, int position) const {

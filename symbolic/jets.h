@@ -110,6 +110,14 @@ private:
     std::map<std::tuple<int, bool, int>, GiNaC::ex> equations_;
     std::map<std::pair<int, int>, GiNaC::ex> second_equations_;
     std::map<std::size_t, GiNaC::ex> reduced_;  // memo, cleared when an equation is added
+    // memo of along() by position and expression, cleared with reduced_ (the engine's
+    // placeholders and its reconstitution check ask for the same derivatives)
+    struct AlongLess {
+        bool operator()(const std::pair<int, GiNaC::ex>& a, const std::pair<int, GiNaC::ex>& b) const {
+            return a.first != b.first ? a.first < b.first : a.second.compare(b.second) < 0;
+        }
+    };
+    std::map<std::pair<int, GiNaC::ex>, GiNaC::ex, AlongLess> along_;
 };
 
 }  // namespace secular

@@ -63,9 +63,10 @@ private:
     ex placeholder_value(const Placeholders::Entry& entry, std::size_t current);
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
-    // The equation of coordinate c at order m, with every unknown up to m and d^2/dt^2
-    // composed as (sum_k eps^k D_k)^2 along the flows; it must vanish.
-    void check_reconstituted(std::size_t c, int m);
+    // The equation of coordinate c at order m, with its correction, and with each mixed
+    // second derivative composed in both orders along the flows (d^2/dt^2 as
+    // (sum_k eps^k D_k)^2); it must vanish. h: the reduced forcing, correction: what solves it.
+    void check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction);
     bool resonant(const Mode& mode, const HarmonicKey& key, int sign) const;
     // The slow phase sum_j c_j T_j (j <= k) of a rotor's drift away from its order-one
     // rate, from its initial condition; at order m only corrections below m are known.
@@ -94,6 +95,7 @@ private:
     std::map<std::size_t, ex> solutions_;   // unknown index -> correction (internal form)
     std::map<std::pair<std::size_t, int>, ex> phase_;  // (rotor, k) -> slow phase sum c_j T_j, j <= k
     std::map<std::size_t, std::pair<int, ex>> rate_;   // rotor -> (k, expansion of its rate to eps^k)
+    std::map<std::size_t, GiNaC::exmap> forcing_values_;  // coordinate -> placeholder values at this order
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
     GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
     std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
@@ -196,44 +198,41 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
     return jets_.apply(entry.alpha, it->second);
 }
 
-void Engine::check_reconstituted(std::size_t c, int m) {
+void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction) {
     const std::size_t npos = scales_.T.size();
     const std::size_t none = eqs_.unknowns.size();
-    const ex residual = eqs_.residual[c].at(m);
-    // The first-derivative and plain placeholders take their values; the second-derivative
-    // ones, which hold the symmetric jets, are replaced by the composed operator below.
-    GiNaC::exmap values;
-    for (const auto& entry : eqs_.placeholders.entries()) {
-        if (!residual.has(entry.symbol)) continue;
-        int order = 0;
-        for (int a : entry.alpha) order += a;
-        values[entry.symbol] = order >= 2 ? ex(0) : placeholder_value(entry, none);
-    }
-    ex total = residual.subs(values, GiNaC::subs_options::no_pattern);
-    auto along = [&](std::size_t p, const ex& e) { return p == 0 ? jets_.d0(e) : jets_.along(static_cast<int>(p), e); };
-    for (const auto& [order, index] : plans_[c].unknown_at) {
-        if (order > m) continue;
-        if (index != plans_[c].mode.leading_unknown && !solutions_.count(index)) continue;
-        const ex u = placeholder_value({index, std::vector<int>(npos, 0), GiNaC::realsymbol()}, none);
-        for (std::size_t p2 = 0; p2 < npos; ++p2) {
-            const int m2 = order + scales_.d * scales_.timescales[p2];
-            if (m2 > m) continue;
-            const ex du = along(p2, u);
-            for (std::size_t p = 0; p < npos; ++p) {
-                if (m2 + scales_.d * scales_.timescales[p] == m) total += along(p, du);
-            }
-        }
-    }
-    // Harmonic by harmonic; the resonant ones with their slow phase factors, as the
-    // solvability conditions see them (a rotor's drift P is slow there).
-    const HarmonicSum h = split_harmonics(jets_.reduce(total.expand()), scales_);
     const Mode& mode = plans_[c].mode;
+    const ex residual = eqs_.residual[c].at(m);
+    const GiNaC::exmap& used = forcing_values_.at(c);
+    // The equation at this order: the forcing as the engine reduced it, plus the operator on
+    // the correction just solved...
+    ex total = correction.is_zero() ? ex(0) : (jets_.d0(jets_.d0(correction)) + mode.w * mode.w * correction).expand();
+    for (const auto& [key, coeff] : h) total += coeff * harmonic_monomial(key, scales_);
+    // ...with each mixed second derivative D_p D_q u (one placeholder for both orders) put back
+    // as the two orders composed along the flows, in place of the value the engine used.
+    for (const auto& entry : eqs_.placeholders.entries()) {
+        int p = 0, q = 0, order = 0;
+        for (std::size_t k = 1; k < npos; ++k) {
+            order += entry.alpha[k];
+            if (entry.alpha[k] == 0) continue;
+            (p == 0 ? p : q) = static_cast<int>(k);
+        }
+        if (order != 2 || q == 0 || entry.alpha[0] != 0) continue;  // not D_p D_q with p != q
+        auto it = used.find(entry.symbol);
+        if (it == used.end()) continue;  // not in this equation
+        const ex u = placeholder_value({entry.unknown, std::vector<int>(npos, 0), GiNaC::realsymbol()}, none);
+        const ex composed = (jets_.along(p, jets_.along(q, u)) + jets_.along(q, jets_.along(p, u))) / 2;
+        total += residual.coeff(entry.symbol, 1) * (composed - jets_.reduce(it->second));
+    }
+    // It must vanish harmonic by harmonic; the resonant ones with their slow phase factors, as
+    // the solvability conditions see them (a rotor's drift P is slow there).
+    const HarmonicSum split = split_harmonics(jets_.reduce(total.expand()), scales_);
     ex left = 0;
-    for (const auto& [key, coeff] : h) {
+    for (const auto& [key, coeff] : split) {
         const bool secular = key.t0 == 0 && (mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1)));
         if (!secular && !coeff.normal().is_zero()) left += coeff * harmonic_monomial(key, scales_);
     }
-    for (const auto& cond : conditions(c, m, h)) {
+    for (const auto& cond : conditions(c, m, split)) {
         if (!cond.secular.normal().is_zero()) left += cond.secular;
     }
     if (!left.is_zero()) {
@@ -286,6 +285,7 @@ ex Engine::forcing(std::size_t c, int m, std::optional<std::size_t> current) {
         if (!residual.has(entry.symbol)) continue;
         values[entry.symbol] = placeholder_value(entry, current.value_or(eqs_.unknowns.size()));
     }
+    forcing_values_[c] = values;
     return jets_.reduce(residual.subs(values, GiNaC::subs_options::no_pattern).expand());
 }
 
@@ -565,6 +565,7 @@ void Engine::solve_order(int m, OrderReport& report) {
 
     // With the amplitude equations in, the secular terms must vanish; the rest is solved.
     bool corrections_real = false;
+    bool reconstituted = false;
     for (std::size_t i = 0; i < active.size(); ++i) {
         const auto& [c, current] = active[i];
         HarmonicSum h = forcings[i];
@@ -585,6 +586,10 @@ void Engine::solve_order(int m, OrderReport& report) {
             }
         }
         const ex u = particular(c, m, h);
+        if (options_.self_checks && options_.reconstitution_check && m > plans_[c].first) {
+            check_reconstituted(c, m, h, current && !eqs_.unknowns[*current].leading ? u : ex(0));
+            reconstituted = true;
+        }
         if (!current) {
             if (!u.is_zero()) {
                 throw ExpansionError(where(c, m) + ": non-resonant forcing " + show(u) +
@@ -601,15 +606,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         corrections_real = options_.self_checks;
     }
     if (options_.self_checks && !conds.empty()) report.checks.push_back("secular terms vanish with the amplitude equations");
-    if (options_.self_checks) {
-        bool checked = false;
-        for (const auto& [c, current] : active) {
-            if (m <= plans_[c].first) continue;
-            check_reconstituted(c, m);
-            checked = true;
-        }
-        if (checked) report.checks.push_back("the equations of motion hold with d/dt composed along the slow flows");
-    }
+    if (reconstituted) report.checks.push_back("the equations of motion hold with d/dt composed along the slow flows");
     if (options_.self_checks && corrections_real) report.checks.push_back("corrections are real");
 }
 

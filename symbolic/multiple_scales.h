@@ -15,6 +15,9 @@ namespace secular {
 struct DeriveOptions {
     bool self_checks = true;  // conjugate symmetry, secular-term removal and the reconstituted
                               // equation of motion after each order
+    // The reconstitution check alone (a part of self_checks): off only to time or show the
+    // classical reduction, which fails it.
+    bool reconstitution_check = true;
     MixedDerivatives mixed = MixedDerivatives::ordered;
 };
 

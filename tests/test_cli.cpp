@@ -297,7 +297,9 @@ INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
                                            TextbookCertification{"forced_duffing", 1}, TextbookCertification{"pendulum", 2},
                                            TextbookCertification{"mathieu_second_tongue", 2},
                                            // Its first slow scale shifts the frequency at O(eps): measured alike on both sides.
-                                           TextbookCertification{"duffing_second_order", 2}),
+                                           TextbookCertification{"duffing_second_order", 2},
+                                           // Order 3 where the order-1 and order-2 flows do not commute.
+                                           TextbookCertification{"van_der_pol_third_order", 3}),
                          [](const auto& p) { return std::string(p.param.spec); });
 
 TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {

@@ -13,3 +13,9 @@ expansion:
 timescales: [T0, T1, T2, T3]
 leading:
   u0: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {}
+  initial:
+    u: {value: 0.4, rate: 0}
+  eps: [0.2, 0.1, 0.05]
+  horizon: 4
