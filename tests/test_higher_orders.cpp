@@ -253,7 +253,8 @@ TEST(ReconstitutionCheck, CommutingFlowsAreUnchanged) {
     for (const char* spec : {"tests/specs/textbook/duffing_fifth_order.yaml", "tests/specs/textbook/pendulum.yaml",
                              "tests/specs/textbook/mathieu_second_tongue.yaml",
                              "tests/specs/textbook/duffing_second_order.yaml", "derivations/dimer_well.yaml",
-                             "derivations/parametric_duffing.yaml"}) {
+                             "derivations/parametric_duffing.yaml", "derivations/dimer_sliding.yaml",
+                             "derivations/dimer_sliding_phase.yaml"}) {
         SCOPED_TRACE(spec);
         const auto ordered = derive_with(spec, secular::MixedDerivatives::ordered, true);
         const auto classical = derive_with(spec, secular::MixedDerivatives::lowest_scale_first, true);
