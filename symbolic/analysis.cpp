@@ -1,5 +1,8 @@
 #include "symbolic/analysis.h"
 
+#include "symbolic/ginac_util.h"
+#include "symbolic/reconstitution.h"
+
 namespace secular {
 
 using GiNaC::ex;
@@ -16,6 +19,64 @@ std::vector<RealEquation> cartesian(const SlowFlow& flow) {
     out.push_back({"x", x, f.real_part().expand()});
     out.push_back({"y", y, f.imag_part().expand()});
     return out;
+}
+
+// The root of det(p, eps) = 0 that is `root` at eps = 0, as a series to eps^(n-1).
+ex edge_series(const ex& det, const GiNaC::realsymbol& p, const ex& eps, const ex& root, int n) {
+    ex edge = root;
+    GiNaC::symbol c("c");
+    for (int k = 1; k < n; ++k) {
+        const ex trial = edge + c * pow(eps, k);
+        const ex f = GiNaC::series_to_poly(det.subs(p == trial).series(eps == 0, k + 1));
+        const ex coeff = f.expand().coeff(eps, k).expand();
+        const ex lin = coeff.coeff(c, 1).normal();
+        if (coeff.degree(c) != 1 || lin.is_zero()) {
+            throw ExpansionError("the edge " + to_string(root) + " is not a simple root of det = 0 at " + to_string(eps) + "^" +
+                                 std::to_string(k));
+        }
+        edge += (-coeff.coeff(c, 0) / lin).normal() * pow(eps, k);
+    }
+    return edge;
+}
+
+// The tongue of the reconstituted flow, edge by edge from the first-order ones.
+void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const TongueRequest& request, Tongue& t) {
+    const auto equations = reconstitute(d);
+    int orders = 0;
+    std::vector<ex> publics;
+    for (const auto& info : d.amplitudes) {
+        if (!info.rotor) publics.push_back(info.symbol);
+    }
+    SlowFlow whole = flow;
+    for (auto& amp : whole.amps) {
+        for (const auto& eq : equations) {
+            if (eq.amplitude != amp.name) continue;
+            if (eq.timescale != flow.timescale) return;  // moves first on another scale
+            amp.rhs = flow.internal(eq.rhs, publics).expand();
+            orders = std::max(orders, eq.orders);
+        }
+    }
+    if (orders < 2) return;
+    try {
+        TongueRequest bare = request;
+        bare.parameter.clear();  // the determinant only: its roots are series in eps
+        const Tongue r = find_tongue(whole, bare);
+        GiNaC::realsymbol p;
+        for (GiNaC::const_preorder_iterator it = r.determinant.preorder_begin(); it != r.determinant.preorder_end(); ++it) {
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == request.parameter) {
+                p = GiNaC::ex_to<GiNaC::realsymbol>(*it);
+            }
+        }
+        if (r.trace.has(p)) {
+            t.series_note = "the reconstituted flow's trace " + to_string(r.trace) + " depends on " + request.parameter;
+            return;
+        }
+        t.lower_series = edge_series(r.determinant, p, d.small, t.lower, orders).expand();
+        t.upper_series = edge_series(r.determinant, p, d.small, t.upper, orders).expand();
+        t.orders = orders;
+    } catch (const ExpansionError& e) {
+        t.series_note = std::string("not found to higher order: ") + e.what();
+    }
 }
 
 }  // namespace
@@ -65,6 +126,7 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
             continue;
         }
         out.tongues.push_back(find_tongue(out.flow, request));
+        reconstituted_tongue(derivation, out.flow, request, out.tongues.back());
     }
     return out;
 }

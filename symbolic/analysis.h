@@ -88,6 +88,13 @@ struct Tongue {
     GiNaC::ex determinant;        // of the linearisation; negative inside the tongue
     GiNaC::ex trace = 0;          // of the linearisation: 0 conservative, negative damped
     std::vector<std::string> steps;  // how it was found (frame, partial state), for the report
+    // The edges of the reconstituted flow (every slow scale the spec carries, one flow on the
+    // first; symbolic/reconstitution.h) as series in eps: lower + c1 eps + ... to eps^(orders-1).
+    // orders == 0 when the spec carries one slow scale only, or the series cannot be found
+    // (series_note says why).
+    int orders = 0;
+    GiNaC::ex lower_series, upper_series;
+    std::string series_note;
 };
 
 // Linearisation about the trivial state or a partial state (`about` amplitudes at zero,

@@ -99,6 +99,12 @@ std::string format_text(const Analysis& a, const std::string& title) {
         os << "  about the " << (t.about == "trivial state" ? t.about : "state " + t.about) << ": " << to_string(t.lower) << " < "
            << t.parameter << " < " << to_string(t.upper) << "   (det of the linearisation " << to_string(t.determinant) << " < 0)\n";
         for (const auto& s : t.steps) os << "    " << s << "\n";
+        if (t.orders > 1) {
+            os << "    to the order carried (the reconstituted flow, " << t.orders << " slow scales; docs/higher-orders.md):\n"
+               << "      " << to_string(t.lower_series) << " < " << t.parameter << " < " << to_string(t.upper_series) << "\n";
+        } else if (!t.series_note.empty()) {
+            os << "    note: " << t.series_note << "\n";
+        }
     }
     return os.str();
 }
@@ -207,6 +213,12 @@ json to_json(const Analysis& a) {
                                 {"determinant", to_string(t.determinant)},
                                 {"trace", to_string(t.trace)},
                                 {"steps", t.steps}});
+        if (t.orders > 1) {
+            j["tongues"].back()["reconstituted"] = {
+                {"orders", t.orders}, {"lower", to_string(t.lower_series)}, {"upper", to_string(t.upper_series)}};
+        } else if (!t.series_note.empty()) {
+            j["tongues"].back()["reconstituted"] = {{"note", t.series_note}};
+        }
     }
     return j;
 }

@@ -12,6 +12,7 @@
 #include "derivation_checks.h"
 
 #include "numeric/floquet.h"
+#include "symbolic/analysis.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/reconstitution.h"
 
@@ -157,6 +158,26 @@ TEST(MathieuFirstTongue, EdgesAreTheMathieuSeriesThroughEpsToTheFourth) {
                             pow(e, 3) * pow(F, 4) / 24576 - s * 11 * pow(e, 4) * pow(F, 5) / 1179648;
         EXPECT_TRUE(secular::test::same_expression(edge_series(m, s, 5), expected));
     }
+}
+
+// analyze gives the same series from the spec's `analysis: tongue`, for every user.
+TEST(MathieuFirstTongue, AnalyzeGivesTheTongueToTheOrderCarried) {
+    const auto spec = secular::load_spec(secular::test::source_path(mathieu));
+    const auto d = secular::derive(spec);
+    const auto a = secular::analyze(spec, d);
+    ASSERT_EQ(a.tongues.size(), 1U);
+    const auto& t = a.tongues.front();
+    EXPECT_EQ(t.orders, 5) << t.series_note;
+    const ex F = symbol_named(t.lower_series, "F");
+    const ex& e = d.small;
+    EXPECT_TRUE(secular::test::same_expression(
+        t.lower_series, -F / 2 - e * pow(F, 2) / 32 + pow(e, 2) * pow(F, 3) / 512 - pow(e, 3) * pow(F, 4) / 24576 -
+                            11 * pow(e, 4) * pow(F, 5) / 1179648));
+    EXPECT_TRUE(secular::test::same_expression(
+        t.upper_series, F / 2 - e * pow(F, 2) / 32 - pow(e, 2) * pow(F, 3) / 512 - pow(e, 3) * pow(F, 4) / 24576 +
+                            11 * pow(e, 4) * pow(F, 5) / 1179648));
+    // The first-order edges stay as they were.
+    EXPECT_TRUE(secular::test::same_expression(t.lower, -F / 2));
 }
 
 // Hill's method agrees with the Floquet monodromy of the full equation (RK4), so the
