@@ -45,8 +45,7 @@ struct Timings {
     secular::Derivation last;
 };
 
-void run_once(const secular::bench::System& system, const std::string& path, secular::MixedDerivatives mixed,
-              Timings& t) {
+void run_once(const std::string& path, secular::MixedDerivatives mixed, Timings& t) {
     const auto t0 = std::chrono::steady_clock::now();
     const secular::Spec spec = secular::load_spec(path);
     const auto t1 = std::chrono::steady_clock::now();
@@ -60,15 +59,14 @@ void run_once(const secular::bench::System& system, const std::string& path, sec
     t.derive_s.push_back(std::chrono::duration<double>(t2 - t1).count());
     t.order_s.resize(t.last.orders.size());
     for (std::size_t i = 0; i < t.last.orders.size(); ++i) t.order_s[i].push_back(t.last.orders[i].seconds);
-    (void)system;
 }
 
 void time_system(const secular::bench::System& system, int runs) {
     const std::string path = std::string(SECULAR_SOURCE_DIR) + "/" + std::string(system.spec);
     Timings ordered, classical;
     for (int r = 0; r < runs; ++r) {
-        run_once(system, path, secular::MixedDerivatives::ordered, ordered);
-        run_once(system, path, secular::MixedDerivatives::lowest_scale_first, classical);
+        run_once(path, secular::MixedDerivatives::ordered, ordered);
+        run_once(path, secular::MixedDerivatives::lowest_scale_first, classical);
     }
     std::printf("%s (%.*s), median of %d runs\n", system.name.data(), static_cast<int>(system.spec.size()),
                 system.spec.data(), runs);
