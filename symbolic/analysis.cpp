@@ -22,7 +22,7 @@ std::vector<RealEquation> cartesian(const SlowFlow& flow) {
 }
 
 // The root of det(p, eps) = 0 that is `root` at eps = 0, as a series to eps^(n-1).
-ex edge_series(const ex& det, const GiNaC::realsymbol& p, const ex& eps, const ex& root, int n) {
+ex edge_series(const ex& det, const ex& p, const ex& eps, const ex& root, int n) {
     ex edge = root;
     GiNaC::symbol c("c");
     for (int k = 1; k < n; ++k) {
@@ -61,12 +61,12 @@ void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const Tongu
         TongueRequest bare = request;
         bare.parameter.clear();  // the determinant only: its roots are series in eps
         const Tongue r = find_tongue(whole, bare);
-        GiNaC::realsymbol p;
-        for (GiNaC::const_preorder_iterator it = r.determinant.preorder_begin(); it != r.determinant.preorder_end(); ++it) {
-            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == request.parameter) {
-                p = GiNaC::ex_to<GiNaC::realsymbol>(*it);
-            }
+        const auto parameter = symbol_named(r.determinant, request.parameter);
+        if (!parameter) {
+            t.series_note = "the reconstituted flow's determinant does not depend on " + request.parameter;
+            return;
         }
+        const ex p = *parameter;
         if (r.trace.has(p)) {
             t.series_note = "the reconstituted flow's trace " + to_string(r.trace) + " depends on " + request.parameter;
             return;

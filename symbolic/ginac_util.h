@@ -4,6 +4,7 @@
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -22,6 +23,14 @@ inline bool is_function(const GiNaC::ex& e, const char* name) {
 }
 
 inline bool is_exp(const GiNaC::ex& e) { return is_function(e, "exp"); }
+
+// The symbol called `name` in e (a parameter by its spec name), if e has one.
+inline std::optional<GiNaC::ex> symbol_named(const GiNaC::ex& e, const std::string& name) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == name) return *it;
+    }
+    return std::nullopt;
+}
 
 // Splits arg = c*s + b with c free of s; false if arg is not linear in s.
 inline bool linear_in(const GiNaC::ex& arg, const GiNaC::symbol& s, GiNaC::ex& c, GiNaC::ex& b) {

@@ -9,7 +9,8 @@ namespace secular {
 
 using GiNaC::ex;
 
-Jets::Jets(const Scales& scales, MixedDerivatives mixed) : scales_(scales), mixed_(mixed) {}
+Jets::Jets(const Scales& scales, MixedDerivatives mixed)
+    : scales_(scales), mixed_(mixed), along_(scales.T.size()) {}
 
 namespace {
 
@@ -99,10 +100,10 @@ ex Jets::d(int position, const ex& e) {
 }
 
 ex Jets::along(int position, const ex& e) {
-    std::pair<int, ex> key{position, e};
-    if (auto it = along_.find(key); it != along_.end()) return it->second;
+    auto& memo = along_[static_cast<std::size_t>(position)];
+    if (auto it = memo.find(e); it != memo.end()) return it->second;
     ex value = reduce(chain(position, reduce(e)));
-    along_.emplace(std::move(key), value);
+    memo.emplace(e, value);
     return value;
 }
 
@@ -133,33 +134,42 @@ ex Jets::apply(const std::vector<int>& alpha, const ex& e) {
     ex r = e;
     for (int n = 0; n < alpha[0]; ++n) r = d0(r);  // d/dT0 commutes with every D_k
     std::vector<int> word = slow_word(alpha);
-    if (mixed_ == MixedDerivatives::lowest_scale_first || word.empty() || word.front() == word.back()) {
+    if (mixed_ == MixedDerivatives::lowest_scale_first) {
         for (int p : word) r = d(p, r);
         return r;
     }
-    // The mean over the distinct orders (next_permutation visits each once from the sorted word).
+    return *mean_over_orders(std::move(word), [&](const std::vector<int>& order) -> std::optional<ex> {
+        ex v = r;
+        for (auto it = order.rbegin(); it != order.rend(); ++it) v = d(*it, v);
+        return v;
+    });
+}
+
+std::optional<ex> Jets::mean_over_orders(std::vector<int> word,
+                                         const std::function<std::optional<ex>(const std::vector<int>&)>& compose) {
+    // next_permutation visits each distinct order once from the sorted word.
     ex sum = 0;
     int count = 0;
     do {
-        ex v = r;
-        for (auto it = word.rbegin(); it != word.rend(); ++it) v = d(*it, v);
-        sum += v;
+        const auto v = compose(word);
+        if (!v) return std::nullopt;
+        sum += *v;
         ++count;
     } while (std::next_permutation(word.begin(), word.end()));
-    return (sum / count).expand();
+    return count == 1 ? sum : (sum / count).expand();
 }
 
 void Jets::set_equation(int amp, bool conj, int position, const ex& rhs) {
     if (is_real(amp)) conj = false;
     equations_[{amp, conj, position}] = rhs;
     reduced_.clear();
-    along_.clear();
+    for (auto& memo : along_) memo.clear();
 }
 
 void Jets::set_second_equation(int amp, int position, const ex& rhs) {
     second_equations_[{amp, position}] = rhs;
     reduced_.clear();
-    along_.clear();
+    for (auto& memo : along_) memo.clear();
 }
 
 std::optional<ex> Jets::second_equation(int amp, int position) const {
@@ -174,19 +184,15 @@ std::optional<ex> Jets::equation(int amp, bool conj, int position) const {
 }
 
 ex Jets::reduce_ordered(const Entry& entry) {
-    std::vector<int> word = slow_word(entry.alpha);
-    ex sum = 0;
-    int count = 0;
-    do {
+    const auto value = mean_over_orders(slow_word(entry.alpha), [&](const std::vector<int>& order) -> std::optional<ex> {
         // D_w1 ... D_wn A = D_w1 ... D_w(n-1) g_wn: the innermost derivative first.
-        auto eq = equation(entry.amp, entry.conj, word.back());
-        if (!eq) return entry.symbol;  // an order whose equation is not known yet
+        auto eq = equation(entry.amp, entry.conj, order.back());
+        if (!eq) return std::nullopt;  // an order whose equation is not known yet
         ex v = *eq;
-        for (auto it = word.rbegin() + 1; it != word.rend(); ++it) v = d(*it, v);
-        sum += v;
-        ++count;
-    } while (std::next_permutation(word.begin(), word.end()));
-    return count == 1 ? sum : (sum / count).expand();
+        for (auto it = order.rbegin() + 1; it != order.rend(); ++it) v = d(*it, v);
+        return v;
+    });
+    return value ? *value : ex(entry.symbol);
 }
 
 ex Jets::reduce_entry(std::size_t index) {

@@ -12,24 +12,18 @@
 // distinct orders of its derivatives (docs/higher-orders.md).
 #pragma once
 
+#include "symbolic/multiple_scales.h"
 #include "symbolic/scales.h"
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace secular {
-
-// How mixed slow derivatives are reduced.
-enum class MixedDerivatives {
-    ordered,             // each order of the derivations as the chain rule composes them (consistent)
-    lowest_scale_first,  // D_j D_k A as D_k g_j for j < k, the classical reduction: wrong at
-                         // order three and beyond where the flows do not commute; kept to show
-                         // that the engine's reconstitution check catches it
-};
 
 class Jets {
 public:
@@ -98,6 +92,10 @@ private:
     // The entries whose symbols occur in e, in index order (one traversal of e).
     [[nodiscard]] std::vector<std::size_t> entries_in(const GiNaC::ex& e) const;
     GiNaC::ex reduce_ordered(const Entry& entry);
+    // The mean of compose(order) over the distinct orders of a sorted word of slow positions;
+    // nothing if compose gives nothing for one of them.
+    static std::optional<GiNaC::ex> mean_over_orders(std::vector<int> word,
+                                                     const std::function<std::optional<GiNaC::ex>(const std::vector<int>&)>& compose);
     // The chain rule for D_position, jets of jets left as symbols.
     GiNaC::ex chain(int position, const GiNaC::ex& e);
 
@@ -110,14 +108,9 @@ private:
     std::map<std::tuple<int, bool, int>, GiNaC::ex> equations_;
     std::map<std::pair<int, int>, GiNaC::ex> second_equations_;
     std::map<std::size_t, GiNaC::ex> reduced_;  // memo, cleared when an equation is added
-    // memo of along() by position and expression, cleared with reduced_ (the engine's
-    // placeholders and its reconstitution check ask for the same derivatives)
-    struct AlongLess {
-        bool operator()(const std::pair<int, GiNaC::ex>& a, const std::pair<int, GiNaC::ex>& b) const {
-            return a.first != b.first ? a.first < b.first : a.second.compare(b.second) < 0;
-        }
-    };
-    std::map<std::pair<int, GiNaC::ex>, GiNaC::ex, AlongLess> along_;
+    // memo of along(), per position, cleared with reduced_ (the engine's placeholders and its
+    // reconstitution check ask for the same derivatives)
+    std::vector<std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>> along_;
 };
 
 }  // namespace secular

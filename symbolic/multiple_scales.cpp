@@ -61,13 +61,18 @@ private:
 
     void plan();
     ex placeholder_value(const Placeholders::Entry& entry, std::size_t current);
-    ex forcing(std::size_t c, int m, std::optional<std::size_t> current);
+    // The equation of coordinate c at order m with every known unknown substituted, reduced;
+    // `values` receives what each placeholder was given.
+    ex forcing(std::size_t c, int m, std::optional<std::size_t> current, GiNaC::exmap& values);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
     // The equation of coordinate c at order m, with its correction, and with each mixed
     // second derivative composed in both orders along the flows (d^2/dt^2 as
     // (sum_k eps^k D_k)^2); it must vanish. h: the reduced forcing, correction: what solves it.
-    void check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction);
+    void check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction, const GiNaC::exmap& used);
     bool resonant(const Mode& mode, const HarmonicKey& key, int sign) const;
+    // Resonant with the mode at either sign (a rotor: its mean), free of T0: removed by the
+    // solvability conditions rather than solved for.
+    bool secular(const Mode& mode, const HarmonicKey& key) const;
     // The slow phase sum_j c_j T_j (j <= k) of a rotor's drift away from its order-one
     // rate, from its initial condition; at order m only corrections below m are known.
     ex slow_factor(const HarmonicKey& key, int m, int k);
@@ -95,7 +100,6 @@ private:
     std::map<std::size_t, ex> solutions_;   // unknown index -> correction (internal form)
     std::map<std::pair<std::size_t, int>, ex> phase_;  // (rotor, k) -> slow phase sum c_j T_j, j <= k
     std::map<std::size_t, std::pair<int, ex>> rate_;   // rotor -> (k, expansion of its rate to eps^k)
-    std::map<std::size_t, GiNaC::exmap> forcing_values_;  // coordinate -> placeholder values at this order
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
     GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
     std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
@@ -198,12 +202,11 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
     return jets_.apply(entry.alpha, it->second);
 }
 
-void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction) {
+void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, const ex& correction, const GiNaC::exmap& used) {
     const std::size_t npos = scales_.T.size();
     const std::size_t none = eqs_.unknowns.size();
     const Mode& mode = plans_[c].mode;
     const ex residual = eqs_.residual[c].at(m);
-    const GiNaC::exmap& used = forcing_values_.at(c);
     // The equation at this order: the forcing as the engine reduced it, plus the operator on
     // the correction just solved...
     ex total = correction.is_zero() ? ex(0) : (jets_.d0(jets_.d0(correction)) + mode.w * mode.w * correction).expand();
@@ -229,8 +232,7 @@ void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, con
     const HarmonicSum split = split_harmonics(jets_.reduce(total.expand()), scales_);
     ex left = 0;
     for (const auto& [key, coeff] : split) {
-        const bool secular = key.t0 == 0 && (mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1)));
-        if (!secular && !coeff.normal().is_zero()) left += coeff * harmonic_monomial(key, scales_);
+        if (!secular(mode, key) && !coeff.normal().is_zero()) left += coeff * harmonic_monomial(key, scales_);
     }
     for (const auto& cond : conditions(c, m, split)) {
         if (!cond.secular.normal().is_zero()) left += cond.secular;
@@ -277,16 +279,20 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     }
 }
 
-ex Engine::forcing(std::size_t c, int m, std::optional<std::size_t> current) {
+ex Engine::forcing(std::size_t c, int m, std::optional<std::size_t> current, GiNaC::exmap& values) {
     const ex residual = eqs_.residual[c].at(m);
     if (current) check_operator(c, m, *current, residual);
-    GiNaC::exmap values;
+    values.clear();
     for (const auto& entry : eqs_.placeholders.entries()) {
         if (!residual.has(entry.symbol)) continue;
         values[entry.symbol] = placeholder_value(entry, current.value_or(eqs_.unknowns.size()));
     }
-    forcing_values_[c] = values;
     return jets_.reduce(residual.subs(values, GiNaC::subs_options::no_pattern).expand());
+}
+
+bool Engine::secular(const Mode& mode, const HarmonicKey& key) const {
+    if (key.t0 != 0) return false;
+    return mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1));
 }
 
 bool Engine::resonant(const Mode& mode, const HarmonicKey& key, int sign) const {
@@ -464,8 +470,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
                                  show(coeff) + " * T0^" + std::to_string(key.t0) +
                                  "); a rotor rate that varies on the slow scales is not of the form X0 = A0*T0");
         }
-        const bool is_resonant = mode.rotor >= 0 ? resonant(mode, key, 0) : (resonant(mode, key, 1) || resonant(mode, key, -1));
-        if (is_resonant) continue;
+        if (secular(mode, key)) continue;
         const ex omega = harmonic_frequency(key, scales_);
         const ex denom = (mode.w * mode.w - omega * omega).expand();
         if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
@@ -495,9 +500,10 @@ void Engine::solve_order(int m, OrderReport& report) {
 
     // Forcing of every active coordinate, then the solvability conditions of this order.
     std::vector<HarmonicSum> forcings;
+    std::vector<GiNaC::exmap> placeholder_values;  // per active coordinate, for the reconstitution check
     std::vector<Condition> conds;
     for (const auto& [c, current] : active) {
-        const ex g = forcing(c, m, current);
+        const ex g = forcing(c, m, current, placeholder_values.emplace_back());
         forcings.push_back(split_harmonics(g, scales_));
         if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
             if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
@@ -587,7 +593,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         const ex u = particular(c, m, h);
         if (options_.self_checks && options_.reconstitution_check && m > plans_[c].first) {
-            check_reconstituted(c, m, h, current && !eqs_.unknowns[*current].leading ? u : ex(0));
+            check_reconstituted(c, m, h, current && !eqs_.unknowns[*current].leading ? u : ex(0), placeholder_values[i]);
             reconstituted = true;
         }
         if (!current) {

@@ -7,10 +7,17 @@
 #pragma once
 
 #include "symbolic/derivation.h"
-#include "symbolic/jets.h"
 #include "symbolic/spec.h"
 
 namespace secular {
+
+// How mixed slow derivatives are reduced (symbolic/jets.h, docs/higher-orders.md).
+enum class MixedDerivatives {
+    ordered,             // each order of the derivations as the chain rule composes them (consistent)
+    lowest_scale_first,  // D_j D_k A as D_k g_j for j < k, the classical reduction: wrong at
+                         // order three and beyond where the flows do not commute; kept to show
+                         // that the engine's reconstitution check catches it
+};
 
 struct DeriveOptions {
     bool self_checks = true;  // conjugate symmetry, secular-term removal and the reconstituted

@@ -433,9 +433,7 @@ std::string amplitude_latex(const Derivation& d, const std::string& name) {
 std::string rate_latex(const Derivation& d, const std::string& name) {
     if (amplitude_info(d, name) != nullptr) return amplitude_latex(d, name);
     for (const auto& eq : d.equations) {
-        for (auto it = eq.rhs.preorder_begin(); it != eq.rhs.preorder_end(); ++it) {
-            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == name) return to_latex(*it);
-        }
+        if (auto symbol = symbol_named(eq.rhs, name)) return to_latex(*symbol);
     }
     return latex_name(name);
 }

@@ -1,5 +1,6 @@
 #include "symbolic/reconstitution.h"
 
+#include <algorithm>
 #include <map>
 
 namespace secular {
@@ -13,20 +14,19 @@ std::vector<ReconstitutedEquation> reconstitute(const Derivation& d, int upto) {
     }
     std::vector<ReconstitutedEquation> out;
     for (const auto& info : d.amplitudes) {
-        ReconstitutedEquation r{info.name, -1, 0, 0};
+        std::vector<const AmplitudeEquation*> summed;
         for (const auto& eq : d.equations) {
-            if (eq.amplitude != info.name || eq.rhs.is_zero() || (upto >= 0 && eq.timescale > upto)) continue;
-            if (r.timescale < 0 || eq.timescale < r.timescale) r.timescale = eq.timescale;
+            if (eq.amplitude == info.name && !eq.rhs.is_zero() && (upto < 0 || eq.timescale <= upto)) summed.push_back(&eq);
         }
-        if (r.timescale < 0) continue;
+        if (summed.empty()) continue;
+        ReconstitutedEquation r{info.name, summed.front()->timescale, 0, static_cast<int>(summed.size())};
+        for (const auto* eq : summed) r.timescale = std::min(r.timescale, eq->timescale);
         GiNaC::exmap slow;
         for (const auto& [k, T] : scale) {
             if (k > r.timescale) slow[T] = pow(d.small, k - r.timescale) * scale.at(r.timescale);
         }
-        for (const auto& eq : d.equations) {
-            if (eq.amplitude != info.name || eq.rhs.is_zero() || (upto >= 0 && eq.timescale > upto)) continue;
-            r.rhs += pow(d.small, eq.timescale - r.timescale) * eq.rhs.subs(slow, GiNaC::subs_options::no_pattern);
-            ++r.orders;
+        for (const auto* eq : summed) {
+            r.rhs += pow(d.small, eq->timescale - r.timescale) * eq->rhs.subs(slow, GiNaC::subs_options::no_pattern);
         }
         r.rhs = r.rhs.expand();
         out.push_back(std::move(r));

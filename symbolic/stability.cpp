@@ -286,18 +286,12 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
                             " (real only where the damping is small enough: the tongue closes beyond)");
     }
     if (!request.parameter.empty()) {
-        GiNaC::realsymbol p;
-        bool found = false;
-        for (GiNaC::const_preorder_iterator it = out.determinant.preorder_begin(); it != out.determinant.preorder_end(); ++it) {
-            if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == request.parameter) {
-                p = GiNaC::ex_to<GiNaC::realsymbol>(*it);
-                found = true;
-            }
-        }
-        if (!found) {
+        const auto parameter = symbol_named(out.determinant, request.parameter);
+        if (!parameter) {
             throw ExpansionError("tongue: the linearisation about " + out.about + " does not depend on " + request.parameter +
                                  " (det = " + to_string(out.determinant) + ")");
         }
+        const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
         const auto sols = solve_polynomials({out.determinant}, {p});
         std::vector<ex> roots;
         for (const auto& s : sols.solutions) roots.push_back(s.values.at(p));

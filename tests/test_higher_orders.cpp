@@ -13,6 +13,7 @@
 
 #include "numeric/floquet.h"
 #include "symbolic/analysis.h"
+#include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/reconstitution.h"
 
@@ -36,11 +37,6 @@ secular::Derivation derive_with(const std::string& relative, secular::MixedDeriv
     options.self_checks = checks;
     return secular::derive(secular::load_spec(secular::test::source_path(relative)), options);
 }
-
-struct Symbols {
-    GiNaC::symtab table;
-    ex get(const std::string& name) const { return table.at(name); }
-};
 
 // The reconstituted dA/dT1 of a single-amplitude derivation through T_upto, with conjugate(A)
 // written as the plain symbol Ab (so that the linear part's coefficients can be read off).
@@ -66,10 +62,9 @@ ex renamed(const ex& e, const ex& like) {
     return e.subs(m, GiNaC::subs_options::no_pattern);
 }
 
-ex symbol_named(const ex& e, const std::string& name) {
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == name) return *it;
-    }
+// The parameter called `name` in e (a failure if it has none).
+ex parameter(const ex& e, const std::string& name) {
+    if (auto symbol = secular::symbol_named(e, name)) return *symbol;
     ADD_FAILURE() << "no symbol " << name << " in " << e;
     return GiNaC::symbol(name);
 }
@@ -94,23 +89,9 @@ MathieuFlow mathieu_flow(const secular::Derivation& d, int upto) {
     EXPECT_FALSE(m.alpha.has(GiNaC::I)) << m.alpha;
     EXPECT_FALSE(m.beta.has(GiNaC::I)) << m.beta;
     m.eps = d.small;
-    m.delta1 = symbol_named(g, "delta1");
-    m.F = symbol_named(g, "F");
+    m.delta1 = parameter(g, "delta1");
+    m.F = parameter(g, "F");
     return m;
-}
-
-// The edge alpha = s beta as a series delta1 = -s F/2 + c1 eps + ... + c_(n-1) eps^(n-1).
-ex edge_series(const MathieuFlow& m, int s, int n) {
-    const ex P = (m.alpha - s * m.beta).expand();
-    ex edge = -s * m.F / 2;
-    for (int k = 1; k < n; ++k) {
-        GiNaC::symbol c("c");
-        const ex trial = edge + c * pow(m.eps, k);
-        const ex coeff = P.subs(m.delta1 == trial).expand().coeff(m.eps, k).expand();
-        EXPECT_EQ(coeff.degree(c), 1) << coeff;
-        edge += (-coeff.coeff(c, 0) / coeff.coeff(c, 1)).normal() * pow(m.eps, k);
-    }
-    return edge.expand();
 }
 
 // The root of alpha = s beta in delta1 near -s F/2 at numeric eps and F (Newton).
@@ -145,37 +126,24 @@ double hill_edge(int s, double eps, double F) {
 
 constexpr const char* mathieu = "tests/specs/textbook/mathieu_first_tongue.yaml";
 
-// Through T5 the reconstituted tongue is the Mathieu series, b1 and a1, term by term.
+// Through T5 the reconstituted tongue, as `secular analyze` gives it from the spec's
+// `analysis: tongue`, is the Mathieu series, b1 and a1, term by term.
 TEST(MathieuFirstTongue, EdgesAreTheMathieuSeriesThroughEpsToTheFourth) {
-    const auto d = derive_with(mathieu, secular::MixedDerivatives::ordered, true);
-    const MathieuFlow m = mathieu_flow(d, 5);
-    const ex& e = m.eps;
-    const ex& F = m.F;
-    for (int s : {1, -1}) {
-        SCOPED_TRACE(s > 0 ? "lower edge (b1)" : "upper edge (a1)");
-        // A&S 20.2.25 with q = eps F / 2, divided by eps.
-        const ex expected = -s * F / 2 - e * pow(F, 2) / 32 + s * pow(e, 2) * pow(F, 3) / 512 -
-                            pow(e, 3) * pow(F, 4) / 24576 - s * 11 * pow(e, 4) * pow(F, 5) / 1179648;
-        EXPECT_TRUE(secular::test::same_expression(edge_series(m, s, 5), expected));
-    }
-}
-
-// analyze gives the same series from the spec's `analysis: tongue`, for every user.
-TEST(MathieuFirstTongue, AnalyzeGivesTheTongueToTheOrderCarried) {
     const auto spec = secular::load_spec(secular::test::source_path(mathieu));
     const auto d = secular::derive(spec);
     const auto a = secular::analyze(spec, d);
     ASSERT_EQ(a.tongues.size(), 1U);
     const auto& t = a.tongues.front();
     EXPECT_EQ(t.orders, 5) << t.series_note;
-    const ex F = symbol_named(t.lower_series, "F");
+    const ex F = parameter(t.lower_series, "F");
     const ex& e = d.small;
-    EXPECT_TRUE(secular::test::same_expression(
-        t.lower_series, -F / 2 - e * pow(F, 2) / 32 + pow(e, 2) * pow(F, 3) / 512 - pow(e, 3) * pow(F, 4) / 24576 -
-                            11 * pow(e, 4) * pow(F, 5) / 1179648));
-    EXPECT_TRUE(secular::test::same_expression(
-        t.upper_series, F / 2 - e * pow(F, 2) / 32 - pow(e, 2) * pow(F, 3) / 512 - pow(e, 3) * pow(F, 4) / 24576 +
-                            11 * pow(e, 4) * pow(F, 5) / 1179648));
+    for (int s : {1, -1}) {
+        SCOPED_TRACE(s > 0 ? "lower edge (b1)" : "upper edge (a1)");
+        // A&S 20.2.25 with q = eps F / 2, divided by eps.
+        const ex expected = -s * F / 2 - e * pow(F, 2) / 32 + s * pow(e, 2) * pow(F, 3) / 512 -
+                            pow(e, 3) * pow(F, 4) / 24576 - s * 11 * pow(e, 4) * pow(F, 5) / 1179648;
+        EXPECT_TRUE(secular::test::same_expression(s > 0 ? t.lower_series : t.upper_series, expected));
+    }
     // The first-order edges stay as they were.
     EXPECT_TRUE(secular::test::same_expression(t.lower, -F / 2));
 }
