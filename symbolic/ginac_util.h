@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace secular {
 
@@ -23,6 +24,21 @@ inline bool is_function(const GiNaC::ex& e, const char* name) {
 }
 
 inline bool is_exp(const GiNaC::ex& e) { return is_function(e, "exp"); }
+
+// The positions `index` gives the symbols that occur in e (index: symbol -> position, an
+// ex_is_less map), sorted and without repeats. One traversal of e, where a has() per indexed
+// symbol would traverse it once for each.
+template <class Index>
+std::vector<std::size_t> indices_in(const GiNaC::ex& e, const Index& index) {
+    std::vector<std::size_t> out;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        if (auto found = index.find(*it); found != index.end()) out.push_back(found->second);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
 
 // The symbol called `name` in e (a parameter by its spec name), if e has one.
 inline std::optional<GiNaC::ex> symbol_named(const GiNaC::ex& e, const std::string& name) {

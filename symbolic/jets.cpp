@@ -1,6 +1,7 @@
 #include "symbolic/jets.h"
 
 #include "symbolic/derivation.h"
+#include "symbolic/ginac_util.h"
 
 #include <algorithm>
 #include <sstream>
@@ -67,16 +68,7 @@ ex Jets::jet(int amp, bool conj, const std::vector<int>& alpha) {
     return entries_.back().symbol;
 }
 
-std::vector<std::size_t> Jets::entries_in(const ex& e) const {
-    std::vector<std::size_t> out;
-    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
-        if (auto found = by_symbol_.find(*it); found != by_symbol_.end()) out.push_back(found->second);
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-}
+std::vector<std::size_t> Jets::entries_in(const ex& e) const { return indices_in(e, by_symbol_); }
 
 ex Jets::base(int amp, bool conj) { return jet(amp, conj, zero_alpha()); }
 

@@ -213,7 +213,8 @@ void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, con
     for (const auto& [key, coeff] : h) total += coeff * harmonic_monomial(key, scales_);
     // ...with each mixed second derivative D_p D_q u (one placeholder for both orders) put back
     // as the two orders composed along the flows, in place of the value the engine used.
-    for (const auto& entry : eqs_.placeholders.entries()) {
+    for (std::size_t index : eqs_.placeholders.entries_in(residual)) {
+        const auto& entry = eqs_.placeholders.entries()[index];
         int p = 0, q = 0, order = 0;
         for (std::size_t k = 1; k < npos; ++k) {
             order += entry.alpha[k];
@@ -221,8 +222,8 @@ void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, con
             (p == 0 ? p : q) = static_cast<int>(k);
         }
         if (order != 2 || q == 0 || entry.alpha[0] != 0) continue;  // not D_p D_q with p != q
-        auto it = used.find(entry.symbol);
-        if (it == used.end()) continue;  // not in this equation
+        const auto it = used.find(entry.symbol);
+        if (it == used.end()) throw EngineError(where(c, m) + ": no value for the placeholder " + to_string(entry.symbol));
         const ex u = placeholder_value({entry.unknown, std::vector<int>(npos, 0), GiNaC::realsymbol()}, none);
         const ex composed = (jets_.along(p, jets_.along(q, u)) + jets_.along(q, jets_.along(p, u))) / 2;
         total += residual.coeff(entry.symbol, 1) * (composed - jets_.reduce(it->second));
@@ -252,7 +253,8 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     const ex utt = ph.find(unknown, two);
     const ex rest = (residual - utt - mode.w * mode.w * u).expand();
     bool bad = false;
-    for (const auto& e : eqs_.placeholders.entries()) bad = bad || (e.unknown == unknown && rest.has(e.symbol));
+    const std::vector<std::size_t> in_rest = ph.entries_in(rest);
+    for (std::size_t i : in_rest) bad = bad || ph.entries()[i].unknown == unknown;
     const auto& name = eqs_.unknowns[unknown].name;
     if (bad) {
         const ex k = residual.expand().coeff(u, 1);
@@ -266,9 +268,10 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
         }
         throw ExpansionError(os.str() + " (damping or coupling at order one is not weak)");
     }
-    for (const auto& e : eqs_.placeholders.entries()) {
+    for (std::size_t i : in_rest) {
+        const auto& e = ph.entries()[i];
         const auto& other = eqs_.unknowns[e.unknown];
-        if (e.unknown != unknown && other.order >= m && rest.has(e.symbol)) {
+        if (e.unknown != unknown && other.order >= m) {
             throw ExpansionError(where(c, m) + ": " + other.name + " enters linearly at its own order; the modes are "
                                  "coupled at order one (use normal modes as coordinates)");
         }
@@ -283,8 +286,8 @@ ex Engine::forcing(std::size_t c, int m, std::optional<std::size_t> current, GiN
     const ex residual = eqs_.residual[c].at(m);
     if (current) check_operator(c, m, *current, residual);
     values.clear();
-    for (const auto& entry : eqs_.placeholders.entries()) {
-        if (!residual.has(entry.symbol)) continue;
+    for (std::size_t index : eqs_.placeholders.entries_in(residual)) {
+        const auto& entry = eqs_.placeholders.entries()[index];
         values[entry.symbol] = placeholder_value(entry, current.value_or(eqs_.unknowns.size()));
     }
     return jets_.reduce(residual.subs(values, GiNaC::subs_options::no_pattern).expand());

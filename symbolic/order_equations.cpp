@@ -168,8 +168,11 @@ ex Placeholders::get(std::size_t unknown, const std::vector<int>& alpha) {
     }
     entries_.push_back({unknown, alpha, GiNaC::realsymbol(label)});
     index_.emplace(std::move(key), entries_.size() - 1);
+    by_symbol_.emplace(entries_.back().symbol, entries_.size() - 1);
     return entries_.back().symbol;
 }
+
+std::vector<std::size_t> Placeholders::entries_in(const ex& e) const { return indices_in(e, by_symbol_); }
 
 ex Placeholders::find(std::size_t unknown, const std::vector<int>& alpha) const {
     auto it = index_.find(std::make_pair(unknown, alpha));

@@ -34,6 +34,8 @@ public:
         GiNaC::realsymbol symbol;
     };
     [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+    // The entries whose placeholders occur in e, in index order (one traversal of e).
+    [[nodiscard]] std::vector<std::size_t> entries_in(const GiNaC::ex& e) const;
     void set_names(std::vector<std::string> names, std::vector<int> timescales);
 
 private:
@@ -41,6 +43,7 @@ private:
     std::vector<int> timescales_;
     std::vector<Entry> entries_;
     std::map<std::pair<std::size_t, std::vector<int>>, std::size_t> index_;
+    std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> by_symbol_;
 };
 
 struct OrderEquations {
