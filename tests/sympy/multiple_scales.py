@@ -83,6 +83,7 @@ class MultipleScales:
         text = args.rhs.replace("diff(u,t)", "ud").replace("^", "**")
         self.rhs = sp.sympify(text, locals=local)
         self.equations = {}   # k -> rhs of dA/dT_k (in A, Abar)
+        self.conjugates = {}  # k -> its conjugate, the rhs of dAbar/dT_k
         self.corrections = {}  # n -> u_n (in E, A, Abar)
 
     def D0(self, f):
@@ -92,7 +93,7 @@ class MultipleScales:
     def flow(self, k, n):
         """g_k and its conjugate while order n is solved (g_n unknown)."""
         if k in self.equations:
-            return self.equations[k], self.conjugate(self.equations[k])
+            return self.equations[k], self.conjugates[k]
         return (self.g, self.gbar) if k == n else (0, 0)
 
     # Truncated power series in mu are dicts {power: coefficient}, powers <= top.
@@ -203,8 +204,8 @@ class MultipleScales:
             self.equations[n] = sp.expand(sol[0][self.g])
             if self.equations[n].has(self.g, self.gbar):
                 raise SystemExit("the unknown left in dA/dT%d = %s" % (n, self.equations[n]))
-            gbar = self.conjugate(self.equations[n])
-            h = self.harmonics(sp.expand(R.xreplace({self.g: self.equations[n], self.gbar: gbar})))
+            self.conjugates[n] = self.conjugate(self.equations[n])
+            h = self.harmonics(sp.expand(R.xreplace({self.g: self.equations[n], self.gbar: self.conjugates[n]})))
             # The condition from exp(-i w T0) must be the conjugate one.
             if sp.expand(h.get(1, 0)) != 0 or sp.expand(h.get(-1, 0)) != 0:
                 raise SystemExit("secular terms remain at order %d: %s" % (n, h))
