@@ -21,24 +21,6 @@ std::vector<RealEquation> cartesian(const SlowFlow& flow) {
     return out;
 }
 
-// The root of det(p, eps) = 0 that is `root` at eps = 0, as a series to eps^(n-1).
-ex edge_series(const ex& det, const ex& p, const ex& eps, const ex& root, int n) {
-    ex edge = root;
-    GiNaC::symbol c("c");
-    for (int k = 1; k < n; ++k) {
-        const ex trial = edge + c * pow(eps, k);
-        const ex f = GiNaC::series_to_poly(det.subs(p == trial).series(eps == 0, k + 1));
-        const ex coeff = f.expand().coeff(eps, k).expand();
-        const ex lin = coeff.coeff(c, 1).normal();
-        if (coeff.degree(c) != 1 || lin.is_zero()) {
-            throw ExpansionError("the edge " + to_string(root) + " is not a simple root of det = 0 at " + to_string(eps) + "^" +
-                                 std::to_string(k));
-        }
-        edge += (-coeff.coeff(c, 0) / lin).normal() * pow(eps, k);
-    }
-    return edge;
-}
-
 // The tongue of the reconstituted flow, edge by edge from the first-order ones.
 void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const TongueRequest& request, Tongue& t) {
     const auto equations = reconstitute(d);
@@ -71,8 +53,8 @@ void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const Tongu
             t.series_note = "the reconstituted flow's trace " + to_string(r.trace) + " depends on " + request.parameter;
             return;
         }
-        t.lower_series = edge_series(r.determinant, p, d.small, t.lower, orders).expand();
-        t.upper_series = edge_series(r.determinant, p, d.small, t.upper, orders).expand();
+        t.lower_series = implicit_series(r.determinant, p, d.small, t.lower, orders).expand();
+        t.upper_series = implicit_series(r.determinant, p, d.small, t.upper, orders).expand();
         t.orders = orders;
     } catch (const ExpansionError& e) {
         t.series_note = std::string("not found to higher order: ") + e.what();
@@ -127,6 +109,18 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
         }
         out.tongues.push_back(find_tongue(out.flow, request));
         reconstituted_tongue(derivation, out.flow, request, out.tongues.back());
+    }
+    // Steady states beyond the conservative case: limit cycles, the frequency response of a
+    // forced flow, and its fixed points where they have no closed form.
+    if (closed) out.reconstituted = reconstituted_flow(spec, derivation, out.flow);
+    if (closed && autonomous && out.autonomous.amps.size() == 1) {
+        out.limit_cycles = limit_cycles(spec, derivation, out);
+        out.frequency_response = frequency_responses(spec, derivation, out);
+        if (out.fixed_points.empty() && !out.frequency_response.empty()) {
+            out.fixed_points = numeric_fixed_points(spec, out, out.frequency_response.front());
+            if (out.fixed_points.empty() && out.fixed_points_skipped.empty())
+                out.fixed_points_skipped = "no closed form, and no certify values of every parameter to find them numerically";
+        }
     }
     return out;
 }

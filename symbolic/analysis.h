@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ std::vector<Invariant> find_invariants(const SlowFlow& flow);
 // d e/dT along the flow vanishes identically (exponentials combined, then normal()).
 bool is_conserved(const SlowFlow& flow, const GiNaC::ex& e);
 
+// The kind of a planar fixed point, from its eigenvalues; `undetermined` when the signs
+// depend on the parameters.
+enum class FixedPointType { stable_node, unstable_node, stable_focus, unstable_focus, saddle, centre, degenerate, undetermined };
+
 // A fixed point of a real system, with its linearisation.
 struct FixedPoint {
     std::map<std::string, GiNaC::ex> values;   // variable -> value (cos/sin of angles given as c_theta/s_theta)
@@ -70,6 +75,11 @@ struct FixedPoint {
     GiNaC::ex trace;
     GiNaC::ex determinant;
     std::string classification;                // saddle, centre, node, focus, or "depends: ..."
+    FixedPointType type = FixedPointType::undetermined;
+    std::optional<bool> stable;                // empty: depends on the parameters (or a centre: neutral)
+    std::vector<GiNaC::ex> eigenvalues;        // of the Jacobian
+    // A point found numerically: the parameter values it was found at (empty: symbolic).
+    std::map<std::string, GiNaC::ex> at;
 };
 
 // Fixed points of a 2-dimensional real system in (x, angle) or (x, y) variables; angles
@@ -79,6 +89,20 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
 // Classification of a planar linearisation from its trace and determinant (symbolic;
 // "depends" when the sign is not fixed).
 std::string classify(const GiNaC::ex& trace, const GiNaC::ex& determinant);
+// The same, as a closed set, with the stability it implies (empty where the signs are not
+// fixed, and for a centre, which the linearisation leaves undecided).
+// `sign_of_determinant` has the determinant's sign where the point exists (the determinant itself by default).
+FixedPointType fixed_point_type(const GiNaC::ex& trace, const GiNaC::ex& determinant, const GiNaC::ex& sign_of_determinant);
+inline FixedPointType fixed_point_type(const GiNaC::ex& trace, const GiNaC::ex& determinant) {
+    return fixed_point_type(trace, determinant, determinant);
+}
+std::optional<bool> is_stable(FixedPointType type);
+std::string to_string(FixedPointType type);
+// The eigenvalues tr/2 -+ sqrt(tr^2/4 - det) of a 2 x 2 linearisation.
+std::vector<GiNaC::ex> planar_eigenvalues(const GiNaC::ex& trace, const GiNaC::ex& determinant);
+// Fills type, stable and eigenvalues from the trace and determinant (`proxy`: an expression
+// with the sign of the determinant wherever the point exists).
+void set_stability(FixedPoint& fp, const GiNaC::ex& proxy);
 
 struct Tongue {
     std::string parameter;
@@ -102,6 +126,61 @@ struct Tongue {
 // the state is not of that form.
 Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request);
 
+// The reconstituted flow: the amplitude equations of every slow scale the spec carries as one
+// flow on the first (symbolic/reconstitution.h), in the rotating frame and in polar form.
+struct ReconstitutedFlow {
+    int orders = 0;        // slow scales summed; 0 when there is no such flow (note says why)
+    SlowFlow flow;         // on the first slow scale, the rhs in eps
+    RotatingFrame frame;
+    SlowFlow autonomous;   // in the rotating frame
+    PolarForm polar;
+    // One amplitude whose polar flow is free of its phase (every circle R = const invariant
+    // where dR/dT = 0, e.g. a conservative oscillator): the angular frequency of the
+    // oscillation of physical amplitude `amplitude_symbol`, to the order carried; 0 otherwise.
+    GiNaC::ex frequency;
+    GiNaC::ex amplitude_symbol;
+    std::string coordinate;
+    std::string note;
+};
+
+// A limit cycle of an autonomous, phase-invariant slow flow of one amplitude: a root R > 0 of
+// dR/dT = f(R), stable where f'(R) < 0.
+struct LimitCycle {
+    std::map<std::string, GiNaC::ex> amplitude;  // coordinate -> leading-order amplitude, physical units
+    GiNaC::ex radius;          // R on the first slow scale
+    GiNaC::ex radius_series;   // R of the reconstituted flow, a series in eps (== radius with one scale)
+    GiNaC::ex exponent;        // f'(R): the cycle's Floquet exponent on the first slow time
+    std::optional<bool> stable;
+    GiNaC::ex frequency;       // angular frequency, in eps and the parameters, from every order carried
+    int orders = 1;            // slow scales in `frequency`
+    std::vector<GiNaC::ex> conditions;  // each >= 0 for the cycle to exist
+};
+
+// A saddle-node of the frequency response, at given parameter values.
+struct Fold {
+    double parameter = 0;
+    double amplitude = 0;
+};
+
+// The frequency response of a forced (or parametrically forced) flow of one amplitude:
+// the phase eliminated from the fixed-point equations, relation(a, parameter) = 0 between the
+// physical response amplitude a and the detuning.
+struct FrequencyResponse {
+    std::string parameter;        // the detuning
+    std::string amplitude;        // the name of the amplitude symbol (a)
+    GiNaC::ex amplitude_symbol;   // a realsymbol
+    std::string coordinate;       // whose amplitude a is
+    GiNaC::ex amplitude_scale;    // a = amplitude_scale * R (2 for u0 = A e^{iT0} + c.c., times the eps scaling)
+    GiNaC::ex relation;           // = 0
+    GiNaC::ex backbone;           // parameter = backbone(a), where d relation/d parameter = 0; 0 if not found
+    GiNaC::ex peak_amplitude;     // on the backbone; 0 if not found
+    GiNaC::ex peak_parameter;
+    // The folds (d parameter/d a = 0), at the spec's certify values of the other parameters.
+    std::map<std::string, GiNaC::ex> at;
+    std::vector<Fold> folds;
+    std::string note;             // what could not be found, and why
+};
+
 struct Analysis {
     SlowFlow flow;                 // as derived
     RotatingFrame frame;
@@ -112,7 +191,18 @@ struct Analysis {
     std::vector<FixedPoint> fixed_points;  // of the planar (reduced) system, when there is one
     std::string fixed_points_skipped;      // why none were computed, when skipped on purpose
     std::vector<Tongue> tongues;
+    ReconstitutedFlow reconstituted;
+    std::vector<LimitCycle> limit_cycles;
+    std::vector<FrequencyResponse> frequency_response;
 };
+
+// The stages of analyze() for damped, forced and self-excited flows (symbolic/steady_states.cpp).
+ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& derivation, const SlowFlow& flow);
+std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& derivation, const Analysis& analysis);
+std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& derivation, const Analysis& analysis);
+// The fixed points of a forced flow of one amplitude at the spec's certify parameter values,
+// from its frequency-response relation (when they have no closed form).
+std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response);
 
 Analysis analyze(const Spec& spec, const Derivation& derivation);
 

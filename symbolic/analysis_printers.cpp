@@ -2,6 +2,7 @@
 
 #include "symbolic/printers.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace secular {
@@ -28,6 +29,29 @@ std::string fixed_point_values(const FixedPoint& fp, bool latex) {
         s += k + " = " + (latex ? to_latex(v) : to_string(v));
     }
     return s.empty() ? "(any)" : s;
+}
+
+// Floating-point numbers (a point found numerically) print to 6 digits; exact ones as they are.
+std::string number_or_expression(const ex& e) {
+    if (!GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) return to_string(e);
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    std::ostringstream os;
+    os.precision(6);
+    os << n.real().to_double();
+    if (!n.imag().is_zero()) os << (n.imag() > 0 ? "+" : "-") << std::abs(n.imag().to_double()) << "*I";
+    return os.str();
+}
+
+std::string stability_text(const std::optional<bool>& stable) {
+    return !stable ? "stability undecided" : (*stable ? "stable" : "unstable");
+}
+
+json tristate(const std::optional<bool>& b) { return b ? json(*b) : json(nullptr); }
+
+std::string at_text(const std::map<std::string, ex>& at) {
+    std::string s;
+    for (const auto& [k, v] : at) s += (s.empty() ? "" : ", ") + k + " = " + number_or_expression(v);
+    return s;
 }
 
 }  // namespace
@@ -88,11 +112,59 @@ std::string format_text(const Analysis& a, const std::string& title) {
     } else if (a.fixed_points.empty()) {
         os << "  none computed\n";
     }
+    if (!a.fixed_points.empty() && !a.fixed_points.front().at.empty()) {
+        os << "  (no closed form: the roots of the frequency-response relation at " << at_text(a.fixed_points.front().at) << ")\n";
+    }
     for (const auto& fp : a.fixed_points) {
-        os << "  " << fixed_point_values(fp, false) << ": " << fp.classification << "; trace " << to_string(fp.trace)
-           << ", det " << to_string(fp.determinant);
+        if (fp.at.empty()) {
+            os << "  " << fixed_point_values(fp, false) << ": " << fp.classification << "; trace " << to_string(fp.trace) << ", det "
+               << to_string(fp.determinant);
+        } else {
+            std::string values;
+            for (const auto& [k, v] : fp.values) values += (values.empty() ? "" : ", ") + k + " = " + number_or_expression(v);
+            os << "  " << values << ": " << fp.classification;
+        }
+        os << "; " << stability_text(fp.stable) << "; eigenvalues";
+        for (const auto& e : fp.eigenvalues) os << " " << number_or_expression(e);
         for (const auto& c : fp.conditions) os << "; exists where " << to_string(c) << " >= 0";
         os << "\n";
+    }
+    for (const auto& r : a.frequency_response) {
+        os << "\nFrequency response (the phase eliminated from the fixed points; " << r.amplitude << " = " << to_string(r.amplitude_scale) << "*"
+           << a.polar.radius[0] << ", the amplitude of " << r.coordinate << ")\n";
+        if (!r.relation.is_zero()) os << "  " << to_string(r.relation) << " = 0\n";
+        if (!r.backbone.is_zero()) os << "  backbone: " << r.parameter << " = " << to_string(r.backbone) << "\n";
+        if (!r.peak_amplitude.is_zero()) {
+            os << "  peak: " << r.amplitude << " = " << to_string(r.peak_amplitude) << " at " << r.parameter << " = " << to_string(r.peak_parameter) << "\n";
+        }
+        if (!r.at.empty()) {
+            os << "  folds (saddle-nodes) at " << at_text(r.at) << ":";
+            if (r.folds.empty()) os << " none";
+            for (const auto& f : r.folds) os << " (" << r.parameter << " = " << f.parameter << ", " << r.amplitude << " = " << f.amplitude << ")";
+            os << "\n";
+        }
+        if (!r.note.empty()) os << "  note: " << r.note << "\n";
+    }
+    if (!a.limit_cycles.empty()) os << "\nLimit cycles (roots R > 0 of d" << a.polar.radius[0] << "/d" << tname(a.flow) << ")\n";
+    for (const auto& c : a.limit_cycles) {
+        os << "  " << a.polar.radius[0] << " = " << to_string(c.radius);
+        for (const auto& [coord, amp] : c.amplitude) os << ", amplitude of " << coord << " " << to_string(amp);
+        os << ": " << stability_text(c.stable) << " (exponent " << to_string(c.exponent) << " on " << tname(a.flow) << ")\n";
+        os << "    frequency " << to_string(c.frequency) << " (" << c.orders << (c.orders == 1 ? " slow scale" : " slow scales") << ")";
+        if (c.orders > 1 && !c.radius_series.is_equal(c.radius)) os << "; " << a.polar.radius[0] << " = " << to_string(c.radius_series);
+        os << "\n";
+        for (const auto& cond : c.conditions) os << "    exists where " << to_string(cond) << " >= 0\n";
+    }
+    if (a.reconstituted.orders > 1) {
+        const auto& r = a.reconstituted;
+        os << "\nReconstituted flow (" << r.orders << " slow scales as one flow on " << tname(a.flow) << "; docs/higher-orders.md)\n";
+        for (const auto& amp : r.flow.amps) os << "  d" << amp.name << "/d" << tname(a.flow) << " = " << to_string(pub(r.flow, amp.rhs)) << "\n";
+        for (const auto& eq : r.polar.equations) os << "  d" << eq.variable << "/d" << tname(a.flow) << " = " << to_string(eq.rhs) << "\n";
+        if (!r.frequency.is_zero()) {
+            os << "  frequency of the oscillation of amplitude " << to_string(r.amplitude_symbol) << " (of " << r.coordinate
+               << "): " << to_string(r.frequency) << "\n";
+        }
+        if (!r.note.empty()) os << "  note: " << r.note << "\n";
     }
     if (!a.tongues.empty()) os << "\nInstability tongues\n";
     for (const auto& t : a.tongues) {
@@ -203,6 +275,58 @@ json to_json(const Analysis& a) {
                                      {"trace", to_string(fp.trace)},
                                      {"determinant", to_string(fp.determinant)},
                                      {"classification", fp.classification}});
+        auto& e = j["fixed_points"].back();
+        e["type"] = to_string(fp.type);
+        e["stable"] = tristate(fp.stable);
+        e["eigenvalues"] = json::array();
+        for (const auto& ev : fp.eigenvalues) e["eigenvalues"].push_back(to_string(ev));
+        if (!fp.at.empty()) {
+            e["at"] = json::object();
+            for (const auto& [k, value] : fp.at) e["at"][k] = to_string(value);
+        }
+    }
+    j["frequency_response"] = json::array();
+    for (const auto& r : a.frequency_response) {
+        json e = {{"parameter", r.parameter},
+                  {"amplitude", r.amplitude},
+                  {"coordinate", r.coordinate},
+                  {"amplitude_scale", to_string(r.amplitude_scale)},
+                  {"relation", to_string(r.relation)},
+                  {"backbone", r.backbone.is_zero() ? json(nullptr) : json(to_string(r.backbone))},
+                  {"peak", r.peak_amplitude.is_zero() ? json(nullptr)
+                                                      : json{{"amplitude", to_string(r.peak_amplitude)}, {"parameter", to_string(r.peak_parameter)}}},
+                  {"folds", json::array()}};
+        for (const auto& f : r.folds) e["folds"].push_back({{"parameter", f.parameter}, {"amplitude", f.amplitude}});
+        e["at"] = json::object();
+        for (const auto& [k, v] : r.at) e["at"][k] = to_string(v);
+        if (!r.note.empty()) e["note"] = r.note;
+        j["frequency_response"].push_back(e);
+    }
+    j["limit_cycles"] = json::array();
+    for (const auto& c : a.limit_cycles) {
+        json amp = json::object();
+        for (const auto& [coord, v] : c.amplitude) amp[coord] = to_string(v);
+        json conds = json::array();
+        for (const auto& cond : c.conditions) conds.push_back(to_string(cond) + " >= 0");
+        j["limit_cycles"].push_back({{"amplitude", amp},
+                                     {"stable", tristate(c.stable)},
+                                     {"frequency", to_string(c.frequency)},
+                                     {"orders", c.orders},
+                                     {"radius", to_string(c.radius)},
+                                     {"radius_series", to_string(c.radius_series)},
+                                     {"exponent", to_string(c.exponent)},
+                                     {"conditions", conds}});
+    }
+    if (a.reconstituted.orders > 1) {
+        const auto& r = a.reconstituted;
+        json e = {{"orders", r.orders}, {"flow", json::array()}, {"polar", json::array()}};
+        for (const auto& amp : r.flow.amps) e["flow"].push_back({{"amplitude", amp.name}, {"rhs", to_string(pub(r.flow, amp.rhs))}});
+        for (const auto& eq : r.polar.equations) e["polar"].push_back({{"variable", eq.variable}, {"rhs", to_string(eq.rhs)}});
+        if (!r.frequency.is_zero()) {
+            e["frequency"] = {{"amplitude", to_string(r.amplitude_symbol)}, {"coordinate", r.coordinate}, {"expression", to_string(r.frequency)}};
+        }
+        if (!r.note.empty()) e["note"] = r.note;
+        j["reconstituted"] = e;
     }
     j["tongues"] = json::array();
     for (const auto& t : a.tongues) {

@@ -28,4 +28,8 @@ struct ReconstitutedEquation {
 // limits the scales summed (k <= upto; -1: all).
 std::vector<ReconstitutedEquation> reconstitute(const Derivation& d, int upto = -1);
 
+// The root of F(x, eps) = 0 that is x0 at eps = 0, as a series x0 + c1 eps + ... + c_(n-1)
+// eps^(n-1), coefficient by coefficient; throws ExpansionError where x0 is not a simple root.
+GiNaC::ex implicit_series(const GiNaC::ex& F, const GiNaC::ex& x, const GiNaC::ex& eps, const GiNaC::ex& x0, int n);
+
 }  // namespace secular

@@ -60,6 +60,28 @@ bool looks_negative(const ex& e) {
     return GiNaC::is_a<numeric>(v) && GiNaC::ex_to<numeric>(v).real() < 0;
 }
 
+ex trig_to_polynomial(const ex& e, const ex& x, const GiNaC::realsymbol& c, const GiNaC::realsymbol& s) {
+    struct Map : GiNaC::map_function {
+        const ex& x;
+        const GiNaC::realsymbol& c;
+        const GiNaC::realsymbol& s;
+        Map(const ex& xx, const GiNaC::realsymbol& cc, const GiNaC::realsymbol& ss) : x(xx), c(cc), s(ss) {}
+        ex operator()(const ex& e) override {
+            if (GiNaC::is_a<GiNaC::function>(e) && e.op(0).has(x)) {
+                const auto& name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+                const ex m = (e.op(0) / x).normal();
+                if ((name == "sin" || name == "cos") && GiNaC::is_a<GiNaC::numeric>(m) &&
+                    GiNaC::ex_to<GiNaC::numeric>(m).is_integer()) {
+                    const ex z = pow(c + GiNaC::I * s, GiNaC::ex_to<GiNaC::numeric>(m).to_int()).expand();
+                    return name == "cos" ? z.real_part().expand() : z.imag_part().expand();
+                }
+            }
+            return e.map(*this);
+        }
+    } map(x, c, s);
+    return map(e).expand();
+}
+
 ex exponentials_to_trig(const ex& e) {
     struct ToTrig : GiNaC::map_function {
         ex operator()(const ex& x) override {

@@ -12,33 +12,6 @@ namespace secular {
 
 using GiNaC::ex;
 
-namespace {
-
-// cos(m x), sin(m x) as polynomials in c = cos x, s = sin x.
-ex trig_to_polynomial(const ex& e, const ex& x, const GiNaC::realsymbol& c, const GiNaC::realsymbol& s) {
-    struct Map : GiNaC::map_function {
-        const ex& x;
-        const GiNaC::realsymbol& c;
-        const GiNaC::realsymbol& s;
-        Map(const ex& xx, const GiNaC::realsymbol& cc, const GiNaC::realsymbol& ss) : x(xx), c(cc), s(ss) {}
-        ex operator()(const ex& e) override {
-            if (GiNaC::is_a<GiNaC::function>(e) && e.op(0).has(x)) {
-                const auto& name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-                const ex m = (e.op(0) / x).normal();
-                if ((name == "sin" || name == "cos") && GiNaC::is_a<GiNaC::numeric>(m) &&
-                    GiNaC::ex_to<GiNaC::numeric>(m).is_integer()) {
-                    const ex z = pow(c + GiNaC::I * s, GiNaC::ex_to<GiNaC::numeric>(m).to_int()).expand();
-                    return name == "cos" ? z.real_part().expand() : z.imag_part().expand();
-                }
-            }
-            return e.map(*this);
-        }
-    } map(x, c, s);
-    return map(e).expand();
-}
-
-}  // namespace
-
 std::string classify(const ex& trace, const ex& determinant) {
     const ex tr = trace.normal();
     const ex det = determinant.normal();
@@ -68,6 +41,73 @@ std::string classify(const ex& trace, const ex& determinant) {
     return "depends on the parameters (trace = " + to_string(tr) + ", det = " + to_string(det) + ")";
 }
 
+namespace {
+int numeric_sign(const ex& e) {
+    if (!GiNaC::is_a<GiNaC::numeric>(e)) return 2;  // not a number: unknown
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!n.is_real()) return 2;
+    return n.is_zero() ? 0 : (n > 0 ? 1 : -1);
+}
+}  // namespace
+
+FixedPointType fixed_point_type(const ex& trace, const ex& determinant, const ex& sign_of_determinant) {
+    const int sd = numeric_sign(sign_of_determinant.normal());
+    const int st = numeric_sign(trace.normal());
+    if (sd == -1) return FixedPointType::saddle;
+    if (sd == 0) return FixedPointType::degenerate;
+    if (sd == 2 || st == 2) return FixedPointType::undetermined;
+    if (st == 0) return FixedPointType::centre;
+    const int sdisc = numeric_sign((trace * trace - 4 * determinant).normal());
+    if (sdisc == 2) return FixedPointType::undetermined;
+    if (sdisc < 0) return st < 0 ? FixedPointType::stable_focus : FixedPointType::unstable_focus;
+    return st < 0 ? FixedPointType::stable_node : FixedPointType::unstable_node;
+}
+
+std::optional<bool> is_stable(FixedPointType type) {
+    switch (type) {
+        case FixedPointType::stable_node:
+        case FixedPointType::stable_focus: return true;
+        case FixedPointType::unstable_node:
+        case FixedPointType::unstable_focus:
+        case FixedPointType::saddle: return false;
+        case FixedPointType::centre:
+        case FixedPointType::degenerate:
+        case FixedPointType::undetermined: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::string to_string(FixedPointType type) {
+    switch (type) {
+        case FixedPointType::stable_node: return "stable node";
+        case FixedPointType::unstable_node: return "unstable node";
+        case FixedPointType::stable_focus: return "stable focus";
+        case FixedPointType::unstable_focus: return "unstable focus";
+        case FixedPointType::saddle: return "saddle";
+        case FixedPointType::centre: return "centre";
+        case FixedPointType::degenerate: return "degenerate";
+        case FixedPointType::undetermined: return "undetermined";
+    }
+    return "undetermined";
+}
+
+std::vector<ex> planar_eigenvalues(const ex& trace, const ex& determinant) {
+    const ex half = (trace / 2).normal();
+    const ex disc = (trace * trace / 4 - determinant).normal();
+    const ex root = sqrt(disc);
+    return {(half - root).normal(), (half + root).normal()};
+}
+
+void set_stability(FixedPoint& fp, const ex& proxy) {
+    fp.type = fixed_point_type(fp.trace, fp.determinant, proxy);
+    fp.stable = is_stable(fp.type);
+    // Node or focus may be open (the discriminant's sign) while stability is not.
+    const int sd = numeric_sign(proxy.normal());
+    const int st = numeric_sign(fp.trace.normal());
+    if (!fp.stable && sd == 1 && (st == 1 || st == -1)) fp.stable = st < 0;
+    fp.eigenvalues = planar_eigenvalues(fp.trace, fp.determinant);
+}
+
 std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<ex>& angles) {
     std::vector<FixedPoint> out;
     if (system.size() != 2) return out;
@@ -93,7 +133,22 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
         vars.push_back(t.second.second);
         eqs.push_back(pow(t.second.first, 2) + pow(t.second.second, 2) - 1);
     }
-    const auto sols = solve_polynomials(eqs, vars);
+    auto sols = solve_polynomials(eqs, vars);
+    // The trivial state, when the solver missed it: it gives up on a system whose other
+    // solutions form a continuum (a circle of fixed points, as for van der Pol on T1).
+    if (angles.empty()) {
+        GiNaC::exmap zero;
+        for (const auto& v : vars) zero[v] = 0;
+        bool vanishes = true;
+        for (const auto& e : eqs) vanishes = vanishes && e.subs(zero).normal().is_zero();
+        bool found = false;
+        for (const auto& sol : sols.solutions) {
+            bool all_zero = true;
+            for (const auto& [v, val] : sol.values) all_zero = all_zero && val.is_zero();
+            found = found || all_zero;
+        }
+        if (vanishes && !found) sols.solutions.insert(sols.solutions.begin(), PolynomialSolution{zero, {}});
+    }
     // Jacobian in the original variables.
     GiNaC::matrix jac(2, 2);
     for (std::size_t i = 0; i < 2; ++i) {
@@ -126,6 +181,7 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
         }
         fp.classification = classify(fp.trace, proxy);
         if (!proxy.is_equal(fp.determinant)) fp.classification += " (wherever it exists)";
+        set_stability(fp, proxy);
         out.push_back(std::move(fp));
     }
     return out;
