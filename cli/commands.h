@@ -58,6 +58,16 @@ struct FloquetCommand {
 };
 int run_floquet(const FloquetCommand& command, std::ostream& out, std::ostream& err);
 
+struct ResponseCommand {
+    std::string spec, parameter, range, eps, coordinate, output;
+    std::vector<std::string> set;
+    std::string format = "text";  // text | json
+    int points = 40;
+    bool full = false;
+    bool no_render = false;
+};
+int run_response(const ResponseCommand& command, std::ostream& out, std::ostream& err);
+
 // A progress bar on `err` for long runs: "NAME [#####     ]  50% what".
 std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
 int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);

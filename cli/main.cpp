@@ -18,6 +18,8 @@ int run_codegen(const std::string& spec, const std::string& output, std::ostream
 int run_compare(const std::string& spec, const std::string& format, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_floquet.cpp.
 CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
+// Body in cli/cmd_response.cpp.
+CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
 // Body in cli/cmd_figures.cpp.
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 std::ostream& out, std::ostream& err);
@@ -94,6 +96,9 @@ int run(int argc, char** argv) {
     secular::cli::FloquetCommand floquet;
     CLI::App* floquet_app = secular::cli::add_floquet_command(app, floquet);
 
+    secular::cli::ResponseCommand response;
+    CLI::App* response_app = secular::cli::add_response_command(app, response);
+
     secular::cli::PaperCommand paper;
     CLI::App* paper_app = app.add_subcommand("paper", "The whole paper: derive, analyze, verify, certify, compare and figures for its systems; report in out/paper/report.md");
     paper_app->add_option("-o,--output", paper.output, "Output folder")->capture_default_str();
@@ -116,6 +121,7 @@ int run(int argc, char** argv) {
     if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, std::cout, std::cerr);
+    if (response_app->parsed()) return secular::cli::run_response(response, std::cout, std::cerr);
     if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, std::cout, std::cerr);
     return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }

@@ -1,0 +1,139 @@
+// `secular response SPEC --parameter NAME --range LO:HI [--set P=V ...] [--eps E] [--full]
+//  [--points N] [-o DIR] [--format text|json]`: parses, runs study/response.h, prints.
+#include "cli/commands.h"
+
+#include "study/response.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace secular::cli {
+
+namespace {
+
+double number(const std::string& text, const std::string& option) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
+}
+
+// LO:HI (a leading minus sign is part of the number: -1:3).
+std::pair<double, double> range(const std::string& text) {
+    const auto colon = text.find(':', 1);
+    if (colon == std::string::npos) throw InputError({"--range", 0, 0}, "expected LO:HI, e.g. -1:3, got '" + text + "'");
+    const double lo = number(text.substr(0, colon), "--range"), hi = number(text.substr(colon + 1), "--range");
+    if (!(lo < hi)) throw InputError({"--range", 0, 0}, "expected LO < HI, got '" + text + "'");
+    return {lo, hi};
+}
+
+std::map<std::string, double> assignments(const std::vector<std::string>& items) {
+    std::map<std::string, double> out;
+    for (const auto& item : items) {
+        const auto eq = item.rfind('=');
+        if (eq == std::string::npos || eq == 0) throw InputError({"--set", 0, 0}, "expected NAME=VALUE, got '" + item + "'");
+        out[item.substr(0, eq)] = number(item.substr(eq + 1), "--set " + item.substr(0, eq));
+    }
+    return out;
+}
+
+std::string g(double v) {
+    std::ostringstream os;
+    os << std::setprecision(5) << v;
+    return os.str();
+}
+
+void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::string& name, std::ostream& out) {
+    out << name << ": response in " << o.parameter << " over [" << g(r.lo) << ", " << g(r.hi) << "], amplitude of " << o.coordinate << ", "
+        << "eps = " << g(o.eps);
+    for (const auto& [p, v] : o.values) out << ", " << p << " = " << g(v);
+    out << "\n  branches (" << o.branches.size() << "):\n";
+    for (const auto& b : o.branches) {
+        const auto& f = b.points.front();
+        const auto& l = b.points.back();
+        out << "    " << (b.stable ? (*b.stable ? "stable  " : "unstable") : "neutral ") << "  " << o.parameter << " " << g(f.parameter) << " -> "
+            << g(l.parameter) << ", amplitude " << g(f.amplitude) << " -> " << g(l.amplitude) << "  (" << b.points.size() << " points)\n";
+    }
+    out << "  folds (" << o.folds.size() << "):";
+    if (o.folds.empty()) out << " none";
+    out << '\n';
+    for (const auto& f : o.folds) out << "    " << o.parameter << " = " << std::setprecision(10) << f.parameter << ", amplitude " << f.amplitude << '\n';
+    if (r.full) {
+        const auto jump = [&](const char* what, const std::optional<Jump>& j) {
+            if (!j) return;
+            out << "  sweep " << what << ": largest jump between " << o.parameter << " = " << g(j->from) << " and " << g(j->to) << " (amplitude " << g(j->before)
+                << " -> " << g(j->after) << ")";
+            if (j->fold) out << ", " << g(j->grid_steps) << " grid steps from the fold at " << g(*j->fold);
+            out << '\n';
+        };
+        jump("up", o.up_jump);
+        jump("down", o.down_jump);
+        out << "  steady amplitudes of the sweeps: at most " << g(o.max_distance_to_stable) << " from a stable branch\n";
+    }
+    for (const auto& n : o.notes) out << "  note: " << n << '\n';
+    if (!o.files.empty()) {
+        out << "  files in " << r.output.string() << ":";
+        for (const auto& f : o.files) out << ' ' << f;
+        out << '\n';
+    }
+}
+
+}  // namespace
+
+CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
+    CLI::App* sub = app.add_subcommand("response", "Frequency response by continuation of the slow flow's fixed points; --full: sweeps of the full equations");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    sub->add_option("--parameter", c.parameter, "The parameter continued (e.g. sigma)")->required();
+    sub->add_option("--range", c.range, "LO:HI")->required()->allow_extra_args(false);
+    sub->add_option("--set", c.set, "Parameter value P=V (default: the spec's certify section)");
+    sub->add_option("--eps", c.eps, "eps (default: the first of certify.eps, else 0.1)");
+    sub->add_option("--coordinate", c.coordinate, "The coordinate whose amplitude is given (default: the first)");
+    sub->add_flag("--full", c.full, "Also sweep the full equations up and down the range");
+    sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
+    sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
+    sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
+    sub->add_option("--format", c.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+    return sub;
+}
+
+int run_response(const ResponseCommand& c, std::ostream& out, std::ostream& err) {
+    try {
+        ResponseRequest r;
+        r.parameter = c.parameter;
+        std::tie(r.lo, r.hi) = range(c.range);
+        r.set = assignments(c.set);
+        if (!c.eps.empty()) r.eps = number(c.eps, "--eps");
+        r.coordinate = c.coordinate;
+        r.full = c.full;
+        r.points = c.points;
+        r.output = c.output;
+        r.render = !c.no_render;
+        r.message = [&err](const std::string& m) { err << "secular response: " << m << '\n'; };
+        const Study study = load_study(c.spec);
+        const ResponseOutcome o = frequency_response(study, r);
+        if (c.format == "json") {
+            out << o.json.dump(2) << '\n';
+        } else {
+            print_text(o, r, study.name(), out);
+        }
+        if (!r.output.empty() && r.render && !o.rendered) {
+            err << "secular response: gnuplot did not render: " << o.render_message << '\n';
+            return internal_failure;
+        }
+        return ok;
+    } catch (const NumericalFailure& e) {
+        err << "secular response: numerical failure: " << c.spec << ": " << e.what() << '\n';
+        return internal_failure;
+    } catch (...) {
+        return report_failure(std::current_exception(), c.spec, err);
+    }
+}
+
+}  // namespace secular::cli

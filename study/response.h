@@ -1,0 +1,92 @@
+// `secular response`: the response of any spec (a forced system's frequency response, or the
+// fixed points of any autonomous slow flow) traced over one parameter by pseudo-arclength
+// continuation (numeric/continuation.h) of the fixed points of the slow flow in its rotating
+// frame (Analysis::autonomous, in Cartesian form D_j = x_j + I y_j), with their stability and
+// folds; optionally checked against the full equations (the spec's code compiled at run time)
+// in an upward and a downward sweep of the parameter, each run starting from the last state.
+//
+// The amplitude is that of design.md's `limit_cycles`: the leading-order amplitude of the
+// coordinate in physical units, half the peak-to-peak of its leading-order solution with the
+// expansion's eps scaling, taken from the code model's reconstruction (codegen::Model).
+#pragma once
+
+#include "study/study.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace secular {
+
+struct ResponseRequest {
+    std::string parameter;
+    double lo = 0, hi = 1;
+    std::map<std::string, double> set;  // parameter values (default: the spec's certify.parameters)
+    std::optional<double> eps;          // default: the first of certify.eps, else 0.1
+    std::string coordinate;             // default: the spec's first coordinate
+    bool full = false;
+    int points = 40;                    // grid of the sweeps
+    int samples = 9;                    // parameter values searched for start roots
+    std::filesystem::path output;       // empty: no files
+    bool render = true;
+    std::function<void(const std::string&)> message;  // progress; may be empty
+};
+
+struct ResponsePoint {
+    double parameter = 0;
+    double amplitude = 0;
+    std::vector<double> state;  // x_1, y_1, ... of the slow flow (none for a sweep)
+};
+
+struct ResponseBranch {
+    std::optional<bool> stable;  // none: neither (a centre, a marginal point)
+    std::vector<ResponsePoint> points;
+};
+
+struct SweepPoint {
+    double parameter = 0;
+    double amplitude = 0;  // half the peak-to-peak of the coordinate over the last periods
+    double time = 0;       // integrated at this grid value
+    bool settled = false;  // the envelope stopped changing before the time limit
+};
+
+// The largest change of amplitude between neighbouring grid values of a sweep.
+struct Jump {
+    double from = 0, to = 0;  // the two grid values
+    double before = 0, after = 0;
+    std::optional<double> fold;   // the nearest predicted fold
+    double grid_steps = 0;        // |midpoint - fold| / grid step
+};
+
+struct ResponseOutcome {
+    std::string parameter, coordinate;
+    double eps = 0;
+    std::map<std::string, double> values;  // the other parameters
+    std::vector<ResponseBranch> branches;
+    std::vector<ResponsePoint> folds;
+    std::vector<SweepPoint> up, down;  // with full
+    std::optional<Jump> up_jump, down_jump;
+    double max_distance_to_stable = 0;  // of the sweeps' amplitudes, to the nearest stable branch
+    std::vector<std::string> notes;
+    nlohmann::ordered_json json;     // design.md's keys and a few more
+    std::vector<std::string> files;  // written, relative to the output folder
+    bool rendered = false;
+    std::string render_message;
+};
+
+// Throws InputError for a bad request (an unknown parameter, a missing value, an empty range,
+// a slow flow that has no autonomous frame), NumericalFailure when the continuation or a
+// sweep fails, numeric::CompileError when the code does not compile.
+ResponseOutcome frequency_response(const Study& study, const ResponseRequest& request);
+
+class NumericalFailure : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace secular
