@@ -50,3 +50,9 @@ if(TARGET test_compare)
   target_compile_definitions(test_compare PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
   add_dependencies(test_compare secular)
 endif()
+
+# test_response runs `secular response --full` end to end and writes its figure in the build tree.
+if(TARGET test_response)
+  target_compile_definitions(test_response PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>" SECULAR_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(test_response secular)
+endif()
