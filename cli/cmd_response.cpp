@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -58,8 +59,12 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
     for (const auto& b : o.branches) {
         const auto& f = b.points.front();
         const auto& l = b.points.back();
+        const auto [lo, hi] = std::minmax_element(b.points.begin(), b.points.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+        const auto [alo, ahi] = std::minmax_element(b.points.begin(), b.points.end(), [](const auto& x, const auto& y) { return x.amplitude < y.amplitude; });
         out << "    " << (b.stable ? (*b.stable ? "stable  " : "unstable") : "neutral ") << "  " << o.parameter << " " << g(f.parameter) << " -> "
-            << g(l.parameter) << ", amplitude " << g(f.amplitude) << " -> " << g(l.amplitude) << "  (" << b.points.size() << " points)\n";
+            << g(l.parameter) << ", amplitude " << g(f.amplitude) << " -> " << g(l.amplitude) << "  (" << b.points.size() << " points; "
+            << o.parameter << " in [" << g(lo->parameter) << ", " << g(hi->parameter) << "], amplitude in [" << g(alo->amplitude) << ", "
+            << g(ahi->amplitude) << "])\n";
     }
     out << "  folds (" << o.folds.size() << "):";
     if (o.folds.empty()) out << " none";

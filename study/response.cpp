@@ -172,7 +172,7 @@ std::vector<double> amplitude_factors(const Study& study, const Analysis& a, con
     // eps = e^D with D the common denominator of the expansion's powers: a polynomial in e.
     int denominator = 1;
     for (const auto& term : c.expansion) denominator = std::lcm(denominator, term.power.denom().to_int());
-    const GiNaC::symbol e("e");
+    const GiNaC::possymbol e("e");  // positive: (e^2)^(1/2) = e
     q = q.subs(spec.small() == GiNaC::pow(e, denominator)).expand();
     const int low = q.ldegree(e);
     const ex leading = q.coeff(e, low);
@@ -371,14 +371,15 @@ nlohmann::ordered_json jump_json(const std::optional<Jump>& j) {
 void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& out) {
     const std::string stem = "response_" + spec.name;
     fs::create_directories(r.output / "data");
-    figures::DataTable stable({r.parameter, "amplitude"}), unstable({r.parameter, "amplitude"}), folds({r.parameter, "amplitude"});
+    figures::DataTable stable({r.parameter, "amplitude"}), unstable({r.parameter, "amplitude"}), neutral({r.parameter, "amplitude"}),
+        folds({r.parameter, "amplitude"});
     for (const auto& b : out.branches) {
-        auto& t = b.stable && *b.stable ? stable : unstable;
+        auto& t = !b.stable ? neutral : (*b.stable ? stable : unstable);
         for (const auto& p : b.points) t.row({p.parameter, p.amplitude});
         t.gap();
     }
     for (const auto& f : out.folds) folds.row({f.parameter, f.amplitude});
-    std::vector<std::pair<std::string, figures::DataTable*>> tables{{"stable", &stable}, {"unstable", &unstable}, {"folds", &folds}};
+    std::vector<std::pair<std::string, figures::DataTable*>> tables{{"stable", &stable}, {"unstable", &unstable}, {"neutral", &neutral}, {"folds", &folds}};
     figures::DataTable up({r.parameter, "amplitude"}), down({r.parameter, "amplitude"});
     for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
     for (const auto& p : out.down) down.row({p.parameter, p.amplitude});
@@ -398,6 +399,7 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     const auto file = [&](const std::string& what) { return figures::quote("data/" + stem + "_" + what + ".dat"); };
     if (stable.rows() > 0) plots.push_back(file("stable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 1 title 'stable (slow flow)'");
     if (unstable.rows() > 0) plots.push_back(file("unstable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 2 title 'unstable'");
+    if (neutral.rows() > 0) plots.push_back(file("neutral") + " using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4 title 'neutral (centre)'");
     if (folds.rows() > 0) plots.push_back(file("folds") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'folds'");
     if (r.full && up.rows() > 0) plots.push_back(file("up") + " using 1:2 with points pt 9 ps 1.3 lc rgb '#1f77b4' title 'full equations, sweep up'");
     if (r.full && down.rows() > 0) plots.push_back(file("down") + " using 1:2 with points pt 11 ps 1.3 lc rgb '#ff7f0e' title 'full equations, sweep down'");
