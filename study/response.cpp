@@ -401,8 +401,8 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     if (unstable.rows() > 0) plots.push_back(file("unstable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 2 title 'unstable'");
     if (neutral.rows() > 0) plots.push_back(file("neutral") + " using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4 title 'neutral (centre)'");
     if (folds.rows() > 0) plots.push_back(file("folds") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'folds'");
-    if (r.full && up.rows() > 0) plots.push_back(file("up") + " using 1:2 with points pt 9 ps 1.3 lc rgb '#1f77b4' title 'full equations, sweep up'");
-    if (r.full && down.rows() > 0) plots.push_back(file("down") + " using 1:2 with points pt 11 ps 1.3 lc rgb '#ff7f0e' title 'full equations, sweep down'");
+    if (r.full && up.rows() > 0) plots.push_back(file("up") + " using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4' title 'full equations, sweep up'");
+    if (r.full && down.rows() > 0) plots.push_back(file("down") + " using 1:2 with points pt 11 ps 1.0 lc rgb '#ff7f0e' title 'full equations, sweep down'");
     if (plots.empty()) plots.push_back("NaN notitle");
     g << "plot ";
     for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", \\\n     " : "") << plots[i];
