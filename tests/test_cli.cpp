@@ -72,7 +72,7 @@ TEST(Cli, HelpListsTheCommands) {
     const Result r = secular("--help");
     EXPECT_EQ(r.status, 0) << r.err;
     for (const char* command :
-         {"derive", "analyze", "verify", "codegen", "simulate", "certify", "compare", "figures", "floquet", "paper"}) {
+         {"derive", "analyze", "verify", "codegen", "simulate", "certify", "compare", "figures", "floquet", "response", "paper"}) {
         EXPECT_TRUE(contains(r.out, command)) << command << " missing from\n" << r.out;
     }
 }
@@ -349,6 +349,44 @@ TEST(FiguresCli, VanDerPolsSlowFlowPortraitShowsTheUnstableOriginAndTheStableCyc
     EXPECT_EQ(seen, 2) << fps.dump(1);
     // The range holds every fixed point (no clipping).
     EXPECT_GT(j.at("measured").at("range").get<double>(), 1.0);
+    unsetenv("XDG_CACHE_HOME");
+}
+
+// The damped tongue (analyze: delta1^2 < F^2/4 - 4 mu^2) against the Floquet chart of the full
+// equation over (delta1, F): it lifts off the F axis at F = 4 mu, and the chart's unstable cells
+// are the tongue's up to a band of O(eps) about its edges.
+TEST(FloquetCli, TheDampedMathieuChartIsTheDampedTongue) {
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path out = scratch("floquet");
+    const Result r = secular("floquet tests/specs/textbook/damped_mathieu.yaml --x delta1:-1:1 --y F:0:1.2 --set mu=0.1 --eps 0.02 --grid 41 --no-render -o " +
+                             quoted(out.string()));
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(slurp(out / "floquet_damped_mathieu.json"));
+    const auto& x = j.at("x").at("values");
+    const auto& y = j.at("y").at("values");
+    const auto& exponent = j.at("exponent");
+    int agree = 0, disagree_far = 0, unstable = 0;
+    for (std::size_t jy = 0; jy < y.size(); ++jy) {
+        const double F = y[jy].get<double>();
+        const double half = F * F / 4 - 4 * 0.01 > 0 ? std::sqrt(F * F / 4 - 4 * 0.01) : -1;  // the tongue's half-width
+        for (std::size_t ix = 0; ix < x.size(); ++ix) {
+            const double d = x[ix].get<double>();
+            const bool chart = exponent[jy * x.size() + ix].get<double>() > 1e-9;
+            const bool tongue = std::abs(d) < half;
+            unstable += chart;
+            const double margin = half < 0 ? 0.4 - F : std::abs(std::abs(d) - half);  // distance to the edge (or the tip)
+            if (chart == tongue) {
+                ++agree;
+            } else if (margin > 0.05) {
+                ++disagree_far;
+                ADD_FAILURE() << "delta1 = " << d << ", F = " << F << ": chart " << chart << ", tongue " << tongue;
+            }
+        }
+    }
+    EXPECT_EQ(disagree_far, 0);
+    EXPECT_GT(unstable, 100);
+    EXPECT_GT(agree, static_cast<int>(0.95 * static_cast<double>(x.size() * y.size())));
     unsetenv("XDG_CACHE_HOME");
 }
 
