@@ -223,7 +223,8 @@ SlowFlow slow_flow(const Derivation& d) {
                 amp.rhs = flow.internal(eq.rhs, publics).expand();
             } else if (!eq.rhs.is_zero() && eq.timescale > k) {
                 flow.notes.push_back("d" + amp.name + "/dT" + std::to_string(eq.timescale) +
-                                     " (a higher-order correction) is not part of the analysed flow");
+                                     " (a higher-order correction) is not part of this flow; analyze's reconstituted flow, limit cycles, " +
+                                     "frequencies and tongue series carry it");
             }
         }
     }

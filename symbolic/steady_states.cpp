@@ -350,6 +350,11 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
         return out;
     }
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
+    // Scaled so that the detuning's highest power has a unit number in front (N&M's form
+    // mu^2 a^2 + (sigma a - 3/8 alpha a^3)^2 = k^2/4 expands with sigma^2 a^2).
+    const ex unit = rel.lcoeff(p).expand().subs(a == 1);
+    if (GiNaC::is_a<GiNaC::numeric>(unit) && !unit.is_zero()) rel = (rel / unit).expand();
+    r.relation = rel;
     // The backbone: where the relation is stationary in the detuning (the peak of each
     // amplitude's response); the peak where it meets the relation.
     const auto backbone = solve_polynomials({rel.diff(p)}, {p});
