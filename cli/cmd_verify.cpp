@@ -4,6 +4,7 @@
 
 #include "symbolic/verify_report.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -38,6 +39,11 @@ int run_verify(const std::vector<std::string>& inputs, const std::string& report
             write_file(json, verification_json(systems).dump(2) + "\n");
             err << "secular verify: JSON in " << json << std::endl;
         }
+        // The reports are written first: a file that could not be verified does not hide the
+        // others' verdicts; its status (2 input to change, 3 an engine failure) wins over --strict's 1.
+        int status = ok;
+        for (const auto& e : verification_errors(systems)) status = std::max(status, e.internal ? int(internal_failure) : int(bad_input));
+        if (status != ok) return status;
         if (strict && count_verdicts(systems).fails > 0) return findings;
         return ok;
     } catch (...) {

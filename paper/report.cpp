@@ -404,7 +404,8 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             for (const auto& v : verification) {
                 if (v.name != s.name) continue;
                 const VerdictCounts c = count_verdicts({v});
-                claims = std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
+                claims = v.error ? "not verified: " + v.error->str()
+                                 : std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
             }
             std::string cert = status_word(s.stage("certify"));
             if (s.certification) {

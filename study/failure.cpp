@@ -1,6 +1,7 @@
 #include "study/failure.h"
 
 #include "numeric/jit/compiled_system.h"
+#include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
 
@@ -12,6 +13,10 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         std::rethrow_exception(error);
     } catch (const InputError& e) {
         return {bad_input, e.what()};  // already "file:line:col: message"
+    } catch (const TongueError& e) {
+        // The place of the spec's analysis.tongue entry, when the spec came from a file.
+        const std::string place = e.where().file.empty() ? where : e.where().str() + ": ";
+        return {bad_input, place + "cannot analyse: " + e.what()};
     } catch (const ExpansionError& e) {
         return {bad_input, where + "cannot expand: " + e.what()};
     } catch (const EngineError& e) {

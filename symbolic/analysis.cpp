@@ -125,7 +125,11 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
                                      out.flow.state_names() + ", which move (a linearisation of the amplitudes alone would freeze them)");
             continue;
         }
-        out.tongues.push_back(find_tongue(out.flow, request));
+        try {
+            out.tongues.push_back(find_tongue(out.flow, request));
+        } catch (const ExpansionError& e) {
+            throw TongueError(request.where, e.what());
+        }
         reconstituted_tongue(derivation, out.flow, request, out.tongues.back());
     }
     return out;

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace secular {
@@ -102,6 +103,18 @@ struct Tongue {
 // the state is not of that form.
 Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request);
 
+// A tongue the spec asks for (analysis.tongue) that cannot be found: an ExpansionError (the
+// spec must change, exit 2) that keeps the place of its request, so that messages and the
+// reports of `secular verify` name the spec's line.
+class TongueError : public ExpansionError {
+public:
+    TongueError(SourceLocation where, const std::string& message) : ExpansionError(message), where_(std::move(where)) {}
+    [[nodiscard]] const SourceLocation& where() const { return where_; }
+
+private:
+    SourceLocation where_;
+};
+
 struct Analysis {
     SlowFlow flow;                 // as derived
     RotatingFrame frame;
@@ -114,6 +127,7 @@ struct Analysis {
     std::vector<Tongue> tongues;
 };
 
+// Throws TongueError for a requested tongue that cannot be found, ExpansionError otherwise.
 Analysis analyze(const Spec& spec, const Derivation& derivation);
 
 }  // namespace secular

@@ -35,6 +35,7 @@ void claim_section(std::ostringstream& md, const ClaimVerdict& v) {
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems) {
     VerdictCounts c;
     for (const auto& s : systems) {
+        if (s.error) ++c.errors;
         for (const auto& v : s.verdicts) {
             if (v.verdict == "holds") ++c.holds;
             else if (v.verdict == "equivalent") ++c.equivalent;
@@ -54,10 +55,22 @@ std::string verification_markdown(const std::vector<SystemVerification>& systems
        << "## Summary\n\n| system | claims | holds | equivalent | fails | time (s) |\n|---|---|---|---|---|---|\n";
     for (const auto& s : systems) {
         const VerdictCounts c = count_verdicts({s});
-        md << "| " << s.name << " (`" << s.claims_file << "`) | " << c.total() << " | " << c.holds << " | " << c.equivalent << " | " << c.fails
-           << " | " << fixed(s.seconds, 2) << " |\n";
+        md << "| " << s.name << " (`" << s.claims_file << "`) | ";
+        if (s.error) {
+            md << "**not verified** (below) | | | | ";
+        } else {
+            md << c.total() << " | " << c.holds << " | " << c.equivalent << " | " << c.fails << " | ";
+        }
+        md << fixed(s.seconds, 2) << " |\n";
     }
     md << "| **all** | " << total.total() << " | " << total.holds << " | " << total.equivalent << " | " << total.fails << " | |\n\n";
+    if (total.errors > 0) {
+        md << "## Files that could not be verified\n\nTheir claims have no verdict; the other files were verified.\n\n";
+        for (const auto& s : systems) {
+            if (s.error) md << "- `" << text_cell(s.error->where.str()) << "`: " << text_cell(s.error->message) << " (claims `" << s.claims_file << "`)\n";
+        }
+        md << "\n";
+    }
     const std::pair<const char*, const char*> groups[] = {
         {"fails", "Claims that fail"}, {"equivalent", "Claims that hold up to a transformation"}, {"holds", "Claims that hold"}};
     for (const auto& [verdict, title] : groups) {
@@ -102,6 +115,7 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
     nlohmann::json j;
     j["claims"] = nlohmann::json::array();
     j["systems"] = nlohmann::json::array();
+    j["errors"] = nlohmann::json::array();
     for (const auto& s : systems) {
         const VerdictCounts c = count_verdicts({s});
         j["systems"].push_back({{"name", s.name},
@@ -111,7 +125,16 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
                                 {"seconds", s.seconds},
                                 {"holds", c.holds},
                                 {"equivalent", c.equivalent},
-                                {"fails", c.fails}});
+                                {"fails", c.fails},
+                                {"error", s.error ? nlohmann::json(s.error->str()) : nlohmann::json(nullptr)}});
+        if (s.error) {
+            j["errors"].push_back({{"file", s.error->where.file},
+                                   {"line", s.error->where.line},
+                                   {"message", s.error->message},
+                                   {"internal", s.error->internal},
+                                   {"system", s.name},
+                                   {"claims_file", s.claims_file}});
+        }
         for (const auto& v : s.verdicts) {
             j["claims"].push_back({{"label", v.label},
                                    {"kind", v.kind},
@@ -129,7 +152,7 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
         }
     }
     const VerdictCounts t = count_verdicts(systems);
-    j["summary"] = {{"claims", t.total()}, {"holds", t.holds}, {"equivalent", t.equivalent}, {"fails", t.fails}};
+    j["summary"] = {{"claims", t.total()}, {"holds", t.holds}, {"equivalent", t.equivalent}, {"fails", t.fails}, {"errors", t.errors}};
     return j;
 }
 
@@ -137,6 +160,7 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
     std::ostringstream out;
     for (const auto& s : systems) {
         out << s.name << " (" << s.claims_file << "):\n";
+        if (s.error) out << "  " << std::left << std::setw(11) << "error" << s.error->str() << "\n";
         for (const auto& v : s.verdicts) {
             out << "  " << std::left << std::setw(11) << v.verdict << std::setw(44) << v.label << " " << v.kind << "\n";
             if (v.verdict != "holds") {
@@ -146,7 +170,9 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
         }
     }
     const VerdictCounts t = count_verdicts(systems);
-    out << t.total() << " claims: " << t.holds << " hold, " << t.equivalent << " equivalent, " << t.fails << " fail\n";
+    out << t.total() << " claims: " << t.holds << " hold, " << t.equivalent << " equivalent, " << t.fails << " fail";
+    if (t.errors > 0) out << "; " << t.errors << " claims file" << (t.errors == 1 ? "" : "s") << " not verified (error above)";
+    out << "\n";
     return out.str();
 }
 
@@ -191,53 +217,117 @@ std::vector<std::filesystem::path> claims_files(const std::vector<std::string>& 
 
 }  // namespace
 
+namespace {
+
+// An exception of one file's verification as an error entry. `file` is the file being worked
+// on when it was thrown; an InputError names its own place, a tongue its spec entry.
+VerificationError to_error(const std::exception_ptr& thrown, const std::string& file) {
+    VerificationError e;
+    e.where.file = file;
+    try {
+        std::rethrow_exception(thrown);
+    } catch (const InputError& x) {
+        e.where = x.where();
+        if (e.where.file.empty()) e.where.file = file;
+        e.message = x.message();
+    } catch (const TongueError& x) {
+        if (!x.where().file.empty()) e.where = x.where();
+        e.message = std::string("cannot analyse: ") + x.what();
+    } catch (const ExpansionError& x) {
+        e.message = std::string("cannot expand: ") + x.what();
+    } catch (const std::exception& x) {
+        e.message = std::string("internal error: ") + x.what();
+        e.internal = true;
+    } catch (...) {
+        e.message = "internal error: unknown exception";
+        e.internal = true;
+    }
+    return e;
+}
+
+// x for x.claims.yaml: the name of a system whose spec could not be loaded.
+std::string claims_stem(const std::filesystem::path& claims) {
+    const std::string name = claims.filename().string();
+    const std::string suffix = ".claims.yaml";
+    return ends_with(name, suffix) ? name.substr(0, name.size() - suffix.size()) : name;
+}
+
+struct Prepared {
+    Spec spec;
+    Derivation derivation;
+    Analysis analysis;
+};
+
+// The spec of a claims file, derived and analysed once per run (by path); `spec_file` names
+// the file at fault while it is loaded and worked on.
+const Prepared& prepare(const ClaimsFile& cf, const PreparedSpecs& given, std::map<std::string, Prepared>& prepared,
+                        std::string& spec_file, std::ostream* progress, const std::string& step) {
+    namespace fs = std::filesystem;
+    const std::string spec_path = cf.spec.lexically_normal().string();
+    if (auto it = prepared.find(spec_path); it != prepared.end()) return it->second;
+    if (const auto g = given.find(spec_path); g != given.end() && g->second.spec != nullptr) {
+        return prepared.emplace(spec_path, Prepared{*g->second.spec, *g->second.derivation, *g->second.analysis}).first->second;
+    }
+    if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
+    if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
+    spec_file = spec_path;
+    Prepared p{load_spec(cf.spec), {}, {}};
+    p.derivation = derive(p.spec);
+    p.analysis = analyze(p.spec, p.derivation);
+    return prepared.emplace(spec_path, std::move(p)).first->second;
+}
+
+}  // namespace
+
 std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress,
                                                  const PreparedSpecs& given) {
-    namespace fs = std::filesystem;
-    std::vector<ClaimsFile> files;
-    for (const auto& f : claims_files(inputs)) files.push_back(load_claims(f));
-    struct Prepared {
-        Spec spec;
-        Derivation derivation;
-        Analysis analysis;
-    };
-    std::map<std::string, Prepared> prepared;  // by spec path
+    const std::vector<std::filesystem::path> paths = claims_files(inputs);
+    std::map<std::string, Prepared> prepared;              // by spec path
+    std::map<std::string, VerificationError> unprepared;  // specs that failed, by path: once per run
     std::vector<SystemVerification> systems;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        const ClaimsFile& cf = files[i];
-        const std::string spec_path = cf.spec.lexically_normal().string();
-        const std::string step = "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] ";
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        const std::string step = "[" + std::to_string(i + 1) + "/" + std::to_string(paths.size()) + "] ";
         const auto start = std::chrono::steady_clock::now();
-        auto it = prepared.find(spec_path);
-        if (const auto g = given.find(spec_path); it == prepared.end() && g != given.end() && g->second.spec != nullptr) {
-            it = prepared.emplace(spec_path, Prepared{*g->second.spec, *g->second.derivation, *g->second.analysis}).first;
-        }
-        if (it == prepared.end()) {
-            if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
-            if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
-            Prepared p{load_spec(cf.spec), {}, {}};
-            // The spec's own failures name it: a folder of specs says which one could not be expanded.
-            try {
-                p.derivation = derive(p.spec);
-                p.analysis = analyze(p.spec, p.derivation);
-            } catch (const ExpansionError& e) {
-                throw ExpansionError(spec_path + ": " + e.what());
-            } catch (const EngineError& e) {
-                throw EngineError(spec_path + ": " + e.what());
-            }
-            it = prepared.emplace(spec_path, std::move(p)).first;
-        }
-        if (progress != nullptr) *progress << "secular verify: " << step << cf.file << ": " << cf.claims.size() << " claims..." << std::endl;
         SystemVerification sv;
-        sv.name = it->second.spec.name;
-        sv.title = it->second.spec.title;
-        sv.spec_file = spec_path;
-        sv.claims_file = cf.file;
-        sv.verdicts = verify_claims(it->second.spec, it->second.derivation, it->second.analysis, cf);
+        sv.claims_file = paths[i].string();
+        sv.name = claims_stem(paths[i]);
+        std::string at_fault = sv.claims_file;  // the file being worked on, for an error
+        std::string spec_path;
+        try {
+            const ClaimsFile cf = load_claims(paths[i]);
+            spec_path = cf.spec.lexically_normal().string();
+            sv.spec_file = spec_path;
+            if (auto u = unprepared.find(spec_path); u != unprepared.end()) {
+                sv.error = u->second;  // its spec failed for an earlier claims file
+            } else {
+                const Prepared& p = prepare(cf, given, prepared, at_fault, progress, step);
+                at_fault = sv.claims_file;
+                sv.name = p.spec.name;
+                sv.title = p.spec.title;
+                if (progress != nullptr) *progress << "secular verify: " << step << cf.file << ": " << cf.claims.size() << " claims..." << std::endl;
+                sv.verdicts = verify_claims(p.spec, p.derivation, p.analysis, cf);
+            }
+        } catch (...) {
+            sv.error = to_error(std::current_exception(), at_fault);
+            // Every claims file of a spec that cannot be prepared gets the same error, without a second try.
+            if (!spec_path.empty() && at_fault == spec_path) unprepared.emplace(spec_path, *sv.error);
+        }
+        if (sv.error) {
+            sv.verdicts.clear();
+            if (progress != nullptr) *progress << "secular verify: " << step << sv.error->str() << " (" << sv.claims_file << " not verified)" << std::endl;
+        }
         sv.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         systems.push_back(std::move(sv));
     }
     return systems;
+}
+
+std::vector<VerificationError> verification_errors(const std::vector<SystemVerification>& systems) {
+    std::vector<VerificationError> out;
+    for (const auto& s : systems) {
+        if (s.error) out.push_back(*s.error);
+    }
+    return out;
 }
 
 }  // namespace secular

@@ -9,36 +9,53 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace secular {
 
+// Why a claims file got no verdicts: it, or the spec it names, could not be loaded, derived,
+// analysed or verified. The other files of the run are verified all the same.
+struct VerificationError {
+    SourceLocation where;   // the file at fault (the spec or the claims file) and, where known, the line
+    std::string message;    // without the place
+    bool internal = false;  // an engine failure (exit 3), not input the user must change (exit 2)
+    [[nodiscard]] std::string str() const { return where.str() + ": " + message; }
+};
+
 // The verdicts on one spec's claims.
 struct SystemVerification {
-    std::string name;         // the spec's name
+    std::string name;         // the spec's name (the claims file's stem when the spec could not be loaded)
     std::string title;
     std::string spec_file;
     std::string claims_file;
     double seconds = 0;       // derive + analyse + verify
     std::vector<ClaimVerdict> verdicts;
+    std::optional<VerificationError> error;  // set: no verdicts, and this says why
 };
 
 struct VerdictCounts {
     int holds = 0;
     int equivalent = 0;
     int fails = 0;
+    int errors = 0;  // claims files not verified (SystemVerification::error), not counted in total()
     [[nodiscard]] int total() const { return holds + equivalent + fails; }
 };
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 
 // Everything `secular verify` does before printing: each input is a claims file, a spec
-// (its claims file beside it) or a folder (every *.claims.yaml in it); every claims file is
-// loaded first (a bad one throws InputError before any work), each spec is derived and
-// analysed once, every claim gets its verdict. Progress lines go to `progress` if given.
+// (its claims file beside it) or a folder (every *.claims.yaml in it); each spec is derived
+// and analysed once, every claim gets its verdict. An input that does not exist, or a folder
+// without claims files, throws InputError before any work; a claims file or spec that cannot
+// be loaded, derived, analysed or verified gets its SystemVerification::error and the run goes
+// on. Progress lines (and each error, with its file and line) go to `progress` if given.
 // Specs in `prepared` (by path) are used as they are instead of being loaded and derived again.
 std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr,
                                                  const PreparedSpecs& prepared = {});
+
+// The files of a run that could not be verified, in order.
+std::vector<VerificationError> verification_errors(const std::vector<SystemVerification>& systems);
 
 std::string verification_markdown(const std::vector<SystemVerification>& systems);
 nlohmann::json verification_json(const std::vector<SystemVerification>& systems);

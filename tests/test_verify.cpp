@@ -569,6 +569,58 @@ TEST(VerifyCli, ASpecOfAFolderThatCannotBeExpandedIsNamed) {
     EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
     fs::remove_all(dir);
 }
+
+TEST(VerifyCli, ASpecThatCannotBeAnalysedIsAnErrorEntryAndTheOthersAreVerified) {
+    // A folder of two specs: a self-excited Mathieu equation whose tongue cannot be found
+    // (trace > 0: unstable for every delta1) and the parametric Duffing oscillator. The first
+    // is an error naming its analysis.tongue line; the second is verified all the same.
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("secular_test_verify_one_bad_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "self_excited.yaml") << "name: self_excited\nparameters: [delta1]\nequations:\n"
+                                                "  u: \"eps/5*diff(u,t) - (1 + eps*delta1 - eps*cos(2*t))*u\"\n"
+                                                "expansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\n"
+                                                "leading:\n  u0: {oscillator: 1, amplitude: A}\n"
+                                                "analysis:\n  tongue: {parameter: delta1}\n";  // the tongue at line 11
+    std::ofstream(dir / "self_excited.claims.yaml") << "spec: self_excited.yaml\nclaims:\n  - label: eq:x\n    kind: identity\n"
+                                                       "    statement: \"delta1 = delta1\"\n";
+    fs::copy_file(fs::path(SECULAR_SOURCE_DIR) / "derivations/parametric_duffing.yaml", dir / "duffing.yaml");
+    std::ofstream(dir / "duffing.claims.yaml") << "spec: duffing.yaml\nclaims:\n  - label: eq:u1\n    kind: correction\n"
+                                                  "    statement: \"u1 = -(1/16*A + 1/8*A^3)*exp(3*I*T0) - (1/16*conjugate(A) + 1/8*conjugate(A)^3)*exp(-3*I*T0)\"\n";
+    const fs::path json = dir / "out" / "verify.json";
+    const fs::path md = dir / "out" / "verify.md";
+    const CliRun r = run_secular("verify '" + dir.string() + "' --json '" + json.string() + "' --report '" + md.string() + "'");
+    // Input to change: exit 2, after the other file's verdicts and both reports were written.
+    EXPECT_EQ(r.status, 2) << r.err;
+    const std::string place = (dir / "self_excited.yaml").string() + ":11:";
+    EXPECT_TRUE(contains(r.err, place)) << r.err;
+    EXPECT_TRUE(contains(r.out, place)) << r.out;
+    EXPECT_TRUE(contains(r.out, "holds      eq:u1")) << r.out;
+    EXPECT_TRUE(contains(r.out, "1 claims file not verified")) << r.out;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j.at("errors").size(), 1U) << j.dump(2);
+    const auto& e = j.at("errors").at(0);
+    EXPECT_EQ(e.at("file").get<std::string>(), (dir / "self_excited.yaml").string());
+    EXPECT_EQ(e.at("line").get<int>(), 11);
+    EXPECT_TRUE(contains(e.at("message").get<std::string>(), "trace")) << e.dump();
+    EXPECT_FALSE(e.at("internal").get<bool>());
+    ASSERT_EQ(j.at("claims").size(), 1U);
+    EXPECT_EQ(j.at("claims").at(0).at("verdict"), "holds");
+    EXPECT_EQ(j.at("summary").at("errors"), 1);
+    std::ifstream mdin(md);
+    std::ostringstream mds;
+    mds << mdin.rdbuf();
+    EXPECT_TRUE(contains(mds.str(), "Files that could not be verified")) << mds.str();
+    EXPECT_TRUE(contains(mds.str(), place)) << mds.str();
+    // The same spec alone through analyze: exit 2 at the same place.
+    const CliRun a = run_secular("analyze '" + (dir / "self_excited.yaml").string() + "'");
+    EXPECT_EQ(a.status, 2) << a.err;
+    EXPECT_TRUE(contains(a.err, place + "11: cannot analyse: tongue")) << a.err;
+    fs::remove_all(dir);
+}
 #endif
 
 }  // namespace
