@@ -445,7 +445,10 @@ ClaimVerdict check_correction(Context& c) {
             if (it == c.derivation.leading_solutions.end()) c.bad(st.where, name + " is not a correction nor a leading solution of the derivation");
             derived = c.pool.canon(it->second);
         }
+        // `where:` applies to both sides: a correction printed in a and beta under
+        // A = a/2*exp(I*beta) is compared with the derived one in a and beta too (and printed so).
         const ex stated = c.with_definitions(rel.parts[1]);
+        derived = c.with_definitions(derived);
         dtext.push_back(name + " = " + c.text(derived));
         dlatex.push_back(c.pool.tex(name) + " = " + c.latex(derived));
         if (!test_equal(stated, derived, c.pool, c.sampler).zero) {

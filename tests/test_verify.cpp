@@ -114,6 +114,19 @@ TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
     }
 }
 
+TEST(VerifyKinds, ACorrectionUnderWhereIsComparedInTheClaimsVariables) {
+    // u1 printed in a and beta under A = a/2*exp(I*beta): the derived u1 is taken through the
+    // same definition, so the right coefficients hold and a wrong one fails.
+    const auto v = verify_file(source("tests/specs/claims/duffing.claims.yaml"));
+    const ClaimVerdict& good = verdict_of(v, "test:holds-correction-polar");
+    EXPECT_EQ(good.verdict, "holds") << good.detail;
+    EXPECT_TRUE(contains(good.derived, "beta")) << good.derived;
+    EXPECT_FALSE(contains(good.derived, "conjugate(A)")) << good.derived;
+    const ClaimVerdict& bad = verdict_of(v, "test:fails-correction-polar");
+    EXPECT_EQ(bad.verdict, "fails");
+    EXPECT_TRUE(contains(bad.detail, "printed - derived")) << bad.detail;
+}
+
 TEST(VerifyKinds, EquivalencesNameTheirTransformation) {
     const auto v = verify_file(source("tests/specs/claims/duffing.claims.yaml"));
     const std::string conj = verdict_of(v, "test:equivalent-amplitude_equation-conjugate").detail;

@@ -190,3 +190,15 @@ claims:
     where: ["A = R*exp(I*phi)"]
     statement: "diff(R,T1) > 0"
     ranges: {phi: [0.1, 3.1], R: [0.01, 1]}
+
+  # A correction printed in polar variables: `where:` applies to the derived side as well.
+  - label: test:holds-correction-polar
+    kind: correction
+    variables: [a, beta]
+    where: ["A = a/2*exp(I*beta)"]
+    statement: "u1 = -(a/32*exp(I*beta) + a^3/64*exp(3*I*beta))*exp(3*I*T0) - (a/32*exp(-I*beta) + a^3/64*exp(-3*I*beta))*exp(-3*I*T0)"
+  - label: test:fails-correction-polar
+    kind: correction
+    variables: [a, beta]
+    where: ["A = a/2*exp(I*beta)"]
+    statement: "u1 = -(a/32*exp(I*beta) + a^3/32*exp(3*I*beta))*exp(3*I*T0) - (a/32*exp(-I*beta) + a^3/32*exp(-3*I*beta))*exp(-3*I*T0)"
