@@ -109,7 +109,7 @@ ClaimVerdict check_potential(Context& c) {
         forces.push_back("-dU/d" + s.names[i] + " = " + c.text(tidy(force)));
         forces_tex.push_back("-\\frac{\\partial U}{\\partial " + c.pool.tex(s.names[i]) + "} = " + c.latex(tidy(force)));
         for (int k = 0; k < 5; ++k) {
-            const GiNaC::exmap m = c.sampler.point(c.pool, force + s.rhs[i], 20 + k);
+            const GiNaC::exmap m = c.sampler.point(c.pool, GiNaC::lst{force, s.rhs[i]}, 20 + k);
             const auto a = evaluate(force, m);
             const auto b = evaluate(s.rhs[i], m);
             if (!a || !b || std::abs(*b) < 1e-14) continue;
@@ -291,7 +291,7 @@ ClaimVerdict check_average(Context& c) {
         // Numerically: (1/2pi) int_{-pi}^{pi} g d(over), Simpson's rule.
         how = "numerical mean over " + over_name + " in [-pi, pi] (Simpson, 2000 intervals)";
         for (int k = 0; k < 3 && ok; ++k) {
-            GiNaC::exmap m = c.sampler.point(c.pool, g + stated, 40 + k);
+            GiNaC::exmap m = c.sampler.point(c.pool, GiNaC::lst{g, stated}, 40 + k);
             m.erase(over);
             const int n = 2000;
             double sum = 0;

@@ -69,6 +69,8 @@ class Sampler {
 public:
     Sampler() = default;
     Sampler(std::map<std::string, Range> ranges, unsigned seed) : ranges_(std::move(ranges)), seed_(seed) {}
+    // Values for every symbol of e. Give the expressions of a comparison as a GiNaC::lst, not
+    // as their sum: a sum may cancel a symbol, which is then left without a value.
     [[nodiscard]] GiNaC::exmap point(const Pool& pool, const ex& e, int index) const;
     [[nodiscard]] double value(const std::string& name, int index, int salt = 0) const;
     [[nodiscard]] Range range(const std::string& name) const;

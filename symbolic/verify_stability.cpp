@@ -389,6 +389,17 @@ NumericRelation numeric_relation(Context& c, const ClaimText& t, bool flow) {
     return out;
 }
 
+// What a sample point must give values to: every part of the relations, each on its own.
+// Their sum could cancel a variable (delta1^2 < 1/4 - mu^2 => delta1^2 + mu^2 - 1/4 < 0 sums
+// to 2*delta1^2), which would then never be sampled and leave no point numeric.
+ex sampled_parts(std::initializer_list<const NumericRelation*> relations) {
+    GiNaC::lst parts;
+    for (const NumericRelation* r : relations) {
+        for (const auto& p : r->parts) parts.append(p);
+    }
+    return parts;
+}
+
 bool uses_flow(Context& c, const ClaimText& t) {
     std::string alias;
     if (const ClaimField* tf = c.claim.field("time")) alias = tf->scalar.text;
@@ -441,8 +452,7 @@ ClaimVerdict check_sign(Context& c) {
     int tested = 0;
     for (const auto& st : c.claim.statement) {
         const NumericRelation r = numeric_relation(c, st, uses_flow(c, st));
-        ex all = 0;
-        for (const auto& p : r.parts) all += p;
+        const ex all = sampled_parts({&r});
         std::optional<std::string> counter;
         for (int k = 0; k < 400 && !counter; ++k) {
             const GiNaC::exmap m = c.sampler.point(c.pool, all, 1000 + k);
@@ -479,9 +489,7 @@ ClaimVerdict check_implication(Context& c) {
     if (conclusion.ops.size() != 1) c.bad(st.where, "the conclusion must be a single inequality");
     NumericRelation reversed = conclusion;
     reversed.ops[0] = flipped(conclusion.ops[0]);
-    ex all = 0;
-    for (const auto& p : premise.parts) all += p;
-    for (const auto& p : conclusion.parts) all += p;
+    const ex all = sampled_parts({&premise, &conclusion});
     int premise_true = 0;
     int conclusion_true = 0;
     int reversed_true = 0;
@@ -500,9 +508,15 @@ ClaimVerdict check_implication(Context& c) {
     }
     const std::string stated = split_relation(st.text).parts[0] + " " + conclusion.ops[0] + " " + split_relation(st.text).parts[1];
     const std::string rev = split_relation(st.text).parts[0] + " " + reversed.ops[0] + " " + split_relation(st.text).parts[1];
+    // An implication whose premise is (almost) never met is not shown by the samples: never
+    // `holds`, and the detail says it is inconclusive rather than false.
+    if (premise_true == 0) {
+        return make_verdict(c, "fails", "", "", "inconclusive: the premise '" + premise_text.text +
+                                                    "' holds at none of the 2000 sample points of the domain: nothing supports the claim");
+    }
     if (premise_true < 10) {
-        return make_verdict(c, "fails", "", "", "the premise '" + premise_text.text + "' holds at only " + std::to_string(premise_true) +
-                                                    " sample points of the domain: cannot support the claim");
+        return make_verdict(c, "fails", "", "", "inconclusive: the premise '" + premise_text.text + "' holds at only " +
+                                                    std::to_string(premise_true) + " of the 2000 sample points of the domain: cannot support the claim");
     }
     if (conclusion_true == premise_true) {
         return make_verdict(c, "holds", stated, "", "wherever " + premise_text.text + " (" + std::to_string(premise_true) + " sample points), " + stated + ".");
@@ -534,7 +548,7 @@ ClaimVerdict check_extremum(Context& c) {
         const ex fyy = fn.diff(GiNaC::ex_to<GiNaC::symbol>(vars[1]), 2).subs(pt, GiNaC::subs_options::no_pattern);
         const ex fxy = fn.diff(GiNaC::ex_to<GiNaC::symbol>(vars[0])).diff(GiNaC::ex_to<GiNaC::symbol>(vars[1])).subs(pt, GiNaC::subs_options::no_pattern);
         for (int k = 0; k < 6; ++k) {
-            const GiNaC::exmap m = c.sampler.point(c.pool, fxx + fyy + fxy, 300 + k);
+            const GiNaC::exmap m = c.sampler.point(c.pool, GiNaC::lst{fxx, fyy, fxy}, 300 + k);
             const auto a = evaluate(fxx, m);
             const auto b = evaluate(fyy, m);
             const auto h = evaluate(fxy, m);

@@ -99,7 +99,7 @@ void expect_verdict(const std::vector<ClaimVerdict>& verdicts, const std::string
 TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
     std::map<std::string, std::set<std::string>> seen;  // kind -> expected verdicts exercised
     for (const char* file : {"tests/specs/claims/duffing.claims.yaml", "tests/specs/claims/well.claims.yaml",
-                             "tests/specs/claims/sliding.claims.yaml"}) {
+                             "tests/specs/claims/sliding.claims.yaml", "tests/specs/claims/damped_mathieu.claims.yaml"}) {
         for (const auto& v : verify_file(source(file))) {
             const std::string expected = v.label.substr(5, v.label.find('-') - 5);  // test:<verdict>-...
             EXPECT_EQ(v.verdict, expected) << v.label << ": " << v.derived << " | " << v.detail;
@@ -125,6 +125,20 @@ TEST(VerifyKinds, ACorrectionUnderWhereIsComparedInTheClaimsVariables) {
     const ClaimVerdict& bad = verdict_of(v, "test:fails-correction-polar");
     EXPECT_EQ(bad.verdict, "fails");
     EXPECT_TRUE(contains(bad.detail, "printed - derived")) << bad.detail;
+}
+
+TEST(VerifyKinds, AnImplicationSamplesEachSidesVariables) {
+    // mu cancels in the sum of the four sides (2*delta1^2); it is sampled all the same.
+    const auto v = verify_file(source("tests/specs/claims/damped_mathieu.claims.yaml"));
+    const ClaimVerdict& holds = verdict_of(v, "test:holds-implication-cancelling");
+    EXPECT_EQ(holds.verdict, "holds") << holds.detail;
+    EXPECT_FALSE(contains(holds.detail, "(0 sample points)")) << holds.detail;
+    EXPECT_TRUE(contains(verdict_of(v, "test:fails-implication-cancelling").detail, "counterexample"));
+    // A premise that no sample satisfies supports nothing: never `holds`, and it says so.
+    const ClaimVerdict& never = verdict_of(v, "test:fails-implication-never");
+    EXPECT_EQ(never.verdict, "fails");
+    EXPECT_TRUE(contains(never.detail, "inconclusive")) << never.detail;
+    EXPECT_TRUE(contains(never.detail, "none of the")) << never.detail;
 }
 
 TEST(VerifyKinds, EquivalencesNameTheirTransformation) {
