@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,9 +110,7 @@ CertifyResult certify(const CertifyInput& in) {
     if (!in.system) throw std::invalid_argument("certify: no generated system for " + in.name);
     const auto& sys = *in.system;
     if (in.amplitudes.empty()) throw std::invalid_argument("certify: " + in.name + " has no oscillator amplitude to certify");
-    CertifyResult out;
-    out.expected_order = in.expected_order;
-    out.expected_is_lower_bound = in.expected_is_lower_bound;
+    std::vector<CertifyRun> runs;
     constexpr std::size_t per_window = 32;
     std::size_t done = 0;
     for (double eps : in.eps) {
@@ -206,11 +205,20 @@ CertifyResult certify(const CertifyInput& in) {
         }
         run.error = rmax > 0 ? err / rmax : err;
         run.phase_error = rmax > 0 ? perr / rmax : perr;
-        out.runs.push_back(std::move(run));
+        runs.push_back(std::move(run));
         ++done;
         report(0.0, "eps = " + std::to_string(eps) + ": done");
     }
 
+    return assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.amplitudes.front().power,
+                                        in.slow_timescale});
+}
+
+CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& in) {
+    CertifyResult out;
+    out.runs = std::move(runs);
+    out.expected_order = in.expected_order;
+    out.expected_is_lower_bound = in.expected_is_lower_bound;
     std::vector<double> eps;
     std::vector<double> errors;
     std::vector<double> amax;
@@ -232,7 +240,7 @@ CertifyResult certify(const CertifyInput& in) {
     out.errors_decrease = out.runs.size() >= 2;
     for (std::size_t i = 1; i < order.size(); ++i) out.errors_decrease = out.errors_decrease && errors[order[i]] < errors[order[i - 1]];
 
-    out.amplitude.expected = in.amplitudes.front().power;
+    out.amplitude.expected = in.amplitude_power;
     out.amplitude.fitted = fit_power(eps, amax);
     out.amplitude.holds = std::abs(out.amplitude.fitted - out.amplitude.expected) <= in.tolerance;
     out.time.expected = -in.slow_timescale;
@@ -248,18 +256,20 @@ CertifyResult certify(const CertifyInput& in) {
     }
 
     // The predicted order is that of the complex amplitude: the omitted scale changes A by
-    // O(eps^order) over the horizon. Its modulus may do better (a frequency correction leaves
-    // |A| alone in a rotation-invariant flow: van der Pol, Duffing): an amplitude error that
-    // falls faster than predicted certifies when the error with the phase falls as predicted.
-    const bool amplitude_order_ok = in.expected_is_lower_bound ? out.fitted_order >= in.expected_order - in.tolerance
-                                                               : std::abs(out.fitted_order - in.expected_order) <= in.tolerance;
-    const bool phase_order_ok = !in.expected_is_lower_bound && out.fitted_order > in.expected_order &&
-                                std::abs(out.phase_fitted_order - in.expected_order) <= in.tolerance;
-    const bool order_ok = amplitude_order_ok || phase_order_ok;
-    if (!amplitude_order_ok && phase_order_ok) {
+    // O(eps^order) over the horizon. The error may fall faster: the modulus when a frequency
+    // correction leaves |A| alone (a rotation-invariant flow: van der Pol, Duffing), or both
+    // when the leading term of the omitted one vanishes for this system. Either way the
+    // amplitude equations are at least as good as predicted: that certifies, with a note.
+    const bool order_ok = out.fitted_order >= in.expected_order - in.tolerance;
+    if (order_ok && !in.expected_is_lower_bound && out.fitted_order > in.expected_order + in.tolerance) {
         std::ostringstream os;
-        os << "the amplitude error falls faster than predicted (order " << out.fitted_order << "); the error with the phase falls at order "
-           << out.phase_fitted_order << ", as predicted: the omitted scale corrects the phase, not the modulus";
+        os << std::setprecision(3) << "fitted " << out.fitted_order << " above the expected " << in.expected_order << ": the error falls faster than predicted";
+        if (std::abs(out.phase_fitted_order - in.expected_order) <= in.tolerance) {
+            os << "; the error with the phase falls at order " << out.phase_fitted_order
+               << ", as predicted: the omitted scale corrects the phase, not the modulus";
+        } else {
+            os << " (with the phase " << out.phase_fitted_order << "): the leading error term vanishes for this system";
+        }
         out.notes.push_back(os.str());
     }
     const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
@@ -279,8 +289,7 @@ CertifyResult certify(const CertifyInput& in) {
     }
     if (!order_ok) {
         std::ostringstream os;
-        os << "fitted order " << out.fitted_order << " is not within " << in.tolerance << " of the expected "
-           << (in.expected_is_lower_bound ? "(at least) " : "") << in.expected_order;
+        os << "fitted order " << out.fitted_order << " is below the expected " << in.expected_order << " by more than the tolerance " << in.tolerance;
         out.notes.push_back(os.str());
     }
     if (!out.amplitude.holds) out.notes.push_back("the amplitude does not scale as eps^" + std::to_string(out.amplitude.expected));

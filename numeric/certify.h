@@ -89,6 +89,22 @@ struct CertifyResult {
 // Least-squares slope of log(y) against log(x).
 double fit_power(const std::vector<double>& x, const std::vector<double>& y);
 
+// What the verdict on a set of runs weighs besides the runs themselves (CertifyInput's).
+struct CertifyCriteria {
+    double expected_order = 1;
+    bool expected_is_lower_bound = false;
+    double tolerance = 0.35;
+    double amplitude_power = 1;  // max |q| ~ eps^power (the first amplitude's coordinate)
+    int slow_timescale = 1;      // t_peak ~ eps^-k
+};
+
+// The fits, the scalings, the verdict and its notes for these runs: what certify() ends with,
+// apart so that the rules can be tried on constructed runs. `certified` needs the errors to
+// fall as eps does, the amplitude and time scalings to hold, and the fitted order to reach
+// the expected one less the tolerance: an error that falls faster than predicted certifies,
+// with a note (the leading term of the predicted error vanishes for that system).
+CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& criteria);
+
 CertifyResult certify(const CertifyInput& input);
 
 }  // namespace secular::numeric

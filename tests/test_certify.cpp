@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -73,6 +75,77 @@ TEST(Certify, FitPowerRecoversAnExponent) {
     std::vector<double> y;
     for (double v : x) y.push_back(3 * std::pow(v, 1.7));
     EXPECT_NEAR(secular::numeric::fit_power(x, y), 1.7, 1e-12);
+}
+
+
+// ---------------------------------------------------------------------------------------
+// The verdict on constructed runs (numeric::assess): errors error(eps), phase errors
+// phase(eps), the amplitude ~ eps^(1/2) and the peak at 10/eps, inside the horizon 100/eps.
+
+std::vector<secular::numeric::CertifyRun> runs(double order, double phase_order) {
+    std::vector<secular::numeric::CertifyRun> out;
+    for (const double eps : {0.04, 0.02, 0.01}) {
+        secular::numeric::CertifyRun r;
+        r.eps = eps;
+        r.error = 0.3 * std::pow(eps, order);
+        r.phase_error = 0.3 * std::pow(eps, phase_order);
+        r.amplitude_max = std::sqrt(eps);
+        r.t_peak = 10 / eps;
+        r.t_end = 100 / eps;
+        r.peak_ratio = 1;
+        out.push_back(r);
+    }
+    return out;
+}
+
+secular::numeric::CertifyCriteria expecting(double order) {
+    secular::numeric::CertifyCriteria c;
+    c.expected_order = order;
+    c.amplitude_power = 0.5;
+    return c;
+}
+
+bool has_note(const secular::numeric::CertifyResult& r, const std::string& part) {
+    for (const auto& n : r.notes) {
+        if (n.find(part) != std::string::npos) return true;
+    }
+    return false;
+}
+
+TEST(CertifyVerdict, AnErrorThatFallsFasterThanPredictedCertifiesWithANote) {
+    const auto r = secular::numeric::assess(runs(2.9, 2.9), expecting(2));
+    EXPECT_NEAR(r.fitted_order, 2.9, 1e-9);
+    EXPECT_EQ(r.verdict, "certified");
+    EXPECT_TRUE(has_note(r, "fitted 2.9 above the expected 2")) << testing::PrintToString(r.notes);
+    EXPECT_TRUE(has_note(r, "the leading error term vanishes for this system")) << testing::PrintToString(r.notes);
+}
+
+TEST(CertifyVerdict, AModulusThatFallsFasterThanItsPhaseSaysSo) {
+    // A frequency correction omitted: the phase error at the predicted order, the modulus faster.
+    const auto r = secular::numeric::assess(runs(3, 2), expecting(2));
+    EXPECT_EQ(r.verdict, "certified");
+    EXPECT_TRUE(has_note(r, "the omitted scale corrects the phase, not the modulus")) << testing::PrintToString(r.notes);
+}
+
+TEST(CertifyVerdict, AnErrorThatFallsSlowerThanPredictedDoesNotCertify) {
+    const auto at_rate = secular::numeric::assess(runs(1.7, 1.7), expecting(2));  // within the tolerance 0.35
+    EXPECT_EQ(at_rate.verdict, "certified") << testing::PrintToString(at_rate.notes);
+    EXPECT_FALSE(has_note(at_rate, "above the expected"));
+    const auto r = secular::numeric::assess(runs(1.2, 1.2), expecting(2));
+    EXPECT_EQ(r.verdict, "not certified");
+    EXPECT_TRUE(has_note(r, "below the expected 2")) << testing::PrintToString(r.notes);
+}
+
+TEST(CertifyVerdict, AnErrorThatDoesNotFallDoesNotCertifyHoweverItIsFitted) {
+    // Errors rising with eps falling fit a negative order; one that falls fast and then
+    // stalls fits high but is not monotone.
+    EXPECT_EQ(secular::numeric::assess(runs(-1, -1), expecting(1)).verdict, "not certified");
+    auto stalled = runs(4, 4);
+    stalled.back().error = stalled[1].error * 1.01;
+    stalled.back().phase_error = stalled.back().error;
+    const auto r = secular::numeric::assess(stalled, expecting(1));
+    EXPECT_EQ(r.verdict, "not certified");
+    EXPECT_FALSE(r.errors_decrease);
 }
 
 }  // namespace
