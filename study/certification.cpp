@@ -1,5 +1,6 @@
 #include "study/certification.h"
 
+#include "symbolic/codegen.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/printers.h"
 
@@ -109,9 +110,14 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     const Derivation& d = study.derivation();
     CertifyOutcome outcome;
     outcome.predicted = study.predicted_order();
-    // The code of this very text, compiled at run time or from the cache (numeric/jit/): the
-    // loader checks its stamp, so the equations integrated are the spec's.
+    // The code of this very text, compiled at run time or from the cache (numeric/jit/, keyed
+    // by the text): the loader checks its stamp, so the equations integrated are the spec's.
+    // Checked again here, where a verdict is made: stale code never certifies a spec.
     const auto* sys = &study.compiled().system();
+    if (sys->spec_hash != codegen::hash_text(spec.text)) {
+        throw EngineError("certify: the compiled code of " + spec.name + " (" + study.compiled().library().string() +
+                          ") was generated from another text than " + spec.file);
+    }
 
     numeric::CertifyInput in;
     in.name = spec.name;
@@ -167,6 +173,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     const auto& compiled = study.compiled();
     outcome.json["compiled_code"] = {{"library", compiled.library().string()},
                                      {"from_cache", compiled.origin() == numeric::CompiledOrigin::cache},
+                                     {"spec_hash", std::string(sys->spec_hash)},
                                      {"compile_s", compiled.compile_seconds()}};
     return outcome;
 }

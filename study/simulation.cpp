@@ -321,6 +321,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     if (compiled != nullptr) {
         j["compiled_code"] = {{"library", compiled_code->library().string()},
                 {"from_cache", compiled_code->origin() == numeric::CompiledOrigin::cache},
+                {"spec_hash", std::string(generated_system->spec_hash)},  // the text the code was generated from
                 {"integrator", numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853" : "through the generated rhs"}};
     } else {
         j["rhs_backend_note"] = not_compiled + (rhs.fallback_reason().empty() ? "" : "; " + rhs.fallback_reason());

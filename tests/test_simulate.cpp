@@ -6,11 +6,13 @@
 #include "symbolic/spec.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -364,6 +366,46 @@ TEST(SimulateCli, ACopyOfASpecIsCompiledIntoItsOwnLibraryWithTheSameResult) {
     EXPECT_TRUE(r.at("compiled_code").at("from_cache").get<bool>());
     // derivations/ is compiled at build time into the build's cache, searched first.
     EXPECT_TRUE(contains(r.at("compiled_code").at("library").get<std::string>(), "jit-cache")) << r.dump();
+}
+
+TEST(SimulateCli, ASpecEditedInPlaceAfterARunIntegratesItsNewEquations) {
+    // Issue 13's reproducer: a copy of a shipped spec keeping its name is, at first, the same
+    // text as the build's (its library comes from the build's cache); edited in place, the next
+    // run must compile and integrate the edited equations, never the library of that name.
+    const fs::path dir = fs::temp_directory_path() / ("secular_test_simulate_edited_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    setenv("XDG_CACHE_HOME", (dir / "cache").c_str(), 1);
+    const fs::path copy = dir / "parametric_duffing.yaml";
+    fs::copy_file(source_dir / "derivations/parametric_duffing.yaml", copy);
+    const std::string args = "simulate '" + copy.string() + "' --initial u=0.1 --t-end 50";
+    const Result first = secular_run(args);
+    ASSERT_EQ(first.status, 0) << first.err;
+    std::string text;
+    {
+        std::ifstream in(copy);
+        std::ostringstream os;
+        os << in.rdbuf();
+        text = os.str();
+    }
+    const auto at = text.find("+ u^3");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 5, "- 100*u^3");
+    std::ofstream(copy) << text;
+    const Result second = secular_run(args);
+    unsetenv("XDG_CACHE_HOME");
+    ASSERT_EQ(second.status, 0) << second.err;
+    const auto a = nlohmann::json::parse(first.out);
+    const auto b = nlohmann::json::parse(second.out);
+    ASSERT_TRUE(b.contains("compiled_code")) << "the edited spec runs on its own compiled code: " << second.err;
+    EXPECT_TRUE(contains(a.at("compiled_code").at("library").get<std::string>(), "jit-cache")) << a.dump();
+    EXPECT_FALSE(b.at("compiled_code").at("from_cache").get<bool>()) << b.dump();
+    EXPECT_NE(a.at("compiled_code").at("spec_hash"), b.at("compiled_code").at("spec_hash"));
+    // -100 u^3 against +u^3 at u(0) = 0.1: another trajectory altogether.
+    const double ua = a.at("final").at("u").get<double>();
+    const double ub = b.at("final").at("u").get<double>();
+    EXPECT_GT(std::abs(ua - ub), 1e-3) << ua << " " << ub;
+    fs::remove_all(dir);
 }
 
 }  // namespace
