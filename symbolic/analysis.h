@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace secular {
@@ -181,6 +182,18 @@ struct FrequencyResponse {
     std::string note;             // what could not be found, and why
 };
 
+// A tongue the spec asks for (analysis.tongue) that cannot be found: an ExpansionError (the
+// spec must change, exit 2) that keeps the place of its request, so that messages and the
+// reports of `secular verify` name the spec's line.
+class TongueError : public ExpansionError {
+public:
+    TongueError(SourceLocation where, const std::string& message) : ExpansionError(message), where_(std::move(where)) {}
+    [[nodiscard]] const SourceLocation& where() const { return where_; }
+
+private:
+    SourceLocation where_;
+};
+
 struct Analysis {
     SlowFlow flow;                 // as derived
     RotatingFrame frame;
@@ -204,6 +217,7 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
 // from its frequency-response relation (when they have no closed form).
 std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response);
 
+// Throws TongueError for a requested tongue that cannot be found, ExpansionError otherwise.
 Analysis analyze(const Spec& spec, const Derivation& derivation);
 
 }  // namespace secular
