@@ -53,6 +53,9 @@ const std::vector<KindInfo>& kind_table() {
         {"correction", "a correction of the expansion (u1, X2, Y2...), compared with the derived one", {}, {}},
         {"rotor_rate", "the epsilon expansion of a rotor rate (A0 = 1 - eps^2)", {}, {"order"}},
         {"reconstruction", "the physical solution at leading order from the amplitudes", {}, {"at"}},
+        {"stability", "a fixed point (point) or limit cycle (cycle: a = amplitude) is stable or unstable", {}, {"point", "cycle", "coordinate"}},
+        {"frequency_response", "a relation between the response amplitude and the detuning, against the derived one", {}, {"amplitude", "parameter"}},
+        {"limit_cycle", "a limit cycle's amplitude (a = expr), and optionally its stability and frequency", {}, {"coordinate", "stable", "frequency"}},
     };
     return kinds;
 }
@@ -269,6 +272,12 @@ public:
             if (words) {
                 if (c.statement[i].text != "open" && c.statement[i].text != "closed") {
                     fail(item, "claim " + c.label + ": a trajectory statement is 'open' or 'closed', got '" + c.statement[i].text + "'");
+                }
+                continue;
+            }
+            if (c.kind == "stability") {  // statement is "stable" or "unstable"
+                if (c.statement[i].text != "stable" && c.statement[i].text != "unstable") {
+                    fail(item, "claim " + c.label + ": a stability statement is 'stable' or 'unstable', got '" + c.statement[i].text + "'");
                 }
                 continue;
             }

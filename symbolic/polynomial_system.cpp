@@ -1,5 +1,10 @@
 #include "symbolic/polynomial_system.h"
 
+#include <unsupported/Eigen/Polynomials>
+
+#include <algorithm>
+#include <cmath>
+
 #include <sstream>
 
 namespace secular {
@@ -216,6 +221,40 @@ PolynomialSolutions solve_polynomials(const std::vector<ex>& equations, const st
         }
         if (!seen) out.solutions.push_back(std::move(s));
     }
+    return out;
+}
+
+namespace {
+// A numeric coefficient as a double (NaN if symbols are left or it is complex).
+double coefficient(const GiNaC::ex& e) {
+    const GiNaC::ex v = GiNaC::evalf(e);
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nan("");
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    if (std::abs(n.imag().to_double()) > 1e-12 * (1 + std::abs(n.real().to_double()))) return std::nan("");
+    return n.real().to_double();
+}
+}  // namespace
+
+std::vector<double> numeric_real_roots(const GiNaC::ex& polynomial, const GiNaC::realsymbol& x) {
+    const GiNaC::ex p = polynomial.expand();
+    const int n = p.degree(x);
+    if (n < 1) return {};
+    Eigen::VectorXd c(n + 1);
+    for (int k = 0; k <= n; ++k) c(k) = coefficient(p.coeff(x, k));
+    if (!c.allFinite()) return {};
+    double scale = c.cwiseAbs().maxCoeff();
+    if (scale == 0) return {};
+    c /= scale;
+    int degree = n;
+    while (degree > 0 && std::abs(c(degree)) < 1e-14) --degree;
+    if (degree < 1) return {};
+    Eigen::PolynomialSolver<double, Eigen::Dynamic> solver;
+    solver.compute(Eigen::VectorXd(c.head(degree + 1)));
+    std::vector<double> out;
+    for (const auto& z : solver.roots()) {
+        if (std::abs(z.imag()) <= 1e-7 * (1 + std::abs(z.real()))) out.push_back(z.real());
+    }
+    std::sort(out.begin(), out.end());
     return out;
 }
 

@@ -21,6 +21,11 @@ struct PolynomialSolutions {
     std::vector<std::string> unsolved;  // factors it could not solve
 };
 
+// The real roots, ascending, of a polynomial in x whose coefficients are numbers (Eigen's
+// companion-matrix solver; a root counts as real within 1e-7 relative). Empty when a
+// coefficient is not a number.
+std::vector<double> numeric_real_roots(const GiNaC::ex& polynomial, const GiNaC::realsymbol& x);
+
 PolynomialSolutions solve_polynomials(const std::vector<GiNaC::ex>& equations, const std::vector<GiNaC::realsymbol>& variables);
 
 }  // namespace secular

@@ -7,8 +7,6 @@
 #include "symbolic/polynomial_system.h"
 #include "symbolic/reconstitution.h"
 
-#include <unsupported/Eigen/Polynomials>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -85,30 +83,6 @@ double to_double(const ex& e) {
     const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
     if (std::abs(n.imag().to_double()) > 1e-12 * (1 + std::abs(n.real().to_double()))) return std::nan("");
     return n.real().to_double();
-}
-
-// The real roots of a polynomial in x with numeric coefficients (Eigen's companion matrix).
-std::vector<double> real_roots(const ex& polynomial, const GiNaC::realsymbol& x) {
-    const ex p = polynomial.expand();
-    const int n = p.degree(x);
-    if (n < 1) return {};
-    Eigen::VectorXd c(n + 1);
-    for (int k = 0; k <= n; ++k) c(k) = to_double(p.coeff(x, k));
-    if (!c.allFinite()) return {};
-    double scale = c.cwiseAbs().maxCoeff();
-    if (scale == 0) return {};
-    c /= scale;
-    int degree = n;
-    while (degree > 0 && std::abs(c(degree)) < 1e-14) --degree;
-    if (degree < 1) return {};
-    Eigen::PolynomialSolver<double, Eigen::Dynamic> solver;
-    solver.compute(Eigen::VectorXd(c.head(degree + 1)));
-    std::vector<double> out;
-    for (const auto& z : solver.roots()) {
-        if (std::abs(z.imag()) <= 1e-7 * (1 + std::abs(z.real()))) out.push_back(z.real());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
 }
 
 // The factors of a polynomial that hold the given symbol (drops constants and, with `drop`,
@@ -390,9 +364,9 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
         const ex F = rel.subs(values).expand();
         const ex Fa = F.diff(a).expand();
         const ex res = GiNaC::resultant(F, Fa, p).expand();
-        for (const double a0 : real_roots(res, a)) {
+        for (const double a0 : numeric_real_roots(res, a)) {
             if (a0 <= 1e-12) continue;
-            for (const double p0 : real_roots(F.subs(a == a0), p)) {
+            for (const double p0 : numeric_real_roots(F.subs(a == a0), p)) {
                 const double fa = to_double(Fa.subs(GiNaC::exmap{{a, a0}, {p, p0}}));
                 const double size = 1 + std::abs(to_double(F.diff(p).subs(GiNaC::exmap{{a, a0}, {p, p0}})));
                 if (std::abs(fa) > 1e-6 * size * (1 + a0)) continue;
@@ -428,7 +402,7 @@ std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& a
     const ex f = analysis.polar.equations[0].rhs.subs(all);
     const ex g = analysis.polar.equations[1].rhs.subs(all);
     const ex J[2][2] = {{f.diff(R), f.diff(phi)}, {g.diff(R), g.diff(phi)}};
-    for (const double a0 : real_roots(response.relation.subs(values), a)) {
+    for (const double a0 : numeric_real_roots(response.relation.subs(values), a)) {
         if (a0 <= 1e-12) continue;
         const ex r0 = GiNaC::evalf(a0 / scale);
         // The phase: the root of both equations on the circle, from the angle that zeroes f and g.

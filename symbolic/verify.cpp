@@ -38,6 +38,9 @@ const std::map<std::string, std::function<ClaimVerdict(Context&)>>& checks() {
         {"correction", check_correction},
         {"rotor_rate", check_rotor_rate},
         {"reconstruction", check_reconstruction},
+        {"stability", check_stability},
+        {"frequency_response", check_frequency_response},
+        {"limit_cycle", check_limit_cycle},
     };
     return table;
 }

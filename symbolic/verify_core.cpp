@@ -500,8 +500,12 @@ Context::Context(const Spec& s, const Derivation& d, const Analysis& a, const Cl
     }
     if (const ClaimField* t = claim.field("time")) declare(t->scalar.text, "time");
     if (claim.kind == "average") declare("average", "the average");
+    if (claim.kind == "frequency_response") {
+        const ClaimField* amplitude = claim.field("amplitude");
+        declare(amplitude ? amplitude->scalar.text : "a", "the response amplitude");
+    }
     // The left side of "Q = ..." names the stated quantity (H, L, U, diff(calH,t)).
-    static const std::set<std::string> named_lhs{"conserved", "lagrangian", "lagrangian_quantity", "potential", "energy_rate"};
+    static const std::set<std::string> named_lhs{"conserved", "lagrangian", "lagrangian_quantity", "potential", "energy_rate", "limit_cycle"};
     if (named_lhs.count(claim.kind) != 0) {
         for (const auto& st : claim.statement) {
             const Relation rel = split_relation(st.text);

@@ -224,6 +224,9 @@ ClaimVerdict check_fixed_point(Context& c);
 ClaimVerdict check_linearisation(Context& c);
 ClaimVerdict check_eigenvalue(Context& c);
 ClaimVerdict check_tongue(Context& c);
+ClaimVerdict check_stability(Context& c);           // verify_steady.cpp
+ClaimVerdict check_frequency_response(Context& c);
+ClaimVerdict check_limit_cycle(Context& c);
 ClaimVerdict check_taylor(Context& c);
 ClaimVerdict check_potential(Context& c);
 ClaimVerdict check_full_equations(Context& c);

@@ -99,7 +99,8 @@ void expect_verdict(const std::vector<ClaimVerdict>& verdicts, const std::string
 TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
     std::map<std::string, std::set<std::string>> seen;  // kind -> expected verdicts exercised
     for (const char* file : {"tests/specs/claims/duffing.claims.yaml", "tests/specs/claims/well.claims.yaml",
-                             "tests/specs/claims/sliding.claims.yaml", "tests/specs/claims/damped_mathieu.claims.yaml"}) {
+                             "tests/specs/claims/sliding.claims.yaml", "tests/specs/claims/damped_mathieu.claims.yaml",
+                             "tests/specs/claims/forced_duffing.claims.yaml", "tests/specs/claims/van_der_pol.claims.yaml"}) {
         for (const auto& v : verify_file(source(file))) {
             const std::string expected = v.label.substr(5, v.label.find('-') - 5);  // test:<verdict>-...
             EXPECT_EQ(v.verdict, expected) << v.label << ": " << v.derived << " | " << v.detail;
