@@ -299,8 +299,42 @@ INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
                                            // Its first slow scale shifts the frequency at O(eps): measured alike on both sides.
                                            TextbookCertification{"duffing_second_order", 2},
                                            // Order 3 where the order-1 and order-2 flows do not commute.
-                                           TextbookCertification{"van_der_pol_third_order", 3}),
+                                           TextbookCertification{"van_der_pol_third_order", 3},
+                                           // Damped, forced, self-excited (docs/analysis.md).
+                                           TextbookCertification{"forced_duffing_hysteresis", 1},
+                                           TextbookCertification{"van_der_pol_second_order", 2}, TextbookCertification{"rayleigh", 2}),
                          [](const auto& p) { return std::string(p.param.spec); });
+
+// analyze end to end on the textbook systems of docs/analysis.md: the published results in
+// its JSON (each against the number or expression Nayfeh & Mook print).
+TEST(AnalyzeCli, DampedForcedAndSelfExcitedSystemsInTheJson) {
+    auto analyze = [](const std::string& spec) {
+        const Result r = secular("analyze tests/specs/textbook/" + spec + ".yaml --format json");
+        EXPECT_EQ(r.status, 0) << spec << ": " << r.err;
+        return nlohmann::json::parse(r.out);
+    };
+    const auto fd = analyze("forced_duffing_hysteresis");
+    ASSERT_EQ(fd.at("frequency_response").size(), 1U);
+    const auto& response = fd.at("frequency_response")[0];
+    EXPECT_EQ(response.at("parameter"), "sigma");
+    EXPECT_EQ(response.at("amplitude"), "a");
+    EXPECT_EQ(response.at("backbone"), "3/8*alpha*a^2");
+    EXPECT_EQ(response.at("peak").at("amplitude"), "1/2*k*mu^(-1)");
+    ASSERT_EQ(response.at("folds").size(), 2U);
+    EXPECT_NEAR(response.at("folds")[0].at("parameter").get<double>(), 0.3641237399, 1e-8);
+    EXPECT_NEAR(response.at("folds")[1].at("parameter").get<double>(), 0.8467234792, 1e-8);
+    for (const char* spec : {"van_der_pol_second_order", "rayleigh"}) {
+        const auto j = analyze(spec);
+        ASSERT_EQ(j.at("limit_cycles").size(), 1U) << spec;
+        EXPECT_EQ(j.at("limit_cycles")[0].at("amplitude").at("u"), "2") << spec;
+        EXPECT_EQ(j.at("limit_cycles")[0].at("stable"), true) << spec;
+        EXPECT_EQ(j.at("limit_cycles")[0].at("frequency"), "1-1/16*eps^2") << spec;
+    }
+    const auto dm = analyze("damped_mathieu");
+    ASSERT_EQ(dm.at("tongues").size(), 1U);
+    EXPECT_EQ(dm.at("tongues")[0].at("trace"), "-2*mu");
+    EXPECT_TRUE(contains(dm.at("tongues")[0].at("upper").get<std::string>(), "sqrt(")) << dm.at("tongues")[0];
+}
 
 TEST(FiguresCli, AUsersSpecGetsItsEnvelopeAndErrorFigures) {
     // A spec beyond the paper, with a `certify` section: the same runs as certify, drawn.
