@@ -1,6 +1,7 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
 //  [--eps E] [--grid N] [--steps N] -o DIR`: parses, runs study/floquet.h, prints a summary.
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "study/floquet.h"
 
@@ -13,33 +14,13 @@ namespace secular::cli {
 
 namespace {
 
-double number(const std::string& text, const std::string& option) {
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
-}
-
 FloquetAxis axis(const std::string& text, const std::string& option) {
     // NAME:LO:HI
     const auto a = text.find(':');
     const auto b = a == std::string::npos ? a : text.find(':', a + 1);
     if (a == std::string::npos || b == std::string::npos || a == 0)
         throw InputError({option, 0, 0}, "expected NAME:LO:HI, e.g. delta1:-1:1, got '" + text + "'");
-    return {text.substr(0, a), number(text.substr(a + 1, b - a - 1), option), number(text.substr(b + 1), option)};
-}
-
-std::map<std::string, double> assignments(const std::vector<std::string>& items, const std::string& option) {
-    std::map<std::string, double> out;
-    for (const auto& item : items) {
-        const auto eq = item.rfind('=');
-        if (eq == std::string::npos || eq == 0) throw InputError({option, 0, 0}, "expected NAME=VALUE, got '" + item + "'");
-        out[item.substr(0, eq)] = number(item.substr(eq + 1), option);
-    }
-    return out;
+    return {text.substr(0, a), finite_number(text.substr(a + 1, b - a - 1), option), finite_number(text.substr(b + 1), option)};
 }
 
 }  // namespace
@@ -66,7 +47,7 @@ int run_floquet(const FloquetCommand& c, std::ostream& out, std::ostream& err) {
         r.y = axis(c.y, "--y");
         r.about = assignments(c.about, "--about");
         r.set = assignments(c.set, "--set");
-        if (!c.eps.empty()) r.eps = number(c.eps, "--eps");
+        if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.grid = c.grid;
         r.steps = c.steps;
         r.output = c.output;

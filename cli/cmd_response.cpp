@@ -1,6 +1,7 @@
 // `secular response SPEC --parameter NAME --range LO:HI [--set P=V ...] [--eps E] [--full]
 //  [--points N] [-o DIR] [--format text|json]`: parses, runs study/response.h, prints.
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "study/response.h"
 
@@ -16,33 +17,13 @@ namespace secular::cli {
 
 namespace {
 
-double number(const std::string& text, const std::string& option) {
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
-}
-
 // LO:HI (a leading minus sign is part of the number: -1:3).
 std::pair<double, double> range(const std::string& text) {
     const auto colon = text.find(':', 1);
     if (colon == std::string::npos) throw InputError({"--range", 0, 0}, "expected LO:HI, e.g. -1:3, got '" + text + "'");
-    const double lo = number(text.substr(0, colon), "--range"), hi = number(text.substr(colon + 1), "--range");
+    const double lo = finite_number(text.substr(0, colon), "--range"), hi = finite_number(text.substr(colon + 1), "--range");
     if (!(lo < hi)) throw InputError({"--range", 0, 0}, "expected LO < HI, got '" + text + "'");
     return {lo, hi};
-}
-
-std::map<std::string, double> assignments(const std::vector<std::string>& items) {
-    std::map<std::string, double> out;
-    for (const auto& item : items) {
-        const auto eq = item.rfind('=');
-        if (eq == std::string::npos || eq == 0) throw InputError({"--set", 0, 0}, "expected NAME=VALUE, got '" + item + "'");
-        out[item.substr(0, eq)] = number(item.substr(eq + 1), "--set " + item.substr(0, eq));
-    }
-    return out;
 }
 
 std::string g(double v) {
@@ -113,8 +94,8 @@ int run_response(const ResponseCommand& c, std::ostream& out, std::ostream& err)
         ResponseRequest r;
         r.parameter = c.parameter;
         std::tie(r.lo, r.hi) = range(c.range);
-        r.set = assignments(c.set);
-        if (!c.eps.empty()) r.eps = number(c.eps, "--eps");
+        r.set = assignments(c.set, "--set");
+        if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.coordinate = c.coordinate;
         r.full = c.full;
         r.points = c.points;

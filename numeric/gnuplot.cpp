@@ -151,4 +151,13 @@ RenderResult render(const fs::path& dir, const std::vector<std::string>& names, 
     return result;
 }
 
+RenderResult write_figure(const fs::path& dir, const PlotScript& script, bool render_it, std::vector<std::string>& files) {
+    write_script(dir, script);
+    files.push_back(script.name + ".gp");
+    if (!render_it) return {};
+    RenderResult r = render(dir, {script.name}, 1);
+    if (r.ok) files.insert(files.end(), {script.name + ".png", script.name + ".svg"});
+    return r;
+}
+
 }  // namespace secular::figures

@@ -50,6 +50,10 @@ struct RenderResult {
 RenderResult render(const std::filesystem::path& dir, const std::vector<std::string>& names, int jobs = 2,
                     const std::string& gnuplot = "gnuplot");
 
+// One figure of a command: writes NAME.gp and, with `render`, draws NAME.png and NAME.svg;
+// appends the files it made to `files` (relative to DIR).
+RenderResult write_figure(const std::filesystem::path& dir, const PlotScript& script, bool render, std::vector<std::string>& files);
+
 // Whether the gnuplot executable can be run (`gnuplot --version`).
 bool gnuplot_available(const std::string& gnuplot = "gnuplot");
 

@@ -311,14 +311,9 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
           << ", \\\n     " << file << " using " << uu << " with lines lc 'black' lw 2 dt 2 notitle";
     }
     g << "\n";
-    figures::write_script(r.output, figures::PlotScript{stem, 1000, 700, g.str()});
-    out.files.push_back(stem + ".gp");
-    if (r.render) {
-        const figures::RenderResult rr = figures::render(r.output, {stem}, 1);
-        out.rendered = rr.ok;
-        out.render_message = rr.message;
-        if (rr.ok) out.files.insert(out.files.end(), {stem + ".png", stem + ".svg"});
-    }
+    const figures::RenderResult rr = figures::write_figure(r.output, figures::PlotScript{stem, 1000, 700, g.str()}, r.render, out.files);
+    out.rendered = rr.ok;
+    out.render_message = rr.message;
 
     nlohmann::json j;
     j["spec"] = spec.file;

@@ -411,14 +411,9 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
         table->write(r.output / "data" / (stem + "_" + what + ".dat"));
         out.files.push_back("data/" + stem + "_" + what + ".dat");
     }
-    figures::write_script(r.output, figures::PlotScript{stem, 1000, 700, g.str()});
-    out.files.push_back(stem + ".gp");
-    if (r.render) {
-        const figures::RenderResult rr = figures::render(r.output, {stem}, 1);
-        out.rendered = rr.ok;
-        out.render_message = rr.message;
-        if (rr.ok) out.files.insert(out.files.end(), {stem + ".png", stem + ".svg"});
-    }
+    const figures::RenderResult rr = figures::write_figure(r.output, figures::PlotScript{stem, 1000, 700, g.str()}, r.render, out.files);
+    out.rendered = rr.ok;
+    out.render_message = rr.message;
 }
 
 void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, const SlowSystem& sys, const numeric::ContinuationResult& cont,

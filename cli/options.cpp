@@ -1,0 +1,30 @@
+#include "cli/options.h"
+
+#include "symbolic/spec.h"
+
+#include <cmath>
+#include <exception>
+
+namespace secular::cli {
+
+double finite_number(const std::string& text, const std::string& option) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
+}
+
+std::map<std::string, double> assignments(const std::vector<std::string>& items, const std::string& option) {
+    std::map<std::string, double> out;
+    for (const auto& item : items) {
+        const auto eq = item.rfind('=');
+        if (eq == std::string::npos || eq == 0) throw InputError({option, 0, 0}, "expected NAME=VALUE, got '" + item + "'");
+        out[item.substr(0, eq)] = finite_number(item.substr(eq + 1), option + " " + item.substr(0, eq));
+    }
+    return out;
+}
+
+}  // namespace secular::cli
