@@ -205,6 +205,12 @@ std::string format_latex(const Analysis& a, const std::string& title) {
     }
     for (const auto& inv : a.invariants) os << inv.name << " &= " << to_latex(pub(a.autonomous, inv.expression)) << "\\\\\n";
     for (const auto& t : a.tongues) os << to_latex(t.lower) << " &< " << t.parameter << " < " << to_latex(t.upper) << "\\\\\n";
+    for (const auto& r : a.frequency_response) {
+        if (!r.relation.is_zero()) os << to_latex(r.relation) << " &= 0 \\quad\\text{(frequency response)}\\\\\n";
+    }
+    for (const auto& c : a.limit_cycles) {
+        for (const auto& [coord, amp] : c.amplitude) os << "a_{" << coord << "} &= " << to_latex(amp) << ",\\quad \\omega = " << to_latex(c.frequency) << "\\\\\n";
+    }
     os << "\\end{align*}\n";
     return os.str();
 }
