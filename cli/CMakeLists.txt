@@ -14,7 +14,7 @@ add_executable(secular_precompile ${CMAKE_CURRENT_SOURCE_DIR}/precompile_tool.cp
 target_link_libraries(secular_precompile PRIVATE secular_study)
 target_compile_options(secular_precompile PRIVATE ${SECULAR_WARNINGS})
 file(GLOB SECULAR_SHIPPED_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derivations/*.yaml)
-list(FILTER SECULAR_SHIPPED_SPECS EXCLUDE REGEX "\\.claims\\.yaml$")
+list(FILTER SECULAR_SHIPPED_SPECS EXCLUDE REGEX "\\.(claims|labels)\\.yaml$")
 add_custom_command(OUTPUT ${SECULAR_PREBUILT_CACHE}/stamp
                    COMMAND secular_precompile ${SECULAR_PREBUILT_CACHE} ${SECULAR_SHIPPED_SPECS}
                    COMMAND ${CMAKE_COMMAND} -E touch ${SECULAR_PREBUILT_CACHE}/stamp

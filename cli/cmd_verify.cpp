@@ -2,11 +2,14 @@
 // every claim (symbolic/verify.h); the work is symbolic/verify_report.h's run_verification.
 #include "cli/commands.h"
 
+#include "symbolic/verify_labels.h"
 #include "symbolic/verify_report.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -22,21 +25,55 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
     if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
+// The labels file: the one given, else the one *.labels.yaml in the first folder verified (or
+// beside the first file), if there is exactly one.
+std::string labels_file(const std::vector<std::string>& inputs, const std::string& given) {
+    if (!given.empty()) return given;
+    namespace fs = std::filesystem;
+    const fs::path first(inputs.front());
+    const fs::path dir = fs::is_directory(first) ? first : (first.parent_path().empty() ? fs::path(".") : first.parent_path());
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (e.is_regular_file() && n.size() > 12 && n.compare(n.size() - 12, 12, ".labels.yaml") == 0) found.push_back(e.path());
+    }
+    return found.size() == 1 ? found.front().string() : std::string();
+}
+
 }  // namespace
 
-int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict,
-               std::ostream& out, std::ostream& err) {
+int run_verify(const std::vector<std::string>& given, const std::string& report, const std::string& json, bool strict, const std::string& tex,
+               const std::string& labels, std::ostream& out, std::ostream& err) {
     try {
-        const std::vector<SystemVerification> systems =
-            run_verification(inputs.empty() ? std::vector<std::string>{"derivations"} : inputs, &err);
+        const std::vector<std::string> inputs = given.empty() ? std::vector<std::string>{"derivations"} : given;
+        const std::vector<SystemVerification> systems = run_verification(inputs, &err);
+        std::optional<LabelCoverage> coverage;
+        if (!tex.empty()) {
+            const std::string notes_file = labels_file(inputs, labels);
+            const auto notes = notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file);
+            coverage = account_labels(read_tex(tex), systems, notes, notes_file);
+        }
         out << verification_text(systems);
+        if (coverage) out << labels_text(*coverage);
         out.flush();
         if (!report.empty()) {
-            write_file(report, verification_markdown(systems));
+            write_file(report, verification_markdown(systems) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
             err << "secular verify: report in " << report << std::endl;
         }
         if (!json.empty()) {
-            write_file(json, verification_json(systems).dump(2) + "\n");
+            nlohmann::json j = verification_json(systems);
+            if (coverage) {
+                j["labels"] = labels_json(*coverage);
+                j["tex"] = coverage->tex;
+                j["tex_problems"] = coverage->problems;
+                j["summary"]["labels"] = {{"total", coverage->labels.size()},
+                                          {"checked", coverage->count(LabelStatus::checked)},
+                                          {"input", coverage->count(LabelStatus::input)},
+                                          {"not_checkable", coverage->count(LabelStatus::not_checkable)},
+                                          {"unaccounted", coverage->unaccounted()}};
+            }
+            write_file(json, j.dump(2) + "\n");
             err << "secular verify: JSON in " << json << std::endl;
         }
         // The reports are written first: a file that could not be verified does not hide the

@@ -24,7 +24,8 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
-int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict,
+int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
+               const std::string& labels,
                std::ostream& out, std::ostream& err);
 }  // namespace secular::cli
 
@@ -79,6 +80,11 @@ int run(int argc, char** argv) {
     verify_app->add_option("--report", verify_report, "Write the verdicts as Markdown to this file");
     verify_app->add_option("--json", verify_json, "Write the verdicts as JSON to this file");
     verify_app->add_flag("--strict", verify_strict, "Exit 1 when a claim fails");
+    std::string verify_tex, verify_labels;
+    verify_app->add_option("--tex", verify_tex, "The paper's LaTeX source: account for every \\label (checked, input, not_checkable)")
+        ->check(CLI::ExistingFile);
+    verify_app->add_option("--labels", verify_labels, "The reasons for labels no claim checks (default: the *.labels.yaml beside the claims)")
+        ->check(CLI::ExistingFile);
 
     secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
     CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
@@ -118,7 +124,7 @@ int run(int argc, char** argv) {
     if (paper_app->parsed()) return secular::cli::run_paper(paper, std::cerr);
     if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, std::cout, std::cerr);
     if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
-    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, std::cout, std::cerr);
+    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, std::cout, std::cerr);
     if (response_app->parsed()) return secular::cli::run_response(response, std::cout, std::cerr);

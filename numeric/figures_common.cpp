@@ -575,7 +575,7 @@ std::vector<std::filesystem::path> spec_files(const std::filesystem::path& p) {
         const std::string n = e.path().filename().string();
         if (!e.is_regular_file()) continue;
         if (e.path().extension() != ".yaml" && e.path().extension() != ".yml") continue;
-        if (n.find(".claims.") != std::string::npos) continue;
+        if (n.find(".claims.") != std::string::npos || n.find(".labels.") != std::string::npos) continue;  // not specs
         out.push_back(e.path());
     }
     std::sort(out.begin(), out.end());

@@ -12,7 +12,7 @@ target_compile_options(secular_codegen_tool PRIVATE ${SECULAR_WARNINGS})
 
 set(SECULAR_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 file(GLOB SECULAR_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derivations/*.yaml)
-list(FILTER SECULAR_SPECS EXCLUDE REGEX "\\.claims\\.yaml$")
+list(FILTER SECULAR_SPECS EXCLUDE REGEX "\\.(claims|labels)\\.yaml$")
 set(SECULAR_GENERATED_SOURCES)
 foreach(spec IN LISTS SECULAR_SPECS)
   get_filename_component(stem ${spec} NAME_WLE)

@@ -22,11 +22,13 @@ if(TARGET test_cli)
   add_dependencies(test_cli secular)
 endif()
 
-# test_verify also runs `secular verify` end to end (exit statuses, reports).
-if(TARGET test_verify)
-  target_compile_definitions(test_verify PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
-  add_dependencies(test_verify secular)
-endif()
+# test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
+foreach(test_name test_verify test_tex_labels)
+  if(TARGET ${test_name})
+    target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
+    add_dependencies(${test_name} secular)
+  endif()
+endforeach()
 
 # The numeric module's tests (integrators, envelopes, simulate end to end).
 foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet)

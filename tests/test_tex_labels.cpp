@@ -1,0 +1,160 @@
+// The paper's labels accounted for (`secular verify --tex`): the LaTeX reader (labels, what
+// they label, references, what the source gets wrong), the accounting against claims and the
+// labels file, and the run on the paper itself when its source is at hand.
+#include "symbolic/tex_source.h"
+#include "symbolic/verify_labels.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace secular;
+
+const char* const paper_like = R"(\documentclass{article}
+\newcommand{\beq}{\begin{equation}}
+\newcommand{\eeq}{\end{equation}}
+\def\refpar[#1]{(\ref{#1})}
+\begin{document}
+\section{Intro}
+\label{sec:intro}
+The equation \eqref{eq:one} and \ref{eq:missing}.
+\beq
+x = 1
+\label{eq:one}
+\eeq
+% \label{eq:commented}
+\begin{align}
+y &= 2 \label{eq:two}
+\end{align}
+\begin{figure}
+\caption{\label{fig:a} A figure.}
+\end{figure}
+\begin{table}
+\caption{A table.\label{tab:b}}
+\end{table}
+Text \label{eq:one} again.
+\end{document}
+)";
+
+TEST(TexSource, LabelsTheirTargetsAndTheSourcesMistakes) {
+    const TexSource t = parse_tex(paper_like, "p.tex");
+    const auto labels = t.distinct_labels();
+    ASSERT_EQ(labels.size(), 5u);  // the commented one is not a label
+    EXPECT_EQ(labels[0].label, "sec:intro");
+    EXPECT_EQ(labels[0].target, TexTarget::section);
+    EXPECT_EQ(labels[0].line, 7);
+    EXPECT_EQ(labels[1].label, "eq:one");
+    EXPECT_EQ(labels[1].target, TexTarget::equation);  // through the \beq macro
+    EXPECT_EQ(labels[2].target, TexTarget::equation);  // align
+    EXPECT_EQ(labels[3].target, TexTarget::figure);
+    EXPECT_EQ(labels[4].target, TexTarget::table);
+    ASSERT_EQ(t.labels.size(), 6u);  // eq:one twice
+    // A label defined twice, and a \ref to no label; the \ref{#1} of a macro is neither.
+    ASSERT_EQ(t.problems.size(), 2u);
+    EXPECT_NE(t.problems[0].find("p.tex:23: \\label{eq:one} defined again (first at line 11)"), std::string::npos) << t.problems[0];
+    EXPECT_NE(t.problems[1].find("p.tex:8: \\ref{eq:missing} to no label"), std::string::npos) << t.problems[1];
+}
+
+SystemVerification verdicts(std::initializer_list<std::pair<const char*, const char*>> claims) {
+    SystemVerification s;
+    s.name = "sys";
+    for (const auto& [label, verdict] : claims) {
+        ClaimVerdict v;
+        v.label = label;
+        v.verdict = verdict;
+        s.verdicts.push_back(v);
+    }
+    return s;
+}
+
+TEST(LabelCoverage, ClaimsNotesAndTheUnaccounted) {
+    const TexSource t = parse_tex(paper_like, "p.tex");
+    std::map<std::string, LabelNote> notes;
+    notes["sec:intro"] = {LabelStatus::not_checkable, "a heading", {"n.yaml", 3, 3}};
+    notes["eq:two"] = {LabelStatus::input, "spec.yaml equations.y", {"n.yaml", 4, 3}};
+    notes["eq:gone"] = {LabelStatus::input, "no such label", {"n.yaml", 5, 3}};
+    const LabelCoverage c = account_labels(t, {verdicts({{"eq:one", "holds"}, {"eq:one#detail", "fails"}, {"fig:nowhere", "holds"}})}, notes, "n.yaml");
+    ASSERT_EQ(c.labels.size(), 5u);
+    EXPECT_EQ(c.labels[1].status, LabelStatus::checked);
+    EXPECT_EQ(c.labels[1].claims.size(), 2u);  // eq:one and eq:one#detail
+    EXPECT_EQ(c.labels[0].status, LabelStatus::not_checkable);
+    EXPECT_EQ(c.labels[0].reason, "a heading");
+    EXPECT_EQ(c.labels[2].status, LabelStatus::input);
+    EXPECT_TRUE(c.labels[3].unaccounted);  // fig:a: no claim, no note
+    EXPECT_EQ(c.unaccounted(), 2);         // fig:a, tab:b
+    // The note and the claim whose labels the source does not have are reported.
+    std::string problems;
+    for (const auto& p : c.problems) problems += p + "\n";
+    EXPECT_NE(problems.find("n.yaml:5:3: eq:gone is not a label of p.tex"), std::string::npos) << problems;
+    EXPECT_NE(problems.find("claim fig:nowhere: fig:nowhere is not a label of p.tex"), std::string::npos) << problems;
+    // The JSON and the table say the same: one row per label.
+    EXPECT_EQ(labels_json(c).size(), 5u);
+    const std::string md = labels_markdown(c);
+    std::size_t rows = 0;
+    for (std::size_t at = md.find("\n| `"); at != std::string::npos; at = md.find("\n| `", at + 1)) ++rows;
+    EXPECT_EQ(rows, 5u) << md;
+}
+
+TEST(LabelCoverage, ALabelsFileWithABadStatusNamesItsLine) {
+    const fs::path file = fs::temp_directory_path() / "secular_test_bad.labels.yaml";
+    std::ofstream(file) << "labels:\n  eq:one: {status: checked, reason: ok}\n  eq:two: {status: maybe, reason: x}\n";
+    try {
+        (void)load_label_notes(file);
+        ADD_FAILURE() << "a bad status was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("maybe"), std::string::npos) << e.what();
+    }
+    std::ofstream(file) << "labels:\n  eq:one: {status: input}\n";
+    EXPECT_THROW((void)load_label_notes(file), InputError);  // no reason
+    fs::remove(file);
+}
+
+// The paper itself (its source is an input, not part of the project): every one of its labels
+// accounted for, none without a reason, the report's table and the JSON in agreement.
+TEST(LabelCoverage, EveryLabelOfThePaperIsAccountedFor) {
+    const fs::path paper = fs::path(SECULAR_SOURCE_DIR) / ".." / "shared" / "paper" / "000_eda5bf1ee8af256e.txt";
+    if (!fs::exists(paper)) GTEST_SKIP() << "the paper's source is not at " << paper;
+    const fs::path json = fs::temp_directory_path() / "secular_test_labels.json";
+    const fs::path report = fs::temp_directory_path() / "secular_test_labels.md";
+    const std::string command = std::string(SECULAR_EXE) + " verify derivations --tex '" + paper.string() + "' --json '" + json.string() +
+                                "' --report '" + report.string() + "' > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(json);
+    const auto j = nlohmann::json::parse(in);
+    const auto& labels = j.at("labels");
+    EXPECT_EQ(labels.size(), 104u);
+    int unaccounted = 0;
+    for (const auto& l : labels) {
+        const std::string status = l.at("status");
+        EXPECT_TRUE(status == "checked" || status == "input" || status == "not_checkable") << l;
+        // Every status but a claim's checked carries its reason.
+        const bool needs_reason = status != "checked" || l.at("claims").empty();
+        EXPECT_TRUE(!needs_reason || !l.at("reason").get<std::string>().empty()) << l;
+        unaccounted += l.at("unaccounted").get<bool>();
+    }
+    EXPECT_EQ(unaccounted, 0);
+    EXPECT_EQ(j.at("summary").at("labels").at("total"), 104);
+    // Three labels are defined twice in the source.
+    EXPECT_EQ(j.at("tex_problems").size(), 3u) << j.at("tex_problems");
+    std::stringstream md;
+    md << std::ifstream(report).rdbuf();
+    std::size_t rows = 0;
+    const std::string text = md.str();
+    const auto table = text.find("## Coverage of the paper's labels");
+    ASSERT_NE(table, std::string::npos);
+    for (std::size_t at = text.find("\n| `", table); at != std::string::npos; at = text.find("\n| `", at + 1)) ++rows;
+    EXPECT_EQ(rows, labels.size());
+    fs::remove(json);
+    fs::remove(report);
+}
+
+}  // namespace
