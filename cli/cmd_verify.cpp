@@ -29,16 +29,9 @@ void write_file(const std::filesystem::path& path, const std::string& content) {
 // beside the first file), if there is exactly one.
 std::string labels_file(const std::vector<std::string>& inputs, const std::string& given) {
     if (!given.empty()) return given;
-    namespace fs = std::filesystem;
-    const fs::path first(inputs.front());
-    const fs::path dir = fs::is_directory(first) ? first : (first.parent_path().empty() ? fs::path(".") : first.parent_path());
-    std::vector<fs::path> found;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-        const std::string n = e.path().filename().string();
-        if (e.is_regular_file() && n.size() > 12 && n.compare(n.size() - 12, 12, ".labels.yaml") == 0) found.push_back(e.path());
-    }
-    return found.size() == 1 ? found.front().string() : std::string();
+    const std::filesystem::path first(inputs.front());
+    if (std::filesystem::is_directory(first)) return find_label_notes(first);
+    return find_label_notes(first.parent_path().empty() ? std::filesystem::path(".") : first.parent_path());
 }
 
 }  // namespace

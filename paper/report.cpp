@@ -15,6 +15,7 @@
 #include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
+#include "symbolic/verify_labels.h"
 #include "symbolic/verify_report.h"
 
 #include <algorithm>
@@ -344,10 +345,31 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
         // 2. The paper's claims.
         err << "secular paper: verify the claims of " << (derivations / "*.claims.yaml").string() << std::endl;
         std::vector<SystemVerification> verification;
+        std::optional<LabelCoverage> coverage;
         Stage verify = run_stage("verify", derivations.string(), err, [&](Stage& st) {
             verification = run_verification({derivations.string()}, &err, prepared);
+            // A claim that holds on an expansion which does not certify is kept apart from holds.
+            std::map<std::string, CertificationSummary> certified;
+            for (const auto& s : systems) {
+                if (!s.certification) continue;
+                const auto& r = s.certification->result;
+                std::ostringstream d;
+                d << "expected order " << fixed(r.expected_order, 0) << ", fitted " << fixed(r.fitted_order, 2) << " over eps";
+                for (const auto& run : r.runs) d << " " << run.eps;
+                d << " (" << r.verdict << "; " << s.name << ".certify.json).";
+                certified[s.name] = {r.verdict == "certified", d.str()};
+            }
+            apply_certification(verification, certified);
             st.json = verification_json(verification);
-            write_text(output / "claims.md", verification_markdown(verification));
+            // Every label of the paper accounted for, when its source is given.
+            if (!command.tex.empty()) {
+                const std::string notes_file = find_label_notes(derivations);
+                coverage = account_labels(read_tex(command.tex), verification,
+                                          notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
+                st.json["labels"] = labels_json(*coverage);
+                st.json["tex_problems"] = coverage->problems;
+            }
+            write_text(output / "claims.md", verification_markdown(verification) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
             write_text(output / "claims.json", st.json.dump(2) + "\n");
         });
 
@@ -406,6 +428,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                 const VerdictCounts c = count_verdicts({v});
                 claims = v.error ? "not verified: " + v.error->str()
                                  : std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
+                if (!v.error && c.uncertified > 0) claims += ", " + std::to_string(c.uncertified) + " hold uncertified";
             }
             std::string cert = status_word(s.stage("certify"));
             if (s.certification) {
@@ -449,6 +472,14 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             md << "Failures first, with the form the engine derives; each claim in full, with how it was decided, in "
                   "[`claims.md`](claims.md) (`claims.json`).\n\n"
                << verification_table_markdown(verification) << "\n";
+        }
+        if (coverage) {
+            md << "Every label of the paper's source: " << coverage->labels.size() << " labels, " << coverage->count(LabelStatus::checked)
+               << " checked, " << coverage->count(LabelStatus::input) << " input, " << coverage->count(LabelStatus::not_checkable)
+               << " not checkable" << (coverage->unaccounted() ? ", " + std::to_string(coverage->unaccounted()) + " unaccounted" : std::string())
+               << "; " << coverage->problems.size() << " problems of the source as a document (the table: [`claims.md`](claims.md)).\n\n";
+            for (const auto& p : coverage->problems) md << "- " << p << "\n";
+            md << "\n";
         }
 
         md << "## Certification of the amplitude equations\n\n"

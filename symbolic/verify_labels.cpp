@@ -57,6 +57,17 @@ std::map<std::string, LabelNote> load_label_notes(const std::filesystem::path& f
     return out;
 }
 
+std::string find_label_notes(const std::filesystem::path& dir) {
+    std::vector<std::filesystem::path> found;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        const std::string suffix = ".labels.yaml";
+        if (e.is_regular_file() && n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) found.push_back(e.path());
+    }
+    return found.size() == 1 ? found.front().string() : std::string();
+}
+
 int LabelCoverage::count(LabelStatus s) const {
     int n = 0;
     for (const auto& l : labels) n += l.status == s;

@@ -37,6 +37,8 @@ struct LabelNote {
 };
 // Throws InputError (file, line) for a malformed labels file.
 std::map<std::string, LabelNote> load_label_notes(const std::filesystem::path& file);
+// The one *.labels.yaml in a folder (empty if none, or several).
+std::string find_label_notes(const std::filesystem::path& dir);
 
 struct LabelClaim {
     std::string claim;    // eq:formenormaleD#kappa

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <map>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace secular {
@@ -32,6 +33,24 @@ void claim_section(std::ostringstream& md, const ClaimVerdict& v) {
 
 }  // namespace
 
+bool rests_on_expansion(const std::string& kind) {
+    static const std::set<std::string> independent{"taylor", "potential", "full_equations", "energy_rate", "average"};
+    return independent.count(kind) == 0;
+}
+
+void apply_certification(std::vector<SystemVerification>& systems, const std::map<std::string, CertificationSummary>& by_system) {
+    for (auto& s : systems) {
+        const auto c = by_system.find(s.name);
+        if (c == by_system.end() || c->second.certified) continue;
+        for (auto& v : s.verdicts) {
+            if ((v.verdict != "holds" && v.verdict != "equivalent") || !rests_on_expansion(v.kind)) continue;
+            v.verdict += "_uncertified";
+            v.detail += std::string(v.detail.empty() ? "" : " ") + "It rests on the expansion of " + s.name +
+                        ", which does not certify against the full equations: " + c->second.detail;
+        }
+    }
+}
+
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems) {
     VerdictCounts c;
     for (const auto& s : systems) {
@@ -39,6 +58,7 @@ VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems) {
         for (const auto& v : s.verdicts) {
             if (v.verdict == "holds") ++c.holds;
             else if (v.verdict == "equivalent") ++c.equivalent;
+            else if (v.verdict == "holds_uncertified" || v.verdict == "equivalent_uncertified") ++c.uncertified;
             else ++c.fails;
         }
     }
@@ -52,18 +72,21 @@ std::string verification_markdown(const std::vector<SystemVerification>& systems
        << "Each claim is encoded literally as printed (typos included) in the claims files; its verdict is computed "
           "on this run from the engine's derivation and analysis: `holds`, `equivalent` (with the transformation that "
           "maps one to the other) or `fails` (with what the engine derives instead).\n\n"
-       << "## Summary\n\n| system | claims | holds | equivalent | fails | time (s) |\n|---|---|---|---|---|---|\n";
+       << "A claim that holds on an expansion which does not certify against the full equations is `holds_uncertified` "
+          "(`equivalent_uncertified`), counted apart (docs/claims.md).\n\n"
+       << "## Summary\n\n| system | claims | holds | equivalent | fails | uncertified | time (s) |\n|---|---|---|---|---|---|---|\n";
     for (const auto& s : systems) {
         const VerdictCounts c = count_verdicts({s});
         md << "| " << s.name << " (`" << s.claims_file << "`) | ";
         if (s.error) {
-            md << "**not verified** (below) | | | | ";
+            md << "**not verified** (below) | | | | | ";
         } else {
-            md << c.total() << " | " << c.holds << " | " << c.equivalent << " | " << c.fails << " | ";
+            md << c.total() << " | " << c.holds << " | " << c.equivalent << " | " << c.fails << " | " << c.uncertified << " | ";
         }
         md << fixed(s.seconds, 2) << " |\n";
     }
-    md << "| **all** | " << total.total() << " | " << total.holds << " | " << total.equivalent << " | " << total.fails << " | |\n\n";
+    md << "| **all** | " << total.total() << " | " << total.holds << " | " << total.equivalent << " | " << total.fails << " | " << total.uncertified
+       << " | |\n\n";
     if (total.errors > 0) {
         md << "## Files that could not be verified\n\nTheir claims have no verdict; the other files were verified.\n\n";
         for (const auto& s : systems) {
@@ -72,7 +95,11 @@ std::string verification_markdown(const std::vector<SystemVerification>& systems
         md << "\n";
     }
     const std::pair<const char*, const char*> groups[] = {
-        {"fails", "Claims that fail"}, {"equivalent", "Claims that hold up to a transformation"}, {"holds", "Claims that hold"}};
+        {"fails", "Claims that fail"},
+        {"holds_uncertified", "Claims that hold on an expansion that does not certify"},
+        {"equivalent_uncertified", "Claims equivalent on an expansion that does not certify"},
+        {"equivalent", "Claims that hold up to a transformation"},
+        {"holds", "Claims that hold"}};
     for (const auto& [verdict, title] : groups) {
         md << "## " << title << "\n\n";
         int n = 0;
@@ -92,7 +119,7 @@ std::string verification_table_markdown(const std::vector<SystemVerification>& s
     std::ostringstream md;
     md << "| verdict | label | system | kind | the paper | derived (the correct form where it fails) | why |\n"
        << "|---|---|---|---|---|---|---|\n";
-    for (const char* verdict : {"fails", "equivalent", "holds"}) {
+    for (const char* verdict : {"fails", "holds_uncertified", "equivalent_uncertified", "equivalent", "holds"}) {
         for (const auto& s : systems) {
             for (const auto& v : s.verdicts) {
                 if (v.verdict != verdict) continue;
@@ -126,6 +153,7 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
                                 {"holds", c.holds},
                                 {"equivalent", c.equivalent},
                                 {"fails", c.fails},
+                                {"uncertified", c.uncertified},
                                 {"error", s.error ? nlohmann::json(s.error->str()) : nlohmann::json(nullptr)}});
         if (s.error) {
             j["errors"].push_back({{"file", s.error->where.file},
@@ -152,7 +180,8 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
         }
     }
     const VerdictCounts t = count_verdicts(systems);
-    j["summary"] = {{"claims", t.total()}, {"holds", t.holds}, {"equivalent", t.equivalent}, {"fails", t.fails}, {"errors", t.errors}};
+    j["summary"] = {{"claims", t.total()}, {"holds", t.holds},   {"equivalent", t.equivalent}, {"fails", t.fails},
+                    {"uncertified", t.uncertified}, {"errors", t.errors}};
     return j;
 }
 
@@ -171,6 +200,7 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
     }
     const VerdictCounts t = count_verdicts(systems);
     out << t.total() << " claims: " << t.holds << " hold, " << t.equivalent << " equivalent, " << t.fails << " fail";
+    if (t.uncertified > 0) out << ", " << t.uncertified << " hold on an expansion that does not certify";
     if (t.errors > 0) out << "; " << t.errors << " claims file" << (t.errors == 1 ? "" : "s") << " not verified (error above)";
     out << "\n";
     return out.str();

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,8 +40,9 @@ struct VerdictCounts {
     int holds = 0;
     int equivalent = 0;
     int fails = 0;
+    int uncertified = 0;  // holds_uncertified and equivalent_uncertified (apply_certification)
     int errors = 0;  // claims files not verified (SystemVerification::error), not counted in total()
-    [[nodiscard]] int total() const { return holds + equivalent + fails; }
+    [[nodiscard]] int total() const { return holds + equivalent + fails + uncertified; }
 };
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 
@@ -53,6 +55,18 @@ VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 // Specs in `prepared` (by path) are used as they are instead of being loaded and derived again.
 std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr,
                                                  const PreparedSpecs& prepared = {});
+
+// Verdicts that know what certified (docs/claims.md). A claim that holds (or is equivalent) and
+// rests on the expansion of a system whose certification does not hold becomes
+// `holds_uncertified` (`equivalent_uncertified`), the certification's numbers appended to its
+// detail; counted apart from holds everywhere. Kinds about the full equations or plain
+// formulas (taylor, potential, full_equations, energy_rate, average) do not rest on it.
+struct CertificationSummary {
+    bool certified = false;
+    std::string detail;  // the numbers: expected and fitted order, the eps, the errors
+};
+void apply_certification(std::vector<SystemVerification>& systems, const std::map<std::string, CertificationSummary>& by_system);
+bool rests_on_expansion(const std::string& kind);
 
 // The files of a run that could not be verified, in order.
 std::vector<VerificationError> verification_errors(const std::vector<SystemVerification>& systems);

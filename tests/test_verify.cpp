@@ -652,3 +652,42 @@ TEST(VerifyCli, ASpecThatCannotBeAnalysedIsAnErrorEntryAndTheOthersAreVerified) 
 #endif
 
 }  // namespace
+
+namespace {
+
+// Verdicts that know what certified: a claim resting on an expansion that does not certify
+// does not simply hold; one about the full equations does; a failure stays a failure.
+TEST(VerifyCertification, AClaimOnAnUncertifiedExpansionIsKeptApartFromHolds) {
+    auto make = [](const std::string& kind, const std::string& verdict) {
+        ClaimVerdict v;
+        v.label = "eq:" + kind;
+        v.kind = kind;
+        v.verdict = verdict;
+        return v;
+    };
+    SystemVerification s;
+    s.name = "sys";
+    s.verdicts = {make("amplitude_equation", "holds"), make("tongue", "equivalent"), make("taylor", "holds"), make("correction", "fails")};
+    std::vector<SystemVerification> certified{s};
+    apply_certification(certified, {{"sys", {true, "order 2"}}});
+    EXPECT_EQ(certified[0].verdicts[0].verdict, "holds");  // certified: unchanged
+    std::vector<SystemVerification> not_certified{s};
+    apply_certification(not_certified, {{"sys", {false, "expected order 2, fitted 0.53"}}});
+    const auto& v = not_certified[0].verdicts;
+    EXPECT_EQ(v[0].verdict, "holds_uncertified");
+    EXPECT_NE(v[0].detail.find("fitted 0.53"), std::string::npos) << v[0].detail;
+    EXPECT_EQ(v[1].verdict, "equivalent_uncertified");
+    EXPECT_EQ(v[2].verdict, "holds");  // about the full equations: it does not rest on the expansion
+    EXPECT_EQ(v[3].verdict, "fails");
+    const VerdictCounts c = count_verdicts(not_certified);
+    EXPECT_EQ(c.holds, 1);
+    EXPECT_EQ(c.uncertified, 2);
+    EXPECT_EQ(c.fails, 1);
+    EXPECT_EQ(c.total(), 4);
+    // The JSON's counts and its claims say the same.
+    const auto j = verification_json(not_certified);
+    EXPECT_EQ(j.at("summary").at("uncertified"), 2);
+    EXPECT_EQ(j.at("claims")[0].at("verdict"), "holds_uncertified");
+}
+
+}  // namespace
