@@ -239,6 +239,37 @@ std::string figures_markdown(const std::vector<figures::FigureRecord>& records, 
     return md.str();
 }
 
+// Each figure row that disagrees with the paper, as a failing claim of its system (kind
+// `figure`), so that the claims table holds every verdict.
+void add_figure_claims(std::vector<SystemVerification>& verification, const figures::FiguresResult& drawn) {
+    for (const auto& r : drawn.figures) {
+        int n = 0;
+        for (const auto& row : r.against_paper) {
+            if (row.agrees || row.paper.empty()) continue;
+            ClaimVerdict v;
+            v.system = r.system;
+            // One label per row: fig:portraitmathieu#c-figure-2.
+            v.label = r.label + "#" + (r.panel.empty() ? std::string() : r.panel + "-") + "figure-" + std::to_string(++n);
+            v.kind = "figure";
+            v.verdict = "fails";
+            v.statement = row.quantity + ": " + row.paper + " (the paper)";
+            v.derived = row.measured + " (measured)";
+            v.detail = "figure " + r.name + ": " + row.quantity + " is " + row.measured + " on the regenerated figure, the paper prints " + row.paper +
+                       " (docs/figures.md).";
+            v.location = {"figures/" + r.name + ".json", 0, 0};
+            auto it = std::find_if(verification.begin(), verification.end(), [&](const SystemVerification& s) { return s.name == r.system; });
+            if (it == verification.end()) {
+                SystemVerification s;
+                s.name = r.system;
+                s.claims_file = "(figures)";
+                verification.push_back(std::move(s));
+                it = std::prev(verification.end());
+            }
+            it->verdicts.push_back(std::move(v));
+        }
+    }
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& command, std::ostream& err) {
@@ -360,17 +391,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                 certified[s.name] = {r.verdict == "certified", d.str()};
             }
             apply_certification(verification, certified);
-            st.json = verification_json(verification);
-            // Every label of the paper accounted for, when its source is given.
-            if (!command.tex.empty()) {
-                const std::string notes_file = find_label_notes(derivations);
-                coverage = account_labels(read_tex(command.tex), verification,
-                                          notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
-                st.json["labels"] = labels_json(*coverage);
-                st.json["tex_problems"] = coverage->problems;
-            }
-            write_text(output / "claims.md", verification_markdown(verification) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
-            write_text(output / "claims.json", st.json.dump(2) + "\n");
+            st.json = verification_json(verification);  // claims.md and claims.json after the figures (their rows are claims too)
         });
 
         // 3. The figures, and the certification figure.
@@ -408,6 +429,26 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                                          drawn.render_message);
             }
         });
+        // 4. One table of every verdict: the figure rows that disagree with the paper are claims
+        // too; then every label of the paper accounted for, when its source is given.
+        if (verify.failure.status == ok) {
+            add_figure_claims(verification, drawn);
+            verify.json = verification_json(verification);
+            try {
+                if (!command.tex.empty()) {
+                    const std::string notes_file = find_label_notes(derivations);
+                    coverage = account_labels(read_tex(command.tex), verification,
+                                              notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
+                    verify.json["labels"] = labels_json(*coverage);
+                    verify.json["tex_problems"] = coverage->problems;
+                }
+                write_text(output / "claims.md", verification_markdown(verification) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
+                write_text(output / "claims.json", verify.json.dump(2) + "\n");
+            } catch (...) {
+                verify.failure = classify(std::current_exception(), "verify");
+                err << verify.failure.message << '\n';
+            }
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         // report.md: the summary tables first, then the figures, then each system in full.
