@@ -40,12 +40,14 @@ int run_verify(const std::vector<std::string>& given, const std::string& report,
                const std::string& labels, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<std::string> inputs = given.empty() ? std::vector<std::string>{"derivations"} : given;
-        const std::vector<SystemVerification> systems = run_verification(inputs, &err);
+        std::vector<SystemVerification> systems = run_verification(inputs, &err);
         std::optional<LabelCoverage> coverage;
         if (!tex.empty()) {
+            const TexSource source = read_tex(tex);
+            quote_from_source(systems, source);
             const std::string notes_file = labels_file(inputs, labels);
             const auto notes = notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file);
-            coverage = account_labels(read_tex(tex), systems, notes, notes_file);
+            coverage = account_labels(source, systems, notes, notes_file);
         }
         out << verification_text(systems);
         if (coverage) out << labels_text(*coverage);

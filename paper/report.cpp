@@ -437,7 +437,9 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             try {
                 if (!command.tex.empty()) {
                     const std::string notes_file = find_label_notes(derivations);
-                    coverage = account_labels(read_tex(command.tex), verification,
+                    const TexSource source = read_tex(command.tex);
+                    quote_from_source(verification, source);
+                    coverage = account_labels(source, verification,
                                               notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
                     verify.json["labels"] = labels_json(*coverage);
                     verify.json["tex_problems"] = coverage->problems;

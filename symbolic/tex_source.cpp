@@ -87,11 +87,14 @@ TexSource parse_tex(const std::string& raw, const std::string& file) {
     };
 
     std::vector<std::pair<std::size_t, Mark>> marks;
+    std::map<std::size_t, std::size_t> mark_end;  // position -> end of the matched command
     auto collect = [&](const std::string& pattern, Mark m) {
         const std::regex re(pattern);
         for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
             const auto pos = static_cast<std::size_t>(it->position());
-            if (!in_definition(pos)) marks.push_back({pos, m});
+            if (in_definition(pos)) continue;
+            marks.push_back({pos, m});
+            mark_end[pos] = pos + static_cast<std::size_t>(it->length());
         }
     };
     for (const auto& o : openers) collect(o, Mark::equation_open);
@@ -113,22 +116,55 @@ TexSource parse_tex(const std::string& raw, const std::string& file) {
         }
     }
 
-    // What a label at `pos` labels: the nearest structural mark before it.
-    auto target_of = [&](std::size_t pos) {
+    // What a label at `pos` labels: the nearest structural mark before it (and where it is).
+    auto target_of = [&](std::size_t pos, std::size_t& at) {
         TexTarget t = TexTarget::other;
         Mark last_float = Mark::figure_open;
         for (const auto& [p, m] : marks) {
             if (p > pos) break;
             if (m == Mark::figure_open || m == Mark::table_open) last_float = m;
             switch (m) {
-                case Mark::equation_open: t = TexTarget::equation; break;
+                case Mark::equation_open: t = TexTarget::equation; at = p; break;
                 case Mark::equation_close: t = TexTarget::other; break;
-                case Mark::section: t = TexTarget::section; break;
-                case Mark::caption: t = last_float == Mark::table_open ? TexTarget::table : TexTarget::figure; break;
+                case Mark::section: t = TexTarget::section; at = p; break;
+                case Mark::caption: t = last_float == Mark::table_open ? TexTarget::table : TexTarget::figure; at = p; break;
                 default: break;
             }
         }
         return t;
+    };
+    // The printed text of what a label labels, whitespace folded, its \label removed.
+    const std::regex any_label(R"(\\label\{[^}]*\})");
+    auto tidy = [&](std::string b) {
+        b = std::regex_replace(b, any_label, "");
+        b = std::regex_replace(b, std::regex(R"(\s+)"), " ");
+        const auto first = b.find_first_not_of(' ');
+        return first == std::string::npos ? std::string() : b.substr(first, b.find_last_not_of(' ') - first + 1);
+    };
+    auto argument = [&](std::size_t from) {  // the {...} argument starting at or after `from`
+        const std::size_t open = text.find('{', from);
+        if (open == std::string::npos) return std::string();
+        int depth = 0;
+        for (std::size_t i = open; i < text.size(); ++i) {
+            if (text[i] == '\\') {
+                ++i;
+                continue;
+            }
+            if (text[i] == '{') ++depth;
+            if (text[i] == '}' && --depth == 0) return text.substr(open + 1, i - open - 1);
+        }
+        return std::string();
+    };
+    auto body_of = [&](TexTarget t, std::size_t at, std::size_t pos) {
+        if (t == TexTarget::equation) {
+            const std::size_t from = mark_end.at(at);
+            for (const auto& [p, m] : marks) {
+                if (p > pos && m == Mark::equation_close) return tidy(text.substr(from, p - from));
+            }
+            return std::string();
+        }
+        if (t == TexTarget::section || t == TexTarget::figure || t == TexTarget::table) return tidy(argument(mark_end.at(at)));
+        return std::string();
     };
 
     const std::regex label(R"(\\label\{([^}]*)\})");
@@ -136,7 +172,9 @@ TexSource parse_tex(const std::string& raw, const std::string& file) {
     for (auto it = std::sregex_iterator(text.begin(), text.end(), label); it != std::sregex_iterator(); ++it) {
         const auto pos = static_cast<std::size_t>(it->position());
         if (in_definition(pos)) continue;
-        TexLabel l{(*it)[1].str(), line_at(line_starts, pos), target_of(pos)};
+        std::size_t opened = 0;
+        const TexTarget target = target_of(pos, opened);
+        TexLabel l{(*it)[1].str(), line_at(line_starts, pos), target, body_of(target, opened, pos)};
         const auto [at, fresh] = first_line.emplace(l.label, l.line);
         if (!fresh) {
             out.problems.push_back(file + ":" + std::to_string(l.line) + ": \\label{" + l.label + "} defined again (first at line " +

@@ -17,6 +17,9 @@ struct TexLabel {
     std::string label;
     int line = 0;
     TexTarget target = TexTarget::other;
+    // What it labels, as printed: an equation's display (its \label removed), a figure's or
+    // table's caption, a section's title; empty where not found.
+    std::string body;
 };
 
 struct TexReference {

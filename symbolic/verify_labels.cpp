@@ -124,6 +124,20 @@ LabelCoverage account_labels(const TexSource& tex, const std::vector<SystemVerif
     return out;
 }
 
+void quote_from_source(std::vector<SystemVerification>& systems, const TexSource& tex) {
+    std::map<std::string, std::string> body;
+    for (const auto& l : tex.distinct_labels()) {
+        if (l.target == TexTarget::equation && !l.body.empty()) body[l.label] = l.body;
+    }
+    for (auto& s : systems) {
+        for (auto& v : s.verdicts) {
+            if (!v.statement_latex.empty() || v.label.find('#') != std::string::npos) continue;
+            const auto it = body.find(v.label);
+            if (it != body.end()) v.statement_latex = it->second;
+        }
+    }
+}
+
 nlohmann::json labels_json(const LabelCoverage& c) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& l : c.labels) {

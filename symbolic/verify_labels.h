@@ -69,6 +69,11 @@ struct LabelCoverage {
 LabelCoverage account_labels(const TexSource& tex, const std::vector<SystemVerification>& systems,
                              const std::map<std::string, LabelNote>& notes, const std::string& notes_file = "");
 
+// The paper's printed form of each claim that has none of its own (`latex:`), read from the
+// source: the display of the claim's label (claims in running text, label#name, get none). The
+// project keeps no copy of the paper's text; the reports quote it from --tex at run time.
+void quote_from_source(std::vector<SystemVerification>& systems, const TexSource& tex);
+
 nlohmann::json labels_json(const LabelCoverage& coverage);      // `labels`: [{label, status, claims, reason}] and more
 std::string labels_markdown(const LabelCoverage& coverage);     // the coverage table, for the reports
 std::string labels_text(const LabelCoverage& coverage);         // the counts, for the terminal

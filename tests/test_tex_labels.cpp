@@ -56,6 +56,12 @@ TEST(TexSource, LabelsTheirTargetsAndTheSourcesMistakes) {
     EXPECT_EQ(labels[2].target, TexTarget::equation);  // align
     EXPECT_EQ(labels[3].target, TexTarget::figure);
     EXPECT_EQ(labels[4].target, TexTarget::table);
+    // What each labels, as printed (whitespace folded, the \label removed).
+    EXPECT_EQ(labels[0].body, "Intro");
+    EXPECT_EQ(labels[1].body, "x = 1");
+    EXPECT_EQ(labels[2].body, "y &= 2");
+    EXPECT_EQ(labels[3].body, "A figure.");
+    EXPECT_EQ(labels[4].body, "A table.");
     ASSERT_EQ(t.labels.size(), 6u);  // eq:one twice
     // A label defined twice, and a \ref to no label; the \ref{#1} of a macro is neither.
     ASSERT_EQ(t.problems.size(), 2u);
@@ -153,8 +159,41 @@ TEST(LabelCoverage, EveryLabelOfThePaperIsAccountedFor) {
     ASSERT_NE(table, std::string::npos);
     for (std::size_t at = text.find("\n| `", table); at != std::string::npos; at = text.find("\n| `", at + 1)) ++rows;
     EXPECT_EQ(rows, labels.size());
+    // The paper's printed forms come from the source at run time: an equation's claim shows it.
+    EXPECT_NE(text.find("\\frac{\\partial D}{\\partial T_2}"), std::string::npos);
     fs::remove(json);
     fs::remove(report);
+}
+
+// The project holds no copy of the paper's sentences: no 100 characters of its source (spaces
+// folded) appear in the repository's claims, specs or code.
+TEST(LabelCoverage, TheRepositoryHoldsNoCopyOfThePapersText) {
+    const fs::path root(SECULAR_SOURCE_DIR);
+    const fs::path paper = root / ".." / "shared" / "paper" / "000_eda5bf1ee8af256e.txt";
+    if (!fs::exists(paper)) GTEST_SKIP() << "the paper's source is not at " << paper;
+    auto folded = [](const fs::path& p) {
+        std::stringstream in;
+        in << std::ifstream(p).rdbuf();
+        std::string out;
+        bool space = false;
+        for (const char ch : in.str()) {
+            const bool s = ch == ' ' || ch == '\n' || ch == '\t' || ch == '\r';
+            if (s && space) continue;
+            out += s ? ' ' : ch;
+            space = s;
+        }
+        return out;
+    };
+    const std::string text = folded(paper);
+    std::vector<std::string> windows;
+    for (std::size_t i = 0; i + 100 < text.size(); i += 20) windows.push_back(text.substr(i, 100));
+    for (const char* dir : {"derivations", "symbolic", "numeric", "study", "paper", "cli", "docs"}) {
+        for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+            if (!e.is_regular_file()) continue;
+            const std::string body = folded(e.path());
+            for (const auto& w : windows) EXPECT_EQ(body.find(w), std::string::npos) << e.path() << " holds the paper's \"" << w << "\"";
+        }
+    }
 }
 
 }  // namespace

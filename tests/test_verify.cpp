@@ -11,6 +11,7 @@
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/verify.h"
+#include "symbolic/verify_labels.h"
 #include "symbolic/verify_report.h"
 
 #include <boost/numeric/odeint.hpp>
@@ -219,7 +220,14 @@ TEST(VerifyPaper, ReportsCarryTheContractKeys) {
     EXPECT_LT(f, e);
     EXPECT_LT(e, h);
     EXPECT_TRUE(contains(md.substr(f, e - f), "eq:fpnode"));
-    EXPECT_TRUE(contains(md, "| LaTeX | $"));
+    // The paper's printed form is read from its source at run time (the claims hold none).
+    EXPECT_FALSE(contains(md, "| LaTeX | $"));
+    const std::filesystem::path tex = std::filesystem::path(SECULAR_SOURCE_DIR) / ".." / "shared" / "paper" / "000_eda5bf1ee8af256e.txt";
+    if (std::filesystem::exists(tex)) {
+        std::vector<SystemVerification> quoted{s};
+        quote_from_source(quoted, read_tex(tex));
+        EXPECT_TRUE(contains(verification_markdown(quoted), "| LaTeX | $"));
+    }
 }
 
 // ---------------------------------------------------------------------------------------
