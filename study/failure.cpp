@@ -18,7 +18,9 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         const std::string place = e.where().file.empty() ? where : e.where().str() + ": ";
         return {bad_input, place + "cannot analyse: " + e.what()};
     } catch (const ExpansionError& e) {
-        return {bad_input, where + "cannot expand: " + e.what()};
+        // The place of the equation or leading entry it comes from, when the engine knows it.
+        const std::string place = e.where().file.empty() ? where : e.where().str() + ": ";
+        return {bad_input, place + "cannot expand: " + e.what()};
     } catch (const EngineError& e) {
         return {internal_failure, "internal error: " + where + e.what()};
     } catch (const numeric::CompileError& e) {

@@ -187,7 +187,7 @@ struct FrequencyResponse {
 // reports of `secular verify` name the spec's line.
 class TongueError : public ExpansionError {
 public:
-    TongueError(SourceLocation where, const std::string& message) : ExpansionError(message), where_(std::move(where)) {}
+    TongueError(SourceLocation where, const std::string& message) : ExpansionError(where, message), where_(std::move(where)) {}
     [[nodiscard]] const SourceLocation& where() const { return where_; }
 
 private:

@@ -4,11 +4,14 @@
 // only, not on how the engine works (symbolic/multiple_scales.h).
 #pragma once
 
+#include "symbolic/source_location.h"
+
 #include <ginac/ginac.h>
 
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace secular {
@@ -22,10 +25,16 @@ public:
 
 // The spec asks for something the engine cannot do consistently (a secular term with
 // no time scale to absorb it, a rotor appearing non-periodically...). Exit status 2:
-// the input must change.
+// the input must change. `where` is the spec entry it comes from (the equation, the leading
+// mode), when the spec came from a file; messages then name its line.
 class ExpansionError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit ExpansionError(const std::string& message) : std::runtime_error(message) {}
+    ExpansionError(SourceLocation where, const std::string& message) : std::runtime_error(message), where_(std::move(where)) {}
+    [[nodiscard]] const SourceLocation& where() const { return where_; }
+
+private:
+    SourceLocation where_;
 };
 
 // dA/dT_k = rhs. Expressions use the printing symbols of Derivation::amplitudes:

@@ -90,6 +90,14 @@ private:
     std::string where(std::size_t c, int m) const {
         return "in the equation for " + spec_.coordinates[c].name + " at " + eps_order(numeric(m) / scales_.d, spec_.small_name);
     }
+    // An expansion the equation of coordinate c cannot have at order m, at that equation's line.
+    ExpansionError rejected(std::size_t c, int m, const std::string& what) const {
+        return ExpansionError(spec_.coordinates[c].rhs_where, where(c, m) + ": " + what);
+    }
+    // A rotor rate the expansion cannot fix, at the line of the rotor's leading entry.
+    ExpansionError rejected_rotor(std::size_t c, const std::string& what) const {
+        return ExpansionError(plans_[c].mode.spec->where, what);
+    }
 
     const Spec& spec_;
     DeriveOptions options_;
@@ -133,7 +141,7 @@ void Engine::plan() {
             p.mode.w = 0;
         } else {
             p.mode.w = lead->frequency;
-            p.mode.n = harmonic_number(lead->frequency / scales_.wb, "the frequency of " + lead->unknown);
+            p.mode.n = harmonic_number(lead->frequency / scales_.wb, "the frequency of " + lead->unknown, lead->where);
         }
     }
     // Printed symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.
@@ -266,18 +274,18 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
                << " = 0 there)";
             throw InputError(mode.spec->where, os.str());
         }
-        throw ExpansionError(os.str() + " (damping or coupling at order one is not weak)");
+        throw ExpansionError(spec_.coordinates[c].rhs_where, os.str() + " (damping or coupling at order one is not weak)");
     }
     for (std::size_t i : in_rest) {
         const auto& e = ph.entries()[i];
         const auto& other = eqs_.unknowns[e.unknown];
         if (e.unknown != unknown && other.order >= m) {
-            throw ExpansionError(where(c, m) + ": " + other.name + " enters linearly at its own order; the modes are "
+            throw rejected(c, m, other.name + " enters linearly at its own order; the modes are "
                                  "coupled at order one (use normal modes as coordinates)");
         }
     }
     if (eqs_.unknowns[unknown].leading && !rest.is_zero()) {
-        throw ExpansionError(where(c, m) + ": the order-one equation is not linear and homogeneous, extra terms " +
+        throw rejected(c, m, "the order-one equation is not linear and homogeneous, extra terms " +
                              show(rest) + " (the expansion does not make the nonlinearity weak)");
     }
 }
@@ -319,7 +327,7 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
     for (const auto& [order, index] : plans_[c].unknown_at) {
         if (order > needed + plans_[c].first) continue;
         if (order >= m && index != plans_[c].mode.leading_unknown) {
-            throw ExpansionError("the rate of the rotor " + rot.amplitude + " is needed " + where(c, m) +
+            throw rejected_rotor(c, "the rate of the rotor " + rot.amplitude + " is needed " + where(c, m) +
                                  " to the order " + spec_.small_name + "^" + std::to_string(kmax) + ", which needs " +
                                  eqs_.unknowns[index].name + ", solved only later");
         }
@@ -336,13 +344,13 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
     for (const auto& other : scales_.rotors) at_zero[other.drift] = 1;
     rate = rate.subs(at_zero).expand();
     if (!jets_.unknown_jets(rate).empty() || rate.has(scales_.z)) {
-        throw ExpansionError("the initial rate of " + rot.amplitude + " depends on other amplitudes: " + show(rate));
+        throw rejected_rotor(c, "the initial rate of " + rot.amplitude + " depends on other amplitudes: " + show(rate));
     }
     for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
         const int amp = static_cast<int>(a);
         if (jets_.name(amp) != rot.amplitude &&
             (rate.has(jets_.base(amp, false)) || rate.has(jets_.base(amp, true)))) {
-            throw ExpansionError("the initial rate of the rotor " + rot.amplitude + " depends on the amplitude " +
+            throw rejected_rotor(c, "the initial rate of the rotor " + rot.amplitude + " depends on the amplitude " +
                                  jets_.name(amp) + ": " + show(rate) + "; not supported");
         }
     }
@@ -356,7 +364,7 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
         const ex coeff = f.expand().coeff(scales_.mu, i);
         const ex lin = coeff.coeff(ci, 1);
         if (lin.is_zero() || coeff.degree(ci) > 1) {
-            throw ExpansionError("cannot fix the rate of the rotor " + rot.amplitude + " at order mu^" +
+            throw rejected_rotor(c, "cannot fix the rate of the rotor " + rot.amplitude + " at order mu^" +
                                  std::to_string(i) + " from its initial condition");
         }
         a0 += (-coeff.coeff(ci, 0) / lin).normal() * pow(scales_.mu, i);
@@ -368,7 +376,7 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
         if (ci.is_zero()) continue;
         const int pos = (i % scales_.d == 0) ? scales_.position_of(i / scales_.d) : -1;
         if (pos < 0) {
-            throw ExpansionError("the rate of the rotor " + rot.amplitude + " drifts at order mu^" + std::to_string(i) +
+            throw rejected_rotor(c, "the rate of the rotor " + rot.amplitude + " drifts at order mu^" + std::to_string(i) +
                                  " (eps = mu^" + std::to_string(scales_.d) + ") but there is no time scale for it");
         }
         phase += ci * scales_.T[static_cast<std::size_t>(pos)];
@@ -469,7 +477,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
     ex u = 0;
     for (const auto& [key, coeff] : h) {
         if (key.t0 != 0) {
-            throw ExpansionError(where(c, m) + ": secular growth in T0 that no amplitude equation removes (" +
+            throw rejected(c, m, "secular growth in T0 that no amplitude equation removes (" +
                                  show(coeff) + " * T0^" + std::to_string(key.t0) +
                                  "); a rotor rate that varies on the slow scales is not of the form X0 = A0*T0");
         }
@@ -489,7 +497,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         if (m < plan.first) {
             const ex r = eqs_.residual[c].at(m);
             if (!r.is_zero()) {
-                throw ExpansionError(where(c, m) + ": terms " + show(r) + " below the order of the leading unknown " +
+                throw rejected(c, m, "terms " + show(r) + " below the order of the leading unknown " +
                                      eqs_.unknowns[plan.mode.leading_unknown].name);
             }
             continue;
@@ -507,7 +515,12 @@ void Engine::solve_order(int m, OrderReport& report) {
     std::vector<Condition> conds;
     for (const auto& [c, current] : active) {
         const ex g = forcing(c, m, current, placeholder_values.emplace_back());
-        forcings.push_back(split_harmonics(g, scales_));
+        try {
+            forcings.push_back(split_harmonics(g, scales_));
+        } catch (const ExpansionError& e) {  // a term with no expansion: the equation's own line
+            if (!e.where().file.empty()) throw;
+            throw rejected(c, m, e.what());
+        }
         if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
             if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
                                     ": d^2/dT0^2 + " + to_string(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
@@ -520,7 +533,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     for (const auto& cond : conds) {
         if (!cond.unknown) {
             if (!cond.secular.is_zero()) {
-                throw ExpansionError(where(cond.coordinate, m) + ": the secular terms " + show(cond.secular) +
+                throw rejected(cond.coordinate, m, "the secular terms " + show(cond.secular) +
                                      " at the harmonic " + cond.harmonic +
                                      " cannot be removed: there is no time scale to absorb them (add it to `timescales`)");
             }
@@ -601,7 +614,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (!current) {
             if (!u.is_zero()) {
-                throw ExpansionError(where(c, m) + ": non-resonant forcing " + show(u) +
+                throw rejected(c, m, "non-resonant forcing " + show(u) +
                                      " but the expansion of " + spec_.coordinates[c].name +
                                      " has no unknown at this order (add one to `expansion`)");
             }

@@ -4,6 +4,7 @@
 #include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 
+#include <optional>
 #include <sstream>
 
 namespace secular {
@@ -12,6 +13,22 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
+
+// A negative power of a quantity that vanishes with mu (y^(-100) with y = eps*Y1), if any: a
+// term of negative order, found before the series that GiNaC would compute first, whose cost
+// grows with the exponent (minutes at -100, where -10 took a moment).
+std::optional<ex> negative_power_of_small(const ex& e, const ex& mu) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::power>(*it) || !GiNaC::is_a<numeric>(it->op(1))) continue;
+        // Pure powers of mu are the series' to judge: u^3/eps is of order sqrt(eps) for u = sqrt(eps)*u0.
+        if (!GiNaC::ex_to<numeric>(it->op(1)).is_negative() || it->op(0).is_equal(mu)) continue;
+        try {
+            if (it->op(0).subs(mu == 0).normal().is_zero()) return *it;
+        } catch (const std::exception&) {  // the base itself has a pole at mu = 0: the series judges
+        }
+    }
+    return std::nullopt;
+}
 
 
 bool is_trig(const ex& e) { return is_function(e, "sin") || is_function(e, "cos"); }
@@ -179,12 +196,13 @@ ex Placeholders::find(std::size_t unknown, const std::vector<int>& alpha) const 
     return it == index_.end() ? ex(0) : ex(entries_[it->second].symbol);
 }
 
-int harmonic_number(const GiNaC::numeric& ratio, const std::string& what) {
+int harmonic_number(const GiNaC::numeric& ratio, const std::string& what, const SourceLocation& where) {
     // Harmonics are exponents of z = exp(I w_b T0) in machine integers; a ratio beyond a
     // million is no weakly nonlinear oscillator the engine can expand (and would overflow).
     if (!ratio.is_integer() || GiNaC::abs(ratio) > 1000000) {
-        throw ExpansionError(what + " is " + to_string(ratio) + " times the base frequency " +
-                             "(the greatest common divisor of the spec's frequencies): harmonics beyond the millionth are not supported");
+        throw ExpansionError(where, what + " is " + to_string(ratio) + " times the base frequency " +
+                                        "(the greatest common divisor of the spec's frequencies, forcing frequencies included): "
+                                        "harmonics beyond the millionth are not supported");
     }
     return ratio.to_int();
 }
@@ -225,7 +243,13 @@ Scales make_scales(const Spec& spec) {
     }
     for (const auto& c : spec.coordinates) forcing_frequencies(c, spec, freqs);
     scales.wb = rational_gcd(freqs);
-    for (auto& rot : scales.rotors) rot.z_power = harmonic_number(rot.r0 / scales.wb, "the rotor rate " + to_string(rot.r0));
+    std::vector<SourceLocation> rotor_where;
+    for (const auto& mode : spec.leading)
+        if (mode.kind == ModeKind::rotor) rotor_where.push_back(mode.where);
+    for (std::size_t r = 0; r < scales.rotors.size(); ++r) {
+        auto& rot = scales.rotors[r];
+        rot.z_power = harmonic_number(rot.r0 / scales.wb, "the rotor rate " + to_string(rot.r0), rotor_where[r]);
+    }
     return scales;
 }
 
@@ -293,6 +317,11 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
                                                   " (only periodic forcing is allowed)");
         }
         const ex residual = second_derivative[c] - rhs.subs(coordinate_subs, GiNaC::subs_options::no_pattern);
+        if (negative_power_of_small(residual, scales.mu)) {
+            throw InputError(coord.rhs_where, "the equation for " + coord.name + " has a negative power of a coordinate that is small " +
+                                                  "(it vanishes with " + spec.small_name + " once expanded): no expansion in powers of " +
+                                                  spec.small_name + " (terms of negative order, or a negative power of the leading-order solution)");
+        }
         ex poly;
         try {
             poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));

@@ -58,9 +58,9 @@ struct OrderEquations {
 // frequencies that are not rational or time scales missing for a detuned forcing.
 Scales make_scales(const Spec& spec);
 
-// ratio as the exponent of a harmonic z^n; ExpansionError naming `what` when it is not an
-// integer of at most a million in size.
-int harmonic_number(const GiNaC::numeric& ratio, const std::string& what);
+// ratio as the exponent of a harmonic z^n; ExpansionError naming `what`, at `where` (the spec
+// entry the frequency comes from), when it is not an integer of at most a million in size.
+int harmonic_number(const GiNaC::numeric& ratio, const std::string& what, const SourceLocation& where);
 
 // Substitutes the expansion, d/dt = sum eps^k d/dTk, converts the explicit time
 // dependence and the rotor phases into harmonics, and Taylor-expands.

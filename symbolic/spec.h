@@ -5,6 +5,8 @@
 // `u` in different strings are the same GiNaC object.
 #pragma once
 
+#include "symbolic/source_location.h"
+
 #include <ginac/ginac.h>
 
 #include <filesystem>
@@ -15,14 +17,6 @@
 #include <vector>
 
 namespace secular {
-
-// Where a piece of input came from; line and column are 1-based, 0 when unknown.
-struct SourceLocation {
-    std::string file;
-    int line = 0;
-    int column = 0;
-    [[nodiscard]] std::string str() const;  // "file:line:column" (parts omitted when unknown)
-};
 
 // An error in the user's input: a bad spec, a bad option. The CLI exits with status 2.
 class InputError : public std::runtime_error {

@@ -234,6 +234,7 @@ VerificationError to_error(const std::exception_ptr& thrown, const std::string& 
         if (!x.where().file.empty()) e.where = x.where();
         e.message = std::string("cannot analyse: ") + x.what();
     } catch (const ExpansionError& x) {
+        if (!x.where().file.empty()) e.where = x.where();
         e.message = std::string("cannot expand: ") + x.what();
     } catch (const std::exception& x) {
         e.message = std::string("internal error: ") + x.what();
