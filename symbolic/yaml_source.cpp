@@ -113,6 +113,38 @@ std::string Reader::scalar(const Entry& entry, const std::string& what) const {
 
 namespace {
 
+// The length of the UTF-8 sequence that starts at text[i], 0 if it is not valid there
+// (overlong forms, surrogates and code points beyond U+10FFFF included, as nlohmann::json
+// refuses them when it writes a title into JSON).
+std::size_t utf8_length(const std::string& text, std::size_t i) {
+    const auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+    const unsigned lead = byte(i);
+    if (lead < 0x80) return 1;
+    const auto continuation = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) {
+        return byte(k) >= lo && byte(k) <= hi;
+    };
+    if (lead >= 0xC2 && lead <= 0xDF) return continuation(i + 1) ? 2 : 0;
+    if (lead >= 0xE0 && lead <= 0xEF) {
+        const unsigned lo = lead == 0xE0 ? 0xA0 : 0x80, hi = lead == 0xED ? 0x9F : 0xBF;
+        return continuation(i + 1, lo, hi) && continuation(i + 2) ? 3 : 0;
+    }
+    if (lead >= 0xF0 && lead <= 0xF4) {
+        const unsigned lo = lead == 0xF0 ? 0x90 : 0x80, hi = lead == 0xF4 ? 0x8F : 0xBF;
+        return continuation(i + 1, lo, hi) && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+    }
+    return 0;
+}
+
+// The offset of the first byte of text that is not UTF-8, npos if none.
+std::size_t first_invalid_utf8(const std::string& text) {
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t n = utf8_length(text, i);
+        if (n == 0) return i;
+        i += n;
+    }
+    return std::string::npos;
+}
+
 // Records where each document starts, and the size of the document with its aliases
 // expanded: a few lines of anchors and aliases can stand for 10^10 nodes (a "billion laughs"),
 // which any walk over the tree would visit. The events themselves are linear in the text.
@@ -130,7 +162,11 @@ public:
         const auto it = sizes_.find(anchor);
         add(mark, it == sizes_.end() ? 1 : it->second);
     }
-    void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor, const std::string& /*value*/) override {
+    void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor, const std::string& value) override {
+        // Checked on the value, escapes decoded ("\xED" too): every string may reach a JSON
+        // report, and nlohmann::json throws on invalid UTF-8 when it writes one.
+        if (!invalid_utf8 && first_invalid_utf8(value) != std::string::npos)
+            invalid_utf8 = std::make_pair(mark, static_cast<unsigned char>(value[first_invalid_utf8(value)]));
         leaf(mark, anchor);
     }
     void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t anchor,
@@ -146,6 +182,7 @@ public:
 
     std::vector<YAML::Mark> marks;
     std::optional<YAML::Mark> too_large;  // where the expanded size passed the limit
+    std::optional<std::pair<YAML::Mark, unsigned char>> invalid_utf8;  // the first such scalar, its bad byte
 
 private:
     struct Open {
@@ -188,6 +225,11 @@ void check_single_document(const std::string& text, const std::string& file, con
         throw InputError(location(file, *starts.too_large),
                          "the YAML, its aliases expanded, has more than a million nodes (an alias bomb?): not read");
     }
+    if (starts.invalid_utf8) {
+        std::ostringstream byte;
+        byte << std::hex << std::uppercase << static_cast<unsigned>(starts.invalid_utf8->second);
+        throw InputError(location(file, starts.invalid_utf8->first), "not valid UTF-8 (byte 0x" + byte.str() + ")");
+    }
     if (starts.marks.size() < 2) return;
     const YAML::Mark second = starts.marks[1];
     if (second.pos == starts.marks[0].pos) {
@@ -197,19 +239,41 @@ void check_single_document(const std::string& text, const std::string& file, con
     throw InputError(location(file, second), more);
 }
 
+namespace {
+
+// The kind of a file that is not a regular one, for the message.
+std::string not_regular(std::filesystem::file_type type) {
+    switch (type) {
+        case std::filesystem::file_type::directory: return "a directory";
+        case std::filesystem::file_type::character: return "a character device";
+        case std::filesystem::file_type::block: return "a block device";
+        case std::filesystem::file_type::fifo: return "a named pipe";
+        case std::filesystem::file_type::socket: return "a socket";
+        default: return "not a regular file";
+    }
+}
+
+}  // namespace
+
 std::string read_input(const std::filesystem::path& path, const std::string& what) {
     const std::string file = path.string();
+    // Checked before opening: a named pipe would block in open(), a device never ends.
     std::error_code error;
-    if (std::filesystem::is_directory(path, error)) throw InputError({file, 0, 0}, "is a directory, not " + what);
+    const auto status = std::filesystem::status(path, error);
+    if (status.type() == std::filesystem::file_type::not_found) throw InputError({file, 0, 0}, "no such file (" + what + ")");
+    if (error) throw InputError({file, 0, 0}, "cannot open " + what + ": " + error.message());
+    if (status.type() != std::filesystem::file_type::regular)
+        throw InputError({file, 0, 0}, "is " + not_regular(status.type()) + ", not " + what + ": not read");
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && size > input_limit) throw InputError({file, 0, 0}, too_large(what));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError({file, 0, 0}, "cannot open " + what);
     std::string text;
     std::vector<char> buffer(1 << 16);
-    while (in) {
+    while (in) {  // the size may change while it is read: the limit holds on what is read too
         in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
         text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-        if (text.size() > input_limit)
-            throw InputError({file, 0, 0}, what + " is larger than 16 MiB (a device, or not a text file): not read further");
+        if (text.size() > input_limit) throw InputError({file, 0, 0}, too_large(what));
     }
     if (in.bad()) throw InputError({file, 0, 0}, "cannot read " + what);
     return text;

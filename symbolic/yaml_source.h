@@ -43,18 +43,22 @@ std::optional<Entry> find(const YAML::Node& map, const std::string& key);
 // The node an error about an entry's value points at: the key when the value is empty.
 YAML::Node value_or_key(const Entry& entry);
 
-// Throws unless text holds at most one YAML document: InputError at the second document
+// Throws unless text holds at most one YAML document of valid UTF-8 strings with at most a
+// million nodes once its aliases are expanded: InputError at the second document
 // with "<more>" as the message, or "YAML syntax error: ..." where the parser stops. Use this
 // and YAML::Load, never YAML::LoadAll: in yaml-cpp 0.7 LoadAll loops forever, allocating, on
 // input such as "," (jbeder/yaml-cpp#1040), where the parser keeps returning empty
 // documents at the same place.
 void check_single_document(const std::string& text, const std::string& file, const std::string& more);
 
-// The text of an input file (a spec, a claims file), read up to a limit: a device, a pipe that
-// never ends or a huge file is an InputError ("larger than 16 MiB"), not an exhausted memory.
-// `what` names it in messages ("the spec file").
-inline constexpr std::size_t input_limit = 16u << 20;
+// The text of an input file (a spec, a claims file), refused before it is read when it is not
+// a regular file (a directory, /dev/zero, a named pipe that would block) or larger than the
+// limit: an InputError, never an exhausted memory or a hang. `what` names it in messages
+// ("a spec file"). Specs and claims files are a few kB; 4 MiB leaves a thousandfold margin.
+inline constexpr std::size_t input_limit = 4u << 20;
 std::string read_input(const std::filesystem::path& path, const std::string& what);
+// The message for an input over the limit.
+inline std::string too_large(const std::string& what) { return what + " is larger than 4 MiB: not read"; }
 
 // The reading of one file: places and the structural checks, with the messages of both
 // loaders. `Found::named` appends ", got <kind>" to the structural messages (the spec
