@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,14 @@
 namespace secular {
 
 namespace {
+
+// Limits of a claim's numbers (docs/claims.md): the sampling ranges, evaluated in doubles, and
+// the order of an expansion the verifier carries out.
+constexpr double max_range_bound = 1e100;
+constexpr int max_claim_order = 100;
+// Larger than a spec's (ginac_util.h): a paper states delta1^2000 > 0; but bounded, so that
+// no claim asks for (1 + x)^(10^9).
+constexpr int max_claim_exponent = 10000;
 
 struct KindInfo {
     std::string name;
@@ -170,6 +179,12 @@ public:
                 } catch (const YAML::Exception&) {
                     fail(entry.second, "ranges." + name + ": the bounds must be numbers");
                 }
+                // Samples are drawn and evaluated in doubles: bounds near the ends of that range
+                // overflow (1e308) or underflow (1e-320) in the first evaluation.
+                for (const double bound : {range.lower, range.upper}) {
+                    if (!std::isfinite(bound) || std::abs(bound) > max_range_bound || (bound != 0 && std::abs(bound) < 1 / max_range_bound))
+                        fail(entry.second, "ranges." + name + ": the bounds must be finite numbers, 0 or between 1e-100 and 1e100 in size");
+                }
                 if (!(range.lower < range.upper)) fail(entry.second, "ranges." + name + ": lower bound must be below the upper bound");
                 scope.ranges[name] = range;
             }
@@ -192,7 +207,11 @@ public:
         for (const auto& d : r.derivatives) table[d.placeholder] = GiNaC::symbol(d.placeholder);
         try {
             GiNaC::parser reader(table, true);
-            (void)reader(r.text);
+            if (const auto p = oversized_power(reader(r.text), max_claim_exponent))
+                fail(node, what + ": the power " + short_number(p->op(0)) + "^" + short_number(p->op(1)) + " is too large (exponents at most " +
+                               std::to_string(max_claim_exponent) + " in size)");
+        } catch (const InputError&) {
+            throw;
         } catch (const std::exception& e) {
             std::string msg = e.what();
             if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
@@ -431,8 +450,11 @@ public:
         }
         if (const ClaimField* t = c.field("order")) {
             const std::string& s = t->scalar.text;
-            if (s.empty() || !std::all_of(s.begin(), s.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; })) {
-                fail(node_of("order"), "claim " + c.label + ": order must be a positive integer");
+            // The verifier reads it as an int and expands to that order: a bound keeps both finite.
+            if (s.empty() || s.size() > 3 || !std::all_of(s.begin(), s.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)) != 0; }) ||
+                std::stoi(s) > max_claim_order) {
+                fail(node_of("order"), "claim " + c.label + ": order must be a positive integer of at most " + std::to_string(max_claim_order) +
+                                           ", got '" + s + "'");
             }
         }
         if (c.kind == "value" && c.has("unknown") != c.has("equation")) {

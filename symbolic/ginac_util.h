@@ -85,4 +85,28 @@ inline int expression_nesting(const std::string& text) {
     return deepest;
 }
 
+// Powers beyond a hundred are no weakly nonlinear oscillator's, and they cost without bound:
+// u^1001 took minutes in codegen, eps^(2^64+1) overflowed the stack of GiNaC's C printer and
+// u^(-1e308) the engine. Spec expressions are checked against this limit when they are read.
+inline constexpr int max_exponent = 100;
+
+// The first power in e whose exponent is a number beyond limit in size (numerator or
+// denominator), if any. Symbolic exponents are left to the caller's other checks.
+inline std::optional<GiNaC::ex> oversized_power(const GiNaC::ex& e, int limit = max_exponent) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::power>(*it) || !GiNaC::is_a<GiNaC::numeric>(it->op(1))) continue;
+        const GiNaC::numeric p = GiNaC::ex_to<GiNaC::numeric>(it->op(1));
+        if (!p.is_rational() || GiNaC::abs(p.numer()) > limit || p.denom() > limit) return *it;
+    }
+    return std::nullopt;
+}
+
+// A number for a message: itself when short, its size otherwise (an exponent of 309 digits).
+inline std::string short_number(const GiNaC::ex& n) {
+    std::ostringstream os;
+    os << n;
+    const std::string text = os.str();
+    return text.size() <= 24 ? text : "a number of " + std::to_string(text.size()) + " characters";
+}
+
 }  // namespace secular

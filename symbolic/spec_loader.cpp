@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -192,6 +193,7 @@ private:
 
     void closing() {
         if (open_.empty()) throw PieceError(pos_, "unmatched ')'");
+        exponent_next_ = false;
         if (last_ != Last::operand) throw PieceError(pos_, "unexpected ')'");
         open_.pop_back();
         power_.pop_back();
@@ -204,6 +206,7 @@ private:
         // GiNaC rejects a^b^c (with an obscure message); say so here, with the column.
         if (c == '^' && power_.back()) throw PieceError(pos_, "a^b^c is ambiguous: add parentheses");
         power_.back() = c == '^';
+        exponent_next_ = c == '^' || (exponent_next_ && sign);  // u^-3, u^(-3): the number is still the exponent
         last_ = Last::op;
     }
 
@@ -221,6 +224,8 @@ private:
         if (pos_ < src_.size() && (src_[pos_] == '.' || src_[pos_] == '_' || std::isalnum(static_cast<unsigned char>(src_[pos_])) != 0))
             throw PieceError(start, "malformed number '" + std::string(src_.substr(start, pos_ + 1 - start)) +
                                         "' (write products with '*')");
+        if (exponent_next_) check_exponent(literal, start);
+        exponent_next_ = false;
         text_ += exact_integer ? std::string(literal) : "(" + to_text(exact_decimal(literal, start)) + ")";
         last_ = Last::operand;
     }
@@ -236,9 +241,20 @@ private:
         return true;
     }
 
+    // An exponent written as a number is bounded before GiNaC sees it: 2^1000000000 would be
+    // computed at once, u^(-1e308) expanded, eps^(2^64+1) printed as C through a deep recursion.
+    void check_exponent(std::string_view literal, std::size_t start) const {
+        const double value = std::strtod(std::string(literal).c_str(), nullptr);  // inf when huge: still refused
+        if (value > max_exponent) {
+            throw PieceError(start, "the exponent " + (literal.size() <= 24 ? std::string(literal) : "of " + std::to_string(literal.size()) + " digits") +
+                                        " is too large (at most " + std::to_string(max_exponent) + ")");
+        }
+    }
+
     void word() {
         const std::size_t start = pos_;
         operand_starts(start);
+        exponent_next_ = false;
         while (pos_ < src_.size() && (std::isalnum(static_cast<unsigned char>(src_[pos_])) != 0 || src_[pos_] == '_')) ++pos_;
         const std::string name(src_.substr(start, pos_ - start));
         const std::size_t next = after_space(pos_);
@@ -309,6 +325,7 @@ private:
     std::vector<std::size_t> open_;   // offsets of unmatched '('
     std::vector<bool> power_{false};  // per nesting level: the last operator was '^'
     Last last_ = Last::start;
+    bool exponent_next_ = false;  // after '^' and unary signs or '(': a number is an exponent
     std::size_t last_at_ = 0;  // offset of the last punctuation
     ParsedExpr out_;
 };
@@ -350,6 +367,9 @@ ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
         throw PieceError(whole_value, "cannot evaluate", e.what());
     }
     if (parsed.value.has(GiNaC::I)) throw PieceError(whole_value, "complex value '" + to_text(parsed.value) + "'");
+    if (const auto p = oversized_power(parsed.value))  // an exponent computed, u^(10^10)
+        throw PieceError(whole_value, "the power " + short_number(p->op(0)) + "^" + short_number(p->op(1)) + " is too large (exponents at most " +
+                                          std::to_string(max_exponent) + " in size)");
     return parsed;
 }
 
