@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -47,11 +48,13 @@ std::string slurp(const fs::path& path) {
     return os.str();
 }
 
-// Runs `secular ARGS` in `cwd` (the source tree unless given), stdout and stderr apart.
-Result secular(const std::string& args, const fs::path& cwd = source_dir) {
+// Runs `secular ARGS` in `cwd` (the source tree unless given), stdout and stderr apart; with
+// `seconds`, killed after that long (status 124), so that a hang fails the test, not ctest.
+Result secular(const std::string& args, const fs::path& cwd = source_dir, int seconds = 0) {
     const fs::path err_file = scratch("run") / "stderr.txt";
+    const std::string limit = seconds > 0 ? "timeout -s KILL " + std::to_string(seconds) + " " : "";
     const std::string command =
-        "cd " + quoted(cwd.string()) + " && " + quoted(SECULAR_EXE) + " " + args + " 2>" + quoted(err_file.string());
+        "cd " + quoted(cwd.string()) + " && " + limit + quoted(SECULAR_EXE) + " " + args + " 2>" + quoted(err_file.string());
     Result run;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) return run;
@@ -107,11 +110,69 @@ TEST(Cli, BadSpecsExit2WithALocatedMessage) {
     }
     if (bad.empty()) GTEST_SKIP() << "no specs in " << folder;
     for (const auto& spec : bad) {
-        const Result r = secular("derive " + quoted(spec.string()));
+        // Each is refused within seconds (alias bombs, y^(-100) and deep nesting included: issue 13).
+        const Result r = secular("derive " + quoted(spec.string()), source_dir, 20);
         EXPECT_EQ(r.status, 2) << spec << ":\n" << r.err;
         EXPECT_TRUE(contains(r.err, spec.filename().string())) << spec << ":\n" << r.err;
         EXPECT_FALSE(contains(r.err, "internal error")) << spec << ":\n" << r.err;
+        // ...at a line: "file.yaml:12:" (the loader's errors and the engine's alike).
+        const auto at = r.err.find(spec.filename().string() + ":");
+        const std::size_t digit = at + spec.filename().string().size() + 1;
+        EXPECT_TRUE(at != std::string::npos && digit < r.err.size() && std::isdigit(static_cast<unsigned char>(r.err[digit])) != 0)
+            << spec << ": no line in\n" << r.err;
     }
+}
+
+TEST(Cli, WhatIsNotARegularFileIsRefusedAtOnce) {
+    // /dev/zero was read until memory ran out (issue 13); a named pipe would block in open().
+    const fs::path fifo = scratch("fifo") / "spec.yaml";
+    ASSERT_EQ(std::system(("mkfifo " + quoted(fifo.string())).c_str()), 0);
+    for (const std::string& path : {std::string("/dev/zero"), fifo.string(), scratch("folder").string()}) {
+        const Result r = secular("derive " + quoted(path), source_dir, 20);
+        EXPECT_EQ(r.status, 2) << path << ":\n" << r.err;
+        EXPECT_TRUE(contains(r.err, path)) << r.err;
+    }
+    const Result claims = secular("verify tests/specs/claims/bad/spec_dev_zero.claims.yaml", source_dir, 20);
+    EXPECT_EQ(claims.status, 2) << claims.err;
+    EXPECT_TRUE(contains(claims.err, "/dev/zero: is a character device, not a spec file")) << claims.err;
+}
+
+TEST(Cli, AnInvalidUtf8TitleIsBadInputForEveryFormat) {
+    // nlohmann::json threw on it: "internal error: [json.exception.type_error.316]" (issue 13).
+    for (const char* format : {"json", "text"}) {
+        const Result r = secular("derive tests/specs/bad/title_invalid_utf8.yaml --format " + std::string(format), source_dir, 20);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_TRUE(contains(r.err, "title_invalid_utf8.yaml:4:")) << r.err;
+    }
+}
+
+TEST(Cli, ExpansionErrorsNameTheLineOfTheirEquationOrMode) {
+    // They named the file only (issue 13's expansion_error_no_line, F_sqrt_of_coordinate...).
+    const std::pair<const char*, const char*> cases[] = {
+        {"no_timescale_for_secular_terms.yaml:6:", "no time scale to absorb them"},
+        {"sqrt_of_coordinate.yaml:4:", "non-polynomial function of the leading-order solution"},
+        {"rotor_rate_huge.yaml:16:", "harmonics beyond the millionth"},
+        {"forcing_tiny_frequency.yaml:12:", "harmonics beyond the millionth"},
+        {"negative_power_small.yaml:7:", "negative power of a coordinate that is small"},
+    };
+    for (const auto& [place, phrase] : cases) {
+        const std::string file(place, std::string(place).find(':'));
+        const Result r = secular("derive tests/specs/bad/" + file, source_dir, 20);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_TRUE(contains(r.err, place)) << place << " not in\n" << r.err;
+        EXPECT_TRUE(contains(r.err, phrase)) << r.err;
+    }
+}
+
+TEST(Cli, HugeExponentsAreRefusedBeforeCodegenAndSimulate) {
+    // eps^(2^64+1) crashed codegen (SIGSEGV in GiNaC's C printer), u^-1e308 simulate (issue 13).
+    const Result codegen = secular("codegen tests/specs/bad/exponent_huge.yaml -o " + quoted(scratch("cg").string()), source_dir, 20);
+    EXPECT_EQ(codegen.status, 2) << codegen.err;
+    EXPECT_TRUE(contains(codegen.err, "exponent_huge.yaml:5:")) << codegen.err;
+    const Result simulate = secular("simulate tests/specs/bad/exponent_huge_negative.yaml --eps 0.1 --initial u=0.5 "
+                                    "--initial 'diff(u,t)=0' --t-end 1", source_dir, 20);
+    EXPECT_EQ(simulate.status, 2) << simulate.err;
+    EXPECT_TRUE(contains(simulate.err, "exponent_huge_negative.yaml:5:")) << simulate.err;
 }
 
 // Every command of the contract is implemented (`figures` was the last); a missing spec

@@ -2,11 +2,16 @@
 // malformed spec in tests/specs/bad/ is rejected with its file, its line and a clear phrase.
 #include "symbolic/claims.h"
 #include "symbolic/spec.h"
+#include "symbolic/yaml_source.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 
@@ -309,13 +314,19 @@ const std::vector<BadSpec>& bad_specs() {
         {"tex_unknown_name.yaml", 12, "tex: 'K' is not a name of the spec"},
         {"tex_not_a_string.yaml", 12, "the TeX name of 'Kt' must be a non-empty string"},
         {"yaml_alias_bomb.yaml", 15, "has more than a million nodes"},
+        {"exponent_huge.yaml", 5, "the exponent 18446744073709551617 is too large (at most 100)"},
+        {"exponent_huge_negative.yaml", 5, "the exponent 1e308 is too large"},
+        {"title_invalid_utf8.yaml", 4, "not valid UTF-8 (byte 0xED)"},
+        {"title_escaped_invalid_utf8.yaml", 4, "invalid unicode"},
     };
     return specs;
 }
 
 // Files of bad/ that load: their error is the engine's to find.
 const std::set<std::string>& engine_rejects() {
-    static const std::set<std::string> files{"wrong_frequency.yaml", "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml"};
+    static const std::set<std::string> files{"wrong_frequency.yaml",         "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml",
+                                             "negative_power_small.yaml",    "forcing_tiny_frequency.yaml",
+                                             "no_timescale_for_secular_terms.yaml"};
     return files;
 }
 
@@ -363,21 +374,69 @@ TEST(SpecLoaderBadFiles, WrongFrequencyLoadsForTheEngine) {
 
 namespace {
 
-TEST(SpecLoaderLimits, ADeviceIsReadOnlyUpToTheLimitAndRefused) {
-    // /dev/zero never ends: read until memory ran out before (issue 13's F_spec_dev_zero).
-    try {
-        secular::load_spec("/dev/zero");
-        FAIL() << "/dev/zero loaded";
-    } catch (const secular::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("larger than 16 MiB"), std::string::npos) << e.what();
-        EXPECT_EQ(e.where().file, "/dev/zero");
+// A one-coordinate spec with this right-hand side on line 3.
+std::string spec_of(const std::string& rhs) {
+    return "name: one\nequations:\n  u: \"" + rhs + "\"\nexpansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n"
+           "  u0: {oscillator: 1, amplitude: A}\n";
+}
+
+TEST(SpecLoaderLimits, WhatIsNotARegularFileIsRefusedBeforeItIsRead) {
+    // /dev/zero never ends: read until memory ran out before (issue 13's F_spec_dev_zero); a
+    // named pipe without a writer blocks in open(). Both are refused by their type, at once.
+    const fs::path fifo = fs::temp_directory_path() / ("secular_test_fifo_" + std::to_string(getpid()));
+    fs::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::pair<std::string, std::string> cases[] = {
+        {"/dev/zero", "is a character device, not a spec file"},
+        {fifo.string(), "is a named pipe, not a spec file"},
+        {fs::temp_directory_path().string(), "is a directory, not a spec file"},
+    };
+    for (const auto& [path, phrase] : cases) {
+        try {
+            secular::load_spec(path);
+            ADD_FAILURE() << path << " loaded";
+        } catch (const secular::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
+            EXPECT_EQ(e.where().file, path);
+        }
     }
     try {
         secular::load_claims("/dev/zero");
-        FAIL() << "/dev/zero loaded as claims";
+        ADD_FAILURE() << "/dev/zero loaded as claims";
     } catch (const secular::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("larger than 16 MiB"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("is a character device, not a claims file"), std::string::npos) << e.what();
     }
+    fs::remove(fifo);
+}
+
+TEST(SpecLoaderLimits, AFileLargerThanTheLimitIsRefusedBeforeItIsRead) {
+    const fs::path big = fs::temp_directory_path() / ("secular_test_big_" + std::to_string(getpid()) + ".yaml");
+    {
+        std::ofstream out(big);
+        out << "name: big\n";
+        const std::string comment = "# " + std::string(1000, 'x') + "\n";
+        for (std::size_t n = 0; n <= secular::yaml::input_limit / comment.size(); ++n) out << comment;
+    }
+    try {
+        secular::load_spec(big);
+        ADD_FAILURE() << "a file over 4 MiB loaded";
+    } catch (const secular::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("larger than 4 MiB"), std::string::npos) << e.what();
+    }
+    fs::remove(big);
+}
+
+TEST(SpecLoaderLimits, APowerComputedBeyondTheLimitIsRefusedToo) {
+    // u^(10^10): no literal exponent is large, the power GiNaC computes is.
+    try {
+        secular::parse_spec(spec_of("-u - eps*u^(10^10)"), "power.yaml");
+        FAIL() << "u^(10^10) loaded";
+    } catch (const secular::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("the power u^10000000000 is too large"), std::string::npos) << e.what();
+        EXPECT_EQ(e.where().line, 3);
+    }
+    // Exponents up to the limit are ordinary, a sign or parentheses before them too.
+    EXPECT_NO_THROW(secular::parse_spec(spec_of("-u - eps*u^3 + eps^100*u^2 - eps*u^(+5)"), "power.yaml"));
 }
 
 }  // namespace

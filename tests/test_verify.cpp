@@ -246,6 +246,10 @@ TEST(VerifyClaimsFile, MalformedFilesAreRejectedWithFileAndLine) {
         {"yaml_syntax", 0, "YAML"},
         {"stray_comma", 2, "YAML syntax error"},  // used to hang (YAML::LoadAll)
         {"two_documents", 5, "more than one YAML document"},
+        // issue 13: each was an internal error of the verifier (stoi, floating point overflow)
+        {"order_overflow", 7, "order must be a positive integer of at most 100"},
+        {"range_overflow", 9, "the bounds must be finite numbers"},
+        {"exponent_huge", 6, "is too large (exponents at most 10000 in size)"},
     };
     for (const auto& c : cases) {
         const std::string path = source(std::string("tests/specs/claims/bad/") + c.file + ".claims.yaml");
