@@ -4,6 +4,7 @@
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/multiple_scales.h"
+#include "symbolic/printers.h"
 
 #include <ostream>
 
@@ -19,7 +20,11 @@ int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& 
             j["name"] = spec.name;
             out << j.dump(2) << '\n';
         } else if (command.format == "latex") {
-            out << format_latex(analysis, title);
+            out << (command.standalone ? latex_standalone(title, format_latex(analysis, title)) : format_latex(analysis, title));
+        } else if (const auto format = export_format_named(command.format)) {
+            ExportDocument doc = export_document(analysis, title);
+            doc.command = "secular analyze " + command.spec + " --format " + command.format;
+            out << format_export(doc, *format);
         } else {
             out << format_text(analysis, title);
         }

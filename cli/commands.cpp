@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include "symbolic/derivation.h"
+#include "symbolic/export_printers.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
 #include "symbolic/spec.h"
@@ -56,7 +57,11 @@ int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& er
         if (command.format == "json") {
             out << to_json(d).dump(2) << '\n';
         } else if (command.format == "latex") {
-            out << format_latex(d);
+            out << (command.standalone ? latex_standalone(d.title.empty() ? d.name : d.title, format_latex(d)) : format_latex(d));
+        } else if (const auto format = export_format_named(command.format)) {
+            ExportDocument doc = export_document(d);
+            doc.command = "secular derive " + command.spec + " --format " + command.format;
+            out << format_export(doc, *format);
         } else {
             out << format_text(d);
         }

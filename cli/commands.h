@@ -28,12 +28,14 @@ using secular::internal_failure;
 
 struct DeriveCommand {
     std::string spec;
-    std::string format = "text";  // text | latex | json
+    std::string format = "text";  // text | latex | json | sympy | mathematica | maple
+    bool standalone = false;      // latex: a complete document
 };
 
 struct AnalyzeCommand {
     std::string spec;
-    std::string format = "text";  // text | latex | json
+    std::string format = "text";  // text | latex | json | sympy | mathematica | maple
+    bool standalone = false;      // latex: a complete document
 };
 
 // `secular analyze SPEC`: polar form, frames, invariants, fixed points, tongues.

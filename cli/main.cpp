@@ -43,16 +43,18 @@ int run(int argc, char** argv) {
     secular::cli::DeriveCommand derive;
     CLI::App* derive_app = app.add_subcommand("derive", "Amplitude equations and corrections");
     derive_app->add_option("spec", derive.spec, "Spec file (YAML)")->required();
-    derive_app->add_option("--format", derive.format, "Output format")
+    derive_app->add_option("--format", derive.format, "Output format (sympy, mathematica, maple: a file that loads in that system)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"text", "latex", "json"}));
+        ->check(CLI::IsMember({"text", "latex", "json", "sympy", "mathematica", "maple"}));
+    derive_app->add_flag("--standalone", derive.standalone, "With --format latex: a complete document for pdflatex");
 
     secular::cli::AnalyzeCommand analyze;
     CLI::App* analyze_app = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
     analyze_app->add_option("spec", analyze.spec, "Spec file (YAML)")->required();
-    analyze_app->add_option("--format", analyze.format, "Output format")
+    analyze_app->add_option("--format", analyze.format, "Output format (sympy, mathematica, maple: a file that loads in that system)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"text", "latex", "json"}));
+        ->check(CLI::IsMember({"text", "latex", "json", "sympy", "mathematica", "maple"}));
+    analyze_app->add_flag("--standalone", analyze.standalone, "With --format latex: a complete document for pdflatex");
 
     std::string codegen_spec, codegen_output;
     CLI::App* codegen_app = app.add_subcommand("codegen", "Generated C++ right-hand sides, Jacobians, maps");

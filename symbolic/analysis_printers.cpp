@@ -1,5 +1,6 @@
 #include "symbolic/analysis_printers.h"
 
+#include "symbolic/ginac_util.h"
 #include "symbolic/printers.h"
 
 #include <cmath>
@@ -47,6 +48,19 @@ std::string stability_text(const std::optional<bool>& stable) {
 }
 
 json tristate(const std::optional<bool>& b) { return b ? json(*b) : json(nullptr); }
+
+// The tongue's parameter as a symbol of the flow, so that it prints with its TeX name (the
+// spec's `tex:`, else delta1 -> \delta_1) and in each export syntax; a real symbol of that
+// name when the flow does not hold it.
+ex parameter_symbol(const Analysis& a, const Tongue& t) {
+    for (const ex& e : {t.determinant, t.lower, t.upper}) {
+        if (auto s = symbol_named(e, t.parameter)) return *s;
+    }
+    for (const auto& amp : a.flow.amps) {
+        if (auto s = symbol_named(amp.rhs, t.parameter)) return *s;
+    }
+    return GiNaC::realsymbol(t.parameter);
+}
 
 std::string at_text(const std::map<std::string, ex>& at) {
     std::string s;
@@ -204,7 +218,9 @@ std::string format_latex(const Analysis& a, const std::string& title) {
         }
     }
     for (const auto& inv : a.invariants) os << inv.name << " &= " << to_latex(pub(a.autonomous, inv.expression)) << "\\\\\n";
-    for (const auto& t : a.tongues) os << to_latex(t.lower) << " &< " << t.parameter << " < " << to_latex(t.upper) << "\\\\\n";
+    for (const auto& t : a.tongues) {
+        os << to_latex(t.lower) << " &< " << to_latex(parameter_symbol(a, t)) << " < " << to_latex(t.upper) << "\\\\\n";
+    }
     os << "\\end{align*}\n";
     return os.str();
 }
@@ -345,6 +361,101 @@ json to_json(const Analysis& a) {
         }
     }
     return j;
+}
+
+namespace {
+
+ExportEntry derivative_entry(const std::string& key, const ex& variable, const ex& time, const ex& rhs) {
+    ExportEntry e;
+    e.kind = ExportEntry::Kind::derivative;
+    e.key = key;
+    e.variable = variable;
+    e.time = time;
+    e.value = rhs;
+    return e;
+}
+
+ExportSection amplitude_section(const std::string& name, const SlowFlow& flow) {
+    ExportSection s{name, false, {}};
+    for (const auto& amp : flow.amps) s.entries.push_back(derivative_entry(amp.name, pub(flow, amp.a), flow.T, pub(flow, amp.rhs)));
+    return s;
+}
+
+ExportSection real_section(const std::string& name, const std::vector<RealEquation>& equations, const ex& T) {
+    ExportSection s{name, false, {}};
+    for (const auto& eq : equations) s.entries.push_back(derivative_entry(eq.variable, eq.symbol, T, eq.rhs));
+    return s;
+}
+
+ExportEntry record(std::vector<std::pair<std::string, ex>> fields) {
+    ExportEntry e;
+    e.kind = ExportEntry::Kind::record;
+    e.fields = std::move(fields);
+    return e;
+}
+
+}  // namespace
+
+ExportDocument export_document(const Analysis& a, const std::string& title) {
+    ExportDocument doc;
+    doc.title = title;
+    doc.command = "secular analyze";
+    doc.sections.push_back(amplitude_section("flow", a.flow));
+    ExportSection states{"real_states", false, {}};
+    for (const auto& st : a.autonomous.states) {
+        states.entries.push_back(derivative_entry(st.name, st.symbol, a.flow.T, pub(a.autonomous, st.rhs)));
+    }
+    doc.sections.push_back(states);
+    doc.sections.push_back(amplitude_section("autonomous", a.autonomous));
+    doc.sections.push_back(real_section("polar", a.polar.equations, a.flow.T));
+    if (a.reduced.found) doc.sections.push_back(real_section("reduced", a.reduced.equations, a.flow.T));
+    ExportSection invariants{"invariants", true, {}};
+    for (const auto& inv : a.invariants) {
+        ExportEntry e;
+        e.key = inv.name;
+        e.variable = GiNaC::symbol(inv.name);
+        e.value = pub(a.autonomous, inv.expression);
+        invariants.entries.push_back(e);
+    }
+    doc.sections.push_back(invariants);
+    ExportSection points{"fixed_points", false, {}};
+    for (const auto& fp : a.fixed_points) {
+        std::vector<std::pair<std::string, ex>> fields(fp.values.begin(), fp.values.end());
+        fields.emplace_back("trace", fp.trace);
+        fields.emplace_back("determinant", fp.determinant);
+        points.entries.push_back(record(fields));
+    }
+    doc.sections.push_back(points);
+    ExportSection responses{"frequency_response", false, {}};
+    for (const auto& r : a.frequency_response) {
+        ExportEntry e;
+        e.kind = ExportEntry::Kind::equation;
+        e.key = r.parameter;
+        e.value = r.relation;
+        responses.entries.push_back(e);
+    }
+    doc.sections.push_back(responses);
+    ExportSection cycles{"limit_cycles", false, {}};
+    for (const auto& c : a.limit_cycles) {
+        std::vector<std::pair<std::string, ex>> fields;
+        for (const auto& [coordinate, amplitude] : c.amplitude) fields.emplace_back("amplitude_" + coordinate, amplitude);
+        fields.emplace_back("frequency", c.frequency);
+        fields.emplace_back("radius", c.radius);
+        cycles.entries.push_back(record(fields));
+    }
+    doc.sections.push_back(cycles);
+    ExportSection tongues{"tongues", false, {}};
+    for (const auto& t : a.tongues) {
+        ExportEntry e;
+        e.kind = ExportEntry::Kind::interval;
+        e.key = t.about;
+        e.variable = parameter_symbol(a, t);
+        e.value = t.lower;
+        e.upper = t.upper;
+        tongues.entries.push_back(e);
+    }
+    doc.sections.push_back(tongues);
+    return doc;
 }
 
 }  // namespace secular

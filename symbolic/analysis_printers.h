@@ -3,6 +3,7 @@
 #pragma once
 
 #include "symbolic/analysis.h"
+#include "symbolic/export_printers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,5 +14,10 @@ namespace secular {
 std::string format_text(const Analysis& analysis, const std::string& title);
 std::string format_latex(const Analysis& analysis, const std::string& title);
 nlohmann::json to_json(const Analysis& analysis);
+
+// For SymPy, Mathematica and Maple (symbolic/export_printers.h), sections named as the JSON's
+// keys: flow, real_states, autonomous, polar, reduced, invariants, fixed_points,
+// frequency_response, limit_cycles, tongues.
+ExportDocument export_document(const Analysis& analysis, const std::string& title);
 
 }  // namespace secular

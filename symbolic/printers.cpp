@@ -577,6 +577,24 @@ std::string to_latex(const GiNaC::ex& e) {
     return out;
 }
 
+std::string latex_standalone(const std::string& title, const std::string& body) {
+    std::string escaped;
+    for (char c : title) {
+        switch (c) {
+            case '&': case '%': case '$': case '#': case '_': case '{': case '}': escaped += '\\'; escaped += c; break;
+            case '~': escaped += "\\textasciitilde{}"; break;
+            case '^': escaped += "\\textasciicircum{}"; break;
+            case '\\': escaped += "\\textbackslash{}"; break;
+            default: escaped += c;
+        }
+    }
+    std::ostringstream os;
+    os << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n\\allowdisplaybreaks\n"
+       << "\\begin{document}\n\\section*{" << escaped << "}\n"
+       << body << "\\end{document}\n";
+    return os.str();
+}
+
 std::string format_text_amplitude_equations(const Derivation& d) {
     std::ostringstream os;
     for (const auto& l : text_amplitude_lines(d)) os << l << '\n';

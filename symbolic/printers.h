@@ -33,6 +33,11 @@ std::string format_latex_amplitude_equations(const Derivation& derivation);
 // strings in GiNaC's default print syntax.
 nlohmann::json to_json(const Derivation& derivation);
 
+// A complete document around LaTeX output (format_latex of a derivation or an analysis) that
+// pdflatex compiles on its own: article, amsmath (equation*, aligned, align*), the title
+// with TeX's special characters escaped.
+std::string latex_standalone(const std::string& title, const std::string& body);
+
 // An expression in GiNaC's LaTeX syntax, with runs of blanks collapsed.
 std::string to_latex(const GiNaC::ex& e);
 

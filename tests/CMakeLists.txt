@@ -56,3 +56,23 @@ if(TARGET test_response)
   target_compile_definitions(test_response PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>" SECULAR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(test_response secular)
 endif()
+
+# The SymPy, Mathematica and Maple output and the standalone LaTeX (tests/python/test_formats.py),
+# and `import secular` (tests/python/test_module.py), run with the build's Python (Debian's
+# python3, where python3-sympy is). Exit status 77: sympy or pdflatex missing, the test is skipped.
+if(Python_EXECUTABLE)
+  foreach(check sympy golden latex)
+    add_test(NAME export_${check}
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_formats.py ${check} $<TARGET_FILE:secular>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(export_${check} PROPERTIES SKIP_RETURN_CODE 77
+                         ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+  endforeach()
+  if(TARGET secular_python)
+    add_test(NAME python_module
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py $<TARGET_FILE:secular>
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_module PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+  endif()
+endif()

@@ -1,0 +1,663 @@
+#include "symbolic/export_printers.h"
+
+#include "symbolic/ginac_util.h"  // to_string
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace secular {
+
+GINAC_IMPLEMENT_PRINT_CONTEXT(print_export, GiNaC::print_dflt)
+GINAC_IMPLEMENT_PRINT_CONTEXT(print_sympy, print_export)
+GINAC_IMPLEMENT_PRINT_CONTEXT(print_mathematica, print_export)
+GINAC_IMPLEMENT_PRINT_CONTEXT(print_maple, print_export)
+
+// The default constructors GINAC_DECLARE_PRINT_CONTEXT declares (GiNaC's registry needs them).
+print_export::print_export() : print_dflt(std::cout) {}
+print_sympy::print_sympy() : print_export(std::cout, ExportFormat::sympy) {}
+print_mathematica::print_mathematica() : print_export(std::cout, ExportFormat::mathematica) {}
+print_maple::print_maple() : print_export(std::cout, ExportFormat::maple) {}
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+// GiNaC's precedences (add.h, mul.h, power.h): a child is parenthesized when its own
+// precedence is not above the level its parent prints it at.
+constexpr unsigned add_level = 40;
+constexpr unsigned mul_level = 50;
+constexpr unsigned power_level = 60;
+constexpr unsigned atom_level = 70;
+
+const print_export& context(const GiNaC::print_context& c) { return dynamic_cast<const print_export&>(c); }
+
+bool sympy(const print_export& c) { return c.format == ExportFormat::sympy; }
+bool mathematica(const print_export& c) { return c.format == ExportFormat::mathematica; }
+
+const char* times(const print_export& c) { return mathematica(c) ? " " : "*"; }
+const char* open(const print_export& c) { return mathematica(c) ? "[" : "("; }
+const char* close(const print_export& c) { return mathematica(c) ? "]" : ")"; }
+
+// ---- numbers ----------------------------------------------------------------------------
+
+// A real number as text and its precedence: Rational(3, 2) is an atom for SymPy (Python's
+// 3/2 would be the float 1.5), 3/2 a quotient elsewhere; floats with 17 digits, exponents
+// written 1.5*^-10 in Mathematica.
+std::pair<std::string, unsigned> real_text(const numeric& r, const print_export& c) {
+    std::ostringstream os;
+    unsigned level = atom_level;
+    if (r.is_integer()) {
+        os << r;
+    } else if (r.is_rational()) {
+        if (sympy(c)) {
+            os << "Rational(" << r.numer() << ", " << r.denom() << ")";
+        } else {
+            os << r.numer() << "/" << r.denom();
+            level = mul_level;
+        }
+    } else {
+        std::array<char, 40> buffer{};
+        std::snprintf(buffer.data(), buffer.size(), "%.17g", r.to_double());
+        std::string s = buffer.data();
+        if (s.find_first_of(".e") == std::string::npos) s += ".0";
+        if (mathematica(c)) {
+            const auto e = s.find('e');
+            if (e != std::string::npos) s = s.substr(0, e) + "*^" + s.substr(e + 1);
+        }
+        os << s;
+    }
+    if (r.is_negative() && !(sympy(c) && r.is_rational() && !r.is_integer())) level = add_level;
+    return {os.str(), level};
+}
+
+// A number as a coefficient written in front of a product: `Rational(3, 2)*I`, `3/2 I`.
+std::pair<std::string, unsigned> number_text(const numeric& n, const print_export& c) {
+    if (n.is_real()) return real_text(n, c);
+    const std::string unit = "I";
+    if (n.real().is_zero()) {
+        const numeric im = n.imag();
+        if (im.is_equal(1)) return {unit, atom_level};
+        if (im.is_equal(-1)) return {"-" + unit, add_level};
+        const auto [text, level] = real_text(abs(im), c);
+        return {(im.is_negative() ? "-" : "") + text + times(c) + unit, im.is_negative() ? add_level : mul_level};
+    }
+    // a + b*I: a sum
+    const auto re = real_text(n.real(), c);
+    const auto im = number_text(n.imag() * GiNaC::I, c);
+    const bool minus = im.first.front() == '-';
+    return {re.first + (minus ? " - " + im.first.substr(1) : " + " + im.first), add_level};
+}
+
+void print_numeric(const numeric& n, const GiNaC::print_context& pc, unsigned level) {
+    const print_export& c = context(pc);
+    const auto [text, own] = number_text(n, c);
+    if (own <= level) {
+        c.s << "(" << text << ")";
+    } else {
+        c.s << text;
+    }
+}
+
+// ---- names ------------------------------------------------------------------------------
+
+const std::set<std::string>& python_reserved() {
+    // Python's keywords, and the names the SymPy file imports (a symbol must not shadow them).
+    static const std::set<std::string> names = {
+        "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue", "def", "del",
+        "elif", "else", "except", "finally", "for", "from", "global", "if", "import", "in", "is", "lambda", "nonlocal",
+        "not", "or", "pass", "raise", "return", "try", "while", "with", "yield",
+        // imported
+        "Derivative", "Eq", "I", "Rational", "Symbol", "O", "pi", "EulerGamma", "Catalan", "sqrt", "exp", "log", "sin",
+        "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "Abs", "conjugate",
+        "re", "im", "And", "Float"};
+    return names;
+}
+
+const std::set<std::string>& mathematica_reserved() {
+    // One-letter built-ins (protected) and capitalized names a physicist might choose.
+    static const std::set<std::string> names = {"C", "D", "E", "I", "K", "N", "O", "Pi", "Gamma", "Beta", "Zeta", "Re",
+                                                "Im", "Abs", "Exp", "Log", "Sin", "Cos", "Tan", "Sqrt", "Det", "Tr"};
+    return names;
+}
+
+const std::set<std::string>& maple_reserved() {
+    static const std::set<std::string> names = {"D", "I", "O", "Pi", "gamma", "Catalan", "Digits", "infinity", "exp",
+                                                "sin", "cos", "sqrt", "ln", "log", "conjugate", "lambda", "true",
+                                                "false", "and", "or", "not", "in", "do", "od", "if", "fi", "to"};
+    return names;
+}
+
+void print_symbol(const GiNaC::symbol& s, const GiNaC::print_context& pc, unsigned /*level*/) {
+    const print_export& c = context(pc);
+    c.s << export_name(s.get_name(), c.format);
+}
+
+void print_constant(const GiNaC::constant& k, const GiNaC::print_context& pc, unsigned /*level*/) {
+    const print_export& c = context(pc);
+    const std::string name = to_string(k);  // Pi, Euler, Catalan
+    if (name == "Pi") {
+        c.s << (sympy(c) ? "pi" : "Pi");
+    } else if (name == "Euler") {
+        c.s << (c.format == ExportFormat::maple ? "gamma" : "EulerGamma");
+    } else {
+        c.s << name;
+    }
+}
+
+// ---- sums, products, powers ---------------------------------------------------------------
+
+// A term of a sum that reads with a minus in front: -3*A, -x, -2.
+bool negative_term(const ex& t) {
+    if (GiNaC::is_a<numeric>(t)) {
+        const numeric& n = GiNaC::ex_to<numeric>(t);
+        return n.is_real() ? n.is_negative() : n.real().is_zero() && n.imag().is_negative();
+    }
+    if (GiNaC::is_a<GiNaC::mul>(t)) return negative_term(t.op(t.nops() - 1));  // mul keeps its coefficient last
+    return false;
+}
+
+void print_add(const GiNaC::add& a, const GiNaC::print_context& pc, unsigned level) {
+    const print_export& c = context(pc);
+    const bool parens = level >= add_level;
+    if (parens) c.s << "(";
+    for (std::size_t i = 0; i < a.nops(); ++i) {
+        const ex t = a.op(i);
+        const bool minus = negative_term(t);
+        if (i == 0) {
+            if (minus) c.s << "-";
+        } else {
+            c.s << (minus ? " - " : " + ");
+        }
+        (minus ? -t : t).print(c, add_level);
+    }
+    if (parens) c.s << ")";
+}
+
+bool is_reciprocal(const ex& f) {
+    return GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<numeric>(f.op(1)) &&
+           GiNaC::ex_to<numeric>(f.op(1)).is_real() && GiNaC::ex_to<numeric>(f.op(1)).is_negative();
+}
+
+// coefficient, factors, then `/denominator`: `Rational(3, 2)*I*A**2*conjugate(A)`,
+// `3/2 I A^2 Conjugate[A]`, `k/(2*mu)`.
+void print_mul(const GiNaC::mul& m, const GiNaC::print_context& pc, unsigned level) {
+    const print_export& c = context(pc);
+    numeric coefficient = 1;
+    std::vector<ex> above, below;
+    for (std::size_t i = 0; i < m.nops(); ++i) {
+        const ex f = m.op(i);
+        if (GiNaC::is_a<numeric>(f)) {
+            coefficient *= GiNaC::ex_to<numeric>(f);
+        } else if (is_reciprocal(f)) {
+            below.push_back(GiNaC::pow(f.op(0), -f.op(1)));
+        } else {
+            above.push_back(f);
+        }
+    }
+    const bool minus = negative_term(coefficient);
+    if (minus) coefficient = -coefficient;
+    const bool parens = level >= (minus ? add_level : mul_level);
+    if (parens) c.s << "(";
+    if (minus) c.s << "-";
+    bool first = true;
+    if (!coefficient.is_equal(1) || above.empty()) {
+        const auto [text, own] = number_text(coefficient, c);
+        c.s << (own == add_level ? "(" + text + ")" : text);  // a + b*I
+        first = false;
+    }
+    for (const auto& f : above) {
+        if (!first) c.s << times(c);
+        f.print(c, mul_level);
+        first = false;
+    }
+    if (!below.empty()) {
+        c.s << "/";
+        if (below.size() > 1) c.s << "(";
+        for (std::size_t i = 0; i < below.size(); ++i) {
+            if (i > 0) c.s << times(c);
+            below[i].print(c, below.size() > 1 ? mul_level : power_level - 1);
+        }
+        if (below.size() > 1) c.s << ")";
+    }
+    if (parens) c.s << ")";
+}
+
+void print_power(const GiNaC::power& p, const GiNaC::print_context& pc, unsigned level) {
+    const print_export& c = context(pc);
+    const ex base = p.op(0);
+    const ex exponent = p.op(1);
+    if (exponent.is_equal(GiNaC::numeric(1, 2))) {
+        c.s << (mathematica(c) ? "Sqrt" : "sqrt") << open(c);
+        base.print(c, 0);
+        c.s << close(c);
+        return;
+    }
+    if (is_reciprocal(p)) {  // 1/x^2 rather than x^(-2)
+        const bool parens = level >= mul_level;
+        if (parens) c.s << "(";
+        c.s << "1/";
+        GiNaC::pow(base, -exponent).print(c, power_level - 1);
+        if (parens) c.s << ")";
+        return;
+    }
+    const bool parens = level >= power_level;
+    if (parens) c.s << "(";
+    base.print(c, power_level);
+    c.s << (sympy(c) ? "**" : "^");
+    exponent.print(c, power_level);
+    if (parens) c.s << ")";
+}
+
+// ---- functions ------------------------------------------------------------------------------
+
+// GiNaC's one-argument functions and how each system spells them.
+struct FunctionNames {
+    const char* ginac;
+    const char* sympy;
+    const char* mathematica;
+    const char* maple;
+};
+constexpr std::array<FunctionNames, 20> function_names{{
+    {"exp", "exp", "Exp", "exp"},          {"log", "log", "Log", "ln"},
+    {"sin", "sin", "Sin", "sin"},          {"cos", "cos", "Cos", "cos"},
+    {"tan", "tan", "Tan", "tan"},          {"asin", "asin", "ArcSin", "arcsin"},
+    {"acos", "acos", "ArcCos", "arccos"},  {"atan", "atan", "ArcTan", "arctan"},
+    {"sinh", "sinh", "Sinh", "sinh"},      {"cosh", "cosh", "Cosh", "cosh"},
+    {"tanh", "tanh", "Tanh", "tanh"},      {"asinh", "asinh", "ArcSinh", "arcsinh"},
+    {"acosh", "acosh", "ArcCosh", "arccosh"}, {"atanh", "atanh", "ArcTanh", "arctanh"},
+    {"abs", "Abs", "Abs", "abs"},          {"conjugate", "conjugate", "Conjugate", "conjugate"},
+    {"real_part", "re", "Re", "Re"},       {"imag_part", "im", "Im", "Im"},
+    {"Order", "O", "O", "O"},              {"csgn", "sign", "Sign", "csgn"},
+}};
+
+const char* function_name(const FunctionNames& f, ExportFormat format) {
+    switch (format) {
+        case ExportFormat::sympy: return f.sympy;
+        case ExportFormat::mathematica: return f.mathematica;
+        case ExportFormat::maple: return f.maple;
+    }
+    return f.ginac;
+}
+
+// Order(eps^3) is O[eps]^3 in Mathematica, O(eps**3) and O(eps^3) elsewhere.
+bool print_order_mathematica(const ex& x, const print_export& c) {
+    if (!mathematica(c)) return false;
+    if (GiNaC::is_a<GiNaC::power>(x)) {
+        c.s << "O[";
+        x.op(0).print(c, 0);
+        c.s << "]^";
+        x.op(1).print(c, power_level);
+    } else {
+        c.s << "O[";
+        x.print(c, 0);
+        c.s << "]";
+    }
+    return true;
+}
+
+template <std::size_t K>
+void print_function(const ex& x, const GiNaC::print_context& pc) {
+    const print_export& c = context(pc);
+    constexpr FunctionNames names = function_names[K];
+    if (std::string(names.ginac) == "Order" && print_order_mathematica(x, c)) return;
+    c.s << function_name(names, c.format) << open(c);
+    x.print(c, 0);
+    c.s << close(c);
+}
+
+// function::registered_functions() is protected: a derived class reaches the table to add a
+// print method per context to GiNaC's own functions (function_options::print_func is public,
+// but only reachable through the table).
+struct FunctionTable : GiNaC::function {
+    static GiNaC::function_options* find(const std::string& name) {
+        for (auto& options : registered_functions()) {
+            if (options.get_name() == name && options.get_nparams() == 1) return &options;
+        }
+        return nullptr;
+    }
+};
+
+template <std::size_t... K>
+void register_functions(std::index_sequence<K...> /*indices*/) {
+    const auto one = [](const char* name, GiNaC::print_funcp_1 f) {
+        if (GiNaC::function_options* options = FunctionTable::find(name)) options->print_func<print_export>(f);
+    };
+    (one(function_names[K].ginac, &print_function<K>), ...);
+}
+
+// pseries: its polynomial and its order term, `1 + eps + O(eps**2)`.
+void print_pseries(const GiNaC::pseries& s, const GiNaC::print_context& pc, unsigned level) {
+    const ex full = s.convert_to_poly(false);
+    full.print(pc, level);
+}
+
+void register_printers() {
+    GiNaC::set_print_func<numeric, print_export>(print_numeric);
+    GiNaC::set_print_func<GiNaC::symbol, print_export>(print_symbol);
+    GiNaC::set_print_func<GiNaC::constant, print_export>(print_constant);
+    GiNaC::set_print_func<GiNaC::add, print_export>(print_add);
+    GiNaC::set_print_func<GiNaC::mul, print_export>(print_mul);
+    GiNaC::set_print_func<GiNaC::power, print_export>(print_power);
+    GiNaC::set_print_func<GiNaC::pseries, print_export>(print_pseries);
+    register_functions(std::make_index_sequence<function_names.size()>{});
+}
+
+}  // namespace
+
+print_export::print_export(std::ostream& os, ExportFormat f) : print_dflt(os), format(f) {
+    static std::once_flag once;
+    std::call_once(once, register_printers);
+}
+
+std::optional<ExportFormat> export_format_named(const std::string& name) {
+    if (name == "sympy") return ExportFormat::sympy;
+    if (name == "mathematica") return ExportFormat::mathematica;
+    if (name == "maple") return ExportFormat::maple;
+    return std::nullopt;
+}
+
+std::string export_name(const std::string& name, ExportFormat format) {
+    switch (format) {
+        case ExportFormat::sympy: return python_reserved().count(name) != 0 ? name + "_" : name;
+        case ExportFormat::mathematica: {
+            std::string out;
+            for (char ch : name) {
+                if (ch != '_') out += ch;
+            }
+            return mathematica_reserved().count(out) != 0 ? out + "$" : out;
+        }
+        case ExportFormat::maple: return maple_reserved().count(name) != 0 ? name + "_" : name;
+    }
+    return name;
+}
+
+std::string to_export_string(const GiNaC::ex& e, ExportFormat format) {
+    std::ostringstream os;
+    switch (format) {
+        case ExportFormat::sympy: e.print(print_sympy(os)); break;
+        case ExportFormat::mathematica: e.print(print_mathematica(os)); break;
+        case ExportFormat::maple: e.print(print_maple(os)); break;
+    }
+    return os.str();
+}
+
+// ---- documents --------------------------------------------------------------------------
+
+namespace {
+
+void collect_symbols(const ex& e, std::map<std::string, bool>& symbols) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        const auto& s = GiNaC::ex_to<GiNaC::symbol>(*it);
+        // realsymbol and possymbol: real (GiNaC's conjugate leaves them alone).
+        const bool real = s.get_domain() != GiNaC::domain::complex;
+        symbols.emplace(s.get_name(), real);
+    }
+}
+
+}  // namespace
+
+std::vector<ExportSymbol> export_symbols(const ExportDocument& d, ExportFormat format) {
+    std::map<std::string, bool> symbols;
+    for (const auto& section : d.sections) {
+        for (const auto& entry : section.entries) {
+            for (const ex* e : {&entry.variable, &entry.time, &entry.value, &entry.upper}) collect_symbols(*e, symbols);
+            for (const auto& field : entry.fields) collect_symbols(field.second, symbols);
+        }
+    }
+    std::vector<ExportSymbol> out;
+    for (const auto& [name, real] : symbols) out.push_back({name, export_name(name, format), real});
+    return out;
+}
+
+namespace {
+
+// The symbol of a slow time: the derivation's own when it declares it, else a real one of
+// that name (it prints the same).
+ex timescale_symbol(const Derivation& d, int k) {
+    const std::string name = "T" + std::to_string(k);
+    for (const auto& t : d.timescales) {
+        if (GiNaC::is_a<GiNaC::symbol>(t) && GiNaC::ex_to<GiNaC::symbol>(t).get_name() == name) return t;
+    }
+    return GiNaC::realsymbol(name);
+}
+
+ex amplitude_symbol(const Derivation& d, const std::string& name) {
+    for (const auto& a : d.amplitudes) {
+        if (a.name == name && !a.symbol.is_zero()) return a.symbol;
+    }
+    return GiNaC::symbol(name);
+}
+
+ExportEntry assignment(const std::string& key, const ex& value) {
+    ExportEntry e;
+    e.kind = ExportEntry::Kind::assignment;
+    e.key = key;
+    e.variable = GiNaC::symbol(key);
+    e.value = value;
+    return e;
+}
+
+}  // namespace
+
+ExportDocument export_document(const Derivation& d) {
+    ExportDocument doc;
+    doc.title = d.title.empty() ? d.name : d.name + ": " + d.title;
+    doc.command = "secular derive";
+    ExportSection equations{"amplitude_equations", false, {}};
+    for (const auto& eq : d.equations) {
+        ExportEntry e;
+        e.kind = ExportEntry::Kind::derivative;
+        e.key = eq.amplitude;
+        e.variable = amplitude_symbol(d, eq.amplitude);
+        e.time = timescale_symbol(d, eq.timescale);
+        e.value = eq.rhs;
+        equations.entries.push_back(e);
+    }
+    ExportSection rotors{"rotor_rates", true, {}};
+    for (const auto& r : d.rotor_rates) {
+        ExportEntry e = assignment(r.amplitude, r.expansion);
+        // "Theta_T2(0)", a rate at T = 0: a key, not a symbol.
+        if (r.amplitude.find('(') != std::string::npos) e.variable = 0;
+        rotors.entries.push_back(e);
+    }
+    ExportSection corrections{"corrections", true, {}};
+    for (const auto& c : d.corrections) corrections.entries.push_back(assignment(c.unknown, c.value));
+    ExportSection leading{"leading", true, {}};
+    for (const auto& [unknown, value] : d.leading_solutions) leading.entries.push_back(assignment(unknown, value));
+    doc.sections = {equations, rotors, corrections, leading};
+    return doc;
+}
+
+namespace {
+
+#ifdef SECULAR_VERSION
+constexpr const char* tool_version = SECULAR_VERSION;
+#else
+constexpr const char* tool_version = "0.1.0";
+#endif
+
+std::string expr(const ex& e, ExportFormat f) { return to_export_string(e, f); }
+
+// A string literal of each language (names and notes hold no quotes or backslashes, but the
+// escapes keep the file loadable if one ever does).
+std::string quoted(const std::string& s, ExportFormat f) {
+    const char q = f == ExportFormat::sympy ? '\'' : '"';
+    std::string out(1, q);
+    for (char ch : s) {
+        if (ch == q || ch == '\\') out += '\\';
+        out += ch;
+    }
+    return out + q;
+}
+
+// SymPy: amplitude_equations = [Eq(Derivative(A, T1), ...), ...]; corrections = {'u1': Eq(u1, ...)}.
+std::string sympy_entry(const ExportEntry& e) {
+    const ExportFormat f = ExportFormat::sympy;
+    switch (e.kind) {
+        case ExportEntry::Kind::derivative:
+            return "Eq(Derivative(" + expr(e.variable, f) + ", " + expr(e.time, f) + "), " + expr(e.value, f) + ")";
+        case ExportEntry::Kind::assignment:
+            if (e.variable.is_zero()) return expr(e.value, f);
+            return "Eq(" + expr(e.variable, f) + ", " + expr(e.value, f) + ")";
+        case ExportEntry::Kind::equation: return "Eq(" + expr(e.value, f) + ", 0)";
+        case ExportEntry::Kind::interval:
+            return "{'parameter': " + expr(e.variable, f) + ", 'about': " + quoted(e.key, f) + ", 'lower': " +
+                   expr(e.value, f) + ", 'upper': " + expr(e.upper, f) + "}";
+        case ExportEntry::Kind::record: {
+            std::string s = "{";
+            for (std::size_t i = 0; i < e.fields.size(); ++i) {
+                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + ": " + expr(e.fields[i].second, f);
+            }
+            return s + "}";
+        }
+    }
+    return "";
+}
+
+// Mathematica: Dt[A, T1] == ... (Dt stays unevaluated for a symbol A; D[A, T1] would be 0),
+// u1 -> ..., lower < delta1 < upper, <|"R" -> ...|>.
+std::string mathematica_entry(const ExportEntry& e) {
+    const ExportFormat f = ExportFormat::mathematica;
+    switch (e.kind) {
+        case ExportEntry::Kind::derivative:
+            return "Dt[" + expr(e.variable, f) + ", " + expr(e.time, f) + "] == " + expr(e.value, f);
+        case ExportEntry::Kind::assignment:
+            return (e.variable.is_zero() ? quoted(e.key, f) : expr(e.variable, f)) + " -> " + expr(e.value, f);
+        case ExportEntry::Kind::equation: return expr(e.value, f) + " == 0";
+        case ExportEntry::Kind::interval:
+            return expr(e.value, f) + " < " + expr(e.variable, f) + " < " + expr(e.upper, f);
+        case ExportEntry::Kind::record: {
+            std::string s = "<|";
+            for (std::size_t i = 0; i < e.fields.size(); ++i) {
+                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + " -> " + expr(e.fields[i].second, f);
+            }
+            return s + "|>";
+        }
+    }
+    return "";
+}
+
+// Maple: Diff(A, T1) = ... (the inert derivative), u1 = ..., And(lower < delta1, delta1 < upper).
+std::string maple_entry(const ExportEntry& e) {
+    const ExportFormat f = ExportFormat::maple;
+    switch (e.kind) {
+        case ExportEntry::Kind::derivative:
+            return "Diff(" + expr(e.variable, f) + ", " + expr(e.time, f) + ") = " + expr(e.value, f);
+        case ExportEntry::Kind::assignment:
+            return (e.variable.is_zero() ? quoted(e.key, f) : expr(e.variable, f)) + " = " + expr(e.value, f);
+        case ExportEntry::Kind::equation: return expr(e.value, f) + " = 0";
+        case ExportEntry::Kind::interval:
+            return "And(" + expr(e.value, f) + " < " + expr(e.variable, f) + ", " + expr(e.variable, f) + " < " +
+                   expr(e.upper, f) + ")";
+        case ExportEntry::Kind::record: {
+            std::string s = "table([";
+            for (std::size_t i = 0; i < e.fields.size(); ++i) {
+                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + " = " + expr(e.fields[i].second, f);
+            }
+            return s + "])";
+        }
+    }
+    return "";
+}
+
+// amplitude_equations -> amplitudeEquations: Mathematica names have no underscore.
+std::string camel(const std::string& name) {
+    std::string out;
+    bool up = false;
+    for (char ch : name) {
+        if (ch == '_') {
+            up = true;
+        } else {
+            out += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+            up = false;
+        }
+    }
+    return out;
+}
+
+std::string comment(const std::string& line, ExportFormat f) {
+    switch (f) {
+        case ExportFormat::sympy: return "# " + line + "\n";
+        case ExportFormat::mathematica: return "(* " + line + " *)\n";
+        case ExportFormat::maple: return "# " + line + "\n";
+    }
+    return line;
+}
+
+void sympy_file(std::ostringstream& os, const ExportDocument& d) {
+    const ExportFormat f = ExportFormat::sympy;
+    os << "from sympy import (Abs, And, Catalan, Derivative, Eq, EulerGamma, Float, I, O, Rational, Symbol, acos, acosh,\n"
+          "                   asin, asinh, atan, atanh, conjugate, cos, cosh, exp, im, log, pi, re, sin, sinh, sqrt,\n"
+          "                   tan, tanh)\n\n";
+    for (const auto& s : export_symbols(d, f)) {
+        os << s.identifier << " = Symbol(" << quoted(s.name, f) << (s.real ? ", real=True" : "") << ")\n";
+    }
+    for (const auto& section : d.sections) {
+        os << '\n' << section.name << " = " << (section.keyed ? "{" : "[") << '\n';
+        for (const auto& e : section.entries) {
+            os << "    " << (section.keyed ? quoted(e.key, f) + ": " : "") << sympy_entry(e) << ",\n";
+        }
+        os << (section.keyed ? "}" : "]") << '\n';
+    }
+}
+
+void mathematica_file(std::ostringstream& os, const ExportDocument& d) {
+    const ExportFormat f = ExportFormat::mathematica;
+    std::string reals;
+    for (const auto& s : export_symbols(d, f)) {
+        if (s.identifier != s.name) os << comment(s.name + " is written " + s.identifier, f);
+        if (s.real) reals += (reals.empty() ? "" : ", ") + s.identifier;
+    }
+    // A list for Assuming[Element[realSymbols, Reals], ...]; setting $Assumptions is left to the user.
+    os << "realSymbols = {" << reals << "};\n";
+    for (const auto& section : d.sections) {
+        os << '\n' << camel(section.name) << " = {";
+        for (std::size_t i = 0; i < section.entries.size(); ++i) {
+            os << (i ? ",\n  " : "\n  ") << mathematica_entry(section.entries[i]);
+        }
+        os << (section.entries.empty() ? "};\n" : "\n};\n");
+    }
+}
+
+void maple_file(std::ostringstream& os, const ExportDocument& d) {
+    const ExportFormat f = ExportFormat::maple;
+    std::string reals;
+    for (const auto& s : export_symbols(d, f)) {
+        if (s.identifier != s.name) os << comment(s.name + " is written " + s.identifier, f);
+        if (s.real) reals += (reals.empty() ? "" : ", ") + s.identifier;
+    }
+    // For assume() or `assuming`: assume() itself would rename them (delta1~).
+    os << "real_symbols := [" << reals << "]:\n";
+    for (const auto& section : d.sections) {
+        os << '\n' << section.name << " := [";
+        for (std::size_t i = 0; i < section.entries.size(); ++i) {
+            os << (i ? ",\n  " : "\n  ") << maple_entry(section.entries[i]);
+        }
+        os << (section.entries.empty() ? "]:\n" : "\n]:\n");
+    }
+}
+
+}  // namespace
+
+std::string format_export(const ExportDocument& d, ExportFormat f) {
+    std::ostringstream os;
+    os << comment(d.title, f);
+    const char* system = f == ExportFormat::sympy ? "SymPy" : f == ExportFormat::mathematica ? "Mathematica" : "Maple";
+    os << comment(std::string(system) + " output of `" + d.command + "` (secular " + tool_version + ")", f);
+    switch (f) {
+        case ExportFormat::sympy: sympy_file(os, d); break;
+        case ExportFormat::mathematica: mathematica_file(os, d); break;
+        case ExportFormat::maple: maple_file(os, d); break;
+    }
+    return os.str();
+}
+
+}  // namespace secular
