@@ -32,6 +32,32 @@ find_package(SUNDIALS REQUIRED)
 
 find_package(Boost 1.74 REQUIRED)
 
+# The Python module (python/, `import secular`) is built when pybind11 is installed
+# (python3-pybind11, python3-dev). Debian's python3 comes first: python3-sympy and
+# python3-pybind11 install into it, and a python3 earlier on PATH (pyenv, a venv) may have
+# neither.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+# AUTO (not a cached ON/OFF) so that a build folder configured before pybind11 was installed
+# picks the module up on its next configure.
+set(SECULAR_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when pybind11 is found), ON or OFF")
+if(SECULAR_PYTHON STREQUAL "AUTO")
+  set(SECULAR_PYTHON_MODULE ${pybind11_FOUND})
+elseif(SECULAR_PYTHON AND NOT pybind11_FOUND)
+  message(WARNING "SECULAR_PYTHON is ON but pybind11 was not found: no Python module")
+  set(SECULAR_PYTHON_MODULE OFF)
+else()
+  set(SECULAR_PYTHON_MODULE ${SECULAR_PYTHON})
+endif()
+if(SECULAR_PYTHON_MODULE)
+  # The extension links the static libraries below into a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # The tool's version, for --version, reports and the cache key of compiled code.
 add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
 # The build's read-only cache of compiled code for derivations/ (cli/precompile_tool.cpp).
@@ -42,6 +68,9 @@ add_subdirectory(numeric)
 add_subdirectory(study)
 add_subdirectory(paper)
 add_subdirectory(cli)
+if(SECULAR_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,0 +1,223 @@
+// _secular: the extension under `import secular` (python/secular/__init__.py), thin over the
+// library the CLI uses (study/). Expressions cross as SymPy source text from the sympy print
+// context (symbolic/export_printers.h) with a table of their symbols, which the Python
+// package sympifies; results the CLI prints as JSON cross as that JSON's text, so that the
+// two never disagree.
+#include "study/certification.h"
+#include "study/failure.h"
+#include "study/simulation.h"
+#include "study/study.h"
+#include "symbolic/analysis_printers.h"
+#include "symbolic/export_printers.h"
+#include "symbolic/printers.h"
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace {
+
+using secular::ExportDocument;
+using secular::ExportEntry;
+using secular::ExportFormat;
+
+std::string sympy_text(const GiNaC::ex& e) { return secular::to_export_string(e, ExportFormat::sympy); }
+
+const char* kind_name(ExportEntry::Kind kind) {
+    switch (kind) {
+        case ExportEntry::Kind::derivative: return "derivative";
+        case ExportEntry::Kind::assignment: return "assignment";
+        case ExportEntry::Kind::equation: return "equation";
+        case ExportEntry::Kind::interval: return "interval";
+        case ExportEntry::Kind::record: return "record";
+    }
+    return "";
+}
+
+// {"symbols": [(name, identifier, real)], "sections": [{"name", "keyed", "entries": [...]}]},
+// each entry with its kind, key and the SymPy text of its expressions.
+py::dict document_data(const ExportDocument& d) {
+    py::list symbols;
+    for (const auto& s : secular::export_symbols(d, ExportFormat::sympy)) symbols.append(py::make_tuple(s.name, s.identifier, s.real));
+    py::list sections;
+    for (const auto& section : d.sections) {
+        py::list entries;
+        for (const auto& e : section.entries) {
+            py::dict entry;
+            entry["kind"] = kind_name(e.kind);
+            entry["key"] = e.key;
+            entry["variable"] = e.variable.is_zero() ? std::string() : sympy_text(e.variable);
+            entry["time"] = e.time.is_zero() ? std::string() : sympy_text(e.time);
+            entry["value"] = sympy_text(e.value);
+            entry["upper"] = sympy_text(e.upper);
+            py::list fields;
+            for (const auto& [key, value] : e.fields) fields.append(py::make_tuple(key, sympy_text(value)));
+            entry["fields"] = fields;
+            entries.append(entry);
+        }
+        py::dict s;
+        s["name"] = section.name;
+        s["keyed"] = section.keyed;
+        s["entries"] = entries;
+        sections.append(s);
+    }
+    py::dict out;
+    out["title"] = d.title;
+    out["symbols"] = symbols;
+    out["sections"] = sections;
+    return out;
+}
+
+std::string title_of(const secular::Study& s) {
+    const auto& spec = s.spec();
+    return spec.title.empty() ? spec.name : spec.title + " (" + spec.name + ")";
+}
+
+py::dict derive(const secular::Study& study) {
+    const secular::Derivation* d = nullptr;
+    {
+        py::gil_scoped_release unlocked;
+        d = &study.derivation();
+    }
+    py::dict out;
+    out["document"] = document_data(secular::export_document(*d));
+    out["json"] = secular::to_json(*d).dump();
+    out["text"] = secular::format_text(*d);
+    out["latex"] = secular::format_latex(*d);
+    return out;
+}
+
+py::dict analyze(const secular::Study& study) {
+    const secular::Analysis* a = nullptr;
+    {
+        py::gil_scoped_release unlocked;
+        a = &study.analysis();
+    }
+    nlohmann::json j = secular::to_json(*a);
+    j["name"] = study.name();
+    py::dict out;
+    out["document"] = document_data(secular::export_document(*a, title_of(study)));
+    out["json"] = j.dump();
+    out["text"] = secular::format_text(*a, title_of(study));
+    return out;
+}
+
+// The JSON of `secular certify --json`, as text.
+std::string certify(const secular::Study& study, const std::vector<double>& eps) {
+    secular::CertifyOptions options;
+    options.eps = eps;
+    py::gil_scoped_release unlocked;
+    return secular::certify(study, options).json.dump();
+}
+
+// The csv header's names: commas inside parentheses belong to a name (`diff(u,t)`).
+std::vector<std::string> header_names(const std::string& line) {
+    std::vector<std::string> names(1);
+    int depth = 0;
+    for (char c : line) {
+        if (c == ',' && depth == 0) {
+            names.emplace_back();
+            continue;
+        }
+        depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+        names.back() += c;
+    }
+    return names;
+}
+
+// The trajectory as columns (t first, then the names of `secular simulate --format csv`) and
+// the run's statistics; the final state is the last row.
+py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
+                  const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
+                  std::size_t samples, const std::string& method) {
+    secular::SimulationRequest request;
+    request.eps = eps;
+    request.set = set;
+    request.initial = initial;
+    request.t_end = t_end;
+    request.rtol = rtol;
+    request.atol = atol;
+    request.samples = samples;
+    request.method = method;
+    request.format = "csv";
+    secular::SimulationResult result;
+    {
+        py::gil_scoped_release unlocked;
+        result = secular::simulate(study, request);
+    }
+    std::istringstream table(result.csv);
+    std::string line;
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> columns;
+    if (std::getline(table, line)) {
+        names = header_names(line);
+        columns.resize(names.size());
+    }
+    while (std::getline(table, line)) {
+        std::istringstream row(line);
+        std::size_t k = 0;
+        for (std::string cell; std::getline(row, cell, ',') && k < columns.size(); ++k) columns[k].push_back(std::stod(cell));
+    }
+    py::dict out;
+    out["names"] = names;
+    out["columns"] = columns;
+    py::dict stats;
+    stats["method"] = result.stats.method;
+    stats["rhs_evals"] = result.stats.rhs_evals;
+    stats["steps"] = result.stats.steps;
+    stats["failed_steps"] = result.stats.failed_steps;
+    stats["wall_s"] = result.stats.wall_s;
+    stats["t_reached"] = result.stats.t_reached;
+    out["stats"] = stats;
+    if (result.energy_drift) out["energy_drift"] = *result.energy_drift;
+    return out;
+}
+
+// What the CLI would exit with 2 for (bad input) is a ValueError, the rest a RuntimeError; the
+// message is the CLI's (study/failure.h).
+void translate(std::exception_ptr error) {
+    if (!error) return;
+    const secular::Failure f = secular::classify(error, "secular");
+    if (f.status == secular::bad_input) throw py::value_error(f.message);
+    throw std::runtime_error(f.message);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_secular, m) {
+    m.doc() = "secular's library (study/): load, derive, analyze, certify, simulate. Use the `secular` package.";
+    m.attr("version") = secular::version;
+    py::register_exception_translator([](std::exception_ptr error) {
+        try {
+            if (error) std::rethrow_exception(error);
+        } catch (const py::builtin_exception&) {
+            throw;
+        } catch (const py::error_already_set&) {
+            throw;
+        } catch (...) {
+            translate(std::current_exception());
+        }
+    });
+
+    py::class_<secular::Study>(m, "Study")
+        .def_property_readonly("name", &secular::Study::name)
+        .def_property_readonly("file", &secular::Study::file)
+        .def_property_readonly("title", [](const secular::Study& s) { return s.spec().title; })
+        .def_property_readonly("parameters", [](const secular::Study& s) { return s.spec().parameters; })
+        .def("__repr__", [](const secular::Study& s) { return "<secular.Study " + s.name() + " from " + s.file() + ">"; });
+
+    m.def("load", [](const std::string& path) { return secular::Study::load(path); }, py::arg("path"),
+          "Load and validate a spec (YAML).");
+    m.def("derive", &derive, py::arg("study"));
+    m.def("analyze", &analyze, py::arg("study"));
+    m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});
+    m.def("simulate", &simulate, py::arg("study"), py::arg("eps") = py::none(), py::arg("set") = std::vector<std::string>{},
+          py::arg("initial") = std::vector<std::string>{}, py::arg("t_end") = py::none(), py::arg("rtol") = 1e-10,
+          py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto");
+}

@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""`import secular` (build/python, PYTHONPATH) against the CLI, on the forced Duffing oscillator.
+
+    test_module.py SECULAR
+
+Run from the source root with PYTHONPATH naming build/python. The amplitude equation must be
+the JSON's (and N&M's 2 I (A' + mu A) + 3 alpha |A|^2 A - k/2 exp(I sigma T1) = 0), the
+simulation's length and final state those of `secular simulate`.
+"""
+
+import json
+import subprocess
+import sys
+import unittest
+
+import sympy
+from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
+
+import secular
+
+SPEC = "tests/specs/textbook/forced_duffing.yaml"
+SECULAR = None  # the executable, from the command line
+
+
+def cli(*args):
+    done = subprocess.run([SECULAR, *args], capture_output=True, text=True, check=True)
+    return done.stdout
+
+
+class ForcedDuffing(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.study = secular.load(SPEC)
+
+    def test_load(self):
+        self.assertEqual(self.study.name, "forced_duffing")
+        self.assertEqual(self.study.parameters, ["mu", "alpha", "k", "sigma"])
+        with self.assertRaises(ValueError) as bad:
+            secular.load("tests/specs/bad/unknown_symbol.yaml")
+        self.assertIn("unknown_symbol.yaml", str(bad.exception))
+
+    def test_derive(self):
+        d = secular.derive(self.study)
+        self.assertIsInstance(d, secular.Derivation)
+        eq = d.amplitude_equations[0]
+        self.assertIsInstance(eq, sympy.Eq)
+        A, T1 = d.symbols["A"], d.symbols["T1"]
+        self.assertEqual(eq.lhs, sympy.Derivative(A, T1))
+        mu, alpha, k, sigma = (d.symbols[n] for n in ("mu", "alpha", "k", "sigma"))
+        self.assertTrue(mu.is_real and T1.is_real and A.is_real is None)
+        # the JSON's rhs, parsed as a script would
+        entry = d.json["amplitude_equations"][0]
+        self.assertEqual((entry["amplitude"], entry["timescale"]), ("A", "T1"))
+        from_json = parse_expr(entry["rhs"], local_dict=dict(d.symbols),
+                               transformations=standard_transformations + (convert_xor,))
+        self.assertEqual(sympy.expand(eq.rhs - from_json), 0)
+        # and the CLI's (GiNaC orders terms by hash, so the strings may differ: compare values)
+        from_cli = parse_expr(json.loads(cli("derive", SPEC, "--format", "json"))["amplitude_equations"][0]["rhs"],
+                              local_dict=dict(d.symbols), transformations=standard_transformations + (convert_xor,))
+        self.assertEqual(sympy.expand(eq.rhs - from_cli), 0)
+        # Nayfeh & Mook: 2 I (A' + mu A) + 3 alpha |A|^2 A - k/2 exp(I sigma T1) = 0
+        expected = (-3 * alpha * A**2 * sympy.conjugate(A) + k / 2 * sympy.exp(sympy.I * sigma * T1)) / (2 * sympy.I) - mu * A
+        self.assertEqual(sympy.simplify(sympy.expand(eq.rhs - expected)), 0)
+        self.assertEqual(sorted(d.corrections), sorted(d.json["corrections"]))
+        self.assertIn("u0", d.leading)
+
+    def test_analyze(self):
+        a = secular.analyze(self.study)
+        self.assertEqual(len(a.frequency_response), len(a.json["frequency_response"]))
+        self.assertGreater(len(a.frequency_response), 0)
+        relation = a.frequency_response[0].lhs
+        from_json = parse_expr(a.json["frequency_response"][0]["relation"], local_dict=dict(a.symbols),
+                               transformations=standard_transformations + (convert_xor,))
+        self.assertEqual(sympy.expand(relation - from_json), 0)
+        self.assertEqual(len(a.polar), 2)
+
+    def test_simulate(self):
+        run = secular.simulate(self.study, eps=0.1, samples=200)
+        cli_run = json.loads(cli("simulate", SPEC, "--eps", "0.1", "--format", "json"))
+        csv = cli("simulate", SPEC, "--eps", "0.1", "--format", "csv").strip().splitlines()
+        self.assertEqual(run.names, list(cli_run["final"]))  # u, diff(u,t)
+        self.assertEqual(len(run), 200)
+        self.assertEqual(len(run["u"]), 200)
+        self.assertAlmostEqual(float(run.t[-1]), cli_run["t_end"], places=12)
+        for name, value in cli_run["final"].items():
+            self.assertAlmostEqual(run.final[name], value, delta=1e-8 * (1 + abs(value)), msg=name)
+        # the default sampling is the CLI's
+        default = secular.simulate(self.study, eps=0.1)
+        self.assertEqual(len(default), len(csv) - 1)
+        self.assertEqual(default.stats["method"], cli_run["method"])
+        try:
+            import numpy
+            self.assertIsInstance(run.t, numpy.ndarray)
+        except ImportError:
+            self.assertIsInstance(run.t, list)
+
+
+if __name__ == "__main__":
+    SECULAR = sys.argv.pop(1)
+    unittest.main()
