@@ -66,7 +66,10 @@ std::pair<std::string, unsigned> real_text(const numeric& r, const print_export&
         std::array<char, 40> buffer{};
         std::snprintf(buffer.data(), buffer.size(), "%.17g", r.to_double());
         std::string s = buffer.data();
-        if (s.find_first_of(".e") == std::string::npos) s += ".0";
+        if (s.find('.') == std::string::npos) {  // a float stays a float: 1e-10 -> 1.0e-10, 2 -> 2.0
+            const auto e = s.find('e');
+            s.insert(e == std::string::npos ? s.size() : e, ".0");
+        }
         if (mathematica(c)) {
             const auto e = s.find('e');
             if (e != std::string::npos) s = s.substr(0, e) + "*^" + s.substr(e + 1);
