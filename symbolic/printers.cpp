@@ -528,6 +528,14 @@ std::string tex_name_of(const std::string& name) {
         "iota",  "kappa", "lambda", "mu",   "nu",      "xi",         "pi",    "varpi",   "rho",   "sigma",
         "tau",   "upsilon", "phi", "varphi", "chi",    "psi",        "omega", "Gamma",   "Delta", "Theta",
         "Lambda", "Xi",   "Pi",    "Sigma", "Upsilon", "Phi",        "Psi",   "Omega"};
+    // phi_A -> \phi_{A}, c_theta -> c_{\theta}: both sides named, braces where the base has a
+    // subscript of its own (delta1_A -> {\delta_1}_{A}, never a double subscript).
+    const std::size_t underscore = name.find('_');
+    if (underscore != std::string::npos && underscore > 0 && underscore + 1 < name.size()) {
+        const std::string head = tex_name_of(name.substr(0, underscore));
+        const std::string sub = tex_name_of(name.substr(underscore + 1));
+        return (head.find('_') != std::string::npos ? "{" + head + "}" : head) + "_{" + sub + "}";
+    }
     std::size_t cut = name.size();
     while (cut > 0 && std::isdigit(static_cast<unsigned char>(name[cut - 1])) != 0) --cut;
     std::string base = name.substr(0, cut);
