@@ -15,6 +15,7 @@
 #include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
+#include "symbolic/verify_labels.h"
 #include "symbolic/verify_report.h"
 
 #include <algorithm>
@@ -238,6 +239,37 @@ std::string figures_markdown(const std::vector<figures::FigureRecord>& records, 
     return md.str();
 }
 
+// Each figure row that disagrees with the paper, as a failing claim of its system (kind
+// `figure`), so that the claims table holds every verdict.
+void add_figure_claims(std::vector<SystemVerification>& verification, const figures::FiguresResult& drawn) {
+    for (const auto& r : drawn.figures) {
+        int n = 0;
+        for (const auto& row : r.against_paper) {
+            if (row.agrees || row.paper.empty()) continue;
+            ClaimVerdict v;
+            v.system = r.system;
+            // One label per row: fig:portraitmathieu#c-figure-2.
+            v.label = r.label + "#" + (r.panel.empty() ? std::string() : r.panel + "-") + "figure-" + std::to_string(++n);
+            v.kind = "figure";
+            v.verdict = "fails";
+            v.statement = row.quantity + ": " + row.paper + " (the paper)";
+            v.derived = row.measured + " (measured)";
+            v.detail = "figure " + r.name + ": " + row.quantity + " is " + row.measured + " on the regenerated figure, the paper prints " + row.paper +
+                       " (docs/figures.md).";
+            v.location = {"figures/" + r.name + ".json", 0, 0};
+            auto it = std::find_if(verification.begin(), verification.end(), [&](const SystemVerification& s) { return s.name == r.system; });
+            if (it == verification.end()) {
+                SystemVerification s;
+                s.name = r.system;
+                s.claims_file = "(figures)";
+                verification.push_back(std::move(s));
+                it = std::prev(verification.end());
+            }
+            it->verdicts.push_back(std::move(v));
+        }
+    }
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& command, std::ostream& err) {
@@ -344,11 +376,22 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
         // 2. The paper's claims.
         err << "secular paper: verify the claims of " << (derivations / "*.claims.yaml").string() << std::endl;
         std::vector<SystemVerification> verification;
+        std::optional<LabelCoverage> coverage;
         Stage verify = run_stage("verify", derivations.string(), err, [&](Stage& st) {
             verification = run_verification({derivations.string()}, &err, prepared);
-            st.json = verification_json(verification);
-            write_text(output / "claims.md", verification_markdown(verification));
-            write_text(output / "claims.json", st.json.dump(2) + "\n");
+            // A claim that holds on an expansion which does not certify is kept apart from holds.
+            std::map<std::string, CertificationSummary> certified;
+            for (const auto& s : systems) {
+                if (!s.certification) continue;
+                const auto& r = s.certification->result;
+                std::ostringstream d;
+                d << "expected order " << fixed(r.expected_order, 0) << ", fitted " << fixed(r.fitted_order, 2) << " over eps";
+                for (const auto& run : r.runs) d << " " << run.eps;
+                d << " (" << r.verdict << "; " << s.name << ".certify.json).";
+                certified[s.name] = {r.verdict == "certified", d.str()};
+            }
+            apply_certification(verification, certified);
+            st.json = verification_json(verification);  // claims.md and claims.json after the figures (their rows are claims too)
         });
 
         // 3. The figures, and the certification figure.
@@ -386,6 +429,26 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                                          drawn.render_message);
             }
         });
+        // 4. One table of every verdict: the figure rows that disagree with the paper are claims
+        // too; then every label of the paper accounted for, when its source is given.
+        if (verify.failure.status == ok) {
+            add_figure_claims(verification, drawn);
+            verify.json = verification_json(verification);
+            try {
+                if (!command.tex.empty()) {
+                    const std::string notes_file = find_label_notes(derivations);
+                    coverage = account_labels(read_tex(command.tex), verification,
+                                              notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
+                    verify.json["labels"] = labels_json(*coverage);
+                    verify.json["tex_problems"] = coverage->problems;
+                }
+                write_text(output / "claims.md", verification_markdown(verification) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
+                write_text(output / "claims.json", verify.json.dump(2) + "\n");
+            } catch (...) {
+                verify.failure = classify(std::current_exception(), "verify");
+                err << verify.failure.message << '\n';
+            }
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         // report.md: the summary tables first, then the figures, then each system in full.
@@ -406,6 +469,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                 const VerdictCounts c = count_verdicts({v});
                 claims = v.error ? "not verified: " + v.error->str()
                                  : std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
+                if (!v.error && c.uncertified > 0) claims += ", " + std::to_string(c.uncertified) + " hold uncertified";
             }
             std::string cert = status_word(s.stage("certify"));
             if (s.certification) {
@@ -449,6 +513,14 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             md << "Failures first, with the form the engine derives; each claim in full, with how it was decided, in "
                   "[`claims.md`](claims.md) (`claims.json`).\n\n"
                << verification_table_markdown(verification) << "\n";
+        }
+        if (coverage) {
+            md << "Every label of the paper's source: " << coverage->labels.size() << " labels, " << coverage->count(LabelStatus::checked)
+               << " checked, " << coverage->count(LabelStatus::input) << " input, " << coverage->count(LabelStatus::not_checkable)
+               << " not checkable" << (coverage->unaccounted() ? ", " + std::to_string(coverage->unaccounted()) + " unaccounted" : std::string())
+               << "; " << coverage->problems.size() << " problems of the source as a document (the table: [`claims.md`](claims.md)).\n\n";
+            for (const auto& p : coverage->problems) md << "- " << p << "\n";
+            md << "\n";
         }
 
         md << "## Certification of the amplitude equations\n\n"
