@@ -1,4 +1,5 @@
 // End-to-end tests of the built `secular` executable: exit statuses, messages, JSON.
+#include <ginac/ginac.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -307,6 +308,14 @@ INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
 
 // analyze end to end on the textbook systems of docs/analysis.md: the published results in
 // its JSON (each against the number or expression Nayfeh & Mook print).
+// Two expressions in GiNaC's syntax that are equal: GiNaC orders factors by hashes seeded with
+// addresses in the binary, so that the text of a product changes with the build's layout.
+::testing::AssertionResult same_expression(const std::string& a, const std::string& b) {
+    GiNaC::parser reader;  // one parser: the same names are the same symbols
+    if ((reader(a) - reader(b)).expand().is_zero()) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << a << " is not " << b;
+}
+
 TEST(AnalyzeCli, DampedForcedAndSelfExcitedSystemsInTheJson) {
     auto analyze = [](const std::string& spec) {
         const Result r = secular("analyze tests/specs/textbook/" + spec + ".yaml --format json");
@@ -318,8 +327,8 @@ TEST(AnalyzeCli, DampedForcedAndSelfExcitedSystemsInTheJson) {
     const auto& response = fd.at("frequency_response")[0];
     EXPECT_EQ(response.at("parameter"), "sigma");
     EXPECT_EQ(response.at("amplitude"), "a");
-    EXPECT_EQ(response.at("backbone"), "3/8*alpha*a^2");
-    EXPECT_EQ(response.at("peak").at("amplitude"), "1/2*k*mu^(-1)");
+    EXPECT_TRUE(same_expression(response.at("backbone"), "3/8*alpha*a^2"));
+    EXPECT_TRUE(same_expression(response.at("peak").at("amplitude"), "1/2*k*mu^(-1)"));
     ASSERT_EQ(response.at("folds").size(), 2U);
     EXPECT_NEAR(response.at("folds")[0].at("parameter").get<double>(), 0.3641237399, 1e-8);
     EXPECT_NEAR(response.at("folds")[1].at("parameter").get<double>(), 0.8467234792, 1e-8);
@@ -328,7 +337,7 @@ TEST(AnalyzeCli, DampedForcedAndSelfExcitedSystemsInTheJson) {
         ASSERT_EQ(j.at("limit_cycles").size(), 1U) << spec;
         EXPECT_EQ(j.at("limit_cycles")[0].at("amplitude").at("u"), "2") << spec;
         EXPECT_EQ(j.at("limit_cycles")[0].at("stable"), true) << spec;
-        EXPECT_EQ(j.at("limit_cycles")[0].at("frequency"), "1-1/16*eps^2") << spec;
+        EXPECT_TRUE(same_expression(j.at("limit_cycles")[0].at("frequency"), "1-1/16*eps^2")) << spec;
     }
     const auto dm = analyze("damped_mathieu");
     ASSERT_EQ(dm.at("tongues").size(), 1U);
