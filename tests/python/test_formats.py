@@ -154,8 +154,8 @@ def without_version(text):
 
 def tokens(text):
     """The file as a multiset of tokens per line, signs left out: GiNaC orders the terms of a
-    sum and the factors of a product by its symbols' serial numbers, so that an engine change
-    that creates one more symbol may reorder them (and move a sign) without changing the
+    sum and the factors of a product by hashes seeded with addresses in the binary (and with
+    ASLR on, as in a chroot, from run to run), which may reorder them (and move a sign) without changing the
     syntax. The SymPy test checks the values; this one the syntax."""
     import re
     from collections import Counter
