@@ -528,6 +528,14 @@ std::string tex_name_of(const std::string& name) {
         "iota",  "kappa", "lambda", "mu",   "nu",      "xi",         "pi",    "varpi",   "rho",   "sigma",
         "tau",   "upsilon", "phi", "varphi", "chi",    "psi",        "omega", "Gamma",   "Delta", "Theta",
         "Lambda", "Xi",   "Pi",    "Sigma", "Upsilon", "Phi",        "Psi",   "Omega"};
+    // phi_A -> \phi_{A}, c_theta -> c_{\theta}: both sides named, braces where the base has a
+    // subscript of its own (delta1_A -> {\delta_1}_{A}, never a double subscript).
+    const std::size_t underscore = name.find('_');
+    if (underscore != std::string::npos && underscore > 0 && underscore + 1 < name.size()) {
+        const std::string head = tex_name_of(name.substr(0, underscore));
+        const std::string sub = tex_name_of(name.substr(underscore + 1));
+        return (head.find('_') != std::string::npos ? "{" + head + "}" : head) + "_{" + sub + "}";
+    }
     std::size_t cut = name.size();
     while (cut > 0 && std::isdigit(static_cast<unsigned char>(name[cut - 1])) != 0) --cut;
     std::string base = name.substr(0, cut);
@@ -575,6 +583,24 @@ std::string to_latex(const GiNaC::ex& e) {
     while (!out.empty() && out.back() == ' ') out.pop_back();
     if (out.rfind("- ", 0) == 0) out.erase(1, 1);
     return out;
+}
+
+std::string latex_standalone(const std::string& title, const std::string& body) {
+    std::string escaped;
+    for (char c : title) {
+        switch (c) {
+            case '&': case '%': case '$': case '#': case '_': case '{': case '}': escaped += '\\'; escaped += c; break;
+            case '~': escaped += "\\textasciitilde{}"; break;
+            case '^': escaped += "\\textasciicircum{}"; break;
+            case '\\': escaped += "\\textbackslash{}"; break;
+            default: escaped += c;
+        }
+    }
+    std::ostringstream os;
+    os << "\\documentclass{article}\n\\usepackage{amsmath}\n\\usepackage{amssymb}\n\\allowdisplaybreaks\n"
+       << "\\begin{document}\n\\section*{" << escaped << "}\n"
+       << body << "\\end{document}\n";
+    return os.str();
 }
 
 std::string format_text_amplitude_equations(const Derivation& d) {
