@@ -153,14 +153,16 @@ def without_version(text):
 
 
 def tokens(text):
-    """The file as a multiset of tokens per line, signs left out: GiNaC orders the terms of a
+    """The file as a multiset of lines, each a multiset of tokens, signs left out: GiNaC orders the terms of a
     sum and the factors of a product by hashes seeded with addresses in the binary (and with
     ASLR on, as in a chroot, from run to run), which may reorder them (and move a sign) without changing the
     syntax. The SymPy test checks the values; this one the syntax."""
     import re
     from collections import Counter
     lines = without_version(text).splitlines()
-    return [Counter(t for t in re.findall(r'"[^"]*"|\w+|\*\*|\S', line) if t not in "+-") for line in lines]
+    # The lines of a list (the fixed points) may come in another order too, and its commas with them.
+    per_line = [Counter(t for t in re.findall(r'"[^"]*"|\w+|\*\*|\S', line) if t not in "+-,") for line in lines]
+    return sorted(sorted(c.items()) for c in per_line)
 
 
 def balanced(text, where, pairs):
