@@ -67,8 +67,10 @@ TEST(ExportPrinters, FloatsAndComplexNumbers) {
     EXPECT_EQ(sympy(GiNaC::numeric(2.0)), "2.0");
     EXPECT_EQ(sympy(GiNaC::numeric(1, 2) + GiNaC::numeric(3, 2) * GiNaC::I), "Rational(1, 2) + Rational(3, 2)*I");
     EXPECT_EQ(sympy(-GiNaC::I * x), "-I*x");
-    EXPECT_EQ(mathematica(GiNaC::Pi * x), "x Pi");
-    EXPECT_EQ(sympy(GiNaC::Pi * x), "x*pi");
+    // The factors' order is GiNaC's (it follows the binary's layout): either is right.
+    const std::string m = mathematica(GiNaC::Pi * x), p = sympy(GiNaC::Pi * x);
+    EXPECT_TRUE(m == "x Pi" || m == "Pi x") << m;
+    EXPECT_TRUE(p == "x*pi" || p == "pi*x") << p;
 }
 
 TEST(ExportPrinters, ReservedNamesAreRenamed) {
