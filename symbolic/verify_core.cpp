@@ -1009,6 +1009,11 @@ std::vector<ComplexMonomial> complex_monomials(const ex& e, Pool& pool, const st
         for (const auto& n : names) {
             const ex z = pool.z(n);
             const ex zb = pool.zbar(n);
+            // A term such as A^(-1) or sqrt(A) is no monomial: GiNaC's degree() would throw.
+            if (!t.is_polynomial(GiNaC::lst{z, zb})) {
+                throw ClaimMismatch("the term " + to_string(pool.to_public(t)) + " is not a polynomial in " + n + " and conjugate(" + n +
+                                    "), as every term of the derived flow is");
+            }
             const int p = t.degree(z);
             const int q = t.degree(zb);
             m.powers[n] = {p, q};
