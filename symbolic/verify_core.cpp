@@ -251,6 +251,19 @@ std::optional<numeric> evaluate_exact(const ex& e, const GiNaC::exmap& point) {
 }
 }  // namespace
 
+std::optional<int> compare_at(const ex& a, const ex& b, const GiNaC::exmap& point) {
+    DigitsGuard guard;
+    const auto x = evaluate_exact(a, point), y = evaluate_exact(b, point);
+    if (!x || !y) return std::nullopt;
+    const numeric size = abs(x->real()) + abs(y->real());
+    if (abs(x->imag()) > (size + 1) * numeric(1, 1000000000) || abs(y->imag()) > (size + 1) * numeric(1, 1000000000)) return std::nullopt;
+    // At 40 digits a difference below 1e-30 of the sides' sizes is rounding, not a sign (relative:
+    // 0.3^2000 > 0 is a sign, however small).
+    const numeric d = x->real() - y->real();
+    if (abs(d) <= size * GiNaC::pow(numeric(10), -30)) return 0;
+    return d > 0 ? 1 : -1;
+}
+
 std::optional<std::complex<double>> evaluate(const ex& e, const GiNaC::exmap& point) {
     DigitsGuard guard;
     const auto v = evaluate_exact(e, point);

@@ -87,6 +87,9 @@ GiNaC::numeric exact_number(const GiNaC::numeric& v);
 
 // A number from an expression at a point; nullopt if not numeric (symbols left, poles).
 std::optional<std::complex<double>> evaluate(const ex& e, const GiNaC::exmap& point);
+// The sign of a - b at a point, both evaluated at 40 digits (not in doubles, where 0.8^2000 and
+// exp(-800) underflow and 1 + 1e-20 rounds to 1); 0 within rounding; nullopt if not real numbers.
+std::optional<int> compare_at(const ex& a, const ex& b, const GiNaC::exmap& point);
 
 struct ZeroTest {
     bool zero = false;

@@ -357,15 +357,6 @@ ClaimVerdict check_tongue(Context& c) {
 
 namespace {
 
-bool relation_holds(const std::string& op, double l, double r) {
-    const double tol = 1e-12 * (1 + std::abs(l) + std::abs(r));
-    if (op == "<") return l < r - tol || (l < r);
-    if (op == "<=") return l <= r + tol;
-    if (op == ">") return l > r;
-    if (op == ">=") return l >= r - tol;
-    return std::abs(l - r) <= tol;
-}
-
 std::string flipped(const std::string& op) {
     if (op == "<") return ">=";
     if (op == "<=") return ">";
@@ -423,14 +414,12 @@ bool uses_flow(Context& c, const ClaimText& t) {
 
 // Evaluates a relation at a sample; nullopt when a side is not real there.
 std::optional<bool> holds_at(Context& /*c*/, const NumericRelation& r, const GiNaC::exmap& m) {
-    std::vector<double> v;
-    for (const auto& p : r.parts) {
-        const auto x = evaluate(p, m);
-        if (!x || std::abs(x->imag()) > 1e-9 * (1 + std::abs(x->real()))) return std::nullopt;
-        v.push_back(x->real());
-    }
     for (std::size_t i = 0; i < r.ops.size(); ++i) {
-        if (!relation_holds(r.ops[i], v[i], v[i + 1])) return false;
+        const auto sign = compare_at(r.parts[i], r.parts[i + 1], m);
+        if (!sign) return std::nullopt;
+        const std::string& op = r.ops[i];
+        const bool ok = op == "<" ? *sign < 0 : op == "<=" ? *sign <= 0 : op == ">" ? *sign > 0 : op == ">=" ? *sign >= 0 : *sign == 0;
+        if (!ok) return false;
     }
     return true;
 }
@@ -474,7 +463,7 @@ ClaimVerdict check_sign(Context& c) {
     {
         std::vector<std::string> ds;
         for (const auto& [name, r] : c.claim.scope.ranges) ds.push_back(name + " in [" + number(r.lower, 4) + ", " + number(r.upper, 4) + "]");
-        domain = join(ds, ", ");
+        domain = ds.empty() ? "(the default range [0.15, 0.85] of every name)" : join(ds, ", ");
     }
     if (ok) return make_verdict(c, "holds", join(derived, "; "), "", "holds at " + std::to_string(tested) + " sample points of the domain " + domain + ".");
     return make_verdict(c, "fails", join(derived, "; "), "", join(details, "; ") + " (domain " + domain + ").");

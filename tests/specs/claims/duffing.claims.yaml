@@ -189,6 +189,15 @@ claims:
     where: ["A = R*exp(I*phi)"]
     statement: "diff(R,T1) > 0"
     ranges: {phi: [1.5708, 3.14159], R: [0.01, 1]}
+  - label: test:holds-sign-beyond-doubles
+    kind: sign
+    note: "issue 13 claims_sign_double: in doubles delta1^2000 and exp(-1000 delta1) underflow to 0 and 1 + 1e-20 delta1 rounds to 1, so these failed."
+    statement: ["delta1^2000 > 0", "exp(-1000*delta1) > 0", "1 + 1e-20*delta1 > 1"]
+    ranges: {delta1: [0.15, 0.85]}
+  - label: test:fails-sign-beyond-doubles
+    kind: sign
+    statement: ["delta1^2000 > 0", "1 - 1e-20*delta1 > 1"]
+    ranges: {delta1: [0.15, 0.85]}
   - label: test:fails-sign
     kind: sign
     where: ["A = R*exp(I*phi)"]
