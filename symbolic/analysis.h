@@ -173,6 +173,10 @@ struct FrequencyResponse {
     std::string coordinate;       // whose amplitude a is
     GiNaC::ex amplitude_scale;    // a = amplitude_scale * R (2 for u0 = A e^{iT0} + c.c., times the eps scaling)
     GiNaC::ex relation;           // = 0
+    // On the fixed points: cos and sin of phase_multiple * phi as functions of the polar radius
+    // and the parameters (the linear solve that eliminates the phase).
+    int phase_multiple = 1;
+    GiNaC::ex cos_phase, sin_phase;
     GiNaC::ex backbone;           // parameter = backbone(a), where d relation/d parameter = 0; 0 if not found
     GiNaC::ex peak_amplitude;     // on the backbone; 0 if not found
     GiNaC::ex peak_parameter;

@@ -308,6 +308,9 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     }
     const ex c = ((b1 * a22 - a12 * b2) / det).normal();
     const ex s = ((a11 * b2 - b1 * a21) / det).normal();
+    r.phase_multiple = m;
+    r.cos_phase = c;
+    r.sin_phase = s;
     const ex in_R = factors_with((c * c + s * s - 1).normal().numer(), R, true);
     if (!in_R.has(R)) return out;  // a linear flow: no nonzero steady state off the tongue's edges
     ex rel = in_R.subs(R == a / r.amplitude_scale).normal().numer().expand();
@@ -405,28 +408,10 @@ std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& a
     for (const double a0 : numeric_real_roots(response.relation.subs(values), a)) {
         if (a0 <= 1e-12) continue;
         const ex r0 = GiNaC::evalf(a0 / scale);
-        // The phase: the root of both equations on the circle, from the angle that zeroes f and g.
-        // dR = 0 and dphi = 0 at R = r0 fix cos and sin of m phi; search on a fine grid then
-        // refine by Newton on f (g vanishes with it on the relation).
-        double best = 0, best_value = 1e300;
-        for (int k = 0; k < 720; ++k) {
-            const double t = -M_PI + 2 * M_PI * k / 720.0;
-            const GiNaC::exmap at{{R, r0}, {phi, t}};
-            const double v = std::hypot(to_double(f.subs(at)), to_double(g.subs(at)));
-            if (v < best_value) best_value = v, best = t;
-        }
-        double t = best;
-        for (int it = 0; it < 50; ++it) {
-            // Gauss-Newton on (f, g) in phi alone.
-            const GiNaC::exmap at{{R, r0}, {phi, t}};
-            const double fv = to_double(f.subs(at)), gv = to_double(g.subs(at));
-            const double fd = to_double(J[0][1].subs(at)), gd = to_double(J[1][1].subs(at));
-            const double n = fd * fd + gd * gd;
-            if (n == 0) break;
-            const double step = (fv * fd + gv * gd) / n;
-            t -= step;
-            if (std::abs(step) < 1e-14) break;
-        }
+        // The phase from the linear solve that eliminated it: cos and sin of m*phi at R = r0.
+        const GiNaC::exmap on{{R, r0}};
+        double t = std::atan2(to_double(response.sin_phase.subs(all).subs(on)), to_double(response.cos_phase.subs(all).subs(on))) /
+                   response.phase_multiple;
         t = std::remainder(t, 2 * M_PI);
         const GiNaC::exmap at{{R, r0}, {phi, t}};
         if (std::hypot(to_double(f.subs(at)), to_double(g.subs(at))) > 1e-8 * (1 + to_double(r0))) continue;

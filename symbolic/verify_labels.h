@@ -6,9 +6,9 @@
 // from the claims and from a labels file beside them (`NAME.labels.yaml`, our own words):
 //
 //     labels:
-//       eq:devechmul: {status: input, reason: "parametric_duffing.yaml expansion: u = sqrt(eps)*(u0 + eps*u1)"}
-//       sec:conclusion: {status: not_checkable, reason: "a section heading"}
-//       fig:energtrans: {status: checked, reason: "figure check of secular figures: ..."}
+//       eq:expansion: {status: input, reason: "my_system.yaml expansion: u = sqrt(eps)*(u0 + eps*u1)"}
+//       sec:summary: {status: not_checkable, reason: "a section heading"}
+//       fig:response: {status: checked, reason: "figure check of secular figures: ..."}
 //
 // A label with neither is `not_checkable` and `unaccounted`, counted apart so that a run can
 // demand none. What the source gets wrong as a document (a label defined twice, a \ref to
@@ -41,7 +41,7 @@ std::map<std::string, LabelNote> load_label_notes(const std::filesystem::path& f
 std::string find_label_notes(const std::filesystem::path& dir);
 
 struct LabelClaim {
-    std::string claim;    // eq:formenormaleD#kappa
+    std::string claim;    // eq:amplitude#kappa
     std::string verdict;  // holds | equivalent | fails
 };
 
