@@ -104,3 +104,39 @@ claims:
     where: ["B = R*exp(I*phi)", "phi = 0"]
     at: ["tau = 0"]
     statement: "y = 2*eps*R"
+
+  # --- the equations and the expansion as printed, against the spec ---------------------
+  - label: eq:eqmvyanhaadim#from-motiondim
+    kind: full_equations
+    uses: [eq:motiondim, eq:modes]
+    time: t
+    note: "eq:motiondim with the interaction potential of the distance r = x2 - x1 expanded to fourth order about its minimum r = a (U2, U3, U4 its second to fourth derivatives there), in the units of sec:well (a = 2 pi, U0 = 1, m = 1) and the normal modes eq:modes; K2, K3, K4 as the text defines them after the equation."
+    variables: [x1, x2]
+    constants: [K2, K3, K4]
+    from:
+      - "m*diff(x1,t,2) = U2*(x2 - x1 - a) + U3/2*(x2 - x1 - a)^2 + U4/6*(x2 - x1 - a)^3 - (2*Pi*U0/a)*sin(2*Pi*x1/a)"
+      - "m*diff(x2,t,2) = -U2*(x2 - x1 - a) - U3/2*(x2 - x1 - a)^2 - U4/6*(x2 - x1 - a)^3 - (2*Pi*U0/a)*sin(2*Pi*x2/a)"
+    where: ["m = 1", "U0 = 1", "a = 2*Pi", "U2 = K2*U0*(2*Pi/a)^2", "U3 = 2*U0*K3*(2*Pi/a)^3", "U4 = 6*U0*K4*(2*Pi/a)^4",
+            "x = (x1 + x2)/2 - Pi", "y = (x2 - x1)/2 - Pi"]
+    statement:
+      - "diff(x,t,2) = -sin(x)*cos(y)"
+      - "diff(y,t,2) = -K2*y + K3*y^2 - K4*y^3 - cos(x)*sin(y)"
+
+  - label: eq:devpara
+    kind: equations_of_motion
+    uses: [eq:eqmvyanhaadim]
+    note: "The rescaled form of eq:eqmvyanhaadim (tau = V0 t) under the parameter map eq:devpara and eps^2 = 1/V0^2, as the text after eq:echellesT sets it."
+    where: ["K2 = V0^2*(1/4 - eta*eps^2)", "K3 = V0^2*kappa3", "K4 = V0^2*kappa4", "V0 = 1/eps"]
+    statement:
+      - "diff(x,tau,2) = -1/V0^2*sin(x)*cos(y)"
+      - "diff(y,tau,2) = -K2/V0^2*y + K3/V0^2*y^2 - K4/V0^2*y^3 - 1/V0^2*cos(x)*sin(y)"
+
+  - label: eq:echellesXY
+    kind: expansion
+    statement: ["x = X0 + eps*X1 + eps^2*X2", "y = eps*Y1 + eps^2*Y2 + eps^3*Y3"]
+
+  - label: eq:echellesT
+    kind: expansion
+    note: "The time scales whose chain rule is the printed operator d/dtau = D0 + eps D1 + eps^2 D2."
+    statement: ["T0 = tau", "T1 = eps*tau", "T2 = eps^2*tau"]
+

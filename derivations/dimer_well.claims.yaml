@@ -26,6 +26,7 @@ claims:
 
   - label: eq:FuscoExact
     kind: full_equations
+    uses: [eq:motiondim, eq:modes]
     note: "From eq:motiondim (harmonic bond) in the units a/(2 pi), U0, sqrt(m a^2/(4 pi^2 U0)) and the normal modes eq:modes."
     constants: [m, k, U0]
     from:
@@ -149,6 +150,7 @@ claims:
   # --- constants of the motion and phase portrait (sec:wellportrait) -----------------
   - label: eq:equaampldim3
     kind: change_of_variables
+    uses: [eq:chgtvarequaampl]
     note: "Under eq:chgtvarequaampl and theta = 2(psi - phi)."
     where: ["A = a*exp(I*phi)", "B = b*exp(I*psi)", "theta = 2*(psi - phi)"]
     statement:
@@ -191,6 +193,7 @@ claims:
 
   - label: eq:equaamplchi
     kind: change_of_variables
+    uses: [eq:chgtvarequaampl, eq:defxi]
     note: "Under eq:defxi with N = 1."
     where: ["A = a*exp(I*phi)", "B = b*exp(I*psi)", "theta = 2*(psi - phi)", "a = sqrt(N*(1 - chi))", "b = sqrt(N*chi)", "N = 1"]
     statement:
@@ -518,3 +521,92 @@ claims:
     where: ["A = a*exp(I*phi)", "B = b*exp(I*psi)"]
     statement:
       - "x = 2*eps*a*sin(t + phi)"
+
+  # --- the encoding of the paper's definitions, checked against the spec -------------
+  - label: eq:potper#with-bond
+    kind: potential
+    note: "eq:potper plus the harmonic bond of eq:motiondim in the units of sec:well (a = 2 pi, U0 = 1, k = K) and the normal modes eq:modes inverted. Each mode has the mass 2: (x1'^2 + x2'^2)/2 = x'^2 + y'^2."
+    where: ["a = 2*Pi", "U0 = 1", "k = K", "K = eps^2*Kt", "x1 = x - y", "x2 = x + y + 2*Pi"]
+    statement: "U = U0*(2 - cos(2*Pi*x1/a) - cos(2*Pi*x2/a)) + k/2*(x2 - x1 - a)^2"
+
+  - label: eq:defechmul
+    kind: expansion
+    statement: ["x = eps*X1 + eps^3*X3", "y = eps*Y1 + eps^3*Y3", "T0 = t", "T2 = eps^2*t"]
+
+  - label: eq:heuristicbase
+    kind: reconstruction
+    note: "The leading order of the expansion with the amplitudes in polar form. The heuristic y oscillates at omega = sqrt(1 + 2K); omega - 1 = O(eps^2), so the difference is a slow drift of the phase of B, written out here."
+    constants: [a, b, phi, psi]
+    where: ["A = a*exp(I*phi)", "B = b*exp(I*(psi + (omega - 1)*t))", "omega = sqrt(1 + 2*K)", "K = eps^2*Kt"]
+    statement:
+      - "x = 2*eps*a*cos(t + phi)"
+      - "y = 2*eps*b*cos(omega*t + psi)"
+
+  - label: eq:defcondinitadim
+    kind: identity
+    note: "The dimensionless initial positions and velocities in the units of sec:well: length a/(2 pi), time sqrt(m a^2/(4 pi^2 U0)), hence velocity sqrt(U0/m)."
+    constants: [x0, y0, dx0, dy0, m, U0, a]
+    where: ["length = a/(2*Pi)", "duration = sqrt(m*a^2/(4*Pi^2*U0))"]
+    statement:
+      - "2*Pi*x0/a = x0/length"
+      - "2*Pi*y0/a = y0/length"
+      - "sqrt(m/U0)*dx0 = dx0*duration/length"
+      - "sqrt(m/U0)*dy0 = dy0*duration/length"
+
+  - label: eq:manip1
+    kind: identity
+    uses: [eq:condinitadim]
+    constants: [xt, dxt, yt, dyt]
+    where: ["xt = 2*eps*sqrt(N*(1 - chi0))*cos(phi0)", "dxt = -2*eps*sqrt(N*(1 - chi0))*sin(phi0)", "yt = 2*eps*sqrt(N*chi0)*cos(psi0)", "dyt = -2*eps*sqrt(N*chi0)*sin(psi0)"]
+    statement:
+      - "xt^2 + dxt^2 = 4*eps^2*N*(1 - chi0)"
+      - "yt^2 + dyt^2 = 4*eps^2*N*chi0"
+    ranges: {chi0: [0.05, 0.95]}
+
+  - label: eq:valeps
+    kind: identity
+    note: "eps defined so that N = 1 in eq:manip2 (the normalisation of eq:equaamplchi)."
+    constants: [xt, dxt, yt, dyt]
+    where: ["xt = 2*eps*sqrt(N*(1 - chi0))*cos(phi0)", "dxt = -2*eps*sqrt(N*(1 - chi0))*sin(phi0)", "yt = 2*eps*sqrt(N*chi0)*cos(psi0)", "dyt = -2*eps*sqrt(N*chi0)*sin(psi0)", "N = 1"]
+    statement: "eps = sqrt(xt^2 + dxt^2 + yt^2 + dyt^2)/2"
+    ranges: {chi0: [0.05, 0.95]}
+
+  - label: eq:valchibis
+    kind: identity
+    note: "With eps from eq:valeps, that is N = 1."
+    constants: [xt, dxt, yt, dyt]
+    where: ["xt = 2*eps*sqrt(N*(1 - chi0))*cos(phi0)", "dxt = -2*eps*sqrt(N*(1 - chi0))*sin(phi0)", "yt = 2*eps*sqrt(N*chi0)*cos(psi0)", "dyt = -2*eps*sqrt(N*chi0)*sin(psi0)", "N = 1"]
+    statement:
+      - "chi0 = (yt^2 + dyt^2)/(4*eps^2)"
+      - "1 - chi0 = (xt^2 + dxt^2)/(4*eps^2)"
+    ranges: {chi0: [0.05, 0.95]}
+
+  - label: eq:dataana
+    kind: reconstruction
+    constants: [a, b, phi, psi]
+    where: ["A = a*exp(I*phi)", "B = b*exp(I*psi)"]
+    statement:
+      - "x = 2*eps*a*(cos(t)*cos(phi) - sin(t)*sin(phi))"
+      - "y = 2*eps*b*(cos(t)*cos(psi) - sin(t)*sin(psi))"
+
+  - label: eq:chinum
+    kind: identity
+    uses: [eq:defxi]
+    constants: [a, b]
+    where: ["a = sqrt(N*(1 - chi))", "b = sqrt(N*chi)"]
+    statement: "chi = b^2/(a^2 + b^2)"
+
+  - label: eq:phinum
+    kind: average
+    constants: [a, phi]
+    where: ["x = 2*eps*a*cos(t + phi)"]
+    integrand: "x*cos(t)"
+    over: t
+    statement: "average = eps*a*cos(phi)"
+
+  - label: eq:thetanum
+    kind: identity
+    note: "theta = 2(psi - phi) (sec:wellportrait); Arg(z) = theta is written exp(I*theta) = z, z of modulus one."
+    constants: [phi, psi]
+    where: ["Z_phi = cos(phi) + I*sin(phi)", "Z_psi = cos(psi) + I*sin(psi)", "theta = 2*(psi - phi)"]
+    statement: "exp(I*theta) = Z_psi^2/Z_phi^2"

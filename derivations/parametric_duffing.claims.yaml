@@ -259,3 +259,28 @@ claims:
     where: ["A = R*exp(I*phi)"]
     statement: "diff(R,T1) < 0"
     ranges: {phi: [0.0001, 1.5707], R: [0.01, 1]}
+
+  # --- the equation and the expansion as printed, against the spec ---------------------
+  - label: eq:pendulum
+    kind: equations_of_motion
+    uses: [eq:devechmul]
+    note: "With the detuning of eq:devechmul, delta = eps*delta1."
+    where: ["delta = eps*delta1"]
+    statement: "diff(u,t,2) + (1 + delta - eps*cos(2*t))*u - u^3 = 0"
+
+  - label: eq:mathieu
+    kind: taylor
+    order: 1
+    note: "The linear part of the spec's equation, for the main resonance n = 1."
+    constants: [n]
+    where: ["n = 1", "delta = eps*delta1"]
+    statement: "diff(u,t,2) + (n^2 + delta - eps*cos(2*t))*u = 0"
+
+  - label: eq:devechmul
+    kind: expansion
+    statement: ["u = sqrt(eps)*(u0 + eps*u1)", "T0 = t", "T1 = eps*t"]
+
+  - label: eq:solu0pendulum
+    kind: correction
+    statement: "u0 = A*exp(I*T0) + conjugate(A)*exp(-I*T0)"
+

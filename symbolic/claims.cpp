@@ -52,6 +52,8 @@ const std::vector<KindInfo>& kind_table() {
         {"taylor", "the Taylor expansion of the spec's equations of motion to a stated order", {"order"}, {}},
         {"potential", "a potential whose gradient gives the spec's equations of motion", {}, {}},
         {"full_equations", "equations of motion obtained from stated equations by a change of coordinates, compared with the spec", {"from"}, {}},
+        {"equations_of_motion", "the printed equations of motion, after the claim's definitions (parameter maps, units), against the spec's", {}, {}},
+        {"expansion", "the printed expansion of a coordinate (q = eps^p*(q0 + eps*q1 + ...)) or a time scale (Tk = eps^k*t), against the spec's", {}, {}},
         {"energy_rate", "the time derivative of the energy of a stated Lagrangian along the spec's equations", {"lagrangian"}, {}},
         {"average", "the average of an expression over a fast or slow variable", {"integrand", "over"}, {}},
         {"value", "a number printed in the text or a caption, computed from a formula at printed precision", {}, {"equation", "unknown", "near"}},
@@ -78,7 +80,7 @@ const KindInfo* find_kind(const std::string& name) {
 
 const std::vector<std::string>& common_keys() {
     static const std::vector<std::string> keys{"label", "kind", "latex", "statement", "where", "variables", "complex", "constants",
-                                               "ranges", "note", "time", "restrict", "linearise", "solve_flow"};
+                                               "ranges", "note", "time", "restrict", "linearise", "solve_flow", "uses"};
     return keys;
 }
 
@@ -269,6 +271,19 @@ public:
         }
         if (auto l = find(node, "latex")) c.latex = scalar(*l, "latex");
         if (auto n = find(node, "note")) c.note = scalar(*n, "note");
+        if (auto u = find(node, "uses")) {
+            const YAML::Node& list = u->second;
+            if (!list.IsSequence()) fail(value_or_key(*u), "claim " + c.label + ": uses must be a list of the paper's labels");
+            for (const auto& item : list) {
+                const std::string used = item.IsScalar() ? item.Scalar() : std::string();
+                const auto used_colon = used.find(':');
+                if (used_colon == std::string::npos || used_colon == 0 || used_colon + 1 == used.size() || used.find_first_of(" #") != std::string::npos) {
+                    fail(item, "claim " + c.label + ": uses: '" + used + "' is not a label of the paper (eq:..., fig:...)");
+                }
+                if (used == c.label.substr(0, c.label.find('#'))) fail(item, "claim " + c.label + ": uses its own label");
+                c.uses.push_back(used);
+            }
+        }
 
         // statement: one relation or a list of them
         auto st = find(node, "statement");

@@ -59,6 +59,9 @@ struct Claim {
     ClaimScope scope;                  // the file's context merged with the claim's own
     std::map<std::string, ClaimField> fields;  // kind-specific entries
     std::string note;
+    // Other labels whose printed equations the claim takes as its `from` or `where` (eq:modes in
+    // the change of coordinates of eq:FuscoExact): its verdict checks them too.
+    std::vector<std::string> uses;
     SourceLocation location;           // the claim's first line
 
     [[nodiscard]] const ClaimField* field(const std::string& name) const;

@@ -28,6 +28,8 @@ const std::map<std::string, std::function<ClaimVerdict(Context&)>>& checks() {
         {"taylor", check_taylor},
         {"potential", check_potential},
         {"full_equations", check_full_equations},
+        {"equations_of_motion", check_equations_of_motion},
+        {"expansion", check_expansion},
         {"energy_rate", check_energy_rate},
         {"average", check_average},
         {"value", check_value},

@@ -29,6 +29,7 @@ struct ClaimVerdict {
     std::string derived_latex;
     std::string detail;           // how it was decided; the difference or the transformation
     std::string note;             // the claims file's note, if any
+    std::vector<std::string> uses;  // the other labels the claim checks (its `uses`)
     SourceLocation location;      // the claim in the claims file
 };
 

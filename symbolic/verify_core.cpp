@@ -982,6 +982,7 @@ ClaimVerdict make_verdict(const Context& c, const std::string& verdict, const st
     v.system = c.spec.name;
     v.label = c.claim.label;
     v.kind = c.claim.kind;
+    v.uses = c.claim.uses;
     v.verdict = verdict;
     std::vector<std::string> st;
     for (const auto& s : c.claim.statement) st.push_back(s.text);

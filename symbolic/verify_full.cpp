@@ -54,12 +54,29 @@ int coordinate_index(const FullSystem& s, const std::string& name) {
     return -1;
 }
 
-// The lhs diff(q, t, 2) of an equation of motion: the coordinate.
-std::string second_derivative_of(Context& c, const Context::ParsedRelation& rel, const SourceLocation& where) {
+// An equation of motion as printed, "diff(q,t,2) = rhs" or any relation linear in one second
+// derivative ("diff(u,t,2) + (1 + delta)*u - u^3 = 0"): the coordinate and q'' solved for.
+struct MotionEquation {
+    std::string coordinate;
+    ex rhs;
+};
+
+MotionEquation equation_of_motion(Context& c, const Context::ParsedRelation& rel, const SourceLocation& where) {
+    const std::string form = "an equation of motion reads 'diff(q,t,2) = rhs', or a relation linear in one diff(q,t,2)";
+    if (rel.parts.size() != 2 || rel.ops.front() != "=") c.bad(where, form);
+    const ClaimDerivative* second = nullptr;
     for (const auto& d : rel.derivatives) {
-        if (d.order == 2 && c.pool.real(d.placeholder).is_equal(rel.parts[0])) return d.variable;
+        if (d.order != 2) continue;
+        if (second != nullptr && second->placeholder != d.placeholder) c.bad(where, form + " (this one has two)");
+        second = &d;
     }
-    c.bad(where, "an equation of motion reads 'diff(q,t,2) = rhs'");
+    if (second == nullptr) c.bad(where, form);
+    const ex p = c.pool.real(second->placeholder);
+    if (c.pool.real(second->placeholder).is_equal(rel.parts[0]) && !rel.parts[1].has(p)) return {second->variable, rel.parts[1]};
+    const ex d = (rel.parts[0] - rel.parts[1]).expand();
+    const ex a = d.coeff(p, 1);
+    if (d.degree(p) != 1 || a.has(p) || a.is_zero()) c.bad(where, form + ": not linear in diff(" + second->variable + ",t,2)");
+    return {second->variable, divide(-d.coeff(p, 0), a)};
 }
 
 }  // namespace
@@ -76,13 +93,13 @@ ClaimVerdict check_taylor(Context& c) {
     std::vector<std::string> dtext, dlatex, diffs;
     bool all = true;
     for (const auto& st : c.claim.statement) {
-        auto rel = c.relation(st);
-        const std::string q = second_derivative_of(c, rel, st.where);
+        const MotionEquation eq = equation_of_motion(c, c.relation(st), st.where);
+        const std::string& q = eq.coordinate;
         const int i = coordinate_index(s, q);
         if (i < 0) c.bad(st.where, q + " is not a coordinate of the spec");
         const ex f = s.rhs[static_cast<std::size_t>(i)].subs(scale, GiNaC::subs_options::no_pattern);
         const ex series = GiNaC::series_to_poly(f.series(h == 0, order + 1)).subs(h == 1).expand();
-        const ex stated = c.with_definitions(rel.parts[1]).expand();
+        const ex stated = c.with_definitions(eq.rhs).expand();
         dtext.push_back("diff(" + q + "," + c.spec.time_name + ",2) = " + c.text(series));
         dlatex.push_back("\\ddot{" + c.pool.tex(q) + "} = " + c.latex(series));
         if (!test_equal(stated, series, c.pool, c.sampler).zero) {
@@ -140,10 +157,9 @@ ClaimVerdict check_full_equations(Context& c) {
     std::vector<ex> old_coords;
     std::vector<ex> old_rhs;
     for (const auto& it : items) {
-        auto rel = c.relation(it);
-        const std::string q = second_derivative_of(c, rel, it.where);
-        old_coords.push_back(c.pool.real(q));
-        old_rhs.push_back(rel.parts[1]);
+        const MotionEquation eq = equation_of_motion(c, c.relation(it), it.where);
+        old_coords.push_back(c.pool.real(eq.coordinate));
+        old_rhs.push_back(eq.rhs);
     }
     // New coordinates: definitions whose left side is a coordinate of the spec.
     std::vector<ex> new_coords;
@@ -185,8 +201,8 @@ ClaimVerdict check_full_equations(Context& c) {
     std::vector<std::string> dtext, dlatex, diffs;
     bool all = true;
     for (const auto& st : c.claim.statement) {
-        auto rel = c.relation(st);
-        const std::string q = second_derivative_of(c, rel, st.where);
+        const MotionEquation eq = equation_of_motion(c, c.relation(st), st.where);
+        const std::string& q = eq.coordinate;
         std::size_t k = new_coords.size();
         for (std::size_t j = 0; j < new_coords.size(); ++j) {
             if (c.pool.base_name(new_coords[j]) == q) k = j;
@@ -196,9 +212,10 @@ ClaimVerdict check_full_equations(Context& c) {
         ex acc = 0;
         for (std::size_t i = 0; i < old_coords.size(); ++i) acc += def.diff(GiNaC::ex_to<GiNaC::symbol>(old_coords[i])) * named_subs(old_rhs[i]);
         const ex derived = named_subs(acc).subs(back, GiNaC::subs_options::no_pattern);
-        const ex stated = named_subs(rel.parts[1]);
+        const ex stated = named_subs(eq.rhs);
         const ex shown = tidy(derived);
-        dtext.push_back("diff(" + q + "," + c.spec.time_name + ",2) = " + c.text(shown));
+        const ClaimField* own_time = c.claim.field("time");  // the printed equations' time, when not the spec's
+        dtext.push_back("diff(" + q + "," + (own_time ? own_time->scalar.text : c.spec.time_name) + ",2) = " + c.text(shown));
         dlatex.push_back("\\ddot{" + c.pool.tex(q) + "} = " + c.latex(shown));
         if (!test_equal(stated, derived, c.pool, c.sampler).zero) {
             all = false;
@@ -211,6 +228,91 @@ ClaimVerdict check_full_equations(Context& c) {
         }
     }
     if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the stated equations follow from the original ones by the change of coordinates.");
+    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
+}
+
+ClaimVerdict check_equations_of_motion(Context& c) {
+    const FullSystem s = full_system(c);
+    std::vector<std::string> dtext, dlatex, diffs;
+    std::set<std::string> seen;
+    bool all = true;
+    for (const auto& st : c.claim.statement) {
+        const MotionEquation eq = equation_of_motion(c, c.relation(st), st.where);
+        const int i = coordinate_index(s, eq.coordinate);
+        if (i < 0) c.bad(st.where, eq.coordinate + " is not a coordinate of the spec");
+        if (!seen.insert(eq.coordinate).second) c.bad(st.where, "a second equation for " + eq.coordinate);
+        const ex& spec_rhs = s.rhs[static_cast<std::size_t>(i)];
+        const ex stated = c.with_definitions(eq.rhs);
+        dtext.push_back("diff(" + eq.coordinate + "," + c.spec.time_name + ",2) = " + c.text(spec_rhs));
+        dlatex.push_back("\\ddot{" + c.pool.tex(eq.coordinate) + "} = " + c.latex(spec_rhs));
+        if (!test_equal(stated, spec_rhs, c.pool, c.sampler).zero) {
+            all = false;
+            diffs.push_back("for " + eq.coordinate + ": printed - spec = " + c.text(tidy((stated - spec_rhs).expand())));
+        }
+    }
+    std::vector<std::string> missing;
+    for (const auto& name : s.names) {
+        if (!seen.count(name)) missing.push_back(name);
+    }
+    const std::string rest = missing.empty() ? "" : " (the claim states no equation for " + join(missing, ", ") + ")";
+    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the printed equations, after the claim's definitions, are the spec's" + rest + ".");
+    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + rest + ".");
+}
+
+ClaimVerdict check_expansion(Context& c) {
+    const ex eps = c.pool.real(c.spec.small_name);
+    const ex time = c.pool.real(c.spec.time_name);
+    std::vector<std::string> dtext, dlatex, diffs;
+    bool all = true;
+    for (const auto& st : c.claim.statement) {
+        const Relation r = split_relation(st.text);
+        auto rel = c.relation(st);
+        if (rel.parts.size() != 2 || rel.ops.front() != "=") c.bad(st.where, "an expansion reads 'q = eps^p*(q0 + eps*q1 + ...)' or 'Tk = eps^k*t'");
+        const std::string lhs = r.parts[0];
+        const ex stated = c.with_definitions(rel.parts[1]).expand();
+        const auto coordinate = std::find_if(c.spec.coordinates.begin(), c.spec.coordinates.end(), [&](const Coordinate& q) { return q.name == lhs; });
+        if (coordinate != c.spec.coordinates.end()) {
+            // The printed terms against the spec's, power by power: the printed series stops
+            // where it writes "...", so the spec may carry more terms, not fewer or others.
+            ex spec_sum = 0;
+            for (const auto& term : coordinate->expansion) spec_sum += GiNaC::pow(eps, term.power) * c.pool.real(term.unknown);
+            dtext.push_back(lhs + " = " + c.text(spec_sum));
+            dlatex.push_back(c.pool.tex(lhs) + " = " + c.latex(spec_sum));
+            ex printed_rest = stated;
+            std::vector<std::string> unmatched;
+            for (const auto& term : coordinate->expansion) {
+                const ex u = c.pool.real(term.unknown);
+                const ex coefficient = stated.coeff(u, 1);
+                if (coefficient.is_zero()) continue;
+                printed_rest = (printed_rest - coefficient * u).expand();
+                if (!test_equal(coefficient, GiNaC::pow(eps, term.power), c.pool, c.sampler).zero) {
+                    unmatched.push_back(term.unknown + " has the factor " + c.text(coefficient) + " where the spec has " + c.text(GiNaC::pow(eps, term.power)));
+                }
+            }
+            if (!printed_rest.is_zero()) unmatched.push_back("the printed terms " + c.text(printed_rest) + " are not in the spec's expansion");
+            const ex leading = c.pool.real(coordinate->expansion.front().unknown);
+            if (stated.coeff(leading, 1).is_zero()) unmatched.push_back("the spec's leading term " + c.text(leading) + " is not printed");
+            if (!unmatched.empty()) {
+                all = false;
+                diffs.push_back("for " + lhs + ": " + join(unmatched, "; "));
+            }
+            continue;
+        }
+        // A time scale: Tk = eps^k t.
+        std::optional<int> k;
+        for (std::size_t j = 0; j < c.derivation.timescales.size(); ++j) {
+            if (GiNaC::ex_to<GiNaC::symbol>(c.derivation.timescales[j]).get_name() == lhs) k = c.spec.timescales.at(j);
+        }
+        if (!k) c.bad(st.where, "'" + lhs + "' is neither a coordinate nor a time scale of the spec");
+        const ex spec_scale = GiNaC::pow(eps, *k) * time;
+        dtext.push_back(lhs + " = " + c.text(spec_scale));
+        dlatex.push_back(c.pool.tex(lhs) + " = " + c.latex(spec_scale));
+        if (!test_equal(stated, spec_scale, c.pool, c.sampler).zero) {
+            all = false;
+            diffs.push_back("for " + lhs + ": printed " + c.text(stated) + ", the spec's " + c.text(spec_scale));
+        }
+    }
+    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the printed expansion is the spec's, term by term.");
     return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }
 

@@ -88,7 +88,10 @@ LabelCoverage account_labels(const TexSource& tex, const std::vector<SystemVerif
     out.problems = tex.problems;
     std::map<std::string, std::vector<LabelClaim>> by_label;
     for (const auto& s : systems) {
-        for (const auto& v : s.verdicts) by_label[v.label.substr(0, v.label.find('#'))].push_back({v.label, v.verdict});
+        for (const auto& v : s.verdicts) {
+            by_label[v.label.substr(0, v.label.find('#'))].push_back({v.label, v.verdict});
+            for (const auto& used : v.uses) by_label[used].push_back({v.label, v.verdict});
+        }
     }
     std::set<std::string> in_source;
     for (const auto& l : tex.distinct_labels()) {

@@ -28,13 +28,18 @@ void claim_section(std::ostringstream& md, const ClaimVerdict& v) {
     if (!v.definitions.empty()) md << "| under | `" << text_cell(v.definitions) << "` | |\n";
     md << "\n" << v.detail << "\n";
     if (!v.note.empty()) md << "\n*Note:* " << v.note << "\n";
+    if (!v.uses.empty()) {
+        md << "\n*Also checks:*";
+        for (const auto& u : v.uses) md << " `" << u << "`";
+        md << "\n";
+    }
     md << "\n*Claim at* `" << v.location.str() << "`.\n\n";
 }
 
 }  // namespace
 
 bool rests_on_expansion(const std::string& kind) {
-    static const std::set<std::string> independent{"taylor", "potential", "full_equations", "energy_rate", "average"};
+    static const std::set<std::string> independent{"taylor", "potential", "full_equations", "equations_of_motion", "energy_rate", "average"};
     return independent.count(kind) == 0;
 }
 
@@ -175,6 +180,7 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
                                    {"derived_latex", v.derived_latex},
                                    {"definitions", v.definitions},
                                    {"note", v.note},
+                                   {"uses", v.uses},
                                    {"file", v.location.file},
                                    {"line", v.location.line}});
         }

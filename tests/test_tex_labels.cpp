@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <set>
 #include <string>
 
 namespace {
@@ -109,6 +110,26 @@ TEST(LabelCoverage, ClaimsNotesAndTheUnaccounted) {
     EXPECT_EQ(rows, 5u) << md;
 }
 
+TEST(LabelCoverage, AClaimChecksTheLabelsItUses) {
+    // eq:two is the `where` of a claim on eq:one: the claim's verdict accounts for it, and only
+    // through that claim (take the `uses` away and eq:two is unaccounted again).
+    const TexSource t = parse_tex(paper_like, "p.tex");
+    SystemVerification s = verdicts({{"eq:one", "fails"}});
+    s.verdicts[0].uses = {"eq:two", "eq:absent"};
+    const LabelCoverage c = account_labels(t, {s}, {}, "n.yaml");
+    ASSERT_EQ(c.labels.size(), 5u);
+    EXPECT_EQ(c.labels[2].label, "eq:two");
+    EXPECT_EQ(c.labels[2].status, LabelStatus::checked);
+    ASSERT_EQ(c.labels[2].claims.size(), 1u);
+    EXPECT_EQ(c.labels[2].claims[0].claim, "eq:one");
+    EXPECT_EQ(c.labels[2].claims[0].verdict, "fails");
+    std::string problems;
+    for (const auto& p : c.problems) problems += p + "\n";
+    EXPECT_NE(problems.find("claim eq:one: eq:absent is not a label of p.tex"), std::string::npos) << problems;
+    s.verdicts[0].uses.clear();
+    EXPECT_TRUE(account_labels(t, {s}, {}, "n.yaml").labels[2].unaccounted);
+}
+
 TEST(LabelCoverage, ALabelsFileWithABadStatusNamesItsLine) {
     const fs::path file = fs::temp_directory_path() / "secular_test_bad.labels.yaml";
     std::ofstream(file) << "labels:\n  eq:one: {status: checked, reason: ok}\n  eq:two: {status: maybe, reason: x}\n";
@@ -149,6 +170,14 @@ TEST(LabelCoverage, EveryLabelOfThePaperIsAccountedFor) {
     }
     EXPECT_EQ(unaccounted, 0);
     EXPECT_EQ(j.at("summary").at("labels").at("total"), 104);
+    // Every equation is checked but the three order-by-order forms of the sliding dimer's
+    // equations, which the specs take as given (and the one assumption, eq:inegdim).
+    std::set<std::string> unchecked_equations;
+    for (const auto& l : labels) {
+        const std::string label = l.at("label");
+        if (label.rfind("eq:", 0) == 0 && l.at("status") != "checked") unchecked_equations.insert(label);
+    }
+    EXPECT_EQ(unchecked_equations, (std::set<std::string>{"eq:eqmvyanhaadimX", "eq:eqmvyanhaadimY", "eq:dimereO3brut", "eq:inegdim"}));
     // Three labels are defined twice in the source.
     EXPECT_EQ(j.at("tex_problems").size(), 3u) << j.at("tex_problems");
     std::stringstream md;

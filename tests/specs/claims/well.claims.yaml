@@ -60,6 +60,31 @@ claims:
     where: ["m = 1", "U0 = 1", "a = 2*Pi", "k = K", "x = (x1 + x2)/2 - Pi", "y = (x2 - x1)/2"]
     statement: ["diff(x,t,2) = -sin(x)*cos(y)", "diff(y,t,2) = -2*K*y - cos(x)*sin(y)"]
 
+  - label: test:holds-full_equations-linear-relation
+    kind: full_equations
+    note: "The original equations as printed, m x1'' = ..., solved for x1''."
+    constants: [m, k, U0]
+    from: ["m*diff(x1,t,2) = k*(x2 - x1 - a) - (2*Pi*U0/a)*sin(2*Pi*x1/a)", "m*diff(x2,t,2) - k*(x1 - x2 + a) + (2*Pi*U0/a)*sin(2*Pi*x2/a) = 0"]
+    where: ["m = 1", "U0 = 1", "a = 2*Pi", "k = K", "x = (x1 + x2)/2 - Pi", "y = (x2 - x1)/2 - Pi"]
+    statement: ["diff(x,t,2) + sin(x)*cos(y) = 0", "diff(y,t,2) = -2*K*y - cos(x)*sin(y)"]
+
+  - label: test:holds-equations_of_motion
+    kind: equations_of_motion
+    where: ["K = eps^2*Kt"]
+    statement: ["diff(x,t,2) + sin(x)*cos(y) = 0", "2*diff(y,t,2) = -4*K*y - 2*cos(x)*sin(y)"]
+  - label: test:fails-equations_of_motion
+    kind: equations_of_motion
+    where: ["K = eps^2*Kt"]
+    statement: ["diff(x,t,2) + sin(x)*cos(y) = 0", "diff(y,t,2) = -K*y - cos(x)*sin(y)"]
+
+  - label: test:holds-expansion
+    kind: expansion
+    note: "The printed series stops at eps: the spec's eps^3 terms are beyond it."
+    statement: ["x = eps*X1", "y = eps*Y1", "T2 = eps^2*t"]
+  - label: test:fails-expansion
+    kind: expansion
+    statement: ["x = eps*X1 + eps^2*X3", "T2 = eps*t"]
+
   - label: test:holds-trajectory
     kind: trajectory
     invariant: "1/8 - 1/4*chi*(1 - chi)*(1 + cos(theta)) - Kt*(1 - chi)"
