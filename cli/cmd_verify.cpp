@@ -1,7 +1,9 @@
-// `secular verify [SPEC|DIR ...] [--report F.md] [--json F] [--strict]`: a computed verdict on
+// `secular verify [SPEC|DIR ...] [--report F.md] [--json F] [--strict] [--tex F] [--no-certify]`: a computed verdict on
 // every claim (symbolic/verify.h); the work is symbolic/verify_report.h's run_verification.
 #include "cli/commands.h"
 
+#include "study/certification.h"
+#include "study/study.h"
 #include "symbolic/verify_labels.h"
 #include "symbolic/verify_report.h"
 
@@ -34,13 +36,40 @@ std::string labels_file(const std::vector<std::string>& inputs, const std::strin
     return find_label_notes(first.parent_path().empty() ? std::filesystem::path(".") : first.parent_path());
 }
 
+// Certify each verified system; a claim resting on an expansion that does not certify is kept
+// apart from holds (apply_certification). A spec without a certify section is left as it is, and
+// said so; a certification that cannot run (its code does not compile, the integration fails)
+// certifies nothing, so its claims are told that.
+void consult_certification(std::vector<SystemVerification>& systems, std::ostream& err) {
+    std::map<std::string, CertificationSummary> by_system;
+    for (const auto& s : systems) {
+        if (s.error || s.spec_file.empty()) continue;
+        const Study study = Study::load(s.spec_file);
+        if (!study.spec().certify) {
+            err << "secular verify: " << s.name << " has no certify section: its claims are not told of a certification" << std::endl;
+            continue;
+        }
+        err << "secular verify: certifying " << s.name << std::endl;
+        try {
+            by_system[s.name] = certification_summary(certify(study), "secular certify " + s.spec_file);
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::exception& e) {
+            by_system[s.name] = {false, std::string("the certification could not run: ") + e.what()};
+        }
+        err << "secular verify: " << s.name << (by_system[s.name].certified ? " certifies" : " does not certify") << std::endl;
+    }
+    apply_certification(systems, by_system);
+}
+
 }  // namespace
 
 int run_verify(const std::vector<std::string>& given, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels, std::ostream& out, std::ostream& err) {
+               const std::string& labels, bool certify_expansions, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<std::string> inputs = given.empty() ? std::vector<std::string>{"derivations"} : given;
         std::vector<SystemVerification> systems = run_verification(inputs, &err);
+        if (certify_expansions) consult_certification(systems, err);
         std::optional<LabelCoverage> coverage;
         if (!tex.empty()) {
             const TexSource source = read_tex(tex);

@@ -25,8 +25,7 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
                 std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
 int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels,
-               std::ostream& out, std::ostream& err);
+               const std::string& labels, bool certify_expansions, std::ostream& out, std::ostream& err);
 }  // namespace secular::cli
 
 namespace {
@@ -82,6 +81,10 @@ int run(int argc, char** argv) {
     verify_app->add_option("--report", verify_report, "Write the verdicts as Markdown to this file");
     verify_app->add_option("--json", verify_json, "Write the verdicts as JSON to this file");
     verify_app->add_flag("--strict", verify_strict, "Exit 1 when a claim fails");
+    bool verify_no_certify = false;
+    verify_app->add_flag("--no-certify", verify_no_certify,
+                         "Do not certify the systems against their full equations first (by default a claim resting on an expansion that "
+                         "does not certify is holds_uncertified, not holds: docs/claims.md)");
     std::string verify_tex, verify_labels;
     verify_app->add_option("--tex", verify_tex, "The paper's LaTeX source: account for every \\label (checked, input, not_checkable)")
         ->check(CLI::ExistingFile);
@@ -126,7 +129,7 @@ int run(int argc, char** argv) {
     if (paper_app->parsed()) return secular::cli::run_paper(paper, std::cerr);
     if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, std::cout, std::cerr);
     if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
-    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, std::cout, std::cerr);
+    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, !verify_no_certify, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, std::cout, std::cerr);
     if (response_app->parsed()) return secular::cli::run_response(response, std::cout, std::cerr);

@@ -382,13 +382,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             // A claim that holds on an expansion which does not certify is kept apart from holds.
             std::map<std::string, CertificationSummary> certified;
             for (const auto& s : systems) {
-                if (!s.certification) continue;
-                const auto& r = s.certification->result;
-                std::ostringstream d;
-                d << "expected order " << fixed(r.expected_order, 0) << ", fitted " << fixed(r.fitted_order, 2) << " over eps";
-                for (const auto& run : r.runs) d << " " << run.eps;
-                d << " (" << r.verdict << "; " << s.name << ".certify.json).";
-                certified[s.name] = {r.verdict == "certified", d.str()};
+                if (s.certification) certified[s.name] = certification_summary(*s.certification, s.name + ".certify.json");
             }
             apply_certification(verification, certified);
             st.json = verification_json(verification);  // claims.md and claims.json after the figures (their rows are claims too)

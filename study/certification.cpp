@@ -203,4 +203,16 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
     return os.str();
 }
 
+CertificationSummary certification_summary(const CertifyOutcome& outcome, const std::string& record) {
+    const auto& r = outcome.result;
+    std::ostringstream d;
+    d << "expected order " << std::fixed << std::setprecision(0) << r.expected_order << ", fitted " << std::setprecision(2) << r.fitted_order
+      << " over eps";
+    d.unsetf(std::ios::floatfield);
+    d << std::setprecision(6);
+    for (const auto& run : r.runs) d << " " << run.eps;
+    d << " (" << r.verdict << "; " << record << ").";
+    return {r.verdict == "certified", d.str()};
+}
+
 }  // namespace secular

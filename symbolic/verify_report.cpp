@@ -197,7 +197,8 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
         out << s.name << " (" << s.claims_file << "):\n";
         if (s.error) out << "  " << std::left << std::setw(11) << "error" << s.error->str() << "\n";
         for (const auto& v : s.verdicts) {
-            out << "  " << std::left << std::setw(11) << v.verdict << std::setw(44) << v.label << " " << v.kind << "\n";
+            out << "  " << std::left << std::setw(11) << v.verdict << (v.verdict.size() >= 11 ? " " : "") << std::setw(44) << v.label << " "
+                << v.kind << "\n";
             if (v.verdict != "holds") {
                 if (!v.derived.empty()) out << "      derived: " << v.derived << "\n";
                 out << "      " << v.detail << "\n";

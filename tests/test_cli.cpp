@@ -575,6 +575,51 @@ TEST(CertifyCli, TheConsistentSlidingDimerCertifiesAtOrderTwo) {
     }
 }
 
+TEST(VerifyCli, AClaimOnAnExpansionThatDoesNotCertifyDoesNotHold) {
+    // The same claims on the parametric Duffing spec, then on a copy whose certify section starts
+    // the oscillator at an amplitude of order one (0.9 sqrt(eps) where the expansion assumes
+    // a small one): the derivation is the same, the certification fails, and the claims that rest
+    // on the expansion are holds_uncertified with its numbers; the one about the full equations
+    // still holds.
+    const fs::path cache = scratch("cache");
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    const fs::path dir = scratch("spec");
+    const std::string spec = slurp(source_dir / "derivations/parametric_duffing.yaml");
+    std::ofstream(dir / "c.claims.yaml") << "spec: parametric_duffing.yaml\nclaims:\n"
+        "  - {label: eq:a, kind: amplitude_equation, statement: \"2*I*diff(A,T1) = -delta1*A + 1/2*conjugate(A) + 3*abs(A)^2*A\"}\n"
+        "  - {label: eq:b, kind: correction, statement: \"u0 = A*exp(I*T0) + conjugate(A)*exp(-I*T0)\"}\n"
+        "  - {label: eq:c, kind: equations_of_motion, statement: \"diff(u,t,2) + (1 + eps*delta1 - eps*cos(2*t))*u - u^3 = 0\"}\n";
+    auto verdicts = [&](const std::string& spec_text) {
+        std::ofstream(dir / "parametric_duffing.yaml") << spec_text;
+        const fs::path json = dir / "claims.json";
+        const Result r = secular("verify " + quoted((dir / "c.claims.yaml").string()) + " --json " + quoted(json.string()), source_dir, 300);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return nlohmann::json::parse(slurp(json));
+    };
+    const auto good = verdicts(spec);
+    for (const auto& c : good.at("claims")) EXPECT_EQ(c.at("verdict"), "holds") << c;
+    EXPECT_EQ(good.at("summary").at("uncertified"), 0);
+    std::string edited = spec;
+    const auto at = edited.find("2*sqrt(eps)*0.00816");
+    ASSERT_NE(at, std::string::npos);
+    edited.replace(at, 19, "2*sqrt(eps)*0.9");
+    const auto bad = verdicts(edited);
+    const auto& c = bad.at("claims");
+    ASSERT_EQ(c.size(), 3u);
+    EXPECT_EQ(c[0].at("verdict"), "holds_uncertified");
+    EXPECT_EQ(c[1].at("verdict"), "holds_uncertified");
+    EXPECT_TRUE(contains(c[0].at("detail").get<std::string>(), "fitted")) << c[0];
+    EXPECT_EQ(c[2].at("verdict"), "holds");  // about the full equations
+    EXPECT_EQ(bad.at("summary").at("uncertified"), 2);
+    EXPECT_EQ(bad.at("summary").at("holds"), 1);
+    // --no-certify: the plain verdicts, without integrating anything.
+    const Result plain = secular("verify " + quoted((dir / "c.claims.yaml").string()) + " --no-certify", source_dir, 60);
+    EXPECT_EQ(plain.status, 0) << plain.err;
+    EXPECT_TRUE(contains(plain.out, "3 claims: 3 hold")) << plain.out;
+    EXPECT_FALSE(contains(plain.err, "certifying")) << plain.err;
+    unsetenv("XDG_CACHE_HOME");
+}
+
 TEST(CertifyCli, ThePapersSlidingDimerDoesNotCertifyAndStrictSaysSo) {
     // The paper's expansion fixes the rotor rate (docs/findings.md): the error decreases
     // like eps^0.5, not eps^2. --strict turns that verdict into exit status 1.
