@@ -140,3 +140,26 @@ claims:
     note: "The time scales whose chain rule is the printed operator d/dtau = D0 + eps D1 + eps^2 D2."
     statement: ["T0 = tau", "T1 = eps*tau", "T2 = eps^2*tau"]
 
+  # --- the equations order by order, against the spec's expanded here -------------------
+  - label: eq:eqmvyanhaadimX
+    kind: order_equation
+    coordinate: x
+    through: 2
+    note: "The printed operator eq:echellesT applied to each term of eq:echellesXY, written out."
+    statement: "diff(X0,T0,2) + 2*eps*diff(X0,T0,T1) + eps^2*(2*diff(X0,T0,T2) + diff(X0,T1,2)) + eps*(diff(X1,T0,2) + 2*eps*diff(X1,T0,T1) + eps^2*(2*diff(X1,T0,T2) + diff(X1,T1,2))) + eps^2*(diff(X2,T0,2) + 2*eps*diff(X2,T0,T1) + eps^2*(2*diff(X2,T0,T2) + diff(X2,T1,2))) = -eps^2*sin(X0 + eps*X1 + eps^2*X2)*cos(eps*Y1 + eps^2*Y2 + eps^3*Y3)"
+
+  - label: eq:eqmvyanhaadimY
+    kind: order_equation
+    coordinate: y
+    through: 3
+    note: "The printed operator eq:echellesT applied to each term of eq:echellesXY, written out; the last term as printed."
+    statement: "eps*(diff(Y1,T0,2) + 2*eps*diff(Y1,T0,T1) + eps^2*(2*diff(Y1,T0,T2) + diff(Y1,T1,2))) + eps^2*(diff(Y2,T0,2) + 2*eps*diff(Y2,T0,T1) + eps^2*(2*diff(Y2,T0,T2) + diff(Y2,T1,2))) + eps^3*(diff(Y3,T0,2) + 2*eps*diff(Y3,T0,T1) + eps^2*(2*diff(Y3,T0,T2) + diff(Y3,T1,2))) = -(1/4 - eta*eps^2)*(eps*Y1 + eps^2*Y2 + eps^3*Y3) + kappa3*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^2 - kappa4*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^3 - eps^2*cos(X0 + eps*X1 + eps^2*X2)"
+
+  - label: eq:dimereO3brut
+    kind: order_equation
+    coordinate: y
+    power: 3
+    vanishing: ["diff(Y1,T1)", "diff(Y2,T1)"]
+    note: "The eps^3 part of the y equation; its terms in d/dT1 vanish by eq:dimereO2Y (dB/dT1 = 0), through which alone Y1 and Y2 depend on T1."
+    statement: "diff(Y3,T0,2) + 1/4*Y3 = -2*diff(Y1,T0,T2) + eta*Y1 + 2*kappa3*Y1*Y2 - kappa4*Y1^3 - Y1*cos(X0)"
+

@@ -21,12 +21,5 @@ labels:
   fig:energtrans: {status: checked, reason: "figure check of secular figures: the trajectory R+(phi) for delta1 = 0.25, H = 1e-3/6, drawn from the derived invariant"}
   fig:PortraitPhaseTheo: {status: checked, reason: "figure check of secular figures: the (theta, chi) portraits of the dimer in a well, separatrix J = 1/8 - Kt, for Kt = 0.2 and the other case"}
 
-  # The order-by-order forms of the sliding dimer's equations: the engine builds them from the
-  # spec (their parts, eq:eqmvyanhaadim under eq:devpara, eq:echellesXY and eq:echellesT, are
-  # checked against dimer_sliding.yaml by their own claims).
-  eq:eqmvyanhaadimX: {status: input, reason: "the x equation order by order: what the engine builds from dimer_sliding.yaml (secular derive prints each order's equation and its self-checks)"}
-  eq:eqmvyanhaadimY: {status: input, reason: "the y equation order by order: what the engine builds from dimer_sliding.yaml; its eps^3 part is eq:dimereO3brut"}
-  eq:dimereO3brut: {status: input, reason: "the raw eps^3 equation for Y3, whose secular terms give eq:formenormaleD: the engine's third order for dimer_sliding.yaml, checked there (the reconstitution self-check of each order)"}
-
   # Appendix on the constant N and initial conditions, and the measurement of chi and theta.
   eq:inegdim: {status: not_checkable, reason: "conditions (much less than 1) on the initial conditions for the analysis to apply: an assumption, not an identity"}

@@ -52,6 +52,7 @@ const std::vector<KindInfo>& kind_table() {
         {"taylor", "the Taylor expansion of the spec's equations of motion to a stated order", {"order"}, {}},
         {"potential", "a potential whose gradient gives the spec's equations of motion", {}, {}},
         {"full_equations", "equations of motion obtained from stated equations by a change of coordinates, compared with the spec", {"from"}, {}},
+        {"order_equation", "the equation at one power of eps (power) or the equations through one (through) with the expansion substituted, against the spec's", {"coordinate"}, {"power", "through", "vanishing"}},
         {"equations_of_motion", "the printed equations of motion, after the claim's definitions (parameter maps, units), against the spec's", {}, {}},
         {"expansion", "the printed expansion of a coordinate (q = eps^p*(q0 + eps*q1 + ...)) or a time scale (Tk = eps^k*t), against the spec's", {}, {}},
         {"energy_rate", "the time derivative of the energy of a stated Lagrangian along the spec's equations", {"lagrangian"}, {}},
@@ -626,15 +627,23 @@ RewrittenExpression rewrite_claim_expression(const std::string& text) {
                 }
                 if (!is_name(var) || !is_name(args[1])) throw std::invalid_argument("diff(" + args[0] + ", " + args[1] + "): expected a variable and a time name");
                 int order = 1;
+                std::string second_time;
                 if (args.size() == 3) {
-                    if (args[2] != "1" && args[2] != "2") throw std::invalid_argument("diff: only first and second derivatives are supported");
-                    order = args[2] == "2" ? 2 : 1;
+                    if (is_name(args[2])) {  // diff(X, T0, T2)
+                        order = 2;
+                        if (args[2] != args[1]) second_time = args[2];
+                    } else if (args[2] != "1" && args[2] != "2") {
+                        throw std::invalid_argument("diff: only first and second derivatives are supported (diff(X, T, 2), diff(X, T0, T2))");
+                    } else {
+                        order = args[2] == "2" ? 2 : 1;
+                    }
                 }
                 ClaimDerivative d;
                 d.variable = conj ? var + "__conj" : var;
                 d.time = args[1];
                 d.order = order;
-                d.placeholder = "DIFF" + std::to_string(order) + "__" + d.variable + "__" + d.time;
+                d.second_time = second_time;
+                d.placeholder = "DIFF" + std::to_string(order) + "__" + d.variable + "__" + d.time + (second_time.empty() ? "" : "__" + second_time);
                 bool seen = false;
                 for (const auto& other : out.derivatives) seen = seen || other.placeholder == d.placeholder;
                 if (!seen) out.derivatives.push_back(d);

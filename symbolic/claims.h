@@ -89,7 +89,8 @@ ClaimsFile parse_claims(const std::string& yaml_text, const std::string& file,
 // The expression syntax of claims (shared by the loader and the verifier).
 //
 // A claim expression is GiNaC text plus `diff(X, T)` and `diff(X, T, 2)` for the
-// derivative of a variable X with respect to a time T, `conjugate(X)`, `abs(X)`, `Pi`,
+// derivative of a variable X with respect to a time T (and `diff(X, T0, T2)`, the mixed second
+// derivative of an unknown of the expansion, in order_equation claims), `conjugate(X)`, `abs(X)`, `Pi`,
 // decimals (read as exact rationals). rewrite_claim_expression() turns the derivatives
 // into placeholder identifiers and reports the identifiers used.
 
@@ -98,6 +99,8 @@ struct ClaimDerivative {
     std::string variable;     // X
     std::string time;         // T
     int order = 1;
+    // diff(X, T0, T2): the mixed second derivative in T and this time (order 2); empty otherwise.
+    std::string second_time;
 };
 
 struct RewrittenExpression {

@@ -30,6 +30,7 @@ const std::map<std::string, std::function<ClaimVerdict(Context&)>>& checks() {
         {"full_equations", check_full_equations},
         {"equations_of_motion", check_equations_of_motion},
         {"expansion", check_expansion},
+        {"order_equation", check_order_equation},
         {"energy_rate", check_energy_rate},
         {"average", check_average},
         {"value", check_value},

@@ -560,11 +560,18 @@ ex Context::parse(const std::string& text, const SourceLocation& where, std::vec
         if (conj) var = var.substr(0, var.size() - 6);
         if (!known(var)) bad(where, "diff of unknown variable '" + var + "'");
         if (!known(d.time)) bad(where, "diff with respect to unknown time '" + d.time + "'");
+        if (!d.second_time.empty()) {
+            if (claim.kind != "order_equation") bad(where, "a mixed derivative diff(" + var + ", " + d.time + ", " + d.second_time + ") is for order_equation claims");
+            if (!known(d.second_time)) bad(where, "diff with respect to unknown time '" + d.second_time + "'");
+        }
         table[d.placeholder] = pool.real(d.placeholder);
         placeholders_[d.placeholder] = d;
-        std::string shown = "diff(" + std::string(conj ? "conjugate(" + var + ")" : var) + "," + d.time + (d.order == 2 ? ",2" : "") + ")";
-        std::string tex = d.order == 2 ? "\\frac{d^2 " + pool.tex(var) + "}{d " + pool.tex(d.time) + "^2}"
-                                       : "\\frac{d " + (conj ? "\\bar{" + pool.tex(var) + "}" : pool.tex(var)) + "}{d " + pool.tex(d.time) + "}";
+        std::string shown = "diff(" + std::string(conj ? "conjugate(" + var + ")" : var) + "," + d.time +
+                            (!d.second_time.empty() ? "," + d.second_time : d.order == 2 ? ",2" : "") + ")";
+        std::string tex = !d.second_time.empty()
+                              ? "\\frac{\\partial^2 " + pool.tex(var) + "}{\\partial " + pool.tex(d.time) + "\\partial " + pool.tex(d.second_time) + "}"
+                          : d.order == 2 ? "\\frac{d^2 " + pool.tex(var) + "}{d " + pool.tex(d.time) + "^2}"
+                                         : "\\frac{d " + (conj ? "\\bar{" + pool.tex(var) + "}" : pool.tex(var)) + "}{d " + pool.tex(d.time) + "}";
         pool.set_display(d.placeholder, shown, tex);
         if (derivatives != nullptr) {
             bool seen = false;

@@ -235,6 +235,7 @@ ClaimVerdict check_potential(Context& c);
 ClaimVerdict check_full_equations(Context& c);
 ClaimVerdict check_equations_of_motion(Context& c);
 ClaimVerdict check_expansion(Context& c);
+ClaimVerdict check_order_equation(Context& c);
 ClaimVerdict check_energy_rate(Context& c);
 ClaimVerdict check_average(Context& c);
 ClaimVerdict check_value(Context& c);

@@ -170,14 +170,13 @@ TEST(LabelCoverage, EveryLabelOfThePaperIsAccountedFor) {
     }
     EXPECT_EQ(unaccounted, 0);
     EXPECT_EQ(j.at("summary").at("labels").at("total"), 104);
-    // Every equation is checked but the three order-by-order forms of the sliding dimer's
-    // equations, which the specs take as given (and the one assumption, eq:inegdim).
+    // Every equation is checked but the one assumption, eq:inegdim.
     std::set<std::string> unchecked_equations;
     for (const auto& l : labels) {
         const std::string label = l.at("label");
         if (label.rfind("eq:", 0) == 0 && l.at("status") != "checked") unchecked_equations.insert(label);
     }
-    EXPECT_EQ(unchecked_equations, (std::set<std::string>{"eq:eqmvyanhaadimX", "eq:eqmvyanhaadimY", "eq:dimereO3brut", "eq:inegdim"}));
+    EXPECT_EQ(unchecked_equations, (std::set<std::string>{"eq:inegdim"}));
     // Three labels are defined twice in the source.
     EXPECT_EQ(j.at("tex_problems").size(), 3u) << j.at("tex_problems");
     std::stringstream md;
