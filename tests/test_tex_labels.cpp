@@ -193,6 +193,52 @@ TEST(LabelCoverage, EveryLabelOfThePaperIsAccountedFor) {
     fs::remove(report);
 }
 
+// The accounting catches what is left out: a label added to the source, and a claim taken out
+// of a claims file, are each reported as unaccounted.
+TEST(LabelCoverage, ALabelAddedToTheSourceOrAClaimRemovedIsUnaccounted) {
+    const fs::path paper = fs::path(SECULAR_SOURCE_DIR) / ".." / "shared" / "paper" / "000_eda5bf1ee8af256e.txt";
+    if (!fs::exists(paper)) GTEST_SKIP() << "the paper's source is not at " << paper;
+    const fs::path dir = fs::temp_directory_path() / "secular_test_labels_mutated";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "derivations");
+    for (const auto& e : fs::directory_iterator(fs::path(SECULAR_SOURCE_DIR) / "derivations")) fs::copy(e.path(), dir / "derivations" / e.path().filename());
+    auto read = [](const fs::path& f) {
+        std::stringstream ss;
+        ss << std::ifstream(f).rdbuf();
+        return ss.str();
+    };
+    auto unaccounted = [&](const fs::path& tex) {
+        const fs::path json = dir / "labels.json";
+        const std::string command = "cd '" + dir.string() + "' && " + std::string(SECULAR_EXE) + " verify derivations --no-certify --tex '" + tex.string() +
+                                    "' --json '" + json.string() + "' > /dev/null 2>&1";
+        EXPECT_EQ(std::system(command.c_str()), 0) << command;
+        std::set<std::string> out;
+        const auto j = nlohmann::json::parse(read(json));  // kept: a range-for over a temporary's member would dangle
+        for (const auto& l : j.at("labels")) {
+            if (l.at("unaccounted").get<bool>()) out.insert(l.at("label").get<std::string>());
+        }
+        return out;
+    };
+    EXPECT_TRUE(unaccounted(paper).empty());
+    // The source gains an equation no claim and no reason mentions.
+    std::string text = read(paper);
+    const auto end = text.rfind("\\end{document}");
+    ASSERT_NE(end, std::string::npos);
+    text.insert(end, "\\begin{equation}\nx = y\n\\label{eq:added}\n\\end{equation}\n");
+    std::ofstream(dir / "mutated.tex") << text;
+    EXPECT_EQ(unaccounted(dir / "mutated.tex"), (std::set<std::string>{"eq:added"}));
+    // The claims file loses the claim of eq:pendulum (and nothing else carries it).
+    const fs::path claims = dir / "derivations" / "parametric_duffing.claims.yaml";
+    std::string yaml = read(claims);
+    const auto from = yaml.find("  - label: eq:pendulum\n");
+    ASSERT_NE(from, std::string::npos);
+    const auto to = yaml.find("  - label:", from + 10);
+    yaml.erase(from, to == std::string::npos ? std::string::npos : to - from);
+    std::ofstream(claims) << yaml;
+    EXPECT_EQ(unaccounted(paper), (std::set<std::string>{"eq:pendulum"}));
+    fs::remove_all(dir);
+}
+
 // The project holds no copy of the paper's sentences: no 100 characters of its source (spaces
 // folded) appear in the repository's claims, specs or code.
 TEST(LabelCoverage, TheRepositoryHoldsNoCopyOfThePapersText) {
