@@ -35,7 +35,11 @@ std::string text_cell(const std::string& text) { return replaced(text, "\\|"); }
 std::string math_cell(const std::string& latex) {
     if (latex.empty()) return "";
     std::string s = replaced(latex, "\\vert ");
-    if (s.find("\\\\") != std::string::npos) s = "\\begin{gathered}" + s + "\\end{gathered}";
+    // Rows of a display; aligned where the source aligns them (eqnarray's &=&), else gathered.
+    if (s.find("\\\\") != std::string::npos) {
+        const bool columns = s.find('&') != std::string::npos && s.find("\\begin{cases}") == std::string::npos;
+        s = columns ? "\\begin{aligned}" + s + "\\end{aligned}" : "\\begin{gathered}" + s + "\\end{gathered}";
+    }
     return "$" + s + "$";
 }
 

@@ -137,6 +137,7 @@ TexSource parse_tex(const std::string& raw, const std::string& file) {
     const std::regex any_label(R"(\\label\{[^}]*\})");
     auto tidy = [&](std::string b) {
         b = std::regex_replace(b, any_label, "");
+        b = std::regex_replace(b, std::regex(R"(\\(nonumber|notag)\b)"), "");  // numbering, not mathematics
         b = std::regex_replace(b, std::regex(R"(\s+)"), " ");
         const auto first = b.find_first_not_of(' ');
         return first == std::string::npos ? std::string() : b.substr(first, b.find_last_not_of(' ') - first + 1);

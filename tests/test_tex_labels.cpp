@@ -1,6 +1,7 @@
 // The paper's labels accounted for (`secular verify --tex`): the LaTeX reader (labels, what
 // they label, references, what the source gets wrong), the accounting against claims and the
 // labels file, and the run on the paper itself when its source is at hand.
+#include "symbolic/markdown.h"
 #include "symbolic/tex_source.h"
 #include "symbolic/verify_labels.h"
 
@@ -33,7 +34,7 @@ x = 1
 \eeq
 % \label{eq:commented}
 \begin{align}
-y &= 2 \label{eq:two}
+y &= 2 \nonumber \\ z &= 3 \label{eq:two}
 \end{align}
 \begin{figure}
 \caption{\label{fig:a} A figure.}
@@ -60,7 +61,10 @@ TEST(TexSource, LabelsTheirTargetsAndTheSourcesMistakes) {
     // What each labels, as printed (whitespace folded, the \label removed).
     EXPECT_EQ(labels[0].body, "Intro");
     EXPECT_EQ(labels[1].body, "x = 1");
-    EXPECT_EQ(labels[2].body, "y &= 2");
+    EXPECT_EQ(labels[2].body, "y &= 2 \\\\ z &= 3");  // \nonumber is numbering, not mathematics
+    // Shown in a table cell, aligned rows stay aligned.
+    EXPECT_EQ(markdown::math_cell(labels[2].body), "$\\begin{aligned}y &= 2 \\\\ z &= 3\\end{aligned}$");
+    EXPECT_EQ(markdown::math_cell("a \\\\ b"), "$\\begin{gathered}a \\\\ b\\end{gathered}$");
     EXPECT_EQ(labels[3].body, "A figure.");
     EXPECT_EQ(labels[4].body, "A table.");
     ASSERT_EQ(t.labels.size(), 6u);  // eq:one twice
