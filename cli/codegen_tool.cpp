@@ -11,7 +11,7 @@
 #include "symbolic/codegen.h"
 #include "symbolic/derivation.h"
 #include "symbolic/multiple_scales.h"
-#include "symbolic/reproducible.h"
+#include "symbolic/canonical_order.h"
 #include "symbolic/spec.h"
 
 #include <exception>
@@ -54,7 +54,7 @@ int registry(const fs::path& out, const std::vector<fs::path>& specs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    secular::reexec_for_reproducible_order(argv);  // the same generated code on every build
+    secular::install_canonical_printing();  // the same generated code on every build
     const std::vector<std::string> args(argv + 1, argv + argc);
     std::string context;
     try {

@@ -3,7 +3,7 @@
 // usage, 3 internal or numerical failure.
 #include "cli/cmd_simulate.h"
 #include "cli/commands.h"
-#include "symbolic/reproducible.h"
+#include "symbolic/canonical_order.h"
 
 #include <CLI/CLI.hpp>
 
@@ -137,7 +137,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    secular::reexec_for_reproducible_order(argv);  // the same text on every run (symbolic/reproducible.h)
+    secular::install_canonical_printing();  // the same text on every run and build (symbolic/canonical_order.h)
     // Nothing escapes: every failure becomes a message and an exit status.
     try {
         return run(argc, argv);

@@ -4,7 +4,7 @@
 // first run after a build needs no compiler. Folders of earlier builds are removed.
 #include "study/study.h"
 #include "study/failure.h"
-#include "symbolic/reproducible.h"
+#include "symbolic/canonical_order.h"
 
 #include <filesystem>
 #include <iostream>
@@ -12,7 +12,7 @@
 #include <string>
 
 int main(int argc, char** argv) {
-    secular::reexec_for_reproducible_order(argv);  // the same generated text on every build
+    secular::install_canonical_printing();  // the same generated text on every build
     namespace fs = std::filesystem;
     if (argc < 2) {
         std::cerr << "usage: secular_precompile CACHE [SPEC ...]\n";

@@ -668,8 +668,8 @@ private:
         }
         ex best;
         int most = 1;
-        for (const auto& [sym, n] : count) {
-            if (n > most) best = sym, most = n;
+        for (const auto& [sym, n] : count) {  // ties by name, not by the map's hash order
+            if (n > most || (n == most && most > 1 && canonical_compare(sym, best) < 0)) best = sym, most = n;
         }
         if (most < 2) return x;
         ex with = 0, without = 0;
@@ -717,6 +717,13 @@ private:
                 return pow(root, n.numer());
             }
             return temp(e, "std::pow(" + csrc(base) + ", " + csrc(x) + ")");
+        }
+        if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+            // Operands in canonical order, so that the temporaries are numbered the same on
+            // every run (map() would take GiNaC's hash order).
+            GiNaC::exvector hoisted;
+            for (const ex& x : canonical_operands(e)) hoisted.push_back(hoist(x));
+            return GiNaC::is_a<GiNaC::add>(e) ? ex(GiNaC::add(hoisted)) : ex(GiNaC::mul(hoisted));
         }
         return e.map(mapper_);
     }

@@ -1,5 +1,6 @@
 #include "symbolic/export_printers.h"
 
+#include "symbolic/canonical_order.h"
 #include "symbolic/ginac_util.h"  // to_string
 
 #include <algorithm>
@@ -162,7 +163,10 @@ bool negative_term(const ex& t) {
         const numeric& n = GiNaC::ex_to<numeric>(t);
         return n.is_real() ? n.is_negative() : n.real().is_zero() && n.imag().is_negative();
     }
-    if (GiNaC::is_a<GiNaC::mul>(t)) return negative_term(t.op(t.nops() - 1));  // mul keeps its coefficient last
+    if (GiNaC::is_a<GiNaC::mul>(t)) {  // its number, if it has one, is its first canonical operand
+        const ex first = canonical_operands(t).front();
+        return GiNaC::is_a<numeric>(first) && negative_term(first);
+    }
     return false;
 }
 
@@ -170,8 +174,9 @@ void print_add(const GiNaC::add& a, const GiNaC::print_context& pc, unsigned lev
     const print_export& c = context(pc);
     const bool parens = level >= add_level;
     if (parens) c.s << "(";
-    for (std::size_t i = 0; i < a.nops(); ++i) {
-        const ex t = a.op(i);
+    const std::vector<ex> terms = canonical_operands(a);
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+        const ex& t = terms[i];
         const bool minus = negative_term(t);
         if (i == 0) {
             if (minus) c.s << "-";
@@ -194,8 +199,7 @@ void print_mul(const GiNaC::mul& m, const GiNaC::print_context& pc, unsigned lev
     const print_export& c = context(pc);
     numeric coefficient = 1;
     std::vector<ex> above, below;
-    for (std::size_t i = 0; i < m.nops(); ++i) {
-        const ex f = m.op(i);
+    for (const ex& f : canonical_operands(m)) {
         if (GiNaC::is_a<numeric>(f)) {
             coefficient *= GiNaC::ex_to<numeric>(f);
         } else if (is_reciprocal(f)) {

@@ -1,6 +1,8 @@
 // Small GiNaC helpers the symbolic modules share.
 #pragma once
 
+#include "symbolic/canonical_order.h"
+
 #include <ginac/ginac.h>
 
 #include <algorithm>
@@ -11,8 +13,10 @@
 
 namespace secular {
 
-// An expression in GiNaC's default print syntax (`3/2*I*A^2*conjugate(A)`).
+// An expression in GiNaC's default print syntax (`3/2*I*A^2*conjugate(A)`), its terms in the
+// canonical order (symbolic/canonical_order.h).
 inline std::string to_string(const GiNaC::ex& e) {
+    install_canonical_printing();
     std::ostringstream os;
     os << GiNaC::dflt << e;
     return os.str();

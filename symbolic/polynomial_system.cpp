@@ -1,5 +1,7 @@
 #include "symbolic/polynomial_system.h"
 
+#include "symbolic/canonical_order.h"
+
 #include <unsupported/Eigen/Polynomials>
 
 #include <algorithm>
@@ -24,7 +26,7 @@ std::vector<ex> factors_of(const ex& p) {
         }
     };
     if (GiNaC::is_a<GiNaC::mul>(f)) {
-        for (std::size_t i = 0; i < f.nops(); ++i) add(f.op(i));
+        for (const ex& x : canonical_operands(f)) add(x);  // canonical order: the branches, so the solutions, in it
     } else {
         add(f);
     }
@@ -140,7 +142,9 @@ void solve_rec(std::vector<ex> eqs, const std::vector<GiNaC::realsymbol>& vars, 
         unsolved.push_back("recursion limit");
         return;
     }
-    std::sort(live.begin(), live.end(), [](const ex& a, const ex& b) { return a.nops() < b.nops(); });
+    std::sort(live.begin(), live.end(), [](const ex& a, const ex& b) {
+        return a.nops() != b.nops() ? a.nops() < b.nops() : canonical_compare(a, b) < 0;  // ties by structure, not hash
+    });
     // Branch on the simplest equation whose factors can all be solved.
     for (std::size_t i = 0; i < live.size(); ++i) {
         const auto factors = factors_of(live[i]);

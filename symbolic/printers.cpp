@@ -50,7 +50,7 @@ std::vector<ex> terms_of(const ex& expanded) {
     std::vector<ex> terms;
     if (expanded.is_zero()) return terms;
     if (GiNaC::is_a<GiNaC::add>(expanded)) {
-        for (const auto& t : expanded) terms.push_back(t);
+        terms = canonical_operands(expanded);  // ties of the sorts below keep this order
     } else {
         terms.push_back(expanded);
     }
@@ -187,7 +187,7 @@ Piece monomial_piece(const ex& term, const Derivation& d, Style style) {
     GiNaC::numeric coefficient = 1;
     bool has_denominator = false;
     std::vector<std::tuple<FactorKey, std::string, ex>> factors;
-    for (const auto& f : term) {
+    for (const auto& f : canonical_operands(term)) {
         if (GiNaC::is_a<GiNaC::numeric>(f)) {
             coefficient *= GiNaC::ex_to<GiNaC::numeric>(f);
             continue;
@@ -226,7 +226,7 @@ std::pair<ex, ex> split_monomial(const ex& term, const Derivation& d) {
         }
     };
     if (GiNaC::is_a<GiNaC::mul>(term)) {
-        for (const auto& f : term) take(f);
+        for (const auto& f : canonical_operands(term)) take(f);
     } else {
         take(term);
     }
@@ -329,7 +329,7 @@ std::vector<Harmonic> harmonics_of(const ex& e, const Derivation& d) {
             }
         };
         if (GiNaC::is_a<GiNaC::mul>(term)) {
-            for (const auto& f : term) take(f);
+            for (const auto& f : canonical_operands(term)) take(f);
         } else {
             take(term);
         }

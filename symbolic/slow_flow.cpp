@@ -48,14 +48,19 @@ ex combine_exponentials(const ex& e) {
 }
 
 bool looks_negative(const ex& e) {
-    // The sign of e at a fixed generic point (each symbol -> sqrt of a distinct prime,
-    // in order of appearance): a canonical choice between x and -x.
-    GiNaC::exmap point;
-    int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
-    std::size_t next = 0;
+    // The sign of e at a fixed generic point (each symbol -> sqrt of a distinct prime, in
+    // canonical order: the order of appearance is GiNaC's hash order): a canonical choice
+    // between x and -x.
+    std::vector<ex> symbols;
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (GiNaC::is_a<GiNaC::symbol>(*it) && !point.count(*it)) point[*it] = sqrt(ex(primes[next++ % 12]));
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && std::none_of(symbols.begin(), symbols.end(), [&](const ex& s) { return s.is_equal(*it); })) {
+            symbols.push_back(*it);
+        }
     }
+    canonical_sort(symbols);
+    GiNaC::exmap point;
+    const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+    for (std::size_t i = 0; i < symbols.size(); ++i) point[symbols[i]] = sqrt(ex(primes[i % 12]));
     const ex v = GiNaC::evalf(e.subs(point));
     return GiNaC::is_a<numeric>(v) && GiNaC::ex_to<numeric>(v).real() < 0;
 }

@@ -18,6 +18,21 @@ using GiNaC::ex;
 
 namespace {
 
+// A number evaluated from doubles, rounded to a double again (real and imaginary parts): evalf
+// sums the terms in GiNaC's hash order, so its last digits, beyond a double's, varied from run
+// to run; they carry nothing the doubles put in.
+ex to_double_number(const ex& e) {
+    const ex v = GiNaC::evalf(e);
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return v;
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    const double im = n.imag().to_double();
+    return GiNaC::numeric(n.real().to_double()) + (im == 0 ? ex(0) : GiNaC::numeric(im) * GiNaC::I);
+}
+
+}  // namespace
+
+namespace {
+
 // The physical amplitude of an oscillator amplitude: the coordinate whose expansion leads with
 // its unknown, u = eps^p (u0 + ...), u0 = A e^{i w T0} + c.c., so half the peak-to-peak of the
 // leading-order solution is 2 eps^p |A|.
@@ -317,7 +332,11 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     rel = factors_with(rel, a, true);
     // A canonical sign: the highest power of a with a positive numeric factor.
     const ex lead = rel.lcoeff(a);
-    if (GiNaC::is_a<GiNaC::numeric>(lead)) rel = (rel / lead).expand();
+    if (GiNaC::is_a<GiNaC::numeric>(lead)) {
+        rel = (rel / lead).expand();
+    } else if (canonical_sign(lead) < 0) {  // a symbolic one: its last term in canonical order positive
+        rel = (-rel).expand();
+    }
     r.relation = rel;
 
     const auto parameter = symbol_named(rel, r.parameter);
@@ -407,7 +426,7 @@ std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& a
     const ex J[2][2] = {{f.diff(R), f.diff(phi)}, {g.diff(R), g.diff(phi)}};
     for (const double a0 : numeric_real_roots(response.relation.subs(values), a)) {
         if (a0 <= 1e-12) continue;
-        const ex r0 = GiNaC::evalf(a0 / scale);
+        const ex r0 = to_double_number(a0 / scale);
         // The phase from the linear solve that eliminated it: cos and sin of m*phi at R = r0.
         const GiNaC::exmap on{{R, r0}};
         double t = std::atan2(to_double(response.sin_phase.subs(all).subs(on)), to_double(response.cos_phase.subs(all).subs(on))) /
@@ -421,7 +440,7 @@ std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& a
         fp.values[response.amplitude] = GiNaC::numeric(a0);
         GiNaC::matrix j(2, 2);
         for (int x = 0; x < 2; ++x) {
-            for (int y = 0; y < 2; ++y) j(x, y) = GiNaC::evalf(J[x][y].subs(at));
+            for (int y = 0; y < 2; ++y) j(x, y) = to_double_number(J[x][y].subs(at));
         }
         fp.jacobian = j;
         fp.trace = GiNaC::evalf(j(0, 0) + j(1, 1));
