@@ -22,6 +22,14 @@ if(TARGET test_cli)
   add_dependencies(test_cli secular)
 endif()
 
+# test_reproducible compares the printed output with golden files, across runs, and with the
+# layout probe's (cli/CMakeLists.txt).
+if(TARGET test_reproducible)
+  target_compile_definitions(test_reproducible PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>"
+                             SECULAR_PROBE_EXE="$<TARGET_FILE:secular_layout_probe>")
+  add_dependencies(test_reproducible secular secular_layout_probe)
+endif()
+
 # test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
 foreach(test_name test_verify test_tex_labels)
   if(TARGET ${test_name})

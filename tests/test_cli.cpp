@@ -590,8 +590,8 @@ TEST(CertifyCli, ThePapersSlidingDimerDoesNotCertifyAndStrictSaysSo) {
 namespace {
 
 TEST(Cli, TheSameSpecPrintsTheSameTextOnEveryRun) {
-    // GiNaC orders terms by hashes seeded with addresses; secular re-executes itself without
-    // address randomisation (symbolic/reproducible.h), so runs agree to the byte.
+    // GiNaC orders terms by hashes seeded with addresses; secular prints them in an order of
+    // its own (symbolic/canonical_order.h), so runs agree to the byte.
     const Result first = secular("derive derivations/dimer_sliding.yaml");
     ASSERT_EQ(first.status, 0) << first.err;
     for (int run = 0; run < 3; ++run) {

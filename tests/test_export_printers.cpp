@@ -47,16 +47,15 @@ TEST(ExportPrinters, PowersRootsAndQuotients) {
     EXPECT_EQ(sympy(GiNaC::pow(x, -2)), "1/x**2");
     EXPECT_EQ(mathematica(GiNaC::sqrt(x)), "Sqrt[x]");
     EXPECT_EQ(sympy(GiNaC::sqrt(x)), "sqrt(x)");
-    EXPECT_EQ(sympy(GiNaC::pow(1 + x, 2)), "(x + 1)**2");  // GiNaC keeps a sum's number last
+    EXPECT_EQ(sympy(GiNaC::pow(1 + x, 2)), "(1 + x)**2");  // a sum's number first (symbolic/canonical_order.h)
     EXPECT_EQ(sympy(GiNaC::pow(-x, 3)), "-x**3");
     EXPECT_EQ(sympy(GiNaC::pow(GiNaC::conjugate(A), 3)), "conjugate(A)**3");
     EXPECT_EQ(mathematica(GiNaC::pow(GiNaC::conjugate(A), 3)), "Conjugate[A]^3");
-    EXPECT_EQ(maple(2 / (1 + x)), "2/(x + 1)");
+    EXPECT_EQ(maple(2 / (1 + x)), "2/(1 + x)");
 }
 
 TEST(ExportPrinters, SignsOfSums) {
-    const std::string s = sympy(x - 2 * GiNaC::pow(x, 2));
-    EXPECT_TRUE(s == "x - 2*x**2" || s == "-2*x**2 + x") << s;
+    EXPECT_EQ(sympy(x - 2 * GiNaC::pow(x, 2)), "x - 2*x**2");  // by degree, on every build
     EXPECT_EQ(mathematica(-x), "-x");
 }
 
@@ -67,10 +66,9 @@ TEST(ExportPrinters, FloatsAndComplexNumbers) {
     EXPECT_EQ(sympy(GiNaC::numeric(2.0)), "2.0");
     EXPECT_EQ(sympy(GiNaC::numeric(1, 2) + GiNaC::numeric(3, 2) * GiNaC::I), "Rational(1, 2) + Rational(3, 2)*I");
     EXPECT_EQ(sympy(-GiNaC::I * x), "-I*x");
-    // The factors' order is GiNaC's (it follows the binary's layout): either is right.
-    const std::string m = mathematica(GiNaC::Pi * x), p = sympy(GiNaC::Pi * x);
-    EXPECT_TRUE(m == "x Pi" || m == "Pi x") << m;
-    EXPECT_TRUE(p == "x*pi" || p == "pi*x") << p;
+    // Constants before symbols, in every build (symbolic/canonical_order.h).
+    EXPECT_EQ(mathematica(GiNaC::Pi * x), "Pi x");
+    EXPECT_EQ(sympy(GiNaC::Pi * x), "pi*x");
 }
 
 TEST(ExportPrinters, ReservedNamesAreRenamed) {

@@ -53,21 +53,6 @@ double value(const ex& e, const std::map<std::string, double>& values) {
     return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(m))).to_double();
 }
 
-// Equal as expressions (GiNaC's printed order follows the binary's layout).
-bool same(const ex& e, const std::string& expected) {
-    GiNaC::symtab table;
-    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-        if (GiNaC::is_a<GiNaC::symbol>(*it)) table[GiNaC::ex_to<GiNaC::symbol>(*it).get_name()] = *it;
-    }
-    GiNaC::parser reader(table);
-    return (e - reader(expected)).expand().is_zero();
-}
-bool same(const std::string& printed, const std::string& expected) {
-    GiNaC::symtab table{{"eps", GiNaC::realsymbol("eps")}};
-    GiNaC::parser reader(table);
-    return (reader(printed) - reader(expected)).expand().is_zero();
-}
-
 ex named(const ex& e, const std::string& name) {
     const auto s = secular::symbol_named(e, name);
     if (!s) throw std::runtime_error("no symbol " + name + " in " + secular::to_string(e));
@@ -219,7 +204,7 @@ void expect_van_der_pol_cycle(const Analysis& a, const std::string& what) {
     ASSERT_TRUE(c.stable.has_value()) << what;
     EXPECT_TRUE(*c.stable) << what;
     EXPECT_EQ(secular::to_string(c.exponent), "-1") << what;
-    EXPECT_TRUE(same(c.frequency, "1-1/16*eps^2")) << what << ": " << c.frequency;
+    EXPECT_EQ(secular::to_string(c.frequency), "1-1/16*eps^2") << what;
     // The trivial state is an unstable node.
     ASSERT_FALSE(a.fixed_points.empty()) << what;
     EXPECT_EQ(a.fixed_points[0].type, secular::FixedPointType::unstable_node) << what;
@@ -232,7 +217,8 @@ TEST(SelfExcited, VanDerPolCycleAndItsFrequencyToSecondOrder) {
     ASSERT_EQ(first.limit_cycles.size(), 1u);
     EXPECT_EQ(secular::to_string(first.limit_cycles[0].frequency), "1");
     // T3 adds nothing at eps^3 (the exact series is 1 - eps^2/16 + 17 eps^4/3072).
-    EXPECT_TRUE(same(analyze_file("tests/specs/textbook/van_der_pol_third_order.yaml").limit_cycles.at(0).frequency, "1-1/16*eps^2"));
+    EXPECT_EQ(secular::to_string(analyze_file("tests/specs/textbook/van_der_pol_third_order.yaml").limit_cycles.at(0).frequency),
+              "1-1/16*eps^2");
 }
 
 TEST(SelfExcited, RayleighHasVanDerPolsCycle) {
@@ -320,7 +306,7 @@ TEST(AnalyzeJson, SteadyStateKeys) {
     ASSERT_EQ(vdp["limit_cycles"].size(), 1u);
     EXPECT_EQ(vdp["limit_cycles"][0]["amplitude"]["u"], "2");
     EXPECT_EQ(vdp["limit_cycles"][0]["stable"], true);
-    EXPECT_TRUE(same(vdp["limit_cycles"][0]["frequency"].get<std::string>(), "1-1/16*eps^2"));
+    EXPECT_EQ(vdp["limit_cycles"][0]["frequency"], "1-1/16*eps^2");
     EXPECT_EQ(vdp["fixed_points"][0]["type"], "unstable node");
     EXPECT_EQ(vdp["fixed_points"][0]["stable"], false);
     const auto dm = secular::to_json(analyze_file("tests/specs/textbook/damped_mathieu.yaml"));

@@ -3,15 +3,15 @@
 real_symbols := [T0, T1, alpha, k, mu, sigma]:
 
 amplitude_equations := [
-  Diff(A, T1) = 3/2*I*A^2*conjugate(A)*alpha - A*mu - 1/4*I*k*exp(I*T1*sigma)
+  Diff(A, T1) = -A*mu - 1/4*I*k*exp(I*T1*sigma) + 3/2*I*A^2*alpha*conjugate(A)
 ]:
 
 rotor_rates := []:
 
 corrections := [
-  u1 = 1/8*exp(3*I*T0)*A^3*alpha + 1/8*exp(-3*I*T0)*conjugate(A)^3*alpha
+  u1 = 1/8*A^3*alpha*exp(3*I*T0) + 1/8*alpha*conjugate(A)^3*exp(-3*I*T0)
 ]:
 
 leading := [
-  u0 = exp(-I*T0)*conjugate(A) + A*exp(I*T0)
+  u0 = A*exp(I*T0) + conjugate(A)*exp(-I*T0)
 ]:

@@ -3,34 +3,34 @@
 realSymbols = {R, T1, a, delta1, eps, phi};
 
 flow = {
-  Dt[A, T1] == -1/4 I Conjugate[A] + 1/2 I A delta1 - 3/2 I Conjugate[A] A^2
+  Dt[A, T1] == -1/4 I Conjugate[A] + 1/2 I A delta1 - 3/2 I A^2 Conjugate[A]
 };
 
 realStates = {};
 
 autonomous = {
-  Dt[A, T1] == 1/2 I delta1 A - 3/2 I Conjugate[A] A^2 - 1/4 I Conjugate[A]
+  Dt[A, T1] == -1/4 I Conjugate[A] + 1/2 I A delta1 - 3/2 I A^2 Conjugate[A]
 };
 
 polar = {
-  Dt[R, T1] == -1/4 Sin[2 phi] R,
-  Dt[phi, T1] == -1/4 Cos[2 phi] + 1/2 delta1 - 3/2 R^2
+  Dt[R, T1] == -1/4 R Sin[2 phi],
+  Dt[phi, T1] == 1/2 delta1 - 1/4 Cos[2 phi] - 3/2 R^2
 };
 
 invariants = {
-  H -> -Conjugate[A] delta1 A + 1/4 Conjugate[A]^2 + 1/4 A^2 + 3/2 Conjugate[A]^2 A^2
+  H -> 1/4 A^2 + 1/4 Conjugate[A]^2 - A delta1 Conjugate[A] + 3/2 A^2 Conjugate[A]^2
 };
 
 fixedPoints = {
-  <|"x" -> 1/12 Sqrt[48 delta1 - 24], "y" -> 0, "trace" -> 0, "determinant" -> -1/2 delta1 + 1/4|>,
-  <|"x" -> -1/12 Sqrt[48 delta1 - 24], "y" -> 0, "trace" -> 0, "determinant" -> -1/2 delta1 + 1/4|>,
-  <|"x" -> 0, "y" -> 0, "trace" -> 0, "determinant" -> 1/16 (2 delta1 - 1) (2 delta1 + 1)|>,
-  <|"x" -> 0, "y" -> 1/12 Sqrt[48 delta1 + 24], "trace" -> 0, "determinant" -> 1/2 delta1 + 1/4|>,
-  <|"x" -> 0, "y" -> -1/12 Sqrt[48 delta1 + 24], "trace" -> 0, "determinant" -> 1/2 delta1 + 1/4|>
+  <|"x" -> 0, "y" -> 0, "trace" -> 0, "determinant" -> 1/16 (-1 + 2 delta1) (1 + 2 delta1)|>,
+  <|"x" -> 1/12 Sqrt[-24 + 48 delta1], "y" -> 0, "trace" -> 0, "determinant" -> 1/4 - 1/2 delta1|>,
+  <|"x" -> -1/12 Sqrt[-24 + 48 delta1], "y" -> 0, "trace" -> 0, "determinant" -> 1/4 - 1/2 delta1|>,
+  <|"x" -> 0, "y" -> 1/12 Sqrt[24 + 48 delta1], "trace" -> 0, "determinant" -> 1/4 + 1/2 delta1|>,
+  <|"x" -> 0, "y" -> -1/12 Sqrt[24 + 48 delta1], "trace" -> 0, "determinant" -> 1/4 + 1/2 delta1|>
 };
 
 frequencyResponse = {
-  -8/3 eps a^2 delta1 + a^4 - 4/9 eps^2 + 16/9 eps^2 delta1^2 == 0
+  -4/9 eps^2 - 8/3 a^2 delta1 eps + a^4 + 16/9 delta1^2 eps^2 == 0
 };
 
 limitCycles = {};

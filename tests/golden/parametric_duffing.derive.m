@@ -3,15 +3,15 @@
 realSymbols = {T0, T1, delta1};
 
 amplitudeEquations = {
-  Dt[A, T1] == -3/2 I A^2 Conjugate[A] + 1/2 I A delta1 - 1/4 I Conjugate[A]
+  Dt[A, T1] == -1/4 I Conjugate[A] + 1/2 I A delta1 - 3/2 I A^2 Conjugate[A]
 };
 
 rotorRates = {};
 
 corrections = {
-  u1 -> -1/16 Exp[-3 I T0] (2 Conjugate[A]^3 + Conjugate[A]) - 1/16 (2 A^3 + A) Exp[3 I T0]
+  u1 -> -1/16 (A + 2 A^3) Exp[3 I T0] - 1/16 (Conjugate[A] + 2 Conjugate[A]^3) Exp[-3 I T0]
 };
 
 leading = {
-  u0 -> Exp[I T0] A + Conjugate[A] Exp[-I T0]
+  u0 -> A Exp[I T0] + Conjugate[A] Exp[-I T0]
 };

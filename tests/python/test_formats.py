@@ -152,19 +152,6 @@ def without_version(text):
     return "".join(lines[:1] + lines[2:])
 
 
-def tokens(text):
-    """The file as a multiset of lines, each a multiset of tokens, signs left out: GiNaC orders the terms of a
-    sum and the factors of a product by hashes seeded with addresses in the binary (and with
-    ASLR on, as in a chroot, from run to run), which may reorder them (and move a sign) without changing the
-    syntax. The SymPy test checks the values; this one the syntax."""
-    import re
-    from collections import Counter
-    lines = without_version(text).splitlines()
-    # The lines of a list (the fixed points) may come in another order too, and its commas with them.
-    per_line = [Counter(t for t in re.findall(r'"[^"]*"|\w+|\*\*|\S', line) if t not in "+-,") for line in lines]
-    return sorted(sorted(c.items()) for c in per_line)
-
-
 def balanced(text, where, pairs):
     stack = []
     closing = {c: o for o, c in pairs}
@@ -238,7 +225,9 @@ def golden_test(secular):
                 continue
             with open(path) as f:
                 expected = f.read()
-            if without_version(text) != without_version(expected) and tokens(text) != tokens(expected):
+            # Byte for byte but the version line: the order of terms is the tool's own
+            # (symbolic/canonical_order.h), the same on every run and every build.
+            if without_version(text) != without_version(expected):
                 sys.exit("FAIL: %s %s --format %s differs from %s (SECULAR_UPDATE_GOLDEN=1 rewrites it)" % (command, spec, fmt, path))
     print("ok: Mathematica and Maple of %d specs well formed; %d golden files match" % (len(SPECS), 2 * len(GOLDEN)))
     return 0
