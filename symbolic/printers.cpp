@@ -310,6 +310,7 @@ struct Harmonic {
     ex exponent;  // of exp(exponent), 0 for the mean part
     ex coefficient;
     double frequency = 0;  // the coefficient of I*T0 in the exponent, for sorting
+    bool negative = false;  // of that coefficient, also when it is symbolic (exp(-I*A0*T0))
 };
 
 // Groups an expression by fast harmonic exp(I*k*T0): sum of coefficient*exp(exponent).
@@ -338,23 +339,28 @@ std::vector<Harmonic> harmonics_of(const ex& e, const Derivation& d) {
                                [&](const Harmonic& h) { return h.exponent.is_equal(exponent); });
         if (it == out.end()) {
             double k = 0;
+            bool negative = false;
             if (have_fast) {
                 const ex kk = (exponent.coeff(fast, 1) / GiNaC::I).evalf();
                 if (GiNaC::is_a<GiNaC::numeric>(kk) && GiNaC::ex_to<GiNaC::numeric>(kk).is_real()) {
                     k = GiNaC::ex_to<GiNaC::numeric>(kk).to_double();
+                    negative = k < 0;
+                } else {
+                    negative = canonical_sign(kk) < 0;
                 }
             }
-            out.push_back({exponent, coefficient, k});
+            out.push_back({exponent, coefficient, k, negative});
         } else {
             it->coefficient += coefficient;
         }
     }
     for (auto& h : out) h.coefficient = h.coefficient.expand();
     std::erase_if(out, [](const Harmonic& h) { return h.coefficient.is_zero(); });
-    // Mean part first, then each harmonic next to its conjugate: k = 1, -1, 2, -2...
+    // Mean part first, then each harmonic next to its conjugate: k = 1, -1, 2, -2... (a symbolic
+    // k, such as a rotor's A0, before -k)
     std::stable_sort(out.begin(), out.end(), [](const Harmonic& a, const Harmonic& b) {
-        return std::make_pair(std::abs(a.frequency), a.frequency < 0) <
-               std::make_pair(std::abs(b.frequency), b.frequency < 0);
+        return std::make_tuple(std::abs(a.frequency), !a.exponent.is_zero(), a.negative) <
+               std::make_tuple(std::abs(b.frequency), !b.exponent.is_zero(), b.negative);
     });
     return out;
 }

@@ -2,6 +2,7 @@
 // implications over a domain, and open/closed trajectories.
 #include "symbolic/verify_internal.h"
 
+#include "symbolic/canonical_order.h"
 #include "symbolic/slow_flow.h"
 
 #include <algorithm>
@@ -425,8 +426,13 @@ std::optional<bool> holds_at(Context& /*c*/, const NumericRelation& r, const GiN
 }
 
 std::string point_text(Context& c, const GiNaC::exmap& m) {
+    // The symbols by name: the map's own order is GiNaC's hash order.
+    std::vector<ex> symbols;
+    for (const auto& entry : m) symbols.push_back(entry.first);
+    canonical_sort(symbols);
     std::vector<std::string> parts;
-    for (const auto& [s, v] : m) {
+    for (const auto& s : symbols) {
+        const ex& v = m.at(s);
         const auto x = evaluate(v, {});
         parts.push_back(c.text(s) + " = " + (x ? number(x->real(), 4) : c.text(v)));
     }

@@ -176,6 +176,38 @@ INSTANTIATE_TEST_SUITE_P(Specs, AnotherLayout, ::testing::ValuesIn(specs()), [](
     return name;
 });
 
+std::vector<fs::path> claims_files() {
+    std::vector<fs::path> out;
+    for (const fs::path folder : {"derivations", "tests/specs/claims"}) {
+        for (const auto& entry : fs::directory_iterator(source_dir / folder)) {
+            if (entry.path().filename().string().ends_with(".claims.yaml")) out.push_back(folder / entry.path().filename());
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+class AnotherLayoutVerifies : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(AnotherLayoutVerifies, TheSameReport) {
+    // The verdicts' details print expressions and sample points (a map keyed by symbols).
+    const Randomisation off(false);
+    const std::string args = "verify " + GetParam().string();
+    const Output a = run(SECULAR_EXE, args);
+    const Output b = run(SECULAR_PROBE_EXE, args);
+    EXPECT_EQ(a.status, b.status) << args;
+    EXPECT_EQ(b.out, a.out) << args;
+}
+
+INSTANTIATE_TEST_SUITE_P(Claims, AnotherLayoutVerifies, ::testing::ValuesIn(claims_files()),
+                         [](const ::testing::TestParamInfo<fs::path>& param) {
+                             std::string name = param.param.parent_path().filename().string() + "_" + param.param.stem().stem().string();
+                             for (char& c : name) {
+                                 if (std::isalnum(static_cast<unsigned char>(c)) == 0) c = '_';
+                             }
+                             return name;
+                         });
+
 TEST(Reproducible, AnotherLayoutGeneratesTheSameCode) {
     // The generated C++ is compiled and cached by its text: the same text on every build.
     const Randomisation off(false);
