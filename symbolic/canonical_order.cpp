@@ -81,6 +81,7 @@ struct TermKey {
 struct Product {
     numeric number;
     GiNaC::epvector factors;
+    bool settled = false;  // a sum's sign was changed
 };
 Product canonical_product(const GiNaC::mul& m);
 
@@ -213,6 +214,7 @@ Product canonical_product(const GiNaC::mul& m) {
         bool flipped = false;
         out.factors.push_back(settled_sign(p, flipped));
         if (flipped) out.number = -out.number;
+        out.settled = out.settled || !out.factors.back().rest.is_equal(p.rest);
     }
     if (!stored_order) std::stable_sort(out.factors.begin(), out.factors.end(), sorts_before);
     return out;
@@ -234,10 +236,7 @@ GiNaC::epvector canonical_terms(const GiNaC::add& a) {
     for (auto& p : pairs) {
         if (GiNaC::is_a<GiNaC::mul>(p.rest)) {
             const Product q = canonical_product(GiNaC::ex_to<GiNaC::mul>(p.rest));
-            if (!q.number.is_equal(1) || !std::equal(q.factors.begin(), q.factors.end(), SeqAccess::pairs(GiNaC::ex_to<GiNaC::mul>(p.rest)).begin(),
-                                                      [](const GiNaC::expair& x, const GiNaC::expair& y) { return x.is_equal(y); })) {
-                p = GiNaC::expair(product_of(q.factors), p.coeff * q.number);
-            }
+            if (q.settled) p = GiNaC::expair(product_of(q.factors), p.coeff * q.number);
         } else if (GiNaC::is_a<GiNaC::power>(p.rest)) {  // (sum)^n alone
             bool flipped = false;
             const GiNaC::expair settled = settled_sign({p.rest.op(0), p.rest.op(1)}, flipped);
