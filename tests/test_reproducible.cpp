@@ -12,6 +12,7 @@
 
 #include <sys/personality.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -213,7 +214,8 @@ TEST(Reproducible, AnotherLayoutGeneratesTheSameCode) {
     const Randomisation off(false);
     for (const char* spec : {"derivations/dimer_sliding.yaml", "derivations/dimer_well.yaml", "derivations/dimer_sliding_phase.yaml",
                              "tests/specs/textbook/forced_duffing.yaml"}) {
-        const fs::path base = fs::temp_directory_path() / "secular_test_reproducible_codegen";
+        // Per process: other checkouts may run this suite at the same time.
+        const fs::path base = fs::temp_directory_path() / ("secular_test_reproducible_codegen_" + std::to_string(getpid()));
         fs::remove_all(base);
         const std::string name = fs::path(spec).stem().string();
         ASSERT_EQ(run(SECULAR_EXE, "codegen " + std::string(spec) + " -o '" + (base / "a").string() + "'").status, 0) << spec;
