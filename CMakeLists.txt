@@ -63,6 +63,7 @@ add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
 # The build's read-only cache of compiled code for derivations/ (cli/precompile_tool.cpp).
 set(SECULAR_PREBUILT_CACHE ${CMAKE_BINARY_DIR}/jit-cache)
 
+add_subdirectory(io)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(study)
