@@ -1,5 +1,6 @@
 // `secular certify SPEC`: parses the options, runs study/certification.h, prints.
 #include "cli/commands.h"
+#include "io/output_file.h"
 
 #include "study/certification.h"
 
@@ -44,11 +45,7 @@ int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& 
         const CertifyOutcome o = certify(study, options);
         if (tty) err << "\n";
         for (const auto& note : study.compiled().notes()) err << "secular certify: " << note << "\n";
-        if (!command.json.empty()) {
-            std::ofstream f(command.json);
-            if (!f) throw InputError({command.json, 0, 0}, "cannot write");
-            f << o.json.dump(2) << "\n";
-        }
+        if (!command.json.empty()) io::write_file(command.json, o.json.dump(2) + "\n");
         out << format_certification(o.json.value("name", command.spec), o);
         if (command.strict && o.result.verdict != "certified") return findings;
         return ok;

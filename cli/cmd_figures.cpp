@@ -1,6 +1,7 @@
 // `secular figures [SPEC|DIR] -o DIR`: the paper's figures drawn again from the tool's data
 // (numeric/figures.h). Progress on `err`; a summary of the panels on `out`.
 #include "cli/commands.h"
+#include "io/output_file.h"
 
 #include "numeric/figures.h"
 #include "paper/figures/paper_figures.h"
@@ -57,10 +58,7 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
                 std::erase_if(result.skipped, [&file](const std::string& s) { return s.rfind(file.string(), 0) == 0; });
             }
         }
-        {
-            std::ofstream json(fs::path(output) / "figures.json");
-            json << result.to_json().dump(2) << '\n';
-        }
+        io::write_file(fs::path(output) / "figures.json", result.to_json().dump(2) + "\n");
         for (const auto& f : result.figures) {
             out << f.name << ": " << f.shows << '\n';
             for (const auto& d : f.differences) out << "  differs from the paper: " << d << '\n';

@@ -2,6 +2,7 @@
 // every claim (symbolic/verify.h); the work is symbolic/verify_report.h's run_verification.
 #include "cli/commands.h"
 
+#include "io/output_file.h"
 #include "study/certification.h"
 #include "study/study.h"
 #include "symbolic/verify_labels.h"
@@ -18,14 +19,6 @@
 namespace secular::cli {
 
 namespace {
-
-void write_file(const std::filesystem::path& path, const std::string& content) {
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-}
 
 // The labels file: the one given, else the one *.labels.yaml in the first folder verified (or
 // beside the first file), if there is exactly one.
@@ -82,7 +75,7 @@ int run_verify(const std::vector<std::string>& given, const std::string& report,
         if (coverage) out << labels_text(*coverage);
         out.flush();
         if (!report.empty()) {
-            write_file(report, verification_markdown(systems) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
+            io::write_file(report, verification_markdown(systems) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
             err << "secular verify: report in " << report << std::endl;
         }
         if (!json.empty()) {
@@ -97,7 +90,7 @@ int run_verify(const std::vector<std::string>& given, const std::string& report,
                                           {"not_checkable", coverage->count(LabelStatus::not_checkable)},
                                           {"unaccounted", coverage->unaccounted()}};
             }
-            write_file(json, j.dump(2) + "\n");
+            io::write_file(json, j.dump(2) + "\n");
             err << "secular verify: JSON in " << json << std::endl;
         }
         // The reports are written first: a file that could not be verified does not hide the

@@ -8,6 +8,7 @@
 // <stem> is the spec file's name without .yaml (CMake knows it before reading any spec).
 // Outputs are always written (their time stamp tells make they are up to date).
 // Exit status: 0 ok, 2 bad spec, 3 internal.
+#include "io/output_file.h"
 #include "symbolic/codegen.h"
 #include "symbolic/derivation.h"
 #include "symbolic/multiple_scales.h"
@@ -26,28 +27,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& path, const std::string& content) {
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 int generate(const fs::path& spec_path, const fs::path& out_dir) {
     const secular::Spec spec = secular::load_spec(spec_path);
     const secular::Derivation d = secular::derive(spec);
     const auto model = secular::codegen::build_model(spec, d);
     const auto files = secular::codegen::emit(model, spec_path.stem().string());
-    write_text(out_dir / files.header_name, files.header);
-    write_text(out_dir / files.source_name, files.source);
+    secular::io::write_file(out_dir / files.header_name, files.header);
+    secular::io::write_file(out_dir / files.source_name, files.source);
     return 0;
 }
 
 int registry(const fs::path& out, const std::vector<fs::path>& specs) {
     std::vector<secular::codegen::RegistryEntry> entries;
     for (const auto& path : specs) entries.push_back({path.stem().string(), secular::load_spec(path).name});
-    write_text(fs::absolute(out), secular::codegen::emit_registry(entries));
+    secular::io::write_file(fs::absolute(out), secular::codegen::emit_registry(entries));
     return 0;
 }
 

@@ -1,5 +1,8 @@
 #include "study/failure.h"
 
+#include "io/folder_lock.h"
+#include "io/interrupt.h"
+#include "io/output_file.h"
 #include "numeric/jit/compiled_system.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
@@ -11,6 +14,12 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
     const std::string where = context.empty() ? "" : context + ": ";
     try {
         std::rethrow_exception(error);
+    } catch (const io::Interrupted& e) {
+        return {e.exit_status(), e.what()};  // 130 for SIGINT, 143 for SIGTERM
+    } catch (const io::FolderBusy& e) {
+        return {bad_input, e.what()};
+    } catch (const io::WriteError& e) {
+        return {internal_failure, where + e.what()};  // "cannot write FILE: reason": no bug of ours
     } catch (const InputError& e) {
         return {bad_input, e.what()};  // already "file:line:col: message"
     } catch (const TongueError& e) {

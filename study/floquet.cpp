@@ -1,5 +1,6 @@
 #include "study/floquet.h"
 
+#include "io/output_file.h"
 #include "numeric/floquet_system.h"
 #include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
@@ -338,11 +339,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     j["files"] = out.files;
     j["wall_s"] = ch.wall_s;
     j["compiled_code"] = compiled.library().string();
-    {
-        std::ofstream f(r.output / (stem + ".json"));
-        f << j.dump(2) << '\n';
-        if (!f) throw std::runtime_error("floquet: cannot write " + (r.output / (stem + ".json")).string());
-    }
+    io::write_file(r.output / (stem + ".json"), j.dump(2) + "\n");
     out.files.push_back(stem + ".json");
     out.json = std::move(j);
     return out;

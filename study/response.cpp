@@ -1,5 +1,6 @@
 #include "study/response.h"
 
+#include "io/output_file.h"
 #include "numeric/continuation.h"
 #include "numeric/figures_internal.h"
 #include "numeric/generated_integrate.h"
@@ -554,9 +555,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         const std::string name = "response_" + spec.name + ".json";
         out.files.push_back(name);
         j["files"] = out.files;
-        std::ofstream f(r.output / name);
-        f << j.dump(2) << '\n';
-        if (!f) throw std::runtime_error("response: cannot write " + (r.output / name).string());
+        io::write_file(r.output / name, j.dump(2) + "\n");
     }
     return out;
 }

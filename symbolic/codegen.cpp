@@ -1,6 +1,7 @@
 // Code generation: symbolic model (build_model) and C++ printing (emit).
 #include "symbolic/codegen.h"
 
+#include "io/output_file.h"
 #include "symbolic/analysis.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/potential.h"
@@ -89,11 +90,7 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
             if (old.str() == content) return;
         }
     }
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
+    io::write_file(path, content);
 }
 
 // A C++ identifier from a spec name: invalid characters become '_', keywords get a '_'.
