@@ -1,8 +1,10 @@
 // `secular`: the command-line grammar of design.md. The command bodies are in
 // cli/commands.cpp; exit statuses: 0 ok, 1 findings with --strict, 2 bad input or
-// usage, 3 internal or numerical failure.
+// usage, 3 internal or numerical failure (or an output that cannot be written), 130 / 143
+// interrupted by SIGINT / SIGTERM (io/interrupt.h).
 #include "cli/cmd_simulate.h"
 #include "cli/commands.h"
+#include "io/interrupt.h"
 #include "symbolic/canonical_order.h"
 
 #include <CLI/CLI.hpp>
@@ -38,7 +40,7 @@ int run(int argc, char** argv) {
     app.set_version_flag("--version", std::string("secular ") + secular::cli::version);
     app.require_subcommand(1);
     app.footer("Exit status: 0 ok; 1 with --strict when a claim fails; 2 bad input or usage; "
-               "3 internal or numerical failure.");
+               "3 internal or numerical failure, or an output file that cannot be written; 130 / 143 interrupted by SIGINT / SIGTERM.");
 
     secular::cli::DeriveCommand derive;
     CLI::App* derive_app = app.add_subcommand("derive", "Amplitude equations and corrections");
@@ -141,9 +143,14 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     secular::install_canonical_printing();  // the same text on every run and build (symbolic/canonical_order.h)
+    // SIGINT and SIGTERM stop the children, remove the partial files and give 130 / 143.
+    secular::io::install_interrupt_handlers();
     // Nothing escapes: every failure becomes a message and an exit status.
     try {
-        return run(argc, argv);
+        const int status = run(argc, argv);
+        // A signal after the command's last check point: the run was still interrupted.
+        if (secular::io::interrupt_signal() != 0) secular::io::check_interrupted();
+        return status;
     } catch (...) {
         return secular::cli::report_failure(std::current_exception(), "", std::cerr);
     }

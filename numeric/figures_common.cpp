@@ -1,6 +1,9 @@
 // The shared pieces of the figures (numeric/figures_internal.h) and make_figures().
 #include "numeric/figures_internal.h"
 
+#include "io/interrupt.h"
+#include "io/output_file.h"
+
 #include "symbolic/multiple_scales.h"
 #include "symbolic/slow_flow.h"
 
@@ -516,9 +519,7 @@ void finish(Context& ctx, FigureRecord& r, const PlotScript& script, const std::
 }
 
 void write_sidecar(Context& ctx, const FigureRecord& r) {
-    std::ofstream out(ctx.out / (r.name + ".json"));
-    out << to_json(r).dump(2) << '\n';
-    if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / (r.name + ".json")).string());
+    io::write_file(ctx.out / (r.name + ".json"), to_json(r).dump(2) + "\n");
 }
 
 void render_one(Context& ctx, FigureRecord& r, const FiguresOptions& options) {
@@ -593,6 +594,7 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     // Symbolic stage, in this thread (GiNaC is not thread-safe).
     std::vector<detail::Task> tasks;
     for (const auto& file : specs) {
+        io::check_interrupted();
         const auto given = options.prepared.find(file.lexically_normal().string());
         ctx.progress("figures: " + file.string() + (given == options.prepared.end() ? ": derive, analyze" : ": as derived and analysed already"));
         detail::SystemModel m = detail::load_model(file, given == options.prepared.end() ? nullptr : &given->second);
@@ -645,6 +647,7 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     auto worker = [&] {
         for (std::size_t i = next++; i < tasks.size(); i = next++) {
             try {
+                io::check_interrupted();  // the remaining tasks are not started
                 produced[i] = tasks[i].run(ctx);
             } catch (...) {
                 errors[i] = std::current_exception();
@@ -676,9 +679,7 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     const auto t3 = clock::now();
     result.render_s = std::chrono::duration<double>(t3 - t2).count();
     result.wall_s = std::chrono::duration<double>(t3 - t0).count();
-    std::ofstream out(ctx.out / "figures.json");
-    out << result.to_json().dump(2) << '\n';
-    if (!out) throw std::runtime_error("figures: cannot write " + (ctx.out / "figures.json").string());
+    io::write_file(ctx.out / "figures.json", result.to_json().dump(2) + "\n");
     return result;
 }
 

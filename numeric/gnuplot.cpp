@@ -1,12 +1,16 @@
 #include "numeric/gnuplot.h"
 
+#include "io/interrupt.h"
+#include "io/output_file.h"
+#include "io/process.h"
+
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <atomic>
+#include <exception>
+#include <functional>
 #include <thread>
 
 namespace secular::figures {
@@ -33,13 +37,13 @@ void DataTable::row(const std::vector<double>& values) {
 void DataTable::gap() { body_ += '\n'; }
 
 void DataTable::write(const fs::path& file) const {
-    fs::create_directories(file.parent_path());
-    std::ofstream out(file);
-    if (!out) throw std::runtime_error("figures: cannot write " + file.string());
-    out << '#';
-    for (const auto& c : columns_) out << ' ' << c;
-    out << '\n' << body_;
-    if (!out) throw std::runtime_error("figures: cannot write " + file.string());
+    std::string header = "#";
+    for (const auto& c : columns_) header += " " + c;
+    header += '\n';
+    io::OutputFile out(file);
+    out.append(header);
+    out.append(body_);
+    out.commit();
 }
 
 std::string quote(const std::string& s) {
@@ -53,10 +57,8 @@ std::string quote(const std::string& s) {
 }
 
 fs::path write_script(const fs::path& dir, const PlotScript& script) {
-    fs::create_directories(dir);
     const fs::path file = dir / (script.name + ".gp");
-    std::ofstream out(file);
-    if (!out) throw std::runtime_error("figures: cannot write " + file.string());
+    std::ostringstream out;
     out << "# Written by `secular figures`; run from this folder: gnuplot " << script.name << ".gp\n";
     const struct {
         const char* terminal;
@@ -71,34 +73,11 @@ fs::path write_script(const fs::path& dir, const PlotScript& script) {
         out << script.body << "\n";
         out << "unset multiplot\nset output\n";
     }
-    if (!out) throw std::runtime_error("figures: cannot write " + file.string());
+    io::write_file(file, out.str());
     return file;
 }
 
-namespace {
-
-std::string shell_quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) {
-        if (c == '\'') out += "'\\''";
-        else out += c;
-    }
-    return out + "'";
-}
-
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-}  // namespace
-
-bool gnuplot_available(const std::string& gnuplot) {
-    const std::string cmd = shell_quote(gnuplot) + " --version >/dev/null 2>&1";
-    return std::system(cmd.c_str()) == 0;
-}
+bool gnuplot_available(const std::string& gnuplot) { return io::run_process({gnuplot, "--version"}).succeeded(); }
 
 RenderResult render(const fs::path& dir, const std::vector<std::string>& names, int jobs, const std::string& gnuplot) {
     RenderResult result;
@@ -114,30 +93,44 @@ RenderResult render(const fs::path& dir, const std::vector<std::string>& names, 
         }
         return result;
     }
+    // The images of a script whose gnuplot did not finish well may be cut short: removed, so
+    // that they count as missing and no half-drawn image stays behind.
+    const auto remove_images = [&dir](const std::string& name) {
+        std::error_code ignored;
+        for (const char* ext : {".png", ".svg"}) fs::remove(dir / (name + ext), ignored);
+    };
     // One gnuplot process per script (an error in one does not stop the others), `jobs` at once.
     jobs = std::max(1, std::min<int>(jobs, static_cast<int>(names.size())));
-    std::vector<int> status(names.size(), 0);
-    std::vector<std::string> logs(names.size());
+    std::vector<io::ProcessResult> runs(names.size());
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(jobs));
     std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i = next++; i < names.size(); i = next++) {
-            const std::string log = "gnuplot_" + names[i] + ".log";
-            const std::string cmd = "cd " + shell_quote(dir.string()) + " && " + shell_quote(gnuplot) + " " + shell_quote(names[i] + ".gp") +
-                                    " > " + shell_quote(log) + " 2>&1";
-            status[i] = std::system(cmd.c_str());
-            logs[i] = read_file(dir / log);
-            std::error_code ec;
-            fs::remove(dir / log, ec);
+    auto work = [&](std::exception_ptr& error) {
+        try {
+            for (std::size_t i = next++; i < names.size(); i = next++) {
+                try {
+                    runs[i] = io::run_process({gnuplot, names[i] + ".gp"}, {.directory = dir});
+                } catch (...) {
+                    remove_images(names[i]);  // interrupted while it drew them
+                    throw;
+                }
+                if (!runs[i].succeeded()) remove_images(names[i]);
+            }
+        } catch (...) {
+            error = std::current_exception();
+            next = names.size();  // the other workers stop after their current script
         }
     };
     std::vector<std::thread> workers;
-    for (int b = 1; b < jobs; ++b) workers.emplace_back(work);
-    work();
+    for (std::size_t b = 1; b < errors.size(); ++b) workers.emplace_back(work, std::ref(errors[b]));
+    work(errors[0]);
     for (auto& w : workers) w.join();
+    for (const auto& e : errors) {
+        if (e) std::rethrow_exception(e);
+    }
     std::string messages;
     for (std::size_t i = 0; i < names.size(); ++i) {
-        if (!logs[i].empty()) messages += names[i] + ".gp: " + logs[i];
-        if (status[i] != 0) messages += names[i] + ".gp: gnuplot exited with status " + std::to_string(status[i]) + "\n";
+        if (!runs[i].output.empty()) messages += names[i] + ".gp: " + runs[i].output;
+        if (!runs[i].succeeded()) messages += names[i] + ".gp: gnuplot " + runs[i].describe() + "\n";
     }
     for (const auto& n : names) {
         for (const char* ext : {".png", ".svg"}) {

@@ -1,8 +1,17 @@
 #include "numeric/runtime_rhs.h"
 
+#include "io/interrupt.h"
+#include "io/output_file.h"
+#include "io/process.h"
+
+#include <dlfcn.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <mutex>
+#include <memory>
+#include <ostream>
 #include <system_error>
 #include <unistd.h>
 #include <set>
@@ -13,6 +22,13 @@ namespace secular::numeric {
 
 using GiNaC::ex;
 using GiNaC::lst;
+
+namespace {
+struct CompiledFunction {
+    GiNaC::FUNCP_CUBA function = nullptr;
+    std::shared_ptr<void> library;  // dlclose'd with the last copy
+};
+}  // namespace
 
 struct RuntimeRhs::Impl {
     int dim = 0;
@@ -26,6 +42,7 @@ struct RuntimeRhs::Impl {
     std::string fallback_reason;
     GiNaC::FUNCP_CUBA f_compiled = nullptr;
     GiNaC::FUNCP_CUBA jac_compiled = nullptr;
+    std::vector<std::shared_ptr<void>> libraries;  // keeps the compiled functions loaded
 
     void eval_compiled(GiNaC::FUNCP_CUBA fn, int n_out, double t, const double* y, double* out) const {
         constexpr int small = 32;
@@ -74,42 +91,92 @@ std::string join(const std::vector<std::string>& v) {
     return s;
 }
 
-// compile_ex calls `ginac-excompiler`, which runs `gcc -x c -fPIC -shared $CXXFLAGS`: without
-// CXXFLAGS the code is compiled unoptimised. Set -O2 for the duration of the call.
-std::mutex compile_mutex;
+// The C source of the right-hand side is bounded: u^1e30 would print without end.
+constexpr std::size_t max_source_bytes = std::size_t{64} << 20;
 
-GiNaC::FUNCP_CUBA compile(const std::vector<ex>& exprs, const lst& variables) {
-    std::lock_guard<std::mutex> lock(compile_mutex);
-    const char* old = std::getenv("CXXFLAGS");
-    const std::string saved = old ? old : "";
-    setenv("CXXFLAGS", (saved + " -O2").c_str(), 1);
-    // Left to itself compile_ex writes ./GiNaCXXXXXX.so into the current directory and
-    // removes it only at normal exit: an interrupted run litters the user's folder. Give it a
-    // name in the temporary directory and remove the source and the library once loaded
-    // (a dlopen'ed library may be unlinked).
-    std::string name = (std::filesystem::temp_directory_path() / "secular-rhs-XXXXXX").string();
-    const int fd = mkstemp(name.data());
-    if (fd < 0) throw std::runtime_error("cannot create a temporary file for the compiled right-hand side in " + name);
-    close(fd);
-    const auto remove_files = [&name] {
-        std::error_code ignored;
-        std::filesystem::remove(name, ignored);
-        std::filesystem::remove(name + ".so", ignored);
-    };
-    GiNaC::FUNCP_CUBA fp = nullptr;
-    try {
-        lst list;
-        for (const auto& e : exprs) list.append(e);
-        GiNaC::compile_ex(list, variables, fp, name);
-    } catch (...) {
-        if (old) setenv("CXXFLAGS", saved.c_str(), 1); else unsetenv("CXXFLAGS");
-        remove_files();
-        throw;
+struct SourceTooLarge : std::runtime_error {
+    SourceTooLarge() : std::runtime_error("its C source is over " + std::to_string(max_source_bytes >> 20) + " MiB") {}
+};
+
+// A string that stops growing at max_source_bytes (and looks at the interrupt flag every MiB):
+// GiNaC prints into it through an ostream whose badbit exceptions pass ours on.
+class BoundedText : public std::streambuf {
+public:
+    std::string text;
+
+protected:
+    int_type overflow(int_type c) override {
+        if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+        const char ch = traits_type::to_char_type(c);
+        xsputn(&ch, 1);
+        return c;
     }
-    if (old) setenv("CXXFLAGS", saved.c_str(), 1); else unsetenv("CXXFLAGS");
-    remove_files();
-    if (fp == nullptr) throw std::runtime_error("compile_ex returned no function");
-    return fp;
+    std::streamsize xsputn(const char* s, std::streamsize n) override {
+        const std::size_t before = text.size() >> 20;
+        text.append(s, static_cast<std::size_t>(n));
+        if (text.size() > max_source_bytes) throw SourceTooLarge();
+        if ((text.size() >> 20) != before) io::check_interrupted();
+        return n;
+    }
+};
+
+// A folder of our own in the temporary directory, removed with everything in it.
+struct TemporaryFolder {
+    std::filesystem::path path;
+    TemporaryFolder() {
+        std::string name = (std::filesystem::temp_directory_path() / "secular-rhs-XXXXXX").string();
+        if (mkdtemp(name.data()) == nullptr)
+            throw std::runtime_error("cannot create a temporary folder " + name + ": " + std::strerror(errno));
+        path = name;
+    }
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+    ~TemporaryFolder() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+};
+
+// `exprs` as a C function of `variables` (GiNaC's FUNCP_CUBA signature), compiled by gcc at
+// -O2 into a library that is loaded, then deleted (a loaded library may be unlinked). This
+// is what GiNaC's compile_ex does, but through io/process.h instead of std::system() (so a
+// Ctrl-C stops the compiler and us), in a private folder that is removed whatever happens,
+// and with a bound on the size of the source.
+CompiledFunction compile(const std::vector<ex>& exprs, const lst& variables) {
+    io::check_interrupted();
+    // The variables as x0, x1, ...: their names in the spec ("diff(u,t)") are no C names.
+    GiNaC::exmap rename;
+    BoundedText buffer;
+    std::ostream source(&buffer);
+    source.exceptions(std::ios::badbit);  // rethrows what BoundedText throws
+    source << "#include <math.h>\n\nvoid compiled_ex(const int* an, const double a[], const int* fn, double f[])\n{\n";
+    for (std::size_t i = 0; i < variables.nops(); ++i) {
+        rename[variables.op(i)] = GiNaC::symbol("x" + std::to_string(i));
+        source << "    const double x" << i << " = a[" << i << "];\n";
+    }
+    for (std::size_t i = 0; i < exprs.size(); ++i) {
+        source << "    f[" << i << "] = ";
+        exprs[i].subs(rename, GiNaC::subs_options::no_pattern).print(GiNaC::print_csrc_double(source));
+        source << ";\n";
+    }
+    source << "    (void)an; (void)fn;\n}\n";
+
+    const TemporaryFolder folder;
+    const std::filesystem::path c_file = folder.path / "rhs.c";
+    const std::filesystem::path library = folder.path / "rhs.so";
+    io::write_file(c_file, buffer.text);
+    const io::ProcessResult r = io::run_process({"gcc", "-x", "c", "-fPIC", "-shared", "-O2", "-o", library.string(), c_file.string()});
+    if (!r.succeeded()) throw std::runtime_error("gcc " + r.describe() + (r.output.empty() ? "" : ": " + r.output.substr(0, 2000)));
+    void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+        const char* why = dlerror();
+        throw std::runtime_error("cannot load " + library.string() + ": " + (why != nullptr ? why : "unknown error"));
+    }
+    CompiledFunction out;
+    out.library = std::shared_ptr<void>(handle, [](void* h) { dlclose(h); });
+    out.function = reinterpret_cast<GiNaC::FUNCP_CUBA>(dlsym(handle, "compiled_ex"));
+    if (out.function == nullptr) throw std::runtime_error(library.string() + " has no compiled_ex");
+    return out;
 }
 
 }  // namespace
@@ -171,12 +238,18 @@ RuntimeRhs::RuntimeRhs(const Spec& spec, double eps, const std::map<std::string,
         impl->fallback_reason = "compilation disabled by SECULAR_NO_EXCOMPILER";
     } else {
         try {
-            impl->f_compiled = compile(impl->f, impl->variables);
-            if (options.jacobian) impl->jac_compiled = compile(impl->jac, impl->variables);
+            CompiledFunction f = compile(impl->f, impl->variables);
+            impl->f_compiled = f.function;
+            impl->libraries.push_back(std::move(f.library));
+            if (options.jacobian) {
+                CompiledFunction jac = compile(impl->jac, impl->variables);
+                impl->jac_compiled = jac.function;
+                impl->libraries.push_back(std::move(jac.library));
+            }
             impl->backend = RhsBackend::compiled;
         } catch (const std::exception& e) {
             impl->f_compiled = impl->jac_compiled = nullptr;
-            impl->fallback_reason = std::string("GiNaC's excompiler failed: ") + e.what();
+            impl->fallback_reason = std::string("the compilation of the right-hand side failed: ") + e.what();
         }
     }
     impl_ = std::move(impl);

@@ -3,10 +3,11 @@
 //
 // The state is y = (q1, diff(q1,t), q2, diff(q2,t), ...) in the order of the spec's
 // coordinates; f = (diff(q1,t), rhs1, ...). Epsilon and the parameters are substituted as
-// numbers first; the result is compiled by GiNaC's excompiler (compile_ex with FUNCP_CUBA:
-// C code compiled at run time by the system C compiler, at -O2) or, when that is not
-// available (no compiler, no writable temporary folder, or SECULAR_NO_EXCOMPILER=1 in the
-// environment), evaluated with GiNaC's evalf (about 1000 times slower; backend() says which).
+// numbers first; the result is compiled as GiNaC's compile_ex would (GiNaC's C printing, the
+// FUNCP_CUBA signature, gcc at -O2, in a temporary folder removed at once; an interruption
+// stops gcc, io/process.h) or, when that is not available (no compiler, no writable temporary
+// folder, a C source over 64 MiB, or SECULAR_NO_EXCOMPILER=1 in the environment), evaluated
+// with GiNaC's evalf (about 1000 times slower; backend() says which).
 #pragma once
 
 #include "numeric/ode_system.h"

@@ -1,5 +1,6 @@
 #include "symbolic/verify_report.h"
 
+#include "io/interrupt.h"
 #include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 
@@ -332,6 +333,7 @@ std::vector<SystemVerification> run_verification(const std::vector<std::string>&
         std::string at_fault = sv.claims_file;  // the file being worked on, for an error
         std::string spec_path;
         try {
+            io::check_interrupted();  // between claims files: a Ctrl-C stops the run here
             const ClaimsFile cf = load_claims(paths[i]);
             spec_path = cf.spec.lexically_normal().string();
             sv.spec_file = spec_path;
@@ -346,6 +348,7 @@ std::vector<SystemVerification> run_verification(const std::vector<std::string>&
                 sv.verdicts = verify_claims(p.spec, p.derivation, p.analysis, cf);
             }
         } catch (...) {
+            io::rethrow_if_interrupted();
             sv.error = to_error(std::current_exception(), at_fault);
             // Every claims file of a spec that cannot be prepared gets the same error, without a second try.
             if (!spec_path.empty() && at_fault == spec_path) unprepared.emplace(spec_path, *sv.error);

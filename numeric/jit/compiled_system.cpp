@@ -2,23 +2,20 @@
 
 #include "numeric/jit/embedded.h"
 
+#include "io/output_file.h"
+#include "io/process.h"
+
 #include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <system_error>
-
-extern char** environ;
 
 namespace secular::numeric {
 
@@ -79,20 +76,6 @@ fs::path writable_root(const CompileOptions& options, std::vector<std::string>& 
     return fallback;
 }
 
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw CompileError("cannot write " + path.string());
-}
-
 // The last `n` lines of a compiler's log, for the error message.
 std::string tail_lines(const std::string& text, int n) {
     std::size_t pos = text.size();
@@ -103,36 +86,15 @@ std::string tail_lines(const std::string& text, int n) {
     return text.substr(pos + 1);
 }
 
-// Runs the compiler without a shell (no quoting, and a Ctrl-C reaches it and us alike),
-// stdout and stderr into `log`.
-void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-        throw CompileError("cannot run the C++ compiler '" + argv[0] + "': " + std::strerror(rc) +
+// Runs the compiler (io/process.h: no shell, stopped on SIGINT or SIGTERM, which then
+// unwinds through the Cleanup of the work folder).
+void run_compiler(const std::vector<std::string>& argv) {
+    const io::ProcessResult r = io::run_process(argv);
+    if (r.spawn_error != 0) {
+        throw CompileError("cannot run the C++ compiler '" + argv[0] + "': " + std::strerror(r.spawn_error) +
                            " (install g++, or name a compiler in SECULAR_CXX)");
     }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) throw CompileError(std::string("waiting for the compiler: ") + std::strerror(errno));
-    }
-    if (WIFSIGNALED(status)) {
-        const int sig = WTERMSIG(status);
-        if (sig == SIGINT || sig == SIGTERM) std::raise(sig);  // the user interrupted: so do we
-        throw CompileError("the C++ compiler was killed by signal " + std::to_string(sig));
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        throw CompileError("the C++ compiler failed (exit " + std::to_string(WEXITSTATUS(status)) + "), see " + log.string() +
-                           ":\n" + tail_lines(read_file(log), 12));
-    }
+    if (!r.succeeded()) throw CompileError("the C++ compiler failed (" + r.describe() + "):\n" + tail_lines(r.output, 12));
 }
 
 std::string format_seconds(double s) {
@@ -227,15 +189,15 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
             }
         } cleanup{work};
         for (std::size_t i = 0; i < jit::embedded_header_count; ++i)
-            write_file(work / "include" / jit::embedded_headers[i].path, jit::embedded_headers[i].text);
-        write_file(work / files.header_name, files.header);
-        write_file(work / files.source_name, files.source);
-        write_file(work / "spec.yaml", spec.text);
+            io::write_file(work / "include" / jit::embedded_headers[i].path, jit::embedded_headers[i].text);
+        io::write_file(work / files.header_name, files.header);
+        io::write_file(work / files.source_name, files.source);
+        io::write_file(work / "spec.yaml", spec.text);
         std::vector<std::string> argv{compiler_of(options)};
         for (auto& w : split_words(options.flags)) argv.push_back(std::move(w));
         argv.insert(argv.end(), {"-I" + (work / "include").string(), "-I" + work.string(), "-o",
                                  (work / library.filename()).string(), (work / files.source_name).string()});
-        run_compiler(argv, work / "compile.log");
+        run_compiler(argv);
         fs::rename(work, dir, ec);
         if (ec && !fs::exists(library)) throw CompileError("cannot move the compiled code into " + dir.string() + ": " + ec.message());
         impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
