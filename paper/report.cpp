@@ -436,10 +436,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             options.drivers = {figure_driver()};
             options.captions = captions;
             options.prepared = prepared;
-            options.progress = [&err](const std::string& line) {
-                err << "secular paper: " << line << '\n' << std::flush;
-                io::check_interrupted();
-            };
+            options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
             drawn = figures::make_figures(figures::spec_files(derivations), options);
             std::vector<figures::ErrorSeries> series;
             for (const auto& s : systems) {
