@@ -1,5 +1,7 @@
 #include "io/folder_lock.h"
 
+#include "io/output_file.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -7,7 +9,7 @@
 
 #include <cerrno>
 #include <string>
-#include <system_error>
+#include <cstring>
 
 namespace secular::io {
 
@@ -26,12 +28,12 @@ std::string read_holder(int fd) {
 FolderLock::FolderLock(const std::filesystem::path& dir) : path_(dir / file_name) {
     for (;;) {
         const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd < 0) throw std::system_error(errno, std::generic_category(), "cannot create the lock file " + path_.string());
+        if (fd < 0) throw WriteError(path_, std::strerror(errno));
         if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
             const int error = errno;
             const std::string holder = read_holder(fd);
             ::close(fd);
-            if (error != EWOULDBLOCK) throw std::system_error(error, std::generic_category(), "cannot lock " + path_.string());
+            if (error != EWOULDBLOCK) throw WriteError(path_, std::string("cannot lock it: ") + std::strerror(error));
             throw FolderBusy(dir.string() + ": another run is writing into this folder (" +
                              (holder.empty() ? std::string("its lock ") : "pid " + holder + ", lock ") + path_.string() +
                              "); wait for it to finish, or choose another folder with -o");

@@ -20,8 +20,8 @@ public:
 
 class FolderLock {
 public:
-    // Takes the lock at once or throws FolderBusy (or std::system_error when the file cannot
-    // be created).
+    // Takes the lock at once or throws FolderBusy (or WriteError when the lock file cannot be
+    // created, as in a folder we may not write in).
     explicit FolderLock(const std::filesystem::path& dir);
     FolderLock(const FolderLock&) = delete;
     FolderLock& operator=(const FolderLock&) = delete;

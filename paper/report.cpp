@@ -311,7 +311,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
         // copy of its sentences).
         const std::map<std::string, std::string> captions = command.tex.empty() ? std::map<std::string, std::string>{} : read_captions(command.tex);
         output = command.output;
-        fs::create_directories(output);
+        if (std::error_code ec; !fs::create_directories(output, ec) && ec) throw io::WriteError(output, ec.message());
         // One run at a time in a folder (a second one is refused, exit 2); then what a run
         // killed with SIGKILL left: its temporaries, and its report is replaced at once.
         lock.emplace(output);
