@@ -105,14 +105,20 @@ void mark_incomplete(const fs::path& output, const std::string& state, const std
        << "This is not a report: the run did not reach its end, and the other files in this folder may come from it or "
           "from an earlier run. Run `secular paper` again for a complete report.\n";
     const nlohmann::json j{{"version", version}, {"complete", false}, {"state", state}, {"reason", why}};
-    try {
-        io::write_file(output / "report.json", j.dump(2) + "\n");
-        io::write_file(output / "report.md", md.str());
-    } catch (...) {
+    // The old report goes first (an unlink needs no space): killed between the two writes, or
+    // on a full disk, the folder holds no report rather than a complete-looking one.
+    const auto remove_report = [&output] {
         for (const char* f : report_files) {
             std::error_code ignored;
             fs::remove(output / f, ignored);
         }
+    };
+    remove_report();
+    try {
+        io::write_file(output / "report.json", j.dump(2) + "\n");
+        io::write_file(output / "report.md", md.str());
+    } catch (...) {
+        remove_report();
         throw;
     }
 }
@@ -612,7 +618,6 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                    << (st.failure.status != ok ? failed_markdown(st) : st.markdown) << "\n";
             }
         }
-        io::write_file(output / "report.md", md.str());
 
         // report.json: everything, by stage.
         nlohmann::json j;
@@ -638,7 +643,10 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             j["seconds_" + st->name] = st->seconds;
         }
         if (certification_plot) j["certification_figure"] = certification_plot->name;
+        // report.md the very last: whatever kills the run, a report.md that says complete
+        // stands only beside everything else of its run.
         io::write_file(output / "report.json", j.dump(2) + "\n");
+        io::write_file(output / "report.md", md.str());
         io::check_interrupted();  // a signal during the writing: the report is marked incomplete
         err << "secular paper: report in " << (output / "report.md").string() << " (" << fixed(seconds, 1) << " s)" << std::endl;
         return status;

@@ -413,18 +413,25 @@ TEST(Outputs, AnInterruptedRerunLeavesNoStaleReport) {
     run_to_end(args, source_dir, tmp, test_cache(), err);  // not 0: the paper's other specs are missing, compare has nothing to compare
     ASSERT_TRUE(report_state(out).json_complete) << slurp(err) << head_of(out / "report.json");
     for (const int sig : {SIGINT, SIGKILL}) {
-        Child r(args, source_dir, tmp, test_cache(), err);
-        ASSERT_TRUE(r.wait_for(": certify", 60s)) << r.err();
-        r.signal_group(sig);
-        const auto raw = r.wait(30s);
-        ASSERT_TRUE(raw.has_value()) << "no end after " << strsignal(sig);
-        EXPECT_EQ(exit_code(*raw), 128 + sig) << r.err();
+        // The run is short: when it ends before the signal reaches it (a busy machine), again.
+        std::optional<int> raw;
+        for (int attempt = 0; attempt < 5; ++attempt) {
+            ASSERT_TRUE(report_state(out).json_complete) << "the complete report is gone before the test";
+            Child r(args, source_dir, tmp, test_cache(), err);
+            ASSERT_TRUE(r.wait_for(": certify", 60s)) << r.err();
+            r.signal_group(sig);
+            raw = r.wait(30s);
+            ASSERT_TRUE(raw.has_value()) << "no end after " << strsignal(sig);
+            if (exit_code(*raw) == 128 + sig) break;
+        }
+        EXPECT_EQ(exit_code(*raw), 128 + sig) << slurp(err);
         const ReportState s = report_state(out);
         EXPECT_FALSE(s.md_claims_success) << strsignal(sig) << ":\n" << head_of(out / "report.md");
         EXPECT_FALSE(s.json_complete) << strsignal(sig) << ":\n" << head_of(out / "report.json");
         if (s.md_exists) {
             EXPECT_TRUE(contains(slurp(out / "report.md"), "**Run incomplete**")) << head_of(out / "report.md");
         }
+        run_to_end(args, source_dir, tmp, test_cache(), err);  // a complete report again, for the next signal
     }
 }
 
@@ -475,6 +482,7 @@ TEST(Outputs, InterruptionsLeaveNoCompleteReportNorTemporaries) {
         for (int k = 0; k < 2; ++k) tries.push_back({sig, ""});
     }
     for (const auto& t : tries) {
+        const std::string report_before = slurp(out / "report.md") + slurp(out / "report.json");
         Child r(args, cwd, tmp, test_cache(), err);
         ASSERT_TRUE(r.started());
         std::string when;
@@ -503,7 +511,10 @@ TEST(Outputs, InterruptionsLeaveNoCompleteReportNorTemporaries) {
         if (code != uninterrupted || !t.mark.empty() || was_running) {
             EXPECT_TRUE(code == 128 + t.sig || (code == uninterrupted && s.json_complete)) << "exit " << code;
         }
-        if (code == 128 + t.sig) {
+        // Killed in its first milliseconds (before it wrote anything, or even installed its
+        // handler): the earlier run's report is left as it was, and nothing beside it is new.
+        const bool untouched = WIFSIGNALED(*raw) && slurp(out / "report.md") + slurp(out / "report.json") == report_before;
+        if (code == 128 + t.sig && !untouched) {
             EXPECT_FALSE(s.md_claims_success) << head_of(out / "report.md");
             EXPECT_FALSE(s.json_complete) << head_of(out / "report.json");
         }
