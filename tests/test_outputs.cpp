@@ -140,7 +140,10 @@ public:
     }
 
     [[nodiscard]] bool started() const { return pid_ > 0; }
-    void signal_group(int sig) const { ::kill(-pid_, sig); }
+    // Only while not reaped: a reaped child's group id may belong to another process by now.
+    void signal_group(int sig) const {
+        if (!status_) ::kill(-pid_, sig);
+    }
     [[nodiscard]] bool running() {
         if (status_) return false;
         int raw = 0;
