@@ -53,7 +53,8 @@ int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& 
         if (command.strict && o.result.verdict != "certified") return findings;
         return ok;
     } catch (const numeric::IntegrationError& e) {
-        err << command.spec << ": integration failed (" << e.method() << ") at t = " << e.t() << ": " << e.reason() << "\n";
+        // A numerical failure, not a bug: where (the run and the equations, in the reason) and when.
+        err << command.spec << ": numerical failure: integration failed (" << e.method() << ") at t = " << e.t() << ": " << e.reason() << "\n";
         return internal_failure;
     } catch (...) {
         return report_failure(std::current_exception(), command.spec, err);

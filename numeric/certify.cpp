@@ -106,12 +106,26 @@ double fit_power(const std::vector<double>& x, const std::vector<double>& y) {
     return d == 0 ? 0 : (static_cast<double>(n) * sxy - sx * sy) / d;
 }
 
+double certify_periods(double horizon, int slow_timescale, double eps, double period) {
+    return std::ceil(horizon / std::pow(eps, slow_timescale) / period);
+}
+
 CertifyResult certify(const CertifyInput& in) {
     if (!in.system) throw std::invalid_argument("certify: no generated system for " + in.name);
     const auto& sys = *in.system;
     if (in.amplitudes.empty()) throw std::invalid_argument("certify: " + in.name + " has no oscillator amplitude to certify");
+    // Checked for every eps before the first run (the caller names the spec's entry first).
+    for (double eps : in.eps) {
+        const double periods = certify_periods(in.horizon, in.slow_timescale, eps, in.period);
+        if (!(periods <= certify_max_periods)) {
+            std::ostringstream os;
+            os << "certify: " << in.name << ": the horizon at eps = " << eps << " is " << periods << " base periods, more than "
+               << certify_max_periods;
+            throw std::invalid_argument(os.str());
+        }
+    }
     std::vector<CertifyRun> runs;
-    constexpr std::size_t per_window = 32;
+    constexpr std::size_t per_window = certify_samples_per_period;
     std::size_t done = 0;
     for (double eps : in.eps) {
         CertifyRun run;
@@ -119,7 +133,7 @@ CertifyResult certify(const CertifyInput& in) {
         const std::vector<double> p = in.parameters(eps);
         const std::vector<double> y0 = in.initial_state(eps);
         run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
-        const std::size_t windows = static_cast<std::size_t>(std::ceil(run.t_end / in.period));
+        const auto windows = static_cast<std::size_t>(certify_periods(in.horizon, in.slow_timescale, eps, in.period));
         const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
         run.t_end = times.back();
         auto report = [&](double part, const std::string& what) {
@@ -128,7 +142,21 @@ CertifyResult certify(const CertifyInput& in) {
 
         report(0.0, "eps = " + std::to_string(eps) + ": full equations");
         // The flows' compiled-in DOP853 for dop853 and auto (numeric/generated_integrate.h).
-        const Trajectory full = integrate_flow_trajectory(sys.full(), p, 0, y0, times, in.full_options, &run.full, in.name + " (full)");
+        // A failure says which run and which equations, beside the time reached.
+        const auto at_eps = [eps](const char* which) {
+            std::ostringstream os;
+            os << which << " at eps = " << eps;
+            return os.str();
+        };
+        const auto integrate_named = [&](const generated::GeneratedFlow& flow, const std::vector<double>& start, const IntegratorOptions& options,
+                                         IntegrationStats* stats, const char* tag, const char* which) {
+            try {
+                return integrate_flow_trajectory(flow, p, 0, start, times, options, stats, in.name + " (" + tag + ")");
+            } catch (const IntegrationError& e) {
+                throw IntegrationError(e.method(), e.t(), at_eps(which) + ": " + e.reason());
+            }
+        };
+        const Trajectory full = integrate_named(sys.full(), y0, in.full_options, &run.full, "full", "the full equations");
         run.conservative = static_cast<bool>(sys.energy);
         if (sys.energy) {
             const double e0 = sys.energy(full.state(0), p.data());
@@ -146,7 +174,7 @@ CertifyResult certify(const CertifyInput& in) {
         if (in.refine_initial_amplitudes && sys.reconstruct) {
             run.initial_residual = refine_initial(sys, in.amplitudes, y0, p, a0);
         }
-        const Trajectory slow = integrate_flow_trajectory(sys.slow(), p, 0, a0, times, in.slow_options, &run.slow, in.name + " (slow)");
+        const Trajectory slow = integrate_named(sys.slow(), a0, in.slow_options, &run.slow, "slow", "the amplitude equations");
 
         // The asymptotic solution in the physical variables (leading order plus corrections),
         // so that it is measured exactly as the full solution is: the demodulation at the

@@ -9,6 +9,7 @@
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,17 @@ struct CertifiedAmplitude {
     int slow_re = 0;       // indices of Re(A), Im(A) in the slow state
     int slow_im = 1;
 };
+
+// certify() keeps every sample of both solutions over the horizon, 32 per base period, and
+// integrates through all of them: memory and time grow with the number of base periods,
+// t_end / period with t_end = horizon / eps^k. A run of more than this many periods is refused
+// before any work (1e6 samples, a few hundred MB and seconds to minutes of integration;
+// docs/numerics.md). Horizon 1e4 at eps = 0.01 on T1 was 159155 periods, 915 MB.
+inline constexpr std::size_t certify_samples_per_period = 32;
+inline constexpr double certify_max_periods = 31250;
+
+// The number of base periods a run at this eps integrates (possibly huge or infinite).
+double certify_periods(double horizon, int slow_timescale, double eps, double period);
 
 struct CertifyInput {
     std::string name;

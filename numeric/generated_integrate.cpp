@@ -5,6 +5,24 @@
 
 namespace secular::numeric {
 
+namespace {
+
+// Calls into the compiled-in entry of a flow whose code may live in a library loaded at run
+// time (numeric/jit/). An IntegrationError thrown there is an object of that library: its
+// vtable and destructor are the library's own (hidden visibility), so if the library is
+// unloaded while the exception propagates (the Study owning it goes out of scope before the
+// handler ends) the handler's end crashes. It is rethrown as a copy made here.
+template <class Call>
+auto from_compiled(Call&& call) -> decltype(call()) {
+    try {
+        return call();
+    } catch (const IntegrationError& e) {
+        throw IntegrationError(e.method(), e.t(), e.reason());
+    }
+}
+
+}  // namespace
+
 OdeSystem ode_of(const generated::GeneratedFlow& flow, std::vector<double> parameters, const std::string& name) {
     OdeSystem s;
     s.dim = static_cast<int>(flow.dimension());
@@ -29,7 +47,9 @@ bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOpti
 IntegrationStats integrate_flow(const generated::GeneratedFlow& flow, const std::vector<double>& parameters, double t0,
                                 double t_end, std::vector<double>& y, const IntegratorOptions& options,
                                 const std::vector<double>& times, const Sampler& sampler, const std::string& name) {
-    if (uses_compiled_in(flow, options)) return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, sampler);
+    if (uses_compiled_in(flow, options)) {
+        return from_compiled([&] { return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, sampler); });
+    }
     return integrate(ode_of(flow, parameters, name), t0, t_end, y, options, times, sampler);
 }
 
@@ -53,9 +73,11 @@ Trajectory integrate_flow_trajectory(const generated::GeneratedFlow& flow, const
         ++first;
     }
     const std::vector<double> rest(times.begin() + static_cast<std::ptrdiff_t>(first), times.end());
-    const IntegrationStats s = flow.integrate_dop853(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
-        out.t.push_back(t);
-        out.y.insert(out.y.end(), state, state + dim);
+    const IntegrationStats s = from_compiled([&] {
+        return flow.integrate_dop853(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
+            out.t.push_back(t);
+            out.y.insert(out.y.end(), state, state + dim);
+        });
     });
     if (stats) *stats = s;
     return out;

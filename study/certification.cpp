@@ -4,6 +4,7 @@
 #include "symbolic/harmonics.h"
 #include "symbolic/printers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -17,7 +18,49 @@ double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::str
     if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
         throw InputError(spec.certify->where, what + " does not evaluate to a real number: " + to_string(e));
     }
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    // 1e309 or 1e308*10 is a CLN float but no double: the integrator would fail at t = 0.
+    if (!std::isfinite(x)) {
+        std::ostringstream os;
+        os << what << " is " << to_string(v) << " at eps = " << eps << ", beyond the range of a double";
+        throw InputError(spec.certify->where, os.str());
+    }
+    return x;
+}
+
+std::string format_number(double x) {
+    std::ostringstream os;
+    os << std::setprecision(6) << x;
+    return os.str();
+}
+
+// The eps given and the horizon, against the run-time limit of numeric::certify (about 1e6
+// samples a run), before any code is compiled or integrated: a horizon of 1e9 allocated until
+// std::bad_alloc, 1e20 or eps = 1e-300 overflowed the sample count. Named at the entry that
+// the user can change: certify.horizon, or --eps / certify.eps when an eps is the cause.
+void check_run_lengths(const Spec& spec, const std::vector<double>& eps, bool eps_from_options, int slow_timescale, double period) {
+    const auto& c = *spec.certify;
+    for (std::size_t i = 0; i < eps.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            if (eps[j] == eps[i]) {
+                throw InputError(eps_from_options ? SourceLocation{"--eps", 0, 0} : c.eps_where,
+                                 "eps " + format_number(eps[i]) + " is given twice: the order is fitted on distinct values");
+            }
+        }
+    }
+    const double smallest = *std::min_element(eps.begin(), eps.end());
+    const double periods = numeric::certify_periods(c.horizon, slow_timescale, smallest, period);
+    if (periods <= numeric::certify_max_periods) return;
+    std::ostringstream os;
+    os << std::setprecision(6) << "certify.horizon " << c.horizon << " (in T" << slow_timescale << ") at eps = " << smallest << " is t = "
+       << c.horizon / std::pow(smallest, slow_timescale) << ", " << periods << " base periods of " << period
+       << "; at most " << numeric::certify_max_periods << " periods (" << numeric::certify_max_periods * numeric::certify_samples_per_period
+       << " samples, kept in memory) are integrated per eps: lower the horizon to at most "
+       << c.horizon * numeric::certify_max_periods / periods << " or raise the smallest eps";
+    if (eps_from_options) {
+        throw InputError({"--eps", 0, 0}, os.str());
+    }
+    throw InputError(c.horizon_where, os.str());
 }
 
 std::string format_drift(double drift) {
@@ -110,6 +153,21 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     const Derivation& d = study.derivation();
     CertifyOutcome outcome;
     outcome.predicted = study.predicted_order();
+    // The base period (the averaging window), from the derivation alone: the run lengths are
+    // checked before the code is compiled.
+    std::vector<GiNaC::numeric> freqs;
+    for (const auto& info : d.amplitudes) {
+        freqs.push_back(info.rotor ? spec.leading_of(info.unknown)->initial ? GiNaC::ex_to<GiNaC::numeric>(spec.leading_of(info.unknown)->initial->rate) : GiNaC::numeric(0) : info.frequency);
+    }
+    const double period = 2 * M_PI / rational_gcd(freqs).to_double();
+    const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
+    check_run_lengths(spec, eps, !options.eps.empty(), outcome.predicted.flow_timescale, period);
+    // The values of the certify section at every eps, also before compiling: one that is no
+    // finite real number is the spec's error, not the integrator's.
+    for (const double e : eps) {
+        for (const auto& [name, value] : spec.certify->parameters) evaluate(value, spec, e, "the parameter " + name);
+        certify_initial_state(study, e);
+    }
     // The code of this very text, compiled at run time or from the cache (numeric/jit/, keyed
     // by the text): the loader checks its stamp, so the equations integrated are the spec's.
     // Checked again here, where a verdict is made: stale code never certifies a spec.
@@ -122,7 +180,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     numeric::CertifyInput in;
     in.name = spec.name;
     in.system = sys;
-    in.eps = options.eps.empty() ? spec.certify->eps : options.eps;
+    in.eps = eps;
     in.horizon = spec.certify->horizon;
     in.expected_order = GiNaC::ex_to<GiNaC::numeric>(outcome.predicted.order).to_double();
     in.expected_is_lower_bound = outcome.predicted.lower_bound;
@@ -132,11 +190,10 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     in.slow_options.rtol = 1e-11;
     in.slow_options.atol = 1e-13;
 
-    in.parameters = [&study](double eps) { return certify_parameters(study, eps); };
-    in.initial_state = [&study](double eps) { return certify_initial_state(study, eps); };
+    in.parameters = [&study](double e) { return certify_parameters(study, e); };
+    in.initial_state = [&study](double e) { return certify_initial_state(study, e); };
 
     // The oscillator amplitudes, their coordinates and their place in the slow state.
-    std::vector<GiNaC::numeric> freqs;
     std::vector<int> re_slots;
     std::vector<int> im_slots;
     const auto& slow = sys->slow();
@@ -146,7 +203,6 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     std::size_t k = 0;
     for (const auto& info : d.amplitudes) {
-        freqs.push_back(info.rotor ? spec.leading_of(info.unknown)->initial ? GiNaC::ex_to<GiNaC::numeric>(spec.leading_of(info.unknown)->initial->rate) : GiNaC::numeric(0) : info.frequency);
         if (info.rotor) continue;
         if (k >= re_slots.size() || k >= im_slots.size()) throw EngineError("certify: the slow state of " + spec.name + " has fewer amplitudes than the derivation");
         numeric::CertifiedAmplitude amp;
@@ -163,7 +219,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
         ++k;
         in.amplitudes.push_back(amp);
     }
-    in.period = 2 * M_PI / rational_gcd(freqs).to_double();
+    in.period = period;
     in.progress = options.progress;
     outcome.result = numeric::certify(in);
     outcome.json = to_json(outcome.result, outcome.predicted);

@@ -1,9 +1,12 @@
 #include "study/failure.h"
 
+#include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
+
+#include <new>
 
 namespace secular {
 
@@ -23,6 +26,11 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         return {bad_input, place + "cannot expand: " + e.what()};
     } catch (const EngineError& e) {
         return {internal_failure, "internal error: " + where + e.what()};
+    } catch (const numeric::IntegrationError& e) {
+        // Not a bug: the solution blew up, the problem is stiff, ... (what() has the time).
+        return {internal_failure, where + "numerical failure: " + e.what()};
+    } catch (const std::bad_alloc&) {
+        return {internal_failure, where + "out of memory (std::bad_alloc): the input asks for more than this machine has"};
     } catch (const numeric::CompileError& e) {
         return {internal_failure, where + "cannot compile the generated code: " + e.what()};
     } catch (const std::exception& e) {

@@ -108,6 +108,8 @@ struct CertifyRequest {
     std::vector<double> eps;                      // the sequence of epsilon
     double horizon = 0;                           // in the slowest time scale of the spec
     SourceLocation where;
+    SourceLocation horizon_where;                 // of the horizon's value, for the limits' messages
+    SourceLocation eps_where;                     // of the eps list
 };
 
 struct Spec {

@@ -861,8 +861,12 @@ private:
         request.where = at(node);
         read_certify_parameters(node, request);
         read_certify_initial(require(node, "initial", "certify"), request);
-        read_certify_eps(require(node, "eps", "certify"), request);
-        request.horizon = positive_double(require(node, "horizon", "certify"), "certify.horizon");
+        const Entry eps = require(node, "eps", "certify");
+        request.eps_where = at(eps.second);
+        read_certify_eps(eps, request);
+        const Entry horizon = require(node, "horizon", "certify");
+        request.horizon_where = at(horizon.second);
+        request.horizon = positive_double(horizon, "certify.horizon");
         spec_.certify = std::move(request);
     }
 
