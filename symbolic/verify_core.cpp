@@ -337,6 +337,26 @@ std::size_t printed_size(const ex& e) {
     os << e;
     return os.str().size();
 }
+
+// Whether GiNaC's factor() is sure to be quick on this rational function: a polynomial of
+// low degree in each symbol and few terms, numerator and denominator alike. Its modular
+// recombination is exponential in the number of factors mod p: (1 + x)^100 - 1, a false
+// identity's difference, took minutes (issue 13's claims_factor_slow), for a display form only.
+bool cheap_to_factor(const ex& e) {
+    constexpr int max_degree = 16;
+    constexpr std::size_t max_terms = 64;
+    try {
+        for (const ex& part : {e.numer().expand(), e.denom().expand()}) {
+            if (GiNaC::is_a<GiNaC::add>(part) && part.nops() > max_terms) return false;
+            for (auto it = part.preorder_begin(); it != part.preorder_end(); ++it) {
+                if (GiNaC::is_a<GiNaC::symbol>(*it) && part.degree(*it) > max_degree) return false;
+            }
+        }
+    } catch (const std::exception&) {
+        return false;  // not a polynomial (degree() refuses a symbolic exponent)
+    }
+    return true;
+}
 }  // namespace
 
 ex trig_canonical(const ex& e) {
@@ -352,7 +372,8 @@ ex tidy(const ex& e) {
         forms.push_back(t);
         forms.push_back(t.normal());
         forms.push_back(GiNaC::collect_common_factors(t));
-        forms.push_back(GiNaC::factor(t.normal()));
+        const ex n = t.normal();
+        if (cheap_to_factor(n)) forms.push_back(GiNaC::factor(n));
     } catch (const std::exception&) {
     }
     ex best = forms.front();

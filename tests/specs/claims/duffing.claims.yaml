@@ -46,6 +46,10 @@ claims:
     kind: identity
     where: ["A = R*exp(I*phi)"]
     statement: "3/2*abs(A)^4 + 1/4*(A^2 + conjugate(A)^2) - delta1*abs(A)^2 = R^2*(3/2*R^2 + 1/4*cos(2*phi) - delta1)"
+  - label: test:fails-identity-degree-100
+    kind: identity
+    note: "issue 13 claims_factor_slow: GiNaC's factor() of the difference, for its display only, took minutes at degree 100; the display now factors only what is cheap to factor."
+    statement: "(1+delta1)^100 - 1 = 0"
 
   - label: test:holds-conserved
     kind: conserved
