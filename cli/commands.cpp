@@ -54,6 +54,8 @@ int report_failure(const std::exception_ptr& error, const std::string& context, 
 int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& err) {
     try {
         const Derivation d = derive(load(command.spec));
+        // On stderr too: the LaTeX and export formats have no place for them.
+        for (const auto& w : d.warnings) err << "secular derive: warning: " << w << '\n';
         if (command.format == "json") {
             out << to_json(d).dump(2) << '\n';
         } else if (command.format == "latex") {

@@ -3,6 +3,8 @@
 // usage, 3 internal or numerical failure.
 #include "cli/cmd_simulate.h"
 #include "cli/commands.h"
+#include "cli/options.h"
+#include "symbolic/multiple_scales.h"
 #include "symbolic/reproducible.h"
 
 #include <CLI/CLI.hpp>
@@ -38,8 +40,14 @@ int run(int argc, char** argv) {
                  "checked symbolically and numerically"};
     app.set_version_flag("--version", std::string("secular ") + secular::cli::version);
     app.require_subcommand(1);
-    app.footer("Exit status: 0 ok; 1 with --strict when a claim fails; 2 bad input or usage; "
-               "3 internal or numerical failure.");
+    app.footer("Exit status: 0 ok; 1 with --strict when a claim fails; 2 bad input or usage (a limit such as "
+               "--max-order-seconds included); 3 internal or numerical failure.");
+    // Given before or after the command: the subcommands below inherit fallthrough.
+    app.fallthrough();
+    std::string max_order_seconds;
+    app.add_option("--max-order-seconds", max_order_seconds,
+                   "Stop a derivation whose order takes longer than this (0: no limit; default " +
+                       std::to_string(static_cast<int>(secular::default_max_order_seconds)) + ")");
 
     secular::cli::DeriveCommand derive;
     CLI::App* derive_app = app.add_subcommand("derive", "Amplitude equations and corrections");
@@ -119,6 +127,15 @@ int run(int argc, char** argv) {
         const int code = app.exit(e);  // prints help, version or the usage error
         return code == 0 ? ExitStatus::ok : ExitStatus::bad_input;
     }
+    secular::DeriveLimits limits;
+    if (!max_order_seconds.empty()) {
+        limits.max_order_seconds = secular::cli::finite_number(max_order_seconds, "--max-order-seconds");
+        if (limits.max_order_seconds < 0) {
+            throw secular::InputError({"--max-order-seconds", 0, 0}, "must be 0 (no limit) or a positive number of seconds, got " + max_order_seconds);
+        }
+    }
+    limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };
+    secular::set_derive_limits(std::move(limits));
 
     if (derive_app->parsed()) return secular::cli::run_derive(derive, std::cout, std::cerr);
     if (certify_app->parsed()) return secular::cli::run_certify(certify, std::cout, std::cerr);

@@ -88,6 +88,9 @@ struct Derivation {
     std::vector<RotorRate> rotor_rates;
     std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0)
     std::vector<OrderReport> orders;
+    // What the user should know although the derivation holds: a near-resonant harmonic whose
+    // small divisor magnifies a correction ("file:line:col: ..."), in the order found.
+    std::vector<std::string> warnings;
 
     [[nodiscard]] const AmplitudeEquation* equation(const std::string& amplitude, int timescale) const;
 };

@@ -6,7 +6,9 @@
 #include "symbolic/order_equations.h"
 #include "symbolic/slow_flow.h"
 
+#include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 
@@ -43,7 +45,8 @@ struct CoordinatePlan {
 class Engine {
 public:
     Engine(const Spec& spec, const DeriveOptions& options)
-        : spec_(spec), options_(options), scales_(make_scales(spec)), eqs_(expand_orders(spec, scales_)), jets_(scales_, options.mixed) {}
+        : spec_(spec), options_(options), started_(std::chrono::steady_clock::now()), scales_(make_scales(spec)),
+          eqs_(expand_orders(spec, scales_)), jets_(scales_, options.mixed) {}
 
     Derivation run();
 
@@ -83,6 +86,7 @@ private:
     std::vector<Condition> conditions(std::size_t c, int m, const HarmonicSum& h);
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
+    void warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const numeric& w, const ex& omega, const ex& denom);
     Derivation result();
     // Internal form (A, Ab, z, P) to the printed one (A, conjugate(A), exp(I*k*T0)).
     ex publish(const ex& e) const;
@@ -99,8 +103,15 @@ private:
         return ExpansionError(plans_[c].mode.spec->where, what);
     }
 
+    // The time guard (DeriveLimits): throws once order m has run for longer than the limit,
+    // at the expansion of coordinate c, the one whose step ran over.
+    void check_time(std::size_t c, int m) const;
+    [[nodiscard]] std::string order_name(int m) const { return eps_order(numeric(m) / scales_.d, spec_.small_name); }
+
     const Spec& spec_;
     DeriveOptions options_;
+    std::chrono::steady_clock::time_point started_;      // of the derivation
+    std::chrono::steady_clock::time_point order_start_;  // of the order being solved
     Scales scales_;
     OrderEquations eqs_;
     Jets jets_;
@@ -111,6 +122,7 @@ private:
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
     GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
     std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
+    std::vector<std::string> warnings_;      // Derivation::warnings
 };
 
 void Engine::plan() {
@@ -472,6 +484,23 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
     return out;
 }
 
+void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const numeric& w, const ex& omega, const ex& denom) {
+    // The correction is the forcing over w^2 - omega^2: near resonance (omega = 1.000001 for
+    // w = 1) that magnifies it 5e5 times, and the expansion holds only for eps well below the
+    // divisor. Exact, but worth a word: detuning on a slow scale is what the method expects.
+    // Once per pair of conjugate harmonics: the positive frequency.
+    if (!GiNaC::is_a<numeric>(denom) || !GiNaC::is_a<numeric>(omega) || !(GiNaC::ex_to<numeric>(omega) > 0)) return;
+    const numeric d = GiNaC::ex_to<numeric>(denom);
+    if (!d.is_real() || abs(d) >= numeric(1, 100) * w * w) return;
+    std::ostringstream os;
+    os << std::setprecision(3) << spec_.coordinates[c].rhs_where.str() << ": " << where(c, m) << ": the harmonic "
+       << show(harmonic_monomial(key, scales_)) << " is near resonance with the frequency " << show(w) << ": its small divisor w^2 - omega^2 = "
+       << show(d) << " (" << d.to_double() << ") magnifies it " << std::abs(1 / d.to_double())
+       << " times in the correction, which is then valid only for eps well below the divisor; a forcing this close to resonance "
+          "is better written with a detuning on a slow scale (frequency w + eps*sigma)";
+    if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
+}
+
 ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
     const Mode& mode = plans_[c].mode;
     ex u = 0;
@@ -485,6 +514,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
         const ex omega = harmonic_frequency(key, scales_);
         const ex denom = (mode.w * mode.w - omega * omega).expand();
         if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
+        warn_small_divisor(c, m, key, mode.w, omega, denom);
         u += -coeff / denom * harmonic_monomial(key, scales_);
     }
     return u.expand();
@@ -514,6 +544,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     std::vector<GiNaC::exmap> placeholder_values;  // per active coordinate, for the reconstitution check
     std::vector<Condition> conds;
     for (const auto& [c, current] : active) {
+        check_time(c, m);
         const ex g = forcing(c, m, current, placeholder_values.emplace_back());
         try {
             forcings.push_back(split_harmonics(g, scales_));
@@ -607,19 +638,20 @@ void Engine::solve_order(int m, OrderReport& report) {
                 }
             }
         }
+        check_time(c, m);
         const ex u = particular(c, m, h);
+        // Before the reconstitution check: without an unknown to hold u, that check fails too,
+        // and it would report the spec's omission as an internal error (issue 13's dsp_eps40).
+        if (!current && !u.is_zero()) {
+            throw rejected(c, m, "non-resonant forcing " + show(u) +
+                                 " but the expansion of " + spec_.coordinates[c].name +
+                                 " has no unknown at this order (add one to `expansion`)");
+        }
         if (options_.self_checks && options_.reconstitution_check && m > plans_[c].first) {
             check_reconstituted(c, m, h, current && !eqs_.unknowns[*current].leading ? u : ex(0), placeholder_values[i]);
             reconstituted = true;
         }
-        if (!current) {
-            if (!u.is_zero()) {
-                throw rejected(c, m, "non-resonant forcing " + show(u) +
-                                     " but the expansion of " + spec_.coordinates[c].name +
-                                     " has no unknown at this order (add one to `expansion`)");
-            }
-            continue;
-        }
+        if (!current) continue;
         if (eqs_.unknowns[*current].leading) continue;
         if (options_.self_checks && !(jets_.conjugate(u) - u).expand().normal().is_zero()) {
             throw EngineError(where(c, m) + ": the correction " + eqs_.unknowns[*current].name + " is not real: " + show(u));
@@ -632,19 +664,43 @@ void Engine::solve_order(int m, OrderReport& report) {
     if (options_.self_checks && corrections_real) report.checks.push_back("corrections are real");
 }
 
+void Engine::check_time(std::size_t c, int m) const {
+    const double limit = options_.limits.max_order_seconds;
+    if (!(limit > 0)) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double order = std::chrono::duration<double>(now - order_start_).count();
+    if (order <= limit) return;
+    const double total = std::chrono::duration<double>(now - started_).count();
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << "the derivation stopped at " << order_name(m) << " (in the equation for "
+       << spec_.coordinates[c].name << "): that order has taken " << order << " s, more than the limit of " << std::defaultfloat << limit
+       << " s per order (--max-order-seconds; " << std::fixed << total << " s in all): raise the limit, or carry the expansion to fewer orders";
+    throw ExpansionError(spec_.coordinates[c].expansion_where, os.str());
+}
+
 Derivation Engine::run() {
     plan();
     Derivation out;
     for (int m = 0; m <= eqs_.max_order; ++m) {
-        const auto start = std::chrono::steady_clock::now();
+        order_start_ = std::chrono::steady_clock::now();
         OrderReport report;
         report.eps_power = numeric(m) / scales_.d;
         solve_order(m, report);
-        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto end = std::chrono::steady_clock::now();
+        report.seconds = std::chrono::duration<double>(end - order_start_).count();
+        if (!plans_.empty()) check_time(plans_.size() - 1, m);
+        const double total = std::chrono::duration<double>(end - started_).count();
+        if (options_.limits.progress && total > 1) {
+            std::ostringstream os;
+            os << std::fixed << std::setprecision(1) << spec_.name << ": " << order_name(m) << " done in " << report.seconds << " s ("
+               << total << " s in all; the expansion goes to " << order_name(eqs_.max_order) << ")";
+            options_.limits.progress(os.str());
+        }
         out.orders.push_back(std::move(report));
     }
     Derivation r = result();
     r.orders = std::move(out.orders);
+    r.warnings = warnings_;
     return r;
 }
 
@@ -748,6 +804,16 @@ Derivation Engine::result() {
 }
 
 }  // namespace
+
+namespace {
+DeriveLimits& limits_in_force() {
+    static DeriveLimits limits;
+    return limits;
+}
+}  // namespace
+
+void set_derive_limits(DeriveLimits limits) { limits_in_force() = std::move(limits); }
+const DeriveLimits& derive_limits() { return limits_in_force(); }
 
 Derivation derive(const Spec& spec, const DeriveOptions& options) {
     Engine engine(spec, options);

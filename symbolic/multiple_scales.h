@@ -9,6 +9,9 @@
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
 
+#include <functional>
+#include <string>
+
 namespace secular {
 
 // How mixed slow derivatives are reduced (symbolic/jets.h, docs/higher-orders.md).
@@ -19,6 +22,27 @@ enum class MixedDerivatives {
                          // that the engine's reconstitution check catches it
 };
 
+// The time guard of a derivation (issue 13): the cost of an order grows about twofold per
+// order (the free Duffing oscillator to eps^20 takes 8 s, to eps^25 a minute, to eps^30 more
+// than ten), and GiNaC cannot be interrupted inside a call. So the time of each order is
+// checked between its coordinates and at its end; past max_order_seconds the derivation stops
+// with an ExpansionError at the coordinate's expansion (exit 2: the spec asks for more than the
+// limit allows; raise it with --max-order-seconds, or carry fewer orders). An order may overrun
+// the limit by one coordinate's step.
+inline constexpr double default_max_order_seconds = 60;
+
+struct DeriveLimits {
+    double max_order_seconds = default_max_order_seconds;  // 0: no limit
+    // A line after each order once the derivation has run for more than a second ("NAME: order
+    // eps^12 done in 1.3 s (20.5 s in all; ...)"), so that a long one is seen to progress; may be empty.
+    std::function<void(const std::string&)> progress;
+};
+
+// Process-wide: what every DeriveOptions starts from. The CLI sets it once, before any work,
+// from --max-order-seconds (and its progress line on stderr); not for concurrent change.
+void set_derive_limits(DeriveLimits limits);
+const DeriveLimits& derive_limits();
+
 struct DeriveOptions {
     bool self_checks = true;  // conjugate symmetry, secular-term removal and the reconstituted
                               // equation of motion after each order
@@ -26,6 +50,7 @@ struct DeriveOptions {
     // classical reduction, which fails it.
     bool reconstitution_check = true;
     MixedDerivatives mixed = MixedDerivatives::ordered;
+    DeriveLimits limits = derive_limits();
 };
 
 // Throws InputError/ExpansionError for specs the method cannot handle, EngineError on

@@ -4,6 +4,7 @@
 #include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 
@@ -13,6 +14,105 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
+
+// The coefficients of mu^0 .. mu^top of an expression polynomial in mu (sums, products and
+// non-negative integer powers of sums with mu in them), each expanded: a truncated product
+// at every step, so that nothing above mu^top is ever formed. GiNaC's series() on the same
+// polynomial expanded every intermediate coefficient again and again: the free Duffing
+// oscillator to eps^25 spent most of its minute there, before the first order (issue 13).
+// Returns nullopt for anything else (the caller falls back to series()).
+std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu, int top) {
+    const auto size = static_cast<std::size_t>(top + 1);
+    std::vector<ex> out(size, ex(0));
+    if (!e.has(mu)) {
+        out[0] = e.expand();
+        return out;
+    }
+    if (e.is_equal(mu)) {
+        if (top >= 1) out[1] = 1;
+        return out;
+    }
+    auto times = [&](const std::vector<ex>& a, const std::vector<ex>& b) {
+        std::vector<ex> c(size, ex(0));
+        for (std::size_t i = 0; i < size; ++i) {
+            if (a[i].is_zero()) continue;
+            for (std::size_t j = 0; i + j < size; ++j) {
+                if (!b[j].is_zero()) c[i + j] += a[i] * b[j];
+            }
+        }
+        for (auto& x : c) x = x.expand();
+        return c;
+    };
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        for (std::size_t k = 0; k < e.nops(); ++k) {
+            const auto part = truncated_coefficients(e.op(k), mu, top);
+            if (!part) return std::nullopt;
+            for (std::size_t i = 0; i < size; ++i) out[i] += (*part)[i];
+        }
+        for (auto& x : out) x = x.expand();
+        return out;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+        out[0] = 1;
+        for (std::size_t k = 0; k < e.nops(); ++k) {
+            const auto part = truncated_coefficients(e.op(k), mu, top);
+            if (!part) return std::nullopt;
+            out = times(out, *part);
+        }
+        return out;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1))) {
+        const numeric n = GiNaC::ex_to<numeric>(e.op(1));
+        if (!n.is_pos_integer() || !n.is_integer() || n > 1000) return std::nullopt;
+        if (e.op(0).is_equal(mu)) {
+            if (n.to_int() <= top) out[static_cast<std::size_t>(n.to_int())] = 1;
+            return out;
+        }
+        auto base = truncated_coefficients(e.op(0), mu, top);
+        if (!base) return std::nullopt;
+        // Powering by squaring, each product truncated.
+        out[0] = 1;
+        for (int k = n.to_int(); k > 0; k >>= 1) {
+            if ((k & 1) != 0) out = times(out, *base);
+            if (k > 1) *base = times(*base, *base);
+        }
+        return out;
+    }
+    // sin, cos, exp of a0 + r(mu), r(0) = 0: through the powers of r, which vanish beyond
+    // mu^top after at most top products (the sliding dimer's sin(x) to eps^40 did not end).
+    const bool is_sin = GiNaC::is_the_function<GiNaC::sin_SERIAL>(e);
+    const bool is_cos = GiNaC::is_the_function<GiNaC::cos_SERIAL>(e);
+    const bool is_exp = GiNaC::is_the_function<GiNaC::exp_SERIAL>(e);
+    if (is_sin || is_cos || is_exp) {
+        const auto arg = truncated_coefficients(e.op(0), mu, top);
+        if (!arg) return std::nullopt;
+        const ex a0 = (*arg)[0];
+        std::vector<ex> r = *arg;
+        r[0] = 0;
+        std::vector<ex> even(size, ex(0));  // sum of (-1)^k r^2k/(2k)! (exp: of r^k/k!, in `even` alone)
+        std::vector<ex> odd(size, ex(0));   // sum of (-1)^k r^(2k+1)/(2k+1)!
+        std::vector<ex> power(size, ex(0));
+        power[0] = 1;
+        numeric factorial = 1;
+        for (int k = 0; k <= top; ++k) {
+            if (k > 0) {
+                power = times(power, r);
+                factorial *= k;
+            }
+            if (std::all_of(power.begin(), power.end(), [](const ex& x) { return x.is_zero(); })) break;
+            const int sign = is_exp ? 1 : (k / 2) % 2 == 0 ? 1 : -1;
+            auto& target = is_exp || k % 2 == 0 ? even : odd;
+            for (std::size_t i = 0; i < size; ++i) target[i] += sign * power[i] / factorial;
+        }
+        for (std::size_t i = 0; i < size; ++i) {
+            if (is_sin) out[i] = (sin(a0) * even[i] + cos(a0) * odd[i]).expand();
+            if (is_cos) out[i] = (cos(a0) * even[i] - sin(a0) * odd[i]).expand();
+            if (is_exp) out[i] = (exp(a0) * even[i]).expand();
+        }
+        return out;
+    }
+    return std::nullopt;
+}
 
 // A negative power of a quantity that vanishes with mu (y^(-100) with y = eps*Y1), if any: a
 // term of negative order, found before the series that GiNaC would compute first, whose cost
@@ -324,7 +424,11 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
         }
         ex poly;
         try {
-            poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));
+            if (const auto coefficients = truncated_coefficients(residual, scales.mu, top)) {
+                for (int m = 0; m <= top; ++m) poly += (*coefficients)[static_cast<std::size_t>(m)] * pow(scales.mu, m);
+            } else {
+                poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));
+            }
         } catch (const std::exception& err) {
             throw InputError(coord.rhs_where, "cannot Taylor-expand the equation for " + coord.name + " in " +
                                                   spec.small_name + ": " + err.what());

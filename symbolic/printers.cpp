@@ -631,6 +631,7 @@ std::string format_text(const Derivation& d) {
         lines.push_back(unknown + " = " + format_harmonic_sum(value, d, Style::text));
     }
     text_section(os, "Leading order", lines);
+    text_section(os, "Warnings", d.warnings);
     return os.str();
 }
 
@@ -674,6 +675,7 @@ nlohmann::json to_json(const Derivation& d) {
                                {"checks", o.checks},
                                {"seconds", o.seconds}});
     }
+    j["warnings"] = d.warnings;
     return j;
 }
 

@@ -176,6 +176,86 @@ TEST(Cli, HugeExponentsAreRefusedBeforeCodegenAndSimulate) {
     EXPECT_TRUE(contains(simulate.err, "exponent_huge_negative.yaml:5:")) << simulate.err;
 }
 
+TEST(Cli, ADerivationPastItsTimeLimitStopsNamingTheOrderAndTheOption) {
+    // Issue 13's resources: the free Duffing oscillator to eps^25 ran for minutes with no
+    // word, eps^30 did not end. --max-order-seconds (default 60) bounds each order.
+    const Result r = secular("derive tests/specs/bad/limits/duffing_order25.yaml --max-order-seconds 0.5", source_dir, 60);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "duffing_order25.yaml:9:")) << r.err;
+    EXPECT_TRUE(contains(r.err, "the derivation stopped at order eps^")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--max-order-seconds")) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+    // Given before the command as well; a progress line once past a second.
+    const Result before = secular("--max-order-seconds 1 derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
+    EXPECT_EQ(before.status, 2) << before.err;
+    EXPECT_TRUE(contains(before.err, "s in all")) << before.err;
+    for (const char* bad : {"nan", "inf", "-1", "x"}) {
+        const Result b = secular("derive derivations/parametric_duffing.yaml --max-order-seconds " + std::string(bad), source_dir, 20);
+        EXPECT_EQ(b.status, 2) << bad << ": " << b.err;
+        EXPECT_TRUE(contains(b.err, "--max-order-seconds")) << b.err;
+    }
+}
+
+TEST(Cli, ANearResonantForcingIsDerivedWithAWarningNamingTheDivisor) {
+    // cos(1000001/1000000*t) on a unit oscillator: the correction is its forcing over
+    // 1 - 1.000001^2, 5e5 times larger, and was printed silently (issue 13's resources).
+    const Result text = secular("derive tests/specs/warnings/forcing_near_resonance.yaml", source_dir, 20);
+    EXPECT_EQ(text.status, 0) << text.err;
+    EXPECT_TRUE(contains(text.out, "Warnings:")) << text.out;
+    EXPECT_TRUE(contains(text.out, "forcing_near_resonance.yaml:8:")) << text.out;
+    EXPECT_TRUE(contains(text.out, "1000001/1000000*I)*T0) is near resonance")) << text.out;
+    EXPECT_TRUE(contains(text.out, "-2000001/1000000000000")) << text.out;
+    EXPECT_TRUE(contains(text.err, "warning:")) << text.err;
+    const Result json = secular("derive tests/specs/warnings/forcing_near_resonance.yaml --format json", source_dir, 20);
+    ASSERT_EQ(json.status, 0) << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out).at("warnings").size(), 1U) << json.out;
+    // A system away from resonance has none.
+    const Result plain = secular("derive derivations/parametric_duffing.yaml --format json", source_dir, 20);
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_TRUE(nlohmann::json::parse(plain.out).at("warnings").empty()) << plain.out;
+}
+
+TEST(CertifyCli, RunsTooLongForMemoryAreRefusedBeforeAnyWorkAtTheEntryToChange) {
+    // Issue 13: horizon 1e4 took 915 MB, 1e9 and eps = 1e-9 ended in std::bad_alloc, 1e20 and
+    // --eps 1e-300 overflowed the sample count, all "internal error" (exit 3) after compiling.
+    const std::pair<const char*, const char*> cases[] = {
+        {"horizon_1e4.yaml:24:", "at most 31250 periods"},
+        {"horizon_1e9.yaml:23:", "lower the horizon to at most"},
+        {"horizon_1e20.yaml:23:", "base periods"},
+        {"eps_tiny.yaml:23:", "at eps = 1e-09"},
+        {"initial_overflow.yaml:20:", "beyond the range of a double"},
+    };
+    for (const auto& [place, phrase] : cases) {
+        const std::string file(place, std::string(place).find(':'));
+        const Result r = secular("certify tests/specs/bad/certify/" + file, source_dir, 20);
+        EXPECT_EQ(r.status, 2) << file << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, place)) << place << " not in\n" << r.err;
+        EXPECT_TRUE(contains(r.err, phrase)) << phrase << " not in\n" << r.err;
+        EXPECT_FALSE(contains(r.err, "compiled")) << "refused after compiling: " << r.err;
+    }
+    // The same limits on the command line's eps, and no value twice (the fit was meaningless).
+    const std::pair<const char*, const char*> options[] = {
+        {"--eps 1e-300,1e-301", "--eps: certify.horizon 60"},
+        {"--eps 0.04,0.04", "--eps: eps 0.04 is given twice"},
+        {"--eps 0.04,0.02,0.04", "--eps: eps 0.04 is given twice"},
+    };
+    for (const auto& [option, phrase] : options) {
+        const Result r = secular("certify derivations/parametric_duffing.yaml " + std::string(option), source_dir, 20);
+        EXPECT_EQ(r.status, 2) << option << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, phrase)) << phrase << " not in\n" << r.err;
+    }
+}
+
+TEST(CertifyCli, ABlowUpIsANumericalFailureNamingTheRunAndTheTime) {
+    // Issue 13's numerics/blowup.yaml: the message came, then SIGSEGV (exit 139): the
+    // IntegrationError thrown in the code loaded at run time outlived its library.
+    const Result r = secular("certify tests/specs/bad/certify/blowup.yaml", source_dir, 120);
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_TRUE(contains(r.err, "blowup.yaml: numerical failure: integration failed (dop853) at t = 0.09")) << r.err;
+    EXPECT_TRUE(contains(r.err, "the full equations at eps = 0.04")) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+}
+
 // Every command of the contract is implemented (`figures` was the last); a missing spec
 // for `figures` is bad input, named in the message.
 TEST(Cli, FiguresRejectsAMissingSpec) {

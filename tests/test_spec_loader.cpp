@@ -326,7 +326,7 @@ const std::vector<BadSpec>& bad_specs() {
 const std::set<std::string>& engine_rejects() {
     static const std::set<std::string> files{"wrong_frequency.yaml",         "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml",
                                              "negative_power_small.yaml",    "forcing_tiny_frequency.yaml",
-                                             "no_timescale_for_secular_terms.yaml"};
+                                             "no_timescale_for_secular_terms.yaml", "expansion_gap_to_eps40.yaml"};
     return files;
 }
 
@@ -360,8 +360,11 @@ INSTANTIATE_TEST_SUITE_P(Specs, SpecLoaderBad, testing::ValuesIn(bad_specs()), t
 TEST(SpecLoaderBadFiles, EveryFileHasAnExpectation) {
     std::set<std::string> covered = engine_rejects();
     for (const auto& bad : bad_specs()) covered.insert(bad.file);
-    for (const auto& entry : fs::directory_iterator(bad_dir()))
+    for (const auto& entry : fs::directory_iterator(bad_dir())) {
+        // The subfolders hold specs that load and fail later (certify/, limits/: tests/test_cli.cpp).
+        if (entry.is_directory()) continue;
         EXPECT_EQ(covered.count(entry.path().filename().string()), 1U) << entry.path() << " is not tested";
+    }
 }
 
 TEST(SpecLoaderBadFiles, WrongFrequencyLoadsForTheEngine) {
