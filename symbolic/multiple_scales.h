@@ -22,9 +22,10 @@ enum class MixedDerivatives {
                          // that the engine's reconstitution check catches it
 };
 
-// The time guard of a derivation (issue 13): the cost of an order grows about twofold per
-// order (the free Duffing oscillator to eps^20 takes 8 s, to eps^25 a minute, to eps^30 more
-// than ten), and GiNaC cannot be interrupted inside a call. So the time of each order is
+// The time guard of a derivation (issue 13): the cost of an order grows with the order (the
+// free Duffing oscillator to eps^25 took a minute and eps^30 did not end while the orders'
+// equations came from GiNaC's series(); 3 s and 6 s now), and GiNaC cannot be interrupted
+// inside a call. So the time of each order is
 // checked between its coordinates and at its end; past max_order_seconds the derivation stops
 // with an ExpansionError at the coordinate's expansion (exit 2: the spec asks for more than the
 // limit allows; raise it with --max-order-seconds, or carry fewer orders). An order may overrun
