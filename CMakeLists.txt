@@ -10,6 +10,8 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SECULAR_WERROR "Treat warnings as errors" OFF)
+# libFuzzer targets for the spec and claims loaders (fuzz/, clang only): scripts/fuzz.
+option(SECULAR_FUZZ "Build the fuzz targets (needs clang)" OFF)
 set(SECULAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
 # GCC 12 reports a false -Wrestrict on `"literal" + std::string` at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -68,6 +70,9 @@ add_subdirectory(numeric)
 add_subdirectory(study)
 add_subdirectory(paper)
 add_subdirectory(cli)
+if(SECULAR_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(SECULAR_PYTHON_MODULE)
   add_subdirectory(python)
 endif()
