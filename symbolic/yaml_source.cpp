@@ -159,6 +159,10 @@ public:
     void OnDocumentEnd() override {}
     void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
     void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        // An alias inside the node its anchor names (`&a [*a]`): yaml-cpp builds a node that
+        // contains itself, and every walk over it recurses until the stack overflows.
+        if (!cycle && std::any_of(open_.begin(), open_.end(), [&](const Open& o) { return o.anchor == anchor && anchor != YAML::NullAnchor; }))
+            cycle = mark;
         const auto it = sizes_.find(anchor);
         add(mark, it == sizes_.end() ? 1 : it->second);
     }
@@ -182,6 +186,7 @@ public:
 
     std::vector<YAML::Mark> marks;
     std::optional<YAML::Mark> too_large;  // where the expanded size passed the limit
+    std::optional<YAML::Mark> cycle;      // the first alias inside its own anchor's node
     std::optional<std::pair<YAML::Mark, unsigned char>> invalid_utf8;  // the first such scalar, its bad byte
 
 private:
@@ -220,6 +225,10 @@ void check_single_document(const std::string& text, const std::string& file, con
         if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
     } catch (const YAML::Exception& e) {
         throw InputError(location(file, e.mark), "YAML syntax error: " + e.msg);
+    }
+    if (starts.cycle) {
+        throw InputError(location(file, *starts.cycle),
+                         "a YAML alias inside the node its anchor names (a node that contains itself): not read");
     }
     if (starts.too_large) {
         throw InputError(location(file, *starts.too_large),

@@ -44,7 +44,8 @@ std::optional<Entry> find(const YAML::Node& map, const std::string& key);
 YAML::Node value_or_key(const Entry& entry);
 
 // Throws unless text holds at most one YAML document of valid UTF-8 strings with at most a
-// million nodes once its aliases are expanded: InputError at the second document
+// million nodes once its aliases are expanded, and no alias inside the node its own anchor
+// names (a node that would contain itself): InputError at the second document
 // with "<more>" as the message, or "YAML syntax error: ..." where the parser stops. Use this
 // and YAML::Load, never YAML::LoadAll: in yaml-cpp 0.7 LoadAll loops forever, allocating, on
 // input such as "," (jbeder/yaml-cpp#1040), where the parser keeps returning empty

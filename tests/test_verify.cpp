@@ -259,6 +259,8 @@ TEST(VerifyClaimsFile, MalformedFilesAreRejectedWithFileAndLine) {
         {"order_overflow", 7, "order must be a positive integer of at most 100"},
         {"range_overflow", 9, "the bounds must be finite numbers"},
         {"exponent_huge", 6, "is too large (exponents at most 10000 in size)"},
+        // scripts/fuzz: a YAML node that contains itself was walked until the stack overflowed
+        {"yaml_alias_cycle", 5, "a YAML alias inside the node its anchor names"},
     };
     for (const auto& c : cases) {
         const std::string path = source(std::string("tests/specs/claims/bad/") + c.file + ".claims.yaml");
