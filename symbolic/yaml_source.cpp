@@ -13,6 +13,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace secular::yaml {
 
@@ -72,16 +73,27 @@ YAML::Node value_or_key(const Entry& entry) { return entry.second.IsNull() ? ent
 
 void Reader::fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
-void Reader::check_duplicates(const YAML::Node& node) const {
-    if (node.IsSequence())
-        for (const auto& item : node) check_duplicates(item);
-    if (!node.IsMap()) return;
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-        if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name" + got(entry.first));
-        if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
-        check_duplicates(entry.second);
-    }
+void Reader::check_duplicates(const YAML::Node& root) const {
+    // Each list and map is checked once, however many aliases name it: the walk stays linear
+    // in the text, where the aliases expanded may stand for a million nodes (scripts/fuzz
+    // found such a file that took seconds). An alias is the very node of its anchor, at the
+    // anchor's place; no two lists, nor two maps, start at the same place.
+    std::set<std::pair<int, bool>> visited;  // (position, is a map) of the collections seen
+    const auto walk = [&](const auto& self, const YAML::Node& node) -> void {
+        if (!node.IsSequence() && !node.IsMap()) return;
+        if (const YAML::Mark mark = node.Mark(); !mark.is_null() && !visited.emplace(mark.pos, node.IsMap()).second) return;
+        if (node.IsSequence()) {
+            for (const auto& item : node) self(self, item);
+            return;
+        }
+        std::set<std::string> seen;
+        for (const auto& entry : node) {
+            if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name" + got(entry.first));
+            if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
+            self(self, entry.second);
+        }
+    };
+    walk(walk, root);
 }
 
 void Reader::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {

@@ -315,6 +315,7 @@ const std::vector<BadSpec>& bad_specs() {
         {"tex_not_a_string.yaml", 12, "the TeX name of 'Kt' must be a non-empty string"},
         {"yaml_alias_bomb.yaml", 15, "has more than a million nodes"},
         {"yaml_alias_cycle.yaml", 12, "a YAML alias inside the node its anchor names"},  // was SIGSEGV (scripts/fuzz)
+        {"yaml_alias_many.yaml", 12, "unknown key 'l0' in the spec"},  // each aliased list walked once (scripts/fuzz)
         {"exponent_huge.yaml", 5, "the exponent 18446744073709551617 is too large (at most 100)"},
         {"exponent_huge_negative.yaml", 5, "the exponent 1e308 is too large"},
         {"title_invalid_utf8.yaml", 4, "not valid UTF-8 (byte 0xED)"},
