@@ -629,6 +629,11 @@ RewrittenExpression rewrite_claim_expression(const std::string& text) {
             }
             if (call) {
                 if (claim_functions().count(word) == 0) throw std::invalid_argument("unknown function '" + word + "'");
+                // Each takes one argument; GiNaC's parser accepts cos() and its eval then
+                // dereferences the missing one (SIGSEGV in verify: found by scripts/fuzz).
+                std::size_t call_end = 0;
+                if (const auto args = call_arguments(text, k, call_end); args.size() != 1 || args.front().empty())
+                    throw std::invalid_argument("'" + word + "' takes one argument, as in " + word + "(x)");
                 s += word;
                 i = j;
                 continue;

@@ -261,6 +261,7 @@ TEST(VerifyClaimsFile, MalformedFilesAreRejectedWithFileAndLine) {
         {"exponent_huge", 6, "is too large (exponents at most 10000 in size)"},
         // scripts/fuzz: a YAML node that contains itself was walked until the stack overflowed
         {"yaml_alias_cycle", 5, "a YAML alias inside the node its anchor names"},
+        {"function_no_argument", 7, "'cos' takes one argument"},  // was SIGSEGV inside GiNaC (scripts/fuzz)
     };
     for (const auto& c : cases) {
         const std::string path = source(std::string("tests/specs/claims/bad/") + c.file + ".claims.yaml");
