@@ -13,6 +13,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace secular::yaml {
 
@@ -72,16 +73,27 @@ YAML::Node value_or_key(const Entry& entry) { return entry.second.IsNull() ? ent
 
 void Reader::fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
-void Reader::check_duplicates(const YAML::Node& node) const {
-    if (node.IsSequence())
-        for (const auto& item : node) check_duplicates(item);
-    if (!node.IsMap()) return;
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-        if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name" + got(entry.first));
-        if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
-        check_duplicates(entry.second);
-    }
+void Reader::check_duplicates(const YAML::Node& root) const {
+    // Each list and map is checked once, however many aliases name it: the walk stays linear
+    // in the text, where the aliases expanded may stand for a million nodes (scripts/fuzz
+    // found such a file that took seconds). An alias is the very node of its anchor, at the
+    // anchor's place; no two lists, nor two maps, start at the same place.
+    std::set<std::pair<int, bool>> visited;  // (position, is a map) of the collections seen
+    const auto walk = [&](const auto& self, const YAML::Node& node) -> void {
+        if (!node.IsSequence() && !node.IsMap()) return;
+        if (const YAML::Mark mark = node.Mark(); !mark.is_null() && !visited.emplace(mark.pos, node.IsMap()).second) return;
+        if (node.IsSequence()) {
+            for (const auto& item : node) self(self, item);
+            return;
+        }
+        std::set<std::string> seen;
+        for (const auto& entry : node) {
+            if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name" + got(entry.first));
+            if (!seen.insert(entry.first.Scalar()).second) fail(entry.first, "duplicate key '" + entry.first.Scalar() + "'");
+            self(self, entry.second);
+        }
+    };
+    walk(walk, root);
 }
 
 void Reader::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
@@ -159,6 +171,10 @@ public:
     void OnDocumentEnd() override {}
     void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
     void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        // An alias inside the node its anchor names (`&a [*a]`): yaml-cpp builds a node that
+        // contains itself, and every walk over it recurses until the stack overflows.
+        if (!cycle && std::any_of(open_.begin(), open_.end(), [&](const Open& o) { return o.anchor == anchor && anchor != YAML::NullAnchor; }))
+            cycle = mark;
         const auto it = sizes_.find(anchor);
         add(mark, it == sizes_.end() ? 1 : it->second);
     }
@@ -182,6 +198,7 @@ public:
 
     std::vector<YAML::Mark> marks;
     std::optional<YAML::Mark> too_large;  // where the expanded size passed the limit
+    std::optional<YAML::Mark> cycle;      // the first alias inside its own anchor's node
     std::optional<std::pair<YAML::Mark, unsigned char>> invalid_utf8;  // the first such scalar, its bad byte
 
 private:
@@ -220,6 +237,10 @@ void check_single_document(const std::string& text, const std::string& file, con
         if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
     } catch (const YAML::Exception& e) {
         throw InputError(location(file, e.mark), "YAML syntax error: " + e.msg);
+    }
+    if (starts.cycle) {
+        throw InputError(location(file, *starts.cycle),
+                         "a YAML alias inside the node its anchor names (a node that contains itself): not read");
     }
     if (starts.too_large) {
         throw InputError(location(file, *starts.too_large),
