@@ -179,16 +179,21 @@ TEST(Cli, HugeExponentsAreRefusedBeforeCodegenAndSimulate) {
 TEST(Cli, ADerivationPastItsTimeLimitStopsNamingTheOrderAndTheOption) {
     // Issue 13's resources: the free Duffing oscillator to eps^25 ran for minutes with no
     // word, eps^30 did not end. --max-order-seconds (default 60) bounds each order.
-    const Result r = secular("derive tests/specs/bad/limits/duffing_order25.yaml --max-order-seconds 0.5", source_dir, 60);
+    // The limit is well below what the late orders take (0.2 to 0.4 s each on an idle machine),
+    // so that the test does not depend on the machine's speed or load.
+    const Result r = secular("derive tests/specs/bad/limits/duffing_order25.yaml --max-order-seconds 0.1", source_dir, 60);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "duffing_order25.yaml:9:")) << r.err;
     EXPECT_TRUE(contains(r.err, "the derivation stopped at order eps^")) << r.err;
     EXPECT_TRUE(contains(r.err, "--max-order-seconds")) << r.err;
     EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
-    // Given before the command as well; a progress line once past a second.
-    const Result before = secular("--max-order-seconds 1 derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
+    // Given before the command as well.
+    const Result before = secular("--max-order-seconds 0.1 derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
     EXPECT_EQ(before.status, 2) << before.err;
-    EXPECT_TRUE(contains(before.err, "s in all")) << before.err;
+    // Under the default limit it completes (about 3 s), with a progress line once past a second.
+    const Result whole = secular("derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 120);
+    EXPECT_EQ(whole.status, 0) << whole.err;
+    EXPECT_TRUE(contains(whole.err, "s in all")) << whole.err;
     for (const char* bad : {"nan", "inf", "-1", "x"}) {
         const Result b = secular("derive derivations/parametric_duffing.yaml --max-order-seconds " + std::string(bad), source_dir, 20);
         EXPECT_EQ(b.status, 2) << bad << ": " << b.err;
