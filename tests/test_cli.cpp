@@ -1,4 +1,5 @@
 // End-to-end tests of the built `secular` executable: exit statuses, messages, JSON.
+#include "shell.h"
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -27,11 +28,8 @@ struct Result {
     std::string err;
 };
 
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+using secular::test::quoted;
+using secular::test::slurp;
 
 // A fresh scratch folder per test (and purpose), so that tests may run in parallel.
 fs::path scratch(const std::string& purpose = "work") {
@@ -42,12 +40,6 @@ fs::path scratch(const std::string& purpose = "work") {
     return dir;
 }
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
 
 // Runs `secular ARGS` in `cwd` (the source tree unless given), stdout and stderr apart; with
 // `seconds`, killed after that long (status 124), so that a hang fails the test, not ctest.
@@ -56,14 +48,10 @@ Result secular(const std::string& args, const fs::path& cwd = source_dir, int se
     const std::string limit = seconds > 0 ? "timeout -s KILL " + std::to_string(seconds) + " " : "";
     const std::string command =
         "cd " + quoted(cwd.string()) + " && " + limit + quoted(SECULAR_EXE) + " " + args + " 2>" + quoted(err_file.string());
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
     Result run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.status = shell.status;
+    run.out = shell.out;
     run.err = slurp(err_file);
     return run;
 }

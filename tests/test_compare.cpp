@@ -1,6 +1,7 @@
 // `compare` (numeric/compare.h): the generated code against the paper's printed equations
 // (paper/handwritten/). Tests that can fail: a hand-written function with a deliberate
 // error, defined here, must be flagged; names that do not match are reported, not compared.
+#include "shell.h"
 #include "numeric/compare.h"
 #include "numeric/generated_registry.h"
 #include "paper/handwritten/handwritten.h"
@@ -186,12 +187,9 @@ TEST(Handwritten, PrintedConstants) {
 // stdout and stderr together, or stdout alone (JSON; stderr has the notes on compiled code).
 std::string run(const std::string& args, int& status, bool with_stderr = true) {
     const std::string command = std::string(SECULAR_EXE) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (pipe && fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
-    status = WEXITSTATUS(pclose(pipe.release()));
-    return out;
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
+    status = shell.status;
+    return shell.out;
 }
 
 TEST(CompareCli, JsonForASpec) {

@@ -4,6 +4,7 @@
 //
 // The end-to-end tests run the built `secular` (SECULAR_TEST_EXE in the environment runs
 // another binary, e.g. an older build, to see which of these it fails).
+#include "shell.h"
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
@@ -57,12 +58,7 @@ fs::path scratch(const std::string& purpose) {
     return dir;
 }
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
+using secular::test::slurp;
 
 // The start of a file, for a failure message (a report is long).
 std::string head_of(const fs::path& path) { return slurp(path).substr(0, 800); }

@@ -7,6 +7,7 @@
 //   that only the layout differs.
 // SECULAR_UPDATE_GOLDEN=1 writes the golden files anew instead of comparing (then review the
 // diff: tests/golden/derive/README.md).
+#include "shell.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -39,14 +40,10 @@ struct Output {
 // `exe args` from the source tree, stdout only (stderr has timings).
 Output run(const std::string& exe, const std::string& args) {
     const std::string command = "cd '" + source_dir.string() + "' && '" + exe + "' " + args + " 2>/dev/null";
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
     Output r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.status = shell.status;
+    r.out = shell.out;
     return r;
 }
 
@@ -109,12 +106,7 @@ struct Format {
 };
 constexpr std::array<Format, 3> golden_formats{{{"", "txt", false}, {"--format latex", "tex", false}, {"--format json", "json", true}}};
 
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
+using secular::test::slurp;
 
 TEST(Reproducible, EveryDerivationPrintsItsGoldenFile) {
     const bool update = std::getenv("SECULAR_UPDATE_GOLDEN") != nullptr;

@@ -6,6 +6,7 @@
 // so at a fixed point mu^2 R^2 + R^2 (sigma - 3/2 alpha R^2)^2 = k^2/16. The amplitude of u is
 // a = 2R (no eps scaling in this spec's expansion): mu^2 a^2 + (sigma a - 3/8 alpha a^3)^2 = k^2/4,
 // N&M's (4.1.32); the peak a = k/(2 mu) at sigma = 3/8 alpha a^2 on the backbone.
+#include "shell.h"
 #include "numeric/continuation.h"
 #include "study/response.h"
 #include "study/study.h"
@@ -69,15 +70,8 @@ struct Outcome {
 };
 Outcome run(const std::string& args) {
     const std::string command = std::string(SECULAR_EXE) + " " + args + " 2>&1";
-    Outcome r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    std::array<char, 4096> buf{};
-    std::size_t n = 0;
-    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
+    return {shell.status, shell.out};
 }
 
 }  // namespace

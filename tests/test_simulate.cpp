@@ -1,5 +1,6 @@
 // The full equations of a spec at run time (numeric/runtime_rhs.h), the energy of
 // conservative systems (numeric/energy.h), and `secular simulate` end to end.
+#include "shell.h"
 #include "numeric/energy.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
@@ -201,18 +202,11 @@ Result secular_run(const std::string& args) {
     const fs::path err_file = fs::temp_directory_path() / ("secular_test_simulate_" +
                                                            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".err");
     const std::string command = "cd '" + source_dir.string() + "' && '" + std::string(SECULAR_EXE) + "' " + args + " 2>'" + err_file.string() + "'";
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
     Result r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(err_file);
-    std::ostringstream os;
-    os << in.rdbuf();
-    r.err = os.str();
+    r.status = shell.status;
+    r.out = shell.out;
+    r.err = secular::test::slurp(err_file);
     return r;
 }
 

@@ -9,6 +9,7 @@
 //
 // Skipped (GTEST_SKIP) when /usr/bin/python3 or its sympy is missing. The whole file takes
 // about 12 s (most of it importing sympy, once per run).
+#include "shell.h"
 #include "derivation_checks.h"
 
 #include <gtest/gtest-spi.h>
@@ -32,11 +33,7 @@ using secular::test::same_expression;
 
 const char* const python = "/usr/bin/python3";
 
-std::string quoted(const std::string& arg) {
-    std::string out = "'";
-    for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
+using secular::test::quoted;
 
 // Why the cross-check cannot run here, or nothing (probed once).
 std::optional<std::string> sympy_missing() {
@@ -62,16 +59,10 @@ SympyRun run_script(const std::vector<std::string>& args) {
         std::filesystem::temp_directory_path() / ("secular_sympy_" + std::to_string(::getpid()) + ".err");
     run.command = std::string(python) + " " + quoted(secular::test::source_path("tests/sympy/multiple_scales.py"));
     for (const auto& a : args) run.command += " " + quoted(a);
-    FILE* pipe = ::popen((run.command + " 2>" + quoted(err_file.string())).c_str(), "r");
-    if (!pipe) return run;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-    run.status = ::pclose(pipe);
-    std::ifstream err(err_file);
-    std::ostringstream text;
-    text << err.rdbuf();
-    run.err = text.str();
+    const secular::test::ShellRun shell = secular::test::run_shell(run.command + " 2>" + quoted(err_file.string()));
+    run.status = shell.status;
+    run.out = shell.out;
+    run.err = secular::test::slurp(err_file);
     std::filesystem::remove(err_file);
     return run;
 }

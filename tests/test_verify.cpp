@@ -7,6 +7,7 @@
 // - Every claim of the paper that does not hold is checked by a second route here:
 //   plain numbers at sample points, finite differences, or a short integration with
 //   Boost.Odeint of the amplitude equations.
+#include "shell.h"
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
@@ -555,14 +556,10 @@ CliRun run_secular(const std::string& args) {
     // One file per test process: ctest runs the tests of this file in parallel.
     const fs::path err = dir / ("stderr." + std::to_string(getpid()) + ".txt");
     const std::string command = "cd '" + std::string(SECULAR_SOURCE_DIR) + "' && '" + SECULAR_EXE + "' " + args + " 2>'" + err.string() + "'";
+    const secular::test::ShellRun shell = secular::test::run_shell(command);
     CliRun r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-    const int raw = pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.status = shell.status;
+    r.out = shell.out;
     std::ifstream in(err);
     std::ostringstream os;
     os << in.rdbuf();
