@@ -152,8 +152,8 @@ claims:
     kind: order_equation
     coordinate: y
     through: 3
-    note: "The printed operator eq:echellesT applied to each term of eq:echellesXY, written out; the last term as printed."
-    statement: "eps*(diff(Y1,T0,2) + 2*eps*diff(Y1,T0,T1) + eps^2*(2*diff(Y1,T0,T2) + diff(Y1,T1,2))) + eps^2*(diff(Y2,T0,2) + 2*eps*diff(Y2,T0,T1) + eps^2*(2*diff(Y2,T0,T2) + diff(Y2,T1,2))) + eps^3*(diff(Y3,T0,2) + 2*eps*diff(Y3,T0,T1) + eps^2*(2*diff(Y3,T0,T2) + diff(Y3,T1,2))) = -(1/4 - eta*eps^2)*(eps*Y1 + eps^2*Y2 + eps^3*Y3) + kappa3*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^2 - kappa4*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^3 - eps^2*cos(X0 + eps*X1 + eps^2*X2)"
+    note: "The printed operator eq:echellesT applied to each term of eq:echellesXY, written out."
+    statement: "eps*(diff(Y1,T0,2) + 2*eps*diff(Y1,T0,T1) + eps^2*(2*diff(Y1,T0,T2) + diff(Y1,T1,2))) + eps^2*(diff(Y2,T0,2) + 2*eps*diff(Y2,T0,T1) + eps^2*(2*diff(Y2,T0,T2) + diff(Y2,T1,2))) + eps^3*(diff(Y3,T0,2) + 2*eps*diff(Y3,T0,T1) + eps^2*(2*diff(Y3,T0,T2) + diff(Y3,T1,2))) = -(1/4 - eta*eps^2)*(eps*Y1 + eps^2*Y2 + eps^3*Y3) + kappa3*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^2 - kappa4*(eps*Y1 + eps^2*Y2 + eps^3*Y3)^3 - eps^2*cos(X0 + eps*X1 + eps^2*X2)*sin(eps*Y1 + eps^2*Y2 + eps^3*Y3)"
 
   - label: eq:dimereO3brut
     kind: order_equation
