@@ -255,6 +255,20 @@ GiNaC::epvector canonical_terms(const GiNaC::add& a) {
 
 const numeric& as_number(const ex& e) { return GiNaC::ex_to<numeric>(e); }
 
+// A term's or a product's number as GiNaC writes it: its sign, then its size unless it is one,
+// then the multiplication sign (`precedence`: the enclosing sum's or product's).
+void print_coefficient(const numeric& coeff, const GiNaC::print_context& c, const char* mul_sym, unsigned precedence) {
+    if (coeff.csgn() == -1) c.s << '-';
+    if (!coeff.is_equal(1) && !coeff.is_equal(-1)) {
+        if (coeff.is_rational()) {
+            (coeff.is_negative() ? -coeff : coeff).print(c);
+        } else {
+            (coeff.csgn() == -1 ? -coeff : coeff).print(c, precedence);
+        }
+        c.s << mul_sym;
+    }
+}
+
 void print_sum(const GiNaC::add& a, const GiNaC::print_context& c, const char* openbrace, const char* closebrace,
                const char* mul_sym, unsigned level) {
     if (a.precedence() <= level) c.s << openbrace << '(';
@@ -266,20 +280,9 @@ void print_sum(const GiNaC::add& a, const GiNaC::print_context& c, const char* o
     }
     for (const auto& p : canonical_terms(a)) {
         const numeric& coeff = as_number(p.coeff);
-        if (!first) {
-            c.s << (coeff.csgn() == -1 ? '-' : '+');
-        } else {
-            if (coeff.csgn() == -1) c.s << '-';
-            first = false;
-        }
-        if (!coeff.is_equal(1) && !coeff.is_equal(-1)) {
-            if (coeff.is_rational()) {
-                (coeff.is_negative() ? -coeff : coeff).print(c);
-            } else {
-                (coeff.csgn() == -1 ? -coeff : coeff).print(c, a.precedence());
-            }
-            c.s << mul_sym;
-        }
+        if (!first && coeff.csgn() != -1) c.s << '+';
+        first = false;
+        print_coefficient(coeff, c, mul_sym, a.precedence());
         p.rest.print(c, a.precedence());
     }
     if (a.precedence() <= level) c.s << ')' << closebrace;
@@ -324,22 +327,11 @@ void print_add_csrc(const GiNaC::add& a, const GiNaC::print_csrc& c, unsigned le
     if (a.precedence() <= level) c.s << ")";
 }
 
-void print_coefficient(const GiNaC::mul& m, const numeric& coeff, const GiNaC::print_context& c, const char* mul_sym) {
-    if (coeff.csgn() == -1) c.s << '-';
-    if (!coeff.is_equal(1) && !coeff.is_equal(-1)) {
-        if (coeff.is_rational()) {
-            (coeff.is_negative() ? -coeff : coeff).print(c);
-        } else {
-            (coeff.csgn() == -1 ? -coeff : coeff).print(c, m.precedence());
-        }
-        c.s << mul_sym;
-    }
-}
 
 void print_mul_dflt(const GiNaC::mul& m, const GiNaC::print_context& c, unsigned level) {
     if (m.precedence() <= level) c.s << '(';
     const Product product = canonical_product(m);
-    print_coefficient(m, product.number, c, "*");
+    print_coefficient(product.number, c, "*", m.precedence());
     bool first = true;
     for (const auto& p : product.factors) {
         if (!first) c.s << '*';
@@ -352,7 +344,7 @@ void print_mul_dflt(const GiNaC::mul& m, const GiNaC::print_context& c, unsigned
 void print_mul_latex(const GiNaC::mul& m, const GiNaC::print_latex& c, unsigned level) {
     if (m.precedence() <= level) c.s << "{(";
     const Product product = canonical_product(m);
-    print_coefficient(m, product.number, c, " ");
+    print_coefficient(product.number, c, " ", m.precedence());
     // Factors with a negative exponent as a fraction.
     GiNaC::exvector neg_powers, others;
     for (const auto& p : product.factors) {

@@ -32,19 +32,12 @@ namespace fs = std::filesystem;
 
 const fs::path source_dir = SECULAR_SOURCE_DIR;
 
-struct Output {
-    int status = -1;
-    std::string out;
-};
+using Output = secular::test::ShellRun;
 
 // `exe args` from the source tree, stdout only (stderr has timings).
 Output run(const std::string& exe, const std::string& args) {
     const std::string command = "cd '" + source_dir.string() + "' && '" + exe + "' " + args + " 2>/dev/null";
-    const secular::test::ShellRun shell = secular::test::run_shell(command);
-    Output r;
-    r.status = shell.status;
-    r.out = shell.out;
-    return r;
+    return secular::test::run_shell(command);
 }
 
 // Address randomisation for the children while one lives (the personality is inherited), so

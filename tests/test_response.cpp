@@ -64,14 +64,10 @@ const ResponseOutcome& outcome() {
     return o;
 }
 
-struct Outcome {
-    int status = -1;
-    std::string out;
-};
+using Outcome = secular::test::ShellRun;
 Outcome run(const std::string& args) {
     const std::string command = std::string(SECULAR_EXE) + " " + args + " 2>&1";
-    const secular::test::ShellRun shell = secular::test::run_shell(command);
-    return {shell.status, shell.out};
+    return secular::test::run_shell(command);
 }
 
 }  // namespace
