@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <exception>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -244,9 +245,20 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
         stats.failed_steps += failed;
         stats.t_reached = t;
     };
+    // Hairer's stiffness test (DOP853's NSTIFF = 1000): every 1000th accepted step, and each
+    // step while it fires, h times the Lipschitz estimate of the last two evaluations (both at
+    // t + h) against the stability boundary 6.1; 15 firings with no 6 quiet steps between them
+    // say that the step is held down by stability, not accuracy.
+    int stiff_firings = 0, quiet = 0;
     auto fail = [&](const std::string& why) {
         finish();
-        throw IntegrationError("dop853", t, why);
+        std::string message = why;
+        if (stats.stiff_from >= 0) {
+            std::ostringstream os;
+            os << "; the problem seems stiff from t = " << stats.stiff_from << ": try an implicit method (--method cvode-bdf)";
+            message += os.str();
+        }
+        throw IntegrationError("dop853", t, message);
     };
 
     std::size_t next = 0;
@@ -329,6 +341,20 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
                 const double new_t = truncated ? target : t + step;
                 f(new_t, static_cast<const double*>(ynew.data()), k[12].data());  // FSAL
                 ++evals;
+                if (steps % 1000 == 0 || stiff_firings > 0) {
+                    double num = 0, den = 0;  // stage 12 (at t + h, its state in `stage`) against the FSAL evaluation
+                    for (int i = 0; i < n; ++i) {
+                        const double df = k[12][i] - k[stages - 1][i], dy = ynew[i] - stage[i];
+                        num += df * df;
+                        den += dy * dy;
+                    }
+                    if (den > 0 && step * std::sqrt(num / den) > 6.1) {
+                        quiet = 0;
+                        if (++stiff_firings == 15 && stats.stiff_from < 0) stats.stiff_from = t;
+                    } else if (++quiet == 6) {
+                        stiff_firings = 0;
+                    }
+                }
                 std::swap(y, ynew);
                 std::swap(k[0], k[12]);
                 t = new_t;

@@ -53,6 +53,10 @@ struct IntegrationStats {
     long jacobian_evals = 0;
     double wall_s = 0;
     double t_reached = 0;
+    // dop853: the time at which Hairer's stiffness test (|h lambda| past the stability boundary
+    // on 15 accepted steps, tested every 1000 steps and then on each) first fired; -1: never.
+    // An implicit method (cvode-bdf) then takes far fewer steps.
+    double stiff_from = -1;
 };
 
 // The integrator could not reach the requested time: step size underflow, too many steps,

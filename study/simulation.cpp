@@ -92,6 +92,31 @@ struct Setup {
     double t_end = 0;
 };
 
+// The fastest oscillation of the leading order (1 when it has no oscillator): what bounds an
+// accurate step from above.
+double fastest_frequency(const Spec& spec) {
+    double fastest = 0;
+    for (const auto& m : spec.leading)
+        if (m.kind == ModeKind::oscillator) fastest = std::max(fastest, std::abs(GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double()));
+    return fastest > 0 ? fastest : 1;
+}
+
+// A final time that no integrator can reach within its step budget (IntegratorOptions::
+// max_steps), refused before any code is compiled: an accurate step resolves the fastest
+// oscillation, so it is at most a period long (at least one step a period; the explicit methods
+// take ten or more). Without this, --t-end 1e300 ran until "too many steps" after a long wait.
+void check_step_budget(const Spec& spec, double t_end, const SourceLocation& where) {
+    const double period = 2 * M_PI / fastest_frequency(spec);
+    const double periods = t_end / period;
+    const auto budget = static_cast<double>(numeric::IntegratorOptions{}.max_steps);
+    if (periods <= budget) return;
+    std::ostringstream os;
+    os << std::setprecision(6) << "t_end = " << t_end << " is " << periods << " periods (of " << period
+       << ") of the fastest oscillation of the leading order; an integration takes at most " << numeric::IntegratorOptions{}.max_steps
+       << " steps, and at least one a period: give a final time of at most " << budget * period;
+    throw InputError(where, os.str());
+}
+
 Setup resolve(const SimulationRequest& c, const Spec& spec) {
     const SourceLocation where{spec.file, 0, 0};
     Setup s;
@@ -161,6 +186,7 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
         throw InputError(where, "no final time: give --t-end (the spec has no certify.horizon)");
     }
     if (!(s.t_end > 0) || !std::isfinite(s.t_end)) throw InputError(where, "--t-end must be a positive number");
+    check_step_budget(spec, s.t_end, c.t_end ? SourceLocation{"--t-end", 0, 0} : spec.certify->horizon_where);
     if (!(c.rtol > 0) || !(c.atol > 0) || !std::isfinite(c.rtol) || !std::isfinite(c.atol))
         throw InputError({"--rtol", 0, 0}, "--rtol and --atol must be finite positive numbers");
     return s;
@@ -295,6 +321,12 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         stats = numeric::integrate(system, 0, s.t_end, y, options, times, sampler);
     }
     result.stats = stats;
+    if (stats.stiff_from >= 0) {
+        std::ostringstream os;
+        os << stats.method << " took " << stats.steps << " steps: the problem seems stiff from t = " << stats.stiff_from
+           << " on (its step is held down by stability, not accuracy); an implicit method takes far fewer: --method cvode-bdf";
+        say(os.str());
+    }
 
     if (energy)
     for (std::size_t k = 0; k + names.size() <= observed.size(); k += names.size()) energy->observe(&observed[k]);
@@ -332,6 +364,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     j["steps"] = stats.steps;
     j["failed_steps"] = stats.failed_steps;
     j["wall_s"] = stats.wall_s;
+    if (stats.stiff_from >= 0) j["stiff_from"] = stats.stiff_from;  // the stiffness test of dop853 fired
     j["conservative"] = conservative.conservative;
     if (energy) {
         j["energy"] = {{"initial", energy->initial()},

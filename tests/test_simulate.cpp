@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -310,6 +311,49 @@ TEST(SimulateCli, BadInputIsExitTwo) {
     // A spec without a `certify` section gives no initial state.
     const Result missing = secular_run("simulate tests/specs/textbook/internal_resonance.yaml --set a1=1 --set a2=1 --eps 0.1 --t-end 1");
     EXPECT_TRUE(contains(missing.err, "no initial value for 'x'")) << missing.err;
+}
+
+// A final time beyond any integrator's step budget (at least one step a period of the fastest
+// oscillation, 5e7 steps) is refused before anything is compiled or integrated: --t-end 1e300
+// ran until "too many steps" after minutes. The largest final time that fits is in the message.
+TEST(SimulateCli, AFinalTimeBeyondTheStepBudgetIsRefusedAtOnce) {
+    for (const char* t_end : {"1e300", "1e9"}) {
+        const auto start = std::chrono::steady_clock::now();
+        const Result r = secular_run(std::string("simulate derivations/parametric_duffing.yaml --t-end ") + t_end);
+        EXPECT_EQ(r.status, 2) << t_end << ": " << r.err;
+        EXPECT_EQ(r.err.rfind("--t-end: t_end = ", 0), 0u) << r.err;
+        EXPECT_TRUE(contains(r.err, "give a final time of at most 3.14159e+08")) << r.err;
+        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+    }
+    // Within the budget it is accepted (and integrated: a short run).
+    const Result fits = secular_run("simulate derivations/parametric_duffing.yaml --t-end 100");
+    EXPECT_EQ(fits.status, 0) << fits.err;
+}
+
+// DOP853's stiffness test: a relaxation oscillation (Van der Pol, eps*mu = 1000) is said to be
+// stiff, with the time and the method to use instead; an oscillator that is not stiff is not.
+TEST(SimulateCli, AStiffSystemIsSaidToBeStiffAndANonStiffOneIsNot) {
+    const Result stiff = secular_run("simulate tests/specs/numerics/stiff_van_der_pol.yaml --t-end 10");
+    ASSERT_EQ(stiff.status, 0) << stiff.err;
+    const auto j = nlohmann::json::parse(stiff.out);
+    ASSERT_TRUE(j.contains("stiff_from")) << stiff.out;
+    EXPECT_GT(j.at("stiff_from").get<double>(), 0);
+    EXPECT_LT(j.at("stiff_from").get<double>(), 10);
+    EXPECT_TRUE(contains(stiff.err, "the problem seems stiff from t = ")) << stiff.err;
+    EXPECT_TRUE(contains(stiff.err, "--method cvode-bdf")) << stiff.err;
+    // The method it names takes far fewer steps, and is not said to be stiff (its test is dop853's).
+    const Result bdf = secular_run("simulate tests/specs/numerics/stiff_van_der_pol.yaml --t-end 10 --method cvode-bdf");
+    ASSERT_EQ(bdf.status, 0) << bdf.err;
+    const auto b = nlohmann::json::parse(bdf.out);
+    EXPECT_FALSE(b.contains("stiff_from"));
+    EXPECT_LT(10 * b.at("steps").get<long>(), j.at("steps").get<long>());
+    // Tens of thousands of dop853 steps on an oscillator that is not stiff: no word of stiffness.
+    const Result smooth = secular_run("simulate derivations/parametric_duffing.yaml --t-end 20000");
+    ASSERT_EQ(smooth.status, 0) << smooth.err;
+    const auto d = nlohmann::json::parse(smooth.out);
+    EXPECT_GT(d.at("steps").get<long>(), 10000);
+    EXPECT_FALSE(d.contains("stiff_from"));
+    EXPECT_FALSE(contains(smooth.err, "stiff")) << smooth.err;
 }
 
 TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
