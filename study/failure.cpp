@@ -9,6 +9,7 @@
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
 
+#include <filesystem>
 #include <new>
 
 namespace secular {
@@ -38,6 +39,9 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
     } catch (const numeric::IntegrationError& e) {
         // Not a bug: the solution blew up, the problem is stiff, ... (what() has the time).
         return {internal_failure, where + "numerical failure: " + e.what()};
+    } catch (const std::filesystem::filesystem_error& e) {
+        // An output folder that cannot be made, a file that cannot be moved into place: no bug of ours.
+        return {internal_failure, where + "cannot write: " + e.what()};
     } catch (const std::bad_alloc&) {
         return {internal_failure, where + "out of memory (std::bad_alloc): the input asks for more than this machine has"};
     } catch (const numeric::CompileError& e) {

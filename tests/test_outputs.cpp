@@ -365,6 +365,28 @@ TEST(Outputs, WriteErrorsExit3NamingTheFile) {
     EXPECT_TRUE(contains(slurp(out / "report.md"), "parametric_duffing derive")) << head_of(out / "report.md");
 }
 
+// An output folder that cannot be made (a regular file stands where its parent should be):
+// every command that writes a folder says so, exit 3, and calls it no internal error.
+TEST(Outputs, AnOutputFolderThatCannotBeMadeIsExit3NotAnInternalError) {
+    const fs::path dir = scratch("blocked");
+    std::ofstream(dir / "file") << "a file, not a folder\n";
+    const std::string blocked = (dir / "file" / "out").string();
+    const std::string spec = (source_dir / "derivations/parametric_duffing.yaml").string();
+    const fs::path err = scratch("err") / "stderr.txt";
+    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+             {"codegen", spec, "-o", blocked},
+             {"figures", spec, "-o", blocked, "--no-render"},
+             {"response", spec, "--parameter", "delta1", "--range", "0:1", "--points", "4", "-o", blocked, "--no-render"},
+             {"floquet", spec, "--x", "delta1:0:1", "--y", "eps:0.01:0.1", "--grid", "4", "--steps", "16", "-o", blocked, "--no-render"},
+             {"verify", spec, "--no-certify", "--report", blocked + "/claims.md"}}) {
+        const int status = run_to_end(args, source_dir, fs::temp_directory_path(), test_cache(), err);
+        const std::string message = slurp(err);
+        EXPECT_EQ(status, 3) << args.front() << ": " << message;
+        EXPECT_TRUE(contains(message, "cannot write")) << args.front() << ": " << message;
+        EXPECT_FALSE(contains(message, "internal error")) << args.front() << ": " << message;
+    }
+}
+
 // A full disk: a 64 KiB tmpfs, mostly filled. Exit 3, the file named, no report that claims
 // success, no temporary left. Needs mount(2) (root); skipped otherwise.
 TEST(Outputs, AFullDiskExits3AndLeavesNoReportClaimingSuccess) {
