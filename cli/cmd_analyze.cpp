@@ -10,10 +10,11 @@
 
 namespace secular::cli {
 
-int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& err) {
+int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        const Spec spec = load_spec(command.spec);
-        const Analysis analysis = analyze(spec, derive(spec));
+        const Study study = load_study(command.spec, study_options);
+        const Spec& spec = study.spec();
+        const Analysis& analysis = study.analysis();
         const std::string title = spec.title.empty() ? spec.name : spec.title + " (" + spec.name + ")";
         if (command.format == "json") {
             nlohmann::json j = to_json(analysis);

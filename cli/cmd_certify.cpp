@@ -34,11 +34,11 @@ std::vector<double> parse_eps_list(const std::string& text) {
 
 }  // namespace
 
-int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err) {
+int run_certify(const CertifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<double> eps = command.eps.empty() ? std::vector<double>{} : parse_eps_list(command.eps);
         const bool tty = isatty(fileno(stderr)) != 0;
-        const Study study = load_study(command.spec);
+        const Study study = load_study(command.spec, study_options);
         CertifyOptions options;
         options.eps = eps;
         if (tty) options.progress = progress_bar(study.name(), err);

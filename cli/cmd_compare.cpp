@@ -19,9 +19,9 @@ namespace secular::cli {
 
 namespace fs = std::filesystem;
 
-int run_compare(const std::string& spec_path, const std::string& format, std::ostream& out, std::ostream& err) {
+int run_compare(const std::string& spec_path, const std::string& format, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        const Study study = load_study(spec_path);
+        const Study study = load_study(spec_path, study_options);
         const paper::CompareOutcome outcome = paper::compare_with_paper(study);
         for (const auto& note : study.compiled().notes()) err << "secular compare: " << note << "\n";
         if (format == "json") {

@@ -20,7 +20,7 @@ namespace secular::cli {
 namespace fs = std::filesystem;
 
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                std::ostream& out, std::ostream& err) {
+                const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const std::string source = spec.empty() ? std::string("derivations") : spec;
         figures::FiguresOptions options;
@@ -35,7 +35,7 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         // Each spec loaded, derived and analysed once, for make_figures and the figures below.
         std::vector<Study> studies;
         for (const auto& file : files) {
-            studies.push_back(load_study(file.string()));
+            studies.push_back(load_study(file.string(), study_options));
             try {
                 options.prepared[file.lexically_normal().string()] = studies.back().prepared();
             } catch (...) {

@@ -40,7 +40,7 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     return sub;
 }
 
-int run_floquet(const FloquetCommand& c, std::ostream& out, std::ostream& err) {
+int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         FloquetRequest r;
         r.x = axis(c.x, "--x");
@@ -52,7 +52,7 @@ int run_floquet(const FloquetCommand& c, std::ostream& out, std::ostream& err) {
         r.steps = c.steps;
         r.output = c.output;
         r.render = !c.no_render;
-        const Study study = load_study(c.spec);
+        const Study study = load_study(c.spec, study_options);
         const FloquetOutcome o = floquet_chart(study, r);
         for (const auto& note : study.compiled().notes()) err << "secular floquet: " << note << '\n';
         const auto& j = o.json;

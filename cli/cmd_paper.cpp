@@ -5,11 +5,12 @@
 
 namespace secular::cli {
 
-int run_paper(const PaperCommand& command, std::ostream& err) {
+int run_paper(const PaperCommand& command, const StudyOptions& study_options, std::ostream& err) {
     paper::PaperOptions options;
     options.output = command.output;
     options.derivations = command.derivations;
     options.tex = command.tex;
+    options.study = study_options;
     return paper::run_paper(options, err);
 }
 

@@ -89,7 +89,7 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     return sub;
 }
 
-int run_response(const ResponseCommand& c, std::ostream& out, std::ostream& err) {
+int run_response(const ResponseCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         ResponseRequest r;
         r.parameter = c.parameter;
@@ -102,7 +102,7 @@ int run_response(const ResponseCommand& c, std::ostream& out, std::ostream& err)
         r.output = c.output;
         r.render = !c.no_render;
         r.message = [&err](const std::string& m) { err << "secular response: " << m << '\n'; };
-        const Study study = load_study(c.spec);
+        const Study study = load_study(c.spec, study_options);
         const ResponseOutcome o = frequency_response(study, r);
         if (c.format == "json") {
             out << o.json.dump(2) << '\n';

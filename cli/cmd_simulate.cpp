@@ -36,10 +36,10 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     return sub;
 }
 
-int run_simulate(const SimulateCommand& c, std::ostream& out, std::ostream& err) {
+int run_simulate(const SimulateCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         if (!fs::exists(c.spec)) throw InputError({c.spec, 0, 0}, "no such file");
-        const Study study = load_study(c.spec);
+        const Study study = load_study(c.spec, study_options);
         SimulationRequest r;
         r.eps = c.eps;
         r.set = c.set;

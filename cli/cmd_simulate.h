@@ -1,6 +1,8 @@
 // `secular simulate SPEC`: integrate the full equations of a spec (cli/cmd_simulate.cpp).
 #pragma once
 
+#include "study/study.h"
+
 #include <cstddef>
 #include <iosfwd>
 #include <optional>
@@ -31,6 +33,6 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& command);
 
 // Runs it: JSON or CSV on `out`, messages on `err`; returns the exit status (0, 2 bad input,
 // 3 numerical failure).
-int run_simulate(const SimulateCommand& command, std::ostream& out, std::ostream& err);
+int run_simulate(const SimulateCommand& command, const secular::StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 }  // namespace secular::cli

@@ -33,11 +33,14 @@ std::string labels_file(const std::vector<std::string>& inputs, const std::strin
 // apart from holds (apply_certification). A spec without a certify section is left as it is, and
 // said so; a certification that cannot run (its code does not compile, the integration fails)
 // certifies nothing, so its claims are told that.
-void consult_certification(std::vector<SystemVerification>& systems, std::ostream& err) {
+void consult_certification(std::vector<SystemVerification>& systems, const std::map<std::string, Study>& studies, std::ostream& err) {
     std::map<std::string, CertificationSummary> by_system;
     for (const auto& s : systems) {
         if (s.error || s.spec_file.empty()) continue;
-        const Study study = Study::load(s.spec_file);
+        const auto found = studies.find(s.spec_file);
+        if (found == studies.end()) continue;  // not prepared by run_verification: it failed before
+        const Study& study = found->second;
+        if (by_system.count(s.name)) continue;  // a second claims file of the same spec
         if (!study.spec().certify) {
             err << "secular verify: " << s.name << " has no certify section: its claims are not told of a certification" << std::endl;
             continue;
@@ -58,11 +61,18 @@ void consult_certification(std::vector<SystemVerification>& systems, std::ostrea
 }  // namespace
 
 int run_verify(const std::vector<std::string>& given, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels, bool certify_expansions, std::ostream& out, std::ostream& err) {
+               const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<std::string> inputs = given.empty() ? std::vector<std::string>{"derivations"} : given;
-        std::vector<SystemVerification> systems = run_verification(inputs, &err);
-        if (certify_expansions) consult_certification(systems, err);
+        // One study per spec, derived once with the global options: the claims and the
+        // certification take the same derivation.
+        std::map<std::string, Study> studies;
+        const SpecPreparer prepare = [&](const std::string& spec_path) {
+            err << "secular verify: " << spec_path << ": deriving and analysing..." << std::endl;
+            return studies.try_emplace(spec_path, load_study(spec_path, study_options)).first->second.prepared();
+        };
+        std::vector<SystemVerification> systems = run_verification(inputs, &err, prepare);
+        if (certify_expansions) consult_certification(systems, studies, err);
         std::optional<LabelCoverage> coverage;
         if (!tex.empty()) {
             const TexSource source = read_tex(tex);

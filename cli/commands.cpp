@@ -33,7 +33,7 @@ Spec load(const std::string& path) {
 
 }  // namespace
 
-Study load_study(const std::string& path) { return Study::from_spec(load(path)); }
+Study load_study(const std::string& path, const StudyOptions& options) { return Study::from_spec(load(path), options); }
 
 std::function<void(double, const std::string&)> progress_bar(const std::string& name, std::ostream& err) {
     return [&err, name](double fraction, const std::string& what) {
@@ -51,9 +51,10 @@ int report_failure(const std::exception_ptr& error, const std::string& context, 
     return f.status;
 }
 
-int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& err) {
+int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        const Derivation d = derive(load(command.spec));
+        const Study study = load_study(command.spec, study_options);
+        const Derivation& d = study.derivation();
         // On stderr too: the LaTeX and export formats have no place for them.
         for (const auto& w : d.warnings) err << "secular derive: warning: " << w << '\n';
         if (command.format == "json") {

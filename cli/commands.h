@@ -39,7 +39,7 @@ struct AnalyzeCommand {
 };
 
 // `secular analyze SPEC`: polar form, frames, invariants, fixed points, tongues.
-int run_analyze(const AnalyzeCommand& command, std::ostream& out, std::ostream& err);
+int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 struct CertifyCommand {
     std::string spec;
@@ -48,8 +48,9 @@ struct CertifyCommand {
     bool strict = false;
 };
 
-// The spec at `path` loaded as a study (a missing file or a folder is an InputError).
-Study load_study(const std::string& path);
+// The spec at `path` loaded as a study (a missing file or a folder is an InputError). Every
+// command's studies take the options main() made from the global options (--max-order-seconds).
+Study load_study(const std::string& path, const StudyOptions& options);
 
 struct FloquetCommand {
     std::string spec, x, y, eps, output;
@@ -58,7 +59,7 @@ struct FloquetCommand {
     int steps = 256;
     bool no_render = false;
 };
-int run_floquet(const FloquetCommand& command, std::ostream& out, std::ostream& err);
+int run_floquet(const FloquetCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 struct ResponseCommand {
     std::string spec, parameter, range, eps, coordinate, output;
@@ -68,11 +69,11 @@ struct ResponseCommand {
     bool full = false;
     bool no_render = false;
 };
-int run_response(const ResponseCommand& command, std::ostream& out, std::ostream& err);
+int run_response(const ResponseCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // A progress bar on `err` for long runs: "NAME [#####     ]  50% what".
 std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
-int run_certify(const CertifyCommand& command, std::ostream& out, std::ostream& err);
+int run_certify(const CertifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 struct PaperCommand {
     std::string output = "out/paper";
@@ -81,12 +82,12 @@ struct PaperCommand {
 };
 
 // `secular derive SPEC`: the derivation printed to `out`.
-int run_derive(const DeriveCommand& command, std::ostream& out, std::ostream& err);
+int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // `secular paper`: derive, analyze, certify and compare the paper's systems (and the
 // consistent sliding dimer), verify the claims, draw the figures; report.md/report.json and
 // every stage's files in the output folder, progress on `err` (cli/cmd_paper.cpp).
-int run_paper(const PaperCommand& command, std::ostream& err);
+int run_paper(const PaperCommand& command, const StudyOptions& study_options, std::ostream& err);
 
 // No subcommand was parsed (CLI11's require_subcommand prevents it): a message and status 3.
 int no_command(std::ostream& err);

@@ -18,18 +18,18 @@
 
 // Bodies in cli/cmd_codegen.cpp and cli/cmd_compare.cpp.
 namespace secular::cli {
-int run_codegen(const std::string& spec, const std::string& output, std::ostream& out, std::ostream& err);
-int run_compare(const std::string& spec, const std::string& format, std::ostream& out, std::ostream& err);
+int run_codegen(const std::string& spec, const std::string& output, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+int run_compare(const std::string& spec, const std::string& format, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_floquet.cpp.
 CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
 // Body in cli/cmd_response.cpp.
 CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
 // Body in cli/cmd_figures.cpp.
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                std::ostream& out, std::ostream& err);
+                const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
 int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels, bool certify_expansions, std::ostream& out, std::ostream& err);
+               const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 }  // namespace secular::cli
 
 namespace {
@@ -133,7 +133,9 @@ int run(int argc, char** argv) {
         const int code = app.exit(e);  // prints help, version or the usage error
         return code == 0 ? ExitStatus::ok : ExitStatus::bad_input;
     }
-    secular::DeriveLimits limits;
+    // The global options, handed to every command (no process-wide state).
+    secular::StudyOptions study_options;
+    secular::DeriveLimits& limits = study_options.derive.limits;
     if (!max_order_seconds.empty()) {
         limits.max_order_seconds = secular::cli::finite_number(max_order_seconds, "--max-order-seconds");
         if (limits.max_order_seconds < 0) {
@@ -141,19 +143,18 @@ int run(int argc, char** argv) {
         }
     }
     limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };
-    secular::set_derive_limits(std::move(limits));
 
-    if (derive_app->parsed()) return secular::cli::run_derive(derive, std::cout, std::cerr);
-    if (certify_app->parsed()) return secular::cli::run_certify(certify, std::cout, std::cerr);
-    if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, std::cout, std::cerr);
-    if (paper_app->parsed()) return secular::cli::run_paper(paper, std::cerr);
-    if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, std::cout, std::cerr);
-    if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, std::cout, std::cerr);
-    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, !verify_no_certify, std::cout, std::cerr);
-    if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, std::cout, std::cerr);
-    if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, std::cout, std::cerr);
-    if (response_app->parsed()) return secular::cli::run_response(response, std::cout, std::cerr);
-    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, std::cout, std::cerr);
+    if (derive_app->parsed()) return secular::cli::run_derive(derive, study_options, std::cout, std::cerr);
+    if (certify_app->parsed()) return secular::cli::run_certify(certify, study_options, std::cout, std::cerr);
+    if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, study_options, std::cout, std::cerr);
+    if (paper_app->parsed()) return secular::cli::run_paper(paper, study_options, std::cerr);
+    if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, study_options, std::cout, std::cerr);
+    if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, study_options, std::cout, std::cerr);
+    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, !verify_no_certify, study_options, std::cout, std::cerr);
+    if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, study_options, std::cout, std::cerr);
+    if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, study_options, std::cout, std::cerr);
+    if (response_app->parsed()) return secular::cli::run_response(response, study_options, std::cout, std::cerr);
+    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, study_options, std::cout, std::cerr);
     return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }
 

@@ -26,6 +26,7 @@ struct PaperOptions {
     std::filesystem::path output = "out/paper";
     std::filesystem::path derivations = "derivations";  // relative to the current directory
     std::filesystem::path tex;  // the paper's LaTeX source: its figure captions (empty: none quoted)
+    StudyOptions study;         // of every system's study (its derivation limits)
 };
 
 // `secular paper`: derive, analyze, certify and compare the paper's systems (and the

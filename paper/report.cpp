@@ -342,7 +342,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
 
             err << "secular paper: " << tag << ": derive" << std::endl;
             sys.stages.push_back(run_stage("derive", sys.spec, err, [&](Stage& st) {
-                study = Study::load(sys.spec);
+                study = Study::load(sys.spec, command.study);
                 sys.title = study->spec().title;
                 sys.source = study->spec().source;
                 derivation = &study->derivation();
@@ -421,7 +421,14 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
         std::vector<SystemVerification> verification;
         std::optional<LabelCoverage> coverage;
         Stage verify = run_stage("verify", derivations.string(), err, [&](Stage& st) {
-            verification = run_verification({derivations.string()}, &err, prepared);
+            // A spec of derivations/ that is not one of the systems above gets its study here, with the same options.
+            std::map<std::string, Study> others;
+            const SpecPreparer prepare = [&](const std::string& spec_path) {
+                if (const auto it = prepared.find(spec_path); it != prepared.end()) return it->second;
+                err << "secular paper: " << spec_path << ": deriving and analysing for the claims" << std::endl;
+                return others.try_emplace(spec_path, Study::load(spec_path, command.study)).first->second.prepared();
+            };
+            verification = run_verification({derivations.string()}, &err, prepare);
             // A claim that holds on an expansion which does not certify is kept apart from holds.
             std::map<std::string, CertificationSummary> certified;
             for (const auto& s : systems) {

@@ -30,8 +30,10 @@ Study Study::from_spec(Spec spec, const StudyOptions& options) {
 
 const Spec& Study::spec() const { return state_->spec; }
 
+const StudyOptions& Study::options() const { return state_->options; }
+
 const Derivation& Study::derivation() const {
-    if (!state_->derivation) state_->derivation = derive(state_->spec);
+    if (!state_->derivation) state_->derivation = derive(state_->spec, state_->options.derive);
     return *state_->derivation;
 }
 
@@ -41,7 +43,7 @@ const Analysis& Study::analysis() const {
 }
 
 const PredictedOrder& Study::predicted_order() const {
-    if (!state_->predicted) state_->predicted = predict_error_order(state_->spec, derivation());
+    if (!state_->predicted) state_->predicted = predict_error_order(state_->spec, derivation(), state_->options.derive);
     return *state_->predicted;
 }
 

@@ -15,6 +15,7 @@
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/error_order.h"
+#include "symbolic/multiple_scales.h"
 #include "symbolic/prepared.h"
 #include "symbolic/spec.h"
 
@@ -32,6 +33,7 @@ inline constexpr const char* version = "0.1.0";
 #endif
 
 struct StudyOptions {
+    DeriveOptions derive;  // every derivation of the study (its own, the longer one of predicted_order())
     numeric::CompileOptions compile;
 };
 
@@ -44,6 +46,7 @@ public:
     [[nodiscard]] const Spec& spec() const;
     [[nodiscard]] const std::string& name() const { return spec().name; }
     [[nodiscard]] const std::string& file() const { return spec().file; }
+    [[nodiscard]] const StudyOptions& options() const;
 
     // Each computed once, on first use (exceptions of the stage propagate, and are thrown
     // again on the next call).

@@ -75,7 +75,7 @@ Spec extend_expansion(const Spec& spec) {
     return out;
 }
 
-PredictedOrder predict_error_order(const Spec& spec, const Derivation& derivation) {
+PredictedOrder predict_error_order(const Spec& spec, const Derivation& derivation, const DeriveOptions& options) {
     PredictedOrder out;
     const SlowFlow flow = slow_flow(derivation);
     out.flow_timescale = flow.timescale;
@@ -91,7 +91,7 @@ PredictedOrder predict_error_order(const Spec& spec, const Derivation& derivatio
     longer = extend_expansion(longer);
     Derivation extended;
     try {
-        extended = derive(longer);
+        extended = derive(longer, options);
     } catch (const ExpansionError& err) {
         if (attempt == 0) throw;
         out.next_timescale = vanished_up_to + 1;

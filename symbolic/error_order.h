@@ -5,6 +5,7 @@
 #pragma once
 
 #include "symbolic/derivation.h"
+#include "symbolic/multiple_scales.h"
 #include "symbolic/spec.h"
 
 #include <ginac/ginac.h>
@@ -26,6 +27,7 @@ struct PredictedOrder {
 // terms) with the time scales that needs. Throws what derive() throws.
 Spec extend_expansion(const Spec& spec);
 
-PredictedOrder predict_error_order(const Spec& spec, const Derivation& derivation);
+// The longer expansions are derived with `options` (its limits, its self-checks).
+PredictedOrder predict_error_order(const Spec& spec, const Derivation& derivation, const DeriveOptions& options = {});
 
 }  // namespace secular

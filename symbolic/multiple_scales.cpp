@@ -805,16 +805,6 @@ Derivation Engine::result() {
 
 }  // namespace
 
-namespace {
-DeriveLimits& limits_in_force() {
-    static DeriveLimits limits;
-    return limits;
-}
-}  // namespace
-
-void set_derive_limits(DeriveLimits limits) { limits_in_force() = std::move(limits); }
-const DeriveLimits& derive_limits() { return limits_in_force(); }
-
 Derivation derive(const Spec& spec, const DeriveOptions& options) {
     Engine engine(spec, options);
     return engine.run();

@@ -39,11 +39,6 @@ struct DeriveLimits {
     std::function<void(const std::string&)> progress;
 };
 
-// Process-wide: what every DeriveOptions starts from. The CLI sets it once, before any work,
-// from --max-order-seconds (and its progress line on stderr); not for concurrent change.
-void set_derive_limits(DeriveLimits limits);
-const DeriveLimits& derive_limits();
-
 struct DeriveOptions {
     bool self_checks = true;  // conjugate symmetry, secular-term removal and the reconstituted
                               // equation of motion after each order
@@ -51,7 +46,9 @@ struct DeriveOptions {
     // classical reduction, which fails it.
     bool reconstitution_check = true;
     MixedDerivatives mixed = MixedDerivatives::ordered;
-    DeriveLimits limits = derive_limits();
+    // The CLI fills it from --max-order-seconds (and its progress line on stderr); a Study
+    // carries it to every derivation it makes (StudyOptions::derive).
+    DeriveLimits limits;
 };
 
 // Throws InputError/ExpansionError for specs the method cannot handle, EngineError on

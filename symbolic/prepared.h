@@ -2,6 +2,7 @@
 // stage that would otherwise load it again from its path (verification, figures).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -19,5 +20,10 @@ struct PreparedSpec {
 
 // By the spec's path, lexically normal (std::filesystem::path::lexically_normal).
 using PreparedSpecs = std::map<std::string, PreparedSpec>;
+
+// The caller's spec at a path (lexically normal), loaded, derived and analysed its own way (a
+// study with its options): what it points to outlives the stage. It throws what loading,
+// deriving and analysing throw; an empty PreparedSpec leaves the spec to the stage.
+using SpecPreparer = std::function<PreparedSpec(const std::string& spec_path)>;
 
 }  // namespace secular

@@ -299,17 +299,19 @@ struct Prepared {
 
 // The spec of a claims file, derived and analysed once per run (by path); `spec_file` names
 // the file at fault while it is loaded and worked on.
-const Prepared& prepare(const ClaimsFile& cf, const PreparedSpecs& given, std::map<std::string, Prepared>& prepared,
+const Prepared& prepare(const ClaimsFile& cf, const SpecPreparer& given, std::map<std::string, Prepared>& prepared,
                         std::string& spec_file, std::ostream* progress, const std::string& step) {
     namespace fs = std::filesystem;
     const std::string spec_path = cf.spec.lexically_normal().string();
     if (auto it = prepared.find(spec_path); it != prepared.end()) return it->second;
-    if (const auto g = given.find(spec_path); g != given.end() && g->second.spec != nullptr) {
-        return prepared.emplace(spec_path, Prepared{*g->second.spec, *g->second.derivation, *g->second.analysis}).first->second;
-    }
     if (!fs::exists(cf.spec)) throw InputError({cf.file, 0, 0}, "the spec " + spec_path + " does not exist");
-    if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
     spec_file = spec_path;
+    if (given) {
+        if (const PreparedSpec g = given(spec_path); g.spec != nullptr) {
+            return prepared.emplace(spec_path, Prepared{*g.spec, *g.derivation, *g.analysis}).first->second;
+        }
+    }
+    if (progress != nullptr) *progress << "secular verify: " << step << spec_path << ": deriving and analysing..." << std::endl;
     Prepared p{load_spec(cf.spec), {}, {}};
     p.derivation = derive(p.spec);
     p.analysis = analyze(p.spec, p.derivation);
@@ -319,7 +321,7 @@ const Prepared& prepare(const ClaimsFile& cf, const PreparedSpecs& given, std::m
 }  // namespace
 
 std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress,
-                                                 const PreparedSpecs& given) {
+                                                 const SpecPreparer& given) {
     const std::vector<std::filesystem::path> paths = claims_files(inputs);
     std::map<std::string, Prepared> prepared;              // by spec path
     std::map<std::string, VerificationError> unprepared;  // specs that failed, by path: once per run

@@ -52,9 +52,10 @@ VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 // without claims files, throws InputError before any work; a claims file or spec that cannot
 // be loaded, derived, analysed or verified gets its SystemVerification::error and the run goes
 // on. Progress lines (and each error, with its file and line) go to `progress` if given.
-// Specs in `prepared` (by path) are used as they are instead of being loaded and derived again.
+// Each spec comes from `prepare` when given (the caller's studies, derived with its options),
+// else it is loaded, derived with the default DeriveOptions and analysed here.
 std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr,
-                                                 const PreparedSpecs& prepared = {});
+                                                 const SpecPreparer& prepare = {});
 
 // Verdicts that know what certified (docs/claims.md). A claim that holds (or is equivalent) and
 // rests on the expansion of a system whose certification does not hold becomes

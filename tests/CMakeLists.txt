@@ -2,6 +2,13 @@
 # compile (work in progress elsewhere) does not hide the others' results.
 include(GoogleTest)
 
+# Each build tree's tests have their own temporary folder (TMPDIR, which temp_directory_path()
+# and mkstemp honour): two suites running at once on one machine (build/ and build-asan/, say)
+# do not meet in /tmp through the tests' fixed file names.
+set(SECULAR_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${SECULAR_TEST_TMP})
+set(SECULAR_TEST_ENV "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache;TMPDIR=${SECULAR_TEST_TMP}")
+
 file(GLOB SECULAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -11,9 +18,11 @@ foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
   # Tests read derivations/ and tests/specs/ from the source tree.
   target_compile_definitions(${test_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Generated code compiled at run time (numeric/jit/) is cached in the build tree, not in the
-  # user's ~/.cache: the tests share it, and a second ctest run reuses it.
+  # user's ~/.cache: the tests share it, and a second ctest run reuses it. One variable per
+  # property: gtest_discover_tests splits a list value (so not SECULAR_TEST_ENV here).
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+                       PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
+                                  ENVIRONMENT_MODIFICATION "TMPDIR=set:${SECULAR_TEST_TMP}")
 endforeach()
 
 # test_cli runs the built executable end to end.
@@ -76,13 +85,13 @@ if(Python_EXECUTABLE)
              COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_formats.py ${check} $<TARGET_FILE:secular>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(export_${check} PROPERTIES SKIP_RETURN_CODE 77
-                         ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+                         ENVIRONMENT "${SECULAR_TEST_ENV}")
   endforeach()
   if(TARGET secular_python)
     add_test(NAME python_module
              COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py $<TARGET_FILE:secular>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_module PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
   endif()
 endif()

@@ -189,6 +189,23 @@ TEST(Cli, ADerivationPastItsTimeLimitStopsNamingTheOrderAndTheOption) {
     }
 }
 
+// The limit travels in the study of every command that derives (it was process-wide state
+// that only `derive` was shown to honour): analyze, codegen and verify stop at it too.
+TEST(Cli, TheDerivationTimeLimitReachesEveryCommandThatDerives) {
+    const fs::path dir = scratch("limit");
+    fs::copy_file(source_dir / "tests/specs/bad/limits/duffing_order25.yaml", dir / "duffing_order25.yaml");
+    std::ofstream(dir / "duffing_order25.claims.yaml") << "spec: duffing_order25.yaml\nclaims:\n"
+                                                          "  - label: test:omega\n    kind: identity\n    statement: \"1 = 1\"\n";
+    const std::string spec = quoted((dir / "duffing_order25.yaml").string());
+    for (const std::string& command : {"analyze " + spec, "codegen " + spec + " -o " + quoted((dir / "code").string()),
+                                       "verify --no-certify " + spec}) {
+        const Result r = secular(command + " --max-order-seconds 0.1", source_dir, 60);
+        EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, "the derivation stopped at order eps^")) << command << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, "--max-order-seconds")) << command << ": " << r.err;
+    }
+}
+
 TEST(Cli, ANearResonantForcingIsDerivedWithAWarningNamingTheDivisor) {
     // cos(1000001/1000000*t) on a unit oscillator: the correction is its forcing over
     // 1 - 1.000001^2, 5e5 times larger, and was printed silently (issue 13's resources).
