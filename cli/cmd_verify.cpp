@@ -1,12 +1,12 @@
 // `secular verify [SPEC|DIR ...] [--report F.md] [--json F] [--strict] [--tex F] [--no-certify]`: a computed verdict on
-// every claim (symbolic/verify.h); the work is symbolic/verify_report.h's run_verification.
+// every claim (symbolic/verify/verify.h); the work is symbolic/verify/report.h's run_verification.
 #include "cli/commands.h"
 
 #include "io/output_file.h"
 #include "study/certification.h"
 #include "study/study.h"
-#include "symbolic/verify_labels.h"
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/labels.h"
+#include "symbolic/verify/report.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -18,8 +18,8 @@
 #include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
-#include "symbolic/verify_labels.h"
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/labels.h"
+#include "symbolic/verify/report.h"
 
 #include <algorithm>
 #include <chrono>

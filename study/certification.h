@@ -6,7 +6,7 @@
 
 #include "numeric/certify.h"
 #include "study/study.h"
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/report.h"
 
 #include <nlohmann/json.hpp>
 
@@ -40,7 +40,7 @@ std::vector<double> certify_initial_state(const Study& study, double eps);
 // Text summary of a certification (the `secular certify` output).
 std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
 
-// What a claim resting on the expansion is told of its certification (symbolic/verify_report.h
+// What a claim resting on the expansion is told of its certification (symbolic/verify/report.h
 // apply_certification): certified or not, and the numbers, naming `record` (the JSON written).
 CertificationSummary certification_summary(const CertifyOutcome& outcome, const std::string& record);
 

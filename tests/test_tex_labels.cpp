@@ -3,7 +3,7 @@
 // labels file, and the run on the paper itself when its source is at hand.
 #include "symbolic/markdown.h"
 #include "symbolic/tex_source.h"
-#include "symbolic/verify_labels.h"
+#include "symbolic/verify/labels.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -11,9 +11,9 @@
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
-#include "symbolic/verify.h"
-#include "symbolic/verify_labels.h"
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/verify.h"
+#include "symbolic/verify/labels.h"
+#include "symbolic/verify/report.h"
 
 #include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>

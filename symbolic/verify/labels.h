@@ -16,7 +16,7 @@
 #pragma once
 
 #include "symbolic/tex_source.h"
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/report.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "symbolic/prepared.h"
-#include "symbolic/verify.h"
+#include "symbolic/verify/verify.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-// The toolkit of `secular verify` (symbolic/verify_internal.h): symbols, parsing, zero
+// The toolkit of `secular verify` (symbolic/verify/internal.h): symbols, parsing, zero
 // tests, linear solves, and the derived flow carried through a claim's definitions.
-#include "symbolic/verify_internal.h"
+#include "symbolic/verify/internal.h"
 
 #include "symbolic/ginac_util.h"
 #include "symbolic/printers.h"

@@ -1,4 +1,4 @@
-#include "symbolic/verify_report.h"
+#include "symbolic/verify/report.h"
 
 #include "io/interrupt.h"
 #include "symbolic/markdown.h"

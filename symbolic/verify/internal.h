@@ -1,16 +1,16 @@
-// Internals of `secular verify` shared by symbolic/verify*.cpp: a pool of symbols by
+// Internals of `secular verify` shared by symbolic/verify/*.cpp: a pool of symbols by
 // name, the parsing of claim expressions, numerical zero tests at sample points, and
 // the derived slow flow carried through a claim's definitions (restrictions,
 // linearisation, prescribed solutions, changes of variables).
 //
-// Not a public interface: symbolic/verify.h is.
+// Not a public interface: symbolic/verify/verify.h is.
 #pragma once
 
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
-#include "symbolic/verify.h"
+#include "symbolic/verify/verify.h"
 
 #include <ginac/ginac.h>
 
@@ -215,7 +215,7 @@ std::vector<ComplexMonomial> complex_monomials(const ex& e, Pool& pool, const st
 std::optional<std::string> complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
                                                const std::vector<ex>& derived);
 
-// The kind checks (one function per kind), in verify_*.cpp.
+// The kind checks (one function per kind), in symbolic/verify/*.cpp.
 ClaimVerdict check_amplitude_equation(Context& c);
 ClaimVerdict check_change_of_variables(Context& c);
 ClaimVerdict check_identity(Context& c);
@@ -227,7 +227,7 @@ ClaimVerdict check_fixed_point(Context& c);
 ClaimVerdict check_linearisation(Context& c);
 ClaimVerdict check_eigenvalue(Context& c);
 ClaimVerdict check_tongue(Context& c);
-ClaimVerdict check_stability(Context& c);           // verify_steady.cpp
+ClaimVerdict check_stability(Context& c);           // steady.cpp
 ClaimVerdict check_frequency_response(Context& c);
 ClaimVerdict check_limit_cycle(Context& c);
 ClaimVerdict check_taylor(Context& c);
