@@ -283,7 +283,7 @@ void add_figure_claims(std::vector<SystemVerification>& verification, const figu
             // One label per row: fig:portraitmathieu#c-figure-2.
             v.label = r.label + "#" + (r.panel.empty() ? std::string() : r.panel + "-") + "figure-" + std::to_string(++n);
             v.kind = "figure";
-            v.verdict = "fails";
+            v.verdict = Verdict::fails;
             v.statement = row.quantity + ": " + row.paper + " (the paper)";
             v.derived = row.measured + " (measured)";
             v.detail = "figure " + r.name + ": " + row.quantity + " is " + row.measured + " on the regenerated figure, the paper prints " + row.paper +

@@ -74,7 +74,7 @@ TEST(TexSource, LabelsTheirTargetsAndTheSourcesMistakes) {
     EXPECT_NE(t.problems[1].find("p.tex:8: \\ref{eq:missing} to no label"), std::string::npos) << t.problems[1];
 }
 
-SystemVerification verdicts(std::initializer_list<std::pair<const char*, const char*>> claims) {
+SystemVerification verdicts(std::initializer_list<std::pair<const char*, secular::Verdict>> claims) {
     SystemVerification s;
     s.name = "sys";
     for (const auto& [label, verdict] : claims) {
@@ -92,7 +92,7 @@ TEST(LabelCoverage, ClaimsNotesAndTheUnaccounted) {
     notes["sec:intro"] = {LabelStatus::not_checkable, "a heading", {"n.yaml", 3, 3}};
     notes["eq:two"] = {LabelStatus::input, "spec.yaml equations.y", {"n.yaml", 4, 3}};
     notes["eq:gone"] = {LabelStatus::input, "no such label", {"n.yaml", 5, 3}};
-    const LabelCoverage c = account_labels(t, {verdicts({{"eq:one", "holds"}, {"eq:one#detail", "fails"}, {"fig:nowhere", "holds"}})}, notes, "n.yaml");
+    const LabelCoverage c = account_labels(t, {verdicts({{"eq:one", secular::Verdict::holds}, {"eq:one#detail", secular::Verdict::fails}, {"fig:nowhere", secular::Verdict::holds}})}, notes, "n.yaml");
     ASSERT_EQ(c.labels.size(), 5u);
     EXPECT_EQ(c.labels[1].status, LabelStatus::checked);
     EXPECT_EQ(c.labels[1].claims.size(), 2u);  // eq:one and eq:one#detail
@@ -118,7 +118,7 @@ TEST(LabelCoverage, AClaimChecksTheLabelsItUses) {
     // eq:two is the `where` of a claim on eq:one: the claim's verdict accounts for it, and only
     // through that claim (take the `uses` away and eq:two is unaccounted again).
     const TexSource t = parse_tex(paper_like, "p.tex");
-    SystemVerification s = verdicts({{"eq:one", "fails"}});
+    SystemVerification s = verdicts({{"eq:one", secular::Verdict::fails}});
     s.verdicts[0].uses = {"eq:two", "eq:absent"};
     const LabelCoverage c = account_labels(t, {s}, {}, "n.yaml");
     ASSERT_EQ(c.labels.size(), 5u);
@@ -126,7 +126,7 @@ TEST(LabelCoverage, AClaimChecksTheLabelsItUses) {
     EXPECT_EQ(c.labels[2].status, LabelStatus::checked);
     ASSERT_EQ(c.labels[2].claims.size(), 1u);
     EXPECT_EQ(c.labels[2].claims[0].claim, "eq:one");
-    EXPECT_EQ(c.labels[2].claims[0].verdict, "fails");
+    EXPECT_EQ(secular::to_string(c.labels[2].claims[0].verdict), "fails");
     std::string problems;
     for (const auto& p : c.problems) problems += p + "\n";
     EXPECT_NE(problems.find("claim eq:one: eq:absent is not a label of p.tex"), std::string::npos) << problems;

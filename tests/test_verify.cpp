@@ -92,7 +92,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 // The claims of these labels have that verdict.
 void expect_verdict(const std::vector<ClaimVerdict>& verdicts, const std::string& verdict, const std::vector<std::string>& labels) {
-    for (const auto& label : labels) EXPECT_EQ(verdict_of(verdicts, label).verdict, verdict) << label;
+    for (const auto& label : labels) EXPECT_EQ(secular::to_string(verdict_of(verdicts, label).verdict), verdict) << label;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -105,7 +105,7 @@ TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
                              "tests/specs/claims/forced_duffing.claims.yaml", "tests/specs/claims/van_der_pol.claims.yaml"}) {
         for (const auto& v : verify_file(source(file))) {
             const std::string expected = v.label.substr(5, v.label.find('-') - 5);  // test:<verdict>-...
-            EXPECT_EQ(v.verdict, expected) << v.label << ": " << v.derived << " | " << v.detail;
+            EXPECT_EQ(secular::to_string(v.verdict), expected) << v.label << ": " << v.derived << " | " << v.detail;
             seen[v.kind].insert(expected);
         }
     }
@@ -122,11 +122,11 @@ TEST(VerifyKinds, ACorrectionUnderWhereIsComparedInTheClaimsVariables) {
     // same definition, so the right coefficients hold and a wrong one fails.
     const auto v = verify_file(source("tests/specs/claims/duffing.claims.yaml"));
     const ClaimVerdict& good = verdict_of(v, "test:holds-correction-polar");
-    EXPECT_EQ(good.verdict, "holds") << good.detail;
+    EXPECT_EQ(secular::to_string(good.verdict), "holds") << good.detail;
     EXPECT_TRUE(contains(good.derived, "beta")) << good.derived;
     EXPECT_FALSE(contains(good.derived, "conjugate(A)")) << good.derived;
     const ClaimVerdict& bad = verdict_of(v, "test:fails-correction-polar");
-    EXPECT_EQ(bad.verdict, "fails");
+    EXPECT_EQ(secular::to_string(bad.verdict), "fails");
     EXPECT_TRUE(contains(bad.detail, "printed - derived")) << bad.detail;
 }
 
@@ -134,12 +134,12 @@ TEST(VerifyKinds, AnImplicationSamplesEachSidesVariables) {
     // mu cancels in the sum of the four sides (2*delta1^2); it is sampled all the same.
     const auto v = verify_file(source("tests/specs/claims/damped_mathieu.claims.yaml"));
     const ClaimVerdict& holds = verdict_of(v, "test:holds-implication-cancelling");
-    EXPECT_EQ(holds.verdict, "holds") << holds.detail;
+    EXPECT_EQ(secular::to_string(holds.verdict), "holds") << holds.detail;
     EXPECT_FALSE(contains(holds.detail, "(0 sample points)")) << holds.detail;
     EXPECT_TRUE(contains(verdict_of(v, "test:fails-implication-cancelling").detail, "counterexample"));
     // A premise that no sample satisfies supports nothing: never `holds`, and it says so.
     const ClaimVerdict& never = verdict_of(v, "test:fails-implication-never");
-    EXPECT_EQ(never.verdict, "fails");
+    EXPECT_EQ(secular::to_string(never.verdict), "fails");
     EXPECT_TRUE(contains(never.detail, "inconclusive")) << never.detail;
     EXPECT_TRUE(contains(never.detail, "none of the")) << never.detail;
 }
@@ -670,7 +670,7 @@ namespace {
 // Verdicts that know what certified: a claim resting on an expansion that does not certify
 // does not simply hold; one about the full equations does; a failure stays a failure.
 TEST(VerifyCertification, AClaimOnAnUncertifiedExpansionIsKeptApartFromHolds) {
-    auto make = [](const std::string& kind, const std::string& verdict) {
+    auto make = [](const std::string& kind, secular::Verdict verdict) {
         ClaimVerdict v;
         v.label = "eq:" + kind;
         v.kind = kind;
@@ -679,18 +679,19 @@ TEST(VerifyCertification, AClaimOnAnUncertifiedExpansionIsKeptApartFromHolds) {
     };
     SystemVerification s;
     s.name = "sys";
-    s.verdicts = {make("amplitude_equation", "holds"), make("tongue", "equivalent"), make("taylor", "holds"), make("correction", "fails")};
+    s.verdicts = {make("amplitude_equation", secular::Verdict::holds), make("tongue", secular::Verdict::equivalent),
+                  make("taylor", secular::Verdict::holds), make("correction", secular::Verdict::fails)};
     std::vector<SystemVerification> certified{s};
     apply_certification(certified, {{"sys", {true, "order 2"}}});
-    EXPECT_EQ(certified[0].verdicts[0].verdict, "holds");  // certified: unchanged
+    EXPECT_EQ(secular::to_string(certified[0].verdicts[0].verdict), "holds");  // certified: unchanged
     std::vector<SystemVerification> not_certified{s};
     apply_certification(not_certified, {{"sys", {false, "expected order 2, fitted 0.53"}}});
     const auto& v = not_certified[0].verdicts;
-    EXPECT_EQ(v[0].verdict, "holds_uncertified");
+    EXPECT_EQ(secular::to_string(v[0].verdict), "holds_uncertified");
     EXPECT_NE(v[0].detail.find("fitted 0.53"), std::string::npos) << v[0].detail;
-    EXPECT_EQ(v[1].verdict, "equivalent_uncertified");
-    EXPECT_EQ(v[2].verdict, "holds");  // about the full equations: it does not rest on the expansion
-    EXPECT_EQ(v[3].verdict, "fails");
+    EXPECT_EQ(secular::to_string(v[1].verdict), "equivalent_uncertified");
+    EXPECT_EQ(secular::to_string(v[2].verdict), "holds");  // about the full equations: it does not rest on the expansion
+    EXPECT_EQ(secular::to_string(v[3].verdict), "fails");
     const VerdictCounts c = count_verdicts(not_certified);
     EXPECT_EQ(c.holds, 1);
     EXPECT_EQ(c.uncertified, 2);

@@ -1004,7 +1004,7 @@ std::optional<ex> Context::derived_invariant(const std::string& name) {
     return f.express(it->second);
 }
 
-ClaimVerdict make_verdict(const Context& c, const std::string& verdict, const std::string& derived, const std::string& derived_latex,
+ClaimVerdict make_verdict(const Context& c, Verdict verdict, const std::string& derived, const std::string& derived_latex,
                           const std::string& detail) {
     ClaimVerdict v;
     v.system = c.spec.name;

@@ -214,7 +214,7 @@ ClaimVerdict compare_rates(Context& c, bool allow_other_timescales) {
     Flow& f = c.flow();
     const std::string steps = f.steps.empty() ? "" : " Flow: " + join(f.steps, "; ") + ".";
     if (all) {
-        return make_verdict(c, "holds", join(derived_text, "; "), join(derived_latex, " \\\\ "), "the printed equations are the derived ones." + steps);
+        return make_verdict(c, Verdict::holds, join(derived_text, "; "), join(derived_latex, " \\\\ "), "the printed equations are the derived ones." + steps);
     }
     // Equivalences.
     bool complex_only = true;
@@ -230,14 +230,14 @@ ClaimVerdict compare_rates(Context& c, bool allow_other_timescales) {
             derived.push_back(r.derived);
         }
         if (auto eq = complex_equivalence(c, names, stated, derived)) {
-            return make_verdict(c, "equivalent", join(derived_text, "; "), join(derived_latex, " \\\\ "),
+            return make_verdict(c, Verdict::equivalent, join(derived_text, "; "), join(derived_latex, " \\\\ "),
                                 "equivalent under " + *eq + ". " + join(diffs, "; ") + "." + steps);
         }
     } else if (auto eq = real_equivalence(c, rates)) {
-        return make_verdict(c, "equivalent", join(derived_text, "; "), join(derived_latex, " \\\\ "),
+        return make_verdict(c, Verdict::equivalent, join(derived_text, "; "), join(derived_latex, " \\\\ "),
                             "equivalent under " + *eq + ". " + join(diffs, "; ") + "." + steps);
     }
-    return make_verdict(c, "fails", join(derived_text, "; "), join(derived_latex, " \\\\ "), join(diffs, "; ") + "." + steps);
+    return make_verdict(c, Verdict::fails, join(derived_text, "; "), join(derived_latex, " \\\\ "), join(diffs, "; ") + "." + steps);
 }
 
 }  // namespace
@@ -267,8 +267,8 @@ ClaimVerdict check_identity(Context& c) {
     }
     std::string how = "checked exactly or at random points";
     if (c.has_flow() && !c.flow().steps.empty()) how += "; flow: " + join(c.flow().steps, "; ");
-    if (all) return make_verdict(c, "holds", join(derived, "; "), join(derived_latex, " \\\\ "), "identity holds (" + how + ").");
-    return make_verdict(c, "fails", join(derived, "; "), join(derived_latex, " \\\\ "), join(diffs, "; ") + " (" + how + ").");
+    if (all) return make_verdict(c, Verdict::holds, join(derived, "; "), join(derived_latex, " \\\\ "), "identity holds (" + how + ").");
+    return make_verdict(c, Verdict::fails, join(derived, "; "), join(derived_latex, " \\\\ "), join(diffs, "; ") + " (" + how + ").");
 }
 
 ClaimVerdict check_conserved(Context& c) {
@@ -282,7 +282,7 @@ ClaimVerdict check_conserved(Context& c) {
     const std::string steps = f.steps.empty() ? "" : " Flow: " + join(f.steps, "; ") + ".";
     if (!z.zero) {
         const ex shown = tidy(rate);
-        return make_verdict(c, "fails", "diff(" + name + "," + f.time_name + ") = " + c.text(shown),
+        return make_verdict(c, Verdict::fails, "diff(" + name + "," + f.time_name + ") = " + c.text(shown),
                             "\\frac{d " + name + "}{d " + c.pool.tex(f.time_name) + "} = " + c.latex(shown),
                             "not conserved: its derivative along the derived flow is " + c.text(shown) + "." + steps);
     }
@@ -301,17 +301,17 @@ ClaimVerdict check_conserved(Context& c) {
             const bool same = test_zero(d, c.pool, c.sampler).zero;
             const std::string derived_text = name + " = " + c.text(tidy(hx));
             const std::string derived_tex = name + " = " + c.latex(tidy(hx));
-            if (k == 1 && same) return make_verdict(c, "holds", derived_text, derived_tex, detail + " It is the derived " + cw->scalar.text + ".");
+            if (k == 1 && same) return make_verdict(c, Verdict::holds, derived_text, derived_tex, detail + " It is the derived " + cw->scalar.text + ".");
             std::string rel_text = k == 1 ? "" : (k == -1 ? "-" : c.text(k) + "*");
             std::string what = "sign/normalisation convention: " + name + " = " + rel_text + cw->scalar.text + "_derived";
             if (!same) what += " + const (const = " + c.text(tidy(d)) + ")";
-            return make_verdict(c, "equivalent", derived_text, derived_tex, detail + " Compared with the derived invariant: " + what + ".");
+            return make_verdict(c, Verdict::equivalent, derived_text, derived_tex, detail + " Compared with the derived invariant: " + what + ".");
         }
-        return make_verdict(c, "holds", c.text(tidy(q)), c.latex(tidy(q)),
+        return make_verdict(c, Verdict::holds, c.text(tidy(q)), c.latex(tidy(q)),
                             detail + " (It is not a multiple of the derived " + cw->scalar.text + " plus a constant: an independent invariant.)");
     }
     const ex shown = tidy(q);
-    return make_verdict(c, "holds", name + " = " + c.text(shown), name + " = " + c.latex(shown), detail);
+    return make_verdict(c, Verdict::holds, name + " = " + c.text(shown), name + " = " + c.latex(shown), detail);
 }
 
 namespace {
@@ -382,7 +382,7 @@ ClaimVerdict check_lagrangian(Context& c) {
     const Velocities v = velocities_of(c, rel.derivatives);
     std::string problem;
     const auto rates = euler_lagrange(c, L, v, problem);
-    if (!rates) return make_verdict(c, "fails", "", "", problem + ".");
+    if (!rates) return make_verdict(c, Verdict::fails, "", "", problem + ".");
     std::vector<std::string> dtext, dlatex, diffs;
     bool all = true;
     std::vector<std::string> names;
@@ -402,14 +402,14 @@ ClaimVerdict check_lagrangian(Context& c) {
             derived.push_back(f.rhs.at(v.vars[i]));
         }
     }
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "its Euler-Lagrange equations are the derived amplitude equations.");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "its Euler-Lagrange equations are the derived amplitude equations.");
     if (names.size() * 2 == v.vars.size()) {
         if (auto eq = complex_equivalence(c, names, stated, derived)) {
-            return make_verdict(c, "equivalent", join(dtext, "; "), join(dlatex, " \\\\ "),
+            return make_verdict(c, Verdict::equivalent, join(dtext, "; "), join(dlatex, " \\\\ "),
                                 "its Euler-Lagrange equations are the derived ones under " + *eq + ". " + join(diffs, "; "));
         }
     }
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }
 
 ClaimVerdict check_lagrangian_quantity(Context& c) {
@@ -453,17 +453,17 @@ ClaimVerdict check_lagrangian_quantity(Context& c) {
     const std::string dtext = name + " = " + c.text(shown);
     const std::string dlatex = name + " = " + c.latex(shown);
     const std::string conv = sign < 0 ? " with the stated convention -" + name + " = " + what : " (" + name + " = " + what + ")";
-    if (test_equal(stated, defined, c.pool, c.sampler).zero) return make_verdict(c, "holds", dtext, dlatex, "computed from the Lagrangian" + conv + ".");
+    if (test_equal(stated, defined, c.pool, c.sampler).zero) return make_verdict(c, Verdict::holds, dtext, dlatex, "computed from the Lagrangian" + conv + ".");
     if (test_equal(stated, -defined, c.pool, c.sampler).zero) {
-        return make_verdict(c, "equivalent", dtext, dlatex,
+        return make_verdict(c, Verdict::equivalent, dtext, dlatex,
                             "sign convention: the printed " + name + " is minus the quantity computed from the Lagrangian" + conv + " (both are conserved).");
     }
     for (const GiNaC::numeric& k : {GiNaC::numeric(2), GiNaC::numeric(1, 2), GiNaC::numeric(-2), GiNaC::numeric(-1, 2)}) {
         if (test_equal(stated, k * defined, c.pool, c.sampler).zero) {
-            return make_verdict(c, "equivalent", dtext, dlatex, "normalisation: the printed " + name + " is " + c.text(k) + " times the computed one" + conv + ".");
+            return make_verdict(c, Verdict::equivalent, dtext, dlatex, "normalisation: the printed " + name + " is " + c.text(k) + " times the computed one" + conv + ".");
         }
     }
-    return make_verdict(c, "fails", dtext, dlatex, "printed - computed = " + c.text(tidy(stated - defined)) + conv + ".");
+    return make_verdict(c, Verdict::fails, dtext, dlatex, "printed - computed = " + c.text(tidy(stated - defined)) + conv + ".");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -599,9 +599,9 @@ ClaimVerdict check_solution(Context& c) {
         }
     }
     const std::string how = algebraic ? "substituted into the equation" : (eqf ? "substituted into the stated equation" : "substituted into the derived flow");
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "a solution (" + how + ").");
-    if (equivalent) return make_verdict(c, "equivalent", join(dtext, "; "), join(dlatex, " \\\\ "), join(details, "; ") + ".");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(details, "; ") + " (" + how + ").");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "a solution (" + how + ").");
+    if (equivalent) return make_verdict(c, Verdict::equivalent, join(dtext, "; "), join(dlatex, " \\\\ "), join(details, "; ") + ".");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(details, "; ") + " (" + how + ").");
 }
 
 }  // namespace secular::verify_detail

@@ -108,8 +108,8 @@ ClaimVerdict check_taylor(Context& c) {
         }
     }
     const std::string how = "Taylor expansion of the spec's equations to order " + std::to_string(order) + " in the coordinates";
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), how + ".");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + " (" + how + ").");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), how + ".");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + " (" + how + ").");
 }
 
 ClaimVerdict check_potential(Context& c) {
@@ -139,14 +139,14 @@ ClaimVerdict check_potential(Context& c) {
     for (std::size_t i = 0; i < s.coords.size(); ++i) spec_eqs.push_back(s.names[i] + "'' = " + c.text(s.rhs[i]));
     if (ratio && constant_ratio && std::abs(ratio->imag()) < 1e-12) {
         const double k = ratio->real();
-        if (std::abs(k - 1) < 1e-9) return make_verdict(c, "holds", join(forces, "; "), join(forces_tex, " \\\\ "), "q'' = -dU/dq gives the spec's equations (" + join(spec_eqs, "; ") + ").");
+        if (std::abs(k - 1) < 1e-9) return make_verdict(c, Verdict::holds, join(forces, "; "), join(forces_tex, " \\\\ "), "q'' = -dU/dq gives the spec's equations (" + join(spec_eqs, "; ") + ").");
         const GiNaC::numeric kr = exact_number(GiNaC::numeric(k));
-        return make_verdict(c, "equivalent", join(forces, "; "), join(forces_tex, " \\\\ "),
+        return make_verdict(c, Verdict::equivalent, join(forces, "; "), join(forces_tex, " \\\\ "),
                             "-dU/dq = " + c.text(kr) + " q'' for every coordinate: the equations are " + c.text(kr) +
                                 " q'' = -dU/dq (kinetic energy " + c.text(kr / 2) + " sum q'^2, i.e. mass " + c.text(kr) +
                                 " per normal mode; equivalently a rescaling of time by sqrt(" + c.text(kr) + ")); spec: " + join(spec_eqs, "; ") + ".");
     }
-    return make_verdict(c, "fails", join(forces, "; "), join(forces_tex, " \\\\ "), "the forces -dU/dq are not proportional to the spec's right-hand sides (" + join(spec_eqs, "; ") + ").");
+    return make_verdict(c, Verdict::fails, join(forces, "; "), join(forces_tex, " \\\\ "), "the forces -dU/dq are not proportional to the spec's right-hand sides (" + join(spec_eqs, "; ") + ").");
 }
 
 ClaimVerdict check_full_equations(Context& c) {
@@ -227,8 +227,8 @@ ClaimVerdict check_full_equations(Context& c) {
             diffs.push_back("(the spec writes " + q + "'' = " + c.text(spec_sys.rhs[static_cast<std::size_t>(si)]) + ")");
         }
     }
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the stated equations follow from the original ones by the change of coordinates.");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the stated equations follow from the original ones by the change of coordinates.");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }
 
 ClaimVerdict check_equations_of_motion(Context& c) {
@@ -255,8 +255,8 @@ ClaimVerdict check_equations_of_motion(Context& c) {
         if (!seen.count(name)) missing.push_back(name);
     }
     const std::string rest = missing.empty() ? "" : " (the claim states no equation for " + join(missing, ", ") + ")";
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the printed equations, after the claim's definitions, are the spec's" + rest + ".");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + rest + ".");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the printed equations, after the claim's definitions, are the spec's" + rest + ".");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + rest + ".");
 }
 
 ClaimVerdict check_expansion(Context& c) {
@@ -312,8 +312,8 @@ ClaimVerdict check_expansion(Context& c) {
             diffs.push_back("for " + lhs + ": printed " + c.text(stated) + ", the spec's " + c.text(spec_scale));
         }
     }
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the printed expansion is the spec's, term by term.");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the printed expansion is the spec's, term by term.");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }
 
 ClaimVerdict check_energy_rate(Context& c) {
@@ -341,8 +341,8 @@ ClaimVerdict check_energy_rate(Context& c) {
     const ex shown = tidy(rate);
     const std::string lhs = split_relation(st.text).parts[0];
     const std::string detail = "energy " + c.text(tidy(c.with_definitions(E))) + " of the stated Lagrangian, differentiated along the spec's equations";
-    if (test_equal(stated, rate, c.pool, c.sampler).zero) return make_verdict(c, "holds", lhs + " = " + c.text(shown), "\\frac{d\\mathcal{H}}{dt} = " + c.latex(shown), detail + ".");
-    return make_verdict(c, "fails", lhs + " = " + c.text(shown), "\\frac{d\\mathcal{H}}{dt} = " + c.latex(shown),
+    if (test_equal(stated, rate, c.pool, c.sampler).zero) return make_verdict(c, Verdict::holds, lhs + " = " + c.text(shown), "\\frac{d\\mathcal{H}}{dt} = " + c.latex(shown), detail + ".");
+    return make_verdict(c, Verdict::fails, lhs + " = " + c.text(shown), "\\frac{d\\mathcal{H}}{dt} = " + c.latex(shown),
                         detail + "; printed - derived = " + c.text(tidy(stated - rate)) + ".");
 }
 
@@ -426,7 +426,7 @@ ClaimVerdict check_average(Context& c) {
     }
     const std::string derived = symbolic ? "average = " + c.text(tidy(*symbolic)) : numeric_mean;
     const std::string derived_latex = symbolic ? "\\langle\\cdot\\rangle = " + c.latex(tidy(*symbolic)) : "";
-    return make_verdict(c, ok ? "holds" : "fails", derived, derived_latex, how + ".");
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, derived, derived_latex, how + ".");
 }
 
 namespace {
@@ -498,14 +498,14 @@ ClaimVerdict check_value(Context& c) {
                 break;
             }
         }
-        if (!converged) return make_verdict(c, "fails", "", "", "could not solve " + c.claim.text("equation").text + " for " + un.text);
+        if (!converged) return make_verdict(c, Verdict::fails, "", "", "could not solve " + c.claim.text("equation").text + " for " + un.text);
         lhs = lhs.subs(u == GiNaC::numeric(x1));
         how = "with " + un.text + " = " + number(x1, 8) + " solving " + c.claim.text("equation").text;
     }
     const auto v = evaluate(lhs, {});
     if (!v) c.bad(st.where, "the left side does not evaluate to a number (define every name in where): " + c.text(lhs));
     if (std::abs(v->imag()) > 1e-12 * (1 + std::abs(v->real()))) {
-        return make_verdict(c, "fails", number(v->real()) + " + " + number(v->imag()) + "*I", "", "the value is not real (" + how + ").");
+        return make_verdict(c, Verdict::fails, number(v->real()) + " + " + number(v->imag()) + "*I", "", "the value is not real (" + how + ").");
     }
     const double value = v->real();
     // The computed value at the printed precision.
@@ -524,7 +524,7 @@ ClaimVerdict check_value(Context& c) {
     const std::string lhs_text = text_rel.parts[0];
     const std::string derived = lhs_text + " = " + shown.str() + " (" + number(value, 8) + ")";
     const bool ok = std::abs(value - printed) <= tol * (1 + 1e-9);
-    return make_verdict(c, ok ? "holds" : "fails", derived, "", "computed " + number(value, 8) + ", printed " + text_rel.parts[1] +
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, derived, "", "computed " + number(value, 8) + ", printed " + text_rel.parts[1] +
                                                                    " (tolerance " + number(tol, 3) + ", half a unit of the last printed digit); " + how + ".");
 }
 
@@ -558,8 +558,8 @@ ClaimVerdict check_correction(Context& c) {
             diffs.push_back(name + ": printed - derived = " + c.text(tidy(stated - derived)));
         }
     }
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the derived correction.");
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the derived correction.");
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }
 
 ClaimVerdict check_rotor_rate(Context& c) {
@@ -583,7 +583,7 @@ ClaimVerdict check_rotor_rate(Context& c) {
         how = "up to O(" + c.spec.small_name + "^" + o->scalar.text + ")";
     }
     const bool ok = test_zero(diff, c.pool, c.sampler).zero;
-    return make_verdict(c, ok ? "holds" : "fails", name + " = " + c.text(derived), c.pool.tex(name) + " = " + c.latex(derived),
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, name + " = " + c.text(derived), c.pool.tex(name) + " = " + c.latex(derived),
                         std::string(ok ? "the derived rate, " : "differs from the derived rate, ") + how + (ok ? "." : ": " + c.text(diff) + "."));
 }
 
@@ -649,7 +649,7 @@ ClaimVerdict check_reconstruction(Context& c) {
     }
     std::string steps;
     if (c.has_flow() && !c.flow().steps.empty()) steps = " Amplitudes: " + join(c.flow().steps, "; ") + ".";
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the leading-order solution of the expansion." + steps);
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the leading-order solution of the expansion." + steps);
     // A relabelling of the claim's own phases or constants: s -> s + k*Pi/2, s -> -s.
     std::vector<std::string> own = c.claim.scope.constants;
     own.insert(own.end(), c.claim.scope.variables.begin(), c.claim.scope.variables.end());
@@ -667,12 +667,12 @@ ClaimVerdict check_reconstruction(Context& c) {
             bool ok = true;
             for (const auto& [st, d] : pairs) ok = ok && test_equal(st.subs(sym == to), d, c.pool, c.sampler).zero;
             if (ok) {
-                return make_verdict(c, "equivalent", join(dtext, "; "), join(dlatex, " \\\\ "),
+                return make_verdict(c, Verdict::equivalent, join(dtext, "; "), join(dlatex, " \\\\ "),
                                     "equivalent under the relabelling " + what + " (a different phase convention). " + join(diffs, "; ") + "." + steps);
             }
         }
     }
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + "." + steps);
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + "." + steps);
 }
 
 }  // namespace secular::verify_detail

@@ -199,7 +199,7 @@ private:
 };
 
 // Helpers for verdicts.
-ClaimVerdict make_verdict(const Context& c, const std::string& verdict, const std::string& derived, const std::string& derived_latex,
+ClaimVerdict make_verdict(const Context& c, Verdict verdict, const std::string& derived, const std::string& derived_latex,
                           const std::string& detail);
 
 // Monomials of a polynomial in pairs (z, zbar): exponents by pool symbol and coefficient.

@@ -145,7 +145,7 @@ nlohmann::json labels_json(const LabelCoverage& c) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& l : c.labels) {
         nlohmann::json claims = nlohmann::json::array();
-        for (const auto& cl : l.claims) claims.push_back({{"claim", cl.claim}, {"verdict", cl.verdict}});
+        for (const auto& cl : l.claims) claims.push_back({{"claim", cl.claim}, {"verdict", to_string(cl.verdict)}});
         j.push_back({{"label", l.label},
                      {"status", to_string(l.status)},
                      {"claims", claims},
@@ -161,7 +161,7 @@ namespace {
 
 std::string verdict_list(const LabelAccount& l) {
     std::map<std::string, int> n;
-    for (const auto& c : l.claims) ++n[c.verdict];
+    for (const auto& c : l.claims) ++n[std::string(to_string(c.verdict))];
     std::string s;
     for (const auto& [verdict, count] : n) s += (s.empty() ? "" : ", ") + std::to_string(count) + " " + verdict;
     return s;

@@ -42,7 +42,7 @@ std::string find_label_notes(const std::filesystem::path& dir);
 
 struct LabelClaim {
     std::string claim;    // eq:amplitude#kappa
-    std::string verdict;  // holds | equivalent | fails
+    Verdict verdict = Verdict::fails;
 };
 
 struct LabelAccount {

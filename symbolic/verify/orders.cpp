@@ -218,8 +218,8 @@ ClaimVerdict check_order_equation(Context& c) {
     }
     const std::string how = "the spec's equation for " + coord->name + " with its expansion substituted and d/d" + c.spec.time_name +
                             " = sum eps^k d/dTk, " + (single ? "at eps^" + eps_power(top) : "through eps^" + eps_power(top)) + under;
-    if (diffs.empty()) return make_verdict(c, "holds", shown, shown_latex, how + ".");
-    return make_verdict(c, "fails", shown, shown_latex, join(diffs, "; ") + " (" + how + ").");
+    if (diffs.empty()) return make_verdict(c, Verdict::holds, shown, shown_latex, how + ".");
+    return make_verdict(c, Verdict::fails, shown, shown_latex, join(diffs, "; ") + " (" + how + ").");
 }
 
 }  // namespace secular::verify_detail

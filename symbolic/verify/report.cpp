@@ -22,7 +22,7 @@ using markdown::math_cell;
 using markdown::text_cell;
 
 void claim_section(std::ostringstream& md, const ClaimVerdict& v) {
-    md << "#### `" << v.label << "` (" << v.kind << ", " << v.system << "): **" << v.verdict << "**\n\n";
+    md << "#### `" << v.label << "` (" << v.kind << ", " << v.system << "): **" << to_string(v.verdict) << "**\n\n";
     md << "| | paper | derived |\n|---|---|---|\n";
     md << "| LaTeX | " << math_cell(v.statement_latex) << " | " << math_cell(v.derived_latex) << " |\n";
     md << "| text | `" << text_cell(v.statement) << "` | " << (v.derived.empty() ? "" : "`" + text_cell(v.derived) + "`") << " |\n";
@@ -49,8 +49,8 @@ void apply_certification(std::vector<SystemVerification>& systems, const std::ma
         const auto c = by_system.find(s.name);
         if (c == by_system.end() || c->second.certified) continue;
         for (auto& v : s.verdicts) {
-            if ((v.verdict != "holds" && v.verdict != "equivalent") || !rests_on_expansion(v.kind)) continue;
-            v.verdict += "_uncertified";
+            if ((v.verdict != Verdict::holds && v.verdict != Verdict::equivalent) || !rests_on_expansion(v.kind)) continue;
+            v.verdict = v.verdict == Verdict::holds ? Verdict::holds_uncertified : Verdict::equivalent_uncertified;
             v.detail += std::string(v.detail.empty() ? "" : " ") + "It rests on the expansion of " + s.name +
                         ", which does not certify against the full equations: " + c->second.detail;
         }
@@ -62,9 +62,9 @@ VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems) {
     for (const auto& s : systems) {
         if (s.error) ++c.errors;
         for (const auto& v : s.verdicts) {
-            if (v.verdict == "holds") ++c.holds;
-            else if (v.verdict == "equivalent") ++c.equivalent;
-            else if (v.verdict == "holds_uncertified" || v.verdict == "equivalent_uncertified") ++c.uncertified;
+            if (v.verdict == Verdict::holds) ++c.holds;
+            else if (v.verdict == Verdict::equivalent) ++c.equivalent;
+            else if (v.verdict == Verdict::holds_uncertified || v.verdict == Verdict::equivalent_uncertified) ++c.uncertified;
             else ++c.fails;
         }
     }
@@ -100,12 +100,12 @@ std::string verification_markdown(const std::vector<SystemVerification>& systems
         }
         md << "\n";
     }
-    const std::pair<const char*, const char*> groups[] = {
-        {"fails", "Claims that fail"},
-        {"holds_uncertified", "Claims that hold on an expansion that does not certify"},
-        {"equivalent_uncertified", "Claims equivalent on an expansion that does not certify"},
-        {"equivalent", "Claims that hold up to a transformation"},
-        {"holds", "Claims that hold"}};
+    const std::pair<Verdict, const char*> groups[] = {
+        {Verdict::fails, "Claims that fail"},
+        {Verdict::holds_uncertified, "Claims that hold on an expansion that does not certify"},
+        {Verdict::equivalent_uncertified, "Claims equivalent on an expansion that does not certify"},
+        {Verdict::equivalent, "Claims that hold up to a transformation"},
+        {Verdict::holds, "Claims that hold"}};
     for (const auto& [verdict, title] : groups) {
         md << "## " << title << "\n\n";
         int n = 0;
@@ -125,7 +125,7 @@ std::string verification_table_markdown(const std::vector<SystemVerification>& s
     std::ostringstream md;
     md << "| verdict | label | system | kind | the paper | derived (the correct form where it fails) | why |\n"
        << "|---|---|---|---|---|---|---|\n";
-    for (const char* verdict : {"fails", "holds_uncertified", "equivalent_uncertified", "equivalent", "holds"}) {
+    for (const Verdict verdict : {Verdict::fails, Verdict::holds_uncertified, Verdict::equivalent_uncertified, Verdict::equivalent, Verdict::holds}) {
         for (const auto& s : systems) {
             for (const auto& v : s.verdicts) {
                 if (v.verdict != verdict) continue;
@@ -136,8 +136,8 @@ std::string verification_table_markdown(const std::vector<SystemVerification>& s
                 } else if (!v.derived.empty()) {
                     derived = "`" + text_cell(v.derived) + "`";
                 }
-                md << "| " << (v.verdict == "fails" ? "**fails**" : v.verdict) << " | `" << v.label << "` | " << v.system << " | " << v.kind
-                   << " | " << paper << " | " << derived << " | " << text_cell(v.verdict == "holds" ? "" : v.detail) << " |\n";
+                md << "| " << (v.verdict == Verdict::fails ? std::string("**fails**") : std::string(to_string(v.verdict))) << " | `" << v.label << "` | " << v.system << " | " << v.kind
+                   << " | " << paper << " | " << derived << " | " << text_cell(v.verdict == Verdict::holds ? "" : v.detail) << " |\n";
             }
         }
     }
@@ -172,7 +172,7 @@ nlohmann::json verification_json(const std::vector<SystemVerification>& systems)
         for (const auto& v : s.verdicts) {
             j["claims"].push_back({{"label", v.label},
                                    {"kind", v.kind},
-                                   {"verdict", v.verdict},
+                                   {"verdict", to_string(v.verdict)},
                                    {"statement", v.statement},
                                    {"derived", v.derived},
                                    {"detail", v.detail},
@@ -198,9 +198,10 @@ std::string verification_text(const std::vector<SystemVerification>& systems) {
         out << s.name << " (" << s.claims_file << "):\n";
         if (s.error) out << "  " << std::left << std::setw(11) << "error" << s.error->str() << "\n";
         for (const auto& v : s.verdicts) {
-            out << "  " << std::left << std::setw(11) << v.verdict << (v.verdict.size() >= 11 ? " " : "") << std::setw(44) << v.label << " "
+            const std::string_view verdict = to_string(v.verdict);
+            out << "  " << std::left << std::setw(11) << verdict << (verdict.size() >= 11 ? " " : "") << std::setw(44) << v.label << " "
                 << v.kind << "\n";
-            if (v.verdict != "holds") {
+            if (v.verdict != Verdict::holds) {
                 if (!v.derived.empty()) out << "      derived: " << v.derived << "\n";
                 out << "      " << v.detail << "\n";
             }

@@ -82,7 +82,7 @@ ClaimVerdict check_fixed_point(Context& c) {
     }
     const std::string steps = f.steps.empty() ? "" : " Flow: " + join(f.steps, "; ") + ".";
     if (!problems.empty()) {
-        return make_verdict(c, "fails", "not a fixed point", "", join(problems, "; ") + "." + steps);
+        return make_verdict(c, Verdict::fails, "not a fixed point", "", join(problems, "; ") + "." + steps);
     }
     std::string detail = "a fixed point of the derived flow in (";
     {
@@ -176,7 +176,7 @@ ClaimVerdict check_fixed_point(Context& c) {
             detail += "; it is a " + type + " as stated";
         }
     }
-    return make_verdict(c, ok ? "holds" : "fails", derived, derived_latex, detail + "." + steps);
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, derived, derived_latex, detail + "." + steps);
 }
 
 namespace {
@@ -270,8 +270,8 @@ ClaimVerdict check_linearisation(Context& c) {
         }
     }
     const std::string steps = f.steps.empty() ? "" : " Flow: " + join(f.steps, "; ") + ".";
-    if (all) return make_verdict(c, "holds", join(dtext, "; "), join(dlatex, " \\\\ "), "the linearisation of the derived flow at the point." + steps);
-    return make_verdict(c, "fails", join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + "." + steps);
+    if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "the linearisation of the derived flow at the point." + steps);
+    return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + "." + steps);
 }
 
 ClaimVerdict check_eigenvalue(Context& c) {
@@ -322,7 +322,7 @@ ClaimVerdict check_eigenvalue(Context& c) {
         }
     }
     const std::string steps = f.steps.empty() ? "" : " Flow: " + join(f.steps, "; ") + ".";
-    return make_verdict(c, ok ? "holds" : "fails", shown, "", "eigenvalues of the Jacobian of the derived flow at the point." + steps);
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, shown, "", "eigenvalues of the Jacobian of the derived flow at the point." + steps);
 }
 
 ClaimVerdict check_tongue(Context& c) {
@@ -342,7 +342,7 @@ ClaimVerdict check_tongue(Context& c) {
     try {
         t = find_tongue(c.analysis.flow, req);
     } catch (const ExpansionError& e) {
-        return make_verdict(c, "fails", "", "", std::string("no tongue: ") + e.what());
+        return make_verdict(c, Verdict::fails, "", "", std::string("no tongue: ") + e.what());
     }
     const ex dl = c.pool.canon(t.lower);
     const ex du = c.pool.canon(t.upper);
@@ -353,7 +353,7 @@ ClaimVerdict check_tongue(Context& c) {
     if (!t.steps.empty()) detail += " (" + join(t.steps, "; ") + ")";
     detail += "; determinant of the linearisation " + c.text(c.pool.canon(t.determinant)) + " < 0 inside";
     if (ok && (rel.ops[0] == "<=" || rel.ops[1] == "<=")) detail += "; at the end points the linearisation is degenerate (zero eigenvalues), not unstable";
-    return make_verdict(c, ok ? "holds" : "fails", derived, derived_latex, detail + ".");
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, derived, derived_latex, detail + ".");
 }
 
 namespace {
@@ -464,15 +464,15 @@ ClaimVerdict check_sign(Context& c) {
             details.push_back("'" + st.text + "' is violated at " + *counter);
         }
     }
-    if (tested == 0) return make_verdict(c, "fails", join(derived, "; "), "", "no sample point of the domain where both sides are real");
+    if (tested == 0) return make_verdict(c, Verdict::fails, join(derived, "; "), "", "no sample point of the domain where both sides are real");
     std::string domain;
     {
         std::vector<std::string> ds;
         for (const auto& [name, r] : c.claim.scope.ranges) ds.push_back(name + " in [" + number(r.lower, 4) + ", " + number(r.upper, 4) + "]");
         domain = ds.empty() ? "(the default range [0.15, 0.85] of every name)" : join(ds, ", ");
     }
-    if (ok) return make_verdict(c, "holds", join(derived, "; "), "", "holds at " + std::to_string(tested) + " sample points of the domain " + domain + ".");
-    return make_verdict(c, "fails", join(derived, "; "), "", join(details, "; ") + " (domain " + domain + ").");
+    if (ok) return make_verdict(c, Verdict::holds, join(derived, "; "), "", "holds at " + std::to_string(tested) + " sample points of the domain " + domain + ".");
+    return make_verdict(c, Verdict::fails, join(derived, "; "), "", join(details, "; ") + " (domain " + domain + ").");
 }
 
 ClaimVerdict check_implication(Context& c) {
@@ -506,21 +506,21 @@ ClaimVerdict check_implication(Context& c) {
     // An implication whose premise is (almost) never met is not shown by the samples: never
     // `holds`, and the detail says it is inconclusive rather than false.
     if (premise_true == 0) {
-        return make_verdict(c, "fails", "", "", "inconclusive: the premise '" + premise_text.text +
+        return make_verdict(c, Verdict::fails, "", "", "inconclusive: the premise '" + premise_text.text +
                                                     "' holds at none of the 2000 sample points of the domain: nothing supports the claim");
     }
     if (premise_true < 10) {
-        return make_verdict(c, "fails", "", "", "inconclusive: the premise '" + premise_text.text + "' holds at only " +
+        return make_verdict(c, Verdict::fails, "", "", "inconclusive: the premise '" + premise_text.text + "' holds at only " +
                                                     std::to_string(premise_true) + " of the 2000 sample points of the domain: cannot support the claim");
     }
     if (conclusion_true == premise_true) {
-        return make_verdict(c, "holds", stated, "", "wherever " + premise_text.text + " (" + std::to_string(premise_true) + " sample points), " + stated + ".");
+        return make_verdict(c, Verdict::holds, stated, "", "wherever " + premise_text.text + " (" + std::to_string(premise_true) + " sample points), " + stated + ".");
     }
     if (reversed_true == premise_true) {
-        return make_verdict(c, "fails", rev, "", "the premise " + premise_text.text + " implies the opposite, " + rev + " (at all " +
+        return make_verdict(c, Verdict::fails, rev, "", "the premise " + premise_text.text + " implies the opposite, " + rev + " (at all " +
                                                      std::to_string(premise_true) + " sample points; counterexample to the claim: " + counter + ").");
     }
-    return make_verdict(c, "fails", "", "", "counterexample: " + counter + " (" + std::to_string(premise_true - conclusion_true) + " of " +
+    return make_verdict(c, Verdict::fails, "", "", "counterexample: " + counter + " (" + std::to_string(premise_true - conclusion_true) + " of " +
                                                 std::to_string(premise_true) + " sample points).");
 }
 
@@ -566,7 +566,7 @@ ClaimVerdict check_extremum(Context& c) {
         if (type == "saddle") detail += " of the function (indefinite Hessian)";
         ok = type == stated;
     }
-    return make_verdict(c, ok ? "holds" : "fails", type, "", detail + (ok ? "" : "; the claim says " + stated) + ".");
+    return make_verdict(c, ok ? Verdict::holds : Verdict::fails, type, "", detail + (ok ? "" : "; the claim says " + stated) + ".");
 }
 
 ClaimVerdict check_trajectory(Context& c) {
@@ -584,7 +584,7 @@ ClaimVerdict check_trajectory(Context& c) {
     const std::string type = closed ? "closed" : "open";
     const std::string detail = "invariant " + number(I->real(), 6) + " at the initial point, separatrix value " + number(S->real(), 6) + ": " +
                                (closed ? "inside" : "outside") + " the separatrix, a " + type + " trajectory";
-    return make_verdict(c, type == stated ? "holds" : "fails", type, "", detail + (type == stated ? "." : "; the claim says " + stated + "."));
+    return make_verdict(c, type == stated ? Verdict::holds : Verdict::fails, type, "", detail + (type == stated ? "." : "; the claim says " + stated + "."));
 }
 
 }  // namespace secular::verify_detail

@@ -105,9 +105,9 @@ ClaimVerdict check_stability(Context& c) {
         if (rel.parts.size() != 2) c.bad(cyc->where, "cycle reads 'a = amplitude'");
         const std::string coordinate = coordinate_of(c);
         const LimitCycle* cycle = cycle_of_amplitude(c, coordinate, ClaimText{rel.parts[1], cyc->where});
-        if (!cycle) return make_verdict(c, "fails", cycles_text(c, coordinate), "", "no limit cycle of that amplitude of " + coordinate + " in the derived flow.");
+        if (!cycle) return make_verdict(c, Verdict::fails, cycles_text(c, coordinate), "", "no limit cycle of that amplitude of " + coordinate + " in the derived flow.");
         const std::string detail = "the limit cycle's exponent d(dR/dT)/dR = " + c.text(c.pool.canon(cycle->exponent)) + ".";
-        return make_verdict(c, cycle->stable == stated ? "holds" : "fails", yes_no(cycle->stable), "", detail);
+        return make_verdict(c, cycle->stable == stated ? Verdict::holds : Verdict::fails, yes_no(cycle->stable), "", detail);
     }
     const ClaimField* pf = c.claim.field("point");
     if (!pf) c.bad(c.claim.location, "a stability claim names its `point` (a fixed point) or its `cycle` (a limit cycle)");
@@ -134,9 +134,9 @@ ClaimVerdict check_stability(Context& c) {
         std::vector<std::string> eig;
         for (const auto& e : fp.eigenvalues) eig.push_back(c.text(c.pool.canon(e)));
         detail += "; eigenvalues " + join(eig, ", ") + ".";
-        return make_verdict(c, derived && derived == stated ? "holds" : "fails", yes_no(derived), "", detail);
+        return make_verdict(c, derived && derived == stated ? Verdict::holds : Verdict::fails, yes_no(derived), "", detail);
     }
-    return make_verdict(c, "fails", "not a fixed point", "", "no fixed point of the derived flow (secular analyze) has these values.");
+    return make_verdict(c, Verdict::fails, "not a fixed point", "", "no fixed point of the derived flow (secular analyze) has these values.");
 }
 
 ClaimVerdict check_frequency_response(Context& c) {
@@ -144,13 +144,13 @@ ClaimVerdict check_frequency_response(Context& c) {
     if (c.analysis.frequency_response.empty() || c.analysis.frequency_response.front().relation.is_zero()) {
         const std::string why = c.analysis.frequency_response.empty() ? "the derived flow has no phase to eliminate (not forced), or more than one amplitude"
                                                                       : c.analysis.frequency_response.front().note;
-        return make_verdict(c, "fails", "no frequency response", "", why + ".");
+        return make_verdict(c, Verdict::fails, "no frequency response", "", why + ".");
     }
     const FrequencyResponse& r = c.analysis.frequency_response.front();
     const std::string name = c.claim.has("amplitude") ? c.claim.text("amplitude").text : "a";
     const std::string parameter = c.claim.has("parameter") ? c.claim.text("parameter").text : r.parameter;
     if (parameter != r.parameter) {
-        return make_verdict(c, "fails", "in " + r.parameter, "", "the derived response is in the detuning " + r.parameter + ", not " + parameter + ".");
+        return make_verdict(c, Verdict::fails, "in " + r.parameter, "", "the derived response is in the detuning " + r.parameter + ", not " + parameter + ".");
     }
     const ex a = c.parse(name, st.where);
     const ex p = c.parse(parameter, st.where);
@@ -164,7 +164,7 @@ ClaimVerdict check_frequency_response(Context& c) {
     // The same relation up to a factor free of the amplitude and the detuning.
     const ex ratio = (stated / derived).normal();
     if (!ratio.has(a) && !ratio.has(p) && !test_zero(ratio, c.pool, c.sampler).zero) {
-        return make_verdict(c, "holds", shown, "", where + "; the stated relation is the derived one times " + c.text(ratio) + ".");
+        return make_verdict(c, Verdict::holds, shown, "", where + "; the stated relation is the derived one times " + c.text(ratio) + ".");
     }
     // The same curve (a factor that does not vanish there): on the derived curve, solved for
     // the detuning at sampled amplitudes and parameters, the stated relation vanishes.
@@ -184,22 +184,22 @@ ClaimVerdict check_frequency_response(Context& c) {
                 if (t) size = std::max(size, std::abs(*t));
             }
             if (!v || std::abs(*v) > 1e-8 * (1 + size)) {
-                return make_verdict(c, "fails", shown, "",
+                return make_verdict(c, Verdict::fails, shown, "",
                                     where + "; at " + c.text(a) + " = " + number(evaluate(a, on).value_or(0).real()) + ", " + parameter + " = " +
                                         number(root) + " on the derived curve the stated relation is " + number(v.value_or(NAN).real()) + ", not 0.");
             }
             ++checked;
         }
     }
-    if (checked == 0) return make_verdict(c, "fails", shown, "", where + "; not proportional, and no sampled point of the derived curve to compare on.");
-    return make_verdict(c, "holds", shown, "", where + "; the same curve (checked at " + std::to_string(checked) + " of its points), not proportional.");
+    if (checked == 0) return make_verdict(c, Verdict::fails, shown, "", where + "; not proportional, and no sampled point of the derived curve to compare on.");
+    return make_verdict(c, Verdict::holds, shown, "", where + "; the same curve (checked at " + std::to_string(checked) + " of its points), not proportional.");
 }
 
 ClaimVerdict check_limit_cycle(Context& c) {
     const std::string coordinate = coordinate_of(c);
     const LimitCycle* cycle = cycle_of_amplitude(c, coordinate, amplitude_text(c));
     if (!cycle) {
-        return make_verdict(c, "fails", cycles_text(c, coordinate), "", "no limit cycle of that amplitude of " + coordinate + " in the derived flow.");
+        return make_verdict(c, Verdict::fails, cycles_text(c, coordinate), "", "no limit cycle of that amplitude of " + coordinate + " in the derived flow.");
     }
     std::vector<std::string> problems;
     std::string detail = "a limit cycle of the derived flow, R = " + c.text(c.pool.canon(cycle->radius)) + ", exponent " +
@@ -224,8 +224,8 @@ ClaimVerdict check_limit_cycle(Context& c) {
             }
         }
     }
-    if (!problems.empty()) return make_verdict(c, "fails", shown, "", detail + "; " + join(problems, "; ") + ".");
-    return make_verdict(c, "holds", shown, "", detail + ".");
+    if (!problems.empty()) return make_verdict(c, Verdict::fails, shown, "", detail + "; " + join(problems, "; ") + ".");
+    return make_verdict(c, Verdict::holds, shown, "", detail + ".");
 }
 
 }  // namespace secular::verify_detail

@@ -8,6 +8,18 @@
 
 namespace secular {
 
+std::string_view to_string(Verdict verdict) {
+    switch (verdict) {
+        case Verdict::holds: return "holds";
+        case Verdict::equivalent: return "equivalent";
+        case Verdict::fails: return "fails";
+        case Verdict::holds_uncertified: return "holds_uncertified";
+        case Verdict::equivalent_uncertified: return "equivalent_uncertified";
+    }
+    return "fails";  // not reached: every enumerator is above
+}
+
+
 namespace {
 
 using namespace verify_detail;
@@ -59,7 +71,7 @@ ClaimVerdict verify_claim(const Spec& spec, const Derivation& derivation, const 
     try {
         return it->second(context);
     } catch (const ClaimMismatch& m) {
-        return make_verdict(context, "fails", "", "", m.what());
+        return make_verdict(context, Verdict::fails, "", "", m.what());
     } catch (const InputError&) {
         throw;
     } catch (const ExpansionError&) {

@@ -13,15 +13,22 @@
 #include "symbolic/spec.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace secular {
+
+// The closed set of verdicts; text only where printed (to_string: the JSON and report name).
+// The two `_uncertified` ones are given by apply_certification (symbolic/verify/report.h) to a
+// claim that holds, or is equivalent, on an expansion whose certification does not hold.
+enum class Verdict { holds, equivalent, fails, holds_uncertified, equivalent_uncertified };
+std::string_view to_string(Verdict verdict);
 
 struct ClaimVerdict {
     std::string system;           // the spec's name
     std::string label;            // eq:formenormaleD
     std::string kind;             // amplitude_equation, ...
-    std::string verdict;          // holds | equivalent | fails
+    Verdict verdict = Verdict::fails;
     std::string statement;        // the claim as written (GiNaC syntax; relations joined by "; ")
     std::string statement_latex;  // as printed in the paper
     std::string definitions;      // the claim's definitions, joined by "; "
