@@ -47,7 +47,7 @@ int run_certify(const CertifyCommand& command, const StudyOptions& study_options
         for (const auto& note : study.compiled().notes()) err << "secular certify: " << note << "\n";
         if (!command.json.empty()) io::write_file(command.json, o.json.dump(2) + "\n");
         out << format_certification(o.json.value("name", command.spec), o);
-        if (command.strict && o.result.verdict != "certified") return findings;
+        if (command.strict && o.result.verdict != numeric::Certification::certified) return findings;
         return ok;
     } catch (const numeric::IntegrationError& e) {
         // A numerical failure, not a bug: where (the run and the equations, in the reason) and when.

@@ -13,6 +13,9 @@
 
 namespace secular::numeric {
 
+std::string_view to_string(Certification verdict) { return verdict == Certification::certified ? "certified" : "not certified"; }
+
+
 namespace {
 
 using cplx = std::complex<double>;
@@ -301,7 +304,7 @@ CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& in) {
         out.notes.push_back(os.str());
     }
     const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
-    out.verdict = ok ? "certified" : "not certified";
+    out.verdict = ok ? Certification::certified : Certification::not_certified;
     if (!out.errors_decrease) out.notes.push_back("the error does not fall monotonically as eps decreases");
     // A ratio of the peaks that does not tend to 1 is a systematic error of the amplitude
     // equation (a coefficient), not an accumulated phase error.

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace secular::numeric {
@@ -85,6 +86,10 @@ struct Scaling {
     bool holds = false;
 };
 
+// The verdict of a certification: a closed set, text only where printed.
+enum class Certification { certified, not_certified };
+std::string_view to_string(Certification verdict);  // "certified" / "not certified"
+
 struct CertifyResult {
     std::vector<CertifyRun> runs;
     double expected_order = 0;
@@ -94,7 +99,7 @@ struct CertifyResult {
     bool errors_decrease = false;
     Scaling amplitude;  // max |q| ~ eps^power
     Scaling time;       // t_peak ~ eps^-k
-    std::string verdict;  // "certified" or "not certified"
+    Certification verdict = Certification::not_certified;
     std::vector<std::string> notes;
 };
 

@@ -18,6 +18,7 @@
 // the envelope and error figures of any spec with a `certify` section are study/figures.h's.
 #pragma once
 
+#include "numeric/certify.h"
 #include "symbolic/prepared.h"
 
 #include <nlohmann/json.hpp>
@@ -108,7 +109,7 @@ struct ErrorSeries {
     double expected_order = 0;
     bool lower_bound = false;  // expected order is "at least"
     double fitted_order = 0;
-    std::string verdict;       // "certified" / "not certified"
+    numeric::Certification verdict = numeric::Certification::not_certified;
 };
 
 // certification_errors.{png,svg,gp,json} and data/ in options.output: log-log error against

@@ -87,7 +87,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
                       {"expected_order", s.expected_order},
                       {"lower_bound", s.lower_bound},
                       {"fitted_order", s.fitted_order},
-                      {"verdict", s.verdict},
+                      {"verdict", numeric::to_string(s.verdict)},
                       {"reference", reference},
                       {"data_index", k}});
     }
@@ -129,7 +129,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
         for (const std::size_t k : drawn) {
             const ErrorSeries& s = series[k];
             const std::string legend = detail::esc(s.system) + ": fitted p = " + fixed(s.fitted_order, 2) + ", expected " + (s.lower_bound ? "≥ " : "") +
-                                       num(s.expected_order, 3) + " (" + detail::esc(s.verdict) + ")";
+                                       num(s.expected_order, 3) + " (" + detail::esc(std::string(numeric::to_string(s.verdict))) + ")";
             g << (first ? "" : ", \\\n     ") << quote("data/" + data_file) << " index " << k << " using 1:2 with linespoints lc rgb '" << colour(k)
               << "' lw 2 pt 7 ps 1.4 title \"" << legend << "\"";
             g << ", \\\n     " << quote("data/" + data_file) << " index " << k << " using 1:3 with lines lc rgb '" << colour(k) << "' lw 1.5 dt 2 notitle";

@@ -546,7 +546,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             std::string cert = status_word(s.stage("certify"));
             if (s.certification) {
                 const auto& r = s.certification->result;
-                cert = r.verdict + " (order " + fixed(r.fitted_order, 2) + ", expected " + (r.expected_is_lower_bound ? ">= " : "") +
+                cert = std::string(to_string(r.verdict)) + " (order " + fixed(r.fitted_order, 2) + ", expected " + (r.expected_is_lower_bound ? ">= " : "") +
                        fixed(r.expected_order, 0) + ")";
             }
             std::string cmp = s.paper ? status_word(s.stage("compare")) : "(no hand-written code)";
@@ -559,7 +559,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                << " | " << cert << " | " << cmp << " |\n";
         }
         for (const auto& s : systems) {
-            if (!s.certification || s.certification->result.verdict == "certified") continue;
+            if (!s.certification || s.certification->result.verdict == numeric::Certification::certified) continue;
             const auto& r = s.certification->result;
             md << "\n**" << s.name << " does not certify**: its amplitude equations, as the engine derives them from the spec's "
                << "expansion, do not follow the full equations at the expected rate (fitted order " << fixed(r.fitted_order, 2)

@@ -107,7 +107,7 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
     j["errors_decrease"] = r.errors_decrease;
     j["scalings"] = {{"amplitude", {{"expected", r.amplitude.expected}, {"fitted", r.amplitude.fitted}, {"holds", r.amplitude.holds}}},
                      {"time", {{"expected", r.time.expected}, {"fitted", r.time.fitted}, {"holds", r.time.holds}}}};
-    j["verdict"] = r.verdict;
+    j["verdict"] = to_string(r.verdict);
     j["notes"] = r.notes;
     return j;
 }
@@ -255,7 +255,7 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
        << (r.amplitude.holds ? "" : "  FAILS") << "\n";
     os << "  slow time ~ eps^" << r.time.fitted << " (expected " << r.time.expected << ")" << (r.time.holds ? "" : "  FAILS") << "\n";
     for (const auto& n : r.notes) os << "  note: " << n << "\n";
-    os << "  verdict: " << r.verdict << "\n";
+    os << "  verdict: " << to_string(r.verdict) << "\n";
     return os.str();
 }
 
@@ -267,8 +267,8 @@ CertificationSummary certification_summary(const CertifyOutcome& outcome, const 
     d.unsetf(std::ios::floatfield);
     d << std::setprecision(6);
     for (const auto& run : r.runs) d << " " << run.eps;
-    d << " (" << r.verdict << "; " << record << ").";
-    return {r.verdict == "certified", d.str()};
+    d << " (" << to_string(r.verdict) << "; " << record << ").";
+    return {r.verdict == numeric::Certification::certified, d.str()};
 }
 
 }  // namespace secular

@@ -50,7 +50,7 @@ CertifyInput input_for(const secular::generated::GeneratedSystem& sys) {
 
 TEST(Certify, TheDerivedEquationCertifiesAtOrderOne) {
     const auto r = secular::numeric::certify(input_for(duffing()));
-    EXPECT_EQ(r.verdict, "certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "certified");
     EXPECT_NEAR(r.fitted_order, 1.0, 0.35);
     EXPECT_TRUE(r.errors_decrease);
     EXPECT_NEAR(r.amplitude.fitted, 0.5, 0.1);  // u ~ sqrt(eps)
@@ -65,7 +65,7 @@ TEST(Certify, AWrongCoefficientFailsCertification) {
     secular::generated::GeneratedSystem wrong = sys;
     wrong.flows = flows;
     const auto r = secular::numeric::certify(input_for(wrong));
-    EXPECT_EQ(r.verdict, "not certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "not certified");
     // The error no longer falls with eps: a wrong coefficient is an O(1) error on the slow scale.
     EXPECT_LT(r.fitted_order, 0.65);
 }
@@ -115,7 +115,7 @@ bool has_note(const secular::numeric::CertifyResult& r, const std::string& part)
 TEST(CertifyVerdict, AnErrorThatFallsFasterThanPredictedCertifiesWithANote) {
     const auto r = secular::numeric::assess(runs(2.9, 2.9), expecting(2));
     EXPECT_NEAR(r.fitted_order, 2.9, 1e-9);
-    EXPECT_EQ(r.verdict, "certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "certified");
     EXPECT_TRUE(has_note(r, "fitted 2.9 above the expected 2")) << testing::PrintToString(r.notes);
     EXPECT_TRUE(has_note(r, "the leading error term vanishes for this system")) << testing::PrintToString(r.notes);
 }
@@ -123,28 +123,28 @@ TEST(CertifyVerdict, AnErrorThatFallsFasterThanPredictedCertifiesWithANote) {
 TEST(CertifyVerdict, AModulusThatFallsFasterThanItsPhaseSaysSo) {
     // A frequency correction omitted: the phase error at the predicted order, the modulus faster.
     const auto r = secular::numeric::assess(runs(3, 2), expecting(2));
-    EXPECT_EQ(r.verdict, "certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "certified");
     EXPECT_TRUE(has_note(r, "the omitted scale corrects the phase, not the modulus")) << testing::PrintToString(r.notes);
 }
 
 TEST(CertifyVerdict, AnErrorThatFallsSlowerThanPredictedDoesNotCertify) {
     const auto at_rate = secular::numeric::assess(runs(1.7, 1.7), expecting(2));  // within the tolerance 0.35
-    EXPECT_EQ(at_rate.verdict, "certified") << testing::PrintToString(at_rate.notes);
+    EXPECT_EQ(secular::numeric::to_string(at_rate.verdict), "certified") << testing::PrintToString(at_rate.notes);
     EXPECT_FALSE(has_note(at_rate, "above the expected"));
     const auto r = secular::numeric::assess(runs(1.2, 1.2), expecting(2));
-    EXPECT_EQ(r.verdict, "not certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "not certified");
     EXPECT_TRUE(has_note(r, "below the expected 2")) << testing::PrintToString(r.notes);
 }
 
 TEST(CertifyVerdict, AnErrorThatDoesNotFallDoesNotCertifyHoweverItIsFitted) {
     // Errors rising with eps falling fit a negative order; one that falls fast and then
     // stalls fits high but is not monotone.
-    EXPECT_EQ(secular::numeric::assess(runs(-1, -1), expecting(1)).verdict, "not certified");
+    EXPECT_EQ(secular::numeric::to_string(secular::numeric::assess(runs(-1, -1), expecting(1)).verdict), "not certified");
     auto stalled = runs(4, 4);
     stalled.back().error = stalled[1].error * 1.01;
     stalled.back().phase_error = stalled.back().error;
     const auto r = secular::numeric::assess(stalled, expecting(1));
-    EXPECT_EQ(r.verdict, "not certified");
+    EXPECT_EQ(secular::numeric::to_string(r.verdict), "not certified");
     EXPECT_FALSE(r.errors_decrease);
 }
 

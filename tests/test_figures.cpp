@@ -369,8 +369,8 @@ TEST(Figures, CertificationFigure) {
     o.output = temp_dir("certify");
     o.render = false;
     // Error ~ eps^2 for the first; the second claims order 2 but its error goes as eps^1.
-    fg::ErrorSeries good{"parametric_duffing", {0.04, 0.02, 0.01}, {1.6e-3, 4e-4, 1e-4}, 2, false, 2.0, "certified"};
-    fg::ErrorSeries bad{"dimer_sliding", {0.2, 0.1, 0.05}, {0.2, 0.1, 0.05}, 2, false, 1.0, "not certified"};
+    fg::ErrorSeries good{"parametric_duffing", {0.04, 0.02, 0.01}, {1.6e-3, 4e-4, 1e-4}, 2, false, 2.0, secular::numeric::Certification::certified};
+    fg::ErrorSeries bad{"dimer_sliding", {0.2, 0.1, 0.05}, {0.2, 0.1, 0.05}, 2, false, 1.0, secular::numeric::Certification::not_certified};
     const fg::FigureRecord f = fg::certification_figure({good, bad}, o);
     EXPECT_EQ(f.label, "certify:errors");
     EXPECT_EQ(f.name, "certification_errors");
