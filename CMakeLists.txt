@@ -24,6 +24,30 @@ endif()
 # Dependencies: all from Debian packages (see scripts/deps).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8 cln>=1.3)
+# GiNaC as the libraries take it (secular_ginac): the shared libraries, except for a program that
+# sets the property SECULAR_STATIC_GINAC (the `secular` program, cli/CMakeLists.txt), which links
+# GiNaC, CLN and GMP statically when their archives are installed (libginac-dev, libcln-dev and
+# libgmp-dev ship them). A third of the instructions of a first-order `secular derive` went to the
+# dynamic loader binding GiNaC's symbols at start-up.
+option(SECULAR_STATIC_GINAC "Link the secular program with GiNaC, CLN and GMP statically when their archives exist" ON)
+find_library(SECULAR_GINAC_ARCHIVE NAMES libginac.a)
+find_library(SECULAR_CLN_ARCHIVE NAMES libcln.a)
+find_library(SECULAR_GMP_ARCHIVE NAMES libgmp.a)
+add_library(secular_ginac INTERFACE)
+if(SECULAR_STATIC_GINAC AND SECULAR_GINAC_ARCHIVE AND SECULAR_CLN_ARCHIVE AND SECULAR_GMP_ARCHIVE)
+  target_include_directories(secular_ginac INTERFACE $<TARGET_PROPERTY:PkgConfig::GINAC,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_options(secular_ginac INTERFACE $<TARGET_PROPERTY:PkgConfig::GINAC,INTERFACE_COMPILE_OPTIONS>)
+  # Whole, and first on the command line (link options precede the objects): GiNaC's static
+  # initialisers (its classes' registrations) then run before ours, as they do when libginac.so
+  # is loaded first; symbolic/canonical_order.cpp installs its print methods into those
+  # registrations before main().
+  target_link_options(secular_ginac INTERFACE
+    "$<$<BOOL:$<TARGET_PROPERTY:SECULAR_STATIC_GINAC>>:LINKER:--whole-archive,${SECULAR_GINAC_ARCHIVE},--no-whole-archive>")
+  target_link_libraries(secular_ginac INTERFACE
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:SECULAR_STATIC_GINAC>>,${SECULAR_CLN_ARCHIVE};${SECULAR_GMP_ARCHIVE},PkgConfig::GINAC>")
+else()
+  target_link_libraries(secular_ginac INTERFACE PkgConfig::GINAC)
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 QUIET CONFIG)

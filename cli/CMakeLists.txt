@@ -8,7 +8,8 @@ target_link_libraries(secular_cli PUBLIC secular_paper)
 target_compile_options(secular_cli PRIVATE ${SECULAR_WARNINGS})
 add_executable(secular)
 target_link_libraries(secular PRIVATE secular_cli)
-set_target_properties(secular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# GiNaC, CLN and GMP linked in (CMakeLists.txt, secular_ginac): a faster start.
+set_target_properties(secular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} SECULAR_STATIC_GINAC ON)
 
 # The same program with some KB of code and read-only data linked in first
 # (tests/layout_padding.cpp), so that every address in it differs from `secular`'s, the type
@@ -16,7 +17,7 @@ set_target_properties(secular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINA
 # (symbolic/canonical_order.h: the printed order must not follow the layout).
 add_executable(secular_layout_probe ${PROJECT_SOURCE_DIR}/tests/layout_padding.cpp)
 target_link_libraries(secular_layout_probe PRIVATE secular_cli)
-set_target_properties(secular_layout_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(secular_layout_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} SECULAR_STATIC_GINAC ON)
 
 # The build's own cache of compiled code for the specs it ships (derivations/*.yaml), made by
 # the same code as at run time (numeric/jit/); `secular` reads it first (SECULAR_PREBUILT_CACHE),
