@@ -8,6 +8,12 @@ foreach(bench_name bench_derive derive_orders)
 endforeach()
 target_link_libraries(bench_derive PRIVATE benchmark::benchmark)
 
+# The generated code of each system: the model and its printing (codegen::build_model, emit).
+add_executable(bench_codegen bench_codegen.cpp)
+target_link_libraries(bench_codegen PRIVATE secular_symbolic benchmark::benchmark)
+target_compile_options(bench_codegen PRIVATE ${SECULAR_WARNINGS})
+target_compile_definitions(bench_codegen PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The integrators on the paper's dimer (docs/numerics.md quotes its table), among them the
 # tool's default path for generated systems: the generated flow's compiled-in DOP853, whose
 # right-hand side is inlined in the generated source (no LTO needed).

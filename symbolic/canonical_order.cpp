@@ -5,6 +5,7 @@
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 
 namespace secular {
 
@@ -21,6 +22,33 @@ struct SeqAccess : GiNaC::expairseq {
 };
 
 bool stored_order = false;  // StoredOrderForTesting
+
+// ---- memos ----------------------------------------------------------------------------------
+
+// The sorted terms of each sum, factors of each product and keys of each term met, computed
+// once: generated code prints Horner forms, sums nested in products dozens deep, and every
+// comparison of two sums sorted their terms again, so that the time grew exponentially with the
+// depth (the code of a fifth-order Duffing oscillator took two minutes to print). Keyed by the
+// expression itself (its hash is only for the lookup, never for the order); per thread, and
+// emptied when it grows large, so that it holds no more than a long print needs.
+template <class Value>
+class Memo {
+public:
+    // A copy (of a few refcounted expressions): emptying the memo must not leave a caller with
+    // a dangling reference, and make() may fill the memo itself (nested sums).
+    template <class Make>
+    Value get(const ex& e, Make make) {
+        if (const auto it = map_.find(e); it != map_.end()) return it->second;
+        Value v = make();
+        if (map_.size() >= max_entries) map_.clear();
+        map_.emplace(e, v);
+        return v;
+    }
+
+private:
+    static constexpr std::size_t max_entries = 1 << 16;
+    std::unordered_map<ex, Value, std::hash<ex>, GiNaC::ex_is_equal> map_;
+};
 
 // ---- the order ------------------------------------------------------------------------------
 
@@ -91,7 +119,15 @@ ex recombine_factor(const GiNaC::expair& p) {
     return p.coeff.is_equal(1) ? p.rest : GiNaC::power(p.rest, p.coeff).hold();
 }
 
+TermKey compute_term_key(const ex& e);
+
 TermKey term_key(const ex& e) {
+    if (stored_order) return compute_term_key(e);
+    thread_local Memo<TermKey> memo;
+    return memo.get(e, [&] { return compute_term_key(e); });
+}
+
+TermKey compute_term_key(const ex& e) {
     TermKey k;
     k.degree = degree(e);
     if (GiNaC::is_a<numeric>(e)) {
@@ -208,7 +244,15 @@ GiNaC::expair settled_sign(const GiNaC::expair& p, bool& flipped) {
     return {GiNaC::is_a<GiNaC::add>(negated) ? negated : negated.expand(), p.coeff};
 }
 
+Product compute_canonical_product(const GiNaC::mul& m);
+
 Product canonical_product(const GiNaC::mul& m) {
+    if (stored_order) return compute_canonical_product(m);
+    thread_local Memo<Product> memo;
+    return memo.get(ex(m), [&] { return compute_canonical_product(m); });
+}
+
+Product compute_canonical_product(const GiNaC::mul& m) {
     Product out{GiNaC::ex_to<numeric>(SeqAccess::number(m)), {}};
     for (const auto& p : SeqAccess::pairs(m)) {
         bool flipped = false;
@@ -230,9 +274,16 @@ ex product_of(const GiNaC::epvector& factors) {
 
 // The terms of a sum as (rest, coefficient) in term order, each rest with its signs settled
 // (a sign it gives up goes to the coefficient).
+GiNaC::epvector compute_canonical_terms(const GiNaC::add& a);
+
 GiNaC::epvector canonical_terms(const GiNaC::add& a) {
+    if (stored_order) return SeqAccess::pairs(a);
+    thread_local Memo<GiNaC::epvector> memo;
+    return memo.get(ex(a), [&] { return compute_canonical_terms(a); });
+}
+
+GiNaC::epvector compute_canonical_terms(const GiNaC::add& a) {
     GiNaC::epvector pairs = SeqAccess::pairs(a);
-    if (stored_order) return pairs;
     for (auto& p : pairs) {
         if (GiNaC::is_a<GiNaC::mul>(p.rest)) {
             const Product q = canonical_product(GiNaC::ex_to<GiNaC::mul>(p.rest));
