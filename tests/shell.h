@@ -5,13 +5,31 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 namespace secular::test {
+
+// How many times longer than on a plain build the tests' time limits are: the environment's
+// SECULAR_TEST_TIME_SCALE (scripts/sanitize sets 10: GiNaC-heavy code under AddressSanitizer
+// at -O0 runs about ten times slower), else 1. Limits that catch a hang, and bounds such as
+// "refused within seconds", scale alike.
+inline double time_scale() {
+    const char* text = std::getenv("SECULAR_TEST_TIME_SCALE");
+    if (text == nullptr) return 1;
+    char* end = nullptr;
+    const double scale = std::strtod(text, &end);
+    return end != text && scale >= 1 ? scale : 1;
+}
+inline int scaled_seconds(int seconds) { return static_cast<int>(seconds * time_scale() + 0.5); }
+inline std::chrono::milliseconds scaled(std::chrono::milliseconds limit) {
+    return std::chrono::milliseconds(static_cast<long long>(static_cast<double>(limit.count()) * time_scale()));
+}
 
 struct ShellRun {
     int status = -1;  // the exit status; -1 when killed by a signal or not started

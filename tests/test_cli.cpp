@@ -45,7 +45,7 @@ fs::path scratch(const std::string& purpose = "work") {
 // `seconds`, killed after that long (status 124), so that a hang fails the test, not ctest.
 Result secular(const std::string& args, const fs::path& cwd = source_dir, int seconds = 0) {
     const fs::path err_file = scratch("run") / "stderr.txt";
-    const std::string limit = seconds > 0 ? "timeout -s KILL " + std::to_string(seconds) + " " : "";
+    const std::string limit = seconds > 0 ? "timeout -s KILL " + std::to_string(secular::test::scaled_seconds(seconds)) + " " : "";
     const std::string command =
         "cd " + quoted(cwd.string()) + " && " + limit + quoted(SECULAR_EXE) + " " + args + " 2>" + quoted(err_file.string());
     const secular::test::ShellRun shell = secular::test::run_shell(command);

@@ -148,7 +148,7 @@ public:
     }
     // Waits until `stderr` holds `mark` (true) or the run ends or `limit` passes (false).
     bool wait_for(const std::string& mark, std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + limit;
+        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
         while (std::chrono::steady_clock::now() < end) {
             if (contains(slurp(err_), mark)) return true;
             if (!running()) return contains(slurp(err_), mark);
@@ -158,7 +158,7 @@ public:
     }
     // The raw wait status, or nothing after `limit` (then the group is killed).
     std::optional<int> wait(std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + limit;
+        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
         while (running()) {
             if (std::chrono::steady_clock::now() > end) {
                 ::kill(-pid_, SIGKILL);
@@ -470,7 +470,7 @@ TEST(Outputs, ASecondRunIntoTheSameFolderIsRefused) {
     const bool first_still_running = first.running();
     EXPECT_EQ(second, 2) << slurp(err);
     EXPECT_TRUE(contains(slurp(err), "another run is writing into this folder")) << slurp(err);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, secular::test::scaled(10s));
     EXPECT_TRUE(first_still_running) << "the first run ended before the second was refused: the test proves nothing";
     first.signal_group(SIGTERM);
     const auto raw = first.wait(30s);
@@ -524,7 +524,7 @@ TEST(Outputs, InterruptionsLeaveNoCompleteReportNorTemporaries) {
         SCOPED_TRACE(std::string(strsignal(t.sig)) + " " + when + ":\n..." + err_text.substr(err_text.size() > 1500 ? err_text.size() - 1500 : 0));
         ASSERT_TRUE(raw.has_value()) << "no end within 30 s of the signal";
         if (t.sig != SIGKILL) {
-            EXPECT_LT(std::chrono::steady_clock::now() - signalled, 10s);
+            EXPECT_LT(std::chrono::steady_clock::now() - signalled, secular::test::scaled(10s));
         }
         const int code = exit_code(*raw);
         const ReportState s = report_state(out);

@@ -323,7 +323,7 @@ TEST(SimulateCli, AFinalTimeBeyondTheStepBudgetIsRefusedAtOnce) {
         EXPECT_EQ(r.status, 2) << t_end << ": " << r.err;
         EXPECT_EQ(r.err.rfind("--t-end: t_end = ", 0), 0u) << r.err;
         EXPECT_TRUE(contains(r.err, "give a final time of at most 3.14159e+08")) << r.err;
-        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0 * secular::test::time_scale());
     }
     // Within the budget it is accepted (and integrated: a short run).
     const Result fits = secular_run("simulate derivations/parametric_duffing.yaml --t-end 100");
