@@ -241,8 +241,20 @@ CertifyResult certify(const CertifyInput& in) {
         report(0.0, "eps = " + std::to_string(eps) + ": done");
     }
 
-    return assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.amplitudes.front().power,
-                                        in.slow_timescale});
+    CertifyResult result = assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.amplitudes.front().power,
+                                                    in.slow_timescale});
+    // A stiff run is said (dop853's stiffness test, IntegrationStats::stiff_from): the verdict
+    // stands, but the time went to stability, not accuracy.
+    for (const auto& run : result.runs) {
+        for (const auto& [stats, which] : {std::pair{&run.full, "full equations"}, std::pair{&run.slow, "amplitude equations"}}) {
+            if (stats->stiff_from < 0) continue;
+            std::ostringstream os;
+            os << "the " << which << " at eps = " << run.eps << " seem stiff from t = " << stats->stiff_from << " on (" << stats->method
+               << " took " << stats->steps << " steps): an implicit method takes far fewer";
+            result.notes.push_back(os.str());
+        }
+    }
+    return result;
 }
 
 CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& in) {

@@ -356,6 +356,18 @@ TEST(SimulateCli, AStiffSystemIsSaidToBeStiffAndANonStiffOneIsNot) {
     EXPECT_FALSE(contains(smooth.err, "stiff")) << smooth.err;
 }
 
+// The certification says so too, run by run, and keeps its verdict; a system that is not stiff
+// gets no such note.
+TEST(SimulateCli, ACertificationOfAStiffSystemSaysWhichRunsAreStiff) {
+    const Result stiff = secular_run("certify tests/specs/numerics/stiff_van_der_pol.yaml --eps 0.1,0.05");
+    EXPECT_TRUE(stiff.status == 0 || stiff.status == 1) << stiff.err;
+    EXPECT_TRUE(contains(stiff.out, "note: the full equations at eps = 0.1 seem stiff from t = ")) << stiff.out;
+    EXPECT_TRUE(contains(stiff.out, "note: the full equations at eps = 0.05 seem stiff from t = ")) << stiff.out;
+    const Result smooth = secular_run("certify derivations/parametric_duffing.yaml");
+    ASSERT_EQ(smooth.status, 0) << smooth.err;
+    EXPECT_FALSE(contains(smooth.out, "stiff")) << smooth.out;
+}
+
 TEST(SimulateCli, IntegratorFailureIsExitThreeWithTheTime) {
     // u'' = -u + u^3 from u = 2 at rest: beyond the barrier at u = 1, it blows up in finite time.
     const fs::path spec = fs::temp_directory_path() / "secular_test_blowup.yaml";
