@@ -11,6 +11,7 @@
 #include "symbolic/export_printers.h"
 #include "symbolic/printers.h"
 
+#include <cmath>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -212,8 +213,19 @@ PYBIND11_MODULE(_secular, m) {
         .def_property_readonly("parameters", [](const secular::Study& s) { return s.spec().parameters; })
         .def("__repr__", [](const secular::Study& s) { return "<secular.Study " + s.name() + " from " + s.file() + ">"; });
 
-    m.def("load", [](const std::string& path) { return secular::Study::load(path); }, py::arg("path"),
-          "Load and validate a spec (YAML).");
+    m.def(
+        "load",
+        [](const std::string& path, double max_order_seconds) {
+            if (!(max_order_seconds >= 0) || !std::isfinite(max_order_seconds)) {
+                throw py::value_error("max_order_seconds must be 0 (no limit) or a positive number of seconds");
+            }
+            secular::StudyOptions options;
+            options.derive.limits.max_order_seconds = max_order_seconds;
+            return secular::Study::load(path, options);
+        },
+        py::arg("path"), py::arg("max_order_seconds") = secular::default_max_order_seconds,
+        "Load and validate a spec (YAML). A derivation of the study stops (ValueError) at an order that "
+        "takes longer than max_order_seconds (0: no limit), as `secular --max-order-seconds` does.");
     m.def("derive", &derive, py::arg("study"));
     m.def("analyze", &analyze, py::arg("study"));
     m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});

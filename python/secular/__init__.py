@@ -33,9 +33,12 @@ __all__ = ["Study", "load", "derive", "analyze", "certify", "simulate", "Derivat
 __version__ = _secular.version
 
 
-def load(path):
-    """Load and validate a spec (YAML); a bad spec raises ValueError with the CLI's message."""
-    return _secular.load(str(path))
+def load(path, max_order_seconds=60.0):
+    """Load and validate a spec (YAML); a bad spec raises ValueError with the CLI's message.
+
+    A derivation of the study stops with ValueError at an order that takes longer than
+    max_order_seconds (0: no limit), as `secular --max-order-seconds` does."""
+    return _secular.load(str(path), float(max_order_seconds))
 
 
 def _namespace(symbols):

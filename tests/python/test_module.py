@@ -38,6 +38,13 @@ class ForcedDuffing(unittest.TestCase):
         with self.assertRaises(ValueError) as bad:
             secular.load("tests/specs/bad/unknown_symbol.yaml")
         self.assertIn("unknown_symbol.yaml", str(bad.exception))
+        # The derivation time limit travels with the study (no process-wide setting).
+        long = secular.load("tests/specs/bad/limits/duffing_order25.yaml", max_order_seconds=0.1)
+        with self.assertRaises(ValueError) as limit:
+            secular.derive(long)
+        self.assertIn("--max-order-seconds", str(limit.exception))
+        with self.assertRaises(ValueError):
+            secular.load(SPEC, max_order_seconds=-1)
 
     def test_derive(self):
         d = secular.derive(self.study)
