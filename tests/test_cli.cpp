@@ -179,7 +179,10 @@ TEST(Cli, ADerivationPastItsTimeLimitStopsNamingTheOrderAndTheOption) {
     const Result before = secular("--max-order-seconds 0.1 derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
     EXPECT_EQ(before.status, 2) << before.err;
     // Under the default limit it completes (about 3 s), with a progress line once past a second.
-    const Result whole = secular("derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 120);
+    // (A slower build, under the sanitizers, gets the default limit scaled as the tests' own.)
+    const double scale = secular::test::time_scale();
+    const std::string default_limit = scale > 1 ? " --max-order-seconds " + std::to_string(secular::test::scaled_seconds(60)) : "";
+    const Result whole = secular("derive tests/specs/bad/limits/duffing_order25.yaml" + default_limit, source_dir, 120);
     EXPECT_EQ(whole.status, 0) << whole.err;
     EXPECT_TRUE(contains(whole.err, "s in all")) << whole.err;
     for (const char* bad : {"nan", "inf", "-1", "x"}) {
