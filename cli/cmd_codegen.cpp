@@ -15,10 +15,8 @@ namespace fs = std::filesystem;
 
 int run_codegen(const std::string& spec_path, const std::string& output, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        if (!fs::exists(spec_path)) throw InputError({spec_path, 0, 0}, "no such file");
-        if (fs::is_directory(spec_path)) throw InputError({spec_path, 0, 0}, "is a directory, expected a spec file");
+        const Study study = load_study(spec_path, study_options);  // a missing spec, or a folder, is refused there
         if (fs::exists(output) && !fs::is_directory(output)) throw InputError({output, 0, 0}, "exists and is not a directory");
-        const Study study = load_study(spec_path, study_options);
         const codegen::Model& model = study.model();
         const codegen::Files files = codegen::emit(model);
         fs::create_directories(output);

@@ -38,8 +38,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
 
 int run_simulate(const SimulateCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        if (!fs::exists(c.spec)) throw InputError({c.spec, 0, 0}, "no such file");
-        const Study study = load_study(c.spec, study_options);
+        const Study study = load_study(c.spec, study_options);  // a missing spec, or a folder, is refused there
         SimulationRequest r;
         r.eps = c.eps;
         r.set = c.set;

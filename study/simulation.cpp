@@ -92,12 +92,19 @@ struct Setup {
     double t_end = 0;
 };
 
+// The frequencies of the leading order's oscillators (none when it has no oscillator).
+std::vector<double> oscillator_frequencies(const Spec& spec) {
+    std::vector<double> out;
+    for (const auto& m : spec.leading)
+        if (m.kind == ModeKind::oscillator) out.push_back(GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double());
+    return out;
+}
+
 // The fastest oscillation of the leading order (1 when it has no oscillator): what bounds an
 // accurate step from above.
 double fastest_frequency(const Spec& spec) {
     double fastest = 0;
-    for (const auto& m : spec.leading)
-        if (m.kind == ModeKind::oscillator) fastest = std::max(fastest, std::abs(GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double()));
+    for (const double w : oscillator_frequencies(spec)) fastest = std::max(fastest, std::abs(w));
     return fastest > 0 ? fastest : 1;
 }
 
@@ -108,11 +115,12 @@ double fastest_frequency(const Spec& spec) {
 void check_step_budget(const Spec& spec, double t_end, const SourceLocation& where) {
     const double period = 2 * M_PI / fastest_frequency(spec);
     const double periods = t_end / period;
-    const auto budget = static_cast<double>(numeric::IntegratorOptions{}.max_steps);
+    const long max_steps = numeric::IntegratorOptions{}.max_steps;
+    const auto budget = static_cast<double>(max_steps);
     if (periods <= budget) return;
     std::ostringstream os;
     os << std::setprecision(6) << "t_end = " << t_end << " is " << periods << " periods (of " << period
-       << ") of the fastest oscillation of the leading order; an integration takes at most " << numeric::IntegratorOptions{}.max_steps
+       << ") of the fastest oscillation of the leading order; an integration takes at most " << max_steps
        << " steps, and at least one a period: give a final time of at most " << budget * period;
     throw InputError(where, os.str());
 }
@@ -195,11 +203,7 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
 // About 20 points per fast period (the slowest oscillator of `leading`), within [1001, 200001].
 std::size_t automatic_samples(const Spec& spec, double t_end) {
     double slowest = 0;
-    for (const auto& m : spec.leading)
-        if (m.kind == ModeKind::oscillator) {
-            const double w = GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double();
-            slowest = slowest == 0 ? w : std::min(slowest, w);
-        }
+    for (const double w : oscillator_frequencies(spec)) slowest = slowest == 0 ? w : std::min(slowest, w);
     const double period = slowest > 0 ? 2 * M_PI / slowest : 2 * M_PI;
     const double n = std::ceil(20 * t_end / period) + 1;
     return static_cast<std::size_t>(std::clamp(n, 1001.0, 200001.0));

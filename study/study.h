@@ -46,7 +46,6 @@ public:
     [[nodiscard]] const Spec& spec() const;
     [[nodiscard]] const std::string& name() const { return spec().name; }
     [[nodiscard]] const std::string& file() const { return spec().file; }
-    [[nodiscard]] const StudyOptions& options() const;
 
     // Each computed once, on first use (exceptions of the stage propagate, and are thrown
     // again on the next call).
