@@ -10,6 +10,7 @@
 #include "numeric/jit/compiled_system.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
+#include "symbolic/expression_reader.h"
 
 #include <ginac/ginac.h>
 
@@ -51,8 +52,7 @@ double evaluate(const std::string& text, const Spec& spec, double eps, const std
         table[spec.small_name] = spec.small();
         table["Pi"] = GiNaC::Pi;
         table["pi"] = GiNaC::Pi;
-        GiNaC::parser reader(table, true);  // strict: unknown names are errors
-        e = reader(text);
+        e = read_expression(text, table);  // strict: unknown names are errors
     } catch (const std::exception& ex) {
         throw InputError(where, what + ": cannot read '" + text + "' as a number or an expression in " + spec.small_name +
                                     " (" + ex.what() + ")");

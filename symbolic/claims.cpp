@@ -2,6 +2,7 @@
 // InputError naming the file, the line and what is wrong; GiNaC syntax is checked here,
 // names are checked against the spec by the verifier (which knows the spec).
 #include "symbolic/claims.h"
+#include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
 
 #include "symbolic/yaml_source.h"
@@ -212,8 +213,7 @@ public:
         for (const auto& name : r.identifiers) table[name] = GiNaC::symbol(name);
         for (const auto& d : r.derivatives) table[d.placeholder] = GiNaC::symbol(d.placeholder);
         try {
-            GiNaC::parser reader(table, true);
-            if (const auto p = oversized_power(reader(r.text), max_claim_exponent))
+            if (const auto p = oversized_power(read_expression(r.text, table), max_claim_exponent))
                 fail(node, what + ": the power " + short_number(p->op(0)) + "^" + short_number(p->op(1)) + " is too large (exponents at most " +
                                std::to_string(max_claim_exponent) + " in size)");
         } catch (const InputError&) {

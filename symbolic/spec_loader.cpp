@@ -6,6 +6,7 @@
 // columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
+#include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/yaml_source.h"
 
@@ -203,9 +204,10 @@ private:
     void binary_or_sign(char c) {
         const bool sign = c == '+' || c == '-';
         if (!sign && last_ != Last::operand) throw PieceError(pos_, "unexpected '" + std::string(1, c) + "'");
-        // GiNaC rejects a^b^c (with an obscure message); say so here, with the column.
+        // GiNaC rejects a^b^c (with an obscure message); say so here, with the column. A unary sign
+        // keeps the power pending: a^-b^c is as ambiguous (read_expression refuses it too).
         if (c == '^' && power_.back()) throw PieceError(pos_, "a^b^c is ambiguous: add parentheses");
-        power_.back() = c == '^';
+        if (!(sign && last_ == Last::op)) power_.back() = c == '^';
         exponent_next_ = c == '^' || (exponent_next_ && sign);  // u^-3, u^(-3): the number is still the exponent
         last_ = Last::op;
     }
@@ -359,8 +361,7 @@ ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
     GiNaC::symtab table = rules.symbols;
     for (const auto& [name, symbol] : parsed.unknown_symbols) table[name] = symbol;
     try {
-        GiNaC::parser reader(table, true, function_table(rules.functions));
-        parsed.value = reader(rewriter.text());
+        parsed.value = read_expression(rewriter.text(), table, function_table(rules.functions));
     } catch (const GiNaC::parse_error& e) {
         throw PieceError(whole_value, "syntax error", ginac_detail(e.what()));
     } catch (const std::exception& e) {  // e.g. pole_error for 1/0
