@@ -2,6 +2,7 @@
 // tests, linear solves, and the derived flow carried through a claim's definitions.
 #include "symbolic/verify/internal.h"
 
+#include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/printers.h"
 #include "symbolic/slow_flow.h"
@@ -364,8 +365,28 @@ ex trig_canonical(const ex& e) {
     return exponentials_to_trig(combine_exponentials(trig_to_exponentials(e).expand()));
 }
 
+namespace {
+// A power with a symbolic exponent (eps^(-u^3), a claim's a^(-b*c)). GiNaC's
+// collect_common_factors and normal() rewrite (x^y)^(-1) into itself through
+// power::to_polynomial without end: 74800 frames, then SIGSEGV (issue 21, N18). Such a
+// display keeps the forms that do not go there.
+bool symbolic_exponent(const ex& e) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::power>(*it) && !GiNaC::is_a<numeric>(it->op(1))) return true;
+    }
+    return false;
+}
+}  // namespace
+
 ex tidy(const ex& e) {
     std::vector<ex> forms{e};
+    if (symbolic_exponent(e)) {
+        try {
+            forms.push_back(e.expand());
+        } catch (const std::exception&) {
+        }
+        return printed_size(forms.back()) < printed_size(e) ? forms.back() : e;
+    }
     try {
         forms.push_back(e.expand());
         const ex t = trig_canonical(e);
@@ -601,8 +622,7 @@ ex Context::parse(const std::string& text, const SourceLocation& where, std::vec
         }
     }
     try {
-        GiNaC::parser reader(table, true);
-        return pool.canon(reader(r.text));
+        return pool.canon(read_expression(r.text, table));
     } catch (const std::exception& e) {
         std::string msg = e.what();
         if (auto nl = msg.find('\n'); nl != std::string::npos) msg.resize(nl);
@@ -1110,24 +1130,57 @@ std::string angle_text(int eighths) {
     return names[eighths];
 }
 
-std::string number_text(double v) {
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
+
+}  // namespace
+
+namespace {
+
+// The simplest rational near v > 0 with numerator and denominator at most `height`: the last
+// convergent of its continued fraction within that height (1 for 1.000000333). The factors
+// of a change of convention are such numbers (2, 1/2, 3/8); a factor absorbing a misprinted
+// digit (3000000/3000001) is not, and is then more than 1e-9 away from its nearest.
+numeric nearest_simple(double v, long height = 1000) {
+    long p0 = 0, q0 = 1, p1 = 1, q1 = 0;
+    double x = v;
+    for (int k = 0; k < 40; ++k) {
+        const double a = std::floor(x);
+        if (a > 1e12) break;
+        const long ai = static_cast<long>(a);
+        const long p2 = ai * p1 + p0, q2 = ai * q1 + q0;
+        if (p2 > height || q2 > height) break;
+        p0 = p1, q0 = q1, p1 = p2, q1 = q2;
+        if (x - a < 1e-15) break;
+        x = 1 / (x - a);
+    }
+    return q1 == 0 || p1 == 0 ? numeric(1) : numeric(p1, q1);
+}
+
+bool is_near(const numeric& q, double v) { return std::abs(q.to_double() - v) <= 1e-9 * v; }
+
+// |a - b| within rounding at 40 digits (relative 1e-30): an exact comparison of two numbers.
+bool same_number(const ex& a, const ex& b) {
+    DigitsGuard guard;
+    const auto d = evaluate_exact(a - b, {});
+    const auto s = evaluate_exact(a, {});
+    if (!d || !s) return false;
+    return GiNaC::abs(*d) <= (GiNaC::abs(*s) + 1) * GiNaC::pow(numeric(10), -30);
 }
 
 }  // namespace
 
-std::optional<std::string> complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
-                                               const std::vector<ex>& derived) {
+EquivalenceSearch complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
+                                      const std::vector<ex>& derived) {
+    EquivalenceSearch out;
     const std::size_t n = names.size();
-    if (n == 0 || n > 3 || stated.size() != n || derived.size() != n) return std::nullopt;
+    if (n == 0 || n > 3 || stated.size() != n || derived.size() != n) return out;
+    std::string time_reversal, near;  // the first refusal of each kind
     for (int conj = 0; conj < 2; ++conj) {
         struct Row {
             std::size_t eq;
             std::map<std::string, std::pair<int, int>> powers;
             std::complex<double> ratio;
+            ex exact;  // the ratio stated/derived of the coefficients, as computed
+            ex monomial;
         };
         std::vector<Row> rows;
         bool ok = true;
@@ -1147,21 +1200,16 @@ std::optional<std::string> complex_equivalence(Context& c, const std::vector<std
                 }
                 const ex r = combine_exponentials((s.coeff / it->coeff).normal());
                 const auto v = evaluate(r, {});
-                if (!v || r.has(c.flow().T)) {
-                    // Coefficients depending on parameters: the ratio must still be a number.
-                    const ex diff_test = r;
-                    bool numeric_ratio = true;
-                    for (auto p = diff_test.preorder_begin(); p != diff_test.preorder_end(); ++p) numeric_ratio = numeric_ratio && !GiNaC::is_a<GiNaC::symbol>(*p);
-                    if (!numeric_ratio) {
-                        ok = false;
-                        break;
-                    }
-                }
-                if (!v) {
+                // Coefficients depending on parameters: the ratio must still be a number.
+                bool numeric_ratio = !r.has(c.flow().T);
+                for (auto p = r.preorder_begin(); p != r.preorder_end(); ++p) numeric_ratio = numeric_ratio && !GiNaC::is_a<GiNaC::symbol>(*p);
+                if (!v || !numeric_ratio) {
                     ok = false;
                     break;
                 }
-                rows.push_back({j, s.powers, *v});
+                ex monomial = 1;
+                for (const auto& [name, pq] : s.powers) monomial *= pow(c.pool.z(name), pq.first) * pow(c.pool.zbar(name), pq.second);
+                rows.push_back({j, s.powers, *v, r, monomial});
             }
         }
         if (!ok || rows.empty()) continue;
@@ -1185,6 +1233,26 @@ std::optional<std::string> complex_equivalence(Context& c, const std::vector<std
         }
         if (!ok) continue;
         const std::vector<double> x = least_squares(m, b);
+        // The factors as exact numbers: |tau| and lambda_l^2 rationals of a convention, when they are.
+        std::vector<ex> lambda2(n);
+        bool simple = true;
+        std::vector<std::string> unsupported;
+        // Not near one (3000000/3000001): the nearest is used to name the coefficients that differ.
+        for (std::size_t l = 0; l < n; ++l) {
+            const double v = std::exp(2 * x[1 + l]);
+            const numeric q = nearest_simple(v);
+            lambda2[l] = q;
+            if (!is_near(q, v)) {
+                simple = false;
+                unsupported.push_back(names[l] + "_derived = " + number(std::sqrt(v), 10) + "*" + names[l] + "_stated");
+            }
+        }
+        const numeric tau_q = nearest_simple(std::exp(x[0]));
+        if (!is_near(tau_q, std::exp(x[0]))) {
+            simple = false;
+            unsupported.push_back("a time rescaling by " + number(std::exp(x[0]), 10));
+        }
+        const ex tau_abs = tau_q;
         // Phases: arg r = arg tau - alpha_j + sum (p - q) alpha_l, alpha in multiples of pi/4.
         const std::size_t combos = 2 * static_cast<std::size_t>(std::pow(8, n));
         for (std::size_t code = 0; code < combos; ++code) {
@@ -1196,6 +1264,7 @@ std::optional<std::string> complex_equivalence(Context& c, const std::vector<std
                 alpha[l] = static_cast<int>(rest % 8);
                 rest /= 8;
             }
+            // A first, numerical test (in doubles), then the exact one with the factors as numbers.
             bool all = true;
             for (const auto& r : rows) {
                 double logmag = x[0] - x[1 + r.eq];
@@ -1212,26 +1281,53 @@ std::optional<std::string> complex_equivalence(Context& c, const std::vector<std
                 }
             }
             if (!all) continue;
+            std::vector<std::string> differing;
+            for (const auto& r : rows) {
+                int eighths = (tau_sign < 0 ? 4 : 0) - alpha[r.eq];
+                ex predicted = tau_abs * pow(lambda2[r.eq], numeric(-1, 2));
+                for (std::size_t l = 0; l < n; ++l) {
+                    const auto& pq = r.powers.at(names[l]);
+                    predicted *= pow(lambda2[l], numeric(pq.first + pq.second, 2));
+                    eighths += (pq.first - pq.second) * alpha[l];
+                }
+                predicted *= exp(GiNaC::I * GiNaC::Pi * numeric(eighths, 4));
+                if (!same_number(r.exact, predicted)) {
+                    differing.push_back("the coefficient of " + c.text(r.monomial) + (n > 1 ? " (d" + names[r.eq] + "/d" + c.flow().time_name + ")" : "") +
+                                        ": printed/derived = " + c.text(r.exact) + ", where the others give " + c.text(tidy(predicted)));
+                }
+            }
             std::vector<std::string> parts;
             if (conj != 0) parts.push_back("complex conjugation of the amplitude" + std::string(n > 1 ? "s" : "") + " (the stated variable is the conjugate of the derived one)");
             for (std::size_t l = 0; l < n; ++l) {
-                const double lambda = std::exp(x[1 + l]);
-                const bool scaled = std::abs(lambda - 1) > 1e-9;
+                const bool scaled = !lambda2[l].is_equal(1);
                 if (!scaled && alpha[l] == 0) continue;
-                std::string factor = scaled ? number_text(lambda) : "";
+                std::string factor = scaled ? c.text(tidy(sqrt(lambda2[l]))) : "";
                 if (alpha[l] != 0) factor += (factor.empty() ? "" : "*") + std::string("exp(I*") + angle_text(alpha[l]) + ")";
                 parts.push_back((alpha[l] != 0 && !scaled ? "constant phase rotation " : "rescaling ") + names[l] + "_derived = " + factor + "*" + names[l] + "_stated");
             }
-            const double tau = tau_sign * std::exp(x[0]);
-            if (std::abs(tau - 1) > 1e-9) {
-                parts.push_back(std::abs(tau + 1) < 1e-9 ? "time reversal (" + c.flow().time_name + " -> -" + c.flow().time_name + ")"
-                                                         : "time rescaling by " + number_text(tau));
+            if (!tau_abs.is_equal(1)) parts.push_back("time rescaling by " + c.text(tau_abs));
+            if (!simple || !differing.empty()) {
+                if (near.empty()) {
+                    near = "not equivalent: " + join(differing, "; ");
+                    if (!unsupported.empty())
+                        near += (differing.empty() ? "" : "; ") + std::string("it would take ") + join(unsupported, " and ") +
+                                ", a factor no convention explains (the claim's numbers differ from the derived ones)";
+                }
+                continue;
             }
-            if (parts.empty()) return std::string("identity");
-            return join(parts, "; ");
+            if (tau_sign < 0) {
+                parts.push_back("time reversal (" + c.flow().time_name + " -> -" + c.flow().time_name + ")");
+                if (time_reversal.empty())
+                    time_reversal = "not equivalent: it is the derived equation only under " + join(parts, "; ") +
+                                    ", which is no change of convention (it turns decay into growth, a stable state into an unstable one)";
+                continue;
+            }
+            out.transformation = parts.empty() ? std::string("identity") : join(parts, "; ");
+            return out;
         }
     }
-    return std::nullopt;
+    out.refused = !time_reversal.empty() ? time_reversal : near;
+    return out;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -162,38 +162,57 @@ std::vector<ex> angle_variables(Context& c) {
     return out;
 }
 
-// For real equations: a shift of the angles by multiples of pi/4 and/or time reversal.
-std::optional<std::string> real_equivalence(Context& c, const std::vector<Rate>& rates) {
+// For real equations: a shift of the angles by multiples of pi/4, and their reflection (the
+// conjugation A -> conjugate(A) of a polar form A = R*exp(I*phi): phi -> -phi, its rate negated).
+// Time reversal is searched only to say that it is what the claim would need (no equivalence).
+EquivalenceSearch real_equivalence(Context& c, const std::vector<Rate>& rates) {
+    EquivalenceSearch out;
     const std::vector<ex> angles = angle_variables(c);
-    if (angles.size() > 2) return std::nullopt;
-    const int combos = 2 * (angles.empty() ? 1 : (angles.size() == 1 ? 8 : 64));
-    for (int code = 1; code < combos; ++code) {
-        int rest = code;
-        const int tau = (rest % 2) == 0 ? 1 : -1;
-        rest /= 2;
-        GiNaC::exmap shift;
-        std::vector<std::string> parts;
-        for (const auto& a : angles) {
-            const int k = rest % 8;
-            rest /= 8;
-            if (k != 0) {
-                shift[a] = a + GiNaC::numeric(k, 4) * GiNaC::Pi;
-                parts.push_back("angle shift " + c.text(a) + "_derived = " + c.text(a) + "_stated + " + c.text(GiNaC::numeric(k, 4) * GiNaC::Pi));
+    if (angles.size() > 2) return out;
+    const int shifts = angles.empty() ? 1 : (angles.size() == 1 ? 8 : 64);
+    const int reflections = angles.empty() ? 1 : 2;
+    std::vector<std::string> reflected;
+    for (const auto& a : angles) reflected.push_back(c.text(a) + " -> -" + c.text(a));
+    for (int tau : {1, -1}) {
+        for (int reflect = 0; reflect < reflections; ++reflect) {
+            for (int code = 0; code < shifts; ++code) {
+                int rest = code;
+                GiNaC::exmap shift;
+                std::vector<std::string> parts;
+                if (reflect != 0) parts.push_back("complex conjugation (" + join(reflected, ", ") + ")");
+                for (const auto& a : angles) {
+                    const int k = rest % 8;
+                    rest /= 8;
+                    if (k != 0 || reflect != 0) shift[a] = (reflect != 0 ? -a : a) + GiNaC::numeric(k, 4) * GiNaC::Pi;
+                    if (k != 0)
+                        parts.push_back("angle shift " + c.text(a) + "_derived = " + std::string(reflect != 0 ? "-" : "") + c.text(a) + "_stated + " +
+                                        c.text(GiNaC::numeric(k, 4) * GiNaC::Pi));
+                }
+                if (tau < 0) parts.push_back("time reversal (" + c.flow().time_name + " -> -" + c.flow().time_name + ")");
+                if (parts.empty()) continue;
+                bool all = true;
+                for (const auto& r : rates) {
+                    bool angle = false;
+                    for (const auto& a : angles) angle = angle || a.is_equal(r.variable);
+                    const int sign = tau * (reflect != 0 && angle ? -1 : 1);
+                    const ex d = sign * r.derived.subs(shift, GiNaC::subs_options::no_pattern);
+                    if (!test_equal(r.stated, d, c.pool, c.sampler).zero) {
+                        all = false;
+                        break;
+                    }
+                }
+                if (!all) continue;
+                if (tau < 0) {
+                    out.refused = "not equivalent: these are the derived equations only under " + join(parts, "; ") +
+                                  ", which is no change of convention (it turns decay into growth, a stable state into an unstable one)";
+                    return out;
+                }
+                out.transformation = join(parts, "; ");
+                return out;
             }
         }
-        if (tau < 0) parts.push_back("time reversal");
-        if (parts.empty()) continue;
-        bool all = true;
-        for (const auto& r : rates) {
-            const ex d = tau * r.derived.subs(shift, GiNaC::subs_options::no_pattern);
-            if (!test_equal(r.stated, d, c.pool, c.sampler).zero) {
-                all = false;
-                break;
-            }
-        }
-        if (all) return join(parts, "; ");
     }
-    return std::nullopt;
+    return out;
 }
 
 ClaimVerdict compare_rates(Context& c, bool allow_other_timescales) {
@@ -220,6 +239,7 @@ ClaimVerdict compare_rates(Context& c, bool allow_other_timescales) {
     bool complex_only = true;
     std::vector<std::string> names;
     std::vector<ex> stated, derived;
+    std::string refused;  // why the nearest transformation found is none
     for (const auto& r : rates) {
         if (!is_complex_var(c, r.variable) || c.pool.is_bar(r.variable)) complex_only = false;
     }
@@ -229,15 +249,22 @@ ClaimVerdict compare_rates(Context& c, bool allow_other_timescales) {
             stated.push_back(r.stated);
             derived.push_back(r.derived);
         }
-        if (auto eq = complex_equivalence(c, names, stated, derived)) {
+        const EquivalenceSearch eq = complex_equivalence(c, names, stated, derived);
+        if (eq.transformation) {
             return make_verdict(c, Verdict::equivalent, join(derived_text, "; "), join(derived_latex, " \\\\ "),
-                                "equivalent under " + *eq + ". " + join(diffs, "; ") + "." + steps);
+                                "equivalent under " + *eq.transformation + ". " + join(diffs, "; ") + "." + steps);
         }
-    } else if (auto eq = real_equivalence(c, rates)) {
-        return make_verdict(c, Verdict::equivalent, join(derived_text, "; "), join(derived_latex, " \\\\ "),
-                            "equivalent under " + *eq + ". " + join(diffs, "; ") + "." + steps);
+        refused = eq.refused;
+    } else {
+        const EquivalenceSearch eq = real_equivalence(c, rates);
+        if (eq.transformation) {
+            return make_verdict(c, Verdict::equivalent, join(derived_text, "; "), join(derived_latex, " \\\\ "),
+                                "equivalent under " + *eq.transformation + ". " + join(diffs, "; ") + "." + steps);
+        }
+        refused = eq.refused;
     }
-    return make_verdict(c, Verdict::fails, join(derived_text, "; "), join(derived_latex, " \\\\ "), join(diffs, "; ") + "." + steps);
+    return make_verdict(c, Verdict::fails, join(derived_text, "; "), join(derived_latex, " \\\\ "),
+                        (refused.empty() ? "" : refused + ". ") + join(diffs, "; ") + "." + steps);
 }
 
 }  // namespace
@@ -383,6 +410,18 @@ ClaimVerdict check_lagrangian(Context& c) {
     std::string problem;
     const auto rates = euler_lagrange(c, L, v, problem);
     if (!rates) return make_verdict(c, Verdict::fails, "", "", problem + ".");
+    // Only the rates of A, B, ... are compared below: those of conjugate(A), ... must be their
+    // conjugates, else the Lagrangian is not real (1/4*A^-1 for 1/4*A^2 leaves dA/dT1 alone).
+    for (std::size_t i = 0; i < v.vars.size(); ++i) {
+        if (!c.pool.is_bar(v.vars[i])) continue;
+        const auto partner = c.pool.partner(v.vars[i]);
+        for (std::size_t j = 0; partner && j < v.vars.size(); ++j) {
+            if (!v.vars[j].is_equal(*partner) || test_equal((*rates)[i], c.pool.conj((*rates)[j]), c.pool, c.sampler).zero) continue;
+            return make_verdict(c, Verdict::fails, "Euler-Lagrange: diff(" + c.text(v.vars[i]) + "," + f.time_name + ") = " + c.text(display_form(c, (*rates)[i])), "",
+                                "its Euler-Lagrange equation for " + c.text(v.vars[i]) + " is not the conjugate of that for " + c.text(v.vars[j]) +
+                                    " (the Lagrangian is not real): it generates no flow of the amplitudes.");
+        }
+    }
     std::vector<std::string> dtext, dlatex, diffs;
     bool all = true;
     std::vector<std::string> names;
@@ -404,10 +443,12 @@ ClaimVerdict check_lagrangian(Context& c) {
     }
     if (all) return make_verdict(c, Verdict::holds, join(dtext, "; "), join(dlatex, " \\\\ "), "its Euler-Lagrange equations are the derived amplitude equations.");
     if (names.size() * 2 == v.vars.size()) {
-        if (auto eq = complex_equivalence(c, names, stated, derived)) {
+        const EquivalenceSearch eq = complex_equivalence(c, names, stated, derived);
+        if (eq.transformation) {
             return make_verdict(c, Verdict::equivalent, join(dtext, "; "), join(dlatex, " \\\\ "),
-                                "its Euler-Lagrange equations are the derived ones under " + *eq + ". " + join(diffs, "; "));
+                                "its Euler-Lagrange equations are the derived ones under " + *eq.transformation + ". " + join(diffs, "; "));
         }
+        if (!eq.refused.empty()) diffs.insert(diffs.begin(), eq.refused);
     }
     return make_verdict(c, Verdict::fails, join(dtext, "; "), join(dlatex, " \\\\ "), join(diffs, "; ") + ".");
 }

@@ -209,11 +209,18 @@ struct ComplexMonomial {
 };
 std::vector<ComplexMonomial> complex_monomials(const ex& e, Pool& pool, const std::vector<std::string>& names);
 
-// Searches a transformation mapping derived complex equations to the stated ones:
-// conjugation, time scaling (T -> tau T, tau = +-1, or a number), per variable
-// z -> c z with c = lambda exp(I alpha). Returns the description, or nullopt.
-std::optional<std::string> complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
-                                               const std::vector<ex>& derived);
+// Searches a change of convention mapping derived complex equations to the stated ones:
+// conjugation, a time scale's normalisation (T -> tau T, tau > 0), per variable z -> c z with
+// c = lambda exp(I alpha). Only transformations that keep the physics count: time reversal
+// (tau < 0) turns damping into growth, and a factor lambda^2 or tau that is no simple rational
+// (3000000/3000001) absorbs a misprinted coefficient. The match is exact (exact rationals,
+// 40 digits otherwise): 3 + 1e-12 is not 3.
+struct EquivalenceSearch {
+    std::optional<std::string> transformation;  // what maps one to the other ("identity" if nothing)
+    std::string refused;  // otherwise, a sentence on the nearest match and why it is none (may be empty)
+};
+EquivalenceSearch complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
+                                      const std::vector<ex>& derived);
 
 // The kind checks (one function per kind), in symbolic/verify/*.cpp.
 ClaimVerdict check_amplitude_equation(Context& c);

@@ -461,7 +461,9 @@ ClaimVerdict check_sign(Context& c) {
         derived.push_back(expr);
         if (counter) {
             ok = false;
-            details.push_back("'" + st.text + "' is violated at " + *counter);
+            // No variable left after the definitions (R = 0 in a relation of R): no point to name.
+            details.push_back("'" + st.text + "' is violated " +
+                              (counter->empty() ? "everywhere: after the definitions it reads " + expr + ", free of the variables" : "at " + *counter));
         }
     }
     if (tested == 0) return make_verdict(c, Verdict::fails, join(derived, "; "), "", "no sample point of the domain where both sides are real");

@@ -71,8 +71,12 @@ claims:
     statement: "L = I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) - delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
   - label: test:fails-lagrangian-not-polynomial
     kind: lagrangian
-    note: "issue 13 claims_lagrangian_degree, verbatim: GiNaC reads A^-1 + conjugate(A)^2 as A^(-1 + conjugate(A)^2), whose rate is no monomial; degree() threw (internal error, exit 3)."
+    note: "issue 13 claims_lagrangian_degree: GiNaC's parser read A^-1 + conjugate(A)^2 as A^(-1 + conjugate(A)^2), whose rate is no monomial; degree() threw (internal error, exit 3). Read as A^(-1) + conjugate(A)^2 since issue 21: a Lagrangian that is not real."
     statement: "L = I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^-1 + conjugate(A)^2) - 3/2*abs(A)^4"
+  - label: test:fails-lagrangian-not-polynomial-exponent
+    kind: lagrangian
+    note: "issue 13 claims_lagrangian_degree, the exponent as GiNaC's parser had read it."
+    statement: "L = I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*A^(-1 + conjugate(A)^2) - 3/2*abs(A)^4"
   - label: test:equivalent-lagrangian
     kind: lagrangian
     statement: "L = -I*(conjugate(A)*diff(A,T1) - A*diff(conjugate(A),T1)) + delta1*abs(A)^2 - 1/4*(A^2 + conjugate(A)^2) - 3/2*abs(A)^4"
