@@ -117,7 +117,7 @@ TEST(TrustCaretMinus, ClaimWithCaretMinusOrSymbolicExponentGetsAVerdict) {
 
 TEST(TrustCaretMinus, TidyOfANestedSymbolicPowerReturns) {
     const GiNaC::symbol eps("eps"), u("u"), d("delta1");
-    const GiNaC::ex e = d / GiNaC::pow(GiNaC::pow(eps, -GiNaC::pow(u, 3)), -1) + u;
+    const GiNaC::ex e = d * GiNaC::pow(GiNaC::pow(eps, -GiNaC::pow(u, 3)), -1) + u;  // delta1*(eps^(-u^3))^(-1)+u
     EXPECT_TRUE(verify_detail::tidy(e).has(d));
 }
 
