@@ -135,4 +135,11 @@ GiNaC::ex read_expression(const std::string& text, const GiNaC::symtab& symbols,
     return reader(grouped);
 }
 
+GiNaC::ex read_expression_adding(const std::string& text, GiNaC::symtab& symbols) {
+    GiNaC::parser reader(symbols, false);
+    const GiNaC::ex e = reader(group_unary_signs(text));
+    symbols = reader.get_syms();
+    return e;
+}
+
 }  // namespace secular

@@ -25,4 +25,8 @@ std::string group_unary_signs(const std::string& text);
 GiNaC::ex read_expression(const std::string& text, const GiNaC::symtab& symbols,
                           const GiNaC::prototype_table& functions = GiNaC::get_default_reader());
 
+// The same, but a name not in `symbols` becomes a new symbol, added to it (tests that read
+// printed output back: the same name is then the same symbol in every expression read).
+GiNaC::ex read_expression_adding(const std::string& text, GiNaC::symtab& symbols);
+
 }  // namespace secular

@@ -2,6 +2,7 @@
 // derive a spec, parse an expected expression in its symbols, compare exactly.
 #pragma once
 
+#include "symbolic/expression_reader.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/spec.h"
 
@@ -44,10 +45,7 @@ inline Derived derive_file(const std::string& relative) { return derive_spec(loa
 inline Derived derive_text(const std::string& yaml) { return derive_spec(parse_spec(yaml, "inline.yaml")); }
 
 // Strict: a name missing from the table is an error, not a fresh symbol.
-inline GiNaC::ex parse(const std::string& text, const GiNaC::symtab& symbols) {
-    GiNaC::parser reader(symbols, true);
-    return reader(text);
-}
+inline GiNaC::ex parse(const std::string& text, const GiNaC::symtab& symbols) { return read_expression(text, symbols); }
 
 inline std::string str(const GiNaC::ex& e) {
     std::ostringstream os;

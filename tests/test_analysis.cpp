@@ -1,6 +1,7 @@
 // The analysis of slow flows (symbolic/analysis.h) on the paper's systems and on
 // textbook systems with known answers: tongues, frames, invariants, fixed points.
 #include "symbolic/analysis.h"
+#include "symbolic/expression_reader.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
@@ -28,8 +29,7 @@ ex parse_like(const std::string& text, const ex& context) {
     for (GiNaC::const_preorder_iterator it = context.preorder_begin(); it != context.preorder_end(); ++it) {
         if (GiNaC::is_a<GiNaC::symbol>(*it)) table[GiNaC::ex_to<GiNaC::symbol>(*it).get_name()] = *it;
     }
-    GiNaC::parser reader(table);
-    return reader(text);
+    return secular::read_expression_adding(text, table);
 }
 
 void expect_same(const ex& derived, const std::string& expected) {

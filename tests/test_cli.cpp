@@ -1,5 +1,6 @@
 // End-to-end tests of the built `secular` executable: exit statuses, messages, JSON.
 #include "shell.h"
+#include "symbolic/expression_reader.h"
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -465,8 +466,8 @@ INSTANTIATE_TEST_SUITE_P(Textbook, CertifyTextbook,
 // Two expressions in GiNaC's syntax that are equal: GiNaC orders factors by hashes seeded with
 // addresses in the binary, so that the text of a product changes with the build's layout.
 ::testing::AssertionResult same_expression(const std::string& a, const std::string& b) {
-    GiNaC::parser reader;  // one parser: the same names are the same symbols
-    if ((reader(a) - reader(b)).expand().is_zero()) return ::testing::AssertionSuccess();
+    GiNaC::symtab names;  // shared: the same names are the same symbols
+    if ((secular::read_expression_adding(a, names) - secular::read_expression_adding(b, names)).expand().is_zero()) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << a << " is not " << b;
 }
 

@@ -1,5 +1,6 @@
 // The printers on a Derivation built by hand, independent of the engine.
 #include "symbolic/printers.h"
+#include "symbolic/expression_reader.h"
 
 #include <gtest/gtest.h>
 
@@ -46,8 +47,7 @@ struct Toy {
     // Parse a printed expression back with the toy's symbols.
     [[nodiscard]] ex parse(const std::string& text) const {
         GiNaC::symtab table{{"A", A}, {"A0", A0}, {"delta1", delta1}, {"eps", eps}, {"T0", T0}, {"T1", T1}};
-        GiNaC::parser reader(table, true);
-        return reader(text);
+        return secular::read_expression(text, table);
     }
 };
 
