@@ -206,7 +206,7 @@ private:
         if (!sign && last_ != Last::operand) throw PieceError(pos_, "unexpected '" + std::string(1, c) + "'");
         // GiNaC rejects a^b^c (with an obscure message); say so here, with the column. A unary sign
         // keeps the power pending: a^-b^c is as ambiguous (read_expression refuses it too).
-        if (c == '^' && power_.back()) throw PieceError(pos_, "a^b^c is ambiguous: add parentheses");
+        if (c == '^' && power_.back()) throw PieceError(pos_, "a^b^c and a^-b^c are ambiguous: add parentheses");
         if (!(sign && last_ == Last::op)) power_.back() = c == '^';
         exponent_next_ = c == '^' || (exponent_next_ && sign);  // u^-3, u^(-3): the number is still the exponent
         last_ = Last::op;
