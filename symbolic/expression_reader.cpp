@@ -126,18 +126,32 @@ std::string group_unary_signs(const std::string& text) {
     return out;
 }
 
-GiNaC::ex read_expression(const std::string& text, const GiNaC::symtab& symbols, const GiNaC::prototype_table& functions) {
-    const std::string grouped = group_unary_signs(text);
-    if (const int depth = expression_nesting(grouped); depth > max_expression_nesting)
+namespace {
+void check_nesting(const std::string& text) {
+    if (const int depth = expression_nesting(text); depth > max_expression_nesting)
         throw GiNaC::parse_error("nested " + std::to_string(depth) + " deep (parentheses and signs); at most " +
                                  std::to_string(max_expression_nesting) + " are read");
+}
+
+// Checked before grouping too: finding the operands of signs is quadratic in the nesting.
+std::string grouped_text(const std::string& text) {
+    check_nesting(text);
+    std::string grouped = group_unary_signs(text);
+    check_nesting(grouped);
+    return grouped;
+}
+}  // namespace
+
+GiNaC::ex read_expression(const std::string& text, const GiNaC::symtab& symbols, const GiNaC::prototype_table& functions) {
+    const std::string grouped = grouped_text(text);
     GiNaC::parser reader(symbols, true, functions);
     return reader(grouped);
 }
 
 GiNaC::ex read_expression_adding(const std::string& text, GiNaC::symtab& symbols) {
+    const std::string grouped = grouped_text(text);
     GiNaC::parser reader(symbols, false);
-    const GiNaC::ex e = reader(group_unary_signs(text));
+    const GiNaC::ex e = reader(grouped);
     symbols = reader.get_syms();
     return e;
 }

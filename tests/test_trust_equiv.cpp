@@ -156,6 +156,15 @@ TEST(TrustReader, UnarySignsBindTheNextPowerOperand) {
     EXPECT_FALSE((GiNaC::parser(t, true)("a^-b*c") - read_expression("a^(-b)*c", t)).expand().is_zero());
     for (const char* ambiguous : {"a^b^c", "2^-x^2", "a^-b^c", "a^(b)^c"}) EXPECT_THROW(read_expression(ambiguous, t), GiNaC::parse_error) << ambiguous;
     EXPECT_THROW(read_expression("a + q", t), std::invalid_argument);  // strict: q is no symbol
+    // Nesting is bounded before and after grouping (GiNaC's recursive parser overflows the stack).
+    std::string deep;
+    for (int i = 0; i < 5000; ++i) deep += "-(";
+    deep += "a" + std::string(5000, ')');
+    EXPECT_THROW(read_expression(deep, t), GiNaC::parse_error);
+    std::string shallow;
+    for (int i = 0; i < 50; ++i) shallow += "-(";
+    shallow += "a" + std::string(50, ')');
+    EXPECT_TRUE(read_expression(shallow, t).is_equal(t["a"]));
 }
 
 TEST(TrustReader, SpecRefusesAmbiguousSignedExponentAtItsColumn) {
