@@ -8,6 +8,7 @@
 #include "symbolic/slow_flow.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -787,6 +788,43 @@ void Context::build_flow() {
     for (const auto& def : claim.where) apply_definition(fl, def);
 }
 
+namespace {
+
+// The conjugation of a real flow's variables: each odd one negated.
+GiNaC::exmap odd_flip(const Flow& f) {
+    GiNaC::exmap m;
+    for (const auto& v : f.conjugation_odd) m[v] = -v;
+    return m;
+}
+
+}  // namespace
+
+void Context::record_conjugation_odd(Flow& f, const ex& value, const std::vector<ex>& fresh) {
+    // Only real new variables, a few of them: the subsets of those negated, smallest first, until
+    // the amplitude's definition becomes its conjugate (the one with odd variables already known
+    // negated too). None when no such subset exists (a rotating frame exp(I*T1/2)).
+    if (fresh.empty() || fresh.size() > 4) return;
+    for (const auto& s : fresh) {
+        if (pool.partner(s)) return;
+    }
+    const ex target = pool.conj(value);
+    const unsigned n = static_cast<unsigned>(fresh.size());
+    for (unsigned size = 1; size <= n; ++size) {
+        for (unsigned mask = 1; mask < (1U << n); ++mask) {
+            if (static_cast<unsigned>(std::popcount(mask)) != size) continue;
+            GiNaC::exmap flip = odd_flip(f);
+            for (unsigned k = 0; k < n; ++k) {
+                if ((mask & (1U << k)) != 0) flip[fresh[k]] = -fresh[k];
+            }
+            if (!test_equal(value.subs(flip, GiNaC::subs_options::no_pattern), target, pool, sampler).zero) continue;
+            for (unsigned k = 0; k < n; ++k) {
+                if ((mask & (1U << k)) != 0) f.conjugation_odd.push_back(fresh[k]);
+            }
+            return;
+        }
+    }
+}
+
 void Context::apply_definition(Flow& f, const ClaimText& def) {
     const Relation rel = split_relation(def.text);
     const std::string name = rel.parts.front();
@@ -903,6 +941,7 @@ void Context::apply_definition(Flow& f, const ClaimText& def) {
             f.rhs[fresh[k]] = complex_var ? light((*rates)[k]) : trig_canonical((*rates)[k]);
         }
         f.vars.insert(f.vars.begin() + std::min<std::ptrdiff_t>(pos, static_cast<std::ptrdiff_t>(f.vars.size())), fresh.begin(), fresh.end());
+        if (complex) record_conjugation_odd(f, value, fresh);
         f.steps.push_back(text(x) + " = " + text(value));
         return;
     }
@@ -926,6 +965,10 @@ void Context::apply_definition(Flow& f, const ClaimText& def) {
             substitute_everywhere(f, GiNaC::exmap{{w, sol}});
             f.rhs[x] = trig_canonical(rate.subs(GiNaC::exmap{{w, sol}}, GiNaC::subs_options::no_pattern));
             f.vars.insert(f.vars.begin() + pos, x);
+            // odd under conjugation when made of odd variables only (a phase difference)
+            if (!f.conjugation_odd.empty() && test_equal(value.subs(odd_flip(f), GiNaC::subs_options::no_pattern), -value, pool, sampler).zero) {
+                f.conjugation_odd.push_back(x);
+            }
             f.steps.push_back(text(x) + " = " + text(value) + " (eliminating " + text(w) + ")");
             return;
         }

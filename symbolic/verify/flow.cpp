@@ -162,39 +162,48 @@ std::vector<ex> angle_variables(Context& c) {
     return out;
 }
 
-// For real equations: a shift of the angles by multiples of pi/4, and their reflection (the
-// conjugation A -> conjugate(A) of a polar form A = R*exp(I*phi): phi -> -phi, its rate negated).
-// Time reversal is searched only to say that it is what the claim would need (no equivalence).
+// For real equations: a shift of the angles by multiples of pi/4, and the complex conjugation of
+// the amplitudes (the e^{-i w t} convention): the angles reflected (phi -> -phi of a polar form
+// A = R*exp(I*phi)) with the variables the definitions make odd under it (Ai of A = Ar + I*Ai),
+// their rates negated. Time reversal is searched only to say that it is what the claim would
+// need (no equivalence): in a reversible flow it is the conjugation, found first.
 EquivalenceSearch real_equivalence(Context& c, const std::vector<Rate>& rates) {
     EquivalenceSearch out;
     const std::vector<ex> angles = angle_variables(c);
     if (angles.size() > 2) return out;
+    auto among = [](const std::vector<ex>& set, const ex& v) { return std::any_of(set.begin(), set.end(), [&](const ex& s) { return s.is_equal(v); }); };
+    std::vector<ex> odd = angles;
+    Flow& f = c.flow();
+    for (const auto& v : f.conjugation_odd) {
+        if (f.is_var(v) && !among(odd, v)) odd.push_back(v);
+    }
     const int shifts = angles.empty() ? 1 : (angles.size() == 1 ? 8 : 64);
-    const int reflections = angles.empty() ? 1 : 2;
+    const int reflections = odd.empty() ? 1 : 2;
     std::vector<std::string> reflected;
-    for (const auto& a : angles) reflected.push_back(c.text(a) + " -> -" + c.text(a));
+    for (const auto& a : odd) reflected.push_back(c.text(a) + " -> -" + c.text(a));
     for (int tau : {1, -1}) {
         for (int reflect = 0; reflect < reflections; ++reflect) {
             for (int code = 0; code < shifts; ++code) {
                 int rest = code;
                 GiNaC::exmap shift;
                 std::vector<std::string> parts;
-                if (reflect != 0) parts.push_back("complex conjugation (" + join(reflected, ", ") + ")");
+                if (reflect != 0) {
+                    parts.push_back("complex conjugation (" + join(reflected, ", ") + ")");
+                    for (const auto& v : odd) shift[v] = -v;
+                }
                 for (const auto& a : angles) {
                     const int k = rest % 8;
                     rest /= 8;
-                    if (k != 0 || reflect != 0) shift[a] = (reflect != 0 ? -a : a) + GiNaC::numeric(k, 4) * GiNaC::Pi;
-                    if (k != 0)
-                        parts.push_back("angle shift " + c.text(a) + "_derived = " + std::string(reflect != 0 ? "-" : "") + c.text(a) + "_stated + " +
-                                        c.text(GiNaC::numeric(k, 4) * GiNaC::Pi));
+                    if (k == 0) continue;
+                    shift[a] = (reflect != 0 ? -a : a) + GiNaC::numeric(k, 4) * GiNaC::Pi;
+                    parts.push_back("angle shift " + c.text(a) + "_derived = " + std::string(reflect != 0 ? "-" : "") + c.text(a) + "_stated + " +
+                                    c.text(GiNaC::numeric(k, 4) * GiNaC::Pi));
                 }
-                if (tau < 0) parts.push_back("time reversal (" + c.flow().time_name + " -> -" + c.flow().time_name + ")");
+                if (tau < 0) parts.push_back("time reversal (" + f.time_name + " -> -" + f.time_name + ")");
                 if (parts.empty()) continue;
                 bool all = true;
                 for (const auto& r : rates) {
-                    bool angle = false;
-                    for (const auto& a : angles) angle = angle || a.is_equal(r.variable);
-                    const int sign = tau * (reflect != 0 && angle ? -1 : 1);
+                    const int sign = tau * (reflect != 0 && among(odd, r.variable) ? -1 : 1);
                     const ex d = sign * r.derived.subs(shift, GiNaC::subs_options::no_pattern);
                     if (!test_equal(r.stated, d, c.pool, c.sampler).zero) {
                         all = false;

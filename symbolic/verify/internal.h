@@ -127,6 +127,10 @@ struct Flow {
     GiNaC::exmap named;           // a name defined by the claim -> its value
     std::vector<std::string> steps;  // what was applied, in words
     std::vector<std::string> amplitudes;  // the derived flow's amplitude names
+    // Real variables that change sign when the amplitudes are conjugated (phi of A = R*exp(I*phi),
+    // Ai of A = Ar + I*Ai, theta = 2*(psi - phi) of two such phases): the e^{-i w t} convention
+    // of a real flow, which its equivalences search.
+    std::vector<ex> conjugation_odd;
 
     [[nodiscard]] bool is_var(const ex& s) const;
     [[nodiscard]] ex derivative(const ex& e) const;  // along the flow
@@ -188,6 +192,9 @@ public:
 private:
     void build_flow();
     void apply_definition(Flow& f, const ClaimText& def);
+    // After a change of variables X = value to the real variables `fresh`: which of them the
+    // conjugation of X negates, into f.conjugation_odd.
+    void record_conjugation_odd(Flow& f, const ex& value, const std::vector<ex>& fresh);
     void substitute_everywhere(Flow& f, const GiNaC::exmap& m);
     void collect_named_without_flow();
 
