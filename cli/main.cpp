@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/interrupt.h"
+#include "io/standard_output.h"
 #include "symbolic/canonical_order.h"
 #include "symbolic/multiple_scales.h"
 
@@ -164,13 +165,24 @@ int main(int argc, char** argv) {
     secular::install_canonical_printing();  // the same text on every run and build (symbolic/canonical_order.h)
     // SIGINT and SIGTERM stop the children, remove the partial files and give 130 / 143.
     secular::io::install_interrupt_handlers();
+    // std::cout checked: a full disk or a closed pipe is an error, not a cut output (io/standard_output.h).
+    secular::io::CheckedStdout standard_output;
     // Nothing escapes: every failure becomes a message and an exit status.
+    int status = ExitStatus::ok;
     try {
-        const int status = run(argc, argv);
+        status = run(argc, argv);
         // A signal after the command's last check point: the run was still interrupted.
         if (secular::io::interrupt_signal() != 0) secular::io::check_interrupted();
-        return status;
     } catch (...) {
-        return secular::cli::report_failure(std::current_exception(), "", std::cerr);
+        status = secular::cli::report_failure(std::current_exception(), "", std::cerr);
     }
+    // Last, for every command: what it printed is all written, or exit 3 naming stdout (a
+    // failure of its own, or an interruption, keeps its status).
+    try {
+        standard_output.close();
+    } catch (...) {
+        const int failed = secular::cli::report_failure(std::current_exception(), "", std::cerr);
+        if (status == ExitStatus::ok || status == ExitStatus::findings) status = failed;
+    }
+    return status;
 }

@@ -33,6 +33,10 @@ std::atomic<unsigned> counter{0};
 WriteError::WriteError(const fs::path& path, const std::string& reason)
     : std::runtime_error("cannot write " + path.string() + ": " + reason), path_(path) {}
 
+WriteError::WriteError(Message message, fs::path path) : std::runtime_error(message.text), path_(std::move(path)) {}
+
+WriteError WriteError::to_stdout(const std::string& reason) { return {Message{"cannot write to stdout: " + reason}, "/dev/stdout"}; }
+
 OutputFile::OutputFile(fs::path target) : target_(std::move(target)), final_(resolve(target_)) {
     std::error_code ec;
     const fs::file_status status = fs::status(final_, ec);
@@ -48,8 +52,7 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)), final_(res
     if (ec) throw WriteError(target_, "cannot create the folder " + folder.string() + ": " + ec.message());
     // 0666 and the umask, as a plain open would give (mkstemp's 0600 would not).
     for (int attempt = 0; fd_ < 0; ++attempt) {
-        temporary_ = folder / ("." + final_.filename().string() + std::string(temporary_marker) + std::to_string(::getpid()) + "." +
-                               std::to_string(counter++));
+        temporary_ = temporary_path(final_);
         fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd_ < 0 && (errno != EEXIST || attempt > 100)) {
             const int error = errno;
@@ -87,6 +90,11 @@ void OutputFile::commit() {
     if (temporary_.empty()) return;
     if (::rename(temporary_.c_str(), final_.c_str()) != 0) throw WriteError(target_, errno_text(errno));
     temporary_.clear();
+}
+
+fs::path temporary_path(const fs::path& target) {
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    return folder / ("." + target.filename().string() + std::string(temporary_marker) + std::to_string(::getpid()) + "." + std::to_string(counter++));
 }
 
 void write_file(const fs::path& path, std::string_view content) {

@@ -27,9 +27,15 @@ namespace secular::io {
 class WriteError : public std::runtime_error {
 public:
     WriteError(const std::filesystem::path& path, const std::string& reason);
+    // The standard output, which has no name of its own: "cannot write to stdout: reason".
+    static WriteError to_stdout(const std::string& reason);
     [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
 private:
+    struct Message {
+        std::string text;
+    };
+    WriteError(Message message, std::filesystem::path path);
     std::filesystem::path path_;
 };
 
@@ -57,6 +63,11 @@ private:
     std::filesystem::path temporary_;  // empty when written in place (a device, a FIFO)
     int fd_ = -1;
 };
+
+// A fresh temporary name for `target` in its own folder (".NAME.secular-tmp.PID.N"), for a
+// file another program writes (gnuplot's images, numeric/gnuplot.cpp) before it is renamed
+// onto `target`. Nothing is created.
+std::filesystem::path temporary_path(const std::filesystem::path& target);
 
 // The whole of `content` into `path`, as above.
 void write_file(const std::filesystem::path& path, std::string_view content);
