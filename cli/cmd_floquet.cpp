@@ -52,6 +52,7 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         r.steps = c.steps;
         r.output = c.output;
         r.render = !c.no_render;
+        r.message = [&err](const std::string& m) { err << "secular floquet: " << m << std::endl; };
         const Study study = load_study(c.spec, study_options);
         const FloquetOutcome o = floquet_chart(study, r);
         for (const auto& note : study.compiled().notes()) err << "secular floquet: " << note << '\n';

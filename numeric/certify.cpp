@@ -1,5 +1,6 @@
 #include "numeric/certify.h"
 
+#include "io/interrupt.h"
 #include "numeric/generated_integrate.h"
 
 #include <Eigen/Dense>
@@ -131,6 +132,7 @@ CertifyResult certify(const CertifyInput& in) {
     constexpr std::size_t per_window = certify_samples_per_period;
     std::size_t done = 0;
     for (double eps : in.eps) {
+        io::check_interrupted();  // and inside each run, at its output times (numeric/integrator.h)
         CertifyRun run;
         run.eps = eps;
         const std::vector<double> p = in.parameters(eps);

@@ -1,5 +1,7 @@
 #include "numeric/floquet.h"
 
+#include "io/interrupt.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -135,6 +137,9 @@ Chart compute_chart(const Family& family, const ChartOptions& o) {
             ch.asymptotic_upper[uj] = family.asymptotic_upper(eps);
             if (!std::isfinite(col.period)) continue;
             for (int i = 0; i < o.n_p; ++i) {
+                // After a Ctrl-C nothing more is computed; the calling thread throws once the
+                // workers are joined (a worker thread cannot throw).
+                if (io::interrupt_signal() != 0) return;
                 const double tr = monodromy(col, ch.p[static_cast<std::size_t>(i)]).trace();
                 const std::size_t k = uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i);
                 ch.trace[k] = tr;
@@ -179,6 +184,7 @@ Chart compute_chart(const Family& family, const ChartOptions& o) {
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
+    io::check_interrupted();
     ch.monodromies = count;
     ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return ch;

@@ -1,5 +1,7 @@
 #include "numeric/floquet_system.h"
 
+#include "io/interrupt.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -95,6 +97,9 @@ SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const Sys
     auto worker = [&] {
         std::vector<double> p = o.parameters;
         for (std::size_t c = next++; c < cells; c = next++) {
+            // After a Ctrl-C no cell is started (a cell takes well under a millisecond); the
+            // calling thread throws once the workers are joined.
+            if (io::interrupt_signal() != 0) break;
             if (!std::isfinite(o.periods[c])) continue;
             p[o.x_index] = o.x[c % nx];
             p[o.y_index] = o.y[c / nx];
@@ -110,6 +115,7 @@ SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const Sys
     for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
+    io::check_interrupted();
     for (const double g : gaps) ch.max_orbit_gap = std::max(ch.max_orbit_gap, g);
     ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return ch;

@@ -1,5 +1,7 @@
 #include "numeric/generated_integrate.h"
 
+#include "io/interrupt.h"
+
 #include <stdexcept>
 #include <utility>
 
@@ -48,7 +50,12 @@ IntegrationStats integrate_flow(const generated::GeneratedFlow& flow, const std:
                                 double t_end, std::vector<double>& y, const IntegratorOptions& options,
                                 const std::vector<double>& times, const Sampler& sampler, const std::string& name) {
     if (uses_compiled_in(flow, options)) {
-        return from_compiled([&] { return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, sampler); });
+        // As integrate(): a Ctrl-C acted on at the next output time.
+        const Sampler polled = [&sampler](double t, const double* state) {
+            io::check_interrupted();
+            if (sampler) sampler(t, state);
+        };
+        return from_compiled([&] { return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, times.empty() ? sampler : polled); });
     }
     return integrate(ode_of(flow, parameters, name), t0, t_end, y, options, times, sampler);
 }
@@ -75,6 +82,7 @@ Trajectory integrate_flow_trajectory(const generated::GeneratedFlow& flow, const
     const std::vector<double> rest(times.begin() + static_cast<std::ptrdiff_t>(first), times.end());
     const IntegrationStats s = from_compiled([&] {
         return flow.integrate_dop853(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
+            io::check_interrupted();
             out.t.push_back(t);
             out.y.insert(out.y.end(), state, state + dim);
         });

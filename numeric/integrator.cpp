@@ -2,6 +2,8 @@
 
 #include "numeric/integrator_backends.h"
 
+#include "io/interrupt.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,7 +61,13 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
     IntegrationStats stats;
     stats.method = options.method == "auto" ? default_method(system) : options.method;
     stats.t_reached = t0;
-    detail::Run run{system, t0, t_end, y, options, times, sampler, stats};
+    // A Ctrl-C is acted on at the next output time (io/interrupt.h): Interrupted is no
+    // std::exception, so no method turns it into an IntegrationError.
+    const Sampler polled = [&sampler](double t, const double* state) {
+        io::check_interrupted();
+        if (sampler) sampler(t, state);
+    };
+    detail::Run run{system, t0, t_end, y, options, times, times.empty() ? sampler : polled, stats};
     const auto start = std::chrono::steady_clock::now();
     const std::string& m = stats.method;
     if (m == "dop853") {

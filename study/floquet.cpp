@@ -220,6 +220,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     }
     if (incommensurate == o.periods.size())
         throw InputError(where, "floquet: the forcing frequencies are incommensurate: the equations have no period");
+    if (r.message) r.message("the chart, " + std::to_string(o.x.size()) + " x " + std::to_string(o.y.size()) + " cells");
     const floquet::SystemChart ch = floquet::compute_system_chart(full, o);
 
     // The tongues of the amplitude equations about the trivial state, in the chart's axes.

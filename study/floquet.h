@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ struct FloquetRequest {
     std::filesystem::path output;            // created if missing
     bool render = true;
     int threads = 0;
+    std::function<void(const std::string&)> message;  // progress lines (may be empty)
 };
 
 struct FloquetOutcome {

@@ -1,5 +1,6 @@
 #include "study/response.h"
 
+#include "io/interrupt.h"
 #include "io/output_file.h"
 #include "numeric/continuation.h"
 #include "numeric/figures_internal.h"
@@ -293,6 +294,7 @@ SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y) {
     double previous = -1;
     const int max_chunks = static_cast<int>(std::ceil(60 * ctx.decay_time / chunk)) + 3;
     for (int k = 0; k < max_chunks; ++k) {
+        io::check_interrupted();
         const std::vector<double> times = numeric::uniform_times(chunk - window_periods * period, chunk, window_periods * per_period + 1);
         std::vector<double> u;
         u.reserve(times.size());
@@ -469,6 +471,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
         auto& sweep = direction == 0 ? out.up : out.down;
         for (std::size_t i = 0; i < grid.size(); ++i) {
             const double p = direction == 0 ? grid[i] : grid[grid.size() - 1 - i];
+            io::check_interrupted();  // a Ctrl-C stops the sweeps here (each grid value takes milliseconds)
             try {
                 sweep.push_back(settle(ctx, p, y));
             } catch (const std::exception& e) {
