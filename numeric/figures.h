@@ -78,6 +78,9 @@ struct FiguresOptions {
     std::vector<FigureDriver> drivers;
     // Specs the caller has loaded, derived and analysed already (by path): not loaded again.
     PreparedSpecs prepared;
+    // make_figures() writes the complete figures.json at its end; false: the caller adds
+    // panels of its own and writes it (write_figures_index), figures.json says "running" until then.
+    bool final_index = true;
     // Figure captions by label, from a paper's LaTeX source (empty: none quoted).
     std::map<std::string, std::string> captions;
     // Progress lines ("figures: ..."), e.g. to stderr; may be empty.
@@ -96,7 +99,8 @@ struct FiguresResult {
     double render_s = 0;               // gnuplot
     double wall_s = 0;
     int threads = 1;
-    [[nodiscard]] nlohmann::json to_json() const;  // what figures.json holds
+    // What figures.json holds at the end of a run: the panels, and "complete": true, "state": "complete".
+    [[nodiscard]] nlohmann::json to_json() const;
     [[nodiscard]] const FigureRecord* find(const std::string& name) const;
 };
 
@@ -135,6 +139,19 @@ std::vector<std::filesystem::path> spec_files(const std::filesystem::path& spec_
 
 // Computes, writes and renders everything; writes figures.json. Throws InputError for a bad
 // spec, std::runtime_error for a numerical or file failure (the message says where).
+// figures.json is an index that reads complete only at the end of a run that went through,
+// as paper's report.json: from the start {"complete": false, "state": "running"}, after an
+// interruption or a failure "interrupted" or "failed" with its "reason".
 FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options);
+
+// DIR/figures.json for a run under way or ended early: {"complete": false, "state": STATE,
+// "reason": REASON}. Throws io::WriteError.
+void write_incomplete_index(const std::filesystem::path& dir, const std::string& state, const std::string& reason);
+// In a `catch (...)` of a figures run: figures.json says "interrupted" (io::Interrupted) or
+// "failed", with the reason; a failure to write it is ignored (the error in flight is the one
+// to report).
+void mark_index_incomplete(const std::filesystem::path& dir) noexcept;
+// DIR/figures.json of a run that went through (result.to_json()).
+void write_figures_index(const std::filesystem::path& dir, const FiguresResult& result);
 
 }  // namespace secular::figures

@@ -548,6 +548,8 @@ void finish_panel(Context& ctx, FigureRecord& r, const PlotScript& script, const
 
 nlohmann::json FiguresResult::to_json() const {
     nlohmann::json j;
+    j["complete"] = true;
+    j["state"] = "complete";
     j["systems"] = systems;
     j["skipped"] = skipped;
     j["rendered"] = rendered;
@@ -564,6 +566,31 @@ const FigureRecord* FiguresResult::find(const std::string& name) const {
         if (f.name == name) return &f;
     }
     return nullptr;
+}
+
+void write_incomplete_index(const std::filesystem::path& dir, const std::string& state, const std::string& reason) {
+    const nlohmann::json j{{"complete", false}, {"state", state}, {"reason", reason}};
+    io::write_file(dir / "figures.json", j.dump(2) + "\n");
+}
+
+void mark_index_incomplete(const std::filesystem::path& dir) noexcept {
+    try {
+        try {
+            throw;
+        } catch (const io::Interrupted& e) {
+            write_incomplete_index(dir, "interrupted", e.what());
+        } catch (const std::exception& e) {
+            write_incomplete_index(dir, "failed", e.what());
+        } catch (...) {
+            write_incomplete_index(dir, "failed", "unknown exception");
+        }
+    } catch (...) {
+        // figures.json itself cannot be written (a full disk): the error in flight says why the run ended
+    }
+}
+
+void write_figures_index(const std::filesystem::path& dir, const FiguresResult& result) {
+    io::write_file(dir / "figures.json", result.to_json().dump(2) + "\n");
 }
 
 std::vector<std::filesystem::path> spec_files(const std::filesystem::path& p) {
@@ -584,7 +611,10 @@ std::vector<std::filesystem::path> spec_files(const std::filesystem::path& p) {
     return out;
 }
 
-FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options) {
+namespace {
+
+// make_figures() but for figures.json.
+FiguresResult draw_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     FiguresResult result;
@@ -679,8 +709,22 @@ FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, cons
     const auto t3 = clock::now();
     result.render_s = std::chrono::duration<double>(t3 - t2).count();
     result.wall_s = std::chrono::duration<double>(t3 - t0).count();
-    io::write_file(ctx.out / "figures.json", result.to_json().dump(2) + "\n");
     return result;
+}
+
+}  // namespace
+
+FiguresResult make_figures(const std::vector<std::filesystem::path>& specs, const FiguresOptions& options) {
+    // First: an earlier run's index no longer describes the folder.
+    write_incomplete_index(options.output, "running", "a figures run is under way, or was killed");
+    try {
+        FiguresResult result = draw_figures(specs, options);
+        if (options.final_index) write_figures_index(options.output, result);
+        return result;
+    } catch (...) {
+        mark_index_incomplete(options.output);
+        throw;
+    }
 }
 
 }  // namespace secular::figures
