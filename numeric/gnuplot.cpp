@@ -4,8 +4,11 @@
 #include "io/output_file.h"
 #include "io/process.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <atomic>
@@ -79,6 +82,70 @@ fs::path write_script(const fs::path& dir, const PlotScript& script) {
 
 bool gnuplot_available(const std::string& gnuplot) { return io::run_process({gnuplot, "--version"}).succeeded(); }
 
+namespace {
+
+constexpr const char* image_extensions[] = {"png", "svg"};
+
+// The temporaries of one drawing, removed however it ends.
+struct Staged {
+    fs::path script;
+    std::vector<std::pair<fs::path, fs::path>> images;  // temporary, final
+    Staged() = default;
+    Staged(const Staged&) = delete;
+    Staged& operator=(const Staged&) = delete;
+    ~Staged() {
+        std::error_code ignored;
+        if (!script.empty()) fs::remove(script, ignored);
+        for (const auto& image : images) fs::remove(image.first, ignored);
+    }
+};
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw std::runtime_error("gnuplot: cannot read " + file.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+}
+
+// gnuplot on DIR/NAME.gp, every image through a temporary: gnuplot opens its output at `set
+// output` and fills it as it draws, so the script it runs (a copy, itself a temporary) names
+// temporaries, which are renamed onto NAME.png and NAME.svg only once gnuplot has succeeded.
+// An image is complete or absent whatever stops gnuplot (an error, a Ctrl-C, a SIGKILL of the
+// run, which leaves an orphaned gnuplot drawing on, a full disk); the script kept beside the
+// images is the one the user runs, with the final names.
+io::ProcessResult draw(const fs::path& dir, const std::string& name, const std::string& gnuplot) {
+    const fs::path script = dir / (name + ".gp");
+    std::string text = read_text(script);
+    Staged staged;
+    for (const char* ext : image_extensions) {
+        const fs::path image = dir / (name + "." + ext);
+        staged.images.emplace_back(io::temporary_path(image), image);
+        const std::string line = "set output " + quote(image.filename().string()) + "\n";
+        if (text.find(line) == std::string::npos) throw std::runtime_error("gnuplot: " + script.string() + " has no line `" + line.substr(0, line.size() - 1) + "`");
+        replace_all(text, line, "set output " + quote(staged.images.back().first.filename().string()) + "\n");
+    }
+    staged.script = io::temporary_path(script);
+    io::write_file(staged.script, text);
+    io::ProcessResult run = io::run_process({gnuplot, staged.script.filename().string()}, {.directory = dir});
+    replace_all(run.output, staged.script.filename().string(), script.filename().string());  // its messages name the script the user has
+    for (const auto& [temporary, image] : staged.images) {
+        std::error_code ec;
+        if (run.succeeded() && fs::file_size(temporary, ec) > 0 && !ec) {
+            if (::rename(temporary.c_str(), image.c_str()) != 0) throw io::WriteError(image, std::strerror(errno));
+        } else {
+            fs::remove(image, ec);  // an image of an earlier run would pass for this one's
+        }
+    }
+    return run;
+}
+
+}  // namespace
+
 RenderResult render(const fs::path& dir, const std::vector<std::string>& names, int jobs, const std::string& gnuplot) {
     RenderResult result;
     if (names.empty()) {
@@ -93,8 +160,8 @@ RenderResult render(const fs::path& dir, const std::vector<std::string>& names, 
         }
         return result;
     }
-    // The images of a script whose gnuplot did not finish well may be cut short: removed, so
-    // that they count as missing and no half-drawn image stays behind.
+    // The images of a script whose gnuplot was interrupted: removed (an earlier run's would
+    // pass for this one's), so that they count as missing.
     const auto remove_images = [&dir](const std::string& name) {
         std::error_code ignored;
         for (const char* ext : {".png", ".svg"}) fs::remove(dir / (name + ext), ignored);
@@ -108,12 +175,11 @@ RenderResult render(const fs::path& dir, const std::vector<std::string>& names, 
         try {
             for (std::size_t i = next++; i < names.size(); i = next++) {
                 try {
-                    runs[i] = io::run_process({gnuplot, names[i] + ".gp"}, {.directory = dir});
+                    runs[i] = draw(dir, names[i], gnuplot);
                 } catch (...) {
                     remove_images(names[i]);  // interrupted while it drew them
                     throw;
                 }
-                if (!runs[i].succeeded()) remove_images(names[i]);
             }
         } catch (...) {
             error = std::current_exception();

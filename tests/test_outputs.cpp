@@ -17,6 +17,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mount.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -499,6 +500,12 @@ TEST(Outputs, InterruptionsLeaveNoCompleteReportNorTemporaries) {
         std::string mark;  // signalled when stderr shows it, else after a random delay
     };
     std::vector<Try> tries{{SIGINT, "figures: gnuplot"}, {SIGTERM, "figures: gnuplot"}, {SIGKILL, "figures: gnuplot"}};
+    // A SIGKILL of the run's group misses its gnuplot (a process group of its own, so that the
+    // run can stop it with its children), which draws on, orphaned, into its temporaries. It was
+    // drawing into NAME.png itself: the next try, ended early, saw that image empty while it was
+    // drawn (this test failed so under load). This process is made the orphans' parent
+    // (subreaper) to wait for them below.
+    ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
     for (const int sig : {SIGINT, SIGTERM, SIGKILL}) {
         for (int k = 0; k < 2; ++k) tries.push_back({sig, ""});
     }
@@ -546,14 +553,23 @@ TEST(Outputs, InterruptionsLeaveNoCompleteReportNorTemporaries) {
             EXPECT_EQ(joined(temporaries(out)), "");
             EXPECT_EQ(joined(listing(tmp)), "");
             EXPECT_EQ(joined(listing(cwd)), "");
-            // The images of an interrupted gnuplot are removed: none is left empty or cut short.
-            for (const auto& f : listing(out / "figures")) {
-                if (f.ends_with(".png") || f.ends_with(".svg")) {
-                    EXPECT_GT(fs::file_size(out / "figures" / f), 0u) << f;
-                }
+        }
+        // No image is left empty or cut short, not even by the killed run's orphaned gnuplot
+        // (it draws into temporaries, which are renamed only by a run that saw it succeed).
+        for (const auto& f : listing(out / "figures")) {
+            if ((f.ends_with(".png") || f.ends_with(".svg")) && !contains(f, ".secular-tmp.")) {
+                EXPECT_GT(fs::file_size(out / "figures" / f), 0u) << f;
             }
         }
+        if (t.sig == SIGKILL) {
+            // The orphans' end, and their temporaries swept as the next run does first: the
+            // next try's checks are about what that try leaves.
+            const auto end = std::chrono::steady_clock::now() + secular::test::scaled(60s);
+            while (std::chrono::steady_clock::now() < end && ::waitpid(-1, nullptr, WNOHANG) >= 0) std::this_thread::sleep_for(20ms);
+            secular::io::remove_stale_temporaries(out);
+        }
     }
+    ::prctl(PR_SET_CHILD_SUBREAPER, 0);
 }
 
 // SIGTERM while the C++ compiler builds a spec's generated code: the compiler is stopped, its
