@@ -1,5 +1,7 @@
 #include "numeric/figures_eval.h"
 
+#include "symbolic/canonical_order.h"
+
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -59,8 +61,12 @@ void CompiledExpr::emit(const GiNaC::ex& e, const std::vector<GiNaC::ex>& variab
         return;
     }
     if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-        const int n = static_cast<int>(e.nops());
-        for (int i = 0; i < n; ++i) emit(e.op(static_cast<std::size_t>(i)), variables, depth);
+        // In canonical order, not GiNaC's (which follows addresses, symbolic/canonical_order.h):
+        // the rounding of a sum depends on its order, and a figure's data must be the same on
+        // every run, byte for byte.
+        const std::vector<GiNaC::ex> operands = secular::canonical_operands(e);
+        const int n = static_cast<int>(operands.size());
+        for (const auto& o : operands) emit(o, variables, depth);
         push({GiNaC::is_a<GiNaC::add>(e) ? Op::add : Op::mul, n, 0});
         depth -= n - 1;
         return;

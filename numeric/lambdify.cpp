@@ -1,5 +1,7 @@
 #include "numeric/lambdify.h"
 
+#include "symbolic/canonical_order.h"
+
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -54,8 +56,11 @@ void Lambdified::compile(const GiNaC::ex& e, const GiNaC::exmap& index) {
         return;
     }
     if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
-        for (std::size_t i = 0; i < e.nops(); ++i) compile(e.op(i), index);
-        code_.push_back({is_a<GiNaC::add>(e) ? Op::add : Op::mul, static_cast<int>(e.nops()), 0});
+        // In canonical order, not GiNaC's (which follows addresses, symbolic/canonical_order.h):
+        // the rounding of a sum depends on its order, and must be the same on every run.
+        const std::vector<GiNaC::ex> operands = canonical_operands(e);
+        for (const auto& o : operands) compile(o, index);
+        code_.push_back({is_a<GiNaC::add>(e) ? Op::add : Op::mul, static_cast<int>(operands.size()), 0});
         return;
     }
     if (is_a<GiNaC::power>(e)) {
