@@ -39,6 +39,14 @@ if(TARGET test_reproducible)
   add_dependencies(test_reproducible secular secular_layout_probe)
 endif()
 
+# test_trust_faults runs `secular` end to end (stdout on a full disk, signals, figures' index
+# and data), and its layout probe (the same bytes from another layout).
+if(TARGET test_trust_faults)
+  target_compile_definitions(test_trust_faults PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>"
+                             SECULAR_PROBE_EXE="$<TARGET_FILE:secular_layout_probe>")
+  add_dependencies(test_trust_faults secular secular_layout_probe)
+endif()
+
 # test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
 foreach(test_name test_verify test_tex_labels test_outputs)
   if(TARGET ${test_name})
