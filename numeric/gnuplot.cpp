@@ -14,6 +14,7 @@
 #include <atomic>
 #include <exception>
 #include <functional>
+#include <optional>
 #include <thread>
 
 namespace secular::figures {
@@ -100,12 +101,20 @@ struct Staged {
     }
 };
 
-std::string read_text(const fs::path& file) {
+std::optional<std::string> read_text(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error("gnuplot: cannot read " + file.string());
+    if (!in) return std::nullopt;
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+// A script that could not be run as such: its images count as missing, with the reason.
+io::ProcessResult not_run(const std::string& why) {
+    io::ProcessResult r;
+    r.exit_code = 1;
+    r.output = why + "\n";
+    return r;
 }
 
 void replace_all(std::string& text, const std::string& from, const std::string& to) {
@@ -120,13 +129,26 @@ void replace_all(std::string& text, const std::string& from, const std::string& 
 // images is the one the user runs, with the final names.
 io::ProcessResult draw(const fs::path& dir, const std::string& name, const std::string& gnuplot) {
     const fs::path script = dir / (name + ".gp");
-    std::string text = read_text(script);
+    const auto remove_images = [&dir, &name] {
+        std::error_code ignored;
+        for (const char* ext : image_extensions) fs::remove(dir / (name + "." + ext), ignored);
+    };
+    std::optional<std::string> read = read_text(script);
+    if (!read) {
+        remove_images();
+        return not_run("cannot read " + script.string());
+    }
+    std::string text = std::move(*read);
     Staged staged;
     for (const char* ext : image_extensions) {
         const fs::path image = dir / (name + "." + ext);
         staged.images.emplace_back(io::temporary_path(image), image);
+        // The line write_script() writes; a script without it is not drawn in place either.
         const std::string line = "set output " + quote(image.filename().string()) + "\n";
-        if (text.find(line) == std::string::npos) throw std::runtime_error("gnuplot: " + script.string() + " has no line `" + line.substr(0, line.size() - 1) + "`");
+        if (text.find(line) == std::string::npos) {
+            remove_images();
+            return not_run("no line `" + line.substr(0, line.size() - 1) + "` (the images are drawn into temporaries that it names)");
+        }
         replace_all(text, line, "set output " + quote(staged.images.back().first.filename().string()) + "\n");
     }
     staged.script = io::temporary_path(script);

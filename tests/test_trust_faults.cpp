@@ -6,6 +6,7 @@
 // environment run other binaries, e.g. an older build and its layout probe, to see which of
 // these it fails).
 #include "shell.h"
+#include "numeric/gnuplot.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -322,6 +323,37 @@ TEST(TrustFaults, AKilledRunsOrphanedGnuplotLeavesNoHalfDrawnImage) {
     const auto end = std::chrono::steady_clock::now() + 20s;
     while (std::chrono::steady_clock::now() < end && ::waitpid(-1, nullptr, WNOHANG) >= 0) std::this_thread::sleep_for(50ms);
     ::prctl(PR_SET_CHILD_SUBREAPER, 0);
+}
+
+// The renaming itself, with a gnuplot double that draws what the script says into the files
+// it names and then succeeds or fails: on success the images are at their names and the
+// script beside them still names them; on failure there is no image; never a temporary.
+TEST(TrustFaults, ImagesAreRenamedIntoPlaceOnlyWhenGnuplotSucceeds) {
+    const fs::path dir = scratch("figs");
+    const fs::path bin = scratch("bin");
+    for (const int status : {0, 1}) {
+        SCOPED_TRACE("gnuplot exit " + std::to_string(status));
+        const fs::path fake = bin / ("gnuplot" + std::to_string(status));
+        std::ofstream(fake) << "#!/bin/sh\n"
+                               "[ \"$1\" = --version ] && exit 0\n"
+                               "for f in $(sed -n 's/^set output \"\\(.*\\)\"$/\\1/p' \"$1\"); do echo drawn > \"$f\"; done\n"
+                               "exit "
+                            << status << "\n";
+        fs::permissions(fake, fs::perms::owner_all);
+        secular::figures::write_script(dir, {"panel", 400, 300, "plot x"});
+        const std::string script = slurp(dir / "panel.gp");
+        const auto r = secular::figures::render(dir, {"panel"}, 1, fake.string());
+        EXPECT_EQ(r.ok, status == 0) << r.message;
+        for (const char* ext : {".png", ".svg"}) {
+            if (status == 0) {
+                EXPECT_EQ(slurp(dir / ("panel" + std::string(ext))), "drawn\n");
+            } else {
+                EXPECT_FALSE(fs::exists(dir / ("panel" + std::string(ext))));
+            }
+        }
+        EXPECT_EQ(slurp(dir / "panel.gp"), script);
+        for (const auto& e : fs::directory_iterator(dir)) EXPECT_FALSE(contains(e.path().filename().string(), ".secular-tmp.")) << e.path();
+    }
 }
 
 // ---- N26: the numbers of a figure and of a response, the same on every run
