@@ -57,6 +57,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 
 find_package(Boost 1.74 REQUIRED)
+# SHA-256 (libcrypto's EVP) for the cache of compiled code: io/digest.h.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 # The Python module (python/, `import secular`) is built when pybind11 is installed
 # (python3-pybind11, python3-dev). Debian's python3 comes first: python3-sympy and

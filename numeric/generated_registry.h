@@ -73,7 +73,7 @@ struct GeneratedSystem {
     std::string_view name;       // the spec's name
     std::string_view title;
     std::string_view spec_file;  // as given to the generator
-    std::string_view spec_hash;  // FNV-1a 64 of the spec text (hex)
+    std::string_view spec_hash;  // SHA-256 of the spec text (hex)
     int slow_timescale = 1;      // k of T_k, the slow time of the slow_* flows
 
     std::span<const std::string_view> parameters;  // parameters[0] is the small parameter

@@ -42,7 +42,7 @@ struct Model {
     std::string name;   // the spec's name (a C++ identifier)
     std::string title;
     std::string spec_file;
-    std::string spec_hash;  // FNV-1a 64 of the spec file's text, hex; empty if unknown
+    std::string spec_hash;  // SHA-256 of the spec file's text, hex; empty if unknown
     int slow_timescale = 1;  // k of the analysed flow's T_k
 
     std::vector<std::string> parameter_names;        // the small parameter first, then the spec's
@@ -110,7 +110,7 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
 // secular::generated::identifier(spec.name).
 std::string identifier(const std::string& name);
 
-// FNV-1a 64, 16 hex digits.
+// SHA-256, 64 hex digits (io/digest.h).
 std::string hash_text(const std::string& text);
 
 // Gauss-Legendre nodes and weights on [0, 1].

@@ -92,8 +92,9 @@ TEST(CompiledSystem, AnEditedSpecIsCompiledAgainAndIntegratesItsOwnEquations) {
 }
 
 TEST(CompiledSystem, ALibraryGeneratedFromAnotherTextIsRefused) {
-    // A library found under the key of one text but generated from another (a corrupted or
-    // tampered cache) is an error, never integrated.
+    // A library found under the key of one text but generated from another (a tampered cache,
+    // its record forged for the key: without it, the library is compiled again) is an error,
+    // never integrated.
     CompileOptions options;
     options.cache_dir = fresh_cache("cache");
     const secular::Spec original = secular::parse_spec(van_der_pol("1"), "vdp.yaml");
@@ -102,6 +103,7 @@ TEST(CompiledSystem, ALibraryGeneratedFromAnotherTextIsRefused) {
     const fs::path forged = options.cache_dir / ("jit_van_der_pol-" + secular::numeric::cache_key(edited, options));
     fs::create_directories(forged);
     fs::copy_file(a.library(), forged / a.library().filename());
+    secular::numeric::record_library(forged / a.library().filename(), secular::numeric::cache_key(edited, options));
     try {
         (void)load(edited, options);
         FAIL() << "the forged library was loaded";

@@ -2,10 +2,14 @@
 
 #include "numeric/jit/embedded.h"
 
+#include "io/digest.h"
 #include "io/output_file.h"
+#include "io/private_folder.h"
 #include "io/process.h"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,6 +18,9 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <system_error>
 
@@ -55,26 +62,142 @@ std::vector<std::string> split_words(const std::string& text) {
     return words;
 }
 
-// A folder we can write in: the cache, or else a private folder in the temporary directory.
+// The spec's name as it appears in file names, cut to 40 characters: the folder
+// <stem>-<64 hex digits> (and its ".tmp-XXXXXX" while compiled) and the library lib<stem>.so
+// stay far below the 255 bytes of a file name whatever the name (the key tells specs apart).
+constexpr std::size_t max_stem = 40;
+
+std::string file_stem(const Spec& spec) {
+    std::string stem = codegen::identifier(spec.name);
+    if (stem.size() > max_stem) stem.resize(max_stem);
+    return stem;
+}
+
+// A folder of ours alone that we can write in (io/private_folder.h): the cache, or else
+// $TMPDIR/secular-cache-<uid>. Either one, when another user could change it, is refused
+// (CompileError, exit 3) rather than used: a library there would run as us.
 fs::path writable_root(const CompileOptions& options, std::vector<std::string>& notes) {
     const fs::path wanted = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
+    const std::string fix = "set XDG_CACHE_HOME to a folder that is yours alone (mode 0700), or correct the folder's owner and mode";
     std::string why;
     if (!wanted.empty()) {
-        std::error_code ec;
-        fs::create_directories(wanted, ec);
-        if (!ec && access(wanted.c_str(), W_OK | X_OK) == 0) return wanted;
-        why = ec ? ec.message() : std::string(std::strerror(errno));
+        try {
+            why = io::make_private_folder(wanted);
+        } catch (const io::UnsafeFolder& e) {
+            throw CompileError("the cache folder " + wanted.string() + " is not yours alone: " + e.what() +
+                               "; another user could put code there that secular would run as you. Not used: " + fix);
+        }
+        if (why.empty()) return wanted;
     } else {
         why = "neither XDG_CACHE_HOME nor HOME is set";
     }
-    const fs::path fallback = fs::temp_directory_path() / ("secular-cache-" + std::to_string(getuid()));
-    std::error_code ec;
-    fs::create_directories(fallback, ec);
-    if (ec) throw CompileError("no folder for the compiled code: " + wanted.string() + " (" + why + ") nor " + fallback.string() + " (" + ec.message() + ")");
+    const fs::path fallback = fs::temp_directory_path() / ("secular-cache-" + std::to_string(::geteuid()));
+    std::string fallback_why;
+    try {
+        fallback_why = io::make_private_folder(fallback);
+    } catch (const io::UnsafeFolder& e) {
+        throw CompileError("the cache folder " + (wanted.empty() ? std::string("(none)") : wanted.string()) + " is not usable (" + why +
+                           ") and the fallback " + fallback.string() + " is not yours alone: " + e.what() +
+                           "; another user may have made it to have you run their code. Not used: remove it, or " + fix);
+    }
+    if (!fallback_why.empty())
+        throw CompileError("no folder for the compiled code: " + wanted.string() + " (" + why + ") nor " + fallback.string() + " (" + fallback_why + ")");
     notes.push_back("the cache folder " + (wanted.empty() ? std::string("(none)") : wanted.string()) + " is not usable (" + why +
                     "); compiled code is kept in " + fallback.string());
     return fallback;
 }
+
+// Where PATH finds `program` (as posix_spawnp would), links resolved; `program` itself when
+// it is not found (the compilation then says so).
+std::string resolved_program(const std::string& program) {
+    auto real = [](const fs::path& p) -> std::string {
+        std::error_code ec;
+        const fs::path r = fs::canonical(p, ec);
+        return ec ? std::string() : r.string();
+    };
+    if (program.find('/') != std::string::npos) {
+        const std::string r = real(program);
+        return r.empty() ? program : r;
+    }
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
+        if (::access(candidate.c_str(), X_OK) == 0) {
+            const std::string r = real(candidate);
+            if (!r.empty()) return r;
+        }
+    }
+    return program;
+}
+
+// The compiler as the key sees it: the file PATH finds and what it says of itself
+// (`--version`), so that an upgraded or another compiler compiles anew. Asked once per process
+// and compiler (a g++ driver takes some 10 ms to answer): a cache of facts that do not change
+// while we run, behind a mutex for the threads of a grid command or of Python.
+std::string compiler_identity(const std::string& compiler) {
+    static std::mutex mutex;
+    static std::map<std::string, std::string> known;
+    const std::lock_guard lock(mutex);
+    if (const auto it = known.find(compiler); it != known.end()) return it->second;
+    std::string id = resolved_program(compiler);
+    id += '\0';
+    if (const io::ProcessResult r = io::run_process({compiler, "--version"}); r.succeeded()) id += r.output;
+    known.emplace(compiler, id);
+    return id;
+}
+
+// The record beside each library: its size and SHA-256, written when it was compiled and
+// checked before every dlopen, so that a library cut short (a crash, a full disk, a copy cut
+// short) or with bytes changed is compiled again instead of crashing the process (SIGBUS,
+// SIGSEGV) or running changed code.
+constexpr const char* manifest_name = "library.manifest";
+constexpr const char* manifest_header = "secular compiled library 1";
+
+}  // namespace
+
+void record_library(const fs::path& library, const std::string& key, const std::string& source_sha256) {
+    const io::FileDigest d = io::digest_file(library);
+    std::ostringstream os;
+    os << manifest_header << "\nkey " << key << "\nlibrary " << library.filename().string() << "\nsize " << d.size << "\nsha256 " << d.sha256 << "\n";
+    if (!source_sha256.empty()) os << "source_sha256 " << source_sha256 << "\n";
+    io::write_file(library.parent_path() / manifest_name, os.str());  // atomic: complete or absent
+}
+
+std::string library_mismatch(const fs::path& library, const std::string& key) {
+    std::ifstream in(library.parent_path() / manifest_name);
+    if (!in) return "no record of its size and SHA-256 beside it";
+    std::string line;
+    std::getline(in, line);
+    if (line != manifest_header) return "its record beside it is not one this version writes";
+    std::string recorded_key, name, hash;
+    std::uintmax_t size = 0;
+    bool has_size = false;
+    for (std::string field; in >> field;) {
+        if (field == "key") in >> recorded_key;
+        else if (field == "library") in >> name;
+        else if (field == "size") has_size = static_cast<bool>(in >> size);
+        else if (field == "sha256") in >> hash;
+        else std::getline(in, line);
+    }
+    if (name != library.filename().string() || !has_size || hash.size() != 64) return "its record beside it is incomplete";
+    // A library (and its record) copied from another key's folder: another spec's code.
+    if (recorded_key != key) return "it was compiled for another key (" + recorded_key + ")";
+    std::error_code ec;
+    const auto actual_size = fs::file_size(library, ec);
+    if (ec) return "cannot read it: " + ec.message();
+    if (actual_size != size) return std::to_string(actual_size) + " bytes where " + std::to_string(size) + " were written";
+    io::FileDigest d;
+    try {
+        d = io::digest_file(library);
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    if (d.sha256 != hash) return "its SHA-256 is not the one recorded when it was compiled (its bytes were changed)";
+    return {};
+}
+
+namespace {
 
 // The last `n` lines of a compiler's log, for the error message.
 std::string tail_lines(const std::string& text, int n) {
@@ -129,84 +252,129 @@ fs::path default_cache_dir() {
 }
 
 std::string cache_key(const Spec& spec, const CompileOptions& options) {
-    std::string text = spec.text;
-    text += '\0';
-    text += SECULAR_VERSION;
-    text += '\0';
-    text += jit::build_id;
-    text += '\0';
-    text += compiler_of(options);
-    text += '\0';
-    text += options.flags;
-    return codegen::hash_text(text);
+    // SHA-256 of everything the library depends on. The generated source is a function of the
+    // spec's text and of the generator (the build id hashes its sources and the headers the code
+    // includes), so the key names the source without deriving it: a cache hit derives nothing.
+    std::string text = "secular compiled code key 2";
+    for (const std::string& part : {spec.text, std::string(SECULAR_VERSION), std::string(jit::build_id),
+                                    compiler_identity(compiler_of(options)), options.flags}) {
+        text += '\0';
+        text += std::to_string(part.size());  // lengths: no two sets of parts give one text
+        text += ':';
+        text += part;
+    }
+    return io::sha256_hex(text);
 }
+
+namespace {
+
+// The name of a new folder beside `path` (mkdtemp): the work folder of a compilation.
+fs::path make_work_folder(const fs::path& root, const std::string& name) {
+    std::string work_template = (root / (name + ".tmp-XXXXXX")).string();
+    if (mkdtemp(work_template.data()) == nullptr) throw CompileError("cannot create a folder in " + root.string() + ": " + std::strerror(errno));
+    return work_template;
+}
+
+}  // namespace
 
 CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codegen::Model()>& model, const CompileOptions& options) {
     auto impl = std::make_shared<Impl>();
     const std::string key = cache_key(spec, options);
-    const std::string stem = codegen::identifier(spec.name);
+    const std::string stem = file_stem(spec);
     const std::string folder = stem + "-" + key;
     const std::string library_name = "lib" + stem + ".so";
-    // The read-only caches first (the build's own, for the specs it ships), then the user's.
-    fs::path prebuilt;
+    // The read-only caches first (the build's own, for the specs it ships), then the user's;
+    // a read-only cache that others could change, or a library there that does not match its
+    // record, is passed over (the code is then compiled into the user's cache).
+    fs::path library;
     for (const auto& ro : options.read_only_caches) {
         std::error_code ec;
-        if (!ro.empty() && fs::exists(ro / folder / library_name, ec)) {
-            prebuilt = ro / folder / library_name;
-            break;
+        const fs::path candidate = ro / folder / library_name;
+        if (ro.empty() || !fs::exists(candidate, ec)) continue;
+        if (const std::string why = io::unsafe_reason(ro, true); !why.empty()) {
+            impl->notes.push_back("the build's cache " + ro.string() + " is not used: " + why);
+            continue;
+        }
+        if (const std::string why = library_mismatch(candidate, key); !why.empty()) {
+            impl->notes.push_back("the build's library " + candidate.string() + " is not used: " + why);
+            continue;
+        }
+        library = candidate;
+        impl->notes.push_back("generated code of " + spec.name + " from the build's cache (" + library.string() + ")");
+        break;
+    }
+
+    if (library.empty()) {
+        const fs::path root = writable_root(options, impl->notes);
+        const fs::path dir = root / folder;
+        library = dir / library_name;
+        std::error_code ec;
+        bool cached = false;
+        if (fs::exists(dir, ec)) {
+            if (const std::string why = library_mismatch(library, key); why.empty()) {
+                cached = true;
+            } else {
+                impl->notes.push_back("the cached library " + library.string() + " is damaged (" + why + "): compiling it again");
+            }
+        }
+        if (cached) {
+            impl->notes.push_back("generated code of " + spec.name + " from the cache (" + library.string() + ")");
+        } else {
+            const auto start = std::chrono::steady_clock::now();
+            codegen::Model m = model();
+            m.spec_hash = codegen::hash_text(spec.text);
+            // The files keep a fixed short name: the spec's may be long (the namespace keeps it).
+            codegen::Files files = codegen::emit(m, "system");
+            files.source += "\n// The entry points of a run-time compiled library (numeric/jit/compiled_system.h).\n"
+                            "extern \"C\" __attribute__((visibility(\"default\"))) const secular::generated::GeneratedSystem* " +
+                            std::string(entry_symbol) + "() { return &secular::generated::" + codegen::identifier(spec.name) +
+                            "::descriptor; }\n"
+                            "extern \"C\" __attribute__((visibility(\"default\"))) const char* " +
+                            std::string(build_id_symbol) + "() { return \"" + jit::build_id + "\"; }\n";
+            // A private folder per attempt, renamed into place when complete (with the record of
+            // the library inside): two runs compiling the same spec at once, or an interrupted
+            // one, never leave a half-written library.
+            const fs::path work = make_work_folder(root, folder);
+            struct Cleanup {
+                fs::path path;
+                ~Cleanup() {
+                    std::error_code ignored;
+                    if (!path.empty()) fs::remove_all(path, ignored);
+                }
+            } cleanup{work};
+            for (std::size_t i = 0; i < jit::embedded_header_count; ++i)
+                io::write_file(work / "include" / jit::embedded_headers[i].path, jit::embedded_headers[i].text);
+            io::write_file(work / files.header_name, files.header);
+            io::write_file(work / files.source_name, files.source);
+            io::write_file(work / "spec.yaml", spec.text);
+            std::vector<std::string> argv{compiler_of(options)};
+            for (auto& w : split_words(options.flags)) argv.push_back(std::move(w));
+            argv.insert(argv.end(), {"-I" + (work / "include").string(), "-I" + work.string(), "-o",
+                                     (work / library_name).string(), (work / files.source_name).string()});
+            run_compiler(argv);
+            record_library(work / library_name, key, io::sha256_hex(files.header + '\0' + files.source));
+            if (::rename(work.c_str(), dir.c_str()) != 0) {
+                const int error = errno;
+                // Another run put a folder there first (ENOTEMPTY, EEXIST): theirs when it is
+                // sound, else (the damaged one we found) exchanged with ours in one step, so
+                // that the folder is never missing for a run that reads it meanwhile; what
+                // was there goes with the work folder.
+                if (error != ENOTEMPTY && error != EEXIST) throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
+                if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
+                    throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
+            } else {
+                cleanup.path.clear();
+            }
+            impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            impl->origin = CompiledOrigin::compiled;
+            impl->notes.push_back("compiled the generated code of " + spec.name + " in " + format_seconds(impl->compile_seconds) + " (" +
+                                  library.string() + ")");
+            // Checked as a cached one: what is loaded is what the record describes.
+            if (const std::string why = library_mismatch(library, key); !why.empty())
+                throw CompileError("the library just compiled, " + library.string() + ", does not match its record: " + why);
         }
     }
-    const fs::path root = prebuilt.empty() ? writable_root(options, impl->notes) : prebuilt.parent_path().parent_path();
-    const fs::path dir = root / folder;
-    const fs::path library = dir / library_name;
     impl->path = library;
-
-    if (!prebuilt.empty()) {
-        impl->notes.push_back("generated code of " + spec.name + " from the build's cache (" + library.string() + ")");
-    } else if (!fs::exists(library)) {
-        const auto start = std::chrono::steady_clock::now();
-        codegen::Model m = model();
-        m.spec_hash = codegen::hash_text(spec.text);
-        codegen::Files files = codegen::emit(m);
-        files.source += "\n// The entry points of a run-time compiled library (numeric/jit/compiled_system.h).\n"
-                        "extern \"C\" __attribute__((visibility(\"default\"))) const secular::generated::GeneratedSystem* " +
-                        std::string(entry_symbol) + "() { return &secular::generated::" + stem +
-                        "::descriptor; }\n"
-                        "extern \"C\" __attribute__((visibility(\"default\"))) const char* " +
-                        std::string(build_id_symbol) + "() { return \"" + jit::build_id + "\"; }\n";
-        // A private folder per attempt, renamed into place when complete: two runs compiling
-        // the same spec at once, or an interrupted one, never leave a half-written library.
-        std::error_code ec;
-        std::string work_template = (root / (stem + "-" + key + ".tmp-XXXXXX")).string();
-        if (mkdtemp(work_template.data()) == nullptr)
-            throw CompileError("cannot create a folder in " + root.string() + ": " + std::strerror(errno));
-        const fs::path work = work_template;
-        struct Cleanup {
-            fs::path path;
-            ~Cleanup() {
-                std::error_code ignored;
-                if (!path.empty()) fs::remove_all(path, ignored);
-            }
-        } cleanup{work};
-        for (std::size_t i = 0; i < jit::embedded_header_count; ++i)
-            io::write_file(work / "include" / jit::embedded_headers[i].path, jit::embedded_headers[i].text);
-        io::write_file(work / files.header_name, files.header);
-        io::write_file(work / files.source_name, files.source);
-        io::write_file(work / "spec.yaml", spec.text);
-        std::vector<std::string> argv{compiler_of(options)};
-        for (auto& w : split_words(options.flags)) argv.push_back(std::move(w));
-        argv.insert(argv.end(), {"-I" + (work / "include").string(), "-I" + work.string(), "-o",
-                                 (work / library.filename()).string(), (work / files.source_name).string()});
-        run_compiler(argv);
-        fs::rename(work, dir, ec);
-        if (ec && !fs::exists(library)) throw CompileError("cannot move the compiled code into " + dir.string() + ": " + ec.message());
-        impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        impl->origin = CompiledOrigin::compiled;
-        impl->notes.push_back("compiled the generated code of " + spec.name + " in " + format_seconds(impl->compile_seconds) + " (" +
-                              library.string() + ")");
-    } else {
-        impl->notes.push_back("generated code of " + spec.name + " from the cache (" + library.string() + ")");
-    }
 
     impl->library = std::make_unique<Library>();
     impl->library->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -6,13 +6,18 @@
 // compiles that source with the system's C++ compiler into a shared object and loads it.
 //
 // Cache. Libraries are kept under $XDG_CACHE_HOME/secular (or ~/.cache/secular), one folder
-// per key: the hash of the spec's text, the tool's version, its build id (a hash of the
-// generator's sources and of the headers the generated code includes), the compiler and its
-// flags. So a second run reuses the library and an edited spec, or a rebuilt tool, compiles
-// anew. A cache folder that cannot be created or written falls back to the temporary
-// directory (with a note). The loaded library is checked against the spec (its stamp: the
-// hash of the very text it was generated from, and the build id) before it is used; a
-// mismatch is an error, never a result.
+// per key: the SHA-256 of the spec's text, the tool's version, its build id (a hash of the
+// generator's sources and of the headers the generated code includes), the compiler (the file
+// PATH finds, and its `--version`) and its flags. So a second run reuses the library and an
+// edited spec, a rebuilt tool or another compiler compiles anew. The folder must be the user's
+// alone (io/private_folder.h: ours, writable by no one else, nor anything above it): one that
+// another user could change is refused (CompileError), never used. A cache folder that cannot
+// be created or written falls back to $TMPDIR/secular-cache-<uid>, with a note, under the same
+// rule. Beside each library its record (size, SHA-256), written when it was compiled and
+// checked before every dlopen: a library cut short or changed is compiled again (with a note),
+// never loaded. The loaded library is checked against the spec (its stamp: the SHA-256 of the
+// very text it was generated from, and the build id) before it is used; a mismatch is an
+// error, never a result.
 //
 // The library needs nothing of the tool's: the headers it includes are header-only
 // (the DOP853 stepper, its argument checks, IntegrationError), so it loads into any program
@@ -80,7 +85,15 @@ private:
 // $XDG_CACHE_HOME/secular, or $HOME/.cache/secular, or "" when neither is set.
 std::filesystem::path default_cache_dir();
 
-// The cache key of a spec under these options (16 hex digits).
+// The cache key of a spec under these options (SHA-256, 64 hex digits).
 std::string cache_key(const Spec& spec, const CompileOptions& options);
+
+// Writes the record of a library beside it (the key it was compiled for, its size and SHA-256;
+// the SHA-256 of the source it was compiled from, for the curious), atomically.
+void record_library(const std::filesystem::path& library, const std::string& key, const std::string& source_sha256 = "");
+
+// "" when the library matches the record beside it and the record is for `key`, else what is
+// wrong (no record, another key, its size, its hash).
+std::string library_mismatch(const std::filesystem::path& library, const std::string& key);
 
 }  // namespace secular::numeric
