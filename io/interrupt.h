@@ -12,6 +12,7 @@
 // action), for a computation that takes long to reach its next check point.
 #pragma once
 
+#include <csignal>
 #include <string>
 
 namespace secular::io {
@@ -32,6 +33,24 @@ private:
 
 // Installs the handler for SIGINT and SIGTERM (once, from main()).
 void install_interrupt_handlers();
+
+// For a host with handlers of its own (the Python module: the interpreter's handler only marks
+// SIGINT for its own loop, which does not run while the engine works): the handler above for
+// `sig` while the object lives, the previous action restored after. A signal whose action was
+// to be ignored stays ignored. A signal received meanwhile stays in interrupt_signal(), for
+// the host to act on.
+class ScopedInterruptHandler {
+public:
+    explicit ScopedInterruptHandler(int sig);
+    ScopedInterruptHandler(const ScopedInterruptHandler&) = delete;
+    ScopedInterruptHandler& operator=(const ScopedInterruptHandler&) = delete;
+    ~ScopedInterruptHandler();
+
+private:
+    int signal_;
+    bool installed_ = false;
+    struct sigaction previous_ {};
+};
 
 // The signal received (SIGINT, SIGTERM), or 0.
 [[nodiscard]] int interrupt_signal();

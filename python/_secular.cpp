@@ -3,6 +3,7 @@
 // context (symbolic/export_printers.h) with a table of their symbols, which the Python
 // package sympifies; results the CLI prints as JSON cross as that JSON's text, so that the
 // two never disagree.
+#include "io/interrupt.h"
 #include "study/certification.h"
 #include "study/failure.h"
 #include "study/simulation.h"
@@ -15,6 +16,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,6 +31,77 @@ namespace {
 using secular::ExportDocument;
 using secular::ExportEntry;
 using secular::ExportFormat;
+
+// GiNaC and the engine are not thread-safe (reference counts without atomics, caches shared by
+// all expressions): one thread at a time inside them, whatever Python does with the GIL (three
+// threads deriving crashed the interpreter in well under a second). The module's one mutex,
+// process-wide as GiNaC's state is, taken by every call that touches an expression (load,
+// derive, analyze, certify, simulate, a Study's destruction) for the whole call. It is waited
+// for with the GIL released: its holder may need the GIL to finish (the long computations run
+// without it, so that other Python threads go on meanwhile).
+std::mutex& engine_mutex() {
+    static std::mutex mutex;
+    return mutex;
+}
+
+class EngineLock {
+public:
+    EngineLock() {
+        if (!engine_mutex().try_lock()) {
+            py::gil_scoped_release unlocked;
+            engine_mutex().lock();
+        }
+    }
+    EngineLock(const EngineLock&) = delete;
+    EngineLock& operator=(const EngineLock&) = delete;
+    ~EngineLock() { engine_mutex().unlock(); }
+};
+
+// A Study's expressions are freed under the lock too (a Study dies when Python collects it,
+// in any thread, maybe while another thread derives). At the interpreter's exit it is left to
+// the process's end: a daemon thread may hold the lock and never return.
+struct LockedDelete {
+    void operator()(secular::Study* study) const {
+#if PY_VERSION_HEX >= 0x030D0000
+        if (Py_IsFinalizing()) return;
+#else
+        if (_Py_IsFinalizing()) return;
+#endif
+        const EngineLock lock;
+        delete study;
+    }
+};
+
+// Ctrl-C during a call. Python's own handler only marks SIGINT for the interpreter's loop,
+// which does not run while the engine works: a compilation went on to its end and kept its
+// library. While a call runs in the main thread (where Python raises KeyboardInterrupt), the
+// handler is the CLI's (io/interrupt.h): the compiler is stopped within its 20 ms poll and its
+// work folder removed on the way out (io::Interrupted, raised as KeyboardInterrupt); a signal
+// received where the engine has no check point is handed back to Python when the call ends
+// (PyErr_SetInterrupt: KeyboardInterrupt right after it). A second Ctrl-C ends the process,
+// as in the CLI, for a computation that would not reach a check point.
+class Interruptible {
+public:
+    Interruptible() {
+        const auto main_ident = py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+        if (PyThread_get_thread_ident() != main_ident) return;
+        secular::io::clear_interrupt();
+        handler_.emplace(SIGINT);
+    }
+    Interruptible(const Interruptible&) = delete;
+    Interruptible& operator=(const Interruptible&) = delete;
+    ~Interruptible() {
+        if (!handler_) return;
+        handler_.reset();
+        if (secular::io::interrupt_signal() != 0) {
+            secular::io::clear_interrupt();
+            PyErr_SetInterrupt();
+        }
+    }
+
+private:
+    std::optional<secular::io::ScopedInterruptHandler> handler_;
+};
 
 std::string sympy_text(const GiNaC::ex& e) { return secular::to_export_string(e, ExportFormat::sympy); }
 
@@ -81,6 +156,8 @@ std::string title_of(const secular::Study& s) {
 }
 
 py::dict derive(const secular::Study& study) {
+    const EngineLock lock;
+    const Interruptible interruptible;
     const secular::Derivation* d = nullptr;
     {
         py::gil_scoped_release unlocked;
@@ -95,6 +172,8 @@ py::dict derive(const secular::Study& study) {
 }
 
 py::dict analyze(const secular::Study& study) {
+    const EngineLock lock;
+    const Interruptible interruptible;
     const secular::Analysis* a = nullptr;
     {
         py::gil_scoped_release unlocked;
@@ -111,6 +190,8 @@ py::dict analyze(const secular::Study& study) {
 
 // The JSON of `secular certify --json`, as text.
 std::string certify(const secular::Study& study, const std::vector<double>& eps) {
+    const EngineLock lock;
+    const Interruptible interruptible;
     secular::CertifyOptions options;
     options.eps = eps;
     py::gil_scoped_release unlocked;
@@ -137,6 +218,8 @@ std::vector<std::string> header_names(const std::string& line) {
 py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
                   const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
                   std::size_t samples, const std::string& method) {
+    const EngineLock lock;
+    const Interruptible interruptible;
     secular::SimulationRequest request;
     request.eps = eps;
     request.set = set;
@@ -197,6 +280,10 @@ PYBIND11_MODULE(_secular, m) {
     py::register_exception_translator([](std::exception_ptr error) {
         try {
             if (error) std::rethrow_exception(error);
+        } catch (const secular::io::Interrupted&) {
+            // Handed back to Python as the signal it was (the Interruptible above): its handler
+            // raises KeyboardInterrupt now.
+            if (PyErr_CheckSignals() == 0) PyErr_SetNone(PyExc_KeyboardInterrupt);
         } catch (const py::builtin_exception&) {
             throw;
         } catch (const py::error_already_set&) {
@@ -206,7 +293,7 @@ PYBIND11_MODULE(_secular, m) {
         }
     });
 
-    py::class_<secular::Study>(m, "Study")
+    py::class_<secular::Study, std::shared_ptr<secular::Study>>(m, "Study")
         .def_property_readonly("name", &secular::Study::name)
         .def_property_readonly("file", &secular::Study::file)
         .def_property_readonly("title", [](const secular::Study& s) { return s.spec().title; })
@@ -221,7 +308,8 @@ PYBIND11_MODULE(_secular, m) {
             }
             secular::StudyOptions options;
             options.derive.limits.max_order_seconds = max_order_seconds;
-            return secular::Study::load(path, options);
+            const EngineLock lock;
+            return std::shared_ptr<secular::Study>(new secular::Study(secular::Study::load(path, options)), LockedDelete{});
         },
         py::arg("path"), py::arg("max_order_seconds") = secular::default_max_order_seconds,
         "Load and validate a spec (YAML). A derivation of the study stops (ValueError) at an order that "

@@ -94,5 +94,11 @@ if(Python_EXECUTABLE)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_module PROPERTIES
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
+    # Threads and Ctrl-C in the module (issue 21: N25, N27).
+    add_test(NAME python_trust
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_trust.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_trust PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
   endif()
 endif()
