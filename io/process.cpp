@@ -144,6 +144,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
     ::fcntl(read_end.fd, F_SETFL, ::fcntl(read_end.fd, F_GETFL) | O_NONBLOCK);
 
     int status = 0;
+    int waits_since_output_closed = 0;
     for (;;) {
         if (const int sig = interrupt_signal(); sig != 0) {
             stop(pid);
@@ -153,7 +154,9 @@ ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOpt
             pollfd p{read_end.fd, POLLIN, 0};
             if (::poll(&p, 1, poll_ms) > 0 && !drain(read_end.fd, result.output, options.max_output)) read_end.reset();
         } else {
-            std::this_thread::sleep_for(std::chrono::milliseconds(poll_ms));
+            // A child that closed its output is most often exiting: looked at every millisecond
+            // for a while (a short command, `c++ --version`, then ends 20 ms sooner).
+            std::this_thread::sleep_for(std::chrono::milliseconds(waits_since_output_closed++ < 100 ? 1 : poll_ms));
         }
         const pid_t r = ::waitpid(pid, &status, WNOHANG);
         if (r == pid) break;
