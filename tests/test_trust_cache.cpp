@@ -111,9 +111,10 @@ std::uint64_t fnv1a(const std::string& text) {
 }
 
 // N5. cache_fnv_collision_{a,b}.yaml: van der Pol with (1 - u^2) and with (1 - 4*u^2), each
-// ending in a comment found by a collision search so that both texts have one FNV-1a 64 hash
-// (kept byte for byte, comments included: the collision depends on every byte). With that
-// hash as key and stamp, B was certified on A's library (limit cycle 2 in place of 1).
+// ending in a comment found by the reproducer's collision search (fnvcol.c, 10^10 evaluations)
+// so that both texts have one FNV-1a 64 hash, 679bb406f0aaf176 (every byte counts, comments
+// included). With that hash as key and stamp, the old build certified B on A's library after A
+// ran (max|q| 1.95, A's limit cycle, in place of B's 0.99).
 TEST(TrustCache, N5_TwoTextsWithOneOldHashGetTwoKeysTwoStampsAndTheirOwnCode) {
     const std::string text_a = slurp(source_dir / "tests/specs/trust/cache_fnv_collision_a.yaml");
     const std::string text_b = slurp(source_dir / "tests/specs/trust/cache_fnv_collision_b.yaml");
