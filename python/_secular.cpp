@@ -33,8 +33,8 @@ using secular::ExportEntry;
 using secular::ExportFormat;
 
 // GiNaC and the engine are not thread-safe (reference counts without atomics, caches shared by
-// all expressions): one thread at a time inside them, whatever Python does with the GIL (three
-// threads deriving crashed the interpreter in well under a second). The module's one mutex,
+// all expressions): one thread at a time inside them, whatever Python does with the GIL (four
+// threads deriving and analysing one study crashed the interpreter, 3 runs of 3). The module's one mutex,
 // process-wide as GiNaC's state is, taken by every call that touches an expression (load,
 // derive, analyze, certify, simulate, a Study's destruction) for the whole call. It is waited
 // for with the GIL released: its holder may need the GIL to finish (the long computations run
