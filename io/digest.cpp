@@ -19,7 +19,8 @@ struct ContextDeleter {
 class Sha256 {
 public:
     Sha256() : context_(EVP_MD_CTX_new()) {
-        if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1) throw std::runtime_error("SHA-256: cannot initialise OpenSSL's digest");
+        if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
+            throw std::runtime_error("SHA-256: cannot initialise OpenSSL's digest");
     }
     void update(const void* data, std::size_t n) {
         if (EVP_DigestUpdate(context_.get(), data, n) != 1) throw std::runtime_error("SHA-256: digest update failed");

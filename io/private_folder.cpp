@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -27,14 +26,14 @@ bool owned_by_us_or_root(const struct stat& st) { return st.st_uid == ::geteuid(
 // Checks every component of an absolute path; `had_link` is set when a symbolic link was met.
 std::string check_components(const fs::path& path, bool owner_may_be_root, bool& had_link) {
     fs::path prefix;
-    const fs::path last = path;
     for (const auto& part : path) {
         prefix /= part;
         struct stat st {};
         if (::lstat(prefix.c_str(), &st) != 0) return prefix.string() + ": " + std::strerror(errno);
-        const bool is_last = prefix == last;
+        const bool is_last = prefix == path;
         if (S_ISLNK(st.st_mode)) {
-            if (!owned_by_us_or_root(st)) return prefix.string() + " is a symbolic link owned by another user (uid " + std::to_string(st.st_uid) + ")";
+            if (!owned_by_us_or_root(st))
+                return prefix.string() + " is a symbolic link owned by another user (uid " + std::to_string(st.st_uid) + ")";
             had_link = true;
             continue;
         }
@@ -46,7 +45,8 @@ std::string check_components(const fs::path& path, bool owner_may_be_root, bool&
             if (others_write) return prefix.string() + " is writable by other users (mode " + octal_mode(st.st_mode) + ")";
         } else {
             if (!owned_by_us_or_root(st))
-                return prefix.string() + " (above it) is owned by another user (uid " + std::to_string(st.st_uid) + ", mode " + octal_mode(st.st_mode) + ")";
+                return prefix.string() + " (above it) is owned by another user (uid " + std::to_string(st.st_uid) + ", mode " +
+                       octal_mode(st.st_mode) + ")";
             if (others_write && (st.st_mode & S_ISVTX) == 0)
                 return prefix.string() + " (above it) is writable by other users (mode " + octal_mode(st.st_mode) + ", no sticky bit)";
         }

@@ -101,7 +101,8 @@ fs::path writable_root(const CompileOptions& options, std::vector<std::string>& 
                            "; another user may have made it to have you run their code. Not used: remove it, or " + fix);
     }
     if (!fallback_why.empty())
-        throw CompileError("no folder for the compiled code: " + wanted.string() + " (" + why + ") nor " + fallback.string() + " (" + fallback_why + ")");
+        throw CompileError("no folder for the compiled code: " + wanted.string() + " (" + why + ") nor " + fallback.string() + " (" +
+                           fallback_why + ")");
     notes.push_back("the cache folder " + (wanted.empty() ? std::string("(none)") : wanted.string()) + " is not usable (" + why +
                     "); compiled code is kept in " + fallback.string());
     return fallback;
@@ -359,7 +360,8 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
                 // sound, else (the damaged one we found) exchanged with ours in one step, so
                 // that the folder is never missing for a run that reads it meanwhile; what
                 // was there goes with the work folder.
-                if (error != ENOTEMPTY && error != EEXIST) throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
+                if (error != ENOTEMPTY && error != EEXIST)
+                    throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
                 if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
                     throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
             } else {
