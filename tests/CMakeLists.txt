@@ -47,8 +47,9 @@ if(TARGET test_trust_faults)
   add_dependencies(test_trust_faults secular secular_layout_probe)
 endif()
 
-# test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
-foreach(test_name test_verify test_tex_labels test_outputs)
+# test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports);
+# test_trust_cache runs `secular certify` on planted, damaged and shared caches.
+foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
@@ -100,6 +101,12 @@ if(Python_EXECUTABLE)
              COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py $<TARGET_FILE:secular>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_module PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
+    # Threads and Ctrl-C in the module (issue 21: N25, N27).
+    add_test(NAME python_trust
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_trust.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_trust PROPERTIES
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
   endif()
 endif()
