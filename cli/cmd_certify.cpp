@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -14,6 +15,8 @@ namespace secular::cli {
 
 namespace {
 
+// The numbers of --eps; their rules are the library's (check_certify_eps), as for the spec's
+// list and the Python module's.
 std::vector<double> parse_eps_list(const std::string& text) {
     std::vector<double> out;
     std::stringstream ss(text);
@@ -22,14 +25,29 @@ std::vector<double> parse_eps_list(const std::string& text) {
         try {
             std::size_t used = 0;
             const double v = std::stod(item, &used);
-            if (used != item.size() || !(v > 0 && v < 1)) throw std::invalid_argument(item);
+            if (used != item.size()) throw std::invalid_argument(item);
             out.push_back(v);
         } catch (const std::exception&) {
-            throw InputError({"--eps", 0, 0}, "not a number in (0, 1): '" + item + "'");
+            throw InputError({"--eps", 0, 0}, "not a number: '" + item + "' (a comma-separated list of eps)");
         }
     }
-    if (out.size() < 2) throw InputError({"--eps", 0, 0}, "give at least two values of eps, comma-separated");
+    check_certify_eps(out, {"--eps", 0, 0});
     return out;
+}
+
+// --tolerance, a number; its rule is the library's (check_certify_tolerance).
+std::optional<double> parse_tolerance(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    double v = 0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+        throw InputError({"--tolerance", 0, 0}, "not a number: '" + text + "'");
+    }
+    check_certify_tolerance(v, {"--tolerance", 0, 0});
+    return v;
 }
 
 }  // namespace
@@ -37,14 +55,17 @@ std::vector<double> parse_eps_list(const std::string& text) {
 int run_certify(const CertifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<double> eps = command.eps.empty() ? std::vector<double>{} : parse_eps_list(command.eps);
+        const std::optional<double> tolerance = parse_tolerance(command.tolerance);
         const bool tty = isatty(fileno(stderr)) != 0;
         const Study study = load_study(command.spec, study_options);
         CertifyOptions options;
         options.eps = eps;
+        options.tolerance = tolerance;
+        options.amplitude_equations = command.amplitude_equations;
         if (tty) options.progress = progress_bar(study.name(), err);
         const CertifyOutcome o = certify(study, options);
         if (tty) err << "\n";
-        for (const auto& note : study.compiled().notes()) err << "secular certify: " << note << "\n";
+        for (const auto& note : o.code_notes) err << "secular certify: " << note << "\n";
         if (!command.json.empty()) io::write_file(command.json, o.json.dump(2) + "\n");
         out << format_certification(o.json.value("name", command.spec), o);
         if (command.strict && o.result.verdict != numeric::Certification::certified) return findings;

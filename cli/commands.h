@@ -12,6 +12,7 @@
 #include <exception>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ struct CertifyCommand {
     std::string spec;
     std::string eps;   // comma-separated override of the spec's list
     std::string json;  // write the JSON here
+    std::string tolerance;            // the largest error allowed (CertifyOptions::tolerance); empty: the spec's
+    std::string amplitude_equations;  // stated equations in place of the derived ones
     bool strict = false;
 };
 

@@ -82,6 +82,12 @@ int run(int argc, char** argv) {
     certify_app->add_option("spec", certify.spec, "Spec file (YAML) with a `certify` section")->required();
     certify_app->add_option("--eps", certify.eps, "Comma-separated list of epsilon (default: the spec's)");
     certify_app->add_option("--json", certify.json, "Write the certification as JSON to this file");
+    certify_app->add_option("--tolerance", certify.tolerance,
+                            "The largest error with the phase (relative to the slow amplitude) a certified run may have (default: the spec's "
+                            "certify.tolerance, else 0.1)");
+    certify_app->add_option("--amplitude-equations", certify.amplitude_equations,
+                            "Certify the amplitude equations stated in this YAML file (amplitude_equations: [\"diff(A,T1) = ...\"]) in place "
+                            "of the derived ones");
     certify_app->add_flag("--strict", certify.strict, "Exit 1 when the certification does not hold");
 
     std::vector<std::string> verify_inputs;

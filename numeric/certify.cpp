@@ -241,8 +241,8 @@ CertifyResult certify(const CertifyInput& in) {
         report(0.0, "eps = " + std::to_string(eps) + ": done");
     }
 
-    CertifyResult result = assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.amplitudes.front().power,
-                                                    in.slow_timescale});
+    CertifyResult result = assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.max_error,
+                                                    in.amplitudes.front().power, in.slow_timescale});
     // A stiff run is said (dop853's stiffness test, IntegrationStats::stiff_from): the verdict
     // stands, but the time went to stability, not accuracy.
     for (const auto& run : result.runs) {
@@ -262,26 +262,40 @@ CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& in) {
     out.runs = std::move(runs);
     out.expected_order = in.expected_order;
     out.expected_is_lower_bound = in.expected_is_lower_bound;
+    out.tolerance = in.tolerance;
+    out.max_error = in.max_error;
     std::vector<double> eps;
     std::vector<double> errors;
+    std::vector<double> phase_errors;
     std::vector<double> amax;
     std::vector<double> tpeak;
     for (const auto& r : out.runs) {
         eps.push_back(r.eps);
         errors.push_back(std::max(r.error, 1e-300));
+        phase_errors.push_back(std::max(r.phase_error, 1e-300));
         amax.push_back(r.amplitude_max);
         tpeak.push_back(r.t_peak);
     }
     out.fitted_order = fit_power(eps, errors);
-    std::vector<double> phase_errors;
-    for (const auto& r : out.runs) phase_errors.push_back(std::max(r.phase_error, 1e-300));
     out.phase_fitted_order = fit_power(eps, phase_errors);
-    // Errors must fall as eps does (runs sorted by decreasing eps).
+    // Errors must fall as eps does (runs sorted by decreasing eps), both of them: a wrong
+    // frequency leaves the modulus of a rotation-invariant flow alone and shows only in the phase.
     std::vector<std::size_t> order(out.runs.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return eps[a] > eps[b]; });
     out.errors_decrease = out.runs.size() >= 2;
-    for (std::size_t i = 1; i < order.size(); ++i) out.errors_decrease = out.errors_decrease && errors[order[i]] < errors[order[i - 1]];
+    for (std::size_t i = 1; i < order.size(); ++i) {
+        const std::size_t a = order[i - 1], b = order[i];
+        out.errors_decrease = out.errors_decrease && errors[b] < errors[a] && phase_errors[b] < phase_errors[a];
+        out.phase_local_orders.push_back(fit_power({eps[a], eps[b]}, {phase_errors[a], phase_errors[b]}));
+    }
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < out.runs.size(); ++i) {
+        if (!(out.runs[i].phase_error <= out.runs[worst].phase_error)) worst = i;
+    }
+    out.largest_error = out.runs.empty() ? 0 : out.runs[worst].phase_error;
+    // NaN fails: an error that is not a number is no small error.
+    out.errors_small = !out.runs.empty() && out.largest_error <= in.max_error;
 
     out.amplitude.expected = in.amplitude_power;
     out.amplitude.fitted = fit_power(eps, amax);
@@ -298,42 +312,78 @@ CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& in) {
         out.notes.push_back("the slow amplitude peaks at an end of the horizon: the time scaling is not measured");
     }
 
-    // The predicted order is that of the complex amplitude: the omitted scale changes A by
-    // O(eps^order) over the horizon. The error may fall faster: the modulus when a frequency
-    // correction leaves |A| alone (a rotation-invariant flow: van der Pol, Duffing), or both
-    // when the leading term of the omitted one vanishes for this system. Either way the
-    // amplitude equations are at least as good as predicted: that certifies, with a note.
-    const bool order_ok = out.fitted_order >= in.expected_order - in.tolerance;
-    if (order_ok && !in.expected_is_lower_bound && out.fitted_order > in.expected_order + in.tolerance) {
-        std::ostringstream os;
-        os << std::setprecision(3) << "fitted " << out.fitted_order << " above the expected " << in.expected_order << ": the error falls faster than predicted";
-        if (std::abs(out.phase_fitted_order - in.expected_order) <= in.tolerance) {
-            os << "; the error with the phase falls at order " << out.phase_fitted_order
+    // The predicted order is that of the complex amplitude, the whole reconstruction: the
+    // omitted scale changes A by O(eps^order) over the horizon. The error with the phase must
+    // fall at that order, and the modulus too; the modulus may fall faster (a frequency
+    // correction leaves |A| alone in a rotation-invariant flow: van der Pol, Duffing), and both
+    // may when the leading term of the omitted one vanishes for this system: then the error
+    // with the phase must show the next order for the note to say so.
+    const double lowest = in.expected_order - in.tolerance;
+    const bool modulus_ok = out.fitted_order >= lowest;
+    const bool phase_ok = out.phase_fitted_order >= lowest;
+    bool local_ok = true;
+    for (const double o : out.phase_local_orders) local_ok = local_ok && o >= lowest;
+    std::ostringstream os;
+    os << std::setprecision(3);
+    if (modulus_ok && phase_ok && !in.expected_is_lower_bound && std::max(out.fitted_order, out.phase_fitted_order) > in.expected_order + in.tolerance) {
+        if (out.phase_fitted_order <= in.expected_order + in.tolerance) {
+            os << "fitted " << out.fitted_order << " above the expected " << in.expected_order << ": the error falls faster than predicted"
+               << "; the error with the phase falls at order " << out.phase_fitted_order
                << ", as predicted: the omitted scale corrects the phase, not the modulus";
+        } else if (out.phase_fitted_order >= in.expected_order + 1 - in.tolerance) {
+            os << "fitted " << out.fitted_order << " above the expected " << in.expected_order << ": the error falls faster than predicted"
+               << " (with the phase " << out.phase_fitted_order << ", the next order): the leading error term vanishes for this system";
         } else {
-            os << " (with the phase " << out.phase_fitted_order << "): the leading error term vanishes for this system";
+            os << "fitted " << out.fitted_order << " above the expected " << in.expected_order << ": the error falls faster than predicted"
+               << " (with the phase " << out.phase_fitted_order << ", short of the next order " << in.expected_order + 1
+               << "): the leading error term is small for this system";
         }
         out.notes.push_back(os.str());
     }
-    const bool ok = order_ok && out.errors_decrease && out.amplitude.holds && out.time.holds;
+    const bool ok = modulus_ok && phase_ok && local_ok && out.errors_small && out.errors_decrease && out.amplitude.holds && out.time.holds;
     out.verdict = ok ? Certification::certified : Certification::not_certified;
-    if (!out.errors_decrease) out.notes.push_back("the error does not fall monotonically as eps decreases");
+    if (!out.errors_decrease) out.notes.push_back("the error (the modulus or with the phase) does not fall monotonically as eps decreases");
     // A ratio of the peaks that does not tend to 1 is a systematic error of the amplitude
     // equation (a coefficient), not an accumulated phase error.
     if (!ok && out.runs.size() >= 2) {
         const double last = out.runs[order.back()].peak_ratio;
         if (std::abs(last - 1) > 0.05) {
-            std::ostringstream os;
-            os << "the peak of the full solution's slow amplitude stays at " << last
-               << " times that of the amplitude equation at the smallest eps: a systematic O(1) error of the amplitude "
-                  "equation (a missing or wrong term), not an accumulated phase error";
-            out.notes.push_back(os.str());
+            std::ostringstream note;
+            note << "the peak of the full solution's slow amplitude stays at " << last
+                 << " times that of the amplitude equation at the smallest eps: a systematic O(1) error of the amplitude "
+                    "equation (a missing or wrong term), not an accumulated phase error";
+            out.notes.push_back(note.str());
         }
     }
-    if (!order_ok) {
-        std::ostringstream os;
-        os << "fitted order " << out.fitted_order << " is below the expected " << in.expected_order << " by more than the tolerance " << in.tolerance;
-        out.notes.push_back(os.str());
+    if (!modulus_ok) {
+        std::ostringstream note;
+        note << "fitted order " << out.fitted_order << " is below the expected " << in.expected_order << " by more than the tolerance " << in.tolerance;
+        out.notes.push_back(note.str());
+    }
+    if (!phase_ok) {
+        std::ostringstream note;
+        note << std::setprecision(3) << "the error with the phase falls at order " << out.phase_fitted_order << ", below the expected "
+             << in.expected_order << " by more than the tolerance " << in.tolerance;
+        if (modulus_ok) note << ", while the modulus falls at order " << out.fitted_order << ": the amplitude equations get the phase (a frequency) wrong";
+        out.notes.push_back(note.str());
+    }
+    if (phase_ok && !local_ok) {
+        for (std::size_t i = 1; i < order.size(); ++i) {
+            const double o = out.phase_local_orders[i - 1];
+            if (o >= lowest) continue;
+            std::ostringstream note;
+            note << std::setprecision(3) << "between eps = " << eps[order[i - 1]] << " and " << eps[order[i]] << " the error with the phase falls at order "
+                 << o << ", below the expected " << in.expected_order << " by more than the tolerance " << in.tolerance
+                 << ": these eps are not where the expansion is asymptotic (take smaller ones)";
+            out.notes.push_back(note.str());
+        }
+    }
+    if (!out.errors_small && !out.runs.empty()) {
+        std::ostringstream note;
+        note << std::setprecision(3) << "the error with the phase reaches " << out.largest_error << " at eps = " << out.runs[worst].eps
+             << ", above the tolerance " << in.max_error << ": an order fitted on such errors says nothing (eps too large for the "
+             << "expansion, or amplitude equations in error)";
+        out.notes.push_back(note.str());
     }
     if (!out.amplitude.holds) out.notes.push_back("the amplitude does not scale as eps^" + std::to_string(out.amplitude.expected));
     if (!out.time.holds) out.notes.push_back("the slow time does not scale as eps^" + std::to_string(out.time.expected));

@@ -35,6 +35,16 @@ struct CertifiedAmplitude {
 inline constexpr std::size_t certify_samples_per_period = 32;
 inline constexpr double certify_max_periods = 31250;
 
+// The largest error the whole reconstruction (modulus and phase, CertifyRun::phase_error) may
+// have at any eps for `certified`, relative to the slow amplitude (docs/numerics.md, The
+// verdict): an order fitted on errors of 30 % says nothing about the expansion. The CLI's
+// --tolerance and the spec's certify.tolerance change it.
+inline constexpr double certify_default_max_error = 0.1;
+// The largest eps certify takes: an expansion in eps is asymptotic only where eps^(k+1) is small
+// against eps^k; at eps above 1/2 the next term is more than half the last, and a fitted order
+// there says nothing (forced Duffing at eps = 0.95, 0.9, 0.85: errors of 33-36 %, order 0.83).
+inline constexpr double certify_max_eps = 0.5;
+
 // The number of base periods a run at this eps integrates (possibly huge or infinite).
 double certify_periods(double horizon, int slow_timescale, double eps, double period);
 
@@ -52,6 +62,7 @@ struct CertifyInput {
     double expected_order = 1;   // predicted order of the error in eps
     bool expected_is_lower_bound = false;
     double tolerance = 0.35;     // |fitted - expected| allowed for `certified`
+    double max_error = certify_default_max_error;  // the largest error with the phase allowed
     IntegratorOptions full_options;
     IntegratorOptions slow_options;
     bool refine_initial_amplitudes = true;  // Newton on the reconstruction at t = 0
@@ -96,7 +107,15 @@ struct CertifyResult {
     bool expected_is_lower_bound = false;
     double fitted_order = 0;        // of the amplitude error (the modulus)
     double phase_fitted_order = 0;  // of the error with the phase
-    bool errors_decrease = false;
+    double tolerance = 0;           // on the orders (CertifyCriteria::tolerance)
+    // The order of the error with the phase between each two neighbouring eps, from the
+    // largest eps down: each must reach the expected order less the tolerance (the eps lie
+    // where the expansion is asymptotic), not only their fit.
+    std::vector<double> phase_local_orders;
+    double max_error = 0;           // the bound (CertifyCriteria::max_error)
+    double largest_error = 0;       // the largest error with the phase over the runs
+    bool errors_small = false;      // largest_error <= max_error
+    bool errors_decrease = false;   // both errors, the modulus and with the phase
     Scaling amplitude;  // max |q| ~ eps^power
     Scaling time;       // t_peak ~ eps^-k
     Certification verdict = Certification::not_certified;
@@ -111,15 +130,18 @@ struct CertifyCriteria {
     double expected_order = 1;
     bool expected_is_lower_bound = false;
     double tolerance = 0.35;
+    double max_error = certify_default_max_error;
     double amplitude_power = 1;  // max |q| ~ eps^power (the first amplitude's coordinate)
     int slow_timescale = 1;      // t_peak ~ eps^-k
 };
 
 // The fits, the scalings, the verdict and its notes for these runs: what certify() ends with,
-// apart so that the rules can be tried on constructed runs. `certified` needs the errors to
-// fall as eps does, the amplitude and time scalings to hold, and the fitted order to reach
-// the expected one less the tolerance: an error that falls faster than predicted certifies,
-// with a note (the leading term of the predicted error vanishes for that system).
+// apart so that the rules can be tried on constructed runs. `certified` needs both errors, the
+// modulus and the whole reconstruction with its phase, to fall as eps does, at the expected
+// order less the tolerance (fitted, and between each two neighbouring eps), the largest error
+// with the phase to be at most max_error, and the amplitude and time scalings to hold. An
+// error that falls faster than predicted certifies with a note; that the leading error term
+// vanishes is said only when the error with the phase falls at the next order.
 CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& criteria);
 
 CertifyResult certify(const CertifyInput& input);

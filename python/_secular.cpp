@@ -15,6 +15,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -109,10 +110,12 @@ py::dict analyze(const secular::Study& study) {
     return out;
 }
 
-// The JSON of `secular certify --json`, as text.
+// The JSON of `secular certify --json`, as text. eps follows the CLI's rules (check_certify_eps,
+// in certify), named as this argument: ValueError.
 std::string certify(const secular::Study& study, const std::vector<double>& eps) {
     secular::CertifyOptions options;
     options.eps = eps;
+    options.eps_where = {"eps", 0, 0};
     py::gil_scoped_release unlocked;
     return secular::certify(study, options).json.dump();
 }
@@ -137,6 +140,13 @@ std::vector<std::string> header_names(const std::string& line) {
 py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
                   const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
                   std::size_t samples, const std::string& method) {
+    // The CLI's --method takes only these (numeric::method_names()); an unknown one is bad input.
+    const auto& methods = secular::numeric::method_names();
+    if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
+        std::string list;
+        for (const auto& m : methods) list += (list.empty() ? "" : ", ") + std::string(m);
+        throw py::value_error("method: unknown integration method '" + method + "' (one of: " + list + ")");
+    }
     secular::SimulationRequest request;
     request.eps = eps;
     request.set = set;

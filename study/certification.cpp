@@ -3,6 +3,7 @@
 #include "symbolic/codegen.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/printers.h"
+#include "symbolic/stated_equations.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,16 +39,9 @@ std::string format_number(double x) {
 // samples a run), before any code is compiled or integrated: a horizon of 1e9 allocated until
 // std::bad_alloc, 1e20 or eps = 1e-300 overflowed the sample count. Named at the entry that
 // the user can change: certify.horizon, or --eps / certify.eps when an eps is the cause.
-void check_run_lengths(const Spec& spec, const std::vector<double>& eps, bool eps_from_options, int slow_timescale, double period) {
+void check_run_lengths(const Spec& spec, const std::vector<double>& eps, const std::optional<SourceLocation>& eps_option, int slow_timescale,
+                       double period) {
     const auto& c = *spec.certify;
-    for (std::size_t i = 0; i < eps.size(); ++i) {
-        for (std::size_t j = 0; j < i; ++j) {
-            if (eps[j] == eps[i]) {
-                throw InputError(eps_from_options ? SourceLocation{"--eps", 0, 0} : c.eps_where,
-                                 "eps " + format_number(eps[i]) + " is given twice: the order is fitted on distinct values");
-            }
-        }
-    }
     const double smallest = *std::min_element(eps.begin(), eps.end());
     const double periods = numeric::certify_periods(c.horizon, slow_timescale, smallest, period);
     if (periods <= numeric::certify_max_periods) return;
@@ -57,9 +51,7 @@ void check_run_lengths(const Spec& spec, const std::vector<double>& eps, bool ep
        << "; at most " << numeric::certify_max_periods << " periods (" << numeric::certify_max_periods * numeric::certify_samples_per_period
        << " samples, kept in memory) are integrated per eps: lower the horizon to at most "
        << c.horizon * numeric::certify_max_periods / periods << " or raise the smallest eps";
-    if (eps_from_options) {
-        throw InputError({"--eps", 0, 0}, os.str());
-    }
+    if (eps_option) throw InputError(*eps_option, os.str());
     throw InputError(c.horizon_where, os.str());
 }
 
@@ -104,6 +96,11 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
     j["expected_order_reason"] = predicted.reason;
     j["fitted_order"] = r.fitted_order;
     j["phase_fitted_order"] = r.phase_fitted_order;
+    j["phase_local_orders"] = r.phase_local_orders;
+    j["order_tolerance"] = r.tolerance;
+    j["tolerance"] = r.max_error;
+    j["max_error"] = r.largest_error;
+    j["errors_small"] = r.errors_small;
     j["errors_decrease"] = r.errors_decrease;
     j["scalings"] = {{"amplitude", {{"expected", r.amplitude.expected}, {"fitted", r.amplitude.fitted}, {"holds", r.amplitude.holds}}},
                      {"time", {{"expected", r.time.expected}, {"fitted", r.time.fitted}, {"holds", r.time.holds}}}};
@@ -114,11 +111,36 @@ nlohmann::json to_json(const numeric::CertifyResult& r, const PredictedOrder& pr
 
 }  // namespace
 
-std::vector<double> certify_parameters(const Study& study, double eps) {
-    const Spec& spec = study.spec();
+void check_certify_eps(const std::vector<double>& eps, const SourceLocation& where) {
+    for (std::size_t i = 0; i < eps.size(); ++i) {
+        // NaN fails the comparison too.
+        if (!(eps[i] > 0 && eps[i] <= numeric::certify_max_eps)) {
+            std::ostringstream os;
+            os << "eps must be a number in (0, " << numeric::certify_max_eps << "], got " << format_number(eps[i])
+               << ": the expansion is asymptotic in a small eps, and above " << numeric::certify_max_eps
+               << " its next term is no longer small against the last (docs/numerics.md, The verdict)";
+            throw InputError(where, os.str());
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (eps[j] == eps[i]) throw InputError(where, "eps " + format_number(eps[i]) + " is given twice: the order is fitted on distinct values");
+        }
+    }
+    if (eps.size() < 2) throw InputError(where, "give at least two values of eps: an order is fitted on them");
+}
+
+void check_certify_tolerance(double tolerance, const SourceLocation& where) {
+    if (!(tolerance > 0 && tolerance <= 1)) {
+        throw InputError(where, "the tolerance on the largest error with the phase (relative to the slow amplitude) must be a number in (0, 1], got " +
+                                    format_number(tolerance));
+    }
+}
+
+namespace {
+
+// The parameter array of `sys` (eps, then the spec's parameters in its order) at eps.
+std::vector<double> parameters_of(const Spec& spec, const generated::GeneratedSystem& sys, double eps) {
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no parameter values");
     const auto& certify = *spec.certify;
-    const auto& sys = study.compiled().system();
     std::vector<double> p;
     for (std::size_t i = 0; i < sys.parameters.size(); ++i) {
         const std::string name(sys.parameters[i]);
@@ -132,6 +154,10 @@ std::vector<double> certify_parameters(const Study& study, double eps) {
     }
     return p;
 }
+
+}  // namespace
+
+std::vector<double> certify_parameters(const Study& study, double eps) { return parameters_of(study.spec(), study.compiled().system(), eps); }
 
 std::vector<double> certify_initial_state(const Study& study, double eps) {
     const Spec& spec = study.spec();
@@ -161,19 +187,49 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     const double period = 2 * M_PI / rational_gcd(freqs).to_double();
     const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
-    check_run_lengths(spec, eps, !options.eps.empty(), outcome.predicted.flow_timescale, period);
+    const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
+    check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
+    check_run_lengths(spec, eps, eps_option, outcome.predicted.flow_timescale, period);
+    double max_error = spec.certify->tolerance.value_or(numeric::certify_default_max_error);
+    if (options.tolerance) {
+        check_certify_tolerance(*options.tolerance, options.tolerance_where);
+        max_error = *options.tolerance;
+    }
     // The values of the certify section at every eps, also before compiling: one that is no
     // finite real number is the spec's error, not the integrator's.
     for (const double e : eps) {
         for (const auto& [name, value] : spec.certify->parameters) evaluate(value, spec, e, "the parameter " + name);
         certify_initial_state(study, e);
     }
+    // Stated amplitude equations: the derivation with its equations replaced, generated and
+    // compiled as the derived one is, under a text of its own (the spec's and the stated
+    // equations) that keys its cache folder and stamps its code.
+    std::optional<StatedEquations> stated;
+    std::optional<numeric::CompiledSystem> stated_code;
+    Spec stated_spec;
+    if (!options.amplitude_equations.empty()) {
+        stated = load_stated_equations(options.amplitude_equations, spec, d);
+        stated_spec = spec;
+        stated_spec.text = spec.text + stated->key_text();
+        // Built now, so that stated equations the generator cannot print as real code are the
+        // file's error (exit 2), not an engine failure at compile time.
+        std::optional<codegen::Model> model;
+        try {
+            model = codegen::build_model(stated_spec, stated->derivation);
+        } catch (const EngineError& e) {
+            throw InputError(stated->where, std::string("the stated amplitude equations cannot be generated as code: ") + e.what());
+        }
+        stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile);
+    }
+    const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled();
+    outcome.code_notes = compiled.notes();
+    const Spec& code_spec = stated ? stated_spec : spec;
     // The code of this very text, compiled at run time or from the cache (numeric/jit/, keyed
     // by the text): the loader checks its stamp, so the equations integrated are the spec's.
     // Checked again here, where a verdict is made: stale code never certifies a spec.
-    const auto* sys = &study.compiled().system();
-    if (sys->spec_hash != codegen::hash_text(spec.text)) {
-        throw EngineError("certify: the compiled code of " + spec.name + " (" + study.compiled().library().string() +
+    const auto* sys = &compiled.system();
+    if (sys->spec_hash != codegen::hash_text(code_spec.text)) {
+        throw EngineError("certify: the compiled code of " + spec.name + " (" + compiled.library().string() +
                           ") was generated from another text than " + spec.file);
     }
 
@@ -189,8 +245,9 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     in.full_options.atol = 1e-13;
     in.slow_options.rtol = 1e-11;
     in.slow_options.atol = 1e-13;
+    in.max_error = max_error;
 
-    in.parameters = [&study](double e) { return certify_parameters(study, e); };
+    in.parameters = [&spec, sys](double e) { return parameters_of(spec, *sys, e); };
     in.initial_state = [&study](double e) { return certify_initial_state(study, e); };
 
     // The oscillator amplitudes, their coordinates and their place in the slow state.
@@ -226,7 +283,13 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     outcome.json["name"] = spec.name;
     outcome.json["horizon"] = in.horizon;
     outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);
-    const auto& compiled = study.compiled();
+    if (stated) {
+        nlohmann::json eqs = nlohmann::json::array();
+        for (const auto& eq : stated->stated) eqs.push_back({{"amplitude", eq.amplitude}, {"timescale", "T" + std::to_string(eq.timescale)}, {"rhs", to_string(eq.rhs)}});
+        outcome.json["amplitude_equations"] = {{"source", "stated"}, {"file", stated->file}, {"equations", eqs}};
+    } else {
+        outcome.json["amplitude_equations"] = {{"source", "derived"}};
+    }
     outcome.json["compiled_code"] = {{"library", compiled.library().string()},
                                      {"from_cache", compiled.origin() == numeric::CompiledOrigin::cache},
                                      {"spec_hash", std::string(sys->spec_hash)},
@@ -238,6 +301,12 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
     std::ostringstream os;
     const auto& r = o.result;
     os << name << ": certification of the amplitude equations\n";
+    if (const auto it = o.json.find("amplitude_equations"); it != o.json.end() && it->value("source", "") == "stated") {
+        os << "  the amplitude equations stated in " << it->value("file", "") << ", in place of the derived ones:\n";
+        for (const auto& eq : it->at("equations")) {
+            os << "    d" << eq.value("amplitude", "") << "/d" << eq.value("timescale", "") << " = " << eq.value("rhs", "") << "\n";
+        }
+    }
     os << "  expected order " << (r.expected_is_lower_bound ? ">= " : "") << r.expected_order << " (" << o.predicted.reason
        << ")\n\n";
     os << "  " << std::setw(8) << "eps" << std::setw(14) << "error" << std::setw(14) << "with phase" << std::setw(12) << "t_end"
@@ -251,6 +320,7 @@ std::string format_certification(const std::string& name, const CertifyOutcome& 
     }
     os << std::setprecision(3) << "\n  fitted order " << r.fitted_order << ", with the phase " << r.phase_fitted_order << " (expected " << (r.expected_is_lower_bound ? ">= " : "")
        << r.expected_order << "), errors " << (r.errors_decrease ? "decrease" : "do NOT decrease") << "\n";
+    os << "  largest error with the phase " << r.largest_error << " (tolerance " << r.max_error << ")" << (r.errors_small ? "" : "  FAILS") << "\n";
     os << "  amplitude ~ eps^" << r.amplitude.fitted << " (expected " << r.amplitude.expected << ")"
        << (r.amplitude.holds ? "" : "  FAILS") << "\n";
     os << "  slow time ~ eps^" << r.time.fitted << " (expected " << r.time.expected << ")" << (r.time.holds ? "" : "  FAILS") << "\n";

@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,14 @@ namespace secular {
 
 struct CertifyOptions {
     std::vector<double> eps;  // empty: the spec's certify.eps
+    SourceLocation eps_where{"--eps", 0, 0};  // what messages about `eps` name (the CLI's option, Python's argument)
+    // The largest error with the phase a certified run may have (numeric::CertifyInput::max_error);
+    // none: the spec's certify.tolerance, else numeric::certify_default_max_error.
+    std::optional<double> tolerance;
+    SourceLocation tolerance_where{"--tolerance", 0, 0};
+    // Stated amplitude equations (symbolic/stated_equations.h) certified in place of the
+    // derived ones; empty: the derived ones.
+    std::filesystem::path amplitude_equations;
     // Progress of the integrations, fraction in [0, 1]; may be empty.
     std::function<void(double fraction, const std::string& what)> progress;
 };
@@ -26,7 +36,17 @@ struct CertifyOutcome {
     PredictedOrder predicted;
     numeric::CertifyResult result;
     nlohmann::json json;  // what `secular certify --json` writes
+    // Where the integrated code came from (numeric::CompiledSystem::notes(): compiled now, from
+    // the cache): the spec's code, or that of the stated amplitude equations.
+    std::vector<std::string> code_notes;
 };
+
+// The rules on the eps of a certification, wherever they come from (the spec's certify.eps,
+// the CLI's --eps, the Python module's eps=): at least two, distinct, each a number in
+// (0, numeric::certify_max_eps]. Throws InputError at `where`.
+void check_certify_eps(const std::vector<double>& eps, const SourceLocation& where);
+// The tolerance on the largest error with the phase: a number in (0, 1]. Throws InputError at `where`.
+void check_certify_tolerance(double tolerance, const SourceLocation& where);
 
 // Throws InputError when the spec has no `certify` section or a value there does not
 // evaluate, numeric::CompileError when its code does not compile, IntegrationError.

@@ -30,6 +30,8 @@ Study Study::from_spec(Spec spec, const StudyOptions& options) {
 
 const Spec& Study::spec() const { return state_->spec; }
 
+const StudyOptions& Study::options() const { return state_->options; }
+
 const Derivation& Study::derivation() const {
     if (!state_->derivation) state_->derivation = derive(state_->spec, state_->options.derive);
     return *state_->derivation;

@@ -46,6 +46,9 @@ public:
     [[nodiscard]] const Spec& spec() const;
     [[nodiscard]] const std::string& name() const { return spec().name; }
     [[nodiscard]] const std::string& file() const { return spec().file; }
+    // What the study was loaded with: a stage that compiles a variant of the spec's code (the
+    // certification of stated amplitude equations) compiles it as compiled() does.
+    [[nodiscard]] const StudyOptions& options() const;
 
     // Each computed once, on first use (exceptions of the stage propagate, and are thrown
     // again on the next call).

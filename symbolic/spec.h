@@ -110,6 +110,10 @@ struct CertifyRequest {
     SourceLocation where;
     SourceLocation horizon_where;                 // of the horizon's value, for the limits' messages
     SourceLocation eps_where;                     // of the eps list
+    // The largest error with the phase a certified run may have, relative to the slow amplitude
+    // (none: the default, numeric::certify_default_max_error; docs/numerics.md, The verdict).
+    std::optional<double> tolerance;
+    SourceLocation tolerance_where;
 };
 
 struct Spec {

@@ -856,7 +856,7 @@ private:
 
     void read_certify(const YAML::Node& node) {
         if (!node.IsMap()) fail(node, "certify must be a map, got " + kind(node));
-        check_keys(node, {"parameters", "initial", "eps", "horizon"}, "certify");
+        check_keys(node, {"parameters", "initial", "eps", "horizon", "tolerance"}, "certify");
         CertifyRequest request;
         request.where = at(node);
         read_certify_parameters(node, request);
@@ -867,6 +867,11 @@ private:
         const Entry horizon = require(node, "horizon", "certify");
         request.horizon_where = at(horizon.second);
         request.horizon = positive_double(horizon, "certify.horizon");
+        if (const auto tolerance = find(node, "tolerance")) {
+            request.tolerance_where = at(tolerance->second);
+            request.tolerance = positive_double(*tolerance, "certify.tolerance");
+            if (*request.tolerance > 1) fail(tolerance->second, "certify.tolerance (the largest error with the phase, relative to the slow amplitude) must be at most 1, got '" + tolerance->second.Scalar() + "'");
+        }
         spec_.certify = std::move(request);
     }
 

@@ -39,8 +39,9 @@ if(TARGET test_reproducible)
   add_dependencies(test_reproducible secular secular_layout_probe)
 endif()
 
-# test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
-foreach(test_name test_verify test_tex_labels test_outputs)
+# test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports);
+# test_trust_certify runs `secular certify` (its options, exit statuses).
+foreach(test_name test_verify test_tex_labels test_outputs test_trust_certify)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)

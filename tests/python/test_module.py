@@ -102,6 +102,32 @@ class ForcedDuffing(unittest.TestCase):
             self.assertIsInstance(run.t, list)
 
 
+class BadArguments(unittest.TestCase):
+    """eps of certify follows the CLI's rules (the same check, check_certify_eps), an unknown
+    method of simulate is bad input: ValueError naming the argument, never an internal error."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.study = secular.load(SPEC)
+
+    def test_certify_eps(self):
+        for eps in ([2, 3], [-1, 0.1], [0, 0.1], [float("inf"), 0.1], [float("nan"), 0.1], [0.6, 0.3], [0.1]):
+            with self.assertRaises(ValueError, msg=str(eps)) as bad:
+                secular.certify(self.study, eps=eps)
+            self.assertTrue(str(bad.exception).startswith("eps: "), str(bad.exception))
+            self.assertNotIn("internal error", str(bad.exception))
+        with self.assertRaises(ValueError) as twice:
+            secular.certify(self.study, eps=[0.1, 0.1])
+        self.assertIn("given twice", str(twice.exception))
+
+    def test_simulate_method(self):
+        with self.assertRaises(ValueError) as bad:
+            secular.simulate(self.study, eps=0.1, method="bogus")
+        self.assertIn("method", str(bad.exception))
+        self.assertIn("bogus", str(bad.exception))
+        self.assertNotIn("internal error", str(bad.exception))
+
+
 if __name__ == "__main__":
     SECULAR = sys.argv.pop(1)
     unittest.main()
