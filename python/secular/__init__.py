@@ -118,6 +118,10 @@ def analyze(study):
 def certify(study, eps=()):
     """The certification (what `secular certify --json` writes), as a dict; `eps` overrides
     the spec's list."""
+    # A certification fits an order through several eps: a lone number is a mistake, said as
+    # the CLI's --eps says it, not a TypeError from the iteration below.
+    if isinstance(eps, (int, float)):
+        raise ValueError("eps: a list of at least two values, got the number %r" % (eps,))
     return _json.loads(_secular.certify(study, [float(e) for e in eps]))
 
 

@@ -111,7 +111,7 @@ class BadArguments(unittest.TestCase):
         cls.study = secular.load(SPEC)
 
     def test_certify_eps(self):
-        for eps in ([2, 3], [-1, 0.1], [0, 0.1], [float("inf"), 0.1], [float("nan"), 0.1], [0.6, 0.3], [0.1]):
+        for eps in ([2, 3], [-1, 0.1], [0, 0.1], [float("inf"), 0.1], [float("nan"), 0.1], [0.6, 0.3], [0.1], 0.1):
             with self.assertRaises(ValueError, msg=str(eps)) as bad:
                 secular.certify(self.study, eps=eps)
             self.assertTrue(str(bad.exception).startswith("eps: "), str(bad.exception))
