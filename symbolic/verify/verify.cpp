@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <stdexcept>
 
 namespace secular {
 
@@ -76,6 +77,13 @@ ClaimVerdict verify_claim(const Spec& spec, const Derivation& derivation, const 
         throw;
     } catch (const ExpansionError&) {
         throw;
+    } catch (const std::domain_error& e) {
+        // GiNaC's pole_error ("power::eval(): division by zero") and numeric division by zero
+        // (an overflow_error, below): the claim's own expressions divide by zero at its point
+        // or definitions (a typo such as A = R-exp(I*phi)): it does not hold as stated.
+        return make_verdict(context, Verdict::fails, "", "", std::string("the claim cannot be evaluated as stated: ") + e.what());
+    } catch (const std::overflow_error& e) {
+        return make_verdict(context, Verdict::fails, "", "", std::string("the claim cannot be evaluated as stated: ") + e.what());
     } catch (const std::exception& e) {
         throw EngineError("verifying claim " + claim.label + " (" + claim.location.str() + "): " + e.what());
     }
