@@ -138,11 +138,28 @@ void check_real_code(const ex& e, const GiNaC::lst& allowed, const std::string& 
 
 // x + I*y -> (x, y) for an expression real in its symbols, with exponentials as trig functions.
 // The small parameter is positive (so that sqrt(eps) is real).
+// An exponential that keeps a real factor, exp(3*I*t - 1/mu), stays one (exponentials_to_trig
+// rewrites imaginary arguments only), and GiNaC's real and imaginary parts of it and of its
+// conjugate give cos(3*t) and cos(-3*t), which do not cancel: trig arguments of the
+// canonical sign (cos(-x) = cos(x), sin(-x) = -sin(x)) make the parts of a real expression zero.
+ex even_trig(const ex& e) {
+    struct Even : GiNaC::map_function {
+        ex operator()(const ex& x) override {
+            const ex y = x.map(*this);
+            if ((is_function(y, "cos") || is_function(y, "sin")) && looks_negative(y.op(0))) {
+                return is_function(y, "cos") ? cos(-y.op(0)) : -sin(-y.op(0));
+            }
+            return y;
+        }
+    } even;
+    return even(e).expand();
+}
+
 std::pair<ex, ex> split(const ex& e, const GiNaC::realsymbol& eps) {
     const GiNaC::possymbol positive(eps.get_name());
     const ex f = exponentials_to_trig(e.subs(eps == positive).expand());
     const GiNaC::exmap back{{positive, eps}};
-    return {f.real_part().expand().subs(back), f.imag_part().expand().subs(back)};
+    return {even_trig(f.real_part().expand()).subs(back), even_trig(f.imag_part().expand()).subs(back)};
 }
 
 // The machinery to turn the derivation's public form (complex symbol A, conjugate(A)) into
