@@ -374,6 +374,54 @@ ParsedExpr parse_expression(const std::string& source, const ExprRules& rules) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Realness of the equations
+
+// The innermost power of a right-hand side that is not real for every real value of its
+// parameters: sqrt(mu), mu^mu, alpha^(-mu) (parameters are real, of either sign). Judged where
+// the Taylor expansion takes its coefficients, the coordinates and their derivatives at 0 and
+// eps positive (sqrt(1 + u) is real there, sqrt(mu + u) is not). Left to the engine, such a term
+// fails its conjugate-symmetry self-check: an internal error for a spec that says too little.
+std::optional<ex> unreal_power(const ex& rhs, const GiNaC::exmap& origin) {
+    for (GiNaC::const_postorder_iterator it = rhs.postorder_begin(); it != rhs.postorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::power>(*it)) continue;
+        const ex& exponent = it->op(1);
+        if (GiNaC::is_a<numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer()) continue;
+        try {
+            const ex v = it->subs(origin, GiNaC::subs_options::no_pattern);
+            if (!(v.conjugate() - v).expand().is_zero()) return *it;
+        } catch (const std::exception&) {
+            // A pole at the origin (sqrt(1/u)): the engine reports the term it cannot expand.
+        }
+    }
+    return std::nullopt;
+}
+
+// e complex at one of a few sample values of its symbols (all negative, all positive, mixed).
+bool complex_somewhere(const ex& e) {
+    std::vector<ex> symbols;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && std::none_of(symbols.begin(), symbols.end(), [&](const ex& s) { return s.is_equal(*it); }))
+            symbols.push_back(*it);
+    }
+    const double samples[][3] = {{-1.3, -0.7, -2.1}, {0.7, 1.9, 0.4}, {-0.6, 1.4, -1.7}, {1.2, -0.9, 2.3}};
+    for (const auto& sample : samples) {
+        GiNaC::exmap at;
+        for (std::size_t i = 0; i < symbols.size(); ++i) {
+            // eps stays positive (a possymbol at the origin)
+            const double x = GiNaC::is_a<GiNaC::possymbol>(symbols[i]) ? std::abs(sample[i % 3]) : sample[i % 3];
+            at[symbols[i]] = GiNaC::numeric(x);
+        }
+        try {
+            const ex v = GiNaC::evalf(e.subs(at, GiNaC::subs_options::no_pattern));
+            if (GiNaC::is_a<numeric>(v) && !GiNaC::ex_to<numeric>(v).is_real()) return true;
+        } catch (const std::exception&) {
+            // a pole at the sample: says nothing
+        }
+    }
+    return false;
+}
+
+// ---------------------------------------------------------------------------------------
 // Expansions
 
 // eps^p with p rational (1 and eps included): its p, else nullopt.
@@ -678,7 +726,33 @@ private:
             coordinate.rhs_text = scalar(entry, "the equation for " + coordinate.name);
             coordinate.rhs = expression(entry, rules, "the equation for " + coordinate.name).value;
             coordinate.rhs_where = at(item.second);
+            check_real(coordinate, item.second);
         }
+    }
+
+    // Parameters are real of either sign: a power that is real only for some of their values is
+    // refused here (exit 2), with the way out.
+    void check_real(const Coordinate& coordinate, const YAML::Node& node) const {
+        GiNaC::exmap origin;
+        for (const auto& c : spec_.coordinates) {
+            origin[spec_.symbols.at(c.name)] = 0;
+            origin[spec_.symbols.at(c.derivative_name)] = 0;
+        }
+        origin[spec_.small()] = GiNaC::possymbol(spec_.small_name);
+        const auto term = unreal_power(coordinate.rhs, origin);
+        if (!term) return;
+        std::vector<std::string> names;
+        for (const auto& p : spec_.parameters) {
+            if (term->has(spec_.symbols.at(p))) names.push_back(p);
+        }
+        const std::string shown = to_text(*term);
+        const std::string which = names.empty() ? "its symbols" : join(names);
+        const std::string why = complex_somewhere(term->subs(origin, GiNaC::subs_options::no_pattern))
+                                    ? " is not real for every real value of " + which + " (parameters are real, of either sign)"
+                                    : " may be real for every real value of " + which +
+                                          ", but not provably to the engine, whose conjugate-symmetry checks need it";
+        fail(node, "in the equation for " + coordinate.name + ": " + shown + why +
+                       "; make the real quantity itself a parameter (a new one, e.g. nu, in place of " + shown + ")");
     }
 
     Coordinate& coordinate_named(const std::string& name) {
