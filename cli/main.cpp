@@ -42,7 +42,7 @@ int run(int argc, char** argv) {
     app.set_version_flag("--version", std::string("secular ") + secular::cli::version);
     app.require_subcommand(1);
     app.footer("Exit status: 0 ok; 1 with --strict when a claim fails; 2 bad input or usage (a limit such as "
-               "--max-order-seconds included); 3 internal or numerical failure, or an output file that cannot be written; "
+               "--max-order-seconds and --max-analysis-seconds included); 3 internal or numerical failure, or an output file that cannot be written; "
                "130 / 143 interrupted by SIGINT / SIGTERM.");
     // Given before or after the command: the subcommands below inherit fallthrough.
     app.fallthrough();
@@ -50,6 +50,10 @@ int run(int argc, char** argv) {
     app.add_option("--max-order-seconds", max_order_seconds,
                    "Stop a derivation whose order takes longer than this (0: no limit; default " +
                        std::to_string(static_cast<int>(secular::default_max_order_seconds)) + ")");
+    std::string max_analysis_seconds;
+    app.add_option("--max-analysis-seconds", max_analysis_seconds,
+                   "Stop an analysis (analyze, and what analyses: response, verify, figures, paper) that takes longer than this "
+                   "(0: no limit; default " + std::to_string(static_cast<int>(secular::default_max_analysis_seconds)) + ")");
 
     secular::cli::DeriveCommand derive;
     CLI::App* derive_app = app.add_subcommand("derive", "Amplitude equations and corrections");
@@ -140,6 +144,13 @@ int run(int argc, char** argv) {
         limits.max_order_seconds = secular::cli::finite_number(max_order_seconds, "--max-order-seconds");
         if (limits.max_order_seconds < 0) {
             throw secular::InputError({"--max-order-seconds", 0, 0}, "must be 0 (no limit) or a positive number of seconds, got " + max_order_seconds);
+        }
+    }
+    if (!max_analysis_seconds.empty()) {
+        double& seconds = study_options.analyze.max_seconds;
+        seconds = secular::cli::finite_number(max_analysis_seconds, "--max-analysis-seconds");
+        if (seconds < 0) {
+            throw secular::InputError({"--max-analysis-seconds", 0, 0}, "must be 0 (no limit) or a positive number of seconds, got " + max_analysis_seconds);
         }
     }
     limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };

@@ -36,7 +36,7 @@ const Derivation& Study::derivation() const {
 }
 
 const Analysis& Study::analysis() const {
-    if (!state_->analysis) state_->analysis = analyze(state_->spec, derivation());
+    if (!state_->analysis) state_->analysis = analyze(state_->spec, derivation(), state_->options.analyze);
     return *state_->analysis;
 }
 

@@ -34,6 +34,7 @@ inline constexpr const char* version = "0.1.0";
 
 struct StudyOptions {
     DeriveOptions derive;  // every derivation of the study (its own, the longer one of predicted_order())
+    AnalyzeLimits analyze;  // its analysis (--max-analysis-seconds)
     numeric::CompileOptions compile;
 };
 

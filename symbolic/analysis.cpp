@@ -2,6 +2,11 @@
 
 #include "symbolic/ginac_util.h"
 #include "symbolic/reconstitution.h"
+#include "io/interrupt.h"
+
+#include <chrono>
+#include <iomanip>
+#include <sstream>
 
 namespace secular {
 
@@ -63,13 +68,39 @@ void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const Tongu
 
 }  // namespace
 
-Analysis analyze(const Spec& spec, const Derivation& derivation) {
+Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLimits& limits) {
     Analysis out;
+    const auto started = std::chrono::steady_clock::now();
+    std::string stage = "the slow flow";
+    // Between stages and the solver's steps: a signal, and the time limit (AnalyzeLimits).
+    const SourceLocation where = spec.coordinates.empty() ? SourceLocation{spec.file, 0, 0} : spec.coordinates.front().rhs_where;
+    auto check = [&] {
+        io::check_interrupted();
+        if (!(limits.max_seconds > 0)) return;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (seconds <= limits.max_seconds) return;
+        std::ostringstream os;
+        os << std::fixed << std::setprecision(1) << "the analysis stopped in " << stage << ": it has taken " << seconds
+           << " s, more than the limit of " << std::defaultfloat << limits.max_seconds
+           << " s (--max-analysis-seconds; 0: no limit): raise the limit, or simplify the equations";
+        throw ExpansionError(where, os.str());
+    };
+    SolveLimits solve = limits.solve;
+    solve.check = check;
+    auto record = [&](const std::string& what, const std::vector<std::string>& left) {
+        for (const auto& u : left) out.unsolved.push_back({what, u});
+    };
     out.flow = slow_flow(derivation);
+    stage = "the rotating frame";
+    check();
     out.frame = find_rotating_frame(out.flow);
     out.autonomous = (out.frame.needed && out.frame.found) ? apply_frame(out.flow, out.frame) : out.flow;
+    stage = "the polar form";
+    check();
     out.polar = polar_form(out.autonomous);
     out.reduced = reduce_phases(out.autonomous, out.polar);
+    stage = "the constants of motion";
+    check();
     // Candidates come from structure; only those whose derivative along the flow
     // (with its real states, when it has some) vanishes are constants of motion.
     const std::string states = out.autonomous.state_names();
@@ -84,6 +115,8 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
     }
     // Fixed points and tongues of the amplitudes alone would freeze the real states the
     // amplitudes' equations depend on: not computed then.
+    stage = "the fixed points";
+    check();
     const bool closed = out.autonomous.amplitudes_closed();
     bool autonomous = true;
     for (const auto& a : out.autonomous.amps) autonomous = autonomous && !a.rhs.has(out.autonomous.T);
@@ -93,14 +126,25 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
                                    ", which move: the fixed points of the amplitudes alone would freeze them";
     } else if (autonomous) {
         if (out.autonomous.amps.size() == 1) {
-            out.fixed_points = fixed_points(cartesian(out.autonomous), {});
+            std::vector<std::string> left;
+            out.fixed_points = fixed_points(cartesian(out.autonomous), {}, solve, &left);
+            // A flow free of its phase has circles of Cartesian fixed points, which the solver
+            // leaves (van der Pol): they are the limit cycles' roots R > 0, solved or reported there.
+            const PolarForm& p = out.polar;
+            const bool circles = p.radius.size() == 1 && p.states.empty() && !p.equations[0].rhs.has(p.phase[0]) &&
+                                 !p.equations[1].rhs.has(p.phase[0]);
+            if (!circles) record("fixed_points", left);
         } else if (out.reduced.has_chi) {
             // On the invariant N = 1, as the paper normalises it (its App. B).
             std::vector<RealEquation> sys = out.reduced.chi_equations;
             for (auto& eq : sys) eq.rhs = eq.rhs.subs(out.reduced.norm == 1);
-            out.fixed_points = fixed_points(sys, {out.reduced.theta});
+            std::vector<std::string> left;
+            out.fixed_points = fixed_points(sys, {out.reduced.theta}, solve, &left);
+            record("fixed_points", left);
         }
     }
+    stage = "the tongues";
+    check();
     for (const auto& request : spec.tongues) {
         if (!out.flow.amplitudes_closed()) {
             out.flow.notes.push_back("tongue in " + request.parameter + " not computed: the amplitude equations depend on the real states " +
@@ -116,16 +160,27 @@ Analysis analyze(const Spec& spec, const Derivation& derivation) {
     }
     // Steady states beyond the conservative case: limit cycles, the frequency response of a
     // forced flow, and its fixed points where they have no closed form.
+    stage = "the reconstituted flow";
+    check();
     if (closed) out.reconstituted = reconstituted_flow(spec, derivation, out.flow);
     if (closed && autonomous && out.autonomous.amps.size() == 1) {
-        out.limit_cycles = limit_cycles(spec, derivation, out);
-        out.frequency_response = frequency_responses(spec, derivation, out);
+        stage = "the limit cycles";
+        check();
+        std::vector<std::string> left;
+        out.limit_cycles = limit_cycles(spec, derivation, out, solve, &left);
+        record("limit_cycles", left);
+        stage = "the frequency response";
+        check();
+        out.frequency_response = frequency_responses(spec, derivation, out, solve);
+        stage = "the fixed points at the certify values";
+        check();
         if (out.fixed_points.empty() && !out.frequency_response.empty()) {
             out.fixed_points = numeric_fixed_points(spec, out, out.frequency_response.front());
             if (out.fixed_points.empty() && out.fixed_points_skipped.empty())
                 out.fixed_points_skipped = "no closed form, and no certify values of every parameter to find them numerically";
         }
     }
+    check();
     return out;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "symbolic/derivation.h"
+#include "symbolic/polynomial_system.h"
 #include "symbolic/slow_flow.h"
 #include "symbolic/spec.h"
 
@@ -85,7 +86,9 @@ struct FixedPoint {
 
 // Fixed points of a 2-dimensional real system in (x, angle) or (x, y) variables; angles
 // are handled through their cosine and sine.
-std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<GiNaC::ex>& angles);
+// What the solver could not solve is appended to `unsolved` (when given).
+std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<GiNaC::ex>& angles,
+                                     const SolveLimits& limits = {}, std::vector<std::string>* unsolved = nullptr);
 
 // Classification of a planar linearisation from its trace and determinant (symbolic;
 // "depends" when the sign is not fixed).
@@ -198,6 +201,25 @@ private:
     SourceLocation where_;
 };
 
+// A step of the analysis not done, or not done completely (nothing found is dropped silently):
+// its stage ("fixed_points", "limit_cycles") and what was left, with why.
+struct Unsolved {
+    std::string stage;
+    std::string detail;
+};
+
+// The guards of an analysis (issue 21), as DeriveLimits for a derivation: a time limit, checked
+// between its stages and the solver's steps (with SIGINT and SIGTERM), past which it stops with
+// an ExpansionError (exit 2) naming the stage and --max-analysis-seconds; and the solver's bounds
+// on degrees (SolveLimits), past which an equation is reported unsolved instead of solved
+// (GiNaC cannot be interrupted inside a call: those bounds keep each call short). A stage may
+// overrun the limit by one GiNaC call.
+inline constexpr double default_max_analysis_seconds = 60;
+struct AnalyzeLimits {
+    double max_seconds = default_max_analysis_seconds;  // 0: no limit
+    SolveLimits solve;                                  // its `check` is set by analyze()
+};
+
 struct Analysis {
     SlowFlow flow;                 // as derived
     RotatingFrame frame;
@@ -211,17 +233,22 @@ struct Analysis {
     ReconstitutedFlow reconstituted;
     std::vector<LimitCycle> limit_cycles;
     std::vector<FrequencyResponse> frequency_response;
+    std::vector<Unsolved> unsolved;        // what the solver left (the fixed points, limit cycles)
 };
 
 // The stages of analyze() for damped, forced and self-excited flows (symbolic/steady_states.cpp).
 ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& derivation, const SlowFlow& flow);
-std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& derivation, const Analysis& analysis);
-std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& derivation, const Analysis& analysis);
+// limit_cycles appends what it could not solve to `unsolved` (when given).
+std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& derivation, const Analysis& analysis, const SolveLimits& limits = {},
+                                     std::vector<std::string>* unsolved = nullptr);
+std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& derivation, const Analysis& analysis,
+                                                   const SolveLimits& limits = {});
 // The fixed points of a forced flow of one amplitude at the spec's certify parameter values,
 // from its frequency-response relation (when they have no closed form).
 std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response);
 
 // Throws TongueError for a requested tongue that cannot be found, ExpansionError otherwise.
-Analysis analyze(const Spec& spec, const Derivation& derivation);
+// Throws ExpansionError past limits.max_seconds, io::Interrupted on SIGINT / SIGTERM.
+Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLimits& limits = {});
 
 }  // namespace secular

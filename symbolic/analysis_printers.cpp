@@ -169,6 +169,8 @@ std::string format_text(const Analysis& a, const std::string& title) {
         os << "\n";
         for (const auto& cond : c.conditions) os << "    exists where " << to_string(cond) << " >= 0\n";
     }
+    if (!a.unsolved.empty()) os << "\nNot solved (reported, not dropped: the solver's bounds or its methods)\n";
+    for (const auto& u : a.unsolved) os << "  " << u.stage << ": " << u.detail << "\n";
     if (a.reconstituted.orders > 1) {
         const auto& r = a.reconstituted;
         os << "\nReconstituted flow (" << r.orders << " slow scales as one flow on " << tname(a.flow) << "; docs/higher-orders.md)\n";
@@ -341,6 +343,9 @@ json to_json(const Analysis& a) {
                                      {"exponent", to_string(c.exponent)},
                                      {"conditions", conds}});
     }
+    // What the solver left, by stage (key added in issue 21; absent keys unchanged).
+    j["unsolved"] = json::array();
+    for (const auto& u : a.unsolved) j["unsolved"].push_back({{"stage", u.stage}, {"detail", u.detail}});
     if (a.reconstituted.orders > 1) {
         const auto& r = a.reconstituted;
         json e = {{"orders", r.orders}, {"flow", json::array()}, {"polar", json::array()}};

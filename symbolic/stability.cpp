@@ -108,7 +108,8 @@ void set_stability(FixedPoint& fp, const ex& proxy) {
     fp.eigenvalues = planar_eigenvalues(fp.trace, fp.determinant);
 }
 
-std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<ex>& angles) {
+std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, const std::vector<ex>& angles, const SolveLimits& limits,
+                                     std::vector<std::string>* unsolved) {
     std::vector<FixedPoint> out;
     if (system.size() != 2) return out;
     std::vector<GiNaC::realsymbol> vars;
@@ -133,7 +134,8 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
         vars.push_back(t.second.second);
         eqs.push_back(pow(t.second.first, 2) + pow(t.second.second, 2) - 1);
     }
-    auto sols = solve_polynomials(eqs, vars);
+    auto sols = solve_polynomials(eqs, vars, limits);
+    if (unsolved) unsolved->insert(unsolved->end(), sols.unsolved.begin(), sols.unsolved.end());
     // The trivial state, when the solver missed it: it gives up on a system whose other
     // solutions form a continuum (a circle of fixed points, as for van der Pol on T1).
     if (angles.empty()) {

@@ -102,7 +102,12 @@ double to_double(const ex& e) {
 
 // The factors of a polynomial that hold the given symbol (drops constants and, with `drop`,
 // pure powers of it: the trivial solution R = 0 is not a response).
-ex factors_with(const ex& e, const GiNaC::realsymbol& x, bool drop_powers) {
+ex factors_with(const ex& e, const GiNaC::realsymbol& x, bool drop_powers, const SolveLimits& limits = {}) {
+    if (e.expand().degree(x) > limits.max_degree) {
+        // Not factored (SolveLimits): only the power of x taken out, the rest left to the solver.
+        const ex p = e.expand();
+        return drop_powers ? (p / pow(x, p.ldegree(x))).expand() : p;
+    }
     const ex f = GiNaC::factor(e.expand());
     auto keep = [&](const ex& factor) {
         if (!factor.has(x)) return false;
@@ -217,7 +222,8 @@ ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& d, cons
     return out;
 }
 
-std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, const Analysis& analysis) {
+std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, const Analysis& analysis, const SolveLimits& limits,
+                                     std::vector<std::string>* unsolved) {
     std::vector<LimitCycle> out;
     const PolarForm& polar = analysis.polar;
     if (analysis.frame.needed || !phase_invariant(polar) || explicit_time(analysis.autonomous)) return out;
@@ -226,9 +232,13 @@ std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, cons
     if (f.is_zero()) return out;  // every circle invariant: a centre family, no isolated cycle
     const auto scale = physical_scale(spec, d, analysis.flow.amps[0].name);
     if (!scale) return out;
-    const ex reduced = factors_with(f.normal().numer(), R, true);
+    const ex reduced = factors_with(f.normal().numer(), R, true, limits);
     if (!reduced.has(R)) return out;
-    const auto sols = solve_polynomials({reduced}, {R});
+    const auto sols = solve_polynomials({reduced}, {R}, limits);
+    // The cycles it could not solve for are said, not dropped.
+    if (unsolved) {
+        for (const auto& u : sols.unsolved) unsolved->push_back("the roots " + R.get_name() + " > 0 of " + u);
+    }
     const ReconstitutedFlow& whole = analysis.reconstituted;
     const bool reconstituted = whole.orders > 1 && phase_invariant(whole.polar) && !whole.frame.needed;
     for (const auto& s : sols.solutions) {
@@ -270,7 +280,7 @@ std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, cons
     return out;
 }
 
-std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& d, const Analysis& analysis) {
+std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& d, const Analysis& analysis, const SolveLimits& limits) {
     std::vector<FrequencyResponse> out;
     const PolarForm& polar = analysis.polar;
     if (polar.radius.size() != 1 || !polar.states.empty() || explicit_time(analysis.autonomous)) return out;
@@ -326,10 +336,10 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     r.phase_multiple = m;
     r.cos_phase = c;
     r.sin_phase = s;
-    const ex in_R = factors_with((c * c + s * s - 1).normal().numer(), R, true);
+    const ex in_R = factors_with((c * c + s * s - 1).normal().numer(), R, true, limits);
     if (!in_R.has(R)) return out;  // a linear flow: no nonzero steady state off the tongue's edges
     ex rel = in_R.subs(R == a / r.amplitude_scale).normal().numer().expand();
-    rel = factors_with(rel, a, true);
+    rel = factors_with(rel, a, true, limits);
     // A canonical sign: the highest power of a with a positive numeric factor.
     const ex lead = rel.lcoeff(a);
     if (GiNaC::is_a<GiNaC::numeric>(lead)) {
@@ -353,12 +363,12 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     r.relation = rel;
     // The backbone: where the relation is stationary in the detuning (the peak of each
     // amplitude's response); the peak where it meets the relation.
-    const auto backbone = solve_polynomials({rel.diff(p)}, {p});
+    const auto backbone = solve_polynomials({rel.diff(p)}, {p}, limits);
     if (backbone.solutions.size() == 1 && backbone.unsolved.empty()) {
         r.backbone = backbone.solutions.front().values.at(p).expand();
-        const ex on = factors_with(rel.subs(p == r.backbone).normal().numer(), a, true);
+        const ex on = factors_with(rel.subs(p == r.backbone).normal().numer(), a, true, limits);
         if (on.has(a)) {
-            const auto peaks = solve_polynomials({on}, {a});
+            const auto peaks = solve_polynomials({on}, {a}, limits);
             for (const auto& sol : peaks.solutions) {
                 const ex ap = sol.values.at(a);
                 if (!positive_at_samples(spec, ap)) continue;
@@ -385,8 +395,15 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     } else {
         const ex F = rel.subs(values).expand();
         const ex Fa = F.diff(a).expand();
-        const ex res = GiNaC::resultant(F, Fa, p).expand();
-        for (const double a0 : numeric_real_roots(res, a)) {
+        const int sylvester = F.degree(p) + Fa.degree(p);
+        const bool small = sylvester <= limits.max_sylvester;
+        if (!small) {
+            r.note += std::string(r.note.empty() ? "" : "; ") + "folds not computed: a resultant of size " + std::to_string(sylvester) +
+                      " would be needed, beyond the solver's bound of " + std::to_string(limits.max_sylvester);
+        }
+        if (small && limits.check) limits.check();
+        const ex res = small ? GiNaC::resultant(F, Fa, p).expand() : ex(0);
+        for (const double a0 : small ? numeric_real_roots(res, a) : std::vector<double>{}) {
             if (a0 <= 1e-12) continue;
             for (const double p0 : numeric_real_roots(F.subs(a == a0), p)) {
                 const double fa = to_double(Fa.subs(GiNaC::exmap{{a, a0}, {p, p0}}));

@@ -40,7 +40,7 @@ if(TARGET test_reproducible)
 endif()
 
 # test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
-foreach(test_name test_verify test_tex_labels test_outputs)
+foreach(test_name test_verify test_tex_labels test_outputs test_trust_inputs)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
