@@ -179,7 +179,9 @@ int main(int argc, char** argv) {
     try {
         const int status = run(argc, argv);
         // A signal after the command's last check point: the run was still interrupted.
-        if (secular::io::interrupt_signal() != 0) secular::io::check_interrupted();
+        // (Not when the command stopped at one and said so: the message would come twice.)
+        const int signal = secular::io::interrupt_signal();
+        if (signal != 0 && status != 128 + signal) secular::io::check_interrupted();
         return status;
     } catch (...) {
         return secular::cli::report_failure(std::current_exception(), "", std::cerr);

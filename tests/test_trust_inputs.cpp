@@ -26,8 +26,11 @@ using secular::test::ShellRun;
 
 std::string spec_path(const std::string& name) { return std::string(SECULAR_SOURCE_DIR) + "/tests/specs/trust/" + name; }
 
-// `secular ARGS`, stderr joined to stdout.
-ShellRun secular_run(const std::string& args) { return run_shell(std::string(SECULAR_EXE) + " " + args + " 2>&1"); }
+// `secular ARGS`, stderr joined to stdout; killed after a minute (the old analysis of vdp_u100
+// ran for ten and took 24 GB).
+ShellRun secular_run(const std::string& args) {
+    return run_shell("timeout -s KILL " + std::to_string(secular::test::scaled_seconds(60)) + " " + std::string(SECULAR_EXE) + " " + args + " 2>&1");
+}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
