@@ -176,6 +176,10 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
         check();
         if (out.fixed_points.empty() && !out.frequency_response.empty()) {
             out.fixed_points = numeric_fixed_points(spec, out, out.frequency_response.front());
+            // Found from the relation instead ("no closed form" says so): the solver's leftovers are not news.
+            if (!out.fixed_points.empty()) {
+                std::erase_if(out.unsolved, [](const Unsolved& u) { return u.stage == "fixed_points"; });
+            }
             if (out.fixed_points.empty() && out.fixed_points_skipped.empty())
                 out.fixed_points_skipped = "no closed form, and no certify values of every parameter to find them numerically";
         }

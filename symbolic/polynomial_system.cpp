@@ -182,7 +182,9 @@ void solve_rec(std::vector<ex> eqs, const std::vector<GiNaC::realsymbol>& vars, 
         return;
     }
     if (depth > 12) {
-        unsolved.push_back("recursion limit");
+        std::ostringstream os;
+        for (std::size_t i = 0; i < live.size(); ++i) os << (i ? "; " : "") << shortened(live[i], vars) << " = 0";
+        unsolved.push_back(os.str() + ": left at the solver's depth of 12 eliminations");
         return;
     }
     std::sort(live.begin(), live.end(), [](const ex& a, const ex& b) {
