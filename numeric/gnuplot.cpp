@@ -47,11 +47,14 @@ void DataTable::write(const fs::path& file) const {
 }
 
 std::string quote(const std::string& s) {
-    // Double quotes (gnuplot 5.4 does not take '' for a quote inside single quotes).
+    // Double quotes (gnuplot 5.4 reads '' inside single quotes as the end of one string and the
+    // start of another, so a backquote between them would be run). gnuplot substitutes `cmd`
+    // inside double quotes unless the backquote is escaped; a line end would end the command.
     std::string out = "\"";
     for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\' || c == '`') out += '\\';
+        out += (u < 0x20 || u == 0x7f) ? ' ' : c;
     }
     return out + "\"";
 }

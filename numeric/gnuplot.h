@@ -33,7 +33,8 @@ struct PlotScript {
     std::string body;        // gnuplot commands after the terminal is set (set ..., plot ...)
 };
 
-// A gnuplot string literal: double quotes, with \" and \\ escaped.
+// A gnuplot string literal that holds s as text: double quotes, with \", \\ and \` escaped (gnuplot
+// would run a command in backquotes), control characters (line ends) as blanks.
 std::string quote(const std::string& s);
 
 // Writes DIR/NAME.gp: for each terminal (pngcairo, svg) the terminal, the output and the body.

@@ -93,36 +93,138 @@ void write_if_changed(const std::filesystem::path& path, const std::string& cont
     io::write_file(path, content);
 }
 
-// A C++ identifier from a spec name: invalid characters become '_', keywords get a '_'.
+namespace {
+
+// Names a spec may use that the generated C++ cannot: the keywords of every standard (C++98 to
+// C++26, with the alternative tokens), the macros of the headers the generated code includes
+// (<cmath>, <cerrno>, <cstdio>, <cstdlib>, <climits>, <cassert>, ...), the names declared beside
+// the generated namespace (numeric/generated_registry.h) and the names the generated code uses
+// itself. A name that is only an identifier in one standard is still renamed: the rename is
+// invisible outside the generated text (messages and descriptors keep the spec's name).
+const std::set<std::string>& cxx_reserved() {
+    static const std::set<std::string> names = {
+        // keywords
+        "alignas", "alignof", "and", "and_eq", "asm", "atomic_cancel", "atomic_commit", "atomic_noexcept", "auto",
+        "bitand", "bitor", "bool", "break", "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class",
+        "compl", "concept", "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "contract_assert",
+        "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast", "else",
+        "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int", "long",
+        "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "private",
+        "protected", "public", "reflexpr", "register", "reinterpret_cast", "requires", "return", "short", "signed",
+        "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "synchronized", "template", "this",
+        "thread_local", "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+        "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+        // identifiers with a special meaning, and GNU spellings
+        "final", "override", "import", "module", "transaction_safe", "transaction_safe_dynamic", "pre", "post",
+        "typeof", "restrict", "linux", "unix", "i386",
+        // lower-case macros of the C library
+        "errno", "assert", "stdin", "stdout", "stderr", "math_errhandling", "offsetof", "setjmp", "va_arg",
+        "va_start", "va_end", "va_copy", "alloca", "major", "minor", "makedev", "complex", "imaginary", "noreturn",
+        // the generated code's own names, and those beside its namespace
+        "p", "q", "t", "T", "x", "y", "a", "s", "std", "secular", "generated", "numeric", "erased", "Parameters",
+        "parameters_from", "parameter_names", "descriptor", "flows", "rotor_rates", "rotor_rate_names",
+        "initial_amplitudes", "reconstruct", "energy", "GeneratedSystem", "GeneratedFlow", "StateKind",
+        "RhsFunction", "JacobianFunction", "IntegrateFunction", "generated_systems", "find_generated_system"};
+    return names;
+}
+
+// Macro-like spellings no list can close: all capitals (EOF, NAN, HUGE_VAL, E2BIG, RAND_MAX,
+// INT_MAX, ...) and the <cmath> constants M_PI, M_PIl, ....
+bool macro_like(const std::string& name) {
+    if (name.rfind("M_", 0) == 0) return true;
+    if (name.size() < 2) return false;
+    return std::none_of(name.begin(), name.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)) != 0; });
+}
+
+}  // namespace
+
+// A C++ identifier from a spec name: invalid characters become '_', reserved names get a '_'.
 std::string identifier(const std::string& name) {
-    static const std::set<std::string> keywords = {
-        "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char", "class", "const",
-        "constexpr", "continue", "default", "delete", "do", "double", "else", "enum", "explicit", "export",
-        "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable",
-        "namespace", "new", "not", "nullptr", "operator", "or", "private", "protected", "public", "register",
-        "return", "short", "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw",
-        "true", "try", "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
-        "while", "xor", "p", "t", "T", "x", "y", "a", "s", "std"};
     std::string out;
     for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out = "_" + out;
-    if (keywords.count(out)) out += "_";
+    if (cxx_reserved().count(out) != 0 || macro_like(out)) out += "_";
     return out;
 }
 
 namespace {
 
+// identifier() of each name, made distinct (a renamed keyword may meet a name the spec spells so).
+std::vector<std::string> identifiers(const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    std::set<std::string> used;
+    for (const auto& name : names) {
+        std::string id = identifier(name);
+        while (!used.insert(id).second) id += "_";  // decltype and decltype_ both
+        out.push_back(id);
+    }
+    return out;
+}
+
+}  // namespace
+
+namespace {
+
+// A C++ string literal holding exactly the bytes of s: printable ASCII as is (but '"' and '\\'),
+// everything else as a three-digit octal escape (a hex escape would swallow the digits after
+// it). A spec's title is text from outside: nothing in it may end the literal.
 std::string quoted(const std::string& s) {
     std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+    for (char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c >= 0x20 && c < 0x7f) {
+            out += ch;
+        } else {
+            const char octal[] = {'\\', static_cast<char>('0' + (c >> 6)), static_cast<char>('0' + ((c >> 3) & 7)),
+                                  static_cast<char>('0' + (c & 7))};
+            out.append(octal, sizeof octal);
+        }
     }
     return out + "\"";
 }
 
+// Text for a // comment, on one line: no line ends (\n, \r, any control character) and no
+// backslash, which would splice the next line into the comment. Unicode stays (a comment
+// ends only at a new-line character).
+std::string comment_text(const std::string& s) {
+    std::string out;
+    for (char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        out += (c < 0x20 || c == 0x7f || c == '\\') ? ' ' : ch;
+    }
+    return out;
+}
+
+// Whether the generated code can write n: GiNaC prints a rational p/q as the double p over the
+// double q, so both must be doubles (10^-320 printed "1.0/inf"), a float must be finite.
+bool fits_double(const numeric& n) {
+    static const numeric largest = numeric(2).power(1024) - numeric(2).power(971);  // DBL_MAX, exactly
+    const auto fits = [](const numeric& x) {
+        if (x.is_rational()) return abs(x.numer()) <= largest && x.denom() <= largest;
+        return std::isfinite(x.to_double());
+    };
+    return fits(n.real()) && fits(n.imag());
+}
+
+// Every number of e a double (fits_double): an EngineError naming `where` and the number, never
+// a source that reads inf or nan.
+void check_doubles(const ex& e, const std::string& where) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (GiNaC::is_a<numeric>(*it) && !fits_double(GiNaC::ex_to<numeric>(*it))) {
+            std::string number = to_string(*it);
+            if (number.size() > 40) number = number.substr(0, 20) + "..." + number.substr(number.size() - 12);
+            throw EngineError("codegen: " + where + " holds the number " + number +
+                              ", beyond the range of a double (the generated code computes in doubles)");
+        }
+    }
+}
+
 // Every symbol of e must be one of `allowed`; no I, no unevaluated conjugate/real_part.
 void check_real_code(const ex& e, const GiNaC::lst& allowed, const std::string& where) {
+    check_doubles(e, where);
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         if (GiNaC::is_a<GiNaC::symbol>(*it)) {
             bool ok = false;
@@ -647,7 +749,10 @@ public:
 
     // Returns the C expression of e: its calls hoisted into temporaries, the polynomial left
     // in a greedy multivariate Horner form (the compiler does not reassociate floating point).
-    std::string expression(const ex& e) { return csrc(horner(hoist(e))); }
+    std::string expression(const ex& e) {
+        check_doubles(e, "an expression");
+        return csrc(horner(hoist(e)));
+    }
     [[nodiscard]] const std::vector<std::string>& temporaries() const { return lines_; }
 
 private:
@@ -791,9 +896,9 @@ std::string integrator_signature(const Flow& f) {
 }
 
 std::string rhs_comment(const Flow& f) {
-    std::string s = "// " + f.description + ".\n// state (" + f.time_name + "): ";
+    std::string s = "state (" + f.time_name + "): ";
     for (std::size_t i = 0; i < f.state_names.size(); ++i) s += (i ? ", " : "") + f.state_names[i];
-    return s + "\n";
+    return "// " + comment_text(f.description) + ".\n// " + comment_text(s) + "\n";
 }
 
 std::string join_names(const std::vector<std::string>& v) {
@@ -809,12 +914,12 @@ Files emit(const Model& m, const std::string& basename) {
     const std::string base = basename.empty() ? m.name : basename;
     files.header_name = "generated_" + base + ".h";
     files.source_name = "generated_" + base + ".cpp";
-    std::vector<std::string> fields;
-    for (const auto& p : m.parameter_names) fields.push_back(identifier(p));
+    const std::vector<std::string> fields = identifiers(m.parameter_names);
+    const std::vector<std::string> rate_ids = identifiers(m.rate_names);
 
     std::ostringstream banner;
-    banner << "// Generated by secular codegen (symbolic/codegen.cpp) from " << m.spec_file << "\n"
-           << "// (spec `" << m.name << "`" << (m.spec_hash.empty() ? "" : ", FNV-1a " + m.spec_hash) << "): " << m.title << ".\n"
+    banner << "// Generated by secular codegen (symbolic/codegen.cpp) from " << comment_text(m.spec_file) << "\n"
+           << "// (spec `" << m.name << "`" << (m.spec_hash.empty() ? "" : ", FNV-1a " + m.spec_hash) << "): " << comment_text(m.title) << ".\n"
            << "// DO NOT EDIT: regenerated from the spec at build time (numeric/generated.cmake).\n//\n";
     for (const auto& f : m.flows) {
         banner << "// " << f.name << "_rhs: d/d" << f.time_name << " (";
@@ -823,7 +928,7 @@ Files emit(const Model& m, const std::string& basename) {
         for (std::size_t i = 0; i < f.rhs.size(); ++i) banner << "//   " << f.state_names[i] << ": " << f.rhs[i] << "\n";
     }
     for (std::size_t i = 0; i < m.rate_names.size(); ++i) banner << "// rotor rate " << m.rate_names[i] << " = " << m.rates[i] << "\n";
-    for (const auto& note : m.notes) banner << "// note: " << note << "\n";
+    for (const auto& note : m.notes) banner << "// note: " << comment_text(note) << "\n";
     const std::string ns = "secular::generated::" + m.name;
 
     // ---- header
@@ -844,7 +949,7 @@ Files emit(const Model& m, const std::string& basename) {
         h << "// row-major " << f.state.size() << " x " << f.state.size() << "\n";
         h << rhs_signature(f, "jacobian", "const Parameters& p", false) << ";\n\n";
     }
-    for (const auto& r : m.rate_names) h << "// The constant rotor rate from its epsilon expansion.\ndouble rotor_rate_" << identifier(r) << "(const Parameters& p);\n";
+    for (const auto& r : rate_ids) h << "// The constant rotor rate from its epsilon expansion.\ndouble rotor_rate_" << r << "(const Parameters& p);\n";
     h << "// The slow state at t = 0 from the full state y (leading order, the paper's App. B).\n"
          "void initial_amplitudes(const double* y, double* a, const Parameters& p);\n";
     h << "// The full state at time t from the slow state (leading order plus corrections).\n"
@@ -929,7 +1034,7 @@ Files emit(const Model& m, const std::string& basename) {
     for (std::size_t i = 0; i < m.rate_names.size(); ++i) {
         Spelling sp;
         sp.parameters(m, fields);
-        c << "double rotor_rate_" << identifier(m.rate_names[i]) << "([[maybe_unused]] const Parameters& p) {\n"
+        c << "double rotor_rate_" << rate_ids[i] << "([[maybe_unused]] const Parameters& p) {\n"
           << body({{"const double rate", m.rates[i]}}, sp.map) << "    return rate;\n}\n\n";
     }
     {
@@ -1015,7 +1120,7 @@ Files emit(const Model& m, const std::string& basename) {
     if (!m.rate_names.empty()) {
         c << "void rotor_rates(const double* p, double* rates) {\n";
         for (std::size_t i = 0; i < m.rate_names.size(); ++i)
-            c << "    rates[" << i << "] = " << ns << "::rotor_rate_" << identifier(m.rate_names[i]) << "(parameters_from(p));\n";
+            c << "    rates[" << i << "] = " << ns << "::rotor_rate_" << rate_ids[i] << "(parameters_from(p));\n";
         c << "}\n";
     }
     c << "void initial_amplitudes(const double* y, double* a, const double* p) {\n    " << ns

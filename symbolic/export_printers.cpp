@@ -120,26 +120,49 @@ const std::set<std::string>& python_reserved() {
         // imported
         "Derivative", "Eq", "I", "Rational", "Symbol", "O", "pi", "EulerGamma", "Catalan", "sqrt", "exp", "log", "sin",
         "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "Abs", "conjugate",
-        "re", "im", "And", "Float"};
+        "re", "im", "And", "Float", "sign",
+        // the file's own variables (sections)
+        "amplitude_equations", "corrections", "fixed_points", "frequency_response", "invariants", "leading",
+        "limit_cycles", "real_states", "rotor_rates", "tongues"};
     return names;
 }
 
 const std::set<std::string>& mathematica_reserved() {
     // One-letter built-ins (protected) and capitalized names a physicist might choose.
-    static const std::set<std::string> names = {"C", "D", "E", "I", "K", "N", "O", "Pi", "Gamma", "Beta", "Zeta", "Re",
-                                                "Im", "Abs", "Exp", "Log", "Sin", "Cos", "Tan", "Sqrt", "Det", "Tr"};
+    static const std::set<std::string> names = {
+        "C", "D", "E", "I", "K", "N", "O", "Pi", "Gamma", "Beta", "Zeta", "Re", "Im", "Abs", "Exp", "Log", "Sin", "Cos",
+        "Tan", "Sqrt", "Det", "Tr",
+        // what the file itself writes: functions, and its variables (sections)
+        "Dt", "Conjugate", "ArcSin", "ArcCos", "ArcTan", "Sinh", "Cosh", "Tanh", "ArcSinh", "ArcCosh", "ArcTanh",
+        "Sign", "EulerGamma", "Catalan", "realSymbols", "amplitudeEquations", "corrections", "fixedPoints",
+        "frequencyResponse", "invariants", "leading", "limitCycles", "realStates", "rotorRates", "tongues"};
     return names;
 }
 
 const std::set<std::string>& maple_reserved() {
-    static const std::set<std::string> names = {"D", "I", "O", "Pi", "gamma", "Catalan", "Digits", "infinity", "exp",
-                                                "sin", "cos", "sqrt", "ln", "log", "conjugate", "lambda", "true",
-                                                "false", "and", "or", "not", "in", "do", "od", "if", "fi", "to"};
+    static const std::set<std::string> names = {
+        "D", "I", "O", "Pi", "gamma", "Catalan", "Digits", "infinity", "exp", "sin", "cos", "sqrt", "ln", "log",
+        "conjugate", "lambda", "true", "false", "FAIL", "NULL",
+        // Maple's keywords
+        "and", "assuming", "break", "by", "catch", "description", "do", "done", "elif", "else", "end", "error",
+        "export", "fi", "finally", "for", "from", "global", "if", "implies", "in", "intersect", "local", "minus",
+        "mod", "module", "next", "not", "od", "option", "options", "or", "proc", "quit", "read", "return", "save",
+        "stop", "subset", "then", "to", "try", "union", "use", "uses", "while", "xor",
+        // what the file itself writes: functions, and its variables (sections)
+        "Diff", "And", "table", "Re", "Im", "abs", "csgn", "tan", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh",
+        "arcsinh", "arccosh", "arctanh", "real_symbols", "amplitude_equations", "corrections", "fixed_points",
+        "frequency_response", "invariants", "leading", "limit_cycles", "real_states", "rotor_rates", "tongues"};
     return names;
 }
 
 void print_symbol(const GiNaC::symbol& s, const GiNaC::print_context& pc, unsigned /*level*/) {
     const print_export& c = context(pc);
+    if (c.names != nullptr) {
+        if (auto it = c.names->find(s.get_name()); it != c.names->end()) {
+            c.s << it->second;
+            return;
+        }
+    }
     c.s << export_name(s.get_name(), c.format);
 }
 
@@ -372,7 +395,9 @@ std::optional<ExportFormat> export_format_named(const std::string& name) {
 
 std::string export_name(const std::string& name, ExportFormat format) {
     switch (format) {
-        case ExportFormat::sympy: return python_reserved().count(name) != 0 ? name + "_" : name;
+        // A '_' more for a reserved name, and for a name that ends in '_' (lambda_ stays apart
+        // from lambda, written lambda_): one-to-one without knowing the other names.
+        case ExportFormat::sympy: return python_reserved().count(name) != 0 || (!name.empty() && name.back() == '_') ? name + "_" : name;
         case ExportFormat::mathematica: {
             std::string out;
             for (char ch : name) {
@@ -380,17 +405,32 @@ std::string export_name(const std::string& name, ExportFormat format) {
             }
             return mathematica_reserved().count(out) != 0 ? out + "$" : out;
         }
-        case ExportFormat::maple: return maple_reserved().count(name) != 0 ? name + "_" : name;
+        case ExportFormat::maple: return maple_reserved().count(name) != 0 || (!name.empty() && name.back() == '_') ? name + "_" : name;
     }
     return name;
 }
 
-std::string to_export_string(const GiNaC::ex& e, ExportFormat format) {
+std::string to_export_string(const GiNaC::ex& e, ExportFormat format, const std::map<std::string, std::string>* names) {
     std::ostringstream os;
     switch (format) {
-        case ExportFormat::sympy: e.print(print_sympy(os)); break;
-        case ExportFormat::mathematica: e.print(print_mathematica(os)); break;
-        case ExportFormat::maple: e.print(print_maple(os)); break;
+        case ExportFormat::sympy: {
+            print_sympy c(os);
+            c.names = names;
+            e.print(c);
+            break;
+        }
+        case ExportFormat::mathematica: {
+            print_mathematica c(os);
+            c.names = names;
+            e.print(c);
+            break;
+        }
+        case ExportFormat::maple: {
+            print_maple c(os);
+            c.names = names;
+            e.print(c);
+            break;
+        }
     }
     return os.str();
 }
@@ -419,8 +459,14 @@ std::vector<ExportSymbol> export_symbols(const ExportDocument& d, ExportFormat f
             for (const auto& field : entry.fields) collect_symbols(field.second, symbols);
         }
     }
+    // Mathematica drops underscores: R_A and RA would both be RA; a later one gets a $n.
     std::vector<ExportSymbol> out;
-    for (const auto& [name, real] : symbols) out.push_back({name, export_name(name, format), real});
+    std::set<std::string> used;
+    for (const auto& [name, real] : symbols) {
+        std::string id = export_name(name, format);
+        for (int n = 1; !used.insert(id).second; ++n) id = export_name(name, format) + "$" + std::to_string(n);
+        out.push_back({name, id, real});
+    }
     return out;
 }
 
@@ -491,7 +537,20 @@ constexpr const char* tool_version = SECULAR_VERSION;
 constexpr const char* tool_version = "0.1.0";
 #endif
 
-std::string expr(const ex& e, ExportFormat f) { return to_export_string(e, f); }
+// A format with the document's spelling of its symbols (export_symbols).
+struct Style {
+    ExportFormat format;
+    std::map<std::string, std::string> names;
+    operator ExportFormat() const { return format; }  // NOLINT: quoted() and comment() take the format
+};
+
+Style style_of(const ExportDocument& d, ExportFormat f) {
+    Style s{f, {}};
+    for (const auto& sym : export_symbols(d, f)) s.names[sym.name] = sym.identifier;
+    return s;
+}
+
+std::string expr(const ex& e, const Style& f) { return to_export_string(e, f.format, &f.names); }
 
 // A string literal of each language (names and notes hold no quotes or backslashes, but the
 // escapes keep the file loadable if one ever does).
@@ -506,8 +565,7 @@ std::string quoted(const std::string& s, ExportFormat f) {
 }
 
 // SymPy: amplitude_equations = [Eq(Derivative(A, T1), ...), ...]; corrections = {'u1': Eq(u1, ...)}.
-std::string sympy_entry(const ExportEntry& e) {
-    const ExportFormat f = ExportFormat::sympy;
+std::string sympy_entry(const ExportEntry& e, const Style& f) {
     switch (e.kind) {
         case ExportEntry::Kind::derivative:
             return "Eq(Derivative(" + expr(e.variable, f) + ", " + expr(e.time, f) + "), " + expr(e.value, f) + ")";
@@ -531,8 +589,7 @@ std::string sympy_entry(const ExportEntry& e) {
 
 // Mathematica: Dt[A, T1] == ... (Dt stays unevaluated for a symbol A; D[A, T1] would be 0),
 // u1 -> ..., lower < delta1 < upper, <|"R" -> ...|>.
-std::string mathematica_entry(const ExportEntry& e) {
-    const ExportFormat f = ExportFormat::mathematica;
+std::string mathematica_entry(const ExportEntry& e, const Style& f) {
     switch (e.kind) {
         case ExportEntry::Kind::derivative:
             return "Dt[" + expr(e.variable, f) + ", " + expr(e.time, f) + "] == " + expr(e.value, f);
@@ -553,8 +610,7 @@ std::string mathematica_entry(const ExportEntry& e) {
 }
 
 // Maple: Diff(A, T1) = ... (the inert derivative), u1 = ..., And(lower < delta1, delta1 < upper).
-std::string maple_entry(const ExportEntry& e) {
-    const ExportFormat f = ExportFormat::maple;
+std::string maple_entry(const ExportEntry& e, const Style& f) {
     switch (e.kind) {
         case ExportEntry::Kind::derivative:
             return "Diff(" + expr(e.variable, f) + ", " + expr(e.time, f) + ") = " + expr(e.value, f);
@@ -590,17 +646,48 @@ std::string camel(const std::string& name) {
     return out;
 }
 
-std::string comment(const std::string& line, ExportFormat f) {
-    switch (f) {
-        case ExportFormat::sympy: return "# " + line + "\n";
-        case ExportFormat::mathematica: return "(* " + line + " *)\n";
-        case ExportFormat::maple: return "# " + line + "\n";
+// Free text (a spec's title) as comments that nothing in it can end: one comment per line of
+// the text (\n, \r, and the other line ends of Unicode: U+0085, U+2028, U+2029; a Python or
+// Maple comment ends at the line), and in Mathematica, whose (* *) comments nest, every "(*" and
+// "*)" of the text broken apart so that the comment closes where this function closes it.
+std::string comment(const std::string& text, ExportFormat f) {
+    std::vector<std::string> lines(1);
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        const bool nel = c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x85;
+        const bool separator = c == 0xe2 && i + 2 < text.size() && static_cast<unsigned char>(text[i + 1]) == 0x80 &&
+                               (static_cast<unsigned char>(text[i + 2]) == 0xa8 || static_cast<unsigned char>(text[i + 2]) == 0xa9);
+        if (c == '\n' || c == '\r' || c == '\v' || c == '\f' || nel || separator) {
+            if (nel) i += 1;
+            if (separator) i += 2;
+            if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+            lines.emplace_back();
+            continue;
+        }
+        std::string& line = lines.back();
+        if (c < 0x20 || c == 0x7f) {
+            line += ' ';  // other control characters
+        } else if (f == ExportFormat::mathematica && ((c == '*' && !line.empty() && line.back() == '(') ||
+                                                      (c == ')' && !line.empty() && line.back() == '*'))) {
+            line += ' ';
+            line += text[i];
+        } else {
+            line += text[i];
+        }
     }
-    return line;
+    std::string out;
+    for (const auto& line : lines) {
+        switch (f) {
+            case ExportFormat::sympy:
+            case ExportFormat::maple: out += "# " + line + "\n"; break;
+            case ExportFormat::mathematica: out += "(* " + line + (!line.empty() && line.back() == '(' ? " " : "") + " *)\n"; break;
+        }
+    }
+    return out;
 }
 
 void sympy_file(std::ostringstream& os, const ExportDocument& d) {
-    const ExportFormat f = ExportFormat::sympy;
+    const Style f = style_of(d, ExportFormat::sympy);
     os << "from sympy import (Abs, And, Catalan, Derivative, Eq, EulerGamma, Float, I, O, Rational, Symbol, acos, acosh,\n"
           "                   asin, asinh, atan, atanh, conjugate, cos, cosh, exp, im, log, pi, re, sin, sinh, sqrt,\n"
           "                   tan, tanh)\n\n";
@@ -610,14 +697,14 @@ void sympy_file(std::ostringstream& os, const ExportDocument& d) {
     for (const auto& section : d.sections) {
         os << '\n' << section.name << " = " << (section.keyed ? "{" : "[") << '\n';
         for (const auto& e : section.entries) {
-            os << "    " << (section.keyed ? quoted(e.key, f) + ": " : "") << sympy_entry(e) << ",\n";
+            os << "    " << (section.keyed ? quoted(e.key, f) + ": " : "") << sympy_entry(e, f) << ",\n";
         }
         os << (section.keyed ? "}" : "]") << '\n';
     }
 }
 
 void mathematica_file(std::ostringstream& os, const ExportDocument& d) {
-    const ExportFormat f = ExportFormat::mathematica;
+    const Style f = style_of(d, ExportFormat::mathematica);
     std::string reals;
     for (const auto& s : export_symbols(d, f)) {
         if (s.identifier != s.name) os << comment(s.name + " is written " + s.identifier, f);
@@ -628,14 +715,14 @@ void mathematica_file(std::ostringstream& os, const ExportDocument& d) {
     for (const auto& section : d.sections) {
         os << '\n' << camel(section.name) << " = {";
         for (std::size_t i = 0; i < section.entries.size(); ++i) {
-            os << (i ? ",\n  " : "\n  ") << mathematica_entry(section.entries[i]);
+            os << (i ? ",\n  " : "\n  ") << mathematica_entry(section.entries[i], f);
         }
         os << (section.entries.empty() ? "};\n" : "\n};\n");
     }
 }
 
 void maple_file(std::ostringstream& os, const ExportDocument& d) {
-    const ExportFormat f = ExportFormat::maple;
+    const Style f = style_of(d, ExportFormat::maple);
     std::string reals;
     for (const auto& s : export_symbols(d, f)) {
         if (s.identifier != s.name) os << comment(s.name + " is written " + s.identifier, f);
@@ -646,7 +733,7 @@ void maple_file(std::ostringstream& os, const ExportDocument& d) {
     for (const auto& section : d.sections) {
         os << '\n' << section.name << " := [";
         for (std::size_t i = 0; i < section.entries.size(); ++i) {
-            os << (i ? ",\n  " : "\n  ") << maple_entry(section.entries[i]);
+            os << (i ? ",\n  " : "\n  ") << maple_entry(section.entries[i], f);
         }
         os << (section.entries.empty() ? "]:\n" : "\n]:\n");
     }

@@ -14,6 +14,7 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -34,6 +35,8 @@ class print_export : public GiNaC::print_dflt {
 public:
     print_export(std::ostream& os, ExportFormat f);
     ExportFormat format = ExportFormat::sympy;
+    // A document's spelling of its symbols (export_symbols); export_name() for the others.
+    const std::map<std::string, std::string>* names = nullptr;
 };
 
 class print_sympy : public print_export {
@@ -55,7 +58,7 @@ public:
 };
 
 // One expression in a format's syntax.
-std::string to_export_string(const GiNaC::ex& e, ExportFormat format);
+std::string to_export_string(const GiNaC::ex& e, ExportFormat format, const std::map<std::string, std::string>* names = nullptr);
 // How a symbol name is written: a Python identifier for SymPy (`lambda` -> `lambda_`), no
 // underscore and no clash with a built-in for Mathematica (`R_A` -> `RA`, `N` -> `N$`), no
 // protected name for Maple (`gamma` -> `gamma_`).

@@ -63,6 +63,10 @@ bool is_identifier(const std::string& name) {
     return word && name.find("__") == std::string::npos;
 }
 
+// Names become C++ identifiers, file names (lib<name>.so in the code cache, figure files) and
+// symbols of the exports: 64 characters are plenty and keep every path well inside NAME_MAX.
+constexpr std::size_t max_name_length = 64;
+
 bool is_timescale_name(const std::string& name) {
     return name.size() >= 2 && name[0] == 'T' &&
            std::all_of(name.begin() + 1, name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
@@ -105,6 +109,21 @@ numeric exact_decimal(std::string_view literal, std::size_t offset) {
     }
     digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));
     return numeric(digits.c_str()) * numeric(10).power(numeric(scale));
+}
+
+// A number the generated code (doubles) can hold: 0 or a normal double in size. Subnormals
+// (1e-320) are refused with the rest: they keep a few bits only, and 1e-320 printed as 1/10^320
+// reads 1.0/inf in C.
+void check_double_range(const numeric& value, std::string_view literal, std::size_t offset) {
+    static const numeric largest = numeric(2).power(1024) - numeric(2).power(971);  // DBL_MAX, exactly
+    static const numeric smallest = numeric(2).power(-1022);                         // DBL_MIN, exactly
+    if (value.is_zero()) return;
+    const numeric size = abs(value);
+    if (size > largest)
+        throw PieceError(offset, "number '" + std::string(literal) + "' is beyond the range of a double (at most 1.8e308 in size)");
+    if (size < smallest)
+        throw PieceError(offset, "number '" + std::string(literal) +
+                                     "' is below the smallest normal double (2.2e-308 in size): the numerics compute in doubles");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -226,7 +245,9 @@ private:
                                         "' (write products with '*')");
         if (exponent_next_) check_exponent(literal, start);
         exponent_next_ = false;
-        text_ += exact_integer ? std::string(literal) : "(" + to_text(exact_decimal(literal, start)) + ")";
+        const numeric value = exact_integer ? numeric(std::string(literal).c_str()) : exact_decimal(literal, start);
+        check_double_range(value, literal, start);
+        text_ += exact_integer ? std::string(literal) : "(" + to_text(value) + ")";
         last_ = Last::operand;
     }
 
@@ -534,6 +555,8 @@ private:
     // Every name of the spec has one role; a second use is a clash.
     void claim(const std::string& name, const std::string& role, const YAML::Node& node, std::size_t offset = whole_value) {
         auto fail_here = [&](const std::string& message) { throw InputError(piece_at(node, offset), message); };
+        if (name.size() > max_name_length)
+            fail_here("a name of " + std::to_string(name.size()) + " characters cannot name " + role + " (at most " + std::to_string(max_name_length) + ")");
         if (!is_identifier(name)) fail_here("'" + name + "' is not a valid name for " + role + " (letters, digits and single '_', starting with a letter)");
         if (reserved_names().count(name) != 0) fail_here("'" + name + "' is reserved and cannot name " + role);
         if (is_timescale_name(name)) fail_here("'" + name + "' looks like a time scale and cannot name " + role);
@@ -544,6 +567,9 @@ private:
     void read_header(const YAML::Node& root) {
         const auto name = require(root, "name", "the spec");
         spec_.name = scalar(name, "name");
+        if (spec_.name.size() > max_name_length)
+            fail(name.second, "the name has " + std::to_string(spec_.name.size()) + " characters, at most " + std::to_string(max_name_length) +
+                                  " (it names files and C++ code)");
         if (!is_identifier(spec_.name)) fail(name.second, "name '" + spec_.name + "' must be an identifier (letters, digits, '_')");
         if (auto title = find(root, "title")) spec_.title = scalar(*title, "title");
         if (auto source = find(root, "source")) spec_.source = scalar(*source, "source");

@@ -40,7 +40,7 @@ if(TARGET test_reproducible)
 endif()
 
 # test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports).
-foreach(test_name test_verify test_tex_labels test_outputs)
+foreach(test_name test_verify test_tex_labels test_outputs test_trust_inject)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
@@ -48,7 +48,7 @@ foreach(test_name test_verify test_tex_labels test_outputs)
 endforeach()
 
 # The numeric module's tests (integrators, envelopes, simulate end to end).
-foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet)
+foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet test_trust_inject)
   if(TARGET ${test_name})
     target_link_libraries(${test_name} PRIVATE secular_numeric)
   endif()
