@@ -743,6 +743,9 @@ void maple_file(std::ostringstream& os, const ExportDocument& d) {
 
 std::string format_export(const ExportDocument& d, ExportFormat f) {
     std::ostringstream os;
+    // Python reads a coding declaration in either of the first two lines (PEP 263): a title
+    // saying "coding: utf-7" would turn +AAo- into a line end. Declared first, it is UTF-8.
+    if (f == ExportFormat::sympy) os << "# -*- coding: utf-8 -*-\n";
     os << comment(d.title, f);
     const char* system = f == ExportFormat::sympy ? "SymPy" : f == ExportFormat::mathematica ? "Mathematica" : "Maple";
     os << comment(std::string(system) + " output of `" + d.command + "` (secular " + tool_version + ")", f);

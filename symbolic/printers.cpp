@@ -599,6 +599,7 @@ std::string latex_standalone(const std::string& title, const std::string& body) 
             case '~': escaped += "\\textasciitilde{}"; break;
             case '^': escaped += "\\textasciicircum{}"; break;
             case '\\': escaped += "\\textbackslash{}"; break;
+            case '\n': case '\r': escaped += ' '; break;  // a blank line would end \section*'s argument
             default: escaped += c;
         }
     }

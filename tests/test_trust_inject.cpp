@@ -141,6 +141,24 @@ TEST(TrustInject, ExportTitlesStayComments) {
     EXPECT_FALSE(contains(code, "import")) << code.substr(0, 300);
 }
 
+// Found by fuzz/fuzz_inject: a title that declares the Python file's encoding (PEP 263) as
+// UTF-7 turns "+AAo-" into a line end, and the rest of the title into code.
+TEST(TrustInject, SympyTitleCannotDeclareTheEncoding) {
+    if (!have("python3")) GTEST_SKIP() << "no python3";
+    const fs::path dir = scratch("coding");
+    const Result py = secular("derive " + quoted((specs / "title_coding_injection.yaml").string()) + " --format sympy", dir);
+    ASSERT_EQ(py.status, 0) << py.err;
+    {
+        std::ofstream(dir / "out.py") << py.out;
+    }
+    // Compiled, not run: the check needs no SymPy.
+    const auto run = secular::test::run_shell("cd " + quoted(dir.string()) +
+                                              " && python3 -c 'import ast, sys; ast.parse(open(\"out.py\", \"rb\").read()); "
+                                              "exec(compile(open(\"out.py\", \"rb\").read().split(b\"from sympy\")[0], \"out.py\", \"exec\"))' 2>&1");
+    EXPECT_EQ(run.status, 0) << run.out;
+    EXPECT_FALSE(fs::exists(dir / "PWNED_coding")) << "the title's Python ran";
+}
+
 // N7: names that are C++ keywords, alternative tokens, macros or the tool's own namespace are
 // renamed in the generated code, which compiles; messages keep the spec's names.
 TEST(TrustInject, KeywordAndMacroNamesCompile) {
