@@ -138,12 +138,14 @@ bool macro_like(const std::string& name) {
 
 }  // namespace
 
-// A C++ identifier from a spec name: invalid characters become '_', reserved names get a '_'.
+// A C++ identifier from a spec name: invalid characters become '_', reserved names get a '_'
+// (an 'r' after a final '_').
 std::string identifier(const std::string& name) {
     std::string out;
     for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out = "_" + out;
-    if (cxx_reserved().count(out) != 0 || macro_like(out)) out += "_";
+    // A name that ends in '_' gets an 'r' (a second '_' would make a reserved identifier).
+    if (cxx_reserved().count(out) != 0 || macro_like(out)) out += out.back() == '_' ? "r" : "_";
     return out;
 }
 
@@ -154,8 +156,9 @@ std::vector<std::string> identifiers(const std::vector<std::string>& names) {
     std::vector<std::string> out;
     std::set<std::string> used;
     for (const auto& name : names) {
-        std::string id = identifier(name);
-        while (!used.insert(id).second) id += "_";  // decltype and decltype_ both
+        const std::string base = identifier(name);
+        std::string id = base;
+        for (int n = 2; !used.insert(id).second; ++n) id = base + (base.back() == '_' ? "" : "_") + std::to_string(n);  // decltype, decltype_
         out.push_back(id);
     }
     return out;

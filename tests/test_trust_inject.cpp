@@ -141,8 +141,9 @@ TEST(TrustInject, ExportTitlesStayComments) {
     EXPECT_FALSE(contains(code, "import")) << code.substr(0, 300);
 }
 
-// Found by fuzz/fuzz_inject: a title that declares the Python file's encoding (PEP 263) as
-// UTF-7 turns "+AAo-" into a line end, and the rest of the title into code.
+// Met while writing fuzz/fuzz_inject (which catches it on the old code): a title that declares
+// the Python file's encoding (PEP 263) as UTF-7 turns "+AAo-" into a line end, and the rest of
+// the title into code.
 TEST(TrustInject, SympyTitleCannotDeclareTheEncoding) {
     if (!have("python3")) GTEST_SKIP() << "no python3";
     const fs::path dir = scratch("coding");
@@ -168,6 +169,13 @@ TEST(TrustInject, KeywordAndMacroNamesCompile) {
         const Result c = secular("codegen " + quoted((specs / (name + ".yaml")).string()) + " -o gen", dir);
         ASSERT_EQ(c.status, 0) << c.err;
         for (const auto& entry : fs::directory_iterator(dir / "gen")) {
+            // fuzz_inject found EOF_ renamed EOF__, a reserved identifier (no compiler says so).
+            if (entry.path().extension() == ".h" && name == "keyword_names") {
+                const std::string header = slurp(entry.path());
+                EXPECT_TRUE(contains(header, "    double EOF_r = 0;\n")) << header.substr(0, 3000);
+                EXPECT_TRUE(contains(header, "    double decltype_2 = 0;\n")) << header.substr(0, 3000);
+                EXPECT_FALSE(contains(header, "__ = 0;")) << header.substr(0, 3000);
+            }
             if (entry.path().extension() != ".cpp") continue;
             const auto run = secular::test::run_shell("c++ -std=c++20 -fsyntax-only -I" + quoted(source_dir.string()) + " -I" +
                                                       quoted((dir / "gen").string()) + " " + quoted(entry.path().string()) + " 2>&1");

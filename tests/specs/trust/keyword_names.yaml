@@ -6,9 +6,9 @@ title: Damped linear oscillator with its parameters named as C++ keywords and ma
 small: M_PI
 parameters: [decltype, noexcept, static_assert, thread_local, co_await, requires, concept, consteval, char8_t,
              wchar_t, typeid, bitand, compl, not_eq, dynamic_cast, EOF, NAN, INFINITY, HUGE_VAL, RAND_MAX,
-             secular, Parameters, GeneratedSystem, decltype_]
+             secular, Parameters, GeneratedSystem, decltype_, EOF_]
 equations:
-  u: "-u - 2*M_PI*(decltype + noexcept + static_assert + thread_local + co_await + requires + concept + consteval + char8_t + wchar_t + typeid + bitand + compl + not_eq + dynamic_cast + EOF + NAN + INFINITY + HUGE_VAL + RAND_MAX + secular + Parameters + GeneratedSystem + decltype_)*diff(u,t)"
+  u: "-u - 2*M_PI*(decltype + noexcept + static_assert + thread_local + co_await + requires + concept + consteval + char8_t + wchar_t + typeid + bitand + compl + not_eq + dynamic_cast + EOF + NAN + INFINITY + HUGE_VAL + RAND_MAX + secular + Parameters + GeneratedSystem + decltype_ + EOF_)*diff(u,t)"
 expansion:
   u: "u0 + M_PI*u1"
 timescales: [T0, T1]
