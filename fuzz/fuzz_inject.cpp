@@ -521,11 +521,27 @@ void check_exports(World& w, const std::string& title, const std::string& parame
         const std::string a = secular::format_export(doc, ExportFormat::sympy), b = secular::format_export(ref, ExportFormat::sympy);
         char head[17];
         std::snprintf(head, sizeof head, "%08zu%08zu", a.size(), b.size());
-        std::fputs(head, w.python->in);
-        std::fwrite(a.data(), 1, a.size(), w.python->in);
-        std::fwrite(b.data(), 1, b.size(), w.python->in);
-        std::fflush(w.python->in);
-        const std::string verdict = w.python->line();
+        const auto ask = [&] {
+            std::fputs(head, w.python->in);
+            std::fwrite(a.data(), 1, a.size(), w.python->in);
+            std::fwrite(b.data(), 1, b.size(), w.python->in);
+            std::fflush(w.python->in);
+            return w.python->line();
+        };
+        std::string verdict = ask();
+        if (verdict.empty()) {
+            // python3 ended (once in a ten-minute run, silently: the machine's memory?). Say how,
+            // and ask a fresh one: a title that kills it kills the second as well.
+            int status = 0;
+            waitpid(w.python->pid, &status, 0);
+            std::fprintf(stderr, "fuzz_inject: python3 ended (%s %d), restarted\n", WIFSIGNALED(status) ? "signal" : "status",
+                         WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+            std::fclose(w.python->in);
+            std::fclose(w.python->out);
+            delete w.python;
+            w.python = new Child({"python3", "-c", python_server}, w.dir, w.dir / "python.err");
+            verdict = ask();
+        }
         if (verdict != "ok") finding("SymPy: " + verdict, a.substr(0, 3000));
         check_marker(w, "SymPy", title);
     }
