@@ -476,20 +476,35 @@ void check_cxx(World& w, const std::string& title, const std::string& parameter,
 }
 
 void check_gnuplot(World& w, const std::string& title) {
-    std::fputs(("print " + secular::figures::quote(title) + "\nprint \"@@END@@\"\n").c_str(), w.gnuplot->in);
+    // Markers of this input around the print: gnuplot has once written a blank line between
+    // one input's end marker and the next input's output (seen after 8848 inputs; each input
+    // alone passes). Blank lines before the start marker are let by; anything else is a finding.
+    static std::size_t round = 0;
+    static std::string previous;
+    ++round;
+    const std::string start = "@@S" + std::to_string(round) + "@@", end = "@@E" + std::to_string(round) + "@@";
+    std::fputs(("print \"" + start + "\"\nprint " + secular::figures::quote(title) + "\nprint \"" + end + "\"\n").c_str(), w.gnuplot->in);
     std::fflush(w.gnuplot->in);
     std::string expected;
     for (const char c : title) expected += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
     std::vector<std::string> lines;
-    for (std::string line; (line = w.gnuplot->line()) != "@@END@@";) {
+    bool started = false;
+    for (std::string line; (line = w.gnuplot->line()) != end;) {
         if (std::feof(w.gnuplot->out)) finding("gnuplot: it ended (the title broke the command)", title);
-        lines.push_back(line);
+        if (line == start) {
+            started = true;
+        } else if (!started && !line.empty()) {
+            finding("gnuplot: output after the previous input's end", "[" + line + "]\nprevious title: [" + previous + "]");
+        } else if (started) {
+            lines.push_back(line);
+        }
     }
     if (lines.size() != 1 || lines[0] != expected) {
         std::string got;
         for (const auto& l : lines) got += "[" + l + "]\n";
         finding("gnuplot: `print` of the quoted title printed something else", "title: [" + title + "]\ngot:\n" + got);
     }
+    previous = title;
     check_marker(w, "gnuplot", title);
 }
 
