@@ -547,7 +547,10 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             if (s.certification) {
                 const auto& r = s.certification->result;
                 cert = std::string(to_string(r.verdict)) + " (order " + fixed(r.fitted_order, 2) + ", expected " + (r.expected_is_lower_bound ? ">= " : "") +
-                       fixed(r.expected_order, 0) + ")";
+                       fixed(r.expected_order, 0) + ", with the phase " + fixed(r.phase_fitted_order, 2) + "; largest error with the phase " +
+                       fixed(r.largest_error, 3) + ", tolerance " + fixed(r.max_error, 3) +
+                       // A looser bound than the default is the spec's statement: the reader sees it.
+                       (r.max_error > numeric::certify_default_max_error ? " as the spec states" : "") + ")";
             }
             std::string cmp = s.paper ? status_word(s.stage("compare")) : "(no hand-written code)";
             if (s.comparison) {
