@@ -114,6 +114,9 @@ struct ErrorSeries {
     bool lower_bound = false;  // expected order is "at least"
     double fitted_order = 0;
     numeric::Certification verdict = numeric::Certification::not_certified;
+    // The error with the phase (amplitude and phase of the reconstruction), per eps, or empty:
+    // the verdict rests on it as on the modulus error, so the figure shows both.
+    std::vector<double> phase_error;
 };
 
 // certification_errors.{png,svg,gp,json} and data/ in options.output: log-log error against

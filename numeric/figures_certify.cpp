@@ -44,38 +44,54 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
     r.caption =
         "Error of the slow amplitude against the small parameter, one series per certified system (secular certify): the full equations "
         "integrated numerically against the amplitude equations, on log-log axes. Each dashed line has the slope of the order the "
-        "expansion predicts, drawn through the point at the smallest epsilon; a series parallel to its dashed line has the expected order.";
+        "expansion predicts, drawn through the point at the smallest epsilon; a series parallel to its dashed line has the expected order. "
+        "Open points on a dotted line: the error with the phase, which must fall at that order too.";
     r.shows = "log-log error of the slow amplitude against eps, per system, with the expected slope dashed";
     for (const auto& s : series) r.system += (r.system.empty() ? "" : ", ") + s.system;
 
     // One data block per series (gnuplot `index k`): eps, error, reference.
-    DataTable table({"eps", "error", "reference_expected_order"});
+    DataTable table({"eps", "error", "reference_expected_order", "phase_error"});
     nlohmann::json js = nlohmann::json::array();
     std::vector<std::size_t> drawn;  // the series with at least one point on the log axes
     double e_lo = 1e300, e_hi = 0, y_lo = 1e300, y_hi = 0;
     for (std::size_t k = 0; k < series.size(); ++k) {
         const ErrorSeries& s = series[k];
         if (s.eps.size() != s.error.size()) throw std::invalid_argument("certification_figure: " + s.system + ": eps and error differ in length");
-        std::vector<std::pair<double, double>> pts;
-        for (std::size_t i = 0; i < s.eps.size(); ++i) {
-            if (s.eps[i] > 0 && s.error[i] > 0 && std::isfinite(s.eps[i]) && std::isfinite(s.error[i])) pts.push_back({s.eps[i], s.error[i]});
+        if (!s.phase_error.empty() && s.phase_error.size() != s.eps.size()) {
+            throw std::invalid_argument("certification_figure: " + s.system + ": eps and phase_error differ in length");
         }
-        std::sort(pts.begin(), pts.end());
+        std::vector<std::pair<double, double>> pts;
+        std::vector<double> phase_of;  // beside pts, sorted with it (NAN: not drawn)
+        std::vector<std::size_t> order;
+        for (std::size_t i = 0; i < s.eps.size(); ++i) {
+            if (s.eps[i] > 0 && s.error[i] > 0 && std::isfinite(s.eps[i]) && std::isfinite(s.error[i])) order.push_back(i);
+        }
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.eps[a] < s.eps[b]; });
+        for (const std::size_t i : order) {
+            pts.push_back({s.eps[i], s.error[i]});
+            const double ph = s.phase_error.empty() ? NAN : s.phase_error[i];
+            phase_of.push_back(ph > 0 && std::isfinite(ph) ? ph : NAN);
+        }
         nlohmann::json reference = nlohmann::json::array();
         if (!pts.empty()) {
             const auto [e0, err0] = pts.front();  // the smallest eps
-            for (const auto& [e, err] : pts) {
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                const auto [e, err] = pts[i];
                 const double ref = err0 * std::pow(e / e0, s.expected_order);
-                table.row({e, err, ref});
+                table.row({e, err, ref, phase_of[i]});
                 reference.push_back(ref);
                 e_lo = std::min(e_lo, e);
                 e_hi = std::max(e_hi, e);
                 y_lo = std::min({y_lo, err, ref});
                 y_hi = std::max({y_hi, err, ref});
+                if (!std::isnan(phase_of[i])) {
+                    y_lo = std::min(y_lo, phase_of[i]);
+                    y_hi = std::max(y_hi, phase_of[i]);
+                }
             }
             drawn.push_back(k);
         } else {
-            table.row({NAN, NAN, NAN});  // keeps the block, so that index k is series k
+            table.row({NAN, NAN, NAN, NAN});  // keeps the block, so that index k is series k
             r.notes.push_back(s.system + ": no point with eps > 0 and error > 0, not drawn");
         }
         // Two blank lines end a gnuplot data block.
@@ -84,6 +100,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
         js.push_back({{"system", s.system},
                       {"eps", s.eps},
                       {"error", s.error},
+                      {"phase_error", s.phase_error},
                       {"expected_order", s.expected_order},
                       {"lower_bound", s.lower_bound},
                       {"fitted_order", s.fitted_order},
@@ -95,6 +112,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
     table.write(ctx.data / data_file);
     r.measured["series"] = js;
     r.notes.push_back("points: the error of each certified eps, joined by a line; dashed: error(eps_min) (eps/eps_min)^p with p the expected order, in the series' colour");
+    r.notes.push_back("open points, dotted: the error with the phase (amplitude and phase of the reconstruction), on which the verdict rests as on the modulus error");
     r.notes.push_back("legend: the order fitted by secular certify (least squares of log error on log eps), the expected order ('>=' when only a lower bound is known) and the verdict");
 
     std::ostringstream g;
@@ -133,9 +151,16 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
             g << (first ? "" : ", \\\n     ") << quote("data/" + data_file) << " index " << k << " using 1:2 with linespoints lc rgb '" << colour(k)
               << "' lw 2 pt 7 ps 1.4 title \"" << legend << "\"";
             g << ", \\\n     " << quote("data/" + data_file) << " index " << k << " using 1:3 with lines lc rgb '" << colour(k) << "' lw 1.5 dt 2 notitle";
+            if (!s.phase_error.empty()) {
+                g << ", \\\n     " << quote("data/" + data_file) << " index " << k << " using 1:4 with linespoints lc rgb '" << colour(k)
+                  << "' lw 1 dt 3 pt 6 ps 1.4 notitle";
+            }
             first = false;
         }
-        g << ", \\\n     keyentry with lines lc 'black' lw 1.5 dt 2 title 'dashed: the expected order through the smallest ε'\n";
+        g << ", \\\n     keyentry with lines lc 'black' lw 1.5 dt 2 title 'dashed: the expected order through the smallest ε'";
+        const bool any_phase = std::any_of(series.begin(), series.end(), [](const ErrorSeries& e) { return !e.phase_error.empty(); });
+        if (any_phase) g << ", \\\n     keyentry with linespoints lc 'black' lw 1 dt 3 pt 6 title 'open, dotted: the error with the phase'";
+        g << "\n";
     }
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     detail::finish(ctx, r, PlotScript{r.name, 1000, 700, g.str()}, {data_file});

@@ -459,6 +459,7 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
                 for (const auto& run : s.certification->result.runs) {
                     e.eps.push_back(run.eps);
                     e.error.push_back(run.error);
+                    e.phase_error.push_back(run.phase_error);
                 }
                 e.expected_order = s.certification->result.expected_order;
                 e.lower_bound = s.certification->result.expected_is_lower_bound;

@@ -39,6 +39,7 @@ std::vector<figures::FigureRecord> certification_figures(const Study& study, con
         runs.push_back({run.eps, done->predicted.flow_timescale, run.t, run.r_full, run.r_slow});
         errors.eps.push_back(run.eps);
         errors.error.push_back(run.error);
+        errors.phase_error.push_back(run.phase_error);
     }
     std::vector<figures::FigureRecord> out;
     out.push_back(figures::envelope_figure(study.name(), runs, options));

@@ -354,8 +354,8 @@ std::vector<std::vector<double>> data_blocks(const fs::path& file, int column) {
         blank = 0;
         if (line[0] == '#') continue;
         std::istringstream ss(line);
-        std::vector<double> v(3);
-        ss >> v[0] >> v[1] >> v[2];
+        std::vector<double> v(4);
+        ss >> v[0] >> v[1] >> v[2] >> v[3];
         blocks.back().push_back(v[static_cast<std::size_t>(column)]);
     }
     while (!blocks.empty() && blocks.back().empty()) blocks.pop_back();
@@ -369,8 +369,10 @@ TEST(Figures, CertificationFigure) {
     o.output = temp_dir("certify");
     o.render = false;
     // Error ~ eps^2 for the first; the second claims order 2 but its error goes as eps^1.
-    fg::ErrorSeries good{"parametric_duffing", {0.04, 0.02, 0.01}, {1.6e-3, 4e-4, 1e-4}, 2, false, 2.0, secular::numeric::Certification::certified};
-    fg::ErrorSeries bad{"dimer_sliding", {0.2, 0.1, 0.05}, {0.2, 0.1, 0.05}, 2, false, 1.0, secular::numeric::Certification::not_certified};
+    // The first carries its error with the phase too (drawn open, dotted); the second none.
+    fg::ErrorSeries good{"parametric_duffing", {0.04, 0.02, 0.01}, {1.6e-3, 4e-4, 1e-4}, 2, false, 2.0, secular::numeric::Certification::certified,
+                         {3.2e-3, 8e-4, 2e-4}};
+    fg::ErrorSeries bad{"dimer_sliding", {0.2, 0.1, 0.05}, {0.2, 0.1, 0.05}, 2, false, 1.0, secular::numeric::Certification::not_certified, {}};
     const fg::FigureRecord f = fg::certification_figure({good, bad}, o);
     EXPECT_EQ(f.label, "certify:errors");
     EXPECT_EQ(f.name, "certification_errors");
@@ -394,12 +396,22 @@ TEST(Figures, CertificationFigure) {
     for (std::size_t i = 0; i < err[0].size(); ++i) EXPECT_NEAR(ref[0][i] / err[0][i], 1, 1e-9);
     EXPECT_NEAR(ref[1][0] / err[1][0], 1, 1e-9);                 // through the smallest eps
     EXPECT_NEAR(ref[1].back() / err[1].back(), 4, 1e-9);         // 4x off at eps = 0.2: slope 2 against 1
+    // The error with the phase in the fourth column, sorted with the eps (smallest first).
+    const auto phase = data_blocks(o.output / "data/certification_errors.dat", 3);
+    ASSERT_EQ(phase.size(), 2u);
+    ASSERT_EQ(phase[0].size(), 3u);
+    EXPECT_DOUBLE_EQ(phase[0][0], 2e-4);
+    EXPECT_DOUBLE_EQ(phase[0][2], 3.2e-3);
+    EXPECT_EQ(j["measured"]["series"][0]["phase_error"].size(), 3u);
     // The legend carries the fitted and expected orders and the verdict.
     std::ifstream gp(o.output / "certification_errors.gp");
     std::stringstream s;
     s << gp.rdbuf();
     EXPECT_NE(s.str().find("fitted p = 2.00, expected 2 (certified)"), std::string::npos);
     EXPECT_NE(s.str().find("fitted p = 1.00, expected 2 (not certified)"), std::string::npos);
+    EXPECT_NE(s.str().find("index 0 using 1:4 with linespoints"), std::string::npos);  // the one series with it
+    EXPECT_EQ(s.str().find("index 1 using 1:4"), std::string::npos);
+    EXPECT_NE(s.str().find("the error with the phase"), std::string::npos);
     EXPECT_THROW(fg::certification_figure({}, o), std::invalid_argument);
 }
 
