@@ -214,7 +214,10 @@ struct Unsolved {
 // on degrees (SolveLimits), past which an equation is reported unsolved instead of solved
 // (GiNaC cannot be interrupted inside a call: those bounds keep each call short). A stage may
 // overrun the limit by one GiNaC call.
-inline constexpr double default_max_analysis_seconds = 60;
+// The limit stops a runaway (a factoring that would fill the memory), not a slow machine: the
+// textbook analyses take under a second, and over 100 times that in the sanitized build
+// (forced Duffing: 0.25 s, 32 s under ASan).
+inline constexpr double default_max_analysis_seconds = 300;
 struct AnalyzeLimits {
     double max_seconds = default_max_analysis_seconds;  // 0: no limit
     SolveLimits solve;                                  // its `check` is set by analyze()

@@ -204,7 +204,8 @@ TEST(TrustFaults, ASignalStopsTheResponseSweepsWithinASecond) {
                  out.string(), "--no-render"},
                 err);
         ASSERT_TRUE(c.started());
-        ASSERT_TRUE(c.wait_for("sweep up", 60s)) << c.err();
+        // Its preparation (the analysis, the compile) takes a second here, a minute or more sanitized.
+        ASSERT_TRUE(c.wait_for("sweep up", std::chrono::seconds(secular::test::scaled_seconds(60)))) << c.err();
         std::this_thread::sleep_for(1s);
         ASSERT_TRUE(c.running()) << c.err();
         c.signal_group(sig);

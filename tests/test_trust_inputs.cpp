@@ -32,6 +32,11 @@ ShellRun secular_run(const std::string& args) {
     return run_shell("timeout -s KILL " + std::to_string(secular::test::scaled_seconds(60)) + " " + std::string(SECULAR_EXE) + " " + args + " 2>&1");
 }
 
+// Its stdout alone, for JSON: a slow run (a sanitized build) prints progress on stderr.
+ShellRun secular_stdout(const std::string& args) {
+    return run_shell("timeout -s KILL " + std::to_string(secular::test::scaled_seconds(60)) + " " + std::string(SECULAR_EXE) + " " + args + " 2>/dev/null");
+}
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // The vdp spec with `damping` for its (1 - u^2), parsed.
@@ -109,7 +114,7 @@ TEST(TrustInputs, AClaimThatDividesByZeroFails) {
 
 // N21: the limit cycle of a (1 - u^6) damping, R^6 = 1/5 (a binomial), is found; stable.
 TEST(TrustInputs, BinomialLimitCycleIsSolved) {
-    const ShellRun r = secular_run("analyze " + quoted(spec_path("vdp_u6.yaml")) + " --format json");
+    const ShellRun r = secular_stdout("analyze " + quoted(spec_path("vdp_u6.yaml")) + " --format json");
     ASSERT_EQ(r.status, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_EQ(j.at("limit_cycles").size(), 1u) << j.dump(1);
@@ -135,7 +140,7 @@ TEST(TrustInputs, BinomialRootsBySign) {
 // N21: a limit cycle the solver cannot solve for (a cubic in R^2) is reported, with its
 // equation, in the text and in the JSON (`unsolved`); it was dropped without a word.
 TEST(TrustInputs, UnsolvedLimitCycleIsReported) {
-    const ShellRun r = secular_run("analyze " + quoted(spec_path("vdp_cubic_in_square.yaml")) + " --format json");
+    const ShellRun r = secular_stdout("analyze " + quoted(spec_path("vdp_cubic_in_square.yaml")) + " --format json");
     ASSERT_EQ(r.status, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j.at("limit_cycles").empty());
@@ -154,7 +159,7 @@ TEST(TrustInputs, UnsolvedLimitCycleIsReported) {
 // 101). The limit cycle, a binomial, is found; the trivial state is still there.
 TEST(TrustInputs, DegreeHundredAnalysisIsBoundedAndSaysWhatItLeft) {
     const auto start = std::chrono::steady_clock::now();
-    const ShellRun r = secular_run("analyze " + quoted(spec_path("vdp_u100.yaml")) + " --format json");
+    const ShellRun r = secular_stdout("analyze " + quoted(spec_path("vdp_u100.yaml")) + " --format json");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_EQ(r.status, 0) << r.out.substr(0, 2000);
     EXPECT_LT(seconds, secular::test::scaled_seconds(30));
