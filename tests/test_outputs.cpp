@@ -4,6 +4,7 @@
 //
 // The end-to-end tests run the built `secular` (SECULAR_TEST_EXE in the environment runs
 // another binary, e.g. an older build, to see which of these it fails).
+#include "child_process.h"
 #include "shell.h"
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
@@ -34,8 +35,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace {
 
@@ -91,96 +90,14 @@ std::vector<std::string> temporaries(const fs::path& dir) {
     return out;
 }
 
-// A child `secular ARGS` in its own process group (as a shell job), in `cwd`, with TMPDIR
-// and XDG_CACHE_HOME as given, stdout to /dev/null and stderr to a file.
-class Child {
-public:
+// A child `secular ARGS` in its own process group, in `cwd`, with TMPDIR and XDG_CACHE_HOME as
+// given, stderr to a file (tests/child_process.h).
+struct Child : secular::test::ChildProcess {
     Child(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& tmpdir, const fs::path& cache, const fs::path& err)
-        : err_(err) {
-        std::vector<std::string> argv{executable()};
-        argv.insert(argv.end(), args.begin(), args.end());
-        std::vector<std::string> env_text{"TMPDIR=" + tmpdir.string(), "XDG_CACHE_HOME=" + cache.string()};
-        for (char** e = environ; *e != nullptr; ++e) {
-            const std::string v = *e;
-            if (v.rfind("TMPDIR=", 0) != 0 && v.rfind("XDG_CACHE_HOME=", 0) != 0) env_text.push_back(v);
-        }
-        std::vector<char*> args_c, env_c;
-        for (auto& a : argv) args_c.push_back(a.data());
-        args_c.push_back(nullptr);
-        for (auto& e : env_text) env_c.push_back(e.data());
-        env_c.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-        posix_spawnattr_t attributes;
-        posix_spawnattr_init(&attributes);
-        posix_spawnattr_setpgroup(&attributes, 0);
-        sigset_t defaults;
-        sigemptyset(&defaults);
-        sigaddset(&defaults, SIGINT);
-        sigaddset(&defaults, SIGTERM);
-        posix_spawnattr_setsigdefault(&attributes, &defaults);
-        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
-        if (posix_spawn(&pid_, args_c[0], &actions, &attributes, args_c.data(), env_c.data()) != 0) pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-        posix_spawnattr_destroy(&attributes);
-    }
-    Child(const Child&) = delete;
-    Child& operator=(const Child&) = delete;
-    ~Child() {
-        if (pid_ > 0 && !status_) {
-            ::kill(-pid_, SIGKILL);
-            wait(5s);
-        }
-    }
-
-    [[nodiscard]] bool started() const { return pid_ > 0; }
-    // Only while not reaped: a reaped child's group id may belong to another process by now.
-    void signal_group(int sig) const {
-        if (!status_) ::kill(-pid_, sig);
-    }
-    [[nodiscard]] bool running() {
-        if (status_) return false;
-        int raw = 0;
-        if (::waitpid(pid_, &raw, WNOHANG) == pid_) status_ = raw;
-        return !status_;
-    }
-    // Waits until `stderr` holds `mark` (true) or the run ends or `limit` passes (false).
-    bool wait_for(const std::string& mark, std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
-        while (std::chrono::steady_clock::now() < end) {
-            if (contains(slurp(err_), mark)) return true;
-            if (!running()) return contains(slurp(err_), mark);
-            std::this_thread::sleep_for(10ms);
-        }
-        return false;
-    }
-    // The raw wait status, or nothing after `limit` (then the group is killed).
-    std::optional<int> wait(std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
-        while (running()) {
-            if (std::chrono::steady_clock::now() > end) {
-                ::kill(-pid_, SIGKILL);
-                int raw = 0;
-                ::waitpid(pid_, &raw, 0);
-                status_ = raw;
-                return std::nullopt;
-            }
-            std::this_thread::sleep_for(10ms);
-        }
-        return status_;
-    }
-    [[nodiscard]] std::string err() const { return slurp(err_); }
-
-private:
-    fs::path err_;
-    pid_t pid_ = -1;
-    std::optional<int> status_;
+        : ChildProcess(executable(), args, cwd, err, {"TMPDIR=" + tmpdir.string(), "XDG_CACHE_HOME=" + cache.string()}) {}
 };
 
-int exit_code(int raw) { return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw); }
+using secular::test::exit_code;
 
 // Runs to the end (at most `limit`); the exit code (124 on the time limit, as timeout(1)).
 int run_to_end(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& tmpdir, const fs::path& cache, const fs::path& err,

@@ -5,6 +5,7 @@
 // The tests run the built `secular` (SECULAR_TEST_EXE and SECULAR_TEST_PROBE_EXE in the
 // environment run other binaries, e.g. an older build and its layout probe, to see which of
 // these it fails).
+#include "child_process.h"
 #include "shell.h"
 #include "numeric/gnuplot.h"
 
@@ -28,8 +29,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace {
 
@@ -62,93 +61,11 @@ fs::path scratch(const std::string& purpose) {
 
 bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
 
-// `secular ARGS` in its own process group (as a shell job), from the source tree, stdout to
-// /dev/null, stderr to a file, with `env` added to the environment.
-class Child {
-public:
-    Child(const std::vector<std::string>& args, const fs::path& err, const std::vector<std::string>& env = {}) : err_(err) {
-        std::vector<std::string> argv{executable()};
-        argv.insert(argv.end(), args.begin(), args.end());
-        std::vector<std::string> env_text = env;
-        for (char** e = environ; *e != nullptr; ++e) {
-            const std::string v = *e;
-            bool replaced = false;
-            for (const auto& mine : env) replaced = replaced || v.substr(0, v.find('=') + 1) == mine.substr(0, mine.find('=') + 1);
-            if (!replaced) env_text.push_back(v);
-        }
-        std::vector<char*> args_c, env_c;
-        for (auto& a : argv) args_c.push_back(a.data());
-        args_c.push_back(nullptr);
-        for (auto& e : env_text) env_c.push_back(e.data());
-        env_c.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_addchdir_np(&actions, source_dir.c_str());
-        posix_spawnattr_t attributes;
-        posix_spawnattr_init(&attributes);
-        posix_spawnattr_setpgroup(&attributes, 0);
-        sigset_t defaults;
-        sigemptyset(&defaults);
-        sigaddset(&defaults, SIGINT);
-        sigaddset(&defaults, SIGTERM);
-        posix_spawnattr_setsigdefault(&attributes, &defaults);
-        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
-        if (posix_spawn(&pid_, args_c[0], &actions, &attributes, args_c.data(), env_c.data()) != 0) pid_ = -1;
-        posix_spawn_file_actions_destroy(&actions);
-        posix_spawnattr_destroy(&attributes);
-    }
-    Child(const Child&) = delete;
-    Child& operator=(const Child&) = delete;
-    ~Child() {
-        if (pid_ > 0 && !status_) {
-            ::kill(-pid_, SIGKILL);
-            wait(5s);
-        }
-    }
-    [[nodiscard]] bool started() const { return pid_ > 0; }
-    void signal_group(int sig) const {
-        if (!status_) ::kill(-pid_, sig);
-    }
-    [[nodiscard]] bool running() {
-        if (status_) return false;
-        int raw = 0;
-        if (::waitpid(pid_, &raw, WNOHANG) == pid_) status_ = raw;
-        return !status_;
-    }
-    // Until stderr holds `mark` (true), or the run ends or `limit` passes (false).
-    bool wait_for(const std::string& mark, std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
-        while (std::chrono::steady_clock::now() < end) {
-            if (contains(slurp(err_), mark)) return true;
-            if (!running()) return contains(slurp(err_), mark);
-            std::this_thread::sleep_for(10ms);
-        }
-        return false;
-    }
-    // The exit code (128 + the signal for a child killed by one), or nothing after `limit`
-    // (then the group is killed).
-    std::optional<int> wait(std::chrono::milliseconds limit) {
-        const auto end = std::chrono::steady_clock::now() + secular::test::scaled(limit);
-        while (running()) {
-            if (std::chrono::steady_clock::now() > end) {
-                ::kill(-pid_, SIGKILL);
-                int raw = 0;
-                ::waitpid(pid_, &raw, 0);
-                status_ = raw;
-                return std::nullopt;
-            }
-            std::this_thread::sleep_for(10ms);
-        }
-        return WIFEXITED(*status_) ? WEXITSTATUS(*status_) : 128 + WTERMSIG(*status_);
-    }
-    [[nodiscard]] std::string err() const { return slurp(err_); }
-
-private:
-    fs::path err_;
-    pid_t pid_ = -1;
-    std::optional<int> status_;
+// `secular ARGS` in its own process group, from the source tree, stderr to a file, with `env`
+// in the environment (tests/child_process.h).
+struct Child : secular::test::ChildProcess {
+    Child(const std::vector<std::string>& args, const fs::path& err, const std::vector<std::string>& env = {})
+        : ChildProcess(executable(), args, source_dir, err, env) {}
 };
 
 // ---- N15: stdout on a full disk
@@ -204,13 +121,12 @@ TEST(TrustFaults, ASignalStopsTheResponseSweepsWithinASecond) {
                  out.string(), "--no-render"},
                 err);
         ASSERT_TRUE(c.started());
-        // Its preparation (the analysis, the compile) takes a second here, a minute or more sanitized.
-        ASSERT_TRUE(c.wait_for("sweep up", std::chrono::seconds(secular::test::scaled_seconds(60)))) << c.err();
+        ASSERT_TRUE(c.wait_for("sweep up", 60s)) << c.err();
         std::this_thread::sleep_for(1s);
         ASSERT_TRUE(c.running()) << c.err();
         c.signal_group(sig);
         const auto signalled = std::chrono::steady_clock::now();
-        const auto code = c.wait(60s);
+        const auto code = c.wait_code(60s);
         const auto took = std::chrono::steady_clock::now() - signalled;
         ASSERT_TRUE(code.has_value());
         EXPECT_EQ(*code, 128 + sig) << c.err();
@@ -232,7 +148,7 @@ TEST(TrustFaults, ASignalStopsAFloquetChartWithinASecond) {
     ASSERT_TRUE(c.running()) << c.err();
     c.signal_group(SIGINT);
     const auto signalled = std::chrono::steady_clock::now();
-    const auto code = c.wait(60s);
+    const auto code = c.wait_code(60s);
     const auto took = std::chrono::steady_clock::now() - signalled;
     ASSERT_TRUE(code.has_value());
     EXPECT_EQ(*code, 130) << c.err();
@@ -260,7 +176,7 @@ TEST(TrustFaults, AnInterruptedFiguresRunLeavesNoIndexThatReadsComplete) {
     ASSERT_TRUE(c.wait_for("certification runs", 120s)) << c.err();
     std::this_thread::sleep_for(300ms);
     c.signal_group(SIGINT);
-    const auto code = c.wait(60s);
+    const auto code = c.wait_code(60s);
     ASSERT_TRUE(code.has_value());
     EXPECT_EQ(*code, 130) << c.err();
     ASSERT_TRUE(fs::exists(dir / "figs" / "figures.json"));
@@ -276,7 +192,7 @@ TEST(TrustFaults, ACompleteFiguresRunSaysComplete) {
     const fs::path err = scratch("err") / "stderr.txt";
     Child c({"figures", "tests/specs/textbook/duffing_fifth_order.yaml", "-o", dir.string(), "--no-render"}, err);
     ASSERT_TRUE(c.started());
-    const auto code = c.wait(120s);
+    const auto code = c.wait_code(120s);
     ASSERT_TRUE(code.has_value());
     ASSERT_EQ(*code, 0) << c.err();
     const auto j = nlohmann::json::parse(slurp(dir / "figures.json"));
@@ -313,7 +229,7 @@ TEST(TrustFaults, AKilledRunsOrphanedGnuplotLeavesNoHalfDrawnImage) {
     ASSERT_TRUE(c.wait_for("figures: gnuplot", 120s)) << c.err();
     std::this_thread::sleep_for(500ms);
     c.signal_group(SIGKILL);
-    (void)c.wait(10s);
+    (void)c.wait_code(10s);
     std::vector<std::string> half;
     for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
