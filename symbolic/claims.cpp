@@ -130,19 +130,7 @@ public:
 
 
     YAML::Node load_root() {
-        for (std::size_t i = 0; i < text_.size(); ++i) {
-            const auto c = static_cast<unsigned char>(text_[i]);
-            if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t')) {
-                throw InputError({file(), yaml::line_of(text_, i), 0}, "not a text file (control character)");
-            }
-        }
-        yaml::check_single_document(text_, file(), "more than one YAML document");
-        YAML::Node root;
-        try {
-            root = YAML::Load(text_);
-        } catch (const YAML::Exception& e) {
-            throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
-        }
+        const YAML::Node root = load(text_, "more than one YAML document");
         if (root.IsNull()) throw InputError({file(), 1, 0}, "empty claims file");
         if (!root.IsMap()) fail(root, "a claims file must be a map with keys spec, paper, context, claims");
         check_duplicates(root);

@@ -73,6 +73,21 @@ YAML::Node value_or_key(const Entry& entry) { return entry.second.IsNull() ? ent
 
 void Reader::fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
+YAML::Node Reader::load(const std::string& text, const std::string& more) const {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t')) {
+            throw InputError({file_, line_of(text, i), 0}, "not a text file (control character)");
+        }
+    }
+    check_single_document(text, file_, more);
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw InputError(at(e.mark), "YAML syntax error: " + e.msg);
+    }
+}
+
 void Reader::check_duplicates(const YAML::Node& root) const {
     // Each list and map is checked once, however many aliases name it: the walk stays linear
     // in the text, where the aliases expanded may stand for a million nodes (scripts/fuzz

@@ -75,6 +75,11 @@ public:
     [[nodiscard]] SourceLocation at(const YAML::Node& node) const { return at(node.Mark()); }
     [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
 
+    // text as one YAML document: refused when it holds a control character other than a line
+    // end or a tab ("not a text file"), a second document (check_single_document, with `more`)
+    // or a syntax error, each at its place. The caller checks what the root must be.
+    [[nodiscard]] YAML::Node load(const std::string& text, const std::string& more) const;
+
     // yaml-cpp keeps both entries of a duplicated key; neither file may have one.
     void check_duplicates(const YAML::Node& node) const;
     // Every key of map is one of allowed; what names the map in the message.
