@@ -1,11 +1,13 @@
-// A child process for the tests that signal a running `secular` (test_outputs, test_trust_faults):
-// started in its own process group, as a shell job is, so that a signal to the group reaches it
-// and its own children (the compiler, gnuplot), and reaped exactly once.
+// Child processes of the tests: one that they signal while it runs (test_outputs,
+// test_trust_faults), started in its own process group as a shell job is, so that a signal to
+// the group reaches it and its own children (the compiler, gnuplot), and reaped exactly once;
+// and the address randomisation the children start with (test_reproducible, test_trust_faults).
 #pragma once
 
 #include "shell.h"
 
 #include <fcntl.h>
+#include <sys/personality.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -123,6 +125,25 @@ private:
     std::filesystem::path err_;
     pid_t pid_ = -1;
     std::optional<int> status_;
+};
+
+// Address randomisation for the children while one lives (the personality is inherited), so
+// that a test does not depend on how ctest itself was started.
+class Randomisation {
+public:
+    explicit Randomisation(bool on) : saved_(personality(0xffffffff)) {
+        if (saved_ == -1) return;
+        const auto flags = static_cast<unsigned long>(saved_);
+        personality(on ? flags & ~static_cast<unsigned long>(ADDR_NO_RANDOMIZE) : flags | ADDR_NO_RANDOMIZE);
+    }
+    ~Randomisation() {
+        if (saved_ != -1) personality(static_cast<unsigned long>(saved_));
+    }
+    Randomisation(const Randomisation&) = delete;
+    Randomisation& operator=(const Randomisation&) = delete;
+
+private:
+    int saved_;
 };
 
 }  // namespace secular::test

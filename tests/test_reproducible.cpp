@@ -7,11 +7,11 @@
 //   that only the layout differs.
 // SECULAR_UPDATE_GOLDEN=1 writes the golden files anew instead of comparing (then review the
 // diff: tests/golden/derive/README.md).
+#include "child_process.h"
 #include "shell.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/personality.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,6 +28,8 @@
 
 namespace {
 
+using secular::test::Randomisation;
+
 namespace fs = std::filesystem;
 
 const fs::path source_dir = SECULAR_SOURCE_DIR;
@@ -39,25 +41,6 @@ Output run(const std::string& exe, const std::string& args) {
     const std::string command = "cd '" + source_dir.string() + "' && '" + exe + "' " + args + " 2>/dev/null";
     return secular::test::run_shell(command);
 }
-
-// Address randomisation for the children while one lives (the personality is inherited), so
-// that a test does not depend on how ctest itself was started.
-class Randomisation {
-public:
-    explicit Randomisation(bool on) : saved_(personality(0xffffffff)) {
-        if (saved_ == -1) return;
-        const auto flags = static_cast<unsigned long>(saved_);
-        personality(on ? flags & ~static_cast<unsigned long>(ADDR_NO_RANDOMIZE) : flags | ADDR_NO_RANDOMIZE);
-    }
-    ~Randomisation() {
-        if (saved_ != -1) personality(static_cast<unsigned long>(saved_));
-    }
-    Randomisation(const Randomisation&) = delete;
-    Randomisation& operator=(const Randomisation&) = delete;
-
-private:
-    int saved_;
-};
 
 struct Spec {
     std::string group;  // derivations, textbook, engine

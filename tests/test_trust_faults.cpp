@@ -15,7 +15,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/personality.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,6 +30,8 @@
 #include <vector>
 
 namespace {
+
+using secular::test::Randomisation;
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -274,24 +275,6 @@ TEST(TrustFaults, ImagesAreRenamedIntoPlaceOnlyWhenGnuplotSucceeds) {
 }
 
 // ---- N26: the numbers of a figure and of a response, the same on every run
-
-// Address randomisation for the children while one lives (the personality is inherited).
-class Randomisation {
-public:
-    explicit Randomisation(bool on) : saved_(personality(0xffffffff)) {
-        if (saved_ == -1) return;
-        const auto flags = static_cast<unsigned long>(saved_);
-        personality(on ? flags & ~static_cast<unsigned long>(ADDR_NO_RANDOMIZE) : flags | ADDR_NO_RANDOMIZE);
-    }
-    ~Randomisation() {
-        if (saved_ != -1) personality(static_cast<unsigned long>(saved_));
-    }
-    Randomisation(const Randomisation&) = delete;
-    Randomisation& operator=(const Randomisation&) = delete;
-
-private:
-    int saved_;
-};
 
 // `exe args` from the source tree: its stdout (exit status checked).
 std::string printed(const std::string& exe, const std::string& args) {
