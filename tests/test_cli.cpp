@@ -203,7 +203,9 @@ TEST(Cli, TheDerivationTimeLimitReachesEveryCommandThatDerives) {
     const std::string spec = quoted((dir / "duffing_order25.yaml").string());
     for (const std::string& command : {"analyze " + spec, "codegen " + spec + " -o " + quoted((dir / "code").string()),
                                        "verify --no-certify " + spec}) {
-        const Result r = secular(command + " --max-order-seconds 0.1", source_dir, 60);
+        // 0.1 s per order stops order two or later, not order one (0.2 s under the sanitizers
+        // on a loaded machine): the limit scales with the tests' own.
+        const Result r = secular(command + " --max-order-seconds " + std::to_string(0.1 * secular::test::time_scale()), source_dir, 60);
         EXPECT_EQ(r.status, 2) << command << ": " << r.err;
         EXPECT_TRUE(contains(r.err, "the derivation stopped at order eps^")) << command << ": " << r.err;
         EXPECT_TRUE(contains(r.err, "--max-order-seconds")) << command << ": " << r.err;
