@@ -6,6 +6,7 @@
 // columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
+#include "symbolic/accelerations.h"
 #include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/yaml_source.h"
@@ -78,6 +79,7 @@ std::string derivative_symbol_name(const std::string& coordinate, const std::str
 }
 
 std::string derivative_alias(const std::string& coordinate) { return coordinate + "__dot"; }
+std::string acceleration_alias(const std::string& coordinate) { return coordinate + "__ddot"; }
 
 std::string to_text(const ex& e) {
     std::ostringstream out;
@@ -136,6 +138,7 @@ struct ExprRules {
     std::set<std::string> names;                // identifiers the user may write
     std::set<std::string> functions;            // one-argument functions allowed
     std::map<std::string, std::string> diffs;   // coordinate -> alias of diff(q,time)
+    std::map<std::string, std::string> accelerations;  // coordinate -> alias of diff(q,time,2)
     std::string time;
     bool free_unknowns = false;                 // other identifiers are unknowns (expansions)
     bool allow_pi = false;
@@ -145,6 +148,7 @@ struct ParsedExpr {
     ex value;
     std::vector<std::pair<std::string, std::size_t>> unknowns;  // name, offset of first use
     std::map<std::string, ex> unknown_symbols;
+    std::map<std::string, std::size_t> acceleration_at;  // coordinate -> offset of its first diff(q,t,2)
 };
 
 // Rewrites an expression for GiNaC's parser: checks every character and name, replaces
@@ -298,25 +302,67 @@ private:
         last_ = Last::function;
     }
 
-    // diff ( q , t ) with optional spaces: the derivative of coordinate q.
+    // diff ( q , t ) with optional spaces: the derivative of coordinate q. Where accelerations
+    // are allowed (the equations), also diff(q,t,2), diff(q,t,t) and diff(diff(q,t),t).
     void diff_call(std::size_t start, std::size_t paren) {
         std::size_t i = paren + 1;
+        int order = 1;
+        std::string coordinate = next_word(i);
+        if (coordinate == "diff" && (i = after_space(i)) < src_.size() && src_[i] == '(') {
+            ++i;
+            coordinate = inner_derivative(start, i);
+            order = 2;
+        }
+        const bool comma = (i = after_space(i)) < src_.size() && src_[i] == ',';
+        ++i;
+        const std::string variable = comma ? next_word(i) : "";
+        if (order == 1 && (i = after_space(i)) < src_.size() && src_[i] == ',') order = derivative_order(start, ++i);
+        const bool closed = comma && (i = after_space(i)) < src_.size() && src_[i] == ')';
+        if (!closed || coordinate.empty() || variable.empty()) malformed(start);
+        if (rules_.diffs.empty()) throw PieceError(start, "derivatives are not allowed");
+        if (variable != rules_.time)
+            throw PieceError(start, "diff(" + coordinate + "," + variable + "): derivatives are with respect to the time '" + rules_.time + "'");
+        const auto& aliases = order == 2 ? rules_.accelerations : rules_.diffs;
+        auto alias = aliases.find(coordinate);
+        if (alias == aliases.end()) {
+            if (rules_.diffs.count(coordinate) == 0)
+                throw PieceError(start, "diff(" + coordinate + "," + variable + "): '" + coordinate + "' is not a coordinate");
+            throw PieceError(start, "second derivatives are not allowed here");
+        }
+        if (order == 2) out_.acceleration_at.emplace(coordinate, start);
+        text_ += alias->second;
+        pos_ = i + 1;
+        last_ = Last::operand;
+    }
+
+    [[noreturn]] void malformed(std::size_t start) const {
+        const std::string t = rules_.time;
+        throw PieceError(start, rules_.accelerations.empty() ? "malformed derivative: write diff(q," + t + ") for a coordinate q"
+                                                             : "malformed derivative: write diff(q," + t + ") or diff(q," + t + ",2) for a coordinate q");
+    }
+
+    // The q of diff(diff(q,t),t), read from after the inner '(' to its ')'.
+    std::string inner_derivative(std::size_t start, std::size_t& i) const {
         const std::string coordinate = next_word(i);
         const bool comma = (i = after_space(i)) < src_.size() && src_[i] == ',';
         ++i;
         const std::string variable = comma ? next_word(i) : "";
         const bool closed = comma && (i = after_space(i)) < src_.size() && src_[i] == ')';
-        if (!closed || coordinate.empty() || variable.empty())
-            throw PieceError(start, "malformed derivative: write diff(q," + rules_.time + ") for a coordinate q");
-        if (rules_.diffs.empty()) throw PieceError(start, "derivatives are not allowed");
-        if (variable != rules_.time)
-            throw PieceError(start, "diff(" + coordinate + "," + variable + "): derivatives are with respect to the time '" + rules_.time + "'");
-        auto alias = rules_.diffs.find(coordinate);
-        if (alias == rules_.diffs.end())
-            throw PieceError(start, "diff(" + coordinate + "," + variable + "): '" + coordinate + "' is not a coordinate");
-        text_ += alias->second;
-        pos_ = i + 1;
-        last_ = Last::operand;
+        if (!closed || coordinate.empty() || variable != rules_.time) malformed(start);
+        ++i;
+        return coordinate;
+    }
+
+    // The third argument of diff(q,t,n): 1, 2, or the time again (diff(q,t,t)).
+    int derivative_order(std::size_t start, std::size_t& i) const {
+        const std::size_t at = after_space(i);
+        const std::string n = next_word(i);
+        if (n == "1") return 1;
+        if (n == "2" || n == rules_.time) return 2;
+        if (!n.empty() && std::all_of(n.begin(), n.end(), [](char c) { return is_digit(c); }))
+            throw PieceError(at, "diff(q," + rules_.time + "," + n + "): derivatives of order " + n +
+                                     " are not allowed (the equations are of second order: at most diff(q," + rules_.time + ",2))");
+        malformed(start);
     }
 
     std::string next_word(std::size_t& i) const {
@@ -731,8 +777,19 @@ private:
         for (const auto& c : spec_.coordinates) {
             rules.diffs[c.name] = derivative_alias(c.name);
             rules.symbols[derivative_alias(c.name)] = spec_.symbols.at(c.derivative_name);
+            rules.accelerations[c.name] = acceleration_alias(c.name);
+            rules.symbols[acceleration_alias(c.name)] = acceleration(c.name);
         }
         return rules;
+    }
+
+    // The symbol standing for diff(q,t,2) while the equations are read; solve_accelerations
+    // removes it, so it is the loader's alone (not in spec_.symbols).
+    [[nodiscard]] const GiNaC::realsymbol& acceleration(const std::string& coordinate) const {
+        auto it = accelerations_.find(coordinate);
+        if (it == accelerations_.end())
+            it = accelerations_.emplace(coordinate, GiNaC::realsymbol("diff(" + coordinate + "," + spec_.time_name + ",2)")).first;
+        return it->second;
     }
 
     // `what` names the value in messages: "the equation for y".
@@ -747,14 +804,50 @@ private:
 
     void read_equations(const Entry& equations) {
         const ExprRules rules = equation_rules();
+        std::map<std::string, std::pair<YAML::Node, std::map<std::string, std::size_t>>> places;  // for the accelerations' messages
         for (const auto& item : equations.second) {
             Coordinate& coordinate = coordinate_named(item.first.Scalar());
             const Entry entry{item.first, item.second};
             coordinate.rhs_text = scalar(entry, "the equation for " + coordinate.name);
-            coordinate.rhs = expression(entry, rules, "the equation for " + coordinate.name).value;
+            ParsedExpr parsed = expression(entry, rules, "the equation for " + coordinate.name);
+            coordinate.rhs = parsed.value;
             coordinate.rhs_where = at(item.second);
             check_real(coordinate, item.second);
+            places.emplace(coordinate.name, std::make_pair(item.second, std::move(parsed.acceleration_at)));
         }
+        solve_for_accelerations(places);
+    }
+
+    // Second derivatives on the right-hand sides (a mass matrix): the equations become
+    // q'' = M^{-1} F, exactly, for every stage after this one (symbolic/accelerations.h).
+    void solve_for_accelerations(const std::map<std::string, std::pair<YAML::Node, std::map<std::string, std::size_t>>>& places) {
+        if (std::all_of(places.begin(), places.end(), [](const auto& p) { return p.second.second.empty(); })) return;
+        AccelerationSystem system;
+        std::string positions, rates;
+        for (const auto& c : spec_.coordinates) {
+            system.rhs.push_back(c.rhs);
+            system.accelerations.push_back(acceleration(c.name));
+            system.names.push_back(c.name);
+            system.origin[spec_.symbols.at(c.name)] = 0;
+            system.origin[spec_.symbols.at(c.derivative_name)] = 0;
+            positions += c.name + " = ";
+            rates += c.derivative_name + " = ";
+        }
+        system.origin[spec_.small()] = 0;
+        system.origin_text = positions + "0, " + rates + "0, " + spec_.small_name + " = 0";
+        std::vector<ex> solved;
+        try {
+            solved = solve_accelerations(system);
+        } catch (const AccelerationError& e) {
+            const std::string& name = system.names[e.equation()];
+            const auto& [node, at_offsets] = places.at(name);
+            std::size_t offset = whole_value;
+            if (e.acceleration()) {
+                if (auto it = at_offsets.find(system.names[*e.acceleration()]); it != at_offsets.end()) offset = it->second;
+            }
+            throw InputError(piece_at(node, offset), e.what());
+        }
+        for (std::size_t i = 0; i < solved.size(); ++i) spec_.coordinates[i].rhs = solved[i];
     }
 
     // Parameters are real of either sign: a power that is real only for some of their values is
@@ -1030,6 +1123,7 @@ private:
     std::string text_;
     Spec spec_;
     std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
+    mutable std::map<std::string, GiNaC::realsymbol> accelerations_;  // coordinate -> diff(q,t,2) while reading
 };
 
 }  // namespace
