@@ -139,4 +139,28 @@ std::vector<ex> solve_accelerations(const AccelerationSystem& system) {
     return out;
 }
 
+std::optional<InertialCoupling> order_one_coupling(const AccelerationSystem& system, const std::vector<ex>& solved,
+                                                   const std::vector<ex>& coordinates, const std::vector<ex>& velocities) {
+    const GiNaC::matrix m = mass_matrix(system);
+    const unsigned n = m.rows();
+    GiNaC::matrix m0(n, n);
+    bool diagonal = true;
+    for (unsigned i = 0; i < n; ++i)
+        for (unsigned j = 0; j < n; ++j) {
+            m0(i, j) = m(i, j).subs(system.origin, GiNaC::subs_options::no_pattern).normal();
+            diagonal = diagonal && (i == j || m0(i, j).is_zero());
+        }
+    if (diagonal) return std::nullopt;
+    for (std::size_t i = 0; i < solved.size(); ++i) {
+        for (std::size_t j = 0; j < solved.size(); ++j) {
+            if (i == j) continue;
+            for (const ex& x : {coordinates[j], velocities[j]}) {
+                const ex k = solved[i].diff(GiNaC::ex_to<GiNaC::symbol>(x)).subs(system.origin, GiNaC::subs_options::no_pattern).normal();
+                if (!k.is_zero()) return InertialCoupling{i, j, k * x, m0};
+            }
+        }
+    }
+    return std::nullopt;
+}
+
 }  // namespace secular

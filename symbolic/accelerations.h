@@ -55,4 +55,20 @@ struct AccelerationSystem {
 // or when M is singular identically or at the origin.
 [[nodiscard]] std::vector<GiNaC::ex> solve_accelerations(const AccelerationSystem& system);
 
+// Where an order-one mass matrix that is not diagonal (M at the origin) couples the solved
+// equations at order one: the first equation i whose order-one linear part (at the origin, the
+// time kept) has a term in another coordinate j or its velocity. `coordinates` and `velocities`
+// are the symbols of q and q', in the order of the equations; `solved` is solve_accelerations'.
+// The oscillators of one coordinate each are then not the modes: the caller refuses the spec
+// unless it asks for normal modes. None when M at the origin is diagonal or nothing couples.
+struct InertialCoupling {
+    std::size_t equation;
+    std::size_t other;       // the coordinate it is coupled to
+    GiNaC::ex term;          // that coordinate's (or velocity's) order-one linear term
+    GiNaC::matrix mass;      // M at the origin
+};
+[[nodiscard]] std::optional<InertialCoupling> order_one_coupling(const AccelerationSystem& system, const std::vector<GiNaC::ex>& solved,
+                                                                 const std::vector<GiNaC::ex>& coordinates,
+                                                                 const std::vector<GiNaC::ex>& velocities);
+
 }  // namespace secular

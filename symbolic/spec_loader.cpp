@@ -596,6 +596,7 @@ public:
         read_equations(require(root, "equations", "the spec"));
         read_expansions(require(root, "expansion", "the spec"));
         read_leading(require(root, "leading", "the spec"));
+        if (coupled_inertia_) throw *coupled_inertia_;  // one oscillator per coordinate, coupled by an order-one inertia
         if (auto analysis = find(root, "analysis")) read_analysis(analysis->second);
         if (auto certify = find(root, "certify")) read_certify(certify->second);
         check_tex(root);
@@ -848,6 +849,27 @@ private:
             throw InputError(piece_at(node, offset), e.what());
         }
         for (std::size_t i = 0; i < solved.size(); ++i) spec_.coordinates[i].rhs = solved[i];
+        std::vector<ex> coordinates, velocities;
+        for (const auto& c : spec_.coordinates) {
+            coordinates.push_back(spec_.symbols.at(c.name));
+            velocities.push_back(spec_.symbols.at(c.derivative_name));
+        }
+        // Refused once `leading` is read (run()), here where the cause is known: the engine would
+        // only see a leading frequency that does not solve the order-one equation. Normal modes,
+        // `leading: {modes: ...}`, take such a system: the refusal is for one oscillator per coordinate.
+        if (const auto coupling = order_one_coupling(system, solved, coordinates, velocities)) {
+            const std::string& name = system.names[coupling->equation];
+            const auto& [node, at_offsets] = places.at(name);
+            const std::size_t offset = at_offsets.empty() ? whole_value : std::min_element(at_offsets.begin(), at_offsets.end(), [](const auto& a, const auto& b) {
+                                                                              return a.second < b.second;
+                                                                          })->second;
+            coupled_inertia_ = InputError(piece_at(node, offset), "the mass matrix at order one, " + to_text(coupling->mass) +
+                                                         ", couples the coordinates: solved for the accelerations, the equation for " + name +
+                                                         " has the order-one linear term " + to_text(coupling->term) + " in " +
+                                                         system.names[coupling->other] +
+                                                         ", so the oscillators of `leading` are not its modes; expand in the normal modes "
+                                                         "with `leading: {modes: [...]}`");
+        }
     }
 
     // Parameters are real of either sign: a power that is real only for some of their values is
@@ -1124,6 +1146,7 @@ private:
     Spec spec_;
     std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
     mutable std::map<std::string, GiNaC::realsymbol> accelerations_;  // coordinate -> diff(q,t,2) while reading
+    std::optional<InputError> coupled_inertia_;  // an order-one mass matrix that couples the oscillators of `leading`
 };
 
 }  // namespace
