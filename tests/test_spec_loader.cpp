@@ -320,6 +320,13 @@ const std::vector<BadSpec>& bad_specs() {
         {"exponent_huge_negative.yaml", 5, "the exponent 1e308 is too large"},
         {"title_invalid_utf8.yaml", 4, "not valid UTF-8 (byte 0xED)"},
         {"title_escaped_invalid_utf8.yaml", 4, "invalid unicode"},
+        // Second derivatives on the right-hand side (tests/test_accelerations.cpp has the whole messages).
+        {"acceleration_squared.yaml", 5, "not linear in the accelerations (in diff(v,t,2)^2)"},
+        {"acceleration_in_function.yaml", 6, "not linear in the accelerations (in sin(diff(v,t,2)))"},
+        {"acceleration_third_order.yaml", 5, "derivatives of order 3 are not allowed"},
+        {"mass_matrix_singular.yaml", 6, "the mass matrix [[1,1],[1,1]] of (diff(u,t,2), diff(v,t,2)) is singular at every state"},
+        {"mass_matrix_singular_at_rest.yaml", 6, "is singular at u = 0, diff(u,t) = 0, eps = 0"},
+        {"inertia_coupled_at_order_one.yaml", 6, "expand in the normal modes with `leading: {modes: [...]}`"},
     };
     return specs;
 }
