@@ -139,17 +139,19 @@ std::vector<ex> solve_accelerations(const AccelerationSystem& system) {
     return out;
 }
 
+GiNaC::matrix mass_at_origin(const AccelerationSystem& system) {
+    GiNaC::matrix m = mass_matrix(system);
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = m(i, j).subs(system.origin, GiNaC::subs_options::no_pattern).normal();
+    return m;
+}
+
 std::optional<InertialCoupling> order_one_coupling(const AccelerationSystem& system, const std::vector<ex>& solved,
                                                    const std::vector<ex>& coordinates, const std::vector<ex>& velocities) {
-    const GiNaC::matrix m = mass_matrix(system);
-    const unsigned n = m.rows();
-    GiNaC::matrix m0(n, n);
+    const GiNaC::matrix m0 = mass_at_origin(system);
     bool diagonal = true;
-    for (unsigned i = 0; i < n; ++i)
-        for (unsigned j = 0; j < n; ++j) {
-            m0(i, j) = m(i, j).subs(system.origin, GiNaC::subs_options::no_pattern).normal();
-            diagonal = diagonal && (i == j || m0(i, j).is_zero());
-        }
+    for (unsigned i = 0; i < m0.rows(); ++i)
+        for (unsigned j = 0; j < m0.cols(); ++j) diagonal = diagonal && (i == j || m0(i, j).is_zero());
     if (diagonal) return std::nullopt;
     for (std::size_t i = 0; i < solved.size(); ++i) {
         for (std::size_t j = 0; j < solved.size(); ++j) {

@@ -55,6 +55,9 @@ struct AccelerationSystem {
 // or when M is singular identically or at the origin.
 [[nodiscard]] std::vector<GiNaC::ex> solve_accelerations(const AccelerationSystem& system);
 
+// M at the origin (coordinates, velocities, eps at 0; the time kept): the order-one inertia.
+[[nodiscard]] GiNaC::matrix mass_at_origin(const AccelerationSystem& system);
+
 // Where an order-one mass matrix that is not diagonal (M at the origin) couples the solved
 // equations at order one: the first equation i whose order-one linear part (at the origin, the
 // time kept) has a term in another coordinate j or its velocity. `coordinates` and `velocities`

@@ -848,6 +848,23 @@ private:
             }
             throw InputError(piece_at(node, offset), e.what());
         }
+        auto first_acceleration = [&](const std::string& name) {
+            const auto& [node, at_offsets] = places.at(name);
+            const auto first = std::min_element(at_offsets.begin(), at_offsets.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+            return piece_at(node, first == at_offsets.end() ? whole_value : first->second);
+        };
+        // An inertia of order one that changes with the time makes no oscillator of constant
+        // frequency at order one (the engine would say only that the leading frequency fails).
+        const GiNaC::matrix mass0 = mass_at_origin(system);
+        for (unsigned i = 0; i < mass0.rows(); ++i) {
+            for (unsigned j = 0; j < mass0.cols(); ++j) {
+                if (!mass0(i, j).has(spec_.time())) continue;
+                throw InputError(first_acceleration(system.names[i]),
+                                 "the mass matrix at order one, " + to_text(mass0) + ", depends on the time " + spec_.time_name +
+                                     ": the order-one equations are not those of oscillators of constant frequency (put " +
+                                     spec_.small_name + " in front of the time-dependent inertia)");
+            }
+        }
         for (std::size_t i = 0; i < solved.size(); ++i) spec_.coordinates[i].rhs = solved[i];
         std::vector<ex> coordinates, velocities;
         for (const auto& c : spec_.coordinates) {
@@ -859,11 +876,7 @@ private:
         // `leading: {modes: ...}`, take such a system: the refusal is for one oscillator per coordinate.
         if (const auto coupling = order_one_coupling(system, solved, coordinates, velocities)) {
             const std::string& name = system.names[coupling->equation];
-            const auto& [node, at_offsets] = places.at(name);
-            const std::size_t offset = at_offsets.empty() ? whole_value : std::min_element(at_offsets.begin(), at_offsets.end(), [](const auto& a, const auto& b) {
-                                                                              return a.second < b.second;
-                                                                          })->second;
-            coupled_inertia_ = InputError(piece_at(node, offset), "the mass matrix at order one, " + to_text(coupling->mass) +
+            coupled_inertia_ = InputError(first_acceleration(name), "the mass matrix at order one, " + to_text(coupling->mass) +
                                                          ", couples the coordinates: solved for the accelerations, the equation for " + name +
                                                          " has the order-one linear term " + to_text(coupling->term) + " in " +
                                                          system.names[coupling->other] +

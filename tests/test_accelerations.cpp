@@ -177,6 +177,22 @@ TEST(Accelerations, APositionDependentMassIsExpandedExactly) {
     EXPECT_TRUE((rhs_of(s, "u") + (u + eps * u * du * du) / (1 + eps * u * u)).normal().is_zero()) << rhs_of(s, "u");
 }
 
+// A parametric inertia, (1 + eps*beta*cos(2t)) u'' + u = 0: the time enters the denominator,
+// which the engine expands with the forcing's harmonics. At first order it is Mathieu's
+// equation u'' + (1 - eps*beta*cos(2t)) u = 0 (Nayfeh & Mook 1979, sec. 5.2: dA/dT1 =
+// -I*beta/4*conj(A)); the second order against the quotient expanded by hand to eps^2.
+TEST(Accelerations, AParametricInertiaIsExpandedWithItsForcing) {
+    auto spec = [](const std::string& rhs) {
+        return "name: parametric_inertia\nparameters: [beta]\nequations:\n  u: \"" + rhs +
+               "\"\nexpansion:\n  u: \"u0 + eps*u1 + eps^2*u2\"\ntimescales: [T0, T1, T2]\nleading:\n"
+               "  u0: {oscillator: 1, amplitude: A}\n";
+    };
+    const Derived d = derive_text(spec("-u - eps*beta*cos(2*t)*diff(u,t,2)"));
+    ASSERT_TRUE(has_equation(d.derivation, "A", 1));
+    EXPECT_TRUE(same_expression(d.derivation.equation("A", 1)->rhs, parse("-I*beta/4*conjugate(A)", d.symbols)));
+    expect_same_equations(d, derive_text(spec("-u + eps*beta*cos(2*t)*u - eps^2*beta^2*cos(2*t)^2*u")));
+}
+
 // ---------------------------------------------------------------------------------------
 // Refusals, each with its place and its words
 
@@ -211,6 +227,9 @@ TEST(Accelerations, SpecsThatCannotBeSolvedForTheAccelerationsAreRefusedWithTheR
          ":6:16: the mass matrix at order one, [[1,1/2],[1/2,1]], couples the coordinates: solved for the accelerations, the "
          "equation for u has the order-one linear term 8/3*v in v, so the oscillators of `leading` are not its modes; expand in "
          "the normal modes with `leading: {modes: [...]}`"},
+        {"inertia_depends_on_time.yaml",
+         ":6:19: the mass matrix at order one, [[1+cos(t)]], depends on the time t: the order-one equations are not those of "
+         "oscillators of constant frequency (put eps in front of the time-dependent inertia)"},
     };
     for (const auto& [file, message] : cases) EXPECT_EQ(refusal("tests/specs/bad/" + std::string(file)), bad + file + message);
 }

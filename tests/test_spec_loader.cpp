@@ -327,6 +327,7 @@ const std::vector<BadSpec>& bad_specs() {
         {"mass_matrix_singular.yaml", 6, "the mass matrix [[1,1],[1,1]] of (diff(u,t,2), diff(v,t,2)) is singular at every state"},
         {"mass_matrix_singular_at_rest.yaml", 6, "is singular at u = 0, diff(u,t) = 0, eps = 0"},
         {"inertia_coupled_at_order_one.yaml", 6, "expand in the normal modes with `leading: {modes: [...]}`"},
+        {"inertia_depends_on_time.yaml", 6, "the mass matrix at order one, [[1+cos(t)]], depends on the time t"},
     };
     return specs;
 }
