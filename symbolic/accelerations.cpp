@@ -89,12 +89,6 @@ GiNaC::matrix minor_matrix(const GiNaC::matrix& m, unsigned r, unsigned c) {
 
 }  // namespace
 
-bool has_accelerations(const std::vector<ex>& rhs, const std::vector<ex>& accelerations) {
-    for (const auto& e : rhs)
-        if (has_any(e, accelerations)) return true;
-    return false;
-}
-
 GiNaC::matrix mass_matrix(const AccelerationSystem& system) {
     check_linear(system);
     const auto n = static_cast<unsigned>(system.rhs.size());

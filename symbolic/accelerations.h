@@ -44,9 +44,6 @@ struct AccelerationSystem {
     std::string origin_text;
 };
 
-// True when some rhs_i contains an acceleration.
-[[nodiscard]] bool has_accelerations(const std::vector<GiNaC::ex>& rhs, const std::vector<GiNaC::ex>& accelerations);
-
 // The mass matrix M = I - d rhs / d a (checked linear first).
 [[nodiscard]] GiNaC::matrix mass_matrix(const AccelerationSystem& system);
 
