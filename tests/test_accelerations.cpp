@@ -149,7 +149,7 @@ TEST(Accelerations, TheThreeSpellingsOfTheAccelerationAreOne) {
 }
 
 // tests/specs/textbook/order_one_inertia.yaml: masses 4 and 2 on the diagonal, divided out
-// exactly; the damped Duffing oscillator with cubic alpha/4 (Nayfeh & Mook 1979, 4.1.1).
+// exactly; the damped Duffing oscillator with cubic alpha/4 (Nayfeh 1981, 6.1.3 and 6.2.1).
 TEST(Accelerations, OrderOneDiagonalInertiaIsDividedOut) {
     const Derived d = derive_file("tests/specs/textbook/order_one_inertia.yaml");
     expect_equations(d, {{"A", 1, "-mu*A + 3/8*I*alpha*A^2*conjugate(A)"}, {"B", 1, "0"}});
@@ -179,7 +179,7 @@ TEST(Accelerations, APositionDependentMassIsExpandedExactly) {
 
 // A parametric inertia, (1 + eps*beta*cos(2t)) u'' + u = 0: the time enters the denominator,
 // which the engine expands with the forcing's harmonics. At first order it is Mathieu's
-// equation u'' + (1 - eps*beta*cos(2t)) u = 0 (Nayfeh & Mook 1979, sec. 5.2: dA/dT1 =
+// equation u'' + (1 - eps*beta*cos(2t)) u = 0 (Nayfeh 1981, sec. 6.1.4: dA/dT1 =
 // -I*beta/4*conj(A)); the second order against the quotient expanded by hand to eps^2.
 TEST(Accelerations, AParametricInertiaIsExpandedWithItsForcing) {
     auto spec = [](const std::string& rhs) {

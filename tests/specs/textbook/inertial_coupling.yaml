@@ -6,16 +6,15 @@
 # resonance: u^3 makes no harmonic 2), so it first shows at eps^2, as the frequency shifts of
 # the linear normal modes: det(K - w^2 M) = (1 - w^2)(4 - w^2) - eps^2*beta*gamma*w^4 = 0 gives
 # w = 1 - eps^2*beta*gamma/6 and w = 2 + 4/3*eps^2*beta*gamma. With the free Duffing
-# oscillator's known terms (Nayfeh 1981, sec. 6.2.1; Nayfeh & Mook 1979, sec. 4.1) the
-# amplitude equations are then
+# oscillator's known terms (Nayfeh 1981, sec. 6.2.1) the amplitude equations are then
 #   dA/dT1 = 3/2 I alpha A^2 conj(A),
 #   dA/dT2 = -15/16 I alpha^2 A^3 conj(A)^2 - I beta gamma/6 A,
 #   dB/dT1 = 0,  dB/dT2 = 4/3 I beta gamma B
 # (the cubic and the coupling do not meet at eps^2: u1's harmonic 2 times u0^2 makes no
-# harmonic 1). Inertial coupling of this kind: Nayfeh & Mook 1979, sec. 6.1 and 6.5.
+# harmonic 1).
 name: inertial_coupling
 title: Two oscillators coupled through their accelerations
-source: "Nayfeh & Mook 1979, sec. 6.1 (inertial coupling); the normal-mode frequencies of M, K"
+source: "the normal-mode frequencies of M and K; the Duffing terms: Nayfeh 1981, sec. 6.2.1"
 parameters: [alpha, beta, gamma]
 equations:
   u: "-u - eps*(alpha*u^3 + beta*diff(v,t,2))"

@@ -4,12 +4,12 @@
 # u'' = -(u + eps*u*u'^2)/(1 + eps*u^2), and expands the quotient in eps. At first order
 # (u0 = A e^{I T0} + c.c.: u0^2 u0'' + u0 u0'^2 has -2 A^2 conj(A) at the first harmonic)
 #   dA/dT1 = -I A^2 conj(A),
-# the frequency w = 1 - eps*a^2/4 of amplitude a = 2|A| (the softening of a growing inertia,
-# cf. Nayfeh & Mook 1979, sec. 4.1). The second order is tested against the same system with
+# the frequency w = 1 - eps*a^2/4 of amplitude a = 2|A| (the softening of a growing inertia;
+# derived here by hand, as the Duffing oscillator is in Nayfeh 1981, sec. 6.2.1). The second order is tested against the same system with
 # the quotient expanded by hand to eps^2 (tests/test_accelerations.cpp).
 name: nonlinear_inertia
 title: An oscillator whose mass grows with its displacement
-source: "the Lagrangian (1 + eps*u^2)*u'^2/2 - u^2/2; cf. Nayfeh & Mook 1979, sec. 4.1"
+source: "the Lagrangian (1 + eps*u^2)*u'^2/2 - u^2/2; the first order by hand"
 parameters: []
 equations:
   u: "-u - eps*(u^2*diff(u,t,2) + u*diff(u,t)^2)"

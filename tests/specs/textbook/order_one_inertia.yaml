@@ -5,11 +5,11 @@
 # engine divides by the mass matrix exactly: u'' = -u - eps*(2*mu*u' + alpha/4*u^3 + beta/4*v''),
 # v'' = -4*v - eps*gamma/2*u'', frequencies 1 and 2, no coupling at order one. The first-order
 # amplitude equations are then those of the damped Duffing oscillator with cubic alpha/4
-# (Nayfeh & Mook 1979, sec. 4.1.1) and a free second oscillator:
+# (Nayfeh 1981, secs. 6.1.3 and 6.2.1) and a free second oscillator:
 #   dA/dT1 = -mu A + 3/8 I alpha A^2 conj(A),  dB/dT1 = 0.
 name: order_one_inertia
 title: Two oscillators with order-one masses, coupled through their accelerations
-source: "Nayfeh & Mook 1979, sec. 4.1.1 (damped Duffing), with the masses written in"
+source: "Nayfeh 1981, secs. 6.1.3 and 6.2.1 (damped Duffing), with the masses written in"
 parameters: [mu, alpha, beta, gamma]
 equations:
   u: "-4*u - 3*diff(u,t,2) - eps*(8*mu*diff(u,t) + alpha*u^3 + beta*diff(v,t,2))"
