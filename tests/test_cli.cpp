@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -170,22 +171,28 @@ TEST(Cli, ADerivationPastItsTimeLimitStopsNamingTheOrderAndTheOption) {
     // word, eps^30 did not end. --max-order-seconds (default 60) bounds each order.
     // The limit is well below what the late orders take (0.2 to 0.4 s each on an idle machine),
     // so that the test does not depend on the machine's speed or load.
-    const Result r = secular("derive tests/specs/bad/limits/duffing_order25.yaml --max-order-seconds 0.1", source_dir, 60);
+    // (Scaled with the tests' own limits: under the sanitizers order eps alone takes 0.1 s.)
+    const std::string limit = std::to_string(0.1 * secular::test::time_scale());
+    const Result r = secular("derive tests/specs/bad/limits/duffing_order25.yaml --max-order-seconds " + limit, source_dir, 60);
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "duffing_order25.yaml:9:")) << r.err;
     EXPECT_TRUE(contains(r.err, "the derivation stopped at order eps^")) << r.err;
     EXPECT_TRUE(contains(r.err, "--max-order-seconds")) << r.err;
     EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
     // Given before the command as well.
-    const Result before = secular("--max-order-seconds 0.1 derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
+    const Result before = secular("--max-order-seconds " + limit + " derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 60);
     EXPECT_EQ(before.status, 2) << before.err;
     // Under the default limit it completes (about 3 s), with a progress line once past a second.
-    // (A slower build, under the sanitizers, gets the default limit scaled as the tests' own.)
-    const double scale = secular::test::time_scale();
-    const std::string default_limit = scale > 1 ? " --max-order-seconds " + std::to_string(secular::test::scaled_seconds(60)) : "";
-    const Result whole = secular("derive tests/specs/bad/limits/duffing_order25.yaml" + default_limit, source_dir, 120);
-    EXPECT_EQ(whole.status, 0) << whole.err;
-    EXPECT_TRUE(contains(whole.err, "s in all")) << whole.err;
+    // Not under the sanitizers (SECULAR_TEST_TIME_SCALE > 1): there the 25 orders take more than
+    // 20 minutes (eps^18 alone 135 s), and the run proves nothing about memory the limited runs
+    // above do not.
+    if (secular::test::time_scale() <= 1) {
+        const Result whole = secular("derive tests/specs/bad/limits/duffing_order25.yaml", source_dir, 120);
+        EXPECT_EQ(whole.status, 0) << whole.err;
+        EXPECT_TRUE(contains(whole.err, "s in all")) << whole.err;
+    } else {
+        std::cout << "[ NOTE ] the whole 25-order derivation is not run at SECULAR_TEST_TIME_SCALE > 1\n";
+    }
     for (const char* bad : {"nan", "inf", "-1", "x"}) {
         const Result b = secular("derive derivations/parametric_duffing.yaml --max-order-seconds " + std::string(bad), source_dir, 20);
         EXPECT_EQ(b.status, 2) << bad << ": " << b.err;
