@@ -21,7 +21,63 @@ namespace {
 // polynomial expanded every intermediate coefficient again and again: the free Duffing
 // oscillator to eps^25 spent most of its minute there, before the first order (issue 13).
 // Returns nullopt for anything else (the caller falls back to series()).
-std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu, int top) {
+std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu, int top, const GiNaC::lst& order_one);
+
+// The Taylor coefficients f^(k)(a0)/k!, k = 0, 1, 2, ... in turn, of f = sinh, cosh, tanh, log
+// or x^n (n rational, not a natural number) about a0 != 0, for the call or power `f`.
+class TaylorCoefficients {
+public:
+    TaylorCoefficients(const ex& f, const ex& a0) : f_(f), a0_(a0) {}
+
+    ex operator()(int k) {
+        const numeric kf = numeric(k);
+        if (k > 0) factorial_ *= kf;
+        if (GiNaC::is_a<GiNaC::power>(f_)) {  // binomial(n, k) a0^(n-k)
+            const numeric n = GiNaC::ex_to<numeric>(f_.op(1));
+            if (k > 0) binomial_ = binomial_ * (n - kf + 1) / kf;
+            return binomial_ * pow(a0_, n - kf);
+        }
+        if (is_function(f_, "sinh")) return (k % 2 == 0 ? sinh(a0_) : cosh(a0_)) / factorial_;
+        if (is_function(f_, "cosh")) return (k % 2 == 0 ? cosh(a0_) : sinh(a0_)) / factorial_;
+        if (is_function(f_, "log")) return k == 0 ? log(a0_) : ex(numeric(k % 2 == 0 ? -1 : 1) / kf) / pow(a0_, k);
+        // tanh: its k-th derivative is a polynomial p_k(tanh), p_0 = T, p_(k+1) = p_k'(T) (1 - T^2).
+        if (k > 0) tanh_derivative_ = (tanh_derivative_.diff(tanh_symbol_) * (1 - pow(tanh_symbol_, 2))).expand();
+        return tanh_derivative_.subs(tanh_symbol_ == tanh(a0_)) / factorial_;
+    }
+
+    static bool handles(const ex& e) {
+        if (GiNaC::is_a<GiNaC::power>(e)) {
+            if (!GiNaC::is_a<numeric>(e.op(1))) return false;
+            const numeric n = GiNaC::ex_to<numeric>(e.op(1));
+            return n.is_rational() && !n.is_nonneg_integer();
+        }
+        return is_function(e, "sinh") || is_function(e, "cosh") || is_function(e, "tanh") || is_function(e, "log");
+    }
+
+private:
+    ex f_;
+    ex a0_;
+    numeric factorial_ = 1;
+    numeric binomial_ = 1;
+    GiNaC::symbol tanh_symbol_{"T"};
+    ex tanh_derivative_ = tanh_symbol_;
+};
+
+// The product of two coefficient lists, truncated and expanded.
+std::vector<ex> truncated_product(const std::vector<ex>& a, const std::vector<ex>& b) {
+    const std::size_t size = a.size();
+    std::vector<ex> c(size, ex(0));
+    for (std::size_t i = 0; i < size; ++i) {
+        if (a[i].is_zero()) continue;
+        for (std::size_t j = 0; i + j < size; ++j) {
+            if (!b[j].is_zero()) c[i + j] += a[i] * b[j];
+        }
+    }
+    for (auto& x : c) x = x.expand();
+    return c;
+}
+
+std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu, int top, const GiNaC::lst& order_one) {
     const auto size = static_cast<std::size_t>(top + 1);
     std::vector<ex> out(size, ex(0));
     if (!e.has(mu)) {
@@ -32,20 +88,10 @@ std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu,
         if (top >= 1) out[1] = 1;
         return out;
     }
-    auto times = [&](const std::vector<ex>& a, const std::vector<ex>& b) {
-        std::vector<ex> c(size, ex(0));
-        for (std::size_t i = 0; i < size; ++i) {
-            if (a[i].is_zero()) continue;
-            for (std::size_t j = 0; i + j < size; ++j) {
-                if (!b[j].is_zero()) c[i + j] += a[i] * b[j];
-            }
-        }
-        for (auto& x : c) x = x.expand();
-        return c;
-    };
+    const auto times = truncated_product;
     if (GiNaC::is_a<GiNaC::add>(e)) {
         for (std::size_t k = 0; k < e.nops(); ++k) {
-            const auto part = truncated_coefficients(e.op(k), mu, top);
+            const auto part = truncated_coefficients(e.op(k), mu, top, order_one);
             if (!part) return std::nullopt;
             for (std::size_t i = 0; i < size; ++i) out[i] += (*part)[i];
         }
@@ -55,20 +101,20 @@ std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu,
     if (GiNaC::is_a<GiNaC::mul>(e)) {
         out[0] = 1;
         for (std::size_t k = 0; k < e.nops(); ++k) {
-            const auto part = truncated_coefficients(e.op(k), mu, top);
+            const auto part = truncated_coefficients(e.op(k), mu, top, order_one);
             if (!part) return std::nullopt;
             out = times(out, *part);
         }
         return out;
     }
-    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1))) {
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) && !TaylorCoefficients::handles(e)) {
         const numeric n = GiNaC::ex_to<numeric>(e.op(1));
         if (!n.is_pos_integer() || !n.is_integer() || n > 1000) return std::nullopt;
         if (e.op(0).is_equal(mu)) {
             if (n.to_int() <= top) out[static_cast<std::size_t>(n.to_int())] = 1;
             return out;
         }
-        auto base = truncated_coefficients(e.op(0), mu, top);
+        auto base = truncated_coefficients(e.op(0), mu, top, order_one);
         if (!base) return std::nullopt;
         // Powering by squaring, each product truncated.
         out[0] = 1;
@@ -84,7 +130,7 @@ std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu,
     const bool is_cos = GiNaC::is_the_function<GiNaC::cos_SERIAL>(e);
     const bool is_exp = GiNaC::is_the_function<GiNaC::exp_SERIAL>(e);
     if (is_sin || is_cos || is_exp) {
-        const auto arg = truncated_coefficients(e.op(0), mu, top);
+        const auto arg = truncated_coefficients(e.op(0), mu, top, order_one);
         if (!arg) return std::nullopt;
         const ex a0 = (*arg)[0];
         std::vector<ex> r = *arg;
@@ -111,6 +157,29 @@ std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu,
         }
         return out;
     }
+    // sinh, cosh, tanh, log and the other powers (1/(1+u), sqrt(1+u^2)) of a0 + r(mu): their
+    // Taylor series about a0, through the powers of r as above. Where a0 is 0 (log(u), 1/u of a
+    // small u: no series) or has an order-one coordinate in it, series() judges, as before.
+    if (TaylorCoefficients::handles(e)) {
+        if (GiNaC::is_a<GiNaC::power>(e) && e.op(0).is_equal(mu)) return std::nullopt;  // eps^(-1): a pure power, the series' own
+        const auto arg = truncated_coefficients(e.op(0), mu, top, order_one);
+        if (!arg) return std::nullopt;
+        const ex a0 = (*arg)[0];
+        if (a0.is_zero() || std::any_of(order_one.begin(), order_one.end(), [&](const ex& s) { return a0.has(s); })) return std::nullopt;
+        std::vector<ex> r = *arg;
+        r[0] = 0;
+        TaylorCoefficients coefficient(e, a0);
+        std::vector<ex> power(size, ex(0));
+        power[0] = 1;
+        for (int k = 0; k <= top; ++k) {
+            if (k > 0) power = times(power, r);
+            if (std::all_of(power.begin(), power.end(), [](const ex& x) { return x.is_zero(); })) break;
+            const ex c = coefficient(k);
+            for (std::size_t i = 0; i < size; ++i) out[i] += c * power[i];
+        }
+        for (auto& x : out) x = x.expand();
+        return out;
+    }
     return std::nullopt;
 }
 
@@ -130,6 +199,18 @@ std::optional<ex> negative_power_of_small(const ex& e, const ex& mu) {
     return std::nullopt;
 }
 
+// A log in the spec's right-hand side whose argument vanishes with mu once the expansion is
+// substituted (log(u) with u = eps*u1): log has no Taylor series about 0.
+std::optional<ex> log_of_small(const ex& rhs, const GiNaC::exmap& coordinate_subs, const ex& mu) {
+    for (auto it = rhs.preorder_begin(); it != rhs.preorder_end(); ++it) {
+        if (!is_function(*it, "log")) continue;
+        try {
+            if (it->op(0).subs(coordinate_subs, GiNaC::subs_options::no_pattern).subs(mu == 0).normal().is_zero()) return *it;
+        } catch (const std::exception&) {  // a pole at mu = 0 (log(1/u)): the negative power is reported
+        }
+    }
+    return std::nullopt;
+}
 
 bool is_trig(const ex& e) { return is_function(e, "sin") || is_function(e, "cos"); }
 
@@ -397,6 +478,12 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
         }
     }
     coordinate_subs[spec.small()] = pow(scales.mu, scales.d);
+    // The placeholders at mu^0 (order-one coordinates, rotor phases): a function of them has no
+    // expansion that the truncated Taylor series of truncated_coefficients could give.
+    GiNaC::lst order_one;
+    for (const auto& [symbol, value] : coordinate_subs) {
+        for (const std::size_t k : out.placeholders.entries_in(value.subs(scales.mu == 0))) order_one.append(out.placeholders.entries()[k].symbol);
+    }
 
     std::vector<std::pair<ex, const RotorSymbols*>> rotors;
     for (std::size_t i = 0, r = 0; i < out.unknowns.size(); ++i) {
@@ -417,6 +504,11 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
                                                   " (only periodic forcing is allowed)");
         }
         const ex residual = second_derivative[c] - rhs.subs(coordinate_subs, GiNaC::subs_options::no_pattern);
+        if (const auto term = log_of_small(coord.rhs, coordinate_subs, scales.mu)) {
+            throw InputError(coord.rhs_where, "the equation for " + coord.name + " has " + to_string(*term) + ", whose argument vanishes with " +
+                                                  spec.small_name + " once the expansion is substituted: "
+                                                  "log has no Taylor series about 0, so no expansion in powers of " + spec.small_name);
+        }
         if (negative_power_of_small(residual, scales.mu)) {
             throw InputError(coord.rhs_where, "the equation for " + coord.name + " has a negative power of a coordinate that is small " +
                                                   "(it vanishes with " + spec.small_name + " once expanded): no expansion in powers of " +
@@ -424,7 +516,7 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
         }
         ex poly;
         try {
-            if (const auto coefficients = truncated_coefficients(residual, scales.mu, top)) {
+            if (const auto coefficients = truncated_coefficients(residual, scales.mu, top, order_one)) {
                 for (int m = 0; m <= top; ++m) poly += (*coefficients)[static_cast<std::size_t>(m)] * pow(scales.mu, m);
             } else {
                 poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));

@@ -50,8 +50,8 @@ struct PieceError {
 
 const std::set<std::string>& reserved_names() {
     // GiNaC constants, the allowed functions, and what the engine prints around amplitudes.
-    static const std::set<std::string> names{"I",   "Pi",   "Euler", "Catalan",   "sin", "cos",
-                                             "exp", "sqrt", "diff",  "conjugate", "abs"};
+    static const std::set<std::string> names{"I",    "Pi",   "Euler", "Catalan",   "sin",  "cos",  "exp", "sqrt",
+                                             "diff", "sinh", "cosh",  "tanh",      "log",  "conjugate", "abs"};
     return names;
 }
 
@@ -418,6 +418,22 @@ std::optional<ex> unreal_power(const ex& rhs, const GiNaC::exmap& origin) {
     return std::nullopt;
 }
 
+// A log of a right-hand side whose argument, at rest (`rest`: coordinates, derivatives and eps
+// at 0, where the Taylor expansion takes its coefficients), is not zero and not provably positive:
+// log(-1 + u), log(alpha + u). Zero (log(u)) is the engine's to judge, with the orders.
+std::optional<std::pair<ex, ex>> nonpositive_log(const ex& rhs, const GiNaC::exmap& rest) {
+    for (GiNaC::const_preorder_iterator it = rhs.preorder_begin(); it != rhs.preorder_end(); ++it) {
+        if (!GiNaC::is_the_function<GiNaC::log_SERIAL>(*it)) continue;
+        try {
+            const ex v = it->op(0).subs(rest, GiNaC::subs_options::no_pattern).normal();
+            if (!v.is_zero() && !v.info(GiNaC::info_flags::positive)) return std::make_pair(*it, v);
+        } catch (const std::exception&) {
+            // A pole at rest (log(1/u)): the engine reports the negative power.
+        }
+    }
+    return std::nullopt;
+}
+
 // e complex at one of a few sample values of its symbols (all negative, all positive, mixed).
 bool complex_somewhere(const ex& e) {
     std::vector<ex> symbols;
@@ -727,7 +743,7 @@ private:
         std::vector<std::string> names{spec_.time_name, spec_.small_name};
         names.insert(names.end(), spec_.parameters.begin(), spec_.parameters.end());
         for (const auto& c : spec_.coordinates) names.push_back(c.name);
-        ExprRules rules = base_rules(names, {"sqrt", "sin", "cos", "exp"});
+        ExprRules rules = base_rules(names, {"sqrt", "sin", "cos", "exp", "sinh", "cosh", "tanh", "log"});
         for (const auto& c : spec_.coordinates) {
             rules.diffs[c.name] = derivative_alias(c.name);
             rules.symbols[derivative_alias(c.name)] = spec_.symbols.at(c.derivative_name);
@@ -766,6 +782,7 @@ private:
             origin[spec_.symbols.at(c.derivative_name)] = 0;
         }
         origin[spec_.small()] = GiNaC::possymbol(spec_.small_name);
+        check_log(coordinate, node, origin);
         const auto term = unreal_power(coordinate.rhs, origin);
         if (!term) return;
         std::vector<std::string> names;
@@ -780,6 +797,21 @@ private:
                                           ", but not provably to the engine, whose conjugate-symmetry checks need it";
         fail(node, "in the equation for " + coordinate.name + ": " + shown + why +
                        "; make the real quantity itself a parameter (a new one, e.g. nu, in place of " + shown + ")");
+    }
+
+    void check_log(const Coordinate& coordinate, const YAML::Node& node, GiNaC::exmap rest) const {
+        rest[spec_.small()] = 0;
+        const auto log = nonpositive_log(coordinate.rhs, rest);
+        if (!log) return;
+        std::vector<std::string> names;
+        for (const auto& p : spec_.parameters) {
+            if (log->second.has(spec_.symbols.at(p))) names.push_back(p);
+        }
+        const std::string why = names.empty() ? "which is not positive"
+                                              : "which is not positive for every real value of " + join(names) + " (parameters are real, of either sign)";
+        fail(node, "in the equation for " + coordinate.name + ": the argument of " + to_text(log->first) + " is " + to_text(log->second) +
+                       " at rest (the coordinates, their derivatives and " + spec_.small_name + " at 0), " + why +
+                       ": log is real for a positive argument only; write log(a + x) as log(a) + log(1 + x/a), with a new parameter in place of log(a)");
     }
 
     Coordinate& coordinate_named(const std::string& name) {
