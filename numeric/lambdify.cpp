@@ -21,7 +21,8 @@ std::string text(const GiNaC::ex& e) {
 const std::map<std::string, Lambdified::Op>& functions() {
     static const std::map<std::string, Lambdified::Op> table{
         {"sin", Lambdified::Op::sin}, {"cos", Lambdified::Op::cos}, {"tan", Lambdified::Op::tan},   {"exp", Lambdified::Op::exp},
-        {"log", Lambdified::Op::log}, {"sqrt", Lambdified::Op::sqrt}, {"abs", Lambdified::Op::abs}, {"tanh", Lambdified::Op::tanh}};
+        {"log", Lambdified::Op::log}, {"sqrt", Lambdified::Op::sqrt}, {"abs", Lambdified::Op::abs}, {"tanh", Lambdified::Op::tanh},
+        {"sinh", Lambdified::Op::sinh}, {"cosh", Lambdified::Op::cosh}};
     return table;
 }
 
@@ -125,6 +126,8 @@ void Lambdified::operator()(const double* in, double* out) const {
                 case Op::sqrt: stack_.back() = std::sqrt(stack_.back()); break;
                 case Op::abs: stack_.back() = std::abs(stack_.back()); break;
                 case Op::tanh: stack_.back() = std::tanh(stack_.back()); break;
+                case Op::sinh: stack_.back() = std::sinh(stack_.back()); break;
+                case Op::cosh: stack_.back() = std::cosh(stack_.back()); break;
             }
         }
         out[o] = stack_.back();

@@ -20,7 +20,7 @@ public:
     void operator()(const double* in, double* out) const;
     [[nodiscard]] std::size_t outputs() const { return starts_.size(); }
 
-    enum class Op : unsigned char { constant, input, add, mul, powi, pow, sin, cos, tan, exp, log, sqrt, abs, tanh };
+    enum class Op : unsigned char { constant, input, add, mul, powi, pow, sin, cos, tan, exp, log, sqrt, abs, tanh, sinh, cosh };
     struct Instruction {
         Op op;
         int arg = 0;        // input index, operand count, or integer exponent

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 #include <sstream>
 
 namespace secular {
@@ -24,7 +25,8 @@ namespace {
 std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu, int top, const GiNaC::lst& order_one);
 
 // The Taylor coefficients f^(k)(a0)/k!, k = 0, 1, 2, ... in turn, of f = sinh, cosh, tanh, log
-// or x^n (n rational, not a natural number) about a0 != 0, for the call or power `f`.
+// or x^n (n rational, not a natural number) about a0 (not 0 for log and x^n), for the call or
+// power `f`.
 class TaylorCoefficients {
 public:
     TaylorCoefficients(const ex& f, const ex& a0) : f_(f), a0_(a0) {}
@@ -165,7 +167,9 @@ std::optional<std::vector<ex>> truncated_coefficients(const ex& e, const ex& mu,
         const auto arg = truncated_coefficients(e.op(0), mu, top, order_one);
         if (!arg) return std::nullopt;
         const ex a0 = (*arg)[0];
-        if (a0.is_zero() || std::any_of(order_one.begin(), order_one.end(), [&](const ex& s) { return a0.has(s); })) return std::nullopt;
+        const bool singular_at_zero = GiNaC::is_a<GiNaC::power>(e) || is_function(e, "log");
+        if ((singular_at_zero && a0.is_zero()) || std::any_of(order_one.begin(), order_one.end(), [&](const ex& s) { return a0.has(s); }))
+            return std::nullopt;
         std::vector<ex> r = *arg;
         r[0] = 0;
         TaylorCoefficients coefficient(e, a0);
@@ -520,6 +524,9 @@ OrderEquations expand_orders(const Spec& spec, const Scales& scales) {
                 for (int m = 0; m <= top; ++m) poly += (*coefficients)[static_cast<std::size_t>(m)] * pow(scales.mu, m);
             } else {
                 poly = GiNaC::series_to_poly(residual.series(scales.mu == 0, top + 1));
+                // GiNaC's series of a nested power can leave an order term inside a coefficient
+                // (sqrt(1+Order(1)^2) for sqrt(1+u^2)): never an answer.
+                if (poly.has(GiNaC::Order(GiNaC::wild()))) throw std::runtime_error("GiNaC's series kept an order term in a coefficient");
             }
         } catch (const std::exception& err) {
             throw InputError(coord.rhs_where, "cannot Taylor-expand the equation for " + coord.name + " in " +

@@ -1,4 +1,4 @@
-# tan is not one of the allowed functions (sqrt, sin, cos, exp).
+# tan is not one of the allowed functions (sqrt, sin, cos, exp, sinh, cosh, tanh, log).
 name: pendulum
 equations:
   u: "-tan(u)"
