@@ -287,6 +287,18 @@ TEST(FunctionsCli, CodegenWritesTheFunctionsAndQuotientsInCxx) {
     for (const char* call : {"std::sinh(", "std::cosh(", "std::tanh(", "std::log("}) EXPECT_NE(code.find(call), std::string::npos) << call;
 }
 
+// A constant of the Taylor series in the slow flow (cosh(1) in the damping), through the
+// continuation's evaluator: a softening Duffing oscillator (u/(1+u^2)) under primary resonance.
+TEST(FunctionsCli, ResponseEvaluatesTheSeriesConstants) {
+    const fs::path spec = scratch("spec") / "response.yaml";
+    std::ofstream(spec) << spec_text("-u - eps*2*mu*diff(u,t)*cosh(1 + u) - u^3/(1 + u^2) + eps^(3/2)*k*cos((1 + eps*sigma)*t)",
+                                     "sqrt(eps)*(u0 + eps*u1)", "T0, T1", "mu, k, sigma");
+    const CliRun r = secular_cli("response " + secular::test::quoted(spec.string()) + " --parameter sigma --range -1:2 --set mu=0.1 --set k=0.3 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("folds").size(), 2U) << r.out;
+}
+
 // The full equation with sinh integrated, and the amplitude equations certified against it: the
 // error with the phase falls at the expected order 2 (measured 1.92), the modulus faster.
 TEST(FunctionsCli, SinhOscillatorCertifiesAndSimulates) {
