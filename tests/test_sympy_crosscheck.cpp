@@ -73,7 +73,9 @@ std::vector<std::string> script_arguments(const secular::Spec& spec) {
     const auto& c = spec.coordinates.at(0);
     const auto& lead = spec.leading.at(0);
     const GiNaC::numeric d = c.expansion.front().power.denom();
-    std::vector<std::string> args{"--rhs", c.rhs_text, "--omega", secular::test::str(lead.frequency),
+    // argparse reads a value such as -sinh(u) (a leading '-', no space) as an option: a space first.
+    const std::string rhs = !c.rhs_text.empty() && c.rhs_text[0] == '-' && c.rhs_text.find(' ') == std::string::npos ? " " + c.rhs_text : c.rhs_text;
+    std::vector<std::string> args{"--rhs", rhs, "--omega", secular::test::str(lead.frequency),
                                   "--a", secular::test::str(c.expansion.front().power * d),
                                   "--d", secular::test::str(d),
                                   "--orders", std::to_string(c.expansion.size() - 1)};
@@ -218,6 +220,26 @@ leading:
 // The van der Pol growth (order 1) and its amplitude-dependent frequency (order 2) do not commute.
 TEST(SympyCrosscheck, VanDerPolThirdOrder) {
     crosscheck(secular::test::derive_file("tests/specs/textbook/van_der_pol_third_order.yaml"));
+}
+
+// sinh, tanh, cosh, log and quotients (issue 22, part 5): the script takes SymPy's own Taylor
+// series of the right-hand side, the engine its truncated series about the state at rest.
+TEST(SympyCrosscheck, SinhOscillator) {
+    crosscheck(secular::test::derive_file("tests/specs/textbook/sinh_oscillator.yaml"));
+}
+
+TEST(SympyCrosscheck, FunctionsAndQuotients) {
+    crosscheck(secular::test::derive_text(R"yaml(
+name: functions
+parameters: [mu]
+equations:
+  u: "-u - eps*mu*diff(u,t)/(1 + u^2) + eps*log(1 + u)*u - tanh(u)*u^2/cosh(u) + sqrt(1 + u)*u^3"
+expansion:
+  u: "eps*(u0 + eps*u1 + eps^2*u2)"
+timescales: [T0, T1, T2]
+leading:
+  u0: {oscillator: 1, amplitude: A}
+)yaml"));
 }
 
 // The comparison can fail: the script run on a Duffing with twice the cubic coefficient

@@ -5,7 +5,8 @@ It shares no code and no algorithm with the C++ engine (symbolic/): it composes 
 one operator on truncated power series, where the engine reduces derivative placeholders
 ("jets"). For one coordinate
 
-    u'' + w^2 u = f(u, u', t, eps)        (f polynomial in u and u', cos(n t) allowed)
+    u'' + w^2 u = f(u, u', t, eps)        (f polynomial in u and u', cos(n t) allowed; sinh,
+                                            log, quotients... replaced by SymPy's Taylor series)
 
 with the expansion and the time scales
 
@@ -82,6 +83,15 @@ class MultipleScales:
         local.update({"u": self.u, "ud": self.ud, "t": self.t, "eps": self.eps})
         text = args.rhs.replace("diff(u,t)", "ud").replace("^", "**")
         self.rhs = sp.sympify(text, locals=local)
+        if not self.rhs.is_polynomial(self.u, self.ud):
+            # sinh, log, 1/(1 + u), ...: SymPy's own Taylor series in u and u', to the degree that
+            # still reaches mu^(a + N d) (a term of degree k starts at mu^(a k)).
+            if self.a == 0:
+                raise SystemExit("a right-hand side that is not a polynomial needs a small coordinate (--a > 0)")
+            s = sp.Symbol("s")
+            degree = 1 + (self.N * self.d) // self.a
+            scaled = self.rhs.subs({self.u: s * self.u, self.ud: s * self.ud}, simultaneous=True)
+            self.rhs = sp.expand(sp.series(scaled, s, 0, degree + 1).removeO().subs(s, 1))
         self.equations = {}   # k -> rhs of dA/dT_k (in A, Abar)
         self.conjugates = {}  # k -> its conjugate, the rhs of dAbar/dT_k
         self.corrections = {}  # n -> u_n (in E, A, Abar)
