@@ -131,6 +131,11 @@ INSTANTIATE_TEST_SUITE_P(
         Truncation{"damping", "-u - eps*mu*diff(u,t)/(1 + u^2)", "-u - eps*mu*diff(u,t)*(1 - u^2 + u^4)", &small_sqrt2, "mu", "", ""},
         // A log about 2, not 1: log(2) enters the amplitude equation.
         Truncation{"log_about_two", "-u - eps*u*log(2 + u)", "-u - eps*u*(log(2) + u/2 - u^2/8)", &small_eps2, "", "I/2*log(2)*A", ""},
+        // About a point other than 0: the series' constants tanh(1), sqrt(2) stay exact.
+        Truncation{"tanh_about_one", "-u - eps*u*tanh(1 + u)", "-u - eps*u*(tanh(1) + (1 - tanh(1)^2)*u)", &small_eps2, "", "", ""},
+        Truncation{"sqrt_about_two", "-u - eps*u*sqrt(2 + u)", "-u - eps*u*(sqrt(2) + u/(2*sqrt(2)))", &small_eps2, "", "", ""},
+        // A function of the velocity: a smooth friction law.
+        Truncation{"tanh_of_velocity", "-u - eps*tanh(diff(u,t))", "-u - eps*(diff(u,t) - diff(u,t)^3/3)", &small_sqrt2, "", "-1/2*A", ""},
         // Nested: sinh of a quotient, tanh of a log, a quotient of cosh.
         Truncation{"nested", "-sinh(u/(1 + u)) - eps*tanh(log(1 + u))*diff(u,t)^2/cosh(u)", "-(u - u^2 + u^3) - u^3/6 - eps*u*diff(u,t)^2",
                    &small_eps2, "", "", ""}),
