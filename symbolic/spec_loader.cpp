@@ -420,10 +420,11 @@ std::optional<ex> unreal_power(const ex& rhs, const GiNaC::exmap& origin) {
 
 // A log of a right-hand side whose argument, at rest (`rest`: coordinates, derivatives and eps
 // at 0, where the Taylor expansion takes its coefficients), is not zero and not provably positive:
-// log(-1 + u), log(alpha + u). Zero (log(u)) is the engine's to judge, with the orders.
-std::optional<std::pair<ex, ex>> nonpositive_log(const ex& rhs, const GiNaC::exmap& rest) {
+// log(-1 + u), log(alpha + u). Zero (log(u)) is the engine's to judge, with the orders, and so
+// is a log of the time (log(2 + cos(t)): not a periodic forcing it expands).
+std::optional<std::pair<ex, ex>> nonpositive_log(const ex& rhs, const GiNaC::exmap& rest, const ex& time) {
     for (GiNaC::const_preorder_iterator it = rhs.preorder_begin(); it != rhs.preorder_end(); ++it) {
-        if (!GiNaC::is_the_function<GiNaC::log_SERIAL>(*it)) continue;
+        if (!GiNaC::is_the_function<GiNaC::log_SERIAL>(*it) || it->has(time)) continue;
         try {
             const ex v = it->op(0).subs(rest, GiNaC::subs_options::no_pattern).normal();
             if (!v.is_zero() && !v.info(GiNaC::info_flags::positive)) return std::make_pair(*it, v);
@@ -801,7 +802,7 @@ private:
 
     void check_log(const Coordinate& coordinate, const YAML::Node& node, GiNaC::exmap rest) const {
         rest[spec_.small()] = 0;
-        const auto log = nonpositive_log(coordinate.rhs, rest);
+        const auto log = nonpositive_log(coordinate.rhs, rest, spec_.time());
         if (!log) return;
         std::vector<std::string> names;
         for (const auto& p : spec_.parameters) {
