@@ -77,6 +77,13 @@ struct AmplitudeInfo {
     GiNaC::ex symbol;        // the printing symbol (complex symbol, or realsymbol for a rotor)
 };
 
+// A normal mode of a spec with `leading: {modes: [...]}`: q = sum_j shape_j eta_j.
+struct ModeSummary {
+    std::string amplitude;  // A
+    GiNaC::ex frequency;
+    std::vector<std::pair<std::string, GiNaC::ex>> shape;  // physical coordinate -> component
+};
+
 struct Derivation {
     std::string name;  // the spec's name
     std::string title;
@@ -88,6 +95,11 @@ struct Derivation {
     std::vector<RotorRate> rotor_rates;
     std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0)
     std::vector<OrderReport> orders;
+    // Normal modes only (empty otherwise): the modes, and the physical unknowns u0, u1, ... of
+    // the expansion rebuilt from the modal ones (u_k = sum_j shape_j(u) eta_j_k), in the order
+    // of the expansion.
+    std::vector<ModeSummary> modes;
+    std::vector<Correction> physical;
     // What the user should know although the derivation holds: a near-resonant harmonic whose
     // small divisor magnifies a correction ("file:line:col: ..."), in the order found.
     std::vector<std::string> warnings;

@@ -1,4 +1,5 @@
 #include "symbolic/multiple_scales.h"
+#include "symbolic/normal_modes.h"
 
 #include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
@@ -807,7 +808,9 @@ Derivation Engine::result() {
 
 Derivation derive(const Spec& spec, const DeriveOptions& options) {
     Engine engine(spec, options);
-    return engine.run();
+    Derivation d = engine.run();
+    normal_modes::add_physical(spec, d);  // nothing unless leading: {modes: [...]}
+    return d;
 }
 
 }  // namespace secular

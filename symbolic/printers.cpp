@@ -610,6 +610,37 @@ std::string latex_standalone(const std::string& title, const std::string& body) 
     return os.str();
 }
 
+namespace {
+
+// Normal modes (leading: {modes: [...]}): "A: frequency 1, shape u = 1, v = 1".
+std::vector<std::string> mode_lines(const Derivation& d, Style style) {
+    std::vector<std::string> lines;
+    for (const auto& m : d.modes) {
+        std::string shape;
+        for (const auto& [coordinate, component] : m.shape) {
+            shape += (shape.empty() ? "" : style == Style::text ? ", " : ",\\ ") +
+                     (style == Style::text ? coordinate + " = " + to_string(component) : latex_name(coordinate) + " = " + to_latex(component));
+        }
+        if (style == Style::text) {
+            lines.push_back(m.amplitude + ": frequency " + to_string(m.frequency) + ", shape " + shape);
+        } else {
+            lines.push_back("\\omega_{" + amplitude_latex(d, m.amplitude) + "} &= " + to_latex(m.frequency) + ",\\quad \\text{shape } " + shape);
+        }
+    }
+    return lines;
+}
+
+std::vector<std::string> physical_lines(const Derivation& d, Style style) {
+    std::vector<std::string> lines;
+    for (const auto& c : d.physical) {
+        lines.push_back(style == Style::text ? c.unknown + " = " + format_harmonic_sum(c.value, d, Style::text)
+                                             : latex_name(c.unknown) + " &= " + format_harmonic_sum(c.value, d, Style::latex));
+    }
+    return lines;
+}
+
+}  // namespace
+
 std::string format_text_amplitude_equations(const Derivation& d) {
     std::ostringstream os;
     for (const auto& l : text_amplitude_lines(d)) os << l << '\n';
@@ -638,6 +669,8 @@ std::string format_text(const Derivation& d) {
         lines.push_back(unknown + " = " + format_harmonic_sum(value, d, Style::text));
     }
     text_section(os, "Leading order", lines);
+    text_section(os, "Normal modes", mode_lines(d, Style::text));
+    text_section(os, "Physical coordinates (q = sum of mode shape times modal coordinate)", physical_lines(d, Style::text));
     text_section(os, "Warnings", d.warnings);
     return os.str();
 }
@@ -657,6 +690,8 @@ std::string format_latex(const Derivation& d) {
         lines.push_back(latex_name(unknown) + " &= " + format_harmonic_sum(value, d, Style::latex));
     }
     latex_block(os, "Leading order", lines);
+    latex_block(os, "Normal modes", mode_lines(d, Style::latex));
+    latex_block(os, "Physical coordinates", physical_lines(d, Style::latex));
     return os.str();
 }
 
@@ -675,6 +710,16 @@ nlohmann::json to_json(const Derivation& d) {
     for (const auto& r : d.rotor_rates) j["rotor_rates"][r.amplitude] = to_string(r.expansion);
     j["leading"] = nlohmann::json::object();
     for (const auto& [unknown, value] : d.leading_solutions) j["leading"][unknown] = to_string(value);
+    if (!d.modes.empty()) {
+        j["modes"] = nlohmann::json::array();
+        for (const auto& m : d.modes) {
+            nlohmann::json shape = nlohmann::json::object();
+            for (const auto& [coordinate, component] : m.shape) shape[coordinate] = to_string(component);
+            j["modes"].push_back({{"amplitude", m.amplitude}, {"frequency", to_string(m.frequency)}, {"shape", shape}});
+        }
+        j["physical"] = nlohmann::json::object();
+        for (const auto& c : d.physical) j["physical"][c.unknown] = to_string(c.value);
+    }
     j["orders"] = nlohmann::json::array();
     for (const auto& o : d.orders) {
         j["orders"].push_back({{"eps_power", to_string(o.eps_power)},

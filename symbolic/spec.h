@@ -116,6 +116,22 @@ struct CertifyRequest {
     SourceLocation tolerance_where;
 };
 
+// `leading: {modes: [A, B, ...]}` (symbolic/normal_modes.h): the spec's coordinates are then
+// the modal ones (eta_A, ...), and this records the physical system they come from.
+struct NormalMode {
+    std::string amplitude;          // A
+    std::string coordinate;         // eta_A, its modal coordinate
+    GiNaC::ex frequency;            // exact
+    std::vector<GiNaC::ex> shape;   // one component per physical coordinate; the first non-zero is 1
+};
+
+struct NormalModes {
+    std::vector<Coordinate> physical;  // the equations and expansions as written
+    std::vector<NormalMode> modes;     // by increasing frequency, with the listed amplitudes
+    std::vector<std::vector<GiNaC::ex>> inverse;  // Phi^-1: inverse[j][i], mode j, coordinate i
+    SourceLocation where;              // the modes list
+};
+
 struct Spec {
     std::string file;  // path as given, for messages
     std::string text;  // the YAML as read: its hash (codegen::hash_text) stamps the generated code
@@ -134,6 +150,7 @@ struct Spec {
 
     std::vector<TongueRequest> tongues;
     std::optional<CertifyRequest> certify;
+    std::optional<NormalModes> normal_modes;  // leading: {modes: [...]}
     // `tex:`: how names print in LaTeX (a parameter Kt as \widetilde{K}), by name.
     std::map<std::string, std::string> tex;
 

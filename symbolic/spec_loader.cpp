@@ -8,6 +8,7 @@
 #include "symbolic/spec.h"
 #include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
+#include "symbolic/normal_modes.h"
 #include "symbolic/yaml_source.h"
 
 #include <yaml-cpp/yaml.h>
@@ -553,6 +554,7 @@ public:
         if (auto analysis = find(root, "analysis")) read_analysis(analysis->second);
         if (auto certify = find(root, "certify")) read_certify(certify->second);
         check_tex(root);
+        if (modes_) return normal_modes::modal_spec(std::move(spec_), *modes_);
         return std::move(spec_);
     }
 
@@ -653,6 +655,7 @@ private:
                          name == spec_.small_name || name == spec_.time_name;
             for (const auto& c : spec_.coordinates) known = known || c.name == name;
             for (const auto& l : spec_.leading) known = known || l.amplitude == name || l.unknown == name || l.phase == name;
+            if (modes_) known = known || std::find(modes_->amplitudes.begin(), modes_->amplitudes.end(), name) != modes_->amplitudes.end();
             if (!known) fail(entry.first, "tex: '" + name + "' is not a name of the spec (a parameter, coordinate, unknown or amplitude)");
         }
     }
@@ -841,12 +844,38 @@ private:
 
     void read_leading(const Entry& leading) {
         expect_map(leading, "leading");
+        if (auto modes = find(leading.second, "modes")) return read_modes(leading, *modes);
         for (const auto& item : leading.second) spec_.leading.push_back(read_mode({item.first, item.second}));
         for (const auto& coordinate : spec_.coordinates) {
             const std::string& unknown = coordinate.expansion.front().unknown;
             if (spec_.leading_of(unknown) == nullptr)
                 fail(leading.first, "no entry for " + unknown + ", the leading unknown of " + coordinate.name);
         }
+    }
+
+    // leading: {modes: [A, B, ...]}: the amplitudes of the normal modes, by increasing frequency
+    // (symbolic/normal_modes.h builds the modal spec once the rest is read).
+    void read_modes(const Entry& leading, const Entry& modes) {
+        check_keys(leading.second, {"modes"}, "leading (with modes, nothing else)");
+        expect_list(modes, "leading.modes");
+        normal_modes::ModeRequest request;
+        request.where = at(modes.second);
+        for (const auto& item : modes.second) {
+            const std::string name = scalar({modes.first, item}, "a mode's amplitude");
+            claim(name, "the amplitude of a normal mode", item);
+            request.amplitudes.push_back(name);
+            request.amplitude_where.push_back(at(item));
+        }
+        if (request.amplitudes.empty()) fail(modes.second, "leading.modes is empty: list one amplitude per mode");
+        // The names the modal spec adds: its coordinates eta_A and their unknowns eta_A_0, ...
+        const std::size_t terms = spec_.coordinates.front().expansion.size();
+        for (std::size_t j = 0; j < request.amplitudes.size(); ++j) {
+            const std::string coordinate = "eta_" + request.amplitudes[j];
+            const YAML::Node& item = modes.second[j];
+            claim(coordinate, "the modal coordinate of " + request.amplitudes[j], item);
+            for (std::size_t k = 0; k < terms; ++k) claim(coordinate + "_" + std::to_string(k), "an unknown of the modal coordinate " + coordinate, item);
+        }
+        modes_ = std::move(request);
     }
 
     LeadingMode read_mode(const Entry& entry) {
@@ -950,6 +979,7 @@ private:
     }
 
     [[nodiscard]] bool is_amplitude(const std::string& name) const {
+        if (modes_ && std::find(modes_->amplitudes.begin(), modes_->amplitudes.end(), name) != modes_->amplitudes.end()) return true;
         return std::any_of(spec_.leading.begin(), spec_.leading.end(), [&](const LeadingMode& m) { return m.amplitude == name; });
     }
 
@@ -1030,6 +1060,7 @@ private:
     std::string text_;
     Spec spec_;
     std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
+    std::optional<normal_modes::ModeRequest> modes_;  // leading: {modes: [...]}
 };
 
 }  // namespace

@@ -1,0 +1,13 @@
+# The two pendula of tests/specs/textbook/coupled_pendula.yaml with a symbolic stiffness k:
+# modes 1, shape (1, 1), and sqrt(1 + 2k), shape (1, -1). Refused until the engine has
+# symbolic frequencies; then it is the textbook case (dB/dT1 with w = sqrt(1 + 2k)).
+name: coupled_pendula_symbolic
+parameters: [mu, k]
+equations:
+  u: "-sin(u) - k*(u - v) - 2*eps*mu*diff(u,t)"
+  v: "-sin(v) - k*(v - u) - 2*eps*mu*diff(v,t)"
+expansion:
+  u: "sqrt(eps)*(u0 + eps*u1)"
+  v: "sqrt(eps)*(v0 + eps*v1)"
+timescales: [T0, T1]
+leading: {modes: [A, B]}
