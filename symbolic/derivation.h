@@ -96,7 +96,7 @@ struct Derivation {
     std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0)
     std::vector<OrderReport> orders;
     // Normal modes only (empty otherwise): the modes, and the physical unknowns u0, u1, ... of
-    // the expansion rebuilt from the modal ones (u_k = sum_j shape_j(u) eta_j_k), in the order
+    // the expansion rebuilt from the modal ones (u_k = sum_j shape_j(u) eta_j,k), in the order
     // of the expansion.
     std::vector<ModeSummary> modes;
     std::vector<Correction> physical;

@@ -247,7 +247,9 @@ matrix stiffness(const Spec& spec) {
     return S;
 }
 
-std::string modal_coordinate(const std::string& amplitude) { return "eta_" + amplitude; }
+// etaA, and its unknowns etaA0, etaA1, ...: no '_' before the digits, which LaTeX prints as a
+// subscript (etaA_0).
+std::string modal_coordinate(const std::string& amplitude) { return "eta" + amplitude; }
 
 }  // namespace
 
@@ -351,7 +353,7 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
         ex expansion = 0;
         for (std::size_t k = 0; k < spec.coordinates.front().expansion.size(); ++k) {
             const numeric power = spec.coordinates.front().expansion[k].power;
-            const std::string unknown = c.name + "_" + std::to_string(k);
+            const std::string unknown = c.name + std::to_string(k);
             c.expansion.push_back({unknown, power});
             expansion += GiNaC::pow(eps, power) * GiNaC::realsymbol(unknown);
         }
@@ -426,7 +428,7 @@ void add_physical(const Spec& spec, Derivation& d) {
             ex value = 0;
             bool known = true;
             for (std::size_t j = 0; j < nm.modes.size(); ++j) {
-                const auto it = modal.find(nm.modes[j].coordinate + "_" + std::to_string(k));
+                const auto it = modal.find(nm.modes[j].coordinate + std::to_string(k));
                 if (it == modal.end()) {
                     known = false;
                     break;

@@ -117,10 +117,10 @@ struct CertifyRequest {
 };
 
 // `leading: {modes: [A, B, ...]}` (symbolic/normal_modes.h): the spec's coordinates are then
-// the modal ones (eta_A, ...), and this records the physical system they come from.
+// the modal ones (etaA, ...), and this records the physical system they come from.
 struct NormalMode {
     std::string amplitude;          // A
-    std::string coordinate;         // eta_A, its modal coordinate
+    std::string coordinate;         // etaA, its modal coordinate
     GiNaC::ex frequency;            // exact
     std::vector<GiNaC::ex> shape;   // one component per physical coordinate; the first non-zero is 1
 };

@@ -867,13 +867,13 @@ private:
             request.amplitude_where.push_back(at(item));
         }
         if (request.amplitudes.empty()) fail(modes.second, "leading.modes is empty: list one amplitude per mode");
-        // The names the modal spec adds: its coordinates eta_A and their unknowns eta_A_0, ...
+        // The names the modal spec adds: its coordinates etaA and their unknowns etaA0, ...
         const std::size_t terms = spec_.coordinates.front().expansion.size();
         for (std::size_t j = 0; j < request.amplitudes.size(); ++j) {
-            const std::string coordinate = "eta_" + request.amplitudes[j];
+            const std::string coordinate = "eta" + request.amplitudes[j];
             const YAML::Node& item = modes.second[j];
             claim(coordinate, "the modal coordinate of " + request.amplitudes[j], item);
-            for (std::size_t k = 0; k < terms; ++k) claim(coordinate + "_" + std::to_string(k), "an unknown of the modal coordinate " + coordinate, item);
+            for (std::size_t k = 0; k < terms; ++k) claim(coordinate + std::to_string(k), "an unknown of the modal coordinate " + coordinate, item);
         }
         modes_ = std::move(request);
     }

@@ -76,11 +76,37 @@ TEST(NormalModes, CoupledPendula) {
     EXPECT_TRUE(same_expression(physical(d.derivation, "v0")->value, a0 - b0));
     // The spec the engine derived is the modal one, its certify.initial projected on the modes.
     ASSERT_TRUE(d.spec.normal_modes.has_value());
-    EXPECT_EQ(d.spec.coordinates.at(0).name, "eta_A");
-    EXPECT_EQ(d.spec.coordinates.at(1).name, "eta_B");
+    EXPECT_EQ(d.spec.coordinates.at(0).name, "etaA");
+    EXPECT_EQ(d.spec.coordinates.at(1).name, "etaB");
     const GiNaC::ex eps = d.spec.small();
-    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("eta_A").value, 2 * sqrt(eps) * GiNaC::numeric(1, 2)));
-    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("eta_B").value, 2 * sqrt(eps) * GiNaC::numeric(3, 10)));
+    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("etaA").value, 2 * sqrt(eps) * GiNaC::numeric(1, 2)));
+    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("etaB").value, 2 * sqrt(eps) * GiNaC::numeric(3, 10)));
+}
+
+// The modal equations are the physical ones in q = Phi eta, exactly: Phi eta'' = rhs(Phi eta).
+TEST(NormalModes, ModalEquationsAreThePhysicalOnes) {
+    for (const char* spec : {"coupled_pendula", "pendulum_spring_13"}) {
+        SCOPED_TRACE(spec);
+        const secular::Spec s = secular::load_spec(secular::test::source_path(textbook + spec + ".yaml"));
+        ASSERT_TRUE(s.normal_modes.has_value());
+        const auto& nm = *s.normal_modes;
+        GiNaC::exmap q_of_eta;
+        for (std::size_t i = 0; i < nm.physical.size(); ++i) {
+            GiNaC::ex q = 0;
+            GiNaC::ex q_dot = 0;
+            for (std::size_t j = 0; j < nm.modes.size(); ++j) {
+                q += nm.modes[j].shape[i] * s.symbols.at(s.coordinates[j].name);
+                q_dot += nm.modes[j].shape[i] * s.symbols.at(s.coordinates[j].derivative_name);
+            }
+            q_of_eta[s.symbols.at(nm.physical[i].name)] = q;
+            q_of_eta[s.symbols.at(nm.physical[i].derivative_name)] = q_dot;
+        }
+        for (std::size_t i = 0; i < nm.physical.size(); ++i) {
+            GiNaC::ex modal = 0;
+            for (std::size_t j = 0; j < nm.modes.size(); ++j) modal += nm.modes[j].shape[i] * s.coordinates[j].rhs;
+            EXPECT_TRUE(same_expression(modal, nm.physical[i].rhs.subs(q_of_eta)));
+        }
+    }
 }
 
 // The same modal equations written by hand as one oscillator per modal coordinate: the

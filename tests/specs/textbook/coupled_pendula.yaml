@@ -30,7 +30,7 @@ timescales: [T0, T1]
 leading: {modes: [A, B]}
 certify:
   parameters: {mu: 0.1}
-  # |A| = 1/2, |B| = 3/10 at t = 0: eta_A = (u + v)/2, eta_B = (u - v)/2.
+  # |A| = 1/2, |B| = 3/10 at t = 0: etaA = (u + v)/2, etaB = (u - v)/2.
   initial:
     u: {value: "2*sqrt(eps)*0.8", rate: 0}
     v: {value: "2*sqrt(eps)*0.2", rate: 0}
