@@ -294,6 +294,8 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
         modes = find_modes(S, parameters);
     } catch (const NoModes& e) {
         refuse(request, e.what());
+    } catch (const std::exception& e) {  // GiNaC's, e.g. a pole of the stiffness at the sample values
+        refuse(request, std::string("the normal modes cannot be computed: ") + e.what());
     }
     // The engine's oscillators have rational frequencies (for now): the other modes are refused
     // here, by name, until symbolic frequencies come.

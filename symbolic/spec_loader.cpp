@@ -1072,6 +1072,8 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file) {
         return spec;
     } catch (const InputError&) {
         throw;
+    } catch (const EngineError&) {  // a self-check of the modal rewrite (symbolic/normal_modes.cpp): exit 3
+        throw;
     } catch (const YAML::Exception& e) {
         throw InputError(yaml::location(file, e.mark), "YAML: " + e.msg);
     } catch (const std::exception& e) {

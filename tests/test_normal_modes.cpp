@@ -11,11 +11,13 @@
 #include "derivation_checks.h"
 
 #include "study/certification.h"
+#include "study/simulation.h"
 #include "study/study.h"
 #include "symbolic/normal_modes.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -191,6 +193,25 @@ void expect_certified(const std::string& spec) {
     const auto study = secular::Study::load(textbook + spec + ".yaml");
     const secular::CertifyOutcome out = secular::certify(study, {});
     EXPECT_EQ(out.json.at("verdict").get<std::string>(), "certified") << out.json.dump(2);
+}
+
+// simulate integrates the modal state and gives the physical coordinates beside it: the
+// physical initial state of certify.initial, and q = Phi eta at the end.
+TEST(NormalModes, SimulateGivesThePhysicalCoordinates) {
+    const auto study = secular::Study::load(textbook + "coupled_pendula.yaml");
+    secular::SimulationRequest request;
+    request.eps = 0.05;
+    request.t_end = 5;
+    const auto result = secular::simulate(study, request);
+    const auto& j = result.json;
+    const double root = std::sqrt(0.05);
+    EXPECT_NEAR(j.at("physical_initial").at("u").get<double>(), 2 * root * 0.8, 1e-14);
+    EXPECT_NEAR(j.at("physical_initial").at("v").get<double>(), 2 * root * 0.2, 1e-14);
+    const auto& f = j.at("final");
+    const auto& p = j.at("physical_final");
+    EXPECT_DOUBLE_EQ(p.at("u").get<double>(), f.at("etaA").get<double>() + f.at("etaB").get<double>());
+    EXPECT_DOUBLE_EQ(p.at("v").get<double>(), f.at("etaA").get<double>() - f.at("etaB").get<double>());
+    EXPECT_DOUBLE_EQ(p.at("diff(v,t)").get<double>(), f.at("diff(etaA,t)").get<double>() - f.at("diff(etaB,t)").get<double>());
 }
 
 TEST(NormalModes, CoupledPendulaCertified) { expect_certified("coupled_pendula"); }
