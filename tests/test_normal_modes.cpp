@@ -4,10 +4,11 @@
 // against the single pendulum of each mode, the certification against the full equations, and
 // the refusals (tests/specs/bad/modes/) with their messages.
 //
-// Can these tests fail? Before normal modes, every spec here was refused by the loader
-// ("unknown key 'modes'"... no: "'modes' is a leading unknown missing from the expansion").
-// Tried by hand (then reverted): the 1:3 coupling conj(A)^2*B written with coefficient -1/4
-// fails with the difference printed.
+// Can these tests fail? Before normal modes every spec here was refused by the loader
+// ("'modes' is a leading unknown missing from the expansion"). Tried by hand (then reverted):
+// the 1:3 coupling written 2*conj(A)^2*B in InternalResonanceOneToThree fails with
+// "difference: (1/8*I)*B*conjugate(A)^2"; and the certification itself sees the coupling
+// (InternalResonanceWithoutItsCouplingIsNotCertified).
 #include "derivation_checks.h"
 
 #include "study/certification.h"
@@ -216,6 +217,18 @@ TEST(NormalModes, SimulateGivesThePhysicalCoordinates) {
 
 TEST(NormalModes, CoupledPendulaCertified) { expect_certified("coupled_pendula"); }
 TEST(NormalModes, InternalResonanceCertified) { expect_certified("pendulum_spring_13"); }
+TEST(NormalModes, SecondOrderCertified) { expect_certified("coupled_pendula_second_order"); }
+
+// The certification sees the resonant coupling: the same equations without conj(A)^2*B and A^3
+// are not certified.
+TEST(NormalModes, InternalResonanceWithoutItsCouplingIsNotCertified) {
+    const auto study = secular::Study::load(textbook + "pendulum_spring_13.yaml");
+    secular::CertifyOptions options;
+    options.amplitude_equations = secular::test::source_path("tests/specs/modes/pendulum_spring_13_no_coupling.yaml");
+    const secular::CertifyOutcome out = secular::certify(study, options);
+    EXPECT_EQ(out.json.at("verdict").get<std::string>(), "not certified") << out.json.dump(2);
+    EXPECT_LT(out.json.at("fitted_order").get<double>(), 0.5) << out.json.dump(2);
+}
 
 // The modes of a stiffness whose characteristic polynomial has an irreducible quadratic factor:
 // masses 1, springs 2 and 1 in a chain (S = [[3, -1], [-1, 1]]): w^2 = 2 -+ sqrt(2), shapes with
