@@ -141,6 +141,26 @@ TEST(NormalModes, InternalResonanceOneToThree) {
     expect_equation(d, "B", 1, "-mu*B - I/72*(A^3 + 6*A*conjugate(A)*B + 3*B^2*conjugate(B))");
 }
 
+// Unequal masses (a mass matrix already solved for the accelerations): m1 = 1, m2 = 2, ground
+// springs 1 and 2, coupling spring 2, a quadratic spring on the first mass:
+//   u'' = -u - 2 (u - v) + eps alpha u^2,  2 v'' = -2 v - 2 (v - u).
+// S = [[3, -2], [-1, 2]] is not symmetric: w = 1, shape (1, 1); w = 2, shape (1, -1/2), so
+// Phi^-1 = [[1/3, 2/3], [2/3, -2/3]] and, with u = a + b,
+//   a'' + a = eps alpha/3 (a + b)^2,  b'' + 4 b = 2 eps alpha/3 (a + b)^2.
+// A 1:2 internal resonance: e^{i T0} has 2 conj(A) B, e^{2 i T0} has A^2, so
+//   -2i A' + 2 alpha/3 conj(A) B = 0,  -4i B' + 2 alpha/3 A^2 = 0:
+//   dA/dT1 = -i alpha/3 conj(A) B,  dB/dT1 = -i alpha/6 A^2.
+TEST(NormalModes, UnequalMassesOneToTwo) {
+    const Derived d = derive_text(
+        "name: two_masses\nparameters: [alpha]\nequations:\n"
+        "  u: \"-u - 2*(u - v) + eps*alpha*u^2\"\n  v: \"-v - (v - u)\"\n"
+        "expansion:\n  u: \"u0 + eps*u1\"\n  v: \"v0 + eps*v1\"\n"
+        "timescales: [T0, T1]\nleading: {modes: [A, B]}\n");
+    expect_modes(d, {{"A", "1", "1", "1"}, {"B", "2", "1", "-1/2"}});
+    expect_equation(d, "A", 1, "-I*alpha/3*conjugate(A)*B");
+    expect_equation(d, "B", 1, "-I*alpha/6*A^2");
+}
+
 // One mode alone: the amplitude equations of a single pendulum of that frequency, derived by
 // the engine from its one-coordinate spec.
 Derived single_pendulum(const std::string& rhs, const std::string& frequency) {
