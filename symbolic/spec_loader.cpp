@@ -9,6 +9,7 @@
 #include "symbolic/accelerations.h"
 #include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
+#include "symbolic/normal_modes.h"
 #include "symbolic/yaml_source.h"
 
 #include <yaml-cpp/yaml.h>
@@ -613,10 +614,12 @@ public:
         read_equations(require(root, "equations", "the spec"));
         read_expansions(require(root, "expansion", "the spec"));
         read_leading(require(root, "leading", "the spec"));
-        if (coupled_inertia_) throw *coupled_inertia_;  // one oscillator per coordinate, coupled by an order-one inertia
+        // One oscillator per coordinate, coupled by an order-one inertia: only normal modes can take it.
+        if (coupled_inertia_ && !modes_) throw *coupled_inertia_;
         if (auto analysis = find(root, "analysis")) read_analysis(analysis->second);
         if (auto certify = find(root, "certify")) read_certify(certify->second);
         check_tex(root);
+        if (modes_) return normal_modes::modal_spec(std::move(spec_), *modes_);
         return std::move(spec_);
     }
 
@@ -717,6 +720,7 @@ private:
                          name == spec_.small_name || name == spec_.time_name;
             for (const auto& c : spec_.coordinates) known = known || c.name == name;
             for (const auto& l : spec_.leading) known = known || l.amplitude == name || l.unknown == name || l.phase == name;
+            if (modes_) known = known || std::find(modes_->amplitudes.begin(), modes_->amplitudes.end(), name) != modes_->amplitudes.end();
             if (!known) fail(entry.first, "tex: '" + name + "' is not a name of the spec (a parameter, coordinate, unknown or amplitude)");
         }
     }
@@ -1002,12 +1006,38 @@ private:
 
     void read_leading(const Entry& leading) {
         expect_map(leading, "leading");
+        if (auto modes = find(leading.second, "modes")) return read_modes(leading, *modes);
         for (const auto& item : leading.second) spec_.leading.push_back(read_mode({item.first, item.second}));
         for (const auto& coordinate : spec_.coordinates) {
             const std::string& unknown = coordinate.expansion.front().unknown;
             if (spec_.leading_of(unknown) == nullptr)
                 fail(leading.first, "no entry for " + unknown + ", the leading unknown of " + coordinate.name);
         }
+    }
+
+    // leading: {modes: [A, B, ...]}: the amplitudes of the normal modes, by increasing frequency
+    // (symbolic/normal_modes.h builds the modal spec once the rest is read).
+    void read_modes(const Entry& leading, const Entry& modes) {
+        check_keys(leading.second, {"modes"}, "leading (with modes, nothing else)");
+        expect_list(modes, "leading.modes");
+        normal_modes::ModeRequest request;
+        request.where = at(modes.second);
+        for (const auto& item : modes.second) {
+            const std::string name = scalar({modes.first, item}, "a mode's amplitude");
+            claim(name, "the amplitude of a normal mode", item);
+            request.amplitudes.push_back(name);
+            request.amplitude_where.push_back(at(item));
+        }
+        if (request.amplitudes.empty()) fail(modes.second, "leading.modes is empty: list one amplitude per mode");
+        // The names the modal spec adds: its coordinates etaA and their unknowns etaA0, ...
+        const std::size_t terms = spec_.coordinates.front().expansion.size();
+        for (std::size_t j = 0; j < request.amplitudes.size(); ++j) {
+            const std::string coordinate = "eta" + request.amplitudes[j];
+            const YAML::Node& item = modes.second[j];
+            claim(coordinate, "the modal coordinate of " + request.amplitudes[j], item);
+            for (std::size_t k = 0; k < terms; ++k) claim(coordinate + std::to_string(k), "an unknown of the modal coordinate " + coordinate, item);
+        }
+        modes_ = std::move(request);
     }
 
     LeadingMode read_mode(const Entry& entry) {
@@ -1111,6 +1141,7 @@ private:
     }
 
     [[nodiscard]] bool is_amplitude(const std::string& name) const {
+        if (modes_ && std::find(modes_->amplitudes.begin(), modes_->amplitudes.end(), name) != modes_->amplitudes.end()) return true;
         return std::any_of(spec_.leading.begin(), spec_.leading.end(), [&](const LeadingMode& m) { return m.amplitude == name; });
     }
 
@@ -1193,6 +1224,7 @@ private:
     std::map<std::string, std::string> roles_;  // name -> what it names, to catch clashes
     mutable std::map<std::string, GiNaC::realsymbol> accelerations_;  // coordinate -> diff(q,t,2) while reading
     std::optional<InputError> coupled_inertia_;  // an order-one mass matrix that couples the oscillators of `leading`
+    std::optional<normal_modes::ModeRequest> modes_;  // leading: {modes: [...]}
 };
 
 }  // namespace
@@ -1203,6 +1235,8 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file) {
         spec.text = yaml_text;
         return spec;
     } catch (const InputError&) {
+        throw;
+    } catch (const EngineError&) {  // a self-check of the modal rewrite (symbolic/normal_modes.cpp): exit 3
         throw;
     } catch (const YAML::Exception& e) {
         throw InputError(yaml::location(file, e.mark), "YAML: " + e.msg);
