@@ -77,6 +77,16 @@ struct AmplitudeInfo {
     GiNaC::ex symbol;        // the printing symbol (complex symbol, or realsymbol for a rotor)
 };
 
+// One forced part of a leading-order solution (hard forcing, symbolic/hard_forcing.h):
+// coefficient * exp(I*(frequency*T0 + slow_phase)) + c.c. joins the leading unknown.
+struct ForcedResponse {
+    std::string unknown;       // u0
+    std::string coordinate;    // u
+    GiNaC::numeric frequency;  // W > 0, the order-one frequency of the forcing
+    GiNaC::ex coefficient;     // Lambda, exact (printing symbols)
+    GiNaC::ex slow_phase;      // sigma*T1 for a forcing detuned by eps*sigma; 0 for none
+};
+
 struct Derivation {
     std::string name;  // the spec's name
     std::string title;
@@ -86,7 +96,8 @@ struct Derivation {
     std::vector<AmplitudeEquation> equations;  // per amplitude, per slow time scale, in order
     std::vector<Correction> corrections;       // in order of the expansion
     std::vector<RotorRate> rotor_rates;
-    std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0)
+    std::map<std::string, GiNaC::ex> leading_solutions;  // u0 -> A*exp(I*T0)+conjugate(A)*exp(-I*T0) (+ forced parts)
+    std::vector<ForcedResponse> forced;  // the forced parts within leading_solutions, by unknown then frequency
     std::vector<OrderReport> orders;
     // What the user should know although the derivation holds: a near-resonant harmonic whose
     // small divisor magnifies a correction ("file:line:col: ..."), in the order found.

@@ -1,6 +1,7 @@
 #include "symbolic/multiple_scales.h"
 
 #include "symbolic/ginac_util.h"
+#include "symbolic/hard_forcing.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/jets.h"
 #include "symbolic/order_equations.h"
@@ -68,6 +69,10 @@ private:
     // `values` receives what each placeholder was given.
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current, GiNaC::exmap& values);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
+    // Hard forcing (symbolic/hard_forcing.h): the particular solution of an explicit forcing in
+    // the order-one equation of the oscillator of coordinate c, recorded in forced_; refuses a
+    // resonant one. Nothing when that equation has no such forcing (check_operator judges it).
+    void solve_leading_forcing(std::size_t c, int m, std::size_t unknown, OrderReport& report);
     // The equation of coordinate c at order m, with its correction, and with each mixed
     // second derivative composed in both orders along the flows (d^2/dt^2 as
     // (sum_k eps^k D_k)^2); it must vanish. h: the reduced forcing, correction: what solves it.
@@ -117,6 +122,7 @@ private:
     Jets jets_;
     std::vector<CoordinatePlan> plans_;
     std::map<std::size_t, ex> solutions_;   // unknown index -> correction (internal form)
+    std::map<std::size_t, ex> forced_;      // leading unknown -> its forced part (internal form)
     std::map<std::pair<std::size_t, int>, ex> phase_;  // (rotor, k) -> slow phase sum c_j T_j, j <= k
     std::map<std::size_t, std::pair<int, ex>> rate_;   // rotor -> (k, expansion of its rate to eps^k)
     std::vector<std::pair<int, int>> equations_found_;  // (amp, position) in the order found
@@ -212,8 +218,10 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
             return 0;
         }
         const ex iw = GiNaC::I * mode.w;
-        return pow(iw, a0) * jets_.jet(mode.amp, false, slow) * pow(scales_.z, mode.n) +
-               pow(-iw, a0) * jets_.jet(mode.amp, true, slow) * pow(scales_.z, -mode.n);
+        const ex free = pow(iw, a0) * jets_.jet(mode.amp, false, slow) * pow(scales_.z, mode.n) +
+                        pow(-iw, a0) * jets_.jet(mode.amp, true, slow) * pow(scales_.z, -mode.n);
+        if (auto f = forced_.find(entry.unknown); f != forced_.end()) return free + jets_.apply(entry.alpha, f->second);
+        return free;
     }
     auto it = solutions_.find(entry.unknown);
     if (it == solutions_.end()) {
@@ -264,6 +272,42 @@ void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, con
     }
 }
 
+void Engine::solve_leading_forcing(std::size_t c, int m, std::size_t unknown, OrderReport& report) {
+    const Mode& mode = plans_[c].mode;
+    if (mode.rotor >= 0 || forced_.count(unknown)) return;
+    const auto& ph = eqs_.placeholders;
+    std::vector<int> two(scales_.T.size(), 0);
+    two[0] = 2;
+    const ex residual = eqs_.residual[c].at(m);
+    const ex rest = (residual - ph.find(unknown, two) - mode.w * mode.w * ph.find(unknown, std::vector<int>(scales_.T.size(), 0))).expand();
+    const auto h = order_one_forcing(rest, !ph.entries_in(rest).empty(), scales_);
+    if (!h) return;
+    const auto& name = eqs_.unknowns[unknown].name;
+    for (const auto& [key, coeff] : *h) {
+        if (!secular(mode, key)) continue;
+        // Its response would grow like T0 at the leading order: no expansion holds.
+        const std::string term = resonant_forcing_term(spec_, spec_.coordinates[c], mode.w);
+        const std::string& e = spec_.small_name;
+        const std::string what = term.empty() ? show(coeff * harmonic_monomial(key, scales_)) : term;
+        const std::string weak = term.empty() ? e + "*K*cos(...)" : term.front() == '-' ? "-" + e + "*" + term.substr(1) : e + "*" + term;
+        throw rejected(c, m, "the forcing " + what + " is of order one and resonant with the frequency " + to_string(mode.w) + " of " +
+                                 name + ": its response would grow without bound; a forcing at the natural frequency must be weak, " +
+                                 "scaled by " + e + ": write " + weak);
+    }
+    // rest + d^2u/dT0^2 + w^2 u = 0 harmonic by harmonic, as a correction's forcing is solved.
+    const ex part = particular(c, m, *h);
+    if (options_.self_checks) {
+        const ex left = (jets_.d0(jets_.d0(part)) + mode.w * mode.w * part + rest).expand();
+        if (!left.normal().is_zero()) throw EngineError(where(c, m) + ": the forced part of " + name + " does not solve its equation; left over: " + show(left));
+        if (!(jets_.conjugate(part) - part).expand().normal().is_zero()) {
+            throw EngineError(where(c, m) + ": the forced part of " + name + " is not real: " + show(part));
+        }
+        report.checks.push_back("order-one equation of " + name + ": d^2/dT0^2 + " + to_string(mode.w * mode.w) +
+                                ", forced: its particular solution (the forced part of " + name + ") solves it and is real");
+    }
+    forced_[unknown] = part;
+}
+
 void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const {
     const auto& ph = eqs_.placeholders;
     const Mode& mode = plans_[c].mode;
@@ -296,7 +340,7 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
                                  "coupled at order one (use normal modes as coordinates)");
         }
     }
-    if (eqs_.unknowns[unknown].leading && !rest.is_zero()) {
+    if (eqs_.unknowns[unknown].leading && !rest.is_zero() && !forced_.count(unknown)) {
         throw rejected(c, m, "the order-one equation is not linear and homogeneous, extra terms " +
                              show(rest) + " (the expansion does not make the nonlinearity weak)");
     }
@@ -539,6 +583,10 @@ void Engine::solve_order(int m, OrderReport& report) {
         if (current) report.solved.push_back(eqs_.unknowns[*current].name);
     }
 
+    // Hard forcing first: its part of u0 enters this order's other equations.
+    for (const auto& [c, current] : active) {
+        if (current && eqs_.unknowns[*current].leading) solve_leading_forcing(c, m, *current, report);
+    }
     // Forcing of every active coordinate, then the solvability conditions of this order.
     std::vector<HarmonicSum> forcings;
     std::vector<GiNaC::exmap> placeholder_values;  // per active coordinate, for the reconstitution check
@@ -553,8 +601,10 @@ void Engine::solve_order(int m, OrderReport& report) {
             throw rejected(c, m, e.what());
         }
         if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
-            if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
-                                    ": d^2/dT0^2 + " + to_string(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
+            if (options_.self_checks && !forced_.count(plans_[c].mode.leading_unknown)) {
+                report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
+                                        ": d^2/dT0^2 + " + to_string(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
+            }
             continue;
         }
         for (auto& cond : conditions(c, m, forcings.back())) conds.push_back(std::move(cond));
@@ -728,6 +778,16 @@ Derivation Engine::result() {
         } else {
             out.leading_solutions[info.unknown] =
                 info.symbol * exp(GiNaC::I * mode.w * scales_.T0()) + GiNaC::conjugate(info.symbol) * exp(-GiNaC::I * mode.w * scales_.T0());
+            if (auto f = forced_.find(mode.leading_unknown); f != forced_.end()) {
+                out.leading_solutions[info.unknown] += publish(f->second);
+                std::vector<ex> slow(scales_.T.begin() + 1, scales_.T.end());
+                for (const auto& [key, coeff] : split_harmonics(f->second, scales_)) {
+                    if (key.z <= 0) continue;  // the conjugates
+                    for (const auto& [lambda, phase] : split_slow_phases(publish(coeff), slow)) {
+                        out.forced.push_back({info.unknown, info.coordinate, key.z * scales_.wb, lambda, phase});
+                    }
+                }
+            }
         }
     }
     // A slow phase's rates are states of their own: one real "amplitude" each.

@@ -675,6 +675,15 @@ nlohmann::json to_json(const Derivation& d) {
     for (const auto& r : d.rotor_rates) j["rotor_rates"][r.amplitude] = to_string(r.expansion);
     j["leading"] = nlohmann::json::object();
     for (const auto& [unknown, value] : d.leading_solutions) j["leading"][unknown] = to_string(value);
+    // Hard forcing: the forced parts within `leading`, one per frequency and slow phase (the key
+    // only when there is one, so that the output of other specs is unchanged).
+    for (const auto& f : d.forced) {
+        j["forced"].push_back({{"unknown", f.unknown},
+                               {"coordinate", f.coordinate},
+                               {"frequency", to_string(f.frequency)},
+                               {"coefficient", to_string(f.coefficient)},
+                               {"slow_phase", to_string(f.slow_phase)}});
+    }
     j["orders"] = nlohmann::json::array();
     for (const auto& o : d.orders) {
         j["orders"].push_back({{"eps_power", to_string(o.eps_power)},

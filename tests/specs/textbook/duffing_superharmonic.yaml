@@ -1,0 +1,18 @@
+# Damped Duffing oscillator driven hard (the forcing of order one) at a third of its natural
+# frequency: the superharmonic resonance of Nayfeh & Mook 1979, sec. 4.1.4,
+#   u'' + u = -eps (2 mu u' + alpha u^3) + K cos(Omega t),  3 Omega = 1 + eps sigma.
+# The forced response joins the leading order, u0 = A e^{i T0} + Lambda e^{i Omega T0} + c.c.
+# with Lambda = K/(2 (1 - 1/9)) = 9K/16 (the detuning a slow phase e^{i sigma T1/3}); its cube
+# is resonant with the free oscillation. Known answer:
+#   2 i (A' + mu A) + 6 alpha Lambda^2 A + 3 alpha A^2 conj(A) + alpha Lambda^3 e^{i sigma T1} = 0.
+name: duffing_superharmonic
+title: Duffing oscillator, superharmonic resonance (hard forcing)
+source: "Nayfeh & Mook 1979, sec. 4.1.4"
+parameters: [mu, alpha, K, sigma]
+equations:
+  u: "-u - eps*(2*mu*diff(u,t) + alpha*u^3) + K*cos((1 + eps*sigma)/3*t)"
+expansion:
+  u: "u0 + eps*u1"
+timescales: [T0, T1]
+leading:
+  u0: {oscillator: 1, amplitude: A}
