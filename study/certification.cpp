@@ -185,6 +185,8 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     for (const auto& info : d.amplitudes) {
         freqs.push_back(info.rotor ? spec.leading_of(info.unknown)->initial ? GiNaC::ex_to<GiNaC::numeric>(spec.leading_of(info.unknown)->initial->rate) : GiNaC::numeric(0) : info.frequency);
     }
+    // A hard forcing's response is part of the leading order: the window spans its period too.
+    for (const auto& f : d.forced) freqs.push_back(f.frequency);
     const double period = 2 * M_PI / rational_gcd(freqs).to_double();
     const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
     const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);

@@ -16,3 +16,9 @@ expansion:
 timescales: [T0, T1]
 leading:
   u0: {oscillator: 1, amplitude: A}
+certify:
+  parameters: {mu: 0.2, alpha: 1, K: 1, sigma: 0.5}
+  initial:
+    u: {value: 0.5, rate: 0}
+  eps: [0.05, 0.025, 0.0125]
+  horizon: 6
