@@ -77,8 +77,42 @@ Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<
     out.exponent = std::log(out.max_abs) / period;
     out.determinant = phi.determinant();
     for (std::size_t i = 0; i < n; ++i) out.orbit_gap = std::max(out.orbit_gap, std::abs(z[i] - y0[i]));
+    out.end.assign(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(n));
+    out.monodromy.assign(z.begin() + static_cast<std::ptrdiff_t>(n), z.end());
     if (!std::isfinite(out.max_abs)) out.exponent = std::numeric_limits<double>::infinity();
     return out;
+}
+
+Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
+                                 int steps) {
+    const auto n = static_cast<Eigen::Index>(flow.dimension());
+    Multipliers m = multipliers(flow, p, y0, period, steps);
+    // Newton on y(P) - y(0) = 0: (Phi - I) dy = y(0) - y(P). From the trivial state, one step
+    // solves the linear forced response; the weak nonlinearity takes a few more.
+    for (int iter = 0; iter < 30 && m.orbit_gap > 1e-11 && std::isfinite(m.orbit_gap); ++iter) {
+        Eigen::MatrixXd a(n, n);
+        Eigen::VectorXd r(n);
+        for (Eigen::Index i = 0; i < n; ++i) {
+            for (Eigen::Index j = 0; j < n; ++j) a(i, j) = m.monodromy[static_cast<std::size_t>(i * n + j)] - (i == j ? 1.0 : 0.0);
+            r(i) = y0[static_cast<std::size_t>(i)] - m.end[static_cast<std::size_t>(i)];
+        }
+        const Eigen::VectorXd dy = a.colPivHouseholderQr().solve(r);
+        // Near a resonance Phi - I is nearly singular and a full step may overshoot: halve it
+        // until the gap falls (a step that never does ends the search).
+        bool better = false;
+        for (double scale = 1; scale > 1e-3 && !better; scale /= 2) {
+            std::vector<double> y = y0;
+            for (Eigen::Index i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] += scale * dy(i);
+            Multipliers next = multipliers(flow, p, y, period, steps);
+            if (next.orbit_gap < m.orbit_gap) {
+                better = true;
+                y0 = std::move(y);
+                m = std::move(next);
+            }
+        }
+        if (!better) break;
+    }
+    return m;
 }
 
 SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const SystemChartOptions& o) {
@@ -103,7 +137,8 @@ SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const Sys
             if (!std::isfinite(o.periods[c])) continue;
             p[o.x_index] = o.x[c % nx];
             p[o.y_index] = o.y[c / nx];
-            const Multipliers m = multipliers(flow, p, o.about, o.periods[c], o.steps);
+            const Multipliers m = o.periodic_orbit ? periodic_multipliers(flow, p, o.about, o.periods[c], o.steps)
+                                                   : multipliers(flow, p, o.about, o.periods[c], o.steps);
             ch.max_abs[c] = m.max_abs;
             ch.exponent[c] = m.exponent;
             gaps[c] = m.orbit_gap;

@@ -24,11 +24,18 @@ struct Multipliers {
     double exponent = 0;                       // log(max_abs) / P
     double orbit_gap = 0;                      // max_i |y_i(P) - y_i(0)|
     double determinant = 0;                    // det Phi(P) (Liouville: exp of the integral of tr J)
+    std::vector<double> end;                   // y(P)
+    std::vector<double> monodromy;             // Phi(P), row-major
 };
 
 // `p`: the flow's parameter array; y0: the state at t = 0 (full state, flow.dimension()).
 Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, const std::vector<double>& y0,
                         double period, int steps);
+
+// The multipliers of the periodic orbit of period P found from y0 by shooting (Newton on
+// y(P) = y(0), at most 30 steps); orbit_gap says how far it got.
+Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
+                                 int steps);
 
 struct SystemChartOptions {
     std::size_t x_index = 0, y_index = 1;  // which entries of the parameter array vary
@@ -40,6 +47,9 @@ struct SystemChartOptions {
     std::vector<double> periods;
     int steps = 256;
     int threads = 0;  // 0: hardware concurrency
+    // Linearise about the periodic orbit found from `about` by Newton's method on y(P) = y(0)
+    // (shooting, per cell), not about `about` itself: a hard forcing's response (no trivial state).
+    bool periodic_orbit = false;
 };
 
 struct SystemChart {

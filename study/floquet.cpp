@@ -201,6 +201,10 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     o.about = about;
     o.steps = r.steps;
     o.threads = r.threads;
+    // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
+    // periodic orbit linearised about, found per cell by shooting from the trivial state.
+    const bool forced_orbit = r.about.empty() && !study.derivation().forced.empty();
+    o.periodic_orbit = forced_orbit;
     o.periods.resize(o.x.size() * o.y.size());
     bool frequencies_vary = false;
     for (const auto& w : td.frequencies) frequencies_vary = frequencies_vary || w.has(spec.symbols.at(r.x.name)) || w.has(spec.symbols.at(r.y.name));
@@ -231,7 +235,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     };
     std::vector<Overlay> overlays;
     std::vector<std::string> notes;
-    if (r.about.empty()) {
+    if (r.about.empty() && !forced_orbit) {
         try {
             for (const auto& t : study.analysis().tongues) {
                 if (t.about != "trivial state" || (t.parameter != r.x.name && t.parameter != r.y.name)) continue;
@@ -296,7 +300,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     }
     std::ostringstream g;
     g << "set encoding utf8\n";
-    g << "set title " << figures::quote("Floquet chart of " + spec.name + " linearised about " + (r.about.empty() ? std::string("the trivial state") : std::string("the given state")) +
+    g << "set title " << figures::quote("Floquet chart of " + spec.name + " linearised about " + (forced_orbit ? std::string("the forced response") : r.about.empty() ? std::string("the trivial state") : std::string("the given state")) +
                                      ": exponent log|λ|/P of the largest multiplier (white: stable)")
       << " font ',11' noenhanced\n";
     g << "set xlabel " << figures::quote(r.x.name) << "\nset ylabel " << figures::quote(r.y.name) << "\n";
@@ -323,7 +327,8 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     j["x"] = {{"name", r.x.name}, {"lo", r.x.lo}, {"hi", r.x.hi}, {"values", ch.x}};
     j["y"] = {{"name", r.y.name}, {"lo", r.y.lo}, {"hi", r.y.hi}, {"values", ch.y}};
     j["parameters"] = values;
-    j["about"] = r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
+    j["about"] = forced_orbit ? nlohmann::json("forced response (periodic orbit, by shooting)")
+                 : r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
     j["period"] = td.frequencies.empty() ? "2 pi / " + figures::detail::num(lowest > 0 ? lowest : 1.0, 4) + " (autonomous: the lowest leading frequency)"
                                          : std::string("2 pi / gcd of the forcing frequencies");
     j["steps_per_period"] = r.steps;
