@@ -83,12 +83,13 @@ Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<
     return out;
 }
 
-Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
-                                 int steps) {
+namespace {
+
+// Newton on y(P) - y(0) = 0 from y0: (Phi - I) dy = y(0) - y(P), a step halved until the gap
+// falls (a step that never does ends the search).
+Multipliers shoot(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period, int steps) {
     const auto n = static_cast<Eigen::Index>(flow.dimension());
     Multipliers m = multipliers(flow, p, y0, period, steps);
-    // Newton on y(P) - y(0) = 0: (Phi - I) dy = y(0) - y(P). From the trivial state, one step
-    // solves the linear forced response; the weak nonlinearity takes a few more.
     for (int iter = 0; iter < 30 && m.orbit_gap > 1e-11 && std::isfinite(m.orbit_gap); ++iter) {
         Eigen::MatrixXd a(n, n);
         Eigen::VectorXd r(n);
@@ -97,8 +98,6 @@ Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std
             r(i) = y0[static_cast<std::size_t>(i)] - m.end[static_cast<std::size_t>(i)];
         }
         const Eigen::VectorXd dy = a.colPivHouseholderQr().solve(r);
-        // Near a resonance Phi - I is nearly singular and a full step may overshoot: halve it
-        // until the gap falls (a step that never does ends the search).
         bool better = false;
         for (double scale = 1; scale > 1e-3 && !better; scale /= 2) {
             std::vector<double> y = y0;
@@ -113,6 +112,26 @@ Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std
         if (!better) break;
     }
     return m;
+}
+
+}  // namespace
+
+Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
+                                 int steps) {
+    // From y0, one Newton step solves the linear forced response, the weak nonlinearity takes a
+    // few more. Near a resonance Phi - I is nearly singular and the search may stall far from
+    // an orbit: then the flow itself is followed for 60 periods (a damped system nears its
+    // attracting orbit) and the search starts again from there.
+    Multipliers m = shoot(flow, p, y0, period, steps);
+    if (m.orbit_gap <= 1e-9 || !std::isfinite(m.orbit_gap)) return m;
+    std::vector<double> y = std::move(y0);
+    for (int k = 0; k < 60; ++k) {
+        const Multipliers once = multipliers(flow, p, y, period, steps);
+        if (!std::isfinite(once.orbit_gap)) return m;
+        y = once.end;
+    }
+    Multipliers again = shoot(flow, p, y, period, steps);
+    return again.orbit_gap < m.orbit_gap ? again : m;
 }
 
 SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const SystemChartOptions& o) {

@@ -33,7 +33,8 @@ Multipliers multipliers(const generated::GeneratedFlow& flow, const std::vector<
                         double period, int steps);
 
 // The multipliers of the periodic orbit of period P found from y0 by shooting (Newton on
-// y(P) = y(0), at most 30 steps); orbit_gap says how far it got.
+// y(P) = y(0), at most 30 steps; where it stalls, again after following the flow for 60
+// periods); orbit_gap says how far it got.
 Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
                                  int steps);
 

@@ -112,3 +112,9 @@ if(Python_EXECUTABLE)
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
   endif()
 endif()
+
+# test_hard_forcing runs certify, derive and floquet end to end on the hard-forced specs.
+if(TARGET test_hard_forcing)
+  target_compile_definitions(test_hard_forcing PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
+  add_dependencies(test_hard_forcing secular)
+endif()
