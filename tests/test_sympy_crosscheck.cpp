@@ -220,6 +220,26 @@ TEST(SympyCrosscheck, VanDerPolThirdOrder) {
     crosscheck(secular::test::derive_file("tests/specs/textbook/van_der_pol_third_order.yaml"));
 }
 
+// Hard forcing at second order: the subharmonic resonance (Nayfeh & Mook 1979, sec. 4.1.5)
+// without detuning, the forced part -K/16 (e^{3 i T0} + c.c.) of u0 fed through u1 into dA/dT2;
+// the script adds it to its own u0 from its order-one residual (--hard).
+TEST(SympyCrosscheck, SubharmonicHardForcingSecondOrder) {
+    const auto d = secular::test::derive_text(R"yaml(
+name: subharmonic_second_order
+parameters: [mu, alpha, K]
+equations:
+  u: "-u - eps*(2*mu*diff(u,t) + alpha*u^3) + K*cos(3*t)"
+expansion:
+  u: "u0 + eps*u1 + eps^2*u2"
+timescales: [T0, T1, T2]
+leading:
+  u0: {oscillator: 1, amplitude: A}
+)yaml");
+    auto args = script_arguments(d.spec);
+    args.emplace_back("--hard");
+    crosscheck(d, args);
+}
+
 // The comparison can fail: the script run on a Duffing with twice the cubic coefficient
 // disagrees with the engine's Duffing, equation by equation.
 TEST(SympyCrosscheck, DetectsADifferentSystem) {

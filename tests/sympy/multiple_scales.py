@@ -34,9 +34,13 @@ Output: JSON with the amplitude equations dA/dT_k = rhs and the corrections u_n 
 harmonics written exp(k*I*T0)), expressions in A, Abar, the parameters, '^' for powers
 (GiNaC's parser syntax).
 
+With --hard, a forcing of order one (cos(n t), n a multiple of w other than +-w) joins the
+leading solution with its particular solution: u_0 = A E + c.c. + sum_m F_m E^m / (w^2 - m^2 w^2),
+F_m the harmonics of the order-one residual (hard forcing; no detuning).
+
 Usage:
   multiple_scales.py --rhs "-u - eps*u^3" [--omega 1] [--a 0] [--d 1] --orders 2
-                     [--timescales 0,1,2] [--parameters mu,alpha]
+                     [--timescales 0,1,2] [--parameters mu,alpha] [--hard]
 (--rhs is f + (-w^2 u), i.e. the whole right-hand side of u'' = rhs; `ud` or diff(u,t)
 stands for u'; eps and t may appear.)
 """
@@ -58,6 +62,7 @@ def parse_args(argv):
     p.add_argument("--orders", type=int, required=True, help="N: corrections u_1..u_N")
     p.add_argument("--timescales", default=None, help="k of each T_k, default 0..N")
     p.add_argument("--parameters", default="", help="comma-separated real parameters")
+    p.add_argument("--hard", action="store_true", help="an order-one forcing joins u_0")
     return p.parse_args(argv)
 
 
@@ -85,6 +90,8 @@ class MultipleScales:
         self.equations = {}   # k -> rhs of dA/dT_k (in A, Abar)
         self.conjugates = {}  # k -> its conjugate, the rhs of dAbar/dT_k
         self.corrections = {}  # n -> u_n (in E, A, Abar)
+        self.hard = args.hard
+        self.forced = 0        # the forced part of u_0 (--hard)
 
     def D0(self, f):
         """d/dT0 of a Laurent polynomial in E = exp(i w T0)."""
@@ -142,7 +149,7 @@ class MultipleScales:
 
     def solution(self, upto):
         """u = mu^a sum_{j<upto} mu^(d j) u_j, u_0 the leading solution, as a series in mu."""
-        u = {self.a: self.A * self.E + self.Abar / self.E}
+        u = {self.a: self.A * self.E + self.Abar / self.E + self.forced}
         for j in range(1, upto):
             u[self.a + self.d * j] = self.corrections[j]
         return u
@@ -190,6 +197,12 @@ class MultipleScales:
 
     def check_order_one(self):
         r0 = self.residual_at(0)
+        if r0 != 0 and self.hard:
+            h = self.harmonics(r0)
+            if any(abs(m) <= 1 for m in h):
+                raise SystemExit("the order-one forcing %s is resonant or constant" % r0)
+            self.forced = sp.expand(sum(c * self.E ** m / (self.w ** 2 - (m * self.w) ** 2) for m, c in h.items()))
+            r0 = self.residual_at(0)
         if r0 != 0:
             raise SystemExit("u0 = A exp(i w T0) + c.c. does not solve the order-one equation: %s" % r0)
 
