@@ -6,9 +6,9 @@
 //
 // Before hard forcing, each of these specs was refused ("the order-one equation is not linear
 // and homogeneous"): every test here failed. Can they fail now? Tried by hand (then reverted):
-// Lambda = K/(2(w^2 + W^2)) in the engine fails the three known answers and the self-check of
-// the forced part; the certification window left at 2 pi fails the superharmonic certification
-// (order with the phase 0.65).
+// Lambda doubled in the engine is caught by its own check of the forced part at order one (an
+// EngineError: seven of the tests fail); the certification window left at 2 pi fails the
+// superharmonic certification (order with the phase 0.65).
 #include "derivation_checks.h"
 #include "shell.h"
 #include "symbolic/analysis.h"
