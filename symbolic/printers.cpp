@@ -720,6 +720,15 @@ nlohmann::json to_json(const Derivation& d) {
         j["physical"] = nlohmann::json::object();
         for (const auto& c : d.physical) j["physical"][c.unknown] = to_string(c.value);
     }
+    // Hard forcing: the forced parts within `leading`, one per frequency and slow phase (the key
+    // only when there is one, so that the output of other specs is unchanged).
+    for (const auto& f : d.forced) {
+        j["forced"].push_back({{"unknown", f.unknown},
+                               {"coordinate", f.coordinate},
+                               {"frequency", to_string(f.frequency)},
+                               {"coefficient", to_string(f.coefficient)},
+                               {"slow_phase", to_string(f.slow_phase)}});
+    }
     j["orders"] = nlohmann::json::array();
     for (const auto& o : d.orders) {
         j["orders"].push_back({{"eps_power", to_string(o.eps_power)},
