@@ -201,22 +201,8 @@ std::string certify(const secular::Study& study, const std::vector<double>& eps)
     return secular::certify(study, options).json.dump();
 }
 
-// The csv header's names: commas inside parentheses belong to a name (`diff(u,t)`).
-std::vector<std::string> header_names(const std::string& line) {
-    std::vector<std::string> names(1);
-    int depth = 0;
-    for (char c : line) {
-        if (c == ',' && depth == 0) {
-            names.emplace_back();
-            continue;
-        }
-        depth += c == '(' ? 1 : c == ')' ? -1 : 0;
-        names.back() += c;
-    }
-    return names;
-}
-
-// The trajectory as columns (t first, then the names of `secular simulate --format csv`) and
+// The trajectory as columns (t first, then the state's names as in the JSON: diff(u,t), where
+// the CSV header says du_dt) and
 // the run's statistics; the final state is the last row.
 py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
                   const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
@@ -249,8 +235,9 @@ py::dict simulate(const secular::Study& study, std::optional<double> eps, const 
     std::string line;
     std::vector<std::string> names;
     std::vector<std::vector<double>> columns;
-    if (std::getline(table, line)) {
-        names = header_names(line);
+    if (std::getline(table, line)) {  // the header: the names are the result's
+        names.push_back("t");
+        names.insert(names.end(), result.names.begin(), result.names.end());
         columns.resize(names.size());
     }
     while (std::getline(table, line)) {

@@ -84,6 +84,32 @@ std::pair<std::string, std::string> split_assignment(const std::string& text, co
     return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
 }
 
+}  // namespace
+
+std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec) {
+    auto [name, value] = split_assignment(text, "--set", spec);
+    if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
+        throw InputError({spec.file, 0, 0}, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
+                                                (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
+    return {name, value};
+}
+
+double option_value(const std::string& text, const Spec& spec, double eps, const std::string& what) { return evaluate(text, spec, eps, what); }
+
+double certify_value(const GiNaC::ex& value, const Spec& spec, double eps, const std::string& what) { return evaluate(value, spec, eps, what); }
+
+std::string csv_name(const std::string& state_name) {
+    // diff(q,t) -> dq_dt; anything else as it is (coordinates are identifiers).
+    if (state_name.starts_with("diff(") && state_name.ends_with(")")) {
+        const std::string inside = state_name.substr(5, state_name.size() - 6);
+        if (const auto comma = inside.find(','); comma != std::string::npos && inside.find(',', comma + 1) == std::string::npos)
+            return "d" + inside.substr(0, comma) + "_d" + inside.substr(comma + 1);
+    }
+    return state_name;
+}
+
+namespace {
+
 // The run, resolved from the spec and the options.
 struct Setup {
     double eps = 0;
@@ -144,10 +170,7 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
         for (const auto& [name, value] : spec.certify->parameters)
             s.parameters[name] = evaluate(value, spec, s.eps, "certify.parameters." + name);
     for (const auto& text : c.set) {
-        const auto [name, value] = split_assignment(text, "--set", spec);
-        if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
-            throw InputError(where, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
-                                        (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
+        const auto [name, value] = parameter_assignment(text, spec);
         s.parameters[name] = evaluate(value, spec, s.eps, "--set " + name);
     }
     for (const auto& name : spec.parameters)
@@ -293,8 +316,15 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     std::ostringstream table;  // the csv, written only when the run succeeded
     table << std::setprecision(17);
     if (csv) {
-        table << "t";
-        for (const auto& n : names) table << ',' << n;
+        // Names without commas (`du_dt` for diff(u,t)): a header every CSV reader takes.
+        std::vector<std::string> header{"t"};
+        for (const auto& n : names) {
+            std::string column = csv_name(n);
+            // Unique: a coordinate named du_dt beside u would meet diff(u,t)'s column.
+            while (std::find(header.begin(), header.end(), column) != header.end()) column += '_';
+            header.push_back(column);
+        }
+        for (std::size_t i = 0; i < header.size(); ++i) table << (i == 0 ? "" : ",") << header[i];
         table << '\n';
     }
     std::vector<double> observed;
@@ -325,6 +355,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         stats = numeric::integrate(system, 0, s.t_end, y, options, times, sampler);
     }
     result.stats = stats;
+    result.names = names;
     if (stats.stiff_from >= 0) {
         std::ostringstream os;
         os << stats.method << " took " << stats.steps << " steps: the problem seems stiff from t = " << stats.stiff_from

@@ -32,12 +32,25 @@ struct SimulationRequest {
 
 struct SimulationResult {
     nlohmann::ordered_json json;  // format json: what `secular simulate` prints
-    std::string csv;              // format csv: the trajectory
+    std::string csv;              // format csv: the trajectory (header: t and the csv_name of each state)
+    std::vector<std::string> names;  // the state's names (u, diff(u,t), ...), as in the JSON
     numeric::IntegrationStats stats;
     std::optional<double> energy_drift;  // max relative drift, conservative systems
 };
 
 // Throws InputError for bad options, numeric::IntegrationError when the integration fails.
 SimulationResult simulate(const Study& study, const SimulationRequest& request);
+
+// The CSV name of a state variable: `diff(u,t)` becomes `du_dt` (a name without commas or
+// parentheses, which every CSV reader, numpy.genfromtxt(names=True) included, takes as is).
+std::string csv_name(const std::string& state_name);
+
+// The pieces of the options other commands share (`compare --handwritten --set`):
+// a value, a number or an expression in eps (2*eps*sqrt(0.52), Pi/4), at eps;
+double option_value(const std::string& text, const Spec& spec, double eps, const std::string& what);
+// a certify value (it may contain eps) at eps;
+double certify_value(const GiNaC::ex& value, const Spec& spec, double eps, const std::string& what);
+// --set P=V: (P, V) with P checked against the spec's parameters. All throw InputError.
+std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec);
 
 }  // namespace secular

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -271,7 +272,7 @@ TEST(SimulateCli, CsvTrajectory) {
     std::istringstream lines(r.out);
     std::string header, line;
     std::getline(lines, header);
-    EXPECT_EQ(header, "t,x,diff(x,t),y,diff(y,t)");
+    EXPECT_EQ(header, "t,x,dx_dt,y,dy_dt");  // no commas inside names (design.md)
     int rows = 0;
     std::string last;
     while (std::getline(lines, line)) {
@@ -281,6 +282,37 @@ TEST(SimulateCli, CsvTrajectory) {
     EXPECT_EQ(rows, 11);
     EXPECT_EQ(last.rfind("10,", 0), 0u) << last;
     EXPECT_TRUE(contains(r.err, "energy drift")) << r.err;
+}
+
+// design.md: "a header that CSV readers take (no unquoted commas in names)". The old header
+// t,x,diff(x,t),... split into seven columns over five values in every reader.
+TEST(SimulateCli, CsvHeaderIsReadByCsvReaders) {
+    if (secular::test::run_shell("python3 -c 'pass' 2>/dev/null").status != 0) GTEST_SKIP() << "python3 is not installed";
+    const fs::path csv = fs::temp_directory_path() / "secular_test_simulate_readers.csv";
+    const Result r = secular_run("simulate derivations/dimer_well.yaml --t-end 10 --format csv --samples 11 > '" + csv.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string script =
+        "import csv, sys\n"
+        "path = sys.argv[1]\n"
+        "rows = list(csv.reader(open(path, newline='')))\n"
+        "assert rows[0] == ['t', 'x', 'dx_dt', 'y', 'dy_dt'], rows[0]\n"
+        "assert len(rows) == 12 and all(len(row) == 5 for row in rows), [len(row) for row in rows]\n"
+        "float(rows[-1][2])\n"
+        "try:\n"
+        "    import numpy\n"
+        "except ImportError:\n"
+        "    print('csv module: ok; numpy is not installed: numpy.genfromtxt(names=True) not checked')\n"
+        "    sys.exit(0)\n"
+        "a = numpy.genfromtxt(path, delimiter=',', names=True)\n"
+        "assert a.dtype.names == ('t', 'x', 'dx_dt', 'y', 'dy_dt'), a.dtype.names\n"
+        "assert a.shape == (11,) and not numpy.isnan(a['dy_dt']).any(), a\n"
+        "print('csv module: ok; numpy.genfromtxt(names=True): ok')\n";
+    const fs::path py = fs::temp_directory_path() / "secular_test_simulate_readers.py";
+    std::ofstream(py) << script;
+    const secular::test::ShellRun check = secular::test::run_shell("python3 " + secular::test::quoted(py.string()) + " " +
+                                                                   secular::test::quoted(csv.string()) + " 2>&1");
+    EXPECT_EQ(check.status, 0) << check.out;
+    std::cout << check.out;  // says whether numpy took part
 }
 
 TEST(SimulateCli, BadInputIsExitTwo) {
