@@ -2,10 +2,12 @@
 // system against the functions typed by hand from the paper (numeric/compare.h). Sampling
 // ranges come from the spec's `certify` section (parameters around its values, eps over its
 // list), and so does the side-by-side integration (the largest eps, the whole horizon).
+// With --handwritten FILE.cpp: the user's own functions instead (study/handwritten.h).
 #include "cli/commands.h"
 
 #include "numeric/compare.h"
 #include "paper/paper.h"
+#include "study/handwritten.h"
 #include "symbolic/codegen.h"
 #include "symbolic/spec.h"
 
@@ -19,20 +21,45 @@ namespace secular::cli {
 
 namespace fs = std::filesystem;
 
-int run_compare(const std::string& spec_path, const std::string& format, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+namespace {
+
+int run_handwritten(const CompareCommand& c, const Study& study, std::ostream& out, std::ostream& err) {
+    HandwrittenRequest request;
+    request.file = c.handwritten;
+    request.set = c.set;
+    request.eps = c.eps;
+    const HandwrittenOutcome outcome = compare_handwritten(study, request);
+    for (const auto& note : outcome.notes) err << "secular compare: " << note << "\n";
+    if (c.format == "json") {
+        out << outcome.json.dump(2) << '\n';
+    } else {
+        out << outcome.text;
+    }
+    out.flush();
+    return c.strict && !outcome.agree() ? findings : ok;
+}
+
+}  // namespace
+
+int run_compare(const CompareCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
-        const Study study = load_study(spec_path, study_options);
+        if (c.handwritten.empty() && (!c.set.empty() || c.eps)) {
+            throw InputError({"--set", 0, 0}, "--set and --eps choose the values for --handwritten FILE.cpp; the paper's comparison takes "
+                                              "its ranges from the spec's certify section");
+        }
+        const Study study = load_study(c.spec, study_options);
+        if (!c.handwritten.empty()) return run_handwritten(c, study, out, err);
         const paper::CompareOutcome outcome = paper::compare_with_paper(study);
         for (const auto& note : study.compiled().notes()) err << "secular compare: " << note << "\n";
-        if (format == "json") {
+        if (c.format == "json") {
             out << outcome.json.dump(2) << '\n';
         } else {
             out << numeric::format_text(outcome.comparison);
         }
         out.flush();
-        return ok;
+        return c.strict && !outcome.comparison.all_agree() ? findings : ok;
     } catch (...) {
-        return report_failure(std::current_exception(), spec_path, err);
+        return report_failure(std::current_exception(), c.spec, err);
     }
 }
 

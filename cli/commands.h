@@ -78,6 +78,18 @@ int run_response(const ResponseCommand& command, const StudyOptions& study_optio
 std::function<void(double fraction, const std::string& what)> progress_bar(const std::string& name, std::ostream& err);
 int run_certify(const CertifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
+// `secular compare SPEC [--format text|json]` (the paper's hand-written functions), or with
+// --handwritten FILE.cpp a user's own (study/handwritten.h).
+struct CompareCommand {
+    std::string spec;
+    std::string format = "text";  // text | json
+    std::string handwritten;      // the user's C++ file; empty: the paper's functions
+    std::vector<std::string> set;  // P=V (with --handwritten)
+    std::optional<double> eps;     // (with --handwritten)
+    bool strict = false;           // exit 1 when a function does not agree
+};
+int run_compare(const CompareCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+
 struct PaperCommand {
     std::string output = "out/paper";
     std::string derivations = "derivations";  // relative to the current directory

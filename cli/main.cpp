@@ -20,7 +20,6 @@
 // Bodies in cli/cmd_codegen.cpp and cli/cmd_compare.cpp.
 namespace secular::cli {
 int run_codegen(const std::string& spec, const std::string& output, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-int run_compare(const std::string& spec, const std::string& format, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_floquet.cpp.
 CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
 // Body in cli/cmd_response.cpp.
@@ -77,10 +76,15 @@ int run(int argc, char** argv) {
     codegen_app->add_option("spec", codegen_spec, "Spec file (YAML)")->required();
     codegen_app->add_option("-o,--output", codegen_output, "Output folder")->required();
 
-    std::string compare_spec, compare_format = "text";
+    secular::cli::CompareCommand compare;
     CLI::App* compare_app = app.add_subcommand("compare", "Generated against hand-written right-hand sides");
-    compare_app->add_option("spec", compare_spec, "Spec file (YAML)")->required();
-    compare_app->add_option("--format", compare_format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+    compare_app->add_option("spec", compare.spec, "Spec file (YAML)")->required();
+    compare_app->add_option("--format", compare.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+    compare_app->add_option("--handwritten", compare.handwritten,
+                            "A C++ file of your own defining, with C linkage, secular_full_rhs and/or secular_slow_rhs (docs/compare.md)");
+    compare_app->add_option("--set", compare.set, "With --handwritten: hold a parameter at P=V, V a number or an expression in eps (repeatable)");
+    compare_app->add_option("--eps", compare.eps, "With --handwritten: hold the small parameter at this value (default: over certify.eps)");
+    compare_app->add_flag("--strict", compare.strict, "Exit 1 when a function does not agree with the generated code");
 
     secular::cli::CertifyCommand certify;
     CLI::App* certify_app = app.add_subcommand("certify", "Numerical certification of the amplitude equations");
@@ -167,7 +171,7 @@ int run(int argc, char** argv) {
     if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, study_options, std::cout, std::cerr);
     if (paper_app->parsed()) return secular::cli::run_paper(paper, study_options, std::cerr);
     if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, study_options, std::cout, std::cerr);
-    if (compare_app->parsed()) return secular::cli::run_compare(compare_spec, compare_format, study_options, std::cout, std::cerr);
+    if (compare_app->parsed()) return secular::cli::run_compare(compare, study_options, std::cout, std::cerr);
     if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, !verify_no_certify, study_options, std::cout, std::cerr);
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, study_options, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, study_options, std::cout, std::cerr);

@@ -107,8 +107,8 @@ std::string join(const std::vector<std::string>& v, const std::string& sep = ", 
 }
 
 // max_i |g_i - h_i| / max(max_i |g_i|, max_i |h_i|); 0 where both vanish; inf where only one is finite.
-double difference(const std::vector<double>& g, const std::vector<double>& h) {
-    double num = 0, den = 0;
+double difference(const std::vector<double>& g, const std::vector<double>& h, double floor = 0) {
+    double num = 0, den = floor;
     for (std::size_t i = 0; i < g.size(); ++i) {
         if (!std::isfinite(g[i]) || !std::isfinite(h[i])) {
             if ((std::isnan(g[i]) && std::isnan(h[i])) || g[i] == h[i]) continue;
@@ -185,15 +185,35 @@ bool Comparison::all_agree() const {
     return std::all_of(functions.begin(), functions.end(), [](const auto& f) { return f.agree; });
 }
 
+HandSide hand_side(const HandwrittenFunction& hand) {
+    HandSide h;
+    h.system = std::string(hand.system);
+    h.function = std::string(hand.function);
+    h.label = std::string(hand.label);
+    h.printed = std::string(hand.printed);
+    h.mapping = std::string(hand.mapping);
+    h.parameters = names(hand.parameters);
+    h.inputs = names(hand.inputs);
+    h.fixed.assign(hand.fixed.begin(), hand.fixed.end());
+    h.evaluate = hand.evaluate;
+    h.tolerance = hand.tolerance;
+    h.tolerance_reason = std::string(hand.tolerance_reason);
+    return h;
+}
+
 FunctionComparison compare_function(const GeneratedSystem& s, const HandwrittenFunction& hand, const CompareOptions& o) {
+    return compare_function(s, hand_side(hand), o);
+}
+
+FunctionComparison compare_function(const GeneratedSystem& s, const HandSide& hand, const CompareOptions& o) {
     FunctionComparison r;
     r.name = hand.function;
     r.label = hand.label;
     r.printed = hand.printed;
     r.mapping = hand.mapping;
     const auto generated_parameters = names(s.parameters);
-    if (names(hand.parameters) != generated_parameters) {
-        r.problem = "the hand-written function expects the parameters (" + join(names(hand.parameters)) +
+    if (hand.parameters != generated_parameters) {
+        r.problem = "the hand-written function expects the parameters (" + join(hand.parameters) +
                     "), the generated code has (" + join(generated_parameters) + ")";
         return r;
     }
@@ -201,8 +221,8 @@ FunctionComparison compare_function(const GeneratedSystem& s, const HandwrittenF
     if (!side) return r;
     r.inputs = side->inputs;
     r.outputs = side->outputs;
-    if (names(hand.inputs) != side->inputs) {
-        r.problem = "the hand-written function expects the inputs (" + join(names(hand.inputs)) + "), the generated " + r.name +
+    if (hand.inputs != side->inputs) {
+        r.problem = "the hand-written function expects the inputs (" + join(hand.inputs) + "), the generated " + r.name +
                     " takes (" + join(side->inputs) + ")";
         return r;
     }
@@ -229,27 +249,64 @@ FunctionComparison compare_function(const GeneratedSystem& s, const HandwrittenF
     for (std::size_t i = 0; i < n; ++i) {
         times[i] = uniform(o.time);
         for (std::size_t j = 0; j < n_in; ++j) inputs[i * n_in + j] = fixed[j] ? *fixed[j] : uniform(range_of(side->kinds[j]));
-        for (std::size_t j = 0; j < n_p; ++j) params[i * n_p + j] = uniform(pr[j]);
+        for (std::size_t j = 0; j < n_p; ++j) {
+            const double drawn = uniform(pr[j]);  // drawn even when held: the other points stay those of the seed
+            const auto held = o.held_parameters.find(j);
+            params[i * n_p + j] = held != o.held_parameters.end() ? held->second : drawn;
+        }
     }
 
     std::vector<double> g(n_out), h(n_out);
-    double worst = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double* x = inputs.data() + i * n_in;
-        const double* p = params.data() + i * n_p;
-        std::fill(g.begin(), g.end(), std::numeric_limits<double>::quiet_NaN());
-        std::fill(h.begin(), h.end(), std::numeric_limits<double>::quiet_NaN());
-        side->f(times[i], x, g.data(), p);
-        hand.evaluate(times[i], x, h.data(), p);
-        const double d = difference(g, h);
-        if (d > worst) {
-            worst = d;
-            r.worst_time = times[i];
-            r.worst_input.assign(x, x + n_in);
-            r.worst_parameters.assign(p, p + n_p);
-            r.worst_generated = g;
-            r.worst_handwritten = h;
+    // The floor of the denominator (CompareOptions::relative_floor): a fraction of the median
+    // size of the generated values over the random points.
+    double floor = 0;
+    if (o.relative_floor > 0) {
+        std::vector<double> sizes;
+        sizes.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            side->f(times[i], inputs.data() + i * n_in, g.data(), params.data() + i * n_p);
+            double size = 0;
+            for (const double x : g) size = std::isfinite(x) ? std::max(size, std::abs(x)) : size;
+            sizes.push_back(size);
         }
+        std::nth_element(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(n / 2), sizes.end());
+        floor = o.relative_floor * sizes[n / 2];
+    }
+    r.difference_floor = floor;
+    double worst = -1;
+    // The largest difference over points [0, count) of (t, x, p); the worst point kept.
+    auto scan = [&](std::size_t count, const double* t, const double* x_all, const double* p_all) {
+        double largest = -1;
+        for (std::size_t i = 0; i < count; ++i) {
+            const double* x = x_all + i * n_in;
+            const double* p = p_all + i * n_p;
+            std::fill(g.begin(), g.end(), std::numeric_limits<double>::quiet_NaN());
+            std::fill(h.begin(), h.end(), std::numeric_limits<double>::quiet_NaN());
+            side->f(t[i], x, g.data(), p);
+            hand.evaluate(t[i], x, h.data(), p);
+            const double d = difference(g, h, floor);
+            largest = std::max(largest, d);
+            if (d > worst) {
+                worst = d;
+                r.worst_time = t[i];
+                r.worst_input.assign(x, x + n_in);
+                r.worst_parameters.assign(p, p + n_p);
+                r.worst_generated = g;
+                r.worst_handwritten = h;
+            }
+        }
+        return largest;
+    };
+    scan(n, times.data(), inputs.data(), params.data());
+    if (const auto along = o.trajectory_points.find(r.name); along != o.trajectory_points.end()) {
+        const PointSet& ps = along->second;
+        const std::size_t m = ps.times.size();
+        if (ps.inputs.size() != m * n_in || ps.parameters.size() != m * n_p) {
+            r.problem = "the trajectory's points do not have the layout of " + r.name;
+            return r;
+        }
+        r.trajectory_points = m;
+        r.trajectory_max_rel_diff = m > 0 ? scan(m, ps.times.data(), ps.inputs.data(), ps.parameters.data()) : 0;
     }
     r.points = n;
     r.max_rel_diff = worst;
@@ -279,6 +336,13 @@ FunctionComparison compare_function(const GeneratedSystem& s, const HandwrittenF
 }
 
 Comparison compare(const GeneratedSystem& s, std::span<const HandwrittenFunction> hands, const CompareOptions& o) {
+    std::vector<HandSide> sides;
+    sides.reserve(hands.size());
+    for (const auto& hand : hands) sides.push_back(hand_side(hand));
+    return compare(s, std::span<const HandSide>(sides), o);
+}
+
+Comparison compare(const GeneratedSystem& s, std::span<const HandSide> hands, const CompareOptions& o) {
     Comparison c;
     c.system = std::string(s.name);
     c.parameter_names = names(s.parameters);
@@ -299,14 +363,14 @@ Comparison compare(const GeneratedSystem& s, std::span<const HandwrittenFunction
         if (hand.system != s.name || (hand.function != "full_rhs" && hand.function != "slow_rhs")) continue;
         const bool full = hand.function == "full_rhs";
         const auto& flow = full ? s.full() : s.slow();
-        if (names(hand.inputs) != names(flow.state) || names(hand.parameters) != c.parameter_names) continue;
+        if (hand.inputs != names(flow.state) || hand.parameters != c.parameter_names) continue;
         std::vector<double> x0 = o.initial;
         if (!full) {
             x0.assign(s.slow().dimension(), 0);
             s.initial_amplitudes(o.initial.data(), x0.data(), o.parameters.data());
         }
-        c.integrations.push_back(integrate_side_by_side(std::string(hand.function), std::string(hand.label), names(flow.state),
-                                                        flow.rhs, hand.evaluate, o.parameters, x0, o));
+        c.integrations.push_back(integrate_side_by_side(hand.function, hand.label, names(flow.state), flow.rhs, hand.evaluate,
+                                                        o.parameters, x0, o));
     }
     return c;
 }
@@ -357,6 +421,10 @@ nlohmann::json to_json(const Comparison& c) {
                          {"fixed", f.fixed},
                          {"tolerance", f.tolerance}};
         if (!f.tolerance_reason.empty()) e["tolerance_reason"] = f.tolerance_reason;
+        if (f.trajectory_points > 0) {
+            e["trajectory_points"] = f.trajectory_points;
+            e["trajectory_max_rel_diff"] = f.trajectory_max_rel_diff;
+        }
         if (!f.problem.empty()) e["problem"] = f.problem;
         if (!f.worst_input.empty() || !f.worst_generated.empty()) {
             e["worst"] = {{"time", f.worst_time},
@@ -411,6 +479,8 @@ std::string format_text(const Comparison& c) {
         if (!f.fixed.empty()) os << "; held fixed: " << join(f.fixed);
         os << "\n";
         if (!f.tolerance_reason.empty()) os << "    tolerance: " << number(f.tolerance) << ", since " << f.tolerance_reason << "\n";
+        if (f.trajectory_points > 0)
+            os << "    along a trajectory: " << f.trajectory_points << " points more, max rel diff " << number(f.trajectory_max_rel_diff) << "\n";
         if (!f.problem.empty()) os << "    NOT COMPARED: " << f.problem << "\n";
     }
     if (!c.integrations.empty()) {

@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +27,12 @@ namespace secular::numeric {
 struct Range {
     double lo = 0;
     double hi = 0;
+};
+
+// Points given by the caller (a trajectory's states, say), compared beside the random ones:
+// point i is (times[i], inputs[i*n_in ...], parameters[i*n_p ...]) in the generated layout.
+struct PointSet {
+    std::vector<double> times, inputs, parameters;
 };
 
 struct CompareOptions {
@@ -43,6 +51,17 @@ struct CompareOptions {
     double t_end = 0;
     double rtol = 1e-12;
     double atol = 1e-12;
+
+    // > 0: the difference's denominator is at least this fraction of the median of
+    // max_i |g_i| over the random points, so that a point where the generated value nearly
+    // cancels (dA/dT1 = A/2 - |A|^2 A/2 near |A| = 1) does not turn the rounding of a correct
+    // function written in another order into a disagreement. 0 (the paper's comparison): none.
+    double relative_floor = 0;
+    // Parameters held at a value in the random points (index into GeneratedSystem::parameters).
+    std::map<std::size_t, double> held_parameters;
+    // Further points per generated function name (full_rhs, slow_rhs): compared after the
+    // random ones, counted apart (FunctionComparison::trajectory_*), never timed.
+    std::map<std::string, PointSet> trajectory_points;
 };
 
 struct FunctionComparison {
@@ -59,7 +78,11 @@ struct FunctionComparison {
     std::size_t points = 0;
     double ns_generated = 0;  // per evaluation
     double ns_handwritten = 0;
-    // The point of the largest difference.
+    double difference_floor = 0;  // CompareOptions::relative_floor times the median size
+    // Of CompareOptions::trajectory_points (0: none given).
+    std::size_t trajectory_points = 0;
+    double trajectory_max_rel_diff = 0;
+    // The point of the largest difference (random and trajectory points alike).
     double worst_time = 0;
     std::vector<double> worst_input, worst_parameters, worst_generated, worst_handwritten;
 };
@@ -91,13 +114,29 @@ struct Comparison {
     [[nodiscard]] bool all_agree() const;
 };
 
+// A hand-written function known at run time (a user's file compiled and loaded, with an adapter
+// to the generated layout): the fields of HandwrittenFunction, owned, and any callable.
+struct HandSide {
+    std::string system;
+    std::string function;
+    std::string label, printed, mapping;
+    std::vector<std::string> parameters, inputs;
+    std::vector<handwritten::FixedInput> fixed;
+    std::function<void(double time, const double* in, double* out, const double* p)> evaluate;
+    double tolerance = 0;
+    std::string tolerance_reason;
+};
+HandSide hand_side(const handwritten::HandwrittenFunction& hand);
+
 // One hand-written function against its generated counterpart.
+FunctionComparison compare_function(const generated::GeneratedSystem& system, const HandSide& hand, const CompareOptions& options);
 FunctionComparison compare_function(const generated::GeneratedSystem& system, const handwritten::HandwrittenFunction& hand,
                                     const CompareOptions& options);
 
 // Every function of `hands` that belongs to `system`, then the integrations.
 Comparison compare(const generated::GeneratedSystem& system, std::span<const handwritten::HandwrittenFunction> hands,
                    const CompareOptions& options);
+Comparison compare(const generated::GeneratedSystem& system, std::span<const HandSide> hands, const CompareOptions& options);
 
 // Keys: system, points, seed, tolerance, relative_difference, parameters (name, lo, hi),
 // functions [{name, agree, max_rel_diff, points, ns_generated, ns_handwritten, label, printed,

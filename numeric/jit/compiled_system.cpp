@@ -6,6 +6,7 @@
 #include "io/output_file.h"
 #include "io/private_folder.h"
 #include "io/process.h"
+#include "symbolic/codegen.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -406,5 +407,177 @@ CompiledOrigin CompiledSystem::origin() const { return impl_->origin; }
 const fs::path& CompiledSystem::library() const { return impl_->path; }
 const std::vector<std::string>& CompiledSystem::notes() const { return impl_->notes; }
 double CompiledSystem::compile_seconds() const { return impl_->compile_seconds; }
+
+// ---- A user's hand-written right-hand sides (compiled_system.h: CompiledHandwritten). ----
+
+namespace {
+
+constexpr const char* full_rhs_symbol = "secular_full_rhs";
+constexpr const char* slow_rhs_symbol = "secular_slow_rhs";
+constexpr const char* handwritten_stamp_symbol = "secular_handwritten_source_sha256_v1";
+
+// Forced in front of the user's file: the signatures design.md fixes, with C linkage and
+// default visibility (the flags hide everything else), and the stamp of the text compiled.
+std::string entry_header(const std::string& source_sha256) {
+    return "// secular compare --handwritten: the entry points of a user's file (numeric/jit/compiled_system.h).\n"
+           "extern \"C\" {\n"
+           "__attribute__((visibility(\"default\"))) void secular_full_rhs(double t, const double* y, double* dydt, const double* p);\n"
+           "__attribute__((visibility(\"default\"))) void secular_slow_rhs(double T, const double* z, double* dz, const double* p);\n"
+           "__attribute__((visibility(\"default\"))) const char* secular_handwritten_source_sha256_v1() { return \"" +
+           source_sha256 + "\"; }\n}\n";
+}
+
+// The first `n` lines of a compiler's log (its first errors come first).
+std::string head_lines(const std::string& text, int n) {
+    std::size_t pos = 0;
+    for (int i = 0; i < n; ++i) {
+        pos = text.find('\n', pos);
+        if (pos == std::string::npos) return text;
+        ++pos;
+    }
+    return text.substr(0, pos) + "...\n";
+}
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+    if (from.empty()) return text;
+    for (std::size_t pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size())) text.replace(pos, from.size(), to);
+    return text;
+}
+
+}  // namespace
+
+struct CompiledHandwritten::Impl {
+    std::unique_ptr<Library> library;
+    Function full = nullptr;
+    Function slow = nullptr;
+    fs::path source, path;
+    std::string source_sha256;
+    CompiledOrigin origin = CompiledOrigin::cache;
+    std::vector<std::string> notes;
+    double compile_seconds = 0;
+};
+
+CompiledHandwritten CompiledHandwritten::load(const fs::path& source, const CompileOptions& options) {
+    auto impl = std::make_shared<Impl>();
+    impl->source = source;
+    const SourceLocation where{source.string(), 0, 0};
+    std::error_code ec;
+    if (fs::is_directory(source, ec)) throw InputError(where, "is a folder, not a C++ file");
+    std::string text;
+    {
+        std::ifstream in(source, std::ios::binary);
+        if (!in) throw InputError(where, "cannot read the hand-written file: " + std::string(std::strerror(errno)));
+        std::ostringstream os;
+        os << in.rdbuf();
+        if (in.bad()) throw InputError(where, "cannot read the hand-written file");
+        text = os.str();
+    }
+    impl->source_sha256 = io::sha256_hex(text);
+
+    std::string key_text = "secular handwritten code key 1";
+    for (const std::string& part : {text, std::string(SECULAR_VERSION), std::string(jit::build_id), compiler_identity(compiler_of(options)),
+                                    options.flags}) {
+        key_text += '\0';
+        key_text += std::to_string(part.size());
+        key_text += ':';
+        key_text += part;
+    }
+    const std::string key = io::sha256_hex(key_text);
+    std::string stem = codegen::identifier(source.stem().string());
+    if (stem.size() > max_stem) stem.resize(max_stem);
+    const std::string folder = "handwritten-" + stem + "-" + key;
+    const std::string library_name = "libhandwritten.so";
+
+    const fs::path root = writable_root(options, impl->notes);
+    const fs::path dir = root / folder;
+    const fs::path library = dir / library_name;
+    bool cached = false;
+    if (fs::exists(dir, ec)) {
+        if (const std::string why = library_mismatch(library, key); why.empty()) {
+            cached = true;
+        } else {
+            impl->notes.push_back("the cached library " + library.string() + " is damaged (" + why + "): compiling it again");
+        }
+    }
+    if (cached) {
+        impl->notes.push_back("the hand-written code of " + source.string() + " from the cache (" + library.string() + ")");
+    } else {
+        const auto start = std::chrono::steady_clock::now();
+        const fs::path work = make_work_folder(root, folder);
+        struct Cleanup {
+            fs::path path;
+            ~Cleanup() {
+                std::error_code ignored;
+                if (!path.empty()) fs::remove_all(path, ignored);
+            }
+        } cleanup{work};
+        // A copy of the very text hashed, under the file's own name (its messages read alike).
+        const std::string copy_name = source.filename().string();
+        const fs::path copy = work / (copy_name.empty() ? std::string("handwritten.cpp") : copy_name);
+        io::write_file(copy, text);
+        io::write_file(work / "secular_handwritten_entry.h", entry_header(impl->source_sha256));
+        std::vector<std::string> argv{compiler_of(options)};
+        for (auto& w : split_words(options.flags)) argv.push_back(std::move(w));
+        // Paths absolute: none begins with '-' (the compiler would read an option); no shell.
+        argv.insert(argv.end(), {"-include", fs::absolute(work / "secular_handwritten_entry.h").string(), "-o",
+                                 fs::absolute(work / library_name).string(), "-x", "c++", fs::absolute(copy).string()});
+        const io::ProcessResult r = io::run_process(argv);
+        if (r.spawn_error != 0) {
+            throw CompileError("cannot run the C++ compiler '" + argv[0] + "': " + std::strerror(r.spawn_error) +
+                               " (install g++, or name a compiler in SECULAR_CXX)");
+        }
+        if (!r.succeeded()) {
+            const std::string log = replace_all(replace_all(r.output, fs::absolute(copy).string(), source.string()),
+                                                fs::absolute(work / "secular_handwritten_entry.h").string(), "<secular's declarations>");
+            throw InputError(where, "the C++ compiler refused the hand-written file (" + r.describe() + "); its first messages:\n" +
+                                        head_lines(log, 20));
+        }
+        record_library(work / library_name, key, impl->source_sha256);
+        if (::rename(work.c_str(), dir.c_str()) != 0) {
+            const int error = errno;
+            if (error != ENOTEMPTY && error != EEXIST)
+                throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
+            if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
+                throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
+        } else {
+            cleanup.path.clear();
+        }
+        impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        impl->origin = CompiledOrigin::compiled;
+        impl->notes.push_back("compiled the hand-written code of " + source.string() + " in " + format_seconds(impl->compile_seconds) + " (" +
+                              library.string() + ")");
+        if (const std::string why = library_mismatch(library, key); !why.empty())
+            throw CompileError("the library just compiled, " + library.string() + ", does not match its record: " + why);
+    }
+    impl->path = library;
+    impl->library = std::make_unique<Library>();
+    impl->library->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (impl->library->handle == nullptr) {
+        const char* why = dlerror();
+        throw CompileError("cannot load " + library.string() + ": " + (why ? why : "unknown error") + " (remove the folder to compile it again)");
+    }
+    using Stamp = const char* (*)();
+    auto stamp = reinterpret_cast<Stamp>(dlsym(impl->library->handle, handwritten_stamp_symbol));
+    if (stamp == nullptr || std::string(stamp()) != impl->source_sha256)
+        throw CompileError(library.string() + " was not compiled from this text of " + source.string() + "; remove it to compile again");
+    impl->full = reinterpret_cast<Function>(dlsym(impl->library->handle, full_rhs_symbol));
+    impl->slow = reinterpret_cast<Function>(dlsym(impl->library->handle, slow_rhs_symbol));
+    if (impl->full == nullptr && impl->slow == nullptr)
+        throw InputError(where, "defines neither secular_full_rhs nor secular_slow_rhs (the functions compared, with C linkage: "
+                                "extern \"C\" void secular_full_rhs(double t, const double* y, double* dydt, const double* p) and/or "
+                                "extern \"C\" void secular_slow_rhs(double T, const double* z, double* dz, const double* p))");
+    CompiledHandwritten out;
+    out.impl_ = std::move(impl);
+    return out;
+}
+
+CompiledHandwritten::Function CompiledHandwritten::full_rhs() const { return impl_->full; }
+CompiledHandwritten::Function CompiledHandwritten::slow_rhs() const { return impl_->slow; }
+const fs::path& CompiledHandwritten::source() const { return impl_->source; }
+const std::string& CompiledHandwritten::source_sha256() const { return impl_->source_sha256; }
+const fs::path& CompiledHandwritten::library() const { return impl_->path; }
+CompiledOrigin CompiledHandwritten::origin() const { return impl_->origin; }
+const std::vector<std::string>& CompiledHandwritten::notes() const { return impl_->notes; }
+double CompiledHandwritten::compile_seconds() const { return impl_->compile_seconds; }
 
 }  // namespace secular::numeric

@@ -82,6 +82,43 @@ private:
     std::shared_ptr<const Impl> impl_;  // keeps the library loaded while copies live
 };
 
+// A user's own right-hand sides (`secular compare --handwritten FILE.cpp`), compiled and cached
+// as the generated code is: the same compiler and flags, the same private cache folder (one
+// folder per key: the SHA-256 of the file's text, the tool's version and build id, the compiler
+// and the flags), the same record checked before every dlopen, the same interruptible compiler.
+// The file's text is read once and compiled from a copy, so that what is compiled is what the
+// key names; the compiler's messages are given with the file's own path. A header forced in
+// front of it (-include) declares the two entry points with C linkage and default visibility:
+//   void secular_full_rhs(double t, const double* y, double* dydt, const double* p);
+//   void secular_slow_rhs(double T, const double* z, double* dz, const double* p);
+// so that a definition with another signature is a compiler error, not a crash, and a
+// definition without `extern "C"` still takes C linkage. The file stands alone: it may include
+// standard headers, not its own (they would not be part of the key, and a changed header would
+// go unnoticed).
+//
+// Errors: a file that cannot be read, that the compiler refuses (its first errors quoted), or
+// that defines neither function is an InputError (exit 2); no compiler, a cache folder others
+// can change, a damaged library are CompileError (exit 3).
+class CompiledHandwritten {
+public:
+    using Function = void (*)(double time, const double* state, double* rate, const double* p);
+    static CompiledHandwritten load(const std::filesystem::path& source, const CompileOptions& options = {});
+
+    [[nodiscard]] Function full_rhs() const;  // nullptr when the file does not define it
+    [[nodiscard]] Function slow_rhs() const;
+    [[nodiscard]] const std::filesystem::path& source() const;
+    [[nodiscard]] const std::string& source_sha256() const;
+    [[nodiscard]] const std::filesystem::path& library() const;
+    [[nodiscard]] CompiledOrigin origin() const;
+    [[nodiscard]] const std::vector<std::string>& notes() const;
+    [[nodiscard]] double compile_seconds() const;
+
+    struct Impl;
+
+private:
+    std::shared_ptr<const Impl> impl_;  // keeps the library loaded while copies live
+};
+
 // $XDG_CACHE_HOME/secular, or $HOME/.cache/secular, or "" when neither is set.
 std::filesystem::path default_cache_dir();
 
