@@ -81,7 +81,7 @@ int run(int argc, char** argv) {
     compare_app->add_option("spec", compare.spec, "Spec file (YAML)")->required();
     compare_app->add_option("--format", compare.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
     compare_app->add_option("--handwritten", compare.handwritten,
-                            "A C++ file of your own defining, with C linkage, secular_full_rhs and/or secular_slow_rhs (docs/compare.md)");
+                            "A C++ file of your own defining, with C linkage, secular_full_rhs and/or secular_slow_rhs (layouts in docs/codegen.md)");
     compare_app->add_option("--set", compare.set, "With --handwritten: hold a parameter at P=V, V a number or an expression in eps (repeatable)");
     compare_app->add_option("--eps", compare.eps, "With --handwritten: hold the small parameter at this value (default: over certify.eps)");
     compare_app->add_flag("--strict", compare.strict, "Exit 1 when a function does not agree with the generated code");
