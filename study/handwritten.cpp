@@ -229,9 +229,10 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
         if (!values.at[i]) missing.push_back(generated_parameters[i]);
     std::vector<std::string> notes;
     if (!spec.certify || spec.certify->initial.empty()) {
-        notes.push_back("the spec has no certify.initial: no trajectory, only random points");
+        notes.push_back("the spec has no certify.initial: no trajectory and no side-by-side integration, only random points");
     } else if (!missing.empty()) {
-        notes.push_back("no value for " + join(missing) + " (give --set, or certify.parameters): no trajectory, only random points");
+        notes.push_back("no value for " + join(missing) +
+                        " (give --set, or certify.parameters): no trajectory and no side-by-side integration, only random points");
     } else {
         std::vector<double> p;
         for (const auto& x : values.at) p.push_back(*x);
@@ -261,6 +262,7 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
 
     outcome.comparison = numeric::compare(system, std::span<const numeric::HandSide>(sides), options);
     numeric::Comparison& c = outcome.comparison;
+    if (!notes.empty()) c.notes.clear();  // compare()'s only note then is ours, said less precisely
     c.notes.insert(c.notes.end(), notes.begin(), notes.end());
 
     // JSON: design.md's keys (agree, functions with name, agree, max_rel_diff, points, and the

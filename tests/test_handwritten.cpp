@@ -139,6 +139,23 @@ TEST(Handwritten, SetAndEpsAreHeld) {
     EXPECT_TRUE(contains(bad.err, "unknown parameter 'beta'")) << bad.err;
 }
 
+TEST(Handwritten, TwoCoordinatesInDesignsLayout) {
+    // y = (x, y, x', y') in the file, (x, x', y, y') in the generated code: reordered, agree.
+    const std::string spec = "compare tests/specs/textbook/internal_resonance.yaml --format json --handwritten tests/specs/handwritten/";
+    const CliRun right = secular_run(spec + "internal_resonance.cpp");
+    ASSERT_EQ(right.status, 0) << right.err;
+    const auto j = nlohmann::json::parse(right.out);
+    EXPECT_EQ(j.at("agree"), true) << j.dump(2);
+    EXPECT_EQ(function(j, "secular_full_rhs").at("layout"), "x, y, diff(x,t), diff(y,t)");
+    EXPECT_EQ(function(j, "secular_full_rhs").at("trajectory_points"), 0);  // no certify section
+    // The generated order in the file instead of design.md's: caught.
+    const CliRun wrong = secular_run(spec + "interleaved.cpp");
+    ASSERT_EQ(wrong.status, 0) << wrong.err;
+    const auto w = nlohmann::json::parse(wrong.out);
+    EXPECT_EQ(w.at("agree"), false);
+    EXPECT_GT(function(w, "secular_full_rhs").at("max_rel_diff").get<double>(), 0.1);
+}
+
 TEST(Handwritten, SyntaxErrorIsExitTwoWithTheCompilersMessage) {
     const CliRun r = secular_run(duffing + "syntax_error.cpp");
     EXPECT_EQ(r.status, 2) << r.err;
