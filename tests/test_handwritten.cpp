@@ -23,10 +23,10 @@ struct CliRun {
 };
 
 // From the source tree (the specs' paths are relative to it); stderr apart.
-CliRun secular_run(const std::string& args) {
+CliRun secular_run(const std::string& args, const std::string& environment = "") {
     const fs::path err_file = fs::temp_directory_path() /
                               ("secular_test_handwritten_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".err");
-    const secular::test::ShellRun shell = secular::test::run_shell("cd " + quoted(SECULAR_SOURCE_DIR) + " && " + quoted(SECULAR_EXE) + " " + args +
+    const secular::test::ShellRun shell = secular::test::run_shell("cd " + quoted(SECULAR_SOURCE_DIR) + " && " + environment + quoted(SECULAR_EXE) + " " + args +
                                                                    " 2>" + quoted(err_file.string()));
     return {shell.status, shell.out, secular::test::slurp(err_file)};
 }
@@ -199,6 +199,38 @@ TEST(Handwritten, ThePathNeverMeetsAShell) {
     const CliRun second = secular_run(args);
     EXPECT_EQ(second.status, 0) << second.err;
     EXPECT_TRUE(contains(second.err, "the hand-written code of " + file.string() + " from the cache")) << second.err;
+}
+
+TEST(Handwritten, TheCacheIsCheckedAsTheGeneratedCodesIs) {
+    // A cache of the test's own: a library changed after it was compiled is compiled again,
+    // never loaded; a cache folder that others may write is refused (exit 3).
+    const fs::path cache = fs::temp_directory_path() / "secular_test_handwritten_cache";
+    fs::remove_all(cache);
+    fs::create_directories(cache);
+    fs::permissions(cache, fs::perms::owner_all);
+    const std::string args = "compare tests/specs/textbook/van_der_pol.yaml --strict --handwritten tests/specs/handwritten/van_der_pol.cpp";
+    const std::string env = "XDG_CACHE_HOME=" + quoted(cache.string()) + " ";
+    const CliRun first = secular_run(args, env);
+    ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_TRUE(contains(first.err, "compiled the hand-written code of")) << first.err;
+    fs::path library;
+    for (const auto& entry : fs::recursive_directory_iterator(cache / "secular"))
+        if (entry.path().filename() == "libhandwritten.so") library = entry.path();
+    ASSERT_FALSE(library.empty());
+    {
+        std::fstream f(library, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(100);
+        f.put('\x7f');
+    }
+    const CliRun again = secular_run(args, env);
+    EXPECT_EQ(again.status, 0) << again.err;
+    EXPECT_TRUE(contains(again.err, "is damaged")) << again.err;
+    EXPECT_TRUE(contains(again.err, "compiled the hand-written code of")) << again.err;
+    fs::permissions(cache / "secular", fs::perms::all);
+    const CliRun shared = secular_run(args, env);
+    EXPECT_EQ(shared.status, 3) << shared.err;
+    EXPECT_TRUE(contains(shared.err, "is not yours alone")) << shared.err;
+    fs::remove_all(cache);
 }
 
 TEST(Handwritten, SetWithoutHandwrittenIsUsage) {
