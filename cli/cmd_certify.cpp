@@ -66,6 +66,7 @@ int run_certify(const CertifyCommand& command, const StudyOptions& study_options
         const CertifyOutcome o = certify(study, options);
         if (tty) err << "\n";
         for (const auto& note : o.code_notes) err << "secular certify: " << note << "\n";
+        for (const auto& w : o.warnings) err << "secular certify: warning: " << w << "\n";
         if (!command.json.empty()) io::write_file(command.json, o.json.dump(2) + "\n");
         out << format_certification(o.json.value("name", command.spec), o);
         if (command.strict && o.result.verdict != numeric::Certification::certified) return findings;

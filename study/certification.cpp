@@ -1,6 +1,7 @@
 #include "study/certification.h"
 
 #include "symbolic/codegen.h"
+#include "symbolic/frequencies.h"
 #include "symbolic/harmonics.h"
 #include "symbolic/printers.h"
 #include "symbolic/stated_equations.h"
@@ -181,12 +182,49 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     outcome.predicted = study.predicted_order();
     // The base period (the averaging window), from the derivation alone: the run lengths are
     // checked before the code is compiled.
-    std::vector<GiNaC::numeric> freqs;
-    for (const auto& info : d.amplitudes) {
-        freqs.push_back(info.rotor ? spec.leading_of(info.unknown)->initial ? GiNaC::ex_to<GiNaC::numeric>(spec.leading_of(info.unknown)->initial->rate) : GiNaC::numeric(0) : info.frequency);
-    }
-    const double period = 2 * M_PI / rational_gcd(freqs).to_double();
     const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
+    // Frequencies with parameters take the certify values (parameters in them must not depend on
+    // eps: one demodulation frequency serves every run).
+    std::vector<std::map<std::string, double>> values_at;
+    for (const double e : eps) {
+        std::map<std::string, double> values{{spec.small_name, e}};
+        for (const auto& [name, value] : spec.certify->parameters) {
+            if (const auto x = frequency_value(value.subs(spec.small() == e), values)) values[name] = *x;
+        }
+        values_at.push_back(std::move(values));
+    }
+    std::vector<double> frequency_values;  // per amplitude (0 for a rotor)
+    std::vector<GiNaC::numeric> freqs;
+    bool rational = true;
+    for (const auto& info : d.amplitudes) {
+        const GiNaC::ex f = info.rotor ? spec.leading_of(info.unknown)->initial ? spec.leading_of(info.unknown)->initial->rate : GiNaC::ex(0) : info.frequency;
+        rational = rational && GiNaC::is_a<GiNaC::numeric>(f) && GiNaC::ex_to<GiNaC::numeric>(f).is_rational();
+        if (rational) freqs.push_back(GiNaC::ex_to<GiNaC::numeric>(f));
+        std::optional<double> value;
+        for (const auto& values : values_at) {
+            const auto v = frequency_value(f, values);
+            if (!v || !(*v >= 0)) throw InputError(spec.certify->where, "the frequency " + to_string(f) + " of " + info.name + " does not evaluate to a positive number with the certify parameters");
+            if (value && std::abs(*v - *value) > 1e-12 * std::abs(*value))
+                throw InputError(spec.certify->where, "the frequency " + to_string(f) + " of " + info.name + " changes with eps through the certify parameters; give its parameters values free of eps");
+            value = v;
+        }
+        frequency_values.push_back(value.value_or(0));
+    }
+    // The averaging window: the base period; with irrational or symbolic frequencies there is no
+    // common period, and the window of the slowest oscillator serves (the full and the
+    // asymptotic solutions are demodulated alike, so its bias cancels in their difference).
+    double period = 0;
+    if (rational) {
+        period = 2 * M_PI / rational_gcd(freqs).to_double();
+    } else {
+        double slowest = 0;
+        for (const double w : frequency_values)
+            if (w > 0) slowest = slowest > 0 ? std::min(slowest, w) : w;
+        period = 2 * M_PI / (slowest > 0 ? slowest : 1.0);
+        for (const auto& values : values_at)
+            for (auto& w : near_resonances(d.divisors, values))
+                if (std::find(outcome.warnings.begin(), outcome.warnings.end(), w) == outcome.warnings.end()) outcome.warnings.push_back(std::move(w));
+    }
     const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
     check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
     check_run_lengths(spec, eps, eps_option, outcome.predicted.flow_timescale, period);
@@ -270,7 +308,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
                 amp.power = GiNaC::ex_to<GiNaC::numeric>(spec.coordinates[c].expansion.front().power).to_double();
             }
         }
-        amp.frequency = info.frequency.to_double();
+        amp.frequency = frequency_values[static_cast<std::size_t>(&info - d.amplitudes.data())];
         amp.slow_re = re_slots[k];
         amp.slow_im = im_slots[k];
         ++k;

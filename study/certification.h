@@ -39,6 +39,9 @@ struct CertifyOutcome {
     // Where the integrated code came from (numeric::CompiledSystem::notes(): compiled now, from
     // the cache): the spec's code, or that of the stated amplitude equations.
     std::vector<std::string> code_notes;
+    // Near-resonances of the frequencies' values at the certify parameters (symbolic or
+    // irrational frequencies: symbolic/frequencies.h near_resonances), in the order found.
+    std::vector<std::string> warnings;
 };
 
 // The rules on the eps of a certification, wherever they come from (the spec's certify.eps,

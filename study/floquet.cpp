@@ -1,5 +1,7 @@
 #include "study/floquet.h"
 
+#include "symbolic/frequencies.h"
+
 #include "io/output_file.h"
 #include "numeric/floquet_system.h"
 #include "numeric/figures_internal.h"
@@ -188,7 +190,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     // The period of each cell.
     double lowest = 0;
     for (const auto& l : spec.leading) {
-        const double w = l.frequency.to_double();
+        const double w = l.kind == ModeKind::oscillator ? frequency_value(l.frequency, values).value_or(0) : 0;
         if (w > 0) lowest = lowest > 0 ? std::min(lowest, w) : w;
     }
     const double autonomous_period = 2 * std::numbers::pi / (lowest > 0 ? lowest : 1.0);

@@ -238,11 +238,12 @@ std::vector<double> forcing_frequencies(const Spec& spec, const GiNaC::exmap& nu
     return out;
 }
 
-double lowest_leading_frequency(const Spec& spec) {
+double lowest_leading_frequency(const Spec& spec, const GiNaC::exmap& numbers) {
     double w = 0;
     for (const auto& m : spec.leading) {
         if (m.kind != ModeKind::oscillator) continue;
-        const double f = GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double();
+        const GiNaC::ex v = GiNaC::evalf(m.frequency.subs(numbers, GiNaC::subs_options::no_pattern));
+        const double f = GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real() ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : 1.0;
         w = w == 0 ? f : std::min(w, f);
     }
     return w > 0 ? w : 1.0;
@@ -280,7 +281,7 @@ SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y) {
     GiNaC::exmap numbers = ctx.numbers;
     numbers[ctx.parameter_symbol] = p;
     const std::vector<double> w = forcing_frequencies(*ctx.spec, numbers);
-    const double omega = w.empty() ? lowest_leading_frequency(*ctx.spec) : *std::min_element(w.begin(), w.end());
+    const double omega = w.empty() ? lowest_leading_frequency(*ctx.spec, numbers) : *std::min_element(w.begin(), w.end());
     const double period = 2 * std::numbers::pi / omega;
     const double periods_per_chunk = std::max(20.0, std::ceil(ctx.decay_time / period));
     const double chunk = periods_per_chunk * period;

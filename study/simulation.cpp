@@ -3,6 +3,8 @@
 // monitored when the system is conservative (numeric/energy.h).
 #include "study/simulation.h"
 
+#include "symbolic/frequencies.h"
+
 #include "numeric/energy.h"
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
@@ -93,18 +95,19 @@ struct Setup {
 };
 
 // The frequencies of the leading order's oscillators (none when it has no oscillator).
-std::vector<double> oscillator_frequencies(const Spec& spec) {
+// A frequency with parameters takes their values (an unknown value: 1, as no oscillator).
+std::vector<double> oscillator_frequencies(const Spec& spec, const std::map<std::string, double>& values) {
     std::vector<double> out;
     for (const auto& m : spec.leading)
-        if (m.kind == ModeKind::oscillator) out.push_back(GiNaC::ex_to<GiNaC::numeric>(m.frequency).to_double());
+        if (m.kind == ModeKind::oscillator) out.push_back(frequency_value(m.frequency, values).value_or(1.0));
     return out;
 }
 
 // The fastest oscillation of the leading order (1 when it has no oscillator): what bounds an
 // accurate step from above.
-double fastest_frequency(const Spec& spec) {
+double fastest_frequency(const Spec& spec, const std::map<std::string, double>& values) {
     double fastest = 0;
-    for (const double w : oscillator_frequencies(spec)) fastest = std::max(fastest, std::abs(w));
+    for (const double w : oscillator_frequencies(spec, values)) fastest = std::max(fastest, std::abs(w));
     return fastest > 0 ? fastest : 1;
 }
 
@@ -112,8 +115,8 @@ double fastest_frequency(const Spec& spec) {
 // max_steps), refused before any code is compiled: an accurate step resolves the fastest
 // oscillation, so it is at most a period long (at least one step a period; the explicit methods
 // take ten or more). Without this, --t-end 1e300 ran until "too many steps" after a long wait.
-void check_step_budget(const Spec& spec, double t_end, const SourceLocation& where) {
-    const double period = 2 * M_PI / fastest_frequency(spec);
+void check_step_budget(const Spec& spec, double t_end, const SourceLocation& where, const std::map<std::string, double>& values) {
+    const double period = 2 * M_PI / fastest_frequency(spec, values);
     const double periods = t_end / period;
     const long max_steps = numeric::IntegratorOptions{}.max_steps;
     const auto budget = static_cast<double>(max_steps);
@@ -194,16 +197,16 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
         throw InputError(where, "no final time: give --t-end (the spec has no certify.horizon)");
     }
     if (!(s.t_end > 0) || !std::isfinite(s.t_end)) throw InputError(where, "--t-end must be a positive number");
-    check_step_budget(spec, s.t_end, c.t_end ? SourceLocation{"--t-end", 0, 0} : spec.certify->horizon_where);
+    check_step_budget(spec, s.t_end, c.t_end ? SourceLocation{"--t-end", 0, 0} : spec.certify->horizon_where, s.parameters);
     if (!(c.rtol > 0) || !(c.atol > 0) || !std::isfinite(c.rtol) || !std::isfinite(c.atol))
         throw InputError({"--rtol", 0, 0}, "--rtol and --atol must be finite positive numbers");
     return s;
 }
 
 // About 20 points per fast period (the slowest oscillator of `leading`), within [1001, 200001].
-std::size_t automatic_samples(const Spec& spec, double t_end) {
+std::size_t automatic_samples(const Spec& spec, double t_end, const std::map<std::string, double>& values) {
     double slowest = 0;
-    for (const double w : oscillator_frequencies(spec)) slowest = slowest == 0 ? w : std::min(slowest, w);
+    for (const double w : oscillator_frequencies(spec, values)) slowest = slowest == 0 ? w : std::min(slowest, w);
     const double period = slowest > 0 ? 2 * M_PI / slowest : 2 * M_PI;
     const double n = std::ceil(20 * t_end / period) + 1;
     return static_cast<std::size_t>(std::clamp(n, 1001.0, 200001.0));
@@ -282,7 +285,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
                        s.y0.data());
     }
 
-    const std::size_t samples = c.samples > 0 ? c.samples : automatic_samples(spec, s.t_end);
+    const std::size_t samples = c.samples > 0 ? c.samples : automatic_samples(spec, s.t_end, s.parameters);
     const std::vector<double> times = numeric::uniform_times(0, s.t_end, samples);
     numeric::IntegratorOptions options;
     options.method = c.method;

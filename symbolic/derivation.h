@@ -73,8 +73,18 @@ struct AmplitudeInfo {
     std::string unknown;     // u0
     std::string coordinate;  // u
     bool rotor = false;      // a real rate A0 rather than a complex amplitude
-    GiNaC::numeric frequency;  // oscillator frequency (0 for a rotor)
+    GiNaC::ex frequency = 0;   // oscillator frequency, exact (w0, sqrt(2)); 0 for a rotor
     GiNaC::ex symbol;        // the printing symbol (complex symbol, or realsymbol for a rotor)
+};
+
+// A divisor w^2 - omega^2 of a correction that depends on the parameters (a harmonic of
+// frequency omega solved against a mode of frequency w): exact and non-zero, but small near a
+// resonance of the values the numerical commands give (near_resonances, symbolic/multiple_scales.h).
+struct SmallDivisor {
+    std::string where;     // "file:line:col: in the equation for u at order eps"
+    std::string harmonic;  // the harmonic, printed
+    GiNaC::ex w;           // the mode's frequency
+    GiNaC::ex omega;       // the harmonic's frequency
 };
 
 struct Derivation {
@@ -91,6 +101,7 @@ struct Derivation {
     // What the user should know although the derivation holds: a near-resonant harmonic whose
     // small divisor magnifies a correction ("file:line:col: ..."), in the order found.
     std::vector<std::string> warnings;
+    std::vector<SmallDivisor> divisors;  // those that depend on the parameters, in the order found
 
     [[nodiscard]] const AmplitudeEquation* equation(const std::string& amplitude, int timescale) const;
 };

@@ -16,6 +16,17 @@ int Scales::position_of(int k) const {
     return -1;
 }
 
+const std::vector<numeric>* Scales::exponents_of(const ex& frequency) const {
+    for (const auto& [f, n] : exponents) {
+        if (f.is_equal(frequency)) return &n;
+    }
+    const ex e = frequency.expand();
+    for (const auto& [f, n] : exponents) {
+        if ((f - e).expand().is_zero()) return &n;
+    }
+    return nullptr;
+}
+
 numeric rational_gcd(const std::vector<numeric>& values) {
     numeric num_gcd = 0;
     numeric den_lcm = 1;
@@ -47,9 +58,11 @@ bool absorb_factor(const ex& f, const Scales& scales, HarmonicKey& key) {
         }
         return GiNaC::ex_to<numeric>(expo).to_int();
     };
-    if (base.is_equal(scales.z)) {
-        key.z += exponent();
-        return true;
+    for (std::size_t j = 0; j < scales.z.size(); ++j) {
+        if (base.is_equal(scales.z[j])) {
+            key.z[j] += exponent();
+            return true;
+        }
     }
     if (base.is_equal(scales.T0())) {
         key.t0 += exponent();
@@ -65,7 +78,10 @@ bool absorb_factor(const ex& f, const Scales& scales, HarmonicKey& key) {
 }
 
 bool has_fast(const ex& e, const Scales& scales) {
-    if (e.has(scales.z) || e.has(scales.T0())) return true;
+    if (e.has(scales.T0())) return true;
+    for (const auto& z : scales.z) {
+        if (e.has(z)) return true;
+    }
     for (const auto& r : scales.rotors) {
         if (e.has(r.drift)) return true;
     }
@@ -74,6 +90,7 @@ bool has_fast(const ex& e, const Scales& scales) {
 
 void split_term(const ex& term, const Scales& scales, HarmonicSum& out) {
     HarmonicKey key;
+    key.z.assign(scales.z.size(), 0);
     key.drift.assign(scales.rotors.size(), 0);
     ex coeff = 1;
     auto visit = [&](const ex& f) {
@@ -120,13 +137,15 @@ HarmonicSum split_harmonics(const ex& e, const Scales& scales) {
 }
 
 ex harmonic_monomial(const HarmonicKey& key, const Scales& scales) {
-    ex m = pow(scales.z, key.z) * pow(scales.T0(), key.t0);
+    ex m = pow(scales.T0(), key.t0);
+    for (std::size_t j = 0; j < scales.z.size(); ++j) m *= pow(scales.z[j], key.z[j]);
     for (std::size_t r = 0; r < scales.rotors.size(); ++r) m *= pow(scales.rotors[r].drift, key.drift[r]);
     return m;
 }
 
 ex harmonic_frequency(const HarmonicKey& key, const Scales& scales) {
-    ex w = key.z * scales.wb;
+    ex w = 0;
+    for (std::size_t j = 0; j < scales.z.size(); ++j) w += key.z[j] * scales.wb[j];
     for (std::size_t r = 0; r < scales.rotors.size(); ++r) {
         w += key.drift[r] * (scales.rotors[r].rate - scales.rotors[r].r0);
     }

@@ -79,7 +79,8 @@ ex Jets::first(int amp, bool conj, int position) {
 }
 
 ex Jets::d0(const ex& e) const {
-    ex r = e.diff(scales_.z) * GiNaC::I * scales_.wb * scales_.z + e.diff(scales_.T0());
+    ex r = e.diff(scales_.T0());
+    for (std::size_t j = 0; j < scales_.z.size(); ++j) r += e.diff(scales_.z[j]) * GiNaC::I * scales_.wb[j] * scales_.z[j];
     for (const auto& rot : scales_.rotors) {
         r += e.diff(rot.drift) * GiNaC::I * (rot.rate - rot.r0) * rot.drift;
     }
@@ -252,7 +253,7 @@ ex Jets::conjugate(const ex& e) {
         swap[entry.symbol] = other;
         swap[other] = entry.symbol;
     }
-    swap[scales_.z] = 1 / scales_.z;
+    for (const auto& z : scales_.z) swap[z] = 1 / z;
     for (const auto& rot : scales_.rotors) swap[rot.drift] = 1 / rot.drift;
     return e.subs(swap, GiNaC::subs_options::no_pattern).conjugate().expand();
 }

@@ -24,13 +24,38 @@ std::string eps_order(const numeric& p, const std::string& eps) {
     return "order " + eps + (p == 1 ? std::string() : "^" + to_string(p));
 }
 
+// 1/d with the square roots of d's terms moved to the numerator: d(s) d(-s) is free of s for
+// each square root s (1/(-4 - 4*sqrt(2)) -> (1 - sqrt(2))/4), so that the corrections of
+// irrational frequencies have polynomial denominators and their zero tests stay exact.
+ex inverse(const ex& d) {
+    std::vector<ex> roots;
+    for (auto it = d.preorder_begin(); it != d.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::power>(*it) || !GiNaC::is_a<numeric>(it->op(1))) continue;
+        const numeric e = GiNaC::ex_to<numeric>(it->op(1));
+        if (e.is_rational() && e.denom() == 2) {
+            const ex s = sqrt(it->op(0));
+            if (std::none_of(roots.begin(), roots.end(), [&](const ex& r) { return r.is_equal(s); })) roots.push_back(s);
+        }
+    }
+    ex num = 1;
+    ex den = d;
+    for (const auto& s : roots) {
+        if (!den.has(s)) continue;
+        const ex conj = den.subs(s == -s, GiNaC::subs_options::no_pattern);
+        if (conj.is_equal(den)) continue;
+        num = (num * conj).expand();
+        den = (den * conj).expand();
+    }
+    return (num / den).expand();
+}
+
 // The leading mode of one coordinate, as the engine uses it.
 struct Mode {
     const LeadingMode* spec = nullptr;
     int amp = -1;      // index in Jets
     int rotor = -1;    // index in Scales::rotors
-    int n = 0;         // frequency / wb (oscillator)
-    numeric w;         // frequency (0 for a rotor)
+    std::vector<int> n;  // frequency = sum_j n[j]*wb[j] (oscillator; zeros for a rotor)
+    ex w = 0;            // frequency (0 for a rotor)
     std::size_t leading_unknown = 0;
 };
 
@@ -86,7 +111,7 @@ private:
     std::vector<Condition> conditions(std::size_t c, int m, const HarmonicSum& h);
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
-    void warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const numeric& w, const ex& omega, const ex& denom);
+    void warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const ex& w, const ex& omega, const ex& denom);
     Derivation result();
     // Internal form (A, Ab, z, P) to the printed one (A, conjugate(A), exp(I*k*T0)).
     ex publish(const ex& e) const;
@@ -123,6 +148,7 @@ private:
     GiNaC::exmap public_;                    // internal amplitude symbols -> printed ones
     std::map<int, ex> public_symbol_;        // amplitude -> its printed symbol
     std::vector<std::string> warnings_;      // Derivation::warnings
+    std::vector<SmallDivisor> divisors_;     // Derivation::divisors
 };
 
 void Engine::plan() {
@@ -151,9 +177,12 @@ void Engine::plan() {
         if (lead->kind == ModeKind::rotor) {
             p.mode.rotor = rotor++;
             p.mode.w = 0;
+            p.mode.n.assign(scales_.wb.size(), 0);
         } else {
             p.mode.w = lead->frequency;
-            p.mode.n = harmonic_number(lead->frequency / scales_.wb, "the frequency of " + lead->unknown, lead->where);
+            const auto* n = scales_.exponents_of(lead->frequency);
+            if (n == nullptr) throw EngineError("the frequency of " + lead->unknown + " was not met by make_scales");
+            for (const numeric& nj : *n) p.mode.n.push_back(harmonic_number(nj, "the frequency of " + lead->unknown, lead->where));
         }
     }
     // Printed symbols: a complex symbol per oscillator amplitude, conjugate() for its conjugate.
@@ -212,8 +241,13 @@ ex Engine::placeholder_value(const Placeholders::Entry& entry, std::size_t curre
             return 0;
         }
         const ex iw = GiNaC::I * mode.w;
-        return pow(iw, a0) * jets_.jet(mode.amp, false, slow) * pow(scales_.z, mode.n) +
-               pow(-iw, a0) * jets_.jet(mode.amp, true, slow) * pow(scales_.z, -mode.n);
+        ex zn = 1;
+        ex zm = 1;
+        for (std::size_t j = 0; j < mode.n.size(); ++j) {
+            zn *= pow(scales_.z[j], mode.n[j]);
+            zm *= pow(scales_.z[j], -mode.n[j]);
+        }
+        return pow(iw, a0) * jets_.jet(mode.amp, false, slow) * zn + pow(-iw, a0) * jets_.jet(mode.amp, true, slow) * zm;
     }
     auto it = solutions_.find(entry.unknown);
     if (it == solutions_.end()) {
@@ -279,9 +313,9 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     if (bad) {
         const ex k = residual.expand().coeff(u, 1);
         std::ostringstream os;
-        os << where(c, m) << ": the linear operator acting on " << name << " is not d^2/dT0^2 + " << mode.w * mode.w;
+        os << where(c, m) << ": the linear operator acting on " << name << " is not d^2/dT0^2 + " << to_string(pow(mode.w, 2));
         if (eqs_.unknowns[unknown].leading) {
-            os << "; the leading frequency " << mode.w << " of " << name
+            os << "; the leading frequency " << to_string(mode.w) << " of " << name
                << " does not solve the order-one equation (" << name << "'' + (" << k << ")*" << name
                << " = 0 there)";
             throw InputError(mode.spec->where, os.str());
@@ -322,7 +356,11 @@ bool Engine::resonant(const Mode& mode, const HarmonicKey& key, int sign) const 
     for (std::size_t r = 0; r < key.drift.size(); ++r) {
         if (key.drift[r] != 0 && !scales_.rotors[r].has_rate) return false;  // frequency m*A0 is never resonant
     }
-    return key.z == sign * mode.n;
+    if (key.z.size() != mode.n.size()) return false;
+    for (std::size_t j = 0; j < key.z.size(); ++j) {
+        if (key.z[j] != sign * mode.n[j]) return false;
+    }
+    return true;
 }
 
 ex Engine::rotor_phase(std::size_t r, int m, int k) {
@@ -351,11 +389,12 @@ ex Engine::rotor_phase(std::size_t r, int m, int k) {
             rate += pow(scales_.mu, mp) * jets_.reduce(placeholder_value(e, eqs_.unknowns.size()));
         }
     }
-    GiNaC::exmap at_zero{{scales_.z, 1}, {rot.drift, 1}};
+    GiNaC::exmap at_zero{{rot.drift, 1}};
+    for (const auto& z : scales_.z) at_zero[z] = 1;
     for (const auto& T : scales_.T) at_zero[T] = 0;
     for (const auto& other : scales_.rotors) at_zero[other.drift] = 1;
     rate = rate.subs(at_zero).expand();
-    if (!jets_.unknown_jets(rate).empty() || rate.has(scales_.z)) {
+    if (!jets_.unknown_jets(rate).empty() || std::any_of(scales_.z.begin(), scales_.z.end(), [&](const auto& z) { return rate.has(z); })) {
         throw rejected_rotor(c, "the initial rate of " + rot.amplitude + " depends on other amplitudes: " + show(rate));
     }
     for (std::size_t a = 0; a < jets_.amplitude_count(); ++a) {
@@ -417,7 +456,8 @@ std::vector<RotorRate> Engine::phase_initial_rates(std::size_t r) {
         }
     }
     // At T = 0, with the phase itself zero there (the initial value is in the offset).
-    GiNaC::exmap at_zero{{scales_.z, 1}, {rot.phase, 0}};
+    GiNaC::exmap at_zero{{rot.phase, 0}};
+    for (const auto& z : scales_.z) at_zero[z] = 1;
     for (const auto& T : scales_.T) at_zero[T] = 0;
     rate = rate.subs(at_zero).expand();
     std::vector<RotorRate> out;
@@ -456,7 +496,7 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
     const std::vector<int> signs = mode.rotor >= 0 ? std::vector<int>{0} : std::vector<int>{1, -1};
     for (int sign : signs) {
         Condition cond{c, sign, 0, std::nullopt, ""};
-        const numeric freq = sign * mode.w;
+        const ex freq = sign * mode.w;
         cond.harmonic = "exp(" + (freq.is_zero() ? std::string("0") : to_string(GiNaC::I * freq) + "*T0") + ")";
         for (const auto& [key, coeff] : h) {
             if (key.t0 != 0 || !resonant(mode, key, sign)) continue;
@@ -484,11 +524,30 @@ std::vector<Engine::Condition> Engine::conditions(std::size_t c, int m, const Ha
     return out;
 }
 
-void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const numeric& w, const ex& omega, const ex& denom) {
+void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const ex& w_, const ex& omega, const ex& denom) {
     // The correction is the forcing over w^2 - omega^2: near resonance (omega = 1.000001 for
     // w = 1) that magnifies it 5e5 times, and the expansion holds only for eps well below the
     // divisor. Exact, but worth a word: detuning on a slow scale is what the method expects.
-    // Once per pair of conjugate harmonics: the positive frequency.
+    // Once per pair of conjugate harmonics: the positive frequency. A divisor that depends on
+    // the parameters is checked where they have values (near_resonances).
+    if (!GiNaC::is_a<numeric>(w_) || !GiNaC::is_a<numeric>(denom) || !GiNaC::is_a<numeric>(omega)) {
+        if (!(GiNaC::is_a<numeric>(denom) && GiNaC::is_a<numeric>(omega))) {
+            // Once per pair: the key whose first non-zero exponent is positive.
+            int first = 0;
+            for (int n : key.z) first = first != 0 ? first : n;
+            for (int n : key.drift) first = first != 0 ? first : n;
+            if (first > 0) {
+                SmallDivisor d;
+                d.where = spec_.coordinates[c].rhs_where.str() + ": " + where(c, m);
+                d.harmonic = show(harmonic_monomial(key, scales_));
+                d.w = w_;
+                d.omega = publish(omega);
+                divisors_.push_back(d);
+            }
+        }
+        return;
+    }
+    const numeric w = GiNaC::ex_to<numeric>(w_);
     if (!GiNaC::is_a<numeric>(denom) || !GiNaC::is_a<numeric>(omega) || !(GiNaC::ex_to<numeric>(omega) > 0)) return;
     const numeric d = GiNaC::ex_to<numeric>(denom);
     if (!d.is_real() || abs(d) >= numeric(1, 100) * w * w) return;
@@ -515,7 +574,11 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
         const ex denom = (mode.w * mode.w - omega * omega).expand();
         if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
         warn_small_divisor(c, m, key, mode.w, omega, denom);
-        u += -coeff / denom * harmonic_monomial(key, scales_);
+        if (GiNaC::is_a<numeric>(denom)) {
+            u += -coeff / denom * harmonic_monomial(key, scales_);
+        } else {
+            u += -coeff * inverse(denom) * harmonic_monomial(key, scales_);
+        }
     }
     return u.expand();
 }
@@ -554,7 +617,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (m == plans_[c].first) {  // order one: check_operator verified the linear operator
             if (options_.self_checks) report.checks.push_back("order-one equation of " + eqs_.unknowns[plans_[c].mode.leading_unknown].name +
-                                    ": d^2/dT0^2 + " + to_string(plans_[c].mode.w * plans_[c].mode.w) + ", no forcing");
+                                    ": d^2/dT0^2 + " + to_string(pow(plans_[c].mode.w, 2)) + ", no forcing");
             continue;
         }
         for (auto& cond : conditions(c, m, forcings.back())) conds.push_back(std::move(cond));
@@ -701,6 +764,7 @@ Derivation Engine::run() {
     Derivation r = result();
     r.orders = std::move(out.orders);
     r.warnings = warnings_;
+    r.divisors = divisors_;
     return r;
 }
 
@@ -805,9 +869,62 @@ Derivation Engine::result() {
 
 }  // namespace
 
+namespace {
+
+// The parameters under a non-integer power in an oscillator frequency (sqrt(k/m)), each with a
+// positive symbol of its name: parameters inside a frequency are positive, and GiNaC simplifies
+// conjugate((k/m)^(-1/2)) and 1/sqrt(k/m) - sqrt(m/k) only for positive symbols, which the
+// engine's conjugate-symmetry and vanishing checks need. None for rational frequencies or
+// polynomial ones (w0): the common path is unchanged.
+GiNaC::exmap positive_parameters(const Spec& spec) {
+    GiNaC::exmap to;
+    for (const auto& mode : spec.leading) {
+        if (mode.kind != ModeKind::oscillator) continue;
+        bool radical = false;
+        for (auto it = mode.frequency.preorder_begin(); it != mode.frequency.preorder_end(); ++it) {
+            if (!GiNaC::is_a<GiNaC::power>(*it) || !GiNaC::is_a<numeric>(it->op(1))) continue;
+            const bool symbolic_base = !GiNaC::is_a<numeric>(it->op(0).evalf());
+            radical = radical || (symbolic_base && !GiNaC::ex_to<numeric>(it->op(1)).is_integer());
+        }
+        if (!radical) continue;
+        for (const auto& p : spec.parameters) {
+            const ex s = spec.symbols.at(p);
+            if (mode.frequency.has(s) && to.count(s) == 0) to[s] = GiNaC::possymbol(p);
+        }
+    }
+    return to;
+}
+
+}  // namespace
+
 Derivation derive(const Spec& spec, const DeriveOptions& options) {
-    Engine engine(spec, options);
-    return engine.run();
+    const GiNaC::exmap to = positive_parameters(spec);
+    if (to.empty()) {
+        Engine engine(spec, options);
+        return engine.run();
+    }
+    Spec inner = spec;
+    for (auto& c : inner.coordinates) c.rhs = c.rhs.subs(to, GiNaC::subs_options::no_pattern);
+    for (auto& mode : inner.leading) mode.frequency = mode.frequency.subs(to, GiNaC::subs_options::no_pattern);
+    Engine engine(inner, options);
+    Derivation d = engine.run();
+    // Back to the spec's symbols, which the printers and the generated code know.
+    GiNaC::exmap from;
+    for (const auto& [real, positive] : to) from[positive] = real;
+    const auto back = [&](ex& e) { e = e.subs(from, GiNaC::subs_options::no_pattern); };
+    for (auto& eq : d.equations) {
+        back(eq.rhs);
+        back(eq.natural_factor);
+    }
+    for (auto& c : d.corrections) back(c.value);
+    for (auto& r : d.rotor_rates) back(r.expansion);
+    for (auto& [name, value] : d.leading_solutions) back(value);
+    for (auto& a : d.amplitudes) back(a.frequency);
+    for (auto& v : d.divisors) {
+        back(v.w);
+        back(v.omega);
+    }
+    return d;
 }
 
 }  // namespace secular

@@ -1,6 +1,7 @@
 #include "symbolic/order_equations.h"
 
 #include "symbolic/derivation.h"
+#include "symbolic/frequencies.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/harmonics.h"
 
@@ -139,8 +140,9 @@ ex trig_from_phase(const ex& trig, const ex& phasor) {
     return (phasor + 1 / phasor) / 2;
 }
 
-// Collects the order-one frequencies of the explicit forcing (sin/cos of c*t + b).
-void forcing_frequencies(const Coordinate& coord, const Spec& spec, std::vector<numeric>& out) {
+// Collects the order-one frequencies of the explicit forcing (sin/cos of c*t + b), with the
+// place of each: numbers or expressions of the parameters.
+void forcing_frequencies(const Coordinate& coord, const Spec& spec, std::vector<ex>& out, std::vector<SourceLocation>& where) {
     const auto t = spec.time();
     const auto eps = spec.small();
     for (GiNaC::const_preorder_iterator it = coord.rhs.preorder_begin(); it != coord.rhs.preorder_end(); ++it) {
@@ -153,17 +155,22 @@ void forcing_frequencies(const Coordinate& coord, const Spec& spec, std::vector<
                                                   " (its argument must be linear in " + spec.time_name + ")");
         }
         const ex c0 = c.subs(eps == 0);
-        if (!GiNaC::is_a<numeric>(c0) || !GiNaC::ex_to<numeric>(c0).is_rational()) {
+        bool parameters_only = !c0.has(eps);
+        for (const auto& q : spec.coordinates) {
+            parameters_only = parameters_only && !c0.has(spec.symbols.at(q.name)) && !c0.has(spec.symbols.at(q.derivative_name));
+        }
+        if (!parameters_only) {
             throw InputError(coord.rhs_where, "the forcing frequency " + to_string(c0) + " of " + to_string(*it) +
                                                   " in the equation for " + coord.name +
-                                                  " must be a rational number at order one");
+                                                  " must be a number or an expression of the parameters at order one");
         }
-        out.push_back(GiNaC::ex_to<numeric>(c0));
+        out.push_back(c0.expand());
+        where.push_back(coord.rhs_where);
     }
 }
 
 // Rewrites sin/cos of the explicit time as harmonics in z with slow phase factors:
-// cos((w0 + eps*w1)*t) -> (z^(w0/wb) exp(I*w1*T1) + c.c.)/2.
+// cos((w0 + eps*w1)*t) -> (prod z_j^n_j exp(I*w1*T1) + c.c.)/2, w0 = sum n_j wb_j.
 class TimeToHarmonics : public GiNaC::map_function {
 public:
     TimeToHarmonics(const Spec& spec, const Coordinate& coord, const Scales& scales)
@@ -209,8 +216,17 @@ public:
             throw InputError(coord_.rhs_where, "the forcing frequency of " + to_string(e) +
                                                    " must be a polynomial in " + spec_.small_name);
         }
-        const numeric n = GiNaC::ex_to<numeric>(c0) / scales_.wb;
-        const ex phasor = pow(scales_.z, n) * exp(GiNaC::I * slow);
+        const auto* n = scales_.exponents_of(c0);
+        if (n == nullptr) throw EngineError("the forcing frequency " + to_string(c0) + " was not met by make_scales");
+        ex phasor = exp(GiNaC::I * slow);
+        for (std::size_t j = 0; j < n->size(); ++j) {
+            // The forcing's own harmonic may go past the millionth (a forcing at 1.000001 times the
+            // frequency: a warning, not a refusal); only a machine integer is required.
+            const numeric& nj = (*n)[j];
+            const int k = nj.is_integer() && GiNaC::abs(nj) <= 1000000000 ? nj.to_int()
+                                                                          : harmonic_number(nj, "the forcing frequency " + to_string(c0), coord_.rhs_where);
+            phasor *= pow(scales_.z[j], k);
+        }
         return trig_from_phase(e, phasor);
     }
 
@@ -221,7 +237,7 @@ private:
 };
 
 // Rewrites sin/cos of integer multiples of a rotor phase X0 = A0*T0 + v as harmonics:
-// exp(I*m*X0) = exp(I*m*v) z^(m*r0/wb) P^m.
+// exp(I*m*X0) = exp(I*m*v) prod z_j^(m*z_power_j) P^m.
 class RotorToHarmonics : public GiNaC::map_function {
 public:
     RotorToHarmonics(const std::vector<std::pair<ex, const RotorSymbols*>>& rotors, const Scales& scales,
@@ -252,7 +268,8 @@ public:
             }
             const int mi = GiNaC::ex_to<numeric>(m).to_int();
             const ex slow = rot->slow_phase ? exp(GiNaC::I * mi * rot->phase) : pow(rot->drift, mi);
-            phasor *= exp(GiNaC::I * mi * rot->offset) * pow(scales_.z, mi * rot->z_power) * slow;
+            phasor *= exp(GiNaC::I * mi * rot->offset) * slow;
+            for (std::size_t j = 0; j < scales_.z.size(); ++j) phasor *= pow(scales_.z[j], mi * rot->z_power[j]);
             rest = b;
         }
         phasor *= exp(GiNaC::I * rest);
@@ -318,10 +335,14 @@ Scales make_scales(const Spec& spec) {
     for (int k : spec.timescales) {
         scales.T.emplace_back("T" + std::to_string(k), "T_{" + std::to_string(k) + "}");
     }
-    std::vector<numeric> freqs;
+    // Every frequency with the place a refusal names: leading oscillators, rotor rates, forcing.
+    std::vector<ex> freqs;
+    std::vector<SourceLocation> freq_where;
+    std::vector<SourceLocation> rotor_where;
     for (const auto& mode : spec.leading) {
         if (mode.kind == ModeKind::oscillator) {
             freqs.push_back(mode.frequency);
+            freq_where.push_back(mode.where);
             continue;
         }
         RotorSymbols rot;
@@ -338,17 +359,35 @@ Scales make_scales(const Spec& spec) {
             rot.r0 = GiNaC::ex_to<numeric>(mode.initial->rate);
             rot.offset = mode.initial->value;
             freqs.push_back(rot.r0);
+            freq_where.push_back(mode.where);
         }
         scales.rotors.push_back(rot);
+        rotor_where.push_back(mode.where);
     }
-    for (const auto& c : spec.coordinates) forcing_frequencies(c, spec, freqs);
-    scales.wb = rational_gcd(freqs);
-    std::vector<SourceLocation> rotor_where;
-    for (const auto& mode : spec.leading)
-        if (mode.kind == ModeKind::rotor) rotor_where.push_back(mode.where);
+    for (const auto& c : spec.coordinates) forcing_frequencies(c, spec, freqs, freq_where);
+    // The parameters as the frequencies hold them (the engine may hold positive ones: derive()).
+    std::vector<ex> parameters;
+    for (const auto& f : freqs) {
+        for (auto it = f.preorder_begin(); it != f.preorder_end(); ++it) {
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && std::none_of(parameters.begin(), parameters.end(), [&](const ex& q) { return q.is_equal(*it); }))
+                parameters.push_back(*it);
+        }
+    }
+    FrequencyBasis basis;
+    try {
+        basis = frequency_basis(freqs, parameters);
+    } catch (const FrequencyError& e) {
+        throw InputError(freq_where.at(e.index()), e.what());
+    }
+    scales.wb = basis.generators;
+    for (std::size_t j = 0; j < scales.wb.size(); ++j) scales.z.emplace_back(j == 0 ? std::string("z") : "z" + std::to_string(j));
+    for (std::size_t i = 0; i < freqs.size(); ++i) scales.exponents.emplace_back(freqs[i], basis.exponents[i]);
     for (std::size_t r = 0; r < scales.rotors.size(); ++r) {
         auto& rot = scales.rotors[r];
-        rot.z_power = harmonic_number(rot.r0 / scales.wb, "the rotor rate " + to_string(rot.r0), rotor_where[r]);
+        const auto* n = rot.has_rate ? scales.exponents_of(rot.r0) : nullptr;
+        for (std::size_t j = 0; j < scales.wb.size(); ++j) {
+            rot.z_power.push_back(n == nullptr ? 0 : harmonic_number((*n)[j], "the rotor rate " + to_string(rot.r0), rotor_where[r]));
+        }
     }
     return scales;
 }

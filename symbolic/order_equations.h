@@ -54,8 +54,10 @@ struct OrderEquations {
     int max_order = 0;
 };
 
-// Base frequency, eps = mu^d, time-scale and rotor symbols. Throws InputError for
-// frequencies that are not rational or time scales missing for a detuned forcing.
+// The generators of the frequencies (symbolic/frequencies.h), eps = mu^d, time-scale and rotor
+// symbols. Throws InputError for frequencies whose independence cannot be decided, forcing
+// frequencies that are not expressions of the parameters, or time scales missing for a
+// detuned forcing.
 Scales make_scales(const Spec& spec);
 
 // ratio as the exponent of a harmonic z^n; ExpansionError naming `what`, at `where` (the spec

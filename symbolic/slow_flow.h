@@ -16,7 +16,7 @@ struct SlowAmplitude {
     std::string name;          // A
     GiNaC::realsymbol a;       // A
     GiNaC::realsymbol ab;      // conj(A)
-    GiNaC::numeric weight;     // symplectic weight 2*w: weight * I * dA/dT = dH/dconj(A)
+    GiNaC::ex weight;          // symplectic weight 2*w: weight * I * dA/dT = dH/dconj(A)
     GiNaC::ex rhs;             // dA/dT = rhs, in a, ab, parameters, T
 };
 

@@ -59,7 +59,10 @@ struct LeadingMode {
     std::string unknown;     // u0
     std::string coordinate;  // u (the coordinate whose expansion starts with `unknown`)
     ModeKind kind = ModeKind::oscillator;
-    GiNaC::numeric frequency;  // oscillator: positive rational; rotor: 0
+    // oscillator: positive for every positive value of the parameters in it, a number (1, 3/2,
+    // sqrt(2)) or an expression of the parameters (w0, sqrt(k/m)); rotor: 0. Its generators:
+    // symbolic/frequencies.h.
+    GiNaC::ex frequency;
     std::string amplitude;     // A (complex, oscillator) or A0 (real rate, rotor)
     std::optional<RotorInitial> initial;  // rotor only
     // Rotor only, optional: the name of a slow phase, X0 = r0*T0 + value + phase(T1, T2, ...)

@@ -6,6 +6,7 @@
 // columns and messages for unknown names, turns diff(q,t) into a symbol and decimals
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec.h"
+#include "symbolic/frequencies.h"
 #include "symbolic/expression_reader.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/yaml_source.h"
@@ -830,6 +831,35 @@ private:
         return GiNaC::ex_to<numeric>(value);
     }
 
+    // An oscillator frequency: a positive number (1, 3/2, sqrt(2)) or an expression of the
+    // parameters, positive for every positive value of them (symbolic/frequencies.h). Read with
+    // every name of the equations, so that a coordinate or eps in it is named as such.
+    [[nodiscard]] ex frequency(const Entry& entry, const std::string& what) const {
+        const std::string hint = "a positive number such as 1, 3/2 or sqrt(2), or an expression of the parameters such as w0 or sqrt(k/m)";
+        if (!entry.second.IsScalar()) fail(value_or_key(entry), what + " must be " + hint + ", got " + kind(entry.second));
+        std::vector<std::string> names{spec_.time_name, spec_.small_name};
+        names.insert(names.end(), spec_.parameters.begin(), spec_.parameters.end());
+        for (const auto& c : spec_.coordinates) names.push_back(c.name);
+        ex value = expression(entry, base_rules(names, {"sqrt"}), what).value;
+        const std::string text = entry.second.Scalar();
+        if (value.has(spec_.small()))
+            fail(entry.second, what + ", " + text + ", depends on " + spec_.small_name + ": a frequency is of order one; write a detuning in the equations (w0 + " +
+                                   spec_.small_name + "*sigma in place of w0 there)");
+        if (value.has(spec_.time())) fail(entry.second, what + ", " + text + ", depends on the time " + spec_.time_name);
+        for (const auto& c : spec_.coordinates)
+            if (value.has(spec_.symbols.at(c.name)))
+                fail(entry.second, what + ", " + text + ", depends on the coordinate " + c.name + ": a frequency is a number or an expression of the parameters");
+        std::vector<ex> parameters;
+        for (const auto& p : spec_.parameters) parameters.push_back(spec_.symbols.at(p));
+        const bool number = GiNaC::is_a<numeric>(value.evalf());
+        if (const auto why = positive_frequency(value, parameters)) {
+            if (number) fail(entry.second, what + " must be positive, got " + text);
+            fail(entry.second, what + ", " + text + ", " + *why +
+                                   "; parameters inside a frequency are taken positive: make the frequency itself a parameter, or write it so that it is positive");
+        }
+        return value;
+    }
+
     [[nodiscard]] double positive_double(const Entry& entry, const std::string& what) const {
         const ex value = number(entry, what);
         const double x = GiNaC::ex_to<numeric>(value.evalf()).to_double();
@@ -879,9 +909,7 @@ private:
     void read_oscillator(const Entry& entry, const std::string& what, LeadingMode& mode) {
         check_keys(entry.second, {"oscillator", "amplitude"}, what);
         mode.kind = ModeKind::oscillator;
-        mode.frequency = rational(*find(entry.second, "oscillator"), "the frequency of " + mode.unknown, "a positive rational number such as 1, 1/2 or 3/2");
-        if (!mode.frequency.is_positive())
-            fail(find(entry.second, "oscillator")->second, "the frequency of " + mode.unknown + " must be positive, got " + to_text(mode.frequency));
+        mode.frequency = frequency(*find(entry.second, "oscillator"), "the frequency of " + mode.unknown);
         mode.amplitude = amplitude(require(entry.second, "amplitude", what), mode.unknown);
     }
 

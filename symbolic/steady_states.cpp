@@ -39,7 +39,7 @@ namespace {
 struct PhysicalScale {
     std::string coordinate;
     ex scale;  // a = scale * |A|
-    GiNaC::numeric frequency;
+    ex frequency;
 };
 
 std::optional<PhysicalScale> physical_scale(const Spec& spec, const Derivation& d, const std::string& amplitude) {

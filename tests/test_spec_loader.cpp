@@ -239,7 +239,7 @@ TEST(SpecLoaderFormat, MoreInlineErrors) {
         {duffing("u: \"-u\"", "u: \"eps*mu*u1\""), "must be a power of eps"},
         {duffing("u: \"-u\"", "u: \"eps*u1 + eps*u2\""), "both at order eps"},
         {duffing("u: \"-u\"", "u: \"eps*u1 + diff(u,t)\""), "derivatives are not allowed"},
-        {duffing("u: \"-u\"", "u: \"eps*u1\"", "u1: {oscillator: one, amplitude: A}"), "positive rational"},
+        {duffing("u: \"-u\"", "u: \"eps*u1\"", "u1: {oscillator: one, amplitude: A}"), "unknown symbol 'one' in the frequency of u1"},
         {duffing("u: \"-u\"", "u: \"eps*u1\"", "u1: {oscillator: 1, rotor: A}"), "exactly one of oscillator"},
         {duffing("u: \"-u\"", "u: \"eps*u1\"", "u1: {oscillator: 1, amplitude: I}"), "reserved"},
         {duffing("u: \"-u\"", "u: \"eps*u1\"", "u1: {oscillator: 1, amplitude: T1}"), "looks like a time scale"},
@@ -301,7 +301,10 @@ const std::vector<BadSpec>& bad_specs() {
         {"leading_not_lowest.yaml", 9, "'u3' is not the leading unknown of u"},
         {"leading_entry_missing.yaml", 10, "no entry for Y1, the leading unknown of y"},
         {"frequency_zero.yaml", 9, "must be positive"},
-        {"frequency_irrational.yaml", 9, "must be a positive rational number"},
+        {"frequency_negative.yaml", 11, "the frequency of u0, -w0, is not positive for every positive value of its parameters (at w0 = 1/2 it is -1/2)"},
+        {"frequency_maybe_negative.yaml", 11, "the frequency of u0, w0 - 1, is not positive for every positive value of its parameters (at w0 = 1/2 it is -1/2)"},
+        {"frequency_with_eps.yaml", 10, "the frequency of u0, w0 + eps*sigma, depends on eps"},
+        {"frequency_with_coordinate.yaml", 11, "the frequency of u0, w0*u, depends on the coordinate u"},
         {"amplitude_clash.yaml", 10, "'k' names both a parameter and the amplitude of u1"},
         {"rotor_rate_zero.yaml", 9, "initial.rate must be nonzero"},
         {"timescales_no_t0.yaml", 7, "must start with T0"},
@@ -328,7 +331,8 @@ const std::vector<BadSpec>& bad_specs() {
 const std::set<std::string>& engine_rejects() {
     static const std::set<std::string> files{"wrong_frequency.yaml",         "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml",
                                              "negative_power_small.yaml",    "forcing_tiny_frequency.yaml",
-                                             "no_timescale_for_secular_terms.yaml", "expansion_gap_to_eps40.yaml"};
+                                             "no_timescale_for_secular_terms.yaml", "expansion_gap_to_eps40.yaml",
+                                             "frequency_undecidable.yaml"};
     return files;
 }
 
