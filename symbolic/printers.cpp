@@ -444,6 +444,15 @@ std::string rate_latex(const Derivation& d, const std::string& name) {
     return latex_name(name);
 }
 
+// The numeric coefficient of a product when it is not real (2*I of 2*I*w0), printed apart.
+std::optional<ex> complex_coefficient(const ex& factor) {
+    if (!GiNaC::is_a<GiNaC::mul>(factor)) return std::nullopt;
+    for (std::size_t i = 0; i < factor.nops(); ++i) {
+        if (GiNaC::is_a<GiNaC::numeric>(factor.op(i)) && !GiNaC::ex_to<GiNaC::numeric>(factor.op(i)).is_real()) return factor.op(i);
+    }
+    return std::nullopt;
+}
+
 ex factor_of(const AmplitudeEquation& eq) { return eq.natural_factor.is_zero() ? ex(1) : eq.natural_factor; }
 
 // Appended rather than `"T" + std::to_string(k)`, which trips a GCC 12 -Wrestrict false positive.
@@ -460,6 +469,8 @@ std::string text_equation(const AmplitudeEquation& eq, const Derivation& d) {
     if (eq.rhs.is_zero() || factor.is_equal(1)) return dd + " = " + format_plain_sum(eq.rhs, d, Style::text);
     std::string f = to_string(factor);
     if (GiNaC::is_a<GiNaC::add>(factor)) f = "(" + f + ")";
+    // 2*I*w0, not GiNaC's (2*I)*w0, for a symbolic or irrational frequency.
+    if (const auto c = complex_coefficient(factor)) f = to_string(*c) + "*" + to_string(factor / *c);
     return f + "*" + dd + " = " + format_plain_sum(factor * eq.rhs, d, Style::text);
 }
 
@@ -471,6 +482,7 @@ std::string latex_equation(const AmplitudeEquation& eq, const Derivation& d) {
     if (eq.rhs.is_zero() || factor.is_equal(1)) return dd + " &= " + format_plain_sum(eq.rhs, d, Style::latex);
     std::string f = to_latex(factor);
     if (GiNaC::is_a<GiNaC::add>(factor)) f = "\\left(" + f + "\\right)";
+    if (const auto c = complex_coefficient(factor)) f = to_latex(*c) + " " + to_latex(factor / *c);
     return f + " " + dd + " &= " + format_plain_sum(factor * eq.rhs, d, Style::latex);
 }
 
