@@ -221,10 +221,11 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
         for (const double w : frequency_values)
             if (w > 0) slowest = slowest > 0 ? std::min(slowest, w) : w;
         period = 2 * M_PI / (slowest > 0 ? slowest : 1.0);
-        for (const auto& values : values_at)
-            for (auto& w : near_resonances(d.divisors, values))
-                if (std::find(outcome.warnings.begin(), outcome.warnings.end(), w) == outcome.warnings.end()) outcome.warnings.push_back(std::move(w));
     }
+    // Divisors with parameters (a symbolic frequency, leading or forcing) at the values of each eps.
+    for (const auto& values : values_at)
+        for (auto& w : near_resonances(d.divisors, values))
+            if (std::find(outcome.warnings.begin(), outcome.warnings.end(), w) == outcome.warnings.end()) outcome.warnings.push_back(std::move(w));
     const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
     check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
     check_run_lengths(spec, eps, eps_option, outcome.predicted.flow_timescale, period);

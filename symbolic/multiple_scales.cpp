@@ -530,7 +530,26 @@ void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, co
     // divisor. Exact, but worth a word: detuning on a slow scale is what the method expects.
     // Once per pair of conjugate harmonics: the positive frequency. A divisor that depends on
     // the parameters is checked where they have values (near_resonances).
+    const auto message = [&](const ex& divisor, double value) {
+        std::ostringstream os;
+        os << std::setprecision(3) << spec_.coordinates[c].rhs_where.str() << ": " << where(c, m) << ": the harmonic "
+           << show(harmonic_monomial(key, scales_)) << " is near resonance with the frequency " << show(w_) << ": its small divisor w^2 - omega^2 = "
+           << show(divisor) << " (" << value << ") magnifies it " << std::abs(1 / value)
+           << " times in the correction, which is then valid only for eps well below the divisor; a forcing this close to resonance "
+              "is better written with a detuning on a slow scale (frequency w + eps*sigma)";
+        if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
+    };
     if (!GiNaC::is_a<numeric>(w_) || !GiNaC::is_a<numeric>(denom) || !GiNaC::is_a<numeric>(omega)) {
+        // Irrational numbers (sqrt(2) against a forcing at 1.414): judged now, by their values.
+        const ex dv = GiNaC::evalf(denom);
+        const ex ov = GiNaC::evalf(omega);
+        const ex wv = GiNaC::evalf(w_ * w_);
+        if (GiNaC::is_a<numeric>(dv) && GiNaC::is_a<numeric>(ov) && GiNaC::is_a<numeric>(wv)) {
+            if (!GiNaC::ex_to<numeric>(ov).is_real() || !(GiNaC::ex_to<numeric>(ov) > 0)) return;
+            const double value = GiNaC::ex_to<numeric>(dv).to_double();
+            if (std::abs(value) < GiNaC::ex_to<numeric>(wv).to_double() / 100) message(denom, value);
+            return;
+        }
         if (!(GiNaC::is_a<numeric>(denom) && GiNaC::is_a<numeric>(omega))) {
             // Once per pair: the key whose first non-zero exponent is positive.
             int first = 0;
@@ -551,13 +570,7 @@ void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, co
     if (!GiNaC::is_a<numeric>(denom) || !GiNaC::is_a<numeric>(omega) || !(GiNaC::ex_to<numeric>(omega) > 0)) return;
     const numeric d = GiNaC::ex_to<numeric>(denom);
     if (!d.is_real() || abs(d) >= numeric(1, 100) * w * w) return;
-    std::ostringstream os;
-    os << std::setprecision(3) << spec_.coordinates[c].rhs_where.str() << ": " << where(c, m) << ": the harmonic "
-       << show(harmonic_monomial(key, scales_)) << " is near resonance with the frequency " << show(w) << ": its small divisor w^2 - omega^2 = "
-       << show(d) << " (" << d.to_double() << ") magnifies it " << std::abs(1 / d.to_double())
-       << " times in the correction, which is then valid only for eps well below the divisor; a forcing this close to resonance "
-          "is better written with a detuning on a slow scale (frequency w + eps*sigma)";
-    if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
+    message(d, d.to_double());
 }
 
 ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {

@@ -152,6 +152,39 @@ TEST(SymbolicFrequency, DistinctSymbolicFrequenciesDoNotResonate) {
     EXPECT_TRUE(natural(d, "B", 1, "0"));
 }
 
+// The primary resonance of the forced Duffing oscillator (Nayfeh & Mook 1979, sec. 4.1.4) with
+// a symbolic frequency, the forcing detuned from it: 2 I w0 (A' + mu A) + 3 alpha A^2 conj(A)
+// - k/2 exp(I sigma T1) = 0 (w0 = 1 is tests/specs/textbook/forced_duffing.yaml).
+TEST(SymbolicFrequency, ForcedDuffingPrimaryResonanceWithW0) {
+    const auto d = derive_text(
+        "name: forced\nparameters: [w0, mu, alpha, k, sigma]\n"
+        "equations:\n  u: \"-w0^2*u + eps*(-2*mu*diff(u,t) - alpha*u^3 + k*cos((w0 + eps*sigma)*t))\"\n"
+        "expansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n  u0: {oscillator: w0, amplitude: A}\n");
+    EXPECT_TRUE(natural(d, "A", 1, "-2*I*w0*mu*A - 3*alpha*A^2*conjugate(A) + k/2*exp(I*sigma*T1)"));
+}
+
+// The same at frequency sqrt(2), forced at sqrt(2) + eps sigma: 2 sqrt(2) I (A' + mu A) + ... .
+TEST(IrrationalFrequency, ForcedDuffingPrimaryResonanceAtSqrt2) {
+    const auto d = derive_text(
+        "name: forced\nparameters: [mu, alpha, k, sigma]\n"
+        "equations:\n  u: \"-2*u + eps*(-2*mu*diff(u,t) - alpha*u^3 + k*cos((sqrt(2) + eps*sigma)*t))\"\n"
+        "expansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n  u0: {oscillator: sqrt(2), amplitude: A}\n");
+    EXPECT_TRUE(natural(d, "A", 1, "-2*I*sqrt(2)*mu*A - 3*alpha*A^2*conjugate(A) + k/2*exp(I*sigma*T1)"));
+}
+
+// A forcing at 1 + sqrt(2) on oscillators 1 and sqrt(2): resonant with neither alone, but its
+// product with the other mode's conjugate is (quadratic coupling x*y: combination resonance
+// 1 + sqrt(2) - sqrt(2) = 1), exactly as over the integers.
+TEST(IrrationalFrequency, CombinationOfGeneratorsResonatesExactly) {
+    const auto d = derive_text(
+        "name: combination\nparameters: [k]\n"
+        "equations:\n  x: \"-x + eps*k*y*cos((1 + sqrt(2))*t)\"\n  y: \"-2*y\"\n"
+        "expansion:\n  x: \"x0 + eps*x1\"\n  y: \"y0 + eps*y1\"\ntimescales: [T0, T1]\n"
+        "leading:\n  x0: {oscillator: 1, amplitude: A}\n  y0: {oscillator: sqrt(2), amplitude: B}\n");
+    // y0 cos((1+sqrt(2)) T0) holds conj(B)/2 exp(I T0): 2 I A' = k conj(B)/2.
+    EXPECT_TRUE(natural(d, "A", 1, "k/2*conjugate(B)"));
+}
+
 // --- refusals the engine makes (the loader's: test_spec_loader's bad specs)
 
 TEST(FrequencyRefusals, UndecidableIndependenceNamesTheLineAndTheRelation) {
@@ -186,6 +219,19 @@ TEST(NearResonance, TheValuesOfSymbolicFrequenciesAreChecked) {
               std::string::npos)
         << near[0];
     EXPECT_EQ(secular::near_resonances(d.derivation.divisors, {{"w0", 1.0}, {"f", 1}}).size(), 1U);
+}
+
+// Irrational numbers are judged at once: sqrt(2) forced at 1.414 (divisor 2 - 1.414^2 =
+// 0.000604) gets the engine's own warning in the derivation.
+TEST(NearResonance, AnIrrationalFrequencyNearAForcingIsWarnedAtDerive) {
+    const auto d = derive_text(
+        "name: near\nparameters: [f]\nequations:\n  u: \"-2*u + eps*(f*cos(1414/1000*t) - u^3)\"\n"
+        "expansion:\n  u: \"u0 + eps*u1\"\ntimescales: [T0, T1]\nleading:\n  u0: {oscillator: sqrt(2), amplitude: A}\n");
+    ASSERT_EQ(d.derivation.warnings.size(), 1U);
+    EXPECT_NE(d.derivation.warnings[0].find("the harmonic exp((707/500*I)*T0) is near resonance with the frequency sqrt(2): its small divisor "
+                                            "w^2 - omega^2 = 151/250000 (0.000604)"),
+              std::string::npos)
+        << d.derivation.warnings[0];
 }
 
 // --- certification against the full equations
