@@ -215,7 +215,7 @@ TEST(NearResonance, TheValuesOfSymbolicFrequenciesAreChecked) {
     const auto near = secular::near_resonances(d.derivation.divisors, {{"w0", 1.001}, {"f", 1}});
     ASSERT_EQ(near.size(), 1U);
     EXPECT_NE(near[0].find("inline.yaml:4:6: in the equation for u at order eps: the harmonic exp(I*T0) (frequency 1 = 1) is near resonance "
-                           "with the frequency w0 = 1 at these parameter values: its small divisor w^2 - omega^2 = 0.002"),
+                           "with the frequency w0 = 1.001 at these parameter values: its small divisor w^2 - omega^2 = 0.002"),
               std::string::npos)
         << near[0];
     EXPECT_EQ(secular::near_resonances(d.derivation.divisors, {{"w0", 1.0}, {"f", 1}}).size(), 1U);
@@ -245,5 +245,17 @@ std::string certify_verdict(const std::string& spec) {
 TEST(FrequencyCertify, DuffingWithW0Certifies) { EXPECT_EQ(certify_verdict("tests/specs/textbook/duffing_symbolic_w0.yaml"), "certified"); }
 
 TEST(FrequencyCertify, OneAndSqrt2Certifies) { EXPECT_EQ(certify_verdict("tests/specs/textbook/coupled_one_sqrt2.yaml"), "certified"); }
+
+// certify evaluates the divisors at its parameter values: w0 = 1.004 against the forcing cos(t).
+TEST(FrequencyCertify, ANearResonanceOfTheValuesIsWarned) {
+    const auto study = secular::Study::load(secular::test::source_path("tests/specs/warnings/symbolic_near_resonance.yaml"));
+    EXPECT_TRUE(study.derivation().warnings.empty());
+    const auto outcome = secular::certify(study, {});
+    ASSERT_EQ(outcome.warnings.size(), 1U);
+    EXPECT_NE(outcome.warnings[0].find("symbolic_near_resonance.yaml:7:6: in the equation for u at order eps: the harmonic exp(I*T0) (frequency 1 = 1) "
+                                       "is near resonance with the frequency w0 = 1.004 at these parameter values: its small divisor w^2 - omega^2 = 0.00802"),
+              std::string::npos)
+        << outcome.warnings[0];
+}
 
 }  // namespace
