@@ -18,7 +18,7 @@ std::optional<HarmonicSum> order_one_forcing(const ex& rest, bool has_unknowns, 
         return std::nullopt;
     }
     for (const auto& [key, coeff] : h) {
-        if (key.z == 0 || key.t0 != 0) return std::nullopt;
+        if (std::all_of(key.z.begin(), key.z.end(), [](int n) { return n == 0; }) || key.t0 != 0) return std::nullopt;
         for (int p : key.drift) {
             if (p != 0) return std::nullopt;
         }
@@ -26,7 +26,7 @@ std::optional<HarmonicSum> order_one_forcing(const ex& rest, bool has_unknowns, 
     return h;
 }
 
-std::string resonant_forcing_term(const Spec& spec, const Coordinate& coord, const numeric& w) {
+std::string resonant_forcing_term(const Spec& spec, const Coordinate& coord, const ex& w) {
     const auto t = spec.time();
     const auto eps = spec.small();
     const ex rhs = coord.rhs;
@@ -62,7 +62,7 @@ std::string resonant_forcing_term(const Spec& spec, const Coordinate& coord, con
             ex b;
             if (!linear_in(f.op(0), t, c, b)) break;
             const ex c0 = c.expand().subs(eps == 0);
-            matches = GiNaC::is_a<numeric>(c0) && abs(GiNaC::ex_to<numeric>(c0)) == w;
+            matches = (c0 - w).expand().is_zero() || (c0 + w).expand().is_zero();
         }
         if (trig == 1 && matches) return to_string(term);
     }

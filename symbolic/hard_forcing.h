@@ -27,7 +27,7 @@ std::optional<HarmonicSum> order_one_forcing(const GiNaC::ex& rest, bool has_unk
 // The term of the spec's equation for `coord` that makes an order-one forcing at the frequency
 // w (a product of parameters and one sin or cos of the time whose order-one frequency is w), as
 // the message of its refusal names it; empty when no single term does.
-std::string resonant_forcing_term(const Spec& spec, const Coordinate& coord, const GiNaC::numeric& w);
+std::string resonant_forcing_term(const Spec& spec, const Coordinate& coord, const GiNaC::ex& w);
 
 // A coefficient of a forced harmonic (printed form) as sum_j Lambda_j exp(I*phi_j), phi_j the
 // slow phase (a combination of the slow time scales `slow`, 0 for none), terms of one phase

@@ -1,6 +1,8 @@
 // Normal modes of the order-one linear part, and the spec rewritten in modal coordinates
 // (symbolic/normal_modes.h; docs/spec.md, "Normal modes").
 #include "symbolic/normal_modes.h"
+
+#include "symbolic/frequencies.h"
 #include "symbolic/ginac_util.h"
 
 #include <algorithm>
@@ -297,12 +299,10 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
     } catch (const std::exception& e) {  // GiNaC's, e.g. a pole of the stiffness at the sample values
         refuse(request, std::string("the normal modes cannot be computed: ") + e.what());
     }
-    // The engine's oscillators have rational frequencies (for now): the other modes are refused
-    // here, by name, until symbolic frequencies come.
-    for (const auto& w : modes.frequencies) {
-        if (GiNaC::is_a<numeric>(w) && GiNaC::ex_to<numeric>(w).is_rational()) continue;
-        refuse(request, "the frequencies of the normal modes are " + join_exprs(modes.frequencies) +
-                            ": a frequency that is not rational needs symbolic frequencies, which the engine does not have yet");
+    // The engine takes algebraic and symbolic frequencies (symbolic/frequencies.h) if they are
+    // positive for every positive value of the parameters, as an oscillator's must be.
+    for (auto& w : modes.frequencies) {
+        if (auto why = positive_frequency(w, parameters)) refuse(request, "the frequency " + to_string(w) + " of a normal mode " + *why);
     }
     matrix Phi(static_cast<unsigned>(n), static_cast<unsigned>(n));
     for (unsigned i = 0; i < n; ++i)
@@ -365,7 +365,7 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
         mode.unknown = c.expansion.front().unknown;
         mode.coordinate = c.name;
         mode.kind = ModeKind::oscillator;
-        mode.frequency = GiNaC::ex_to<numeric>(modes.frequencies[j]);
+        mode.frequency = modes.frequencies[j];
         mode.amplitude = amplitude;
         mode.where = j < request.amplitude_where.size() ? request.amplitude_where[j] : request.where;
         leading.push_back(mode);
