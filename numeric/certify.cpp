@@ -35,29 +35,47 @@ std::vector<cplx> window_average(const std::vector<cplx>& z, std::size_t w) {
     return out;
 }
 
+// The position and velocity of coordinate c in a full state y of dimension ny: its own, or
+// with a projection P (CertifyInput::projection) the modal sum_i P[c][i] q_i.
+std::pair<double, double> observe(const double* y, std::size_t ny, int c, const std::vector<double>& projection) {
+    const auto k = static_cast<std::size_t>(c);
+    if (projection.empty()) return {y[2 * k], y[2 * k + 1]};
+    const std::size_t n = ny / 2;
+    double q = 0;
+    double v = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        q += projection[k * n + i] * y[2 * i];
+        v += projection[k * n + i] * y[2 * i + 1];
+    }
+    return {q, v};
+}
+
 // The slow state whose reconstruction at t = 0 matches y0 on the oscillator coordinates
 // (Gauss-Newton from the leading-order map; the corrections make it a small shift).
 double refine_initial(const generated::GeneratedSystem& sys, const std::vector<CertifiedAmplitude>& amps,
-                      const std::vector<double>& y0, const std::vector<double>& p, std::vector<double>& a) {
+                      const std::vector<double>& projection, const std::vector<double>& y0, const std::vector<double>& p,
+                      std::vector<double>& a) {
     const std::size_t ny = sys.full().dimension();
-    std::vector<int> rows;
     std::vector<int> cols;
     for (const auto& amp : amps) {
-        rows.push_back(2 * amp.coordinate);
-        rows.push_back(2 * amp.coordinate + 1);
         cols.push_back(amp.slow_re);
         cols.push_back(amp.slow_im);
     }
     auto residual = [&](const std::vector<double>& x) {
         std::vector<double> y(ny);
         sys.reconstruct(0.0, x.data(), y.data(), p.data());
-        Eigen::VectorXd r(static_cast<Eigen::Index>(rows.size()));
-        for (std::size_t i = 0; i < rows.size(); ++i) r(static_cast<Eigen::Index>(i)) = y[static_cast<std::size_t>(rows[i])] - y0[static_cast<std::size_t>(rows[i])];
+        Eigen::VectorXd r(static_cast<Eigen::Index>(2 * amps.size()));
+        for (std::size_t i = 0; i < amps.size(); ++i) {
+            const auto [q, v] = observe(y.data(), ny, amps[i].coordinate, projection);
+            const auto [q0, v0] = observe(y0.data(), ny, amps[i].coordinate, projection);
+            r(static_cast<Eigen::Index>(2 * i)) = q - q0;
+            r(static_cast<Eigen::Index>(2 * i + 1)) = v - v0;
+        }
         return r;
     };
     Eigen::VectorXd r = residual(a);
     for (int iter = 0; iter < 8 && r.norm() > 1e-15; ++iter) {
-        Eigen::MatrixXd j(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+        Eigen::MatrixXd j(static_cast<Eigen::Index>(2 * amps.size()), static_cast<Eigen::Index>(cols.size()));
         for (std::size_t c = 0; c < cols.size(); ++c) {
             std::vector<double> x = a;
             const double h = 1e-7 * std::max(1.0, std::abs(x[static_cast<std::size_t>(cols[c])]));
@@ -137,6 +155,7 @@ CertifyResult certify(const CertifyInput& in) {
         run.eps = eps;
         const std::vector<double> p = in.parameters(eps);
         const std::vector<double> y0 = in.initial_state(eps);
+        const std::vector<double> projection = in.projection ? in.projection(eps) : std::vector<double>{};
         run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
         const auto windows = static_cast<std::size_t>(certify_periods(in.horizon, in.slow_timescale, eps, in.period));
         const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
@@ -177,7 +196,7 @@ CertifyResult certify(const CertifyInput& in) {
         std::vector<double> a0(sys.slow().dimension());
         sys.initial_amplitudes(y0.data(), a0.data(), p.data());
         if (in.refine_initial_amplitudes && sys.reconstruct) {
-            run.initial_residual = refine_initial(sys, in.amplitudes, y0, p, a0);
+            run.initial_residual = refine_initial(sys, in.amplitudes, projection, y0, p, a0);
         }
         const Trajectory slow = integrate_named(sys.slow(), a0, in.slow_options, &run.slow, "slow", "the amplitude equations");
 
@@ -201,16 +220,14 @@ CertifyResult certify(const CertifyInput& in) {
             std::vector<cplx> zf(times.size());
             std::vector<cplx> zs(times.size());
             const double scale = 2 * std::pow(eps, amp.power);
+            const std::size_t n = sys.full().dimension();
             for (std::size_t i = 0; i < times.size(); ++i) {
-                const double q = full.at(i, 2 * amp.coordinate);
-                const double v = full.at(i, 2 * amp.coordinate + 1);
+                const auto [q, v] = observe(full.state(i), n, amp.coordinate, projection);
                 zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
                 if (reconstructed.empty()) {
                     zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
                 } else {
-                    const std::size_t n = sys.full().dimension();
-                    const double qs = reconstructed[i * n + 2 * static_cast<std::size_t>(amp.coordinate)];
-                    const double vs = reconstructed[i * n + 2 * static_cast<std::size_t>(amp.coordinate) + 1];
+                    const auto [qs, vs] = observe(&reconstructed[i * n], n, amp.coordinate, projection);
                     zs[i] = cplx(qs, -vs / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
                 }
                 if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));

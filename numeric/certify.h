@@ -56,6 +56,10 @@ struct CertifyInput {
     std::function<std::vector<double>(double eps)> parameters;
     std::function<std::vector<double>(double eps)> initial_state;
     std::vector<CertifiedAmplitude> amplitudes;
+    // Normal modes: the amplitudes' coordinates are modal, eta = P q with P = Phi^-1 (row-major,
+    // one row per modal coordinate, one column per physical one), at eps; the full state and the
+    // reconstruction are physical. Empty: the coordinates are the full state's own.
+    std::function<std::vector<double>(double eps)> projection;
     double horizon = 1;          // in the slow time T_k: t_end = horizon / eps^k
     int slow_timescale = 1;      // k
     double period = 6.283185307179586;  // of the base frequency: the averaging window

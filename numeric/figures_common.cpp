@@ -49,7 +49,7 @@ SystemModel load_model(const fs::path& file, const PreparedSpec* prepared) {
         m.analysis = analyze(m.spec, m.derivation);
     }
     std::vector<GiNaC::ex> state, rhs, params;
-    for (const auto& c : m.spec.coordinates) {
+    for (const auto& c : m.spec.physical_coordinates()) {  // the physical equations also with normal modes
         const GiNaC::ex q = m.spec.symbols.at(c.name);
         const GiNaC::ex v = m.spec.symbols.at(c.derivative_name);
         state.push_back(q);

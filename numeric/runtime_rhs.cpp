@@ -200,7 +200,7 @@ RuntimeRhs::RuntimeRhs(const Spec& spec, double eps, const std::map<std::string,
 
     const GiNaC::realsymbol t = spec.time();
     impl->variables.append(t);
-    for (const auto& c : spec.coordinates) {
+    for (const auto& c : spec.physical_coordinates()) {
         impl->variables.append(spec.symbols.at(c.name));
         impl->variables.append(spec.symbols.at(c.derivative_name));
         impl->names.push_back(c.name);
@@ -212,7 +212,7 @@ RuntimeRhs::RuntimeRhs(const Spec& spec, double eps, const std::map<std::string,
     std::set<std::string> allowed;
     for (std::size_t i = 0; i < impl->variables.nops(); ++i)
         allowed.insert(GiNaC::ex_to<GiNaC::symbol>(impl->variables.op(i)).get_name());
-    for (const auto& c : spec.coordinates) {
+    for (const auto& c : spec.physical_coordinates()) {
         impl->f.push_back(spec.symbols.at(c.derivative_name));
         const ex rhs = c.rhs.subs(numbers, GiNaC::subs_options::no_pattern);
         std::set<std::string> used;

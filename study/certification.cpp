@@ -164,7 +164,7 @@ std::vector<double> certify_initial_state(const Study& study, double eps) {
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no initial state");
     const auto& certify = *spec.certify;
     std::vector<double> y;
-    for (const auto& c : spec.coordinates) {
+    for (const auto& c : spec.physical_coordinates()) {  // the physical state also with normal modes
         auto it = certify.initial.find(c.name);
         if (it == certify.initial.end()) throw InputError(certify.where, "no initial condition for " + c.name);
         y.push_back(evaluate(it->second.value, spec, eps, "the initial value of " + c.name));
@@ -249,6 +249,17 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
 
     in.parameters = [&spec, sys](double e) { return parameters_of(spec, *sys, e); };
     in.initial_state = [&study](double e) { return certify_initial_state(study, e); };
+    if (spec.normal_modes) {
+        // The amplitudes are the modes': measured on eta = Phi^-1 q of the physical states.
+        in.projection = [&spec](double e) {
+            GiNaC::exmap values;
+            for (const auto& [name, value] : spec.certify->parameters) values[spec.symbols.at(name)] = value;
+            std::vector<double> out;
+            for (const auto& row : spec.normal_modes->inverse)
+                for (const auto& entry : row) out.push_back(evaluate(entry.subs(values, GiNaC::subs_options::no_pattern), spec, e, "the modal projection Phi^-1"));
+            return out;
+        };
+    }
 
     // The oscillator amplitudes, their coordinates and their place in the slow state.
     std::vector<int> re_slots;

@@ -48,7 +48,7 @@ void collect(const ex& e, const GiNaC::realsymbol& t, std::vector<ex>& frequenci
 TimeDependence time_dependence(const Spec& spec) {
     TimeDependence td;
     const GiNaC::realsymbol t = spec.time();
-    for (const auto& c : spec.coordinates) {
+    for (const auto& c : spec.physical_coordinates()) {
         std::vector<ex> found;
         collect(c.rhs, t, found, c.rhs_where);
         // Anything else in t (t*u, t^2) is not periodic.

@@ -82,8 +82,8 @@ Setup resolve(const Spec& spec, const ResponseRequest& r) {
     s.numbers[spec.small()] = s.eps;
     if (!r.coordinate.empty()) {
         std::size_t i = 0;
-        while (i < spec.coordinates.size() && spec.coordinates[i].name != r.coordinate) ++i;
-        if (i == spec.coordinates.size()) throw InputError(where, "--coordinate " + r.coordinate + ": not a coordinate of the spec");
+        while (i < spec.physical_coordinates().size() && spec.physical_coordinates()[i].name != r.coordinate) ++i;
+        if (i == spec.physical_coordinates().size()) throw InputError(where, "--coordinate " + r.coordinate + ": not a coordinate of the spec");
         s.coordinate = i;
     }
     return s;
@@ -169,7 +169,7 @@ std::vector<double> amplitude_factors(const Study& study, const Analysis& a, con
     const Spec& spec = study.spec();
     const codegen::Model& model = study.model();
     const codegen::Flow& slow = model.flows.at(1);
-    const Coordinate& c = spec.coordinates[s.coordinate];
+    const Coordinate& c = spec.physical_coordinates()[s.coordinate];
     ex q = model.reconstruct.at(2 * s.coordinate);
     // eps = e^D with D the common denominator of the expansion's powers: a polynomial in e.
     int denominator = 1;
@@ -222,7 +222,7 @@ double amplitude_of(const Eigen::VectorXd& x, const std::vector<double>& factors
 std::vector<double> forcing_frequencies(const Spec& spec, const GiNaC::exmap& numbers) {
     std::vector<double> out;
     const GiNaC::realsymbol t = spec.time();
-    for (const auto& c : spec.coordinates) {
+    for (const auto& c : spec.physical_coordinates()) {
         for (auto it = c.rhs.preorder_begin(); it != c.rhs.preorder_end(); ++it) {
             if (!GiNaC::is_a<GiNaC::function>(*it) || !it->has(t)) continue;
             ex w, phase;
@@ -508,7 +508,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
 
     ResponseOutcome out;
     out.parameter = r.parameter;
-    out.coordinate = spec.coordinates[s.coordinate].name;
+    out.coordinate = spec.physical_coordinates()[s.coordinate].name;
     out.eps = s.eps;
     out.values = s.values;
     out.notes = cont.notes;

@@ -157,7 +157,7 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
     // initial conditions: (coordinate index, 0 position / 1 velocity) -> value
     std::map<std::string, std::size_t> slot;  // state name -> index in y
     std::vector<std::string> names;
-    for (const auto& coordinate : spec.coordinates) {
+    for (const auto& coordinate : spec.physical_coordinates()) {  // the physical state also with normal modes
         slot[coordinate.name] = names.size();
         names.push_back(coordinate.name);
         slot[coordinate.derivative_name] = names.size();
@@ -364,31 +364,6 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     }
     j["final"] = nlohmann::ordered_json::object();
     for (std::size_t i = 0; i < names.size(); ++i) j["final"][names[i]] = y[i];
-    if (spec.normal_modes) {
-        // leading: {modes: [...]}: the state is modal (etaA, diff(etaA,t), ...); the physical
-        // coordinates beside it, q = Phi eta, at the start and at the end.
-        GiNaC::exmap values;
-        for (const auto& name : spec.parameters) values[spec.symbols.at(name)] = s.parameters.at(name);
-        const auto& nm = *spec.normal_modes;
-        const auto physical = [&](const std::vector<double>& state) {
-            nlohmann::ordered_json out = nlohmann::ordered_json::object();
-            for (std::size_t i = 0; i < nm.physical.size(); ++i) {
-                double q = 0;
-                double q_dot = 0;
-                for (std::size_t m = 0; m < nm.modes.size(); ++m) {
-                    const GiNaC::ex shape = GiNaC::evalf(nm.modes[m].shape[i].subs(values, GiNaC::subs_options::no_pattern));
-                    const double component = GiNaC::is_a<GiNaC::numeric>(shape) ? GiNaC::ex_to<GiNaC::numeric>(shape).to_double() : std::nan("");
-                    q += component * state[2 * m];
-                    q_dot += component * state[2 * m + 1];
-                }
-                out[nm.physical[i].name] = q;
-                out[nm.physical[i].derivative_name] = q_dot;
-            }
-            return out;
-        };
-        j["physical_initial"] = physical(s.y0);
-        j["physical_final"] = physical(y);
-    }
     j["rhs_evals"] = stats.rhs_evals;
     j["steps"] = stats.steps;
     j["failed_steps"] = stats.failed_steps;

@@ -403,7 +403,8 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         f.time_name = spec.time_name;
         f.time = t;
         f.description = "the equations of motion in first-order form, y = (q, dq/d" + spec.time_name + ", ...)";
-        for (const auto& c : spec.coordinates) {
+        // The physical equations also with normal modes: the modal ones are the engine's.
+        for (const auto& c : spec.physical_coordinates()) {
             f.state_names.push_back(c.name);
             f.state_names.push_back("diff(" + c.name + "," + spec.time_name + ")");
             f.kinds.push_back(Kind::coordinate);
@@ -470,6 +471,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         for (const auto& [name, value] : d.leading_solutions) unknowns[name] = slow.internal(value);
         for (const auto& c : d.corrections) unknowns[c.unknown] = slow.internal(c.value);
         const auto allowed = allowed_symbols(m, t, slow_flow_t.state);
+        std::vector<ex> positions, velocities;  // of the spec's (the engine's) coordinates
         for (const auto& c : spec.coordinates) {
             // dq/dt to the order of the expansion: eps^(p+k) with p + k <= the last power.
             const numeric last = c.expansion.empty() ? numeric(0) : c.expansion.back().power;
@@ -498,8 +500,23 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
                     throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + to_string(physical));
                 }
                 check_real_code(re, allowed, "the reconstruction of " + c.name);
-                m.reconstruct.push_back(re);
+                (e == &q ? positions : velocities).push_back(re);
             }
+        }
+        // Normal modes: the full state is physical, q = Phi eta.
+        if (spec.normal_modes) {
+            positions = spec.normal_modes->to_physical(positions);
+            velocities = spec.normal_modes->to_physical(velocities);
+            for (std::size_t i = 0; i < positions.size(); ++i) {
+                positions[i] = positions[i].expand();
+                velocities[i] = velocities[i].expand();
+                check_real_code(positions[i], allowed, "the reconstruction of " + full.state_names[2 * i]);
+                check_real_code(velocities[i], allowed, "the reconstruction of " + full.state_names[2 * i + 1]);
+            }
+        }
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            m.reconstruct.push_back(positions[i]);
+            m.reconstruct.push_back(velocities[i]);
         }
     }
 
@@ -511,6 +528,17 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         GiNaC::exmap at_zero;
         for (const auto& [k, Tk] : T) at_zero[Tk] = 0;
         const auto allowed = allowed_symbols(m, t, full.state);
+        // The spec's coordinates in the full state: with normal modes, the projection
+        // eta = Phi^-1 q of the physical state.
+        std::vector<ex> positions, velocities;
+        for (std::size_t i = 0; 2 * i + 1 < full.state.size(); ++i) {
+            positions.push_back(full.state[2 * i]);
+            velocities.push_back(full.state[2 * i + 1]);
+        }
+        if (spec.normal_modes) {
+            positions = spec.normal_modes->to_modal(positions);
+            velocities = spec.normal_modes->to_modal(velocities);
+        }
         for (const auto& s : slow.amps()) {
             if (!s.state) continue;
             const std::size_t ci = coordinate_index.at(s.info->coordinate);
@@ -521,7 +549,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
             const ex scale = pow(eps, power);
             const ex q0 = (scale * u.subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
             const ex v0 = (scale * u.diff(T0).subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
-            const ex q = full.state[2 * ci], v = full.state[2 * ci + 1];
+            const ex q = positions.at(ci), v = velocities.at(ci);
             GiNaC::lst eqs, unknowns;
             // A slow phase's rate starts where the rotor's initial velocity puts it.
             const RotorRate* start = nullptr;
@@ -564,11 +592,11 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         std::vector<ex> q;
         bool conservative = true;
         std::string why;
-        for (std::size_t i = 0; i < spec.coordinates.size(); ++i) {
+        for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) {
             f.push_back(full.rhs[2 * i + 1]);
             q.push_back(full.state[2 * i]);
             if (f.back().has(t)) conservative = false, why = "explicit time dependence";
-            for (const auto& c : spec.coordinates) {
+            for (const auto& c : spec.physical_coordinates()) {
                 if (f.back().has(spec.symbols.at(c.derivative_name))) conservative = false, why = "velocity dependence";
             }
         }

@@ -392,21 +392,8 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
         }
     }
 
-    if (spec.certify) {
-        // The physical initial state projected on the modes: eta(0) = Phi^-1 q(0).
-        std::map<std::string, InitialCondition> initial;
-        for (std::size_t j = 0; j < n; ++j) {
-            InitialCondition condition{0, 0};
-            for (std::size_t i = 0; i < n; ++i) {
-                const ex coefficient = record.inverse[j][i];
-                const InitialCondition& q = spec.certify->initial.at(spec.coordinates[i].name);
-                condition.value += coefficient * q.value;
-                condition.rate += coefficient * q.rate;
-            }
-            initial[modal[j].name] = condition;
-        }
-        spec.certify->initial = std::move(initial);
-    }
+    // certify.initial stays physical: the numerics integrate the physical equations, and the
+    // amplitudes' initial values are the projection eta(0) = Phi^-1 q(0) (codegen).
     spec.coordinates = std::move(modal);
     spec.leading = std::move(leading);
     spec.normal_modes = std::move(record);

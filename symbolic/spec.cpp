@@ -54,6 +54,20 @@ const Coordinate& Spec::coordinate(const std::string& coordinate_name) const {
     return *it;
 }
 
+std::vector<GiNaC::ex> NormalModes::to_physical(const std::vector<GiNaC::ex>& eta) const {
+    std::vector<GiNaC::ex> q(physical.size(), 0);
+    for (std::size_t i = 0; i < q.size(); ++i)
+        for (std::size_t j = 0; j < modes.size() && j < eta.size(); ++j) q[i] += modes[j].shape[i] * eta[j];
+    return q;
+}
+
+std::vector<GiNaC::ex> NormalModes::to_modal(const std::vector<GiNaC::ex>& q) const {
+    std::vector<GiNaC::ex> eta(inverse.size(), 0);
+    for (std::size_t j = 0; j < eta.size(); ++j)
+        for (std::size_t i = 0; i < inverse[j].size() && i < q.size(); ++i) eta[j] += inverse[j][i] * q[i];
+    return eta;
+}
+
 const LeadingMode* Spec::leading_of(const std::string& unknown) const {
     auto it = std::find_if(leading.begin(), leading.end(),
                            [&](const LeadingMode& mode) { return mode.unknown == unknown; });

@@ -117,7 +117,8 @@ struct CertifyRequest {
 };
 
 // `leading: {modes: [A, B, ...]}` (symbolic/normal_modes.h): the spec's coordinates are then
-// the modal ones (etaA, ...), and this records the physical system they come from.
+// the modal ones (etaA, ...), which the engine derives from, and this records the physical
+// system they come from, which the numerics integrate (Spec::physical_coordinates).
 struct NormalMode {
     std::string amplitude;          // A
     std::string coordinate;         // etaA, its modal coordinate
@@ -130,6 +131,11 @@ struct NormalModes {
     std::vector<NormalMode> modes;     // by increasing frequency, with the listed amplitudes
     std::vector<std::vector<GiNaC::ex>> inverse;  // Phi^-1: inverse[j][i], mode j, coordinate i
     SourceLocation where;              // the modes list
+
+    // The one map between the two: q_i = sum_j Phi_ij eta_j (coordinates or velocities alike),
+    // and its inverse eta_j = sum_i (Phi^-1)_ji q_i.
+    [[nodiscard]] std::vector<GiNaC::ex> to_physical(const std::vector<GiNaC::ex>& eta) const;
+    [[nodiscard]] std::vector<GiNaC::ex> to_modal(const std::vector<GiNaC::ex>& q) const;
 };
 
 struct Spec {
@@ -144,7 +150,7 @@ struct Spec {
     std::string small_name = "eps";
     std::vector<std::string> parameters;
 
-    std::vector<Coordinate> coordinates;  // in the order of the spec
+    std::vector<Coordinate> coordinates;  // in the order of the spec (the modal ones with normal modes)
     std::vector<int> timescales;          // k of each Tk, increasing, front() == 0
     std::vector<LeadingMode> leading;     // in the order of the spec
 
@@ -158,6 +164,12 @@ struct Spec {
     [[nodiscard]] GiNaC::realsymbol small() const { return symbols.at(small_name); }
     [[nodiscard]] const Coordinate& coordinate(const std::string& name) const;  // throws std::out_of_range
     [[nodiscard]] const LeadingMode* leading_of(const std::string& unknown) const;  // nullptr if none
+    // The equations the numerics integrate (codegen's full flow, simulate, certify, figures,
+    // floquet): the coordinates as written, also for a spec with normal modes, whose
+    // `coordinates` are the modal ones the engine derives from.
+    [[nodiscard]] const std::vector<Coordinate>& physical_coordinates() const {
+        return normal_modes ? normal_modes->physical : coordinates;
+    }
 };
 
 // Load and validate a spec; throws InputError naming file, line and problem.

@@ -77,13 +77,17 @@ TEST(NormalModes, CoupledPendula) {
     ASSERT_NE(physical(d.derivation, "v1"), nullptr);
     EXPECT_TRUE(same_expression(physical(d.derivation, "u0")->value, a0 + b0));
     EXPECT_TRUE(same_expression(physical(d.derivation, "v0")->value, a0 - b0));
-    // The spec the engine derived is the modal one, its certify.initial projected on the modes.
+    // The spec the engine derived is the modal one; its certify.initial stays physical (the
+    // numerics integrate the physical equations), and projects on the modes as eta = Phi^-1 q.
     ASSERT_TRUE(d.spec.normal_modes.has_value());
     EXPECT_EQ(d.spec.coordinates.at(0).name, "etaA");
     EXPECT_EQ(d.spec.coordinates.at(1).name, "etaB");
+    EXPECT_EQ(d.spec.physical_coordinates().at(0).name, "u");
     const GiNaC::ex eps = d.spec.small();
-    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("etaA").value, 2 * sqrt(eps) * GiNaC::numeric(1, 2)));
-    EXPECT_TRUE(same_expression(d.spec.certify->initial.at("etaB").value, 2 * sqrt(eps) * GiNaC::numeric(3, 10)));
+    const auto eta0 = d.spec.normal_modes->to_modal({d.spec.certify->initial.at("u").value, d.spec.certify->initial.at("v").value});
+    ASSERT_EQ(eta0.size(), 2U);
+    EXPECT_TRUE(same_expression(eta0[0], 2 * sqrt(eps) * GiNaC::numeric(1, 2)));
+    EXPECT_TRUE(same_expression(eta0[1], 2 * sqrt(eps) * GiNaC::numeric(3, 10)));
 }
 
 // The modal equations are the physical ones in q = Phi eta, exactly: Phi eta'' = rhs(Phi eta).
@@ -208,16 +212,15 @@ TEST(NormalModes, SecondOrderEachModeAloneIsASinglePendulum) {
     EXPECT_TRUE(d.derivation.equation("A", 2)->rhs.has(B));
 }
 
-// Certified against the full equations (the physical ones in the modal coordinates q = Phi eta,
-// an exact change of variables), at the predicted order.
+// Certified against the full equations (the physical ones, as written), at the predicted order.
 void expect_certified(const std::string& spec) {
     const auto study = secular::Study::load(textbook + spec + ".yaml");
     const secular::CertifyOutcome out = secular::certify(study, {});
     EXPECT_EQ(out.json.at("verdict").get<std::string>(), "certified") << out.json.dump(2);
 }
 
-// simulate integrates the modal state and gives the physical coordinates beside it: the
-// physical initial state of certify.initial, and q = Phi eta at the end.
+// simulate integrates the physical state, from certify.initial as written (and
+// tests/test_modal_physical.cpp: --initial u=..., `final` against the same equations without modes).
 TEST(NormalModes, SimulateGivesThePhysicalCoordinates) {
     const auto study = secular::Study::load(textbook + "coupled_pendula.yaml");
     secular::SimulationRequest request;
@@ -226,13 +229,10 @@ TEST(NormalModes, SimulateGivesThePhysicalCoordinates) {
     const auto result = secular::simulate(study, request);
     const auto& j = result.json;
     const double root = std::sqrt(0.05);
-    EXPECT_NEAR(j.at("physical_initial").at("u").get<double>(), 2 * root * 0.8, 1e-14);
-    EXPECT_NEAR(j.at("physical_initial").at("v").get<double>(), 2 * root * 0.2, 1e-14);
-    const auto& f = j.at("final");
-    const auto& p = j.at("physical_final");
-    EXPECT_DOUBLE_EQ(p.at("u").get<double>(), f.at("etaA").get<double>() + f.at("etaB").get<double>());
-    EXPECT_DOUBLE_EQ(p.at("v").get<double>(), f.at("etaA").get<double>() - f.at("etaB").get<double>());
-    EXPECT_DOUBLE_EQ(p.at("diff(v,t)").get<double>(), f.at("diff(etaA,t)").get<double>() - f.at("diff(etaB,t)").get<double>());
+    EXPECT_NEAR(j.at("initial").at("u").get<double>(), 2 * root * 0.8, 1e-14);
+    EXPECT_NEAR(j.at("initial").at("v").get<double>(), 2 * root * 0.2, 1e-14);
+    EXPECT_TRUE(j.at("final").contains("diff(v,t)"));
+    EXPECT_FALSE(j.at("final").contains("etaA"));
 }
 
 TEST(NormalModes, CoupledPendulaCertified) { expect_certified("coupled_pendula"); }
