@@ -6,7 +6,9 @@
 // rewrites the spec in the modal coordinates eta (q = Phi eta, eta'' = Phi^-1 rhs(Phi eta)),
 // whose order-one linear part is diagonal: the engine then derives the modes' amplitude
 // equations as for one oscillator per coordinate, internal resonances included. After the
-// derivation, the physical unknowns (u0, u1, ...) are rebuilt as q_k = Phi eta_k.
+// derivation, the physical unknowns (u0, u1, ...) are rebuilt as q_k = Phi eta_k. The numerics
+// integrate the physical equations (Spec::physical_coordinates), and map the amplitude
+// equations' solution to them by the same q = Phi eta (NormalModes::to_physical).
 #pragma once
 
 #include "symbolic/derivation.h"
