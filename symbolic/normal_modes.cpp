@@ -182,12 +182,6 @@ std::vector<ex> shape_of(const matrix& S, const GiNaC::symbol& lambda, const Roo
     throw NoModes("no mode shape for w^2 = " + to_string(root.value) + " (engine error: the adjugate vanishes)");
 }
 
-std::string join_exprs(const std::vector<ex>& values) {
-    std::string out;
-    for (std::size_t i = 0; i < values.size(); ++i) out += (i == 0 ? "" : i + 1 == values.size() ? " and " : ", ") + to_string(values[i]);
-    return out;
-}
-
 [[noreturn]] void refuse(const ModeRequest& request, const std::string& message) {
     throw InputError(request.where, "leading.modes: " + message);
 }

@@ -277,9 +277,9 @@ TEST(NormalModes, SymbolicStiffnessFoundThenRefusedForNow) {
     EXPECT_TRUE(same_expression(modes.shapes[1][1], -1));
 }
 
-// Written for the merge of symbolic frequencies: the symbolic-k twin of CoupledPendula.
-TEST(NormalModes, DISABLED_CoupledPendulaSymbolicStiffness) {
-    const Derived d = derive_file(bad + "symbolic_stiffness.yaml");
+// The symbolic-k twin of CoupledPendula: modes 1 and sqrt(1 + 2k).
+TEST(NormalModes, CoupledPendulaSymbolicStiffness) {
+    const Derived d = derive_file("tests/specs/textbook/coupled_pendula_symbolic.yaml");
     expect_modes(d, {{"A", "1", "1", "1"}, {"B", "sqrt(1 + 2*k)", "1", "-1"}});
     expect_equation(d, "A", 1, "-mu*A - I/4*A^2*conjugate(A) - I/2*A*B*conjugate(B)");
     expect_equation(d, "B", 1, "-mu*B - I/(2*sqrt(1 + 2*k))*A*conjugate(A)*B - I/(4*sqrt(1 + 2*k))*B^2*conjugate(B)");
@@ -323,15 +323,9 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"order_one_damping.yaml", 4,
                 "normal modes: the equation for u has the order-one term -2*mu in diff(u,t): normal modes are those of the undamped "
                 "system; scale damping and gyroscopic terms by eps"},
-        Refusal{"irrational_frequency.yaml", 10,
-                "leading.modes: the frequencies of the normal modes are 1 and sqrt(2): a frequency that is not rational needs "
-                "symbolic frequencies, which the engine does not have yet"},
         Refusal{"unstable.yaml", 10,
                 "leading.modes: the squared frequency w^2 = -1 is not positive: the rest state is not a stable equilibrium of the "
-                "order-one equations"},
-        Refusal{"symbolic_stiffness.yaml", 13,
-                "leading.modes: the frequencies of the normal modes are 1 and sqrt(1+2*k): a frequency that is not rational needs "
-                "symbolic frequencies, which the engine does not have yet"}),
+                "order-one equations"}),
     [](const ::testing::TestParamInfo<Refusal>& param) {
         std::string name = std::filesystem::path(param.param.file).stem().string();
         for (char& c : name)

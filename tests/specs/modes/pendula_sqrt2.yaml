@@ -1,4 +1,4 @@
-# k = 1/2: frequencies 1 and sqrt(2), refused until the engine has symbolic frequencies.
+# k = 1/2: normal modes of frequencies 1 and sqrt(2), an irrational modal frequency.
 name: pendula_sqrt2
 equations:
   u: "-u - 1/2*(u - v) - eps*u^3"

@@ -1,6 +1,6 @@
 # The two pendula of tests/specs/textbook/coupled_pendula.yaml with a symbolic stiffness k:
-# modes 1, shape (1, 1), and sqrt(1 + 2k), shape (1, -1). Refused until the engine has
-# symbolic frequencies; then it is the textbook case (dB/dT1 with w = sqrt(1 + 2k)).
+# modes 1, shape (1, 1), and sqrt(1 + 2k), shape (1, -1) (the second mode's amplitude
+# equation carries w = sqrt(1 + 2k) in its denominators; tests/test_normal_modes.cpp).
 name: coupled_pendula_symbolic
 parameters: [mu, k]
 equations:
