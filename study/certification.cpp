@@ -183,6 +183,9 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     // The base period (the averaging window), from the derivation alone: the run lengths are
     // checked before the code is compiled.
     const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
+    // Checked first: the frequencies are evaluated at each eps below.
+    const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
+    check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
     // Frequencies with parameters take the certify values (parameters in them must not depend on
     // eps: one demodulation frequency serves every run).
     std::vector<std::map<std::string, double>> values_at;
@@ -236,8 +239,6 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     for (const auto& values : values_at)
         for (auto& w : near_resonances(d.divisors, values))
             if (std::find(outcome.warnings.begin(), outcome.warnings.end(), w) == outcome.warnings.end()) outcome.warnings.push_back(std::move(w));
-    const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
-    check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
     check_run_lengths(spec, eps, eps_option, outcome.predicted.flow_timescale, period);
     double max_error = spec.certify->tolerance.value_or(numeric::certify_default_max_error);
     if (options.tolerance) {

@@ -5,6 +5,7 @@
 #include "io/output_file.h"
 #include "symbolic/analysis.h"
 #include "symbolic/ginac_util.h"
+#include "symbolic/multiple_scales.h"
 #include "symbolic/potential.h"
 #include "symbolic/slow_flow.h"
 
@@ -372,6 +373,17 @@ GiNaC::lst allowed_symbols(const Model& m, const ex& time, const std::vector<GiN
 }  // namespace
 
 Model build_model(const Spec& spec, const Derivation& d, const Options& options) {
+    // A radical of a parameter in a frequency (sqrt(1 + 2*k)): the engine derives with the
+    // parameter positive, but the real and imaginary parts of the generated code are not yet
+    // taken so (GiNaC keeps the argument of the radical's base): refused rather than wrong.
+    if (const GiNaC::exmap radical = positive_parameters(spec); !radical.empty()) {
+        for (const auto& mode : spec.leading) {
+            if (!mode.frequency.has(radical.begin()->first)) continue;
+            throw InputError(mode.where, "the frequency " + to_string(mode.frequency) + " of " + mode.unknown + " holds a radical of the parameter " +
+                                             to_string(radical.begin()->first) + ": derive takes it, the generated code (codegen, certify, simulate, figures) "
+                                             "does not yet; write the frequency as a parameter of its own (w for " + to_string(mode.frequency) + ") to run the numerics");
+        }
+    }
     Model m;
     m.name = identifier(spec.name);
     m.title = spec.title;

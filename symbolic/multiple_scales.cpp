@@ -946,8 +946,6 @@ Derivation Engine::result() {
 
 }  // namespace
 
-namespace {
-
 // The parameters under a non-integer power in an oscillator frequency (sqrt(k/m)), each with a
 // positive symbol of its name: parameters inside a frequency are positive, and GiNaC simplifies
 // conjugate((k/m)^(-1/2)) and 1/sqrt(k/m) - sqrt(m/k) only for positive symbols, which the
@@ -971,8 +969,6 @@ GiNaC::exmap positive_parameters(const Spec& spec) {
     }
     return to;
 }
-
-}  // namespace
 
 Derivation derive(const Spec& spec, const DeriveOptions& options) {
     const GiNaC::exmap to = positive_parameters(spec);

@@ -55,4 +55,10 @@ struct DeriveOptions {
 // an internal inconsistency.
 Derivation derive(const Spec& spec, const DeriveOptions& options = {});
 
+// The parameters under a radical of an oscillator's frequency (sqrt(1 + 2*k)), each mapped to a
+// positive symbol of its name: the engine derives with them positive (a frequency's parameters
+// are, docs/spec-format.md), and codegen splits real and imaginary parts with them so. Empty
+// for rational and polynomial frequencies.
+GiNaC::exmap positive_parameters(const Spec& spec);
+
 }  // namespace secular

@@ -430,3 +430,26 @@ TEST(Codegen, RegistryRejectsTwoSystemsOfOneName) {
 }
 
 }  // namespace
+
+namespace {
+
+// A radical of a parameter in a frequency (the symbolic-k pendula's sqrt(1 + 2*k)) is derived,
+// but the generated code is refused at the frequency, exit 2, rather than built wrong: GiNaC
+// keeps atan2(0, 1 + 2*k) in the real parts, which no C++ function takes (an internal error before).
+TEST(Codegen, ARadicalOfAParameterInAFrequencyIsRefusedAtTheFrequency) {
+    const auto path = std::filesystem::path(SECULAR_SOURCE_DIR) / "tests/specs/modes/coupled_pendula_symbolic.yaml";
+    const secular::Spec spec = secular::load_spec(path);
+    const secular::Derivation d = secular::derive(spec);
+    try {
+        (void)codegen::build_model(spec, d);
+        FAIL() << "built";
+    } catch (const secular::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("coupled_pendula_symbolic.yaml:"), std::string::npos) << e.what();
+        EXPECT_NE(e.message().find("holds a radical of the parameter k"), std::string::npos) << e.what();
+    }
+    // A polynomial symbolic frequency (w0) builds.
+    const secular::Spec w0 = secular::load_spec(std::filesystem::path(SECULAR_SOURCE_DIR) / "tests/specs/textbook/duffing_symbolic_w0.yaml");
+    EXPECT_NO_THROW((void)codegen::build_model(w0, secular::derive(w0)));
+}
+
+}  // namespace

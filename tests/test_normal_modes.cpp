@@ -279,7 +279,7 @@ TEST(NormalModes, SymbolicStiffnessFoundThenRefusedForNow) {
 
 // The symbolic-k twin of CoupledPendula: modes 1 and sqrt(1 + 2k).
 TEST(NormalModes, CoupledPendulaSymbolicStiffness) {
-    const Derived d = derive_file("tests/specs/textbook/coupled_pendula_symbolic.yaml");
+    const Derived d = derive_file("tests/specs/modes/coupled_pendula_symbolic.yaml");
     expect_modes(d, {{"A", "1", "1", "1"}, {"B", "sqrt(1 + 2*k)", "1", "-1"}});
     expect_equation(d, "A", 1, "-mu*A - I/4*A^2*conjugate(A) - I/2*A*B*conjugate(B)");
     expect_equation(d, "B", 1, "-mu*B - I/(2*sqrt(1 + 2*k))*A*conjugate(A)*B - I/(4*sqrt(1 + 2*k))*B^2*conjugate(B)");

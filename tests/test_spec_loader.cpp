@@ -340,7 +340,8 @@ const std::set<std::string>& engine_rejects() {
     static const std::set<std::string> files{"wrong_frequency.yaml",         "sqrt_of_coordinate.yaml", "rotor_rate_huge.yaml",
                                              "negative_power_small.yaml",    "forcing_tiny_frequency.yaml",
                                              "no_timescale_for_secular_terms.yaml", "expansion_gap_to_eps40.yaml",
-                                             "frequency_undecidable.yaml"};
+                                             "frequency_undecidable.yaml", "hard_forcing_resonant.yaml",
+                                             "hard_forcing_resonant_sin.yaml"};
     return files;
 }
 

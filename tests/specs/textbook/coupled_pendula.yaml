@@ -2,7 +2,7 @@
 # ch. 6, two-degree-of-freedom systems; the linear modes as in any mechanics text):
 #   u'' + sin u + k (u - v) + 2 eps mu u' = 0,  v'' + sin v + k (v - u) + 2 eps mu v' = 0,
 # with k = 8/9 here, so that the frequencies are rational (the symbolic-k twin is
-# tests/specs/textbook/coupled_pendula_symbolic.yaml).
+# tests/specs/modes/coupled_pendula_symbolic.yaml).
 #
 # The answer by hand. The stiffness at rest is S = [[1+k, -k], [-k, 1+k]]: w^2 = 1, shape (1, 1)
 # (in phase) and w^2 = 1 + 2k, shape (1, -1) (in opposition); with k = 8/9 the frequencies are 1
