@@ -277,6 +277,65 @@ fs::path make_work_folder(const fs::path& root, const std::string& name) {
     return work_template;
 }
 
+// The work folder of one compilation, removed unless it was renamed into place (release()).
+class WorkFolder {
+public:
+    explicit WorkFolder(fs::path path) : path_(std::move(path)) {}
+    WorkFolder(const WorkFolder&) = delete;
+    WorkFolder& operator=(const WorkFolder&) = delete;
+    ~WorkFolder() {
+        std::error_code ignored;
+        if (!path_.empty()) fs::remove_all(path_, ignored);
+    }
+    [[nodiscard]] const fs::path& path() const { return path_; }
+    void release() { path_.clear(); }
+
+private:
+    fs::path path_;
+};
+
+// True when the cache folder `dir` holds a library that matches its record; a damaged one is
+// noted (it is compiled again).
+bool cached_library(const fs::path& dir, const fs::path& library, const std::string& key, std::vector<std::string>& notes) {
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) return false;
+    if (const std::string why = library_mismatch(library, key); !why.empty()) {
+        notes.push_back("the cached library " + library.string() + " is damaged (" + why + "): compiling it again");
+        return false;
+    }
+    return true;
+}
+
+// Renames the complete work folder into place as `dir`, then checks the library there as a
+// cached one is checked: what is loaded is what the record describes.
+void publish_folder(WorkFolder& work, const fs::path& dir, const fs::path& library, const std::string& key) {
+    if (::rename(work.path().c_str(), dir.c_str()) != 0) {
+        const int error = errno;
+        // Another run put a folder there first (ENOTEMPTY, EEXIST): theirs when it is sound,
+        // else (the damaged one we found) exchanged with ours in one step, so that the folder is
+        // never missing for a run that reads it meanwhile; what was there goes with the work folder.
+        if (error != ENOTEMPTY && error != EEXIST)
+            throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
+        if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.path().c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
+            throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
+    } else {
+        work.release();
+    }
+    if (const std::string why = library_mismatch(library, key); !why.empty())
+        throw CompileError("the library just compiled, " + library.string() + ", does not match its record: " + why);
+}
+
+// dlopen, with the reason when it fails.
+std::unique_ptr<Library> open_library(const fs::path& library) {
+    auto out = std::make_unique<Library>();
+    out->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (out->handle == nullptr) {
+        const char* why = dlerror();
+        throw CompileError("cannot load " + library.string() + ": " + (why ? why : "unknown error") + " (remove the folder to compile it again)");
+    }
+    return out;
+}
+
 }  // namespace
 
 CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codegen::Model()>& model, const CompileOptions& options) {
@@ -310,16 +369,7 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
         const fs::path root = writable_root(options, impl->notes);
         const fs::path dir = root / folder;
         library = dir / library_name;
-        std::error_code ec;
-        bool cached = false;
-        if (fs::exists(dir, ec)) {
-            if (const std::string why = library_mismatch(library, key); why.empty()) {
-                cached = true;
-            } else {
-                impl->notes.push_back("the cached library " + library.string() + " is damaged (" + why + "): compiling it again");
-            }
-        }
-        if (cached) {
+        if (cached_library(dir, library, key, impl->notes)) {
             impl->notes.push_back("generated code of " + spec.name + " from the cache (" + library.string() + ")");
         } else {
             const auto start = std::chrono::steady_clock::now();
@@ -336,14 +386,8 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
             // A private folder per attempt, renamed into place when complete (with the record of
             // the library inside): two runs compiling the same spec at once, or an interrupted
             // one, never leave a half-written library.
-            const fs::path work = make_work_folder(root, folder);
-            struct Cleanup {
-                fs::path path;
-                ~Cleanup() {
-                    std::error_code ignored;
-                    if (!path.empty()) fs::remove_all(path, ignored);
-                }
-            } cleanup{work};
+            WorkFolder work_folder(make_work_folder(root, folder));
+            const fs::path& work = work_folder.path();
             for (std::size_t i = 0; i < jit::embedded_header_count; ++i)
                 io::write_file(work / "include" / jit::embedded_headers[i].path, jit::embedded_headers[i].text);
             io::write_file(work / files.header_name, files.header);
@@ -355,37 +399,15 @@ CompiledSystem CompiledSystem::load(const Spec& spec, const std::function<codege
                                      (work / library_name).string(), (work / files.source_name).string()});
             run_compiler(argv);
             record_library(work / library_name, key, io::sha256_hex(files.header + '\0' + files.source));
-            if (::rename(work.c_str(), dir.c_str()) != 0) {
-                const int error = errno;
-                // Another run put a folder there first (ENOTEMPTY, EEXIST): theirs when it is
-                // sound, else (the damaged one we found) exchanged with ours in one step, so
-                // that the folder is never missing for a run that reads it meanwhile; what
-                // was there goes with the work folder.
-                if (error != ENOTEMPTY && error != EEXIST)
-                    throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
-                if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
-                    throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
-            } else {
-                cleanup.path.clear();
-            }
+            publish_folder(work_folder, dir, library, key);
             impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             impl->origin = CompiledOrigin::compiled;
             impl->notes.push_back("compiled the generated code of " + spec.name + " in " + format_seconds(impl->compile_seconds) + " (" +
                                   library.string() + ")");
-            // Checked as a cached one: what is loaded is what the record describes.
-            if (const std::string why = library_mismatch(library, key); !why.empty())
-                throw CompileError("the library just compiled, " + library.string() + ", does not match its record: " + why);
         }
     }
     impl->path = library;
-
-    impl->library = std::make_unique<Library>();
-    impl->library->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (impl->library->handle == nullptr) {
-        const char* why = dlerror();
-        throw CompileError("cannot load " + library.string() + ": " + (why ? why : "unknown error") +
-                           " (remove the folder to compile it again)");
-    }
+    impl->library = open_library(library);
     using Entry = const generated::GeneratedSystem* (*)();
     using BuildId = const char* (*)();
     auto entry = reinterpret_cast<Entry>(dlsym(impl->library->handle, entry_symbol));
@@ -491,26 +513,12 @@ CompiledHandwritten CompiledHandwritten::load(const fs::path& source, const Comp
     const fs::path root = writable_root(options, impl->notes);
     const fs::path dir = root / folder;
     const fs::path library = dir / library_name;
-    bool cached = false;
-    if (fs::exists(dir, ec)) {
-        if (const std::string why = library_mismatch(library, key); why.empty()) {
-            cached = true;
-        } else {
-            impl->notes.push_back("the cached library " + library.string() + " is damaged (" + why + "): compiling it again");
-        }
-    }
-    if (cached) {
+    if (cached_library(dir, library, key, impl->notes)) {
         impl->notes.push_back("the hand-written code of " + source.string() + " from the cache (" + library.string() + ")");
     } else {
         const auto start = std::chrono::steady_clock::now();
-        const fs::path work = make_work_folder(root, folder);
-        struct Cleanup {
-            fs::path path;
-            ~Cleanup() {
-                std::error_code ignored;
-                if (!path.empty()) fs::remove_all(path, ignored);
-            }
-        } cleanup{work};
+        WorkFolder work_folder(make_work_folder(root, folder));
+        const fs::path& work = work_folder.path();
         // A copy of the very text hashed, under the file's own name (its messages read alike).
         const std::string copy_name = source.filename().string();
         const fs::path copy = work / (copy_name.empty() ? std::string("handwritten.cpp") : copy_name);
@@ -533,29 +541,14 @@ CompiledHandwritten CompiledHandwritten::load(const fs::path& source, const Comp
                                         head_lines(log, 20));
         }
         record_library(work / library_name, key, impl->source_sha256);
-        if (::rename(work.c_str(), dir.c_str()) != 0) {
-            const int error = errno;
-            if (error != ENOTEMPTY && error != EEXIST)
-                throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(error));
-            if (!library_mismatch(library, key).empty() && ::renameat2(AT_FDCWD, work.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0)
-                throw CompileError("cannot move the compiled code into " + dir.string() + ": " + std::strerror(errno));
-        } else {
-            cleanup.path.clear();
-        }
+        publish_folder(work_folder, dir, library, key);
         impl->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         impl->origin = CompiledOrigin::compiled;
         impl->notes.push_back("compiled the hand-written code of " + source.string() + " in " + format_seconds(impl->compile_seconds) + " (" +
                               library.string() + ")");
-        if (const std::string why = library_mismatch(library, key); !why.empty())
-            throw CompileError("the library just compiled, " + library.string() + ", does not match its record: " + why);
     }
     impl->path = library;
-    impl->library = std::make_unique<Library>();
-    impl->library->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (impl->library->handle == nullptr) {
-        const char* why = dlerror();
-        throw CompileError("cannot load " + library.string() + ": " + (why ? why : "unknown error") + " (remove the folder to compile it again)");
-    }
+    impl->library = open_library(library);
     using Stamp = const char* (*)();
     auto stamp = reinterpret_cast<Stamp>(dlsym(impl->library->handle, handwritten_stamp_symbol));
     if (stamp == nullptr || std::string(stamp()) != impl->source_sha256)
