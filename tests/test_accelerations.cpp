@@ -8,6 +8,7 @@
 // hand-solved system, the order-one inertia and the refusals' messages (a mass matrix printed)
 // all fail.
 #include "derivation_checks.h"
+#include "shell.h"
 #include "study/certification.h"
 #include "study/study.h"
 #include "symbolic/accelerations.h"
@@ -30,13 +31,6 @@ using secular::test::has_equation;
 using secular::test::parse;
 using secular::test::same_expression;
 using secular::test::source_path;
-
-std::string slurp(const std::string& relative) {
-    std::ifstream in(source_path(relative));
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // The spec's text with one equation's right-hand side replaced (the same system, written
 // another way).
@@ -121,7 +115,7 @@ TEST(Accelerations, InertialCouplingIsTheSystemSolvedByHand) {
     // a_u = (F_u - eps*beta*F_v)/(1 - eps^2*beta*gamma), a_v = (F_v - eps*gamma*F_u)/(...),
     // with F_u = -u - eps*alpha*u^3, F_v = -4*v: the loader's solution exactly, and the same
     // amplitude equations from the spec written so.
-    const std::string text = slurp("tests/specs/textbook/inertial_coupling.yaml");
+    const std::string text = secular::test::slurp(secular::test::source_path("tests/specs/textbook/inertial_coupling.yaml"));
     const std::string u_hand = "(-u - eps*alpha*u^3 + 4*eps*beta*v)/(1 - eps^2*beta*gamma)";
     const std::string v_hand = "(-4*v + eps*gamma*(u + eps*alpha*u^3))/(1 - eps^2*beta*gamma)";
     std::string hand = with_equation(text, "-u - eps*(alpha*u^3 + beta*diff(v,t,2))", u_hand);
@@ -139,7 +133,7 @@ TEST(Accelerations, InertialCouplingIsTheSystemSolvedByHand) {
 }
 
 TEST(Accelerations, TheThreeSpellingsOfTheAccelerationAreOne) {
-    const std::string text = slurp("tests/specs/textbook/inertial_coupling.yaml");
+    const std::string text = secular::test::slurp(secular::test::source_path("tests/specs/textbook/inertial_coupling.yaml"));
     const secular::Spec plain = secular::parse_spec(text, "plain.yaml");
     for (const std::string spelling : {"diff(u,t,t)", "diff(diff(u,t),t)", "diff( diff( u , t ) , t )", "diff(u, t, 2)"}) {
         SCOPED_TRACE(spelling);
@@ -167,7 +161,7 @@ TEST(Accelerations, APositionDependentMassIsExpandedExactly) {
     const Derived d = derive_file("tests/specs/textbook/nonlinear_inertia.yaml");
     ASSERT_TRUE(has_equation(d.derivation, "A", 1));
     EXPECT_TRUE(same_expression(d.derivation.equation("A", 1)->rhs, parse("-I*A^2*conjugate(A)", d.symbols)));
-    const std::string text = slurp("tests/specs/textbook/nonlinear_inertia.yaml");
+    const std::string text = secular::test::slurp(secular::test::source_path("tests/specs/textbook/nonlinear_inertia.yaml"));
     const Derived by_hand = derive_text(with_equation(text, "-u - eps*(u^2*diff(u,t,2) + u*diff(u,t)^2)",
                                                       "-u + eps*(u^3 - u*diff(u,t)^2) - eps^2*(u^5 - u^3*diff(u,t)^2)"));
     expect_same_equations(d, by_hand);
@@ -235,7 +229,7 @@ TEST(Accelerations, SpecsThatCannotBeSolvedForTheAccelerationsAreRefusedWithTheR
 }
 
 TEST(Accelerations, SecondDerivativesStayRefusedOutsideTheEquations) {
-    const std::string text = slurp("tests/specs/textbook/nonlinear_inertia.yaml");
+    const std::string text = secular::test::slurp(secular::test::source_path("tests/specs/textbook/nonlinear_inertia.yaml"));
     const auto at = text.find("u: {value: 1, rate: 0}");
     ASSERT_NE(at, std::string::npos);
     std::string bad = text;

@@ -10,6 +10,7 @@
 // 'u' is neither a coordinate nor the derivative of one", and FullFlowIsThePhysicalOne on the
 // state names etaA, diff(etaA,t), etaB, diff(etaB,t).
 #include "derivation_checks.h"
+#include "shell.h"
 
 #include "study/certification.h"
 #include "study/simulation.h"
@@ -31,18 +32,11 @@ using secular::test::same_expression;
 
 const std::string textbook = "tests/specs/textbook/";
 
-std::string read_text(const std::string& relative) {
-    std::ifstream in(secular::test::source_path(relative));
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
 // coupled_pendula.yaml with one oscillator per coordinate instead of its modes: the same
 // physical equations, which the loader takes (the engine would not, the stiffness couples
 // them at order one), so that its numerics are those of the equations as written.
 secular::Spec pendula_without_modes() {
-    std::string text = read_text(textbook + "coupled_pendula.yaml");
+    std::string text = secular::test::slurp(secular::test::source_path(textbook + "coupled_pendula.yaml"));
     const std::string modes = "leading: {modes: [A, B]}";
     const auto at = text.find(modes);
     EXPECT_NE(at, std::string::npos);
