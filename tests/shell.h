@@ -64,4 +64,21 @@ inline std::string quoted(const std::string& s) {
     return q + "'";
 }
 
+struct CliRun {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+// Runs `exe ARGS` in `cwd`, standard output and error apart (stderr through `err_file`); with
+// `seconds` > 0 killed after that long, scaled (status 137), so that a hang fails the test, not
+// ctest. `environment` goes before the command (`XDG_CACHE_HOME=... `).
+inline CliRun run_cli(const std::string& exe, const std::string& args, const std::filesystem::path& cwd, const std::filesystem::path& err_file,
+                      int seconds = 0, const std::string& environment = "") {
+    const std::string limit = seconds > 0 ? "timeout -s KILL " + std::to_string(scaled_seconds(seconds)) + " " : "";
+    const ShellRun shell = run_shell("cd " + quoted(cwd.string()) + " && " + environment + limit + quoted(exe) + " " + args + " 2>" +
+                                     quoted(err_file.string()));
+    return {shell.status, shell.out, slurp(err_file)};
+}
+
 }  // namespace secular::test

@@ -219,11 +219,7 @@ TEST(Functions, AFunctionOfAnOrderOneCoordinateIsRefusedAsBefore) {
 
 // --- end to end: the command line on these specs
 
-struct CliRun {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using secular::test::CliRun;
 
 fs::path scratch(const std::string& purpose) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -233,14 +229,7 @@ fs::path scratch(const std::string& purpose) {
     return dir;
 }
 
-CliRun secular_cli(const std::string& args) {
-    using secular::test::quoted;
-    const fs::path err = scratch("run") / "stderr.txt";
-    const auto shell = secular::test::run_shell("cd " + quoted(source_dir.string()) + " && timeout -s KILL " +
-                                                std::to_string(secular::test::scaled_seconds(120)) + " " + quoted(SECULAR_EXE) + " " + args +
-                                                " 2>" + quoted(err.string()));
-    return {shell.status, shell.out, secular::test::slurp(err)};
-}
+CliRun secular_cli(const std::string& args) { return secular::test::run_cli(SECULAR_EXE, args, source_dir, scratch("run") / "stderr.txt", 120); }
 
 const char* const sinh_spec = "tests/specs/textbook/sinh_oscillator.yaml";
 

@@ -17,18 +17,13 @@ namespace {
 namespace fs = std::filesystem;
 using secular::test::quoted;
 
-struct CliRun {
-    int status = -1;
-    std::string out, err;
-};
+using secular::test::CliRun;
 
 // From the source tree (the specs' paths are relative to it); stderr apart.
 CliRun secular_run(const std::string& args, const std::string& environment = "") {
     const fs::path err_file = fs::temp_directory_path() /
                               ("secular_test_handwritten_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".err");
-    const secular::test::ShellRun shell = secular::test::run_shell("cd " + quoted(SECULAR_SOURCE_DIR) + " && " + environment + quoted(SECULAR_EXE) + " " + args +
-                                                                   " 2>" + quoted(err_file.string()));
-    return {shell.status, shell.out, secular::test::slurp(err_file)};
+    return secular::test::run_cli(SECULAR_EXE, args, SECULAR_SOURCE_DIR, err_file, 0, environment);
 }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }

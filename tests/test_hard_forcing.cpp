@@ -214,11 +214,7 @@ TEST(HardForcing, SuperharmonicResponse) {
 
 // ---- end to end: certify, derive --format json, floquet ---------------------------------
 
-struct CliRun {
-    int status = -1;
-    std::string out;
-    std::string err;
-};
+using secular::test::CliRun;
 
 fs::path scratch(const std::string& purpose) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -228,12 +224,7 @@ fs::path scratch(const std::string& purpose) {
     return dir;
 }
 
-CliRun secular_run(const std::string& args) {
-    const fs::path err = scratch("run") / "stderr.txt";
-    const auto shell = secular::test::run_shell("cd " + quoted(SECULAR_SOURCE_DIR) + " && " + quoted(SECULAR_EXE) + " " + args + " 2>" +
-                                                quoted(err.string()));
-    return {shell.status, shell.out, secular::test::slurp(err)};
-}
+CliRun secular_run(const std::string& args) { return secular::test::run_cli(SECULAR_EXE, args, SECULAR_SOURCE_DIR, scratch("run") / "stderr.txt"); }
 
 struct Certification {
     const char* spec;
