@@ -117,8 +117,8 @@ SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, cons
     for (const auto& amp : flow.amps) {
         const ex f = amp.rhs.subs(cartesian, GiNaC::subs_options::no_pattern).subs(s.numbers, GiNaC::subs_options::no_pattern).expand();
         if (f.has(flow.T)) throw InputError(where, "response: the slow flow of " + amp.name + " depends on the slow time in its rotating frame");
-        sys.rhs.push_back(f.real_part().expand());
-        sys.rhs.push_back(f.imag_part().expand());
+        sys.rhs.push_back(flow.positive.real_part(f).expand());
+        sys.rhs.push_back(flow.positive.imag_part(f).expand());
     }
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(spec.symbols.at(parameter));
     std::vector<ex> inputs(sys.state.begin(), sys.state.end());

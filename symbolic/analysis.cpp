@@ -21,8 +21,8 @@ std::vector<RealEquation> cartesian(const SlowFlow& flow) {
     const auto& a = flow.amps.front();
     const GiNaC::realsymbol x("x"), y("y");
     const ex f = a.rhs.subs(GiNaC::exmap{{a.a, x + GiNaC::I * y}, {a.ab, x - GiNaC::I * y}}, GiNaC::subs_options::no_pattern).expand();
-    out.push_back({"x", x, f.real_part().expand()});
-    out.push_back({"y", y, f.imag_part().expand()});
+    out.push_back({"x", x, flow.positive.real_part(f).expand()});
+    out.push_back({"y", y, flow.positive.imag_part(f).expand()});
     return out;
 }
 

@@ -228,14 +228,13 @@ void check_real_code(const ex& e, const GiNaC::lst& allowed, const std::string& 
             if (!ok) throw EngineError("codegen: " + where + " depends on `" + to_string(*it) + "`, which is neither the time, a state component nor a parameter: " + to_string(e));
         } else if (GiNaC::is_a<GiNaC::numeric>(*it) && !GiNaC::ex_to<numeric>(*it).is_real()) {
             throw EngineError("codegen: " + where + " is not real: " + to_string(e));
-        } else if (is_function(*it, "conjugate") || is_function(*it, "real_part") || is_function(*it, "imag_part")) {
+        } else if (is_function(*it, "conjugate") || is_function(*it, "real_part") || is_function(*it, "imag_part") || is_function(*it, "atan2")) {
             throw EngineError("codegen: " + where + " keeps " + to_string(*it) + ": " + to_string(e));
         }
     }
 }
 
-// x + I*y -> (x, y) for an expression real in its symbols, with exponentials as trig functions.
-// The small parameter is positive (so that sqrt(eps) is real).
+// Real and imaginary parts of an expression real in its symbols.
 // An exponential that keeps a real factor, exp(3*I*t - 1/mu), stays one (exponentials_to_trig
 // rewrites imaginary arguments only), and GiNaC's real and imaginary parts of it and of its
 // conjugate give cos(3*t) and cos(-3*t), which do not cancel: trig arguments of the
@@ -253,12 +252,25 @@ ex even_trig(const ex& e) {
     return even(e).expand();
 }
 
-std::pair<ex, ex> split(const ex& e, const GiNaC::realsymbol& eps) {
-    const GiNaC::possymbol positive(eps.get_name());
-    const ex f = exponentials_to_trig(e.subs(eps == positive).expand());
-    const GiNaC::exmap back{{positive, eps}};
-    return {even_trig(f.real_part().expand()).subs(back), even_trig(f.imag_part().expand()).subs(back)};
-}
+// The symbols taken positive while the parts are split: the small parameter (so that sqrt(eps)
+// is real) and the parameters under a radical of a frequency (sqrt(1 + 2*k) stays itself rather
+// than gaining the argument of its base, atan2(0, 1 + 2*k), which no generated code can hold).
+class RealParts {
+public:
+    RealParts(const Derivation& d, const GiNaC::realsymbol& eps) : to_(d.positive.to_positive()) {
+        to_[eps] = GiNaC::possymbol(eps.get_name());
+        for (const auto& [real, positive] : to_) back_[positive] = real;
+    }
+    // x + I*y -> (x, y), exponentials as trig functions.
+    [[nodiscard]] std::pair<ex, ex> operator()(const ex& e) const {
+        const ex f = exponentials_to_trig(e.subs(to_, GiNaC::subs_options::no_pattern).expand());
+        return {even_trig(f.real_part().expand()).subs(back_, GiNaC::subs_options::no_pattern),
+                even_trig(f.imag_part().expand()).subs(back_, GiNaC::subs_options::no_pattern)};
+    }
+
+private:
+    GiNaC::exmap to_, back_;
+};
 
 // The machinery to turn the derivation's public form (complex symbol A, conjugate(A)) into
 // independent real symbols a, ab (so that diff works), and back into Cartesian parts.
@@ -323,7 +335,7 @@ public:
             swap[s.a] = s.ab;
             swap[s.ab] = s.a;
         }
-        return e.subs(swap, GiNaC::subs_options::no_pattern).conjugate();
+        return d_.positive.conjugate(e.subs(swap, GiNaC::subs_options::no_pattern));
     }
     // Internal -> Cartesian state symbols; constant rotor rates by their expansion.
     [[nodiscard]] GiNaC::exmap to_state() const {
@@ -373,17 +385,6 @@ GiNaC::lst allowed_symbols(const Model& m, const ex& time, const std::vector<GiN
 }  // namespace
 
 Model build_model(const Spec& spec, const Derivation& d, const Options& options) {
-    // A radical of a parameter in a frequency (sqrt(1 + 2*k)): the engine derives with the
-    // parameter positive, but the real and imaginary parts of the generated code are not yet
-    // taken so (GiNaC keeps the argument of the radical's base): refused rather than wrong.
-    if (const GiNaC::exmap radical = positive_parameters(spec); !radical.empty()) {
-        for (const auto& mode : spec.leading) {
-            if (!mode.frequency.has(radical.begin()->first)) continue;
-            throw InputError(mode.where, "the frequency " + to_string(mode.frequency) + " of " + mode.unknown + " holds a radical of the parameter " +
-                                             to_string(radical.begin()->first) + ": derive takes it, the generated code (codegen, certify, simulate, figures) "
-                                             "does not yet; write the frequency as a parameter of its own (w for " + to_string(mode.frequency) + ") to run the numerics");
-        }
-    }
     Model m;
     m.name = identifier(spec.name);
     m.title = spec.title;
@@ -391,6 +392,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
     if (!spec.text.empty()) m.spec_hash = hash_text(spec.text);  // stamps the descriptor
     m.quadrature_points = options.quadrature_points;
     const GiNaC::realsymbol eps = spec.small();
+    const RealParts split(d, eps);
     m.parameter_names.push_back(spec.small_name);
     m.parameters.push_back(eps);
     for (const auto& p : spec.parameters) {
@@ -450,7 +452,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
                     m.rates.push_back(s.rate);
                     continue;
                 }
-                const auto [re, im] = split(total, eps);
+                const auto [re, im] = split(total);
                 if (!im.is_zero()) throw EngineError("codegen: the equation of the rotor rate " + s.info->name + " is not real: " + to_string(total));
                 f.state_names.push_back(s.info->name);
                 f.kinds.push_back(Kind::rate);
@@ -458,7 +460,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
                 f.rhs.push_back(re);
                 continue;
             }
-            const auto [re, im] = split(total, eps);
+            const auto [re, im] = split(total);
             f.state_names.push_back("Re(" + s.info->name + ")");
             f.state_names.push_back("Im(" + s.info->name + ")");
             f.kinds.push_back(Kind::amplitude_re);
@@ -507,7 +509,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
             }
             for (ex* e : {&q, &v}) {
                 const ex physical = e->subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
-                const auto [re, im] = split(physical, eps);
+                const auto [re, im] = split(physical);
                 if (!im.is_zero() && !im.normal().is_zero()) {
                     throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + to_string(physical));
                 }
@@ -572,14 +574,14 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
             }
             if (s.info->rotor && !v0.has(s.re)) {
                 // A slow phase: X0 = r0*T0 + value + phase, fixed by the position.
-                eqs.append(split(q0, eps).first == q);
+                eqs.append(split(q0).first == q);
                 unknowns.append(s.re);
             } else if (s.info->rotor) {
-                eqs.append(split(v0, eps).first == v);
+                eqs.append(split(v0).first == v);
                 unknowns.append(s.re);
             } else {
-                eqs.append(split(q0, eps).first == q);
-                eqs.append(split(v0, eps).first == v);
+                eqs.append(split(q0).first == q);
+                eqs.append(split(v0).first == v);
                 unknowns.append(s.re);
                 unknowns.append(s.im);
             }
@@ -694,7 +696,7 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
             cart[a.ab] = re - GiNaC::I * im;
         }
         for (const auto& a : autonomous.amps) {
-            const auto [fr, fi] = split(a.rhs.subs(cart, GiNaC::subs_options::no_pattern), eps);
+            const auto [fr, fi] = split(a.rhs.subs(cart, GiNaC::subs_options::no_pattern));
             f.rhs.push_back(fr);
             f.rhs.push_back(fi);
         }

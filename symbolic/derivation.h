@@ -4,6 +4,7 @@
 // only, not on how the engine works (symbolic/multiple_scales.h).
 #pragma once
 
+#include "symbolic/positive_parameters.h"
 #include "symbolic/source_location.h"
 
 #include <ginac/ginac.h>
@@ -125,6 +126,8 @@ struct Derivation {
     // small divisor magnifies a correction ("file:line:col: ..."), in the order found.
     std::vector<std::string> warnings;
     std::vector<SmallDivisor> divisors;  // those that depend on the parameters, in the order found
+    // The parameters under a radical of a frequency, taken positive (symbolic/positive_parameters.h).
+    PositiveParameters positive;
 
     [[nodiscard]] const AmplitudeEquation* equation(const std::string& amplitude, int timescale) const;
 };

@@ -1,5 +1,6 @@
 #include "symbolic/multiple_scales.h"
 #include "symbolic/normal_modes.h"
+#include "symbolic/radicals.h"
 
 #include "symbolic/ginac_util.h"
 #include "symbolic/hard_forcing.h"
@@ -296,10 +297,10 @@ void Engine::check_reconstituted(std::size_t c, int m, const HarmonicSum& h, con
     const HarmonicSum split = split_harmonics(jets_.reduce(total.expand()), scales_);
     ex left = 0;
     for (const auto& [key, coeff] : split) {
-        if (!secular(mode, key) && !coeff.normal().is_zero()) left += coeff * harmonic_monomial(key, scales_);
+        if (!secular(mode, key) && !vanishes(coeff)) left += coeff * harmonic_monomial(key, scales_);
     }
     for (const auto& cond : conditions(c, m, split)) {
-        if (!cond.secular.normal().is_zero()) left += cond.secular;
+        if (!vanishes(cond.secular)) left += cond.secular;
     }
     if (!left.is_zero()) {
         throw EngineError(where(c, m) + ": the equation of motion is not satisfied once d/dt is composed along the "
@@ -333,8 +334,8 @@ void Engine::solve_leading_forcing(std::size_t c, int m, std::size_t unknown, Or
     const ex part = particular(c, m, *h);
     if (options_.self_checks) {
         const ex left = (jets_.d0(jets_.d0(part)) + mode.w * mode.w * part + rest).expand();
-        if (!left.normal().is_zero()) throw EngineError(where(c, m) + ": the forced part of " + name + " does not solve its equation; left over: " + show(left));
-        if (!(jets_.conjugate(part) - part).expand().normal().is_zero()) {
+        if (!vanishes(left)) throw EngineError(where(c, m) + ": the forced part of " + name + " does not solve its equation; left over: " + show(left));
+        if (!vanishes((jets_.conjugate(part) - part).expand())) {
             throw EngineError(where(c, m) + ": the forced part of " + name + " is not real: " + show(part));
         }
         report.checks.push_back("order-one equation of " + name + ": d^2/dT0^2 + " + to_string(mode.w * mode.w) +
@@ -717,7 +718,7 @@ void Engine::solve_order(int m, OrderReport& report) {
             }
             const Mode& mode = plans_[cond.coordinate].mode;
             if (cond.second) {
-                if (options_.self_checks && !(jets_.conjugate(value) - value).expand().normal().is_zero()) {
+                if (options_.self_checks && !vanishes((jets_.conjugate(value) - value).expand())) {
                     throw EngineError(where(cond.coordinate, m) + ": the equation of the slow phase is not real: " + show(value));
                 }
                 jets_.set_second_equation(mode.amp, cond.position, value);
@@ -734,7 +735,7 @@ void Engine::solve_order(int m, OrderReport& report) {
                 const int pos = cond.position;
                 const ex f = *jets_.equation(mode.amp, false, pos);
                 const ex fb = jets_.is_real(mode.amp) ? f : *jets_.equation(mode.amp, true, pos);
-                if (!(jets_.conjugate(f) - fb).expand().normal().is_zero()) {
+                if (!vanishes((jets_.conjugate(f) - fb).expand())) {
                     throw EngineError(where(cond.coordinate, m) + ": conjugate symmetry fails for d" + jets_.name(mode.amp) +
                                       "/dT" + std::to_string(k.to_int()) + ": " + show(f) + " vs conjugate " + show(fb));
                 }
@@ -759,7 +760,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (options_.self_checks && m > plans_[c].first) {
             for (const auto& cond : conditions(c, m, h)) {
-                if (!cond.secular.normal().is_zero()) {
+                if (!vanishes(cond.secular)) {
                     throw EngineError(where(c, m) + ": secular terms remain at " + cond.harmonic +
                                       " after the amplitude equations: " + show(cond.secular));
                 }
@@ -780,7 +781,7 @@ void Engine::solve_order(int m, OrderReport& report) {
         }
         if (!current) continue;
         if (eqs_.unknowns[*current].leading) continue;
-        if (options_.self_checks && !(jets_.conjugate(u) - u).expand().normal().is_zero()) {
+        if (options_.self_checks && !vanishes((jets_.conjugate(u) - u).expand())) {
             throw EngineError(where(c, m) + ": the correction " + eqs_.unknowns[*current].name + " is not real: " + show(u));
         }
         solutions_[*current] = u;
@@ -1003,6 +1004,7 @@ Derivation derive(const Spec& spec, const DeriveOptions& options) {
         back(f.coefficient);
         back(f.slow_phase);
     }
+    d.positive = PositiveParameters(to);
     normal_modes::add_physical(spec, d);
     return d;
 }

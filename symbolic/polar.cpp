@@ -24,15 +24,16 @@ PolarForm polar_form(const SlowFlow& flow, const PolarNames& names) {
     }
     for (std::size_t j = 0; j < n; ++j) {
         // dA/dT = (dR/dT + I R dphi/dT) exp(I phi)
-        const ex g = exponentials_to_trig(exp(-GiNaC::I * out.phase[j]) * flow.amps[j].rhs.subs(subs, GiNaC::subs_options::no_pattern));
-        out.equations.push_back({out.radius[j].get_name(), out.radius[j], g.real_part().expand()});
-        out.equations.push_back({out.phase[j].get_name(), out.phase[j], (g.imag_part() / out.radius[j]).expand()});
+        const ex g = flow.positive.within(exp(-GiNaC::I * out.phase[j]) * flow.amps[j].rhs.subs(subs, GiNaC::subs_options::no_pattern),
+                                          [](const ex& x) { return exponentials_to_trig(x); });
+        out.equations.push_back({out.radius[j].get_name(), out.radius[j], flow.positive.real_part(g).expand()});
+        out.equations.push_back({out.phase[j].get_name(), out.phase[j], (flow.positive.imag_part(g) / out.radius[j]).expand()});
     }
     // The real states, with the amplitudes in polar form (their rhs are real).
     for (const auto& s : flow.states) {
         const ex g = exponentials_to_trig(s.rhs.subs(subs, GiNaC::subs_options::no_pattern));
-        const ex im = g.imag_part().expand();
-        out.states.push_back({s.name, s.symbol, im.is_zero() || im.normal().is_zero() ? g.real_part().expand() : g});
+        const ex im = flow.positive.imag_part(g).expand();
+        out.states.push_back({s.name, s.symbol, im.is_zero() || im.normal().is_zero() ? flow.positive.real_part(g).expand() : g});
     }
     return out;
 }

@@ -128,7 +128,7 @@ ex SlowFlow::conjugate(const ex& e) const {
         swap[amp.a] = amp.ab;
         swap[amp.ab] = amp.a;
     }
-    return e.subs(swap, GiNaC::subs_options::no_pattern).conjugate();
+    return positive.conjugate(e.subs(swap, GiNaC::subs_options::no_pattern));
 }
 
 ex SlowFlow::derivative(const ex& e) const {
@@ -182,6 +182,7 @@ ex SlowFlow::to_public(const ex& e) const {
 
 SlowFlow slow_flow(const Derivation& d) {
     SlowFlow flow;
+    flow.positive = d.positive;
     // The first slow time scale at which an oscillator amplitude moves.
     int k = -1;
     for (const auto& eq : d.equations) {

@@ -37,6 +37,7 @@ struct SlowFlow {
     GiNaC::realsymbol T;       // the slow time of the flow
     int timescale = 1;         // k of T_k
     std::vector<std::string> notes;  // what was left out (other time scales, rotor rates)
+    PositiveParameters positive;     // the derivation's
 
     [[nodiscard]] GiNaC::ex conjugate(const GiNaC::ex& e) const;  // a <-> ab, I -> -I
     // d e/dT along the flow: explicit T dependence, the amplitudes and the real states.

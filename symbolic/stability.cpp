@@ -217,8 +217,8 @@ GiNaC::matrix real_matrix(const SlowFlow& lin) {
     }
     for (std::size_t j = 0; j < n; ++j) {
         const ex f = lin.amps[j].rhs.subs(cart, GiNaC::subs_options::no_pattern).expand();
-        const ex re = f.real_part().expand();
-        const ex im = f.imag_part().expand();
+        const ex re = lin.positive.real_part(f).expand();
+        const ex im = lin.positive.imag_part(f).expand();
         for (std::size_t l = 0; l < n; ++l) {
             m(2 * j, 2 * l) = re.coeff(x[l], 1).expand();
             m(2 * j, 2 * l + 1) = re.coeff(y[l], 1).expand();
@@ -287,7 +287,7 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
         GiNaC::realsymbol phase("phase");
         const ex g = combine_exponentials((f / a->a).subs(GiNaC::exmap{{a->a, r * exp(GiNaC::I * phase)}, {a->ab, r * exp(-GiNaC::I * phase)}}, GiNaC::subs_options::no_pattern).expand());
         const ex omega = (g / GiNaC::I).expand();
-        if (g.has(phase) || g.has(flow.T) || !(omega.conjugate() - omega).expand().is_zero()) {
+        if (g.has(phase) || g.has(flow.T) || !(flow.positive.conjugate(omega) - omega).expand().is_zero()) {
             throw ExpansionError("tongue about " + out.about + ": the equation of " + a->name + " alone, d" + a->name +
                                  "/dT = " + to_string(f) + ", has no solution of the form " + lower + "0*exp(I*Omega*T)");
         }
@@ -301,6 +301,7 @@ Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request) {
     SlowFlow lin;
     lin.T = flow.T;
     lin.timescale = flow.timescale;
+    lin.positive = flow.positive;
     for (const auto* a : perturbed) {
         SlowAmplitude la = *a;
         la.rhs = combine_exponentials(linear_part(a->rhs, perturbed).subs(state, GiNaC::subs_options::no_pattern));

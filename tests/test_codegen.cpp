@@ -433,20 +433,24 @@ TEST(Codegen, RegistryRejectsTwoSystemsOfOneName) {
 
 namespace {
 
-// A radical of a parameter in a frequency (the symbolic-k pendula's sqrt(1 + 2*k)) is derived,
-// but the generated code is refused at the frequency, exit 2, rather than built wrong: GiNaC
-// keeps atan2(0, 1 + 2*k) in the real parts, which no C++ function takes (an internal error before).
-TEST(Codegen, ARadicalOfAParameterInAFrequencyIsRefusedAtTheFrequency) {
+// A radical of a parameter in a frequency (the symbolic-k pendula's sqrt(1 + 2*k)): the parts
+// of the generated code are taken with k positive, so no argument of the radical's base
+// (atan2(0, 1 + 2*k), for which C++ has no function of one argument) and no abs() is left in
+// any function, the polar form's included (refused before, exit 2 at the frequency).
+TEST(Codegen, ARadicalOfAParameterInAFrequencyIsGenerated) {
     const auto path = std::filesystem::path(SECULAR_SOURCE_DIR) / "tests/specs/modes/coupled_pendula_symbolic.yaml";
     const secular::Spec spec = secular::load_spec(path);
-    const secular::Derivation d = secular::derive(spec);
-    try {
-        (void)codegen::build_model(spec, d);
-        FAIL() << "built";
-    } catch (const secular::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("coupled_pendula_symbolic.yaml:"), std::string::npos) << e.what();
-        EXPECT_NE(e.message().find("holds a radical of the parameter k"), std::string::npos) << e.what();
+    const codegen::Model m = codegen::build_model(spec, secular::derive(spec));
+    bool polar = false;
+    for (const auto& f : m.flows) {
+        polar = polar || f.name == "slow_polar";
+        for (const auto& e : f.rhs) {
+            EXPECT_FALSE(e.has(GiNaC::atan2(GiNaC::wild(0), GiNaC::wild(1)))) << f.name << ": " << e;
+            EXPECT_FALSE(e.has(GiNaC::abs(GiNaC::wild(0)))) << f.name << ": " << e;
+        }
     }
+    EXPECT_TRUE(polar);
+    for (const auto& note : m.notes) EXPECT_EQ(note.find("left out"), std::string::npos) << note;
     // A polynomial symbolic frequency (w0) builds.
     const secular::Spec w0 = secular::load_spec(std::filesystem::path(SECULAR_SOURCE_DIR) / "tests/specs/textbook/duffing_symbolic_w0.yaml");
     EXPECT_NO_THROW((void)codegen::build_model(w0, secular::derive(w0)));

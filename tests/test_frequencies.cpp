@@ -244,6 +244,28 @@ std::string certify_verdict(const std::string& spec) {
 
 TEST(FrequencyCertify, DuffingWithW0Certifies) { EXPECT_EQ(certify_verdict("tests/specs/textbook/duffing_symbolic_w0.yaml"), "certified"); }
 
+// sqrt(k/m) with k = 4.5, m = 2 is w0 = 1.5: the radical is evaluated by the generated code at
+// run time, and the certification is the symbolic-w0 oscillator's to rounding (an error in the
+// parts of sqrt(k/m), its argument atan2(0, k/m) before, would change or refuse it).
+TEST(FrequencyCertify, SqrtOfKOverMCertifiesAsW0Does) {
+    const auto radical = secular::certify(secular::Study::load(secular::test::source_path("tests/specs/textbook/duffing_sqrt_km.yaml")), {});
+    const auto w0 = secular::certify(secular::Study::load(secular::test::source_path("tests/specs/textbook/duffing_symbolic_w0.yaml")), {});
+    ASSERT_EQ(radical.json.at("verdict").get<std::string>(), "certified");
+    const auto& a = radical.json.at("runs");
+    const auto& b = w0.json.at("runs");
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double ea = a[i].at("phase_error").get<double>(), eb = b[i].at("phase_error").get<double>();
+        EXPECT_NEAR(ea, eb, 1e-9 * eb) << "eps = " << a[i].at("eps");
+    }
+}
+
+// The two pendula with a symbolic stiffness: modes 1 and sqrt(1 + 2k), k = 0.6 (an irrational
+// second frequency); refused at the frequency before (no generated code held the radical's parts).
+TEST(FrequencyCertify, PendulaWithASymbolicStiffnessCertify) {
+    EXPECT_EQ(certify_verdict("tests/specs/modes/coupled_pendula_symbolic.yaml"), "certified");
+}
+
 TEST(FrequencyCertify, OneAndSqrt2Certifies) { EXPECT_EQ(certify_verdict("tests/specs/textbook/coupled_one_sqrt2.yaml"), "certified"); }
 
 // certify evaluates the divisors at its parameter values: w0 = 1.004 against the forcing cos(t).

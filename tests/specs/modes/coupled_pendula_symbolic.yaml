@@ -11,3 +11,12 @@ expansion:
   v: "sqrt(eps)*(v0 + eps*v1)"
 timescales: [T0, T1]
 leading: {modes: [A, B]}
+certify:
+  # k = 0.6: the second frequency sqrt(2.2) is irrational, and the generated code evaluates
+  # sqrt(1 + 2*k) at run time (the parameter is taken positive).
+  parameters: {mu: 0.1, k: 0.6}
+  initial:
+    u: {value: "2*sqrt(eps)*0.8", rate: 0}
+    v: {value: "2*sqrt(eps)*0.2", rate: 0}
+  eps: [0.1, 0.05, 0.025]
+  horizon: 2

@@ -1,0 +1,18 @@
+// Zero tests of expressions with radicals of the parameters (sqrt(1 + 2*k), (k/m)^(1/2)).
+// GiNaC's normal() takes each radical for an independent symbol, so 1/sqrt(1+2k) - sqrt(1+2k)/(1+2k)
+// comes out as (1 + 2k - s^2)/(s (1 + 2k)), not 0: a self-check of a derivation with a symbolic
+// radical frequency would refuse a right answer.
+#pragma once
+
+#include <ginac/ginac.h>
+
+namespace secular {
+
+// Whether e is identically zero, e rational in its symbols and in radicals b^(p/q) of them:
+// normal() first (the common path, no radicals: that alone); then each base's radical is a
+// symbol s with s^q = b, the numerator is reduced modulo s^q - b, and zero means every
+// coefficient of 1, s, ..., s^(q-1) is. Sound: a true answer is always right; a false one can
+// be wrong only where b is itself a perfect power (sqrt(4*k^2)), which the caller reports.
+bool vanishes(const GiNaC::ex& e);
+
+}  // namespace secular
