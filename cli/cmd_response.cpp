@@ -1,5 +1,5 @@
 // `secular response SPEC --parameter NAME --range LO:HI [--set P=V ...] [--eps E] [--full]
-//  [--points N] [-o DIR] [--format text|json]`: parses, runs study/response.h, prints.
+//  [--points N] [--initial Q=V ...] [--seed-amplitude A] [--seed N] [-o DIR] [--format text|json]`: parses, runs study/response.h, prints.
 #include "cli/commands.h"
 #include "cli/options.h"
 
@@ -53,7 +53,10 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
     for (const auto& f : o.folds) out << "    " << o.parameter << " = " << std::setprecision(10) << f.parameter << ", amplitude " << f.amplitude << '\n';
     if (r.full) {
         const auto jump = [&](const char* what, const std::optional<Jump>& j) {
-            if (!j) return;
+            if (!j) {
+                out << "  sweep " << what << ": no jump\n";
+                return;
+            }
             out << "  sweep " << what << ": largest jump between " << o.parameter << " = " << g(j->from) << " and " << g(j->to) << " (amplitude " << g(j->before)
                 << " -> " << g(j->after) << ")";
             if (j->fold) out << ", " << g(j->grid_steps) << " grid steps from the fold at " << g(*j->fold);
@@ -62,6 +65,7 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
         jump("up", o.up_jump);
         jump("down", o.down_jump);
         out << "  steady amplitudes of the sweeps: at most " << g(o.max_distance_to_stable) << " from a stable branch\n";
+        for (const auto& w : o.warnings) out << "  warning: " << w << '\n';
     }
     for (const auto& n : o.notes) out << "  note: " << n << '\n';
     if (!o.files.empty()) {
@@ -82,6 +86,11 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     sub->add_option("--eps", c.eps, "eps (default: the first of certify.eps, else 0.1)");
     sub->add_option("--coordinate", c.coordinate, "The coordinate whose amplitude is given (default: the first)");
     sub->add_flag("--full", c.full, "Also sweep the full equations up and down the range");
+    sub->add_option("--initial", c.initial, "With --full: the first state, Q=V or \"diff(Q,t)=V\" (repeatable; default certify.initial, else rest)");
+    sub->add_option("--seed-amplitude", c.seed_amplitude,
+                    "With --full: the size of the seed perturbation that leaves a state the slow flow calls unstable (default 1e-4 of a unit slow "
+                    "amplitude's; 0: never seed, only flag)");
+    sub->add_option("--seed", c.seed, "With --full: the seed of the perturbations' random directions (a whole number; default 1)");
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
     sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
     sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
@@ -99,6 +108,11 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         r.coordinate = c.coordinate;
         r.full = c.full;
         r.points = c.points;
+        r.initial = c.initial;
+        if (!c.seed_amplitude.empty()) r.seed_amplitude = finite_number(c.seed_amplitude, "--seed-amplitude");
+        if (!c.seed.empty()) r.seed = seed_number(c.seed, "--seed");
+        if (!c.full && (!c.initial.empty() || !c.seed_amplitude.empty() || !c.seed.empty()))
+            throw InputError({"--full", 0, 0}, "--initial, --seed-amplitude and --seed set up the sweeps of the full equations: give --full");
         r.output = c.output;
         r.render = !c.no_render;
         r.message = [&err](const std::string& m) { err << "secular response: " << m << '\n'; };

@@ -1,9 +1,10 @@
 // `secular simulate SPEC [--eps E] [--set P=V ...] [--initial Q=V ...] [--t-end T] [--rtol R]
-//  [--atol A] [--method M] [--format json|csv] [--samples N]`: parses, runs study/simulation.h,
+//  [--seed-amplitude A [--seed N]] [--atol A] [--method M] [--format json|csv] [--samples N]`: parses, runs study/simulation.h,
 // prints the JSON or the CSV.
 #include "cli/cmd_simulate.h"
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "numeric/integrator.h"
 #include "study/simulation.h"
 
@@ -22,6 +23,8 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     sub->add_option("--eps", c.eps, "The small parameter (default: the first of certify.eps)");
     sub->add_option("--set", c.set, "Parameter value P=V, V a number or an expression in eps (repeatable)");
     sub->add_option("--initial", c.initial, "Initial condition Q=V or \"diff(Q,t)=V\" (repeatable; default certify.initial)");
+    sub->add_option("--seed-amplitude", c.seed_amplitude, "Add a seed perturbation of this size (Euclidean norm in the full state) to the initial state");
+    sub->add_option("--seed", c.seed, "The seed of the perturbation's random direction (a whole number; default 1): the same seed, the same run");
     sub->add_option("--t-end", c.t_end, "Final time (default: certify.horizon in the slowest time scale)");
     sub->add_option("--rtol", c.rtol, "Relative tolerance")->capture_default_str();
     sub->add_option("--atol", c.atol, "Absolute tolerance")->capture_default_str();
@@ -43,6 +46,8 @@ int run_simulate(const SimulateCommand& c, const StudyOptions& study_options, st
         r.eps = c.eps;
         r.set = c.set;
         r.initial = c.initial;
+        if (!c.seed_amplitude.empty()) r.seed_amplitude = finite_number(c.seed_amplitude, "--seed-amplitude");
+        if (!c.seed.empty()) r.seed = seed_number(c.seed, "--seed");
         r.t_end = c.t_end;
         r.rtol = c.rtol;
         r.atol = c.atol;

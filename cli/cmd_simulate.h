@@ -20,6 +20,7 @@ struct SimulateCommand {
     std::optional<double> eps;                                 // none: the first of certify.eps
     std::vector<std::string> set;                              // P=V
     std::vector<std::string> initial;                          // Q=V or diff(Q,t)=V
+    std::string seed_amplitude, seed;                          // empty: not given
     std::optional<double> t_end;                               // none: certify.horizon in t
     double rtol = 1e-10;
     double atol = 1e-12;

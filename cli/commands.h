@@ -67,6 +67,8 @@ int run_floquet(const FloquetCommand& command, const StudyOptions& study_options
 struct ResponseCommand {
     std::string spec, parameter, range, eps, coordinate, output;
     std::vector<std::string> set;
+    std::vector<std::string> initial;     // Q=V: the sweeps' first state
+    std::string seed_amplitude, seed;     // empty: the defaults
     std::string format = "text";  // text | json
     int points = 40;
     bool full = false;

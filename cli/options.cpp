@@ -17,6 +17,19 @@ double finite_number(const std::string& text, const std::string& option) {
     throw InputError({option, 0, 0}, "not a finite number: '" + text + "'");
 }
 
+std::uint64_t seed_number(const std::string& text, const std::string& option) {
+    const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
+    if (digits) {
+        try {
+            std::size_t used = 0;
+            const unsigned long long v = std::stoull(text, &used);
+            if (used == text.size()) return static_cast<std::uint64_t>(v);
+        } catch (const std::exception&) {
+        }
+    }
+    throw InputError({option, 0, 0}, "not a seed (a whole number from 0 to 18446744073709551615): '" + text + "'");
+}
+
 std::map<std::string, double> assignments(const std::vector<std::string>& items, const std::string& option) {
     std::map<std::string, double> out;
     for (const auto& item : items) {

@@ -8,6 +8,8 @@
 #include "numeric/gnuplot.h"
 #include "numeric/lambdify.h"
 #include "symbolic/ginac_util.h"
+#include "study/seed.h"
+#include "study/simulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -267,6 +269,7 @@ struct SweepContext {
     std::vector<double> parameters;  // in the order of the generated system
     std::size_t slot = 0;            // of the continued parameter
     std::size_t coordinate = 0;      // index in the full state
+    std::vector<std::size_t> positions;  // index in the full state of every physical coordinate
     double decay_time = 0;           // of the slow flow, in t
     const Spec* spec = nullptr;
     GiNaC::exmap numbers;
@@ -275,7 +278,8 @@ struct SweepContext {
 
 // One grid value: whole forcing periods from t = 0, chunk by chunk, until the amplitude over
 // the last periods of a chunk changes by less than 1e-5 of itself (at most 60 decay times).
-SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y) {
+// `amplitudes`: the same measure for every physical coordinate, over the last chunk's window.
+SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y, std::vector<double>& amplitudes) {
     std::vector<double> params = ctx.parameters;
     params[ctx.slot] = p;
     GiNaC::exmap numbers = ctx.numbers;
@@ -294,21 +298,109 @@ SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y) {
     out.parameter = p;
     double previous = -1;
     const int max_chunks = static_cast<int>(std::ceil(60 * ctx.decay_time / chunk)) + 3;
+    std::vector<std::vector<double>> q(ctx.positions.size());
     for (int k = 0; k < max_chunks; ++k) {
         io::check_interrupted();
         const std::vector<double> times = numeric::uniform_times(chunk - window_periods * period, chunk, window_periods * per_period + 1);
-        std::vector<double> u;
-        u.reserve(times.size());
-        numeric::integrate_flow(*ctx.full, params, 0, chunk, y, options, times, [&](double, const double* s) { u.push_back(s[ctx.coordinate]); });
+        for (auto& v : q) {
+            v.clear();
+            v.reserve(times.size());
+        }
+        numeric::integrate_flow(*ctx.full, params, 0, chunk, y, options, times, [&](double, const double* s) {
+            for (std::size_t i = 0; i < q.size(); ++i) q[i].push_back(s[ctx.positions[i]]);
+        });
         out.time += chunk;
-        out.amplitude = half_peak_to_peak(u);
+        out.amplitude = half_peak_to_peak(q.at(ctx.coordinate / 2));
         if (k >= 2 && std::abs(out.amplitude - previous) < 1e-5 * out.amplitude + 1e-12) {
             out.settled = true;
             break;
         }
         previous = out.amplitude;
     }
+    amplitudes.clear();
+    for (const auto& v : q) amplitudes.push_back(half_peak_to_peak(v));
     return out;
+}
+
+// A fixed point of the slow flow at one parameter value, with its stability from the
+// eigenvalues of the Jacobian there (+1 stable, -1 unstable, 0 neither) and the leading-order
+// amplitude of each physical coordinate.
+struct FixedPointAt {
+    Eigen::VectorXd x;
+    int stability = 0;
+    std::vector<double> amplitudes;
+};
+
+int stability_at(const numeric::ContinuationProblem& pb, const Eigen::VectorXd& x, double p) {
+    const auto m = static_cast<Eigen::Index>(pb.dim);
+    Eigen::MatrixXd jx(m, m);
+    std::vector<double> j(pb.dim * pb.dim), jp(pb.dim);
+    pb.jacobian(x.data(), p, j.data(), jp.data());
+    for (Eigen::Index r = 0; r < m; ++r)
+        for (Eigen::Index c = 0; c < m; ++c) jx(r, c) = j[static_cast<std::size_t>(r * m + c)];
+    const Eigen::VectorXcd l = Eigen::EigenSolver<Eigen::MatrixXd>(jx, false).eigenvalues();
+    double largest = -INFINITY, size = 0;
+    for (const auto& v : l) {
+        largest = std::max(largest, v.real());
+        size = std::max(size, std::abs(v));
+    }
+    const double tol = 1e-9 * (1 + size);
+    return largest > tol ? -1 : (largest < -tol ? 1 : 0);
+}
+
+// Every fixed point at p: Newton from each branch's interpolated state across p, and the
+// trivial state where it is one (a branch point of the continuation, where it may be split).
+std::vector<FixedPointAt> fixed_points_at(const numeric::ContinuationProblem& pb, const numeric::ContinuationOptions& o,
+                                          const std::vector<ResponseBranch>& branches, const std::vector<std::vector<double>>& factors, double p) {
+    std::vector<Eigen::VectorXd> xs;
+    const auto add = [&xs](const Eigen::VectorXd& x) {
+        for (const auto& y : xs)
+            if ((x - y).norm() <= 1e-7 * (1 + x.norm())) return;
+        xs.push_back(x);
+    };
+    for (const auto& b : branches) {
+        for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
+            const auto& a = b.points[i];
+            const auto& c = b.points[i + 1];
+            if (p < std::min(a.parameter, c.parameter) || p > std::max(a.parameter, c.parameter) || a.parameter == c.parameter) continue;
+            const double w = (p - a.parameter) / (c.parameter - a.parameter);
+            Eigen::VectorXd x(static_cast<Eigen::Index>(a.state.size()));
+            for (std::size_t k = 0; k < a.state.size(); ++k) x[static_cast<Eigen::Index>(k)] = (1 - w) * a.state[k] + w * c.state[k];
+            if (numeric::solve_at(pb, p, x, o)) add(x);
+        }
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(pb.dim));
+    Eigen::VectorXd f(static_cast<Eigen::Index>(pb.dim));
+    pb.residual(zero.data(), p, f.data());
+    if (f.norm() < 1e-12) add(zero);
+    std::vector<FixedPointAt> out;
+    for (const auto& x : xs) {
+        FixedPointAt fp{x, stability_at(pb, x, p), {}};
+        for (const auto& fc : factors) fp.amplitudes.push_back(fc.empty() ? 0.0 : amplitude_of(x, fc));
+        out.push_back(std::move(fp));
+    }
+    return out;
+}
+
+double distance(const std::vector<double>& measured, const std::vector<double>& predicted, const std::vector<std::vector<double>>& factors) {
+    double d = 0;
+    for (std::size_t i = 0; i < measured.size() && i < predicted.size(); ++i)
+        if (!factors[i].empty()) d += (measured[i] - predicted[i]) * (measured[i] - predicted[i]);
+    return std::sqrt(d);
+}
+
+// The fixed point whose amplitudes are nearest to the measured ones (none: no fixed point at p).
+const FixedPointAt* nearest(const std::vector<FixedPointAt>& fps, const std::vector<double>& measured, const std::vector<std::vector<double>>& factors) {
+    const FixedPointAt* best = nullptr;
+    double d = INFINITY;
+    for (const auto& fp : fps) {
+        const double e = distance(measured, fp.amplitudes, factors);
+        if (e < d) {
+            d = e;
+            best = &fp;
+        }
+    }
+    return best;
 }
 
 std::optional<Jump> largest_jump(const std::vector<SweepPoint>& sweep, const std::vector<ResponsePoint>& folds) {
@@ -316,6 +408,7 @@ std::optional<Jump> largest_jump(const std::vector<SweepPoint>& sweep, const std
     Jump j;
     double best = -1;
     for (std::size_t i = 0; i + 1 < sweep.size(); ++i) {
+        if (sweep[i].at_rest && sweep[i + 1].at_rest) continue;  // the same invariant state twice: no jump
         const double d = std::abs(sweep[i + 1].amplitude - sweep[i].amplitude);
         if (d > best) {
             best = d;
@@ -325,6 +418,7 @@ std::optional<Jump> largest_jump(const std::vector<SweepPoint>& sweep, const std
             j.after = sweep[i + 1].amplitude;
         }
     }
+    if (!(best > 0)) return std::nullopt;
     const double mid = 0.5 * (j.from + j.to), step = std::abs(j.to - j.from);
     for (const auto& f : folds) {
         if (!j.fold || std::abs(f.parameter - mid) < std::abs(*j.fold - mid)) j.fold = f.parameter;
@@ -360,7 +454,11 @@ nlohmann::ordered_json points_json(const std::vector<ResponsePoint>& pts) {
 
 nlohmann::ordered_json sweep_json(const std::vector<SweepPoint>& pts) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();
-    for (const auto& p : pts) a.push_back({{"parameter", p.parameter}, {"amplitude", p.amplitude}, {"time", p.time}, {"settled", p.settled}});
+    for (const auto& p : pts) {
+        a.push_back({{"parameter", p.parameter}, {"amplitude", p.amplitude}, {"time", p.time}, {"settled", p.settled},
+                     {"slow_flow_stable", p.slow_flow_stable ? nlohmann::ordered_json(*p.slow_flow_stable) : nlohmann::ordered_json(nullptr)},
+                     {"seeded", p.seeded}, {"held", p.held}, {"unstable", p.unstable}, {"at_rest", p.at_rest}});
+    }
     return a;
 }
 
@@ -387,9 +485,16 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     figures::DataTable up({r.parameter, "amplitude"}), down({r.parameter, "amplitude"});
     for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
     for (const auto& p : out.down) down.row({p.parameter, p.amplitude});
+    // The sweeps' states the slow flow calls unstable and that were not left: marked apart, so
+    // that no full-equation marker on an unstable branch passes for a confirmation.
+    figures::DataTable on_unstable({r.parameter, "amplitude"});
+    for (const auto* sweep : {&out.up, &out.down})
+        for (const auto& p : *sweep)
+            if (p.unstable) on_unstable.row({p.parameter, p.amplitude});
     if (r.full) {
         tables.emplace_back("up", &up);
         tables.emplace_back("down", &down);
+        if (on_unstable.rows() > 0) tables.emplace_back("unstable_full", &on_unstable);
     }
     std::ostringstream g;
     g << "set encoding utf8\n";
@@ -407,6 +512,8 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     if (folds.rows() > 0) plots.push_back(file("folds") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'folds'");
     if (r.full && up.rows() > 0) plots.push_back(file("up") + " using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4' title 'full equations, sweep up'");
     if (r.full && down.rows() > 0) plots.push_back(file("down") + " using 1:2 with points pt 11 ps 1.0 lc rgb '#ff7f0e' title 'full equations, sweep down'");
+    if (r.full && on_unstable.rows() > 0)
+        plots.push_back(file("unstable_full") + " using 1:2 with points pt 6 ps 2.4 lw 2 lc rgb '#d62728' title 'full equations on an unstable state (not left)'");
     if (plots.empty()) plots.push_back("NaN notitle");
     g << "plot ";
     for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", \\\n     " : "") << plots[i];
@@ -420,8 +527,16 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     out.render_message = rr.message;
 }
 
+// What the sweeps check their states against: the continued problem and the amplitude
+// factors of every physical coordinate (none where its leading order is not one harmonic).
+struct SweepChecks {
+    const numeric::ContinuationProblem* problem = nullptr;
+    const numeric::ContinuationOptions* options = nullptr;
+    std::vector<std::vector<double>> factors;
+};
+
 void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, const SlowSystem& sys, const numeric::ContinuationResult& cont,
-                ResponseOutcome& out) {
+                const SweepChecks& checks, ResponseOutcome& out) {
     const auto say = [&r](const std::string& m) {
         if (r.message) r.message(m);
     };
@@ -434,6 +549,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
     ctx.numbers = s.numbers;
     ctx.parameter_symbol = spec.symbols.at(r.parameter);
     ctx.coordinate = 2 * s.coordinate;
+    for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) ctx.positions.push_back(2 * i);
     const auto& names = compiled.system().parameters;
     for (std::size_t i = 0; i < names.size(); ++i) {
         const std::string n(names[i]);
@@ -467,21 +583,97 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
 
     std::vector<double> grid;
     for (int i = 0; i < r.points; ++i) grid.push_back(r.lo + (r.hi - r.lo) * i / (r.points - 1));
+    // The up sweep's first state: certify.initial and --initial, rest where neither says.
+    const std::vector<double> start = initial_state(spec, s.eps, r.initial, 0.0);
     std::vector<double> y(ctx.full->dimension(), 0.0);
+    for (std::size_t i = 0; i < ctx.full->dimension(); ++i) {
+        std::size_t k = 0;
+        while (k < spec.physical_coordinates().size() && spec.physical_coordinates()[k].name != ctx.full->state[i] &&
+               spec.physical_coordinates()[k].derivative_name != ctx.full->state[i])
+            ++k;
+        if (k == spec.physical_coordinates().size()) throw EngineError("response: the generated full state has " + std::string(ctx.full->state[i]) + ", not a coordinate");
+        y[i] = start.at(2 * k + (spec.physical_coordinates()[k].name == ctx.full->state[i] ? 0 : 1));
+    }
+    const std::vector<std::vector<double>>& factors = checks.factors;
+    double unit = 0;  // the physical amplitude of a unit slow amplitude, the largest over the coordinates
+    for (const auto& f : factors)
+        for (const double v : f) unit = std::max(unit, v);
+    if (!(unit > 0)) unit = 1;
+    const double seed_amplitude = r.seed_amplitude.value_or(1e-4 * unit);
+    out.seed_amplitude = seed_amplitude;
+    out.seed = r.seed;
+    SeedStream seeds(r.seed);
+    std::vector<double> amplitudes, before;
     for (int direction = 0; direction < 2; ++direction) {
         auto& sweep = direction == 0 ? out.up : out.down;
+        const std::string which = direction == 0 ? "up" : "down";
+        std::vector<std::string> left, held, unstable;
         for (std::size_t i = 0; i < grid.size(); ++i) {
             const double p = direction == 0 ? grid[i] : grid[grid.size() - 1 - i];
             io::check_interrupted();  // a Ctrl-C stops the sweeps here (each grid value takes milliseconds)
-            try {
-                sweep.push_back(settle(ctx, p, y));
-            } catch (const std::exception& e) {
-                throw NumericalFailure("response: the full equations at " + r.parameter + " = " + num(p) + " (sweep " + (direction == 0 ? "up" : "down") +
-                                       "): " + e.what());
+            const std::vector<FixedPointAt> fps = fixed_points_at(*checks.problem, *checks.options, out.branches, factors, p);
+            SweepPoint point;
+            // A state that the slow flow calls unstable is left with a seed perturbation: the
+            // trivial state inside a Mathieu tongue is invariant, and the full equations started
+            // at it stay there. At most two seeds; a rerun that comes back means the full
+            // equations hold the state (a stable state the leading order does not have there).
+            for (int attempt = 0;; ++attempt) {
+                SweepPoint run;
+                try {
+                    run = settle(ctx, p, y, amplitudes);
+                } catch (const std::exception& e) {
+                    throw NumericalFailure("response: the full equations at " + r.parameter + " = " + num(p) + " (sweep " + which + "): " + e.what());
+                }
+                run.time += point.time;
+                run.seeded = point.seeded;
+                point = run;
+                double largest = 0;
+                for (const double a : amplitudes) largest = std::max(largest, a);
+                point.at_rest = largest <= 1e-6 * unit;
+                const FixedPointAt* near = nearest(fps, amplitudes, factors);
+                if (near != nullptr && near->stability != 0) point.slow_flow_stable = near->stability > 0;
+                const bool suspect = near != nullptr && near->stability < 0;
+                if (!suspect) break;
+                if (attempt > 0) {
+                    // Came back to the state it was perturbed from?
+                    double d = 0, size = 0;
+                    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+                        d += (amplitudes[k] - before[k]) * (amplitudes[k] - before[k]);
+                        size = std::max({size, amplitudes[k], before[k]});
+                    }
+                    if (std::sqrt(d) <= 1e-3 * size + 10 * seed_amplitude) {
+                        point.held = true;
+                        break;
+                    }
+                }
+                if (seed_amplitude == 0 || attempt == 2) {
+                    point.unstable = true;
+                    break;
+                }
+                before = amplitudes;
+                const std::vector<double> d = seeds.next(y.size(), seed_amplitude);
+                for (std::size_t k = 0; k < y.size(); ++k) y[k] += d[k];
+                point.seeded = true;
             }
-            if (!sweep.back().settled) out.notes.push_back("sweep " + std::string(direction == 0 ? "up" : "down") + ": not settled at " + r.parameter + " = " + num(p));
-            say(std::string("sweep ") + (direction == 0 ? "up" : "down") + ": " + r.parameter + " = " + num(p, 4) + ", amplitude " + num(sweep.back().amplitude, 5));
+            if (point.unstable) unstable.push_back(num(p, 5));
+            else if (point.held) held.push_back(num(p, 5));
+            else if (point.seeded) left.push_back(num(p, 5));
+            sweep.push_back(point);
+            if (!point.settled) out.notes.push_back("sweep " + which + ": not settled at " + r.parameter + " = " + num(p));
+            say("sweep " + which + ": " + r.parameter + " = " + num(p, 4) + ", amplitude " + num(point.amplitude, 5) + (point.seeded ? " (seeded)" : "") +
+                (point.unstable ? " (on an unstable state)" : ""));
         }
+        const std::string seed_words = "seed " + std::to_string(r.seed) + ", amplitude " + num(seed_amplitude, 4);
+        if (!left.empty())
+            out.notes.push_back("sweep " + which + ": left a state the slow flow calls unstable with a seed perturbation (" + seed_words + ") at " +
+                                r.parameter + " = " + join(left));
+        if (!held.empty())
+            out.notes.push_back("sweep " + which + ": the slow flow's nearest fixed point is unstable, but a perturbed rerun (" + seed_words +
+                                ") came back: kept as a state the full equations hold, at " + r.parameter + " = " + join(held));
+        if (!unstable.empty())
+            out.warnings.push_back("sweep " + which + ": settled on a state the slow flow calls unstable" +
+                                   (seed_amplitude == 0 ? std::string(" (no seed: --seed-amplitude 0)") : " (the seeds came back to it, " + seed_words + ")") +
+                                   " at " + r.parameter + " = " + join(unstable) + ": these points are not the full equations' attractors");
     }
     out.up_jump = largest_jump(out.up, out.folds);
     out.down_jump = largest_jump(out.down, out.folds);
@@ -522,7 +714,19 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     for (const auto& f : cont.folds) out.folds.push_back({f.p, amplitude_of(f.x, factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
     std::sort(out.folds.begin(), out.folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
     if (r.full) {
-        run_sweeps(study, r, s, sys, cont, out);
+        if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
+            throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0 (0: never seed)");
+        SweepChecks checks{&pb, &o, {}};
+        for (std::size_t c = 0; c < spec.physical_coordinates().size(); ++c) {
+            Setup other = s;
+            other.coordinate = c;
+            try {
+                checks.factors.push_back(c == s.coordinate ? factors : amplitude_factors(study, a, other));
+            } catch (const InputError&) {
+                checks.factors.emplace_back();  // not a single harmonic: left out of the comparison
+            }
+        }
+        run_sweeps(study, r, s, sys, cont, checks, out);
         for (const auto* sweep : {&out.up, &out.down}) {
             for (const auto& pt : *sweep) {
                 const auto amps = stable_amplitudes_at(pb, o, out.branches, factors, pt.parameter);
@@ -550,6 +754,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         j["full"] = {{"up", sweep_json(out.up)}, {"down", sweep_json(out.down)}};
         j["jumps"] = {{"up", jump_json(out.up_jump)}, {"down", jump_json(out.down_jump)}};
         j["max_distance_to_stable"] = out.max_distance_to_stable;
+        j["seed"] = {{"seed", out.seed}, {"amplitude", out.seed_amplitude}};
+        j["warnings"] = out.warnings;
     }
     j["curves"] = cont.curves;
     j["newton_solves"] = cont.newton_solves;

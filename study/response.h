@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -31,6 +32,14 @@ struct ResponseRequest {
     std::string coordinate;             // default: the spec's first coordinate
     bool full = false;
     int points = 40;                    // grid of the sweeps
+    // The up sweep's first state: certify.initial, with these (Q=V or diff(Q,t)=V) over it;
+    // a value neither gives is 0 (rest).
+    std::vector<std::string> initial;
+    // The size of the seed perturbation that leaves a state the slow flow calls unstable
+    // (Euclidean norm in the full state); none: 1e-4 of the physical amplitude of a unit slow
+    // amplitude (|A| = 1); 0: never seed (such states are then only flagged).
+    std::optional<double> seed_amplitude;
+    std::uint64_t seed = 1;             // of the perturbations' random directions (study/seed.h)
     int samples = 9;                    // parameter values searched for start roots
     std::filesystem::path output;       // empty: no files
     bool render = true;
@@ -53,6 +62,13 @@ struct SweepPoint {
     double amplitude = 0;  // half the peak-to-peak of the coordinate over the last periods
     double time = 0;       // integrated at this grid value
     bool settled = false;  // the envelope stopped changing before the time limit
+    // The stability the slow flow gives the fixed point nearest to the measured amplitudes
+    // (those of every coordinate) at this parameter; none: a centre, or no fixed point.
+    std::optional<bool> slow_flow_stable;
+    bool seeded = false;    // the state first reached was one the slow flow calls unstable: rerun from a seed perturbation of it
+    bool held = false;      // ... and the perturbed rerun came back to it: the full equations hold it (kept)
+    bool unstable = false;  // settled on a state the slow flow calls unstable and not left (no seed, or the seeds came back)
+    bool at_rest = false;   // every coordinate's amplitude below 1e-6 of that of a unit slow amplitude
 };
 
 // The largest change of amplitude between neighbouring grid values of a sweep.
@@ -72,6 +88,9 @@ struct ResponseOutcome {
     std::vector<SweepPoint> up, down;  // with full
     std::optional<Jump> up_jump, down_jump;
     double max_distance_to_stable = 0;  // of the sweeps' amplitudes, to the nearest stable branch
+    double seed_amplitude = 0;          // with full: the size of the seed perturbations (0: none)
+    std::uint64_t seed = 1;
+    std::vector<std::string> warnings;  // with full: sweeps that settled on states the slow flow calls unstable
     std::vector<std::string> notes;
     nlohmann::ordered_json json;     // design.md's keys and a few more
     std::vector<std::string> files;  // written, relative to the output folder

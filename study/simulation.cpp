@@ -13,6 +13,7 @@
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
 #include "symbolic/expression_reader.h"
+#include "study/seed.h"
 
 #include <ginac/ginac.h>
 
@@ -100,6 +101,41 @@ double option_value(const std::string& text, const Spec& spec, double eps, const
 
 double certify_value(const GiNaC::ex& value, const Spec& spec, double eps, const std::string& what) { return evaluate(value, spec, eps, what); }
 
+std::vector<double> initial_state(const Spec& spec, double eps, const std::vector<std::string>& initial, std::optional<double> missing) {
+    const SourceLocation where{spec.file, 0, 0};
+    // initial conditions: (coordinate index, 0 position / 1 velocity) -> value
+    std::map<std::string, std::size_t> slot;  // state name -> index in y
+    std::vector<std::string> names;
+    for (const auto& coordinate : spec.physical_coordinates()) {  // the physical state also with normal modes
+        slot[coordinate.name] = names.size();
+        names.push_back(coordinate.name);
+        slot[coordinate.derivative_name] = names.size();
+        names.push_back(coordinate.derivative_name);
+    }
+    std::vector<std::optional<double>> y(names.size());
+    if (spec.certify) {
+        for (const auto& [name, ic] : spec.certify->initial) {
+            y[slot.at(name)] = evaluate(ic.value, spec, eps, "certify.initial." + name + ".value");
+            y[slot.at(name) + 1] = evaluate(ic.rate, spec, eps, "certify.initial." + name + ".rate");
+        }
+    }
+    for (const auto& text : initial) {
+        auto [name, value] = split_assignment(text, "--initial", spec);
+        name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
+        const auto it = slot.find(name);
+        if (it == slot.end())
+            throw InputError(where, "--initial " + text + ": '" + name + "' is neither a coordinate nor the derivative of one (" +
+                                        join(names) + ")");
+        y[it->second] = evaluate(value, spec, eps, "--initial " + name);
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        if (!y[i] && !missing) throw InputError(where, "no initial value for '" + names[i] + "': give --initial \"" + names[i] + "=V\"");
+        out.push_back(y[i] ? *y[i] : *missing);
+    }
+    return out;
+}
+
 std::string csv_name(const std::string& state_name) {
     // diff(q,t) -> dq_dt; anything else as it is (coordinates are identifiers).
     if (state_name.starts_with("diff(") && state_name.ends_with(")")) {
@@ -116,7 +152,8 @@ namespace {
 struct Setup {
     double eps = 0;
     std::map<std::string, double> parameters;
-    std::vector<double> y0;  // in the order of RuntimeRhs::state_names()
+    std::vector<double> y0;  // in the order of RuntimeRhs::state_names(), the seed perturbation added
+    std::vector<double> perturbation;  // the seed perturbation (none without --seed-amplitude)
     double t_end = 0;
 };
 
@@ -180,34 +217,14 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
         if (s.parameters.count(name) == 0)
             throw InputError(where, "no value for the parameter '" + name + "': give --set " + name + "=V");
 
-    // initial conditions: (coordinate index, 0 position / 1 velocity) -> value
-    std::map<std::string, std::size_t> slot;  // state name -> index in y
-    std::vector<std::string> names;
-    for (const auto& coordinate : spec.physical_coordinates()) {  // the physical state also with normal modes
-        slot[coordinate.name] = names.size();
-        names.push_back(coordinate.name);
-        slot[coordinate.derivative_name] = names.size();
-        names.push_back(coordinate.derivative_name);
-    }
-    std::vector<std::optional<double>> y(names.size());
-    if (spec.certify) {
-        for (const auto& [name, ic] : spec.certify->initial) {
-            y[slot.at(name)] = evaluate(ic.value, spec, s.eps, "certify.initial." + name + ".value");
-            y[slot.at(name) + 1] = evaluate(ic.rate, spec, s.eps, "certify.initial." + name + ".rate");
-        }
-    }
-    for (const auto& text : c.initial) {
-        auto [name, value] = split_assignment(text, "--initial", spec);
-        name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
-        const auto it = slot.find(name);
-        if (it == slot.end())
-            throw InputError(where, "--initial " + text + ": '" + name + "' is neither a coordinate nor the derivative of one (" +
-                                        join(names) + ")");
-        y[it->second] = evaluate(value, spec, s.eps, "--initial " + name);
-    }
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        if (!y[i]) throw InputError(where, "no initial value for '" + names[i] + "': give --initial \"" + names[i] + "=V\"");
-        s.y0.push_back(*y[i]);
+    s.y0 = initial_state(spec, s.eps, c.initial);
+    if (c.seed && !c.seed_amplitude)
+        throw InputError({"--seed", 0, 0}, "--seed chooses the direction of a seed perturbation: give its size with --seed-amplitude A");
+    if (c.seed_amplitude) {
+        if (!std::isfinite(*c.seed_amplitude) || *c.seed_amplitude < 0)
+            throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0, got " + std::to_string(*c.seed_amplitude));
+        s.perturbation = seed_perturbation(s.y0.size(), c.seed.value_or(default_seed), *c.seed_amplitude);
+        for (std::size_t i = 0; i < s.y0.size(); ++i) s.y0[i] += s.perturbation[i];
     }
 
     // final time
@@ -383,6 +400,11 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     for (const auto& p : spec.parameters) j["parameters"][p] = s.parameters.at(p);
     j["initial"] = nlohmann::ordered_json::object();
     for (std::size_t i = 0; i < names.size(); ++i) j["initial"][names[i]] = s.y0[i];
+    if (!s.perturbation.empty()) {  // the initial state above has it added
+        nlohmann::ordered_json d = nlohmann::ordered_json::object();
+        for (std::size_t i = 0; i < names.size(); ++i) d[names[i]] = s.perturbation[i];
+        j["seed"] = {{"seed", c.seed.value_or(default_seed)}, {"amplitude", *c.seed_amplitude}, {"perturbation", d}};
+    }
     j["t_end"] = s.t_end;
     j["method"] = stats.method;
     j["rtol"] = c.rtol;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -21,6 +22,8 @@ struct SimulationRequest {
     std::optional<double> eps;                                 // none: the first of certify.eps
     std::vector<std::string> set;                              // P=V, V a number or an expression in eps
     std::vector<std::string> initial;                          // Q=V or diff(Q,t)=V
+    std::optional<double> seed_amplitude;                      // a seed perturbation of that size (study/seed.h) added
+    std::optional<std::uint64_t> seed;                         // its direction (default: default_seed)
     std::optional<double> t_end;                               // none: certify.horizon in t
     double rtol = 1e-10;
     double atol = 1e-12;
@@ -40,6 +43,15 @@ struct SimulationResult {
 
 // Throws InputError for bad options, numeric::IntegrationError when the integration fails.
 SimulationResult simulate(const Study& study, const SimulationRequest& request);
+
+// The seed of the perturbations when none is given (simulate and response say which they used).
+inline constexpr std::uint64_t default_seed = 1;
+
+// The full state at t = 0 (q, diff(q,t) for each of the spec's physical coordinates, in order):
+// certify.initial, with `initial` (Q=V or diff(Q,t)=V, V a number or an expression in eps) over
+// it; a value that neither gives is `missing` when that is set, else an InputError names it.
+std::vector<double> initial_state(const Spec& spec, double eps, const std::vector<std::string>& initial,
+                                  std::optional<double> missing = std::nullopt);
 
 // The CSV name of a state variable: `diff(u,t)` becomes `du_dt` (a name without commas or
 // parentheses, which every CSV reader, numpy.genfromtxt(names=True) included, takes as is).
