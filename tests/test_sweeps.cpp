@@ -7,6 +7,7 @@
 // Started at rest, the full equations stay at rest for ever: the sweep must leave that state with
 // a seed perturbation, and say so; with the seed switched off it must flag the state it settles
 // on. Also the initial-state and seed options of `simulate`.
+#include "derivation_checks.h"
 #include "shell.h"
 
 #include <gtest/gtest.h>
@@ -47,6 +48,17 @@ double worst_distance(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+// The spec's amplitude equation is the known one (worked by hand as for the damped Mathieu
+// equation, Nayfeh & Mook 1979, sec. 5.4.2, with the cubic term's -3 alpha |A|^2 A), exactly.
+TEST(Sweeps, TheSpecDerivesTheKnownAmplitudeEquation) {
+    const auto d = secular::test::derive_file("tests/specs/textbook/damped_parametric_duffing.yaml");
+    ASSERT_EQ(d.derivation.equations.size(), 1u);
+    ASSERT_TRUE(secular::test::has_equation(d.derivation, "A", 1));
+    const auto& eq = *d.derivation.equation("A", 1);
+    EXPECT_TRUE(secular::test::same_expression(
+        eq.natural_factor * eq.rhs, secular::test::parse("-2*I*mu*A - delta1*A + F*conjugate(A)/2 - 3*alpha*A^2*conjugate(A)", d.symbols)));
+}
 
 // Inside the tongue every settled state of both sweeps is the stable non-trivial one, to the
 // first order's accuracy: the leading-order amplitude is off by O(eps) (u1's third harmonic and
