@@ -632,7 +632,9 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
                 point.at_rest = largest <= 1e-6 * unit;
                 const FixedPointAt* near = nearest(fps, amplitudes, factors);
                 if (near != nullptr && near->stability != 0) point.slow_flow_stable = near->stability > 0;
-                const bool suspect = near != nullptr && near->stability < 0;
+                // Only a settled state is checked: a run still moving at the time limit (a
+                // conservative flow has no attractor) is reported as not settled instead.
+                const bool suspect = point.settled && near != nullptr && near->stability < 0;
                 if (!suspect) break;
                 if (attempt > 0) {
                     // Came back to the state it was perturbed from?
