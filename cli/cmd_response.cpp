@@ -64,7 +64,11 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
         };
         jump("up", o.up_jump);
         jump("down", o.down_jump);
-        out << "  steady amplitudes of the sweeps: at most " << g(o.max_distance_to_stable) << " from a stable branch\n";
+        if (o.compared_to_stable) {
+            out << "  steady amplitudes of the sweeps: at most " << g(o.max_distance_to_stable) << " from a stable branch\n";
+        } else {
+            out << "  steady amplitudes of the sweeps: no stable branch to compare them with\n";
+        }
         for (const auto& w : o.warnings) out << "  warning: " << w << '\n';
     }
     for (const auto& n : o.notes) out << "  note: " << n << '\n';

@@ -734,7 +734,10 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
                 const auto amps = stable_amplitudes_at(pb, o, out.branches, factors, pt.parameter);
                 double best = INFINITY;
                 for (const double v : amps) best = std::min(best, std::abs(v - pt.amplitude));
-                if (std::isfinite(best)) out.max_distance_to_stable = std::max(out.max_distance_to_stable, best);
+                if (std::isfinite(best)) {
+                    out.max_distance_to_stable = std::max(out.max_distance_to_stable, best);
+                    out.compared_to_stable = true;
+                }
             }
         }
     }
@@ -755,7 +758,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     if (r.full) {
         j["full"] = {{"up", sweep_json(out.up)}, {"down", sweep_json(out.down)}};
         j["jumps"] = {{"up", jump_json(out.up_jump)}, {"down", jump_json(out.down_jump)}};
-        j["max_distance_to_stable"] = out.max_distance_to_stable;
+        // null: no stable branch at any grid value (a conservative flow), nothing to compare with.
+        j["max_distance_to_stable"] = out.compared_to_stable ? nlohmann::ordered_json(out.max_distance_to_stable) : nlohmann::ordered_json(nullptr);
         j["seed"] = {{"seed", out.seed}, {"amplitude", out.seed_amplitude}};
         j["warnings"] = out.warnings;
     }

@@ -88,6 +88,7 @@ struct ResponseOutcome {
     std::vector<SweepPoint> up, down;  // with full
     std::optional<Jump> up_jump, down_jump;
     double max_distance_to_stable = 0;  // of the sweeps' amplitudes, to the nearest stable branch
+    bool compared_to_stable = false;    // some grid value had a stable branch to measure it against
     double seed_amplitude = 0;          // with full: the size of the seed perturbations (0: none)
     std::uint64_t seed = 1;
     std::vector<std::string> warnings;  // with full: sweeps that settled on states the slow flow calls unstable

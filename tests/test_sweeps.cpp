@@ -233,3 +233,15 @@ TEST(SimulateSeed, BadValuesAreExitTwoWithAMessage) {
         EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << ": " << r.err;
     }
 }
+
+// The paper's undamped parametric Duffing oscillator: a conservative slow flow, no attractor.
+// Its runs do not settle, so none is flagged or counted as on a branch; with no stable branch
+// the distance to one is null (it used to print 0, "at most 0 from a stable branch").
+TEST(Sweeps, AConservativeFlowHasNoStableBranchToCompareWith) {
+    const auto r = run("response derivations/parametric_duffing.yaml --parameter delta1 --range=-1:1 --full --points 3 --eps 0.04 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = json_of(r);
+    EXPECT_TRUE(j.at("max_distance_to_stable").is_null()) << j.at("max_distance_to_stable");
+    EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings").dump();
+    for (const auto& p : j.at("full").at("up")) EXPECT_FALSE(p.at("unstable").get<bool>()) << p.dump();
+}
