@@ -674,7 +674,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
                                 ") came back: kept as a state the full equations hold, at " + r.parameter + " = " + join(held));
         if (!unstable.empty())
             out.warnings.push_back("sweep " + which + ": settled on a state the slow flow calls unstable" +
-                                   (seed_amplitude == 0 ? std::string(" (no seed: --seed-amplitude 0)") : " (the seeds came back to it, " + seed_words + ")") +
+                                   (seed_amplitude == 0 ? std::string(" (no seed: --seed-amplitude 0)") : " (two seed perturbations did not leave it, " + seed_words + ")") +
                                    " at " + r.parameter + " = " + join(unstable) + ": these points are not the full equations' attractors");
     }
     out.up_jump = largest_jump(out.up, out.folds);
