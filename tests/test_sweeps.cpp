@@ -245,3 +245,36 @@ TEST(Sweeps, AConservativeFlowHasNoStableBranchToCompareWith) {
     EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings").dump();
     for (const auto& p : j.at("full").at("up")) EXPECT_FALSE(p.at("unstable").get<bool>()) << p.dump();
 }
+
+// The autoparametric absorber (tests/specs/textbook/absorber_saturation.yaml): x = 0 is an
+// invariant subspace of the full equations, so a sweep from rest follows the semi-trivial state
+// (y forced, x exactly 0) past its threshold, where the slow flow calls it unstable. Seeded, the
+// sweep finds the saturation instead: y's amplitude stops at 2 sqrt(sigma^2 + 4 mu1^2)/a1 =
+// 0.5657 whatever F (the semi-trivial y would be F/(4 sqrt(sigma^2 + mu2^2)) = 1.118 F). The
+// first order's error: 0.8 eps measured at eps = 0.1, 0.05, 0.025, so eps bounds it.
+TEST(Sweeps, TheAbsorberSaturatesPastItsThreshold) {
+    const std::string absorber = std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/absorber_saturation.yaml";
+    const auto d = secular::test::derive_file("tests/specs/textbook/absorber_saturation.yaml");
+    ASSERT_EQ(d.derivation.equations.size(), 2u);
+    const auto& ea = *d.derivation.equation("A", 1);
+    const auto& eb = *d.derivation.equation("B", 1);
+    EXPECT_TRUE(secular::test::same_expression(ea.natural_factor * ea.rhs, secular::test::parse("-2*I*mu1*A + a1*conjugate(A)*B", d.symbols)));
+    EXPECT_TRUE(secular::test::same_expression(eb.natural_factor * eb.rhs,
+                                               secular::test::parse("-4*I*mu2*B + a2*A^2 + F/2*exp(I*sigma*T1)", d.symbols)));
+
+    constexpr double eps = 0.05, sigma = 0.2, mu1 = 0.1, a1 = 1;
+    const double saturated = 2 * std::sqrt(sigma * sigma + 4 * mu1 * mu1) / a1;
+    const auto r = run("response " + absorber + " --parameter F --range 0:2 --full --points 5 --coordinate y --eps 0.05 --format json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = json_of(r);
+    for (const char* dir : {"up", "down"}) {
+        for (const auto& p : j.at("full").at(dir)) {
+            if (p.at("parameter").get<double>() < 1) continue;  // below or at the threshold (0.506)
+            EXPECT_NEAR(p.at("amplitude").get<double>(), saturated, eps) << dir << " " << p.dump();
+            EXPECT_EQ(p.at("slow_flow_stable"), true) << dir << " " << p.dump();
+        }
+    }
+    // The up sweep's first value past the threshold left the semi-trivial state with a seed.
+    EXPECT_TRUE(j.at("full").at("up").at(2).at("seeded").get<bool>()) << j.at("full").at("up").dump();
+    EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings").dump();
+}
