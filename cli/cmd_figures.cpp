@@ -44,13 +44,15 @@ void add_certification_figures(const std::vector<fs::path>& files, const std::ve
 }  // namespace
 
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const std::string source = spec.empty() ? std::string("derivations") : spec;
         figures::FiguresOptions options;
         options.output = output;
         options.render = !no_render;
         options.only = only;
+        options.size = look.size;
+        options.formats = look.formats;
         // The paper's specs get its figures (paper/figures/), with its captions when its source is given.
         options.drivers = {paper::figure_driver()};
         if (!tex.empty()) options.captions = paper::read_captions(tex);

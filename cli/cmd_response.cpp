@@ -86,7 +86,21 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
     sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
     sub->add_option("--format", c.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+    sub->add_option("--size", c.size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
+    sub->add_option("--images", c.images, "Image formats, of png,svg,pdf")->capture_default_str();
+    sub->add_flag("--physical-axis", c.physical_axis, "A second x axis in the physical forcing frequency");
     return sub;
+}
+
+FigureLook figure_look(const std::string& size, const std::string& images) {
+    FigureLook look;
+    const auto s = figures::parse_figure_size(size);
+    if (!s) throw InputError({"--size", 0, 0}, "expected screen, single or double, got '" + size + "'");
+    look.size = *s;
+    const auto f = figures::parse_image_formats(images);
+    if (!f) throw InputError({"--images", 0, 0}, "expected a comma-separated list of png, svg and pdf, each once, got '" + images + "'");
+    look.formats = *f;
+    return look;
 }
 
 int run_response(const ResponseCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
@@ -101,6 +115,10 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         r.points = c.points;
         r.output = c.output;
         r.render = !c.no_render;
+        const FigureLook look = figure_look(c.size, c.images);
+        r.size = look.size;
+        r.formats = look.formats;
+        r.physical_axis = c.physical_axis;
         r.message = [&err](const std::string& m) { err << "secular response: " << m << '\n'; };
         const Study study = load_study(c.spec, study_options);
         const ResponseOutcome o = frequency_response(study, r);

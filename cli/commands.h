@@ -3,6 +3,7 @@
 #pragma once
 
 #include "numeric/certify.h"
+#include "numeric/gnuplot.h"
 #include "study/failure.h"
 #include "study/study.h"
 #include "symbolic/error_order.h"
@@ -68,10 +69,20 @@ struct ResponseCommand {
     std::string spec, parameter, range, eps, coordinate, output;
     std::vector<std::string> set;
     std::string format = "text";  // text | json
+    std::string size = "screen";      // screen | single | double
+    std::string images = "png,svg";   // of png, svg, pdf
     int points = 40;
     bool full = false;
     bool no_render = false;
+    bool physical_axis = false;
 };
+
+// --size and --images of the commands that draw (response, figures): InputError for a bad one.
+struct FigureLook {
+    figures::FigureSize size = figures::FigureSize::screen;
+    std::vector<std::string> formats;
+};
+FigureLook figure_look(const std::string& size, const std::string& images);
 int run_response(const ResponseCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // A progress bar on `err` for long runs: "NAME [#####     ]  50% what".

@@ -26,7 +26,7 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
 CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
 // Body in cli/cmd_figures.cpp.
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 // Body in cli/cmd_verify.cpp.
 int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
                const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
@@ -120,7 +120,7 @@ int run(int argc, char** argv) {
     secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
     CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
 
-    std::string figures_spec, figures_output, figures_tex;
+    std::string figures_spec, figures_output, figures_tex, figures_size = "screen", figures_images = "png,svg";
     bool figures_no_render = false;
     std::vector<std::string> figures_only;
     CLI::App* figures_app = app.add_subcommand("figures", "Figures from the tool's data (PNG, SVG, JSON): the paper's for its specs, envelope and error for any spec with a certify section");
@@ -128,6 +128,8 @@ int run(int argc, char** argv) {
     figures_app->add_option("-o,--output", figures_output, "Output folder")->required();
     figures_app->add_flag("--no-render", figures_no_render, "Write the data, gnuplot scripts and sidecars only");
     figures_app->add_option("--tex", figures_tex, "The paper's LaTeX source: quote its figure captions")->check(CLI::ExistingFile);
+    figures_app->add_option("--size", figures_size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
+    figures_app->add_option("--images", figures_images, "Image formats, of png,svg,pdf")->capture_default_str();
     figures_app->add_option("--only", figures_only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
 
     secular::cli::FloquetCommand floquet;
@@ -176,7 +178,15 @@ int run(int argc, char** argv) {
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, study_options, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, study_options, std::cout, std::cerr);
     if (response_app->parsed()) return secular::cli::run_response(response, study_options, std::cout, std::cerr);
-    if (figures_app->parsed()) return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, study_options, std::cout, std::cerr);
+    if (figures_app->parsed()) {
+        secular::cli::FigureLook look;
+        try {
+            look = secular::cli::figure_look(figures_size, figures_images);
+        } catch (...) {
+            return secular::cli::report_failure(std::current_exception(), "figures", std::cerr);
+        }
+        return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, look, study_options, std::cout, std::cerr);
+    }
     return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }
 

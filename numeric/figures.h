@@ -19,6 +19,7 @@
 #pragma once
 
 #include "numeric/certify.h"
+#include "numeric/gnuplot.h"
 #include "symbolic/prepared.h"
 
 #include <nlohmann/json.hpp>
@@ -85,6 +86,10 @@ struct FiguresOptions {
     std::map<std::string, std::string> captions;
     // Progress lines ("figures: ..."), e.g. to stderr; may be empty.
     std::function<void(const std::string&)> progress;
+    // Every panel's size (screen: its own pixel size; single, double: 8.6 and 17.8 cm wide)
+    // and images (of png, svg, pdf).
+    FigureSize size = FigureSize::screen;
+    std::vector<std::string> formats{"png", "svg"};
 };
 
 struct FiguresResult {

@@ -28,6 +28,8 @@ void init_context(Context& ctx, const FiguresOptions& options) {
     ctx.data = options.output / "data";
     ctx.progress_sink = options.progress;
     ctx.captions = &options.captions;
+    ctx.size = options.size;
+    ctx.formats = options.formats;
     std::filesystem::create_directories(ctx.data);
 }
 
@@ -508,13 +510,19 @@ nlohmann::json to_json(const FigureRecord& r) {
 }
 
 void finish(Context& ctx, FigureRecord& r, const PlotScript& script, const std::vector<std::string>& data_files) {
-    write_script(ctx.out, script);
+    PlotScript sized = script;
+    sized.size = ctx.size;
+    sized.formats = ctx.formats;
+    write_script(ctx.out, sized);
     r.files.clear();
-    r.files.push_back(r.name + ".png");
-    r.files.push_back(r.name + ".svg");
+    for (const auto& f : sized.formats) r.files.push_back(r.name + "." + f);
     r.files.push_back(r.name + ".json");
     r.files.push_back(r.name + ".gp");
-    for (const auto& d : data_files) r.files.push_back("data/" + d);
+    for (const auto& d : data_files) {
+        r.files.push_back("data/" + d);
+        // DataTable::write puts the CSV beside each .dat.
+        if (fs::path(d).extension() == ".dat") r.files.push_back("data/" + fs::path(d).replace_extension(".csv").string());
+    }
     write_sidecar(ctx, r);
 }
 

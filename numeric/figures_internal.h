@@ -38,6 +38,10 @@ struct Context {
     // never null inside make_figures().
     const std::map<std::string, std::string>* captions = nullptr;
     std::function<void(const std::string&)> progress_sink;
+    // The size and the image formats of every panel (FiguresOptions::size, formats): finish()
+    // gives them to each panel's script.
+    FigureSize size = FigureSize::screen;
+    std::vector<std::string> formats{"png", "svg"};
     std::mutex mutex;
     void progress(const std::string& line);
 };
@@ -187,7 +191,8 @@ bool agrees_to_printed(double measured, const std::string& paper);
 bool within(double a, double b, double rel);
 nlohmann::json to_json(const PaperComparison& c);
 
-// Writes NAME.json (the record as JSON) and NAME.gp; fills record.files.
+// Writes NAME.json (the record as JSON) and NAME.gp (at ctx's size and formats); fills
+// record.files (the images, the sidecar, the script, each data file and its .csv).
 void finish(Context& ctx, FigureRecord& record, const PlotScript& script, const std::vector<std::string>& data_files);
 nlohmann::json to_json(const FigureRecord& r);
 void write_sidecar(Context& ctx, const FigureRecord& record);  // NAME.json only

@@ -2,6 +2,7 @@
 
 #include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
+#include "symbolic/verify/internal.h"
 
 #include <Eigen/Dense>
 
@@ -206,7 +207,22 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
             }
         }
     }
-    for (const auto& q : trajectory(sx, sy, span, 4000)) start_curve.row({q[0], q[1]});
+    // The certify start over the whole certify horizon (in the slowest scale T_k, t = horizon /
+    // eps^k), in the flow's time T_j: horizon * eps^(j - k); at least the grid's span.
+    const std::string flow_time(flow->time);
+    std::size_t digits = flow_time.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(flow_time[digits - 1])) != 0) --digits;
+    const int flow_k = digits < flow_time.size() ? std::stoi(flow_time.substr(digits))
+                                                   : (study.spec().timescales.size() > 1 ? study.spec().timescales[1] : 1);
+    const int slowest_k = study.spec().timescales.empty() ? flow_k : study.spec().timescales.back();
+    const double horizon = study.spec().certify->horizon * std::pow(eps, flow_k - slowest_k);
+    const double start_span = std::isfinite(horizon) && horizon > 0 ? horizon : span;
+    // RK4 steps no longer than the grid trajectories' (span / 2000), at most 200000.
+    const int start_steps = static_cast<int>(std::clamp(std::ceil(start_span / (span / 2000)), 4000.0, 200000.0));
+    const auto start_points = trajectory(sx, sy, start_span, start_steps);
+    const std::size_t stride = std::max<std::size_t>(1, start_points.size() / 20000);
+    for (std::size_t i = 0; i < start_points.size(); i += stride) start_curve.row({start_points[i][0], start_points[i][1]});
+    if ((start_points.size() - 1) % stride != 0) start_curve.row({start_points.back()[0], start_points.back()[1]});
     nlohmann::json fps = nlohmann::json::array();
     figures::DataTable circles({"x", "y", "stable"});
     for (const auto& q : fixed) {
@@ -214,8 +230,9 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
             const double rad = std::hypot(q.x, q.y);
             for (int k = 0; k <= 200; ++k) circles.row({rad * std::cos(2 * M_PI * k / 200), rad * std::sin(2 * M_PI * k / 200), *q.stable ? 0.0 : 1.0});
             circles.gap();
+        } else {  // a circle is drawn as one, not as the point of it Newton met
+            points.row({q.x, q.y, q.stable.has_value() ? (*q.stable ? 0.0 : 1.0) : 2.0});
         }
-        points.row({q.x, q.y, q.stable.has_value() ? (*q.stable ? 0.0 : 1.0) : 2.0});
         fps.push_back({{"re", q.x}, {"im", q.y}, {"modulus", std::hypot(q.x, q.y)}, {"type", q.type},
                        {"note", q.type == "circle" ? "every point at this modulus is fixed: a limit cycle of the full equations" : ""},
                        {"stable", q.stable ? nlohmann::json(*q.stable) : nlohmann::json(nullptr)},
@@ -224,25 +241,48 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     curves.write(out / "data" / (stem + "_curves.dat"));
     arrows.write(out / "data" / (stem + "_arrows.dat"));
     start_curve.write(out / "data" / (stem + "_start.dat"));
+    points.row({NAN, NAN, NAN});  // never empty: gnuplot refuses an empty file
     points.write(out / "data" / (stem + "_fixed.dat"));
-    circles.row({NAN, NAN, NAN});  // never empty: gnuplot refuses an empty file
+    circles.row({NAN, NAN, NAN});
     circles.write(out / "data" / (stem + "_circles.dat"));
 
+    // The key lists what is drawn: a kind of fixed point only when there is one of that kind.
+    int kinds[3] = {0, 0, 0};
+    int circle_count = 0;
+    for (const auto& q : fixed) {
+        if (q.type == "circle") {
+            ++circle_count;
+        } else {
+            ++kinds[q.stable.has_value() ? (*q.stable ? 0 : 1) : 2];
+        }
+    }
     const std::string re = std::string(flow->state[0]), im = std::string(flow->state[1]);
+    const std::string amplitude = std::string(flow->state[0]).substr(0, 3) == "Re(" && re.back() == ')' ? re.substr(3, re.size() - 4) : "";
+    const auto tex = [&study](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, study.spec().tex)); };
     std::ostringstream g;
     g << "set encoding utf8\nset title " << figures::quote("Slow flow of " + study.name() + " in its rotating frame (" + std::string(flow->time) +
                                                           "), eps = " + figures::detail::num(eps, 4) + ": trajectories, fixed points")
       << " noenhanced\n";
-    g << "set xlabel " << figures::quote(re) << " noenhanced\nset ylabel " << figures::quote(im) << " noenhanced\n";
+    // Re A, Im A with the amplitude's TeX name (the spec's `tex:`), as enhanced text.
+    g << "set xlabel " << figures::quote(amplitude.empty() ? figures::tex_to_enhanced(re) : "Re " + tex(amplitude)) << "\nset ylabel "
+      << figures::quote(amplitude.empty() ? figures::tex_to_enhanced(im) : "Im " + tex(amplitude)) << "\n";
     g << "set size ratio -1\nset xrange [" << -L << ":" << L << "]\nset yrange [" << -L << ":" << L << "]\nset grid lc rgb '#eeeeee'\n";
     g << "set key below\n";
-    g << "plot " << figures::quote("data/" + stem + "_curves.dat") << " using 1:2 with lines lc rgb '#7f7f7f' lw 1 notitle, \\\n"
-      << "     " << figures::quote("data/" + stem + "_arrows.dat") << " using 1:2:3:4 with vectors head filled size screen 0.012,20 lc rgb '#404040' notitle, \\\n"
-      << "     " << figures::quote("data/" + stem + "_start.dat") << " using 1:2 with lines lc rgb '#1f77b4' lw 3 title 'from the certify initial state', \\\n"
-      << "     " << figures::quote("data/" + stem + "_circles.dat") << " using 1:2 with lines lc rgb '#2ca02c' lw 3 dt 2 title 'circle of fixed points (a limit cycle)', \\\n"
-      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 0 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#2ca02c' title 'stable fixed point', \\\n"
-      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 1 ? $2 : 1/0) with points pt 7 ps 2 lc rgb '#d62728' title 'unstable fixed point', \\\n"
-      << "     " << figures::quote("data/" + stem + "_fixed.dat") << " using 1:($3 == 2 ? $2 : 1/0) with points pt 6 ps 2 lw 2 lc rgb '#000000' title 'centre or degenerate'\n";
+    std::vector<std::string> plots{
+        figures::quote("data/" + stem + "_curves.dat") + " using 1:2 with lines lc rgb '#7f7f7f' lw 1 notitle",
+        figures::quote("data/" + stem + "_arrows.dat") + " using 1:2:3:4 with vectors head filled size screen 0.012,20 lc rgb '#404040' notitle"};
+    if (start_curve.rows() > 0)
+        plots.push_back(figures::quote("data/" + stem + "_start.dat") + " using 1:2 with lines lc rgb '#1f77b4' lw 3 title 'from the certify initial state, " +
+                        figures::detail::num(start_span, 4) + " in " + std::string(flow->time) + "' noenhanced");
+    if (circle_count > 0)
+        plots.push_back(figures::quote("data/" + stem + "_circles.dat") + " using 1:2 with lines lc rgb '#2ca02c' lw 3 dt 2 title 'circle of fixed points (a limit cycle)'");
+    const char* styles[3] = {"pt 7 ps 2 lc rgb '#2ca02c' title 'stable fixed point'", "pt 7 ps 2 lc rgb '#d62728' title 'unstable fixed point'",
+                             "pt 6 ps 2 lw 2 lc rgb '#000000' title 'centre or degenerate'"};
+    for (int k = 0; k < 3; ++k) {
+        if (kinds[k] > 0)
+            plots.push_back(figures::quote("data/" + stem + "_fixed.dat") + " using 1:($3 == " + std::to_string(k) + " ? $2 : 1/0) with points " + styles[k]);
+    }
+    figures::detail::write_plot_command(g, plots);
     figures::FigureRecord r;
     r.label = "slowportrait:" + study.name();
     r.name = stem;
@@ -252,6 +292,7 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     r.measured["eps"] = eps;
     r.measured["range"] = L;
     r.measured["start"] = {sx, sy};
+    r.measured["start_span"] = start_span;  // the certify start's trajectory, in the flow's time
     r.notes.push_back("fixed points by Newton's method from a 15 x 15 grid of starts on the generated slow flow and its Jacobian; type from the Jacobian's eigenvalues");
     r.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     figures::detail::finish(ctx, r, figures::PlotScript{stem, 900, 900, g.str()},

@@ -8,6 +8,7 @@
 #include "numeric/gnuplot.h"
 #include "numeric/lambdify.h"
 #include "symbolic/ginac_util.h"
+#include "symbolic/verify/internal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -372,50 +373,202 @@ nlohmann::ordered_json jump_json(const std::optional<Jump>& j) {
     return o;
 }
 
-void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& out) {
+// The backbone of the analysis (parameter = backbone(a), d relation/d parameter = 0) at the
+// request's values, sampled in the amplitude; and its peak. Empty where analyze found none.
+struct Backbone {
+    std::vector<std::pair<double, double>> points;  // (parameter, amplitude)
+    std::optional<std::pair<double, double>> peak;
+};
+
+Backbone backbone_of(const Analysis& a, const Setup& s, const std::string& parameter, const std::string& coordinate, double amplitude_max) {
+    Backbone b;
+    const auto value = [&s](const ex& e, const ex& sym, double at) -> std::optional<double> {
+        GiNaC::exmap numbers = s.numbers;
+        if (GiNaC::is_a<GiNaC::symbol>(sym)) numbers[sym] = at;
+        const ex v = GiNaC::evalf(e.subs(numbers, GiNaC::subs_options::no_pattern));
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
+    };
+    for (const auto& fr : a.frequency_response) {
+        if (fr.parameter != parameter || fr.coordinate != coordinate || fr.backbone.is_zero()) continue;
+        constexpr int n = 200;
+        for (int i = 0; i <= n; ++i) {
+            const double amp = amplitude_max * i / n;
+            if (const auto p = value(fr.backbone, fr.amplitude_symbol, amp)) b.points.emplace_back(*p, amp);
+        }
+        if (!fr.peak_amplitude.is_zero()) {
+            const auto pa = value(fr.peak_amplitude, fr.amplitude_symbol, 0), pp = value(fr.peak_parameter, fr.amplitude_symbol, 0);
+            if (pa && pp) b.peak = std::make_pair(*pp, *pa);
+        }
+        break;
+    }
+    return b;
+}
+
+// The forcing frequency as a function of the continued parameter: the one frequency of the
+// equations' explicit time dependence that moves with it, linear in it (1 + eps*sigma). Throws
+// InputError otherwise (--physical-axis asks for it).
+struct ForcingAxis {
+    double at_zero = 0, slope = 0;  // omega = at_zero + slope * parameter
+    [[nodiscard]] double at(double p) const { return at_zero + slope * p; }
+};
+
+ForcingAxis forcing_axis(const Spec& spec, const Setup& s, const ResponseRequest& r) {
+    const ex sym = spec.symbols.at(r.parameter);
+    const auto at = [&](double p) {
+        GiNaC::exmap numbers = s.numbers;
+        numbers[sym] = p;
+        return forcing_frequencies(spec, numbers);
+    };
+    const double mid = 0.5 * (r.lo + r.hi);
+    const std::vector<double> w0 = at(r.lo), w1 = at(r.hi), wm = at(mid);
+    const InputError none({"--physical-axis", 0, 0}, "the equations of " + spec.name +
+                                                         " have no explicit forcing (sin, cos or exp of a multiple of " + spec.time_name +
+                                                         ") whose frequency moves with " + r.parameter + ": no physical frequency to draw");
+    if (w0.empty() || w0.size() != w1.size() || w0.size() != wm.size()) throw none;
+    std::optional<ForcingAxis> found;
+    for (std::size_t i = 0; i < w0.size(); ++i) {
+        if (std::abs(w1[i] - w0[i]) <= 1e-12 * std::max(1.0, std::abs(w0[i]))) continue;  // does not move with the parameter
+        ForcingAxis f;
+        f.slope = (w1[i] - w0[i]) / (r.hi - r.lo);
+        f.at_zero = w0[i] - f.slope * r.lo;
+        if (std::abs(f.at(mid) - wm[i]) > 1e-9 * std::max(1.0, std::abs(wm[i])))
+            throw InputError({"--physical-axis", 0, 0}, "the forcing frequency of " + spec.name + " is not linear in " + r.parameter +
+                                                            ": a second axis cannot show it");
+        if (found && (std::abs(found->slope - f.slope) > 1e-12 * std::abs(f.slope) || std::abs(found->at_zero - f.at_zero) > 1e-12 * std::abs(f.at_zero)))
+            throw InputError({"--physical-axis", 0, 0}, "the equations of " + spec.name + " have several forcing frequencies that move with " +
+                                                            r.parameter + ": no single physical frequency to draw");
+        found = f;
+    }
+    if (!found) throw none;
+    return *found;
+}
+
+// A jump of a sweep worth an arrow: larger than a tenth of the sweep's largest amplitude and
+// than three times its median step (a sweep without hysteresis has a largest step too).
+bool significant(const std::optional<Jump>& j, const std::vector<SweepPoint>& sweep) {
+    if (!j || sweep.size() < 3) return false;
+    std::vector<double> steps;
+    double top = 0;
+    for (std::size_t i = 0; i + 1 < sweep.size(); ++i) steps.push_back(std::abs(sweep[i + 1].amplitude - sweep[i].amplitude));
+    for (const auto& p : sweep) top = std::max(top, p.amplitude);
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+    const double d = std::abs(j->after - j->before);
+    return d > 0.1 * top && d > 3 * steps[steps.size() / 2];
+}
+
+// The response figure's curves, in the order they are drawn and listed in the key: the
+// branches of the slow flow by stability, the backbone, the folds, and with --full the
+// sweeps of the full equations and their jumps (vertical arrows between the two grid values
+// where the amplitude jumped). A curve without rows is neither drawn nor in the key.
+std::vector<figures::Curve> response_curves(const ResponseRequest& r, const ResponseOutcome& out, const Backbone& backbone, double x0, double x1) {
+    const std::vector<std::string> xy{r.parameter, "amplitude"};
+    std::vector<figures::Curve> c;
+    const auto add = [&c, &xy](const std::string& suffix, const std::string& style, const std::string& title) -> figures::DataTable& {
+        c.push_back({suffix, figures::DataTable(xy), style, title});
+        return c.back().table;
+    };
+    add("stable", "using 1:2 with lines lc rgb 'black' lw 2 dt 1", "stable (slow flow)");
+    add("unstable", "using 1:2 with lines lc rgb 'black' lw 2 dt 2", "unstable (slow flow)");
+    add("neutral", "using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4", "neutral (centre)");
+    for (const auto& b : out.branches) {
+        const std::size_t k = !b.stable ? 2 : (*b.stable ? 0 : 1);
+        for (const auto& p : b.points) c[k].table.row({p.parameter, p.amplitude});
+        c[k].table.gap();
+    }
+    auto& bb = add("backbone", "using 1:2 with lines lc rgb '#7b4fa0' lw 2 dt 3", "backbone");
+    for (const auto& [p, a] : backbone.points) {
+        if (p >= x0 && p <= x1) {
+            bb.row({p, a});
+        } else {
+            bb.gap();
+        }
+    }
+    auto& folds = add("folds", "using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728'", "fold");
+    for (const auto& f : out.folds) folds.row({f.parameter, f.amplitude});
+    if (r.full) {
+        auto& up = add("up", "using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4'", "full equations, sweep up");
+        for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
+        auto& down = add("down", "using 1:2 with points pt 11 ps 1.0 lc rgb '#ff7f0e'", "full equations, sweep down");
+        for (const auto& p : out.down) down.row({p.parameter, p.amplitude});
+        const std::vector<std::string> arrow{r.parameter, "amplitude", "d_" + r.parameter, "d_amplitude"};
+        const auto jump = [&](const std::string& suffix, const std::optional<Jump>& j, const std::vector<SweepPoint>& sweep, const char* colour,
+                              const std::string& title) {
+            c.push_back({suffix, figures::DataTable(arrow),
+                         std::string("using 1:2:3:4 with vectors head filled size screen 0.015,20 lw 2 lc rgb '") + colour + "'", title});
+            if (significant(j, sweep)) c.back().table.row({0.5 * (j->from + j->to), j->before, 0, j->after - j->before});
+        };
+        jump("jump_up", out.up_jump, out.up, "#1f77b4", "jump, sweep up");
+        jump("jump_down", out.down_jump, out.down, "#ff7f0e", "jump, sweep down");
+    }
+    return c;
+}
+
+void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, const std::optional<ForcingAxis>& axis, ResponseOutcome& out) {
+    const Spec& spec = study.spec();
     const std::string stem = "response_" + spec.name;
     fs::create_directories(r.output / "data");
-    figures::DataTable stable({r.parameter, "amplitude"}), unstable({r.parameter, "amplitude"}), neutral({r.parameter, "amplitude"}),
-        folds({r.parameter, "amplitude"});
+    // Nothing clipped: the x range a little wider than the request (markers at its ends), the
+    // y range from 0 to a tenth above the highest point drawn.
+    const double margin = 0.02 * (r.hi - r.lo), x0 = r.lo - margin, x1 = r.hi + margin;
+    double top = 0;
     for (const auto& b : out.branches) {
-        auto& t = !b.stable ? neutral : (*b.stable ? stable : unstable);
-        for (const auto& p : b.points) t.row({p.parameter, p.amplitude});
-        t.gap();
+        for (const auto& p : b.points) top = std::max(top, p.amplitude);
     }
-    for (const auto& f : out.folds) folds.row({f.parameter, f.amplitude});
-    std::vector<std::pair<std::string, figures::DataTable*>> tables{{"stable", &stable}, {"unstable", &unstable}, {"neutral", &neutral}, {"folds", &folds}};
-    figures::DataTable up({r.parameter, "amplitude"}), down({r.parameter, "amplitude"});
-    for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
-    for (const auto& p : out.down) down.row({p.parameter, p.amplitude});
-    if (r.full) {
-        tables.emplace_back("up", &up);
-        tables.emplace_back("down", &down);
+    for (const auto* sweep : {&out.up, &out.down}) {
+        for (const auto& p : *sweep) top = std::max(top, p.amplitude);
     }
+    Backbone backbone = backbone_of(study.analysis(), s, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0);
+    if (backbone.peak) {  // drawn up to its peak, where the response curve turns over it
+        std::erase_if(backbone.points, [&backbone](const auto& p) { return p.second > backbone.peak->second * 1.001; });
+        backbone.points.emplace_back(backbone.peak->first, backbone.peak->second);
+    }
+    if (backbone.peak && backbone.peak->first >= x0 && backbone.peak->first <= x1) top = std::max(top, backbone.peak->second);
+    if (!(top > 0) || !std::isfinite(top)) top = 1;
+    const std::vector<figures::Curve> curves = response_curves(r, out, backbone, x0, x1);
+
     std::ostringstream g;
     g << "set encoding utf8\n";
-    std::string values;
-    for (const auto& [name, v] : out.values) values += (values.empty() ? "" : ", ") + name + " = " + num(v, 4);
-    g << "set title " << figures::quote("Response of " + spec.name + " (" + spec.small_name + " = " + num(out.eps, 4) + (values.empty() ? "" : ", " + values) + ")")
-      << " font ',12' noenhanced\n";
-    g << "set xlabel " << figures::quote(r.parameter) << " noenhanced\nset ylabel " << figures::quote("amplitude of " + out.coordinate) << " noenhanced\n";
-    g << "set xrange [" << r.lo << ":" << r.hi << "]\nset yrange [0:*]\nset grid lc rgb '#dddddd'\nset key top left box opaque\n";
-    std::vector<std::string> plots;
-    const auto file = [&](const std::string& what) { return figures::quote("data/" + stem + "_" + what + ".dat"); };
-    if (stable.rows() > 0) plots.push_back(file("stable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 1 title 'stable (slow flow)'");
-    if (unstable.rows() > 0) plots.push_back(file("unstable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 2 title 'unstable'");
-    if (neutral.rows() > 0) plots.push_back(file("neutral") + " using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4 title 'neutral (centre)'");
-    if (folds.rows() > 0) plots.push_back(file("folds") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'folds'");
-    if (r.full && up.rows() > 0) plots.push_back(file("up") + " using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4' title 'full equations, sweep up'");
-    if (r.full && down.rows() > 0) plots.push_back(file("down") + " using 1:2 with points pt 11 ps 1.0 lc rgb '#ff7f0e' title 'full equations, sweep down'");
-    if (plots.empty()) plots.push_back("NaN notitle");
-    g << "plot ";
-    for (std::size_t i = 0; i < plots.size(); ++i) g << (i ? ", \\\n     " : "") << plots[i];
-    g << "\n";
-    for (const auto& [what, table] : tables) {
-        table->write(r.output / "data" / (stem + "_" + what + ".dat"));
-        out.files.push_back("data/" + stem + "_" + what + ".dat");
+    if (r.size == figures::FigureSize::screen) {  // a journal's figure has its caption instead
+        std::string values;
+        for (const auto& [name, v] : out.values) values += (values.empty() ? "" : ", ") + name + " = " + num(v, 4);
+        g << "set title " << figures::quote("Response of " + spec.name + " (" + spec.small_name + " = " + num(out.eps, 4) + (values.empty() ? "" : ", " + values) + ")")
+          << " font ',12' noenhanced" << (axis ? " offset 0,1" : "") << "\n";
     }
-    const figures::RenderResult rr = figures::write_figure(r.output, figures::PlotScript{stem, 1000, 700, g.str()}, r.render, out.files);
+    // Axis labels from the spec's TeX names (its `tex:`, else sigma -> σ, delta1 -> δ_1), as
+    // enhanced text; user text, quoted.
+    const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
+    g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote("amplitude of " + label(out.coordinate)) << "\n";
+    g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [0:" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
+    if (axis) {
+        // The mapping in the label: "forcing frequency 1 + 0.05σ".
+        const std::string mapping = num(axis->at_zero, 6) + (axis->slope < 0 ? " − " : " + ") + num(std::abs(axis->slope), 6) + label(r.parameter);
+        g << "set xtics nomirror\nset x2tics\nset x2range [" << axis->at(x0) << ":" << axis->at(x1) << "]\nset x2label "
+          << figures::quote("forcing frequency " + mapping) << "\n";
+    }
+    // The key outside the data, below the plot, in as many columns as it needs.
+    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
+      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
+    g << figures::plot_curves(stem, curves);
+    // The data beside the figure: each curve as .dat (gnuplot's) and .csv, and every branch
+    // point in one CSV with its stability (1 stable, 0 unstable, NaN neither) and branch.
+    for (const auto& curve : curves) {
+        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
+    }
+    figures::DataTable all({r.parameter, "amplitude", "stable", "branch"});
+    for (std::size_t k = 0; k < out.branches.size(); ++k) {
+        const auto& b = out.branches[k];
+        for (const auto& p : b.points) all.row({p.parameter, p.amplitude, b.stable ? (*b.stable ? 1.0 : 0.0) : NAN, static_cast<double>(k)});
+    }
+    all.write_csv(r.output / (stem + ".csv"));
+    out.files.push_back(stem + ".csv");
+    figures::PlotScript script{stem, 1000, 700, g.str()};
+    script.size = r.size;
+    script.formats = r.formats;
+    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
     out.rendered = rr.ok;
     out.render_message = rr.message;
 }
@@ -492,6 +645,9 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
 ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r) {
     const Spec& spec = study.spec();
     const Setup s = resolve(spec, r);
+    // Checked before the work: a request for an axis that cannot be drawn is a bad request.
+    std::optional<ForcingAxis> axis;
+    if (r.physical_axis) axis = forcing_axis(spec, s, r);
     const Analysis& a = study.analysis();
     const SlowSystem sys = slow_system(a, spec, s, r.parameter);
     const numeric::ContinuationProblem pb = problem_of(sys);
@@ -513,6 +669,9 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     out.eps = s.eps;
     out.values = s.values;
     out.notes = cont.notes;
+    if (axis)
+        out.notes.push_back("the top axis: the forcing frequency " + num(axis->at_zero, 8) + (axis->slope < 0 ? " - " : " + ") + num(std::abs(axis->slope), 8) +
+                            "*" + r.parameter + " (in 1/" + spec.time_name + ")");
     for (const auto& seg : cont.segments) {
         ResponseBranch b;
         if (seg.stability != 0) b.stable = seg.stability > 0;
@@ -555,7 +714,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     j["newton_solves"] = cont.newton_solves;
     j["notes"] = out.notes;
     if (!r.output.empty()) {
-        write_figure(spec, r, out);
+        write_figure(study, s, r, axis, out);
         const std::string name = "response_" + spec.name + ".json";
         out.files.push_back(name);
         j["files"] = out.files;

@@ -10,6 +10,7 @@
 // expansion's eps scaling, taken from the code model's reconstruction (codegen::Model).
 #pragma once
 
+#include "numeric/gnuplot.h"
 #include "study/study.h"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,11 @@ struct ResponseRequest {
     int samples = 9;                    // parameter values searched for start roots
     std::filesystem::path output;       // empty: no files
     bool render = true;
+    figures::FigureSize size = figures::FigureSize::screen;  // of the figure (single, double: a journal's columns)
+    std::vector<std::string> formats{"png", "svg"};         // its images, of png, svg, pdf
+    // A second x axis (at the top) in the physical forcing frequency, the frequency of the
+    // equations' explicit time dependence that moves with the parameter (1 + eps*sigma, ...).
+    bool physical_axis = false;
     std::function<void(const std::string&)> message;  // progress; may be empty
 };
 
