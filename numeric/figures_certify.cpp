@@ -206,7 +206,7 @@ FigureRecord envelope_figure(const std::string& system, const std::vector<Envelo
     g << "set title \"" << detail::esc(system) << ": slow amplitude, full equations (solid) against amplitude equations (dashed)\" font ',12'\n";
     g << "set xlabel 'slow time ε^" << k << " t'\nset ylabel '|A| (slow amplitude)'\n";
     g << "set grid lc rgb '#dddddd'\nset xrange [0:" << (t_hi > 0 ? t_hi : 1) << "]\nset yrange [0:" << (r_hi > 0 ? 1.25 * r_hi : 1) << "]\n";
-    g << "set key top right opaque box\nplot ";
+    g << "set key outside below center horizontal Left reverse noopaque nobox\nplot ";
     for (std::size_t i = 0; i < runs.size(); ++i) {
         g << (i ? ", \\\n     " : "") << quote("data/" + data_file) << " index " << i << " using 1:2 with lines lc rgb '" << colour(i)
           << "' lw 2 title 'ε = " << num(runs[i].eps, 3) << "', \\\n     " << quote("data/" + data_file) << " index " << i

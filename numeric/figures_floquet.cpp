@@ -153,7 +153,7 @@ std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot)
         }
     }
     gp << "set cbrange [0:" << (inside_max > 0 ? 1.1 * inside_max : 1.0) << "]\nset cblabel 'growth rate μ/ε" << (k == 2 ? "^2 (in T_2)" : " (in T_1)") << "'\n";
-    gp << "set key top left opaque box\n";
+    gp << "set key outside below center horizontal Left reverse noopaque nobox\n";
     gp << "plot " << quote("data/" + files[0]) << " using 1:2:3 with image notitle, \\\n"
        << "     " << quote("data/" + files[1]) << " using 2:1 with lines lc 'black' lw 2 dt 2 title 'amplitude equation tongue', \\\n"
        << "     " << quote("data/" + files[1]) << " using 3:1 with lines lc 'black' lw 2 dt 2 notitle, \\\n"

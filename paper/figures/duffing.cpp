@@ -418,13 +418,14 @@ std::vector<FigureRecord> compa(Context& ctx, const DuffingModel& m) {
         std::ostringstream gp;
         gp << "set encoding utf8\n";
         gp << "set title \"(" << panel << ")  ε = " << num(eps, 3) << ",  δ_1 = 0.25,  H = 10^{-4}/6,  φ(0) = 0,  R(0) = " << num(r0, 3) << "\"\n";
-        gp << "set xlabel 'time t (dimensionless)'\nset ylabel 'u (dimensionless)'\n";
+        gp << "set ylabel 'u (dimensionless)'\n";
         gp << "set xrange [0:" << t_end << "]\n";
-        const double ymax = 1.35 * std::max(run.u_max, run.envelope_max);
+        // The key and the measured numbers outside the data (an opaque key hid a peak).
+        const double ymax = 1.1 * std::max(run.u_max, run.envelope_max);
         gp << "set yrange [" << -ymax << ":" << ymax << "]\n";
-        gp << "set key top left opaque box\n";
-        gp << "set label 1 \"max |u| = " << num(run.u_max, 4) << ",  2√ε R_{max} = " << num(run.envelope_max, 4) << "\\n"
-           << "R_{max} = " << num(run.R_max_slow, 4) << " (paper: √((2δ_1+1)/3) = " << num(std::sqrt((2 * d1 + 1) / 3), 4) << ")\" at graph 0.98, graph 0.12 right front boxed\n";
+        gp << "set key outside below center horizontal Left reverse noopaque nobox maxcols 2\n";
+        gp << "set xlabel \"time t (dimensionless)\\n\\nmax |u| = " << num(run.u_max, 4) << ",  2√ε R_{max} = " << num(run.envelope_max, 4)
+           << ",  R_{max} = " << num(run.R_max_slow, 4) << " (paper: √((2δ_1+1)/3) = " << num(std::sqrt((2 * d1 + 1) / 3), 4) << ")\"\n";
         gp << "plot " << quote("data/" + name + "_u.dat") << " using 1:2 with lines lc rgb '#a0a0a0' lw 1 title 'u(t), eq:pendulum', \\\n"
            << "     " << quote("data/" + name + "_envelope.dat") << " using 1:2 with lines lc 'black' lw 3.5 title '±2√ε R(εt), amplitude equation', \\\n"
            << "     " << quote("data/" + name + "_envelope.dat") << " using 1:3 with lines lc 'black' lw 3.5 notitle, \\\n"
@@ -643,7 +644,7 @@ FigureRecord energy_transfer(Context& ctx, const DuffingModel& m) {
     std::ostringstream gp;
     gp << "set encoding utf8\nset title 'Energy transfer along R_+(φ),  δ_1 = 0.25,  H = 10^{-3}/6'\n";
     write_phase_plane_axes(gp, 0, 0.85);
-    gp << "set key top left opaque box\n";
+    gp << "set key outside below center horizontal Left reverse noopaque nobox maxcols 2\n";
     gp << "plot " << quote("data/" + files[2]) << " using 1:2:3 with filledcurves fc rgb '#909090' fs solid 1.0 noborder title 'R increases: sin 2φ < 0, energy from the source', \\\n"
        << "     " << quote("data/" + files[3]) << " using 1:2:3 with filledcurves fc rgb '#d8d8d8' fs solid 1.0 noborder title 'R decreases: sin 2φ > 0, energy back to the source', \\\n"
        << "     " << quote("data/" + files[0]) << " using 1:2 with lines lc 'black' lw 2.5 title 'R_+(φ), H = 10^{-3}/6', \\\n"

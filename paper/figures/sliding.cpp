@@ -208,7 +208,7 @@ std::vector<FigureRecord> sliding_rp(Context& ctx, const SlidingModel& m) {
         g << "set encoding utf8\nset title \"1/4 - ε^2η = " << num(spring, 4) << " (η = " << num(pn.eta, 3) << ", " << (inside ? "inside" : "outside") << " the tongue 0 < η < 1)\" font ',12'\n";
         g << "set xlabel 'time t (dimensionless, ẋ(0) = 1)'\nset ylabel '10^3 y (dimensionless)'\nset xrange [0:" << s.full.t.back() << "]\n";
         const double ytop = 1300 * s.y_max;
-        g << "set yrange [" << -ytop << ":" << ytop << "]\nset key top left opaque box\n";
+        g << "set yrange [" << -ytop << ":" << ytop << "]\nset key outside below center horizontal Left reverse noopaque nobox\n";
         g << "set label 1 \"y_{max}/y(0) = " << num(amp, 3) << (pn.eta == 0.5 ? " (paper: ≈ 100)" : "") << "\" at graph 0.98, graph 0.07 right front boxed\n";
         g << "plot " << quote("data/" + name + "_y.dat") << " using 1:2 with lines lc rgb '#0050d0' lw 1 title '10^3 y(t), eq:eqmvyanhaadim'\n";
         finish_panel(ctx, r, PlotScript{name, 1000, 700, g.str()}, {name + "_y.dat"}, start);
@@ -339,7 +339,7 @@ std::vector<FigureRecord> sliding(Context& ctx, const SlidingModel& m) {
         g << "set xlabel 'time t (dimensionless, ẋ(0) = 1)'\nset ylabel 'y (dimensionless)'\nset xrange [0:" << s.full.t.back() << "]\n";
         // Room above the curves for the key, below them for the label.
         const double ymax = std::max(s.y_max, 2 * pn.eps * s.amp_R_max);
-        g << "set yrange [" << -1.35 * ymax << ":" << 1.75 * ymax << "]\nset key top left opaque box\n";
+        g << "set yrange [" << -1.35 * ymax << ":" << 1.75 * ymax << "]\nset key outside below center horizontal Left reverse noopaque nobox\n";
         g << "set label 1 \"y_{max}/y(0) = " << num(amp, 3) << " (paper: " << num(pn.paper, 3) << "; amplitude equation: " << num(amp_eq, 3);
         if (have_phase) g << "; consistent: " << num(amp_cons, 3);
         g << ")\" at graph 0.98, graph 0.07 right front boxed\n";

@@ -494,7 +494,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     std::ostringstream gb;
     gb << "set encoding utf8\nset title 'Slow period against the largest χ, K̃ = 0.158, ε = 0.224'\n";
     gb << "set xlabel 'χ_{max} (dimensionless)'\nset ylabel 'slow period T (dimensionless time t)'\n";
-    gb << "set xrange [0:1]\nset yrange [0:*]\nset key top left opaque box\n";
+    gb << "set xrange [0:1]\nset yrange [0:*]\nset key outside below center horizontal Left reverse noopaque nobox\n";
     gb << "set arrow 1 from " << chi_sep_max << ", graph 0 to " << chi_sep_max << ", graph 1 nohead lc 'red' dt 2 lw 1.5\n";
     gb << "set label 1 'separatrix, χ_{max} = " << num(chi_sep_max, 3) << "' at " << chi_sep_max + 0.01 << ", graph 0.95 left tc 'red'\n";
     gb << "plot " << quote("data/PortraitPhaseCalc_bottom_sweep.dat") << " using 1:2 with linespoints lc rgb '#999999' pt 7 ps 0.4 lw 1 title 'amplitude equations, χ_0 sweep'";
