@@ -161,7 +161,7 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     }
     double far = std::hypot(sx, sy);
     for (const auto& q : fixed) far = std::max(far, std::hypot(q.x, q.y));
-    const double L = far > 0 ? 1.4 * far : 1.0;
+    double L = far > 0 ? 1.4 * far : 1.0;
 
     // Trajectories by RK4 in the slow time, forward from a grid of starts and from the certify start.
     auto trajectory = [&](double x, double y, double span, int steps) {
@@ -193,20 +193,6 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     const fs::path& out = ctx.out;
     const std::string stem = "slowportrait_" + study.name();
     figures::DataTable curves({"x", "y"}), arrows({"x", "y", "dx", "dy"}), start_curve({"x", "y"}), points({"x", "y", "kind"});
-    const int n = 7;
-    for (int i = 0; i < n; ++i) {
-        for (int k = 0; k < n; ++k) {
-            const auto pts = trajectory(-L + 2 * L * i / (n - 1), -L + 2 * L * k / (n - 1), span, 2000);
-            for (const auto& q : pts) curves.row({q[0], q[1]});
-            curves.gap();
-            if (pts.size() > 20) {
-                const auto& q = pts[pts.size() / 4];
-                const auto f = pf.f(q[0], q[1]);
-                const double norm = std::hypot(f[0], f[1]);
-                if (norm > 0) arrows.row({q[0], q[1], 0.06 * L * f[0] / norm, 0.06 * L * f[1] / norm});
-            }
-        }
-    }
     // The certify start over the whole certify horizon (in the slowest scale T_k, t = horizon /
     // eps^k), in the flow's time T_j: horizon * eps^(j - k); at least the grid's span.
     const std::string flow_time(flow->time);
@@ -223,6 +209,24 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     const std::size_t stride = std::max<std::size_t>(1, start_points.size() / 20000);
     for (std::size_t i = 0; i < start_points.size(); i += stride) start_curve.row({start_points[i][0], start_points[i][1]});
     if ((start_points.size() - 1) % stride != 0) start_curve.row({start_points.back()[0], start_points.back()[1]});
+    // The range holds the start's whole trajectory too (it stops at 3 L), not only the fixed points.
+    double reach = 0;
+    for (const auto& q : start_points) reach = std::max({reach, std::abs(q[0]), std::abs(q[1])});
+    L = std::max(L, 1.08 * reach);
+    const int n = 7;
+    for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < n; ++k) {
+            const auto pts = trajectory(-L + 2 * L * i / (n - 1), -L + 2 * L * k / (n - 1), span, 2000);
+            for (const auto& q : pts) curves.row({q[0], q[1]});
+            curves.gap();
+            if (pts.size() > 20) {
+                const auto& q = pts[pts.size() / 4];
+                const auto f = pf.f(q[0], q[1]);
+                const double norm = std::hypot(f[0], f[1]);
+                if (norm > 0) arrows.row({q[0], q[1], 0.06 * L * f[0] / norm, 0.06 * L * f[1] / norm});
+            }
+        }
+    }
     nlohmann::json fps = nlohmann::json::array();
     figures::DataTable circles({"x", "y", "stable"});
     for (const auto& q : fixed) {

@@ -406,4 +406,22 @@ TEST(JournalFigures, SlowPortraitFollowsTheStartOverTheWholeHorizon) {
     EXPECT_NE(script.find("circle of fixed points"), std::string::npos);
 }
 
+// The parametric Duffing oscillator's start runs along the separatrix loop to |Im A| = 0.707,
+// beyond the range of its fixed points (|A| = 0.5 times 1.4): the range holds the whole
+// trajectory, where the old figure cut the loop at 0.7.
+TEST(JournalFigures, SlowPortraitRangeHoldsTheWholeStartTrajectory) {
+    const fs::path d = fresh_dir("parametric");
+    const auto r = run_cli(SECULAR_EXE, "figures " + quoted((source / "derivations/parametric_duffing.yaml").string()) +
+                                            " -o out --only slowportrait --no-render", d, d / "err.txt", 300);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(slurp(d / "out/slowportrait_parametric_duffing.json"));
+    const double range = j["measured"]["range"].get<double>();
+    const auto rows = parse_csv(slurp(d / "out/data/slowportrait_parametric_duffing_start.csv"));
+    ASSERT_GT(rows.size(), 100u);
+    double reach = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) reach = std::max({reach, std::abs(std::stod(rows[i][0])), std::abs(std::stod(rows[i][1]))});
+    EXPECT_GT(reach, 0.7);
+    EXPECT_GT(range, 1.05 * reach);
+}
+
 }  // namespace
