@@ -166,16 +166,26 @@ struct TexReader {
     std::size_t at = 0;
     int depth = 0;
 
-    // One argument: a {group} or a single character or command.
+    // One argument: a {group} or a single character or command. Nested past 20 levels
+    // (x^^^^..., a hostile name), the rest prints as it is: no deep recursion.
     std::string argument() {
         while (at < s.size() && s[at] == ' ') ++at;
         if (at >= s.size()) return "";
+        if (depth >= 20) {
+            std::string out;
+            while (at < s.size()) out += literal(s[at++]);
+            return out;
+        }
+        ++depth;
+        std::string inner;
         if (s[at] == '{') {
             ++at;
-            std::string inner = group('}');
-            return inner;
+            inner = group('}');
+        } else {
+            inner = atom();
         }
-        return atom();
+        --depth;
+        return inner;
     }
     // Up to `end` (consumed) or the end of the text.
     std::string group(char end) {

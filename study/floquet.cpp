@@ -284,6 +284,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         }
         grid.write(r.output / "data" / (stem + ".dat"));
         out.files.push_back("data/" + stem + ".dat");
+        out.files.push_back("data/" + stem + ".csv");  // DataTable::write puts it beside the .dat
     }
     for (std::size_t k = 0; k < overlays.size(); ++k) {
         figures::DataTable t({"other", "lower", "upper"});
@@ -291,6 +292,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         const std::string file = stem + "_tongue" + std::to_string(k) + ".dat";
         t.write(r.output / "data" / file);
         out.files.push_back("data/" + file);
+        out.files.push_back("data/" + stem + "_tongue" + std::to_string(k) + ".csv");
     }
     double top = 0;
     std::size_t unstable = 0, counted = 0;

@@ -340,6 +340,9 @@ TEST(JournalFigures, TexToEnhancedText) {
     EXPECT_EQ(tex_to_enhanced("a@b&c~d"), "a\\@b\\&c\\~d");
     EXPECT_EQ(tex_to_enhanced("\\foo"), "foo");
     EXPECT_EQ(tex_to_enhanced("x}"), "x");
+    // A hostile nesting: no deep recursion, the rest as text.
+    const std::string deep = tex_to_enhanced(std::string(100000, '^') + "x" + std::string(100000, '{'));
+    EXPECT_GT(deep.size(), 100000u);
 }
 
 TEST(JournalFigures, BadSizeOrImagesExitTwo) {
