@@ -117,13 +117,13 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
 
     std::ostringstream g;
     g << "set encoding utf8\n";
-    g << "set title 'Certification: error of the slow amplitude against ε' font ',12'\n";
+    g << "set title 'Certification: error of the slow amplitude against ε'\n";
     g << "set xlabel 'epsilon'\nset ylabel 'error of the slow amplitude (relative)'\n";
     g << "set logscale xy\nset format y '10^{%L}'\nset grid xtics ytics mxtics mytics lc rgb '#dddddd'\n";
     if (!drawn.empty()) {
         g << "set xrange [" << e_lo / 1.4 << ":" << e_hi * 1.4 << "]\n";
-        // The data in the lower 70% of the height (log scale), the key above them.
-        const double lo = y_lo / 3, top = lo * std::pow(y_hi * 1.5 / lo, 1 / 0.7);
+        // The data with a margin (log scale); the key below the plot, outside the data.
+        const double lo = y_lo / 3, top = y_hi * 3;
         g << "set yrange [" << lo << ":" << top << "]\n";
         // Tics at 1, 2, 5 times the powers of ten in the range (every eps would crowd: 0.1, 0.112).
         g << "set xtics (";
@@ -138,7 +138,7 @@ FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const 
         }
         g << ")\n";
     }
-    g << "set key top left opaque box spacing 1.2 samplen 2\n";
+    g << "set key outside below center vertical Left reverse noopaque nobox spacing 1.2 samplen 2\n";
     if (drawn.empty()) {
         g << "set xrange [0.01:1]\nset yrange [1e-6:1]\nset label 1 'no error data to draw' at graph 0.5, graph 0.5 center\nplot 1e-300 notitle\n";
     } else {
@@ -203,7 +203,7 @@ FigureRecord envelope_figure(const std::string& system, const std::vector<Envelo
     r.measured["runs"] = js;
     std::ostringstream g;
     g << "set encoding utf8\n";
-    g << "set title \"" << detail::esc(system) << ": slow amplitude, full equations (solid) against amplitude equations (dashed)\" font ',12'\n";
+    g << "set title \"" << detail::esc(system) << ": slow amplitude, full equations (solid) against amplitude equations (dashed)\"\n";
     g << "set xlabel 'slow time ε^" << k << " t'\nset ylabel '|A| (slow amplitude)'\n";
     g << "set grid lc rgb '#dddddd'\nset xrange [0:" << (t_hi > 0 ? t_hi : 1) << "]\nset yrange [0:" << (r_hi > 0 ? 1.25 * r_hi : 1) << "]\n";
     g << "set key outside below center horizontal Left reverse noopaque nobox\nplot ";

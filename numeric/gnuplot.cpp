@@ -322,6 +322,9 @@ fs::path write_script(const fs::path& dir, const PlotScript& script) {
         out << "set terminal " << terminal << "\n";
         out << "set output " << quote(script.name + "." + format) << "\n";
         out << "set style textbox opaque noborder margins 2,2\n";
+        // One column: the key's text a point smaller, so that a key of long entries fits the
+        // width (a script's own `set key` keeps this font unless it names one).
+        if (script.size == FigureSize::single) out << "set key font ',6.5'\n";
         out << script.body << "\n";
         out << "unset multiplot\nset output\n";
     }
