@@ -296,8 +296,9 @@ std::string terminal_line(const PlotScript& script, const std::string& format) {
     const double inches = cm / 2.54;
     if (format == "png") {
         const int w = static_cast<int>(std::lround(inches * 300)), h = static_cast<int>(std::lround(inches * 300 * aspect_here));
-        // pngcairo sets text at 96 dpi (measured: 72 pt is 94 px): scaled to 300.
-        t << "pngcairo enhanced font 'DejaVu Sans," << pt << "' fontscale " << 300.0 / 96 << " linewidth " << 300.0 / 96 * 0.8 << " size " << w
+        // pngcairo sets text and lines at 96 dpi (measured: 72 pt is 94 px): scaled to 300. The
+        // points keep their size relative to the width of a screen figure (1000 px).
+        t << "pngcairo enhanced font 'DejaVu Sans," << pt << "' fontscale " << 300.0 / 96 << " linewidth " << 300.0 / 96 * 0.8 << " pointscale " << w / 1000.0 << " size " << w
           << "," << h;
     }
     if (format == "svg") {
