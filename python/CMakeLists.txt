@@ -10,7 +10,14 @@ set(SECULAR_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/secular)
 pybind11_add_module(_secular MODULE NO_EXTRAS _secular.cpp)
 target_link_libraries(_secular PRIVATE secular_study)
 target_compile_options(_secular PRIVATE ${SECULAR_WARNINGS})
-set_target_properties(_secular PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SECULAR_PYTHON_DIR})
+# Default visibility, not pybind11's hidden: a GiNaC class's vtable and type_info that
+# _secular.cpp emits (inline, weak) would be hidden in the whole module, a copy apart from
+# libginac's. GiNaC seeds its hashes with the address of the type's name, so objects made in the
+# module and in libginac hashed apart and the engine's maps keyed by expressions missed their
+# symbols: the conjugate-symmetry self-check failed on every spec once _secular.cpp evaluated
+# expressions itself (the response's backbone), as it did with LTO before.
+set_target_properties(_secular PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SECULAR_PYTHON_DIR}
+                      CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
 
 # The wrapper package, copied next to the extension at build time (edits are picked up).
 add_custom_command(OUTPUT ${SECULAR_PYTHON_DIR}/__init__.py

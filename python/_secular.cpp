@@ -6,6 +6,8 @@
 #include "io/interrupt.h"
 #include "study/certification.h"
 #include "study/failure.h"
+#include "study/handwritten.h"
+#include "study/response.h"
 #include "study/simulation.h"
 #include "study/study.h"
 #include "symbolic/analysis_printers.h"
@@ -17,6 +19,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -113,11 +116,38 @@ const char* kind_name(ExportEntry::Kind kind) {
         case ExportEntry::Kind::equation: return "equation";
         case ExportEntry::Kind::interval: return "interval";
         case ExportEntry::Kind::record: return "record";
+        case ExportEntry::Kind::value: return "value";
     }
     return "";
 }
 
-// {"symbols": [(name, identifier, real)], "sections": [{"name", "keyed", "entries": [...]}]},
+// A record's value for the package: an expression as ("ex", SymPy text), a condition
+// expression >= 0 as ("ge", text), the others as Python's own values (str, bool, None, int,
+// list, dict in the JSON's order).
+py::object value_data(const secular::ExportValue& v) {
+    using K = secular::ExportValue::Kind;
+    switch (v.kind) {
+        case K::expression: return py::make_tuple("ex", sympy_text(v.expression));
+        case K::nonnegative: return py::make_tuple("ge", sympy_text(v.expression));
+        case K::text: return py::str(v.text);
+        case K::boolean: return py::bool_(v.flag);
+        case K::null: return py::none();
+        case K::integer: return py::int_(v.integer);
+        case K::list: {
+            py::list out;
+            for (const auto& item : v.items) out.append(value_data(item));
+            return out;
+        }
+        case K::record: {
+            py::dict out;
+            for (std::size_t i = 0; i < v.items.size(); ++i) out[py::str(v.keys[i])] = value_data(v.items[i]);
+            return out;
+        }
+    }
+    return py::none();
+}
+
+// {"symbols": [(name, identifier, real)], "sections": [{"name", "keyed", "single", "entries": [...]}]},
 // each entry with its kind, key and the SymPy text of its expressions.
 py::dict document_data(const ExportDocument& d) {
     py::list symbols;
@@ -134,13 +164,15 @@ py::dict document_data(const ExportDocument& d) {
             entry["value"] = sympy_text(e.value);
             entry["upper"] = sympy_text(e.upper);
             py::list fields;
-            for (const auto& [key, value] : e.fields) fields.append(py::make_tuple(key, sympy_text(value)));
+            for (const auto& [key, value] : e.fields) fields.append(py::make_tuple(key, value_data(value)));
             entry["fields"] = fields;
+            entry["data"] = value_data(e.data);
             entries.append(entry);
         }
         py::dict s;
         s["name"] = section.name;
         s["keyed"] = section.keyed;
+        s["single"] = section.single;
         s["entries"] = entries;
         sections.append(s);
     }
@@ -260,6 +292,93 @@ py::dict simulate(const secular::Study& study, std::optional<double> eps, const 
     return out;
 }
 
+// The value of an expression at the response's parameters and eps; none when it is not a real
+// number there (a backbone through a parameter left symbolic).
+std::optional<double> value_at(const GiNaC::ex& e, const GiNaC::exmap& numbers) {
+    const GiNaC::ex v = GiNaC::evalf(e.subs(numbers, GiNaC::subs_options::no_pattern));
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+// `secular response ... --format json` as text, with (beside it) the backbone and the peak of
+// analyze's frequency response in the same parameter and coordinate, evaluated at the
+// response's values: the backbone sampled at amplitudes from 0 to 1.1 times the largest of the
+// branches. Both use analyze's physical amplitude a (the expansion's eps scaling included), the
+// amplitude of the branches.
+py::dict response(const secular::Study& study, const std::string& parameter, double lo, double hi, const std::map<std::string, double>& set,
+                  std::optional<double> eps, const std::string& coordinate, bool full, int points, int samples) {
+    const EngineLock lock;
+    const Interruptible interruptible;
+    secular::ResponseRequest request;
+    request.parameter = parameter;
+    request.lo = lo;
+    request.hi = hi;
+    request.set = set;
+    request.eps = eps;
+    request.coordinate = coordinate;
+    request.full = full;
+    request.points = points;
+    request.samples = samples;
+    request.render = false;
+    secular::ResponseOutcome outcome;
+    {
+        py::gil_scoped_release unlocked;
+        outcome = secular::frequency_response(study, request);
+    }
+    py::dict out;
+    out["json"] = outcome.json.dump();
+    const secular::Spec& spec = study.spec();
+    GiNaC::exmap numbers{{spec.small(), outcome.eps}};
+    for (const auto& [name, value] : outcome.values) numbers[spec.symbols.at(name)] = value;
+    double largest = 0;
+    for (const auto& b : outcome.branches) {
+        for (const auto& pt : b.points) largest = std::max(largest, pt.amplitude);
+    }
+    for (const auto& r : study.analysis().frequency_response) {
+        if (r.parameter != outcome.parameter || r.coordinate != outcome.coordinate) continue;
+        py::dict from;
+        from["relation"] = secular::to_string(r.relation);
+        from["amplitude"] = r.amplitude;
+        if (!r.backbone.is_zero()) {
+            from["backbone"] = secular::to_string(r.backbone);
+            std::vector<double> amplitude, value;
+            constexpr int n = 201;
+            for (int i = 0; i < n && largest > 0; ++i) {
+                const double a = 1.1 * largest * i / (n - 1);
+                GiNaC::exmap at = numbers;
+                at[r.amplitude_symbol] = a;
+                if (const auto p = value_at(r.backbone, at)) {
+                    amplitude.push_back(a);
+                    value.push_back(*p);
+                }
+            }
+            from["backbone_amplitude"] = amplitude;
+            from["backbone_parameter"] = value;
+        }
+        if (!r.peak_amplitude.is_zero()) {
+            const auto a = value_at(r.peak_amplitude, numbers), p = value_at(r.peak_parameter, numbers);
+            if (a && p) from["peak"] = py::make_tuple(*p, *a);
+        }
+        if (!r.note.empty()) from["note"] = r.note;
+        out["analysis"] = from;
+        break;
+    }
+    return out;
+}
+
+// `secular compare SPEC --handwritten FILE --format json` as text.
+std::string compare(const secular::Study& study, const std::string& handwritten, const std::vector<std::string>& set,
+                    std::optional<double> eps) {
+    const EngineLock lock;
+    const Interruptible interruptible;
+    secular::HandwrittenRequest request;
+    request.file = handwritten;
+    request.set = set;
+    request.eps = eps;
+    py::gil_scoped_release unlocked;
+    return secular::compare_handwritten(study, request).json.dump();
+}
+
 // What the CLI would exit with 2 for (bad input) is a ValueError, the rest a RuntimeError; the
 // message is the CLI's (study/failure.h).
 void translate(std::exception_ptr error) {
@@ -272,7 +391,7 @@ void translate(std::exception_ptr error) {
 }  // namespace
 
 PYBIND11_MODULE(_secular, m) {
-    m.doc() = "secular's library (study/): load, derive, analyze, certify, simulate. Use the `secular` package.";
+    m.doc() = "secular's library (study/): load, derive, analyze, certify, simulate, response, compare. Use the `secular` package.";
     m.attr("version") = secular::version;
     py::register_exception_translator([](std::exception_ptr error) {
         try {
@@ -314,6 +433,11 @@ PYBIND11_MODULE(_secular, m) {
     m.def("derive", &derive, py::arg("study"));
     m.def("analyze", &analyze, py::arg("study"));
     m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});
+    m.def("response", &response, py::arg("study"), py::arg("parameter"), py::arg("lo"), py::arg("hi"),
+          py::arg("set") = std::map<std::string, double>{}, py::arg("eps") = py::none(), py::arg("coordinate") = "",
+          py::arg("full") = false, py::arg("points") = 40, py::arg("samples") = 9);
+    m.def("compare", &compare, py::arg("study"), py::arg("handwritten"), py::arg("set") = std::vector<std::string>{},
+          py::arg("eps") = py::none());
     m.def("simulate", &simulate, py::arg("study"), py::arg("eps") = py::none(), py::arg("set") = std::vector<std::string>{},
           py::arg("initial") = std::vector<std::string>{}, py::arg("t_end") = py::none(), py::arg("rtol") = 1e-10,
           py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto");

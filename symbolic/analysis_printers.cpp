@@ -400,63 +400,178 @@ ExportSection real_section(const std::string& name, const std::vector<RealEquati
     return s;
 }
 
-ExportEntry record(std::vector<std::pair<std::string, ex>> fields) {
+ExportEntry record(std::vector<std::pair<std::string, ExportValue>> fields) {
     ExportEntry e;
     e.kind = ExportEntry::Kind::record;
     e.fields = std::move(fields);
     return e;
 }
 
+ExportEntry value_entry(ExportValue v) {
+    ExportEntry e;
+    e.kind = ExportEntry::Kind::value;
+    e.data = std::move(v);
+    return e;
+}
+
+ExportSection single_section(const std::string& name, ExportValue v) {
+    return ExportSection{name, false, {value_entry(std::move(v))}, true};
+}
+
+ExportValue text_list(const std::vector<std::string>& texts) {
+    std::vector<ExportValue> items;
+    for (const auto& t : texts) items.push_back(ExportValue::of_text(t));
+    return ExportValue::list(std::move(items));
+}
+
+ExportValue expression_map(const std::map<std::string, ex>& values) {
+    std::vector<std::pair<std::string, ExportValue>> items(values.begin(), values.end());
+    return ExportValue::record(items);
+}
+
+ExportValue conditions_value(const std::vector<ex>& conditions) {
+    std::vector<ExportValue> items;
+    for (const auto& c : conditions) items.push_back(ExportValue::nonnegative_condition(c));
+    return ExportValue::list(std::move(items));
+}
+
+// {amplitude, rhs} per amplitude, or {variable, rhs} per real equation: the JSON's records.
+ExportValue flow_records(const SlowFlow& flow) {
+    std::vector<ExportValue> items;
+    for (const auto& amp : flow.amps) items.push_back(ExportValue::record({{"amplitude", ExportValue::of_text(amp.name)}, {"rhs", pub(flow, amp.rhs)}}));
+    return ExportValue::list(std::move(items));
+}
+
+ExportValue equation_records(const std::vector<RealEquation>& equations) {
+    std::vector<ExportValue> items;
+    for (const auto& eq : equations) items.push_back(ExportValue::record({{"variable", ExportValue::of_text(eq.variable)}, {"rhs", eq.rhs}}));
+    return ExportValue::list(std::move(items));
+}
+
+ExportValue number(double v) { return ExportValue(ex(GiNaC::numeric(v))); }
+
 }  // namespace
 
+// Every key of to_json(Analysis): the sections of lists of equations as before (flow, polar,
+// ...), the records (fixed points, limit cycles, frequency responses, tongues) with all their
+// JSON keys, and the rest as sections of their own (timescale, notes, rotating_frame, ...).
 ExportDocument export_document(const Analysis& a, const std::string& title) {
     ExportDocument doc;
     doc.title = title;
     doc.command = "secular analyze";
+    doc.sections.push_back(single_section("timescale", ex(a.flow.T)));
+    doc.sections.push_back(single_section("notes", text_list(a.flow.notes)));
     doc.sections.push_back(amplitude_section("flow", a.flow));
     ExportSection states{"real_states", false, {}};
-    for (const auto& st : a.autonomous.states) {
+    ExportSection states_polar{"real_states_polar", false, {}};
+    for (std::size_t k = 0; k < a.autonomous.states.size(); ++k) {
+        const auto& st = a.autonomous.states[k];
         states.entries.push_back(derivative_entry(st.name, st.symbol, a.flow.T, pub(a.autonomous, st.rhs)));
+        if (k < a.polar.states.size()) states_polar.entries.push_back(derivative_entry(st.name, st.symbol, a.flow.T, a.polar.states[k].rhs));
     }
     doc.sections.push_back(states);
+    doc.sections.push_back(states_polar);
+    if (!a.fixed_points_skipped.empty()) doc.sections.push_back(single_section("fixed_points_skipped", ExportValue::of_text(a.fixed_points_skipped)));
+    ExportSection frames{"rotating_frame", false, {}};
+    for (std::size_t k = 0; a.frame.found && k < a.frame.omega.size(); ++k) {
+        if (a.frame.omega[k].is_zero()) continue;
+        frames.entries.push_back(record({{"amplitude", ExportValue::of_text(a.flow.amps[k].name)},
+                                         {"new_amplitude", ExportValue::of_text(a.frame.new_names[k])},
+                                         {"omega", a.frame.omega[k]},
+                                         {"substitution", ExportValue::of_text(frame_text(a, k))}}));
+    }
+    doc.sections.push_back(frames);
     doc.sections.push_back(amplitude_section("autonomous", a.autonomous));
     doc.sections.push_back(real_section("polar", a.polar.equations, a.flow.T));
-    if (a.reduced.found) doc.sections.push_back(real_section("reduced", a.reduced.equations, a.flow.T));
+    if (a.reduced.found) {
+        doc.sections.push_back(real_section("reduced", a.reduced.equations, a.flow.T));
+        std::vector<ExportValue> k;
+        for (const int c : a.reduced.theta_coefficients) k.push_back(ExportValue::of_integer(c));
+        doc.sections.push_back(single_section("reduced_theta_coefficients", ExportValue::list(std::move(k))));
+        if (a.reduced.has_chi) doc.sections.push_back(real_section("reduced_chi_equations", a.reduced.chi_equations, a.flow.T));
+    }
     ExportSection invariants{"invariants", true, {}};
+    ExportSection origins{"invariant_origins", true, {}};
     for (const auto& inv : a.invariants) {
         ExportEntry e;
         e.key = inv.name;
         e.variable = GiNaC::symbol(inv.name);
         e.value = pub(a.autonomous, inv.expression);
         invariants.entries.push_back(e);
+        ExportEntry o = record({{"origin", ExportValue::of_text(inv.origin)}, {"conserved", ExportValue::of_flag(inv.conserved)}});
+        o.key = inv.name;
+        origins.entries.push_back(o);
     }
     doc.sections.push_back(invariants);
+    doc.sections.push_back(origins);
     ExportSection points{"fixed_points", false, {}};
     for (const auto& fp : a.fixed_points) {
-        std::vector<std::pair<std::string, ex>> fields(fp.values.begin(), fp.values.end());
-        fields.emplace_back("trace", fp.trace);
-        fields.emplace_back("determinant", fp.determinant);
+        std::vector<ExportValue> rows;
+        for (unsigned r = 0; r < fp.jacobian.rows(); ++r) {
+            std::vector<ExportValue> row;
+            for (unsigned c = 0; c < fp.jacobian.cols(); ++c) row.emplace_back(fp.jacobian(r, c));
+            rows.push_back(ExportValue::list(std::move(row)));
+        }
+        std::vector<ExportValue> eigenvalues(fp.eigenvalues.begin(), fp.eigenvalues.end());
+        std::vector<std::pair<std::string, ExportValue>> fields{{"values", expression_map(fp.values)},
+                                                                {"conditions", conditions_value(fp.conditions)},
+                                                                {"jacobian", ExportValue::list(std::move(rows))},
+                                                                {"trace", fp.trace},
+                                                                {"determinant", fp.determinant},
+                                                                {"classification", ExportValue::of_text(fp.classification)},
+                                                                {"type", ExportValue::of_text(to_string(fp.type))},
+                                                                {"stable", ExportValue::of_flag(fp.stable)},
+                                                                {"eigenvalues", ExportValue::list(std::move(eigenvalues))}};
+        if (!fp.at.empty()) fields.emplace_back("at", expression_map(fp.at));
         points.entries.push_back(record(fields));
     }
     doc.sections.push_back(points);
     ExportSection responses{"frequency_response", false, {}};
     for (const auto& r : a.frequency_response) {
-        ExportEntry e;
-        e.kind = ExportEntry::Kind::equation;
-        e.key = r.parameter;
-        e.value = r.relation;
-        responses.entries.push_back(e);
+        std::vector<ExportValue> folds;
+        for (const auto& f : r.folds) folds.push_back(ExportValue::record({{"parameter", number(f.parameter)}, {"amplitude", number(f.amplitude)}}));
+        std::vector<std::pair<std::string, ExportValue>> fields{
+            {"parameter", ExportValue::of_text(r.parameter)},
+            {"amplitude", ExportValue::of_text(r.amplitude)},
+            {"coordinate", ExportValue::of_text(r.coordinate)},
+            {"amplitude_scale", r.amplitude_scale},
+            {"relation", r.relation},
+            {"backbone", r.backbone.is_zero() ? ExportValue::of_flag(std::nullopt) : ExportValue(r.backbone)},
+            {"peak", r.peak_amplitude.is_zero() ? ExportValue::of_flag(std::nullopt)
+                                                : ExportValue::record({{"amplitude", r.peak_amplitude}, {"parameter", r.peak_parameter}})},
+            {"folds", ExportValue::list(std::move(folds))},
+            {"at", expression_map(r.at)}};
+        if (!r.note.empty()) fields.emplace_back("note", ExportValue::of_text(r.note));
+        responses.entries.push_back(record(fields));
     }
     doc.sections.push_back(responses);
     ExportSection cycles{"limit_cycles", false, {}};
     for (const auto& c : a.limit_cycles) {
-        std::vector<std::pair<std::string, ex>> fields;
-        for (const auto& [coordinate, amplitude] : c.amplitude) fields.emplace_back("amplitude_" + coordinate, amplitude);
-        fields.emplace_back("frequency", c.frequency);
-        fields.emplace_back("radius", c.radius);
-        cycles.entries.push_back(record(fields));
+        cycles.entries.push_back(record({{"amplitude", expression_map(c.amplitude)},
+                                         {"stable", ExportValue::of_flag(c.stable)},
+                                         {"frequency", c.frequency},
+                                         {"orders", ExportValue::of_integer(c.orders)},
+                                         {"radius", c.radius},
+                                         {"radius_series", c.radius_series},
+                                         {"exponent", c.exponent},
+                                         {"conditions", conditions_value(c.conditions)}}));
     }
     doc.sections.push_back(cycles);
+    ExportSection unsolved{"unsolved", false, {}};
+    for (const auto& u : a.unsolved) unsolved.entries.push_back(record({{"stage", ExportValue::of_text(u.stage)}, {"detail", ExportValue::of_text(u.detail)}}));
+    doc.sections.push_back(unsolved);
+    if (a.reconstituted.orders > 1) {
+        const auto& r = a.reconstituted;
+        std::vector<std::pair<std::string, ExportValue>> items{
+            {"orders", ExportValue::of_integer(r.orders)}, {"flow", flow_records(r.flow)}, {"polar", equation_records(r.polar.equations)}};
+        if (!r.frequency.is_zero()) {
+            items.emplace_back("frequency", ExportValue::record({{"amplitude", r.amplitude_symbol},
+                                                                 {"coordinate", ExportValue::of_text(r.coordinate)},
+                                                                 {"expression", r.frequency}}));
+        }
+        if (!r.note.empty()) items.emplace_back("note", ExportValue::of_text(r.note));
+        doc.sections.push_back(single_section("reconstituted", ExportValue::record(items)));
+    }
     ExportSection tongues{"tongues", false, {}};
     for (const auto& t : a.tongues) {
         ExportEntry e;
@@ -465,6 +580,14 @@ ExportDocument export_document(const Analysis& a, const std::string& title) {
         e.variable = parameter_symbol(a, t);
         e.value = t.lower;
         e.upper = t.upper;
+        e.fields = {{"determinant", t.determinant}, {"trace", t.trace}, {"steps", text_list(t.steps)}};
+        if (t.orders > 1) {
+            e.fields.emplace_back("reconstituted", ExportValue::record({{"orders", ExportValue::of_integer(t.orders)},
+                                                                         {"lower", t.lower_series},
+                                                                         {"upper", t.upper_series}}));
+        } else if (!t.series_note.empty()) {
+            e.fields.emplace_back("reconstituted", ExportValue::record({{"note", ExportValue::of_text(t.series_note)}}));
+        }
         tongues.entries.push_back(e);
     }
     doc.sections.push_back(tongues);

@@ -120,10 +120,12 @@ const std::set<std::string>& python_reserved() {
         // imported
         "Derivative", "Eq", "I", "Rational", "Symbol", "O", "pi", "EulerGamma", "Catalan", "sqrt", "exp", "log", "sin",
         "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "Abs", "conjugate",
-        "re", "im", "And", "Float", "sign",
+        "re", "im", "And", "Float", "sign", "Ge",
         // the file's own variables (sections)
         "amplitude_equations", "corrections", "fixed_points", "frequency_response", "invariants", "leading",
-        "limit_cycles", "real_states", "rotor_rates", "tongues"};
+        "limit_cycles", "real_states", "rotor_rates", "tongues", "timescale", "notes", "rotating_frame", "unsolved",
+        "reconstituted", "invariant_origins", "real_states_polar", "reduced", "reduced_chi_equations",
+        "reduced_theta_coefficients", "fixed_points_skipped", "flow", "autonomous", "polar"};
     return names;
 }
 
@@ -135,7 +137,10 @@ const std::set<std::string>& mathematica_reserved() {
         // what the file itself writes: functions, and its variables (sections)
         "Dt", "Conjugate", "ArcSin", "ArcCos", "ArcTan", "Sinh", "Cosh", "Tanh", "ArcSinh", "ArcCosh", "ArcTanh",
         "Sign", "EulerGamma", "Catalan", "realSymbols", "amplitudeEquations", "corrections", "fixedPoints",
-        "frequencyResponse", "invariants", "leading", "limitCycles", "realStates", "rotorRates", "tongues"};
+        "frequencyResponse", "invariants", "leading", "limitCycles", "realStates", "rotorRates", "tongues", "True",
+        "False", "Null", "timescale", "notes", "rotatingFrame", "unsolved", "reconstituted", "invariantOrigins",
+        "realStatesPolar", "reduced", "reducedChiEquations", "reducedThetaCoefficients", "fixedPointsSkipped", "flow",
+        "autonomous", "polar"};
     return names;
 }
 
@@ -151,7 +156,10 @@ const std::set<std::string>& maple_reserved() {
         // what the file itself writes: functions, and its variables (sections)
         "Diff", "And", "table", "Re", "Im", "abs", "csgn", "tan", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh",
         "arcsinh", "arccosh", "arctanh", "real_symbols", "amplitude_equations", "corrections", "fixed_points",
-        "frequency_response", "invariants", "leading", "limit_cycles", "real_states", "rotor_rates", "tongues"};
+        "frequency_response", "invariants", "leading", "limit_cycles", "real_states", "rotor_rates", "tongues",
+        "timescale", "notes", "rotating_frame", "unsolved", "reconstituted", "invariant_origins", "real_states_polar",
+        "reduced", "reduced_chi_equations", "reduced_theta_coefficients", "fixed_points_skipped", "flow", "autonomous",
+        "polar"};
     return names;
 }
 
@@ -437,6 +445,50 @@ std::string to_export_string(const GiNaC::ex& e, ExportFormat format, const std:
 
 // ---- documents --------------------------------------------------------------------------
 
+ExportValue ExportValue::of_text(std::string s) {
+    ExportValue v;
+    v.kind = Kind::text;
+    v.text = std::move(s);
+    return v;
+}
+
+ExportValue ExportValue::of_flag(std::optional<bool> b) {
+    ExportValue v;
+    v.kind = b ? Kind::boolean : Kind::null;
+    v.flag = b.value_or(false);
+    return v;
+}
+
+ExportValue ExportValue::of_integer(long n) {
+    ExportValue v;
+    v.kind = Kind::integer;
+    v.integer = n;
+    return v;
+}
+
+ExportValue ExportValue::nonnegative_condition(const GiNaC::ex& e) {
+    ExportValue v(e);
+    v.kind = Kind::nonnegative;
+    return v;
+}
+
+ExportValue ExportValue::list(std::vector<ExportValue> items) {
+    ExportValue v;
+    v.kind = Kind::list;
+    v.items = std::move(items);
+    return v;
+}
+
+ExportValue ExportValue::record(const std::vector<std::pair<std::string, ExportValue>>& items) {
+    ExportValue v;
+    v.kind = Kind::record;
+    for (const auto& [key, value] : items) {
+        v.keys.push_back(key);
+        v.items.push_back(value);
+    }
+    return v;
+}
+
 namespace {
 
 void collect_symbols(const ex& e, std::map<std::string, bool>& symbols) {
@@ -449,6 +501,11 @@ void collect_symbols(const ex& e, std::map<std::string, bool>& symbols) {
     }
 }
 
+void collect_symbols(const ExportValue& v, std::map<std::string, bool>& symbols) {
+    collect_symbols(v.expression, symbols);
+    for (const auto& item : v.items) collect_symbols(item, symbols);
+}
+
 }  // namespace
 
 std::vector<ExportSymbol> export_symbols(const ExportDocument& d, ExportFormat format) {
@@ -457,6 +514,7 @@ std::vector<ExportSymbol> export_symbols(const ExportDocument& d, ExportFormat f
         for (const auto& entry : section.entries) {
             for (const ex* e : {&entry.variable, &entry.time, &entry.value, &entry.upper}) collect_symbols(*e, symbols);
             for (const auto& field : entry.fields) collect_symbols(field.second, symbols);
+            collect_symbols(entry.data, symbols);
         }
     }
     // Mathematica drops underscores: R_A and RA would both be RA; a later one gets a $n.
@@ -564,6 +622,52 @@ std::string quoted(const std::string& s, ExportFormat f) {
     return out + q;
 }
 
+// A record's value in each language: SymPy {'k': v}, [..], True/False/None, Ge(e, 0);
+// Mathematica <|"k" -> v|>, {..}, True/False/Null, e >= 0; Maple table(["k" = v]), [..],
+// true/false/FAIL (its third truth value), e >= 0.
+std::string value_text(const ExportValue& v, const Style& f) {
+    using K = ExportValue::Kind;
+    const ExportFormat x = f.format;
+    switch (v.kind) {
+        case K::expression: return expr(v.expression, f);
+        case K::nonnegative:
+            return x == ExportFormat::sympy ? "Ge(" + expr(v.expression, f) + ", 0, evaluate=False)" : expr(v.expression, f) + " >= 0";
+        case K::text: return quoted(v.text, f);
+        case K::boolean:
+            if (x == ExportFormat::maple) return v.flag ? "true" : "false";
+            return v.flag ? "True" : "False";
+        case K::null: return x == ExportFormat::sympy ? "None" : x == ExportFormat::mathematica ? "Null" : "FAIL";
+        case K::integer: return std::to_string(v.integer);
+        case K::list: {
+            std::string s = x == ExportFormat::mathematica ? "{" : "[";
+            for (std::size_t i = 0; i < v.items.size(); ++i) s += (i ? ", " : "") + value_text(v.items[i], f);
+            return s + (x == ExportFormat::mathematica ? "}" : "]");
+        }
+        case K::record: {
+            const char* open = x == ExportFormat::sympy ? "{" : x == ExportFormat::mathematica ? "<|" : "table([";
+            const char* close = x == ExportFormat::sympy ? "}" : x == ExportFormat::mathematica ? "|>" : "])";
+            const char* arrow = x == ExportFormat::sympy ? ": " : x == ExportFormat::mathematica ? " -> " : " = ";
+            std::string s = open;
+            for (std::size_t i = 0; i < v.items.size(); ++i) s += (i ? ", " : "") + quoted(v.keys[i], f) + arrow + value_text(v.items[i], f);
+            return s + close;
+        }
+    }
+    return "";
+}
+
+// An interval with the JSON's other keys (a tongue's determinant, trace, steps), in Mathematica
+// and Maple: a record of the parameter, about, lower, upper, the interval itself and those keys.
+std::string interval_record(const ExportEntry& e, const std::string& interval, const Style& f) {
+    std::vector<std::pair<std::string, ExportValue>> items{
+        {"parameter", e.variable}, {"about", ExportValue::of_text(e.key)}, {"lower", e.value}, {"upper", e.upper}};
+    std::string s = value_text(ExportValue::record(items), f);
+    const bool mathematica = f.format == ExportFormat::mathematica;
+    s.erase(s.size() - 2);  // the record's end, "|>" or "])", to go on with more keys
+    s += ", " + quoted("interval", f) + (mathematica ? " -> " : " = ") + interval;
+    for (const auto& [key, value] : e.fields) s += ", " + quoted(key, f) + (mathematica ? " -> " : " = ") + value_text(value, f);
+    return s + (mathematica ? "|>" : "])");
+}
+
 // SymPy: amplitude_equations = [Eq(Derivative(A, T1), ...), ...]; corrections = {'u1': Eq(u1, ...)}.
 std::string sympy_entry(const ExportEntry& e, const Style& f) {
     switch (e.kind) {
@@ -574,15 +678,14 @@ std::string sympy_entry(const ExportEntry& e, const Style& f) {
             return "Eq(" + expr(e.variable, f) + ", " + expr(e.value, f) + ")";
         case ExportEntry::Kind::equation: return "Eq(" + expr(e.value, f) + ", 0)";
         case ExportEntry::Kind::interval:
-            return "{'parameter': " + expr(e.variable, f) + ", 'about': " + quoted(e.key, f) + ", 'lower': " +
-                   expr(e.value, f) + ", 'upper': " + expr(e.upper, f) + "}";
-        case ExportEntry::Kind::record: {
-            std::string s = "{";
-            for (std::size_t i = 0; i < e.fields.size(); ++i) {
-                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + ": " + expr(e.fields[i].second, f);
-            }
+        {
+            std::string s = "{'parameter': " + expr(e.variable, f) + ", 'about': " + quoted(e.key, f) + ", 'lower': " +
+                            expr(e.value, f) + ", 'upper': " + expr(e.upper, f);
+            for (const auto& [key, value] : e.fields) s += ", " + quoted(key, f) + ": " + value_text(value, f);
             return s + "}";
         }
+        case ExportEntry::Kind::record: return value_text(ExportValue::record(e.fields), f);
+        case ExportEntry::Kind::value: return value_text(e.data, f);
     }
     return "";
 }
@@ -597,14 +700,10 @@ std::string mathematica_entry(const ExportEntry& e, const Style& f) {
             return (e.variable.is_zero() ? quoted(e.key, f) : expr(e.variable, f)) + " -> " + expr(e.value, f);
         case ExportEntry::Kind::equation: return expr(e.value, f) + " == 0";
         case ExportEntry::Kind::interval:
-            return expr(e.value, f) + " < " + expr(e.variable, f) + " < " + expr(e.upper, f);
-        case ExportEntry::Kind::record: {
-            std::string s = "<|";
-            for (std::size_t i = 0; i < e.fields.size(); ++i) {
-                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + " -> " + expr(e.fields[i].second, f);
-            }
-            return s + "|>";
-        }
+            if (e.fields.empty()) return expr(e.value, f) + " < " + expr(e.variable, f) + " < " + expr(e.upper, f);
+            return interval_record(e, expr(e.value, f) + " < " + expr(e.variable, f) + " < " + expr(e.upper, f), f);
+        case ExportEntry::Kind::record: return value_text(ExportValue::record(e.fields), f);
+        case ExportEntry::Kind::value: return value_text(e.data, f);
     }
     return "";
 }
@@ -618,15 +717,13 @@ std::string maple_entry(const ExportEntry& e, const Style& f) {
             return (e.variable.is_zero() ? quoted(e.key, f) : expr(e.variable, f)) + " = " + expr(e.value, f);
         case ExportEntry::Kind::equation: return expr(e.value, f) + " = 0";
         case ExportEntry::Kind::interval:
-            return "And(" + expr(e.value, f) + " < " + expr(e.variable, f) + ", " + expr(e.variable, f) + " < " +
-                   expr(e.upper, f) + ")";
-        case ExportEntry::Kind::record: {
-            std::string s = "table([";
-            for (std::size_t i = 0; i < e.fields.size(); ++i) {
-                s += (i ? ", " : "") + quoted(e.fields[i].first, f) + " = " + expr(e.fields[i].second, f);
-            }
-            return s + "])";
+        {
+            const std::string interval = "And(" + expr(e.value, f) + " < " + expr(e.variable, f) + ", " + expr(e.variable, f) + " < " +
+                                         expr(e.upper, f) + ")";
+            return e.fields.empty() ? interval : interval_record(e, interval, f);
         }
+        case ExportEntry::Kind::record: return value_text(ExportValue::record(e.fields), f);
+        case ExportEntry::Kind::value: return value_text(e.data, f);
     }
     return "";
 }
@@ -688,13 +785,17 @@ std::string comment(const std::string& text, ExportFormat f) {
 
 void sympy_file(std::ostringstream& os, const ExportDocument& d) {
     const Style f = style_of(d, ExportFormat::sympy);
-    os << "from sympy import (Abs, And, Catalan, Derivative, Eq, EulerGamma, Float, I, O, Rational, Symbol, acos, acosh,\n"
+    os << "from sympy import (Abs, And, Catalan, Derivative, Eq, EulerGamma, Float, Ge, I, O, Rational, Symbol, acos, acosh,\n"
           "                   asin, asinh, atan, atanh, conjugate, cos, cosh, exp, im, log, pi, re, sin, sinh, sqrt,\n"
           "                   tan, tanh)\n\n";
     for (const auto& s : export_symbols(d, f)) {
         os << s.identifier << " = Symbol(" << quoted(s.name, f) << (s.real ? ", real=True" : "") << ")\n";
     }
     for (const auto& section : d.sections) {
+        if (section.single) {
+            os << '\n' << section.name << " = " << (section.entries.empty() ? "None" : sympy_entry(section.entries.front(), f)) << '\n';
+            continue;
+        }
         os << '\n' << section.name << " = " << (section.keyed ? "{" : "[") << '\n';
         for (const auto& e : section.entries) {
             os << "    " << (section.keyed ? quoted(e.key, f) + ": " : "") << sympy_entry(e, f) << ",\n";
@@ -713,9 +814,16 @@ void mathematica_file(std::ostringstream& os, const ExportDocument& d) {
     // A list for Assuming[Element[realSymbols, Reals], ...]; setting $Assumptions is left to the user.
     os << "realSymbols = {" << reals << "};\n";
     for (const auto& section : d.sections) {
+        if (section.single) {
+            os << '\n' << camel(section.name) << " = " << (section.entries.empty() ? "Null" : mathematica_entry(section.entries.front(), f)) << ";\n";
+            continue;
+        }
         os << '\n' << camel(section.name) << " = {";
         for (std::size_t i = 0; i < section.entries.size(); ++i) {
-            os << (i ? ",\n  " : "\n  ") << mathematica_entry(section.entries[i], f);
+            const ExportEntry& e = section.entries[i];
+            // A keyed record (an invariant's origin) is a rule from its key; assignments name theirs.
+            const bool rule = section.keyed && (e.kind == ExportEntry::Kind::record || e.kind == ExportEntry::Kind::value);
+            os << (i ? ",\n  " : "\n  ") << (rule ? quoted(e.key, f) + " -> " : "") << mathematica_entry(e, f);
         }
         os << (section.entries.empty() ? "};\n" : "\n};\n");
     }
@@ -731,9 +839,15 @@ void maple_file(std::ostringstream& os, const ExportDocument& d) {
     // For assume() or `assuming`: assume() itself would rename them (delta1~).
     os << "real_symbols := [" << reals << "]:\n";
     for (const auto& section : d.sections) {
+        if (section.single) {
+            os << '\n' << section.name << " := " << (section.entries.empty() ? "FAIL" : maple_entry(section.entries.front(), f)) << ":\n";
+            continue;
+        }
         os << '\n' << section.name << " := [";
         for (std::size_t i = 0; i < section.entries.size(); ++i) {
-            os << (i ? ",\n  " : "\n  ") << maple_entry(section.entries[i], f);
+            const ExportEntry& e = section.entries[i];
+            const bool rule = section.keyed && (e.kind == ExportEntry::Kind::record || e.kind == ExportEntry::Kind::value);
+            os << (i ? ",\n  " : "\n  ") << (rule ? quoted(e.key, f) + " = " : "") << maple_entry(e, f);
         }
         os << (section.entries.empty() ? "]:\n" : "\n]:\n");
     }

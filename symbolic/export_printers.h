@@ -64,6 +64,37 @@ std::string to_export_string(const GiNaC::ex& e, ExportFormat format, const std:
 // protected name for Maple (`gamma` -> `gamma_`).
 std::string export_name(const std::string& name, ExportFormat format);
 
+// A value inside a record: an expression, or what the JSON carries beside expressions (a
+// name, a classification, a stability that may be unknown, a count, lists and nested records),
+// so that an exported fixed point or response holds every key of its JSON entry.
+struct ExportValue {
+    enum class Kind {
+        expression,
+        nonnegative,  // expression >= 0 (an existence condition)
+        text,
+        boolean,
+        null,         // unknown (a stability that depends on the parameters), or absent
+        integer,
+        list,
+        record,
+    };
+    Kind kind = Kind::expression;
+    GiNaC::ex expression;
+    std::string text;
+    bool flag = false;
+    long integer = 0;
+    std::vector<std::string> keys;    // record: one per item
+    std::vector<ExportValue> items;   // list, record
+    ExportValue() = default;
+    ExportValue(const GiNaC::ex& e) : expression(e) {}  // NOLINT(google-explicit-constructor): records of expressions read as before
+    static ExportValue of_text(std::string s);
+    static ExportValue of_flag(std::optional<bool> b);  // none: null
+    static ExportValue of_integer(long n);
+    static ExportValue nonnegative_condition(const GiNaC::ex& e);
+    static ExportValue list(std::vector<ExportValue> items);
+    static ExportValue record(const std::vector<std::pair<std::string, ExportValue>>& items);
+};
+
 // One result of a document.
 struct ExportEntry {
     enum class Kind {
@@ -71,7 +102,8 @@ struct ExportEntry {
         assignment,  // key = value (variable: the symbol named key, when there is one)
         equation,    // value = 0
         interval,    // value < variable < upper
-        record,      // fields: key -> expression
+        record,      // fields: key -> value
+        value,       // data: any value (a section of one value, or a list entry that is not an expression)
     };
     Kind kind = Kind::assignment;
     std::string key;     // the entry's name in a keyed section; `about` of an interval
@@ -79,13 +111,15 @@ struct ExportEntry {
     GiNaC::ex time;      // derivative
     GiNaC::ex value;
     GiNaC::ex upper;     // interval
-    std::vector<std::pair<std::string, GiNaC::ex>> fields;  // record
+    std::vector<std::pair<std::string, ExportValue>> fields;  // record; interval: the JSON's other keys
+    ExportValue data;                                         // value
 };
 
 struct ExportSection {
     std::string name;    // snake_case, as the JSON key it mirrors: amplitude_equations
     bool keyed = false;  // by entry key (dict, rules), else a list
     std::vector<ExportEntry> entries;
+    bool single = false;  // one value (its one entry's), not a list: timescale = T1
 };
 
 struct ExportDocument {

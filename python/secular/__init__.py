@@ -11,6 +11,9 @@ with pybind11 by the project's CMake build into build/python/):
     >>> a.frequency_response[0]           # Eq(relation, 0)
     >>> run = secular.simulate(s, eps=0.1)
     >>> run.t, run["u"], run.final         # numpy arrays when numpy is installed, else lists
+    >>> r = secular.response(s, "sigma", -1, 3)
+    >>> r.branches[0].parameter, r.branches[0].amplitude, r.branches[0].stable, r.folds, r.backbone, r.peak
+    >>> secular.compare(s, handwritten="my_rhs.cpp").agree
 
 Expressions are SymPy objects: the engine prints them with its SymPy print context (the
 text of `secular derive --format sympy`) and they are sympified here with the symbols
@@ -29,7 +32,8 @@ try:
 except ImportError:  # time series stay lists
     _numpy = None
 
-__all__ = ["Study", "load", "derive", "analyze", "certify", "simulate", "Derivation", "Analysis", "Simulation"]
+__all__ = ["Study", "load", "derive", "analyze", "certify", "simulate", "response", "compare", "Derivation", "Analysis",
+           "Simulation", "Response", "Curve", "Comparison"]
 __version__ = _secular.version
 
 
@@ -52,6 +56,20 @@ def _sympify(text, names):
     return _sympy.sympify(text, locals=names) if text else None
 
 
+def _value(value, names):
+    """A record's value: ("ex", text) a SymPy expression, ("ge", text) the condition text >= 0,
+    lists and dicts converted item by item, str, bool, None and int as they are."""
+    if isinstance(value, tuple):
+        kind, text = value
+        expression = _sympify(text, names)
+        return _sympy.Ge(expression, 0, evaluate=False) if kind == "ge" else expression
+    if isinstance(value, list):
+        return [_value(v, names) for v in value]
+    if isinstance(value, dict):
+        return {k: _value(v, names) for k, v in value.items()}
+    return value
+
+
 def _entry(entry, names):
     kind = entry["kind"]
     value = _sympify(entry["value"], names)
@@ -64,9 +82,13 @@ def _entry(entry, names):
     if kind == "equation":
         return _sympy.Eq(value, 0, evaluate=False)
     if kind == "interval":
-        return {"parameter": _sympify(entry["variable"], names), "about": entry["key"], "lower": value,
-                "upper": _sympify(entry["upper"], names)}
-    return {key: _sympify(text, names) for key, text in entry["fields"]}
+        interval = {"parameter": _sympify(entry["variable"], names), "about": entry["key"], "lower": value,
+                    "upper": _sympify(entry["upper"], names)}
+        interval.update((key, _value(v, names)) for key, v in entry["fields"])
+        return interval
+    if kind == "value":
+        return _value(entry["data"], names)
+    return {key: _value(v, names) for key, v in entry["fields"]}
 
 
 class _Document:
@@ -78,7 +100,10 @@ class _Document:
         self.sections = []
         for section in data["sections"]:
             entries = [(e["key"], _entry(e, self.symbols)) for e in section["entries"]]
-            setattr(self, section["name"], dict(entries) if section["keyed"] else [v for _, v in entries])
+            if section.get("single"):
+                setattr(self, section["name"], entries[0][1] if entries else None)
+            else:
+                setattr(self, section["name"], dict(entries) if section["keyed"] else [v for _, v in entries])
             self.sections.append(section["name"])
         self.json = _json.loads(json_text)
         self.text = text
@@ -97,9 +122,16 @@ class Derivation(_Document):
 
 
 class Analysis(_Document):
-    """flow, real_states, autonomous, polar, reduced (lists of Eq), invariants (dict),
-    fixed_points and limit_cycles (lists of dicts), frequency_response (Eq(relation, 0)),
-    tongues (dicts parameter, about, lower, upper), json, text."""
+    """Every key of `secular analyze --format json`, with SymPy expressions:
+
+    flow, real_states, real_states_polar, autonomous, polar, reduced (lists of Eq), invariants
+    (dict of Eq) and invariant_origins (dict of {origin, conserved}); fixed_points (dicts:
+    values, conditions (Ge(c, 0)), jacobian, trace, determinant, classification, type, stable
+    (True/False/None), eigenvalues, at); limit_cycles (dicts: amplitude, stable, frequency,
+    orders, radius, radius_series, exponent, conditions); frequency_response (dicts:
+    parameter, amplitude, coordinate, amplitude_scale, relation (= 0), backbone, peak, folds,
+    at, note); tongues (dicts: parameter, about, lower, upper, determinant, trace, steps,
+    reconstituted); rotating_frame, unsolved, reconstituted, timescale, notes; json, text."""
 
     def __init__(self, data):
         super().__init__(data["document"], data["json"], data["text"])
@@ -165,3 +197,114 @@ def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, at
 
     return Simulation(_secular.simulate(study, eps, assignments(set), assignments(initial), t_end, rtol, atol,
                                         samples, method))
+
+
+class Curve:
+    """Points of a response as columns: parameter and amplitude (numpy arrays when numpy is
+    installed, else lists), with the JSON's other columns of a sweep (time, settled) and, for a
+    branch of the continuation, `stable` (True, False, or None: neither)."""
+
+    def __init__(self, points, stable=None, columns=("parameter", "amplitude")):
+        self.stable = stable
+        self.columns = list(columns)
+        for column in self.columns:
+            setattr(self, column, _series([p[column] for p in points]))
+
+    def __len__(self):
+        return len(self.parameter)
+
+    def __iter__(self):  # (parameter, amplitude) pairs
+        return iter(zip(self.parameter, self.amplitude))
+
+    def __repr__(self):
+        stable = "" if self.stable is None else (" stable" if self.stable else " unstable")
+        return "<secular.Curve%s: %d points>" % (stable, len(self))
+
+
+class Response:
+    """`secular response` as objects: everything its JSON has (`json`), the curves as numpy
+    arrays, and from analyze's frequency response in the same parameter the backbone and the
+    peak at the response's values.
+
+    branches (Curve: parameter, amplitude, stable), folds (Curve), full ({"up", "down"}: Curve
+    with time and settled, with full=True), jumps, backbone (Curve sampled over the branches'
+    amplitudes; None where analyze has none) and backbone_expression (parameter = it, in the
+    amplitude a), peak ((parameter, amplitude) or None), relation (the frequency-response
+    relation = 0, as text), parameter, coordinate, eps, parameters (the other values), notes."""
+
+    def __init__(self, data):
+        self.json = _json.loads(data["json"])
+        j = self.json
+        self.parameter, self.coordinate, self.eps = j["parameter"], j["coordinate"], j["eps"]
+        self.range = tuple(j["range"])
+        self.parameters = dict(j["parameters"])
+        self.branches = [Curve(b["points"], b["stable"]) for b in j["branches"]]
+        self.folds = Curve(j["folds"])
+        self.full = None
+        if "full" in j:
+            columns = ("parameter", "amplitude", "time", "settled")
+            self.full = {direction: Curve(j["full"][direction], columns=columns) for direction in ("up", "down")}
+        self.jumps = j.get("jumps")
+        self.notes = list(j.get("notes", []))
+        analysis = data.get("analysis", {})
+        self.relation = analysis.get("relation")
+        self.backbone_expression = analysis.get("backbone")
+        self.backbone = None
+        if "backbone_parameter" in analysis:
+            self.backbone = Curve([{"parameter": p, "amplitude": a} for p, a in
+                                   zip(analysis["backbone_parameter"], analysis["backbone_amplitude"])])
+        self.peak = tuple(analysis["peak"]) if "peak" in analysis else None
+        self.analysis_note = analysis.get("note")
+
+    def __repr__(self):
+        return "<secular.Response %s in %s [%g, %g]: %d branches, %d folds>" % (
+            self.coordinate, self.parameter, self.range[0], self.range[1], len(self.branches), len(self.folds))
+
+
+def response(study, parameter, lo, hi, set=None, eps=None, coordinate=None, full=False, points=40, samples=9):
+    """The response by continuation of the slow flow's fixed points over `parameter` in [lo, hi]
+    (as `secular response SPEC --parameter P --range LO:HI`); `set` a dict of the other
+    parameters' values (default: the spec's certify section), full=True also sweeps the full
+    equations up and down. A Response."""
+    values = {str(k): float(v) for k, v in (set or {}).items()}
+    return Response(_secular.response(study, str(parameter), float(lo), float(hi), values, eps, coordinate or "",
+                                      bool(full), int(points), int(samples)))
+
+
+class Comparison:
+    """`secular compare SPEC --handwritten FILE.cpp --format json`: agree (every function given
+    agrees with the generated one), functions (one dict per function, as the JSON: name, agree,
+    max_rel_diff, where it is worst, ...), json (all of it)."""
+
+    def __init__(self, json_text):
+        self.json = _json.loads(json_text)
+        self.agree = bool(self.json["agree"])
+        self.functions = list(self.json["functions"])
+
+    def __getitem__(self, name):
+        for f in self.functions:
+            if f["name"] == name:
+                return f
+        raise KeyError(name)
+
+    def __bool__(self):
+        return self.agree
+
+    def __repr__(self):
+        return "<secular.Comparison %s: %s>" % ("agree" if self.agree else "differ",
+                                               ", ".join("%s %s" % (f["name"], "agrees" if f["agree"] else "differs")
+                                                         for f in self.functions))
+
+
+def compare(study, handwritten, set=None, eps=None):
+    """The user's own C++ file (secular_full_rhs and/or secular_slow_rhs, design.md's
+    signatures) against the generated code, as `secular compare SPEC --handwritten FILE.cpp`:
+    `set` a dict or list of P=V, `eps` held (default: over certify's eps). A Comparison; a file
+    that does not compile or defines neither function raises ValueError with the CLI's message."""
+    if set is None:
+        assignments = []
+    elif isinstance(set, dict):
+        assignments = ["%s=%s" % (k, v) for k, v in set.items()]
+    else:
+        assignments = list(set)
+    return Comparison(_secular.compare(study, str(handwritten), assignments, None if eps is None else float(eps)))

@@ -4,7 +4,8 @@
     test_formats.py sympy SECULAR       the SymPy file of each spec below loads in Python as it
                                         is, and every expression in it equals the JSON's
                                         (parsed with sympy's parse_expr, convert_xor) at random
-                                        points
+                                        points; of analyze, every key of the JSON is there
+                                        with an equal value (json_keys.py)
     test_formats.py golden SECULAR      Mathematica and Maple against tests/golden/ (neither
                                         system is available here), and a structural check of
                                         every spec's output: balanced brackets, no `**`, no
@@ -22,6 +23,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 SPECS = [
     "derivations/parametric_duffing.yaml",
@@ -99,34 +102,15 @@ def check_derive(sympy, secular, spec):
 
 
 def check_analyze(sympy, secular, spec):
+    """Every key of the JSON, in the SymPy file (json_keys.py): nothing the JSON has is dropped."""
+    import json_keys
     names = load_script(run(secular, "analyze", spec, "--format", "sympy"))
     data = json.loads(run(secular, "analyze", spec, "--format", "json"))
     symbols = {v.name: v for v in names.values() if isinstance(v, sympy.Symbol)}
-    parse = lambda text: parse_json_expression(sympy, text, symbols)
-    count = 0
-    for section, key in (("flow", "rhs"), ("autonomous", "rhs"), ("polar", "rhs")):
-        assert len(names[section]) == len(data[section]), (spec, section)
-        for eq, entry in zip(names[section], data[section]):
-            same(sympy, eq.rhs, parse(entry[key]), symbols, "%s %s" % (spec, section))
-            count += 1
-    assert sorted(names["invariants"]) == sorted(i["name"] for i in data["invariants"]), spec
-    for inv in data["invariants"]:
-        same(sympy, names["invariants"][inv["name"]].rhs, parse(inv["expression"]), symbols, spec + " " + inv["name"])
-        count += 1
-    assert len(names["tongues"]) == len(data["tongues"]), spec
-    for tongue, entry in zip(names["tongues"], data["tongues"]):
-        assert str(tongue["parameter"]) == entry["parameter"] and tongue["about"] == entry["about"], spec
-        same(sympy, tongue["lower"], parse(entry["lower"]), symbols, spec + " tongue")
-        same(sympy, tongue["upper"], parse(entry["upper"]), symbols, spec + " tongue")
-        count += 2
-    assert len(names["frequency_response"]) == len(data["frequency_response"]), spec
-    for eq, entry in zip(names["frequency_response"], data["frequency_response"]):
-        same(sympy, eq.lhs, parse(entry["relation"]), symbols, spec + " frequency response")
-        count += 1
-    for cycle, entry in zip(names["limit_cycles"], data["limit_cycles"]):
-        same(sympy, cycle["frequency"], parse(entry["frequency"]), symbols, spec + " limit cycle")
-        count += 1
-    return count
+    try:
+        return json_keys.analysis(lambda name: names[name], data, symbols, spec)
+    except json_keys.Mismatch as e:
+        sys.exit("FAIL: %s" % e)
 
 
 def sympy_test(secular):

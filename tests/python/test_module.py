@@ -9,6 +9,7 @@ simulation's length and final state those of `secular simulate`.
 """
 
 import json
+import os
 import subprocess
 import sys
 import unittest
@@ -17,6 +18,9 @@ import sympy
 from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
 import secular
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import json_keys  # noqa: E402
 
 SPEC = "tests/specs/textbook/forced_duffing.yaml"
 SECULAR = None  # the executable, from the command line
@@ -75,11 +79,92 @@ class ForcedDuffing(unittest.TestCase):
         a = secular.analyze(self.study)
         self.assertEqual(len(a.frequency_response), len(a.json["frequency_response"]))
         self.assertGreater(len(a.frequency_response), 0)
-        relation = a.frequency_response[0].lhs
+        relation = a.frequency_response[0]["relation"]
         from_json = parse_expr(a.json["frequency_response"][0]["relation"], local_dict=dict(a.symbols),
                                transformations=standard_transformations + (convert_xor,))
         self.assertEqual(sympy.expand(relation - from_json), 0)
         self.assertEqual(len(a.polar), 2)
+        # what the JSON has beside the expressions: N&M's peak k/(2 mu) on the backbone 3/8 alpha a^2
+        fr = a.frequency_response[0]
+        mu, alpha, k, amp = (a.symbols[n] for n in ("mu", "alpha", "k", "a"))
+        self.assertEqual(sympy.simplify(fr["peak"]["amplitude"] - k / (2 * mu)), 0)
+        self.assertEqual(sympy.simplify(fr["backbone"] - sympy.Rational(3, 8) * alpha * amp**2), 0)
+        self.assertEqual(fr["folds"], [])
+        point = a.fixed_points[0]
+        self.assertIs(point["stable"], True)
+        self.assertEqual(point["type"], "stable node")
+        self.assertEqual(len(point["eigenvalues"]), 2)
+        self.assertTrue(all(complex(e).real < 0 for e in point["eigenvalues"]))
+
+    def test_every_json_key(self):
+        """The objects carry every key of `secular analyze --format json`, equal (json_keys.py),
+        here and on a limit cycle (van der Pol), a tongue (parametric Duffing) and the dimer's
+        reduced phases and invariants."""
+        for spec in (SPEC, "tests/specs/textbook/van_der_pol.yaml", "derivations/parametric_duffing.yaml",
+                     "derivations/dimer_well.yaml"):
+            a = secular.analyze(secular.load(spec))
+            cli_json = json.loads(cli("analyze", spec, "--format", "json"))
+            self.assertEqual(a.json, cli_json, spec)
+            json_keys.analysis(lambda name: getattr(a, name), cli_json, a.symbols, spec)
+        cycle = secular.analyze(secular.load("tests/specs/textbook/van_der_pol.yaml")).limit_cycles[0]
+        self.assertEqual((cycle["amplitude"]["u"], cycle["stable"], cycle["exponent"], cycle["orders"]), (2, True, -1, 1))
+
+    def test_response(self):
+        r = secular.response(self.study, "sigma", -1, 3)
+        cli_json = json.loads(cli("response", SPEC, "--parameter", "sigma", "--range=-1:3", "--format", "json"))
+        self.assertEqual(r.json, cli_json)
+        self.assertEqual(len(r.branches), len(cli_json["branches"]))
+        for branch, entry in zip(r.branches, cli_json["branches"]):
+            self.assertIs(branch.stable, entry["stable"])
+            self.assertEqual(list(branch.parameter), [p["parameter"] for p in entry["points"]])
+            self.assertEqual(list(branch.amplitude), [p["amplitude"] for p in entry["points"]])
+        self.assertEqual(len(r.folds), len(cli_json["folds"]))
+        # analyze's peak at mu = 0.5, k = 1, alpha = 1: amplitude k/(2 mu) = 1 at sigma = 3/32 alpha k^2/mu^2
+        self.assertEqual(r.peak, (0.375, 1.0))
+        top = max(max(b.amplitude) for b in r.branches)
+        self.assertAlmostEqual(top, 1.0, delta=2e-3)  # the continuation's points straddle the peak
+        self.assertAlmostEqual(float(max(r.backbone.amplitude)), 1.1 * top, places=12)
+        for p, amp in r.backbone:  # sigma = 3/8 alpha a^2
+            self.assertAlmostEqual(p, 0.375 * amp**2, places=12)
+        # a hardening response with folds (mu = 0.05)
+        folded = secular.response(self.study, "sigma", -1, 3, set={"mu": 0.05})
+        cli_folded = json.loads(cli("response", SPEC, "--parameter", "sigma", "--range=-1:3", "--set", "mu=0.05",
+                                    "--format", "json"))
+        self.assertEqual(folded.json, cli_folded)
+        self.assertEqual(len(folded.folds), len(cli_folded["folds"]))
+        self.assertGreaterEqual(len(folded.folds), 1)  # the lower fold (the upper is past sigma = 3)
+        self.assertEqual(list(folded.folds.parameter), [f["parameter"] for f in cli_folded["folds"]])
+        self.assertEqual({b.stable for b in folded.branches}, {True, False})
+        try:
+            import numpy
+            self.assertIsInstance(r.branches[0].amplitude, numpy.ndarray)
+            self.assertIsInstance(r.folds.parameter, numpy.ndarray)
+        except ImportError:
+            self.assertIsInstance(r.branches[0].amplitude, list)
+        with self.assertRaises(ValueError) as bad:
+            secular.response(self.study, "beta", 0, 1)
+        self.assertIn("unknown parameter", str(bad.exception))
+
+    def test_compare_handwritten(self):
+        right = secular.compare(self.study, handwritten="tests/specs/handwritten/forced_duffing.cpp")
+        self.assertTrue(right.agree)
+        self.assertEqual([f["name"] for f in right.functions], ["secular_full_rhs", "secular_slow_rhs"])
+        self.assertTrue(all(f["max_rel_diff"] < 1e-12 for f in right.functions))
+        wrong = secular.compare(self.study, handwritten="tests/specs/handwritten/wrong_sign.cpp")
+        self.assertFalse(wrong.agree)
+        full = wrong["secular_full_rhs"]
+        self.assertFalse(full["agree"])
+        self.assertGreater(full["max_rel_diff"], 0.01)
+        self.assertIn("state", full["where"])  # where the difference is worst
+        cli_wrong = json.loads(cli("compare", SPEC, "--handwritten", "tests/specs/handwritten/wrong_sign.cpp",
+                                   "--format", "json"))
+        self.assertEqual(set(wrong.json), set(cli_wrong))
+        self.assertEqual(wrong.json["agree"], cli_wrong["agree"])
+        self.assertEqual(full["max_rel_diff"], cli_wrong["functions"][0]["max_rel_diff"])  # the same seeded points
+        self.assertEqual(full["where"], cli_wrong["functions"][0]["where"])
+        with self.assertRaises(ValueError) as bad:
+            secular.compare(self.study, handwritten="tests/specs/handwritten/no_function.cpp")
+        self.assertIn("no_function.cpp", str(bad.exception))
 
     def test_simulate(self):
         run = secular.simulate(self.study, eps=0.1, samples=200)
