@@ -117,6 +117,24 @@ TEST(VerifyKinds, EveryKindFlagsItsCorruptedClaimAndPassesItsGoodOne) {
     }
 }
 
+TEST(VerifyKinds, APointClaimMatchesAtThePrecisionWrittenAndAMissNamesTheNearestPoint) {
+    // analyze prints the forced response's point as a = 0.150522; a claim copying 4 digits of it
+    // matches (before: 1e-6, "not a fixed point"), saying at which precision; a = 0.16 matches
+    // nothing, and the verdict names the nearest point and how far it is.
+    const auto v = verify_file(source("tests/specs/claims/forced_duffing.claims.yaml"));
+    const ClaimVerdict& printed = verdict_of(v, "test:holds-stability-response-printed");
+    EXPECT_EQ(secular::to_string(printed.verdict), "holds") << printed.detail;
+    EXPECT_TRUE(contains(printed.detail, "Compared at the precision written (half a unit of the last digit): a = 0.1505 +- 5e-05."))
+        << printed.detail;
+    const ClaimVerdict& exact = verdict_of(v, "test:holds-stability-response");
+    EXPECT_FALSE(contains(exact.detail, "precision written")) << exact.detail;  // 6 digits: within 1e-6 anyway
+    const ClaimVerdict& miss = verdict_of(v, "test:fails-stability-response-nearest");
+    EXPECT_EQ(miss.derived, "not a fixed point");
+    EXPECT_TRUE(contains(miss.detail, "the nearest is the stable focus at R = 0.0752609, a = 0.150522, phi = -3.04108 (stable), "
+                                      "at a distance 0.00948 from the stated values"))
+        << miss.detail;
+}
+
 TEST(VerifyKinds, ACorrectionUnderWhereIsComparedInTheClaimsVariables) {
     // u1 printed in a and beta under A = a/2*exp(I*beta): the derived u1 is taken through the
     // same definition, so the right coefficients hold and a wrong one fails.

@@ -6,6 +6,8 @@
 #include "symbolic/verify/internal.h"
 
 #include <cmath>
+#include <optional>
+#include <regex>
 
 namespace secular::verify_detail {
 
@@ -34,15 +36,63 @@ std::optional<bool> stated_stability(Context& c, const ClaimText& t) {
     c.bad(t.where, "expected 'stable' or 'unstable', got '" + t.text + "'");
 }
 
-// Equal as numbers (a point found numerically) or as expressions.
-bool same_value(Context& c, const ex& derived, const ex& stated) {
+// A number as written, "0.1505" or "1.5e-3": half a unit of its last digit; none for an
+// expression (2*sqrt(eps)*0.00816), which is compared to 1e-6.
+std::optional<double> written_tolerance(const std::string& text) {
+    static const std::regex decimal(R"(\s*[-+]?(\d+)(\.(\d*))?([eE]([-+]?\d+))?\s*)");
+    std::smatch m;
+    if (!std::regex_match(text, m, decimal)) return std::nullopt;
+    const int decimals = m[3].matched ? static_cast<int>(m[3].length()) : 0;
+    const int exponent = m[5].matched ? std::stoi(m[5].str()) : 0;
+    return 0.5 * std::pow(10.0, exponent - decimals);
+}
+
+// How a stated value meets a derived one: equal as expressions, or as numbers (a point found
+// numerically) at the precision the claim writes them (the digits analyze prints are enough),
+// with the distance, to name the nearest point when none matches.
+struct ValueMatch {
+    bool equal = false;
+    std::optional<double> distance;   // numbers only
+    double tolerance = 0;
+    bool written = false;             // tolerance from the digits written
+};
+
+ValueMatch same_value(Context& c, const ex& derived, const ClaimText& stated_text) {
+    const ex stated = c.parse(stated_text);
     const ex d = c.pool.canon(derived);
+    ValueMatch m;
     if (GiNaC::is_a<GiNaC::numeric>(d) && !GiNaC::ex_to<GiNaC::numeric>(d).is_rational()) {
         const auto s = evaluate(c.with_definitions(stated), c.sampler.point(c.pool, stated, 0));
         const double x = GiNaC::ex_to<GiNaC::numeric>(d).to_double();
-        return s && std::abs(s->real() - x) <= 1e-6 * (1 + std::abs(x));
+        m.tolerance = 1e-6 * (1 + std::abs(x));
+        if (const auto t = written_tolerance(stated_text.text); t && *t > m.tolerance) {
+            m.tolerance = *t * (1 + 1e-9);  // the rounding of the last digit itself
+            m.written = true;
+        }
+        if (s) m.distance = std::abs(s->real() - x);
+        m.equal = m.distance && *m.distance <= m.tolerance;
+        return m;
     }
-    return test_equal(d, c.with_definitions(stated), c.pool, c.sampler).zero;
+    m.equal = test_equal(d, c.with_definitions(stated), c.pool, c.sampler).zero;
+    return m;
+}
+
+// A derived value as analyze prints it: a number found numerically to 6 digits.
+std::string shown_value(Context& c, const ex& value) {
+    const ex v = c.pool.canon(value);
+    if (GiNaC::is_a<GiNaC::numeric>(v) && !GiNaC::ex_to<GiNaC::numeric>(v).is_rational() && GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+        return number(GiNaC::ex_to<GiNaC::numeric>(v).to_double(), 6);
+    return c.text(v);
+}
+
+// "compared at the precision written: a = 0.1505 +- 5e-05" for the values that needed it.
+std::string precision_note(const std::vector<std::pair<std::string, ValueMatch>>& matches,
+                           const std::vector<std::pair<std::string, ClaimText>>& entries) {
+    std::vector<std::string> items;
+    for (std::size_t i = 0; i < matches.size() && i < entries.size(); ++i) {
+        if (matches[i].second.written) items.push_back(entries[i].first + " = " + entries[i].second.text + " +- " + number(matches[i].second.tolerance / (1 + 1e-9), 2));
+    }
+    return items.empty() ? "" : " Compared at the precision written (half a unit of the last digit): " + join(items, ", ") + ".";
 }
 
 // The stability of a planar point whose signs depend on the parameters, at the claim's sample
@@ -66,10 +116,9 @@ std::optional<bool> sampled_stability(Context& c, const FixedPoint& fp, std::str
 }
 
 const LimitCycle* cycle_of_amplitude(Context& c, const std::string& coordinate, const ClaimText& amplitude) {
-    const ex stated = c.parse(amplitude);
     for (const auto& cycle : c.analysis.limit_cycles) {
         const auto it = cycle.amplitude.find(coordinate);
-        if (it != cycle.amplitude.end() && same_value(c, it->second, stated)) return &cycle;
+        if (it != cycle.amplitude.end() && same_value(c, it->second, amplitude).equal) return &cycle;
     }
     return nullptr;
 }
@@ -112,13 +161,41 @@ ClaimVerdict check_stability(Context& c) {
     const ClaimField* pf = c.claim.field("point");
     if (!pf) c.bad(c.claim.location, "a stability claim names its `point` (a fixed point) or its `cycle` (a limit cycle)");
     const auto entries = point_entries(c, *pf);
+    // The matching point nearest to the stated values (at a coarse precision several may
+    // match), and otherwise the nearest point, named in the verdict.
+    const FixedPoint* best = nullptr;
+    std::vector<std::pair<std::string, ValueMatch>> best_matches;
+    double best_distance = INFINITY;
+    const FixedPoint* nearest = nullptr;
+    double nearest_distance = INFINITY;
     for (const auto& fp : c.analysis.fixed_points) {
         bool match = true;
+        double distance = 0;
+        std::vector<std::pair<std::string, ValueMatch>> matches;
         for (const auto& [name, value] : entries) {
             const auto it = fp.values.find(name);
-            match = match && it != fp.values.end() && same_value(c, it->second, c.parse(value));
+            if (it == fp.values.end()) {
+                match = false;
+                distance = INFINITY;
+                continue;
+            }
+            const ValueMatch m = same_value(c, it->second, value);
+            matches.emplace_back(name, m);
+            match = match && m.equal;
+            distance = m.distance ? std::max(distance, *m.distance) : (m.equal ? distance : INFINITY);
         }
-        if (!match) continue;
+        if (distance < nearest_distance) {
+            nearest_distance = distance;
+            nearest = &fp;
+        }
+        if (match && (best == nullptr || distance < best_distance)) {
+            best = &fp;
+            best_distance = distance;
+            best_matches = matches;
+        }
+    }
+    if (const FixedPoint* found = best) {
+        const FixedPoint& fp = *found;
         std::optional<bool> derived = fp.stable;
         std::string detail = "the " + to_string(fp.type) + " of the derived flow";
         if (!fp.at.empty()) {
@@ -133,10 +210,27 @@ ClaimVerdict check_stability(Context& c) {
         }
         std::vector<std::string> eig;
         for (const auto& e : fp.eigenvalues) eig.push_back(c.text(c.pool.canon(e)));
-        detail += "; eigenvalues " + join(eig, ", ") + ".";
+        detail += "; eigenvalues " + join(eig, ", ") + "." + precision_note(best_matches, entries);
         return make_verdict(c, derived && derived == stated ? Verdict::holds : Verdict::fails, yes_no(derived), "", detail);
     }
-    return make_verdict(c, Verdict::fails, "not a fixed point", "", "no fixed point of the derived flow (secular analyze) has these values.");
+    std::string detail = "no fixed point of the derived flow (secular analyze) has these values";
+    if (nearest != nullptr && std::isfinite(nearest_distance)) {
+        std::vector<std::string> values;
+        for (const auto& [name, value] : nearest->values) values.push_back(name + " = " + shown_value(c, value));
+        detail += "; the nearest is the " + to_string(nearest->type) + " at " + join(values, ", ") + " (" + yes_no(nearest->stable) +
+                  "), at a distance " + number(nearest_distance, 3) + " from the stated values";
+    } else if (!c.analysis.fixed_points.empty()) {
+        std::vector<std::string> points;
+        for (const auto& fp : c.analysis.fixed_points) {
+            std::vector<std::string> values;
+            for (const auto& [name, value] : fp.values) values.push_back(name + " = " + shown_value(c, value));
+            points.push_back("(" + join(values, ", ") + ")");
+        }
+        detail += "; its fixed points are " + join(points, ", ");
+    } else {
+        detail += "; it has none";
+    }
+    return make_verdict(c, Verdict::fails, "not a fixed point", "", detail + ".");
 }
 
 ClaimVerdict check_frequency_response(Context& c) {

@@ -36,3 +36,13 @@ claims:
     kind: stability
     point: ["a = 0.150522"]
     statement: unstable
+  - label: test:holds-stability-response-printed
+    kind: stability
+    note: "The point as `secular analyze` prints it to 4 digits (0.150522...): matched at that precision."
+    point: ["a = 0.1505"]
+    statement: stable
+  - label: test:fails-stability-response-nearest
+    kind: stability
+    note: "No fixed point has a = 0.16: the verdict names the nearest, a = 0.150522, 0.0095 away."
+    point: ["a = 0.16"]
+    statement: stable
