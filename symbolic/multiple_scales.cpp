@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -95,6 +96,7 @@ private:
     // `values` receives what each placeholder was given.
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current, GiNaC::exmap& values);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
+    [[nodiscard]] std::pair<std::vector<std::string>, int> order_one_nonlinear_terms(std::size_t c) const;
     // Hard forcing (symbolic/hard_forcing.h): the particular solution of an explicit forcing in
     // the order-one equation of the oscillator of coordinate c, recorded in forced_; refuses a
     // resonant one. Nothing when that equation has no such forcing (check_operator judges it).
@@ -128,6 +130,27 @@ private:
     // An expansion the equation of coordinate c cannot have at order m, at that equation's line.
     ExpansionError rejected(std::size_t c, int m, const std::string& what) const {
         return ExpansionError(spec_.coordinates[c].rhs_where, where(c, m) + ": " + what);
+    }
+    // Secular terms at order m that no time scale of the spec absorbs: the time scale they need
+    // is named (T2 for the terms eps^2 above the leading order), the terms themselves only when
+    // short (a system's terms at eps^2 run to hundreds of characters).
+    ExpansionError missing_timescale(const Condition& cond, int m) const {
+        const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
+        std::string have;
+        for (const int t : scales_.timescales) have += (have.empty() ? "" : ", ") + ("T" + std::to_string(t));
+        const std::string power = spec_.small_name + (k == 1 ? std::string() : "^" + to_string(k));
+        const std::string terms = show(cond.secular);
+        const std::string shown = terms.size() <= 80 ? " (" + terms + ")" : "";
+        std::string what = "the secular terms at the harmonic " + cond.harmonic + shown + ", " + power + " above the leading order, ";
+        if (k.is_integer()) {
+            const std::string name = "T" + to_string(k);
+            what += "need the slow time " + name + " = " + power + "*" + spec_.time_name +
+                    " to absorb them; the time scales are " + have + ": add " + name + " to `timescales` ([" + have + ", " + name + "])";
+        } else {
+            what += "need a slow time at " + power + " that the integer time scales T0, T1, ... cannot give (" + have +
+                    "): no time scale to absorb them";
+        }
+        return rejected(cond.coordinate, m, what);
     }
     // A rotor rate the expansion cannot fix, at the line of the rotor's leading entry.
     ExpansionError rejected_rotor(std::size_t c, const std::string& what) const {
@@ -343,6 +366,53 @@ void Engine::solve_leading_forcing(std::size_t c, int m, std::size_t unknown, Or
     forced_[unknown] = part;
 }
 
+namespace {
+
+std::string join_terms(const std::vector<std::string>& terms, std::size_t from) {
+    std::string out;
+    for (std::size_t i = from; i < terms.size(); ++i) out += (out.empty() ? "" : ", ") + terms[i];
+    return out;
+}
+
+}  // namespace
+
+// The terms of coordinate c's equation that are nonlinear in the coordinates and their
+// velocities and of the same order in eps as the coordinate itself under the expansions
+// (q = eps^p*(q0 + ...): a term of degree n in the coordinates is of order eps^(n*p) times its
+// own eps), with the largest degree among them. Derivatives print as diff(q,t).
+std::pair<std::vector<std::string>, int> Engine::order_one_nonlinear_terms(std::size_t c) const {
+    const GiNaC::symbol lambda("lambda");
+    const GiNaC::possymbol e("e");  // eps = e^den, every power integral in e
+    int den = 1;
+    for (const auto& q : spec_.coordinates) den = std::lcm(den, q.expansion.front().power.denom().to_int());
+    GiNaC::exmap scaled, shown;
+    for (const auto& q : spec_.coordinates) {
+        const ex factor = lambda * GiNaC::pow(e, q.expansion.front().power * den);
+        scaled[spec_.symbols.at(q.name)] = factor * spec_.symbols.at(q.name);
+        scaled[spec_.symbols.at(q.derivative_name)] = factor * spec_.symbols.at(q.derivative_name);
+        shown[spec_.symbols.at(q.derivative_name)] = GiNaC::realsymbol("diff(" + q.name + "," + spec_.time_name + ")");
+    }
+    const int own = spec_.coordinates[c].expansion.front().power.numer().to_int() * den / spec_.coordinates[c].expansion.front().power.denom().to_int();
+    std::vector<std::string> terms;
+    int degree = 0;
+    const ex rhs = spec_.coordinates[c].rhs.expand();
+    const auto consider = [&](const ex& term) {
+        const ex t = term.subs(scaled, GiNaC::subs_options::no_pattern).subs(spec_.small() == GiNaC::pow(e, den)).expand();
+        if (!t.is_polynomial(lambda) || !t.is_polynomial(e)) return;
+        const int n = t.degree(lambda);
+        if (n < 2 || t.ldegree(lambda) < 2) return;
+        if (t.ldegree(e) > own) return;
+        terms.push_back(to_string(term.subs(shown, GiNaC::subs_options::no_pattern)));
+        degree = std::max(degree, n);
+    };
+    if (GiNaC::is_a<GiNaC::add>(rhs)) {
+        for (const auto& term : rhs) consider(term);
+    } else {
+        consider(rhs);
+    }
+    return {terms, degree};
+}
+
 void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const {
     const auto& ph = eqs_.placeholders;
     const Mode& mode = plans_[c].mode;
@@ -355,6 +425,26 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     const std::vector<std::size_t> in_rest = ph.entries_in(rest);
     for (std::size_t i : in_rest) bad = bad || ph.entries()[i].unknown == unknown;
     const auto& name = eqs_.unknowns[unknown].name;
+    if (bad && eqs_.unknowns[unknown].leading) {
+        // A term as large as the oscillator itself and nonlinear in it: the order-one equation
+        // cannot be the linear oscillator of `leading`. Said of the spec's term, at its equation.
+        const auto [terms, degree] = order_one_nonlinear_terms(c);
+        if (!terms.empty()) {
+            const std::string& q = spec_.coordinates[c].name;
+            const std::string& e = spec_.small_name;
+            const std::string scale = degree == 2 ? e : degree == 3 ? "sqrt(" + e + ")" : e + "^(1/" + std::to_string(degree - 1) + ")";
+            const ex w2 = pow(mode.w, 2);
+            const std::string oscillator = q + "'' + " + (w2 == 1 ? q : to_string(w2) + "*" + q);
+            const std::string& term = terms.front();
+            const std::string weak = term.front() == '-' ? "-" + e + "*" + term.substr(1) : e + "*" + term;
+            throw InputError(spec_.coordinates[c].rhs_where,
+                             "the term " + term + " is nonlinear and of order one, as large as the oscillator " + oscillator +
+                                 " itself under the expansion " + q + " = " + spec_.coordinates[c].expansion_text +
+                                 ": the order-one equation must be linear; a weak nonlinearity is scaled by " + e + ": write " + weak +
+                                 (terms.size() > 1 ? " (and the same for " + join_terms(terms, 1) + ")" : "") + ", or make the amplitude small (" + q +
+                                 " = " + scale + "*(" + spec_.coordinates[c].expansion.front().unknown + " + ...))");
+        }
+    }
     if (bad) {
         const ex k = residual.expand().coeff(u, 1);
         std::ostringstream os;
@@ -690,11 +780,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     GiNaC::lst unknowns;
     for (const auto& cond : conds) {
         if (!cond.unknown) {
-            if (!cond.secular.is_zero()) {
-                throw rejected(cond.coordinate, m, "the secular terms " + show(cond.secular) +
-                                     " at the harmonic " + cond.harmonic +
-                                     " cannot be removed: there is no time scale to absorb them (add it to `timescales`)");
-            }
+            if (!cond.secular.is_zero()) throw missing_timescale(cond, m);
             continue;
         }
         if (cond.secular.degree(*cond.unknown) != 1) {
