@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <numeric>
 #include <optional>
@@ -120,6 +121,7 @@ private:
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
     void warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const ex& w, const ex& omega, const ex& denom);
+    void warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, const ex& omega);
     Derivation result();
     // Internal form (A, Ab, z, P) to the printed one (A, conjugate(A), exp(I*k*T0)).
     ex publish(const ex& e) const;
@@ -708,6 +710,118 @@ void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, co
     message(d, d.to_double());
 }
 
+namespace {
+
+// A forcing of the spec's equations: a function of the time with a frequency free of eps.
+struct ExplicitForcing {
+    ex frequency;
+    std::string term;
+};
+
+std::vector<ExplicitForcing> explicit_forcings(const Spec& spec) {
+    std::vector<ExplicitForcing> out;
+    const GiNaC::realsymbol t = spec.time();
+    for (const auto& q : spec.coordinates) {
+        for (auto it = q.rhs.preorder_begin(); it != q.rhs.preorder_end(); ++it) {
+            if (!GiNaC::is_a<GiNaC::function>(*it) || !it->has(t)) continue;
+            ex w, phase;
+            if (!linear_in(it->op(0), t, w, phase)) continue;
+            if (GiNaC::ex_to<GiNaC::function>(*it).get_name() == "exp") w = (w / GiNaC::I).expand();
+            if (w.has(spec.small()) || w.is_zero()) continue;
+            bool seen = false;
+            for (const auto& f : out) seen = seen || (f.frequency - w).expand().is_zero();
+            if (!seen) out.push_back({w, to_string(*it)});
+        }
+    }
+    return out;
+}
+
+std::string decimal(double v) {
+    std::ostringstream os;
+    os << std::setprecision(6) << v;
+    return os.str();
+}
+
+}  // namespace
+
+// A forcing frequency written as a number (cos(2.1*t)) or a free parameter (cos(Omega*t))
+// near a resonance of the mode: the expansion treats it as non-resonant, with a divisor
+// w^2 - omega^2 that is small there (or vanishes at a value of the parameter). The method's
+// way to study that resonance is a detuning on a slow scale: said with the resonant form of
+// this forcing, cos((2 + eps*sigma)*t). A warning: the derivation is right away from it.
+void Engine::warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, const ex& omega) {
+    if (!GiNaC::is_a<numeric>(mode.w) || !GiNaC::ex_to<numeric>(mode.w).is_real()) return;
+    const double w = GiNaC::ex_to<numeric>(mode.w).to_double();
+    const std::string& e = spec_.small_name;
+    const std::string& t = spec_.time_name;
+    const auto warn = [&](const ExplicitForcing& f, const std::string& resonant, const std::string& why) {
+        std::ostringstream os;
+        os << spec_.coordinates[c].rhs_where.str() << ": " << where(c, m) << ": the forcing " << f.term << why
+           << "; a detuning written without " << e << " is of order one for the expansion, which treats the forcing as non-resonant. "
+           << "To follow the resonance, write its frequency as " << resonant << " + " << e << "*sigma: " << f.term.substr(0, f.term.find('('))
+           << "((" << resonant << " + " << e << "*sigma)*" << t << "), with sigma a new parameter";
+        if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
+    };
+    const std::vector<ExplicitForcing> forcings = explicit_forcings(spec_);
+    if (GiNaC::is_a<numeric>(omega) && GiNaC::ex_to<numeric>(omega).is_real()) {
+        const double o = GiNaC::ex_to<numeric>(omega).to_double();
+        const double off = std::abs(o - w);
+        if (o <= 0 || off == 0 || off > 0.2 * w) return;
+        // The forcing whose distance to a resonant value r*w is the harmonic's: the primary
+        // (W near w) and the principal parametric resonance (W near 2w), where a number off by
+        // 5 % is a detuning more often than a choice (the super- and subharmonic, combination
+        // and hard-forcing specs place theirs on purpose).
+        static const std::pair<int, int> ratios[] = {{1, 1}, {2, 1}};
+        const ExplicitForcing* best = nullptr;
+        double best_rel = INFINITY;
+        numeric best_res;
+        for (const auto& f : forcings) {
+            const ex fv = GiNaC::evalf(f.frequency);
+            if (!GiNaC::is_a<numeric>(fv) || !GiNaC::ex_to<numeric>(fv).is_real()) continue;
+            const double W = std::abs(GiNaC::ex_to<numeric>(fv).to_double());
+            for (const auto& [p, q] : ratios) {
+                const numeric res = GiNaC::ex_to<numeric>(mode.w) * numeric(p, q);
+                const double delta = std::abs(W - res.to_double());
+                if (delta == 0 || delta > 0.2 * res.to_double()) continue;
+                if (std::abs(off - delta) > 1e-9 * (1 + off)) continue;
+                if (delta / res.to_double() < best_rel) {
+                    best_rel = delta / res.to_double();
+                    best = &f;
+                    best_res = res;
+                }
+            }
+        }
+        if (best == nullptr) return;
+        const double W = std::abs(GiNaC::ex_to<numeric>(GiNaC::evalf(best->frequency)).to_double());
+        const bool parametric = best_res != GiNaC::ex_to<numeric>(mode.w);
+        warn(*best, to_string(best_res),
+             " (frequency " + decimal(W) + ") is " + decimal(std::abs(W - best_res.to_double())) + " from the " +
+                 (parametric ? "principal parametric resonance at " + to_string(best_res) + " (twice the frequency " : "primary resonance at " + to_string(best_res) + " (the frequency ") +
+                 to_string(mode.w) + " of " + eqs_.unknowns[mode.leading_unknown].name + ")");
+        return;
+    }
+    // A harmonic linear in one parameter: the divisor vanishes where it meets the mode.
+    for (const auto& f : forcings) {
+        for (const auto& name : spec_.parameters) {
+            const ex p = spec_.symbols.at(name);
+            if (!f.frequency.has(p) || !omega.has(p)) continue;
+            ex a, b;
+            if (!linear_in(omega, GiNaC::ex_to<GiNaC::symbol>(p), a, b) || !GiNaC::is_a<numeric>(a) || !GiNaC::is_a<numeric>(b) || a.is_zero()) continue;
+            for (const ex& target : {mode.w, -mode.w}) {
+                const ex at = ((target - b) / a).expand();
+                if (!GiNaC::is_a<numeric>(at) || !(GiNaC::ex_to<numeric>(at) > 0)) continue;
+                const ex resonant = f.frequency.subs(p == at).expand();
+                if (!GiNaC::is_a<numeric>(resonant)) continue;
+                warn(f, to_string(resonant),
+                     " has a correction with the divisor w^2 - omega^2 = " + show((mode.w * mode.w - omega * omega).expand()) + ", zero at " + name +
+                         " = " + to_string(at) + " (the resonance with the frequency " + to_string(mode.w) + " of " +
+                         eqs_.unknowns[mode.leading_unknown].name + "): the derivation holds away from it only");
+                return;
+            }
+        }
+    }
+}
+
 ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
     const Mode& mode = plans_[c].mode;
     ex u = 0;
@@ -722,6 +836,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
         const ex denom = (mode.w * mode.w - omega * omega).expand();
         if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
         warn_small_divisor(c, m, key, mode.w, omega, denom);
+        warn_unscaled_detuning(c, m, mode, omega);
         if (GiNaC::is_a<numeric>(denom)) {
             u += -coeff / denom * harmonic_monomial(key, scales_);
         } else {

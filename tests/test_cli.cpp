@@ -140,7 +140,7 @@ TEST(Cli, AnInvalidUtf8TitleIsBadInputForEveryFormat) {
 TEST(Cli, ExpansionErrorsNameTheLineOfTheirEquationOrMode) {
     // They named the file only (issue 13's expansion_error_no_line, F_sqrt_of_coordinate...).
     const std::pair<const char*, const char*> cases[] = {
-        {"no_timescale_for_secular_terms.yaml:6:", "no time scale to absorb them"},
+        {"no_timescale_for_secular_terms.yaml:6:", "need the slow time T2 = eps^2*t to absorb them"},
         {"sqrt_of_coordinate.yaml:4:", "non-polynomial function of the leading-order solution"},
         {"rotor_rate_huge.yaml:16:", "harmonics beyond the millionth"},
         {"forcing_tiny_frequency.yaml:12:", "harmonics beyond the millionth"},
