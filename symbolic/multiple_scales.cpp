@@ -766,7 +766,8 @@ void Engine::warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, cons
     if (GiNaC::is_a<numeric>(omega) && GiNaC::ex_to<numeric>(omega).is_real()) {
         const double o = GiNaC::ex_to<numeric>(omega).to_double();
         const double off = std::abs(o - w);
-        if (o <= 0 || off == 0 || off > 0.2 * w) return;
+        // Within 1 %, warn_small_divisor's warning has said it.
+        if (o <= 0 || off == 0 || off > 0.2 * w || std::abs(w * w - o * o) < w * w / 100) return;
         // The forcing whose distance to a resonant value r*w is the harmonic's: the primary
         // (W near w) and the principal parametric resonance (W near 2w), where a number off by
         // 5 % is a detuning more often than a choice (the super- and subharmonic, combination
