@@ -762,12 +762,12 @@ void Engine::warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, cons
            << "((" << resonant << " + " << e << "*sigma)*" << t << "), with sigma a new parameter";
         if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
     };
-    const std::vector<ExplicitForcing> forcings = explicit_forcings(spec_);
     if (GiNaC::is_a<numeric>(omega) && GiNaC::ex_to<numeric>(omega).is_real()) {
         const double o = GiNaC::ex_to<numeric>(omega).to_double();
         const double off = std::abs(o - w);
         // Within 1 %, warn_small_divisor's warning has said it.
         if (o <= 0 || off == 0 || off > 0.2 * w || std::abs(w * w - o * o) < w * w / 100) return;
+        const std::vector<ExplicitForcing> forcings = explicit_forcings(spec_);
         // The forcing whose distance to a resonant value r*w is the harmonic's: the primary
         // (W near w) and the principal parametric resonance (W near 2w), where a number off by
         // 5 % is a detuning more often than a choice (the super- and subharmonic, combination
@@ -802,7 +802,8 @@ void Engine::warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, cons
         return;
     }
     // A harmonic linear in one parameter: the divisor vanishes where it meets the mode.
-    for (const auto& f : forcings) {
+    if (GiNaC::is_a<numeric>(omega)) return;
+    for (const auto& f : explicit_forcings(spec_)) {
         for (const auto& name : spec_.parameters) {
             const ex p = spec_.symbols.at(name);
             if (!f.frequency.has(p) || !omega.has(p)) continue;
