@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -96,6 +98,7 @@ private:
     // `values` receives what each placeholder was given.
     ex forcing(std::size_t c, int m, std::optional<std::size_t> current, GiNaC::exmap& values);
     void check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const;
+    [[nodiscard]] std::pair<std::vector<std::string>, int> order_one_nonlinear_terms(std::size_t c) const;
     // Hard forcing (symbolic/hard_forcing.h): the particular solution of an explicit forcing in
     // the order-one equation of the oscillator of coordinate c, recorded in forced_; refuses a
     // resonant one. Nothing when that equation has no such forcing (check_operator judges it).
@@ -119,6 +122,7 @@ private:
     void solve_order(int m, OrderReport& report);
     ex particular(std::size_t c, int m, const HarmonicSum& h);
     void warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, const ex& w, const ex& omega, const ex& denom);
+    void warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, const ex& omega);
     Derivation result();
     // Internal form (A, Ab, z, P) to the printed one (A, conjugate(A), exp(I*k*T0)).
     ex publish(const ex& e) const;
@@ -129,6 +133,27 @@ private:
     // An expansion the equation of coordinate c cannot have at order m, at that equation's line.
     ExpansionError rejected(std::size_t c, int m, const std::string& what) const {
         return ExpansionError(spec_.coordinates[c].rhs_where, where(c, m) + ": " + what);
+    }
+    // Secular terms at order m that no time scale of the spec absorbs: the time scale they need
+    // is named (T2 for the terms eps^2 above the leading order), the terms themselves only when
+    // short (a system's terms at eps^2 run to hundreds of characters).
+    ExpansionError missing_timescale(const Condition& cond, int m) const {
+        const numeric k = numeric(m - plans_[cond.coordinate].first) / scales_.d;
+        std::string have;
+        for (const int t : scales_.timescales) have += (have.empty() ? "" : ", ") + ("T" + std::to_string(t));
+        const std::string power = spec_.small_name + (k == 1 ? std::string() : "^" + to_string(k));
+        const std::string terms = show(cond.secular);
+        const std::string shown = terms.size() <= 80 ? " (" + terms + ")" : "";
+        std::string what = "the secular terms at the harmonic " + cond.harmonic + shown + ", " + power + " above the leading order, ";
+        if (k.is_integer()) {
+            const std::string name = "T" + to_string(k);
+            what += "need the slow time " + name + " = " + power + "*" + spec_.time_name +
+                    " to absorb them; the time scales are " + have + ": add " + name + " to `timescales` ([" + have + ", " + name + "])";
+        } else {
+            what += "need a slow time at " + power + " that the integer time scales T0, T1, ... cannot give (" + have +
+                    "): no time scale to absorb them";
+        }
+        return rejected(cond.coordinate, m, what);
     }
     // A rotor rate the expansion cannot fix, at the line of the rotor's leading entry.
     ExpansionError rejected_rotor(std::size_t c, const std::string& what) const {
@@ -344,6 +369,53 @@ void Engine::solve_leading_forcing(std::size_t c, int m, std::size_t unknown, Or
     forced_[unknown] = part;
 }
 
+namespace {
+
+std::string join_terms(const std::vector<std::string>& terms, std::size_t from) {
+    std::string out;
+    for (std::size_t i = from; i < terms.size(); ++i) out += (out.empty() ? "" : ", ") + terms[i];
+    return out;
+}
+
+}  // namespace
+
+// The terms of coordinate c's equation that are nonlinear in the coordinates and their
+// velocities and of the same order in eps as the coordinate itself under the expansions
+// (q = eps^p*(q0 + ...): a term of degree n in the coordinates is of order eps^(n*p) times its
+// own eps), with the largest degree among them. Derivatives print as diff(q,t).
+std::pair<std::vector<std::string>, int> Engine::order_one_nonlinear_terms(std::size_t c) const {
+    const GiNaC::symbol lambda("lambda");
+    const GiNaC::possymbol e("e");  // eps = e^den, every power integral in e
+    int den = 1;
+    for (const auto& q : spec_.coordinates) den = std::lcm(den, q.expansion.front().power.denom().to_int());
+    GiNaC::exmap scaled, shown;
+    for (const auto& q : spec_.coordinates) {
+        const ex factor = lambda * GiNaC::pow(e, q.expansion.front().power * den);
+        scaled[spec_.symbols.at(q.name)] = factor * spec_.symbols.at(q.name);
+        scaled[spec_.symbols.at(q.derivative_name)] = factor * spec_.symbols.at(q.derivative_name);
+        shown[spec_.symbols.at(q.derivative_name)] = GiNaC::realsymbol("diff(" + q.name + "," + spec_.time_name + ")");
+    }
+    const int own = spec_.coordinates[c].expansion.front().power.numer().to_int() * den / spec_.coordinates[c].expansion.front().power.denom().to_int();
+    std::vector<std::string> terms;
+    int degree = 0;
+    const ex rhs = spec_.coordinates[c].rhs.expand();
+    const auto consider = [&](const ex& term) {
+        const ex t = term.subs(scaled, GiNaC::subs_options::no_pattern).subs(spec_.small() == GiNaC::pow(e, den)).expand();
+        if (!t.is_polynomial(lambda) || !t.is_polynomial(e)) return;
+        const int n = t.degree(lambda);
+        if (n < 2 || t.ldegree(lambda) < 2) return;
+        if (t.ldegree(e) > own) return;
+        terms.push_back(to_string(term.subs(shown, GiNaC::subs_options::no_pattern)));
+        degree = std::max(degree, n);
+    };
+    if (GiNaC::is_a<GiNaC::add>(rhs)) {
+        for (const auto& term : rhs) consider(term);
+    } else {
+        consider(rhs);
+    }
+    return {terms, degree};
+}
+
 void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex& residual) const {
     const auto& ph = eqs_.placeholders;
     const Mode& mode = plans_[c].mode;
@@ -356,6 +428,26 @@ void Engine::check_operator(std::size_t c, int m, std::size_t unknown, const ex&
     const std::vector<std::size_t> in_rest = ph.entries_in(rest);
     for (std::size_t i : in_rest) bad = bad || ph.entries()[i].unknown == unknown;
     const auto& name = eqs_.unknowns[unknown].name;
+    if (bad && eqs_.unknowns[unknown].leading) {
+        // A term as large as the oscillator itself and nonlinear in it: the order-one equation
+        // cannot be the linear oscillator of `leading`. Said of the spec's term, at its equation.
+        const auto [terms, degree] = order_one_nonlinear_terms(c);
+        if (!terms.empty()) {
+            const std::string& q = spec_.coordinates[c].name;
+            const std::string& e = spec_.small_name;
+            const std::string scale = degree == 2 ? e : degree == 3 ? "sqrt(" + e + ")" : e + "^(1/" + std::to_string(degree - 1) + ")";
+            const ex w2 = pow(mode.w, 2);
+            const std::string oscillator = q + "'' + " + (w2 == 1 ? q : to_string(w2) + "*" + q);
+            const std::string& term = terms.front();
+            const std::string weak = term.front() == '-' ? "-" + e + "*" + term.substr(1) : e + "*" + term;
+            throw InputError(spec_.coordinates[c].rhs_where,
+                             "the term " + term + " is nonlinear and of order one, as large as the oscillator " + oscillator +
+                                 " itself under the expansion " + q + " = " + spec_.coordinates[c].expansion_text +
+                                 ": the order-one equation must be linear; a weak nonlinearity is scaled by " + e + ": write " + weak +
+                                 (terms.size() > 1 ? " (and the same for " + join_terms(terms, 1) + ")" : "") + ", or make the amplitude small (" + q +
+                                 " = " + scale + "*(" + spec_.coordinates[c].expansion.front().unknown + " + ...))");
+        }
+    }
     if (bad) {
         const ex k = residual.expand().coeff(u, 1);
         std::ostringstream os;
@@ -619,6 +711,120 @@ void Engine::warn_small_divisor(std::size_t c, int m, const HarmonicKey& key, co
     message(d, d.to_double());
 }
 
+namespace {
+
+// A forcing of the spec's equations: a function of the time with a frequency free of eps.
+struct ExplicitForcing {
+    ex frequency;
+    std::string term;
+};
+
+std::vector<ExplicitForcing> explicit_forcings(const Spec& spec) {
+    std::vector<ExplicitForcing> out;
+    const GiNaC::realsymbol t = spec.time();
+    for (const auto& q : spec.coordinates) {
+        for (auto it = q.rhs.preorder_begin(); it != q.rhs.preorder_end(); ++it) {
+            if (!GiNaC::is_a<GiNaC::function>(*it) || !it->has(t)) continue;
+            ex w, phase;
+            if (!linear_in(it->op(0), t, w, phase)) continue;
+            if (GiNaC::ex_to<GiNaC::function>(*it).get_name() == "exp") w = (w / GiNaC::I).expand();
+            if (w.has(spec.small()) || w.is_zero()) continue;
+            bool seen = false;
+            for (const auto& f : out) seen = seen || (f.frequency - w).expand().is_zero();
+            if (!seen) out.push_back({w, to_string(*it)});
+        }
+    }
+    return out;
+}
+
+std::string decimal(double v) {
+    std::ostringstream os;
+    os << std::setprecision(6) << v;
+    return os.str();
+}
+
+}  // namespace
+
+// A forcing frequency written as a number (cos(2.1*t)) or a free parameter (cos(Omega*t))
+// near a resonance of the mode: the expansion treats it as non-resonant, with a divisor
+// w^2 - omega^2 that is small there (or vanishes at a value of the parameter). The method's
+// way to study that resonance is a detuning on a slow scale: said with the resonant form of
+// this forcing, cos((2 + eps*sigma)*t). A warning: the derivation is right away from it.
+void Engine::warn_unscaled_detuning(std::size_t c, int m, const Mode& mode, const ex& omega) {
+    if (!GiNaC::is_a<numeric>(mode.w) || !GiNaC::ex_to<numeric>(mode.w).is_real()) return;
+    const double w = GiNaC::ex_to<numeric>(mode.w).to_double();
+    const std::string& e = spec_.small_name;
+    const std::string& t = spec_.time_name;
+    const auto warn = [&](const ExplicitForcing& f, const std::string& resonant, const std::string& why) {
+        std::ostringstream os;
+        os << spec_.coordinates[c].rhs_where.str() << ": " << where(c, m) << ": the forcing " << f.term << why
+           << "; a detuning written without " << e << " is of order one for the expansion, which treats the forcing as non-resonant. "
+           << "To follow the resonance, write its frequency as " << resonant << " + " << e << "*sigma: " << f.term.substr(0, f.term.find('('))
+           << "((" << resonant << " + " << e << "*sigma)*" << t << "), with sigma a new parameter";
+        if (std::find(warnings_.begin(), warnings_.end(), os.str()) == warnings_.end()) warnings_.push_back(os.str());
+    };
+    if (GiNaC::is_a<numeric>(omega) && GiNaC::ex_to<numeric>(omega).is_real()) {
+        const double o = GiNaC::ex_to<numeric>(omega).to_double();
+        const double off = std::abs(o - w);
+        // Within 1 %, warn_small_divisor's warning has said it.
+        if (o <= 0 || off == 0 || off > 0.2 * w || std::abs(w * w - o * o) < w * w / 100) return;
+        const std::vector<ExplicitForcing> forcings = explicit_forcings(spec_);
+        // The forcing whose distance to a resonant value r*w is the harmonic's: the primary
+        // (W near w) and the principal parametric resonance (W near 2w), where a number off by
+        // 5 % is a detuning more often than a choice (the super- and subharmonic, combination
+        // and hard-forcing specs place theirs on purpose).
+        static const std::pair<int, int> ratios[] = {{1, 1}, {2, 1}};
+        const ExplicitForcing* best = nullptr;
+        double best_rel = INFINITY;
+        numeric best_res;
+        for (const auto& f : forcings) {
+            const ex fv = GiNaC::evalf(f.frequency);
+            if (!GiNaC::is_a<numeric>(fv) || !GiNaC::ex_to<numeric>(fv).is_real()) continue;
+            const double W = std::abs(GiNaC::ex_to<numeric>(fv).to_double());
+            for (const auto& [p, q] : ratios) {
+                const numeric res = GiNaC::ex_to<numeric>(mode.w) * numeric(p, q);
+                const double delta = std::abs(W - res.to_double());
+                if (delta == 0 || delta > 0.2 * res.to_double()) continue;
+                if (std::abs(off - delta) > 1e-9 * (1 + off)) continue;
+                if (delta / res.to_double() < best_rel) {
+                    best_rel = delta / res.to_double();
+                    best = &f;
+                    best_res = res;
+                }
+            }
+        }
+        if (best == nullptr) return;
+        const double W = std::abs(GiNaC::ex_to<numeric>(GiNaC::evalf(best->frequency)).to_double());
+        const bool parametric = best_res != GiNaC::ex_to<numeric>(mode.w);
+        warn(*best, to_string(best_res),
+             " (frequency " + decimal(W) + ") is " + decimal(std::abs(W - best_res.to_double())) + " from the " +
+                 (parametric ? "principal parametric resonance at " + to_string(best_res) + " (twice the frequency " : "primary resonance at " + to_string(best_res) + " (the frequency ") +
+                 to_string(mode.w) + " of " + eqs_.unknowns[mode.leading_unknown].name + ")");
+        return;
+    }
+    // A harmonic linear in one parameter: the divisor vanishes where it meets the mode.
+    if (GiNaC::is_a<numeric>(omega)) return;
+    for (const auto& f : explicit_forcings(spec_)) {
+        for (const auto& name : spec_.parameters) {
+            const ex p = spec_.symbols.at(name);
+            if (!f.frequency.has(p) || !omega.has(p)) continue;
+            ex a, b;
+            if (!linear_in(omega, GiNaC::ex_to<GiNaC::symbol>(p), a, b) || !GiNaC::is_a<numeric>(a) || !GiNaC::is_a<numeric>(b) || a.is_zero()) continue;
+            for (const ex& target : {mode.w, -mode.w}) {
+                const ex at = ((target - b) / a).expand();
+                if (!GiNaC::is_a<numeric>(at) || !(GiNaC::ex_to<numeric>(at) > 0)) continue;
+                const ex resonant = f.frequency.subs(p == at).expand();
+                if (!GiNaC::is_a<numeric>(resonant)) continue;
+                warn(f, to_string(resonant),
+                     " has a correction with the divisor w^2 - omega^2 = " + show((mode.w * mode.w - omega * omega).expand()) + ", zero at " + name +
+                         " = " + to_string(at) + " (the resonance with the frequency " + to_string(mode.w) + " of " +
+                         eqs_.unknowns[mode.leading_unknown].name + "): the derivation holds away from it only");
+                return;
+            }
+        }
+    }
+}
+
 ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
     const Mode& mode = plans_[c].mode;
     ex u = 0;
@@ -633,6 +839,7 @@ ex Engine::particular(std::size_t c, int m, const HarmonicSum& h) {
         const ex denom = (mode.w * mode.w - omega * omega).expand();
         if (denom.is_zero()) throw EngineError(where(c, m) + ": resonant harmonic missed by the classification");
         warn_small_divisor(c, m, key, mode.w, omega, denom);
+        warn_unscaled_detuning(c, m, mode, omega);
         if (GiNaC::is_a<numeric>(denom)) {
             u += -coeff / denom * harmonic_monomial(key, scales_);
         } else {
@@ -691,11 +898,7 @@ void Engine::solve_order(int m, OrderReport& report) {
     GiNaC::lst unknowns;
     for (const auto& cond : conds) {
         if (!cond.unknown) {
-            if (!cond.secular.is_zero()) {
-                throw rejected(cond.coordinate, m, "the secular terms " + show(cond.secular) +
-                                     " at the harmonic " + cond.harmonic +
-                                     " cannot be removed: there is no time scale to absorb them (add it to `timescales`)");
-            }
+            if (!cond.secular.is_zero()) throw missing_timescale(cond, m);
             continue;
         }
         if (cond.secular.degree(*cond.unknown) != 1) {
