@@ -48,6 +48,7 @@ struct CertifyCommand {
     std::string json;  // write the JSON here
     std::string tolerance;            // the largest error allowed (CertifyOptions::tolerance); empty: the spec's
     std::string amplitude_equations;  // stated equations in place of the derived ones
+    std::string method = "auto";      // numeric/integrator.h's names
     bool strict = false;
 };
 

@@ -7,6 +7,7 @@
 #include "cli/options.h"
 #include "io/interrupt.h"
 #include "io/standard_output.h"
+#include "numeric/integrator.h"
 #include "symbolic/canonical_order.h"
 #include "symbolic/multiple_scales.h"
 
@@ -98,6 +99,10 @@ int run(int argc, char** argv) {
                             "Certify the amplitude equations stated in this YAML file (amplitude_equations: [\"diff(A,T1) = ...\"]) in place "
                             "of the derived ones");
     certify_app->add_flag("--strict", certify.strict, "Exit 1 when the certification does not hold");
+    certify_app->add_option("--method", certify.method, "Integration method of the full and amplitude equations (auto: dop853; taylor: "
+                                                        "Taylor's method on recurrences generated from the spec; docs/numerics.md)")
+        ->capture_default_str()
+        ->check(CLI::IsMember(secular::numeric::method_names()));
 
     std::vector<std::string> verify_inputs;
     std::string verify_report, verify_json;

@@ -36,6 +36,25 @@ OdeSystem ode_of(const generated::GeneratedFlow& flow, std::vector<double> param
     return s;
 }
 
+namespace {
+
+// The generated entry that integrates the flow for these options: its DOP853 (dop853, or auto
+// where auto means dop853), its Taylor method (taylor), or null (integrate() then). A flow
+// without a Taylor entry is refused for taylor, with the operation that has no recurrence.
+generated::IntegrateFunction compiled_entry(const generated::GeneratedFlow& flow, const IntegratorOptions& options,
+                                            const std::string& name) {
+    if (options.method == "taylor") {
+        if (flow.has_taylor()) return flow.integrate_taylor;
+        std::string why = flow.integrate_taylor == nullptr ? std::string(flow.taylor_refusal) : "its right-hand side was replaced";
+        if (why.empty()) why = "the flow has no generated Taylor recurrences";
+        throw std::invalid_argument("--method taylor: the " + std::string(flow.name) + " equations" + (name.empty() ? "" : " of " + name) +
+                                    " cannot be integrated by Taylor's method: " + why + " (use --method dop853)");
+    }
+    return uses_compiled_in(flow, options) ? flow.integrate_dop853 : nullptr;
+}
+
+}  // namespace
+
 bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOptions& options) {
     if (!flow.has_compiled_integrator()) return false;  // none, or the rhs was replaced
     if (options.method == "dop853") return true;
@@ -49,13 +68,13 @@ bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOpti
 IntegrationStats integrate_flow(const generated::GeneratedFlow& flow, const std::vector<double>& parameters, double t0,
                                 double t_end, std::vector<double>& y, const IntegratorOptions& options,
                                 const std::vector<double>& times, const Sampler& sampler, const std::string& name) {
-    if (uses_compiled_in(flow, options)) {
+    if (const generated::IntegrateFunction entry = compiled_entry(flow, options, name)) {
         // As integrate(): a Ctrl-C acted on at the next output time.
         const Sampler polled = [&sampler](double t, const double* state) {
             io::check_interrupted();
             if (sampler) sampler(t, state);
         };
-        return from_compiled([&] { return flow.integrate_dop853(parameters.data(), t0, t_end, y, options, times, times.empty() ? sampler : polled); });
+        return from_compiled([&] { return entry(parameters.data(), t0, t_end, y, options, times, times.empty() ? sampler : polled); });
     }
     return integrate(ode_of(flow, parameters, name), t0, t_end, y, options, times, sampler);
 }
@@ -63,7 +82,8 @@ IntegrationStats integrate_flow(const generated::GeneratedFlow& flow, const std:
 Trajectory integrate_flow_trajectory(const generated::GeneratedFlow& flow, const std::vector<double>& parameters, double t0,
                                      const std::vector<double>& y0, const std::vector<double>& times,
                                      const IntegratorOptions& options, IntegrationStats* stats, const std::string& name) {
-    if (!uses_compiled_in(flow, options)) return integrate_trajectory(ode_of(flow, parameters, name), t0, y0, times, options, stats);
+    const generated::IntegrateFunction entry = compiled_entry(flow, options, name);
+    if (!entry) return integrate_trajectory(ode_of(flow, parameters, name), t0, y0, times, options, stats);
     // As integrate_trajectory (numeric/integrator.cpp), on the compiled-in entry.
     if (times.size() < 2) throw std::invalid_argument("integrate_trajectory: need at least two output times");
     const int dim = static_cast<int>(flow.dimension());
@@ -81,7 +101,7 @@ Trajectory integrate_flow_trajectory(const generated::GeneratedFlow& flow, const
     }
     const std::vector<double> rest(times.begin() + static_cast<std::ptrdiff_t>(first), times.end());
     const IntegrationStats s = from_compiled([&] {
-        return flow.integrate_dop853(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
+        return entry(parameters.data(), t0, times.back(), y, options, rest, [&](double t, const double* state) {
             io::check_interrupted();
             out.t.push_back(t);
             out.y.insert(out.y.end(), state, state + dim);

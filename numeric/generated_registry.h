@@ -62,8 +62,16 @@ struct GeneratedFlow {
     // numeric::integrate_flow then integrates rhs through integrate() instead.
     IntegrateFunction integrate_dop853 = nullptr;
     RhsFunction integrated_rhs = nullptr;
+    // Taylor's method (numeric/taylor.h) on the recurrences of the flow's Taylor coefficients,
+    // generated beside its rhs; null when an operation of the flow has no recurrence there
+    // (tan, a power with a variable exponent, ...), and taylor_refusal then says which.
+    IntegrateFunction integrate_taylor = nullptr;
+    std::string_view taylor_refusal;
     [[nodiscard]] constexpr bool has_compiled_integrator() const {
         return integrate_dop853 != nullptr && rhs != nullptr && rhs == integrated_rhs;
+    }
+    [[nodiscard]] constexpr bool has_taylor() const {
+        return integrate_taylor != nullptr && rhs != nullptr && rhs == integrated_rhs;
     }
 
     [[nodiscard]] constexpr std::size_t dimension() const { return state.size(); }

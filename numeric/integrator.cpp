@@ -22,7 +22,8 @@ std::vector<double> Trajectory::component(int index) const {
 const std::vector<std::string>& method_names() {
     static const std::vector<std::string> names{
         "auto",          "dop853",     "rkf78",    "dopri5",   "bulirsch-stoer",           "cvode-adams",
-        "cvode-bdf",     "arkode-rkf78", "arkode-dp5", "arkode-fehlberg78-builtin", "arkode-verner65-builtin"};
+        "cvode-bdf",     "arkode-rkf78", "arkode-dp5", "arkode-fehlberg78-builtin", "arkode-verner65-builtin",
+        "taylor"};
     return names;
 }
 
@@ -46,6 +47,11 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
         std::string list;
         for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
         throw std::invalid_argument("unknown integration method '" + options.method + "' (one of: " + list + ")");
+    }
+    if (options.method == "taylor") {
+        // Its recurrences are generated from the expressions (numeric/taylor.h): a flow of a
+        // spec has them (numeric/generated_integrate.h), a bare right-hand side does not.
+        throw std::invalid_argument("integrate: taylor integrates the flows generated from a spec (integrate_flow), not a bare right-hand side");
     }
     if (system.dim <= 0 || !system.rhs) throw std::invalid_argument("integrate: empty system");
     if (static_cast<int>(y.size()) != system.dim) throw std::invalid_argument("integrate: the initial state has the wrong size");

@@ -19,6 +19,9 @@
 //   arkode-fehlberg78-builtin, arkode-verner65-builtin
 //                      ARKODE's own ARKODE_FEHLBERG_13_7_8 / ARKODE_VERNER_8_5_6 tables as
 //                      shipped: affected by that bug, kept to demonstrate it (tests, bench).
+//   taylor             Taylor's method on the recurrences generated from a spec's expressions
+//                      (numeric/taylor.h): only for generated flows, through integrate_flow
+//                      (numeric/generated_integrate.h); integrate() refuses it.
 //   auto               the default: dop853 for small systems (dim <= 64), cvode-adams above
 //                      (chosen by measurement, docs/numerics.md).
 //

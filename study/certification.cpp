@@ -295,6 +295,16 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     in.full_options.atol = 1e-13;
     in.slow_options.rtol = 1e-11;
     in.slow_options.atol = 1e-13;
+    in.full_options.method = options.method;
+    in.slow_options.method = options.method;
+    if (options.method == "taylor") {
+        for (const auto* flow : {&sys->full(), &sys->slow()}) {
+            if (!flow->has_taylor()) {
+                throw InputError({"--method", 0, 0}, "taylor cannot integrate the " + std::string(flow->name) + " equations of " + spec.name + ": " +
+                                                         std::string(flow->taylor_refusal) + "; use --method dop853");
+            }
+        }
+    }
     in.max_error = max_error;
 
     in.parameters = [&spec, sys](double e) { return parameters_of(spec, *sys, e); };

@@ -28,6 +28,9 @@ struct CertifyOptions {
     // Stated amplitude equations (symbolic/stated_equations.h) certified in place of the
     // derived ones; empty: the derived ones.
     std::filesystem::path amplitude_equations;
+    // The integration method of both runs (numeric/integrator.h; "taylor": numeric/taylor.h,
+    // refused when a flow has no generated Taylor recurrences).
+    std::string method = "auto";
     // Progress of the integrations, fraction in [0, 1]; may be empty.
     std::function<void(double fraction, const std::string& what)> progress;
 };

@@ -920,6 +920,255 @@ struct Spelling {
     void time(const ex& symbol, const std::string& name) { map[symbol] = GiNaC::realsymbol(name); }
 };
 
+// The recurrences of a flow's Taylor coefficients over its expression DAG (numeric/taylor.h
+// drives them). Each non-constant subexpression is a node, a row of the workspace `w` (stride
+// N = taylor_detail::coefficients) holding its coefficients 0..order; the states are the first
+// rows, in order, so that the driver reads the jet there. The loop computes every node at
+// order k from its operands' coefficients 0..k, then each state's coefficient k+1 as its
+// right-hand side's k-th over k+1. Constants (no state, no time) are hoisted scalars. Node
+// names are generated (u0, u1, ...), never taken from the spec (docs/trust.md).
+class TaylorJet {
+public:
+    TaylorJet(const Flow& f, const GiNaC::exmap& printing) : flow_(f), printing_(printing), constants_("tc") {
+        for (std::size_t i = 0; i < f.state.size(); ++i) {
+            memo_[f.state[i]] = static_cast<int>(i);
+            ++nodes_;
+        }
+        if (f.state.empty()) {
+            why_ = "the flow has no state";
+            return;
+        }
+        try {
+            for (std::size_t i = 0; i < f.rhs.size(); ++i) {
+                const ex r = f.rhs[i];
+                const std::string target = row(static_cast<int>(i)) + "[k + 1]";
+                if (constant(r)) {
+                    finals_.push_back(target + " = (k == 0 ? " + scalar(r) + " : 0.0) / (k + 1);");
+                } else {
+                    finals_.push_back(target + " = " + row(node(r)) + "[k] / (k + 1);");
+                }
+            }
+        } catch (const Unsupported& u) {
+            why_ = u.what;
+        }
+    }
+    // Empty when every operation has a recurrence here; otherwise the first that has none.
+    [[nodiscard]] const std::string& unsupported() const { return why_; }
+    [[nodiscard]] int nodes() const { return nodes_; }
+
+    // The jet function's body: constants, rows, the loop.
+    [[nodiscard]] std::string body(const std::string& in) const {
+        std::ostringstream c;
+        c << "    constexpr int N = secular::numeric::taylor_detail::coefficients;\n";
+        for (const auto& line : constants_.temporaries()) c << "    " << line << "\n";
+        for (const auto& line : scalars_) c << "    " << line << "\n";
+        for (int n = 0; n < nodes_; ++n) c << "    double* const " << row(n) << " = w + " << n << " * N;\n";
+        for (std::size_t i = 0; i < flow_.state.size(); ++i) c << "    " << row(static_cast<int>(i)) << "[0] = " << in << "[" << i << "];\n";
+        c << "    for (int k = 0; k < order; ++k) {\n";
+        for (const auto& line : loop_) c << "        " << line << "\n";
+        for (const auto& line : finals_) c << "        " << line << "\n";
+        c << "    }\n";
+        return c.str();
+    }
+
+private:
+    struct Unsupported {
+        std::string what;
+    };
+
+    static std::string row(int n) { return "u" + std::to_string(n); }
+
+    [[nodiscard]] bool constant(const ex& e) const {
+        if (e.has(flow_.time)) return false;
+        for (const auto& s : flow_.state) {
+            if (e.has(s)) return false;
+        }
+        return true;
+    }
+
+    // A constant as a C expression: a literal, or a hoisted `const double`.
+    std::string scalar(const ex& e) {
+        if (GiNaC::is_a<numeric>(e)) {
+            check_doubles(e, "a Taylor coefficient");
+            return "(" + csrc(e) + ")";
+        }
+        if (auto it = scalar_memo_.find(e); it != scalar_memo_.end()) return it->second;
+        const std::string name = "tk" + std::to_string(scalars_.size());
+        scalars_.push_back("const double " + name + " = " + constants_.expression(e.subs(printing_, GiNaC::subs_options::no_pattern)) + ";");
+        scalar_memo_[e] = name;
+        return name;
+    }
+
+    int fresh(const ex& key, const std::string& line) {
+        const int n = nodes_++;
+        memo_[key] = n;
+        std::string code = line;
+        for (std::size_t pos = code.find('@'); pos != std::string::npos; pos = code.find('@', pos)) code.replace(pos, 1, row(n));
+        loop_.push_back(code);
+        return n;
+    }
+
+    // c * a and the sum of such, plus a constant at order 0.
+    int linear(const ex& key, const std::vector<std::pair<std::string, int>>& terms, const std::string& offset) {
+        std::string s;
+        for (const auto& [c, n] : terms) s += (s.empty() ? "" : " + ") + (c == "1" ? "" : c + " * ") + row(n) + "[k]";
+        if (!offset.empty()) s += (s.empty() ? "" : " + ") + std::string("(k == 0 ? ") + offset + " : 0.0)";
+        return fresh(key, "@[k] = " + s + ";");
+    }
+
+    // The Cauchy product of two series, times a constant.
+    int product(const ex& key, int a, int b, const std::string& c) {
+        const std::string scale = c == "1" ? "" : c + " * ";
+        if (a == b) {  // a square: half the terms
+            return fresh(key, "{ double s = 0; for (int j = 0; j < (k + 1) / 2; ++j) s += " + row(a) + "[j] * " + row(a) +
+                                  "[k - j]; s *= 2; if (k % 2 == 0) s += " + row(a) + "[k / 2] * " + row(a) + "[k / 2]; @[k] = " + scale + "s; }");
+        }
+        return fresh(key, "{ double s = 0; for (int j = 0; j <= k; ++j) s += " + row(a) + "[j] * " + row(b) + "[k - j]; @[k] = " + scale + "s; }");
+    }
+
+    // b = a^r, r constant: k a0 b_k = sum_{j<k} (r (k - j) - j) a_{k-j} b_j.
+    int real_power(const ex& key, int a, const std::string& r, const std::string& first) {
+        const std::string A = row(a);
+        return fresh(key, "if (k == 0) { @[0] = " + first + "; } else { double s = 0; for (int j = 0; j < k; ++j) s += (" + r +
+                              " * (k - j) - j) * " + A + "[k - j] * @[j]; @[k] = s / (k * " + A + "[0]); }");
+    }
+
+    int power(const ex& e) {
+        const ex base = e.op(0), x = e.op(1);
+        if (!constant(x)) throw Unsupported{"a power with a non-constant exponent, " + to_string(e)};
+        const int a = node(base);
+        if (GiNaC::is_a<numeric>(x) && GiNaC::ex_to<numeric>(x).is_pos_integer()) {
+            const long n = GiNaC::ex_to<numeric>(x).to_long();
+            if (n == 1) return a;
+            if (n % 2 == 0) {
+                const int half = node(pow(base, n / 2));
+                return product(e, half, half, "1");
+            }
+            return product(e, node(pow(base, n - 1)), a, "1");
+        }
+        const std::string r = scalar(x);
+        std::string first = "std::pow(" + row(a) + "[0], " + r + ")";
+        if (x == -1) first = "1.0 / " + row(a) + "[0]";
+        if (x == GiNaC::numeric(1, 2)) first = "std::sqrt(" + row(a) + "[0])";
+        return real_power(e, a, r, first);
+    }
+
+    // sin/cos (sign -1) or sinh/cosh (sign +1) of a, as a pair: s' = a' c, c' = -+ a' s.
+    int trig(const ex& e, const std::string& name) {
+        const ex arg = e.op(0);
+        const bool hyperbolic = name == "sinh" || name == "cosh";
+        const ex s_key = hyperbolic ? sinh(arg) : sin(arg), c_key = hyperbolic ? cosh(arg) : cos(arg);
+        const int a = node(arg);
+        const std::string A = row(a), S = row(nodes_), C = row(nodes_ + 1);
+        const std::string sign = hyperbolic ? "" : "-";
+        const std::string f0s = hyperbolic ? "std::sinh" : "std::sin", f0c = hyperbolic ? "std::cosh" : "std::cos";
+        std::string line;
+        if (constant(arg.diff(flow_.time)) && !arg.diff(flow_.time).is_zero()) {
+            // A linear function of the time alone (a forcing): one term per order.
+            line = "if (k == 0) { " + S + "[0] = " + f0s + "(" + A + "[0]); " + C + "[0] = " + f0c + "(" + A + "[0]); } else { " + S +
+                   "[k] = " + A + "[1] * " + C + "[k - 1] / k; " + C + "[k] = " + sign + A + "[1] * " + S + "[k - 1] / k; }";
+            bool state_free = true;
+            for (const auto& st : flow_.state) state_free = state_free && !arg.has(st);
+            if (!state_free) line.clear();
+        }
+        if (line.empty()) {
+            line = "if (k == 0) { " + S + "[0] = " + f0s + "(" + A + "[0]); " + C + "[0] = " + f0c + "(" + A +
+                   "[0]); } else { double s = 0, c = 0; for (int j = 1; j <= k; ++j) { s += j * " + A + "[j] * " + C +
+                   "[k - j]; c += j * " + A + "[j] * " + S + "[k - j]; } " + S + "[k] = s / k; " + C + "[k] = " + sign + "c / k; }";
+        }
+        memo_[s_key] = nodes_;
+        memo_[c_key] = nodes_ + 1;
+        nodes_ += 2;
+        loop_.push_back(line);
+        return memo_.at(e);
+    }
+
+    int node(const ex& e) {
+        if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+        if (constant(e)) throw Unsupported{"internal: a constant node " + to_string(e)};
+        if (e == flow_.time) return fresh(e, "@[k] = k == 0 ? " + time_name() + " : (k == 1 ? 1.0 : 0.0);");
+        if (GiNaC::is_a<GiNaC::add>(e)) {
+            ex offset = 0;
+            std::vector<std::pair<std::string, int>> terms;
+            for (const ex& term : canonical_operands(e)) {
+                if (constant(term)) {
+                    offset += term;
+                    continue;
+                }
+                auto [c, rest] = split_constant(term);
+                terms.emplace_back(c.is_equal(1) ? "1" : scalar(c), node(rest));
+            }
+            return linear(e, terms, offset.is_zero() ? "" : scalar(offset));
+        }
+        if (GiNaC::is_a<GiNaC::mul>(e)) {
+            auto [c, rest] = split_constant(e);
+            const std::string scale = c.is_equal(1) ? "1" : scalar(c);
+            if (!GiNaC::is_a<GiNaC::mul>(rest)) return linear(e, {{scale, node(rest)}}, "");
+            const std::vector<ex> factors = canonical_operands(rest);
+            ex partial = factors[0];
+            int acc = node(partial);
+            for (std::size_t i = 1; i < factors.size(); ++i) {
+                const ex next = partial * factors[i];
+                const bool final = i + 1 == factors.size();
+                if (auto it = memo_.find(final ? e : next); it != memo_.end()) {
+                    acc = it->second;
+                } else {
+                    acc = product(final ? e : next, acc, node(factors[i]), final ? scale : "1");
+                }
+                partial = next;
+            }
+            return acc;
+        }
+        if (GiNaC::is_a<GiNaC::power>(e)) return power(e);
+        if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+            const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+            if (name == "sin" || name == "cos" || name == "sinh" || name == "cosh") return trig(e, name);
+            const int a = node(e.op(0));
+            const std::string A = row(a);
+            if (name == "exp") {
+                return fresh(e, "if (k == 0) { @[0] = std::exp(" + A + "[0]); } else { double s = 0; for (int j = 1; j <= k; ++j) s += j * " + A +
+                                    "[j] * @[k - j]; @[k] = s / k; }");
+            }
+            if (name == "log") {
+                return fresh(e, "if (k == 0) { @[0] = std::log(" + A + "[0]); } else { double s = 0; for (int j = 1; j < k; ++j) s += j * @[j] * " +
+                                    A + "[k - j]; @[k] = (" + A + "[k] - s / k) / " + A + "[0]; }");
+            }
+            throw Unsupported{name + " (no Taylor recurrence here), in " + to_string(e)};
+        }
+        throw Unsupported{"no Taylor recurrence for " + to_string(e)};
+    }
+
+    // term = c * rest, c the product of the constant factors.
+    [[nodiscard]] std::pair<ex, ex> split_constant(const ex& term) const {
+        if (!GiNaC::is_a<GiNaC::mul>(term)) return {1, term};
+        ex c = 1, rest = 1;
+        for (const ex& f : canonical_operands(term)) {
+            if (constant(f)) {
+                c *= f;
+            } else {
+                rest *= f;
+            }
+        }
+        return {c, rest};
+    }
+
+    [[nodiscard]] std::string time_name() const {
+        const auto it = printing_.find(flow_.time);
+        return it == printing_.end() ? flow_.time.get_name() : to_string(it->second);
+    }
+
+    const Flow& flow_;
+    const GiNaC::exmap& printing_;
+    Block constants_;
+    std::vector<std::string> scalars_;
+    std::map<ex, std::string, GiNaC::ex_is_less> scalar_memo_;
+    std::map<ex, int, GiNaC::ex_is_less> memo_;
+    std::vector<std::string> loop_;
+    std::vector<std::string> finals_;
+    int nodes_ = 0;
+    std::string why_;
+};
+
 struct FlowNames {
     std::string time, in, out;
 };
@@ -943,6 +1192,14 @@ std::string rhs_signature(const Flow& f, const std::string& suffix, const std::s
 std::string integrator_signature(const Flow& f) {
     return "secular::numeric::IntegrationStats " + f.name +
            "_integrate_dop853(const double* p, double t0, double t_end, std::vector<double>& y, "
+           "const secular::numeric::IntegratorOptions& options, const std::vector<double>& times, "
+           "const secular::numeric::Sampler& sampler)";
+}
+
+// The flow's Taylor entry (GeneratedFlow::integrate_taylor, numeric/taylor.h), in namespace erased.
+std::string taylor_signature(const Flow& f) {
+    return "secular::numeric::IntegrationStats " + f.name +
+           "_integrate_taylor(const double* p, double t0, double t_end, std::vector<double>& y, "
            "const secular::numeric::IntegratorOptions& options, const std::vector<double>& times, "
            "const secular::numeric::Sampler& sampler)";
 }
@@ -1021,6 +1278,16 @@ Files emit(const Model& m, const std::string& basename) {
     }
     h << "// DOP853 (numeric/dop853.h) on each flow, its right-hand side inlined (generated_registry.h).\n";
     for (const auto& f : m.flows) h << integrator_signature(f) << ";\n";
+    // Taylor's method (numeric/taylor.h) on each flow whose operations all have a recurrence.
+    std::vector<std::string> taylor_refusals;
+    for (const auto& f : m.flows) {
+        Spelling sp;
+        sp.parameters(m, fields);
+        sp.state(f.state, flow_names(f).in);
+        sp.time(f.time, flow_names(f).time);
+        taylor_refusals.push_back(TaylorJet(f, sp.map).unsupported());
+        if (taylor_refusals.back().empty()) h << taylor_signature(f) << ";\n";
+    }
     if (!m.rate_names.empty()) h << "void rotor_rates(const double* p, double* rates);\n";
     h << "void initial_amplitudes(const double* y, double* a, const double* p);\n";
     h << "void reconstruct(double t, const double* a, double* y, const double* p);\n";
@@ -1043,7 +1310,13 @@ Files emit(const Model& m, const std::string& basename) {
         h << "    {.name = " << quoted(f.name) << ", .time = " << quoted(f.time_name) << ", .description = " << quoted(f.description)
           << ",\n     .state = " << f.name << "_state, .kinds = " << f.name << "_kinds, .rhs = &erased::" << f.name
           << "_rhs, .jacobian = &erased::" << f.name << "_jacobian,\n     .integrate_dop853 = &erased::" << f.name
-          << "_integrate_dop853, .integrated_rhs = &erased::" << f.name << "_rhs},\n";
+          << "_integrate_dop853, .integrated_rhs = &erased::" << f.name << "_rhs,\n     .integrate_taylor = ";
+        const std::string& refusal = taylor_refusals[static_cast<std::size_t>(&f - m.flows.data())];
+        if (refusal.empty()) {
+            h << "&erased::" << f.name << "_integrate_taylor, .taylor_refusal = \"\"},\n";
+        } else {
+            h << "nullptr, .taylor_refusal = " << quoted(refusal) << "},\n";
+        }
     }
     h << "};\n";
     h << "inline constexpr GeneratedSystem descriptor{\n"
@@ -1059,7 +1332,7 @@ Files emit(const Model& m, const std::string& basename) {
 
     // ---- source
     std::ostringstream c;
-    c << banner.str() << "#include \"" << files.header_name << "\"\n\n#include \"numeric/dop853.h\"\n\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <vector>\n\nnamespace " << ns << " {\n\n";
+    c << banner.str() << "#include \"" << files.header_name << "\"\n\n#include \"numeric/dop853.h\"\n#include \"numeric/taylor.h\"\n\n#include <algorithm>\n#include <cmath>\n#include <limits>\n#include <vector>\n\nnamespace " << ns << " {\n\n";
     for (const auto& f : m.flows) {
         const FlowNames n = flow_names(f);
         Spelling sp;
@@ -1168,6 +1441,26 @@ Files emit(const Model& m, const std::string& basename) {
           << "    auto rhs = [&q](double time, const double* x, double* dxdt) { " << f.name << "_rhs_inline(time, x, dxdt, q); };\n"
           << "    auto sample = [&sampler](double time, const double* x) {\n        if (sampler) sampler(time, x);\n    };\n"
           << "    return secular::numeric::integrate_dop853_fixed<" << f.state.size() << ">(rhs, t0, t_end, y, options, times, sample);\n}\n";
+    }
+    for (const auto& f : m.flows) {
+        Spelling sp;
+        sp.parameters(m, fields);
+        sp.state(f.state, "x");
+        sp.time(f.time, "time");
+        const TaylorJet jet(f, sp.map);
+        if (!jet.unsupported().empty()) {
+            c << "// " << f.name << ": no Taylor entry: " << comment_text(jet.unsupported()) << "\n";
+            continue;
+        }
+        // The jet inline (its rows in w, the states first), and the driver instantiated on it.
+        c << "namespace {\ninline void " << f.name << "_taylor_jet([[maybe_unused]] double time, const double* x, int order, double* w, "
+          << "[[maybe_unused]] const Parameters& p) {\n" << jet.body("x") << "}\n}  // namespace\n";
+        c << taylor_signature(f) << " {\n"
+          << "    const Parameters q = parameters_from(p);\n"
+          << "    std::vector<double> work(" << jet.nodes() << " * secular::numeric::taylor_detail::coefficients);\n"
+          << "    auto jet = [&q](double time, const double* x, int order, double* w) { " << f.name << "_taylor_jet(time, x, order, w, q); };\n"
+          << "    auto sample = [&sampler](double time, const double* x) {\n        if (sampler) sampler(time, x);\n    };\n"
+          << "    return secular::numeric::integrate_taylor_fixed<" << f.state.size() << ">(jet, t0, t_end, y, options, times, sample, work.data());\n}\n";
     }
     if (!m.rate_names.empty()) {
         c << "void rotor_rates(const double* p, double* rates) {\n";

@@ -51,7 +51,7 @@ endif()
 # test_trust_cache runs `secular certify` on planted, damaged and shared caches; test_trust_certify
 # runs `secular certify` (its options, exit statuses).
 foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
-                  test_trust_inputs test_trust_inject test_functions)
+                  test_trust_inputs test_trust_inject test_functions test_taylor)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
@@ -59,7 +59,7 @@ foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache test
 endforeach()
 
 # The numeric module's tests (integrators, envelopes, simulate end to end).
-foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet test_trust_inject)
+foreach(test_name test_integrator test_envelope test_simulate test_figures test_floquet test_trust_inject test_taylor)
   if(TARGET ${test_name})
     target_link_libraries(${test_name} PRIVATE secular_numeric)
   endif()
@@ -71,7 +71,7 @@ endif()
 
 # The build-time generated systems (numeric/generated.cmake): a test of the generator, and
 # fixtures for the tests of certification, comparison and the integrators.
-foreach(test_name test_codegen test_compare test_certify test_integrator)
+foreach(test_name test_codegen test_compare test_certify test_integrator test_taylor)
   if(TARGET ${test_name})
     target_link_libraries(${test_name} PRIVATE secular_generated)
   endif()

@@ -1,0 +1,198 @@
+// Taylor's method on the recurrences generated from a spec (numeric/taylor.h, symbolic/codegen.cpp):
+// against closed-form solutions (the harmonic oscillator, exponential growth, a polynomial ODE
+// of Bernoulli's kind), against the generated DOP853 on the paper's and the textbook specs,
+// dense output (sampling does not change the steps), and its refusals.
+#include "numeric/generated_integrate.h"
+#include "numeric/generated_registry.h"
+#include "numeric/jit/compiled_system.h"
+#include "numeric/taylor.h"
+#include "symbolic/codegen.h"
+#include "symbolic/multiple_scales.h"
+#include "symbolic/spec.h"
+#include "shell.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace secular;
+using namespace secular::numeric;
+namespace fs = std::filesystem;
+
+CompiledSystem compiled(const std::string& relative) {
+    const Spec spec = load_spec(std::string(SECULAR_SOURCE_DIR) + "/" + relative);
+    return CompiledSystem::load(spec, [&spec] { return codegen::build_model(spec, derive(spec)); });
+}
+
+IntegratorOptions at(const std::string& method, double tol) {
+    IntegratorOptions o;
+    o.method = method;
+    o.rtol = tol;
+    o.atol = tol;
+    return o;
+}
+
+double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    return d;
+}
+
+// damped_linear: u'' = -u - 2 eps mu u'. With mu = 0 the harmonic oscillator, u = cos t;
+// sampled at 401 times between the steps (dense output), long steps.
+TEST(TaylorClosedForm, HarmonicOscillatorIsCosineAtEverySample) {
+    const CompiledSystem c = compiled("tests/specs/textbook/damped_linear.yaml");
+    const auto& full = c.system().full();
+    ASSERT_TRUE(full.has_taylor()) << full.taylor_refusal;
+    const std::vector<double> p{0.1, 0.0};
+    const std::vector<double> times = uniform_times(0, 200, 401);
+    IntegrationStats stats;
+    const Trajectory tr = integrate_flow_trajectory(full, p, 0, {1.0, 0.0}, times, at("taylor", 1e-14), &stats);
+    ASSERT_EQ(tr.t.size(), times.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        worst = std::max(worst, std::abs(tr.at(i, 0) - std::cos(tr.t[i])));
+        worst = std::max(worst, std::abs(tr.at(i, 1) + std::sin(tr.t[i])));
+    }
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_EQ(stats.method, "taylor");
+    // Steps of about 1 (order 18 at 1e-14): far fewer than the 400 output intervals.
+    EXPECT_LT(stats.steps, 300);
+    EXPECT_GT(stats.steps, 100);
+}
+
+// Negative damping: u = exp(s t) (cos(w t) - (s/w) sin(w t)), s = -eps mu, w = sqrt(1 - s^2),
+// growing by e^20; and the slow flow a' = -eps mu a, pure exponential growth.
+TEST(TaylorClosedForm, ExponentialGrowth) {
+    const CompiledSystem c = compiled("tests/specs/textbook/damped_linear.yaml");
+    const double eps = 0.1, mu = -0.5, s = -eps * mu, w = std::sqrt(1 - s * s), t_end = 400;
+    const std::vector<double> p{eps, mu};
+    std::vector<double> y{1.0, 0.0};
+    integrate_flow(c.system().full(), p, 0, t_end, y, at("taylor", 1e-15));
+    const double u = std::exp(s * t_end) * (std::cos(w * t_end) - s / w * std::sin(w * t_end));
+    const double du = std::exp(s * t_end) * (-(s * s / w + w) * std::sin(w * t_end));
+    const double scale = std::exp(s * t_end);
+    EXPECT_LT(std::abs(y[0] - u) / scale, 1e-11) << y[0] << " vs " << u;
+    EXPECT_LT(std::abs(y[1] - du) / scale, 1e-11) << y[1] << " vs " << du;
+
+    const auto& slow = c.system().slow();
+    ASSERT_TRUE(slow.has_taylor()) << slow.taylor_refusal;
+    std::vector<double> a{0.3, -0.2};
+    integrate_flow(slow, p, 0, t_end, a, at("taylor", 1e-15));
+    EXPECT_NEAR(a[0] / (0.3 * std::exp(s * t_end)), 1.0, 1e-12);
+    EXPECT_NEAR(a[1] / (-0.2 * std::exp(s * t_end)), 1.0, 1e-12);
+}
+
+// van der Pol's polar flow, R' = R/2 - R^3/2 (a cubic, Bernoulli's equation):
+// R(T)^2 = 1 / (1 + (1/R0^2 - 1) e^{-T}); phi' = 0.
+TEST(TaylorClosedForm, PolynomialBernoulliEquation) {
+    const CompiledSystem c = compiled("tests/specs/textbook/van_der_pol.yaml");
+    const generated::GeneratedFlow* polar = c.system().flow("slow_polar");
+    ASSERT_NE(polar, nullptr);
+    ASSERT_TRUE(polar->has_taylor()) << polar->taylor_refusal;
+    const double r0 = 0.05;
+    const std::vector<double> times = uniform_times(0, 30, 301);
+    const Trajectory tr = integrate_flow_trajectory(*polar, {0.1}, 0, {r0, 0.0}, times, at("taylor", 1e-14));
+    double worst = 0;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        const double exact = 1 / std::sqrt(1 + (1 / (r0 * r0) - 1) * std::exp(-tr.t[i]));
+        worst = std::max(worst, std::abs(tr.at(i, 0) - exact));
+        EXPECT_EQ(tr.at(i, 1), 0.0);
+    }
+    EXPECT_LT(worst, 1e-12);
+}
+
+// Every flow of the paper's systems (sin, cos, products, the parametric forcing cos(2t)) has a
+// Taylor entry, and it agrees with the generated DOP853 at a tight tolerance.
+TEST(TaylorAgainstDop853, PaperSystemsEveryFlow) {
+    for (const auto& sys : generated::generated_systems()) {
+        for (const auto& flow : sys.flows) {
+            SCOPED_TRACE(std::string(sys.name) + " " + std::string(flow.name));
+            ASSERT_TRUE(flow.has_taylor()) << flow.taylor_refusal;
+            std::vector<double> p(sys.parameters.size(), 0.3);
+            p[0] = 0.1;
+            std::vector<double> y0(flow.dimension());
+            for (std::size_t i = 0; i < y0.size(); ++i) y0[i] = 0.1 + 0.05 * static_cast<double>(i);
+            std::vector<double> a = y0, b = y0;
+            integrate_flow(flow, p, 0, 50, a, at("dop853", 1e-14));
+            const IntegrationStats s = integrate_flow(flow, p, 0, 50, b, at("taylor", 1e-14));
+            EXPECT_EQ(s.method, "taylor");
+            double scale = 1;
+            for (const double v : a) scale = std::max(scale, std::abs(v));
+            EXPECT_LT(max_abs_diff(a, b) / scale, 1e-9) << "scale " << scale;
+        }
+    }
+}
+
+// Dense output: the output times are read off the series, so sampling 2000 times changes
+// neither the steps nor the end state (DOP853 lands on each and takes more steps).
+TEST(TaylorDenseOutput, SamplingChangesNeitherStepsNorEndState) {
+    const generated::GeneratedSystem* sys = generated::find_generated_system("dimer_well");
+    ASSERT_NE(sys, nullptr);
+    const std::vector<double> p{0.224, 0.158};
+    const std::vector<double> y0{0.0, 0.32305739428157343, 0.0, 0.3103835047163428};
+    std::vector<double> plain = y0, sampled = y0;
+    const IntegrationStats a = integrate_flow(sys->full(), p, 0, 2000, plain, at("taylor", 1e-13));
+    long samples = 0;
+    const IntegrationStats b = integrate_flow(sys->full(), p, 0, 2000, sampled, at("taylor", 1e-13), uniform_times(0, 2000, 2001),
+                                              [&samples](double, const double*) { ++samples; });
+    EXPECT_EQ(samples, 2001);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(plain, sampled);
+    std::vector<double> reference = y0;
+    integrate_flow(sys->full(), p, 0, 2000, reference, at("dop853", 1e-14));
+    EXPECT_LT(max_abs_diff(plain, reference), 1e-9);
+}
+
+TEST(TaylorRefusal, IntegrateOnABareRightHandSideIsRefused) {
+    OdeSystem s;
+    s.dim = 1;
+    s.rhs = [](double, const double* y, double* f) { f[0] = y[0]; };
+    std::vector<double> y{1};
+    EXPECT_THROW(integrate(s, 0, 1, y, at("taylor", 1e-10)), std::invalid_argument);
+}
+
+TEST(TaylorRefusal, OrderFromTheTolerance) {
+    EXPECT_EQ(taylor_detail::order_for(1e-15), 19);  // -ln(1e-15)/2 + 1 = 18.3
+    EXPECT_EQ(taylor_detail::order_for(1e-8), 11);
+    EXPECT_EQ(taylor_detail::order_for(0.5), 4);
+    EXPECT_EQ(taylor_detail::order_for(1e-300), taylor_detail::max_order);
+}
+
+// The textbook specs through `secular simulate`: taylor and dop853 end at the same state
+// (both at 1e-13 over the certify horizon), on flows with sin (pendulum), sinh, a forcing
+// cos(w t) (forced Duffing), a parametric cos(2 t) (Mathieu, second tongue), velocity products (van der Pol).
+TEST(TaylorAgainstDop853, TextbookSpecsThroughSimulate) {
+    const fs::path tmp = fs::temp_directory_path();
+    for (const std::string name : {"pendulum", "sinh_oscillator", "forced_duffing", "mathieu_second_tongue", "van_der_pol"}) {
+        SCOPED_TRACE(name);
+        const std::string spec = std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/" + name + ".yaml";
+        std::vector<double> finals[2];
+        int i = 0;
+        for (const std::string method : {"dop853", "taylor"}) {
+            const test::CliRun r = test::run_cli(SECULAR_EXE, "simulate " + test::quoted(spec) + " --method " + method + " --rtol 1e-13 --atol 1e-13",
+                                                 SECULAR_SOURCE_DIR, tmp / ("taylor_" + name + ".err"), 120);
+            ASSERT_EQ(r.status, 0) << test::slurp(tmp / ("taylor_" + name + ".err"));
+            ASSERT_NE(r.out.find("\"method\": \"" + method + "\""), std::string::npos) << r.out;
+            // The final state's numbers, in order.
+            const std::size_t at_final = r.out.find("\"final\"");
+            ASSERT_NE(at_final, std::string::npos);
+            const std::size_t close = r.out.find('}', at_final);
+            std::string block = r.out.substr(at_final, close - at_final);
+            for (std::size_t pos = block.find("\": "); pos != std::string::npos; pos = block.find("\": ", pos + 1)) {
+                finals[i].push_back(std::strtod(block.c_str() + pos + 3, nullptr));
+            }
+            ++i;
+        }
+        ASSERT_EQ(finals[0].size(), finals[1].size());
+        ASSERT_GE(finals[0].size(), 3U);  // the "final" key itself, then the state
+        EXPECT_LT(max_abs_diff(finals[0], finals[1]), 1e-8);
+    }
+}
+
+}  // namespace
