@@ -33,3 +33,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_floquet.cpp)
   target_link_libraries(bench_floquet PRIVATE secular_paper benchmark::benchmark)
   target_compile_options(bench_floquet PRIVATE ${SECULAR_WARNINGS})
 endif()
+
+# Issue 26's anchor: taylor, dop853, CVODE and Odeint's rkf78 on the dimer to 1e-8, in process
+# and through `secular simulate`, and the free Duffing's energy drift under taylor.
+add_executable(bench_anchor bench_anchor.cpp)
+target_link_libraries(bench_anchor PRIVATE secular_generated)
+target_compile_options(bench_anchor PRIVATE ${SECULAR_WARNINGS})
+target_compile_definitions(bench_anchor PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -436,8 +436,10 @@ IntegrationStats integrate_dop853(Rhs&& rhs, int dim, double t0, double t_end, s
     stats.method = "dop853";
     stats.t_reached = t0;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     dop853_detail::run_any(rhs, dim, t0, t_end, y.data(), options, times, sample, stats);
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.cpu_s = process_cpu_seconds() - cpu_start;
     return stats;
 }
 
@@ -455,8 +457,10 @@ IntegrationStats integrate_dop853_fixed(Rhs&& rhs, double t0, double t_end, std:
     stats.method = "dop853";
     stats.t_reached = t0;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     dop853_detail::run<dop853_detail::storage_for(Dim)>(rhs, Dim, t0, t_end, y.data(), options, times, sample, stats);
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.cpu_s = process_cpu_seconds() - cpu_start;
     return stats;
 }
 

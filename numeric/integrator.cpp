@@ -75,6 +75,7 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
     };
     detail::Run run{system, t0, t_end, y, options, times, times.empty() ? sampler : polled, stats};
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     const std::string& m = stats.method;
     if (m == "dop853") {
         detail::integrate_explicit(m, run);
@@ -86,6 +87,7 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
         detail::integrate_arkode(m, run);
     }
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.cpu_s = process_cpu_seconds() - cpu_start;
     return stats;
 }
 

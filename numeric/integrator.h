@@ -31,6 +31,7 @@
 
 #include "numeric/ode_system.h"
 
+#include <ctime>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -55,6 +56,9 @@ struct IntegrationStats {
     long failed_steps = 0;  // rejected by the error test (or a failed corrector)
     long jacobian_evals = 0;
     double wall_s = 0;
+    // The process's CPU time during the call (std::clock): on a shared machine the wall time
+    // counts the other processes' turns too.
+    double cpu_s = 0;
     double t_reached = 0;
     // dop853: the time at which Hairer's stiffness test (|h lambda| past the stability boundary
     // on 15 accepted steps, tested every 1000 steps and then on each) first fired; -1: never.
@@ -86,6 +90,9 @@ private:
     double t_;
     std::string reason_;
 };
+
+// std::clock() in seconds, for IntegrationStats::cpu_s.
+inline double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Called at each requested output time with the state there (dim entries).
 using Sampler = std::function<void(double t, const double* y)>;

@@ -67,6 +67,7 @@ IntegrationStats integrate_taylor_fixed(Jet&& jet, double t0, double t_end, std:
     stats.method = "taylor";
     stats.t_reached = t0;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     const int p = taylor_detail::order_for(std::min(options.rtol, options.atol));
     const double safety = std::exp(-0.7 / (p - 1));
     double out[Dim > 0 ? Dim : 1];
@@ -125,6 +126,7 @@ IntegrationStats integrate_taylor_fixed(Jet&& jet, double t0, double t_end, std:
         }
     }
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.cpu_s = process_cpu_seconds() - cpu_start;
     return stats;
 }
 

@@ -398,7 +398,9 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         j["compiled_code"] = {{"library", compiled_code->library().string()},
                 {"from_cache", compiled_code->origin() == numeric::CompiledOrigin::cache},
                 {"spec_hash", std::string(generated_system->spec_hash)},  // the text the code was generated from
-                {"integrator", numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853" : "through the generated rhs"}};
+                {"integrator", options.method == "taylor"                        ? "generated Taylor recurrences"
+                               : numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853"
+                                                                               : "through the generated rhs"}};
     } else {
         j["rhs_backend_note"] = not_compiled + (rhs.fallback_reason().empty() ? "" : "; " + rhs.fallback_reason());
     }
@@ -408,6 +410,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     j["steps"] = stats.steps;
     j["failed_steps"] = stats.failed_steps;
     j["wall_s"] = stats.wall_s;
+    j["cpu_s"] = stats.cpu_s;
     if (stats.stiff_from >= 0) j["stiff_from"] = stats.stiff_from;  // the stiffness test of dop853 fired
     j["conservative"] = conservative.conservative;
     if (energy) {
