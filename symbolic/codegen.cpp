@@ -1129,6 +1129,16 @@ private:
                 return fresh(e, "if (k == 0) { @[0] = std::exp(" + A + "[0]); } else { double s = 0; for (int j = 1; j <= k; ++j) s += j * " + A +
                                     "[j] * @[k - j]; @[k] = s / k; }");
             }
+            if (name == "tanh") {
+                // th' = a' (1 - th^2): th_k from v = 1 - th^2 up to k - 1, then v_k from th up to k.
+                const std::string T = row(nodes_), V = row(nodes_ + 1);
+                memo_[e] = nodes_;
+                nodes_ += 2;
+                loop_.push_back("if (k == 0) { " + T + "[0] = std::tanh(" + A + "[0]); } else { double s = 0; for (int j = 1; j <= k; ++j) s += j * " + A +
+                                "[j] * " + V + "[k - j]; " + T + "[k] = s / k; }");
+                loop_.push_back("{ double s = 0; for (int j = 0; j <= k; ++j) s += " + T + "[j] * " + T + "[k - j]; " + V + "[k] = (k == 0 ? 1.0 : 0.0) - s; }");
+                return memo_.at(e);
+            }
             if (name == "log") {
                 return fresh(e, "if (k == 0) { @[0] = std::log(" + A + "[0]); } else { double s = 0; for (int j = 1; j < k; ++j) s += j * @[j] * " +
                                     A + "[k - j]; @[k] = (" + A + "[k] - s / k) / " + A + "[0]; }");

@@ -166,18 +166,20 @@ TEST(TaylorRefusal, OrderFromTheTolerance) {
 
 // The textbook specs through `secular simulate`: taylor and dop853 end at the same state
 // (both at 1e-13 over the certify horizon), on flows with sin (pendulum), sinh, a forcing
-// cos(w t) (forced Duffing), a parametric cos(2 t) (Mathieu, second tongue), velocity products (van der Pol).
+// cos(w t) (forced Duffing), a parametric cos(2 t) (Mathieu, second tongue), velocity products (van der Pol),
+// and tanh, a quotient and a square root (tests/specs/taylor/tanh_oscillator.yaml).
 TEST(TaylorAgainstDop853, TextbookSpecsThroughSimulate) {
     const fs::path tmp = fs::temp_directory_path();
-    for (const std::string name : {"pendulum", "sinh_oscillator", "forced_duffing", "mathieu_second_tongue", "van_der_pol"}) {
+    for (const std::string name : {"textbook/pendulum", "textbook/sinh_oscillator", "textbook/forced_duffing", "textbook/mathieu_second_tongue",
+                                   "textbook/van_der_pol", "taylor/tanh_oscillator"}) {
         SCOPED_TRACE(name);
-        const std::string spec = std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/" + name + ".yaml";
+        const std::string spec = std::string(SECULAR_SOURCE_DIR) + "/tests/specs/" + name + ".yaml";
         std::vector<double> finals[2];
         int i = 0;
         for (const std::string method : {"dop853", "taylor"}) {
             const test::CliRun r = test::run_cli(SECULAR_EXE, "simulate " + test::quoted(spec) + " --method " + method + " --rtol 1e-13 --atol 1e-13",
-                                                 SECULAR_SOURCE_DIR, tmp / ("taylor_" + name + ".err"), 120);
-            ASSERT_EQ(r.status, 0) << test::slurp(tmp / ("taylor_" + name + ".err"));
+                                                 SECULAR_SOURCE_DIR, tmp / "taylor_simulate.err", 120);
+            ASSERT_EQ(r.status, 0) << test::slurp(tmp / "taylor_simulate.err");
             ASSERT_NE(r.out.find("\"method\": \"" + method + "\""), std::string::npos) << r.out;
             // The final state's numbers, in order.
             const std::size_t at_final = r.out.find("\"final\"");
@@ -193,6 +195,43 @@ TEST(TaylorAgainstDop853, TextbookSpecsThroughSimulate) {
         ASSERT_GE(finals[0].size(), 3U);  // the "final" key itself, then the state
         EXPECT_LT(max_abs_diff(finals[0], finals[1]), 1e-8);
     }
+}
+
+// certify --method taylor: both runs by Taylor's method, the verdict of the default's.
+TEST(TaylorCertify, VanDerPolKeepsItsVerdict) {
+    const fs::path tmp = fs::temp_directory_path();
+    const std::string spec = test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/van_der_pol.yaml");
+    const test::CliRun r = test::run_cli(SECULAR_EXE, "certify " + spec + " --method taylor --strict", SECULAR_SOURCE_DIR, tmp / "taylor_certify.err", 120);
+    EXPECT_EQ(r.status, 0) << test::slurp(tmp / "taylor_certify.err");
+    EXPECT_NE(r.out.find("verdict: certified"), std::string::npos) << r.out;
+}
+
+// An operation without a recurrence (tan: no spec may use it today, so a model built by hand):
+// no Taylor entry, and the refusal names it; the other flow keeps its entry.
+TEST(TaylorRefusal, AnOperationWithoutRecurrenceHasNoEntry) {
+    codegen::Model m;
+    m.name = "refusal";
+    m.parameter_names = {"eps"};
+    m.parameters = {GiNaC::realsymbol("eps")};
+    codegen::Flow full, slow;
+    full.name = "full";
+    full.time_name = "t";
+    full.state_names = {"u", "diff(u,t)"};
+    full.kinds = {codegen::Kind::coordinate, codegen::Kind::velocity};
+    full.state = {GiNaC::realsymbol("u"), GiNaC::realsymbol("du")};
+    full.rhs = {full.state[1], -GiNaC::tan(full.state[0]) * m.parameters[0]};
+    slow.name = "slow";
+    slow.time_name = "t";
+    slow.state_names = {"Re(A)"};
+    slow.kinds = {codegen::Kind::amplitude_re};
+    slow.state = {GiNaC::realsymbol("a")};
+    slow.rhs = {-slow.state[0] * m.parameters[0]};
+    m.flows = {full, slow};
+    const codegen::Files f = codegen::emit(m);
+    EXPECT_NE(f.header.find(".integrate_taylor = nullptr, .taylor_refusal = \"tan (no Taylor recurrence here), in tan(u)\""), std::string::npos)
+        << f.header;
+    EXPECT_NE(f.source.find("// full: no Taylor entry: tan"), std::string::npos);
+    EXPECT_NE(f.header.find(".integrate_taylor = &erased::slow_integrate_taylor"), std::string::npos);
 }
 
 }  // namespace
