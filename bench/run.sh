@@ -8,6 +8,9 @@
 #   bench/run.sh integrate [--rounds=N]      # only the integrators: bench/bench_integrate
 #                                            # (docs/numerics.md; a few minutes, most of it in
 #                                            # the slow methods' tolerance scans)
+#   bench/run.sh anchor [--rounds=N] [--periods=N]  # taylor, dop853, CVODE, rkf78 on the dimer to
+#                                            # 1e-8, in process and through simulate, and the
+#                                            # free Duffing's energy drift (docs/taylor.md)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,6 +22,15 @@ paper_specs=(derivations/parametric_duffing.yaml derivations/dimer_well.yaml der
 
 echo "== configure and build (Release) in $build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [[ ${1:-} == anchor ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target bench_anchor secular; then
+        echo "bench/run.sh: cannot build bench_anchor" >&2
+        exit 3
+    fi
+    echo "== issue 26's anchor: $build/bench/bench_anchor --secular=$build/secular $*"
+    exec "$build/bench/bench_anchor" --secular="$build/secular" "$@"
+fi
 if [[ ${1:-} == integrate ]]; then
     shift
     if ! cmake --build "$build" -j"$jobs" --target bench_integrate; then

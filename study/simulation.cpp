@@ -334,6 +334,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     if (energy) observed.reserve(times.size() * names.size());
     const auto start = std::chrono::steady_clock::now();
     auto last_report = start;
+    unsigned sampled = 0;
     const numeric::Sampler sampler = [&](double t, const double* y) {
         if (csv) {
             table << t;
@@ -341,6 +342,8 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
             table << '\n';
         }
         if (energy) observed.insert(observed.end(), y, y + names.size());  // energy afterwards, not timed
+        // The clock every 256th sample: at 64000 samples a call each was a few percent of the run.
+        if ((++sampled & 255U) != 0) return;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_report > std::chrono::seconds(2)) {  // long runs show progress
             last_report = now;
