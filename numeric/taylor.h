@@ -70,7 +70,7 @@ IntegrationStats integrate_taylor_fixed(Jet&& jet, double t0, double t_end, std:
     const double cpu_start = process_cpu_seconds();
     const int p = taylor_detail::order_for(std::min(options.rtol, options.atol));
     const double safety = std::exp(-0.7 / (p - 1));
-    double out[Dim > 0 ? Dim : 1];
+    double out[static_cast<std::size_t>(Dim > 0 ? Dim : 1)];
     double t = t0, carry = 0;  // compensated sum of the steps: 1e7 steps keep t to an ulp or so
     std::size_t next = 0;
     for (;;) {

@@ -165,12 +165,12 @@ TEST(TaylorRefusal, OrderFromTheTolerance) {
 }
 
 // The textbook specs through `secular simulate`: taylor and dop853 end at the same state
-// (both at 1e-13 over the certify horizon), on flows with sin (pendulum), sinh, a forcing
+// (both at 1e-13 over the certify horizon), on flows with sinh (sin and cos: the paper's systems above), a forcing
 // cos(w t) (forced Duffing), a parametric cos(2 t) (Mathieu, second tongue), velocity products (van der Pol),
 // and tanh, a quotient and a square root (tests/specs/taylor/tanh_oscillator.yaml).
 TEST(TaylorAgainstDop853, TextbookSpecsThroughSimulate) {
     const fs::path tmp = fs::temp_directory_path();
-    for (const std::string name : {"textbook/pendulum", "textbook/sinh_oscillator", "textbook/forced_duffing", "textbook/mathieu_second_tongue",
+    for (const std::string name : {"textbook/sinh_oscillator", "textbook/forced_duffing", "textbook/mathieu_second_tongue",
                                    "textbook/van_der_pol", "taylor/tanh_oscillator"}) {
         SCOPED_TRACE(name);
         const std::string spec = std::string(SECULAR_SOURCE_DIR) + "/tests/specs/" + name + ".yaml";
