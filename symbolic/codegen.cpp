@@ -938,6 +938,12 @@ public:
             why_ = "the flow has no state";
             return;
         }
+        // The flows that simulate and certify integrate; the analysis' forms are integrated
+        // by the figures through integrate() (each entry costs compile time, ~0.1 s a flow).
+        if (f.name != "full" && f.name != "slow") {
+            why_ = "Taylor recurrences are generated for the full and slow flows only";
+            return;
+        }
         try {
             for (std::size_t i = 0; i < f.rhs.size(); ++i) {
                 const ex r = f.rhs[i];
@@ -1288,7 +1294,7 @@ Files emit(const Model& m, const std::string& basename) {
     }
     h << "// DOP853 (numeric/dop853.h) on each flow, its right-hand side inlined (generated_registry.h).\n";
     for (const auto& f : m.flows) h << integrator_signature(f) << ";\n";
-    // Taylor's method (numeric/taylor.h) on each flow whose operations all have a recurrence.
+    // Taylor's method (numeric/taylor.h) on the full and slow flows when their operations all have a recurrence.
     std::vector<std::string> taylor_refusals;
     for (const auto& f : m.flows) {
         Spelling sp;

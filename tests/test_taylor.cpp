@@ -88,30 +88,35 @@ TEST(TaylorClosedForm, ExponentialGrowth) {
     EXPECT_NEAR(a[1] / (-0.2 * std::exp(s * t_end)), 1.0, 1e-12);
 }
 
-// van der Pol's polar flow, R' = R/2 - R^3/2 (a cubic, Bernoulli's equation):
-// R(T)^2 = 1 / (1 + (1/R0^2 - 1) e^{-T}); phi' = 0.
+// van der Pol's slow flow from a real amplitude, A' = eps (A/2 - |A|^2 A/2): its radius obeys
+// Bernoulli's cubic R' = eps (R/2 - R^3/2), R(t)^2 = 1 / (1 + (1/R0^2 - 1) e^{-eps t}); Im(A) stays 0.
 TEST(TaylorClosedForm, PolynomialBernoulliEquation) {
     const CompiledSystem c = compiled("tests/specs/textbook/van_der_pol.yaml");
-    const generated::GeneratedFlow* polar = c.system().flow("slow_polar");
-    ASSERT_NE(polar, nullptr);
-    ASSERT_TRUE(polar->has_taylor()) << polar->taylor_refusal;
-    const double r0 = 0.05;
-    const std::vector<double> times = uniform_times(0, 30, 301);
-    const Trajectory tr = integrate_flow_trajectory(*polar, {0.1}, 0, {r0, 0.0}, times, at("taylor", 1e-14));
+    const generated::GeneratedFlow& slow = c.system().slow();
+    ASSERT_TRUE(slow.has_taylor()) << slow.taylor_refusal;
+    const double r0 = 0.05, eps = 0.1;
+    const std::vector<double> times = uniform_times(0, 300, 301);
+    const Trajectory tr = integrate_flow_trajectory(slow, {eps}, 0, {r0, 0.0}, times, at("taylor", 1e-14));
     double worst = 0;
     for (std::size_t i = 0; i < tr.t.size(); ++i) {
-        const double exact = 1 / std::sqrt(1 + (1 / (r0 * r0) - 1) * std::exp(-tr.t[i]));
+        const double exact = 1 / std::sqrt(1 + (1 / (r0 * r0) - 1) * std::exp(-eps * tr.t[i]));
         worst = std::max(worst, std::abs(tr.at(i, 0) - exact));
         EXPECT_EQ(tr.at(i, 1), 0.0);
     }
     EXPECT_LT(worst, 1e-12);
+    // The analysis' forms have no Taylor entry (compile time), and say so.
+    const generated::GeneratedFlow* polar = c.system().flow("slow_polar");
+    ASSERT_NE(polar, nullptr);
+    EXPECT_FALSE(polar->has_taylor());
+    EXPECT_EQ(polar->taylor_refusal, "Taylor recurrences are generated for the full and slow flows only");
 }
 
-// Every flow of the paper's systems (sin, cos, products, the parametric forcing cos(2t)) has a
-// Taylor entry, and it agrees with the generated DOP853 at a tight tolerance.
-TEST(TaylorAgainstDop853, PaperSystemsEveryFlow) {
+// The full and slow flows of the paper's systems (sin, cos, products, the parametric forcing
+// cos(2t), slow phase factors cos(eps^2 t)) have a Taylor entry, and it agrees with the
+// generated DOP853 at a tight tolerance.
+TEST(TaylorAgainstDop853, PaperSystemsFullAndSlowFlows) {
     for (const auto& sys : generated::generated_systems()) {
-        for (const auto& flow : sys.flows) {
+        for (const auto& flow : {sys.full(), sys.slow()}) {
             SCOPED_TRACE(std::string(sys.name) + " " + std::string(flow.name));
             ASSERT_TRUE(flow.has_taylor()) << flow.taylor_refusal;
             std::vector<double> p(sys.parameters.size(), 0.3);
@@ -231,7 +236,7 @@ TEST(TaylorRefusal, AnOperationWithoutRecurrenceHasNoEntry) {
     EXPECT_NE(f.header.find(".integrate_taylor = nullptr, .taylor_refusal = \"tan (no Taylor recurrence here), in tan(u)\""), std::string::npos)
         << f.header;
     EXPECT_NE(f.source.find("// full: no Taylor entry: tan"), std::string::npos);
-    EXPECT_NE(f.header.find(".integrate_taylor = &erased::slow_integrate_taylor"), std::string::npos);
+    EXPECT_NE(f.header.find(".integrate_taylor = &erased::slow_integrate_taylor"), std::string::npos) << f.header;
 }
 
 }  // namespace
