@@ -22,7 +22,8 @@ std::vector<double> Trajectory::component(int index) const {
 const std::vector<std::string>& method_names() {
     static const std::vector<std::string> names{
         "auto",          "dop853",     "rkf78",    "dopri5",   "bulirsch-stoer",           "cvode-adams",
-        "cvode-bdf",     "arkode-rkf78", "arkode-dp5", "arkode-fehlberg78-builtin", "arkode-verner65-builtin"};
+        "cvode-bdf",     "arkode-rkf78", "arkode-dp5", "arkode-fehlberg78-builtin", "arkode-verner65-builtin",
+        "taylor"};
     return names;
 }
 
@@ -47,6 +48,11 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
         for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
         throw std::invalid_argument("unknown integration method '" + options.method + "' (one of: " + list + ")");
     }
+    if (options.method == "taylor") {
+        // Its recurrences are generated from the expressions (numeric/taylor.h): a flow of a
+        // spec has them (numeric/generated_integrate.h), a bare right-hand side does not.
+        throw std::invalid_argument("integrate: taylor integrates the flows generated from a spec (integrate_flow), not a bare right-hand side");
+    }
     if (system.dim <= 0 || !system.rhs) throw std::invalid_argument("integrate: empty system");
     if (static_cast<int>(y.size()) != system.dim) throw std::invalid_argument("integrate: the initial state has the wrong size");
     if (!(t_end > t0) || !std::isfinite(t0) || !std::isfinite(t_end))
@@ -69,6 +75,7 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
     };
     detail::Run run{system, t0, t_end, y, options, times, times.empty() ? sampler : polled, stats};
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     const std::string& m = stats.method;
     if (m == "dop853") {
         detail::integrate_explicit(m, run);
@@ -80,6 +87,7 @@ IntegrationStats integrate(const OdeSystem& system, double t0, double t_end, std
         detail::integrate_arkode(m, run);
     }
     stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.cpu_s = process_cpu_seconds() - cpu_start;
     return stats;
 }
 

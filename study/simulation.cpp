@@ -351,6 +351,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     if (energy) observed.reserve(times.size() * names.size());
     const auto start = std::chrono::steady_clock::now();
     auto last_report = start;
+    unsigned sampled = 0;
     const numeric::Sampler sampler = [&](double t, const double* y) {
         if (csv) {
             table << t;
@@ -358,6 +359,8 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
             table << '\n';
         }
         if (energy) observed.insert(observed.end(), y, y + names.size());  // energy afterwards, not timed
+        // The clock every 256th sample: at 64000 samples a call each was a few percent of the run.
+        if ((++sampled & 255U) != 0) return;
         const auto now = std::chrono::steady_clock::now();
         if (now - last_report > std::chrono::seconds(2)) {  // long runs show progress
             last_report = now;
@@ -367,6 +370,12 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         }
     };
 
+    if (c.method == "taylor" && (compiled == nullptr || !compiled->has_taylor())) {
+        // Taylor's method runs on recurrences generated from the spec (numeric/taylor.h).
+        const std::string why = compiled == nullptr ? "the spec has no generated code here (" + not_compiled + ")"
+                                                    : std::string(compiled->taylor_refusal);
+        throw InputError({"--method", 0, 0}, "taylor cannot integrate " + spec.name + ": " + why + "; use --method dop853");
+    }
     std::vector<double> y = s.y0;
     numeric::IntegrationStats stats;
     if (compiled != nullptr) {
@@ -414,7 +423,9 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         j["compiled_code"] = {{"library", compiled_code->library().string()},
                 {"from_cache", compiled_code->origin() == numeric::CompiledOrigin::cache},
                 {"spec_hash", std::string(generated_system->spec_hash)},  // the text the code was generated from
-                {"integrator", numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853" : "through the generated rhs"}};
+                {"integrator", options.method == "taylor"                        ? "generated Taylor recurrences"
+                               : numeric::uses_compiled_in(*compiled, options) ? "compiled-in dop853"
+                                                                               : "through the generated rhs"}};
     } else {
         j["rhs_backend_note"] = not_compiled + (rhs.fallback_reason().empty() ? "" : "; " + rhs.fallback_reason());
     }
@@ -424,6 +435,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     j["steps"] = stats.steps;
     j["failed_steps"] = stats.failed_steps;
     j["wall_s"] = stats.wall_s;
+    j["cpu_s"] = stats.cpu_s;
     if (stats.stiff_from >= 0) j["stiff_from"] = stats.stiff_from;  // the stiffness test of dop853 fired
     j["conservative"] = conservative.conservative;
     if (energy) {
