@@ -66,6 +66,27 @@ void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const Tongu
     }
 }
 
+// The steady states of the reconstituted flow of one amplitude, as analyze() finds those of the
+// first-order flow: the frequency response (the phase eliminated) and the fixed points from it
+// at the certify values.
+void reconstituted_steady_states(const Spec& spec, const Derivation& d, Analysis& out, const SolveLimits& solve) {
+    ReconstitutedFlow& r = out.reconstituted;
+    if (r.orders < 2 || (r.frame.needed && !r.frame.found) || r.autonomous.amps.size() != 1 || !r.autonomous.states.empty()) return;
+    for (const auto& a : r.autonomous.amps) {
+        if (a.rhs.has(r.autonomous.T)) return;
+    }
+    Analysis view;  // the first-order stages, run on the reconstituted flow
+    view.flow = r.flow;
+    view.frame = r.frame;
+    view.autonomous = r.autonomous;
+    view.polar = r.polar;
+    // Not in closed form: the Cartesian equations with eps in them run the solver for minutes
+    // (forced Duffing to T2, the parametric Duffing oscillator to T3); the frequency response
+    // finds them at the certify values.
+    r.frequency_response = frequency_responses(spec, d, view, solve);
+    if (!r.frequency_response.empty()) r.fixed_points = numeric_fixed_points(spec, view, r.frequency_response.front());
+}
+
 }  // namespace
 
 Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLimits& limits) {
@@ -183,6 +204,9 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
             if (out.fixed_points.empty() && out.fixed_points_skipped.empty())
                 out.fixed_points_skipped = "no closed form, and no certify values of every parameter to find them numerically";
         }
+        stage = "the steady states of the reconstituted flow";
+        check();
+        reconstituted_steady_states(spec, derivation, out, solve);
     }
     check();
     return out;

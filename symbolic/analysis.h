@@ -130,36 +130,6 @@ struct Tongue {
 // the state is not of that form.
 Tongue find_tongue(const SlowFlow& flow, const TongueRequest& request);
 
-// The reconstituted flow: the amplitude equations of every slow scale the spec carries as one
-// flow on the first (symbolic/reconstitution.h), in the rotating frame and in polar form.
-struct ReconstitutedFlow {
-    int orders = 0;        // slow scales summed; 0 when there is no such flow (note says why)
-    SlowFlow flow;         // on the first slow scale, the rhs in eps
-    RotatingFrame frame;
-    SlowFlow autonomous;   // in the rotating frame
-    PolarForm polar;
-    // One amplitude whose polar flow is free of its phase (every circle R = const invariant
-    // where dR/dT = 0, e.g. a conservative oscillator): the angular frequency of the
-    // oscillation of physical amplitude `amplitude_symbol`, to the order carried; 0 otherwise.
-    GiNaC::ex frequency;
-    GiNaC::ex amplitude_symbol;
-    std::string coordinate;
-    std::string note;
-};
-
-// A limit cycle of an autonomous, phase-invariant slow flow of one amplitude: a root R > 0 of
-// dR/dT = f(R), stable where f'(R) < 0.
-struct LimitCycle {
-    std::map<std::string, GiNaC::ex> amplitude;  // coordinate -> leading-order amplitude, physical units
-    GiNaC::ex radius;          // R on the first slow scale
-    GiNaC::ex radius_series;   // R of the reconstituted flow, a series in eps (== radius with one scale)
-    GiNaC::ex exponent;        // f'(R): the cycle's Floquet exponent on the first slow time
-    std::optional<bool> stable;
-    GiNaC::ex frequency;       // angular frequency, in eps and the parameters, from every order carried
-    int orders = 1;            // slow scales in `frequency`
-    std::vector<GiNaC::ex> conditions;  // each >= 0 for the cycle to exist
-};
-
 // A saddle-node of the frequency response, at given parameter values.
 struct Fold {
     double parameter = 0;
@@ -187,6 +157,44 @@ struct FrequencyResponse {
     std::map<std::string, GiNaC::ex> at;
     std::vector<Fold> folds;
     std::string note;             // what could not be found, and why
+};
+
+// The reconstituted flow: the amplitude equations of every slow scale the spec carries as one
+// flow on the first (symbolic/reconstitution.h), in the rotating frame and in polar form.
+struct ReconstitutedFlow {
+    int orders = 0;        // slow scales summed; 0 when there is no such flow (note says why)
+    SlowFlow flow;         // on the first slow scale, the rhs in eps
+    RotatingFrame frame;
+    SlowFlow autonomous;   // in the rotating frame
+    PolarForm polar;
+    // One amplitude whose polar flow is free of its phase (every circle R = const invariant
+    // where dR/dT = 0, e.g. a conservative oscillator): the angular frequency of the
+    // oscillation of physical amplitude `amplitude_symbol`, to the order carried; 0 otherwise.
+    GiNaC::ex frequency;
+    GiNaC::ex amplitude_symbol;
+    std::string coordinate;
+    std::string note;
+    // Its steady states (a flow of one amplitude, autonomous in its rotating frame), as the
+    // first-order ones of Analysis: fixed points (closed form, else from the frequency response
+    // at the certify values, eps included) and the frequency response; each to the order carried.
+    std::vector<FixedPoint> fixed_points;
+    std::vector<FrequencyResponse> frequency_response;
+};
+
+// A limit cycle of an autonomous, phase-invariant slow flow of one amplitude: a root R > 0 of
+// dR/dT = f(R), stable where f'(R) < 0.
+struct LimitCycle {
+    std::map<std::string, GiNaC::ex> amplitude;  // coordinate -> leading-order amplitude, physical units
+    GiNaC::ex radius;          // R on the first slow scale
+    GiNaC::ex radius_series;   // R of the reconstituted flow, a series in eps (== radius with one scale)
+    GiNaC::ex exponent;        // f'(R): the cycle's Floquet exponent on the first slow time, first order
+    // The exponent of the reconstituted flow's cycle, d(dR/dT)/dR at R(eps), a series in eps to
+    // eps^(orders-1) on the same slow time (== exponent with one scale).
+    GiNaC::ex exponent_series;
+    std::optional<bool> stable;
+    GiNaC::ex frequency;       // angular frequency, in eps and the parameters, from every order carried
+    int orders = 1;            // slow scales in `frequency`
+    std::vector<GiNaC::ex> conditions;  // each >= 0 for the cycle to exist
 };
 
 // A tongue the spec asks for (analysis.tongue) that cannot be found: an ExpansionError (the

@@ -68,6 +68,89 @@ std::string at_text(const std::map<std::string, ex>& at) {
     return s;
 }
 
+void fixed_point_lines(std::ostream& os, const std::vector<FixedPoint>& points, const std::string& in) {
+    if (!points.empty() && !points.front().at.empty()) {
+        os << in << "(no closed form: the roots of the frequency-response relation at " << at_text(points.front().at) << ")\n";
+    }
+    for (const auto& fp : points) {
+        if (fp.at.empty()) {
+            os << in << fixed_point_values(fp, false) << ": " << fp.classification << "; trace " << to_string(fp.trace) << ", det "
+               << to_string(fp.determinant);
+        } else {
+            std::string values;
+            for (const auto& [k, v] : fp.values) values += (values.empty() ? "" : ", ") + k + " = " + number_or_expression(v);
+            os << in << values << ": " << fp.classification;
+        }
+        os << "; " << stability_text(fp.stable) << "; eigenvalues";
+        for (const auto& e : fp.eigenvalues) os << " " << number_or_expression(e);
+        for (const auto& c : fp.conditions) os << "; exists where " << to_string(c) << " >= 0";
+        os << "\n";
+    }
+}
+
+void response_lines(std::ostream& os, const FrequencyResponse& r, const std::string& in) {
+    if (!r.relation.is_zero()) os << in << to_string(r.relation) << " = 0\n";
+    if (!r.backbone.is_zero()) os << in << "backbone: " << r.parameter << " = " << to_string(r.backbone) << "\n";
+    if (!r.peak_amplitude.is_zero()) {
+        os << in << "peak: " << r.amplitude << " = " << number_or_expression(r.peak_amplitude) << " at " << r.parameter << " = "
+           << number_or_expression(r.peak_parameter) << "\n";
+    }
+    if (!r.at.empty()) {
+        os << in << "folds (saddle-nodes) at " << at_text(r.at) << ":";
+        if (r.folds.empty()) os << " none";
+        for (const auto& f : r.folds) os << " (" << r.parameter << " = " << f.parameter << ", " << r.amplitude << " = " << f.amplitude << ")";
+        os << "\n";
+    }
+    if (!r.note.empty()) os << in << "note: " << r.note << "\n";
+}
+
+json fixed_point_json(const FixedPoint& fp, int order) {
+    json v = json::object();
+    for (const auto& [k, val] : fp.values) v[k] = to_string(val);
+    json conds = json::array();
+    for (const auto& c : fp.conditions) conds.push_back(to_string(c) + " >= 0");
+    json jac = json::array();
+    for (unsigned r = 0; r < fp.jacobian.rows(); ++r) {
+        json row = json::array();
+        for (unsigned c = 0; c < fp.jacobian.cols(); ++c) row.push_back(to_string(fp.jacobian(r, c)));
+        jac.push_back(row);
+    }
+    json e = {{"values", v},
+              {"conditions", conds},
+              {"jacobian", jac},
+              {"trace", to_string(fp.trace)},
+              {"determinant", to_string(fp.determinant)},
+              {"classification", fp.classification}};
+    e["order"] = order;
+    e["type"] = to_string(fp.type);
+    e["stable"] = tristate(fp.stable);
+    e["eigenvalues"] = json::array();
+    for (const auto& ev : fp.eigenvalues) e["eigenvalues"].push_back(to_string(ev));
+    if (!fp.at.empty()) {
+        e["at"] = json::object();
+        for (const auto& [k, value] : fp.at) e["at"][k] = to_string(value);
+    }
+    return e;
+}
+
+json response_json(const FrequencyResponse& r, int order) {
+    json e = {{"parameter", r.parameter},
+              {"amplitude", r.amplitude},
+              {"coordinate", r.coordinate},
+              {"amplitude_scale", to_string(r.amplitude_scale)},
+              {"relation", to_string(r.relation)},
+              {"backbone", r.backbone.is_zero() ? json(nullptr) : json(to_string(r.backbone))},
+              {"peak", r.peak_amplitude.is_zero() ? json(nullptr)
+                                                  : json{{"amplitude", to_string(r.peak_amplitude)}, {"parameter", to_string(r.peak_parameter)}}},
+              {"folds", json::array()}};
+    for (const auto& f : r.folds) e["folds"].push_back({{"parameter", f.parameter}, {"amplitude", f.amplitude}});
+    e["at"] = json::object();
+    for (const auto& [k, v] : r.at) e["at"][k] = to_string(v);
+    if (!r.note.empty()) e["note"] = r.note;
+    e["order"] = order;
+    return e;
+}
+
 }  // namespace
 
 std::string format_text(const Analysis& a, const std::string& title) {
@@ -126,44 +209,19 @@ std::string format_text(const Analysis& a, const std::string& title) {
     } else if (a.fixed_points.empty()) {
         os << "  none computed\n";
     }
-    if (!a.fixed_points.empty() && !a.fixed_points.front().at.empty()) {
-        os << "  (no closed form: the roots of the frequency-response relation at " << at_text(a.fixed_points.front().at) << ")\n";
-    }
-    for (const auto& fp : a.fixed_points) {
-        if (fp.at.empty()) {
-            os << "  " << fixed_point_values(fp, false) << ": " << fp.classification << "; trace " << to_string(fp.trace) << ", det "
-               << to_string(fp.determinant);
-        } else {
-            std::string values;
-            for (const auto& [k, v] : fp.values) values += (values.empty() ? "" : ", ") + k + " = " + number_or_expression(v);
-            os << "  " << values << ": " << fp.classification;
-        }
-        os << "; " << stability_text(fp.stable) << "; eigenvalues";
-        for (const auto& e : fp.eigenvalues) os << " " << number_or_expression(e);
-        for (const auto& c : fp.conditions) os << "; exists where " << to_string(c) << " >= 0";
-        os << "\n";
-    }
+    fixed_point_lines(os, a.fixed_points, "  ");
     for (const auto& r : a.frequency_response) {
         os << "\nFrequency response (the phase eliminated from the fixed points; " << r.amplitude << " = " << to_string(r.amplitude_scale) << "*"
            << a.polar.radius[0] << ", the amplitude of " << r.coordinate << ")\n";
-        if (!r.relation.is_zero()) os << "  " << to_string(r.relation) << " = 0\n";
-        if (!r.backbone.is_zero()) os << "  backbone: " << r.parameter << " = " << to_string(r.backbone) << "\n";
-        if (!r.peak_amplitude.is_zero()) {
-            os << "  peak: " << r.amplitude << " = " << to_string(r.peak_amplitude) << " at " << r.parameter << " = " << to_string(r.peak_parameter) << "\n";
-        }
-        if (!r.at.empty()) {
-            os << "  folds (saddle-nodes) at " << at_text(r.at) << ":";
-            if (r.folds.empty()) os << " none";
-            for (const auto& f : r.folds) os << " (" << r.parameter << " = " << f.parameter << ", " << r.amplitude << " = " << f.amplitude << ")";
-            os << "\n";
-        }
-        if (!r.note.empty()) os << "  note: " << r.note << "\n";
+        response_lines(os, r, "  ");
     }
     if (!a.limit_cycles.empty()) os << "\nLimit cycles (roots R > 0 of d" << a.polar.radius[0] << "/d" << tname(a.flow) << ")\n";
     for (const auto& c : a.limit_cycles) {
         os << "  " << a.polar.radius[0] << " = " << to_string(c.radius);
         for (const auto& [coord, amp] : c.amplitude) os << ", amplitude of " << coord << " " << to_string(amp);
-        os << ": " << stability_text(c.stable) << " (exponent " << to_string(c.exponent) << " on " << tname(a.flow) << ")\n";
+        os << ": " << stability_text(c.stable) << " (exponent " << to_string(c.exponent) << " on " << tname(a.flow);
+        if (c.orders > 1) os << "; through order " << c.orders << ": " << to_string(c.exponent_series);
+        os << ")\n";
         os << "    frequency " << to_string(c.frequency) << " (" << c.orders << (c.orders == 1 ? " slow scale" : " slow scales") << ")";
         if (c.orders > 1 && !c.radius_series.is_equal(c.radius)) os << "; " << a.polar.radius[0] << " = " << to_string(c.radius_series);
         os << "\n";
@@ -181,6 +239,16 @@ std::string format_text(const Analysis& a, const std::string& title) {
                << "): " << to_string(r.frequency) << "\n";
         }
         if (!r.note.empty()) os << "  note: " << r.note << "\n";
+        const std::string order = "order " + std::to_string(r.orders);
+        if (!r.fixed_points.empty()) {
+            os << "  fixed points through " << order << " (" << r.autonomous.amps[0].name << " = x + I*y)\n";
+        }
+        fixed_point_lines(os, r.fixed_points, "    ");
+        for (const auto& fr : r.frequency_response) {
+            os << "  frequency response through " << order << " (" << fr.amplitude << " = " << to_string(fr.amplitude_scale) << "*" << r.polar.radius[0]
+               << ", the amplitude of " << fr.coordinate << ")\n";
+            response_lines(os, fr, "    ");
+        }
     }
     if (!a.tongues.empty()) os << "\nInstability tongues\n";
     for (const auto& t : a.tongues) {
@@ -284,50 +352,9 @@ json to_json(const Analysis& a) {
                                    {"conserved", inv.conserved}});
     }
     j["fixed_points"] = json::array();
-    for (const auto& fp : a.fixed_points) {
-        json v = json::object();
-        for (const auto& [k, val] : fp.values) v[k] = to_string(val);
-        json conds = json::array();
-        for (const auto& c : fp.conditions) conds.push_back(to_string(c) + " >= 0");
-        json jac = json::array();
-        for (unsigned r = 0; r < fp.jacobian.rows(); ++r) {
-            json row = json::array();
-            for (unsigned c = 0; c < fp.jacobian.cols(); ++c) row.push_back(to_string(fp.jacobian(r, c)));
-            jac.push_back(row);
-        }
-        j["fixed_points"].push_back({{"values", v},
-                                     {"conditions", conds},
-                                     {"jacobian", jac},
-                                     {"trace", to_string(fp.trace)},
-                                     {"determinant", to_string(fp.determinant)},
-                                     {"classification", fp.classification}});
-        auto& e = j["fixed_points"].back();
-        e["type"] = to_string(fp.type);
-        e["stable"] = tristate(fp.stable);
-        e["eigenvalues"] = json::array();
-        for (const auto& ev : fp.eigenvalues) e["eigenvalues"].push_back(to_string(ev));
-        if (!fp.at.empty()) {
-            e["at"] = json::object();
-            for (const auto& [k, value] : fp.at) e["at"][k] = to_string(value);
-        }
-    }
+    for (const auto& fp : a.fixed_points) j["fixed_points"].push_back(fixed_point_json(fp, 1));
     j["frequency_response"] = json::array();
-    for (const auto& r : a.frequency_response) {
-        json e = {{"parameter", r.parameter},
-                  {"amplitude", r.amplitude},
-                  {"coordinate", r.coordinate},
-                  {"amplitude_scale", to_string(r.amplitude_scale)},
-                  {"relation", to_string(r.relation)},
-                  {"backbone", r.backbone.is_zero() ? json(nullptr) : json(to_string(r.backbone))},
-                  {"peak", r.peak_amplitude.is_zero() ? json(nullptr)
-                                                      : json{{"amplitude", to_string(r.peak_amplitude)}, {"parameter", to_string(r.peak_parameter)}}},
-                  {"folds", json::array()}};
-        for (const auto& f : r.folds) e["folds"].push_back({{"parameter", f.parameter}, {"amplitude", f.amplitude}});
-        e["at"] = json::object();
-        for (const auto& [k, v] : r.at) e["at"][k] = to_string(v);
-        if (!r.note.empty()) e["note"] = r.note;
-        j["frequency_response"].push_back(e);
-    }
+    for (const auto& r : a.frequency_response) j["frequency_response"].push_back(response_json(r, 1));
     j["limit_cycles"] = json::array();
     for (const auto& c : a.limit_cycles) {
         json amp = json::object();
@@ -341,6 +368,8 @@ json to_json(const Analysis& a) {
                                      {"radius", to_string(c.radius)},
                                      {"radius_series", to_string(c.radius_series)},
                                      {"exponent", to_string(c.exponent)},
+                                     {"exponent_series", to_string(c.exponent_series)},
+                                     {"order", c.orders},
                                      {"conditions", conds}});
     }
     // What the solver left, by stage (key added in issue 21; absent keys unchanged).
@@ -355,6 +384,10 @@ json to_json(const Analysis& a) {
             e["frequency"] = {{"amplitude", to_string(r.amplitude_symbol)}, {"coordinate", r.coordinate}, {"expression", to_string(r.frequency)}};
         }
         if (!r.note.empty()) e["note"] = r.note;
+        e["fixed_points"] = json::array();
+        for (const auto& fp : r.fixed_points) e["fixed_points"].push_back(fixed_point_json(fp, r.orders));
+        e["frequency_response"] = json::array();
+        for (const auto& fr : r.frequency_response) e["frequency_response"].push_back(response_json(fr, r.orders));
         j["reconstituted"] = e;
     }
     j["tongues"] = json::array();

@@ -261,17 +261,23 @@ std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, cons
         const ex& eps = d.small;
         ex radius = r0;
         ex rate = polar.equations[1].rhs;
+        ex growth = f;  // dR/dT of the flow the cycle is taken from
         c.orders = 1;
         if (reconstituted) {
             try {
-                radius = implicit_series(whole.polar.equations[0].rhs.subs(whole.polar.radius[0] == R), R, eps, r0, whole.orders);
+                const ex whole_f = whole.polar.equations[0].rhs.subs(whole.polar.radius[0] == R);
+                radius = implicit_series(whole_f, R, eps, r0, whole.orders);
                 rate = whole.polar.equations[1].rhs.subs(whole.polar.radius[0] == R);
+                growth = whole_f;
                 c.orders = whole.orders;
             } catch (const ExpansionError&) {
                 radius = r0;  // not a simple root: the first scale only
             }
         }
         c.radius_series = radius.expand();
+        // The exponent through every order carried: f'(R(eps), eps) to eps^(orders-1).
+        c.exponent_series = c.orders == 1 ? c.exponent
+                                          : GiNaC::series_to_poly(growth.diff(R).subs(R == radius).series(eps == 0, c.orders)).expand();
         // w + eps^j rate(R(eps), eps), to eps^(j + orders - 1).
         const ex omega = scale->frequency + pow(eps, j) * rate.subs(R == radius);
         c.frequency = GiNaC::series_to_poly(omega.series(eps == 0, j + c.orders)).expand();
@@ -358,7 +364,8 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
     // Scaled so that the detuning's highest power has a unit number in front (N&M's form
     // mu^2 a^2 + (sigma a - 3/8 alpha a^3)^2 = k^2/4 expands with sigma^2 a^2).
-    const ex unit = rel.lcoeff(p).expand().subs(a == 1);
+    // (The part free of eps for a reconstituted flow: the first order's scaling.)
+    const ex unit = rel.subs(d.small == 0).expand().lcoeff(p).expand().subs(a == 1);
     if (GiNaC::is_a<GiNaC::numeric>(unit) && !unit.is_zero()) rel = (rel / unit).expand();
     r.relation = rel;
     // The backbone: where the relation is stationary in the detuning (the peak of each
@@ -415,6 +422,43 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
             }
         }
         std::sort(r.folds.begin(), r.folds.end(), [](const Fold& x, const Fold& y) { return x.parameter < y.parameter; });
+        // No closed-form backbone (a reconstituted flow's relation): the peak at these values,
+        // the largest a where relation = 0 = d relation/d parameter.
+        const ex Fp = F.diff(p).expand();
+        const int size_p = F.degree(p) + Fp.degree(p);
+        if (r.backbone.is_zero() && size_p <= limits.max_sylvester) {
+            if (limits.check) limits.check();
+            const ex res_p = GiNaC::resultant(F, Fp, p).expand();
+            double best_a = 0, best_p = 0;
+            for (const double a0 : numeric_real_roots(res_p, a)) {
+                if (a0 <= 1e-12 || a0 <= best_a) continue;
+                for (const double p0 : numeric_real_roots(F.subs(a == a0), p)) {
+                    const double fp = to_double(Fp.subs(GiNaC::exmap{{a, a0}, {p, p0}}));
+                    const double size = 1 + std::abs(to_double(Fa.subs(GiNaC::exmap{{a, a0}, {p, p0}})));
+                    if (std::abs(fp) > 1e-6 * size * (1 + a0)) continue;
+                    best_a = a0;
+                    best_p = p0;
+                }
+            }
+            if (best_a > 0) {
+                // sigma is a double root of F(a_peak, .): polished by Newton on (F, Fp) for its last digits.
+                const ex J[2][2] = {{Fa, Fp}, {Fp.diff(a), Fp.diff(p)}};
+                for (int k = 0; k < 8; ++k) {
+                    const GiNaC::exmap at{{a, best_a}, {p, best_p}};
+                    const double f0 = to_double(F.subs(at)), f1 = to_double(Fp.subs(at));
+                    const double j00 = to_double(J[0][0].subs(at)), j01 = to_double(J[0][1].subs(at));
+                    const double j10 = to_double(J[1][0].subs(at)), j11 = to_double(J[1][1].subs(at));
+                    const double jdet = j00 * j11 - j01 * j10;
+                    if (!std::isfinite(jdet) || jdet == 0) break;
+                    best_a -= (j11 * f0 - j01 * f1) / jdet;
+                    best_p -= (-j10 * f0 + j00 * f1) / jdet;
+                }
+                r.peak_amplitude = to_double_number(GiNaC::numeric(best_a));
+                r.peak_parameter = to_double_number(GiNaC::numeric(best_p));
+                r.note += std::string(r.note.empty() ? "" : "; ") + "the peak is the largest " + r.amplitude + " where d relation/d " + r.parameter +
+                          " = 0, at the values of the folds";
+            }
+        }
     }
     out.push_back(std::move(r));
     return out;
