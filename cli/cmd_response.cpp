@@ -36,6 +36,7 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
     out << name << ": response in " << o.parameter << " over [" << g(r.lo) << ", " << g(r.hi) << "], amplitude of " << o.coordinate << ", "
         << "eps = " << g(o.eps);
     for (const auto& [p, v] : o.values) out << ", " << p << " = " << g(v);
+    out << "\n  the slow flow through order " << o.order << (o.order > 1 ? " (the reconstituted flow; --order 1: the first order)" : "");
     out << "\n  branches (" << o.branches.size() << "):\n";
     for (const auto& b : o.branches) {
         const auto& f = b.points.front();
@@ -82,6 +83,8 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     sub->add_option("--eps", c.eps, "eps (default: the first of certify.eps, else 0.1)");
     sub->add_option("--coordinate", c.coordinate, "The coordinate whose amplitude is given (default: the first)");
     sub->add_flag("--full", c.full, "Also sweep the full equations up and down the range");
+    sub->add_option("--order", c.order, "Slow scales of the flow continued: 1 (the first order), or all the spec carries (the default)")
+        ->check(CLI::Range(1, 1000));
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
     sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
     sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
@@ -98,6 +101,7 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.coordinate = c.coordinate;
         r.full = c.full;
+        r.order = c.order;
         r.points = c.points;
         r.output = c.output;
         r.render = !c.no_render;

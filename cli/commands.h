@@ -69,6 +69,7 @@ struct ResponseCommand {
     std::vector<std::string> set;
     std::string format = "text";  // text | json
     int points = 40;
+    int order = 0;  // slow scales of the flow continued: 0 every one the spec carries
     bool full = false;
     bool no_render = false;
 };

@@ -98,10 +98,23 @@ struct SlowSystem {
     std::size_t dim() const { return state.size(); }
 };
 
-SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter) {
+// The flow continued: the reconstituted flow of every slow scale the spec carries (order 0 or its
+// number of scales), else the first order's (order 1, or a spec of one slow scale).
+int flow_order(const Analysis& a, const Spec& spec, int requested) {
+    int carried = a.reconstituted.orders > 1 ? a.reconstituted.orders : 1;
+    // By default, the first order where the reconstituted flow has no autonomous frame (its note says why).
+    if (requested == 0 && !a.reconstituted.frame.found) carried = 1;
+    if (requested != 0 && requested != 1 && requested != carried)
+        throw InputError({"--order", 0, 0}, "--order " + std::to_string(requested) + ": the slow flow of " + spec.name + " carries " + std::to_string(carried) +
+                                                " slow scale" + (carried == 1 ? "" : "s") + "; give --order 1 (the first) or " + std::to_string(carried) + " (all)");
+    return requested == 1 ? 1 : carried;
+}
+
+SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order) {
     const SourceLocation where{spec.file, 0, 0};
-    const SlowFlow& flow = a.autonomous;
-    if (!a.frame.found) throw InputError(where, "response: no rotating frame makes the slow flow autonomous: it has no fixed points to trace");
+    const bool whole = order > 1;
+    const SlowFlow& flow = whole ? a.reconstituted.autonomous : a.autonomous;
+    if (!(whole ? a.reconstituted.frame : a.frame).found) throw InputError(where, "response: no rotating frame makes the slow flow autonomous: it has no fixed points to trace");
     if (!flow.states.empty())
         throw InputError(where, "response: the slow flow has real states besides the amplitudes (" + flow.state_names() + "): not supported");
     if (flow.amps.empty()) throw InputError(where, "response: the slow flow has no amplitudes");
@@ -401,7 +414,8 @@ void write_figure(const Spec& spec, const ResponseRequest& r, ResponseOutcome& o
     g << "set xrange [" << r.lo << ":" << r.hi << "]\nset yrange [0:*]\nset grid lc rgb '#dddddd'\nset key top left box opaque\n";
     std::vector<std::string> plots;
     const auto file = [&](const std::string& what) { return figures::quote("data/" + stem + "_" + what + ".dat"); };
-    if (stable.rows() > 0) plots.push_back(file("stable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 1 title 'stable (slow flow)'");
+    const std::string flow = out.order > 1 ? "slow flow, order " + std::to_string(out.order) : "slow flow";
+    if (stable.rows() > 0) plots.push_back(file("stable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 1 title " + figures::quote("stable (" + flow + ")"));
     if (unstable.rows() > 0) plots.push_back(file("unstable") + " using 1:2 with lines lc rgb 'black' lw 2 dt 2 title 'unstable'");
     if (neutral.rows() > 0) plots.push_back(file("neutral") + " using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4 title 'neutral (centre)'");
     if (folds.rows() > 0) plots.push_back(file("folds") + " using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728' title 'folds'");
@@ -493,7 +507,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     const Spec& spec = study.spec();
     const Setup s = resolve(spec, r);
     const Analysis& a = study.analysis();
-    const SlowSystem sys = slow_system(a, spec, s, r.parameter);
+    const int order = flow_order(a, spec, r.order);
+    const SlowSystem sys = slow_system(a, spec, s, r.parameter, order);
     const numeric::ContinuationProblem pb = problem_of(sys);
     numeric::ContinuationOptions o;
     o.lo = r.lo;
@@ -511,8 +526,12 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     out.parameter = r.parameter;
     out.coordinate = spec.physical_coordinates()[s.coordinate].name;
     out.eps = s.eps;
+    out.order = order;
     out.values = s.values;
     out.notes = cont.notes;
+    if (order == 1 && a.reconstituted.orders > 1)
+        out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
+                            std::to_string(a.reconstituted.orders) + " slow scales");
     for (const auto& seg : cont.segments) {
         ResponseBranch b;
         if (seg.stability != 0) b.stable = seg.stability > 0;
@@ -540,6 +559,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     j["range"] = {r.lo, r.hi};
     j["coordinate"] = out.coordinate;
     j["eps"] = s.eps;
+    j["order"] = order;  // slow scales of the flow continued
     j["parameters"] = s.values;
     j["branches"] = nlohmann::ordered_json::array();
     for (const auto& b : out.branches) {

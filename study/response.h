@@ -30,6 +30,9 @@ struct ResponseRequest {
     std::optional<double> eps;          // default: the first of certify.eps, else 0.1
     std::string coordinate;             // default: the spec's first coordinate
     bool full = false;
+    // Slow scales of the flow continued: 0 every one the spec carries (the reconstituted flow,
+    // Analysis::reconstituted), 1 the first; no other value.
+    int order = 0;
     int points = 40;                    // grid of the sweeps
     int samples = 9;                    // parameter values searched for start roots
     std::filesystem::path output;       // empty: no files
@@ -66,6 +69,7 @@ struct Jump {
 struct ResponseOutcome {
     std::string parameter, coordinate;
     double eps = 0;
+    int order = 1;                         // slow scales of the flow continued
     std::map<std::string, double> values;  // the other parameters
     std::vector<ResponseBranch> branches;
     std::vector<ResponsePoint> folds;

@@ -5,13 +5,15 @@
 //   exponent of the full equation's cycle (Liouville's formula along the numerical cycle);
 // - the forced Duffing oscillator to T2: the peak of the second-order frequency response
 //   against the peak of the full equations' response (periodic orbits by shooting), which it
-//   approaches at eps^2 where the first order's approaches at eps.
+//   approaches at eps^2 where the first order's approaches at eps; `secular response` continues
+//   the second-order flow by default, the first with --order 1.
 #include "derivation_checks.h"
 
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
+#include "study/response.h"
 
 #include <gtest/gtest.h>
 
@@ -272,6 +274,36 @@ TEST(AllOrders, ForcedDuffingSecondOrderPeakApproachesTheFullEquations) {
     EXPECT_EQ(j["reconstituted"]["frequency_response"][0]["order"], 2);
     EXPECT_EQ(j["reconstituted"]["fixed_points"][0]["order"], 2);
     EXPECT_NE(secular::format_text(a, "fd").find("frequency response through order 2"), std::string::npos);
+}
+
+// `secular response` continues the reconstituted flow by default (its largest amplitude is the
+// second-order peak), the first-order flow with order 1, and refuses an order the spec does not carry.
+TEST(AllOrders, ResponseContinuesEveryOrderByDefault) {
+    const auto study = secular::Study::load(secular::test::source_path("tests/specs/textbook/forced_duffing_second_order.yaml"));
+    secular::ResponseRequest r;
+    r.parameter = "sigma";
+    r.lo = 0;
+    r.hi = 0.8;
+    r.eps = 0.1;
+    auto peak = [](const secular::ResponseOutcome& o) {
+        double best = 0;
+        for (const auto& b : o.branches) {
+            for (const auto& p : b.points) best = std::max(best, p.amplitude);
+        }
+        return best;
+    };
+    const secular::ResponseOutcome all = secular::frequency_response(study, r);
+    EXPECT_EQ(all.order, 2);
+    EXPECT_EQ(all.json["order"], 2);
+    const auto& second = study.analysis().reconstituted.frequency_response.at(0);
+    const auto two = relation_peak(second, {{"eps", 0.1}, {"mu", 0.5}, {"alpha", 1}, {"k", 1}});
+    EXPECT_NEAR(peak(all), two[0], 2e-4);  // the continuation's points straddle the peak
+    r.order = 1;
+    const secular::ResponseOutcome one = secular::frequency_response(study, r);
+    EXPECT_EQ(one.order, 1);
+    EXPECT_NEAR(peak(one), 1.0, 2e-4);  // k / (2 mu)
+    r.order = 3;
+    EXPECT_THROW(secular::frequency_response(study, r), secular::InputError);
 }
 
 }  // namespace
