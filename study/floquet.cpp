@@ -233,6 +233,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     struct Overlay {
         std::string parameter, text;
         bool along_x = true;  // the tongue parameter is the x axis
+        int order = 1;        // slow scales of the flow the edges come from
         std::vector<double> other, lower, upper;
     };
     std::vector<Overlay> overlays;
@@ -241,27 +242,33 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         try {
             for (const auto& t : study.analysis().tongues) {
                 if (t.about != "trivial state" || (t.parameter != r.x.name && t.parameter != r.y.name)) continue;
-                Overlay ov;
-                ov.parameter = t.parameter;
-                ov.along_x = t.parameter == r.x.name;
-                ov.text = "amplitude equations: " + to_string(t.lower) + " < " + t.parameter + " < " + to_string(t.upper);
-                const std::string other = ov.along_x ? r.y.name : r.x.name;
-                for (const double v : ov.along_x ? o.y : o.x) {
-                    std::map<std::string, double> at = values;
-                    at[other] = v;
-                    ov.other.push_back(v);
-                    // A damped tongue closes: beyond, its edges are not real (NaN: not drawn).
-                    const auto edge = [&](const ex& e, const char* what) {
-                        try {
-                            return value_by_name(e, at, what);
-                        } catch (const InputError&) {
-                            return std::numeric_limits<double>::quiet_NaN();
-                        }
-                    };
-                    ov.lower.push_back(edge(t.lower, "the tongue's lower edge"));
-                    ov.upper.push_back(edge(t.upper, "the tongue's upper edge"));
+                // The first order's edges, then (a spec of several slow scales) the reconstituted flow's.
+                for (int pass = 0; pass < (t.orders > 1 ? 2 : 1); ++pass) {
+                    const ex& lower = pass == 0 ? t.lower : t.lower_series;
+                    const ex& upper = pass == 0 ? t.upper : t.upper_series;
+                    Overlay ov;
+                    ov.parameter = t.parameter;
+                    ov.along_x = t.parameter == r.x.name;
+                    ov.order = pass == 0 ? 1 : t.orders;
+                    ov.text = "amplitude equations, order " + std::to_string(ov.order) + ": " + to_string(lower) + " < " + t.parameter + " < " + to_string(upper);
+                    const std::string other = ov.along_x ? r.y.name : r.x.name;
+                    for (const double v : ov.along_x ? o.y : o.x) {
+                        std::map<std::string, double> at = values;
+                        at[other] = v;
+                        ov.other.push_back(v);
+                        // A damped tongue closes: beyond, its edges are not real (NaN: not drawn).
+                        const auto edge = [&](const ex& e, const char* what) {
+                            try {
+                                return value_by_name(e, at, what);
+                            } catch (const InputError&) {
+                                return std::numeric_limits<double>::quiet_NaN();
+                            }
+                        };
+                        ov.lower.push_back(edge(lower, "the tongue's lower edge"));
+                        ov.upper.push_back(edge(upper, "the tongue's upper edge"));
+                    }
+                    overlays.push_back(std::move(ov));
                 }
-                overlays.push_back(std::move(ov));
             }
         } catch (const std::exception& e) {
             notes.push_back(std::string("no tongue drawn: ") + e.what());
@@ -315,8 +322,10 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         const std::string file = figures::quote("data/" + stem + "_tongue" + std::to_string(k) + ".dat");
         const char* lu = overlays[k].along_x ? "2:1" : "1:2";
         const char* uu = overlays[k].along_x ? "3:1" : "1:3";
-        g << ", \\\n     " << file << " using " << lu << " with lines lc 'black' lw 2 dt 2 title " << figures::quote(overlays[k].text)
-          << ", \\\n     " << file << " using " << uu << " with lines lc 'black' lw 2 dt 2 notitle";
+        const char* style = overlays[k].order > 1 ? "lc rgb '#1f5fbf' lw 2 dt 1" : "lc 'black' lw 2 dt 2";
+        g << ", \\\n     " << file << " using " << lu << " with lines " << style << " title "
+          << figures::quote("tongue of the amplitude equations, order " + std::to_string(overlays[k].order))
+          << ", \\\n     " << file << " using " << uu << " with lines " << style << " notitle";
     }
     g << "\n";
     const figures::RenderResult rr = figures::write_figure(r.output, figures::PlotScript{stem, 1000, 700, g.str()}, r.render, out.files);
@@ -342,7 +351,8 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         notes.push_back("the state is not periodic with the equations (|y(P) - y(0)| up to " + figures::detail::num(ch.max_orbit_gap, 4) +
                         "): the multipliers are those of the map over one period");
     j["tongues"] = nlohmann::json::array();
-    for (const auto& ov : overlays) j["tongues"].push_back({{"parameter", ov.parameter}, {"text", ov.text}, {"other", ov.other}, {"lower", ov.lower}, {"upper", ov.upper}});
+    for (const auto& ov : overlays)
+        j["tongues"].push_back({{"parameter", ov.parameter}, {"order", ov.order}, {"text", ov.text}, {"other", ov.other}, {"lower", ov.lower}, {"upper", ov.upper}});
     j["notes"] = notes;
     j["files"] = out.files;
     j["wall_s"] = ch.wall_s;

@@ -6,13 +6,16 @@
 // - the forced Duffing oscillator to T2: the peak of the second-order frequency response
 //   against the peak of the full equations' response (periodic orbits by shooting), which it
 //   approaches at eps^2 where the first order's approaches at eps; `secular response` continues
-//   the second-order flow by default, the first with --order 1.
+//   the second-order flow by default, the first with --order 1;
+// - the Floquet chart's overlay: the Mathieu tongue of the first order and of the fifth, the
+//   fifth's edges on the chart's (the full equation's) boundary where the first's are off.
 #include "derivation_checks.h"
 
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
+#include "study/floquet.h"
 #include "study/response.h"
 
 #include <gtest/gtest.h>
@@ -304,6 +307,42 @@ TEST(AllOrders, ResponseContinuesEveryOrderByDefault) {
     EXPECT_NEAR(peak(one), 1.0, 2e-4);  // k / (2 mu)
     r.order = 3;
     EXPECT_THROW(secular::frequency_response(study, r), secular::InputError);
+}
+
+// The Floquet chart of the Mathieu equation at eps = 0.3 carries the tongue of each order; the
+// fifth order's edge at F = 3 is within a cell of the chart's stability boundary, the first
+// order's 15 cells off (A&S: lower edge -1.5797 against -1.5 at q = 0.45).
+TEST(AllOrders, FloquetOverlayDrawsTheTongueOfEachOrder) {
+    const auto study = secular::Study::load(secular::test::source_path("tests/specs/textbook/mathieu_first_tongue.yaml"));
+    secular::FloquetRequest r;
+    r.x = {"delta1", -1.7, -1.4};
+    r.y = {"F", 2.9, 3};
+    r.grid = 61;  // cells 0.005 wide in delta1
+    r.steps = 128;
+    r.eps = 0.3;
+    r.render = false;
+    r.output = std::filesystem::temp_directory_path() / "secular_test_orders_floquet";
+    const secular::FloquetOutcome o = secular::floquet_chart(study, r);
+    const auto& tongues = o.json["tongues"];
+    ASSERT_EQ(tongues.size(), 2u);
+    EXPECT_EQ(tongues[0]["order"], 1);
+    EXPECT_EQ(tongues[1]["order"], 5);
+    // The chart's unstable cells on the top row (F = 3): the leftmost one's delta1.
+    const auto& x = o.json["x"]["values"];
+    const auto& m = o.json["max_abs_multiplier"];
+    const std::size_t n = x.size(), top = (o.json["y"]["values"].size() - 1) * n;
+    double left = NAN;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (m[top + i].get<double>() > 1 + 1e-6) {
+            left = x[i].get<double>();
+            break;
+        }
+    }
+    const double first = tongues[0]["lower"].back().get<double>(), fifth = tongues[1]["lower"].back().get<double>();
+    std::printf("  F = 3, eps = 0.3: chart's lower edge %.4f (cell 0.005), order 1 %.4f, order 5 %.4f\n", left, first, fifth);
+    EXPECT_NEAR(fifth, -1.5797, 1e-3);
+    EXPECT_LT(std::abs(left - fifth), 0.006);
+    EXPECT_GT(std::abs(left - first), 0.07);
 }
 
 }  // namespace
