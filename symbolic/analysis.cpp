@@ -83,7 +83,17 @@ void reconstituted_steady_states(const Spec& spec, const Derivation& d, Analysis
     // Not in closed form: the Cartesian equations with eps in them run the solver for minutes
     // (forced Duffing to T2, the parametric Duffing oscillator to T3); the frequency response
     // finds them at the certify values.
-    r.frequency_response = frequency_responses(spec, d, view, solve);
+    // Nothing factored nor solved in closed form, no resultant (bounds of 0): the relation with eps
+    // in it is large; factoring it tripled the analysis of the superharmonic Duffing oscillator to
+    // T2 (2.3 s to 7.2 s), and the roots of its resultants moved from run to run. The peak and
+    // the folds come from the first order's by Newton instead.
+    SolveLimits numeric_only = solve;
+    numeric_only.max_degree = 0;
+    numeric_only.max_sylvester = 0;
+    r.frequency_response = frequency_responses(spec, d, view, numeric_only);
+    if (r.frequency_response.size() == 1 && out.frequency_response.size() == 1) {
+        refine_response(spec, out.frequency_response.front(), r.frequency_response.front());
+    }
     if (!r.frequency_response.empty()) r.fixed_points = numeric_fixed_points(spec, view, r.frequency_response.front());
 }
 

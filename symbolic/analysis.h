@@ -254,6 +254,10 @@ std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& derivat
                                      std::vector<std::string>* unsolved = nullptr);
 std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Derivation& derivation, const Analysis& analysis,
                                                    const SolveLimits& limits = {});
+// The peak and the folds of a reconstituted flow's response `r` at the spec's certify values (eps
+// included), by Newton from those of the first order's response `first` (the relation with eps in
+// it is too large for the resultants: their roots moved from run to run).
+void refine_response(const Spec& spec, const FrequencyResponse& first, FrequencyResponse& r);
 // The fixed points of a forced flow of one amplitude at the spec's certify parameter values,
 // from its frequency-response relation (when they have no closed form).
 std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response);

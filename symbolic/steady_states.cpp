@@ -422,46 +422,66 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
             }
         }
         std::sort(r.folds.begin(), r.folds.end(), [](const Fold& x, const Fold& y) { return x.parameter < y.parameter; });
-        // No closed-form backbone (a reconstituted flow's relation): the peak at these values,
-        // the largest a where relation = 0 = d relation/d parameter.
-        const ex Fp = F.diff(p).expand();
-        const int size_p = F.degree(p) + Fp.degree(p);
-        if (r.backbone.is_zero() && size_p <= limits.max_sylvester) {
-            if (limits.check) limits.check();
-            const ex res_p = GiNaC::resultant(F, Fp, p).expand();
-            double best_a = 0, best_p = 0;
-            for (const double a0 : numeric_real_roots(res_p, a)) {
-                if (a0 <= 1e-12 || a0 <= best_a) continue;
-                for (const double p0 : numeric_real_roots(F.subs(a == a0), p)) {
-                    const double fp = to_double(Fp.subs(GiNaC::exmap{{a, a0}, {p, p0}}));
-                    const double size = 1 + std::abs(to_double(Fa.subs(GiNaC::exmap{{a, a0}, {p, p0}})));
-                    if (std::abs(fp) > 1e-6 * size * (1 + a0)) continue;
-                    best_a = a0;
-                    best_p = p0;
-                }
-            }
-            if (best_a > 0) {
-                // sigma is a double root of F(a_peak, .): polished by Newton on (F, Fp) for its last digits.
-                const ex J[2][2] = {{Fa, Fp}, {Fp.diff(a), Fp.diff(p)}};
-                for (int k = 0; k < 8; ++k) {
-                    const GiNaC::exmap at{{a, best_a}, {p, best_p}};
-                    const double f0 = to_double(F.subs(at)), f1 = to_double(Fp.subs(at));
-                    const double j00 = to_double(J[0][0].subs(at)), j01 = to_double(J[0][1].subs(at));
-                    const double j10 = to_double(J[1][0].subs(at)), j11 = to_double(J[1][1].subs(at));
-                    const double jdet = j00 * j11 - j01 * j10;
-                    if (!std::isfinite(jdet) || jdet == 0) break;
-                    best_a -= (j11 * f0 - j01 * f1) / jdet;
-                    best_p -= (-j10 * f0 + j00 * f1) / jdet;
-                }
-                r.peak_amplitude = to_double_number(GiNaC::numeric(best_a));
-                r.peak_parameter = to_double_number(GiNaC::numeric(best_p));
-                r.note += std::string(r.note.empty() ? "" : "; ") + "the peak is the largest " + r.amplitude + " where d relation/d " + r.parameter +
-                          " = 0, at the values of the folds";
-            }
-        }
     }
     out.push_back(std::move(r));
     return out;
+}
+
+void refine_response(const Spec& spec, const FrequencyResponse& first, FrequencyResponse& r) {
+    if (r.relation.is_zero() || first.relation.is_zero()) return;
+    std::vector<std::string> missing;
+    std::map<std::string, ex> used;
+    const GiNaC::realsymbol a = GiNaC::ex_to<GiNaC::realsymbol>(r.amplitude_symbol);
+    const GiNaC::exmap values = certify_values(spec, r.relation, {r.parameter, r.amplitude}, missing, used);
+    const auto parameter = symbol_named(r.relation, r.parameter);
+    if (!missing.empty() || !parameter) return;
+    const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
+    const ex F = r.relation.subs(values).expand();
+    const ex Fa = F.diff(a), Fp = F.diff(p);
+    // Newton on (F, G) from (a0, p0); false where it does not settle.
+    auto newton = [&](const ex& G, double& av, double& pv) {
+        const ex J[2][2] = {{Fa, Fp}, {G.diff(a), G.diff(p)}};
+        for (int k = 0; k < 40; ++k) {
+            const GiNaC::exmap at{{a, av}, {p, pv}};
+            const double f0 = to_double(F.subs(at)), f1 = to_double(G.subs(at));
+            const double j00 = to_double(J[0][0].subs(at)), j01 = to_double(J[0][1].subs(at));
+            const double j10 = to_double(J[1][0].subs(at)), j11 = to_double(J[1][1].subs(at));
+            const double jdet = j00 * j11 - j01 * j10;
+            if (!std::isfinite(jdet) || jdet == 0) return false;
+            const double da = (j11 * f0 - j01 * f1) / jdet, dp = (-j10 * f0 + j00 * f1) / jdet;
+            av -= da;
+            pv -= dp;
+            if (std::hypot(da, dp) < 1e-13 * (1 + std::abs(av) + std::abs(pv))) return av > 0 && std::isfinite(pv);
+        }
+        return false;
+    };
+    // The first order's peak and folds at the same values (eps is not in them) are the starts.
+    std::vector<std::string> unused;
+    std::map<std::string, ex> ignored;
+    const GiNaC::exmap first_values = certify_values(spec, first.peak_amplitude + first.peak_parameter, {}, unused, ignored);
+    std::string peak_note;
+    if (!first.peak_amplitude.is_zero()) {
+        const double a1 = to_double(first.peak_amplitude.subs(first_values)), p1 = to_double(first.peak_parameter.subs(first_values));
+        double av = a1, pv = p1;
+        if (std::isfinite(av) && std::isfinite(pv) && newton(Fp, av, pv)) {
+            r.peak_amplitude = to_double_number(GiNaC::numeric(av));
+            r.peak_parameter = to_double_number(GiNaC::numeric(pv));
+        } else {
+            peak_note = "; no peak: Newton from the first order's (" + r.amplitude + " = " + to_string(to_double_number(GiNaC::numeric(a1))) + ", " +
+                        r.parameter + " = " + to_string(to_double_number(GiNaC::numeric(p1))) + ") did not settle (the corrections are not small here)";
+        }
+    }
+    r.folds.clear();
+    for (const auto& f : first.folds) {
+        double av = f.amplitude, pv = f.parameter;
+        if (newton(Fa, av, pv)) r.folds.push_back({pv, av});
+    }
+    r.at.clear();
+    for (const auto& [k, v] : used) r.at[k] = v;
+    r.note = "the peak and the folds at " + std::string(r.at.empty() ? "the certify values" : "these values") +
+             ", by Newton from the first order's (no closed-form backbone to this order)";
+    if (first.peak_amplitude.is_zero()) r.note += "; no peak: the first order has none to start from";
+    r.note += peak_note;
 }
 
 std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response) {
