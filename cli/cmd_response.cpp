@@ -36,6 +36,7 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
     out << name << ": response in " << o.parameter << " over [" << g(r.lo) << ", " << g(r.hi) << "], amplitude of " << o.coordinate << ", "
         << "eps = " << g(o.eps);
     for (const auto& [p, v] : o.values) out << ", " << p << " = " << g(v);
+    out << "\n  the slow flow through order " << o.order << (o.order > 1 ? " (the reconstituted flow; --order 1: the first order)" : "");
     out << "\n  branches (" << o.branches.size() << "):\n";
     for (const auto& b : o.branches) {
         const auto& f = b.points.front();
@@ -95,6 +96,8 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
                     "With --full: the size of the seed perturbation that leaves a state the slow flow calls unstable (default 1e-4 of a unit slow "
                     "amplitude's; 0: never seed, only flag)");
     sub->add_option("--seed", c.seed, "With --full: the seed of the perturbations' random directions (a whole number; default 1)");
+    sub->add_option("--order", c.order, "Slow scales of the flow continued: 1 (the first order), or all the spec carries (the default)")
+        ->check(CLI::Range(1, 1000));
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
     sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
     sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
@@ -125,6 +128,7 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.coordinate = c.coordinate;
         r.full = c.full;
+        r.order = c.order;
         r.points = c.points;
         r.initial = c.initial;
         if (!c.seed_amplitude.empty()) r.seed_amplitude = finite_number(c.seed_amplitude, "--seed-amplitude");

@@ -75,6 +75,7 @@ struct ResponseCommand {
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg";   // of png, svg, pdf
     int points = 40;
+    int order = 0;  // slow scales of the flow continued: 0 every one the spec carries
     bool full = false;
     bool no_render = false;
     bool physical_axis = false;

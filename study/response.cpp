@@ -101,10 +101,23 @@ struct SlowSystem {
     std::size_t dim() const { return state.size(); }
 };
 
-SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter) {
+// The flow continued: the reconstituted flow of every slow scale the spec carries (order 0 or its
+// number of scales), else the first order's (order 1, or a spec of one slow scale).
+int flow_order(const Analysis& a, const Spec& spec, int requested) {
+    int carried = a.reconstituted.orders > 1 ? a.reconstituted.orders : 1;
+    // By default, the first order where the reconstituted flow has no autonomous frame (its note says why).
+    if (requested == 0 && !a.reconstituted.frame.found) carried = 1;
+    if (requested != 0 && requested != 1 && requested != carried)
+        throw InputError({"--order", 0, 0}, "--order " + std::to_string(requested) + ": the slow flow of " + spec.name + " carries " + std::to_string(carried) +
+                                                " slow scale" + (carried == 1 ? "" : "s") + "; give --order 1 (the first) or " + std::to_string(carried) + " (all)");
+    return requested == 1 ? 1 : carried;
+}
+
+SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order) {
     const SourceLocation where{spec.file, 0, 0};
-    const SlowFlow& flow = a.autonomous;
-    if (!a.frame.found) throw InputError(where, "response: no rotating frame makes the slow flow autonomous: it has no fixed points to trace");
+    const bool whole = order > 1;
+    const SlowFlow& flow = whole ? a.reconstituted.autonomous : a.autonomous;
+    if (!(whole ? a.reconstituted.frame : a.frame).found) throw InputError(where, "response: no rotating frame makes the slow flow autonomous: it has no fixed points to trace");
     if (!flow.states.empty())
         throw InputError(where, "response: the slow flow has real states besides the amplitudes (" + flow.state_names() + "): not supported");
     if (flow.amps.empty()) throw InputError(where, "response: the slow flow has no amplitudes");
@@ -567,8 +580,9 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
         c.push_back({suffix, figures::DataTable(xy), style, title});
         return c.back().table;
     };
-    add("stable", "using 1:2 with lines lc rgb 'black' lw 2 dt 1", "stable (slow flow)");
-    add("unstable", "using 1:2 with lines lc rgb 'black' lw 2 dt 2", "unstable (slow flow)");
+    const std::string flow = out.order > 1 ? "slow flow, order " + std::to_string(out.order) : "slow flow";
+    add("stable", "using 1:2 with lines lc rgb 'black' lw 2 dt 1", "stable (" + flow + ")");
+    add("unstable", "using 1:2 with lines lc rgb 'black' lw 2 dt 2", "unstable (" + flow + ")");
     add("neutral", "using 1:2 with lines lc rgb '#2ca02c' lw 2 dt 4", "neutral (centre)");
     for (const auto& b : out.branches) {
         const std::size_t k = !b.stable ? 2 : (*b.stable ? 0 : 1);
@@ -842,7 +856,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     std::optional<ForcingAxis> axis;
     if (r.physical_axis) axis = forcing_axis(spec, s, r);
     const Analysis& a = study.analysis();
-    const SlowSystem sys = slow_system(a, spec, s, r.parameter);
+    const int order = flow_order(a, spec, r.order);
+    const SlowSystem sys = slow_system(a, spec, s, r.parameter, order);
     const numeric::ContinuationProblem pb = problem_of(sys);
     numeric::ContinuationOptions o;
     o.lo = r.lo;
@@ -860,11 +875,15 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     out.parameter = r.parameter;
     out.coordinate = spec.physical_coordinates()[s.coordinate].name;
     out.eps = s.eps;
+    out.order = order;
     out.values = s.values;
     out.notes = cont.notes;
     if (axis)
         out.notes.push_back("the top axis: the forcing frequency " + num(axis->at_zero, 8) + (axis->slope < 0 ? " - " : " + ") + num(std::abs(axis->slope), 8) +
                             "*" + r.parameter + " (in 1/" + spec.time_name + ")");
+    if (order == 1 && a.reconstituted.orders > 1)
+        out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
+                            std::to_string(a.reconstituted.orders) + " slow scales");
     for (const auto& seg : cont.segments) {
         ResponseBranch b;
         if (seg.stability != 0) b.stable = seg.stability > 0;
@@ -907,6 +926,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     j["range"] = {r.lo, r.hi};
     j["coordinate"] = out.coordinate;
     j["eps"] = s.eps;
+    j["order"] = order;  // slow scales of the flow continued
     j["parameters"] = s.values;
     j["branches"] = nlohmann::ordered_json::array();
     for (const auto& b : out.branches) {

@@ -32,6 +32,9 @@ struct ResponseRequest {
     std::optional<double> eps;          // default: the first of certify.eps, else 0.1
     std::string coordinate;             // default: the spec's first coordinate
     bool full = false;
+    // Slow scales of the flow continued: 0 every one the spec carries (the reconstituted flow,
+    // Analysis::reconstituted), 1 the first; no other value.
+    int order = 0;
     int points = 40;                    // grid of the sweeps
     // The up sweep's first state: certify.initial, with these (Q=V or diff(Q,t)=V) over it;
     // a value neither gives is 0 (rest).
@@ -88,6 +91,7 @@ struct Jump {
 struct ResponseOutcome {
     std::string parameter, coordinate;
     double eps = 0;
+    int order = 1;                         // slow scales of the flow continued
     std::map<std::string, double> values;  // the other parameters
     std::vector<ResponseBranch> branches;
     std::vector<ResponsePoint> folds;

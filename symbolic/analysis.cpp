@@ -66,6 +66,37 @@ void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const Tongu
     }
 }
 
+// The steady states of the reconstituted flow of one amplitude, as analyze() finds those of the
+// first-order flow: the frequency response (the phase eliminated) and the fixed points from it
+// at the certify values.
+void reconstituted_steady_states(const Spec& spec, const Derivation& d, Analysis& out, const SolveLimits& solve) {
+    ReconstitutedFlow& r = out.reconstituted;
+    if (r.orders < 2 || (r.frame.needed && !r.frame.found) || r.autonomous.amps.size() != 1 || !r.autonomous.states.empty()) return;
+    for (const auto& a : r.autonomous.amps) {
+        if (a.rhs.has(r.autonomous.T)) return;
+    }
+    Analysis view;  // the first-order stages, run on the reconstituted flow
+    view.flow = r.flow;
+    view.frame = r.frame;
+    view.autonomous = r.autonomous;
+    view.polar = r.polar;
+    // Not in closed form: the Cartesian equations with eps in them run the solver for minutes
+    // (forced Duffing to T2, the parametric Duffing oscillator to T3); the frequency response
+    // finds them at the certify values.
+    // Nothing factored nor solved in closed form, no resultant (bounds of 0): the relation with eps
+    // in it is large; factoring it tripled the analysis of the superharmonic Duffing oscillator to
+    // T2 (2.3 s to 7.2 s), and the roots of its resultants moved from run to run. The peak and
+    // the folds come from the first order's by Newton instead.
+    SolveLimits numeric_only = solve;
+    numeric_only.max_degree = 0;
+    numeric_only.max_sylvester = 0;
+    r.frequency_response = frequency_responses(spec, d, view, numeric_only);
+    if (r.frequency_response.size() == 1 && out.frequency_response.size() == 1) {
+        refine_response(spec, out.frequency_response.front(), r.frequency_response.front());
+    }
+    if (!r.frequency_response.empty()) r.fixed_points = numeric_fixed_points(spec, view, r.frequency_response.front());
+}
+
 }  // namespace
 
 Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLimits& limits) {
@@ -183,6 +214,9 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
             if (out.fixed_points.empty() && out.fixed_points_skipped.empty())
                 out.fixed_points_skipped = "no closed form, and no certify values of every parameter to find them numerically";
         }
+        stage = "the steady states of the reconstituted flow";
+        check();
+        reconstituted_steady_states(spec, derivation, out, solve);
     }
     check();
     return out;

@@ -261,17 +261,23 @@ std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& d, cons
         const ex& eps = d.small;
         ex radius = r0;
         ex rate = polar.equations[1].rhs;
+        ex growth = f;  // dR/dT of the flow the cycle is taken from
         c.orders = 1;
         if (reconstituted) {
             try {
-                radius = implicit_series(whole.polar.equations[0].rhs.subs(whole.polar.radius[0] == R), R, eps, r0, whole.orders);
+                const ex whole_f = whole.polar.equations[0].rhs.subs(whole.polar.radius[0] == R);
+                radius = implicit_series(whole_f, R, eps, r0, whole.orders);
                 rate = whole.polar.equations[1].rhs.subs(whole.polar.radius[0] == R);
+                growth = whole_f;
                 c.orders = whole.orders;
             } catch (const ExpansionError&) {
                 radius = r0;  // not a simple root: the first scale only
             }
         }
         c.radius_series = radius.expand();
+        // The exponent through every order carried: f'(R(eps), eps) to eps^(orders-1).
+        c.exponent_series = c.orders == 1 ? c.exponent
+                                          : GiNaC::series_to_poly(growth.diff(R).subs(R == radius).series(eps == 0, c.orders)).expand();
         // w + eps^j rate(R(eps), eps), to eps^(j + orders - 1).
         const ex omega = scale->frequency + pow(eps, j) * rate.subs(R == radius);
         c.frequency = GiNaC::series_to_poly(omega.series(eps == 0, j + c.orders)).expand();
@@ -358,7 +364,8 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
     // Scaled so that the detuning's highest power has a unit number in front (N&M's form
     // mu^2 a^2 + (sigma a - 3/8 alpha a^3)^2 = k^2/4 expands with sigma^2 a^2).
-    const ex unit = rel.lcoeff(p).expand().subs(a == 1);
+    // (The part free of eps for a reconstituted flow: the first order's scaling.)
+    const ex unit = rel.subs(d.small == 0).expand().lcoeff(p).expand().subs(a == 1);
     if (GiNaC::is_a<GiNaC::numeric>(unit) && !unit.is_zero()) rel = (rel / unit).expand();
     r.relation = rel;
     // The backbone: where the relation is stationary in the detuning (the peak of each
@@ -418,6 +425,63 @@ std::vector<FrequencyResponse> frequency_responses(const Spec& spec, const Deriv
     }
     out.push_back(std::move(r));
     return out;
+}
+
+void refine_response(const Spec& spec, const FrequencyResponse& first, FrequencyResponse& r) {
+    if (r.relation.is_zero() || first.relation.is_zero()) return;
+    std::vector<std::string> missing;
+    std::map<std::string, ex> used;
+    const GiNaC::realsymbol a = GiNaC::ex_to<GiNaC::realsymbol>(r.amplitude_symbol);
+    const GiNaC::exmap values = certify_values(spec, r.relation, {r.parameter, r.amplitude}, missing, used);
+    const auto parameter = symbol_named(r.relation, r.parameter);
+    if (!missing.empty() || !parameter) return;
+    const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(*parameter);
+    const ex F = r.relation.subs(values).expand();
+    const ex Fa = F.diff(a), Fp = F.diff(p);
+    // Newton on (F, G) from (a0, p0); false where it does not settle.
+    auto newton = [&](const ex& G, double& av, double& pv) {
+        const ex J[2][2] = {{Fa, Fp}, {G.diff(a), G.diff(p)}};
+        for (int k = 0; k < 40; ++k) {
+            const GiNaC::exmap at{{a, av}, {p, pv}};
+            const double f0 = to_double(F.subs(at)), f1 = to_double(G.subs(at));
+            const double j00 = to_double(J[0][0].subs(at)), j01 = to_double(J[0][1].subs(at));
+            const double j10 = to_double(J[1][0].subs(at)), j11 = to_double(J[1][1].subs(at));
+            const double jdet = j00 * j11 - j01 * j10;
+            if (!std::isfinite(jdet) || jdet == 0) return false;
+            const double da = (j11 * f0 - j01 * f1) / jdet, dp = (-j10 * f0 + j00 * f1) / jdet;
+            av -= da;
+            pv -= dp;
+            if (std::hypot(da, dp) < 1e-13 * (1 + std::abs(av) + std::abs(pv))) return av > 0 && std::isfinite(pv);
+        }
+        return false;
+    };
+    // The first order's peak and folds at the same values (eps is not in them) are the starts.
+    std::vector<std::string> unused;
+    std::map<std::string, ex> ignored;
+    const GiNaC::exmap first_values = certify_values(spec, first.peak_amplitude + first.peak_parameter, {}, unused, ignored);
+    std::string peak_note;
+    if (!first.peak_amplitude.is_zero()) {
+        const double a1 = to_double(first.peak_amplitude.subs(first_values)), p1 = to_double(first.peak_parameter.subs(first_values));
+        double av = a1, pv = p1;
+        if (std::isfinite(av) && std::isfinite(pv) && newton(Fp, av, pv)) {
+            r.peak_amplitude = to_double_number(GiNaC::numeric(av));
+            r.peak_parameter = to_double_number(GiNaC::numeric(pv));
+        } else {
+            peak_note = "; no peak: Newton from the first order's (" + r.amplitude + " = " + to_string(to_double_number(GiNaC::numeric(a1))) + ", " +
+                        r.parameter + " = " + to_string(to_double_number(GiNaC::numeric(p1))) + ") did not settle (the corrections are not small here)";
+        }
+    }
+    r.folds.clear();
+    for (const auto& f : first.folds) {
+        double av = f.amplitude, pv = f.parameter;
+        if (newton(Fa, av, pv)) r.folds.push_back({pv, av});
+    }
+    r.at.clear();
+    for (const auto& [k, v] : used) r.at[k] = v;
+    r.note = "the peak and the folds at " + std::string(r.at.empty() ? "the certify values" : "these values") +
+             ", by Newton from the first order's (no closed-form backbone to this order)";
+    if (first.peak_amplitude.is_zero()) r.note += "; no peak: the first order has none to start from";
+    r.note += peak_note;
 }
 
 std::vector<FixedPoint> numeric_fixed_points(const Spec& spec, const Analysis& analysis, const FrequencyResponse& response) {
