@@ -483,6 +483,49 @@ ExportValue equation_records(const std::vector<RealEquation>& equations) {
 
 ExportValue number(double v) { return ExportValue(ex(GiNaC::numeric(v))); }
 
+// The fields of a fixed point and of a frequency response, as the JSON's records, with the
+// order of the flow they come from (1, or the reconstituted flow's).
+std::vector<std::pair<std::string, ExportValue>> fixed_point_fields(const FixedPoint& fp, int order) {
+    std::vector<ExportValue> rows;
+    for (unsigned r = 0; r < fp.jacobian.rows(); ++r) {
+        std::vector<ExportValue> row;
+        for (unsigned c = 0; c < fp.jacobian.cols(); ++c) row.emplace_back(fp.jacobian(r, c));
+        rows.push_back(ExportValue::list(std::move(row)));
+    }
+    std::vector<ExportValue> eigenvalues(fp.eigenvalues.begin(), fp.eigenvalues.end());
+    std::vector<std::pair<std::string, ExportValue>> fields{{"values", expression_map(fp.values)},
+                                                            {"conditions", conditions_value(fp.conditions)},
+                                                            {"jacobian", ExportValue::list(std::move(rows))},
+                                                            {"trace", fp.trace},
+                                                            {"determinant", fp.determinant},
+                                                            {"classification", ExportValue::of_text(fp.classification)},
+                                                            {"order", ExportValue::of_integer(order)},
+                                                            {"type", ExportValue::of_text(to_string(fp.type))},
+                                                            {"stable", ExportValue::of_flag(fp.stable)},
+                                                            {"eigenvalues", ExportValue::list(std::move(eigenvalues))}};
+    if (!fp.at.empty()) fields.emplace_back("at", expression_map(fp.at));
+    return fields;
+}
+
+std::vector<std::pair<std::string, ExportValue>> response_fields(const FrequencyResponse& r, int order) {
+    std::vector<ExportValue> folds;
+    for (const auto& f : r.folds) folds.push_back(ExportValue::record({{"parameter", number(f.parameter)}, {"amplitude", number(f.amplitude)}}));
+    std::vector<std::pair<std::string, ExportValue>> fields{
+        {"parameter", ExportValue::of_text(r.parameter)},
+        {"amplitude", ExportValue::of_text(r.amplitude)},
+        {"coordinate", ExportValue::of_text(r.coordinate)},
+        {"amplitude_scale", r.amplitude_scale},
+        {"relation", r.relation},
+        {"backbone", r.backbone.is_zero() ? ExportValue::of_flag(std::nullopt) : ExportValue(r.backbone)},
+        {"peak", r.peak_amplitude.is_zero() ? ExportValue::of_flag(std::nullopt)
+                                            : ExportValue::record({{"amplitude", r.peak_amplitude}, {"parameter", r.peak_parameter}})},
+        {"folds", ExportValue::list(std::move(folds))},
+        {"at", expression_map(r.at)}};
+    if (!r.note.empty()) fields.emplace_back("note", ExportValue::of_text(r.note));
+    fields.emplace_back("order", ExportValue::of_integer(order));
+    return fields;
+}
+
 }  // namespace
 
 // Every key of to_json(Analysis): the sections of lists of equations as before (flow, polar,
@@ -538,45 +581,10 @@ ExportDocument export_document(const Analysis& a, const std::string& title) {
     doc.sections.push_back(invariants);
     doc.sections.push_back(origins);
     ExportSection points{"fixed_points", false, {}};
-    for (const auto& fp : a.fixed_points) {
-        std::vector<ExportValue> rows;
-        for (unsigned r = 0; r < fp.jacobian.rows(); ++r) {
-            std::vector<ExportValue> row;
-            for (unsigned c = 0; c < fp.jacobian.cols(); ++c) row.emplace_back(fp.jacobian(r, c));
-            rows.push_back(ExportValue::list(std::move(row)));
-        }
-        std::vector<ExportValue> eigenvalues(fp.eigenvalues.begin(), fp.eigenvalues.end());
-        std::vector<std::pair<std::string, ExportValue>> fields{{"values", expression_map(fp.values)},
-                                                                {"conditions", conditions_value(fp.conditions)},
-                                                                {"jacobian", ExportValue::list(std::move(rows))},
-                                                                {"trace", fp.trace},
-                                                                {"determinant", fp.determinant},
-                                                                {"classification", ExportValue::of_text(fp.classification)},
-                                                                {"type", ExportValue::of_text(to_string(fp.type))},
-                                                                {"stable", ExportValue::of_flag(fp.stable)},
-                                                                {"eigenvalues", ExportValue::list(std::move(eigenvalues))}};
-        if (!fp.at.empty()) fields.emplace_back("at", expression_map(fp.at));
-        points.entries.push_back(record(fields));
-    }
+    for (const auto& fp : a.fixed_points) points.entries.push_back(record(fixed_point_fields(fp, 1)));
     doc.sections.push_back(points);
     ExportSection responses{"frequency_response", false, {}};
-    for (const auto& r : a.frequency_response) {
-        std::vector<ExportValue> folds;
-        for (const auto& f : r.folds) folds.push_back(ExportValue::record({{"parameter", number(f.parameter)}, {"amplitude", number(f.amplitude)}}));
-        std::vector<std::pair<std::string, ExportValue>> fields{
-            {"parameter", ExportValue::of_text(r.parameter)},
-            {"amplitude", ExportValue::of_text(r.amplitude)},
-            {"coordinate", ExportValue::of_text(r.coordinate)},
-            {"amplitude_scale", r.amplitude_scale},
-            {"relation", r.relation},
-            {"backbone", r.backbone.is_zero() ? ExportValue::of_flag(std::nullopt) : ExportValue(r.backbone)},
-            {"peak", r.peak_amplitude.is_zero() ? ExportValue::of_flag(std::nullopt)
-                                                : ExportValue::record({{"amplitude", r.peak_amplitude}, {"parameter", r.peak_parameter}})},
-            {"folds", ExportValue::list(std::move(folds))},
-            {"at", expression_map(r.at)}};
-        if (!r.note.empty()) fields.emplace_back("note", ExportValue::of_text(r.note));
-        responses.entries.push_back(record(fields));
-    }
+    for (const auto& r : a.frequency_response) responses.entries.push_back(record(response_fields(r, 1)));
     doc.sections.push_back(responses);
     ExportSection cycles{"limit_cycles", false, {}};
     for (const auto& c : a.limit_cycles) {
@@ -587,6 +595,8 @@ ExportDocument export_document(const Analysis& a, const std::string& title) {
                                          {"radius", c.radius},
                                          {"radius_series", c.radius_series},
                                          {"exponent", c.exponent},
+                                         {"exponent_series", c.exponent_series},
+                                         {"order", ExportValue::of_integer(c.orders)},
                                          {"conditions", conditions_value(c.conditions)}}));
     }
     doc.sections.push_back(cycles);
@@ -603,6 +613,11 @@ ExportDocument export_document(const Analysis& a, const std::string& title) {
                                                                  {"expression", r.frequency}}));
         }
         if (!r.note.empty()) items.emplace_back("note", ExportValue::of_text(r.note));
+        std::vector<ExportValue> points_n, responses_n;
+        for (const auto& fp : r.fixed_points) points_n.push_back(ExportValue::record(fixed_point_fields(fp, r.orders)));
+        for (const auto& fr : r.frequency_response) responses_n.push_back(ExportValue::record(response_fields(fr, r.orders)));
+        items.emplace_back("fixed_points", ExportValue::list(std::move(points_n)));
+        items.emplace_back("frequency_response", ExportValue::list(std::move(responses_n)));
         doc.sections.push_back(single_section("reconstituted", ExportValue::record(items)));
     }
     ExportSection tongues{"tongues", false, {}};

@@ -33,11 +33,11 @@ invariants := []:
 invariant_origins := []:
 
 fixed_points := [
-  table(["values" = table(["R" = 0.47628826714652667, "a" = 0.95257653429305333, "phi" = -1.879998882609722]), "conditions" = [], "jacobian" = [[-0.5, 0.076074776665066207], [1.0935127869447525, -0.5]], "trace" = -1.0, "determinant" = 0.16681125895278381, "classification" = "stable node", "type" = "stable node", "stable" = true, "eigenvalues" = [-0.78842458467893506, -0.21157541532106494], "at" = table(["alpha" = 1.0, "k" = 1.0, "mu" = 0.5, "sigma" = 0.5])])
+  table(["values" = table(["R" = 0.47628826714652667, "a" = 0.95257653429305333, "phi" = -1.879998882609722]), "conditions" = [], "jacobian" = [[-0.5, 0.076074776665066207], [1.0935127869447525, -0.5]], "trace" = -1.0, "determinant" = 0.16681125895278381, "classification" = "stable node", "order" = 1, "type" = "stable node", "stable" = true, "eigenvalues" = [-0.78842458467893506, -0.21157541532106494], "at" = table(["alpha" = 1.0, "k" = 1.0, "mu" = 0.5, "sigma" = 0.5])])
 ]:
 
 frequency_response := [
-  table(["parameter" = "sigma", "amplitude" = "a", "coordinate" = "u", "amplitude_scale" = 2, "relation" = -1/4*k^2 + a^2*mu^2 + a^2*sigma^2 - 3/4*a^4*alpha*sigma + 9/64*a^6*alpha^2, "backbone" = 3/8*a^2*alpha, "peak" = table(["amplitude" = 1/2*k/mu, "parameter" = 3/32*alpha*k^2/mu^2]), "folds" = [], "at" = table(["alpha" = 1.0, "k" = 1.0, "mu" = 0.5])])
+  table(["parameter" = "sigma", "amplitude" = "a", "coordinate" = "u", "amplitude_scale" = 2, "relation" = -1/4*k^2 + a^2*mu^2 + a^2*sigma^2 - 3/4*a^4*alpha*sigma + 9/64*a^6*alpha^2, "backbone" = 3/8*a^2*alpha, "peak" = table(["amplitude" = 1/2*k/mu, "parameter" = 3/32*alpha*k^2/mu^2]), "folds" = [], "at" = table(["alpha" = 1.0, "k" = 1.0, "mu" = 0.5]), "order" = 1])
 ]:
 
 limit_cycles := []:
