@@ -257,19 +257,19 @@ ex even_trig(const ex& e) {
 // than gaining the argument of its base, atan2(0, 1 + 2*k), which no generated code can hold).
 class RealParts {
 public:
-    RealParts(const Derivation& d, const GiNaC::realsymbol& eps) : to_(d.positive.to_positive()) {
-        to_[eps] = GiNaC::possymbol(eps.get_name());
-        for (const auto& [real, positive] : to_) back_[positive] = real;
-    }
+    RealParts(const Derivation& d, const GiNaC::realsymbol& eps) : positive_(with_small(d.positive.to_positive(), eps)) {}
     // x + I*y -> (x, y), exponentials as trig functions.
     [[nodiscard]] std::pair<ex, ex> operator()(const ex& e) const {
-        const ex f = exponentials_to_trig(e.subs(to_, GiNaC::subs_options::no_pattern).expand());
-        return {even_trig(f.real_part().expand()).subs(back_, GiNaC::subs_options::no_pattern),
-                even_trig(f.imag_part().expand()).subs(back_, GiNaC::subs_options::no_pattern)};
+        const ex f = exponentials_to_trig(positive_.to(e).expand());
+        return {positive_.back(even_trig(f.real_part().expand())), positive_.back(even_trig(f.imag_part().expand()))};
     }
 
 private:
-    GiNaC::exmap to_, back_;
+    static PositiveParameters with_small(GiNaC::exmap to, const GiNaC::realsymbol& eps) {
+        to[eps] = GiNaC::possymbol(eps.get_name());
+        return PositiveParameters(std::move(to));
+    }
+    PositiveParameters positive_;
 };
 
 // The machinery to turn the derivation's public form (complex symbol A, conjugate(A)) into

@@ -1182,15 +1182,14 @@ Derivation derive(const Spec& spec, const DeriveOptions& options) {
         normal_modes::add_physical(spec, d);  // nothing unless leading: {modes: [...]}
         return d;
     }
+    const PositiveParameters positive(to);
     Spec inner = spec;
-    for (auto& c : inner.coordinates) c.rhs = c.rhs.subs(to, GiNaC::subs_options::no_pattern);
-    for (auto& mode : inner.leading) mode.frequency = mode.frequency.subs(to, GiNaC::subs_options::no_pattern);
+    for (auto& c : inner.coordinates) c.rhs = positive.to(c.rhs);
+    for (auto& mode : inner.leading) mode.frequency = positive.to(mode.frequency);
     Engine engine(inner, options);
     Derivation d = engine.run();
     // Back to the spec's symbols, which the printers and the generated code know.
-    GiNaC::exmap from;
-    for (const auto& [real, positive] : to) from[positive] = real;
-    const auto back = [&](ex& e) { e = e.subs(from, GiNaC::subs_options::no_pattern); };
+    const auto back = [&](ex& e) { e = positive.back(e); };
     for (auto& eq : d.equations) {
         back(eq.rhs);
         back(eq.natural_factor);
@@ -1207,7 +1206,7 @@ Derivation derive(const Spec& spec, const DeriveOptions& options) {
         back(f.coefficient);
         back(f.slow_phase);
     }
-    d.positive = PositiveParameters(to);
+    d.positive = positive;
     normal_modes::add_physical(spec, d);
     return d;
 }

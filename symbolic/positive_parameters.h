@@ -22,12 +22,16 @@ public:
     [[nodiscard]] bool empty() const { return to_.empty(); }
     [[nodiscard]] const GiNaC::exmap& to_positive() const { return to_; }
 
+    // The spec's symbols -> the positive ones, and back.
+    [[nodiscard]] GiNaC::ex to(const GiNaC::ex& e) const { return to_.empty() ? e : e.subs(to_, GiNaC::subs_options::no_pattern); }
+    [[nodiscard]] GiNaC::ex back(const GiNaC::ex& e) const { return back_.empty() ? e : e.subs(back_, GiNaC::subs_options::no_pattern); }
+
     // f(e) with the parameters positive, in the spec's symbols; f(e) itself when there are none
     // (the common path costs nothing).
     template <class F>
     [[nodiscard]] GiNaC::ex within(const GiNaC::ex& e, F f) const {
         if (to_.empty()) return f(e);
-        return GiNaC::ex(f(e.subs(to_, GiNaC::subs_options::no_pattern))).subs(back_, GiNaC::subs_options::no_pattern);
+        return back(f(to(e)));
     }
     [[nodiscard]] GiNaC::ex real_part(const GiNaC::ex& e) const {
         return within(e, [](const GiNaC::ex& x) { return x.real_part(); });
