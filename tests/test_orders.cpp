@@ -10,6 +10,7 @@
 // - the Floquet chart's overlay: the Mathieu tongue of the first order and of the fifth, the
 //   fifth's edges on the chart's (the full equation's) boundary where the first's are off.
 #include "derivation_checks.h"
+#include "van_der_pol_cycle.h"
 
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
@@ -31,6 +32,7 @@
 namespace {
 
 using GiNaC::ex;
+using secular::test::vdp_cycle_exponent;
 using secular::Analysis;
 
 Analysis analyze_file(const std::string& relative) {
@@ -51,40 +53,6 @@ double fitted(const std::array<double, 2>& error, const std::array<double, 2>& e
 }
 
 // ---------------------------------------------------------------------------------------
-// van der Pol, u'' + u = eps (1 - u^2) u'. By Liouville the cycle's non-trivial multiplier is
-// exp(int_0^P eps (1 - u^2) dt): the exponent is that integral over one period divided by the
-// period. RK4 onto the cycle, then one period between two up-crossings of u = 0, each landed on
-// with Henon's trick (u as the independent variable for the last step).
-double vdp_cycle_exponent(double eps) {
-    struct State {
-        double u, v, t, I;
-    };
-    auto f = [eps](const State& s) { return State{s.v, -s.u + eps * (1 - s.u * s.u) * s.v, 1, eps * (1 - s.u * s.u)}; };
-    auto axpy = [](const State& s, double h, const State& k) { return State{s.u + h * k.u, s.v + h * k.v, s.t + h * k.t, s.I + h * k.I}; };
-    auto rk4 = [&](const State& s, double h, auto&& rhs) {
-        const State k1 = rhs(s), k2 = rhs(axpy(s, h / 2, k1)), k3 = rhs(axpy(s, h / 2, k2)), k4 = rhs(axpy(s, h, k3));
-        return State{s.u + h / 6 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u), s.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v),
-                     s.t + h / 6 * (k1.t + 2 * k2.t + 2 * k3.t + k4.t), s.I + h / 6 * (k1.I + 2 * k2.I + 2 * k3.I + k4.I)};
-    };
-    auto by_u = [&](const State& s) {
-        const State k = f(s);
-        return State{1, k.v / s.v, k.t / s.v, k.I / s.v};
-    };
-    const double h = 0.002;
-    State s{2, 0, 0, 0};
-    while (s.t < 40 / eps) s = rk4(s, h, f);
-    std::vector<State> crossings;
-    while (crossings.size() < 2) {
-        const State next = rk4(s, h, f);
-        if (s.u < 0 && next.u >= 0 && s.v > 0) {
-            crossings.push_back(rk4(s, -s.u, by_u));
-            s = rk4(crossings.back(), h, f);
-            continue;
-        }
-        s = next;
-    }
-    return (crossings[1].I - crossings[0].I) / (crossings[1].t - crossings[0].t);
-}
 
 // The exponent analyze gives is on T1: eps times it is the exponent in t. The exact one is
 // -eps - eps^3/16 + O(eps^5); the first order's (-eps) is off by eps^3, the third order's by eps^5.
