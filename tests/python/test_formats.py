@@ -18,7 +18,6 @@ is missing. SECULAR_UPDATE_GOLDEN=1 rewrites the golden files.
 
 import json
 import os
-import random
 import shutil
 import subprocess
 import sys
@@ -58,46 +57,30 @@ def load_script(text):
     return names
 
 
-def same(sympy, a, b, symbols, where):
-    """a == b at three random points (complex amplitudes, real parameters and times)."""
-    a, b = sympy.sympify(a), sympy.sympify(b)
-    difference = a - b
-    free = a.free_symbols | b.free_symbols
-    rng = random.Random(7)
-    for _ in range(3):
-        point = {}
-        for s in free:
-            point[s] = rng.uniform(0.3, 1.3) if s.is_real else complex(rng.uniform(-1, 1), rng.uniform(-1, 1))
-        value = complex(difference.subs(point).evalf(30))
-        scale = 1 + abs(complex(b.subs(point).evalf(30)))
-        if abs(value) > 1e-12 * scale:
-            sys.exit("FAIL: %s: %s differs from the JSON's %s by %s" % (where, a, b, value))
-
-
-def parse_json_expression(sympy, text, symbols):
-    from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
-    return parse_expr(text, local_dict=dict(symbols), transformations=standard_transformations + (convert_xor,))
-
-
 def check_derive(sympy, secular, spec):
+    """Every expression of the SymPy file equal to the JSON's (json_keys.py's comparison)."""
+    import json_keys
     names = load_script(run(secular, "derive", spec, "--format", "sympy"))
     data = json.loads(run(secular, "derive", spec, "--format", "json"))
     symbols = {v.name: v for v in names.values() if isinstance(v, sympy.Symbol)}
-    parse = lambda text: parse_json_expression(sympy, text, symbols)
+    parse = lambda text: json_keys.parse(text, symbols)
     equations = names["amplitude_equations"]
     assert len(equations) == len(data["amplitude_equations"]), spec
     count = 0
-    for eq, entry in zip(equations, data["amplitude_equations"]):
-        assert isinstance(eq.lhs, sympy.Derivative), (spec, eq)
-        assert str(eq.lhs.args[0]) == entry["amplitude"] and str(eq.lhs.args[1][0]) == entry["timescale"], (spec, eq)
-        same(sympy, eq.rhs, parse(entry["rhs"]), symbols, spec + " d%s/d%s" % (entry["amplitude"], entry["timescale"]))
-        count += 1
-    for section in ("corrections", "leading", "rotor_rates"):
-        assert sorted(names[section]) == sorted(data[section]), (spec, section)
-        for key, text in data[section].items():
-            value = names[section][key]
-            same(sympy, value.rhs if isinstance(value, sympy.Eq) else value, parse(text), symbols, spec + " " + key)
+    try:
+        for eq, entry in zip(equations, data["amplitude_equations"]):
+            assert isinstance(eq.lhs, sympy.Derivative), (spec, eq)
+            assert str(eq.lhs.args[0]) == entry["amplitude"] and str(eq.lhs.args[1][0]) == entry["timescale"], (spec, eq)
+            json_keys.same_expression(eq.rhs, parse(entry["rhs"]), spec + " d%s/d%s" % (entry["amplitude"], entry["timescale"]))
             count += 1
+        for section in ("corrections", "leading", "rotor_rates"):
+            assert sorted(names[section]) == sorted(data[section]), (spec, section)
+            for key, text in data[section].items():
+                value = names[section][key]
+                json_keys.same_expression(value.rhs if isinstance(value, sympy.Eq) else value, parse(text), spec + " " + key)
+                count += 1
+    except json_keys.Mismatch as e:
+        sys.exit("FAIL: %s" % e)
     return count
 
 
