@@ -342,14 +342,10 @@ py::dict response(const secular::Study& study, const std::string& parameter, dou
         if (!r.backbone.is_zero()) {
             from["backbone"] = secular::to_string(r.backbone);
             std::vector<double> amplitude, value;
-            constexpr int n = 201;
-            for (int i = 0; i < n && largest > 0; ++i) {
-                const double a = 1.1 * largest * i / (n - 1);
-                GiNaC::exmap at = numbers;
-                at[r.amplitude_symbol] = a;
-                if (const auto p = value_at(r.backbone, at)) {
+            if (largest > 0) {
+                for (const auto& [p, a] : secular::backbone_of(study.analysis(), numbers, r.parameter, r.coordinate, 1.1 * largest).points) {
                     amplitude.push_back(a);
-                    value.push_back(*p);
+                    value.push_back(p);
                 }
             }
             from["backbone_amplitude"] = amplitude;

@@ -484,38 +484,6 @@ nlohmann::ordered_json jump_json(const std::optional<Jump>& j) {
     return o;
 }
 
-// The backbone of the analysis (parameter = backbone(a), d relation/d parameter = 0) at the
-// request's values, sampled in the amplitude; and its peak. Empty where analyze found none.
-struct Backbone {
-    std::vector<std::pair<double, double>> points;  // (parameter, amplitude)
-    std::optional<std::pair<double, double>> peak;
-};
-
-Backbone backbone_of(const Analysis& a, const Setup& s, const std::string& parameter, const std::string& coordinate, double amplitude_max) {
-    Backbone b;
-    const auto value = [&s](const ex& e, const ex& sym, double at) -> std::optional<double> {
-        GiNaC::exmap numbers = s.numbers;
-        if (GiNaC::is_a<GiNaC::symbol>(sym)) numbers[sym] = at;
-        const ex v = GiNaC::evalf(e.subs(numbers, GiNaC::subs_options::no_pattern));
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
-        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-        return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
-    };
-    for (const auto& fr : a.frequency_response) {
-        if (fr.parameter != parameter || fr.coordinate != coordinate || fr.backbone.is_zero()) continue;
-        constexpr int n = 200;
-        for (int i = 0; i <= n; ++i) {
-            const double amp = amplitude_max * i / n;
-            if (const auto p = value(fr.backbone, fr.amplitude_symbol, amp)) b.points.emplace_back(*p, amp);
-        }
-        if (!fr.peak_amplitude.is_zero()) {
-            const auto pa = value(fr.peak_amplitude, fr.amplitude_symbol, 0), pp = value(fr.peak_parameter, fr.amplitude_symbol, 0);
-            if (pa && pp) b.peak = std::make_pair(*pp, *pa);
-        }
-        break;
-    }
-    return b;
-}
 
 // The forcing frequency as a function of the continued parameter: the one frequency of the
 // equations' explicit time dependence that moves with it, linear in it (1 + eps*sigma). Throws
@@ -639,7 +607,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     for (const auto* sweep : {&out.up, &out.down}) {
         for (const auto& p : *sweep) top = std::max(top, p.amplitude);
     }
-    Backbone backbone = backbone_of(study.analysis(), s, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0);
+    Backbone backbone = backbone_of(study.analysis(), s.numbers, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0);
     if (backbone.peak) {  // drawn up to its peak, where the response curve turns over it
         std::erase_if(backbone.points, [&backbone](const auto& p) { return p.second > backbone.peak->second * 1.001; });
         backbone.points.emplace_back(backbone.peak->first, backbone.peak->second);
@@ -952,6 +920,32 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         io::write_file(r.output / name, j.dump(2) + "\n");
     }
     return out;
+}
+
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max) {
+    Backbone b;
+    const auto value = [&values](const ex& e, const ex& sym, double at) -> std::optional<double> {
+        GiNaC::exmap numbers = values;
+        if (GiNaC::is_a<GiNaC::symbol>(sym)) numbers[sym] = at;
+        const ex v = GiNaC::evalf(e.subs(numbers, GiNaC::subs_options::no_pattern));
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return std::nullopt;
+        const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
+    };
+    for (const auto& fr : a.frequency_response) {
+        if (fr.parameter != parameter || fr.coordinate != coordinate || fr.backbone.is_zero()) continue;
+        constexpr int n = 200;
+        for (int i = 0; i <= n; ++i) {
+            const double amp = amplitude_max * i / n;
+            if (const auto p = value(fr.backbone, fr.amplitude_symbol, amp)) b.points.emplace_back(*p, amp);
+        }
+        if (!fr.peak_amplitude.is_zero()) {
+            const auto pa = value(fr.peak_amplitude, fr.amplitude_symbol, 0), pp = value(fr.peak_parameter, fr.amplitude_symbol, 0);
+            if (pa && pp) b.peak = std::make_pair(*pp, *pa);
+        }
+        break;
+    }
+    return b;
 }
 
 }  // namespace secular

@@ -109,6 +109,16 @@ struct ResponseOutcome {
     std::string render_message;
 };
 
+// The backbone of analyze's frequency response in `parameter` and `coordinate` (parameter =
+// backbone(a), where d relation/d parameter = 0) at `values` (the parameters and eps), sampled
+// at 201 amplitudes from 0 to amplitude_max; and its peak. Empty where analyze found none. The
+// response figure draws it; the Python module returns it.
+struct Backbone {
+    std::vector<std::pair<double, double>> points;  // (parameter, amplitude)
+    std::optional<std::pair<double, double>> peak;
+};
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max);
+
 // Throws InputError for a bad request (an unknown parameter, a missing value, an empty range,
 // a slow flow that has no autonomous frame), NumericalFailure when the continuation or a
 // sweep fails, numeric::CompileError when the code does not compile.
