@@ -78,6 +78,13 @@ bool vanishes(const ex& e) {
         if (!known) radicals.push_back({it->op(0), d, GiNaC::symbol()});
     }
     if (radicals.empty()) return false;
+    // A root of degree beyond this is no oscillator's frequency, and the reduction keeps q
+    // coefficients: lcm(97, 89, 83, 79, 73) of one base's exponents would not fit an int.
+    // Not decided: "not zero", which the caller reports.
+    constexpr int max_degree = 1000;
+    for (const auto& r : radicals) {
+        if (r.q > max_degree) return false;
+    }
     ToSymbols to(radicals);
     const ex rational = to(e).normal();
     return reduces_to_zero(rational.numer(), radicals, 0);

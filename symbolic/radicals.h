@@ -13,6 +13,8 @@ namespace secular {
 // symbol s with s^q = b, the numerator is reduced modulo s^q - b, and zero means every
 // coefficient of 1, s, ..., s^(q-1) is. Sound: a true answer is always right; a false one can
 // be wrong only where b is itself a perfect power (sqrt(4*k^2)), which the caller reports.
+// Roots of a degree beyond 1000 (the lcm of one base's exponents' denominators) are not
+// reduced: false.
 bool vanishes(const GiNaC::ex& e);
 
 }  // namespace secular

@@ -47,6 +47,18 @@ TEST(Radicals, WhatIsNotZeroIsNot) {
     EXPECT_FALSE(secular::vanishes(k));
 }
 
+// Roots of one base whose degrees have an lcm beyond any int (97 89 83 79 73 = 4.1e9) are not
+// reduced (the reduction would keep 4e9 coefficients, and the degree does not fit an int), so
+// not taken for zero even where the expression is; a root of degree 97 is reduced.
+TEST(Radicals, RootsOfHugeDegreeAreNotDecided) {
+    const GiNaC::realsymbol k("k");
+    ex huge = 0;
+    for (const int d : {97, 89, 83, 79, 73}) huge += pow(1 + k, ex(1) / d);
+    const ex zero = pow(1 + 2 * k, ex(3) / 2) - sqrt(1 + 2 * k) - 2 * k * sqrt(1 + 2 * k);
+    EXPECT_FALSE(secular::vanishes(huge * zero));
+    EXPECT_TRUE(secular::vanishes(pow(1 + k, ex(1) / 97) * zero));
+}
+
 // The polar form of the symbolic-k pendula: R_B' = -mu R_B, phi_B' = -(R_A^2/2 + R_B^2/4)/sqrt(1+2k).
 // GiNaC's parts of (1+2k)^(-1/2) for a real k are abs(1+2k)^(-1/2) cos(1/2 atan2(0, 1+2k)):
 // R_B' carried sin(-1/2 atan2(0, 1+2k)) terms before.
