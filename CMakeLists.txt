@@ -92,6 +92,7 @@ add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
 set(SECULAR_PREBUILT_CACHE ${CMAKE_BINARY_DIR}/jit-cache)
 
 add_subdirectory(io)
+add_subdirectory(parallel)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(study)

@@ -1,0 +1,67 @@
+// parallel/grid.h: the grid runner every map computes its points through.
+#include "parallel/grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+namespace {
+
+using secular::parallel::GridOptions;
+using secular::parallel::PointFailed;
+using secular::parallel::PointResult;
+using secular::parallel::run_grid;
+
+// Costs that differ by orders of magnitude, as inside and outside a tongue: the results must
+// still come back in grid order, the same for one worker and for several.
+PointResult uneven(std::size_t i) {
+    const long n = (i % 7 == 0) ? 200000 : 10;
+    double s = 0;
+    for (long k = 1; k <= n; ++k) s += std::sin(static_cast<double>(i) + 1.0 / static_cast<double>(k));
+    return {static_cast<double>(i), s};
+}
+
+TEST(Grid, ResultsComeBackInGridOrder) {
+    const auto run = run_grid(50, uneven, GridOptions{.threads = 3});
+    ASSERT_EQ(run.results.size(), 50U);
+    EXPECT_EQ(run.workers, 3);
+    for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(run.results[i].at(0), static_cast<double>(i));
+}
+
+TEST(Grid, OneWorkerAndSeveralGiveTheSameNumbers) {
+    const auto one = run_grid(40, uneven, GridOptions{.threads = 1});
+    const auto three = run_grid(40, uneven, GridOptions{.threads = 3});
+    EXPECT_EQ(one.workers, 1);
+    EXPECT_EQ(one.results, three.results);
+}
+
+TEST(Grid, NeverMoreWorkersThanPoints) {
+    EXPECT_EQ(run_grid(2, uneven, GridOptions{.threads = 8}).workers, 2);
+    EXPECT_EQ(run_grid(0, uneven, GridOptions{.threads = 8}).results.size(), 0U);
+}
+
+// Two points fail; the first of the grid is named whatever the scheduling (point 5 is cheap
+// and point 3 dear, so with several workers 5 usually fails first in time).
+TEST(Grid, TheFirstFailingPointOfTheGridIsNamed) {
+    auto point = [](std::size_t i) -> PointResult {
+        if (i == 3) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            throw std::runtime_error("no convergence");
+        }
+        if (i == 5) throw std::runtime_error("step size underflow");
+        return {1.0};
+    };
+    for (const int threads : {1, 2, 4}) {
+        try {
+            (void)run_grid(20, point, GridOptions{.threads = threads});
+            FAIL() << "no failure reported with " << threads << " workers";
+        } catch (const PointFailed& e) {
+            EXPECT_EQ(e.index(), 3U) << threads << " workers";
+            EXPECT_STREQ(e.what(), "grid point 3: no convergence");
+        }
+    }
+}
+
+}  // namespace
