@@ -118,3 +118,11 @@ if(TARGET test_hard_forcing)
   target_compile_definitions(test_hard_forcing PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
   add_dependencies(test_hard_forcing secular)
 endif()
+
+# docs/commands.md is the tool's --help of every command (scripts/commands-doc): out of date
+# when an option was added or reworded without the document being made again.
+if(Python_EXECUTABLE)
+  add_test(NAME commands_doc
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/commands-doc --check $<TARGET_FILE:secular>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
