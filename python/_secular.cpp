@@ -199,9 +199,20 @@ py::dict derive(const secular::Study& study) {
     py::dict out;
     out["document"] = document_data(secular::export_document(*d));
     out["json"] = secular::to_json(*d).dump();
-    out["text"] = secular::format_text(*d);
-    out["latex"] = secular::format_latex(*d);
     return out;
+}
+
+// The text and LaTeX of `secular derive`, asked for when the package's Derivation.text or .latex
+// is first read (the study keeps its derivation): printing both with every derive was a sixth
+// of secular.derive's time on the parametric Duffing to third order.
+std::string derive_text(const secular::Study& study) {
+    const EngineLock lock;
+    return secular::format_text(study.derivation());
+}
+
+std::string derive_latex(const secular::Study& study) {
+    const EngineLock lock;
+    return secular::format_latex(study.derivation());
 }
 
 py::dict analyze(const secular::Study& study) {
@@ -427,6 +438,8 @@ PYBIND11_MODULE(_secular, m) {
         "Load and validate a spec (YAML). A derivation of the study stops (ValueError) at an order that "
         "takes longer than max_order_seconds (0: no limit), as `secular --max-order-seconds` does.");
     m.def("derive", &derive, py::arg("study"));
+    m.def("derive_text", &derive_text, py::arg("study"));
+    m.def("derive_latex", &derive_latex, py::arg("study"));
     m.def("analyze", &analyze, py::arg("study"));
     m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});
     m.def("response", &response, py::arg("study"), py::arg("parameter"), py::arg("lo"), py::arg("hi"),

@@ -20,9 +20,14 @@ text of `secular derive --format sympy`) and they are sympified here with the sy
 declared as the engine declares them (parameters and times real, amplitudes complex).
 """
 
+import builtins as _builtins
 import json as _json
+import types as _types
 
 import sympy as _sympy
+from sympy.parsing.sympy_parser import convert_xor as _convert_xor
+from sympy.parsing.sympy_parser import parse_expr as _parse_expr
+from sympy.parsing.sympy_parser import standard_transformations as _standard_transformations
 
 from . import _secular
 from ._secular import Study
@@ -52,8 +57,36 @@ def _namespace(symbols):
     return names
 
 
+def _parser_globals():
+    """The namespace parse_expr builds for itself on every call that brings none (`from sympy
+    import *`, Python's builtin functions, max and min as Max and Min): built once here, as the
+    import it runs was half of the conversion's time."""
+    names = {}
+    exec("from sympy import *", names)
+    names.update((k, v) for k, v in vars(_builtins).items() if isinstance(v, _types.BuiltinFunctionType))
+    names["max"], names["min"] = _sympy.Max, _sympy.Min
+    return names
+
+
+_PARSER_GLOBALS = _parser_globals()
+_TRANSFORMATIONS = _standard_transformations + (_convert_xor,)  # what sympify(text) applies
+
+
 def _sympify(text, names):
-    return _sympy.sympify(text, locals=names) if text else None
+    """sympify(text, locals=names), the same expression, faster. The engine's SymPy text is
+    Python that SymPy evaluates as it is (rationals are Rational(p, q), never p/q; the SymPy
+    export is run as a script), so it is evaluated directly, 10 to 20 times faster than through
+    parse_expr's tokenizer. Not a text with a float: parse_expr gives 0.1 the precision of its
+    digits (60 bits for 17), Python's float 53; nor a name outside the table: parse_expr makes
+    it a Symbol."""
+    if not text:
+        return None
+    if "." not in text:
+        try:
+            return _sympy.sympify(eval(text, _PARSER_GLOBALS, names))  # noqa: S307 (the engine's own text)
+        except Exception:  # noqa: BLE001 (parse_expr below says what is wrong, or reads it)
+            pass
+    return _parse_expr(text, local_dict=names, global_dict=_PARSER_GLOBALS, transformations=_TRANSFORMATIONS)
 
 
 def _value(value, names):
@@ -94,7 +127,7 @@ def _entry(entry, names):
 class _Document:
     """Sections as attributes: lists, or dicts by name where the JSON has a map."""
 
-    def __init__(self, data, json_text, text):
+    def __init__(self, data, json_text):
         self.symbols = _namespace(data["symbols"])
         self.title = data["title"]
         self.sections = []
@@ -106,7 +139,6 @@ class _Document:
                 setattr(self, section["name"], dict(entries) if section["keyed"] else [v for _, v in entries])
             self.sections.append(section["name"])
         self.json = _json.loads(json_text)
-        self.text = text
 
     def __repr__(self):
         return "<secular.%s %s: %s>" % (type(self).__name__, self.title, ", ".join(self.sections))
@@ -116,9 +148,24 @@ class Derivation(_Document):
     """amplitude_equations (list of Eq(Derivative(A, Tk), rhs)), rotor_rates, corrections and
     leading (dicts of Eq by name), json (what `secular derive --format json` prints), text, latex."""
 
-    def __init__(self, data):
-        super().__init__(data["document"], data["json"], data["text"])
-        self.latex = data["latex"]
+    def __init__(self, data, study):
+        super().__init__(data["document"], data["json"])
+        self._study = study
+        self._text = self._latex = None
+
+    @property
+    def text(self):
+        """What `secular derive` prints (made when first read)."""
+        if self._text is None:
+            self._text = _secular.derive_text(self._study)
+        return self._text
+
+    @property
+    def latex(self):
+        """What `secular derive --format latex` prints (made when first read)."""
+        if self._latex is None:
+            self._latex = _secular.derive_latex(self._study)
+        return self._latex
 
 
 class Analysis(_Document):
@@ -134,12 +181,13 @@ class Analysis(_Document):
     reconstituted); rotating_frame, unsolved, reconstituted, timescale, notes; json, text."""
 
     def __init__(self, data):
-        super().__init__(data["document"], data["json"], data["text"])
+        super().__init__(data["document"], data["json"])
+        self.text = data["text"]
 
 
 def derive(study):
     """The amplitude equations and corrections of a loaded spec, as a Derivation."""
-    return Derivation(_secular.derive(study))
+    return Derivation(_secular.derive(study), study)
 
 
 def analyze(study):

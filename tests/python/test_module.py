@@ -213,6 +213,66 @@ class BadArguments(unittest.TestCase):
         self.assertNotIn("internal error", str(bad.exception))
 
 
+class InProcess(unittest.TestCase):
+    """secular.derive is the CLI's derive: the same JSON on the specs bench/oscilate_inprocess.py
+    times (so that the bench measures the work `secular derive` does), the same text and LaTeX
+    (made when first read), and expressions equal to sympify's of the engine's SymPy text (the
+    package evaluates that text directly, without parse_expr's tokenizer, where it holds no float)."""
+
+    BENCH_SPECS = ("bench/specs/free_duffing.yaml", "bench/specs/duffing_third_order.yaml",
+                   "tests/specs/textbook/duffing_fifth_order.yaml", "bench/specs/duffing_seventh_order.yaml",
+                   "bench/specs/mathieu_duffing_third_order.yaml")
+
+    @staticmethod
+    def timeless(x):  # without the per-order "seconds"
+        if isinstance(x, dict):
+            return {k: InProcess.timeless(v) for k, v in x.items() if k != "seconds"}
+        if isinstance(x, list):
+            return [InProcess.timeless(v) for v in x]
+        return x
+
+    def test_bench_specs_json(self):
+        for spec in self.BENCH_SPECS:
+            d = secular.derive(secular.load(spec))
+            cli_json = json.loads(cli("derive", spec, "--format", "json"))
+            self.assertEqual(self.timeless(d.json), self.timeless(cli_json), spec)
+            self.assertEqual(len(d.amplitude_equations), len(cli_json["amplitude_equations"]), spec)
+
+    def test_text_and_latex(self):
+        spec = "bench/specs/mathieu_duffing_third_order.yaml"
+        d = secular.derive(secular.load(spec))
+        self.assertEqual(d.text, cli("derive", spec))
+        self.assertEqual(d.latex, cli("derive", spec, "--format", "latex"))
+        self.assertIs(d.text, d.text)  # made once
+
+    def test_expressions_as_sympify(self):
+        from secular import _secular
+        # floats (forced_duffing_second_order's analysis), radicals, exponentials of the forcing
+        for spec in (SPEC, "tests/specs/textbook/forced_duffing_second_order.yaml",
+                     "bench/specs/mathieu_duffing_third_order.yaml", "tests/specs/textbook/duffing_sqrt_km.yaml"):
+            study = secular.load(spec)
+            for kind, raw in (("derive", _secular.derive(study)), ("analyze", _secular.analyze(study))):
+                names = secular._namespace(raw["document"]["symbols"])
+                texts = []
+
+                def collect(value):
+                    if isinstance(value, tuple):
+                        texts.append(value[1])
+                    elif isinstance(value, (list, dict)):
+                        for v in (value.values() if isinstance(value, dict) else value):
+                            collect(v)
+
+                for section in raw["document"]["sections"]:
+                    for e in section["entries"]:
+                        texts.extend(e[k] for k in ("value", "variable", "time", "upper") if e[k])
+                        collect(e["data"])
+                        collect([v for _, v in e["fields"]])
+                self.assertGreater(len(texts), 0, spec)
+                for text in texts:
+                    self.assertEqual(sympy.srepr(secular._sympify(text, names)),
+                                     sympy.srepr(sympy.sympify(text, locals=names)), "%s %s: %s" % (spec, kind, text))
+
+
 if __name__ == "__main__":
     SECULAR = sys.argv.pop(1)
     unittest.main()
