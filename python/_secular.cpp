@@ -19,6 +19,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -249,7 +250,8 @@ std::string certify(const secular::Study& study, const std::vector<double>& eps)
 // the run's statistics; the final state is the last row.
 py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
                   const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
-                  std::size_t samples, const std::string& method) {
+                  std::size_t samples, const std::string& method, std::optional<double> seed_amplitude,
+                  std::optional<std::uint64_t> seed) {
     // The CLI's --method takes only these (numeric::method_names()); an unknown one is bad input.
     const auto& methods = secular::numeric::method_names();
     if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
@@ -263,6 +265,8 @@ py::dict simulate(const secular::Study& study, std::optional<double> eps, const 
     request.eps = eps;
     request.set = set;
     request.initial = initial;
+    request.seed_amplitude = seed_amplitude;  // checked by simulate() as the CLI's --seed-amplitude and --seed
+    request.seed = seed;
     request.t_end = t_end;
     request.rtol = rtol;
     request.atol = atol;
@@ -449,5 +453,6 @@ PYBIND11_MODULE(_secular, m) {
           py::arg("eps") = py::none());
     m.def("simulate", &simulate, py::arg("study"), py::arg("eps") = py::none(), py::arg("set") = std::vector<std::string>{},
           py::arg("initial") = std::vector<std::string>{}, py::arg("t_end") = py::none(), py::arg("rtol") = 1e-10,
-          py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto");
+          py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto", py::arg("seed_amplitude") = py::none(),
+          py::arg("seed") = py::none());
 }

@@ -232,9 +232,13 @@ class Simulation:
         return "<secular.Simulation %d samples of %s to t = %g>" % (len(self), ", ".join(self.names), self.t[-1])
 
 
-def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, atol=1e-12, samples=0, method="auto"):
+def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, atol=1e-12, samples=0, method="auto",
+             seed_amplitude=None, seed=None):
     """Integrate the full equations (as `secular simulate`): `set` a dict or list of P=V,
-    `initial` a dict or list of Q=V (initial conditions default to the spec's certify section)."""
+    `initial` a dict or list of Q=V (initial conditions default to the spec's certify section);
+    `seed_amplitude` adds a seed perturbation of that Euclidean norm to the initial state, in
+    a random direction that `seed` (a whole number, default 1) fixes: the same seed, the same
+    run, the CLI's (`--seed-amplitude A --seed N`)."""
 
     def assignments(values):
         if values is None:
@@ -243,8 +247,14 @@ def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, at
             return ["%s=%s" % (k, v) for k, v in values.items()]
         return list(values)
 
+    if seed is not None:
+        # the CLI's words for what --seed refuses (a bool is not a seed, though Python counts it a whole number)
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+            raise ValueError("seed: not a seed (a whole number from 0 to 18446744073709551615): %r" % (seed,))
+    if seed_amplitude is not None:
+        seed_amplitude = float(seed_amplitude)
     return Simulation(_secular.simulate(study, eps, assignments(set), assignments(initial), t_end, rtol, atol,
-                                        samples, method))
+                                        samples, method, seed_amplitude, seed))
 
 
 class Curve:

@@ -186,6 +186,33 @@ class ForcedDuffing(unittest.TestCase):
         except ImportError:
             self.assertIsInstance(run.t, list)
 
+    def test_simulate_seed(self):
+        """seed_amplitude and seed are the CLI's --seed-amplitude and --seed: the same
+        perturbation added to the initial state, the same run; a seed without an amplitude and a
+        seed that is not a whole number from 0 to 2^64 - 1 are bad input."""
+        cli_run = json.loads(cli("simulate", SPEC, "--eps", "0.1", "--seed-amplitude", "1e-3", "--seed", "7",
+                                 "--format", "json"))
+        run = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=7)
+        self.assertEqual({name: float(run[name][0]) for name in run.names}, cli_run["initial"])
+        self.assertEqual(cli_run["initial"], cli_run["seed"]["perturbation"])  # forced_duffing starts at rest
+        for name, value in cli_run["final"].items():
+            self.assertAlmostEqual(run.final[name], value, delta=1e-8 * (1 + abs(value)), msg=name)
+        other = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=8)
+        self.assertNotEqual(float(other["u"][0]), float(run["u"][0]))
+        default = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3)  # seed 1, as the CLI
+        cli_default = json.loads(cli("simulate", SPEC, "--eps", "0.1", "--seed-amplitude", "1e-3", "--format", "json"))
+        self.assertEqual(float(default["u"][0]), cli_default["initial"]["u"])
+        for bad_seed in (-1, 2**64, 1.5, "7", True):
+            with self.assertRaises(ValueError, msg=repr(bad_seed)) as bad:
+                secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=bad_seed)
+            self.assertIn("not a seed", str(bad.exception))
+        with self.assertRaises(ValueError) as alone:
+            secular.simulate(self.study, eps=0.1, seed=7)
+        self.assertIn("give its size with --seed-amplitude", str(alone.exception))
+        with self.assertRaises(ValueError) as negative:
+            secular.simulate(self.study, eps=0.1, seed_amplitude=-1e-3)
+        self.assertIn("finite number >= 0", str(negative.exception))
+
 
 class BadArguments(unittest.TestCase):
     """eps of certify follows the CLI's rules (the same check, check_certify_eps), an unknown
