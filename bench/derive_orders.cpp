@@ -93,7 +93,7 @@ void time_system(const secular::bench::System& system, int runs) {
         "(" + std::to_string(last.equations.size()) + " amplitude equations, " + std::to_string(last.corrections.size()) +
             " corrections)");
     if (!system.reference.empty()) {
-        std::printf("  reference, not measured here: %.*s\n", static_cast<int>(system.reference.size()),
+        std::printf("  other tool, in one Python process with secular.derive (bench/oscilate_inprocess.txt): %.*s\n", static_cast<int>(system.reference.size()),
                     system.reference.data());
     }
     std::printf("\n");

@@ -11,6 +11,12 @@
 #   bench/run.sh anchor [--rounds=N] [--periods=N]  # taylor, dop853, CVODE, rkf78 on the dimer to
 #                                            # 1e-8, in process and through simulate, and the
 #                                            # free Duffing's energy drift (docs/taylor.md)
+#   OSCILATE_SRC=DIR bench/run.sh inprocess [--repeats=N] [--budget=S]  # secular.derive against
+#                                            # OSCILATE (a checkout in DIR) in one Python process:
+#                                            # free Duffing to orders 1, 3, 5, 7, Mathieu-Duffing to
+#                                            # 3 (bench/oscilate_inprocess.py; ~5 minutes, nearly
+#                                            # all OSCILATE's; bench/oscilate_inprocess.txt).
+#                                            # $PYTHON (default python3) runs it
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -30,6 +36,15 @@ if [[ ${1:-} == anchor ]]; then
     fi
     echo "== issue 26's anchor: $build/bench/bench_anchor --secular=$build/secular $*"
     exec "$build/bench/bench_anchor" --secular="$build/secular" "$@"
+fi
+if [[ ${1:-} == inprocess ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target secular_python; then
+        echo "bench/run.sh: cannot build the Python module (secular_python: is pybind11-dev installed?)" >&2
+        exit 3
+    fi
+    echo "== in process: ${PYTHON:-python3} bench/oscilate_inprocess.py --build=$build $*"
+    exec "${PYTHON:-python3}" bench/oscilate_inprocess.py --build="$build" "$@"
 fi
 if [[ ${1:-} == integrate ]]; then
     shift
@@ -81,6 +96,12 @@ else
 fi
 
 echo
-echo "== reference (published figures for another tool, not measured here)"
-echo "  OSCILATE (SymPy): ~45 s for the parametric Duffing to third order,"
-echo "                    ~11 s for the free Duffing to fifth order, on this kind of machine."
+if [[ -n ${OSCILATE_SRC:-} ]] && command -v "${PYTHON:-python3}" >/dev/null && cmake --build "$build" -j"$jobs" --target secular_python >/dev/null 2>&1; then
+    echo "== OSCILATE ($OSCILATE_SRC) measured here, in the same Python process as secular.derive"
+    "${PYTHON:-python3}" bench/oscilate_inprocess.py --build="$build" --cases=free5,mathieu3 --repeats=3 || true
+else
+    echo "== OSCILATE, as bench/oscilate_inprocess.py measured it on the development machine (bench/oscilate_inprocess.txt;"
+    echo "   OSCILATE_SRC=DIR, a checkout of VinceECN/OSCILATE, to measure it here): medians of three runs, load 5 to 7 on 2 cores"
+    echo "  OSCILATE 1.0.6 (SymPy 1.14): free Duffing to order 5 12 to 15 s, to order 7 30 to 40 s; Mathieu-Duffing to"
+    echo "  order 3 55 to 57 s; the ratio to secular.derive in the same process 280 to 770 on these three"
+fi

@@ -1,5 +1,6 @@
-// The systems the benchmarks time, relative to the source tree, and the published timings of
-// another tool on the same systems, printed for comparison only (never measured here).
+// The systems the benchmarks time, relative to the source tree, and what another tool takes on
+// the same systems, printed for comparison: OSCILATE as bench/oscilate_inprocess.py measured it
+// on this machine (bench/oscilate_inprocess.txt), or nothing measured.
 #pragma once
 
 #include <array>
@@ -18,9 +19,9 @@ inline constexpr std::array<System, 8> systems{{
     {"dimer_well", "derivations/dimer_well.yaml", ""},
     {"dimer_sliding", "derivations/dimer_sliding.yaml", ""},
     {"parametric_duffing_third_order", "tests/specs/textbook/parametric_duffing_third_order.yaml",
-     "OSCILATE (SymPy): ~45 s"},
-    {"duffing_fifth_order", "tests/specs/textbook/duffing_fifth_order.yaml", "OSCILATE (SymPy): ~11 s"},
-    {"duffing_eleventh_order", "bench/specs/duffing_eleventh_order.yaml", "OSCILATE (SymPy): ~279 s"},
+     "OSCILATE 1.0.6: 55 to 57 s on the Mathieu-Duffing in its setup (bench/specs/mathieu_duffing_third_order.yaml)"},
+    {"duffing_fifth_order", "tests/specs/textbook/duffing_fifth_order.yaml", "OSCILATE 1.0.6: 12 to 15 s"},
+    {"duffing_eleventh_order", "bench/specs/duffing_eleventh_order.yaml", "OSCILATE 1.0.6: not measured (30 to 40 s at order seven)"},
     {"mathieu_first_tongue", "tests/specs/textbook/mathieu_first_tongue.yaml", ""},
     {"van_der_pol_third_order", "tests/specs/textbook/van_der_pol_third_order.yaml", ""},
 }};

@@ -125,20 +125,29 @@ def _entry(entry, names):
 
 
 class _Document:
-    """Sections as attributes: lists, or dicts by name where the JSON has a map."""
+    """Sections as attributes: lists, or dicts by name where the JSON has a map. A section's
+    expressions become SymPy objects when it is first read: who wants the amplitude equations
+    does not wait for the corrections (most of the text at high orders)."""
 
     def __init__(self, data, json_text):
         self.symbols = _namespace(data["symbols"])
         self.title = data["title"]
-        self.sections = []
-        for section in data["sections"]:
-            entries = [(e["key"], _entry(e, self.symbols)) for e in section["entries"]]
-            if section.get("single"):
-                setattr(self, section["name"], entries[0][1] if entries else None)
-            else:
-                setattr(self, section["name"], dict(entries) if section["keyed"] else [v for _, v in entries])
-            self.sections.append(section["name"])
+        self._unread = {section["name"]: section for section in data["sections"]}
+        self.sections = list(self._unread)
         self.json = _json.loads(json_text)
+
+    def __getattr__(self, name):  # only for what is not an attribute yet: a section not read
+        unread = self.__dict__.get("_unread", {})
+        if name not in unread:
+            raise AttributeError("%r object has no attribute %r" % (type(self).__name__, name))
+        section = unread[name]  # left there: a copy of the document shares the dict
+        entries = [(e["key"], _entry(e, self.symbols)) for e in section["entries"]]
+        if section.get("single"):
+            value = entries[0][1] if entries else None
+        else:
+            value = dict(entries) if section["keyed"] else [v for _, v in entries]
+        setattr(self, name, value)
+        return value
 
     def __repr__(self):
         return "<secular.%s %s: %s>" % (type(self).__name__, self.title, ", ".join(self.sections))
