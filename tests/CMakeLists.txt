@@ -110,6 +110,15 @@ if(Python_EXECUTABLE)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_trust PROPERTIES
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;${SECULAR_TEST_ENV}")
+    # bench/oscilate_inprocess.py still runs (secular's side, one run of two cases; OSCILATE is
+    # not part of the suite: OSCILATE_SRC emptied).
+    add_test(NAME bench_inprocess_smoke
+             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/oscilate_inprocess.py --build=${CMAKE_BINARY_DIR}
+                     --repeats=1 --cases=free1,free3
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(bench_inprocess_smoke PROPERTIES
+                         ENVIRONMENT "OSCILATE_SRC=;${SECULAR_TEST_ENV}"
+                         PASS_REGULAR_EXPRESSION "free Duffing, order 3 +[0-9.]+ \\[")
   endif()
 endif()
 

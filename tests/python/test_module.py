@@ -268,6 +268,8 @@ class InProcess(unittest.TestCase):
     def test_text_and_latex(self):
         spec = "bench/specs/mathieu_duffing_third_order.yaml"
         d = secular.derive(secular.load(spec))
+        self.assertNotIn("corrections", vars(d))  # converted when first read
+        self.assertEqual(sorted(d.corrections), sorted(d.json["corrections"]))
         self.assertEqual(d.text, cli("derive", spec))
         self.assertEqual(d.latex, cli("derive", spec, "--format", "latex"))
         self.assertIs(d.text, d.text)  # made once
