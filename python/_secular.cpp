@@ -19,6 +19,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -199,9 +200,20 @@ py::dict derive(const secular::Study& study) {
     py::dict out;
     out["document"] = document_data(secular::export_document(*d));
     out["json"] = secular::to_json(*d).dump();
-    out["text"] = secular::format_text(*d);
-    out["latex"] = secular::format_latex(*d);
     return out;
+}
+
+// The text and LaTeX of `secular derive`, asked for when the package's Derivation.text or .latex
+// is first read (the study keeps its derivation): printing both with every derive was a sixth
+// of secular.derive's time on the parametric Duffing to third order.
+std::string derive_text(const secular::Study& study) {
+    const EngineLock lock;
+    return secular::format_text(study.derivation());
+}
+
+std::string derive_latex(const secular::Study& study) {
+    const EngineLock lock;
+    return secular::format_latex(study.derivation());
 }
 
 py::dict analyze(const secular::Study& study) {
@@ -238,7 +250,8 @@ std::string certify(const secular::Study& study, const std::vector<double>& eps)
 // the run's statistics; the final state is the last row.
 py::dict simulate(const secular::Study& study, std::optional<double> eps, const std::vector<std::string>& set,
                   const std::vector<std::string>& initial, std::optional<double> t_end, double rtol, double atol,
-                  std::size_t samples, const std::string& method) {
+                  std::size_t samples, const std::string& method, std::optional<double> seed_amplitude,
+                  std::optional<std::uint64_t> seed) {
     // The CLI's --method takes only these (numeric::method_names()); an unknown one is bad input.
     const auto& methods = secular::numeric::method_names();
     if (std::find(methods.begin(), methods.end(), method) == methods.end()) {
@@ -252,6 +265,8 @@ py::dict simulate(const secular::Study& study, std::optional<double> eps, const 
     request.eps = eps;
     request.set = set;
     request.initial = initial;
+    request.seed_amplitude = seed_amplitude;  // checked by simulate() as the CLI's --seed-amplitude and --seed
+    request.seed = seed;
     request.t_end = t_end;
     request.rtol = rtol;
     request.atol = atol;
@@ -427,6 +442,8 @@ PYBIND11_MODULE(_secular, m) {
         "Load and validate a spec (YAML). A derivation of the study stops (ValueError) at an order that "
         "takes longer than max_order_seconds (0: no limit), as `secular --max-order-seconds` does.");
     m.def("derive", &derive, py::arg("study"));
+    m.def("derive_text", &derive_text, py::arg("study"));
+    m.def("derive_latex", &derive_latex, py::arg("study"));
     m.def("analyze", &analyze, py::arg("study"));
     m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});
     m.def("response", &response, py::arg("study"), py::arg("parameter"), py::arg("lo"), py::arg("hi"),
@@ -436,5 +453,6 @@ PYBIND11_MODULE(_secular, m) {
           py::arg("eps") = py::none());
     m.def("simulate", &simulate, py::arg("study"), py::arg("eps") = py::none(), py::arg("set") = std::vector<std::string>{},
           py::arg("initial") = std::vector<std::string>{}, py::arg("t_end") = py::none(), py::arg("rtol") = 1e-10,
-          py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto");
+          py::arg("atol") = 1e-12, py::arg("samples") = 0, py::arg("method") = "auto", py::arg("seed_amplitude") = py::none(),
+          py::arg("seed") = py::none());
 }

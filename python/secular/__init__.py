@@ -20,9 +20,14 @@ text of `secular derive --format sympy`) and they are sympified here with the sy
 declared as the engine declares them (parameters and times real, amplitudes complex).
 """
 
+import builtins as _builtins
 import json as _json
+import types as _types
 
 import sympy as _sympy
+from sympy.parsing.sympy_parser import convert_xor as _convert_xor
+from sympy.parsing.sympy_parser import parse_expr as _parse_expr
+from sympy.parsing.sympy_parser import standard_transformations as _standard_transformations
 
 from . import _secular
 from ._secular import Study
@@ -52,8 +57,36 @@ def _namespace(symbols):
     return names
 
 
+def _parser_globals():
+    """The namespace parse_expr builds for itself on every call that brings none (`from sympy
+    import *`, Python's builtin functions, max and min as Max and Min): built once here, as the
+    import it runs was half of the conversion's time."""
+    names = {}
+    exec("from sympy import *", names)
+    names.update((k, v) for k, v in vars(_builtins).items() if isinstance(v, _types.BuiltinFunctionType))
+    names["max"], names["min"] = _sympy.Max, _sympy.Min
+    return names
+
+
+_PARSER_GLOBALS = _parser_globals()
+_TRANSFORMATIONS = _standard_transformations + (_convert_xor,)  # what sympify(text) applies
+
+
 def _sympify(text, names):
-    return _sympy.sympify(text, locals=names) if text else None
+    """sympify(text, locals=names), the same expression, faster. The engine's SymPy text is
+    Python that SymPy evaluates as it is (rationals are Rational(p, q), never p/q; the SymPy
+    export is run as a script), so it is evaluated directly, 10 to 20 times faster than through
+    parse_expr's tokenizer. Not a text with a float: parse_expr gives 0.1 the precision of its
+    digits (60 bits for 17), Python's float 53; nor a name outside the table: parse_expr makes
+    it a Symbol."""
+    if not text:
+        return None
+    if "." not in text:
+        try:
+            return _sympy.sympify(eval(text, _PARSER_GLOBALS, names))  # noqa: S307 (the engine's own text)
+        except Exception:  # noqa: BLE001 (parse_expr below says what is wrong, or reads it)
+            pass
+    return _parse_expr(text, local_dict=names, global_dict=_PARSER_GLOBALS, transformations=_TRANSFORMATIONS)
 
 
 def _value(value, names):
@@ -92,21 +125,29 @@ def _entry(entry, names):
 
 
 class _Document:
-    """Sections as attributes: lists, or dicts by name where the JSON has a map."""
+    """Sections as attributes: lists, or dicts by name where the JSON has a map. A section's
+    expressions become SymPy objects when it is first read: who wants the amplitude equations
+    does not wait for the corrections (most of the text at high orders)."""
 
-    def __init__(self, data, json_text, text):
+    def __init__(self, data, json_text):
         self.symbols = _namespace(data["symbols"])
         self.title = data["title"]
-        self.sections = []
-        for section in data["sections"]:
-            entries = [(e["key"], _entry(e, self.symbols)) for e in section["entries"]]
-            if section.get("single"):
-                setattr(self, section["name"], entries[0][1] if entries else None)
-            else:
-                setattr(self, section["name"], dict(entries) if section["keyed"] else [v for _, v in entries])
-            self.sections.append(section["name"])
+        self._unread = {section["name"]: section for section in data["sections"]}
+        self.sections = list(self._unread)
         self.json = _json.loads(json_text)
-        self.text = text
+
+    def __getattr__(self, name):  # only for what is not an attribute yet: a section not read
+        unread = self.__dict__.get("_unread", {})
+        if name not in unread:
+            raise AttributeError("%r object has no attribute %r" % (type(self).__name__, name))
+        section = unread[name]  # left there: a copy of the document shares the dict
+        entries = [(e["key"], _entry(e, self.symbols)) for e in section["entries"]]
+        if section.get("single"):
+            value = entries[0][1] if entries else None
+        else:
+            value = dict(entries) if section["keyed"] else [v for _, v in entries]
+        setattr(self, name, value)
+        return value
 
     def __repr__(self):
         return "<secular.%s %s: %s>" % (type(self).__name__, self.title, ", ".join(self.sections))
@@ -116,9 +157,24 @@ class Derivation(_Document):
     """amplitude_equations (list of Eq(Derivative(A, Tk), rhs)), rotor_rates, corrections and
     leading (dicts of Eq by name), json (what `secular derive --format json` prints), text, latex."""
 
-    def __init__(self, data):
-        super().__init__(data["document"], data["json"], data["text"])
-        self.latex = data["latex"]
+    def __init__(self, data, study):
+        super().__init__(data["document"], data["json"])
+        self._study = study
+        self._text = self._latex = None
+
+    @property
+    def text(self):
+        """What `secular derive` prints (made when first read)."""
+        if self._text is None:
+            self._text = _secular.derive_text(self._study)
+        return self._text
+
+    @property
+    def latex(self):
+        """What `secular derive --format latex` prints (made when first read)."""
+        if self._latex is None:
+            self._latex = _secular.derive_latex(self._study)
+        return self._latex
 
 
 class Analysis(_Document):
@@ -134,12 +190,13 @@ class Analysis(_Document):
     reconstituted); rotating_frame, unsolved, reconstituted, timescale, notes; json, text."""
 
     def __init__(self, data):
-        super().__init__(data["document"], data["json"], data["text"])
+        super().__init__(data["document"], data["json"])
+        self.text = data["text"]
 
 
 def derive(study):
     """The amplitude equations and corrections of a loaded spec, as a Derivation."""
-    return Derivation(_secular.derive(study))
+    return Derivation(_secular.derive(study), study)
 
 
 def analyze(study):
@@ -184,9 +241,13 @@ class Simulation:
         return "<secular.Simulation %d samples of %s to t = %g>" % (len(self), ", ".join(self.names), self.t[-1])
 
 
-def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, atol=1e-12, samples=0, method="auto"):
+def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, atol=1e-12, samples=0, method="auto",
+             seed_amplitude=None, seed=None):
     """Integrate the full equations (as `secular simulate`): `set` a dict or list of P=V,
-    `initial` a dict or list of Q=V (initial conditions default to the spec's certify section)."""
+    `initial` a dict or list of Q=V (initial conditions default to the spec's certify section);
+    `seed_amplitude` adds a seed perturbation of that Euclidean norm to the initial state, in
+    a random direction that `seed` (a whole number, default 1) fixes: the same seed, the same
+    run, the CLI's (`--seed-amplitude A --seed N`)."""
 
     def assignments(values):
         if values is None:
@@ -195,8 +256,14 @@ def simulate(study, eps=None, set=None, initial=None, t_end=None, rtol=1e-10, at
             return ["%s=%s" % (k, v) for k, v in values.items()]
         return list(values)
 
+    if seed is not None:
+        # the CLI's words for what --seed refuses (a bool is not a seed, though Python counts it a whole number)
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+            raise ValueError("seed: not a seed (a whole number from 0 to 18446744073709551615): %r" % (seed,))
+    if seed_amplitude is not None:
+        seed_amplitude = float(seed_amplitude)
     return Simulation(_secular.simulate(study, eps, assignments(set), assignments(initial), t_end, rtol, atol,
-                                        samples, method))
+                                        samples, method, seed_amplitude, seed))
 
 
 class Curve:

@@ -186,6 +186,33 @@ class ForcedDuffing(unittest.TestCase):
         except ImportError:
             self.assertIsInstance(run.t, list)
 
+    def test_simulate_seed(self):
+        """seed_amplitude and seed are the CLI's --seed-amplitude and --seed: the same
+        perturbation added to the initial state, the same run; a seed without an amplitude and a
+        seed that is not a whole number from 0 to 2^64 - 1 are bad input."""
+        cli_run = json.loads(cli("simulate", SPEC, "--eps", "0.1", "--seed-amplitude", "1e-3", "--seed", "7",
+                                 "--format", "json"))
+        run = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=7)
+        self.assertEqual({name: float(run[name][0]) for name in run.names}, cli_run["initial"])
+        self.assertEqual(cli_run["initial"], cli_run["seed"]["perturbation"])  # forced_duffing starts at rest
+        for name, value in cli_run["final"].items():
+            self.assertAlmostEqual(run.final[name], value, delta=1e-8 * (1 + abs(value)), msg=name)
+        other = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=8)
+        self.assertNotEqual(float(other["u"][0]), float(run["u"][0]))
+        default = secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3)  # seed 1, as the CLI
+        cli_default = json.loads(cli("simulate", SPEC, "--eps", "0.1", "--seed-amplitude", "1e-3", "--format", "json"))
+        self.assertEqual(float(default["u"][0]), cli_default["initial"]["u"])
+        for bad_seed in (-1, 2**64, 1.5, "7", True):
+            with self.assertRaises(ValueError, msg=repr(bad_seed)) as bad:
+                secular.simulate(self.study, eps=0.1, seed_amplitude=1e-3, seed=bad_seed)
+            self.assertIn("not a seed", str(bad.exception))
+        with self.assertRaises(ValueError) as alone:
+            secular.simulate(self.study, eps=0.1, seed=7)
+        self.assertIn("give its size with --seed-amplitude", str(alone.exception))
+        with self.assertRaises(ValueError) as negative:
+            secular.simulate(self.study, eps=0.1, seed_amplitude=-1e-3)
+        self.assertIn("finite number >= 0", str(negative.exception))
+
 
 class BadArguments(unittest.TestCase):
     """eps of certify follows the CLI's rules (the same check, check_certify_eps), an unknown
@@ -211,6 +238,68 @@ class BadArguments(unittest.TestCase):
         self.assertIn("method", str(bad.exception))
         self.assertIn("bogus", str(bad.exception))
         self.assertNotIn("internal error", str(bad.exception))
+
+
+class InProcess(unittest.TestCase):
+    """secular.derive is the CLI's derive: the same JSON on the specs bench/oscilate_inprocess.py
+    times (so that the bench measures the work `secular derive` does), the same text and LaTeX
+    (made when first read), and expressions equal to sympify's of the engine's SymPy text (the
+    package evaluates that text directly, without parse_expr's tokenizer, where it holds no float)."""
+
+    BENCH_SPECS = ("bench/specs/free_duffing.yaml", "bench/specs/duffing_third_order.yaml",
+                   "tests/specs/textbook/duffing_fifth_order.yaml", "bench/specs/duffing_seventh_order.yaml",
+                   "bench/specs/mathieu_duffing_third_order.yaml")
+
+    @staticmethod
+    def timeless(x):  # without the per-order "seconds"
+        if isinstance(x, dict):
+            return {k: InProcess.timeless(v) for k, v in x.items() if k != "seconds"}
+        if isinstance(x, list):
+            return [InProcess.timeless(v) for v in x]
+        return x
+
+    def test_bench_specs_json(self):
+        for spec in self.BENCH_SPECS:
+            d = secular.derive(secular.load(spec))
+            cli_json = json.loads(cli("derive", spec, "--format", "json"))
+            self.assertEqual(self.timeless(d.json), self.timeless(cli_json), spec)
+            self.assertEqual(len(d.amplitude_equations), len(cli_json["amplitude_equations"]), spec)
+
+    def test_text_and_latex(self):
+        spec = "bench/specs/mathieu_duffing_third_order.yaml"
+        d = secular.derive(secular.load(spec))
+        self.assertNotIn("corrections", vars(d))  # converted when first read
+        self.assertEqual(sorted(d.corrections), sorted(d.json["corrections"]))
+        self.assertEqual(d.text, cli("derive", spec))
+        self.assertEqual(d.latex, cli("derive", spec, "--format", "latex"))
+        self.assertIs(d.text, d.text)  # made once
+
+    def test_expressions_as_sympify(self):
+        from secular import _secular
+        # floats (forced_duffing_second_order's analysis), radicals, exponentials of the forcing
+        for spec in (SPEC, "tests/specs/textbook/forced_duffing_second_order.yaml",
+                     "bench/specs/mathieu_duffing_third_order.yaml", "tests/specs/textbook/duffing_sqrt_km.yaml"):
+            study = secular.load(spec)
+            for kind, raw in (("derive", _secular.derive(study)), ("analyze", _secular.analyze(study))):
+                names = secular._namespace(raw["document"]["symbols"])
+                texts = []
+
+                def collect(value):
+                    if isinstance(value, tuple):
+                        texts.append(value[1])
+                    elif isinstance(value, (list, dict)):
+                        for v in (value.values() if isinstance(value, dict) else value):
+                            collect(v)
+
+                for section in raw["document"]["sections"]:
+                    for e in section["entries"]:
+                        texts.extend(e[k] for k in ("value", "variable", "time", "upper") if e[k])
+                        collect(e["data"])
+                        collect([v for _, v in e["fields"]])
+                self.assertGreater(len(texts), 0, spec)
+                for text in texts:
+                    self.assertEqual(sympy.srepr(secular._sympify(text, names)),
+                                     sympy.srepr(sympy.sympify(text, locals=names)), "%s %s: %s" % (spec, kind, text))
 
 
 if __name__ == "__main__":
