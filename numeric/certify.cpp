@@ -132,9 +132,124 @@ double certify_periods(double horizon, int slow_timescale, double eps, double pe
     return std::ceil(horizon / std::pow(eps, slow_timescale) / period);
 }
 
-CertifyResult certify(const CertifyInput& in) {
+CertifyRun certify_run(const CertifyInput& in, double eps, const std::vector<double>& p, const std::vector<double>& y0, const std::vector<double>& projection,
+                       const std::function<void(double part, const std::string& what)>& progress) {
     if (!in.system) throw std::invalid_argument("certify: no generated system for " + in.name);
     const auto& sys = *in.system;
+    if (in.amplitudes.empty()) throw std::invalid_argument("certify: " + in.name + " has no oscillator amplitude to certify");
+    const double periods = certify_periods(in.horizon, in.slow_timescale, eps, in.period);
+    if (!(periods <= certify_max_periods)) {
+        std::ostringstream os;
+        os << "certify: " << in.name << ": the horizon at eps = " << eps << " is " << periods << " base periods, more than " << certify_max_periods;
+        throw std::invalid_argument(os.str());
+    }
+    constexpr std::size_t per_window = certify_samples_per_period;
+    CertifyRun run;
+    run.eps = eps;
+    run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
+    const auto windows = static_cast<std::size_t>(certify_periods(in.horizon, in.slow_timescale, eps, in.period));
+    const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
+    run.t_end = times.back();
+    auto report = [&progress](double part, const std::string& what) {
+        if (progress) progress(part, what);
+    };
+
+    report(0.0, "eps = " + std::to_string(eps) + ": full equations");
+    // The flows' compiled-in DOP853 for dop853 and auto (numeric/generated_integrate.h).
+    // A failure says which run and which equations, beside the time reached.
+    const auto at_eps = [eps](const char* which) {
+        std::ostringstream os;
+        os << which << " at eps = " << eps;
+        return os.str();
+    };
+    const auto integrate_named = [&](const generated::GeneratedFlow& flow, const std::vector<double>& start, const IntegratorOptions& options,
+                                     IntegrationStats* stats, const char* tag, const char* which) {
+        try {
+            return integrate_flow_trajectory(flow, p, 0, start, times, options, stats, in.name + " (" + tag + ")");
+        } catch (const IntegrationError& e) {
+            throw IntegrationError(e.method(), e.t(), at_eps(which) + ": " + e.reason());
+        }
+    };
+    const Trajectory full = integrate_named(sys.full(), y0, in.full_options, &run.full, "full", "the full equations");
+    run.conservative = static_cast<bool>(sys.energy);
+    if (sys.energy) {
+        const double e0 = sys.energy(full.state(0), p.data());
+        const double scale = std::max(std::abs(e0), 1e-300);
+        // At most 64 samples: the energy of a rotor costs a quadrature over its whole travel.
+        const std::size_t stride = std::max<std::size_t>(1, full.t.size() / 64);
+        for (std::size_t i = 0; i < full.t.size(); i += stride) {
+            run.energy_drift = std::max(run.energy_drift, std::abs(sys.energy(full.state(i), p.data()) - e0) / scale);
+        }
+    }
+
+    report(0.5, "eps = " + std::to_string(eps) + ": amplitude equations");
+    std::vector<double> a0(sys.slow().dimension());
+    sys.initial_amplitudes(y0.data(), a0.data(), p.data());
+    if (in.refine_initial_amplitudes && sys.reconstruct) {
+        run.initial_residual = refine_initial(sys, in.amplitudes, projection, y0, p, a0);
+    }
+    const Trajectory slow = integrate_named(sys.slow(), a0, in.slow_options, &run.slow, "slow", "the amplitude equations");
+
+    // The asymptotic solution in the physical variables (leading order plus corrections),
+    // so that it is measured exactly as the full solution is: the demodulation at the
+    // unperturbed frequency biases both alike (an O(eps^k) frequency shift weighs the
+    // velocity wrongly by as much), and the bias cancels in the difference.
+    std::vector<double> reconstructed;
+    if (in.measure_reconstruction && sys.reconstruct) {
+        const std::size_t n = sys.full().dimension();
+        reconstructed.resize(times.size() * n);
+        for (std::size_t i = 0; i < times.size(); ++i) sys.reconstruct(times[i], slow.state(i), &reconstructed[i * n], p.data());
+    }
+
+    // Slow amplitudes of both, demodulated and averaged over the base period.
+    double rmax = 0;
+    double err = 0;
+    double perr = 0;
+    for (std::size_t k = 0; k < in.amplitudes.size(); ++k) {
+        const auto& amp = in.amplitudes[k];
+        std::vector<cplx> zf(times.size());
+        std::vector<cplx> zs(times.size());
+        const double scale = 2 * std::pow(eps, amp.power);
+        const std::size_t n = sys.full().dimension();
+        for (std::size_t i = 0; i < times.size(); ++i) {
+            const auto [q, v] = observe(full.state(i), n, amp.coordinate, projection);
+            zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+            if (reconstructed.empty()) {
+                zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
+            } else {
+                const auto [qs, vs] = observe(&reconstructed[i * n], n, amp.coordinate, projection);
+                zs[i] = cplx(qs, -vs / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+            }
+            if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));
+        }
+        const auto af = window_average(zf, per_window);
+        const auto as = window_average(zs, per_window);
+        double m = 0;
+        for (const auto& z : as) m = std::max(m, std::abs(z));
+        rmax = std::max(rmax, m);
+        for (std::size_t i = 0; i < af.size(); ++i) {
+            err = std::max(err, std::abs(std::abs(af[i]) - std::abs(as[i])));
+            perr = std::max(perr, std::abs(af[i] - as[i]));
+        }
+        if (k == 0) {
+            for (std::size_t i = 0; i < af.size(); ++i) {
+                run.t.push_back(times[i + per_window / 2]);
+                run.r_full.push_back(std::abs(af[i]));
+                run.r_slow.push_back(std::abs(as[i]));
+            }
+            run.t_peak = first_turning_point(run.t, run.r_full);
+            const double full_max = *std::max_element(run.r_full.begin(), run.r_full.end());
+            const double slow_max = *std::max_element(run.r_slow.begin(), run.r_slow.end());
+            run.peak_ratio = slow_max > 0 ? full_max / slow_max : 0;
+        }
+    }
+    run.error = rmax > 0 ? err / rmax : err;
+    run.phase_error = rmax > 0 ? perr / rmax : perr;
+    return run;
+}
+
+CertifyResult certify(const CertifyInput& in) {
+    if (!in.system) throw std::invalid_argument("certify: no generated system for " + in.name);
     if (in.amplitudes.empty()) throw std::invalid_argument("certify: " + in.name + " has no oscillator amplitude to certify");
     // Checked for every eps before the first run (the caller names the spec's entry first).
     for (double eps : in.eps) {
@@ -147,115 +262,13 @@ CertifyResult certify(const CertifyInput& in) {
         }
     }
     std::vector<CertifyRun> runs;
-    constexpr std::size_t per_window = certify_samples_per_period;
     std::size_t done = 0;
     for (double eps : in.eps) {
         io::check_interrupted();  // and inside each run, at its output times (numeric/integrator.h)
-        CertifyRun run;
-        run.eps = eps;
-        const std::vector<double> p = in.parameters(eps);
-        const std::vector<double> y0 = in.initial_state(eps);
-        const std::vector<double> projection = in.projection ? in.projection(eps) : std::vector<double>{};
-        run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
-        const auto windows = static_cast<std::size_t>(certify_periods(in.horizon, in.slow_timescale, eps, in.period));
-        const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
-        run.t_end = times.back();
         auto report = [&](double part, const std::string& what) {
             if (in.progress) in.progress((static_cast<double>(done) + part) / static_cast<double>(in.eps.size()), what);
         };
-
-        report(0.0, "eps = " + std::to_string(eps) + ": full equations");
-        // The flows' compiled-in DOP853 for dop853 and auto (numeric/generated_integrate.h).
-        // A failure says which run and which equations, beside the time reached.
-        const auto at_eps = [eps](const char* which) {
-            std::ostringstream os;
-            os << which << " at eps = " << eps;
-            return os.str();
-        };
-        const auto integrate_named = [&](const generated::GeneratedFlow& flow, const std::vector<double>& start, const IntegratorOptions& options,
-                                         IntegrationStats* stats, const char* tag, const char* which) {
-            try {
-                return integrate_flow_trajectory(flow, p, 0, start, times, options, stats, in.name + " (" + tag + ")");
-            } catch (const IntegrationError& e) {
-                throw IntegrationError(e.method(), e.t(), at_eps(which) + ": " + e.reason());
-            }
-        };
-        const Trajectory full = integrate_named(sys.full(), y0, in.full_options, &run.full, "full", "the full equations");
-        run.conservative = static_cast<bool>(sys.energy);
-        if (sys.energy) {
-            const double e0 = sys.energy(full.state(0), p.data());
-            const double scale = std::max(std::abs(e0), 1e-300);
-            // At most 64 samples: the energy of a rotor costs a quadrature over its whole travel.
-            const std::size_t stride = std::max<std::size_t>(1, full.t.size() / 64);
-            for (std::size_t i = 0; i < full.t.size(); i += stride) {
-                run.energy_drift = std::max(run.energy_drift, std::abs(sys.energy(full.state(i), p.data()) - e0) / scale);
-            }
-        }
-
-        report(0.5, "eps = " + std::to_string(eps) + ": amplitude equations");
-        std::vector<double> a0(sys.slow().dimension());
-        sys.initial_amplitudes(y0.data(), a0.data(), p.data());
-        if (in.refine_initial_amplitudes && sys.reconstruct) {
-            run.initial_residual = refine_initial(sys, in.amplitudes, projection, y0, p, a0);
-        }
-        const Trajectory slow = integrate_named(sys.slow(), a0, in.slow_options, &run.slow, "slow", "the amplitude equations");
-
-        // The asymptotic solution in the physical variables (leading order plus corrections),
-        // so that it is measured exactly as the full solution is: the demodulation at the
-        // unperturbed frequency biases both alike (an O(eps^k) frequency shift weighs the
-        // velocity wrongly by as much), and the bias cancels in the difference.
-        std::vector<double> reconstructed;
-        if (in.measure_reconstruction && sys.reconstruct) {
-            const std::size_t n = sys.full().dimension();
-            reconstructed.resize(times.size() * n);
-            for (std::size_t i = 0; i < times.size(); ++i) sys.reconstruct(times[i], slow.state(i), &reconstructed[i * n], p.data());
-        }
-
-        // Slow amplitudes of both, demodulated and averaged over the base period.
-        double rmax = 0;
-        double err = 0;
-        double perr = 0;
-        for (std::size_t k = 0; k < in.amplitudes.size(); ++k) {
-            const auto& amp = in.amplitudes[k];
-            std::vector<cplx> zf(times.size());
-            std::vector<cplx> zs(times.size());
-            const double scale = 2 * std::pow(eps, amp.power);
-            const std::size_t n = sys.full().dimension();
-            for (std::size_t i = 0; i < times.size(); ++i) {
-                const auto [q, v] = observe(full.state(i), n, amp.coordinate, projection);
-                zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
-                if (reconstructed.empty()) {
-                    zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
-                } else {
-                    const auto [qs, vs] = observe(&reconstructed[i * n], n, amp.coordinate, projection);
-                    zs[i] = cplx(qs, -vs / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
-                }
-                if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));
-            }
-            const auto af = window_average(zf, per_window);
-            const auto as = window_average(zs, per_window);
-            double m = 0;
-            for (const auto& z : as) m = std::max(m, std::abs(z));
-            rmax = std::max(rmax, m);
-            for (std::size_t i = 0; i < af.size(); ++i) {
-                err = std::max(err, std::abs(std::abs(af[i]) - std::abs(as[i])));
-                perr = std::max(perr, std::abs(af[i] - as[i]));
-            }
-            if (k == 0) {
-                for (std::size_t i = 0; i < af.size(); ++i) {
-                    run.t.push_back(times[i + per_window / 2]);
-                    run.r_full.push_back(std::abs(af[i]));
-                    run.r_slow.push_back(std::abs(as[i]));
-                }
-                run.t_peak = first_turning_point(run.t, run.r_full);
-                const double full_max = *std::max_element(run.r_full.begin(), run.r_full.end());
-                const double slow_max = *std::max_element(run.r_slow.begin(), run.r_slow.end());
-                run.peak_ratio = slow_max > 0 ? full_max / slow_max : 0;
-            }
-        }
-        run.error = rmax > 0 ? err / rmax : err;
-        run.phase_error = rmax > 0 ? perr / rmax : perr;
-        runs.push_back(std::move(run));
+        runs.push_back(certify_run(in, eps, in.parameters(eps), in.initial_state(eps), in.projection ? in.projection(eps) : std::vector<double>{}, report));
         ++done;
         report(0.0, "eps = " + std::to_string(eps) + ": done");
     }

@@ -150,4 +150,13 @@ CertifyResult assess(std::vector<CertifyRun> runs, const CertifyCriteria& criter
 
 CertifyResult certify(const CertifyInput& input);
 
+// One run of certify() at one eps, on the parameter array p, the full initial state y0 and the
+// projection (empty without normal modes) given as numbers: what certify() does for each of
+// input.eps, and what a map (study/atlas.h) does at each of its points. input.parameters,
+// input.initial_state, input.projection and input.progress are not called, so that a map can
+// run it on any thread (the generated code is pure; GiNaC, behind those functions, is not
+// thread-safe). `progress` gets the part of the run done, in [0, 1); it may be empty.
+CertifyRun certify_run(const CertifyInput& input, double eps, const std::vector<double>& p, const std::vector<double>& y0,
+                       const std::vector<double>& projection, const std::function<void(double part, const std::string& what)>& progress = {});
+
 }  // namespace secular::numeric

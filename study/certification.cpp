@@ -1,5 +1,6 @@
 #include "study/certification.h"
 
+#include "study/simulation.h"
 #include "symbolic/codegen.h"
 #include "symbolic/frequencies.h"
 #include "symbolic/harmonics.h"
@@ -138,8 +139,9 @@ void check_certify_tolerance(double tolerance, const SourceLocation& where) {
 
 namespace {
 
-// The parameter array of `sys` (eps, then the spec's parameters in its order) at eps.
-std::vector<double> parameters_of(const Spec& spec, const generated::GeneratedSystem& sys, double eps) {
+// The parameter array of `sys` (eps, then the spec's parameters in its order) at eps: the
+// certify section's values, with `over` (numbers) over them.
+std::vector<double> parameters_of(const Spec& spec, const generated::GeneratedSystem& sys, double eps, const std::map<std::string, double>& over = {}) {
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no parameter values");
     const auto& certify = *spec.certify;
     std::vector<double> p;
@@ -147,6 +149,10 @@ std::vector<double> parameters_of(const Spec& spec, const generated::GeneratedSy
         const std::string name(sys.parameters[i]);
         if (i == 0) {
             p.push_back(eps);
+            continue;
+        }
+        if (const auto o = over.find(name); o != over.end()) {
+            p.push_back(o->second);
             continue;
         }
         auto it = certify.parameters.find(name);
@@ -174,26 +180,36 @@ std::vector<double> certify_initial_state(const Study& study, double eps) {
     return y;
 }
 
-CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
+CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     const Spec& spec = study.spec();
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: nothing to certify");
+    for (const auto& [name, value] : options.parameters) {
+        if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
+            throw InputError({spec.file, 0, 0}, "'" + name + "' is not a parameter of " + spec.name);
+    }
     const Derivation& d = study.derivation();
-    CertifyOutcome outcome;
+    CertifySetup outcome;
     outcome.predicted = study.predicted_order();
     // The base period (the averaging window), from the derivation alone: the run lengths are
     // checked before the code is compiled.
     const std::vector<double> eps = options.eps.empty() ? spec.certify->eps : options.eps;
     // Checked first: the frequencies are evaluated at each eps below.
     const std::optional<SourceLocation> eps_option = options.eps.empty() ? std::nullopt : std::optional(options.eps_where);
-    check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
+    if (options.single_eps && eps.size() == 1) {
+        check_certify_eps({eps.front(), eps.front() / 2}, eps_option.value_or(spec.certify->eps_where));
+    } else {
+        check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
+    }
     // Frequencies with parameters take the certify values (parameters in them must not depend on
     // eps: one demodulation frequency serves every run).
     std::vector<std::map<std::string, double>> values_at;
     for (const double e : eps) {
         std::map<std::string, double> values{{spec.small_name, e}};
         for (const auto& [name, value] : spec.certify->parameters) {
+            if (options.parameters.count(name) != 0) continue;
             if (const auto x = frequency_value(value.subs(spec.small() == e), values)) values[name] = *x;
         }
+        for (const auto& [name, value] : options.parameters) values[name] = value;
         values_at.push_back(std::move(values));
     }
     std::vector<double> frequency_values;  // per amplitude (0 for a rotor)
@@ -247,9 +263,13 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     // The values of the certify section at every eps, also before compiling: one that is no
     // finite real number is the spec's error, not the integrator's.
+    const auto initial_at = [&study, initial = options.initial](double e) {
+        return initial.empty() ? certify_initial_state(study, e) : initial_state(study.spec(), e, initial);
+    };
     for (const double e : eps) {
-        for (const auto& [name, value] : spec.certify->parameters) evaluate(value, spec, e, "the parameter " + name);
-        certify_initial_state(study, e);
+        for (const auto& [name, value] : spec.certify->parameters)
+            if (options.parameters.count(name) == 0) evaluate(value, spec, e, "the parameter " + name);
+        initial_at(e);
     }
     // Stated amplitude equations: the derivation with its equations replaced, generated and
     // compiled as the derived one is, under a text of its own (the spec's and the stated
@@ -271,6 +291,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
         }
         stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile);
     }
+    outcome.stated_code = stated_code;
     const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled();
     outcome.code_notes = compiled.notes();
     const Spec& code_spec = stated ? stated_spec : spec;
@@ -283,7 +304,7 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
                           ") was generated from another text than " + spec.file);
     }
 
-    numeric::CertifyInput in;
+    numeric::CertifyInput& in = outcome.input;
     in.name = spec.name;
     in.system = sys;
     in.eps = eps;
@@ -307,13 +328,14 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     in.max_error = max_error;
 
-    in.parameters = [&spec, sys](double e) { return parameters_of(spec, *sys, e); };
-    in.initial_state = [&study](double e) { return certify_initial_state(study, e); };
+    in.parameters = [&spec, sys, over = options.parameters](double e) { return parameters_of(spec, *sys, e, over); };
+    in.initial_state = initial_at;
     if (spec.normal_modes) {
         // The amplitudes are the modes': measured on eta = Phi^-1 q of the physical states.
-        in.projection = [&spec](double e) {
+        in.projection = [&spec, over = options.parameters](double e) {
             GiNaC::exmap values;
             for (const auto& [name, value] : spec.certify->parameters) values[spec.symbols.at(name)] = value;
+            for (const auto& [name, value] : over) values[spec.symbols.at(name)] = value;
             std::vector<double> out;
             for (const auto& row : spec.normal_modes->inverse)
                 for (const auto& entry : row) out.push_back(evaluate(entry.subs(values, GiNaC::subs_options::no_pattern), spec, e, "the modal projection Phi^-1"));
@@ -349,21 +371,38 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     in.period = period;
     in.progress = options.progress;
-    outcome.result = numeric::certify(in);
-    outcome.json = to_json(outcome.result, outcome.predicted);
-    outcome.json["name"] = spec.name;
-    outcome.json["horizon"] = in.horizon;
-    outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);
     if (stated) {
         nlohmann::json eqs = nlohmann::json::array();
         for (const auto& eq : stated->stated) eqs.push_back({{"amplitude", eq.amplitude}, {"timescale", "T" + std::to_string(eq.timescale)}, {"rhs", to_string(eq.rhs)}});
-        outcome.json["amplitude_equations"] = {{"source", "stated"}, {"file", stated->file}, {"equations", eqs}};
+        outcome.amplitude_equations = {{"source", "stated"}, {"file", stated->file}, {"equations", eqs}};
     } else {
-        outcome.json["amplitude_equations"] = {{"source", "derived"}};
+        outcome.amplitude_equations = {{"source", "derived"}};
     }
+    for (const double e : eps) {
+        outcome.parameters.push_back(in.parameters(e));
+        outcome.initial.push_back(in.initial_state(e));
+        outcome.projection.push_back(in.projection ? in.projection(e) : std::vector<double>{});
+    }
+    return outcome;
+}
+
+CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
+    const CertifySetup setup = certify_setup(study, options);
+    const numeric::CertifyInput& in = setup.input;
+    CertifyOutcome outcome;
+    outcome.predicted = setup.predicted;
+    outcome.code_notes = setup.code_notes;
+    outcome.warnings = setup.warnings;
+    outcome.result = numeric::certify(in);
+    outcome.json = to_json(outcome.result, outcome.predicted);
+    outcome.json["name"] = study.spec().name;
+    outcome.json["horizon"] = in.horizon;
+    outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);
+    outcome.json["amplitude_equations"] = setup.amplitude_equations;
+    const numeric::CompiledSystem& compiled = setup.stated_code ? *setup.stated_code : study.compiled();
     outcome.json["compiled_code"] = {{"library", compiled.library().string()},
                                      {"from_cache", compiled.origin() == numeric::CompiledOrigin::cache},
-                                     {"spec_hash", std::string(sys->spec_hash)},
+                                     {"spec_hash", std::string(in.system->spec_hash)},
                                      {"compile_s", compiled.compile_seconds()}};
     return outcome;
 }

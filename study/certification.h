@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,7 +34,30 @@ struct CertifyOptions {
     std::string method = "auto";
     // Progress of the integrations, fraction in [0, 1]; may be empty.
     std::function<void(double fraction, const std::string& what)> progress;
+    // Over the spec's certify section (a map's points, study/atlas.h): parameter values by name,
+    // each a parameter of the spec; initial conditions Q=V or diff(Q,t)=V, V a number or an
+    // expression in eps (study/simulation.h initial_state), over certify.initial.
+    std::map<std::string, double> parameters;
+    std::vector<std::string> initial;
+    // One eps is enough: a map's point, on which no order is fitted (else at least two).
+    bool single_eps = false;
 };
+
+// What certify() integrates, set up and checked but not run: the input of numeric::certify,
+// and per eps of input.eps the parameter array, the initial state and the projection as
+// numbers (numeric::certify_run takes them on any thread).
+struct CertifySetup {
+    PredictedOrder predicted;
+    numeric::CertifyInput input;
+    std::vector<std::vector<double>> parameters, initial, projection;  // one per input.eps
+    std::vector<std::string> code_notes, warnings;  // as CertifyOutcome's
+    nlohmann::json amplitude_equations;             // CertifyOutcome::json's entry
+    // The code of stated amplitude equations, integrated in place of the study's (held here:
+    // input.system points into it).
+    std::optional<numeric::CompiledSystem> stated_code;
+};
+// Throws as certify() does, before any integration.
+CertifySetup certify_setup(const Study& study, const CertifyOptions& options = {});
 
 struct CertifyOutcome {
     PredictedOrder predicted;
