@@ -2,6 +2,7 @@
 // cli/commands.cpp; exit statuses: 0 ok, 1 findings with --strict, 2 bad input or
 // usage, 3 internal or numerical failure (or an output that cannot be written), 130 / 143
 // interrupted by SIGINT / SIGTERM (io/interrupt.h).
+#include "cli/cmd_maps.h"
 #include "cli/cmd_simulate.h"
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -143,6 +144,11 @@ int run(int argc, char** argv) {
     secular::cli::ResponseCommand response;
     CLI::App* response_app = secular::cli::add_response_command(app, response);
 
+    secular::cli::MapCommand atlas;  // body in cli/cmd_maps.cpp
+    CLI::App* atlas_app = secular::cli::add_atlas_command(app, atlas);
+    secular::cli::MapCommand basins;  // body in cli/cmd_maps.cpp
+    CLI::App* basins_app = secular::cli::add_basins_command(app, basins);
+
     secular::cli::PaperCommand paper;
     CLI::App* paper_app = app.add_subcommand("paper", "The whole paper: derive, analyze, verify, certify, compare and figures for its systems; report in out/paper/report.md");
     paper_app->add_option("-o,--output", paper.output, "Output folder")->capture_default_str();
@@ -183,6 +189,8 @@ int run(int argc, char** argv) {
     if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, study_options, std::cout, std::cerr);
     if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, study_options, std::cout, std::cerr);
     if (response_app->parsed()) return secular::cli::run_response(response, study_options, std::cout, std::cerr);
+    if (atlas_app->parsed()) return secular::cli::run_atlas(atlas, study_options, std::cout, std::cerr);
+    if (basins_app->parsed()) return secular::cli::run_basins(basins, study_options, std::cout, std::cerr);
     if (figures_app->parsed()) {
         secular::cli::FigureLook look;
         try {

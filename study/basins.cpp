@@ -1,0 +1,386 @@
+#include "io/output_file.h"
+#include "numeric/figures_internal.h"
+#include "numeric/generated_integrate.h"
+#include "study/atlas.h"
+#include "study/map_common.h"
+#include "study/response.h"
+#include "study/simulation.h"
+#include "symbolic/ginac_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <sstream>
+
+namespace secular {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using map_detail::label;
+using std::numbers::pi;
+
+std::string num(double v, int digits = 4) { return figures::detail::num(v, digits); }
+
+double wrap(double phase) {
+    const double w = std::remainder(phase, 2 * pi);
+    return w;
+}
+
+double real_value(const GiNaC::ex& e, const GiNaC::exmap& numbers, const std::string& what) {
+    const GiNaC::ex v = GiNaC::evalf(e.subs(numbers, GiNaC::subs_options::no_pattern));
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+        throw InputError({}, "basins: " + what + " = " + to_string(e) + " is not a real number at these parameters");
+    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+// An attractor of the slow flow, as the full equations should show it.
+struct Attractor {
+    std::string kind;        // fixed_point | limit_cycle
+    double amplitude = 0;    // physical, of the first coordinate (response's measure)
+    std::optional<double> phase;  // of the first amplitude in the rotating frame (fixed points)
+    std::vector<double> state;    // x_1, y_1, ... of the slow flow in its rotating frame (fixed points)
+    std::string text;
+};
+
+// The fixed points of the slow flow at `values`, by `response`'s continuation over a narrow
+// range of one parameter around its value, each branch's state interpolated at that value.
+// Stable ones become attractors; the others are listed (a saddle bounds the basins).
+void fixed_points(const Study& study, const std::map<std::string, double>& values, double eps, std::vector<Attractor>& stable,
+                  std::vector<Attractor>& unstable, std::vector<std::string>& notes) {
+    const Spec& spec = study.spec();
+    if (spec.parameters.empty()) {
+        notes.push_back("no parameter to continue the slow flow's fixed points in: none traced");
+        return;
+    }
+    // The detuning of the frequency response when there is one, else the first parameter.
+    std::string parameter = spec.parameters.front();
+    for (const auto& fr : study.analysis().frequency_response) {
+        parameter = fr.parameter;
+        break;
+    }
+    const double v = values.at(parameter);
+    const double h = 1e-4 * std::max(1.0, std::abs(v));
+    ResponseRequest r;
+    r.parameter = parameter;
+    r.lo = v - h;
+    r.hi = v + h;
+    r.eps = eps;
+    for (const auto& [name, value] : values)
+        if (name != parameter) r.set[name] = value;
+    ResponseOutcome o;
+    try {
+        o = frequency_response(study, r);
+    } catch (const InputError& e) {
+        notes.push_back(std::string("no fixed points of the slow flow traced: ") + e.message());
+        return;
+    }
+    for (const auto& b : o.branches) {
+        for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
+            const auto& a = b.points[i];
+            const auto& c = b.points[i + 1];
+            if (v < std::min(a.parameter, c.parameter) || v > std::max(a.parameter, c.parameter) || a.parameter == c.parameter) continue;
+            const double w = (v - a.parameter) / (c.parameter - a.parameter);
+            Attractor at;
+            at.kind = "fixed_point";
+            at.amplitude = (1 - w) * a.amplitude + w * c.amplitude;
+            for (std::size_t k = 0; k < a.state.size(); ++k) at.state.push_back((1 - w) * a.state[k] + w * c.state[k]);
+            if (at.state.size() >= 2) at.phase = std::atan2(at.state[1], at.state[0]);
+            // The same point on two branches (a fold split them): once.
+            auto& list = b.stable && *b.stable ? stable : unstable;
+            const bool seen = std::any_of(list.begin(), list.end(), [&at](const Attractor& x) {
+                return std::abs(x.amplitude - at.amplitude) <= 1e-6 * (1 + at.amplitude) && (!x.phase || std::abs(wrap(*x.phase - *at.phase)) < 1e-6);
+            });
+            if (!seen) list.push_back(at);
+            break;
+        }
+    }
+    for (auto* list : {&stable, &unstable})
+        std::sort(list->begin(), list->end(), [](const Attractor& x, const Attractor& y) { return x.amplitude < y.amplitude; });
+    notes.push_back("fixed points of the slow flow by continuation in " + parameter + " over [" + num(r.lo, 8) + ", " + num(r.hi, 8) + "] (secular response)");
+}
+
+// The full equations from one initial state to a settled state: whole periods of the rotating
+// frame's frequency, chunk by chunk, until the amplitude and the phase over the last ten periods
+// stop changing. The amplitude is `response`'s (half the peak-to-peak of the coordinate), the
+// phase that of (q - i q'/W) e^{-i W t} averaged over the window: for q = a cos(W t + phi) it is phi.
+struct Settled {
+    double amplitude = 0, phase = 0, time = 0;
+    bool settled = false;
+};
+
+struct Integration {
+    const generated::GeneratedFlow* full = nullptr;
+    std::vector<double> parameters;
+    std::size_t position = 0, velocity = 1;  // of the first coordinate in the full state
+    double omega = 1;                        // the frame's frequency of the first amplitude, in 1/t
+    double max_time = 0;
+};
+
+Settled settle(const Integration& in, std::vector<double> y) {
+    const double period = 2 * pi / in.omega;
+    constexpr int window = 10, per_period = 64, chunk_periods = 20;
+    numeric::IntegratorOptions options;
+    options.method = "dop853";
+    options.rtol = 1e-10;
+    options.atol = 1e-12;
+    Settled out;
+    double t = 0, previous_amplitude = -1, previous_phase = 0;
+    std::vector<double> q, v, times;
+    while (t < in.max_time) {
+        const double t1 = t + chunk_periods * period;
+        times = numeric::uniform_times(t1 - window * period, t1, window * per_period + 1);
+        q.clear();
+        v.clear();
+        numeric::integrate_flow(*in.full, in.parameters, t, t1, y, options, times, [&](double, const double* s) {
+            q.push_back(s[in.position]);
+            v.push_back(s[in.velocity]);
+        });
+        t = t1;
+        std::complex<double> z = 0;
+        for (std::size_t i = 0; i + 1 < times.size(); ++i)  // whole periods: the last sample is the first's next period
+            z += std::complex<double>(q[i], -v[i] / in.omega) * std::exp(std::complex<double>(0, -in.omega * times[i]));
+        z /= static_cast<double>(times.size() - 1);
+        const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
+        out.amplitude = 0.5 * (*hi - *lo);
+        out.phase = std::arg(z);
+        if (previous_amplitude >= 0 && std::abs(out.amplitude - previous_amplitude) <= 1e-5 * out.amplitude + 1e-9 &&
+            std::abs(wrap(out.phase - previous_phase)) <= 1e-4) {
+            out.settled = true;
+            break;
+        }
+        previous_amplitude = out.amplitude;
+        previous_phase = out.phase;
+    }
+    out.time = t;
+    return out;
+}
+
+// The attractor a settled state has reached: the nearest in amplitude (relative to the largest
+// attractor's) and phase, within 10 % and 0.3 rad; -1 (other) when none is that near.
+int identify(const Settled& s, const std::vector<Attractor>& attractors) {
+    if (!s.settled) return -1;
+    double scale = 0;
+    for (const auto& a : attractors) scale = std::max(scale, a.amplitude);
+    if (!(scale > 0)) scale = 1;
+    int best = -1;
+    double best_d = INFINITY;
+    for (std::size_t k = 0; k < attractors.size(); ++k) {
+        const auto& a = attractors[k];
+        const double da = std::abs(s.amplitude - a.amplitude) / (0.1 * scale);
+        const double dp = a.phase ? std::abs(wrap(s.phase - *a.phase)) / 0.3 : 0.0;
+        const double d = std::max(da, dp);
+        if (d <= 1 && d < best_d) {
+            best_d = d;
+            best = static_cast<int>(k);
+        }
+    }
+    return best;
+}
+
+const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+constexpr const char* other_colour = "#c8c8c8";
+
+}  // namespace
+
+MapOutcome basins(const Study& study, const BasinsRequest& r) {
+    const Spec& spec = study.spec();
+    const auto& coords = spec.physical_coordinates();
+    std::vector<std::string> components;
+    for (const auto& c : coords) {
+        components.push_back(c.name);
+        components.push_back(c.derivative_name);
+    }
+    for (const MapAxis* a : {&r.x, &r.y}) {
+        if (std::find(components.begin(), components.end(), a->name) == components.end())
+            throw InputError({a->option, 0, 0}, "'" + a->name + "' is not a state component of " + spec.name + " (" + map_detail::join(components) + ")");
+    }
+    if (r.x.name == r.y.name) throw InputError({"--y", 0, 0}, "'" + r.y.name + "' is the axis of --x too: give two different components");
+    double eps = r.eps.value_or(spec.certify && !spec.certify->eps.empty() ? spec.certify->eps.front() : 0.1);
+    if (!std::isfinite(eps) || !(eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
+    // The parameters: certify's, --set over them.
+    std::map<std::string, double> values;
+    if (spec.certify)
+        for (const auto& [name, value] : spec.certify->parameters) values[name] = certify_value(value, spec, eps, "certify.parameters." + name);
+    for (const auto& [name, value] : map_detail::set_values(spec, r.set, {})) values[name] = option_value(value, spec, eps, "--set " + name);
+    for (const auto& name : spec.parameters)
+        if (values.count(name) == 0) throw InputError({"--set", 0, 0}, "no value for the parameter '" + name + "': give --set " + name + "=V");
+    GiNaC::exmap numbers{{spec.small(), eps}};
+    for (const auto& [name, value] : values) numbers[spec.symbols.at(name)] = value;
+
+    // The attractors.
+    std::vector<Attractor> attractors, saddles;
+    std::vector<std::string> notes;
+    fixed_points(study, values, eps, attractors, saddles, notes);
+    const Analysis& analysis = study.analysis();
+    for (const auto& cycle : analysis.limit_cycles) {
+        if (!cycle.stable || !*cycle.stable) continue;
+        const auto it = cycle.amplitude.find(coords.front().name);
+        if (it == cycle.amplitude.end()) continue;
+        try {
+            Attractor a;
+            a.kind = "limit_cycle";
+            a.amplitude = real_value(it->second, numbers, "the limit cycle's amplitude");
+            bool exists = a.amplitude > 0;
+            for (const auto& c : cycle.conditions) exists = exists && real_value(c, numbers, "a condition of the limit cycle") >= 0;
+            if (exists) attractors.push_back(a);
+        } catch (const InputError&) {
+            // not real at these values: no cycle here
+        }
+    }
+    for (std::size_t k = 0; k < attractors.size(); ++k) {
+        auto& a = attractors[k];
+        a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + num(a.amplitude) +
+                 (a.phase ? ", phase " + num(*a.phase, 3) : std::string());
+    }
+    if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
+
+    // The full equations: the parameter array, the frame's frequency, the base state.
+    const auto& compiled = study.compiled();
+    for (const auto& note : compiled.notes())
+        if (r.message) r.message(note);
+    Integration in;
+    in.full = &compiled.system().full();
+    for (const auto& name : compiled.system().parameters) {
+        const std::string n(name);
+        in.parameters.push_back(n == spec.small_name ? eps : values.at(n));
+    }
+    const auto index_of = [&](const std::string& name) {
+        const auto it = std::find(in.full->state.begin(), in.full->state.end(), name);
+        if (it == in.full->state.end()) throw EngineError("basins: the generated full state has no " + name);
+        return static_cast<std::size_t>(it - in.full->state.begin());
+    };
+    in.position = index_of(coords.front().name);
+    in.velocity = index_of(coords.front().derivative_name);
+    double w = 1;
+    for (const auto& m : spec.leading)
+        if (m.kind == ModeKind::oscillator) {
+            w = real_value(m.frequency, numbers, "the leading frequency");
+            break;
+        }
+    const int k = analysis.autonomous.timescale;
+    const double frame = analysis.frame.omega.empty() ? 0.0 : real_value(analysis.frame.omega.front(), numbers, "the rotating frame's frequency");
+    in.omega = w + std::pow(eps, k) * frame;
+    if (!(in.omega > 0)) throw InputError({spec.file, 0, 0}, "basins: the frequency of the rotating frame is not positive at these parameters");
+    in.max_time = 400 / std::pow(eps, k);
+    const std::vector<double> base = initial_state(spec, eps, r.initial, 0.0);
+    std::vector<double> start(in.full->dimension(), 0.0);
+    for (std::size_t i = 0; i < coords.size(); ++i) {
+        start[index_of(coords[i].name)] = base[2 * i];
+        start[index_of(coords[i].derivative_name)] = base[2 * i + 1];
+    }
+    const std::size_t ix = index_of(r.x.name), iy = index_of(r.y.name);
+    const std::vector<double> xs = r.x.values(), ys = r.y.values();
+    const std::size_t nx = xs.size(), ny = ys.size();
+    if (r.message) r.message("the basins, " + std::to_string(nx) + " x " + std::to_string(ny) + " initial states");
+    const parallel::GridRun run = parallel::run_grid(
+        nx * ny,
+        [&](std::size_t p) {
+            std::vector<double> y = start;
+            y[ix] = xs[p % nx];
+            y[iy] = ys[p / nx];
+            const Settled s = settle(in, y);
+            return parallel::PointResult{s.amplitude, s.phase, s.settled ? 1.0 : 0.0, s.time};
+        },
+        r.grid);
+
+    // Every output from run.results, in one place.
+    std::vector<std::vector<int>> basin(ny, std::vector<int>(nx));
+    std::vector<std::vector<double>> amplitude(ny, std::vector<double>(nx)), phase(ny, std::vector<double>(nx));
+    std::vector<int> counts(attractors.size(), 0);
+    int others = 0, unsettled = 0;
+    for (std::size_t j = 0; j < ny; ++j) {
+        for (std::size_t i = 0; i < nx; ++i) {
+            const auto& res = run.results[j * nx + i];
+            Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0};
+            amplitude[j][i] = s.amplitude;
+            phase[j][i] = s.phase;
+            basin[j][i] = identify(s, attractors);
+            unsettled += !s.settled;
+            if (basin[j][i] < 0) ++others;
+            else ++counts[static_cast<std::size_t>(basin[j][i])];
+        }
+    }
+    if (unsettled > 0)
+        notes.push_back(std::to_string(unsettled) + " initial state(s) not settled within " + num(in.max_time) + " (400 slow times): counted as other");
+
+    MapOutcome out;
+    auto& j = out.json;
+    j["spec"] = spec.file;
+    j["name"] = spec.name;
+    j["eps"] = eps;
+    j["parameters"] = values;
+    j["coordinate"] = coords.front().name;
+    j["frame_frequency"] = in.omega;
+    j["x"] = {{"name", r.x.name}, {"values", xs}};
+    j["y"] = {{"name", r.y.name}, {"values", ys}};
+    const auto attractor_json = [](const Attractor& a, int index, int points) {
+        nlohmann::ordered_json o{{"index", index}, {"kind", a.kind}, {"amplitude", a.amplitude}};
+        o["phase"] = a.phase ? nlohmann::ordered_json(*a.phase) : nlohmann::ordered_json(nullptr);
+        o["state"] = a.state;
+        if (points >= 0) o["points"] = points;
+        o["text"] = a.text;
+        return o;
+    };
+    j["attractors"] = nlohmann::ordered_json::array();
+    for (std::size_t a = 0; a < attractors.size(); ++a) j["attractors"].push_back(attractor_json(attractors[a], static_cast<int>(a), counts[a]));
+    j["unstable_fixed_points"] = nlohmann::ordered_json::array();
+    for (const auto& s : saddles) j["unstable_fixed_points"].push_back(attractor_json(s, -1, -1));
+    j["basin"] = basin;  // one row per y value; the attractor's index, -1 other
+    j["other_points"] = others;
+    j["amplitude"] = amplitude;
+    j["phase"] = phase;
+    j["tolerances"] = {{"amplitude", 0.1}, {"phase", 0.3}};
+    j["workers"] = map_detail::workers_json(run);
+    j["notes"] = notes;
+
+    if (!r.figure.output.empty()) {
+        const fs::path& dir = r.figure.output;
+        fs::create_directories(dir / "data");
+        figures::DataTable cells({r.x.name, r.y.name, "red", "green", "blue", "attractor"});
+        figures::DataTable csv({r.x.name, r.y.name, "attractor", "amplitude", "phase"});
+        for (std::size_t jj = 0; jj < ny; ++jj) {
+            for (std::size_t i = 0; i < nx; ++i) {
+                const int b = basin[jj][i];
+                const std::string c = b < 0 ? other_colour : colours[static_cast<std::size_t>(b) % std::size(colours)];
+                const auto hex = [&c](int at) { return static_cast<double>(std::stoi(c.substr(static_cast<std::size_t>(at), 2), nullptr, 16)); };
+                cells.row({xs[i], ys[jj], hex(1), hex(3), hex(5), static_cast<double>(b)});
+                csv.row({xs[i], ys[jj], static_cast<double>(b), amplitude[jj][i], phase[jj][i]});
+            }
+            cells.gap();
+        }
+        cells.write(dir / "data" / "basins_grid.dat");
+        csv.write_csv(dir / "basins.csv");
+        out.files = {"basins.csv", "data/basins_grid.dat", "data/basins_grid.csv"};
+        std::ostringstream g;
+        g << "set encoding utf8\n";
+        if (r.figure.size == figures::FigureSize::screen) {
+            std::string v;
+            for (const auto& [name, value] : values) v += (v.empty() ? "" : ", ") + name + " = " + num(value);
+            g << "set title " << figures::quote("Basins of attraction of " + spec.name + " (" + spec.small_name + " = " + num(eps) + ", " + v + ")") << " noenhanced\n";
+        }
+        g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
+        const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
+        g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
+        g << "set tics out\nset key outside top center horizontal noopaque nobox\n";
+        g << "plot " << figures::quote("data/basins_grid.dat") << " using 1:2:3:4:5 with rgbimage notitle";
+        // The key: one entry per attractor, its amplitude and phase from the slow flow.
+        for (std::size_t a = 0; a < attractors.size(); ++a)
+            g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].text);
+        g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'\n";
+        figures::PlotScript script{"basins", 1000, 750, g.str()};
+        script.size = r.figure.size;
+        script.formats = r.figure.formats;
+        const figures::RenderResult rr = figures::write_figure(dir, script, r.figure.render, out.files);
+        out.rendered = rr.ok;
+        out.render_message = rr.message;
+        out.files.push_back("basins.json");
+        j["files"] = out.files;
+        io::write_file(dir / "basins.json", j.dump(2) + "\n");
+    }
+    return out;
+}
+
+}  // namespace secular
