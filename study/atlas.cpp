@@ -59,6 +59,12 @@ nlohmann::ordered_json workers_json(const parallel::GridRun& run) {
 }
 
 std::string label(const Spec& spec, const std::string& name) {
+    // diff(u,t) as du/dt: the reader's notation, not the spec's syntax.
+    if (name.starts_with("diff(") && name.ends_with(")")) {
+        const std::string inside = name.substr(5, name.size() - 6);
+        if (const auto comma = inside.find(','); comma != std::string::npos)
+            return "d" + label(spec, inside.substr(0, comma)) + "/d" + label(spec, inside.substr(comma + 1));
+    }
     return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex));
 }
 
@@ -289,8 +295,8 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
         g << "set cblabel " << figures::quote("log_{10} relative error") << "\n";
         // Dark where the asymptotics hold, light where they fail: readable in grey too.
         g << "set palette defined (0 '#0d0887', 0.25 '#6a00a8', 0.5 '#b12a90', 0.75 '#e16462', 1 '#fca636')\n";
-        // The key above the map: below it, it ran into the x label.
-        g << "set key outside top center horizontal noopaque nobox\n";
+        // The key in a margin of its own below the x label (gnuplot's `below` ran into it).
+        g << "set bmargin at screen 0.17\nset key at screen 0.5, screen 0.035 center center horizontal noopaque nobox\n";
         g << "set tics out\n";
         g << "plot " << figures::quote("data/atlas_grid.dat") << " using 1:2:3 with image notitle";
         if (edge.empty()) {

@@ -232,8 +232,8 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     }
     for (std::size_t k = 0; k < attractors.size(); ++k) {
         auto& a = attractors[k];
-        a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + num(a.amplitude) +
-                 (a.phase ? ", phase " + num(*a.phase, 3) : std::string());
+        a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + num(a.amplitude, 3) +
+                 (a.phase ? ", phase " + num(*a.phase, 3) + " rad" : std::string());
     }
     if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
 
@@ -364,12 +364,49 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
         const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
         g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
-        g << "set tics out\nset key outside top center horizontal noopaque nobox\n";
+        // The key below the map in a margin of its own, one attractor a line, its amplitude (of the
+        // first coordinate) and phase (against the forcing, in the rotating frame) from the slow
+        // flow. (To the right it squeezed the map to a third of the width.)
+        const double key_height = 0.045 * static_cast<double>(attractors.size() + 3);
+        g << "set tics out\nset bmargin at screen " << 0.1 + key_height << "\nset key at screen 0.5, screen 0.015 center bottom vertical Left reverse noopaque nobox title "
+          << figures::quote("attractors of the slow flow (amplitude of " + label(spec, coords.front().name) + ")") << "\n";
+        // Each fixed point's orbit, q = a cos(W t + phase), over its basin, and its state at t = 0,
+        // where the axes are the first coordinate and its rate.
+        const std::string q = coords.front().name, dq = coords.front().derivative_name;
+        const bool phase_plane = (r.x.name == q && r.y.name == dq) || (r.x.name == dq && r.y.name == q);
+        std::vector<figures::DataTable> orbits;
+        if (phase_plane) {
+            for (std::size_t a = 0; a < attractors.size(); ++a) {
+                figures::DataTable t({r.x.name, r.y.name});
+                const auto& at = attractors[a];
+                if (at.phase) {
+                    for (int s = 0; s <= 200; ++s) {
+                        const double th = *at.phase + 2 * pi * s / 200;
+                        const double u = at.amplitude * std::cos(th), v = -at.amplitude * in.omega * std::sin(th);
+                        t.row(r.x.name == q ? std::vector<double>{u, v} : std::vector<double>{v, u});
+                    }
+                }
+                const std::string file = "data/basins_orbit" + std::to_string(a + 1) + ".dat";
+                t.write(dir / file);
+                out.files.push_back(file);
+                out.files.push_back("data/basins_orbit" + std::to_string(a + 1) + ".csv");
+                orbits.push_back(std::move(t));
+            }
+        }
         g << "plot " << figures::quote("data/basins_grid.dat") << " using 1:2:3:4:5 with rgbimage notitle";
+        for (std::size_t a = 0; a < orbits.size(); ++a) {
+            if (orbits[a].rows() == 0) continue;
+            const std::string file = figures::quote("data/basins_orbit" + std::to_string(a + 1) + ".dat");
+            g << ", \\\n     " << file << " using 1:2 with lines lc rgb 'white' lw 5 notitle, \\\n     " << file << " using 1:2 with lines lc rgb 'black' lw 1.5 dt 1 notitle"
+              << ", \\\n     " << file << " every ::0::0 using 1:2 with points pt 7 ps 1.6 lc rgb 'black' notitle";
+        }
         // The key: one entry per attractor, its amplitude and phase from the slow flow.
         for (std::size_t a = 0; a < attractors.size(); ++a)
             g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].text);
-        g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'\n";
+        g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'";
+        if (phase_plane && !orbits.empty())
+            g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'leading-order orbit of each fixed point (dot: its state at t = 0)'";
+        g << "\n";
         figures::PlotScript script{"basins", 1000, 750, g.str()};
         script.size = r.figure.size;
         script.formats = r.figure.formats;
