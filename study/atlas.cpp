@@ -79,7 +79,7 @@ std::map<std::string, std::string> set_values(const Spec& spec, const std::vecto
     for (const auto& text : set) {
         auto [name, value] = parameter_assignment(text, spec);
         for (const MapAxis* a : axes)
-            if (a->name == name) throw InputError({"--set", 0, 0}, "--set " + name + ": " + name + " is the axis of " + a->option);
+            if (a->name == name) throw InputError({"--set", 0, 0}, name + " is the axis of " + a->option + ", which gives its values");
         out[name] = value;
     }
     return out;

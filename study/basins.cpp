@@ -340,7 +340,8 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         const fs::path& dir = r.figure.output;
         fs::create_directories(dir / "data");
         figures::DataTable cells({r.x.name, r.y.name, "red", "green", "blue", "attractor"});
-        figures::DataTable csv({r.x.name, r.y.name, "attractor", "amplitude", "phase"});
+        // simulate's column names: du_dt for diff(u,t), which every CSV reader takes as it is.
+        figures::DataTable csv({csv_name(r.x.name), csv_name(r.y.name), "attractor", "amplitude", "phase"});
         for (std::size_t jj = 0; jj < ny; ++jj) {
             for (std::size_t i = 0; i < nx; ++i) {
                 const int b = basin[jj][i];
