@@ -109,6 +109,7 @@ void fixed_points(const Study& study, const std::map<std::string, double>& value
 struct Settled {
     double amplitude = 0, phase = 0, time = 0;
     bool settled = false;
+    double drift = 0;  // of the phase over the last chunk: a limit cycle's frequency differs from the frame's
 };
 
 struct Integration {
@@ -127,7 +128,7 @@ Settled settle(const Integration& in, std::vector<double> y) {
     options.rtol = 1e-10;
     options.atol = 1e-12;
     Settled out;
-    double t = 0, previous_amplitude = -1, previous_phase = 0;
+    double t = 0, previous_amplitude = -1, previous_phase = 0, previous_drift = INFINITY;
     std::vector<double> q, v, times;
     while (t < in.max_time) {
         const double t1 = t + chunk_periods * period;
@@ -146,13 +147,17 @@ Settled settle(const Integration& in, std::vector<double> y) {
         const auto [lo, hi] = std::minmax_element(q.begin(), q.end());
         out.amplitude = 0.5 * (*hi - *lo);
         out.phase = std::arg(z);
+        // Settled: the amplitude stopped changing, and the phase too, or it turns at a steady rate
+        // (a limit cycle, whose frequency is not the frame's, or has corrections the frame lacks).
+        out.drift = wrap(out.phase - previous_phase);
         if (previous_amplitude >= 0 && std::abs(out.amplitude - previous_amplitude) <= 1e-5 * out.amplitude + 1e-9 &&
-            std::abs(wrap(out.phase - previous_phase)) <= 1e-4) {
+            (std::abs(out.drift) <= 1e-4 || std::abs(out.drift - previous_drift) <= 1e-4)) {
             out.settled = true;
             break;
         }
         previous_amplitude = out.amplitude;
         previous_phase = out.phase;
+        previous_drift = previous_amplitude >= 0 && t > chunk_periods * period ? out.drift : INFINITY;
     }
     out.time = t;
     return out;
@@ -170,6 +175,8 @@ int identify(const Settled& s, const std::vector<Attractor>& attractors) {
     for (std::size_t k = 0; k < attractors.size(); ++k) {
         const auto& a = attractors[k];
         const double da = std::abs(s.amplitude - a.amplitude) / (0.1 * scale);
+        // A fixed point is a state locked to the forcing: its phase stands still.
+        if (a.phase && std::abs(s.drift) > 1e-3) continue;
         const double dp = a.phase ? std::abs(wrap(s.phase - *a.phase)) / 0.3 : 0.0;
         const double d = std::max(da, dp);
         if (d <= 1 && d < best_d) {
@@ -282,7 +289,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
             y[ix] = xs[p % nx];
             y[iy] = ys[p / nx];
             const Settled s = settle(in, y);
-            return parallel::PointResult{s.amplitude, s.phase, s.settled ? 1.0 : 0.0, s.time};
+            return parallel::PointResult{s.amplitude, s.phase, s.settled ? 1.0 : 0.0, s.time, s.drift};
         },
         r.grid);
 
@@ -294,7 +301,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     for (std::size_t j = 0; j < ny; ++j) {
         for (std::size_t i = 0; i < nx; ++i) {
             const auto& res = run.results[j * nx + i];
-            Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0};
+            Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0, res.at(4)};
             amplitude[j][i] = s.amplitude;
             phase[j][i] = s.phase;
             basin[j][i] = identify(s, attractors);

@@ -196,3 +196,21 @@ TEST(Basins, BadAxesAreUsageErrors) {
     EXPECT_EQ(cli.status, 2) << cli.out;
     EXPECT_NE(cli.out.find("'sigma' is not a state component"), std::string::npos) << cli.out;
 }
+
+// Van der Pol (Nayfeh 1981, sec. 6.1.4; tests/specs/textbook/van_der_pol.yaml): the slow flow's
+// stable limit cycle, amplitude 2, attracts every state but the one at rest, which stays there
+// and is no attractor's: other.
+TEST(Basins, LimitCycleAttractsAllButTheStateAtRest) {
+    const auto vdp = secular::Study::load(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/van_der_pol.yaml");
+    BasinsRequest r;
+    r.x = secular::parse_map_axis("u:-3:3:3", "--x");
+    r.y = secular::parse_map_axis("diff(u,t):-3:3:3", "--y");
+    const auto j = secular::basins(vdp, r).json;
+    ASSERT_EQ(j.at("attractors").size(), 1u) << j.dump(2);
+    EXPECT_EQ(j.at("attractors")[0].at("kind"), "limit_cycle");
+    EXPECT_NEAR(j.at("attractors")[0].at("amplitude").get<double>(), 2.0, 1e-12);
+    const auto basin = j.at("basin").get<std::vector<std::vector<int>>>();
+    for (std::size_t k = 0; k < 3; ++k)
+        for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(basin[k][i], i == 1 && k == 1 ? -1 : 0) << i << ", " << k;
+    EXPECT_EQ(j.at("other_points").get<int>(), 1);
+}
