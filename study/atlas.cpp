@@ -85,6 +85,19 @@ std::map<std::string, std::string> set_values(const Spec& spec, const std::vecto
     return out;
 }
 
+parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& point, const parallel::GridOptions& options, const MapAxis& x,
+                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys) {
+    try {
+        return parallel::run_grid(count, point, options);
+    } catch (const parallel::PointFailed& e) {
+        const std::size_t i = e.index() % xs.size(), j = e.index() / xs.size();
+        std::string why = e.what();
+        const std::string prefix = "grid point " + std::to_string(e.index()) + ": ";
+        if (why.starts_with(prefix)) why.erase(0, prefix.size());
+        throw parallel::PointFailed(e.index(), "at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8) + ": " + why);
+    }
+}
+
 }  // namespace map_detail
 
 namespace {
@@ -163,14 +176,14 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
         }
     }
     say("the atlas, " + std::to_string(nx) + " x " + std::to_string(ny) + " points");
-    const parallel::GridRun run = parallel::run_grid(
+    const parallel::GridRun run = map_detail::run_map(
         points.size(),
         [&points](std::size_t k) {
             const AtlasPoint& pt = points[k];
             const numeric::CertifyRun c = numeric::certify_run(pt.input, pt.eps, pt.p, pt.y0, pt.projection);
             return parallel::PointResult{c.phase_error, c.error};
         },
-        r.grid);
+        r.grid, r.x, xs, r.y, ys);
 
     // Everything below from run.results alone: one place writes every output.
     std::vector<std::vector<double>> error(ny, std::vector<double>(nx)), modulus(ny, std::vector<double>(nx));

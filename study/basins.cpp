@@ -282,7 +282,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     const std::vector<double> xs = r.x.values(), ys = r.y.values();
     const std::size_t nx = xs.size(), ny = ys.size();
     if (r.message) r.message("the basins, " + std::to_string(nx) + " x " + std::to_string(ny) + " initial states");
-    const parallel::GridRun run = parallel::run_grid(
+    const parallel::GridRun run = map_detail::run_map(
         nx * ny,
         [&](std::size_t p) {
             std::vector<double> y = start;
@@ -291,7 +291,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
             const Settled s = settle(in, y);
             return parallel::PointResult{s.amplitude, s.phase, s.settled ? 1.0 : 0.0, s.time, s.drift};
         },
-        r.grid);
+        r.grid, r.x, xs, r.y, ys);
 
     // Every output from run.results, in one place.
     std::vector<std::vector<int>> basin(ny, std::vector<int>(nx));

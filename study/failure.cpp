@@ -5,6 +5,7 @@
 #include "io/output_file.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
+#include "parallel/grid.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
@@ -38,6 +39,10 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         return {internal_failure, "internal error: " + where + e.what()};
     } catch (const numeric::IntegrationError& e) {
         // Not a bug: the solution blew up, the problem is stiff, ... (what() has the time).
+        return {internal_failure, where + "numerical failure: " + e.what()};
+    } catch (const parallel::PointFailed& e) {
+        // A map's point (parallel/grid.h): its inputs were checked before the grid ran, so what
+        // fails there is the integration of that point, named by its place.
         return {internal_failure, where + "numerical failure: " + e.what()};
     } catch (const std::filesystem::filesystem_error& e) {
         // An output folder that cannot be made, a file that cannot be moved into place: no bug of ours.

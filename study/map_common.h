@@ -22,4 +22,9 @@ std::string join(const std::vector<std::string>& v);
 // one of the axes is refused.
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes);
 
+// run_grid, with a point's failure named by its place on the axes as well as its index:
+// "grid point 7: at sigma = 1, eps = 0.05: <why>".
+parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& point, const parallel::GridOptions& options, const MapAxis& x,
+                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys);
+
 }  // namespace secular::map_detail

@@ -245,3 +245,14 @@ TEST(Atlas, BadAxesAreUsageErrors) {
     EXPECT_EQ(n1.status, 2) << n1.out;
     EXPECT_NE(n1.out.find("an axis needs at least 2 values"), std::string::npos) << n1.out;
 }
+
+// A point whose integration fails (a softening spring, alpha = -40, from u = 3: the solution
+// escapes) stops the map with that point named by its place, exit 3, and no files.
+TEST(Atlas, FailingPointIsNamedByItsPlace) {
+    const fs::path dir = fs::temp_directory_path() / "secular_test_atlas_failing";
+    fs::remove_all(dir);
+    const auto r = run("atlas " + spec_file + " --x alpha:-40:1:3 --y eps:0.1:0.5:3 --initial u=3 -o " + dir.string());
+    EXPECT_EQ(r.status, 3) << r.out;
+    EXPECT_NE(r.out.find("numerical failure: grid point 0: at alpha = -40, eps = 0.1: dop853: integration failed"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "atlas.json"));
+}
