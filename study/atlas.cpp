@@ -135,6 +135,8 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     const std::map<std::string, std::string> set = map_detail::set_values(spec, r.set, {&r.x, &r.y});
     const bool eps_x = r.x.name == spec.small_name, eps_y = r.y.name == spec.small_name;
     double fixed_eps = 0;
+    if ((eps_x || eps_y) && r.eps)
+        throw InputError({"--eps", 0, 0}, spec.small_name + " is the axis of " + (eps_x ? r.x.option : r.y.option) + ", which gives its values");
     if (!eps_x && !eps_y) {
         if (r.eps) {
             fixed_eps = *r.eps;
@@ -309,7 +311,11 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
         // Dark where the asymptotics hold, light where they fail: readable in grey too.
         g << "set palette defined (0 '#0d0887', 0.25 '#6a00a8', 0.5 '#b12a90', 0.75 '#e16462', 1 '#fca636')\n";
         // The key in a margin of its own below the x label (gnuplot's `below` ran into it).
-        g << "set bmargin at screen 0.17\nset key at screen 0.5, screen 0.035 center center horizontal noopaque nobox\n";
+        // At a journal's column width the text is larger against the figure: wider margins
+        // (at 8.6 cm the key hid the x label and the colour bar's label was cut off).
+        const bool journal = r.figure.size != figures::FigureSize::screen;
+        g << "set bmargin at screen " << (journal ? 0.25 : 0.17) << "\nset rmargin at screen " << (journal ? 0.74 : 0.84)
+          << "\nset key at screen 0.5, screen " << (journal ? 0.05 : 0.035) << " center center horizontal noopaque nobox\n";
         g << "set tics out\n";
         g << "plot " << figures::quote("data/atlas_grid.dat") << " using 1:2:3 with image notitle";
         if (edge.empty()) {

@@ -43,6 +43,7 @@ struct Attractor {
     std::optional<double> phase;  // of the first amplitude in the rotating frame (fixed points)
     std::vector<double> state;    // x_1, y_1, ... of the slow flow in its rotating frame (fixed points)
     std::string text;
+    std::string key;  // the figure's shorter words (the key must fit a journal's column)
 };
 
 // The fixed points of the slow flow at `values`, by `response`'s continuation over a narrow
@@ -241,6 +242,8 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         auto& a = attractors[k];
         a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + num(a.amplitude, 3) +
                  (a.phase ? ", phase " + num(*a.phase, 3) + " rad" : std::string());
+        a.key = (a.kind == "fixed_point" ? "" : "limit cycle, ") + std::string("amplitude ") + num(a.amplitude, 3) +
+                (a.phase ? ", phase " + num(*a.phase, 3) + " rad" : std::string());
     }
     if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
 
@@ -375,9 +378,12 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         // The key below the map in a margin of its own, one attractor a line, its amplitude (of the
         // first coordinate) and phase (against the forcing, in the rotating frame) from the slow
         // flow. (To the right it squeezed the map to a third of the width.)
-        const double key_height = 0.045 * static_cast<double>(attractors.size() + 3);
+        // At a journal's column width the text is larger against the figure: a line of the key
+        // takes more of its height (at 8.6 cm the key ran into the x label).
+        const bool journal = r.figure.size != figures::FigureSize::screen;
+        const double key_height = (journal ? 0.062 : 0.045) * static_cast<double>(attractors.size() + 3);
         g << "set tics out\nset bmargin at screen " << 0.1 + key_height << "\nset key at screen 0.5, screen 0.015 center bottom vertical Left reverse noopaque nobox title "
-          << figures::quote("attractors of the slow flow (amplitude of " + label(spec, coords.front().name) + ")") << "\n";
+          << figures::quote("attractors of the slow flow, amplitude of " + label(spec, coords.front().name)) << "\n";
         // Each fixed point's orbit, q = a cos(W t + phase), over its basin, and its state at t = 0,
         // where the axes are the first coordinate and its rate.
         const std::string q = coords.front().name, dq = coords.front().derivative_name;
@@ -410,10 +416,10 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         }
         // The key: one entry per attractor, its amplitude and phase from the slow flow.
         for (std::size_t a = 0; a < attractors.size(); ++a)
-            g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].text);
+            g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].key);
         g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'";
         if (phase_plane && !orbits.empty())
-            g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'leading-order orbit of each fixed point (dot: its state at t = 0)'";
+            g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'orbit at leading order (dot: t = 0)'";
         g << "\n";
         figures::PlotScript script{"basins", 1000, 750, g.str()};
         script.size = r.figure.size;

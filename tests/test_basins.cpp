@@ -172,7 +172,7 @@ TEST(Basins, WritesTheImageItsJsonAndCsv) {
         for (const char* f : {"basins.png", "basins.svg", "basins.pdf"}) EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
         std::ifstream gp(dir / "basins.gp");
         const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
-        EXPECT_NE(script.find("1: fixed point, amplitude 0.257, phase -2.97 rad"), std::string::npos) << script;
+        EXPECT_NE(script.find("1: amplitude 0.257, phase -2.97 rad"), std::string::npos) << script;
         EXPECT_NE(script.find("set ylabel \"du/dt\""), std::string::npos) << script;
     }
 }
