@@ -234,6 +234,13 @@ TEST(Atlas, BadAxesAreUsageErrors) {
     EXPECT_EQ(message(with("sigma:0:1:3", "eps:0.02:0.9:3")), "--y: eps must lie in (0, 0.5], got 0.02:0.9: the expansion is asymptotic in a small eps");
     EXPECT_EQ(message(with("sigma:0:1:3", "sigma:0:1:3")), "--y: 'sigma' is the axis of --x too: give two different axes");
     EXPECT_EQ(message(with("sigma:0:1:3", "eps:0.02:0.1:3", {"sigma=1"})), "--set: sigma is the axis of --x, which gives its values");
+    EXPECT_EQ(message([] {
+                  AtlasRequest r = request();
+                  r.eps = 0.1;
+                  (void)secular::atlas(study(), r);
+              }),
+              "--eps: eps is the axis of --y, which gives its values");
+    EXPECT_NE(message(with("sigma:0:1:3", "eps:0.02:0.1:3", {"nope=1"})).find("--set nope=1: unknown parameter 'nope'"), std::string::npos);
     // A spec without a certify section has no horizon: refused naming the file.
     const auto bare = secular::Study::load(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/maps/no_certify.yaml");
     EXPECT_NE(message([&bare] { (void)secular::atlas(bare, request()); }).find("no `certify` section: the atlas integrates over its horizon"), std::string::npos);
