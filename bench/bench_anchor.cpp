@@ -8,8 +8,9 @@
 // each at the loosest tolerance (rtol = atol, half decades) from which every tighter one
 // reaches 1e-8; CPU times are the best of interleaved rounds. With --secular=PATH, the same
 // through `PATH simulate` (the JSON's cpu_s: the integration with its output times, CPU), each
-// method at its tolerance. Then the free Duffing oscillator's energy drift under taylor at
-// tolerance 1e-15 over --periods=N periods (default 1e6).
+// method at its tolerance (rkf78 too: Odeint's stepper on the generated rhs). Then the free
+// Duffing oscillator's energy drift under taylor and dop853 at tolerance 1e-15 over
+// --periods=N periods (default 1e6; 0 skips it).
 //
 // Run: bench/run.sh anchor, or build/bench/bench_anchor [--rounds=N] [--periods=N] [--secular=build/secular].
 #include "numeric/generated_integrate.h"
@@ -196,7 +197,8 @@ int main(int argc, char** argv) {
                     "with its ~64000 output times; best of %d)\n\n| method | rtol = atol | end-state error | cpu_s (ms) | rhs evals | steps | ratio to rkf78 (in-process) |\n|---|---|---|---|---|---|---|\n",
                     rounds);
         for (const auto& m : methods) {
-            if (m.name == "rkf78") continue;
+            // rkf78 through simulate is Odeint's stepper on the generated rhs behind a
+            // std::function (no compiled-in entry), landing on the output times.
             double best = 1e300, error = 0;
             long evals = 0, steps = 0;
             for (int r = 0; r < rounds; ++r) {
@@ -228,7 +230,8 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
     }
 
-    // The free Duffing oscillator's energy under taylor at 1e-15 (u(0) = 1, u'(0) = 0, eps = 0.1).
+    // The free Duffing oscillator's energy under taylor and dop853 (its dense output, as
+    // simulate) at 1e-15 (u(0) = 1, u'(0) = 0, eps = 0.1).
     if (periods > 0) {
         const secular::Spec spec = secular::load_spec(std::string(SECULAR_SOURCE_DIR) + "/bench/specs/free_duffing.yaml");
         const CompiledSystem duffing = CompiledSystem::load(spec, [&spec] { return secular::codegen::build_model(spec, secular::derive(spec)); });
@@ -236,21 +239,29 @@ int main(int argc, char** argv) {
         const std::vector<double> q{0.1};
         const double period = 2 * M_PI / (1 + 3.0 / 8.0 * 0.1);  // Lindstedt's frequency at amplitude 1, to first order
         const double t_long = periods * period;
-        std::vector<double> y{1.0, 0.0};
-        const double e0 = duffing.system().energy(y.data(), q.data());
-        double drift = 0;
-        IntegratorOptions o;
-        o.method = "taylor";
-        o.rtol = 1e-15;
-        o.atol = 1e-15;
-        const double start = cpu_seconds();
-        const IntegrationStats s = integrate_flow(flow, q, 0, t_long, y, o, uniform_times(0, t_long, 10001), [&](double, const double* x) {
-            drift = std::max(drift, std::abs(duffing.system().energy(x, q.data()) - e0) / e0);
-        });
-        const double cpu = cpu_seconds() - start;
-        std::printf("\nFree Duffing u'' + u + 0.1 u^3 = 0, u(0) = 1: taylor at rtol = atol = 1e-15 over %.0e periods (t = %.4g): "
-                    "%ld steps, %.1f s; max relative energy drift %.2e (10001 checks), at the end %.2e\n",
-                    periods, t_long, s.steps, cpu, drift, std::abs(duffing.system().energy(y.data(), q.data()) - e0) / e0);
+        const double e0 = [&] {
+            const std::vector<double> start{1.0, 0.0};
+            return duffing.system().energy(start.data(), q.data());
+        }();
+        for (const char* method : {"taylor", "dop853"}) {
+            std::vector<double> y{1.0, 0.0};
+            double drift = 0;
+            IntegratorOptions o;
+            o.method = method;
+            o.rtol = 1e-15;
+            o.atol = 1e-15;
+            o.dense_output = true;
+            o.max_steps = 2'000'000'000;
+            const double start = cpu_seconds();
+            const IntegrationStats s = integrate_flow(flow, q, 0, t_long, y, o, uniform_times(0, t_long, 10001), [&](double, const double* x) {
+                drift = std::max(drift, std::abs(duffing.system().energy(x, q.data()) - e0) / e0);
+            });
+            const double cpu = cpu_seconds() - start;
+            std::printf("\nFree Duffing u'' + u + 0.1 u^3 = 0, u(0) = 1: %s at rtol = atol = 1e-15 over %.0e periods (t = %.4g): "
+                        "%ld steps, %ld rhs evals (taylor: jets), %.1f s; max relative energy drift %.2e (10001 checks), at the end %.2e\n",
+                        method, periods, t_long, s.steps, s.rhs_evals, cpu, drift, std::abs(duffing.system().energy(y.data(), q.data()) - e0) / e0);
+            std::fflush(stdout);
+        }
     }
     return 0;
 }

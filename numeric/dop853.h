@@ -20,8 +20,9 @@
 // The state lives in fixed-size arrays for dim in {1, 2, 3, 4, 6, 8} (std::vector above),
 // the stage sums are unrolled at compile time with the tableau's zeros dropped, and nothing
 // is allocated per step. Output times are landed on exactly (steps shortened, never
-// interpolated; a shortened step does not shrink the next one). Failures throw
-// IntegrationError as integrate() does.
+// interpolated; a shortened step does not shrink the next one), or with
+// IntegratorOptions::dense_output read off Hairer's dense output of order 7 (the steps then
+// do not depend on the output times). Failures throw IntegrationError as integrate() does.
 #pragma once
 
 #include "numeric/integrator.h"
@@ -144,6 +145,67 @@ struct Tableau {
 
 inline constexpr Tableau tab{};
 
+// Hairer's dense output of order 7 (dop853.f's CONTD8, after Shampine 1986): three more stages
+// at c = 0.1, 0.2 and 7/9 on top of the step's 12 and the FSAL evaluation at its end, then
+// the coefficients r1..r8 of
+//   y(t + s h) = r1 + s (r2 + s' (r3 + s (r4 + s' (r5 + s (r6 + s' (r7 + s r8)))))),  s' = 1 - s.
+// Stage numbering as k[] below: 0-11 the step's stages, 12 the FSAL f(t + h, y_new), 13-15
+// the three extra stages.
+inline constexpr double dense_c[3] = {0.1, 0.2, 0.777777777777777777777777777778};
+struct DenseTableau {
+    double a[3][16] = {};  // the extra stages' rows (stage 13 + row)
+    double d[4][16] = {};  // r5..r8 (before the factor h)
+    constexpr DenseTableau() {
+        a[0][0] = 5.61675022830479523392909219681e-2;
+        a[0][6] = 2.53500210216624811088794765333e-1;
+        a[0][7] = -2.46239037470802489917441475441e-1;
+        a[0][8] = -1.24191423263816360469010140626e-1;
+        a[0][9] = 1.5329179827876569731206322685e-1;
+        a[0][10] = 8.20105229563468988491666602057e-3;
+        a[0][11] = 7.56789766054569976138603589584e-3;
+        a[0][12] = -8.298e-3;
+        a[1][0] = 3.18346481635021405060768473261e-2;
+        a[1][5] = 2.83009096723667755288322961402e-2;
+        a[1][6] = 5.35419883074385676223797384372e-2;
+        a[1][7] = -5.49237485713909884646569340306e-2;
+        a[1][10] = -1.08347328697249322858509316994e-4;
+        a[1][11] = 3.82571090835658412954920192323e-4;
+        a[1][12] = -3.40465008687404560802977114492e-4;
+        a[1][13] = 1.41312443674632500278074618366e-1;
+        a[2][0] = -4.28896301583791923408573538692e-1;
+        a[2][5] = -4.69762141536116384314449447206;
+        a[2][6] = 7.68342119606259904184240953878;
+        a[2][7] = 4.06898981839711007970213554331;
+        a[2][8] = 3.56727187455281109270669543021e-1;
+        a[2][12] = -1.39902416515901462129418009734e-3;
+        a[2][13] = 2.9475147891527723389556272149;
+        a[2][14] = -9.15095847217987001081870187138;
+        constexpr double rows[4][12] = {
+            {-0.84289382761090128651353491142e+01, 0.56671495351937776962531783590e+00, -0.30689499459498916912797304727e+01,
+             0.23846676565120698287728149680e+01, 0.21170345824450282767155149946e+01, -0.87139158377797299206789907490e+00,
+             0.22404374302607882758541771650e+01, 0.63157877876946881815570249290e+00, -0.88990336451333310820698117400e-01,
+             0.18148505520854727256656404962e+02, -0.91946323924783554000451984436e+01, -0.44360363875948939664310572000e+01},
+            {0.10427508642579134603413151009e+02, 0.24228349177525818288430175319e+03, 0.16520045171727028198505394887e+03,
+             -0.37454675472269020279518312152e+03, -0.22113666853125306036270938578e+02, 0.77334326684722638389603898808e+01,
+             -0.30674084731089398182061213626e+02, -0.93321305264302278729567221706e+01, 0.15697238121770843886131091075e+02,
+             -0.31139403219565177677282850411e+02, -0.93529243588444783865713862664e+01, 0.35816841486394083752465898540e+02},
+            {0.19985053242002433820987653617e+02, -0.38703730874935176555105901742e+03, -0.18917813819516756882830838328e+03,
+             0.52780815920542364900561016686e+03, -0.11573902539959630126141871134e+02, 0.68812326946963000169666922661e+01,
+             -0.10006050966910838403183860980e+01, 0.77771377980534432092869265740e+00, -0.27782057523535084065932004339e+01,
+             -0.60196695231264120758267380846e+02, 0.84320405506677161018159903784e+02, 0.11992291136182789328035130030e+02},
+            {-0.25693933462703749003312586129e+02, -0.15418974869023643374053993627e+03, -0.23152937917604549567536039109e+03,
+             0.35763911791061412378285349910e+03, 0.93405324183624310003907691704e+02, -0.37458323136451633156875139351e+02,
+             0.10409964950896230045147246184e+03, 0.29840293426660503123344363579e+02, -0.43533456590011143754432175058e+02,
+             0.96324553959188282948394950600e+02, -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03}};
+        // The published d_{i,j} for j = 1, 6..16 (stages 0, 5..15 here; stages 1..4 have none).
+        constexpr int stage_of[12] = {0, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+        for (int r = 0; r < 4; ++r) {
+            for (int j = 0; j < 12; ++j) d[r][stage_of[j]] = rows[r][j];
+        }
+    }
+};
+inline constexpr DenseTableau dense_tab{};
+
 // Storage of N doubles: a fixed array for N > 0, a vector sized once at run time for N == 0.
 template <int N>
 struct Vec {
@@ -232,6 +294,12 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
     Stages<N> k{Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n),
                 Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n)};
     Vec<N> y(n), stage(n), ynew(n), e3(n), e5(n);
+    // Dense output (options.dense_output): the extra stages 13-15 and the coefficients r1..r8.
+    const bool dense = options.dense_output && n_times > 0;
+    std::array<Vec<N>, 3> extra{Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0)};
+    std::array<Vec<N>, 8> r{Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0),
+                            Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0)};
+    Vec<N> dense_y(dense ? n : 0);
     for (int i = 0; i < n; ++i) y[i] = y_io[i];
     double t = t0;
     // Counted locally (the right-hand side is opaque to the compiler when not inlined, so a
@@ -298,8 +366,61 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
                 fail("step size underflow (the solution may blow up or be non-smooth here)");
             if (++rejected_in_a_row > 200) fail("200 rejected steps in a row");
         };
+        // sum_j coefficients[j] k_j[i] over the stages 0..15 (12: the FSAL evaluation, 13-15
+        // the dense output's), unrolled with the zeros dropped as partial_sum.
+        auto dense_sum = [&]<const double* Coefficients>(int i) {
+            double acc = 0;
+            [&]<int... J>(std::integer_sequence<int, J...>) {
+                [[maybe_unused]] auto term = [&]<int j>() {
+                    if constexpr (Coefficients[j] != 0) {
+                        if constexpr (j < 13) {
+                            acc += Coefficients[j] * k[j][i];
+                        } else {
+                            acc += Coefficients[j] * extra[j - 13][i];
+                        }
+                    }
+                };
+                (term.template operator()<J>(), ...);
+            }(std::make_integer_sequence<int, 16>{});
+            return acc;
+        };
+        auto extra_stage = [&]<int E>(double step) {
+            for (int i = 0; i < n; ++i) stage[i] = y[i] + step * dense_sum.template operator()<dense_tab.a[E]>(i);
+            f(t + dense_c[E] * step, static_cast<const double*>(stage.data()), extra[E].data());
+        };
+        // The output times strictly inside the step just accepted (t, t + step), from the
+        // dense output; y, k[0..12] are still those of the step. A time at its end is landed
+        // on by emit_due with the step's own end state.
+        auto emit_dense = [&](double step, double new_t) {
+            if (!(next < n_times && times[next] < new_t)) return;
+            extra_stage.template operator()<0>(step);
+            extra_stage.template operator()<1>(step);
+            extra_stage.template operator()<2>(step);
+            evals += 3;
+            for (int i = 0; i < n; ++i) {
+                const double ydiff = ynew[i] - y[i], bspl = step * k[0][i] - ydiff;
+                r[0][i] = y[i];
+                r[1][i] = ydiff;
+                r[2][i] = bspl;
+                r[3][i] = ydiff - step * k[12][i] - bspl;
+                r[4][i] = step * dense_sum.template operator()<dense_tab.d[0]>(i);
+                r[5][i] = step * dense_sum.template operator()<dense_tab.d[1]>(i);
+                r[6][i] = step * dense_sum.template operator()<dense_tab.d[2]>(i);
+                r[7][i] = step * dense_sum.template operator()<dense_tab.d[3]>(i);
+            }
+            while (next < n_times && times[next] < new_t) {
+                const double s = (times[next] - t) / step, s1 = 1 - s;
+                for (int i = 0; i < n; ++i) {
+                    const double conb = r[4][i] + s * (r[5][i] + s1 * (r[6][i] + s * r[7][i]));
+                    dense_y[i] = r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * conb)));
+                }
+                sample(times[next], static_cast<const double*>(dense_y.data()));
+                ++next;
+            }
+        };
         while (t < t_end) {
-            const double target = next < n_times ? std::min(times[next], t_end) : t_end;
+            // Landing: the step ends on the next output time. Dense output: only on t_end.
+            const double target = next < n_times && !dense ? std::min(times[next], t_end) : t_end;
             h = std::min(h, max_step);
             const bool truncated = h >= target - t;
             const double step = truncated ? target - t : h;
@@ -355,6 +476,7 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
                         stiff_firings = 0;
                     }
                 }
+                if (dense) emit_dense(step, new_t);
                 std::swap(y, ynew);
                 std::swap(k[0], k[12]);
                 t = new_t;

@@ -2,7 +2,8 @@
 //
 // Methods, chosen by name (IntegratorOptions::method; `secular simulate --method`):
 //   dop853             our own Dormand-Prince 8(5,3) (Hairer's dop853), FSAL, fixed-size state
-//                      for small dims, steps shortened to land on the output times
+//                      for small dims, steps shortened to land on the output times (or,
+//                      with IntegratorOptions::dense_output, its 7th-order dense output)
 //                      (numeric/dop853.h: header-only, templated on the right-hand side;
 //                      integrate_dop853 there takes any callable and skips the std::function).
 //   rkf78              Boost.Odeint runge_kutta_fehlberg78, controlled (8th order, 7th-order
@@ -47,6 +48,12 @@ struct IntegratorOptions {
     long max_steps = 50'000'000;  // accepted steps, over the whole interval
     double initial_step = 0;      // 0: chosen by the method
     double max_step = 0;          // 0: unlimited
+    // dop853 only: the output times are read off Hairer's 7th-order dense output (contd8; 3
+    // more evaluations in a step that holds an output time) instead of landed on, so the steps
+    // and the end state do not depend on the output times. `secular simulate` sets it (its ~20
+    // samples a period shortened a fifth of the steps); certify keeps landing, so that its
+    // sampled numbers stay those of the steps (docs/taylor.md). taylor always reads its series.
+    bool dense_output = false;
 };
 
 struct IntegrationStats {

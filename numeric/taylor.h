@@ -52,6 +52,16 @@ inline double horner(const double* c, int order, double dt) {
     return v;
 }
 
+// horner for every component at once (row i of w, stride coefficients): the Dim chains of
+// multiply-adds interleaved instead of one after the other, the same arithmetic per component.
+template <int Dim>
+inline void horner_all(const double* w, int order, double dt, double* out) {
+    for (int i = 0; i < Dim; ++i) out[i] = w[i * coefficients + order];
+    for (int k = order - 1; k >= 0; --k) {
+        for (int i = 0; i < Dim; ++i) out[i] = out[i] * dt + w[i * coefficients + k];
+    }
+}
+
 }  // namespace taylor_detail
 
 // Taylor's method on a generated jet (see above); the same arguments, checks and failures as
@@ -100,14 +110,15 @@ IntegrationStats integrate_taylor_fixed(Jet&& jet, double t0, double t_end, std:
         // The output times within this step, from the series.
         while (next < times.size() && (last || times[next] - t <= h)) {
             const double dt = std::min(times[next] - t, h);
-            for (int i = 0; i < Dim; ++i) out[i] = taylor_detail::horner(work + i * coefficients, p, dt);
+            taylor_detail::horner_all<Dim>(work, p, dt, out);
             sample(times[next], out);
             ++next;
         }
         bool finite = true;
+        taylor_detail::horner_all<Dim>(work, p, h, out);
         for (int i = 0; i < Dim; ++i) {
-            y[static_cast<std::size_t>(i)] = taylor_detail::horner(work + i * coefficients, p, h);
-            finite = finite && std::isfinite(y[static_cast<std::size_t>(i)]);
+            y[static_cast<std::size_t>(i)] = out[i];
+            finite = finite && std::isfinite(out[i]);
         }
         ++stats.steps;
         if (last) {

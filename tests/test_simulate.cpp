@@ -252,6 +252,22 @@ TEST(SimulateCli, DimerWellConservesEnergy) {
     EXPECT_DOUBLE_EQ(j.at("rtol").get<double>(), 1e-11);
 }
 
+// dop853 reads simulate's output times off its dense output (issue 26): 4001 samples cost
+// no step and change no digit of the end state against 2 (landing on each took 4001 steps against 1474).
+TEST(SimulateCli, Dop853StepsDoNotDependOnTheSamples) {
+    const Result few = secular_run("simulate derivations/dimer_well.yaml --t-end 400 --method dop853 --samples 2");
+    const Result many = secular_run("simulate derivations/dimer_well.yaml --t-end 400 --method dop853 --samples 4001");
+    ASSERT_EQ(few.status, 0) << few.err;
+    ASSERT_EQ(many.status, 0) << many.err;
+    const auto a = nlohmann::json::parse(few.out), b = nlohmann::json::parse(many.out);
+    EXPECT_EQ(a.at("steps"), b.at("steps"));
+    EXPECT_EQ(a.at("final"), b.at("final"));
+    EXPECT_LT(b.at("steps").get<long>(), 4000);
+    // The energy at the 4001 interpolated states: the integration's level, not the interpolant's.
+    EXPECT_EQ(b.at("energy").at("checks"), 4001);
+    EXPECT_LT(b.at("energy").at("max_relative_drift").get<double>(), 1e-8);
+}
+
 TEST(SimulateCli, OptionsOverrideTheSpec) {
     const Result r = secular_run(
         "simulate derivations/dimer_well.yaml --eps 0.1 --set Kt=0.2 --initial x=0.01 --initial 'diff(y,t)=2*eps*0.5' "

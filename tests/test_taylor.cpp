@@ -154,6 +154,71 @@ TEST(TaylorDenseOutput, SamplingChangesNeitherStepsNorEndState) {
     EXPECT_LT(max_abs_diff(plain, reference), 1e-9);
 }
 
+// DOP853's dense output (IntegratorOptions::dense_output, Hairer's contd8, what simulate
+// uses): the harmonic oscillator's 2001 samples, most of them between steps, are cos t and
+// -sin t to the tolerance's order; the steps and the end state are those of the run without
+// samples (the samples land on nothing), through the generated entry and through integrate().
+TEST(Dop853DenseOutput, HarmonicOscillatorBetweenTheSteps) {
+    const CompiledSystem c = compiled("tests/specs/textbook/damped_linear.yaml");
+    const auto& full = c.system().full();
+    const std::vector<double> p{0.1, 0.0};
+    const std::vector<double> times = uniform_times(0, 200, 2001);
+    IntegratorOptions o = at("dop853", 1e-12);
+    o.dense_output = true;
+    for (const bool compiled_in : {true, false}) {
+        SCOPED_TRACE(compiled_in ? "the flow's compiled-in dop853" : "integrate() on the rhs");
+        IntegrationStats sampled_stats, plain_stats;
+        std::vector<double> plain{1.0, 0.0};
+        Trajectory tr;
+        if (compiled_in) {
+            tr = integrate_flow_trajectory(full, p, 0, {1.0, 0.0}, times, o, &sampled_stats);
+            plain_stats = integrate_flow(full, p, 0, 200, plain, o);
+        } else {
+            const OdeSystem system = ode_of(full, p);
+            tr = integrate_trajectory(system, 0, {1.0, 0.0}, times, o, &sampled_stats);
+            plain_stats = integrate(system, 0, 200, plain, o);
+        }
+        ASSERT_EQ(tr.t.size(), times.size());
+        double worst = 0;
+        for (std::size_t i = 0; i < tr.t.size(); ++i) {
+            EXPECT_EQ(tr.t[i], times[i]);
+            worst = std::max(worst, std::abs(tr.at(i, 0) - std::cos(tr.t[i])));
+            worst = std::max(worst, std::abs(tr.at(i, 1) + std::sin(tr.t[i])));
+        }
+        // The end state's own error at 1e-12 over 32 periods is a few 1e-11: the samples
+        // between the steps are as good.
+        EXPECT_LT(worst, 1e-10);
+        EXPECT_LT(sampled_stats.steps, 1500);  // fewer steps than the 2000 output intervals: most samples are interpolated
+        EXPECT_EQ(sampled_stats.steps, plain_stats.steps);
+        EXPECT_EQ(std::vector<double>(tr.state(tr.t.size() - 1), tr.state(tr.t.size() - 1) + 2), plain);
+        // The dense output's 3 evaluations, in the steps that hold a sample only.
+        EXPECT_GT(sampled_stats.rhs_evals, plain_stats.rhs_evals);
+        EXPECT_LE(sampled_stats.rhs_evals, plain_stats.rhs_evals + 3 * sampled_stats.steps);
+    }
+    // Landing (the default, certify's) takes a step to each output time.
+    IntegrationStats landed;
+    integrate_flow_trajectory(full, p, 0, {1.0, 0.0}, times, at("dop853", 1e-12), &landed);
+    EXPECT_GE(landed.steps, 2000);
+}
+
+// Exponential growth by e^20 (negative damping, as TaylorClosedForm.ExponentialGrowth): the
+// dense output's relative error between the steps stays at the tolerance's order.
+TEST(Dop853DenseOutput, ExponentialGrowthBetweenTheSteps) {
+    const CompiledSystem c = compiled("tests/specs/textbook/damped_linear.yaml");
+    const double eps = 0.1, mu = -0.5, s = -eps * mu, w = std::sqrt(1 - s * s);
+    const std::vector<double> times = uniform_times(0, 400, 4001);
+    IntegratorOptions o = at("dop853", 1e-13);
+    o.dense_output = true;
+    const Trajectory tr = integrate_flow_trajectory(c.system().full(), {eps, mu}, 0, {1.0, 0.0}, times, o);
+    double worst = 0;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+        const double t = tr.t[i], scale = std::exp(s * t);
+        const double u = scale * (std::cos(w * t) - s / w * std::sin(w * t));
+        worst = std::max(worst, std::abs(tr.at(i, 0) - u) / scale);
+    }
+    EXPECT_LT(worst, 1e-10);
+}
+
 TEST(TaylorRefusal, IntegrateOnABareRightHandSideIsRefused) {
     OdeSystem s;
     s.dim = 1;
