@@ -1,5 +1,5 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
-//  [--eps E] [--grid N] [--steps N] -o DIR`: parses, runs study/floquet.h, prints a summary.
+//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR`: parses, runs study/floquet.h, prints a summary.
 #include "cli/commands.h"
 #include "cli/options.h"
 
@@ -35,6 +35,8 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     sub->add_option("--eps", c.eps, "eps when it is not an axis (default: the first of certify.eps)");
     sub->add_option("--grid", c.grid, "Cells a side")->capture_default_str()->check(CLI::Range(2, 2000));
     sub->add_option("--steps", c.steps, "Runge-Kutta steps per period")->capture_default_str()->check(CLI::Range(8, 100000));
+    sub->add_option("--method", c.method, "Integration of the variational equations: rk4 (fixed steps, --steps); taylor is refused")
+        ->capture_default_str();
     sub->add_option("-o,--output", c.output, "Output folder")->required();
     sub->add_flag("--no-render", c.no_render, "Write the data, gnuplot script and JSON only");
     return sub;
@@ -42,6 +44,16 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
 
 int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
+        // The monodromy integrates the variational equations Phi' = J(t, y(t)) Phi beside the
+        // state: a Taylor method needs the recurrences of J's entries along the solution,
+        // which the code generator does not emit (it emits the flows' right-hand sides'
+        // only, docs/taylor.md). Refused rather than run by another method under its name.
+        if (c.method == "taylor") {
+            throw InputError({"--method", 0, 0},
+                             "floquet cannot integrate by Taylor's method: the variational equations (the Jacobian along the solution) "
+                             "have no generated Taylor recurrences; use --method rk4 (the default, --steps fixed steps a period)");
+        }
+        if (c.method != "rk4") throw InputError({"--method", 0, 0}, "floquet integrates with rk4 (fixed steps, --steps), got '" + c.method + "'");
         FloquetRequest r;
         r.x = axis(c.x, "--x");
         r.y = axis(c.y, "--y");

@@ -62,6 +62,7 @@ struct FloquetCommand {
     std::vector<std::string> about, set;
     int grid = 100;
     int steps = 256;
+    std::string method = "rk4";  // rk4 only: taylor is refused (cmd_floquet.cpp says why)
     bool no_render = false;
 };
 int run_floquet(const FloquetCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);

@@ -276,6 +276,29 @@ TEST(TaylorCertify, VanDerPolKeepsItsVerdict) {
     EXPECT_NE(r.out.find("verdict: certified"), std::string::npos) << r.out;
 }
 
+// floquet --method taylor: refused with the reason, exit 2 (its variational equations have no
+// recurrences), before any work; rk4 is the method it has, anything else is named.
+TEST(TaylorRefusal, FloquetRefusesTaylorWithTheReason) {
+    const fs::path tmp = fs::temp_directory_path();
+    const std::string spec = test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/mathieu_first_tongue.yaml");
+    const fs::path out = tmp / "taylor_floquet_refused";
+    const std::string chart = "floquet " + spec + " --x delta1:-0.5:0.5 --y eps:0:0.3 --set F=1 --grid 4 --steps 64 --no-render -o " + test::quoted(out.string());
+    const test::CliRun taylor = test::run_cli(SECULAR_EXE, chart + " --method taylor", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
+    EXPECT_EQ(taylor.status, 2);
+    const std::string why = test::slurp(tmp / "taylor_floquet.err");
+    EXPECT_NE(why.find("--method: floquet cannot integrate by Taylor's method: the variational equations (the Jacobian along the solution) "
+                       "have no generated Taylor recurrences; use --method rk4"),
+              std::string::npos)
+        << why;
+    EXPECT_FALSE(fs::exists(out / "floquet_mathieu_first_tongue.json"));
+    const test::CliRun other = test::run_cli(SECULAR_EXE, chart + " --method dop853", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
+    EXPECT_EQ(other.status, 2);
+    EXPECT_NE(test::slurp(tmp / "taylor_floquet.err").find("floquet integrates with rk4 (fixed steps, --steps), got 'dop853'"), std::string::npos);
+    const test::CliRun rk4 = test::run_cli(SECULAR_EXE, chart + " --method rk4", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
+    EXPECT_EQ(rk4.status, 0) << test::slurp(tmp / "taylor_floquet.err");
+    fs::remove_all(out);
+}
+
 // An operation without a recurrence (tan: no spec may use it today, so a model built by hand):
 // no Taylor entry, and the refusal names it; the other flow keeps its entry.
 TEST(TaylorRefusal, AnOperationWithoutRecurrenceHasNoEntry) {
