@@ -304,11 +304,9 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
     Stages<N> k{Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n),
                 Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n), Vec<N>(n)};
     Vec<N> y(n), stage(n), ynew(n), e3(n), e5(n);
-    // Dense output (options.dense_output): the extra stages 13-15 and the coefficients r1..r8.
+    // Dense output (options.dense_output): the extra stages 13-15 and the sample's state.
     const bool dense = options.dense_output && n_times > 0;
     std::array<Vec<N>, 3> extra{Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0)};
-    std::array<Vec<N>, 8> r{Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0),
-                            Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0), Vec<N>(dense ? n : 0)};
     Vec<N> dense_y(dense ? n : 0);
     for (int i = 0; i < n; ++i) y[i] = y_io[i];
     double t = t0;
@@ -401,39 +399,31 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
             extra_stage.template operator()<1>(step);
             extra_stage.template operator()<2>(step);
             evals += 3;
-            for (int i = 0; i < n; ++i) {
-                const double ydiff = ynew[i] - y[i], bspl = step * k[0][i] - ydiff;
-                r[0][i] = y[i];
-                r[1][i] = ydiff;
-                r[2][i] = bspl;
-                r[3][i] = ydiff - step * k[12][i] - bspl;
-                for (int row = 4; row < 8; ++row) r[static_cast<std::size_t>(row)][i] = 0;
-            }
-            // r5..r8 a stage at a time over all four rows and components: 16 independent sums
-            // (row by row, each was a chain of 12 dependent additions: 2.5 times slower).
-            [&]<int... J>(std::integer_sequence<int, J...>) {
-                [[maybe_unused]] auto column = [&]<int j>() {
-                    const Vec<N>& kj = stage_at<j>(k, extra);
-                    [&]<int... Row>(std::integer_sequence<int, Row...>) {
-                        [[maybe_unused]] auto add = [&]<int row>() {
-                            if constexpr (dense_tab.d[row][j] != 0) {
-                                for (int i = 0; i < n; ++i) r[4 + row][i] += dense_tab.d[row][j] * kj[i];
-                            }
-                        };
-                        (add.template operator()<Row>(), ...);
-                    }(std::make_integer_sequence<int, 4>{});
-                };
-                (column.template operator()<J>(), ...);
-            }(std::make_integer_sequence<int, 16>{});
-            for (int row = 4; row < 8; ++row) {
-                for (int i = 0; i < n; ++i) r[static_cast<std::size_t>(row)][i] *= step;
-            }
+            // Each sample as y + sum_j W_j(s) k_j: contd8's r2..r8 are h times combinations of the
+            // stages (r2 = h sum b_j k_j, r3 = h k_0 - r2, r4 = r2 - h k_12 - r3, r5..r8 = h sum
+            // d_j k_j), so its polynomial is y + sum_j W_j k_j with 12 scalar weights W_j of s,
+            // cheaper than the 8 rows of coefficients for one sample or two a step.
             while (next < n_times && times[next] < new_t) {
                 const double s = (times[next] - t) / step, s1 = 1 - s;
-                for (int i = 0; i < n; ++i) {
-                    const double conb = r[4][i] + s * (r[5][i] + s1 * (r[6][i] + s * r[7][i]));
-                    dense_y[i] = r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * conb)));
-                }
+                const double p1 = s, p2 = s * s1, p3 = p2 * s, p4 = p3 * s1, p5 = p4 * s, p6 = p5 * s1, p7 = p6 * s;
+                for (int i = 0; i < n; ++i) dense_y[i] = 0;
+                [&]<int... J>(std::integer_sequence<int, J...>) {
+                    [[maybe_unused]] auto term = [&]<int j>() {
+                        constexpr double b = j < 12 ? tab.b[j] : 0.0;
+                        constexpr double d0 = dense_tab.d[0][j], d1 = dense_tab.d[1][j], d2 = dense_tab.d[2][j], d3 = dense_tab.d[3][j];
+                        constexpr double c3 = (j == 0 ? 1.0 : 0.0) - b, c4 = 2 * b - (j == 0 ? 1.0 : 0.0) - (j == 12 ? 1.0 : 0.0);
+                        if constexpr (b != 0 || c3 != 0 || c4 != 0 || d0 != 0 || d1 != 0 || d2 != 0 || d3 != 0) {
+                            double w = p4 * d0 + p5 * d1 + p6 * d2 + p7 * d3;  // nonzero for every stage here
+                            if constexpr (b != 0) w += p1 * b;
+                            if constexpr (c3 != 0) w += p2 * c3;
+                            if constexpr (c4 != 0) w += p3 * c4;
+                            const Vec<N>& kj = stage_at<j>(k, extra);
+                            for (int i = 0; i < n; ++i) dense_y[i] += w * kj[i];
+                        }
+                    };
+                    (term.template operator()<J>(), ...);
+                }(std::make_integer_sequence<int, 16>{});
+                for (int i = 0; i < n; ++i) dense_y[i] = y[i] + step * dense_y[i];
                 sample(times[next], static_cast<const double*>(dense_y.data()));
                 ++next;
             }
