@@ -413,7 +413,8 @@ void run(Rhs& f, int dim, double t0, double t_end, double* y_io, const Integrato
                         constexpr double d0 = dense_tab.d[0][j], d1 = dense_tab.d[1][j], d2 = dense_tab.d[2][j], d3 = dense_tab.d[3][j];
                         constexpr double c3 = (j == 0 ? 1.0 : 0.0) - b, c4 = 2 * b - (j == 0 ? 1.0 : 0.0) - (j == 12 ? 1.0 : 0.0);
                         if constexpr (b != 0 || c3 != 0 || c4 != 0 || d0 != 0 || d1 != 0 || d2 != 0 || d3 != 0) {
-                            double w = p4 * d0 + p5 * d1 + p6 * d2 + p7 * d3;  // nonzero for every stage here
+                            static_assert(d0 != 0 && d1 != 0 && d2 != 0 && d3 != 0, "every stage with a weight has all four d");
+                            double w = p4 * d0 + p5 * d1 + p6 * d2 + p7 * d3;
                             if constexpr (b != 0) w += p1 * b;
                             if constexpr (c3 != 0) w += p2 * c3;
                             if constexpr (c4 != 0) w += p3 * c4;
