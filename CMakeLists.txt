@@ -86,6 +86,21 @@ if(SECULAR_PYTHON_MODULE)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
+# MPI (OpenMPI from Debian: libopenmpi-dev, openmpi-bin) spreads the grid commands over the
+# ranks of `mpirun -n N` (parallel/cluster.h). AUTO: where it is found; the build without it
+# runs the grids on the local cores.
+set(SECULAR_MPI AUTO CACHE STRING "Build with MPI: AUTO (when found), ON or OFF")
+set(SECULAR_MPI_FOUND OFF)
+if(NOT SECULAR_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(SECULAR_MPI_FOUND ON)
+  elseif(SECULAR_MPI STREQUAL "ON")
+    message(FATAL_ERROR "SECULAR_MPI is ON but MPI was not found (apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+endif()
+message(STATUS "secular: MPI ${SECULAR_MPI_FOUND}")
+
 # The tool's version, for --version, reports and the cache key of compiled code.
 add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
 # The build's read-only cache of compiled code for derivations/ (cli/precompile_tool.cpp).

@@ -63,6 +63,7 @@ int run_certify(const CertifyCommand& command, const StudyOptions& study_options
         options.tolerance = tolerance;
         options.amplitude_equations = command.amplitude_equations;
         options.method = command.method;
+        options.threads = command.threads;
         if (tty) options.progress = progress_bar(study.name(), err);
         const CertifyOutcome o = certify(study, options);
         if (tty) err << "\n";

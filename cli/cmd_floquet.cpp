@@ -36,6 +36,10 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     sub->add_option("--grid", c.grid, "Cells a side")->capture_default_str()->check(CLI::Range(2, 2000));
     sub->add_option("--steps", c.steps, "Runge-Kutta steps per period")->capture_default_str()->check(CLI::Range(8, 100000));
     sub->add_option("-o,--output", c.output, "Output folder")->required();
+    sub->add_option("--threads", c.threads, "Threads computing the cells (per rank under mpirun -n N, which spreads the cells over the ranks); "
+                                            "0: every core. The output is the same whatever the workers")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024));
     sub->add_flag("--no-render", c.no_render, "Write the data, gnuplot script and JSON only");
     return sub;
 }
@@ -50,6 +54,7 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.grid = c.grid;
         r.steps = c.steps;
+        r.threads = c.threads;
         r.output = c.output;
         r.render = !c.no_render;
         r.message = [&err](const std::string& m) { err << "secular floquet: " << m << std::endl; };
@@ -58,7 +63,8 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         for (const auto& note : study.compiled().notes()) err << "secular floquet: " << note << '\n';
         const auto& j = o.json;
         out << study.name() << ": Floquet chart over " << r.x.name << " in [" << r.x.lo << ", " << r.x.hi << "] and " << r.y.name << " in ["
-            << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s\n";
+            << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s on "
+            << j.at("workers").at("count").get<int>() << " " << (j.at("workers").at("kind") == "mpi" ? "ranks" : "threads") << "\n";
         out << "  unstable: " << 100 * j.at("unstable_fraction").get<double>() << "% of the cells\n";
         for (const auto& t : j.at("tongues")) out << "  drawn over it: " << t.at("text").get<std::string>() << '\n';
         for (const auto& n : j.at("notes")) out << "  note: " << n.get<std::string>() << '\n';

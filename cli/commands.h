@@ -50,6 +50,7 @@ struct CertifyCommand {
     std::string tolerance;            // the largest error allowed (CertifyOptions::tolerance); empty: the spec's
     std::string amplitude_equations;  // stated equations in place of the derived ones
     std::string method = "auto";      // numeric/integrator.h's names
+    int threads = 0;                  // threads for the eps (per rank under mpirun); 0: every core
     bool strict = false;
 };
 
@@ -62,6 +63,7 @@ struct FloquetCommand {
     std::vector<std::string> about, set;
     int grid = 100;
     int steps = 256;
+    int threads = 0;  // the grid's threads (per rank under mpirun); 0: every core
     bool no_render = false;
 };
 int run_floquet(const FloquetCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);

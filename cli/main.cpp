@@ -8,6 +8,7 @@
 #include "io/interrupt.h"
 #include "io/standard_output.h"
 #include "numeric/integrator.h"
+#include "parallel/cluster.h"
 #include "symbolic/canonical_order.h"
 #include "symbolic/multiple_scales.h"
 
@@ -15,6 +16,10 @@
 
 #include <exception>
 #include <iostream>
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -37,7 +42,7 @@ namespace {
 
 using secular::cli::ExitStatus;
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const secular::parallel::Cluster* cluster) {
     CLI::App app{"secular: the method of multiple scales for weakly nonlinear oscillators, "
                  "checked symbolically and numerically"};
     app.set_version_flag("--version", std::string("secular ") + secular::cli::version);
@@ -99,6 +104,10 @@ int run(int argc, char** argv) {
                             "Certify the amplitude equations stated in this YAML file (amplitude_equations: [\"diff(A,T1) = ...\"]) in place "
                             "of the derived ones");
     certify_app->add_flag("--strict", certify.strict, "Exit 1 when the certification does not hold");
+    certify_app->add_option("--threads", certify.threads, "Threads computing the runs, one per eps (per rank under mpirun -n N, which spreads "
+                                                          "the runs over the ranks); 0: every core. The output is the same whatever the workers")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024));
     certify_app->add_option("--method", certify.method, "Integration method of the full and amplitude equations (auto: dop853; taylor: "
                                                         "Taylor's method on recurrences generated from the spec; docs/numerics.md)")
         ->capture_default_str()
@@ -172,6 +181,13 @@ int run(int argc, char** argv) {
         }
     }
     limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };
+    study_options.cluster = cluster;
+    // Under mpirun the ranks other than 0 take part in the grid commands only (their grids
+    // are spread over the ranks); any other command is rank 0's alone.
+    const std::vector<const CLI::App*> grid_commands{floquet_app, certify_app};
+    if (cluster != nullptr && !cluster->root() &&
+        std::none_of(grid_commands.begin(), grid_commands.end(), [](const CLI::App* a) { return a->parsed(); }))
+        return ExitStatus::ok;
 
     if (derive_app->parsed()) return secular::cli::run_derive(derive, study_options, std::cout, std::cerr);
     if (certify_app->parsed()) return secular::cli::run_certify(certify, study_options, std::cout, std::cerr);
@@ -195,18 +211,54 @@ int run(int argc, char** argv) {
     return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
 }
 
+// On an MPI rank other than 0: what the command prints goes nowhere (stdout) or is kept
+// (stderr: a rank that fails on its own sends it to rank 0), while the object lives.
+class Silence {
+public:
+    Silence() : out_(std::cout.rdbuf(&sink_)), err_(std::cerr.rdbuf(kept_.rdbuf())) {}
+    Silence(const Silence&) = delete;
+    Silence& operator=(const Silence&) = delete;
+    ~Silence() {
+        std::cout.rdbuf(out_);
+        std::cerr.rdbuf(err_);
+    }
+    [[nodiscard]] std::string kept() const { return kept_.str(); }
+
+private:
+    class Sink : public std::streambuf {
+    protected:
+        int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+    };
+    Sink sink_;
+    std::ostringstream kept_;
+    std::streambuf* out_;
+    std::streambuf* err_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
     secular::install_canonical_printing();  // the same text on every run and build (symbolic/canonical_order.h)
+    // Under mpirun: the ranks (MPI_Init_thread here, MPI_Finalize when it goes), before our
+    // signal handlers so that ours are the ones installed.
+    std::unique_ptr<secular::parallel::Cluster> cluster;
+    try {
+        cluster = secular::parallel::Cluster::join(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "secular: " << e.what() << '\n';
+        return ExitStatus::bad_input;
+    }
     // SIGINT and SIGTERM stop the children, remove the partial files and give 130 / 143.
     secular::io::install_interrupt_handlers();
     // std::cout checked: a full disk or a closed pipe is an error, not a cut output (io/standard_output.h).
     secular::io::CheckedStdout standard_output;
+    // Only rank 0 prints.
+    std::optional<Silence> silence;
+    if (cluster && !cluster->root()) silence.emplace();
     // Nothing escapes: every failure becomes a message and an exit status.
     int status = ExitStatus::ok;
     try {
-        status = run(argc, argv);
+        status = run(argc, argv, cluster.get());
         // A signal after the command's last check point: the run was still interrupted.
         // (Not when the command stopped at one and said so: the message would come twice.)
         const int signal = secular::io::interrupt_signal();
@@ -221,6 +273,14 @@ int main(int argc, char** argv) {
     } catch (...) {
         const int failed = secular::cli::report_failure(std::current_exception(), "", std::cerr);
         if (status == ExitStatus::ok || status == ExitStatus::findings) status = failed;
+    }
+    // Every rank exits with rank 0's status (a rank that stopped on its own tells rank 0 why).
+    if (cluster) {
+        try {
+            status = cluster->finish(status, silence ? silence->kept() : std::string());
+        } catch (...) {
+            status = secular::cli::report_failure(std::current_exception(), "", std::cerr);
+        }
     }
     return status;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <iomanip>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -128,6 +129,95 @@ double fit_power(const std::vector<double>& x, const std::vector<double>& y) {
     return d == 0 ? 0 : (static_cast<double>(n) * sxy - sx * sy) / d;
 }
 
+namespace {
+
+// A run as a grid point's numbers (parallel/grid.h: what goes between MPI ranks), and back.
+// Counts are exact as doubles (below 2^53); the method's name goes a character a number.
+void pack_text(std::vector<double>& v, const std::string& s) {
+    v.push_back(static_cast<double>(s.size()));
+    for (const char c : s) v.push_back(static_cast<double>(static_cast<unsigned char>(c)));
+}
+
+void pack_stats(std::vector<double>& v, const IntegrationStats& s) {
+    pack_text(v, s.method);
+    v.insert(v.end(), {static_cast<double>(s.rhs_evals), static_cast<double>(s.steps), static_cast<double>(s.failed_steps),
+                       static_cast<double>(s.jacobian_evals), s.wall_s, s.cpu_s, s.t_reached, s.stiff_from});
+}
+
+void pack_series(std::vector<double>& v, const std::vector<double>& s) {
+    v.push_back(static_cast<double>(s.size()));
+    v.insert(v.end(), s.begin(), s.end());
+}
+
+parallel::PointResult pack_run(const CertifyRun& r) {
+    std::vector<double> v{r.eps,          r.error,          r.phase_error, r.t_end, r.amplitude_max, r.t_peak, r.conservative ? 1.0 : 0.0,
+                          r.energy_drift, r.initial_residual, r.peak_ratio};
+    pack_stats(v, r.full);
+    pack_stats(v, r.slow);
+    pack_series(v, r.t);
+    pack_series(v, r.r_full);
+    pack_series(v, r.r_slow);
+    return v;
+}
+
+class Reader {
+public:
+    explicit Reader(const std::vector<double>& v) : v_(v) {}
+    double next() { return v_.at(at_++); }
+    std::size_t count() { return static_cast<std::size_t>(next()); }
+    long whole() { return static_cast<long>(next()); }
+    std::string text() {
+        std::string s(count(), '\0');
+        for (auto& c : s) c = static_cast<char>(static_cast<unsigned char>(next()));
+        return s;
+    }
+    IntegrationStats stats() {
+        IntegrationStats s;
+        s.method = text();
+        s.rhs_evals = whole();
+        s.steps = whole();
+        s.failed_steps = whole();
+        s.jacobian_evals = whole();
+        s.wall_s = next();
+        s.cpu_s = next();
+        s.t_reached = next();
+        s.stiff_from = next();
+        return s;
+    }
+    std::vector<double> series() {
+        std::vector<double> s(count());
+        for (auto& x : s) x = next();
+        return s;
+    }
+
+private:
+    const std::vector<double>& v_;
+    std::size_t at_ = 0;
+};
+
+CertifyRun unpack_run(const parallel::PointResult& v) {
+    Reader in(v);
+    CertifyRun r;
+    r.eps = in.next();
+    r.error = in.next();
+    r.phase_error = in.next();
+    r.t_end = in.next();
+    r.amplitude_max = in.next();
+    r.t_peak = in.next();
+    r.conservative = in.next() != 0;
+    r.energy_drift = in.next();
+    r.initial_residual = in.next();
+    r.peak_ratio = in.next();
+    r.full = in.stats();
+    r.slow = in.stats();
+    r.t = in.series();
+    r.r_full = in.series();
+    r.r_slow = in.series();
+    return r;
+}
+
+}  // namespace
+
 double certify_periods(double horizon, int slow_timescale, double eps, double period) {
     return std::ceil(horizon / std::pow(eps, slow_timescale) / period);
 }
@@ -146,21 +236,32 @@ CertifyResult certify(const CertifyInput& in) {
             throw std::invalid_argument(os.str());
         }
     }
-    std::vector<CertifyRun> runs;
     constexpr std::size_t per_window = certify_samples_per_period;
+    // The runs' inputs first, on this thread: the callbacks may evaluate GiNaC expressions,
+    // which are not thread-safe; the runs themselves are the points of a grid (parallel/grid.h).
+    std::vector<std::vector<double>> parameters, initial, projections;
+    for (const double eps : in.eps) {
+        parameters.push_back(in.parameters(eps));
+        initial.push_back(in.initial_state(eps));
+        projections.push_back(in.projection ? in.projection(eps) : std::vector<double>{});
+    }
+    std::mutex progress_lock;  // the runs report from their threads
     std::size_t done = 0;
-    for (double eps : in.eps) {
+    const auto run_at = [&](std::size_t at) {
         io::check_interrupted();  // and inside each run, at its output times (numeric/integrator.h)
+        const double eps = in.eps[at];
         CertifyRun run;
         run.eps = eps;
-        const std::vector<double> p = in.parameters(eps);
-        const std::vector<double> y0 = in.initial_state(eps);
-        const std::vector<double> projection = in.projection ? in.projection(eps) : std::vector<double>{};
+        const std::vector<double>& p = parameters[at];
+        const std::vector<double>& y0 = initial[at];
+        const std::vector<double>& projection = projections[at];
         run.t_end = in.horizon / std::pow(eps, in.slow_timescale);
         const auto windows = static_cast<std::size_t>(certify_periods(in.horizon, in.slow_timescale, eps, in.period));
         const std::vector<double> times = uniform_times(0, static_cast<double>(windows) * in.period, windows * per_window + 1);
         run.t_end = times.back();
-        auto report = [&](double part, const std::string& what) {
+        auto report = [&](double part, const std::string& what, bool finished = false) {
+            const std::lock_guard<std::mutex> hold(progress_lock);
+            if (finished) ++done;
             if (in.progress) in.progress((static_cast<double>(done) + part) / static_cast<double>(in.eps.size()), what);
         };
 
@@ -255,13 +356,25 @@ CertifyResult certify(const CertifyInput& in) {
         }
         run.error = rmax > 0 ? err / rmax : err;
         run.phase_error = rmax > 0 ? perr / rmax : perr;
-        runs.push_back(std::move(run));
-        ++done;
-        report(0.0, "eps = " + std::to_string(eps) + ": done");
+        report(0.0, "eps = " + std::to_string(eps) + ": done", true);
+        return run;
+    };
+    parallel::GridRun grid;
+    try {
+        grid = parallel::run_grid(in.eps.size(), [&](std::size_t k) { return pack_run(run_at(k)); },
+                                  parallel::GridOptions{.threads = in.threads, .cluster = in.cluster});
+    } catch (const parallel::PointFailed& e) {
+        // Computed here and no MPI: the run's own exception (an IntegrationError names the eps
+        // and the equations), as before the runs were a grid.
+        if (e.rank() < 0 && e.cause()) std::rethrow_exception(e.cause());
+        throw;
     }
+    std::vector<CertifyRun> runs;
+    for (const auto& r : grid.results) runs.push_back(unpack_run(r));
 
     CertifyResult result = assess(std::move(runs), {in.expected_order, in.expected_is_lower_bound, in.tolerance, in.max_error,
                                                     in.amplitudes.front().power, in.slow_timescale});
+    result.workers = parallel::workers_of(grid);
     // A stiff run is said (dop853's stiffness test, IntegrationStats::stiff_from): the verdict
     // stands, but the time went to stability, not accuracy.
     for (const auto& run : result.runs) {

@@ -8,6 +8,7 @@
 
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
+#include "parallel/grid.h"
 
 #include <cstddef>
 #include <functional>
@@ -74,6 +75,10 @@ struct CertifyInput {
     // reconstruction in the physical variables (false: take |A| from the slow state).
     bool measure_reconstruction = true;
     std::function<void(double fraction, const std::string& what)> progress;  // may be empty
+    // The runs are the points of a grid (parallel/grid.h): on `threads` threads (0: every
+    // core), under mpirun over the ranks; the result is the same whatever the workers.
+    int threads = 0;
+    const parallel::Cluster* cluster = nullptr;
 };
 
 struct CertifyRun {
@@ -124,6 +129,7 @@ struct CertifyResult {
     Scaling time;       // t_peak ~ eps^-k
     Certification verdict = Certification::not_certified;
     std::vector<std::string> notes;
+    parallel::WorkersInfo workers{"serial", 1};  // who computed the runs
 };
 
 // Least-squares slope of log(y) against log(x).

@@ -1,15 +1,14 @@
 #include "numeric/floquet.h"
 
 #include "io/interrupt.h"
+#include "parallel/grid.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 namespace secular::floquet {
 
@@ -120,71 +119,82 @@ Chart compute_chart(const Family& family, const ChartOptions& o) {
     ch.upper_edge.assign(static_cast<std::size_t>(o.n_eps), nan);
     ch.asymptotic_lower.resize(static_cast<std::size_t>(o.n_eps));
     ch.asymptotic_upper.resize(static_cast<std::size_t>(o.n_eps));
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, o.n_eps);
-    ch.threads = threads;
-    std::atomic<int> next{0};
-    std::atomic<long> count{0};
     const double dp = (o.p_max - o.p_min) / (o.n_p - 1);
-    auto work = [&] {
+    // One column (one eps) a grid point (parallel/grid.h): the column's period, asymptotic
+    // tongue, edges and integrations, then its n_p traces.
+    enum : std::size_t { period_at, lower_at, upper_at, lower_edge_at, upper_edge_at, count_at, traces_at };
+    const auto column = [&](std::size_t uj) -> parallel::PointResult {
+        const double eps = ch.eps[uj];
+        const std::size_t n_p = static_cast<std::size_t>(o.n_p);
+        parallel::PointResult out(traces_at + n_p, nan);
+        const Column col = family.column(eps, o.steps);
+        out[period_at] = col.period;
+        out[lower_at] = family.asymptotic_lower(eps);
+        out[upper_at] = family.asymptotic_upper(eps);
         long local = 0;
-        for (int j = next++; j < o.n_eps; j = next++) {
-            const std::size_t uj = static_cast<std::size_t>(j);
-            const double eps = ch.eps[uj];
-            const Column col = family.column(eps, o.steps);
-            ch.period[uj] = col.period;
-            ch.asymptotic_lower[uj] = family.asymptotic_lower(eps);
-            ch.asymptotic_upper[uj] = family.asymptotic_upper(eps);
-            if (!std::isfinite(col.period)) continue;
-            for (int i = 0; i < o.n_p; ++i) {
-                // After a Ctrl-C nothing more is computed; the calling thread throws once the
-                // workers are joined (a worker thread cannot throw).
-                if (io::interrupt_signal() != 0) return;
-                const double tr = monodromy(col, ch.p[static_cast<std::size_t>(i)]).trace();
-                const std::size_t k = uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i);
-                ch.trace[k] = tr;
-                ch.multiplier[k] = max_multiplier(tr);
-                ch.exponent[k] = std::log(ch.multiplier[k]) / col.period;
+        if (std::isfinite(col.period)) {
+            for (std::size_t i = 0; i < n_p; ++i) {
+                // After a Ctrl-C nothing more is computed (run_grid throws once the workers stop).
+                io::check_interrupted();
+                out[traces_at + i] = monodromy(col, ch.p[i]).trace();
                 ++local;
             }
-            if (o.edges) {
-                const double centre = 0.5 * (ch.asymptotic_lower[uj] + ch.asymptotic_upper[uj]);
-                auto unstable_at = [&](int i) { return unstable_trace(ch.trace[uj * static_cast<std::size_t>(o.n_p) + static_cast<std::size_t>(i)]); };
-                auto bisect = [&](double inside, double outside) {
-                    local += std::max(o.bisections, 0);
-                    return bisect_edge(col, inside, outside, o.bisections);
-                };
-                const int i0 = static_cast<int>(std::lround((centre - o.p_min) / dp));
-                // Where the centre's |tr| - 2 is under 1e-8 the growth is below what the
-                // integration resolves: the edges are left NaN.
-                const double tr_centre = monodromy(col, centre).trace();
-                if (!(std::abs(tr_centre) - 2 > 1e-8)) continue;
+        }
+        const auto trace_at = [&](int i) { return out[traces_at + static_cast<std::size_t>(i)]; };
+        if (std::isfinite(col.period) && o.edges) {
+            const double centre = 0.5 * (out[lower_at] + out[upper_at]);
+            auto unstable_at = [&](int i) { return unstable_trace(trace_at(i)); };
+            auto bisect = [&](double inside, double outside) {
+                local += std::max(o.bisections, 0);
+                return bisect_edge(col, inside, outside, o.bisections);
+            };
+            const int i0 = static_cast<int>(std::lround((centre - o.p_min) / dp));
+            // Where the centre's |tr| - 2 is under 1e-8 the growth is below what the
+            // integration resolves: the edges are left NaN.
+            const double tr_centre = monodromy(col, centre).trace();
+            if (std::abs(tr_centre) - 2 > 1e-8) {
                 if (i0 >= 0 && i0 < o.n_p && unstable_at(i0)) {
                     // Bracket on the grid, then bisect.
                     int r = i0;
                     while (r + 1 < o.n_p && unstable_at(r + 1)) ++r;
                     int l = i0;
                     while (l - 1 >= 0 && unstable_at(l - 1)) --l;
-                    if (r + 1 < o.n_p) ch.upper_edge[uj] = bisect(ch.p[static_cast<std::size_t>(r)], ch.p[static_cast<std::size_t>(r + 1)]);
-                    if (l - 1 >= 0) ch.lower_edge[uj] = bisect(ch.p[static_cast<std::size_t>(l)], ch.p[static_cast<std::size_t>(l - 1)]);
+                    if (r + 1 < o.n_p) out[upper_edge_at] = bisect(ch.p[static_cast<std::size_t>(r)], ch.p[static_cast<std::size_t>(r + 1)]);
+                    if (l - 1 >= 0) out[lower_edge_at] = bisect(ch.p[static_cast<std::size_t>(l)], ch.p[static_cast<std::size_t>(l - 1)]);
                 } else {
                     // A tongue narrower than the grid: walk from its centre in fine steps.
-                    const double width = std::abs(ch.asymptotic_upper[uj] - ch.asymptotic_lower[uj]);
+                    const double width = std::abs(out[upper_at] - out[lower_at]);
                     const double step = std::max(width / 16, 1e-12);
                     const auto [lo, hi] = tongue_edges(col, centre, step, 4 * width + 2 * dp, o.bisections);
-                    ch.lower_edge[uj] = lo;
-                    ch.upper_edge[uj] = hi;
+                    out[lower_edge_at] = lo;
+                    out[upper_edge_at] = hi;
                     local += 2L * o.bisections + 64;
                 }
             }
         }
-        count += local;
+        out[count_at] = static_cast<double>(local);
+        return out;
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    io::check_interrupted();
+    const parallel::GridRun run = parallel::run_grid(static_cast<std::size_t>(o.n_eps), column, parallel::GridOptions{.threads = o.threads, .cluster = o.cluster});
+    ch.threads = run.workers;
+    long count = 0;
+    for (std::size_t uj = 0; uj < run.results.size(); ++uj) {
+        const auto& r = run.results[uj];
+        ch.period[uj] = r.at(period_at);
+        ch.asymptotic_lower[uj] = r.at(lower_at);
+        ch.asymptotic_upper[uj] = r.at(upper_at);
+        ch.lower_edge[uj] = r.at(lower_edge_at);
+        ch.upper_edge[uj] = r.at(upper_edge_at);
+        count += static_cast<long>(r.at(count_at));
+        if (!std::isfinite(ch.period[uj])) continue;
+        for (std::size_t i = 0; i < static_cast<std::size_t>(o.n_p); ++i) {
+            const std::size_t k = uj * static_cast<std::size_t>(o.n_p) + i;
+            const double tr = r.at(traces_at + i);
+            ch.trace[k] = tr;
+            ch.multiplier[k] = max_multiplier(tr);
+            ch.exponent[k] = std::log(ch.multiplier[k]) / ch.period[uj];
+        }
+    }
     ch.monodromies = count;
     ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return ch;

@@ -9,7 +9,7 @@
 //
 // A chart is a family q(t) = q0(t; eps) + slope(eps) * p over a grid of (p, eps): for each
 // eps (a column) the period and q0 at the Runge-Kutta nodes are tabulated once, and every
-// p of the column reuses them. Columns are spread over threads. The edges of the first
+// p of the column reuses them. Columns are the points of a grid (parallel/grid.h). The edges of the first
 // instability tongue (the unstable interval in p that contains the asymptotic tongue's
 // centre) are located in each column by bisection on |tr M| - 2.
 //
@@ -21,6 +21,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace secular::parallel {
+class Cluster;
+}
 
 namespace secular::floquet {
 
@@ -72,6 +76,7 @@ struct ChartOptions {
     int n_eps = 200;
     int steps = 512;     // Runge-Kutta steps per period
     int threads = 0;     // 0: std::thread::hardware_concurrency()
+    const parallel::Cluster* cluster = nullptr;  // under mpirun: the columns spread over the ranks (parallel/grid.h)
     bool edges = true;   // locate the first tongue's edges in each column
     int bisections = 40;
 };

@@ -1,16 +1,12 @@
 #include "numeric/floquet_system.h"
 
-#include "io/interrupt.h"
-
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 namespace secular::floquet {
 
@@ -145,31 +141,26 @@ SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const Sys
     ch.y = o.y;
     ch.max_abs.assign(cells, std::numeric_limits<double>::quiet_NaN());
     ch.exponent.assign(cells, std::numeric_limits<double>::quiet_NaN());
-    std::vector<double> gaps(cells, 0.0);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
+    // One cell a grid point (parallel/grid.h): its largest |multiplier|, exponent and orbit gap.
+    const auto cell = [&](std::size_t c) -> parallel::PointResult {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        if (!std::isfinite(o.periods[c])) return {nan, nan, 0.0};
         std::vector<double> p = o.parameters;
-        for (std::size_t c = next++; c < cells; c = next++) {
-            // After a Ctrl-C no cell is started (a cell takes well under a millisecond); the
-            // calling thread throws once the workers are joined.
-            if (io::interrupt_signal() != 0) break;
-            if (!std::isfinite(o.periods[c])) continue;
-            p[o.x_index] = o.x[c % nx];
-            p[o.y_index] = o.y[c / nx];
-            const Multipliers m = o.periodic_orbit ? periodic_multipliers(flow, p, o.about, o.periods[c], o.steps)
-                                                   : multipliers(flow, p, o.about, o.periods[c], o.steps);
-            ch.max_abs[c] = m.max_abs;
-            ch.exponent[c] = m.exponent;
-            gaps[c] = m.orbit_gap;
-        }
+        p[o.x_index] = o.x[c % nx];
+        p[o.y_index] = o.y[c / nx];
+        const Multipliers m = o.periodic_orbit ? periodic_multipliers(flow, p, o.about, o.periods[c], o.steps)
+                                               : multipliers(flow, p, o.about, o.periods[c], o.steps);
+        return {m.max_abs, m.exponent, m.orbit_gap};
     };
-    int threads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, 64);
-    std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    io::check_interrupted();
+    const parallel::GridRun run = parallel::run_grid(cells, cell, parallel::GridOptions{.threads = o.threads, .cluster = o.cluster});
+    std::vector<double> gaps(cells, 0.0);
+    for (std::size_t c = 0; c < cells; ++c) {
+        const auto& r = run.results[c];
+        ch.max_abs[c] = r.at(0);
+        ch.exponent[c] = r.at(1);
+        gaps[c] = r.at(2);
+    }
+    ch.workers = parallel::workers_of(run);
     for (const double g : gaps) ch.max_orbit_gap = std::max(ch.max_orbit_gap, g);
     ch.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return ch;

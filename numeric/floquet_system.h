@@ -12,6 +12,7 @@
 #pragma once
 
 #include "numeric/generated_registry.h"
+#include "parallel/grid.h"
 
 #include <complex>
 #include <vector>
@@ -48,6 +49,7 @@ struct SystemChartOptions {
     std::vector<double> periods;
     int steps = 256;
     int threads = 0;  // 0: hardware concurrency
+    const parallel::Cluster* cluster = nullptr;  // under mpirun: the cells spread over the ranks (parallel/grid.h)
     // Linearise about the periodic orbit found from `about` by Newton's method on y(P) = y(0)
     // (shooting, per cell), not about `about` itself: a hard forcing's response (no trivial state).
     bool periodic_orbit = false;
@@ -58,6 +60,7 @@ struct SystemChart {
     std::vector<double> max_abs, exponent;  // row-major, y outer
     double max_orbit_gap = 0;
     double wall_s = 0;
+    parallel::WorkersInfo workers;  // who computed the cells
 };
 
 SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const SystemChartOptions& options);

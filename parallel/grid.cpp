@@ -1,72 +1,345 @@
 #include "parallel/grid.h"
 
 #include "io/interrupt.h"
+#include "parallel/cluster.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <variant>
 
 namespace secular::parallel {
 
-PointFailed::PointFailed(std::size_t index, const std::string& what)
-    : std::runtime_error("grid point " + std::to_string(index) + ": " + what), index_(index) {}
+PointFailed::PointFailed(std::size_t index, const std::string& what, std::exception_ptr cause)
+    : std::runtime_error("grid point " + std::to_string(index) + ": " + what), index_(index), reason_(what), cause_(std::move(cause)) {}
+
+PointFailed::PointFailed(std::size_t index, int rank, int ranks, const std::string& what)
+    : std::runtime_error("grid point " + std::to_string(index) + " (rank " + std::to_string(rank) + " of " + std::to_string(ranks) + "): " + what),
+      index_(index),
+      rank_(rank),
+      reason_(what) {}
+
+RankFailed::RankFailed(int rank, int status, const std::string& what)
+    : std::runtime_error("rank " + std::to_string(rank) + " stopped (exit status " + std::to_string(status) + "): " + what), rank_(rank), status_(status) {}
 
 int grid_workers(std::size_t count, const GridOptions& options) {
-    const int wanted = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+    int wanted = options.threads;
+    if (wanted <= 0) {
+        wanted = static_cast<int>(std::thread::hardware_concurrency());
+        // The ranks on one machine share its cores.
+        if (options.cluster != nullptr) wanted /= std::max(options.cluster->local_size(), 1);
+    }
     const auto most = static_cast<int>(std::min<std::size_t>(count, static_cast<std::size_t>(std::numeric_limits<int>::max())));
     return std::clamp(wanted, 1, std::max(most, 1));
 }
 
-GridRun run_grid(std::size_t count, const PointFunction& point, const GridOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+constexpr std::chrono::microseconds idle_sleep{100};
+
+// The failure of the lowest index seen so far, whichever worker or rank it came from.
+struct FirstFailure {
+    std::mutex lock;
+    std::optional<std::size_t> index;
+    int rank = -1;
+    std::string what;
+    std::exception_ptr cause;
+
+    void note(std::size_t i, int r, std::string w, std::exception_ptr c) {
+        const std::lock_guard<std::mutex> hold(lock);
+        if (index && *index <= i) return;
+        index = i;
+        rank = r;
+        what = std::move(w);
+        cause = std::move(c);
+    }
+};
+
+// Runs point(i), or says why it failed (the message, and the exception itself).
+std::variant<PointResult, std::pair<std::string, std::exception_ptr>> attempt(const PointFunction& point, std::size_t i) {
+    try {
+        return point(i);
+    } catch (const std::exception& e) {
+        return std::pair<std::string, std::exception_ptr>(e.what(), std::current_exception());
+    } catch (...) {
+        return std::pair<std::string, std::exception_ptr>("unknown exception", std::current_exception());
+    }
+}
+
+// Computes the points `take` hands out until it has none, on `threads` threads (the calling
+// one among them when `with_caller`).
+template <typename Take, typename Store, typename Fail>
+void local_pool(int threads, bool with_caller, const PointFunction& point, Take take, Store store, Fail fail) {
+    auto work = [&] {
+        for (std::optional<std::size_t> i = take(); i; i = take()) {
+            // A worker thread cannot throw: after a signal or a failure it stops taking points,
+            // and the calling thread reports either once every worker has joined.
+            if (io::interrupt_signal() != 0) return;
+            auto r = attempt(point, *i);
+            if (auto* ok = std::get_if<PointResult>(&r)) store(*i, std::move(*ok));
+            else fail(*i, std::get<1>(r));
+        }
+    };
+    std::vector<std::jthread> pool;
+    for (int t = with_caller ? 1 : 0; t < threads; ++t) pool.emplace_back(work);
+    if (with_caller) work();
+}  // joined here
+
+GridRun local_run(std::size_t count, const PointFunction& point, const GridOptions& options) {
+    const auto start = clock::now();
     GridRun run;
     run.results.resize(count);
     run.workers = grid_workers(count, options);
-
+    run.threads = run.workers;
+    run.kind = run.workers > 1 ? "threads" : "serial";
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
-    std::mutex failure_lock;
-    std::optional<std::size_t> failed_index;
-    std::string failure;
+    FirstFailure failure;
+    local_pool(
+        run.workers, true, point,
+        [&]() -> std::optional<std::size_t> {
+            if (failed.load()) return std::nullopt;
+            const std::size_t i = next++;
+            return i < count ? std::optional(i) : std::nullopt;
+        },
+        [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
+        [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
+            failure.note(i, -1, why.first, why.second);
+            failed = true;
+        });
+    io::check_interrupted();
+    if (failure.index) throw PointFailed(*failure.index, failure.what, failure.cause);
+    run.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+    return run;
+}
 
-    auto work = [&] {
-        for (std::size_t i = next++; i < count; i = next++) {
-            // A worker thread cannot throw: after a signal or a failure it stops taking points,
-            // and the calling thread reports either once every worker has joined.
-            if (failed.load() || io::interrupt_signal() != 0) return;
-            try {
-                run.results[i] = point(i);
-            } catch (const std::exception& e) {
-                const std::lock_guard<std::mutex> hold(failure_lock);
-                if (!failed_index || i < *failed_index) {
-                    failed_index = i;
-                    failure = e.what();
-                }
-                failed = true;
-            } catch (...) {
-                const std::lock_guard<std::mutex> hold(failure_lock);
-                if (!failed_index || i < *failed_index) {
-                    failed_index = i;
-                    failure = "unknown exception";
-                }
-                failed = true;
-            }
+// The kinds of end a grid's `done` message tells the other ranks.
+enum class End : char { complete, failed, interrupted };
+
+// Rank 0: its own workers take points as on one machine; the calling thread hands points to
+// the other ranks as they ask (a result is the request for the next point) and stores their
+// results, until every point handed out has come back.
+GridRun root_run(std::size_t count, const PointFunction& point, const GridOptions& options, const Cluster& cluster) {
+    const auto start = clock::now();
+    const std::uint64_t grid = cluster.next_grid();
+    GridRun run;
+    run.results.resize(count);
+    run.threads = grid_workers(count, options);
+    run.workers = cluster.size();
+    run.kind = "mpi";
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    FirstFailure failure;
+    std::optional<RankFailed> rank_failure;
+    auto take = [&]() -> std::optional<std::size_t> {
+        if (stop.load()) return std::nullopt;
+        const std::size_t i = next++;
+        return i < count ? std::optional(i) : std::nullopt;
+    };
+    std::vector<long> outstanding(static_cast<std::size_t>(cluster.size()), 0);
+    auto hand_out = [&](int rank, std::uint64_t wanted) {
+        Packer p;
+        p.put(grid);
+        std::vector<std::uint64_t> indices;
+        while (indices.size() < wanted) {
+            const auto i = take();
+            if (!i) break;
+            indices.push_back(*i);
+        }
+        if (indices.empty()) return;
+        p.put(static_cast<std::uint64_t>(indices.size()));
+        for (const auto i : indices) p.put(i);
+        cluster.send(rank, Cluster::assign, p.bytes());
+        outstanding[static_cast<std::size_t>(rank)] += static_cast<long>(indices.size());
+    };
+    auto handle = [&](const Message& m) {
+        Unpacker u(m.bytes);
+        auto& mine = outstanding[static_cast<std::size_t>(m.source)];
+        if (m.tag == Cluster::abort_run) {
+            const int status = u.get<int>();
+            rank_failure.emplace(m.source, status, u.get_string());
+            mine = 0;
+            stop = true;
+            return;
+        }
+        if (u.get<std::uint64_t>() != grid) return;  // left over from an earlier grid
+        if (m.tag == Cluster::request) {
+            hand_out(m.source, u.get<std::uint64_t>());
+        } else if (m.tag == Cluster::result) {
+            const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
+            run.results.at(i) = u.get_doubles();
+            --mine;
+            hand_out(m.source, 1);
+        } else if (m.tag == Cluster::failed) {
+            const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
+            failure.note(i, m.source, u.get_string(), nullptr);
+            stop = true;
+            --mine;
         }
     };
+    std::atomic<int> active{0};
     {
-        std::vector<std::jthread> pool;
-        for (int t = 1; t < run.workers; ++t) pool.emplace_back(work);
-        work();
-    }  // joined here
+        run.threads = std::max(run.threads, 1);
+        active = run.threads;
+        std::jthread workers([&] {
+            local_pool(
+                run.threads, true, point, take, [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
+                [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
+                    failure.note(i, 0, why.first, nullptr);
+                    stop = true;
+                });
+            active = 0;
+        });
+        for (;;) {
+            bool busy = false;
+            while (auto m = cluster.poll(-1)) {
+                busy = true;
+                handle(*m);
+            }
+            if (io::interrupt_signal() != 0) {
+                stop = true;
+                break;
+            }
+            const bool handed_all = stop.load() || next.load() >= count;
+            const bool back = std::all_of(outstanding.begin(), outstanding.end(), [](long n) { return n == 0; });
+            if (handed_all && back && active.load() == 0) break;
+            if (!busy) std::this_thread::sleep_for(idle_sleep);
+        }
+    }  // rank 0's workers joined
+    const End end = io::interrupt_signal() != 0 ? End::interrupted : (failure.index || rank_failure) ? End::failed : End::complete;
+    Packer p;
+    p.put(grid).put(static_cast<char>(end));
+    for (int r = 1; r < cluster.size(); ++r) cluster.send(r, Cluster::done, p.bytes());
     io::check_interrupted();
-    if (failed_index) throw PointFailed(*failed_index, failure);
-    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (rank_failure) throw *rank_failure;
+    if (failure.index) throw PointFailed(*failure.index, failure.rank, cluster.size(), failure.what);
+    run.wall_s = std::chrono::duration<double>(clock::now() - start).count();
     return run;
+}
+
+// Another rank: asks rank 0 for points (a few ahead, so that its workers never wait for an
+// answer), computes them on its threads, sends each result as it is done, until rank 0 says the
+// grid is over; then leaves the command (FollowRoot), rank 0 writing the outputs.
+[[noreturn]] void worker_run(std::size_t count, const PointFunction& point, const GridOptions& options, const Cluster& cluster) {
+    const std::uint64_t grid = cluster.next_grid();
+    const int threads = std::max(grid_workers(count, options), 1);
+    std::mutex queue_lock;
+    std::condition_variable queue_ready;
+    std::deque<std::size_t> queue;
+    bool no_more = false;
+    std::mutex outbox_lock;
+    std::condition_variable outbox_ready;
+    std::vector<std::vector<char>> outbox;  // messages to rank 0, packed by the workers
+    auto take = [&]() -> std::optional<std::size_t> {
+        std::unique_lock<std::mutex> hold(queue_lock);
+        queue_ready.wait(hold, [&] { return !queue.empty() || no_more; });
+        if (queue.empty()) return std::nullopt;
+        const std::size_t i = queue.front();
+        queue.pop_front();
+        return i;
+    };
+    auto post = [&](std::vector<char> bytes) {
+        {
+            const std::lock_guard<std::mutex> hold(outbox_lock);
+            outbox.push_back(std::move(bytes));
+        }
+        outbox_ready.notify_one();
+    };
+    auto stop_workers = [&] {
+        {
+            const std::lock_guard<std::mutex> hold(queue_lock);
+            no_more = true;
+            queue.clear();
+        }
+        queue_ready.notify_all();
+    };
+    {
+        std::jthread workers([&] {
+            local_pool(
+                threads, true, point, take,
+                [&](std::size_t i, PointResult r) {
+                    Packer p;
+                    p.put(grid).put(static_cast<std::uint64_t>(i)).put_doubles(r);
+                    std::vector<char> bytes = p.bytes();
+                    bytes.push_back(static_cast<char>(Cluster::result));  // the tag, taken off before sending
+                    post(std::move(bytes));
+                },
+                [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
+                    Packer p;
+                    p.put(grid).put(static_cast<std::uint64_t>(i)).put_string(why.first);
+                    std::vector<char> bytes = p.bytes();
+                    bytes.push_back(static_cast<char>(Cluster::failed));
+                    post(std::move(bytes));
+                });
+        });
+        // Destroyed before `workers` joins them, also when a send throws: no worker waits on.
+        struct Release {
+            decltype(stop_workers)& release;
+            ~Release() { release(); }
+        } const release{stop_workers};
+        // Ahead by two points a thread: one computed, one waiting.
+        Packer ask;
+        ask.put(grid).put(static_cast<std::uint64_t>(2 * threads));
+        cluster.send(0, Cluster::request, ask.bytes());
+        bool over = false;
+        while (!over) {
+            std::vector<std::vector<char>> sending;
+            {
+                std::unique_lock<std::mutex> hold(outbox_lock);
+                outbox_ready.wait_for(hold, idle_sleep, [&] { return !outbox.empty(); });
+                sending.swap(outbox);
+            }
+            for (auto& bytes : sending) {
+                const Cluster::Tag tag = static_cast<Cluster::Tag>(bytes.back());
+                bytes.pop_back();
+                cluster.send(0, tag, bytes);
+            }
+            while (auto m = cluster.poll(0)) {
+                Unpacker u(m->bytes);
+                if (m->tag == Cluster::final_word) {
+                    cluster.set_final_status(u.get<int>());
+                    cluster.set_told_by_root();
+                    over = true;
+                    break;
+                }
+                if (u.get<std::uint64_t>() != grid) continue;
+                if (m->tag == Cluster::assign) {
+                    const auto n = u.get<std::uint64_t>();
+                    {
+                        const std::lock_guard<std::mutex> hold(queue_lock);
+                        for (std::uint64_t k = 0; k < n; ++k) queue.push_back(static_cast<std::size_t>(u.get<std::uint64_t>()));
+                    }
+                    queue_ready.notify_all();
+                } else if (m->tag == Cluster::done) {
+                    cluster.set_told_by_root();
+                    over = true;
+                    break;
+                }
+            }
+            if (io::interrupt_signal() != 0) over = true;
+        }
+    }  // the workers joined
+    io::check_interrupted();
+    throw FollowRoot{};
+}
+
+}  // namespace
+
+GridRun run_grid(std::size_t count, const PointFunction& point, const GridOptions& options) {
+    const Cluster* cluster = options.cluster;
+    if (cluster == nullptr || cluster->size() <= 1) return local_run(count, point, options);
+    if (cluster->root()) return root_run(count, point, options, *cluster);
+    worker_run(count, point, options, *cluster);
 }
 
 }  // namespace secular::parallel

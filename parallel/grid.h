@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -23,13 +24,22 @@ namespace secular::parallel {
 using PointResult = std::vector<double>;
 using PointFunction = std::function<PointResult(std::size_t index)>;
 
+class Cluster;  // parallel/cluster.h
+
 struct GridOptions {
-    int threads = 0;  // workers on this machine; 0: std::thread::hardware_concurrency()
+    // Workers on this machine (of this rank under MPI); 0: std::thread::hardware_concurrency(),
+    // under MPI shared among the ranks on the machine.
+    int threads = 0;
+    // Under mpirun: the points are spread over the ranks (rank 0 computes too) and gathered on
+    // rank 0; run_grid then returns on rank 0 only (FollowRoot elsewhere). Null: this process.
+    const Cluster* cluster = nullptr;
 };
 
 struct GridRun {
     std::vector<PointResult> results;  // results[i] is point i's
-    int workers = 1;                   // how many computed them
+    int workers = 1;                   // how many computed them: threads, or under MPI ranks
+    int threads = 1;                   // threads per rank
+    std::string kind = "serial";       // serial | threads | mpi (design.md's `workers`)
     double wall_s = 0;
 };
 
@@ -37,21 +47,54 @@ struct GridRun {
 // failure, and reports the failure of the lowest index: points are handed out in increasing
 // order and every point already taken is finished, so that is always the first failing point
 // of the grid, whatever the scheduling.
+//
+// Under MPI the failure names the rank that computed the point ("grid point 17 (rank 1 of 2):
+// ..."), on every rank. cause() is the point's own exception when this process computed it
+// and no MPI was involved, for a caller that reports it as it did before grids (its type,
+// IntegrationError say, decides the message and the exit status).
 class PointFailed : public std::runtime_error {
 public:
-    PointFailed(std::size_t index, const std::string& what);
+    PointFailed(std::size_t index, const std::string& what, std::exception_ptr cause = nullptr);
+    PointFailed(std::size_t index, int rank, int ranks, const std::string& what);
     [[nodiscard]] std::size_t index() const noexcept { return index_; }
+    [[nodiscard]] int rank() const noexcept { return rank_; }  // -1: no MPI
+    [[nodiscard]] const std::exception_ptr& cause() const noexcept { return cause_; }
+    [[nodiscard]] const std::string& reason() const noexcept { return reason_; }
 
 private:
     std::size_t index_;
+    int rank_ = -1;
+    std::string reason_;
+    std::exception_ptr cause_;
+};
+
+// A rank that stopped outside any point (it could not load the compiled code, say): under MPI
+// the run stops with it named.
+class RankFailed : public std::runtime_error {
+public:
+    RankFailed(int rank, int status, const std::string& what);
+    [[nodiscard]] int rank() const noexcept { return rank_; }
+    [[nodiscard]] int status() const noexcept { return status_; }
+
+private:
+    int rank_;
+    int status_;
 };
 
 // Computes points 0 .. count-1. Throws PointFailed for a point's exception, and
 // io::Interrupted after SIGINT/SIGTERM once the workers have stopped (no partial result is
-// returned, so no complete-looking output can be written from one).
+// returned, so no complete-looking output can be written from one). With a cluster: on rank 0
+// the whole grid's results, on the other ranks FollowRoot once their points are sent.
 [[nodiscard]] GridRun run_grid(std::size_t count, const PointFunction& point, const GridOptions& options = {});
 
-// The number of workers run_grid uses for `count` points.
+// The number of workers run_grid uses for `count` points (threads of this process).
 [[nodiscard]] int grid_workers(std::size_t count, const GridOptions& options);
+
+// What design.md's `workers` says of a run: kind and count, e.g. {"mpi", 2}.
+struct WorkersInfo {
+    std::string kind;
+    int count = 1;
+};
+[[nodiscard]] inline WorkersInfo workers_of(const GridRun& run) { return {run.kind, run.workers}; }
 
 }  // namespace secular::parallel

@@ -1,5 +1,7 @@
 #include "study/certification.h"
 
+#include "io/digest.h"
+#include "parallel/cluster.h"
 #include "symbolic/codegen.h"
 #include "symbolic/frequencies.h"
 #include "symbolic/harmonics.h"
@@ -269,9 +271,14 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
         } catch (const EngineError& e) {
             throw InputError(stated->where, std::string("the stated amplitude equations cannot be generated as code: ") + e.what());
         }
-        stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile);
+        const auto load = [&] { stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile); };
+        // Under MPI compiled once, as Study::compiled_once() does.
+        if (const parallel::Cluster* cluster = study.options().cluster; cluster != nullptr && cluster->size() > 1)
+            cluster->root_first(load, io::sha256_hex(stated_spec.text));
+        else
+            load();
     }
-    const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled();
+    const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled_once();
     outcome.code_notes = compiled.notes();
     const Spec& code_spec = stated ? stated_spec : spec;
     // The code of this very text, compiled at run time or from the cache (numeric/jit/, keyed
@@ -349,8 +356,11 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     }
     in.period = period;
     in.progress = options.progress;
+    in.threads = options.threads;
+    in.cluster = study.options().cluster;
     outcome.result = numeric::certify(in);
     outcome.json = to_json(outcome.result, outcome.predicted);
+    outcome.json["workers"] = {{"kind", outcome.result.workers.kind}, {"count", outcome.result.workers.count}};
     outcome.json["name"] = spec.name;
     outcome.json["horizon"] = in.horizon;
     outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);

@@ -33,6 +33,9 @@ struct CertifyOptions {
     std::string method = "auto";
     // Progress of the integrations, fraction in [0, 1]; may be empty.
     std::function<void(double fraction, const std::string& what)> progress;
+    // The runs (one per eps) on this many threads (0: every core); under mpirun over the ranks
+    // (StudyOptions::cluster). The result is the same whatever the workers.
+    int threads = 0;
 };
 
 struct CertifyOutcome {

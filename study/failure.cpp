@@ -5,6 +5,8 @@
 #include "io/output_file.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
+#include "parallel/cluster.h"
+#include "parallel/grid.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
@@ -20,6 +22,14 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         std::rethrow_exception(error);
     } catch (const io::Interrupted& e) {
         return {e.exit_status(), e.what()};  // 130 for SIGINT, 143 for SIGTERM
+    } catch (const parallel::FollowRoot&) {
+        return {ok, ""};  // a rank other than 0 done with its points: rank 0 reports (main() takes its status)
+    } catch (const parallel::PointFailed& e) {
+        // Under MPI, a point of a grid (its rank named): what failed there, a numerical failure
+        // or a bug, is in its message; the status is that of a failure at run time.
+        return {internal_failure, where + e.what()};
+    } catch (const parallel::RankFailed& e) {
+        return {internal_failure, where + e.what()};
     } catch (const io::FolderBusy& e) {
         return {bad_input, e.what()};
     } catch (const io::WriteError& e) {

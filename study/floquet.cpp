@@ -178,7 +178,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     const TimeDependence td = time_dependence(spec);
 
     // The state linearised about.
-    const auto& compiled = study.compiled();
+    const auto& compiled = study.compiled_once();
     const auto& full = compiled.system().full();
     std::vector<double> about(full.dimension(), 0.0);
     for (const auto& [name, value] : r.about) {
@@ -203,6 +203,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     o.about = about;
     o.steps = r.steps;
     o.threads = r.threads;
+    o.cluster = study.options().cluster;
     // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
     // periodic orbit linearised about, found per cell by shooting from the trivial state.
     const bool forced_orbit = r.about.empty() && !study.derivation().forced.empty();
@@ -358,6 +359,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     j["notes"] = notes;
     j["files"] = out.files;
     j["wall_s"] = ch.wall_s;
+    j["workers"] = {{"kind", ch.workers.kind}, {"count", ch.workers.count}};
     j["compiled_code"] = compiled.library().string();
     io::write_file(r.output / (stem + ".json"), j.dump(2) + "\n");
     out.files.push_back(stem + ".json");

@@ -1,5 +1,7 @@
 #include "study/study.h"
 
+#include "io/digest.h"
+#include "parallel/cluster.h"
 #include "symbolic/multiple_scales.h"
 
 #include <optional>
@@ -57,6 +59,13 @@ const numeric::CompiledSystem& Study::compiled() const {
         state_->compiled = numeric::CompiledSystem::load(state_->spec, [this] { return model(); }, state_->options.compile);
     }
     return *state_->compiled;
+}
+
+const numeric::CompiledSystem& Study::compiled_once() const {
+    const parallel::Cluster* cluster = state_->options.cluster;
+    if (cluster == nullptr || cluster->size() <= 1 || has_compiled()) return compiled();
+    cluster->root_first([this] { (void)compiled(); }, io::sha256_hex(state_->spec.text));
+    return compiled();
 }
 
 bool Study::has_compiled() const { return state_->compiled.has_value(); }

@@ -23,6 +23,10 @@
 #include <memory>
 #include <string>
 
+namespace secular::parallel {
+class Cluster;  // parallel/cluster.h
+}
+
 namespace secular {
 
 // The tool's version (the build defines SECULAR_VERSION; the fallback keeps a source buildable alone).
@@ -36,6 +40,9 @@ struct StudyOptions {
     DeriveOptions derive;  // every derivation of the study (its own, the longer one of predicted_order())
     AnalyzeLimits analyze;  // its analysis (--max-analysis-seconds)
     numeric::CompileOptions compile;
+    // Under `mpirun -n N`: the ranks (main() owns them), for the grid commands' run_grid and
+    // compiled_once(); null in a process of its own.
+    const parallel::Cluster* cluster = nullptr;
 };
 
 class Study {
@@ -60,6 +67,11 @@ public:
     // The spec's generated code, compiled at run time or taken from the cache.
     [[nodiscard]] const numeric::CompiledSystem& compiled() const;
     [[nodiscard]] bool has_compiled() const;  // compiled() was called and succeeded
+    // compiled(), under MPI compiled once: rank 0 compiles (or finds the code in the cache)
+    // first, then every other rank loads it from the cache (whose folders are renamed into place
+    // whole, so a rank on a shared file system never sees half of one). A rank that read another
+    // spec text than rank 0 stops with a message.
+    [[nodiscard]] const numeric::CompiledSystem& compiled_once() const;
     // Spec, derivation and analysis for the stages that take them by path (derives and
     // analyses now if not done yet).
     [[nodiscard]] PreparedSpec prepared() const;
