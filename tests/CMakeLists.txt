@@ -118,3 +118,29 @@ if(TARGET test_hard_forcing)
   target_compile_definitions(test_hard_forcing PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
   add_dependencies(test_hard_forcing secular)
 endif()
+
+# Every grid command gives the same output on one thread, on two and under
+# `mpirun -n 2` (tests/grid_workers.py; skipped, status 77, where mpirun is missing). One line
+# a command: NAME|ARGUMENTS, {out} the run's own output folder.
+set(SECULAR_GRID_COMMANDS
+  "floquet|floquet derivations/parametric_duffing.yaml --x delta1:-1.5:1.5 --y eps:0:0.3 --grid 41 --no-render -o {out}"
+  "certify|certify derivations/parametric_duffing.yaml --eps 0.08,0.04,0.02,0.01 --json {out}/certify.json"
+)
+if(Python_EXECUTABLE)
+  foreach(entry IN LISTS SECULAR_GRID_COMMANDS)
+    string(FIND "${entry}" "|" bar)
+    string(SUBSTRING "${entry}" 0 ${bar} grid_name)
+    math(EXPR bar "${bar} + 1")
+    string(SUBSTRING "${entry}" ${bar} -1 grid_arguments)
+    add_test(NAME grid_workers_${grid_name}
+             COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grid_workers.py $<TARGET_FILE:secular> "${grid_arguments}"
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(grid_workers_${grid_name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
+  endforeach()
+  # A point that fails under MPI: its rank and index named, exit status 3 from every rank.
+  add_test(NAME grid_workers_failing_point
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grid_workers.py $<TARGET_FILE:secular> --fail
+                   "certify tests/specs/grid/escaping_duffing.yaml"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(grid_workers_failing_point PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
+endif()
