@@ -222,7 +222,13 @@ public:
         std::cout.rdbuf(out_);
         std::cerr.rdbuf(err_);
     }
-    [[nodiscard]] std::string kept() const { return kept_.str(); }
+    // The last line kept: the failure's message (report_failure prints it last).
+    [[nodiscard]] std::string last_line() const {
+        std::string text = kept_.str();
+        while (!text.empty() && text.back() == '\n') text.pop_back();
+        const auto cut = text.rfind('\n');
+        return cut == std::string::npos ? text : text.substr(cut + 1);
+    }
 
 private:
     class Sink : public std::streambuf {
@@ -277,7 +283,7 @@ int main(int argc, char** argv) {
     // Every rank exits with rank 0's status (a rank that stopped on its own tells rank 0 why).
     if (cluster) {
         try {
-            status = cluster->finish(status, silence ? silence->kept() : std::string());
+            status = cluster->finish(status, silence ? silence->last_line() : std::string());
         } catch (...) {
             status = secular::cli::report_failure(std::current_exception(), "", std::cerr);
         }

@@ -154,11 +154,9 @@ std::unique_ptr<Cluster> Cluster::join(int& argc, char**& argv) {
 }
 
 Cluster::~Cluster() {
+    // Also after a Ctrl-C: mpirun passes the signal to every rank, each stops at its next point
+    // and comes here (mpirun kills one that does not, after its own delay).
     auto* comm = static_cast<MPI_Comm*>(communicator_);
-    if (io::interrupt_signal() != 0) {
-        // The other ranks may be gone or stuck in a point: MPI_Finalize could wait for them.
-        MPI_Abort(*comm, 128 + io::interrupt_signal());
-    }
     MPI_Comm_free(comm);
     delete comm;
     MPI_Finalize();

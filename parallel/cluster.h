@@ -53,7 +53,7 @@ public:
 
     Cluster(const Cluster&) = delete;
     Cluster& operator=(const Cluster&) = delete;
-    ~Cluster();  // MPI_Finalize (MPI_Abort after a Ctrl-C: the other ranks may be gone)
+    ~Cluster();  // MPI_Finalize
 
     [[nodiscard]] int rank() const { return rank_; }
     [[nodiscard]] int size() const { return size_; }
