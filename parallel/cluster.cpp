@@ -28,7 +28,7 @@ int launched_ranks() {
 // How long an idle wait sleeps between two looks at the incoming messages: short against a
 // grid point (a Floquet cell of the dimer takes about a millisecond), long enough to cost
 // nothing.
-constexpr std::chrono::microseconds idle_sleep{100};
+constexpr std::chrono::microseconds idle_sleep{1000};
 
 }  // namespace
 
@@ -73,6 +73,15 @@ bool Cluster::built_with_mpi() {
     return false;
 #endif
 }
+
+#ifdef SECULAR_HAVE_MPI
+struct Cluster::Pending {
+    MPI_Request request = MPI_REQUEST_NULL;
+    std::vector<char> bytes;
+};
+#else
+struct Cluster::Pending {};
+#endif
 
 Cluster::Cluster(int rank, int size, int local_size, void* communicator)
     : rank_(rank), size_(size), local_size_(local_size), communicator_(communicator) {}
@@ -154,6 +163,10 @@ std::unique_ptr<Cluster> Cluster::join(int& argc, char**& argv) {
 }
 
 Cluster::~Cluster() {
+    try {
+        flush();
+    } catch (...) {
+    }
     // Also after a Ctrl-C: mpirun passes the signal to every rank, each stops at its next point
     // and comes here (mpirun kills one that does not, after its own delay).
     auto* comm = static_cast<MPI_Comm*>(communicator_);
@@ -162,12 +175,33 @@ Cluster::~Cluster() {
     MPI_Finalize();
 }
 
-void Cluster::send(int destination, Tag tag, const std::vector<char>& bytes) const {
-    // MPI_Send of a const buffer (MPI 3 takes const void*).
-    MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag, comm_of(communicator_));
+void Cluster::send(int destination, Tag tag, std::vector<char> bytes) const {
+    auto p = std::make_unique<Pending>();
+    p->bytes = std::move(bytes);
+    MPI_Isend(p->bytes.data(), static_cast<int>(p->bytes.size()), MPI_BYTE, destination, tag, comm_of(communicator_), &p->request);
+    pending_.push_back(std::move(p));
+    progress_sends();
+}
+
+void Cluster::progress_sends() const {
+    std::erase_if(pending_, [](const std::unique_ptr<Pending>& p) {
+        int complete = 0;
+        MPI_Test(&p->request, &complete, MPI_STATUS_IGNORE);
+        return complete != 0;
+    });
+}
+
+void Cluster::flush() const {
+    for (progress_sends(); !pending_.empty(); progress_sends()) {
+        // After a Ctrl-C the other rank may be gone: what it has not taken stays (its bytes
+        // kept until the Cluster goes, after MPI_Finalize).
+        if (io::interrupt_signal() != 0) return;
+        std::this_thread::sleep_for(idle_sleep);
+    }
 }
 
 std::optional<Message> Cluster::poll(int source) const {
+    progress_sends();
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(source < 0 ? MPI_ANY_SOURCE : source, MPI_ANY_TAG, comm_of(communicator_), &flag, &status);
@@ -192,7 +226,11 @@ std::unique_ptr<Cluster> Cluster::join(int&, char**&) {
 
 Cluster::~Cluster() = default;
 
-void Cluster::send(int, Tag, const std::vector<char>&) const { throw std::logic_error("no MPI in this build"); }
+void Cluster::send(int, Tag, std::vector<char>) const { throw std::logic_error("no MPI in this build"); }
+
+void Cluster::progress_sends() const {}
+
+void Cluster::flush() const {}
 
 std::optional<Message> Cluster::poll(int) const { throw std::logic_error("no MPI in this build"); }
 
@@ -204,6 +242,7 @@ int Cluster::finish(int status, const std::string& message) {
         p.put<int>(status);
         for (int r = 1; r < size_; ++r) send(r, final_word, p.bytes());
         told_ = true;
+        flush();
         return status;
     }
     if (!told_ && status != 0) {
@@ -212,6 +251,7 @@ int Cluster::finish(int status, const std::string& message) {
         p.put<int>(status).put_string(message);
         send(0, abort_run, p.bytes());
     }
+    flush();
     while (!final_status_) {
         try {
             const Message m = wait_for_root();

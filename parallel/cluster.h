@@ -82,8 +82,13 @@ public:
     [[nodiscard]] std::uint64_t next_grid() const { return ++grids_; }
 
     // Point to point, in bytes (the ranks run one build on one kind of machine: doubles are sent
-    // as they are in memory).
-    void send(int destination, Tag tag, const std::vector<char>& bytes) const;
+    // as they are in memory). Sends do not wait: a blocking MPI_Send of a message past the
+    // eager limit spins in OpenMPI until the other rank takes it, on the core the rank's own
+    // workers need (it took half the time of a rank's worker); the bytes are kept until MPI is
+    // done with them (poll() and flush() look).
+    void send(int destination, Tag tag, std::vector<char> bytes) const;
+    // Waits (polling) until every send is complete.
+    void flush() const;
     // The next message from `source` (or any rank: -1), of any tag, if one is there.
     [[nodiscard]] std::optional<Message> poll(int source) const;
     // Waits (polling) for the next message from rank 0; a final_word is taken in (its status
@@ -99,6 +104,9 @@ private:
     mutable bool told_ = false;
     mutable std::optional<int> final_status_;
     mutable std::uint64_t grids_ = 0;
+    struct Pending;  // a send under way: its MPI_Request and bytes
+    mutable std::vector<std::unique_ptr<Pending>> pending_;
+    void progress_sends() const;
 };
 
 // Bytes of a message: fixed-size values and strings appended, read back in the same order.

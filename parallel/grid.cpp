@@ -45,7 +45,12 @@ namespace {
 
 using clock = std::chrono::steady_clock;
 
-constexpr std::chrono::microseconds idle_sleep{100};
+// How often an idle rank looks at its messages: rank 0 from every 50 us while messages come to
+// every millisecond when none does, another rank every millisecond (it keeps look_ahead_s of
+// work at hand, so it never waits that long). Each look wakes a thread and asks MPI: at 10
+// kHz on two ranks that took a tenth of the cores of a loaded machine.
+constexpr std::chrono::microseconds busy_sleep{50};
+constexpr std::chrono::microseconds idle_sleep{1000};
 
 // The failure of the lowest index seen so far, whichever worker or rank it came from.
 struct FirstFailure {
@@ -176,10 +181,15 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
         if (m.tag == Cluster::request) {
             hand_out(m.source, u.get<std::uint64_t>());
         } else if (m.tag == Cluster::result) {
-            const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
-            run.results.at(i) = u.get_doubles();
-            --mine;
-            hand_out(m.source, 1);
+            // Several results at once, and how many more points the rank wants.
+            const auto wanted = u.get<std::uint64_t>();
+            const auto n = u.get<std::uint64_t>();
+            for (std::uint64_t k = 0; k < n; ++k) {
+                const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
+                run.results.at(i) = u.get_doubles();
+                --mine;
+            }
+            hand_out(m.source, wanted);
         } else if (m.tag == Cluster::failed) {
             const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
             failure.note(i, m.source, u.get_string(), nullptr);
@@ -200,12 +210,14 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
                 });
             active = 0;
         });
+        auto sleep = busy_sleep;
         for (;;) {
             bool busy = false;
             while (auto m = cluster.poll(-1)) {
                 busy = true;
                 handle(*m);
             }
+            sleep = busy ? busy_sleep : std::min(2 * sleep, std::chrono::microseconds(idle_sleep));
             if (io::interrupt_signal() != 0) {
                 stop = true;
                 break;
@@ -213,7 +225,7 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
             const bool handed_all = stop.load() || next.load() >= count;
             const bool back = std::all_of(outstanding.begin(), outstanding.end(), [](long n) { return n == 0; });
             if (handed_all && back && active.load() == 0) break;
-            if (!busy) std::this_thread::sleep_for(idle_sleep);
+            if (!busy) std::this_thread::sleep_for(sleep);
         }
     }  // rank 0's workers joined
     const End end = io::interrupt_signal() != 0 ? End::interrupted : (failure.index || rank_failure) ? End::failed : End::complete;
@@ -227,9 +239,14 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
     return run;
 }
 
-// Another rank: asks rank 0 for points (a few ahead, so that its workers never wait for an
-// answer), computes them on its threads, sends each result as it is done, until rank 0 says the
-// grid is over; then leaves the command (FollowRoot), rank 0 writing the outputs.
+// Another rank: asks rank 0 for points, computes them on its threads and sends the results
+// back, until rank 0 says the grid is over; then leaves the command (FollowRoot), rank 0
+// writing the outputs. It keeps enough points at hand that its threads never wait for rank 0's
+// answer: two a thread, and once the points' cost is known, look_ahead of work a thread (a
+// Floquet cell takes a tenth of a millisecond, less than a loaded machine takes to wake a
+// sleeping thread). Results finished together go in one message.
+constexpr double look_ahead_s = 0.02;
+
 [[noreturn]] void worker_run(std::size_t count, const PointFunction& point, const GridOptions& options, const Cluster& cluster) {
     const std::uint64_t grid = cluster.next_grid();
     const int threads = std::max(grid_workers(count, options), 1);
@@ -237,23 +254,29 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
     std::condition_variable queue_ready;
     std::deque<std::size_t> queue;
     bool no_more = false;
+    struct Done {
+        std::size_t index;
+        PointResult result;
+        std::optional<std::string> failure;
+    };
     std::mutex outbox_lock;
     std::condition_variable outbox_ready;
-    std::vector<std::vector<char>> outbox;  // messages to rank 0, packed by the workers
+    std::vector<Done> outbox;
+    std::atomic<long long> busy_ns{0};
+    std::atomic<long> computed{0};
     auto take = [&]() -> std::optional<std::size_t> {
         std::unique_lock<std::mutex> hold(queue_lock);
         queue_ready.wait(hold, [&] { return !queue.empty() || no_more; });
         if (queue.empty()) return std::nullopt;
         const std::size_t i = queue.front();
         queue.pop_front();
+        // The last point at hand: the rank must ask for more now, not at its next look.
+        if (queue.empty()) outbox_ready.notify_one();
         return i;
     };
-    auto post = [&](std::vector<char> bytes) {
-        {
-            const std::lock_guard<std::mutex> hold(outbox_lock);
-            outbox.push_back(std::move(bytes));
-        }
-        outbox_ready.notify_one();
+    auto post = [&](Done d) {
+        const std::lock_guard<std::mutex> hold(outbox_lock);
+        outbox.push_back(std::move(d));
     };
     auto stop_workers = [&] {
         {
@@ -263,46 +286,63 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
         }
         queue_ready.notify_all();
     };
+    // The point function timed: the cost a point sets how far ahead the rank asks.
+    const PointFunction timed = [&](std::size_t i) {
+        const auto start = clock::now();
+        PointResult r = point(i);
+        busy_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start).count();
+        ++computed;
+        return r;
+    };
+    long in_hand = 0;  // handed to this rank and not yet sent back
+    const auto wanted = [&]() -> std::uint64_t {
+        long target = 2L * threads;
+        if (const long n = computed.load(); n > 0) {
+            const double cost = 1e-9 * static_cast<double>(busy_ns.load()) / static_cast<double>(n);
+            target = std::max(target, static_cast<long>(look_ahead_s / std::max(cost, 1e-9)) * threads);
+        }
+        return static_cast<std::uint64_t>(std::max(target - in_hand, 0L));
+    };
     {
         std::jthread workers([&] {
             local_pool(
-                threads, true, point, take,
-                [&](std::size_t i, PointResult r) {
-                    Packer p;
-                    p.put(grid).put(static_cast<std::uint64_t>(i)).put_doubles(r);
-                    std::vector<char> bytes = p.bytes();
-                    bytes.push_back(static_cast<char>(Cluster::result));  // the tag, taken off before sending
-                    post(std::move(bytes));
-                },
-                [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
-                    Packer p;
-                    p.put(grid).put(static_cast<std::uint64_t>(i)).put_string(why.first);
-                    std::vector<char> bytes = p.bytes();
-                    bytes.push_back(static_cast<char>(Cluster::failed));
-                    post(std::move(bytes));
-                });
+                threads, true, timed, take, [&](std::size_t i, PointResult r) { post({i, std::move(r), std::nullopt}); },
+                [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) { post({i, {}, why.first}); });
         });
         // Destroyed before `workers` joins them, also when a send throws: no worker waits on.
         struct Release {
             decltype(stop_workers)& release;
             ~Release() { release(); }
         } const release{stop_workers};
-        // Ahead by two points a thread: one computed, one waiting.
         Packer ask;
-        ask.put(grid).put(static_cast<std::uint64_t>(2 * threads));
+        ask.put(grid).put(wanted());
         cluster.send(0, Cluster::request, ask.bytes());
         bool over = false;
         while (!over) {
-            std::vector<std::vector<char>> sending;
+            std::vector<Done> sending;
             {
                 std::unique_lock<std::mutex> hold(outbox_lock);
-                outbox_ready.wait_for(hold, idle_sleep, [&] { return !outbox.empty(); });
+                outbox_ready.wait_for(hold, idle_sleep);
                 sending.swap(outbox);
             }
-            for (auto& bytes : sending) {
-                const Cluster::Tag tag = static_cast<Cluster::Tag>(bytes.back());
-                bytes.pop_back();
-                cluster.send(0, tag, bytes);
+            std::uint64_t results = 0;
+            for (const auto& d : sending) {
+                --in_hand;
+                if (!d.failure) {
+                    ++results;
+                    continue;
+                }
+                Packer p;
+                p.put(grid).put(static_cast<std::uint64_t>(d.index)).put_string(*d.failure);
+                cluster.send(0, Cluster::failed, p.bytes());
+            }
+            if (results > 0) {
+                Packer p;
+                p.put(grid).put(wanted()).put(results);
+                for (const auto& d : sending) {
+                    if (!d.failure) p.put(static_cast<std::uint64_t>(d.index)).put_doubles(d.result);
+                }
+                cluster.send(0, Cluster::result, p.bytes());
             }
             while (auto m = cluster.poll(0)) {
                 Unpacker u(m->bytes);
@@ -319,6 +359,7 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
                         const std::lock_guard<std::mutex> hold(queue_lock);
                         for (std::uint64_t k = 0; k < n; ++k) queue.push_back(static_cast<std::size_t>(u.get<std::uint64_t>()));
                     }
+                    in_hand += static_cast<long>(n);
                     queue_ready.notify_all();
                 } else if (m->tag == Cluster::done) {
                     cluster.set_told_by_root();
