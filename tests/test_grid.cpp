@@ -65,3 +65,37 @@ TEST(Grid, TheFirstFailingPointOfTheGridIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// design.md's `workers`: serial for one thread, threads for several (mpi: tests/grid_workers.py).
+TEST(Grid, SaysWhoComputed) {
+    const auto one = run_grid(10, uneven, GridOptions{.threads = 1});
+    EXPECT_EQ(one.kind, "serial");
+    EXPECT_EQ(secular::parallel::workers_of(one).count, 1);
+    const auto two = run_grid(10, uneven, GridOptions{.threads = 2});
+    EXPECT_EQ(two.kind, "threads");
+    EXPECT_EQ(secular::parallel::workers_of(two).count, 2);
+}
+
+// A caller that reported a point's own exception before it was a grid (certify: an
+// IntegrationError names the eps) still can: the failure keeps it, with no rank outside MPI.
+TEST(Grid, AFailureKeepsThePointsOwnException) {
+    struct Mine : std::runtime_error {
+        using std::runtime_error::runtime_error;
+    };
+    try {
+        (void)run_grid(6, [](std::size_t i) -> PointResult {
+            if (i == 4) throw Mine("four");
+            return {0.0};
+        }, GridOptions{.threads = 2});
+        FAIL() << "no failure";
+    } catch (const PointFailed& e) {
+        EXPECT_EQ(e.rank(), -1);
+        EXPECT_EQ(e.reason(), "four");
+        ASSERT_TRUE(e.cause());
+        EXPECT_THROW(std::rethrow_exception(e.cause()), Mine);
+    }
+}
+
+}  // namespace
