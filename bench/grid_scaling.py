@@ -13,6 +13,7 @@ what the load lets them mean.
 """
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -24,7 +25,7 @@ MAPS = {
     # name: (arguments, points, output file whose wall_s is the grid's)
     "floquet_dimer_200": (["floquet", "derivations/dimer_sliding.yaml", "--x", "eta:-1:1", "--y", "eps:0.01:0.5", "--grid", "200",
                            "--no-render", "-o", "{out}"], 200 * 200, "floquet_dimer_sliding.json"),
-    "certify_duffing_8eps": (["certify", "derivations/parametric_duffing.yaml", "--eps", "0.05,0.045,0.04,0.035,0.03,0.025,0.02,0.015",
+    "certify_duffing_8eps": (["certify", "derivations/parametric_duffing.yaml", "--eps", "0.01,0.008,0.006,0.005,0.004,0.003,0.0025,0.002",
                               "--json", "{out}/certify.json"], 8, None),
 }
 
@@ -38,16 +39,21 @@ def command(secular, args, out, kind):
 
 def once(secular, args, grid_file, kind):
     with tempfile.TemporaryDirectory(prefix="grid_scaling_") as out:
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.monotonic()
         r = subprocess.run(command(secular, args, out, kind), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         wall = time.monotonic() - start
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        # The CPU time of the run and all its processes (mpirun's ranks among them): against the
+        # serial run's, what the workers cost beyond the work, whatever the machine's load.
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         if r.returncode != 0:
             raise SystemExit(f"{kind}: exit {r.returncode}: {r.stderr}")
         grid = None
         if grid_file:
             with open(os.path.join(out, grid_file)) as f:
                 grid = json.load(f)["wall_s"]
-        return wall, grid
+        return wall, grid, cpu
 
 
 def summary(values):
@@ -71,10 +77,12 @@ def main(argv):
         once(secular, args, grid_file, "serial")  # the compiled code into the cache first
         walls = {k: [] for k in kinds}
         grids = {k: [] for k in kinds}
+        cpus = {k: [] for k in kinds}
         for r in range(rounds):
             for k in kinds if r % 2 == 0 else reversed(kinds):
-                wall, grid = once(secular, args, grid_file, k)
+                wall, grid, cpu = once(secular, args, grid_file, k)
                 walls[k].append(wall)
+                cpus[k].append(cpu)
                 if grid is not None:
                     grids[k].append(grid)
         print(f"\n{name}: {points} points")
@@ -90,6 +98,8 @@ def main(argv):
                 line += f" [{min(base_grid / x for x in grids[k]):.2f}-{max(base_grid / x for x in grids[k]):.2f}]"
             per_point = (summary(grids[k])[0] if grids[k] else m) / points
             line += f", {per_point * 1e3:.3f} ms a point (x workers: {per_point * 1e3 * (1 if k == 'serial' else 2):.3f})"
+            cpu = summary(cpus[k])[0]
+            line += f"; CPU {cpu:.3f} s ({cpu / summary(cpus['serial'])[0]:.2f} of serial's)"
             print(line)
     print(f"\nload average after: {os.getloadavg()}")
     return 0

@@ -11,6 +11,8 @@
 #   bench/run.sh anchor [--rounds=N] [--periods=N]  # taylor, dop853, CVODE, rkf78 on the dimer to
 #                                            # 1e-8, in process and through simulate, and the
 #                                            # free Duffing's energy drift (docs/taylor.md)
+#   bench/run.sh grid [--rounds=N] [--only=NAME]  # the grid commands on 1 thread, 2 threads and
+#                                            # mpirun -n 2 (bench/grid_scaling.py, docs/scaling.md)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -30,6 +32,15 @@ if [[ ${1:-} == anchor ]]; then
     fi
     echo "== issue 26's anchor: $build/bench/bench_anchor --secular=$build/secular $*"
     exec "$build/bench/bench_anchor" --secular="$build/secular" "$@"
+fi
+if [[ ${1:-} == grid ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target secular; then
+        echo "bench/run.sh: cannot build secular" >&2
+        exit 3
+    fi
+    echo "== the grid commands' workers: bench/grid_scaling.py $build/secular $*"
+    exec python3 bench/grid_scaling.py "$build/secular" "$@"
 fi
 if [[ ${1:-} == integrate ]]; then
     shift
