@@ -181,13 +181,12 @@ int run(int argc, char** argv, const secular::parallel::Cluster* cluster) {
         }
     }
     limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };
-    study_options.cluster = cluster;
     // Under mpirun the ranks other than 0 take part in the grid commands only (their grids
-    // are spread over the ranks); any other command is rank 0's alone.
+    // are spread over the ranks); any other command is rank 0's alone, on its own cores.
     const std::vector<const CLI::App*> grid_commands{floquet_app, certify_app};
-    if (cluster != nullptr && !cluster->root() &&
-        std::none_of(grid_commands.begin(), grid_commands.end(), [](const CLI::App* a) { return a->parsed(); }))
-        return ExitStatus::ok;
+    const bool grid_command = std::any_of(grid_commands.begin(), grid_commands.end(), [](const CLI::App* a) { return a->parsed(); });
+    if (grid_command) study_options.cluster = cluster;
+    if (cluster != nullptr && !cluster->root() && !grid_command) return ExitStatus::ok;
 
     if (derive_app->parsed()) return secular::cli::run_derive(derive, study_options, std::cout, std::cerr);
     if (certify_app->parsed()) return secular::cli::run_certify(certify, study_options, std::cout, std::cerr);
