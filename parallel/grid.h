@@ -9,7 +9,11 @@
 //
 // The output is the same whatever the number of workers, provided the point function is
 // deterministic (the same index gives the same numbers, whoever computes it and in whatever
-// order) and thread-safe (it shares nothing mutable between calls).
+// order) and thread-safe (it shares nothing mutable between calls; nothing GiNaC in it).
+//
+// Under mpirun (GridOptions::cluster) every rank runs the same command up to its grid; the
+// grid's points are spread over the ranks and gathered on rank 0, and the other ranks leave the
+// command there (FollowRoot): one grid per command. docs/scaling.md says how to write one.
 #pragma once
 
 #include <cstddef>
