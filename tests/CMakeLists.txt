@@ -144,3 +144,11 @@ if(Python_EXECUTABLE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(grid_workers_failing_point PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
 endif()
+# A grid stopped by SIGINT (to mpirun under MPI) writes no JSON and stops within seconds.
+if(Python_EXECUTABLE)
+  add_test(NAME grid_workers_interrupted
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grid_workers.py $<TARGET_FILE:secular> --interrupt
+                   "floquet derivations/dimer_sliding.yaml --x eta:-1:1 --y eps:0.01:0.5 --grid 600 --no-render -o {out}"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(grid_workers_interrupted PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
+endif()

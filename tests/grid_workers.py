@@ -11,6 +11,10 @@
         the command has a point that fails: every run exits 3 and, under mpirun, the message
         names the grid point and the rank that computed it.
 
+    grid_workers.py SECULAR --interrupt "floquet SPEC ... -o {out}"
+        a long grid stopped by SIGINT while it computes (to the process; under mpirun to mpirun,
+        which passes SIGTERM on to the ranks): no JSON written, a non-zero exit, no rank left.
+
 Exit status 77 (CTest's skip) after the serial and threaded checks when mpirun is missing.
 """
 import json
@@ -156,9 +160,55 @@ def failing(secular, template):
     return 0
 
 
+def interrupted(secular, template):
+    import signal
+    import time
+    problems = []
+    for workers in ["threads"] + (["mpi"] if mpirun() else []):
+        with tempfile.TemporaryDirectory(prefix="grid_workers_") as scratch:
+            out = os.path.join(scratch, "out")
+            cmd = command(secular, template, out, workers)
+            p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            # Stopped once the grid has started: its line says so ("the chart, ...").
+            start = time.monotonic()
+            seen = ""
+            while "the chart" not in seen and time.monotonic() - start < 120:
+                line = p.stderr.readline()
+                if not line:
+                    break
+                seen += line
+            time.sleep(0.5)
+            p.send_signal(signal.SIGINT)
+            try:
+                _, err = p.communicate(timeout=10)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                problems.append(f"{workers}: still running 10 s after SIGINT (the grid took no notice)")
+                continue
+            written = [n for n in files_of(scratch) if n.endswith(".json")]
+            if written:
+                problems.append(f"{workers}: interrupted, yet wrote {written}")
+            if p.returncode == 0:
+                problems.append(f"{workers}: exit status 0 after SIGINT")
+            print(f"{workers}: exit {p.returncode} after SIGINT, files {sorted(files_of(scratch))}")
+            left = subprocess.run(["pgrep", "-f", out], stdout=subprocess.PIPE, text=True).stdout.split()
+            if left:
+                problems.append(f"{workers}: processes left after SIGINT: {left}")
+    for p_ in problems:
+        print("FAIL: " + p_)
+    if problems:
+        return 1
+    if not mpirun():
+        print("SKIPPED the mpirun run: no mpirun on PATH")
+        return SKIP
+    return 0
+
+
 def main(argv):
     if len(argv) == 4 and argv[2] == "--fail":
         return failing(argv[1], argv[3])
+    if len(argv) == 4 and argv[2] == "--interrupt":
+        return interrupted(argv[1], argv[3])
     if len(argv) != 3:
         print(__doc__)
         return 2
