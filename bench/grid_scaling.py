@@ -96,6 +96,8 @@ def main(argv):
                 line += f"; grid {gm:7.3f} s ({glo:.3f}-{ghi:.3f}), speed-up {base_grid / gm:5.2f}"
                 # The speed-up of each round against the median of one thread: its spread.
                 line += f" [{min(base_grid / x for x in grids[k]):.2f}-{max(base_grid / x for x in grids[k]):.2f}]"
+                # Best against best: on a shared machine the least disturbed round of each.
+                line += f", best {min(grids['serial']) / glo:.2f}"
             per_point = (summary(grids[k])[0] if grids[k] else m) / points
             line += f", {per_point * 1e3:.3f} ms a point (x workers: {per_point * 1e3 * (1 if k == 'serial' else 2):.3f})"
             cpu = summary(cpus[k])[0]
