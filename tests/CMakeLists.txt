@@ -152,3 +152,11 @@ if(Python_EXECUTABLE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(grid_workers_interrupted PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
 endif()
+# Under mpirun every rank reads the spec: a rank that read another text stops the run (exit 3).
+if(Python_EXECUTABLE)
+  add_test(NAME grid_workers_spec_mismatch
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grid_workers.py $<TARGET_FILE:secular> --spec-mismatch
+                   derivations/parametric_duffing.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(grid_workers_spec_mismatch PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
+endif()

@@ -15,6 +15,10 @@
         a long grid stopped by SIGINT while it computes (to the process; under mpirun to mpirun,
         which passes SIGTERM on to the ranks): no JSON written, a non-zero exit, no rank left.
 
+    grid_workers.py SECULAR --spec-mismatch SPEC
+        under mpirun rank 1 reads another text than rank 0 (SPEC with a comment added): the run
+        stops with that said, exit 3, before any point.
+
 Exit status 77 (CTest's skip) after the serial and threaded checks when mpirun is missing.
 """
 import json
@@ -204,7 +208,33 @@ def interrupted(secular, template):
     return 0
 
 
+def spec_mismatch(secular, spec):
+    if not mpirun():
+        print("SKIPPED: no mpirun on PATH")
+        return SKIP
+    with tempfile.TemporaryDirectory(prefix="grid_workers_") as scratch:
+        with open(spec) as f:
+            text = f.read()
+        for rank, extra in ((0, ""), (1, "# another text on rank 1\n")):
+            with open(os.path.join(scratch, f"spec{rank}.yaml"), "w") as f:
+                f.write(text + extra)
+        script = f'exec "{secular}" certify "{scratch}/spec$OMPI_COMM_WORLD_RANK.yaml" --threads 1 --json "{scratch}/out.json"'
+        r = run([mpirun(), "--allow-run-as-root", "--oversubscribe", "-n", "2", "sh", "-c", script])
+        problems = []
+        if r.returncode != 3:
+            problems.append(f"exit status {r.returncode}, expected 3")
+        if "rank 1 read another spec text than rank 0" not in r.stderr:
+            problems.append(f"no 'rank 1 read another spec text than rank 0' in\n{r.stderr}")
+        if os.path.exists(os.path.join(scratch, "out.json")):
+            problems.append("the run wrote its JSON")
+    for p_ in problems:
+        print("FAIL: " + p_)
+    return 1 if problems else 0
+
+
 def main(argv):
+    if len(argv) == 4 and argv[2] == "--spec-mismatch":
+        return spec_mismatch(argv[1], argv[3])
     if len(argv) == 4 and argv[2] == "--fail":
         return failing(argv[1], argv[3])
     if len(argv) == 4 and argv[2] == "--interrupt":
