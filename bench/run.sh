@@ -17,6 +17,8 @@
 #                                            # 3 (bench/oscilate_inprocess.py; ~5 minutes, nearly
 #                                            # all OSCILATE's; bench/oscilate_inprocess.txt).
 #                                            # $PYTHON (default python3) runs it
+#   bench/run.sh grid [--rounds=N] [--only=NAME]  # the grid commands on 1 thread, 2 threads and
+#                                            # mpirun -n 2 (bench/grid_scaling.py, docs/scaling.md)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -45,6 +47,15 @@ if [[ ${1:-} == inprocess ]]; then
     fi
     echo "== in process: ${PYTHON:-python3} bench/oscilate_inprocess.py --build=$build $*"
     exec "${PYTHON:-python3}" bench/oscilate_inprocess.py --build="$build" "$@"
+fi
+if [[ ${1:-} == grid ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target secular; then
+        echo "bench/run.sh: cannot build secular" >&2
+        exit 3
+    fi
+    echo "== the grid commands' workers: bench/grid_scaling.py $build/secular $*"
+    exec python3 bench/grid_scaling.py "$build/secular" "$@"
 fi
 if [[ ${1:-} == integrate ]]; then
     shift

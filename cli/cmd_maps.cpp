@@ -79,6 +79,7 @@ int run_atlas(const MapCommand& c, const StudyOptions& study_options, std::ostre
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.figure = figure_of(c);
         r.grid.threads = c.threads;
+        r.grid.cluster = study_options.cluster;  // under mpirun: the ranks
         r.message = [&err](const std::string& m) { err << "secular atlas: " << m << std::endl; };
         const Study study = load_study(c.spec, study_options);
         const MapOutcome o = atlas(study, r);
@@ -120,6 +121,7 @@ int run_basins(const MapCommand& c, const StudyOptions& study_options, std::ostr
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.figure = figure_of(c);
         r.grid.threads = c.threads;
+        r.grid.cluster = study_options.cluster;  // under mpirun: the ranks
         r.message = [&err](const std::string& m) { err << "secular basins: " << m << std::endl; };
         const Study study = load_study(c.spec, study_options);
         const MapOutcome o = basins(study, r);

@@ -50,6 +50,7 @@ struct CertifyCommand {
     std::string tolerance;            // the largest error allowed (CertifyOptions::tolerance); empty: the spec's
     std::string amplitude_equations;  // stated equations in place of the derived ones
     std::string method = "auto";      // numeric/integrator.h's names
+    int threads = 0;                  // threads for the eps (per rank under mpirun); 0: every core
     bool strict = false;
 };
 
@@ -63,6 +64,7 @@ struct FloquetCommand {
     int grid = 100;
     int steps = 256;
     std::string method = "rk4";  // rk4 only: taylor is refused (cmd_floquet.cpp says why)
+    int threads = 0;  // the grid's threads (per rank under mpirun); 0: every core
     bool no_render = false;
 };
 int run_floquet(const FloquetCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);

@@ -55,7 +55,8 @@ MapAxis parse_map_axis(const std::string& text, const std::string& option) {
 namespace map_detail {
 
 nlohmann::ordered_json workers_json(const parallel::GridRun& run) {
-    return {{"kind", run.workers > 1 ? "threads" : "serial"}, {"count", run.workers}};
+    const parallel::WorkersInfo w = parallel::workers_of(run);
+    return {{"kind", w.kind}, {"count", w.count}};
 }
 
 std::string label(const Spec& spec, const std::string& name) {
@@ -91,10 +92,10 @@ parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& poin
         return parallel::run_grid(count, point, options);
     } catch (const parallel::PointFailed& e) {
         const std::size_t i = e.index() % xs.size(), j = e.index() / xs.size();
-        std::string why = e.what();
-        const std::string prefix = "grid point " + std::to_string(e.index()) + ": ";
-        if (why.starts_with(prefix)) why.erase(0, prefix.size());
-        throw parallel::PointFailed(e.index(), "at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8) + ": " + why);
+        const std::string why = "at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8) + ": " + e.reason();
+        // The place on the axes added; the rank (under MPI) and the point's own exception kept.
+        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
+        throw parallel::PointFailed(e.index(), why, e.cause());
     }
 }
 

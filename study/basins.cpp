@@ -248,7 +248,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
 
     // The full equations: the parameter array, the frame's frequency, the base state.
-    const auto& compiled = study.compiled();
+    const auto& compiled = study.compiled_once();  // under MPI: rank 0 compiles, the others load
     for (const auto& note : compiled.notes())
         if (r.message) r.message(note);
     Integration in;

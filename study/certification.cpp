@@ -1,5 +1,7 @@
 #include "study/certification.h"
 
+#include "io/digest.h"
+#include "parallel/cluster.h"
 #include "study/simulation.h"
 #include "symbolic/codegen.h"
 #include "symbolic/frequencies.h"
@@ -289,10 +291,15 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
         } catch (const EngineError& e) {
             throw InputError(stated->where, std::string("the stated amplitude equations cannot be generated as code: ") + e.what());
         }
-        stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile);
+        const auto load = [&] { stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile); };
+        // Under MPI compiled once, as Study::compiled_once() does.
+        if (const parallel::Cluster* cluster = study.options().cluster; cluster != nullptr && cluster->size() > 1)
+            cluster->root_first(load, io::sha256_hex(stated_spec.text));
+        else
+            load();
     }
     outcome.stated_code = stated_code;
-    const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled();
+    const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled_once();
     outcome.code_notes = compiled.notes();
     const Spec& code_spec = stated ? stated_spec : spec;
     // The code of this very text, compiled at run time or from the cache (numeric/jit/, keyed
@@ -371,6 +378,8 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     }
     in.period = period;
     in.progress = options.progress;
+    in.threads = options.threads;
+    in.cluster = study.options().cluster;
     if (stated) {
         nlohmann::json eqs = nlohmann::json::array();
         for (const auto& eq : stated->stated) eqs.push_back({{"amplitude", eq.amplitude}, {"timescale", "T" + std::to_string(eq.timescale)}, {"rhs", to_string(eq.rhs)}});
@@ -395,11 +404,12 @@ CertifyOutcome certify(const Study& study, const CertifyOptions& options) {
     outcome.warnings = setup.warnings;
     outcome.result = numeric::certify(in);
     outcome.json = to_json(outcome.result, outcome.predicted);
+    outcome.json["workers"] = {{"kind", outcome.result.workers.kind}, {"count", outcome.result.workers.count}};
     outcome.json["name"] = study.spec().name;
     outcome.json["horizon"] = in.horizon;
     outcome.json["slow_timescale"] = "T" + std::to_string(in.slow_timescale);
     outcome.json["amplitude_equations"] = setup.amplitude_equations;
-    const numeric::CompiledSystem& compiled = setup.stated_code ? *setup.stated_code : study.compiled();
+    const numeric::CompiledSystem& compiled = setup.stated_code ? *setup.stated_code : study.compiled_once();
     outcome.json["compiled_code"] = {{"library", compiled.library().string()},
                                      {"from_cache", compiled.origin() == numeric::CompiledOrigin::cache},
                                      {"spec_hash", std::string(in.system->spec_hash)},

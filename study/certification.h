@@ -41,6 +41,9 @@ struct CertifyOptions {
     std::vector<std::string> initial;
     // One eps is enough: a map's point, on which no order is fitted (else at least two).
     bool single_eps = false;
+    // The runs (one per eps) on this many threads (0: every core); under mpirun over the ranks
+    // (StudyOptions::cluster). The result is the same whatever the workers.
+    int threads = 0;
 };
 
 // What certify() integrates, set up and checked but not run: the input of numeric::certify,

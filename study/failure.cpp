@@ -5,6 +5,7 @@
 #include "io/output_file.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
+#include "parallel/cluster.h"
 #include "parallel/grid.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"
@@ -15,12 +16,36 @@
 
 namespace secular {
 
+namespace {
+
+bool integration_failed(const std::exception_ptr& cause) {
+    if (!cause) return false;
+    try {
+        std::rethrow_exception(cause);
+    } catch (const numeric::IntegrationError&) {
+        return true;
+    } catch (...) {
+        return false;
+    }
+}
+
+}  // namespace
+
 Failure classify(const std::exception_ptr& error, const std::string& context) {
     const std::string where = context.empty() ? "" : context + ": ";
     try {
         std::rethrow_exception(error);
     } catch (const io::Interrupted& e) {
         return {e.exit_status(), e.what()};  // 130 for SIGINT, 143 for SIGTERM
+    } catch (const parallel::FollowRoot&) {
+        return {ok, ""};  // a rank other than 0 done with its points: rank 0 reports (main() takes its status)
+    } catch (const parallel::PointFailed& e) {
+        // A point of a grid (parallel/grid.h), named by its index, its place on a map's axes and
+        // under MPI its rank. Computed in this process, the point's own exception says what
+        // failed (an integration: a numerical failure); from another rank its message does.
+        return {internal_failure, where + (integration_failed(e.cause()) ? "numerical failure: " : "") + e.what()};
+    } catch (const parallel::RankFailed& e) {
+        return {internal_failure, where + e.what()};
     } catch (const io::FolderBusy& e) {
         return {bad_input, e.what()};
     } catch (const io::WriteError& e) {
@@ -39,10 +64,6 @@ Failure classify(const std::exception_ptr& error, const std::string& context) {
         return {internal_failure, "internal error: " + where + e.what()};
     } catch (const numeric::IntegrationError& e) {
         // Not a bug: the solution blew up, the problem is stiff, ... (what() has the time).
-        return {internal_failure, where + "numerical failure: " + e.what()};
-    } catch (const parallel::PointFailed& e) {
-        // A map's point (parallel/grid.h): its inputs were checked before the grid ran, so what
-        // fails there is the integration of that point, named by its place.
         return {internal_failure, where + "numerical failure: " + e.what()};
     } catch (const std::filesystem::filesystem_error& e) {
         // An output folder that cannot be made, a file that cannot be moved into place: no bug of ours.
