@@ -158,6 +158,29 @@ std::vector<double> sample_values(const ContinuationOptions& o) {
     return v;
 }
 
+// Bisection on s in (0, s1) for a sign change of g at the point of the curve on the plane
+// t.(z - anchor) = s; the point found, or false.
+template <class G>
+bool refine(Curve& c, const VectorXd& anchor, const VectorXd& t, double s1, G g, VectorXd& found) {
+    double lo = 0, hi = s1;
+    const double g_lo = g(anchor, t);
+    VectorXd z;
+    int iterations = 0;
+    for (int it = 0; it < 60 && hi - lo > 1e-14 * (1 + std::abs(s1)); ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (!c.correct(anchor, t, mid, z, iterations)) return false;
+        const double gm = g(z, c.tangent(z, t));
+        if ((gm > 0) == (g_lo > 0)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    if (!c.correct(anchor, t, 0.5 * (lo + hi), z, iterations)) return false;
+    found = z;
+    return true;
+}
+
 struct Traced {
     std::vector<VectorXd> z, t;
     bool closed = false;
@@ -197,7 +220,7 @@ public:
                 }
                 continue;
             }
-            record_crossings(z, next);
+            record_crossings(z, t, next);
             if (next[m] < o.lo || next[m] > o.hi) {
                 clip(z, next, out);
                 return out;
@@ -226,16 +249,33 @@ public:
 private:
     std::string where(const VectorXd& z) const { return "p = " + num(z[c_.last()]); }
 
-    // Where a step passes a sample value, the exact root there, so that start roots on this
-    // curve are recognised.
-    void record_crossings(const VectorXd& a, const VectorXd& b) {
+    // Where a step passes a sample value, the root there on this curve, so that start roots on
+    // it are recognised. Found by bisection along the curve (the corrector keeps to it): a Newton
+    // solve at fixed p from the interpolated state may fall onto another root near a fold, and
+    // the curve was then traced twice (forced Duffing at mu = 0.05, k = 0.2: every branch and
+    // fold listed twice).
+    void record_crossings(const VectorXd& a, const VectorXd& t, const VectorXd& b) {
         const Eigen::Index m = c_.last();
         const double pa = a[m], pb = b[m];
         if (pa == pb) return;
+        const double s1 = t.dot(b - a);
         for (std::size_t i = 0; i < samples_.size(); ++i) {
             const double s = samples_[i];
             if (s < std::min(pa, pb) || s > std::max(pa, pb)) continue;
-            VectorXd x = a.head(m) + (s - pa) / (pb - pa) * (b.head(m) - a.head(m));
+            VectorXd x;
+            if (s == pa) {
+                x = a.head(m);
+            } else if (s == pb) {
+                x = b.head(m);
+            } else {
+                VectorXd found;
+                const auto g = [m, s](const VectorXd& z, const VectorXd&) { return z[m] - s; };
+                if (refine(c_, a, t, s1, g, found)) {
+                    x = found.head(m);
+                } else {
+                    x = a.head(m) + (s - pa) / (pb - pa) * (b.head(m) - a.head(m));
+                }
+            }
             if (c_.root(x, s)) crossings_.push_back({static_cast<int>(i), x});
         }
     }
@@ -260,29 +300,6 @@ private:
     std::vector<std::string>& notes_;
     double h_max_ = 0;
 };
-
-// Bisection on s in (0, s1) for a sign change of g at the point of the curve on the plane
-// t.(z - anchor) = s; the point found, or false.
-template <class G>
-bool refine(Curve& c, const VectorXd& anchor, const VectorXd& t, double s1, G g, VectorXd& found) {
-    double lo = 0, hi = s1;
-    const double g_lo = g(anchor, t);
-    VectorXd z;
-    int iterations = 0;
-    for (int it = 0; it < 60 && hi - lo > 1e-14 * (1 + std::abs(s1)); ++it) {
-        const double mid = 0.5 * (lo + hi);
-        if (!c.correct(anchor, t, mid, z, iterations)) return false;
-        const double gm = g(z, c.tangent(z, t));
-        if ((gm > 0) == (g_lo > 0)) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    if (!c.correct(anchor, t, 0.5 * (lo + hi), z, iterations)) return false;
-    found = z;
-    return true;
-}
 
 CurvePoint make_point(const Curve& c, const VectorXd& z, const VectorXd& t) {
     CurvePoint pt;
@@ -447,6 +464,17 @@ ContinuationResult continue_solutions(const ContinuationProblem& problem, const 
             for (auto& s : split(with_boundaries(c, whole, out.folds))) out.segments.push_back(std::move(s));
         }
     }
+    // A fold met twice (a curve traced again from a start root not recognised as on it) is one
+    // fold: within fold_merge_tolerance of another in (x, p), relative to 1 + |(x, p)|.
+    std::vector<Fold> folds;
+    for (auto& f : out.folds) {
+        const bool known = std::any_of(folds.begin(), folds.end(), [&f](const Fold& g) {
+            const double size = 1 + std::hypot(g.x.norm(), g.p);
+            return std::hypot((f.x - g.x).norm(), f.p - g.p) <= fold_merge_tolerance * size;
+        });
+        if (!known) folds.push_back(std::move(f));
+    }
+    out.folds = std::move(folds);
     out.newton_solves = c.solves;
     return out;
 }

@@ -57,6 +57,11 @@ struct Fold {
     Eigen::VectorXd x;
 };
 
+// Two folds closer than this in (x, p), relative to 1 + |(x, p)|, are the same fold. The folds are
+// refined to about 1e-12 on their curve (bisection on dp/ds), so 1e-6 is far above their error
+// and far below the distance of two folds of one curve that the step size resolves.
+inline constexpr double fold_merge_tolerance = 1e-6;
+
 struct ContinuationResult {
     std::vector<Segment> segments;
     std::vector<Fold> folds;
