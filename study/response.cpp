@@ -557,7 +557,9 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
         for (const auto& p : b.points) c[k].table.row({p.parameter, p.amplitude});
         c[k].table.gap();
     }
-    auto& bb = add("backbone", "using 1:2 with lines lc rgb '#7b4fa0' lw 2 dt 3", "backbone");
+    // The backbone of the order continued; the first order's, labelled so, where that order has none.
+    const std::string bb_title = out.order <= 1 ? "backbone" : (backbone.order > 1 ? "backbone (order " + std::to_string(backbone.order) + ")" : "backbone (first order)");
+    auto& bb = add("backbone", "using 1:2 with lines lc rgb '#7b4fa0' lw 2 dt 3", bb_title);
     for (const auto& [p, a] : backbone.points) {
         if (p >= x0 && p <= x1) {
             bb.row({p, a});
@@ -607,7 +609,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     for (const auto* sweep : {&out.up, &out.down}) {
         for (const auto& p : *sweep) top = std::max(top, p.amplitude);
     }
-    Backbone backbone = backbone_of(study.analysis(), s.numbers, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0);
+    Backbone backbone = backbone_of(study.analysis(), s.numbers, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0, out.order);
     if (backbone.peak) {  // drawn up to its peak, where the response curve turns over it
         std::erase_if(backbone.points, [&backbone](const auto& p) { return p.second > backbone.peak->second * 1.001; });
         backbone.points.emplace_back(backbone.peak->first, backbone.peak->second);
@@ -922,7 +924,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     return out;
 }
 
-Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max) {
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max,
+                     int order) {
     Backbone b;
     const auto value = [&values](const ex& e, const ex& sym, double at) -> std::optional<double> {
         GiNaC::exmap numbers = values;
@@ -932,9 +935,11 @@ Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::s
         const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
         return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
     };
+    constexpr int n = 200;
+    const FrequencyResponse* first = nullptr;
     for (const auto& fr : a.frequency_response) {
         if (fr.parameter != parameter || fr.coordinate != coordinate || fr.backbone.is_zero()) continue;
-        constexpr int n = 200;
+        first = &fr;
         for (int i = 0; i <= n; ++i) {
             const double amp = amplitude_max * i / n;
             if (const auto p = value(fr.backbone, fr.amplitude_symbol, amp)) b.points.emplace_back(*p, amp);
@@ -945,7 +950,76 @@ Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::s
         }
         break;
     }
-    return b;
+    if (order <= 1 || first == nullptr) return b;
+    // The backbone of the reconstituted flow (order N): its relation has no closed-form backbone
+    // (analyze says so), so d relation/d parameter = 0 is solved by Newton in the parameter at
+    // each amplitude, from the first order's backbone; the peak where the relation vanishes on it.
+    for (const auto& fr : a.reconstituted.frequency_response) {
+        if (fr.parameter != parameter || fr.coordinate != coordinate || fr.relation.is_zero() || !first) continue;
+        const auto it = std::find_if(values.begin(), values.end(), [&](const auto& kv) { return GiNaC::ex_to<GiNaC::symbol>(kv.first).get_name() == parameter; });
+        ex p_sym;
+        for (auto e = fr.relation.preorder_begin(); e != fr.relation.preorder_end(); ++e)
+            if (GiNaC::is_a<GiNaC::symbol>(*e) && GiNaC::ex_to<GiNaC::symbol>(*e).get_name() == parameter) p_sym = *e;
+        if (it != values.end() || !GiNaC::is_a<GiNaC::symbol>(p_sym)) break;
+        const GiNaC::symbol& ps = GiNaC::ex_to<GiNaC::symbol>(p_sym);
+        const ex rel = fr.relation.subs(values, GiNaC::subs_options::no_pattern);
+        const ex d1 = rel.diff(ps), d2 = d1.diff(ps);
+        const auto eval = [&](const ex& e, double amp, double p) -> double {
+            const ex v = GiNaC::evalf(e.subs(GiNaC::exmap{{fr.amplitude_symbol, amp}, {p_sym, p}}, GiNaC::subs_options::no_pattern));
+            return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real() ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+        };
+        const auto on_backbone = [&](double amp, double p) -> std::optional<double> {
+            for (int it2 = 0; it2 < 30; ++it2) {
+                const double f = eval(d1, amp, p), df = eval(d2, amp, p);
+                if (!std::isfinite(f) || !std::isfinite(df) || df == 0) return std::nullopt;
+                const double step = f / df;
+                p -= step;
+                if (std::abs(step) < 1e-12 * (1 + std::abs(p))) return p;
+            }
+            return std::nullopt;
+        };
+        Backbone whole;
+        whole.order = order;
+        // From the largest amplitude down, each Newton solve from the last one's parameter: near
+        // a = 0 the eps terms free of a (eps k^2 sigma/2 for forced Duffing) move the order-N
+        // backbone far from the first order's, and it is followed out of the frame there.
+        std::optional<double> last;
+        double previous_amp = 0, previous_rel = NAN;
+        for (int i = n; i >= 1; --i) {
+            const double amp = amplitude_max * i / n;
+            const auto start = last ? last : value(first->backbone, first->amplitude_symbol, amp);
+            if (!start) break;
+            const auto p = on_backbone(amp, *start);
+            if (!p) break;
+            last = p;
+            whole.points.emplace_back(*p, amp);
+            const double r = eval(rel, amp, *p);
+            if (!whole.peak && std::isfinite(previous_rel) && (r > 0) != (previous_rel > 0)) {
+                // Bisection in the amplitude for the peak, on the backbone.
+                double lo = amp, hi = previous_amp, plo = *p, r_lo = r;
+                for (int k = 0; k < 60 && hi - lo > 1e-13 * hi; ++k) {
+                    const double mid = 0.5 * (lo + hi);
+                    const auto pm = on_backbone(mid, plo);
+                    if (!pm) break;
+                    const double rm = eval(rel, mid, *pm);
+                    if ((rm > 0) == (r_lo > 0)) {
+                        lo = mid;
+                        plo = *pm;
+                        r_lo = rm;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                if (const auto pp = on_backbone(0.5 * (lo + hi), plo)) whole.peak = std::make_pair(*pp, 0.5 * (lo + hi));
+            }
+            previous_amp = amp;
+            previous_rel = r;
+        }
+        std::reverse(whole.points.begin(), whole.points.end());
+        if (whole.peak) return whole;
+        break;
+    }
+    return b;  // the first order's: Backbone::order says so
 }
 
 }  // namespace secular

@@ -113,11 +113,16 @@ struct ResponseOutcome {
 // backbone(a), where d relation/d parameter = 0) at `values` (the parameters and eps), sampled
 // at 201 amplitudes from 0 to amplitude_max; and its peak. Empty where analyze found none. The
 // response figure draws it; the Python module returns it.
+// With order > 1, the backbone of the reconstituted flow (d relation/d parameter = 0 solved by
+// Newton at each amplitude, the peak by bisection on it), where it has a frequency response;
+// else the first order's (order 1 says which).
 struct Backbone {
     std::vector<std::pair<double, double>> points;  // (parameter, amplitude)
     std::optional<std::pair<double, double>> peak;
+    int order = 1;
 };
-Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max);
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max,
+                     int order = 1);
 
 // Throws InputError for a bad request (an unknown parameter, a missing value, an empty range,
 // a slow flow that has no autonomous frame), NumericalFailure when the continuation or a
