@@ -72,6 +72,23 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
         }
         for (const auto& w : o.warnings) out << "  warning: " << w << '\n';
     }
+    if (!r.curve.empty()) {
+        out << "  fold curves in (" << o.parameter << ", " << r.curve << ") over " << r.curve << " in [" << g(r.curve_lo) << ", " << g(r.curve_hi) << "] ("
+            << o.fold_curves.size() << "):\n";
+        for (const auto& c : o.fold_curves) {
+            const auto [plo, phi] = std::minmax_element(c.points.begin(), c.points.end(), [](const auto& x, const auto& y) { return x.p < y.p; });
+            const auto [qlo, qhi] = std::minmax_element(c.points.begin(), c.points.end(), [](const auto& x, const auto& y) { return x.q < y.q; });
+            const auto branch = std::count_if(c.points.begin(), c.points.end(), [](const auto& x) { return x.kind == "branch point"; });
+            out << "    " << c.points.size() << " points, " << o.parameter << " in [" << g(plo->p) << ", " << g(phi->p) << "], " << r.curve << " in ["
+                << g(qlo->q) << ", " << g(qhi->q) << "]" << (branch > 0 ? ", " + std::to_string(branch) + " branch points" : std::string()) << "\n";
+            if (c.cusp)
+                out << "      cusp at " << o.parameter << " = " << std::setprecision(10) << c.cusp->p << ", " << r.curve << " = " << c.cusp->q << ", amplitude "
+                    << c.cusp->amplitude << "\n";
+            if (c.inside)
+                out << "      between its folds (" << o.parameter << " = " << g(c.inside->p) << ", " << r.curve << " = " << g(c.inside->q) << "): " << c.inside->fixed_points
+                    << " fixed points, " << c.inside->stable << " stable" << (c.inside->stable >= 2 ? " (hysteresis)" : "") << "\n";
+        }
+    }
     for (const auto& n : o.notes) out << "  note: " << n << '\n';
     if (!o.files.empty()) {
         out << "  files in " << r.output.string() << ":";
@@ -96,6 +113,8 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
                     "With --full: the size of the seed perturbation that leaves a state the slow flow calls unstable (default 1e-4 of a unit slow "
                     "amplitude's; 0: never seed, only flag)");
     sub->add_option("--seed", c.seed, "With --full: the seed of the perturbations' random directions (a whole number; default 1)");
+    sub->add_option("--curve", c.curve,
+                    "Q:LO:HI: the fold curves in the plane of the parameter and Q (the two-parameter fold condition continued in Q, to the cusps)");
     sub->add_option("--order", c.order, "Slow scales of the flow continued: 1 (the first order), or all the spec carries (the default)")
         ->check(CLI::Range(1, 1000));
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
@@ -135,6 +154,17 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         if (!c.seed.empty()) r.seed = seed_number(c.seed, "--seed");
         if (!c.full && (!c.initial.empty() || !c.seed_amplitude.empty() || !c.seed.empty()))
             throw InputError({"--full", 0, 0}, "--initial, --seed-amplitude and --seed set up the sweeps of the full equations: give --full");
+        if (!c.curve.empty()) {
+            const auto colon = c.curve.find(':');
+            if (colon == std::string::npos || colon == 0)
+                throw InputError({"--curve", 0, 0}, "expected Q:LO:HI (a parameter and its range, e.g. k:0:1), got '" + c.curve + "'");
+            r.curve = c.curve.substr(0, colon);
+            try {
+                std::tie(r.curve_lo, r.curve_hi) = range(c.curve.substr(colon + 1));
+            } catch (const InputError& e) {
+                throw InputError({"--curve", 0, 0}, "expected Q:LO:HI (a parameter and its range, e.g. k:0:1), got '" + c.curve + "'");
+            }
+        }
         r.output = c.output;
         r.render = !c.no_render;
         const FigureLook look = figure_look(c.size, c.images);

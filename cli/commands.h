@@ -71,6 +71,7 @@ struct ResponseCommand {
     std::vector<std::string> set;
     std::vector<std::string> initial;     // Q=V: the sweeps' first state
     std::string seed_amplitude, seed;     // empty: the defaults
+    std::string curve;                    // Q:LO:HI, the fold curves in (parameter, Q); empty: none
     std::string format = "text";  // text | json
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg";   // of png, svg, pdf

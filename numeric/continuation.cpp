@@ -428,7 +428,15 @@ ContinuationResult continue_solutions(const ContinuationProblem& problem, const 
     std::vector<Crossing> crossings;
     Tracer tracer(c, samples, crossings, out.notes);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        for (const VectorXd& x : roots(c, samples[i])) {
+        std::vector<VectorXd> starts;
+        if (options.starts_at) {
+            for (VectorXd x : options.starts_at(samples[i])) {
+                if (x.size() == m && c.root(x, samples[i])) starts.push_back(x);
+            }
+        } else {
+            starts = roots(c, samples[i]);
+        }
+        for (const VectorXd& x : starts) {
             const bool traced = std::any_of(crossings.begin(), crossings.end(), [&](const Crossing& k) {
                 return k.sample == static_cast<int>(i) && (k.x - x).norm() < 1e-6 * (1 + x.norm());
             });

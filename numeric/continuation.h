@@ -35,6 +35,10 @@ struct ContinuationOptions {
     double h_max = 0;       // largest arclength step; 0: (hi - lo)/60
     double tol = 1e-11;     // Newton tolerance (relative to 1 + |z|)
     std::size_t max_points = 20000;  // per curve and direction
+    // When set, the start roots at a sample value instead of the scattered search (each is
+    // polished by Newton there; one that does not converge is dropped). A fold curve's starts
+    // are the folds of the one-parameter curves at that value (study/response.cpp).
+    std::function<std::vector<Eigen::VectorXd>(double p)> starts_at;
 };
 
 // stability: +1 all real parts < 0, -1 one > 0, 0 neither (a centre, or a boundary point).

@@ -113,7 +113,8 @@ int flow_order(const Analysis& a, const Spec& spec, int requested) {
     return requested == 1 ? 1 : carried;
 }
 
-SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order) {
+// `second`: a second parameter left free (the fold curves' Q), an input after the parameter.
+SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order, const std::string& second = "") {
     const SourceLocation where{spec.file, 0, 0};
     const bool whole = order > 1;
     const SlowFlow& flow = whole ? a.reconstituted.autonomous : a.autonomous;
@@ -139,6 +140,7 @@ SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, cons
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(spec.symbols.at(parameter));
     std::vector<ex> inputs(sys.state.begin(), sys.state.end());
     inputs.push_back(p);
+    if (!second.empty()) inputs.push_back(spec.symbols.at(second));
     std::vector<ex> jac;
     for (const auto& f : sys.rhs) {
         for (const auto& v : inputs) jac.push_back(f.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
@@ -147,7 +149,8 @@ SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, cons
         sys.f = std::make_shared<numeric::Lambdified>(sys.rhs, inputs);
         sys.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
     } catch (const std::invalid_argument& e) {
-        throw InputError(where, std::string("response: the slow flow cannot be evaluated with ") + parameter + " as the only free parameter: " + e.what());
+        throw InputError(where, std::string("response: the slow flow cannot be evaluated with ") + parameter + (second.empty() ? "" : " and " + second) +
+                                    " as the only free parameter" + (second.empty() ? "" : "s") + ": " + e.what());
     }
     return sys;
 }
@@ -460,6 +463,226 @@ std::vector<double> stable_amplitudes_at(const numeric::ContinuationProblem& pb,
     return out;
 }
 
+
+// The two-parameter fold condition: G(x, p; q) = (F(x, p, q), det dF/dx) = 0, with unknowns
+// (x, p) and parameter q, continued by numeric/continuation.h as any one-parameter problem; its
+// turning points in q are the cusps (where the two folds of the one-parameter curves meet).
+struct FoldSystem {
+    std::size_t m = 0;  // of the slow state
+    std::shared_ptr<numeric::Lambdified> g, jacobian;  // inputs x, p, q; g: m + 1 values; jacobian: (m + 1) x (m + 2)
+};
+
+FoldSystem fold_system(const Spec& spec, const SlowSystem& sys, const std::string& parameter, const std::string& curve) {
+    FoldSystem fs;
+    fs.m = sys.dim();
+    if (fs.m > 8) throw InputError({"--curve", 0, 0}, "the fold curves: a slow flow of " + std::to_string(fs.m) + " real states is beyond the determinant's bound of 8");
+    GiNaC::matrix j(static_cast<unsigned>(fs.m), static_cast<unsigned>(fs.m));
+    for (std::size_t r = 0; r < fs.m; ++r)
+        for (std::size_t c = 0; c < fs.m; ++c) j(static_cast<unsigned>(r), static_cast<unsigned>(c)) = sys.rhs[r].diff(sys.state[c]);
+    std::vector<ex> g = sys.rhs;
+    g.push_back(j.determinant().expand());
+    std::vector<ex> inputs(sys.state.begin(), sys.state.end());
+    inputs.push_back(spec.symbols.at(parameter));
+    inputs.push_back(spec.symbols.at(curve));
+    std::vector<ex> jac;
+    for (const auto& f : g)
+        for (const auto& v : inputs) jac.push_back(f.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
+    fs.g = std::make_shared<numeric::Lambdified>(g, inputs);
+    fs.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
+    return fs;
+}
+
+// G as a problem in (x, p) with parameter q.
+numeric::ContinuationProblem fold_problem(const FoldSystem& fs) {
+    numeric::ContinuationProblem pb;
+    const std::size_t m = fs.m;
+    pb.dim = m + 1;
+    auto in = std::make_shared<std::vector<double>>(m + 2);
+    auto out = std::make_shared<std::vector<double>>((m + 1) * (m + 2));
+    auto g = fs.g;
+    auto jac = fs.jacobian;
+    pb.residual = [g, in, m](const double* z, double q, double* f) {
+        std::copy(z, z + m + 1, in->begin());
+        (*in)[m + 1] = q;
+        (*g)(in->data(), f);
+    };
+    pb.jacobian = [jac, in, out, m](const double* z, double q, double* jz, double* jq) {
+        std::copy(z, z + m + 1, in->begin());
+        (*in)[m + 1] = q;
+        (*jac)(in->data(), out->data());
+        for (std::size_t r = 0; r <= m; ++r) {
+            for (std::size_t c = 0; c <= m; ++c) jz[r * (m + 1) + c] = (*out)[r * (m + 2) + c];
+            jq[r] = (*out)[r * (m + 2) + m + 1];
+        }
+    };
+    return pb;
+}
+
+// F at a fixed q, as the one-parameter problem in p.
+numeric::ContinuationProblem fixed_curve_problem(const FoldSystem& fs, double q) {
+    numeric::ContinuationProblem pb;
+    const std::size_t m = fs.m;
+    pb.dim = m;
+    auto in = std::make_shared<std::vector<double>>(m + 2);
+    auto vals = std::make_shared<std::vector<double>>(m + 1);
+    auto out = std::make_shared<std::vector<double>>((m + 1) * (m + 2));
+    auto g = fs.g;
+    auto jac = fs.jacobian;
+    pb.residual = [g, in, vals, m, q](const double* x, double p, double* f) {
+        std::copy(x, x + m, in->begin());
+        (*in)[m] = p;
+        (*in)[m + 1] = q;
+        (*g)(in->data(), vals->data());
+        std::copy(vals->begin(), vals->begin() + static_cast<std::ptrdiff_t>(m), f);
+    };
+    pb.jacobian = [jac, in, out, m, q](const double* x, double p, double* jx, double* jp) {
+        std::copy(x, x + m, in->begin());
+        (*in)[m] = p;
+        (*in)[m + 1] = q;
+        (*jac)(in->data(), out->data());
+        for (std::size_t r = 0; r < m; ++r) {
+            for (std::size_t c = 0; c < m; ++c) jx[r * m + c] = (*out)[r * (m + 2) + c];
+            jp[r] = (*out)[r * (m + 2) + m];
+        }
+    };
+    return pb;
+}
+
+// "branch point" where [dF/dx dF/dp] is singular too (two branches cross), else "fold".
+std::string fold_kind(const numeric::ContinuationProblem& fixed, const Eigen::VectorXd& x, double p) {
+    const auto m = static_cast<Eigen::Index>(fixed.dim);
+    std::vector<double> jx(fixed.dim * fixed.dim), jp(fixed.dim);
+    fixed.jacobian(x.data(), p, jx.data(), jp.data());
+    Eigen::MatrixXd a(m, m + 1);
+    for (Eigen::Index r = 0; r < m; ++r) {
+        for (Eigen::Index c = 0; c < m; ++c) a(r, c) = jx[static_cast<std::size_t>(r * m + c)];
+        a(r, m) = jp[static_cast<std::size_t>(r)];
+    }
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(a).singularValues();
+    return sv[m - 1] <= 1e-6 * std::max(1.0, sv[0]) ? "branch point" : "fold";
+}
+
+// The fixed points at (p, q): counted (roots from scattered starts), and the stable ones.
+PlaneCount count_at(const FoldSystem& fs, double p, double q, const numeric::ContinuationOptions& o) {
+    const numeric::ContinuationProblem fixed = fixed_curve_problem(fs, q);
+    PlaneCount c{p, q, 0, 0};
+    for (const auto& x : numeric::roots_at(fixed, p, o)) {
+        ++c.fixed_points;
+        if (stability_at(fixed, x, p) > 0) ++c.stable;
+    }
+    return c;
+}
+
+std::vector<FoldCurve> trace_fold_curves(const Analysis& a, const Spec& spec, const Setup& s, const ResponseRequest& r, int order,
+                                         const std::vector<double>& factors, std::vector<std::string>& notes) {
+    if (r.curve == r.parameter) throw InputError({"--curve", 0, 0}, "--curve " + r.curve + ": it is the parameter of the range; give another");
+    const auto& ps = spec.parameters;
+    if (std::find(ps.begin(), ps.end(), r.curve) == ps.end())
+        throw InputError({"--curve", 0, 0}, "--curve " + r.curve + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
+    if (!std::isfinite(r.curve_lo) || !std::isfinite(r.curve_hi) || !(r.curve_lo < r.curve_hi))
+        throw InputError({"--curve", 0, 0}, "the range of " + r.curve + " " + num(r.curve_lo) + ":" + num(r.curve_hi) + " must be finite with LO < HI");
+    Setup free = s;
+    free.numbers.erase(spec.symbols.at(r.curve));
+    const SlowSystem sys = slow_system(a, spec, free, r.parameter, order, r.curve);
+    const FoldSystem fs = fold_system(spec, sys, r.parameter, r.curve);
+    const numeric::ContinuationProblem pb = fold_problem(fs);
+    numeric::ContinuationOptions one;  // the one-parameter curves whose folds start the fold curves
+    one.lo = r.lo;
+    one.hi = r.hi;
+    one.samples = 5;
+    numeric::ContinuationOptions o;
+    o.lo = r.curve_lo;
+    o.hi = r.curve_hi;
+    o.samples = std::max(2, r.curve_samples);
+    o.scale = std::max({1.0, std::abs(r.lo), std::abs(r.hi)});
+    const auto m = static_cast<Eigen::Index>(fs.m);
+    o.starts_at = [&](double q) {
+        std::vector<Eigen::VectorXd> starts;
+        const numeric::ContinuationResult c = numeric::continue_solutions(fixed_curve_problem(fs, q), one);
+        for (const auto& f : c.folds) {
+            Eigen::VectorXd z(m + 1);
+            z << f.x, f.p;
+            starts.push_back(z);
+        }
+        return starts;
+    };
+    numeric::ContinuationResult cont;
+    try {
+        cont = numeric::continue_solutions(pb, o);
+    } catch (const std::exception& e) {
+        throw NumericalFailure("response: the fold curves in (" + r.parameter + ", " + r.curve + ") failed: " + e.what());
+    }
+    for (const auto& n : cont.notes) notes.push_back("fold curves: " + n);
+    // The segments of one curve (split where G's own stability changes, which means nothing
+    // here) joined back: each starts where the one before ended.
+    std::vector<std::vector<numeric::CurvePoint>> curves;
+    for (const auto& seg : cont.segments) {
+        if (!curves.empty() && !curves.back().empty() && !seg.points.empty()) {
+            const auto& last = curves.back().back();
+            const auto& first = seg.points.front();
+            if (first.p == last.p && (first.x - last.x).norm() == 0) {
+                curves.back().insert(curves.back().end(), seg.points.begin() + 1, seg.points.end());
+                continue;
+            }
+        }
+        curves.push_back(seg.points);
+    }
+    std::vector<FoldCurve> out;
+    for (const auto& c : curves) {
+        FoldCurve fc;
+        for (const auto& pt : c) {
+            const Eigen::VectorXd x = pt.x.head(m);
+            const double p = pt.x[m];
+            const numeric::ContinuationProblem fixed = fixed_curve_problem(fs, pt.p);
+            fc.points.push_back({p, pt.p, amplitude_of(x, factors), fold_kind(fixed, x, p)});
+            for (const auto& f : cont.folds) {
+                if (std::abs(f.p - pt.p) <= 1e-9 * (1 + std::abs(f.p)) && (f.x - pt.x).norm() <= 1e-9 * (1 + f.x.norm())) {
+                    fc.points.back().kind = "cusp";
+                    fc.cusp = fc.points.back();
+                }
+            }
+        }
+        if (fc.points.size() < 2) continue;
+        if (fc.cusp) {
+            // A point between the two folds: halfway in q from the cusp to the farthest point of
+            // the curve, halfway between the curve's two crossings of that q.
+            double far = fc.cusp->q;
+            for (const auto& pt : fc.points) far = std::abs(pt.q - fc.cusp->q) > std::abs(far - fc.cusp->q) ? pt.q : far;
+            const double q = 0.5 * (fc.cusp->q + far);
+            std::vector<double> at;
+            for (std::size_t i = 0; i + 1 < fc.points.size(); ++i) {
+                const auto& u = fc.points[i];
+                const auto& v = fc.points[i + 1];
+                if ((u.q - q) * (v.q - q) <= 0 && u.q != v.q) at.push_back(u.p + (q - u.q) / (v.q - u.q) * (v.p - u.p));
+            }
+            if (at.size() == 2) fc.inside = count_at(fs, 0.5 * (at[0] + at[1]), q, one);
+        }
+        out.push_back(std::move(fc));
+    }
+    if (out.empty()) notes.push_back("fold curves: no fold of the response in " + r.parameter + " over [" + num(r.lo) + ", " + num(r.hi) + "] at any of " +
+                                     std::to_string(o.samples) + " values of " + r.curve + " in [" + num(r.curve_lo) + ", " + num(r.curve_hi) + "]: no hysteresis there");
+    return out;
+}
+
+nlohmann::ordered_json fold_curves_json(const ResponseRequest& r, const std::vector<FoldCurve>& curves) {
+    const auto point = [&r](const FoldCurvePoint& p) {
+        return nlohmann::ordered_json{{r.parameter, p.p}, {r.curve, p.q}, {"amplitude", p.amplitude}, {"kind", p.kind}};
+    };
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const auto& c : curves) {
+        nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+        for (const auto& p : c.points) pts.push_back(point(p));
+        nlohmann::ordered_json e{{"points", pts}, {"cusp", c.cusp ? point(*c.cusp) : nlohmann::ordered_json(nullptr)}};
+        if (c.inside) {
+            e["inside"] = {{r.parameter, c.inside->p}, {r.curve, c.inside->q}, {"fixed_points", c.inside->fixed_points}, {"stable", c.inside->stable}};
+        } else {
+            e["inside"] = nullptr;
+        }
+        a.push_back(e);
+    }
+    return a;
+}
+
 nlohmann::ordered_json points_json(const std::vector<ResponsePoint>& pts) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();
     for (const auto& p : pts) a.push_back({{"parameter", p.parameter}, {"amplitude", p.amplitude}});
@@ -663,6 +886,86 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     out.render_message = rr.message;
 }
 
+
+// The fold curves in the (parameter, curve) plane: each curve solid, the cusps red, the region
+// between the two folds that meet at a cusp shaded and labelled with the fixed points counted
+// inside it, and the curve parameter's value of the response figure dashed.
+void write_fold_figure(const Study& study, const ResponseRequest& r, ResponseOutcome& out) {
+    const Spec& spec = study.spec();
+    const std::string stem = "response_" + spec.name + "_fold_curves";
+    fs::create_directories(r.output / "data");
+    const std::vector<std::string> xy{r.parameter, r.curve};
+    std::vector<figures::Curve> c;
+    c.reserve(5);  // the tables below are filled through references into it
+    const auto add = [&c, &xy](const std::string& suffix, const std::string& style, const std::string& title) -> figures::DataTable& {
+        c.push_back({suffix, figures::DataTable(xy), style, title});
+        return c.back().table;
+    };
+    std::string region_title = "between the folds";
+    for (const auto& fc : out.fold_curves) {
+        if (fc.inside) {
+            region_title = (fc.inside->stable >= 2 ? "hysteresis: " : "") + std::to_string(fc.inside->fixed_points) + " fixed points, " +
+                           std::to_string(fc.inside->stable) + " stable";
+            break;
+        }
+    }
+    auto& region = add("region", "using 1:2 with filledcurves closed fc rgb '#9ecae1' fs solid 0.45 noborder", region_title);
+    auto& lines = add("curves", "using 1:2 with lines lc rgb 'black' lw 2", "fold (saddle-node)");
+    auto& branch = add("branch_points", "using 1:2 with points pt 6 ps 1.2 lc rgb '#2ca02c'", "branch point (two branches cross)");
+    auto& cusps = add("cusps", "using 1:2 with points pt 7 ps 1.8 lc rgb '#d62728'", "cusp");
+    const auto value = out.values.find(r.curve);
+    for (const auto& fc : out.fold_curves) {
+        for (const auto& p : fc.points) {
+            lines.row({p.p, p.q});
+            if (p.kind == "branch point") branch.row({p.p, p.q});
+        }
+        lines.gap();
+        if (fc.cusp) {
+            cusps.row({fc.cusp->p, fc.cusp->q});
+            for (const auto& p : fc.points) region.row({p.p, p.q});
+            region.gap();
+        }
+    }
+    if (value != out.values.end()) {
+        auto& level = add("level", "using 1:2 with lines lc rgb '#7f7f7f' lw 1.5 dt 2", "the response figure's " + r.curve + " = " + num(value->second, 4));
+        level.row({r.lo, value->second});
+        level.row({r.hi, value->second});
+    }
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    if (r.size == figures::FigureSize::screen) {
+        g << "set title " << figures::quote("Folds of " + spec.name + " in (" + r.parameter + ", " + r.curve + ")") << " font ',12' noenhanced\n";
+    }
+    const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
+    const double mx = 0.02 * (r.hi - r.lo), my = 0.02 * (r.curve_hi - r.curve_lo);
+    g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote(label(r.curve)) << "\n";
+    g << "set xrange [" << r.lo - mx << ":" << r.hi + mx << "]\nset yrange [" << r.curve_lo - my << ":" << r.curve_hi + my << "]\nset grid lc rgb '#dddddd'\n";
+    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
+      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
+    g << figures::plot_curves(stem, c);
+    for (const auto& curve : c) {
+        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
+    }
+    // Every point of every fold curve beside the figure, with its kind.
+    std::ostringstream csv;
+    csv << figures::csv_field(r.parameter) << "," << figures::csv_field(r.curve) << ",amplitude,kind,curve\n";
+    csv.precision(10);
+    for (std::size_t k = 0; k < out.fold_curves.size(); ++k)
+        for (const auto& p : out.fold_curves[k].points) csv << p.p << "," << p.q << "," << p.amplitude << "," << figures::csv_field(p.kind) << "," << k << "\n";
+    io::write_file(r.output / (stem + ".csv"), csv.str());
+    out.files.push_back(stem + ".csv");
+    figures::PlotScript script{stem, 1000, 700, g.str()};
+    script.size = r.size;
+    script.formats = r.formats;
+    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    if (!rr.ok && out.rendered) {
+        out.rendered = false;
+        out.render_message = rr.message;
+    }
+}
+
 // What the sweeps check their states against: the continued problem and the amplitude
 // factors of every physical coordinate (none where its leading order is not one harmonic).
 struct SweepChecks {
@@ -862,6 +1165,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     }
     for (const auto& f : cont.folds) out.folds.push_back({f.p, amplitude_of(f.x, factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
     std::sort(out.folds.begin(), out.folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+    if (!r.curve.empty()) out.fold_curves = trace_fold_curves(a, spec, s, r, order, factors, out.notes);
     if (r.full) {
         if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
             throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0 (0: never seed)");
@@ -903,6 +1207,10 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         j["branches"].push_back({{"stable", b.stable ? nlohmann::ordered_json(*b.stable) : nlohmann::ordered_json(nullptr)}, {"points", points_json(b.points)}});
     }
     j["folds"] = points_json(out.folds);
+    if (!r.curve.empty()) {
+        j["curve"] = {{"parameter", r.curve}, {"range", {r.curve_lo, r.curve_hi}}};
+        j["fold_curves"] = fold_curves_json(r, out.fold_curves);
+    }
     if (r.full) {
         j["full"] = {{"up", sweep_json(out.up)}, {"down", sweep_json(out.down)}};
         j["jumps"] = {{"up", jump_json(out.up_jump)}, {"down", jump_json(out.down_jump)}};
@@ -916,6 +1224,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     j["notes"] = out.notes;
     if (!r.output.empty()) {
         write_figure(study, s, r, axis, out);
+        if (!r.curve.empty()) write_fold_figure(study, r, out);
         const std::string name = "response_" + spec.name + ".json";
         out.files.push_back(name);
         j["files"] = out.files;

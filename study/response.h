@@ -52,6 +52,11 @@ struct ResponseRequest {
     // A second x axis (at the top) in the physical forcing frequency, the frequency of the
     // equations' explicit time dependence that moves with the parameter (1 + eps*sigma, ...).
     bool physical_axis = false;
+    // The fold curves in the plane (parameter, curve): the two-parameter fold condition
+    // F = 0, det dF/dx = 0 continued in `curve` over [curve_lo, curve_hi]; empty: none.
+    std::string curve;
+    double curve_lo = 0, curve_hi = 1;
+    int curve_samples = 7;  // values of `curve` whose one-parameter folds start the fold curves
     std::function<void(const std::string&)> message;  // progress; may be empty
 };
 
@@ -88,6 +93,27 @@ struct Jump {
     double grid_steps = 0;        // |midpoint - fold| / grid step
 };
 
+// A point of a fold curve: the continued parameter p, the curve's parameter q, the amplitude
+// there, and its kind: "fold" (a saddle-node: dF/dx singular, [dF/dx dF/dp] of full rank),
+// "branch point" (both singular: a pitchfork or transcritical point, where two branches cross),
+// "cusp" (where two folds meet: the fold curve turns in q).
+struct FoldCurvePoint {
+    double p = 0, q = 0, amplitude = 0;
+    std::string kind;
+};
+
+// The fixed points at one point of the (p, q) plane: counted, and the stable ones.
+struct PlaneCount {
+    double p = 0, q = 0;
+    int fixed_points = 0, stable = 0;
+};
+
+struct FoldCurve {
+    std::vector<FoldCurvePoint> points;
+    std::optional<FoldCurvePoint> cusp;
+    std::optional<PlaneCount> inside;   // between the two folds that meet at the cusp
+};
+
 struct ResponseOutcome {
     std::string parameter, coordinate;
     double eps = 0;
@@ -95,6 +121,7 @@ struct ResponseOutcome {
     std::map<std::string, double> values;  // the other parameters
     std::vector<ResponseBranch> branches;
     std::vector<ResponsePoint> folds;
+    std::vector<FoldCurve> fold_curves;  // with a curve parameter
     std::vector<SweepPoint> up, down;  // with full
     std::optional<Jump> up_jump, down_jump;
     double max_distance_to_stable = 0;  // of the sweeps' amplitudes, to the nearest stable branch
