@@ -52,6 +52,9 @@ void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::s
     if (o.folds.empty()) out << " none";
     out << '\n';
     for (const auto& f : o.folds) out << "    " << o.parameter << " = " << std::setprecision(10) << f.parameter << ", amplitude " << f.amplitude << '\n';
+    if (!o.bifurcations.empty()) out << "  stability changes that are not folds (" << o.bifurcations.size() << "):\n";
+    for (const auto& b : o.bifurcations)
+        out << "    " << o.parameter << " = " << std::setprecision(10) << b.parameter << ", amplitude " << b.amplitude << ": " << b.kind << '\n';
     if (r.full) {
         const auto jump = [&](const char* what, const std::optional<Jump>& j) {
             if (!j) {

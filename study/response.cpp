@@ -683,6 +683,122 @@ nlohmann::ordered_json fold_curves_json(const ResponseRequest& r, const std::vec
     return a;
 }
 
+
+// A state mapped by a sign symmetry of the flow (D_j -> s_j D_j).
+std::vector<double> mirrored(const std::vector<double>& x, const std::vector<int>& s) {
+    std::vector<double> y = x;
+    for (std::size_t j = 0; j < s.size() && 2 * j + 1 < y.size(); ++j) {
+        y[2 * j] *= s[j];
+        y[2 * j + 1] *= s[j];
+    }
+    return y;
+}
+
+bool same_state(const std::vector<double>& a, const std::vector<double>& b, double pa, double pb) {
+    double d = 0, n = 0;
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+        d += (a[k] - b[k]) * (a[k] - b[k]);
+        n += a[k] * a[k];
+    }
+    return std::abs(pa - pb) <= 1e-7 * (1 + std::abs(pa)) && std::sqrt(d) <= 1e-6 * (1 + std::sqrt(n));
+}
+
+std::string flipped_names(const SlowFlow& flow, const std::vector<int>& s) {
+    std::string t;
+    for (std::size_t j = 0; j < s.size() && j < flow.amps.size(); ++j)
+        if (s[j] < 0) t += (t.empty() ? "" : ", ") + flow.amps[j].name + " -> -" + flow.amps[j].name;
+    return t;
+}
+
+// Branches and folds that are the mirror images of others under a sign symmetry of the flow
+// (the absorber's D -> -D: the same physical states, the same amplitudes) are dropped, with a note.
+void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
+    const auto symmetries = sign_symmetries(flow);
+    if (symmetries.empty()) return;
+    std::vector<ResponseBranch> kept;
+    std::size_t dropped = 0;
+    std::string which;
+    for (auto& b : out.branches) {
+        bool mirror = false;
+        for (const auto& k : kept) {
+            for (const auto& s : symmetries) {
+                const auto f = mirrored(b.points.front().state, s), l = mirrored(b.points.back().state, s);
+                const auto& kf = k.points.front();
+                const auto& kl = k.points.back();
+                const bool forward = same_state(f, kf.state, b.points.front().parameter, kf.parameter) && same_state(l, kl.state, b.points.back().parameter, kl.parameter);
+                const bool backward = same_state(f, kl.state, b.points.front().parameter, kl.parameter) && same_state(l, kf.state, b.points.back().parameter, kf.parameter);
+                if ((forward || backward) && b.points.size() > 1) {
+                    mirror = true;
+                    which = flipped_names(flow, s);
+                    break;
+                }
+            }
+            if (mirror) break;
+        }
+        if (mirror) {
+            ++dropped;
+        } else {
+            kept.push_back(std::move(b));
+        }
+    }
+    out.branches = std::move(kept);
+    std::vector<ResponsePoint> folds;
+    for (auto& f : out.folds) {
+        bool mirror = false;
+        for (const auto& g : folds)
+            for (const auto& s : symmetries) mirror = mirror || same_state(mirrored(f.state, s), g.state, f.parameter, g.parameter);
+        if (!mirror) folds.push_back(std::move(f));
+    }
+    const std::size_t fold_copies = out.folds.size() - folds.size();
+    out.folds = std::move(folds);
+    if (dropped > 0 || fold_copies > 0)
+        out.notes.push_back("symmetric copies listed once: " + std::to_string(dropped) + " branch" + (dropped == 1 ? "" : "es") + " and " + std::to_string(fold_copies) + " fold" +
+                            (fold_copies == 1 ? "" : "s") + " are the mirror images (" + which + ") of others, the same steady motions half a period of the flipped amplitude later");
+}
+
+// The refined changes of stability that are not folds, named from the eigenvalue that crosses.
+std::vector<Bifurcation> bifurcations_of(const SlowFlow& flow, const numeric::ContinuationResult& cont, const std::vector<double>& factors) {
+    const auto symmetries = sign_symmetries(flow);
+    std::vector<Bifurcation> out;
+    std::vector<std::pair<double, std::vector<double>>> seen;
+    for (const auto& seg : cont.segments) {
+        for (const auto& pt : seg.points) {
+            if (!pt.boundary || pt.stability != 0) continue;
+            const std::vector<double> x(pt.x.data(), pt.x.data() + pt.x.size());
+            const bool fold = std::any_of(cont.folds.begin(), cont.folds.end(), [&](const numeric::Fold& f) {
+                return same_state(x, std::vector<double>(f.x.data(), f.x.data() + f.x.size()), pt.p, f.p);
+            });
+            bool known = false;
+            for (const auto& [p, y] : seen) {
+                known = known || same_state(x, y, pt.p, p);
+                for (const auto& s : symmetries) known = known || same_state(mirrored(x, s), y, pt.p, p);
+            }
+            if (fold || known) continue;
+            seen.emplace_back(pt.p, x);
+            // The eigenvalue nearest the imaginary axis crosses it here.
+            std::complex<double> crossing = pt.eigenvalues.empty() ? 0.0 : pt.eigenvalues.front();
+            double size = 0;
+            for (const auto& l : pt.eigenvalues) {
+                size = std::max(size, std::abs(l));
+                if (std::abs(l.real()) < std::abs(crossing.real())) crossing = l;
+            }
+            Bifurcation b{pt.p, amplitude_of(pt.x, factors), ""};
+            if (std::abs(crossing.imag()) > 1e-6 * (1 + size)) {
+                b.kind = "Hopf (a complex pair crosses the imaginary axis)";
+            } else {
+                for (const auto& s : symmetries) {
+                    if (b.kind.empty() && same_state(mirrored(x, s), x, pt.p, pt.p))
+                        b.kind = "pitchfork (a real eigenvalue through 0 on the state that " + flipped_names(flow, s) + " fixes: the coupled branches break that symmetry)";
+                }
+                if (b.kind.empty()) b.kind = "branch point (a real eigenvalue through 0)";
+            }
+            out.push_back(std::move(b));
+        }
+    }
+    std::sort(out.begin(), out.end(), [](const auto& u, const auto& v) { return u.parameter < v.parameter; });
+    return out;
+}
+
 nlohmann::ordered_json points_json(const std::vector<ResponsePoint>& pts) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();
     for (const auto& p : pts) a.push_back({{"parameter", p.parameter}, {"amplitude", p.amplitude}});
@@ -792,6 +908,8 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
     }
     auto& folds = add("folds", "using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728'", "fold");
     for (const auto& f : out.folds) folds.row({f.parameter, f.amplitude});
+    auto& bifurcations = add("bifurcations", "using 1:2 with points pt 13 ps 1.8 lc rgb '#2ca02c'", "pitchfork / branch point");
+    for (const auto& b : out.bifurcations) bifurcations.row({b.parameter, b.amplitude});
     if (r.full) {
         auto& up = add("up", "using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4'", "full equations, sweep up");
         for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
@@ -1165,6 +1283,11 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     }
     for (const auto& f : cont.folds) out.folds.push_back({f.p, amplitude_of(f.x, factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
     std::sort(out.folds.begin(), out.folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+    {
+        const SlowFlow& flow = order > 1 ? a.reconstituted.autonomous : a.autonomous;
+        drop_mirror_images(flow, out);
+        out.bifurcations = bifurcations_of(flow, cont, factors);
+    }
     if (!r.curve.empty()) out.fold_curves = trace_fold_curves(a, spec, s, r, order, factors, out.notes);
     if (r.full) {
         if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
@@ -1207,6 +1330,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         j["branches"].push_back({{"stable", b.stable ? nlohmann::ordered_json(*b.stable) : nlohmann::ordered_json(nullptr)}, {"points", points_json(b.points)}});
     }
     j["folds"] = points_json(out.folds);
+    j["bifurcations"] = nlohmann::ordered_json::array();
+    for (const auto& b : out.bifurcations) j["bifurcations"].push_back({{"parameter", b.parameter}, {"amplitude", b.amplitude}, {"kind", b.kind}});
     if (!r.curve.empty()) {
         j["curve"] = {{"parameter", r.curve}, {"range", {r.curve_lo, r.curve_hi}}};
         j["fold_curves"] = fold_curves_json(r, out.fold_curves);

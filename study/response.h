@@ -108,6 +108,14 @@ struct PlaneCount {
     int fixed_points = 0, stable = 0;
 };
 
+// A change of stability on a branch that is not a fold: "pitchfork (...)" where the state is
+// fixed by a sign symmetry of the flow that the branches crossing it break, "branch point" for
+// another real eigenvalue through 0, "Hopf" for a complex pair through the imaginary axis.
+struct Bifurcation {
+    double parameter = 0, amplitude = 0;
+    std::string kind;
+};
+
 struct FoldCurve {
     std::vector<FoldCurvePoint> points;
     std::optional<FoldCurvePoint> cusp;
@@ -121,6 +129,7 @@ struct ResponseOutcome {
     std::map<std::string, double> values;  // the other parameters
     std::vector<ResponseBranch> branches;
     std::vector<ResponsePoint> folds;
+    std::vector<Bifurcation> bifurcations;
     std::vector<FoldCurve> fold_curves;  // with a curve parameter
     std::vector<SweepPoint> up, down;  // with full
     std::optional<Jump> up_jump, down_jump;

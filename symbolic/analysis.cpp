@@ -172,7 +172,12 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
             std::vector<std::string> left;
             out.fixed_points = fixed_points(sys, {out.reduced.theta}, solve, &left);
             record("fixed_points", left);
+        } else if (out.autonomous.amps.size() > 1) {
+            out.fixed_points = multi_amplitude_fixed_points(spec, derivation, out.autonomous, out.polar, out.fixed_points_skipped);
+            out.pitchforks = pitchforks(spec, derivation, out.autonomous, solve);
         }
+    } else {
+        out.fixed_points_skipped = "the slow flow depends on the slow time in every rotating frame the engine finds: it has no fixed points";
     }
     stage = "the tongues";
     check();

@@ -82,6 +82,35 @@ struct FixedPoint {
     std::vector<GiNaC::ex> eigenvalues;        // of the Jacobian
     // A point found numerically: the parameter values it was found at (empty: symbolic).
     std::map<std::string, GiNaC::ex> at;
+    // A flow of several amplitudes: "trivial", "semi-trivial (A = 0, only B excited)" or
+    // "coupled"; the fixed points it stands for (its symmetric copies: A -> -A, ...) and a note
+    // saying which. Empty kind: a flow of one amplitude (nothing of this is printed).
+    std::string kind;
+    int copies = 1;
+    std::string note;
+};
+
+// A semi-trivial state of a flow of two amplitudes (one zero: an invariant subspace, the other
+// excited alone) and the pitchfork where it loses stability to the coupled states: the
+// zeroed amplitude's linearisation there has determinant `condition`, which changes sign at the
+// pitchfork; `threshold` the forcing amplitude (`parameter`) where it vanishes. Where the zeroed
+// amplitude's equation is linear in it (the quadratic coupling of a 1:2 internal resonance),
+// every coupled state has det = 0 too, which fixes the excited amplitude whatever the forcing:
+// the saturation, `saturation` the physical amplitude of its coordinate.
+struct Pitchfork {
+    std::string about;        // "A = 0"
+    std::string excited;      // "B"
+    std::string coordinate;   // the excited amplitude's coordinate
+    GiNaC::ex semi_trivial;   // its physical amplitude on the semi-trivial state
+    GiNaC::ex condition;      // det of the zeroed amplitude's linearisation on it
+    GiNaC::ex trace;          // of the same
+    std::string parameter;    // the forcing amplitude; empty: none identified
+    GiNaC::ex threshold = 0;  // parameter = threshold at the pitchfork (0: no closed form)
+    std::optional<double> threshold_value;   // at the certify values
+    GiNaC::ex saturation = 0;                // 0: no saturation
+    std::optional<double> saturation_value;
+    std::map<std::string, GiNaC::ex> at;     // the certify values used
+    std::string note;
 };
 
 // Fixed points of a 2-dimensional real system in (x, angle) or (x, y) variables; angles
@@ -245,7 +274,18 @@ struct Analysis {
     std::vector<LimitCycle> limit_cycles;
     std::vector<FrequencyResponse> frequency_response;
     std::vector<Unsolved> unsolved;        // what the solver left (the fixed points, limit cycles)
+    std::vector<Pitchfork> pitchforks;     // a flow of two amplitudes with an invariant subspace
 };
+
+// The fixed points of an autonomous flow of several amplitudes at the certify values (Newton
+// from scattered starts on its Cartesian form, a polynomial there), symmetric copies listed once;
+// `skipped` says why there are none (symbolic/multi_amplitude.cpp).
+std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Derivation& derivation, const SlowFlow& flow, const PolarForm& polar,
+                                                     std::string& skipped);
+// The sign flips of the amplitudes (A_j -> s_j A_j, s_j = +-1, not all +1) that map the flow onto
+// itself: a fixed point's images under them are fixed points of the same stability.
+std::vector<std::vector<int>> sign_symmetries(const SlowFlow& flow);
+std::vector<Pitchfork> pitchforks(const Spec& spec, const Derivation& derivation, const SlowFlow& flow, const SolveLimits& limits = {});
 
 // The stages of analyze() for damped, forced and self-excited flows (symbolic/steady_states.cpp).
 ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& derivation, const SlowFlow& flow);

@@ -70,7 +70,11 @@ std::string at_text(const std::map<std::string, ex>& at) {
 
 void fixed_point_lines(std::ostream& os, const std::vector<FixedPoint>& points, const std::string& in) {
     if (!points.empty() && !points.front().at.empty()) {
-        os << in << "(no closed form: the roots of the frequency-response relation at " << at_text(points.front().at) << ")\n";
+        if (points.front().kind.empty()) {
+            os << in << "(no closed form: the roots of the frequency-response relation at " << at_text(points.front().at) << ")\n";
+        } else {
+            os << in << "(numerical: Newton from 400 starts on the Cartesian slow flow at " << at_text(points.front().at) << ")\n";
+        }
     }
     for (const auto& fp : points) {
         if (fp.at.empty()) {
@@ -85,7 +89,50 @@ void fixed_point_lines(std::ostream& os, const std::vector<FixedPoint>& points, 
         for (const auto& e : fp.eigenvalues) os << " " << number_or_expression(e);
         for (const auto& c : fp.conditions) os << "; exists where " << to_string(c) << " >= 0";
         os << "\n";
+        if (!fp.kind.empty()) os << in << "  " << fp.kind << (fp.note.empty() ? "" : "; " + fp.note) << "\n";
     }
+}
+
+std::string optional_number(const std::optional<double>& v) {
+    if (!v) return "";
+    std::ostringstream os;
+    os.precision(7);
+    os << *v;
+    return os.str();
+}
+
+void pitchfork_lines(std::ostream& os, const Pitchfork& p, const std::string& in) {
+    os << in << "semi-trivial state " << p.about << " (only " << p.excited << " excited): amplitude of " << p.coordinate << " " << to_string(p.semi_trivial) << "\n";
+    os << in << "  the linearisation of " << p.about.substr(0, p.about.find(' ')) << " there: det " << to_string(p.condition) << ", trace " << to_string(p.trace)
+       << "; the state loses stability to the coupled ones (a pitchfork) where det changes sign\n";
+    if (!p.parameter.empty()) {
+        os << in << "  pitchfork at " << p.parameter << " = ";
+        if (!p.threshold.is_zero()) os << to_string(p.threshold) << (p.threshold_value ? " = " + optional_number(p.threshold_value) : "");
+        else if (p.threshold_value) os << optional_number(p.threshold_value);
+        else os << "(not found)";
+        if (!p.at.empty()) os << " at " << at_text(p.at);
+        os << "\n";
+    }
+    if (!p.saturation.is_zero()) {
+        os << in << "  saturation: on every coupled state the amplitude of " << p.coordinate << " is " << to_string(p.saturation)
+           << (p.saturation_value ? " = " + optional_number(p.saturation_value) : "") << ", whatever " << (p.parameter.empty() ? "the forcing" : p.parameter)
+           << " (past the pitchfork the forced mode stays there and the other grows)\n";
+    }
+    if (!p.note.empty()) os << in << "  note: " << p.note << "\n";
+}
+
+json pitchfork_json(const Pitchfork& p) {
+    json e = {{"about", p.about}, {"excited", p.excited}, {"coordinate", p.coordinate}, {"semi_trivial_amplitude", to_string(p.semi_trivial)},
+              {"condition", to_string(p.condition)}, {"trace", to_string(p.trace)}};
+    e["parameter"] = p.parameter.empty() ? json(nullptr) : json(p.parameter);
+    e["threshold"] = p.threshold.is_zero() ? json(nullptr) : json(to_string(p.threshold));
+    e["threshold_value"] = p.threshold_value ? json(*p.threshold_value) : json(nullptr);
+    e["saturation"] = p.saturation.is_zero() ? json(nullptr) : json(to_string(p.saturation));
+    e["saturation_value"] = p.saturation_value ? json(*p.saturation_value) : json(nullptr);
+    e["at"] = json::object();
+    for (const auto& [k, v] : p.at) e["at"][k] = to_string(v);
+    if (!p.note.empty()) e["note"] = p.note;
+    return e;
 }
 
 void response_lines(std::ostream& os, const FrequencyResponse& r, const std::string& in) {
@@ -129,6 +176,11 @@ json fixed_point_json(const FixedPoint& fp, int order) {
     if (!fp.at.empty()) {
         e["at"] = json::object();
         for (const auto& [k, value] : fp.at) e["at"][k] = to_string(value);
+    }
+    if (!fp.kind.empty()) {
+        e["kind"] = fp.kind;
+        e["copies"] = fp.copies;
+        if (!fp.note.empty()) e["note"] = fp.note;
     }
     return e;
 }
@@ -210,6 +262,8 @@ std::string format_text(const Analysis& a, const std::string& title) {
         os << "  none computed\n";
     }
     fixed_point_lines(os, a.fixed_points, "  ");
+    if (!a.pitchforks.empty()) os << "\nPitchforks and saturation (closed form)\n";
+    for (const auto& p : a.pitchforks) pitchfork_lines(os, p, "  ");
     for (const auto& r : a.frequency_response) {
         os << "\nFrequency response (the phase eliminated from the fixed points; " << r.amplitude << " = " << to_string(r.amplitude_scale) << "*"
            << a.polar.radius[0] << ", the amplitude of " << r.coordinate << ")\n";
@@ -353,6 +407,10 @@ json to_json(const Analysis& a) {
     }
     j["fixed_points"] = json::array();
     for (const auto& fp : a.fixed_points) j["fixed_points"].push_back(fixed_point_json(fp, 1));
+    if (!a.pitchforks.empty()) {
+        j["pitchforks"] = json::array();
+        for (const auto& p : a.pitchforks) j["pitchforks"].push_back(pitchfork_json(p));
+    }
     j["frequency_response"] = json::array();
     for (const auto& r : a.frequency_response) j["frequency_response"].push_back(response_json(r, 1));
     j["limit_cycles"] = json::array();
