@@ -51,7 +51,8 @@ endif()
 # test_trust_cache runs `secular certify` on planted, damaged and shared caches; test_trust_certify
 # runs `secular certify` (its options, exit statuses).
 foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
-                  test_trust_inputs test_trust_inject test_functions test_sweeps test_figures_journal test_messages test_taylor)
+                  test_trust_inputs test_trust_inject test_functions test_sweeps test_figures_journal test_messages test_taylor
+                  test_continuation2)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
