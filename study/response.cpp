@@ -971,7 +971,12 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     // enhanced text; user text, quoted.
     const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
     g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote("amplitude of " + label(out.coordinate)) << "\n";
-    g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [0:" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
+    // A branch at amplitude 0 (a semi-trivial state, rest inside a tongue) would lie on the frame:
+    // the y range then starts a little below 0.
+    bool at_zero = false;
+    for (const auto& b : out.branches)
+        for (const auto& p : b.points) at_zero = at_zero || p.amplitude <= 1e-12 * top;
+    g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [" << (at_zero ? -0.03 * top : 0.0) << ":" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
     if (axis) {
         // The mapping in the label: "forcing frequency 1 + 0.05σ".
         const std::string mapping = num(axis->at_zero, 6) + (axis->slope < 0 ? " − " : " + ") + num(std::abs(axis->slope), 6) + label(r.parameter);
