@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -28,10 +30,37 @@ struct Polynomial {
     std::vector<std::vector<int>> powers;
 };
 
-bool to_polynomial(const ex& e, const std::vector<GiNaC::realsymbol>& vars, Polynomial& out) {
+// A product of numbers and parameters (one term of an expanded expression, the variables taken
+// out) at the given values: each factor a double, multiplied in ascending order, so that the
+// result does not depend on the order in which GiNaC keeps the factors (it differs between
+// memory layouts, and the last digits of the fixed points did: tests/test_reproducible.cpp).
+std::optional<double> product_at(const ex& c, const GiNaC::exmap& values) {
+    std::vector<double> f;
+    const auto factor = [&](const ex& e) -> bool {
+        const ex v = GiNaC::evalf(e.subs(values, GiNaC::subs_options::no_pattern));
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return false;
+        f.push_back(GiNaC::ex_to<GiNaC::numeric>(v).to_double());
+        return true;
+    };
+    if (GiNaC::is_a<GiNaC::mul>(c)) {
+        for (std::size_t i = 0; i < c.nops(); ++i)
+            if (!factor(c.op(i))) return std::nullopt;
+    } else if (!factor(c)) {
+        return std::nullopt;
+    }
+    std::sort(f.begin(), f.end());
+    double r = 1;
+    for (const double v : f) r *= v;
+    return r;
+}
+
+// e (exact, in the variables and parameters) as a polynomial in the variables at the values:
+// like terms summed in ascending order, the terms sorted by their powers (layout-independent).
+bool to_polynomial(const ex& e, const std::vector<GiNaC::realsymbol>& vars, const GiNaC::exmap& values, Polynomial& out) {
     const ex p = e.expand();
     for (const auto& v : vars)
         if (!p.is_polynomial(v)) return false;
+    std::map<std::vector<int>, std::vector<double>> terms;
     const auto term = [&](const ex& t) {
         std::vector<int> powers;
         ex c = t;
@@ -40,18 +69,25 @@ bool to_polynomial(const ex& e, const std::vector<GiNaC::realsymbol>& vars, Poly
             powers.push_back(d);
             c = c.coeff(v, d);
         }
-        const ex n = GiNaC::evalf(c);
-        if (!GiNaC::is_a<GiNaC::numeric>(n) || !GiNaC::ex_to<GiNaC::numeric>(n).is_real()) return false;
-        out.coefficients.push_back(GiNaC::ex_to<GiNaC::numeric>(n).to_double());
-        out.powers.push_back(std::move(powers));
+        const auto n = product_at(c, values);
+        if (!n) return false;
+        terms[powers].push_back(*n);
         return true;
     };
     if (GiNaC::is_a<GiNaC::add>(p)) {
         for (std::size_t i = 0; i < p.nops(); ++i)
             if (!term(p.op(i))) return false;
-        return true;
+    } else if (!p.is_zero() && !term(p)) {
+        return false;
     }
-    return p.is_zero() || term(p);
+    for (auto& [powers, list] : terms) {
+        std::sort(list.begin(), list.end());
+        double sum = 0;
+        for (const double v : list) sum += v;
+        out.coefficients.push_back(sum);
+        out.powers.push_back(powers);
+    }
+    return true;
 }
 
 double power(double x, int n) {
@@ -273,8 +309,9 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
     std::map<std::string, ex> used;
     const GiNaC::exmap values = values_of(spec, c.rhs, missing, used);
     if (!missing.empty()) {
-        std::string names;
-        for (const auto& m : missing) names += (names.empty() ? "" : ", ") + m;
+        std::string names;  // in the order of the spec's `parameters:` (not of GiNaC's terms, which moves)
+        for (const auto& m : spec.parameters)
+            if (std::find(missing.begin(), missing.end(), m) != missing.end()) names += (names.empty() ? "" : ", ") + m;
         skipped = "a flow of " + std::to_string(n) + " amplitudes has no closed-form fixed points here, and the numerical search needs a value of every parameter: give " +
                   names + " in certify.parameters";
         return out;
@@ -282,7 +319,7 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
     System sys;
     for (const auto& r : c.rhs) {
         Polynomial p;
-        if (!to_polynomial(r.subs(values, GiNaC::subs_options::no_pattern), c.vars, p)) {
+        if (!to_polynomial(r, c.vars, values, p)) {
             skipped = "the slow flow is not a polynomial in the amplitudes (" + to_string(r) + "): the numerical search for its fixed points needs one";
             return out;
         }
@@ -375,7 +412,17 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
         fp.trace = GiNaC::numeric(j.trace());
         fp.determinant = GiNaC::numeric(j.determinant());
         std::vector<std::complex<double>> ev(l.begin(), l.end());
-        std::sort(ev.begin(), ev.end(), [](const auto& a, const auto& b) { return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag(); });
+        // In a fixed order whatever the eigensolver's: by the real part (to 1e-9, so that a pair
+        // of equal real parts is not ordered by rounding), then the size of the imaginary part.
+        double top = 0;
+        for (const auto& v : ev) top = std::max(top, std::abs(v));
+        const double grain = 1e-9 * (1 + top);
+        std::sort(ev.begin(), ev.end(), [grain](const auto& a, const auto& b) {
+            const double ra = std::round(a.real() / grain), rb = std::round(b.real() / grain);
+            if (ra != rb) return ra < rb;
+            if (std::abs(std::abs(a.imag()) - std::abs(b.imag())) > grain) return std::abs(a.imag()) < std::abs(b.imag());
+            return a.imag() < b.imag();
+        });
         for (const auto& v : ev) fp.eigenvalues.push_back(GiNaC::numeric(v.real()) + GiNaC::I * GiNaC::numeric(std::abs(v.imag()) < 1e-14 ? 0.0 : v.imag()));
         std::string zero, on;
         for (std::size_t k = 0; k < n; ++k) {
