@@ -562,6 +562,11 @@ std::vector<std::pair<std::string, ExportValue>> fixed_point_fields(const FixedP
                                                             {"stable", ExportValue::of_flag(fp.stable)},
                                                             {"eigenvalues", ExportValue::list(std::move(eigenvalues))}};
     if (!fp.at.empty()) fields.emplace_back("at", expression_map(fp.at));
+    if (!fp.kind.empty()) {  // a flow of several amplitudes, as the JSON
+        fields.emplace_back("kind", ExportValue::of_text(fp.kind));
+        fields.emplace_back("copies", ExportValue::of_integer(fp.copies));
+        if (!fp.note.empty()) fields.emplace_back("note", ExportValue::of_text(fp.note));
+    }
     return fields;
 }
 
@@ -641,6 +646,26 @@ ExportDocument export_document(const Analysis& a, const std::string& title) {
     ExportSection points{"fixed_points", false, {}};
     for (const auto& fp : a.fixed_points) points.entries.push_back(record(fixed_point_fields(fp, 1)));
     doc.sections.push_back(points);
+    if (!a.pitchforks.empty()) {
+        ExportSection forks{"pitchforks", false, {}};
+        const auto optional = [](const std::optional<double>& v) { return v ? number(*v) : ExportValue::of_flag(std::nullopt); };
+        for (const auto& p : a.pitchforks) {
+            std::vector<std::pair<std::string, ExportValue>> f{{"about", ExportValue::of_text(p.about)},
+                                                               {"excited", ExportValue::of_text(p.excited)},
+                                                               {"coordinate", ExportValue::of_text(p.coordinate)},
+                                                               {"semi_trivial_amplitude", p.semi_trivial},
+                                                               {"condition", p.condition},
+                                                               {"trace", p.trace},
+                                                               {"parameter", p.parameter.empty() ? ExportValue::of_flag(std::nullopt) : ExportValue::of_text(p.parameter)},
+                                                               {"threshold", p.threshold.is_zero() ? ExportValue::of_flag(std::nullopt) : ExportValue(p.threshold)},
+                                                               {"threshold_value", optional(p.threshold_value)},
+                                                               {"saturation", p.saturation.is_zero() ? ExportValue::of_flag(std::nullopt) : ExportValue(p.saturation)},
+                                                               {"saturation_value", optional(p.saturation_value)},
+                                                               {"at", expression_map(p.at)}};
+            forks.entries.push_back(record(f));
+        }
+        doc.sections.push_back(forks);
+    }
     ExportSection responses{"frequency_response", false, {}};
     for (const auto& r : a.frequency_response) responses.entries.push_back(record(response_fields(r, 1)));
     doc.sections.push_back(responses);
