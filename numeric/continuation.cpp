@@ -230,6 +230,7 @@ public:
             t = tn;
             out.z.push_back(z);
             out.t.push_back(t);
+            if (o.inside && !o.inside(z.head(m), z[m])) return out;
             if (iterations <= 3) h = std::min(1.4 * h, h_max_);
             if (travelled > 3 * h_max_ && (z - z0).norm() < std::max(h, 1e-6 * h_max_)) {
                 out.z.push_back(z0);

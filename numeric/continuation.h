@@ -39,6 +39,10 @@ struct ContinuationOptions {
     // polished by Newton there; one that does not converge is dropped). A fold curve's starts
     // are the folds of the one-parameter curves at that value (study/response.cpp).
     std::function<std::vector<Eigen::VectorXd>(double p)> starts_at;
+    // When set, a curve also ends at its first point where this is false (a fold curve whose
+    // other parameter leaves the window of the figure: the upper Duffing fold in (sigma, mu)
+    // runs off as 1/mu^2).
+    std::function<bool(const Eigen::VectorXd& x, double p)> inside;
 };
 
 // stability: +1 all real parts < 0, -1 one > 0, 0 neither (a centre, or a boundary point).

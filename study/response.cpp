@@ -487,8 +487,12 @@ FoldSystem fold_system(const Spec& spec, const SlowSystem& sys, const std::strin
     std::vector<ex> jac;
     for (const auto& f : g)
         for (const auto& v : inputs) jac.push_back(f.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
-    fs.g = std::make_shared<numeric::Lambdified>(g, inputs);
-    fs.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
+    try {
+        fs.g = std::make_shared<numeric::Lambdified>(g, inputs);
+        fs.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
+    } catch (const std::invalid_argument& e) {
+        throw InputError({"--curve", 0, 0}, "the fold condition in " + parameter + " and " + curve + " cannot be evaluated: " + e.what());
+    }
     return fs;
 }
 
@@ -596,6 +600,9 @@ std::vector<FoldCurve> trace_fold_curves(const Analysis& a, const Spec& spec, co
     o.samples = std::max(2, r.curve_samples);
     o.scale = std::max({1.0, std::abs(r.lo), std::abs(r.hi)});
     const auto m = static_cast<Eigen::Index>(fs.m);
+    // The fold curves are followed while P stays within one range's width of its range.
+    const double width = r.hi - r.lo;
+    o.inside = [m, lo = r.lo - width, hi = r.hi + width](const Eigen::VectorXd& z, double) { return z[m] >= lo && z[m] <= hi; };
     o.starts_at = [&](double q) {
         std::vector<Eigen::VectorXd> starts;
         const numeric::ContinuationResult c = numeric::continue_solutions(fixed_curve_problem(fs, q), one);
