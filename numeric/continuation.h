@@ -35,6 +35,14 @@ struct ContinuationOptions {
     double h_max = 0;       // largest arclength step; 0: (hi - lo)/60
     double tol = 1e-11;     // Newton tolerance (relative to 1 + |z|)
     std::size_t max_points = 20000;  // per curve and direction
+    // When set, the start roots at a sample value instead of the scattered search (each is
+    // polished by Newton there; one that does not converge is dropped). A fold curve's starts
+    // are the folds of the one-parameter curves at that value (study/response.cpp).
+    std::function<std::vector<Eigen::VectorXd>(double p)> starts_at;
+    // When set, a curve also ends at its first point where this is false (a fold curve whose
+    // other parameter leaves the window of the figure: the upper Duffing fold in (sigma, mu)
+    // runs off as 1/mu^2).
+    std::function<bool(const Eigen::VectorXd& x, double p)> inside;
 };
 
 // stability: +1 all real parts < 0, -1 one > 0, 0 neither (a centre, or a boundary point).
@@ -56,6 +64,11 @@ struct Fold {
     double p = 0;
     Eigen::VectorXd x;
 };
+
+// Two folds closer than this in (x, p), relative to 1 + |(x, p)|, are the same fold. The folds are
+// refined to about 1e-12 on their curve (bisection on dp/ds), so 1e-6 is far above their error
+// and far below the distance of two folds of one curve that the step size resolves.
+inline constexpr double fold_merge_tolerance = 1e-6;
 
 struct ContinuationResult {
     std::vector<Segment> segments;

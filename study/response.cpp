@@ -113,7 +113,8 @@ int flow_order(const Analysis& a, const Spec& spec, int requested) {
     return requested == 1 ? 1 : carried;
 }
 
-SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order) {
+// `second`: a second parameter left free (the fold curves' Q), an input after the parameter.
+SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, const std::string& parameter, int order, const std::string& second = "") {
     const SourceLocation where{spec.file, 0, 0};
     const bool whole = order > 1;
     const SlowFlow& flow = whole ? a.reconstituted.autonomous : a.autonomous;
@@ -139,6 +140,7 @@ SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, cons
     const GiNaC::realsymbol p = GiNaC::ex_to<GiNaC::realsymbol>(spec.symbols.at(parameter));
     std::vector<ex> inputs(sys.state.begin(), sys.state.end());
     inputs.push_back(p);
+    if (!second.empty()) inputs.push_back(spec.symbols.at(second));
     std::vector<ex> jac;
     for (const auto& f : sys.rhs) {
         for (const auto& v : inputs) jac.push_back(f.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
@@ -147,7 +149,8 @@ SlowSystem slow_system(const Analysis& a, const Spec& spec, const Setup& s, cons
         sys.f = std::make_shared<numeric::Lambdified>(sys.rhs, inputs);
         sys.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
     } catch (const std::invalid_argument& e) {
-        throw InputError(where, std::string("response: the slow flow cannot be evaluated with ") + parameter + " as the only free parameter: " + e.what());
+        throw InputError(where, std::string("response: the slow flow cannot be evaluated with ") + parameter + (second.empty() ? "" : " and " + second) +
+                                    " as the only free parameter" + (second.empty() ? "" : "s") + ": " + e.what());
     }
     return sys;
 }
@@ -460,6 +463,349 @@ std::vector<double> stable_amplitudes_at(const numeric::ContinuationProblem& pb,
     return out;
 }
 
+
+// The two-parameter fold condition: G(x, p; q) = (F(x, p, q), det dF/dx) = 0, with unknowns
+// (x, p) and parameter q, continued by numeric/continuation.h as any one-parameter problem; its
+// turning points in q are the cusps (where the two folds of the one-parameter curves meet).
+struct FoldSystem {
+    std::size_t m = 0;  // of the slow state
+    std::shared_ptr<numeric::Lambdified> g, jacobian;  // inputs x, p, q; g: m + 1 values; jacobian: (m + 1) x (m + 2)
+};
+
+FoldSystem fold_system(const Spec& spec, const SlowSystem& sys, const std::string& parameter, const std::string& curve) {
+    FoldSystem fs;
+    fs.m = sys.dim();
+    if (fs.m > 8) throw InputError({"--curve", 0, 0}, "the fold curves: a slow flow of " + std::to_string(fs.m) + " real states is beyond the determinant's bound of 8");
+    GiNaC::matrix j(static_cast<unsigned>(fs.m), static_cast<unsigned>(fs.m));
+    for (std::size_t r = 0; r < fs.m; ++r)
+        for (std::size_t c = 0; c < fs.m; ++c) j(static_cast<unsigned>(r), static_cast<unsigned>(c)) = sys.rhs[r].diff(sys.state[c]);
+    std::vector<ex> g = sys.rhs;
+    g.push_back(j.determinant().expand());
+    std::vector<ex> inputs(sys.state.begin(), sys.state.end());
+    inputs.push_back(spec.symbols.at(parameter));
+    inputs.push_back(spec.symbols.at(curve));
+    std::vector<ex> jac;
+    for (const auto& f : g)
+        for (const auto& v : inputs) jac.push_back(f.diff(GiNaC::ex_to<GiNaC::symbol>(v)));
+    try {
+        fs.g = std::make_shared<numeric::Lambdified>(g, inputs);
+        fs.jacobian = std::make_shared<numeric::Lambdified>(jac, inputs);
+    } catch (const std::invalid_argument& e) {
+        throw InputError({"--curve", 0, 0}, "the fold condition in " + parameter + " and " + curve + " cannot be evaluated: " + e.what());
+    }
+    return fs;
+}
+
+// G as a problem in (x, p) with parameter q.
+numeric::ContinuationProblem fold_problem(const FoldSystem& fs) {
+    numeric::ContinuationProblem pb;
+    const std::size_t m = fs.m;
+    pb.dim = m + 1;
+    auto in = std::make_shared<std::vector<double>>(m + 2);
+    auto out = std::make_shared<std::vector<double>>((m + 1) * (m + 2));
+    auto g = fs.g;
+    auto jac = fs.jacobian;
+    pb.residual = [g, in, m](const double* z, double q, double* f) {
+        std::copy(z, z + m + 1, in->begin());
+        (*in)[m + 1] = q;
+        (*g)(in->data(), f);
+    };
+    pb.jacobian = [jac, in, out, m](const double* z, double q, double* jz, double* jq) {
+        std::copy(z, z + m + 1, in->begin());
+        (*in)[m + 1] = q;
+        (*jac)(in->data(), out->data());
+        for (std::size_t r = 0; r <= m; ++r) {
+            for (std::size_t c = 0; c <= m; ++c) jz[r * (m + 1) + c] = (*out)[r * (m + 2) + c];
+            jq[r] = (*out)[r * (m + 2) + m + 1];
+        }
+    };
+    return pb;
+}
+
+// F at a fixed q, as the one-parameter problem in p.
+numeric::ContinuationProblem fixed_curve_problem(const FoldSystem& fs, double q) {
+    numeric::ContinuationProblem pb;
+    const std::size_t m = fs.m;
+    pb.dim = m;
+    auto in = std::make_shared<std::vector<double>>(m + 2);
+    auto vals = std::make_shared<std::vector<double>>(m + 1);
+    auto out = std::make_shared<std::vector<double>>((m + 1) * (m + 2));
+    auto g = fs.g;
+    auto jac = fs.jacobian;
+    pb.residual = [g, in, vals, m, q](const double* x, double p, double* f) {
+        std::copy(x, x + m, in->begin());
+        (*in)[m] = p;
+        (*in)[m + 1] = q;
+        (*g)(in->data(), vals->data());
+        std::copy(vals->begin(), vals->begin() + static_cast<std::ptrdiff_t>(m), f);
+    };
+    pb.jacobian = [jac, in, out, m, q](const double* x, double p, double* jx, double* jp) {
+        std::copy(x, x + m, in->begin());
+        (*in)[m] = p;
+        (*in)[m + 1] = q;
+        (*jac)(in->data(), out->data());
+        for (std::size_t r = 0; r < m; ++r) {
+            for (std::size_t c = 0; c < m; ++c) jx[r * m + c] = (*out)[r * (m + 2) + c];
+            jp[r] = (*out)[r * (m + 2) + m];
+        }
+    };
+    return pb;
+}
+
+// "branch point" where [dF/dx dF/dp] is singular too (two branches cross), else "fold".
+std::string fold_kind(const numeric::ContinuationProblem& fixed, const Eigen::VectorXd& x, double p) {
+    const auto m = static_cast<Eigen::Index>(fixed.dim);
+    std::vector<double> jx(fixed.dim * fixed.dim), jp(fixed.dim);
+    fixed.jacobian(x.data(), p, jx.data(), jp.data());
+    Eigen::MatrixXd a(m, m + 1);
+    for (Eigen::Index r = 0; r < m; ++r) {
+        for (Eigen::Index c = 0; c < m; ++c) a(r, c) = jx[static_cast<std::size_t>(r * m + c)];
+        a(r, m) = jp[static_cast<std::size_t>(r)];
+    }
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(a).singularValues();
+    return sv[m - 1] <= 1e-6 * std::max(1.0, sv[0]) ? "branch point" : "fold";
+}
+
+// The fixed points at (p, q): counted (roots from scattered starts), and the stable ones.
+PlaneCount count_at(const FoldSystem& fs, double p, double q, const numeric::ContinuationOptions& o) {
+    const numeric::ContinuationProblem fixed = fixed_curve_problem(fs, q);
+    PlaneCount c{p, q, 0, 0};
+    for (const auto& x : numeric::roots_at(fixed, p, o)) {
+        ++c.fixed_points;
+        if (stability_at(fixed, x, p) > 0) ++c.stable;
+    }
+    return c;
+}
+
+std::vector<FoldCurve> trace_fold_curves(const Analysis& a, const Spec& spec, const Setup& s, const ResponseRequest& r, int order,
+                                         const std::vector<double>& factors, std::vector<std::string>& notes) {
+    if (r.curve == r.parameter) throw InputError({"--curve", 0, 0}, "--curve " + r.curve + ": it is the parameter of the range; give another");
+    const auto& ps = spec.parameters;
+    if (std::find(ps.begin(), ps.end(), r.curve) == ps.end())
+        throw InputError({"--curve", 0, 0}, "--curve " + r.curve + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
+    if (!std::isfinite(r.curve_lo) || !std::isfinite(r.curve_hi) || !(r.curve_lo < r.curve_hi))
+        throw InputError({"--curve", 0, 0}, "the range of " + r.curve + " " + num(r.curve_lo) + ":" + num(r.curve_hi) + " must be finite with LO < HI");
+    Setup free = s;
+    free.numbers.erase(spec.symbols.at(r.curve));
+    const SlowSystem sys = slow_system(a, spec, free, r.parameter, order, r.curve);
+    const FoldSystem fs = fold_system(spec, sys, r.parameter, r.curve);
+    const numeric::ContinuationProblem pb = fold_problem(fs);
+    numeric::ContinuationOptions one;  // the one-parameter curves whose folds start the fold curves
+    one.lo = r.lo;
+    one.hi = r.hi;
+    one.samples = 5;
+    numeric::ContinuationOptions o;
+    o.lo = r.curve_lo;
+    o.hi = r.curve_hi;
+    o.samples = std::max(2, r.curve_samples);
+    o.scale = std::max({1.0, std::abs(r.lo), std::abs(r.hi)});
+    const auto m = static_cast<Eigen::Index>(fs.m);
+    // The fold curves are followed while P stays within one range's width of its range.
+    const double width = r.hi - r.lo;
+    o.inside = [m, lo = r.lo - width, hi = r.hi + width](const Eigen::VectorXd& z, double) { return z[m] >= lo && z[m] <= hi; };
+    o.starts_at = [&](double q) {
+        std::vector<Eigen::VectorXd> starts;
+        const numeric::ContinuationResult c = numeric::continue_solutions(fixed_curve_problem(fs, q), one);
+        for (const auto& f : c.folds) {
+            Eigen::VectorXd z(m + 1);
+            z << f.x, f.p;
+            starts.push_back(z);
+        }
+        return starts;
+    };
+    numeric::ContinuationResult cont;
+    try {
+        cont = numeric::continue_solutions(pb, o);
+    } catch (const std::exception& e) {
+        throw NumericalFailure("response: the fold curves in (" + r.parameter + ", " + r.curve + ") failed: " + e.what());
+    }
+    for (const auto& n : cont.notes) notes.push_back("fold curves: " + n);
+    // The segments of one curve (split where G's own stability changes, which means nothing
+    // here) joined back: each starts where the one before ended.
+    std::vector<std::vector<numeric::CurvePoint>> curves;
+    for (const auto& seg : cont.segments) {
+        if (!curves.empty() && !curves.back().empty() && !seg.points.empty()) {
+            const auto& last = curves.back().back();
+            const auto& first = seg.points.front();
+            if (first.p == last.p && (first.x - last.x).norm() == 0) {
+                curves.back().insert(curves.back().end(), seg.points.begin() + 1, seg.points.end());
+                continue;
+            }
+        }
+        curves.push_back(seg.points);
+    }
+    std::vector<FoldCurve> out;
+    for (const auto& c : curves) {
+        FoldCurve fc;
+        for (const auto& pt : c) {
+            const Eigen::VectorXd x = pt.x.head(m);
+            const double p = pt.x[m];
+            const numeric::ContinuationProblem fixed = fixed_curve_problem(fs, pt.p);
+            fc.points.push_back({p, pt.p, amplitude_of(x, factors), fold_kind(fixed, x, p)});
+            for (const auto& f : cont.folds) {
+                if (std::abs(f.p - pt.p) <= 1e-9 * (1 + std::abs(f.p)) && (f.x - pt.x).norm() <= 1e-9 * (1 + f.x.norm())) {
+                    fc.points.back().kind = "cusp";
+                    fc.cusp = fc.points.back();
+                }
+            }
+        }
+        if (fc.points.size() < 2) continue;
+        if (fc.cusp) {
+            // A point between the two folds: halfway in q from the cusp to the farthest point of
+            // the curve, halfway between the curve's two crossings of that q.
+            double far = fc.cusp->q;
+            for (const auto& pt : fc.points) far = std::abs(pt.q - fc.cusp->q) > std::abs(far - fc.cusp->q) ? pt.q : far;
+            const double q = 0.5 * (fc.cusp->q + far);
+            std::vector<double> at;
+            for (std::size_t i = 0; i + 1 < fc.points.size(); ++i) {
+                const auto& u = fc.points[i];
+                const auto& v = fc.points[i + 1];
+                if ((u.q - q) * (v.q - q) <= 0 && u.q != v.q) at.push_back(u.p + (q - u.q) / (v.q - u.q) * (v.p - u.p));
+            }
+            if (at.size() == 2) fc.inside = count_at(fs, 0.5 * (at[0] + at[1]), q, one);
+        }
+        out.push_back(std::move(fc));
+    }
+    if (out.empty()) notes.push_back("fold curves: no fold of the response in " + r.parameter + " over [" + num(r.lo) + ", " + num(r.hi) + "] at any of " +
+                                     std::to_string(o.samples) + " values of " + r.curve + " in [" + num(r.curve_lo) + ", " + num(r.curve_hi) + "]: no hysteresis there");
+    return out;
+}
+
+nlohmann::ordered_json fold_curves_json(const ResponseRequest& r, const std::vector<FoldCurve>& curves) {
+    const auto point = [&r](const FoldCurvePoint& p) {
+        return nlohmann::ordered_json{{r.parameter, p.p}, {r.curve, p.q}, {"amplitude", p.amplitude}, {"kind", p.kind}};
+    };
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const auto& c : curves) {
+        nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+        for (const auto& p : c.points) pts.push_back(point(p));
+        nlohmann::ordered_json e{{"points", pts}, {"cusp", c.cusp ? point(*c.cusp) : nlohmann::ordered_json(nullptr)}};
+        if (c.inside) {
+            e["inside"] = {{r.parameter, c.inside->p}, {r.curve, c.inside->q}, {"fixed_points", c.inside->fixed_points}, {"stable", c.inside->stable}};
+        } else {
+            e["inside"] = nullptr;
+        }
+        a.push_back(e);
+    }
+    return a;
+}
+
+
+// A state mapped by a sign symmetry of the flow (D_j -> s_j D_j).
+std::vector<double> mirrored(const std::vector<double>& x, const std::vector<int>& s) {
+    std::vector<double> y = x;
+    for (std::size_t j = 0; j < s.size() && 2 * j + 1 < y.size(); ++j) {
+        y[2 * j] *= s[j];
+        y[2 * j + 1] *= s[j];
+    }
+    return y;
+}
+
+bool same_state(const std::vector<double>& a, const std::vector<double>& b, double pa, double pb) {
+    double d = 0, n = 0;
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+        d += (a[k] - b[k]) * (a[k] - b[k]);
+        n += a[k] * a[k];
+    }
+    return std::abs(pa - pb) <= 1e-7 * (1 + std::abs(pa)) && std::sqrt(d) <= 1e-6 * (1 + std::sqrt(n));
+}
+
+std::string flipped_names(const SlowFlow& flow, const std::vector<int>& s) {
+    std::string t;
+    for (std::size_t j = 0; j < s.size() && j < flow.amps.size(); ++j)
+        if (s[j] < 0) t += (t.empty() ? "" : ", ") + flow.amps[j].name + " -> -" + flow.amps[j].name;
+    return t;
+}
+
+// Branches and folds that are the mirror images of others under a sign symmetry of the flow
+// (the absorber's D -> -D: the same physical states, the same amplitudes) are dropped, with a note.
+void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
+    const auto symmetries = sign_symmetries(flow);
+    if (symmetries.empty()) return;
+    std::vector<ResponseBranch> kept;
+    std::size_t dropped = 0;
+    std::string which;
+    for (auto& b : out.branches) {
+        bool mirror = false;
+        for (const auto& k : kept) {
+            for (const auto& s : symmetries) {
+                const auto f = mirrored(b.points.front().state, s), l = mirrored(b.points.back().state, s);
+                const auto& kf = k.points.front();
+                const auto& kl = k.points.back();
+                const bool forward = same_state(f, kf.state, b.points.front().parameter, kf.parameter) && same_state(l, kl.state, b.points.back().parameter, kl.parameter);
+                const bool backward = same_state(f, kl.state, b.points.front().parameter, kl.parameter) && same_state(l, kf.state, b.points.back().parameter, kf.parameter);
+                if ((forward || backward) && b.points.size() > 1) {
+                    mirror = true;
+                    which = flipped_names(flow, s);
+                    break;
+                }
+            }
+            if (mirror) break;
+        }
+        if (mirror) {
+            ++dropped;
+        } else {
+            kept.push_back(std::move(b));
+        }
+    }
+    out.branches = std::move(kept);
+    std::vector<ResponsePoint> folds;
+    for (auto& f : out.folds) {
+        bool mirror = false;
+        for (const auto& g : folds)
+            for (const auto& s : symmetries) mirror = mirror || same_state(mirrored(f.state, s), g.state, f.parameter, g.parameter);
+        if (!mirror) folds.push_back(std::move(f));
+    }
+    const std::size_t fold_copies = out.folds.size() - folds.size();
+    out.folds = std::move(folds);
+    if (dropped > 0 || fold_copies > 0)
+        out.notes.push_back("symmetric copies listed once: " + std::to_string(dropped) + " branch" + (dropped == 1 ? "" : "es") + " and " + std::to_string(fold_copies) + " fold" +
+                            (fold_copies == 1 ? "" : "s") + " are the mirror images (" + which + ") of others, the same steady motions half a period of the flipped amplitude later");
+}
+
+// The refined changes of stability that are not folds, named from the eigenvalue that crosses.
+std::vector<Bifurcation> bifurcations_of(const SlowFlow& flow, const numeric::ContinuationResult& cont, const std::vector<double>& factors) {
+    const auto symmetries = sign_symmetries(flow);
+    std::vector<Bifurcation> out;
+    std::vector<std::pair<double, std::vector<double>>> seen;
+    for (const auto& seg : cont.segments) {
+        for (const auto& pt : seg.points) {
+            if (!pt.boundary || pt.stability != 0) continue;
+            const std::vector<double> x(pt.x.data(), pt.x.data() + pt.x.size());
+            const bool fold = std::any_of(cont.folds.begin(), cont.folds.end(), [&](const numeric::Fold& f) {
+                return same_state(x, std::vector<double>(f.x.data(), f.x.data() + f.x.size()), pt.p, f.p);
+            });
+            bool known = false;
+            for (const auto& [p, y] : seen) {
+                known = known || same_state(x, y, pt.p, p);
+                for (const auto& s : symmetries) known = known || same_state(mirrored(x, s), y, pt.p, p);
+            }
+            if (fold || known) continue;
+            seen.emplace_back(pt.p, x);
+            // The eigenvalue nearest the imaginary axis crosses it here.
+            std::complex<double> crossing = pt.eigenvalues.empty() ? 0.0 : pt.eigenvalues.front();
+            double size = 0;
+            for (const auto& l : pt.eigenvalues) {
+                size = std::max(size, std::abs(l));
+                if (std::abs(l.real()) < std::abs(crossing.real())) crossing = l;
+            }
+            Bifurcation b{pt.p, amplitude_of(pt.x, factors), ""};
+            if (std::abs(crossing.imag()) > 1e-6 * (1 + size)) {
+                b.kind = "Hopf (a complex pair crosses the imaginary axis)";
+            } else {
+                for (const auto& s : symmetries) {
+                    if (b.kind.empty() && same_state(mirrored(x, s), x, pt.p, pt.p))
+                        b.kind = "pitchfork (a real eigenvalue through 0 on the state that " + flipped_names(flow, s) + " fixes: the coupled branches break that symmetry)";
+                }
+                if (b.kind.empty()) b.kind = "branch point (a real eigenvalue through 0)";
+            }
+            out.push_back(std::move(b));
+        }
+    }
+    std::sort(out.begin(), out.end(), [](const auto& u, const auto& v) { return u.parameter < v.parameter; });
+    return out;
+}
+
 nlohmann::ordered_json points_json(const std::vector<ResponsePoint>& pts) {
     nlohmann::ordered_json a = nlohmann::ordered_json::array();
     for (const auto& p : pts) a.push_back({{"parameter", p.parameter}, {"amplitude", p.amplitude}});
@@ -557,7 +903,9 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
         for (const auto& p : b.points) c[k].table.row({p.parameter, p.amplitude});
         c[k].table.gap();
     }
-    auto& bb = add("backbone", "using 1:2 with lines lc rgb '#7b4fa0' lw 2 dt 3", "backbone");
+    // The backbone of the order continued; the first order's, labelled so, where that order has none.
+    const std::string bb_title = out.order <= 1 ? "backbone" : (backbone.order > 1 ? "backbone (order " + std::to_string(backbone.order) + ")" : "backbone (first order)");
+    auto& bb = add("backbone", "using 1:2 with lines lc rgb '#7b4fa0' lw 2 dt 3", bb_title);
     for (const auto& [p, a] : backbone.points) {
         if (p >= x0 && p <= x1) {
             bb.row({p, a});
@@ -567,6 +915,8 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
     }
     auto& folds = add("folds", "using 1:2 with points pt 7 ps 1.6 lc rgb '#d62728'", "fold");
     for (const auto& f : out.folds) folds.row({f.parameter, f.amplitude});
+    auto& bifurcations = add("bifurcations", "using 1:2 with points pt 13 ps 1.8 lc rgb '#2ca02c'", "pitchfork / branch point");
+    for (const auto& b : out.bifurcations) bifurcations.row({b.parameter, b.amplitude});
     if (r.full) {
         auto& up = add("up", "using 1:2 with points pt 8 ps 1.8 lw 1.5 lc rgb '#1f77b4'", "full equations, sweep up");
         for (const auto& p : out.up) up.row({p.parameter, p.amplitude});
@@ -607,7 +957,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     for (const auto* sweep : {&out.up, &out.down}) {
         for (const auto& p : *sweep) top = std::max(top, p.amplitude);
     }
-    Backbone backbone = backbone_of(study.analysis(), s.numbers, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0);
+    Backbone backbone = backbone_of(study.analysis(), s.numbers, r.parameter, out.coordinate, top > 0 ? 1.05 * top : 1.0, out.order);
     if (backbone.peak) {  // drawn up to its peak, where the response curve turns over it
         std::erase_if(backbone.points, [&backbone](const auto& p) { return p.second > backbone.peak->second * 1.001; });
         backbone.points.emplace_back(backbone.peak->first, backbone.peak->second);
@@ -628,7 +978,12 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     // enhanced text; user text, quoted.
     const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
     g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote("amplitude of " + label(out.coordinate)) << "\n";
-    g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [0:" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
+    // A branch at amplitude 0 (a semi-trivial state, rest inside a tongue) would lie on the frame:
+    // the y range then starts a little below 0.
+    bool at_zero = false;
+    for (const auto& b : out.branches)
+        for (const auto& p : b.points) at_zero = at_zero || p.amplitude <= 1e-12 * top;
+    g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [" << (at_zero ? -0.03 * top : 0.0) << ":" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
     if (axis) {
         // The mapping in the label: "forcing frequency 1 + 0.05σ".
         const std::string mapping = num(axis->at_zero, 6) + (axis->slope < 0 ? " − " : " + ") + num(std::abs(axis->slope), 6) + label(r.parameter);
@@ -659,6 +1014,86 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
     out.rendered = rr.ok;
     out.render_message = rr.message;
+}
+
+
+// The fold curves in the (parameter, curve) plane: each curve solid, the cusps red, the region
+// between the two folds that meet at a cusp shaded and labelled with the fixed points counted
+// inside it, and the curve parameter's value of the response figure dashed.
+void write_fold_figure(const Study& study, const ResponseRequest& r, ResponseOutcome& out) {
+    const Spec& spec = study.spec();
+    const std::string stem = "response_" + spec.name + "_fold_curves";
+    fs::create_directories(r.output / "data");
+    const std::vector<std::string> xy{r.parameter, r.curve};
+    std::vector<figures::Curve> c;
+    c.reserve(5);  // the tables below are filled through references into it
+    const auto add = [&c, &xy](const std::string& suffix, const std::string& style, const std::string& title) -> figures::DataTable& {
+        c.push_back({suffix, figures::DataTable(xy), style, title});
+        return c.back().table;
+    };
+    std::string region_title = "between the folds";
+    for (const auto& fc : out.fold_curves) {
+        if (fc.inside) {
+            region_title = (fc.inside->stable >= 2 ? "hysteresis: " : "") + std::to_string(fc.inside->fixed_points) + " fixed points, " +
+                           std::to_string(fc.inside->stable) + " stable";
+            break;
+        }
+    }
+    auto& region = add("region", "using 1:2 with filledcurves closed fc rgb '#9ecae1' fs solid 0.45 noborder", region_title);
+    auto& lines = add("curves", "using 1:2 with lines lc rgb 'black' lw 2", "fold (saddle-node)");
+    auto& branch = add("branch_points", "using 1:2 with points pt 6 ps 1.2 lc rgb '#2ca02c'", "branch point (two branches cross)");
+    auto& cusps = add("cusps", "using 1:2 with points pt 7 ps 1.8 lc rgb '#d62728'", "cusp");
+    const auto value = out.values.find(r.curve);
+    for (const auto& fc : out.fold_curves) {
+        for (const auto& p : fc.points) {
+            lines.row({p.p, p.q});
+            if (p.kind == "branch point") branch.row({p.p, p.q});
+        }
+        lines.gap();
+        if (fc.cusp) {
+            cusps.row({fc.cusp->p, fc.cusp->q});
+            for (const auto& p : fc.points) region.row({p.p, p.q});
+            region.gap();
+        }
+    }
+    if (value != out.values.end()) {
+        auto& level = add("level", "using 1:2 with lines lc rgb '#7f7f7f' lw 1.5 dt 2", "the response figure's " + r.curve + " = " + num(value->second, 4));
+        level.row({r.lo, value->second});
+        level.row({r.hi, value->second});
+    }
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    if (r.size == figures::FigureSize::screen) {
+        g << "set title " << figures::quote("Folds of " + spec.name + " in (" + r.parameter + ", " + r.curve + ")") << " font ',12' noenhanced\n";
+    }
+    const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
+    const double mx = 0.02 * (r.hi - r.lo), my = 0.02 * (r.curve_hi - r.curve_lo);
+    g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote(label(r.curve)) << "\n";
+    g << "set xrange [" << r.lo - mx << ":" << r.hi + mx << "]\nset yrange [" << r.curve_lo - my << ":" << r.curve_hi + my << "]\nset grid lc rgb '#dddddd'\n";
+    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
+      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
+    g << figures::plot_curves(stem, c);
+    for (const auto& curve : c) {
+        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
+        out.files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
+    }
+    // Every point of every fold curve beside the figure, with its kind.
+    std::ostringstream csv;
+    csv << figures::csv_field(r.parameter) << "," << figures::csv_field(r.curve) << ",amplitude,kind,curve\n";
+    csv.precision(10);
+    for (std::size_t k = 0; k < out.fold_curves.size(); ++k)
+        for (const auto& p : out.fold_curves[k].points) csv << p.p << "," << p.q << "," << p.amplitude << "," << figures::csv_field(p.kind) << "," << k << "\n";
+    io::write_file(r.output / (stem + ".csv"), csv.str());
+    out.files.push_back(stem + ".csv");
+    figures::PlotScript script{stem, 1000, 700, g.str()};
+    script.size = r.size;
+    script.formats = r.formats;
+    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    if (!rr.ok && out.rendered) {
+        out.rendered = false;
+        out.render_message = rr.message;
+    }
 }
 
 // What the sweeps check their states against: the continued problem and the amplitude
@@ -860,6 +1295,12 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     }
     for (const auto& f : cont.folds) out.folds.push_back({f.p, amplitude_of(f.x, factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
     std::sort(out.folds.begin(), out.folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+    {
+        const SlowFlow& flow = order > 1 ? a.reconstituted.autonomous : a.autonomous;
+        drop_mirror_images(flow, out);
+        out.bifurcations = bifurcations_of(flow, cont, factors);
+    }
+    if (!r.curve.empty()) out.fold_curves = trace_fold_curves(a, spec, s, r, order, factors, out.notes);
     if (r.full) {
         if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
             throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0 (0: never seed)");
@@ -901,6 +1342,12 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         j["branches"].push_back({{"stable", b.stable ? nlohmann::ordered_json(*b.stable) : nlohmann::ordered_json(nullptr)}, {"points", points_json(b.points)}});
     }
     j["folds"] = points_json(out.folds);
+    j["bifurcations"] = nlohmann::ordered_json::array();
+    for (const auto& b : out.bifurcations) j["bifurcations"].push_back({{"parameter", b.parameter}, {"amplitude", b.amplitude}, {"kind", b.kind}});
+    if (!r.curve.empty()) {
+        j["curve"] = {{"parameter", r.curve}, {"range", {r.curve_lo, r.curve_hi}}};
+        j["fold_curves"] = fold_curves_json(r, out.fold_curves);
+    }
     if (r.full) {
         j["full"] = {{"up", sweep_json(out.up)}, {"down", sweep_json(out.down)}};
         j["jumps"] = {{"up", jump_json(out.up_jump)}, {"down", jump_json(out.down_jump)}};
@@ -914,6 +1361,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     j["notes"] = out.notes;
     if (!r.output.empty()) {
         write_figure(study, s, r, axis, out);
+        if (!r.curve.empty()) write_fold_figure(study, r, out);
         const std::string name = "response_" + spec.name + ".json";
         out.files.push_back(name);
         j["files"] = out.files;
@@ -922,7 +1370,8 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     return out;
 }
 
-Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max) {
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max,
+                     int order) {
     Backbone b;
     const auto value = [&values](const ex& e, const ex& sym, double at) -> std::optional<double> {
         GiNaC::exmap numbers = values;
@@ -932,9 +1381,11 @@ Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::s
         const double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
         return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
     };
+    constexpr int n = 200;
+    const FrequencyResponse* first = nullptr;
     for (const auto& fr : a.frequency_response) {
         if (fr.parameter != parameter || fr.coordinate != coordinate || fr.backbone.is_zero()) continue;
-        constexpr int n = 200;
+        first = &fr;
         for (int i = 0; i <= n; ++i) {
             const double amp = amplitude_max * i / n;
             if (const auto p = value(fr.backbone, fr.amplitude_symbol, amp)) b.points.emplace_back(*p, amp);
@@ -945,7 +1396,76 @@ Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::s
         }
         break;
     }
-    return b;
+    if (order <= 1 || first == nullptr) return b;
+    // The backbone of the reconstituted flow (order N): its relation has no closed-form backbone
+    // (analyze says so), so d relation/d parameter = 0 is solved by Newton in the parameter at
+    // each amplitude, from the first order's backbone; the peak where the relation vanishes on it.
+    for (const auto& fr : a.reconstituted.frequency_response) {
+        if (fr.parameter != parameter || fr.coordinate != coordinate || fr.relation.is_zero() || !first) continue;
+        const auto it = std::find_if(values.begin(), values.end(), [&](const auto& kv) { return GiNaC::ex_to<GiNaC::symbol>(kv.first).get_name() == parameter; });
+        ex p_sym;
+        for (auto e = fr.relation.preorder_begin(); e != fr.relation.preorder_end(); ++e)
+            if (GiNaC::is_a<GiNaC::symbol>(*e) && GiNaC::ex_to<GiNaC::symbol>(*e).get_name() == parameter) p_sym = *e;
+        if (it != values.end() || !GiNaC::is_a<GiNaC::symbol>(p_sym)) break;
+        const GiNaC::symbol& ps = GiNaC::ex_to<GiNaC::symbol>(p_sym);
+        const ex rel = fr.relation.subs(values, GiNaC::subs_options::no_pattern);
+        const ex d1 = rel.diff(ps), d2 = d1.diff(ps);
+        const auto eval = [&](const ex& e, double amp, double p) -> double {
+            const ex v = GiNaC::evalf(e.subs(GiNaC::exmap{{fr.amplitude_symbol, amp}, {p_sym, p}}, GiNaC::subs_options::no_pattern));
+            return GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real() ? GiNaC::ex_to<GiNaC::numeric>(v).to_double() : NAN;
+        };
+        const auto on_backbone = [&](double amp, double p) -> std::optional<double> {
+            for (int it2 = 0; it2 < 30; ++it2) {
+                const double f = eval(d1, amp, p), df = eval(d2, amp, p);
+                if (!std::isfinite(f) || !std::isfinite(df) || df == 0) return std::nullopt;
+                const double step = f / df;
+                p -= step;
+                if (std::abs(step) < 1e-12 * (1 + std::abs(p))) return p;
+            }
+            return std::nullopt;
+        };
+        Backbone whole;
+        whole.order = order;
+        // From the largest amplitude down, each Newton solve from the last one's parameter: near
+        // a = 0 the eps terms free of a (eps k^2 sigma/2 for forced Duffing) move the order-N
+        // backbone far from the first order's, and it is followed out of the frame there.
+        std::optional<double> last;
+        double previous_amp = 0, previous_rel = NAN;
+        for (int i = n; i >= 1; --i) {
+            const double amp = amplitude_max * i / n;
+            const auto start = last ? last : value(first->backbone, first->amplitude_symbol, amp);
+            if (!start) break;
+            const auto p = on_backbone(amp, *start);
+            if (!p) break;
+            last = p;
+            whole.points.emplace_back(*p, amp);
+            const double r = eval(rel, amp, *p);
+            if (!whole.peak && std::isfinite(previous_rel) && (r > 0) != (previous_rel > 0)) {
+                // Bisection in the amplitude for the peak, on the backbone.
+                double lo = amp, hi = previous_amp, plo = *p, r_lo = r;
+                for (int k = 0; k < 60 && hi - lo > 1e-13 * hi; ++k) {
+                    const double mid = 0.5 * (lo + hi);
+                    const auto pm = on_backbone(mid, plo);
+                    if (!pm) break;
+                    const double rm = eval(rel, mid, *pm);
+                    if ((rm > 0) == (r_lo > 0)) {
+                        lo = mid;
+                        plo = *pm;
+                        r_lo = rm;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                if (const auto pp = on_backbone(0.5 * (lo + hi), plo)) whole.peak = std::make_pair(*pp, 0.5 * (lo + hi));
+            }
+            previous_amp = amp;
+            previous_rel = r;
+        }
+        std::reverse(whole.points.begin(), whole.points.end());
+        if (whole.peak) return whole;
+        break;
+    }
+    return b;  // the first order's: Backbone::order says so
 }
 
 }  // namespace secular

@@ -52,6 +52,11 @@ struct ResponseRequest {
     // A second x axis (at the top) in the physical forcing frequency, the frequency of the
     // equations' explicit time dependence that moves with the parameter (1 + eps*sigma, ...).
     bool physical_axis = false;
+    // The fold curves in the plane (parameter, curve): the two-parameter fold condition
+    // F = 0, det dF/dx = 0 continued in `curve` over [curve_lo, curve_hi]; empty: none.
+    std::string curve;
+    double curve_lo = 0, curve_hi = 1;
+    int curve_samples = 7;  // values of `curve` whose one-parameter folds start the fold curves
     std::function<void(const std::string&)> message;  // progress; may be empty
 };
 
@@ -88,6 +93,35 @@ struct Jump {
     double grid_steps = 0;        // |midpoint - fold| / grid step
 };
 
+// A point of a fold curve: the continued parameter p, the curve's parameter q, the amplitude
+// there, and its kind: "fold" (a saddle-node: dF/dx singular, [dF/dx dF/dp] of full rank),
+// "branch point" (both singular: a pitchfork or transcritical point, where two branches cross),
+// "cusp" (where two folds meet: the fold curve turns in q).
+struct FoldCurvePoint {
+    double p = 0, q = 0, amplitude = 0;
+    std::string kind;
+};
+
+// The fixed points at one point of the (p, q) plane: counted, and the stable ones.
+struct PlaneCount {
+    double p = 0, q = 0;
+    int fixed_points = 0, stable = 0;
+};
+
+// A change of stability on a branch that is not a fold: "pitchfork (...)" where the state is
+// fixed by a sign symmetry of the flow that the branches crossing it break, "branch point" for
+// another real eigenvalue through 0, "Hopf" for a complex pair through the imaginary axis.
+struct Bifurcation {
+    double parameter = 0, amplitude = 0;
+    std::string kind;
+};
+
+struct FoldCurve {
+    std::vector<FoldCurvePoint> points;
+    std::optional<FoldCurvePoint> cusp;
+    std::optional<PlaneCount> inside;   // between the two folds that meet at the cusp
+};
+
 struct ResponseOutcome {
     std::string parameter, coordinate;
     double eps = 0;
@@ -95,6 +129,8 @@ struct ResponseOutcome {
     std::map<std::string, double> values;  // the other parameters
     std::vector<ResponseBranch> branches;
     std::vector<ResponsePoint> folds;
+    std::vector<Bifurcation> bifurcations;
+    std::vector<FoldCurve> fold_curves;  // with a curve parameter
     std::vector<SweepPoint> up, down;  // with full
     std::optional<Jump> up_jump, down_jump;
     double max_distance_to_stable = 0;  // of the sweeps' amplitudes, to the nearest stable branch
@@ -113,11 +149,16 @@ struct ResponseOutcome {
 // backbone(a), where d relation/d parameter = 0) at `values` (the parameters and eps), sampled
 // at 201 amplitudes from 0 to amplitude_max; and its peak. Empty where analyze found none. The
 // response figure draws it; the Python module returns it.
+// With order > 1, the backbone of the reconstituted flow (d relation/d parameter = 0 solved by
+// Newton at each amplitude, the peak by bisection on it), where it has a frequency response;
+// else the first order's (order 1 says which).
 struct Backbone {
     std::vector<std::pair<double, double>> points;  // (parameter, amplitude)
     std::optional<std::pair<double, double>> peak;
+    int order = 1;
 };
-Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max);
+Backbone backbone_of(const Analysis& a, const GiNaC::exmap& values, const std::string& parameter, const std::string& coordinate, double amplitude_max,
+                     int order = 1);
 
 // Throws InputError for a bad request (an unknown parameter, a missing value, an empty range,
 // a slow flow that has no autonomous frame), NumericalFailure when the continuation or a

@@ -52,7 +52,7 @@ endif()
 # runs `secular certify` (its options, exit statuses).
 foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
                   test_trust_inputs test_trust_inject test_functions test_sweeps test_figures_journal test_messages test_taylor
-                  test_atlas test_basins)
+                  test_atlas test_basins test_continuation2)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
