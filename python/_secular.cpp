@@ -321,7 +321,8 @@ std::optional<double> value_at(const GiNaC::ex& e, const GiNaC::exmap& numbers) 
 // branches. Both use analyze's physical amplitude a (the expansion's eps scaling included), the
 // amplitude of the branches.
 py::dict response(const secular::Study& study, const std::string& parameter, double lo, double hi, const std::map<std::string, double>& set,
-                  std::optional<double> eps, const std::string& coordinate, bool full, int points, int samples) {
+                  std::optional<double> eps, const std::string& coordinate, bool full, int points, int samples, const std::string& curve,
+                  double curve_lo, double curve_hi) {
     const EngineLock lock;
     const Interruptible interruptible;
     secular::ResponseRequest request;
@@ -334,6 +335,9 @@ py::dict response(const secular::Study& study, const std::string& parameter, dou
     request.full = full;
     request.points = points;
     request.samples = samples;
+    request.curve = curve;  // the fold curves in (parameter, curve) over [curve_lo, curve_hi]; empty: none
+    request.curve_lo = curve_lo;
+    request.curve_hi = curve_hi;
     request.render = false;
     secular::ResponseOutcome outcome;
     {
@@ -448,7 +452,8 @@ PYBIND11_MODULE(_secular, m) {
     m.def("certify", &certify, py::arg("study"), py::arg("eps") = std::vector<double>{});
     m.def("response", &response, py::arg("study"), py::arg("parameter"), py::arg("lo"), py::arg("hi"),
           py::arg("set") = std::map<std::string, double>{}, py::arg("eps") = py::none(), py::arg("coordinate") = "",
-          py::arg("full") = false, py::arg("points") = 40, py::arg("samples") = 9);
+          py::arg("full") = false, py::arg("points") = 40, py::arg("samples") = 9, py::arg("curve") = "", py::arg("curve_lo") = 0.0,
+          py::arg("curve_hi") = 1.0);
     m.def("compare", &compare, py::arg("study"), py::arg("handwritten"), py::arg("set") = std::vector<std::string>{},
           py::arg("eps") = py::none());
     m.def("simulate", &simulate, py::arg("study"), py::arg("eps") = py::none(), py::arg("set") = std::vector<std::string>{},

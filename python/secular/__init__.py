@@ -288,6 +288,28 @@ class Curve:
         return "<secular.Curve%s: %d points>" % (stable, len(self))
 
 
+class FoldCurve:
+    """A fold curve of `secular response --curve Q:LO:HI` in the plane of two parameters: its
+    points as columns (each parameter by name, amplitude: numpy arrays when numpy is installed),
+    kind (per point: fold, branch point or cusp), cusp (a dict of the JSON's, or None) and inside
+    (the fixed points counted between the folds that meet at the cusp, or None)."""
+
+    def __init__(self, entry, names):
+        points = entry["points"]
+        self.columns = list(names) + ["amplitude"]
+        for column in self.columns:
+            setattr(self, column, _series([p[column] for p in points]))
+        self.kind = [p["kind"] for p in points]
+        self.cusp = entry.get("cusp")
+        self.inside = entry.get("inside")
+
+    def __len__(self):
+        return len(self.kind)
+
+    def __repr__(self):
+        return "<secular.FoldCurve: %d points%s>" % (len(self), ", a cusp" if self.cusp else "")
+
+
 class Response:
     """`secular response` as objects: everything its JSON has (`json`), the curves as numpy
     arrays, and from analyze's frequency response in the same parameter the backbone and the
@@ -297,7 +319,9 @@ class Response:
     with time and settled, with full=True), jumps, backbone (Curve sampled over the branches'
     amplitudes; None where analyze has none) and backbone_expression (parameter = it, in the
     amplitude a), peak ((parameter, amplitude) or None), relation (the frequency-response
-    relation = 0, as text), parameter, coordinate, eps, parameters (the other values), notes."""
+    relation = 0, as text), parameter, coordinate, eps, parameters (the other values), notes;
+    bifurcations (the stability changes that are not folds: dicts of parameter, amplitude, kind)
+    and, with curve=(Q, lo, hi), curve (its name and range) and fold_curves (FoldCurve)."""
 
     def __init__(self, data):
         self.json = _json.loads(data["json"])
@@ -312,6 +336,12 @@ class Response:
             columns = ("parameter", "amplitude", "time", "settled")
             self.full = {direction: Curve(j["full"][direction], columns=columns) for direction in ("up", "down")}
         self.jumps = j.get("jumps")
+        self.bifurcations = list(j.get("bifurcations", []))
+        self.curve = j.get("curve")
+        self.fold_curves = []
+        if self.curve is not None:
+            names = (self.parameter, self.curve["parameter"])
+            self.fold_curves = [FoldCurve(entry, names) for entry in j.get("fold_curves", [])]
         self.notes = list(j.get("notes", []))
         analysis = data.get("analysis", {})
         self.relation = analysis.get("relation")
@@ -328,14 +358,21 @@ class Response:
             self.coordinate, self.parameter, self.range[0], self.range[1], len(self.branches), len(self.folds))
 
 
-def response(study, parameter, lo, hi, set=None, eps=None, coordinate=None, full=False, points=40, samples=9):
+def response(study, parameter, lo, hi, set=None, eps=None, coordinate=None, full=False, points=40, samples=9, curve=None):
     """The response by continuation of the slow flow's fixed points over `parameter` in [lo, hi]
     (as `secular response SPEC --parameter P --range LO:HI`); `set` a dict of the other
     parameters' values (default: the spec's certify section), full=True also sweeps the full
-    equations up and down. A Response."""
+    equations up and down; curve=(Q, lo, hi) also continues the folds in the plane (parameter, Q)
+    over [lo, hi] (`--curve Q:LO:HI`). A Response."""
     values = {str(k): float(v) for k, v in (set or {}).items()}
+    curve_name, curve_lo, curve_hi = "", 0.0, 1.0
+    if curve is not None:
+        try:
+            curve_name, curve_lo, curve_hi = str(curve[0]), float(curve[1]), float(curve[2])
+        except (TypeError, ValueError, IndexError):
+            raise ValueError("curve: a (name, lo, hi) triple, got %r" % (curve,)) from None
     return Response(_secular.response(study, str(parameter), float(lo), float(hi), values, eps, coordinate or "",
-                                      bool(full), int(points), int(samples)))
+                                      bool(full), int(points), int(samples), curve_name, curve_lo, curve_hi))
 
 
 class Comparison:

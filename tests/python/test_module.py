@@ -145,6 +145,32 @@ class ForcedDuffing(unittest.TestCase):
             secular.response(self.study, "beta", 0, 1)
         self.assertIn("unknown parameter", str(bad.exception))
 
+    def test_response_fold_curves(self):
+        # --curve k:0:1 as objects: the JSON is the CLI's, the fold curve's columns are named by
+        # the two parameters, its cusp at sigma = sqrt(3) mu, k = (256 sqrt(3) mu^3/27)^(1/2).
+        values = {"mu": 0.1, "k": 0.5, "alpha": 1}
+        r = secular.response(self.study, "sigma", -1, 3, set=values, curve=("k", 0, 1))
+        cli_json = json.loads(cli("response", SPEC, "--parameter", "sigma", "--range=-1:3", "--set", "mu=0.1", "--set", "k=0.5",
+                                  "--set", "alpha=1", "--curve", "k:0:1", "--format", "json"))
+        self.assertEqual(r.json, cli_json)
+        self.assertEqual(r.curve["parameter"], "k")
+        self.assertEqual(len(r.fold_curves), len(cli_json["fold_curves"]))
+        self.assertGreaterEqual(len(r.fold_curves), 1)
+        curve = r.fold_curves[0]
+        self.assertEqual(curve.columns, ["sigma", "k", "amplitude"])
+        self.assertEqual(list(curve.k), [p["k"] for p in cli_json["fold_curves"][0]["points"]])
+        self.assertEqual(curve.kind, [p["kind"] for p in cli_json["fold_curves"][0]["points"]])
+        self.assertAlmostEqual(curve.cusp["sigma"], 3 ** 0.5 * 0.1, places=7)
+        self.assertAlmostEqual(curve.cusp["k"], (256 * 3 ** 0.5 * 0.1 ** 3 / 27) ** 0.5, places=7)
+        self.assertEqual(curve.inside["fixed_points"], 3)
+        self.assertEqual(r.bifurcations, cli_json["bifurcations"])
+        self.assertEqual(secular.response(self.study, "sigma", -1, 3).fold_curves, [])
+        with self.assertRaises(ValueError) as same:
+            secular.response(self.study, "sigma", -1, 3, curve=("sigma", 0, 1))
+        self.assertIn("it is the parameter of the range", str(same.exception))
+        with self.assertRaises(ValueError):
+            secular.response(self.study, "sigma", -1, 3, curve="k")
+
     def test_compare_handwritten(self):
         right = secular.compare(self.study, handwritten="tests/specs/handwritten/forced_duffing.cpp")
         self.assertTrue(right.agree)
