@@ -183,7 +183,9 @@ class Analysis(_Document):
     flow, real_states, real_states_polar, autonomous, polar, reduced (lists of Eq), invariants
     (dict of Eq) and invariant_origins (dict of {origin, conserved}); fixed_points (dicts:
     values, conditions (Ge(c, 0)), jacobian, trace, determinant, classification, type, stable
-    (True/False/None), eigenvalues, at); limit_cycles (dicts: amplitude, stable, frequency,
+    (True/False/None), eigenvalues, at; of a flow of several amplitudes also kind, copies,
+    note); pitchforks (dicts: parameter, threshold, saturation, semi_trivial_amplitude, ...,
+    their values); limit_cycles (dicts: amplitude, stable, frequency,
     orders, radius, radius_series, exponent, conditions); frequency_response (dicts:
     parameter, amplitude, coordinate, amplitude_scale, relation (= 0), backbone, peak, folds,
     at, note); tongues (dicts: parameter, about, lower, upper, determinant, trace, steps,
