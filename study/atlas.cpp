@@ -86,6 +86,19 @@ std::map<std::string, std::string> set_values(const Spec& spec, const std::vecto
     return out;
 }
 
+void write_map_figure_and_json(const std::filesystem::path& dir, const std::string& name, int width, int height, const std::string& script,
+                               const MapFigure& figure, MapOutcome& out) {
+    figures::PlotScript plot{name, width, height, script};
+    plot.size = figure.size;
+    plot.formats = figure.formats;
+    const figures::RenderResult rr = figures::write_figure(dir, plot, figure.render, out.files);
+    out.rendered = rr.ok;
+    out.render_message = rr.message;
+    out.files.push_back(name + ".json");
+    out.json["files"] = out.files;
+    io::write_file(dir / (name + ".json"), out.json.dump(2) + "\n");
+}
+
 parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& point, const parallel::GridOptions& options, const MapAxis& x,
                           const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys) {
     try {
@@ -330,15 +343,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
               << figures::quote("error = tolerance " + tol + " (edge of validity)");
         }
         g << "\n";
-        figures::PlotScript script{"atlas", 1000, 700, g.str()};
-        script.size = r.figure.size;
-        script.formats = r.figure.formats;
-        const figures::RenderResult rr = figures::write_figure(dir, script, r.figure.render, out.files);
-        out.rendered = rr.ok;
-        out.render_message = rr.message;
-        out.files.push_back("atlas.json");
-        j["files"] = out.files;
-        io::write_file(dir / "atlas.json", j.dump(2) + "\n");
+        map_detail::write_map_figure_and_json(dir, "atlas", 1000, 700, g.str(), r.figure, out);
     }
     return out;
 }

@@ -421,15 +421,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         if (phase_plane && !orbits.empty())
             g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'orbit at leading order (dot: t = 0)'";
         g << "\n";
-        figures::PlotScript script{"basins", 1000, 750, g.str()};
-        script.size = r.figure.size;
-        script.formats = r.figure.formats;
-        const figures::RenderResult rr = figures::write_figure(dir, script, r.figure.render, out.files);
-        out.rendered = rr.ok;
-        out.render_message = rr.message;
-        out.files.push_back("basins.json");
-        j["files"] = out.files;
-        io::write_file(dir / "basins.json", j.dump(2) + "\n");
+        map_detail::write_map_figure_and_json(dir, "basins", 1000, 750, g.str(), r.figure, out);
     }
     return out;
 }

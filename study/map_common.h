@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +22,11 @@ std::string join(const std::vector<std::string>& v);
 // --set P=V items by name (V as text: a number or an expression in eps); a parameter that is
 // one of the axes is refused.
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes);
+
+// The last files of a map in dir: its figure (the gnuplot script NAME.gp, rendered where the
+// request asks, into out.files) and NAME.json (out.json, with the files listed).
+void write_map_figure_and_json(const std::filesystem::path& dir, const std::string& name, int width, int height, const std::string& script,
+                               const MapFigure& figure, MapOutcome& out);
 
 // run_grid, with a point's failure named by its place on the axes as well as its index:
 // "grid point 7: at sigma = 1, eps = 0.05: <why>".

@@ -286,20 +286,6 @@ std::vector<std::vector<int>> sign_symmetries(const SlowFlow& flow) {
     return out;
 }
 
-namespace {
-
-// The linear part in the given amplitudes (degree one in them and their conjugates).
-ex linear_in(const ex& e, const std::vector<const SlowAmplitude*>& amps) {
-    GiNaC::symbol h("h");
-    GiNaC::exmap scale;
-    for (const auto* a : amps) {
-        scale[a->a] = h * a->a;
-        scale[a->ab] = h * a->ab;
-    }
-    return e.subs(scale, GiNaC::subs_options::no_pattern).expand().coeff(h, 1).expand();
-}
-
-}  // namespace
 
 std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Derivation& d, const SlowFlow& flow, const PolarForm& polar, std::string& skipped) {
     std::vector<FixedPoint> out;
@@ -497,7 +483,7 @@ std::vector<Pitchfork> pitchforks(const Spec& spec, const Derivation& d, const S
         pf.semi_trivial = (factor * sqrt((xs * xs + ys * ys).normal())).normal();
         // The zeroed amplitude's linearisation on the semi-trivial state (A = u + I v, linear in u, v).
         const GiNaC::realsymbol u("u"), v("v");
-        const ex lin = linear_in(z_amp.rhs, {&z_amp});
+        const ex lin = linear_part(z_amp.rhs, {&z_amp});
         const GiNaC::exmap zto{{z_amp.a, u + GiNaC::I * v}, {z_amp.ab, u - GiNaC::I * v}};
         const ex f = lin.subs(zto, GiNaC::subs_options::no_pattern).subs(to, GiNaC::subs_options::no_pattern).expand();
         const ex re = flow.positive.real_part(f).expand(), im = flow.positive.imag_part(f).expand();

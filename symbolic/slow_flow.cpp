@@ -348,4 +348,14 @@ SlowFlow apply_frame(const SlowFlow& flow, const RotatingFrame& frame) {
     return out;
 }
 
+GiNaC::ex linear_part(const GiNaC::ex& e, const std::vector<const SlowAmplitude*>& amps) {
+    GiNaC::symbol h("h");
+    GiNaC::exmap scale;
+    for (const auto* a : amps) {
+        scale[a->a] = h * a->a;
+        scale[a->ab] = h * a->ab;
+    }
+    return e.subs(scale, GiNaC::subs_options::no_pattern).expand().coeff(h, 1).expand();
+}
+
 }  // namespace secular

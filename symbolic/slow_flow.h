@@ -91,4 +91,8 @@ struct Monomial {
 };
 std::vector<Monomial> monomials(const GiNaC::ex& e, const SlowFlow& flow);
 
+// The linear part of e in the given amplitudes: its terms of degree one in them and their
+// conjugates together (the linearisation about the state where they vanish).
+GiNaC::ex linear_part(const GiNaC::ex& e, const std::vector<const SlowAmplitude*>& amps);
+
 }  // namespace secular

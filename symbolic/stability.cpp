@@ -191,17 +191,6 @@ std::vector<FixedPoint> fixed_points(const std::vector<RealEquation>& system, co
 
 namespace {
 
-// The linear part (degree one in the given amplitudes) of an expression.
-ex linear_part(const ex& e, const std::vector<const SlowAmplitude*>& amps) {
-    GiNaC::symbol h("h");
-    GiNaC::exmap scale;
-    for (const auto* a : amps) {
-        scale[a->a] = h * a->a;
-        scale[a->ab] = h * a->ab;
-    }
-    return e.subs(scale, GiNaC::subs_options::no_pattern).expand().coeff(h, 1).expand();
-}
-
 // The real 2n x 2n matrix of a linear complex flow dA = alpha A + beta conj(A), A = x + I y.
 GiNaC::matrix real_matrix(const SlowFlow& lin) {
     const std::size_t n = lin.amps.size();
