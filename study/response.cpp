@@ -943,6 +943,23 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
     return c;
 }
 
+// A name as gnuplot enhanced text, from the spec's tex: names (sigma -> σ).
+std::string tex_label(const Spec& spec, const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); }
+
+// The key outside the data, below the plot, in as many columns as it needs; the plot of the
+// curves; and their data beside the figure, each curve as .dat (gnuplot's) and .csv.
+void plot_and_write_curves(std::ostream& g, const ResponseRequest& r, const std::string& stem, const std::vector<figures::Curve>& curves,
+                           std::vector<std::string>& files) {
+    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
+      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
+    g << figures::plot_curves(stem, curves);
+    for (const auto& curve : curves) {
+        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
+        files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
+        files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
+    }
+}
+
 void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, const std::optional<ForcingAxis>& axis, ResponseOutcome& out) {
     const Spec& spec = study.spec();
     const std::string stem = "response_" + spec.name;
@@ -976,7 +993,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     }
     // Axis labels from the spec's TeX names (its `tex:`, else sigma -> σ, delta1 -> δ_1), as
     // enhanced text; user text, quoted.
-    const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
+    const auto label = [&spec](const std::string& name) { return tex_label(spec, name); };
     g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote("amplitude of " + label(out.coordinate)) << "\n";
     // A branch at amplitude 0 (a semi-trivial state, rest inside a tongue) would lie on the frame:
     // the y range then starts a little below 0.
@@ -990,17 +1007,9 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
         g << "set xtics nomirror\nset x2tics\nset x2range [" << axis->at(x0) << ":" << axis->at(x1) << "]\nset x2label "
           << figures::quote("forcing frequency " + mapping) << "\n";
     }
-    // The key outside the data, below the plot, in as many columns as it needs.
-    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
-      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
-    g << figures::plot_curves(stem, curves);
-    // The data beside the figure: each curve as .dat (gnuplot's) and .csv, and every branch
-    // point in one CSV with its stability (1 stable, 0 unstable, NaN neither) and branch.
-    for (const auto& curve : curves) {
-        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
-        out.files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
-        out.files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
-    }
+    plot_and_write_curves(g, r, stem, curves, out.files);
+    // Every branch point in one CSV beside the figure, with its stability (1 stable, 0
+    // unstable, NaN neither) and branch.
     figures::DataTable all({r.parameter, "amplitude", "stable", "branch"});
     for (std::size_t k = 0; k < out.branches.size(); ++k) {
         const auto& b = out.branches[k];
@@ -1066,18 +1075,11 @@ void write_fold_figure(const Study& study, const ResponseRequest& r, ResponseOut
     if (r.size == figures::FigureSize::screen) {
         g << "set title " << figures::quote("Folds of " + spec.name + " in (" + r.parameter + ", " + r.curve + ")") << " font ',12' noenhanced\n";
     }
-    const auto label = [&spec](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); };
+    const auto label = [&spec](const std::string& name) { return tex_label(spec, name); };
     const double mx = 0.02 * (r.hi - r.lo), my = 0.02 * (r.curve_hi - r.curve_lo);
     g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote(label(r.curve)) << "\n";
     g << "set xrange [" << r.lo - mx << ":" << r.hi + mx << "]\nset yrange [" << r.curve_lo - my << ":" << r.curve_hi + my << "]\nset grid lc rgb '#dddddd'\n";
-    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5"
-      << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "") << "\n";
-    g << figures::plot_curves(stem, c);
-    for (const auto& curve : c) {
-        curve.table.write(r.output / "data" / (stem + "_" + curve.suffix + ".dat"));
-        out.files.push_back("data/" + stem + "_" + curve.suffix + ".dat");
-        out.files.push_back("data/" + stem + "_" + curve.suffix + ".csv");
-    }
+    plot_and_write_curves(g, r, stem, c, out.files);
     // Every point of every fold curve beside the figure, with its kind.
     std::ostringstream csv;
     csv << figures::csv_field(r.parameter) << "," << figures::csv_field(r.curve) << ",amplitude,kind,curve\n";
