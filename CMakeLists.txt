@@ -39,7 +39,7 @@ if(SECULAR_STATIC_GINAC AND SECULAR_GINAC_ARCHIVE AND SECULAR_CLN_ARCHIVE AND SE
   target_compile_options(secular_ginac INTERFACE $<TARGET_PROPERTY:PkgConfig::GINAC,INTERFACE_COMPILE_OPTIONS>)
   # Whole, and first on the command line (link options precede the objects): GiNaC's static
   # initialisers (its classes' registrations) then run before ours, as they do when libginac.so
-  # is loaded first; symbolic/canonical_order.cpp installs its print methods into those
+  # is loaded first; symbolic/algebra/canonical_order.cpp installs its print methods into those
   # registrations before main().
   target_link_options(secular_ginac INTERFACE
     "$<$<BOOL:$<TARGET_PROPERTY:SECULAR_STATIC_GINAC>>:LINKER:--whole-archive,${SECULAR_GINAC_ARCHIVE},--no-whole-archive>")
@@ -103,7 +103,7 @@ message(STATUS "secular: MPI ${SECULAR_MPI_FOUND}")
 
 # The tool's version, for --version, reports and the cache key of compiled code.
 add_compile_definitions(SECULAR_VERSION="${PROJECT_VERSION}")
-# The build's read-only cache of compiled code for derivations/ (cli/precompile_tool.cpp).
+# The build's read-only cache of compiled code for derivations/ (tools/precompile_tool.cpp).
 set(SECULAR_PREBUILT_CACHE ${CMAKE_BINARY_DIR}/jit-cache)
 
 add_subdirectory(io)
@@ -112,6 +112,7 @@ add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(study)
 add_subdirectory(paper)
+add_subdirectory(tools)
 add_subdirectory(cli)
 if(SECULAR_FUZZ)
   add_subdirectory(fuzz)

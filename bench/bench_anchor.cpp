@@ -17,9 +17,9 @@
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <boost/numeric/odeint.hpp>
 

@@ -1,13 +1,13 @@
 // Google Benchmark: the generated code of each system (bench/systems.h), from its derivation
 // (made once, outside the timing): codegen::build_model, which simplifies and Horner-forms the
 // right-hand sides, and codegen::emit, which prints them in the canonical order
-// (symbolic/canonical_order.h). The printing of deeply nested Horner forms was exponential in
+// (symbolic/algebra/canonical_order.h). The printing of deeply nested Horner forms was exponential in
 // their depth before the canonical order kept memos: duffing_fifth_order took two minutes.
 //
 //   build/bench/bench_codegen [--benchmark_filter=duffing]
 #include "bench/systems.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <benchmark/benchmark.h>
 

@@ -4,7 +4,7 @@
 //
 //   build/bench/bench_derive [--benchmark_filter=dimer]
 #include "bench/systems.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <benchmark/benchmark.h>
 

@@ -29,10 +29,10 @@
 #include "numeric/generated_registry.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
 #include "numeric/runtime_rhs.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>

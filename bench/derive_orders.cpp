@@ -6,7 +6,7 @@
 //
 //   build/bench/derive_orders [R]
 #include "bench/systems.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,10 +1,10 @@
-// `secular analyze SPEC`: the analysis of the slow flow (symbolic/analysis.h).
+// `secular analyze SPEC`: the analysis of the slow flow (symbolic/analysis/analysis.h).
 #include "cli/commands.h"
 
-#include "symbolic/analysis.h"
-#include "symbolic/analysis_printers.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/printers.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/print/analysis_printers.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/print/printers.h"
 
 #include <ostream>
 

@@ -1,10 +1,10 @@
-// `secular codegen SPEC -o DIR`: the generated C++ of one spec (symbolic/codegen.h), the same
+// `secular codegen SPEC -o DIR`: the generated C++ of one spec (symbolic/codegen/codegen.h), the same
 // files the build generates from derivations/*.yaml (numeric/generated.cmake).
 #include "cli/commands.h"
 
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <filesystem>
 #include <ostream>

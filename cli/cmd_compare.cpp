@@ -8,8 +8,8 @@
 #include "numeric/compare.h"
 #include "paper/paper.h"
 #include "study/handwritten.h"
-#include "symbolic/codegen.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/spec/spec.h"
 
 #include <algorithm>
 #include <cmath>

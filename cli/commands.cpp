@@ -1,10 +1,10 @@
 #include "cli/commands.h"
 
-#include "symbolic/derivation.h"
-#include "symbolic/export_printers.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/printers.h"
-#include "symbolic/spec.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/print/export_printers.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/print/printers.h"
+#include "symbolic/spec/spec.h"
 #include "numeric/jit/compiled_system.h"
 
 #include <nlohmann/json.hpp>

@@ -6,7 +6,7 @@
 #include "numeric/gnuplot.h"
 #include "study/failure.h"
 #include "study/study.h"
-#include "symbolic/error_order.h"
+#include "symbolic/analysis/error_order.h"
 
 #include <nlohmann/json.hpp>
 

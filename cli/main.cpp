@@ -10,8 +10,8 @@
 #include "io/standard_output.h"
 #include "numeric/integrator.h"
 #include "parallel/cluster.h"
-#include "symbolic/canonical_order.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/algebra/canonical_order.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <CLI/CLI.hpp>
 
@@ -251,7 +251,7 @@ private:
 }  // namespace
 
 int main(int argc, char** argv) {
-    secular::install_canonical_printing();  // the same text on every run and build (symbolic/canonical_order.h)
+    secular::install_canonical_printing();  // the same text on every run and build (symbolic/algebra/canonical_order.h)
     // Under mpirun: the ranks (MPI_Init_thread here, MPI_Finalize when it goes), before our
     // signal handlers so that ours are the ones installed.
     std::unique_ptr<secular::parallel::Cluster> cluster;

@@ -1,6 +1,6 @@
 #include "cli/options.h"
 
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <cmath>
 #include <exception>

@@ -2,7 +2,7 @@
 // (YAML, the structure, the kinds, every expression's syntax).
 #include "fuzz/fuzz_common.h"
 
-#include "symbolic/claims.h"
+#include "symbolic/spec/claims.h"
 
 #include <filesystem>
 

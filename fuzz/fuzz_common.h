@@ -2,7 +2,7 @@
 // expected outcome while any other exception is a finding.
 #pragma once
 
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <cstddef>
 #include <cstdint>

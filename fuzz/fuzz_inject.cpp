@@ -18,9 +18,9 @@
 // folder (backquotes, $(...), system(), os.system, Run[], line ends, backslash-newline, comment
 // closers, U+2028); that it never appears is checked after every input.
 // Input: byte 0 = n, bytes 1..n = "parameter,specname" (either may be empty), the rest the title.
-#include "symbolic/codegen.h"
-#include "symbolic/export_printers.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/print/export_printers.h"
+#include "symbolic/spec/spec.h"
 #include "numeric/gnuplot.h"
 
 #include <fcntl.h>

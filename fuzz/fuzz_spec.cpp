@@ -2,7 +2,7 @@
 // (YAML, the structure, every expression scanned and parsed by GiNaC, the checks).
 #include "fuzz/fuzz_common.h"
 
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     return secular::fuzz::run(data, size, [](const std::string& text) {

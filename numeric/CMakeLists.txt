@@ -6,7 +6,7 @@ file(GLOB SECULAR_NUMERIC_SOURCES CONFIGURE_DEPENDS
 # The headers that generated code includes, embedded for run-time compilation, and the build
 # id that stamps cached libraries (numeric/jit/embed.cmake): it changes with the generator.
 set(SECULAR_JIT_HEADERS numeric/generated_registry.h numeric/integrator.h numeric/ode_system.h numeric/dop853.h numeric/taylor.h)
-set(SECULAR_JIT_GENERATOR ${PROJECT_SOURCE_DIR}/symbolic/*.cpp ${PROJECT_SOURCE_DIR}/symbolic/*.h)
+set(SECULAR_JIT_GENERATOR ${PROJECT_SOURCE_DIR}/symbolic/*/*.cpp ${PROJECT_SOURCE_DIR}/symbolic/*/*.h)
 file(GLOB SECULAR_JIT_GENERATOR_FILES CONFIGURE_DEPENDS ${SECULAR_JIT_GENERATOR})
 set(SECULAR_JIT_HEADER_FILES)
 foreach(h IN LISTS SECULAR_JIT_HEADERS)

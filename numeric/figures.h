@@ -3,7 +3,7 @@
 // For each spec, the figure tasks come from the first driver (FiguresOptions::drivers) that
 // knows the system: a paper's figure drivers (paper/figures/paper_figures.h) compute its
 // figures from the DERIVED objects (the amplitude equations and their polar/reduced forms,
-// the invariants and fixed points of symbolic/analysis.h) and the full equations integrated
+// the invariants and fixed points of symbolic/analysis/analysis.h) and the full equations integrated
 // numerically. Each figure panel gets:
 //   LABEL_PANEL.png, LABEL_PANEL.svg   the images (gnuplot, pngcairo 1000x700 and svg)
 //   LABEL_PANEL.gp                     the gnuplot script (run from the output folder)

@@ -4,8 +4,8 @@
 #include "io/interrupt.h"
 #include "io/output_file.h"
 
-#include "symbolic/multiple_scales.h"
-#include "symbolic/slow_flow.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <atomic>

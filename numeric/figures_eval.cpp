@@ -1,6 +1,6 @@
 #include "numeric/figures_eval.h"
 
-#include "symbolic/canonical_order.h"
+#include "symbolic/algebra/canonical_order.h"
 
 #include <array>
 #include <cmath>
@@ -61,7 +61,7 @@ void CompiledExpr::emit(const GiNaC::ex& e, const std::vector<GiNaC::ex>& variab
         return;
     }
     if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-        // In canonical order, not GiNaC's (which follows addresses, symbolic/canonical_order.h):
+        // In canonical order, not GiNaC's (which follows addresses, symbolic/algebra/canonical_order.h):
         // the rounding of a sum depends on its order, and a figure's data must be the same on
         // every run, byte for byte.
         const std::vector<GiNaC::ex> operands = secular::canonical_operands(e);

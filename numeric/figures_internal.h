@@ -12,9 +12,9 @@
 #include "numeric/figures_eval.h"
 #include "numeric/gnuplot.h"
 #include "numeric/integrator.h"
-#include "symbolic/analysis.h"
-#include "symbolic/derivation.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/spec/spec.h"
 
 #include <chrono>
 #include <complex>

@@ -1,14 +1,11 @@
-# Code generated from derivations/*.yaml at build time (symbolic/codegen.h), into
+# Code generated from derivations/*.yaml at build time (symbolic/codegen/codegen.h), into
 # ${CMAKE_BINARY_DIR}/generated/ (never committed), compiled into secular_generated, which the
 # tests of the generator and the benchmarks link. The tool itself compiles generated code at
 # run time (numeric/jit/); it does not link this library. A change to a spec (or to the
 # generator) regenerates and rebuilds.
 #
-# The generator is a small tool linking only secular_symbolic, so there is no cycle with the
-# `secular` executable, which links secular_numeric.
-add_executable(secular_codegen_tool ${PROJECT_SOURCE_DIR}/cli/codegen_tool.cpp)
-target_link_libraries(secular_codegen_tool PRIVATE secular_symbolic)
-target_compile_options(secular_codegen_tool PRIVATE ${SECULAR_WARNINGS})
+# The generator is a small tool linking only secular_symbolic (tools/codegen_tool.cpp), so
+# there is no cycle with the `secular` executable, which links secular_numeric.
 
 set(SECULAR_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 file(GLOB SECULAR_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/derivations/*.yaml)

@@ -1,4 +1,4 @@
-// The interface the generated code implements (symbolic/codegen.h writes it, CMake compiles
+// The interface the generated code implements (symbolic/codegen/codegen.h writes it, CMake compiles
 // it from derivations/*.yaml at build time, numeric/generated.cmake).
 //
 // Each system is described by a constant GeneratedSystem: its parameters (the small

@@ -1,6 +1,6 @@
 #include "numeric/lambdify.h"
 
-#include "symbolic/canonical_order.h"
+#include "symbolic/algebra/canonical_order.h"
 
 #include <cmath>
 #include <map>
@@ -57,7 +57,7 @@ void Lambdified::compile(const GiNaC::ex& e, const GiNaC::exmap& index) {
         return;
     }
     if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
-        // In canonical order, not GiNaC's (which follows addresses, symbolic/canonical_order.h):
+        // In canonical order, not GiNaC's (which follows addresses, symbolic/algebra/canonical_order.h):
         // the rounding of a sum depends on its order, and must be the same on every run.
         const std::vector<GiNaC::ex> operands = canonical_operands(e);
         for (const auto& o : operands) compile(o, index);

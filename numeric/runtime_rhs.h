@@ -11,7 +11,7 @@
 #pragma once
 
 #include "numeric/ode_system.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <ginac/ginac.h>
 

@@ -1,5 +1,5 @@
 // A Taylor-series integrator (the approach of Jorba & Zou's taylor and of heyoka) for the
-// flows the code generator emits: symbolic/codegen.cpp writes, beside each flow's right-hand
+// flows the code generator emits: symbolic/codegen/codegen.cpp writes, beside each flow's right-hand
 // side, the recurrences of its Taylor coefficients over the expression's DAG (sums, Cauchy
 // products, powers, sin/cos, sinh/cosh, exp and log as coupled recurrences), a function
 // jet(t, y, order, w) that fills row i of w (stride taylor_detail::coefficients) with the

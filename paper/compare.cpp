@@ -4,7 +4,7 @@
 #include "paper/paper.h"
 
 #include "paper/handwritten/handwritten.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <algorithm>
 #include <cmath>

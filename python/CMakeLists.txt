@@ -1,6 +1,6 @@
 # `import secular`: a pybind11 extension (_secular) over the library the CLI uses
 # (study/), and a small pure-Python package around it that turns expressions into SymPy
-# objects (through the sympy printer of symbolic/export_printers.h) and time series into
+# objects (through the sympy printer of symbolic/print/export_printers.h) and time series into
 # numpy arrays when numpy is installed. Both land in build/python/secular/, so that
 # PYTHONPATH=build/python makes `import secular` work from the build tree.
 set(SECULAR_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/secular)

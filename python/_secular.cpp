@@ -1,6 +1,6 @@
 // _secular: the extension under `import secular` (python/secular/__init__.py), thin over the
 // library the CLI uses (study/). Expressions cross as SymPy source text from the sympy print
-// context (symbolic/export_printers.h) with a table of their symbols, which the Python
+// context (symbolic/print/export_printers.h) with a table of their symbols, which the Python
 // package sympifies; results the CLI prints as JSON cross as that JSON's text, so that the
 // two never disagree.
 #include "io/interrupt.h"
@@ -10,9 +10,9 @@
 #include "study/response.h"
 #include "study/simulation.h"
 #include "study/study.h"
-#include "symbolic/analysis_printers.h"
-#include "symbolic/export_printers.h"
-#include "symbolic/printers.h"
+#include "symbolic/print/analysis_printers.h"
+#include "symbolic/print/export_printers.h"
+#include "symbolic/print/printers.h"
 
 #include <cmath>
 #include <pybind11/pybind11.h>

@@ -5,7 +5,7 @@
 #include "study/map_common.h"
 #include "study/response.h"
 #include "study/simulation.h"
-#include "symbolic/ginac_util.h"
+#include "symbolic/algebra/ginac_util.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,11 +3,11 @@
 #include "io/digest.h"
 #include "parallel/cluster.h"
 #include "study/simulation.h"
-#include "symbolic/codegen.h"
-#include "symbolic/frequencies.h"
-#include "symbolic/harmonics.h"
-#include "symbolic/printers.h"
-#include "symbolic/stated_equations.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/frequencies.h"
+#include "symbolic/engine/harmonics.h"
+#include "symbolic/print/printers.h"
+#include "symbolic/engine/stated_equations.h"
 
 #include <algorithm>
 #include <cmath>

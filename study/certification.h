@@ -1,7 +1,7 @@
 // The certification of one study: its amplitude equations against its full equations over the
 // spec's sequence of epsilon (numeric/certify.h), on the spec's code compiled at run time
 // (numeric/jit/), with the order predicted by carrying the expansion one order further
-// (symbolic/error_order.h).
+// (symbolic/analysis/error_order.h).
 #pragma once
 
 #include "numeric/certify.h"
@@ -26,7 +26,7 @@ struct CertifyOptions {
     // none: the spec's certify.tolerance, else numeric::certify_default_max_error.
     std::optional<double> tolerance;
     SourceLocation tolerance_where{"--tolerance", 0, 0};
-    // Stated amplitude equations (symbolic/stated_equations.h) certified in place of the
+    // Stated amplitude equations (symbolic/engine/stated_equations.h) certified in place of the
     // derived ones; empty: the derived ones.
     std::filesystem::path amplitude_equations;
     // The integration method of both runs (numeric/integrator.h; "taylor": numeric/taylor.h,
@@ -70,7 +70,7 @@ struct CertifyOutcome {
     // the cache): the spec's code, or that of the stated amplitude equations.
     std::vector<std::string> code_notes;
     // Near-resonances of the frequencies' values at the certify parameters (symbolic or
-    // irrational frequencies: symbolic/frequencies.h near_resonances), in the order found.
+    // irrational frequencies: symbolic/engine/frequencies.h near_resonances), in the order found.
     std::vector<std::string> warnings;
 };
 

@@ -7,9 +7,9 @@
 #include "numeric/jit/compiled_system.h"
 #include "parallel/cluster.h"
 #include "parallel/grid.h"
-#include "symbolic/analysis.h"
-#include "symbolic/derivation.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/spec/spec.h"
 
 #include <filesystem>
 #include <new>

@@ -1,12 +1,12 @@
 #include "study/floquet.h"
 
-#include "symbolic/frequencies.h"
+#include "symbolic/engine/frequencies.h"
 
 #include "io/output_file.h"
 #include "numeric/floquet_system.h"
 #include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
-#include "symbolic/ginac_util.h"
+#include "symbolic/algebra/ginac_util.h"
 
 #include <algorithm>
 #include <cmath>

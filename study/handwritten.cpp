@@ -4,7 +4,7 @@
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
 #include "study/simulation.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <algorithm>
 #include <cmath>

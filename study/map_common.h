@@ -3,7 +3,7 @@
 
 #include "parallel/grid.h"
 #include "study/atlas.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <nlohmann/json.hpp>
 

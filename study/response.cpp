@@ -7,7 +7,7 @@
 #include "numeric/generated_integrate.h"
 #include "numeric/gnuplot.h"
 #include "numeric/lambdify.h"
-#include "symbolic/ginac_util.h"
+#include "symbolic/algebra/ginac_util.h"
 #include "study/seed.h"
 #include "study/simulation.h"
 #include "symbolic/verify/internal.h"

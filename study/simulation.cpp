@@ -3,7 +3,7 @@
 // monitored when the system is conservative (numeric/energy.h).
 #include "study/simulation.h"
 
-#include "symbolic/frequencies.h"
+#include "symbolic/engine/frequencies.h"
 
 #include "numeric/energy.h"
 #include "numeric/generated_integrate.h"
@@ -11,8 +11,8 @@
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
 #include "numeric/runtime_rhs.h"
-#include "symbolic/spec.h"
-#include "symbolic/expression_reader.h"
+#include "symbolic/spec/spec.h"
+#include "symbolic/algebra/expression_reader.h"
 #include "study/seed.h"
 
 #include <ginac/ginac.h>

@@ -2,7 +2,7 @@
 
 #include "io/digest.h"
 #include "parallel/cluster.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <optional>
 

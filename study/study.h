@@ -2,7 +2,7 @@
 //
 //     auto s = Study::load("my.yaml");
 //     certify(s, {});            // study/certification.h
-//     s.analysis();              // symbolic/analysis.h
+//     s.analysis();              // symbolic/analysis/analysis.h
 //
 // The spec is read and validated once; the derivation, the analysis, the predicted order of
 // the certification error and the compiled code (numeric/jit/) are computed on first use and
@@ -12,12 +12,12 @@
 #pragma once
 
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/analysis.h"
-#include "symbolic/derivation.h"
-#include "symbolic/error_order.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/analysis/error_order.h"
+#include "symbolic/engine/multiple_scales.h"
 #include "symbolic/prepared.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <filesystem>
 #include <memory>

@@ -2,9 +2,9 @@
 // derive a spec, parse an expected expression in its symbols, compare exactly.
 #pragma once
 
-#include "symbolic/expression_reader.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/algebra/expression_reader.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>

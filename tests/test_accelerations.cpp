@@ -1,5 +1,5 @@
 // Second derivatives on the right-hand side (issue 22, part 3): the loader solves the equations
-// for the accelerations exactly (symbolic/accelerations.h), the engine expands the solved
+// for the accelerations exactly (symbolic/spec/accelerations.h), the engine expands the solved
 // equations, certify integrates them.
 //
 // Before the change every spec here was refused at its first diff(q,t,2) ("malformed
@@ -11,7 +11,7 @@
 #include "shell.h"
 #include "study/certification.h"
 #include "study/study.h"
-#include "symbolic/accelerations.h"
+#include "symbolic/spec/accelerations.h"
 
 #include <gtest/gtest.h>
 

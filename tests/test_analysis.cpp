@@ -1,10 +1,10 @@
-// The analysis of slow flows (symbolic/analysis.h) on the paper's systems and on
+// The analysis of slow flows (symbolic/analysis/analysis.h) on the paper's systems and on
 // textbook systems with known answers: tongues, frames, invariants, fixed points.
-#include "symbolic/analysis.h"
-#include "symbolic/expression_reader.h"
-#include "symbolic/analysis_printers.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/algebra/expression_reader.h"
+#include "symbolic/print/analysis_printers.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// symbolic/canonical_order.h: the print methods format as GiNaC's do, and order by structure.
-#include "symbolic/canonical_order.h"
-#include "symbolic/ginac_util.h"
+// symbolic/algebra/canonical_order.h: the print methods format as GiNaC's do, and order by structure.
+#include "symbolic/algebra/canonical_order.h"
+#include "symbolic/algebra/ginac_util.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // End-to-end tests of the built `secular` executable: exit statuses, messages, JSON.
 #include "shell.h"
-#include "symbolic/expression_reader.h"
+#include "symbolic/algebra/expression_reader.h"
 #include <ginac/ginac.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -739,7 +739,7 @@ namespace {
 
 TEST(Cli, TheSameSpecPrintsTheSameTextOnEveryRun) {
     // GiNaC orders terms by hashes seeded with addresses; secular prints them in an order of
-    // its own (symbolic/canonical_order.h), so runs agree to the byte.
+    // its own (symbolic/algebra/canonical_order.h), so runs agree to the byte.
     const Result first = secular("derive derivations/dimer_sliding.yaml");
     ASSERT_EQ(first.status, 0) << first.err;
     for (int run = 0; run < 3; ++run) {

@@ -1,4 +1,4 @@
-// Code generation (symbolic/codegen.h) and the code generated at build time from
+// Code generation (symbolic/codegen/codegen.h) and the code generated at build time from
 // derivations/*.yaml (numeric/generated_registry.h):
 //  - check_*: the compiled functions against GiNaC's evaluation of the symbolic model, and
 //    of the derivation itself, at random points (fixed seeds) to ~1e-13; Jacobians also
@@ -10,9 +10,9 @@
 //    gradient is minus the force;
 //  - every textbook spec goes through the generator (real expressions, printable).
 #include "numeric/generated_registry.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>

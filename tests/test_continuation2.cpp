@@ -20,8 +20,8 @@
 #include "numeric/continuation.h"
 #include "study/response.h"
 #include "study/study.h"
-#include "symbolic/analysis.h"
-#include "symbolic/ginac_util.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/algebra/ginac_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Unit-level behaviour of the multiple-scales engine (symbolic/multiple_scales.h) on small
+// Unit-level behaviour of the multiple-scales engine (symbolic/engine/multiple_scales.h) on small
 // specs written inline: what it rejects and how it says so, its self-checks, rotors without an
 // initial rate, rational base frequencies, and the reality of the corrections.
 //

@@ -1,9 +1,9 @@
-// The predicted order of the error of amplitude equations (symbolic/error_order.h): the
+// The predicted order of the error of amplitude equations (symbolic/analysis/error_order.h): the
 // expansion carried further, in the spec's own step of time scales, and the first omitted
 // scale with a nonzero equation.
-#include "symbolic/error_order.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/error_order.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 

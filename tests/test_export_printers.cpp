@@ -1,6 +1,6 @@
-// The SymPy, Mathematica and Maple print contexts (symbolic/export_printers.h) on single
+// The SymPy, Mathematica and Maple print contexts (symbolic/print/export_printers.h) on single
 // expressions; whole files are tested end to end by tests/python/test_formats.py.
-#include "symbolic/export_printers.h"
+#include "symbolic/print/export_printers.h"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +47,7 @@ TEST(ExportPrinters, PowersRootsAndQuotients) {
     EXPECT_EQ(sympy(GiNaC::pow(x, -2)), "1/x**2");
     EXPECT_EQ(mathematica(GiNaC::sqrt(x)), "Sqrt[x]");
     EXPECT_EQ(sympy(GiNaC::sqrt(x)), "sqrt(x)");
-    EXPECT_EQ(sympy(GiNaC::pow(1 + x, 2)), "(1 + x)**2");  // a sum's number first (symbolic/canonical_order.h)
+    EXPECT_EQ(sympy(GiNaC::pow(1 + x, 2)), "(1 + x)**2");  // a sum's number first (symbolic/algebra/canonical_order.h)
     EXPECT_EQ(sympy(GiNaC::pow(-x, 3)), "-x**3");
     EXPECT_EQ(sympy(GiNaC::pow(GiNaC::conjugate(A), 3)), "conjugate(A)**3");
     EXPECT_EQ(mathematica(GiNaC::pow(GiNaC::conjugate(A), 3)), "Conjugate[A]^3");
@@ -66,7 +66,7 @@ TEST(ExportPrinters, FloatsAndComplexNumbers) {
     EXPECT_EQ(sympy(GiNaC::numeric(2.0)), "2.0");
     EXPECT_EQ(sympy(GiNaC::numeric(1, 2) + GiNaC::numeric(3, 2) * GiNaC::I), "Rational(1, 2) + Rational(3, 2)*I");
     EXPECT_EQ(sympy(-GiNaC::I * x), "-I*x");
-    // Constants before symbols, in every build (symbolic/canonical_order.h).
+    // Constants before symbols, in every build (symbolic/algebra/canonical_order.h).
     EXPECT_EQ(mathematica(GiNaC::Pi * x), "Pi x");
     EXPECT_EQ(sympy(GiNaC::Pi * x), "pi*x");
 }

@@ -5,7 +5,7 @@
 #include "numeric/floquet.h"
 #include "paper/floquet_families.h"
 
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 
@@ -183,8 +183,8 @@ TEST(Floquet, FamiliesAreTheSpecsLinearised) {
 // the paper's hand-typed Hill family and against the amplitude equations.
 #include "numeric/floquet_system.h"
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
 
 namespace {
 

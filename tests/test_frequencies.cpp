@@ -1,4 +1,4 @@
-// Frequencies beyond the rationals (symbolic/frequencies.h, docs/spec.md): the generators of a
+// Frequencies beyond the rationals (symbolic/engine/frequencies.h, docs/spec.md): the generators of a
 // set of frequencies, the textbook cases with a symbolic and an irrational frequency against
 // their known answers, exactly, their certification, the refusals, and the near-resonance of
 // the values the numerical commands give.
@@ -6,8 +6,8 @@
 
 #include "study/certification.h"
 #include "study/study.h"
-#include "symbolic/frequencies.h"
-#include "symbolic/ginac_util.h"
+#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/ginac_util.h"
 
 #include <gtest/gtest.h>
 

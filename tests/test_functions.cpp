@@ -22,8 +22,8 @@
 // in the second-order equation.
 #include "derivation_checks.h"
 #include "shell.h"
-#include "symbolic/derivation.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

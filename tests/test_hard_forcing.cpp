@@ -11,7 +11,7 @@
 // superharmonic certification (order with the phase 0.65).
 #include "derivation_checks.h"
 #include "shell.h"
-#include "symbolic/analysis.h"
+#include "symbolic/analysis/analysis.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -13,10 +13,10 @@
 #include "van_der_pol_cycle.h"
 
 #include "numeric/floquet.h"
-#include "symbolic/analysis.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/reconstitution.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/engine/reconstitution.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

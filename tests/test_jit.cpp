@@ -1,9 +1,9 @@
 // numeric/jit/: generated code compiled at run time, loaded, cached, and checked against the
 // spec it was generated from.
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // analyze's steady states through every order the spec carries (the reconstituted flow,
-// symbolic/reconstitution.h), against numbers from the full equations and no multiple-scales
+// symbolic/engine/reconstitution.h), against numbers from the full equations and no multiple-scales
 // tool:
 // - van der Pol to T3: the limit cycle's exponent through order 3 against the Floquet
 //   exponent of the full equation's cycle (Liouville's formula along the numerical cycle);
@@ -12,10 +12,10 @@
 #include "derivation_checks.h"
 #include "van_der_pol_cycle.h"
 
-#include "symbolic/analysis.h"
-#include "symbolic/analysis_printers.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/print/analysis_printers.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/engine/multiple_scales.h"
 #include "study/floquet.h"
 #include "study/response.h"
 

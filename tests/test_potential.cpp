@@ -1,8 +1,8 @@
-// Closed-form potentials (symbolic/potential.h): -dV/dq = f, V(0) = 0, checked here
+// Closed-form potentials (symbolic/analysis/potential.h): -dV/dq = f, V(0) = 0, checked here
 // independently by differentiation and by evaluation at random points.
-#include "symbolic/potential.h"
-#include "symbolic/slow_flow.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/potential.h"
+#include "symbolic/analysis/slow_flow.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The printers on a Derivation built by hand, independent of the engine.
-#include "symbolic/printers.h"
-#include "symbolic/expression_reader.h"
+#include "symbolic/print/printers.h"
+#include "symbolic/algebra/expression_reader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-// symbolic/radicals.h: exact zero tests with radicals of the parameters, and the polar form of
-// a flow whose frequency is such a radical (symbolic/positive_parameters.h).
+// symbolic/algebra/radicals.h: exact zero tests with radicals of the parameters, and the polar form of
+// a flow whose frequency is such a radical (symbolic/algebra/positive_parameters.h).
 #include "derivation_checks.h"
-#include "symbolic/analysis.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/radicals.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/algebra/radicals.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 

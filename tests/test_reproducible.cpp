@@ -1,4 +1,4 @@
-// The printed output is the same on every run and every build (symbolic/canonical_order.h):
+// The printed output is the same on every run and every build (symbolic/algebra/canonical_order.h):
 // - every derivation of derivations/ and tests/specs/{textbook,engine}/, as text, LaTeX and
 //   JSON, equals its golden file in tests/golden/derive/ byte for byte;
 // - runs with address randomisation on print the same bytes;

@@ -10,7 +10,7 @@
 #include "numeric/continuation.h"
 #include "study/response.h"
 #include "study/study.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -4,7 +4,7 @@
 #include "numeric/energy.h"
 #include "numeric/integrator.h"
 #include "numeric/runtime_rhs.h"
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

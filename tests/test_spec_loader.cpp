@@ -1,8 +1,8 @@
 // The spec loader: the paper's specs load with the fields the engine relies on, and each
 // malformed spec in tests/specs/bad/ is rejected with its file, its line and a clear phrase.
-#include "symbolic/claims.h"
-#include "symbolic/spec.h"
-#include "symbolic/yaml_source.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/spec/spec.h"
+#include "symbolic/spec/yaml_source.h"
 
 #include <gtest/gtest.h>
 

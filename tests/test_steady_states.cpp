@@ -9,10 +9,10 @@
 #include "derivation_checks.h"
 
 #include "numeric/floquet.h"
-#include "symbolic/analysis.h"
-#include "symbolic/analysis_printers.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/print/analysis_printers.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <gtest/gtest.h>
 

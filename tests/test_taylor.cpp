@@ -1,4 +1,4 @@
-// Taylor's method on the recurrences generated from a spec (numeric/taylor.h, symbolic/codegen.cpp):
+// Taylor's method on the recurrences generated from a spec (numeric/taylor.h, symbolic/codegen/codegen.cpp):
 // against closed-form solutions (the harmonic oscillator, exponential growth, a polynomial ODE
 // of Bernoulli's kind), against the generated DOP853 on the paper's and the textbook specs,
 // dense output (sampling does not change the steps), and its refusals.
@@ -6,9 +6,9 @@
 #include "numeric/generated_registry.h"
 #include "numeric/jit/compiled_system.h"
 #include "numeric/taylor.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 #include "shell.h"
 
 #include <gtest/gtest.h>

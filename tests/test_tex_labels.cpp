@@ -1,8 +1,8 @@
 // The paper's labels accounted for (`secular verify --tex`): the LaTeX reader (labels, what
 // they label, references, what the source gets wrong), the accounting against claims and the
 // labels file, and the run on the paper itself when its source is at hand.
-#include "symbolic/markdown.h"
-#include "symbolic/tex_source.h"
+#include "symbolic/print/markdown.h"
+#include "symbolic/spec/tex_source.h"
 #include "symbolic/verify/labels.h"
 
 #include <gtest/gtest.h>

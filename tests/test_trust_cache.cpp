@@ -1,9 +1,9 @@
 // The cache of compiled code (numeric/jit/) as something we load and run: the user's alone,
 // exactly keyed, checked before every dlopen (issue 21, part 4; reproducers N4, N5, N6, N9).
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 
 #include "shell.h"
 

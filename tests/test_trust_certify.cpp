@@ -6,7 +6,7 @@
 #include "numeric/certify.h"
 #include "study/certification.h"
 #include "study/study.h"
-#include "symbolic/stated_equations.h"
+#include "symbolic/engine/stated_equations.h"
 
 #include "shell.h"
 

@@ -7,11 +7,11 @@
 // - N20, N18: `a^-b*c` is a^(-b)*c in specs and claims (GiNaC's parser read a^(-b*c)), and a
 //   claim with a symbolic exponent no longer overflows the stack in its display.
 // - The one expression reader, on a handful of forms.
-#include "symbolic/analysis.h"
-#include "symbolic/claims.h"
-#include "symbolic/expression_reader.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/algebra/expression_reader.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 #include "symbolic/verify/internal.h"
 #include "symbolic/verify/verify.h"
 

@@ -5,10 +5,10 @@
 //
 // Before: a Cartesian flow (A = Ar + I*Ai) was not searched for conjugation (Ai -> -Ai), so its
 // conjugated form failed, in the reversible flow "only under time reversal".
-#include "symbolic/analysis.h"
-#include "symbolic/claims.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/spec/spec.h"
 #include "symbolic/verify/verify.h"
 
 #include <gtest/gtest.h>

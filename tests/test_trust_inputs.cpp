@@ -3,11 +3,11 @@
 // dropped without a word, and an analysis with no time or size bound (a (1 - u^100) damping:
 // 24 GB, SIGTERM ignored). Each test failed before its fix (docs/reliability.md).
 #include "shell.h"
-#include "symbolic/analysis.h"
-#include "symbolic/codegen.h"
-#include "symbolic/multiple_scales.h"
-#include "symbolic/polynomial_system.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/engine/multiple_scales.h"
+#include "symbolic/analysis/polynomial_system.h"
+#include "symbolic/spec/spec.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

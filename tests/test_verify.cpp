@@ -8,9 +8,9 @@
 //   plain numbers at sample points, finite differences, or a short integration with
 //   Boost.Odeint of the amplitude equations.
 #include "shell.h"
-#include "symbolic/analysis.h"
-#include "symbolic/claims.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/engine/multiple_scales.h"
 #include "symbolic/verify/verify.h"
 #include "symbolic/verify/labels.h"
 #include "symbolic/verify/report.h"

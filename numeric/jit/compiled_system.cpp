@@ -6,7 +6,7 @@
 #include "io/output_file.h"
 #include "io/private_folder.h"
 #include "io/process.h"
-#include "symbolic/codegen.h"
+#include "symbolic/codegen/codegen.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>

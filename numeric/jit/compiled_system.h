@@ -1,6 +1,6 @@
 // The generated code of any spec, compiled at run time and loaded (dlopen), cached.
 //
-// symbolic/codegen.h writes the C++ of a spec's system (numeric/generated_registry.h's
+// symbolic/codegen/codegen.h writes the C++ of a spec's system (numeric/generated_registry.h's
 // GeneratedSystem: full and slow flows, each with its DOP853 compiled against its inline
 // right-hand side, the initial map, the reconstruction, the energy). CompiledSystem::load()
 // compiles that source with the system's C++ compiler into a shared object and loads it.
@@ -25,8 +25,8 @@
 #pragma once
 
 #include "numeric/generated_registry.h"
-#include "symbolic/codegen.h"
-#include "symbolic/spec.h"
+#include "symbolic/codegen/codegen.h"
+#include "symbolic/spec/spec.h"
 
 #include <filesystem>
 #include <functional>

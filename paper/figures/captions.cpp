@@ -1,7 +1,7 @@
 // The paper's figure captions read from its LaTeX source, and the paper's figure driver.
 #include "paper/figures/paper_figures.h"
 
-#include "symbolic/spec.h"
+#include "symbolic/spec/spec.h"
 
 #include <fstream>
 #include <sstream>

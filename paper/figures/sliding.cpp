@@ -13,7 +13,7 @@
 #include "numeric/generated_integrate.h"
 #include "numeric/generated_registry.h"
 #include "numeric/jit/compiled_system.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <filesystem>
 #include <optional>

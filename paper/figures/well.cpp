@@ -8,7 +8,7 @@
 #include "numeric/figures_internal.h"
 #include "paper/figures/paper_figures.h"
 
-#include "symbolic/slow_flow.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <array>

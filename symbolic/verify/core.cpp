@@ -2,10 +2,10 @@
 // tests, linear solves, and the derived flow carried through a claim's definitions.
 #include "symbolic/verify/internal.h"
 
-#include "symbolic/expression_reader.h"
-#include "symbolic/ginac_util.h"
-#include "symbolic/printers.h"
-#include "symbolic/slow_flow.h"
+#include "symbolic/algebra/expression_reader.h"
+#include "symbolic/algebra/ginac_util.h"
+#include "symbolic/print/printers.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <bit>

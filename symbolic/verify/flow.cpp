@@ -2,8 +2,8 @@
 // identities along the flow, constants of motion, Lagrangians, solutions.
 #include "symbolic/verify/internal.h"
 
-#include "symbolic/polynomial_system.h"
-#include "symbolic/slow_flow.h"
+#include "symbolic/analysis/polynomial_system.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <sstream>

@@ -3,7 +3,7 @@
 // rates, reconstruction of the physical solution), averages and printed numbers.
 #include "symbolic/verify/internal.h"
 
-#include "symbolic/slow_flow.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,10 +6,10 @@
 // Not a public interface: symbolic/verify/verify.h is.
 #pragma once
 
-#include "symbolic/analysis.h"
-#include "symbolic/claims.h"
-#include "symbolic/derivation.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/spec/spec.h"
 #include "symbolic/verify/verify.h"
 
 #include <ginac/ginac.h>

@@ -1,6 +1,6 @@
 #include "symbolic/verify/labels.h"
 
-#include "symbolic/yaml_source.h"
+#include "symbolic/spec/yaml_source.h"
 
 #include <yaml-cpp/yaml.h>
 

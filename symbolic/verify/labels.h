@@ -15,7 +15,7 @@
 // no label) is listed too.
 #pragma once
 
-#include "symbolic/tex_source.h"
+#include "symbolic/spec/tex_source.h"
 #include "symbolic/verify/report.h"
 
 #include <nlohmann/json.hpp>

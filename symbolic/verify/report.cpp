@@ -1,8 +1,8 @@
 #include "symbolic/verify/report.h"
 
 #include "io/interrupt.h"
-#include "symbolic/markdown.h"
-#include "symbolic/multiple_scales.h"
+#include "symbolic/print/markdown.h"
+#include "symbolic/engine/multiple_scales.h"
 
 #include <algorithm>
 #include <chrono>

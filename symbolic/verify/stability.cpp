@@ -2,8 +2,8 @@
 // implications over a domain, and open/closed trajectories.
 #include "symbolic/verify/internal.h"
 
-#include "symbolic/canonical_order.h"
-#include "symbolic/slow_flow.h"
+#include "symbolic/algebra/canonical_order.h"
+#include "symbolic/analysis/slow_flow.h"
 
 #include <algorithm>
 #include <cmath>

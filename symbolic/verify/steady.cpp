@@ -2,7 +2,7 @@
 // fixed point or limit cycle, a frequency-response relation, a limit cycle's amplitude,
 // stability and frequency. Each is decided against analyze's own results (symbolic/
 // steady_states.cpp), never by re-deriving them here.
-#include "symbolic/polynomial_system.h"
+#include "symbolic/analysis/polynomial_system.h"
 #include "symbolic/verify/internal.h"
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // `secular verify`: a verdict, computed on every run, for each claim of a claims file
-// (symbolic/claims.h) against the derivation and analysis of its spec.
+// (symbolic/spec/claims.h) against the derivation and analysis of its spec.
 //
 // Verdicts: `holds` (the claim is what the engine derives), `equivalent` (it is, after a
 // transformation that is reported: a constant phase rotation, a conjugation, a rescaling
@@ -7,10 +7,10 @@
 // `fails` (with what the engine derived instead and where the two differ).
 #pragma once
 
-#include "symbolic/analysis.h"
-#include "symbolic/claims.h"
-#include "symbolic/derivation.h"
-#include "symbolic/spec.h"
+#include "symbolic/analysis/analysis.h"
+#include "symbolic/spec/claims.h"
+#include "symbolic/engine/derivation.h"
+#include "symbolic/spec/spec.h"
 
 #include <string>
 #include <string_view>

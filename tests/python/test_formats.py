@@ -193,7 +193,7 @@ def golden_test(secular):
             with open(path) as f:
                 expected = f.read()
             # Byte for byte but the version line: the order of terms is the tool's own
-            # (symbolic/canonical_order.h), the same on every run and every build.
+            # (symbolic/algebra/canonical_order.h), the same on every run and every build.
             if without_version(text) != without_version(expected):
                 sys.exit("FAIL: %s %s --format %s differs from %s (SECULAR_UPDATE_GOLDEN=1 rewrites it)" % (command, spec, fmt, path))
     print("ok: Mathematica and Maple of %d specs well formed; %d golden files match" % (len(SPECS), 2 * len(GOLDEN)))
