@@ -4,7 +4,7 @@ list(FILTER SECULAR_CLI_SOURCES EXCLUDE REGEX "/(codegen|precompile)_tool\\.cpp$
 # Compiled once for `secular` and its layout probe below.
 add_library(secular_cli OBJECT ${SECULAR_CLI_SOURCES})
 target_include_directories(secular_cli PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(secular_cli PUBLIC secular_paper)
+target_link_libraries(secular_cli PUBLIC secular_paper secular_verify)
 target_compile_options(secular_cli PRIVATE ${SECULAR_WARNINGS})
 add_executable(secular)
 target_link_libraries(secular PRIVATE secular_cli)

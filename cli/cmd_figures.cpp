@@ -65,7 +65,8 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         for (const auto& file : files) {
             studies.push_back(load_study(file.string(), study_options));
             try {
-                options.prepared[file.lexically_normal().string()] = studies.back().prepared();
+                const Study& study = studies.back();
+                options.prepared[file.lexically_normal().string()] = {&study.spec(), &study.derivation(), &study.analysis()};
             } catch (...) {
                 // make_figures derives it again and reports the failure with its place.
             }

@@ -20,7 +20,6 @@
 
 #include "numeric/certify.h"
 #include "numeric/gnuplot.h"
-#include "symbolic/prepared.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +28,24 @@
 #include <map>
 #include <string>
 #include <vector>
+
+namespace secular {
+
+struct Spec;
+struct Derivation;
+struct Analysis;
+
+// A spec already loaded, derived and analysed by the caller (its study), handed to
+// make_figures so that it is not loaded again: what it points to outlives the call.
+struct PreparedSpec {
+    const Spec* spec = nullptr;
+    const Derivation* derivation = nullptr;
+    const Analysis* analysis = nullptr;
+};
+// By the spec's path, lexically normal (std::filesystem::path::lexically_normal).
+using PreparedSpecs = std::map<std::string, PreparedSpec>;
+
+}  // namespace secular
 
 namespace secular::figures {
 

@@ -18,8 +18,7 @@
 #include "symbolic/markdown.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
-#include "symbolic/verify/labels.h"
-#include "symbolic/verify/report.h"
+#include "verify/verify_session.h"
 
 #include <algorithm>
 #include <chrono>
@@ -302,6 +301,398 @@ void add_figure_claims(std::vector<SystemVerification>& verification, const figu
     }
 }
 
+// ---- 1. Each system: derive, analyze, certify, compare (one stage each; their bodies below).
+
+void derive_stage(Stage& st, SystemReport& sys, std::optional<Study>& study, bool& derived, const StudyOptions& options,
+                  const fs::path& output) {
+    study = Study::load(sys.spec, options);
+    sys.title = study->spec().title;
+    sys.source = study->spec().source;
+    const Derivation& derivation = study->derivation();
+    derived = true;
+    st.json = to_json(derivation);
+    io::write_file(output / (sys.name + ".txt"), format_text(derivation));
+    io::write_file(output / (sys.name + ".tex"), format_latex(derivation));
+    io::write_file(output / (sys.name + ".json"), st.json.dump(2) + "\n");
+    st.markdown = "Amplitude equations (full output with the corrections and the self-checks of each order: `" + sys.name +
+                  ".txt`, `.tex`, `.json`):\n\n" + code_block("text", format_text_amplitude_equations(derivation)) + "\n" +
+                  code_block("latex", format_latex_amplitude_equations(derivation));
+}
+
+void analyze_stage(Stage& st, const SystemReport& sys, const Study& study, const fs::path& output) {
+    const Analysis& a = study.analysis();
+    st.json = to_json(a);
+    const std::string text = format_text(a, sys.title);
+    io::write_file(output / (sys.name + ".analysis.txt"), text);
+    io::write_file(output / (sys.name + ".analysis.json"), st.json.dump(2) + "\n");
+    std::ostringstream md;
+    md << "Analysis (full output: `" << sys.name << ".analysis.txt`):\n\n";
+    for (const auto& t : a.tongues) {
+        md << "- instability tongue about the " << (t.about == "trivial state" ? t.about : "state " + t.about) << ": $"
+           << to_latex(t.lower) << " < " << t.parameter << " < " << to_latex(t.upper) << "$\n";
+    }
+    for (const auto& inv : a.invariants) {
+        md << "- constant of motion " << inv.name << " (" << inv.origin << "), checked: $" << to_latex(a.autonomous.to_public(inv.expression))
+           << "$\n";
+    }
+    md << "- " << a.fixed_points.size() << " fixed points, with their linearisation and type, in the full output\n";
+    st.markdown = md.str();
+}
+
+void certify_stage(Stage& st, SystemReport& sys, const Study& study, const fs::path& output) {
+    CertifyOutcome o = certify(study);
+    st.json = o.json;
+    io::write_file(output / (sys.name + ".certify.json"), o.json.dump(2) + "\n");
+    st.markdown = "Certification (`" + sys.name + ".certify.json`):\n\n" + code_block("text", format_certification(sys.name, o));
+    sys.certification = std::move(o);
+}
+
+void compare_stage(Stage& st, SystemReport& sys, const Study& study, const fs::path& output) {
+    CompareOutcome o = compare_with_paper(study);
+    st.json = o.json;
+    io::write_file(output / (sys.name + ".compare.json"), o.json.dump(2) + "\n");
+    io::write_file(output / (sys.name + ".compare.txt"), numeric::format_text(o.comparison));
+    st.markdown = "Generated code against the paper's printed equations (`" + sys.name + ".compare.txt`): " +
+                  (o.comparison.all_agree() ? "all agree" : "**some disagree**") + "; table in the summary above.\n";
+    sys.comparison = std::move(o);
+}
+
+// One system of the report, its study loaded and derived once and handed to every stage (and,
+// kept in the SystemReport, to the claims and the figures). `index` counts from 1.
+SystemReport run_system(const SystemEntry& entry, std::size_t index, const fs::path& derivations, const fs::path& output,
+                        const StudyOptions& options, std::ostream& err) {
+    SystemReport sys;
+    sys.name = entry.name;
+    sys.paper = entry.paper;
+    sys.spec = (derivations / (sys.name + ".yaml")).string();
+    const std::string tag = "[" + std::to_string(index) + "/" + std::to_string(std::size(report_systems)) + "] " + sys.name;
+    std::optional<Study> study;
+    bool derived = false;  // the derivation exists (its files may still have failed to be written)
+
+    err << "secular paper: " << tag << ": derive" << std::endl;
+    sys.stages.push_back(run_stage("derive", sys.spec, err, [&](Stage& st) { derive_stage(st, sys, study, derived, options, output); }));
+    if (!derived) return sys;
+
+    err << "secular paper: " << tag << ": analyze" << std::endl;
+    sys.stages.push_back(run_stage("analyze", sys.spec, err, [&](Stage& st) { analyze_stage(st, sys, *study, output); }));
+
+    err << "secular paper: " << tag << ": certify" << std::endl;
+    sys.stages.push_back(run_stage("certify", sys.spec, err, [&](Stage& st) { certify_stage(st, sys, *study, output); }));
+
+    if (sys.paper) {
+        err << "secular paper: " << tag << ": compare" << std::endl;
+        sys.stages.push_back(run_stage("compare", sys.spec, err, [&](Stage& st) { compare_stage(st, sys, *study, output); }));
+    }
+    sys.study = std::move(study);
+    return sys;
+}
+
+// What a run is made of, stage by stage: the matter of report.md and report.json.
+struct PaperRun {
+    fs::path derivations;
+    fs::path output;
+    std::map<std::string, std::string> captions;  // the figures', from the paper's source (empty: none)
+    std::vector<SystemReport> systems;
+    VerifyReport verified;  // the claims' verdicts, the figure rows that disagree among them, the labels
+    Stage verify;
+    Stage figures_stage;
+    figures::FiguresResult drawn;
+    std::optional<figures::FigureRecord> certification_plot;
+    double seconds = 0;
+    int status = ok;                  // the exit status
+    std::vector<std::string> failed;  // "system stage" or "stage", for each stage that failed
+};
+
+// ---- 2. The paper's claims: one verification session (verify/verify_session.h, as `secular
+// verify`) on the systems' studies and certifications; a spec of the folder that is not one of
+// the systems gets its study there, with the same options.
+
+Stage verify_stage(PaperRun& run, const StudyOptions& options, std::ostream& err) {
+    err << "secular paper: verify the claims of " << (run.derivations / "*.claims.yaml").string() << std::endl;
+    return run_stage("verify", run.derivations.string(), err, [&](Stage& st) {
+        VerifySession session({options, /*certify=*/false, &err});
+        for (const auto& s : run.systems) {
+            if (s.study) session.add_study(*s.study);
+            // A claim that holds on an expansion which does not certify is kept apart from holds.
+            if (s.certification) session.add_certification(s.name, certification_summary(*s.certification, s.name + ".certify.json"));
+        }
+        run.verified = session.run({run.derivations.string()});
+        st.json = verification_json(run.verified.systems);  // claims.md and claims.json after the figures (their rows are claims too)
+    });
+}
+
+// ---- 3. The figures, and the certification figure.
+
+// The studies, for make_figures, which takes specs by path: nothing is loaded or derived twice.
+PreparedSpecs figure_inputs(const std::vector<SystemReport>& systems) {
+    PreparedSpecs prepared;
+    for (const auto& s : systems) {
+        if (!s.study) continue;
+        try {
+            prepared[fs::path(s.spec).lexically_normal().string()] = {&s.study->spec(), &s.study->derivation(), &s.study->analysis()};
+        } catch (...) {
+            io::rethrow_if_interrupted();
+            // Its analysis failed (the analyze stage says so); make_figures loads it itself.
+        }
+    }
+    return prepared;
+}
+
+// Each certified system's errors against eps, for the certification figure.
+std::vector<figures::ErrorSeries> error_series(const std::vector<SystemReport>& systems) {
+    std::vector<figures::ErrorSeries> series;
+    for (const auto& s : systems) {
+        if (!s.certification) continue;
+        figures::ErrorSeries e;
+        e.system = s.name;
+        for (const auto& run : s.certification->result.runs) {
+            e.eps.push_back(run.eps);
+            e.error.push_back(run.error);
+            e.phase_error.push_back(run.phase_error);
+        }
+        e.expected_order = s.certification->result.expected_order;
+        e.lower_bound = s.certification->result.expected_is_lower_bound;
+        e.fitted_order = s.certification->result.fitted_order;
+        e.verdict = s.certification->result.verdict;
+        series.push_back(std::move(e));
+    }
+    return series;
+}
+
+Stage figures_stage(PaperRun& run, std::ostream& err) {
+    const PreparedSpecs prepared = figure_inputs(run.systems);
+    err << "secular paper: figures" << std::endl;
+    return run_stage("figures", run.derivations.string(), err, [&](Stage& st) {
+        figures::FiguresOptions options;
+        options.output = run.output / "figures";
+        options.drivers = {figure_driver()};
+        options.captions = run.captions;
+        options.prepared = prepared;
+        options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
+        run.drawn = figures::make_figures(figures::spec_files(run.derivations), options);
+        const std::vector<figures::ErrorSeries> series = error_series(run.systems);
+        if (!series.empty()) run.certification_plot = figures::certification_figure(series, options);
+        st.json = run.drawn.to_json();
+        if (!run.drawn.rendered) {
+            throw std::runtime_error("gnuplot did not produce every image (" + std::to_string(run.drawn.missing.size()) + " missing): " +
+                                     run.drawn.render_message);
+        }
+    });
+}
+
+// ---- 4. One table of every verdict: the figure rows that disagree with the paper are claims
+// too; then every label of the paper accounted for, when its source is given; claims.md and
+// claims.json. A failure here is the verify stage's.
+void write_claims(PaperRun& run, const fs::path& tex, std::ostream& err) {
+    if (run.verify.failure.status != ok) return;
+    add_figure_claims(run.verified.systems, run.drawn);
+    run.verify.json = verification_json(run.verified.systems);
+    try {
+        if (!tex.empty()) {
+            run.verified.read_source(tex, labels_file_for({run.derivations.string()}, ""));
+            run.verify.json["labels"] = labels_json(*run.verified.coverage);
+            run.verify.json["tex_problems"] = run.verified.coverage->problems;
+        }
+        io::write_file(run.output / "claims.md", run.verified.markdown());
+        io::write_file(run.output / "claims.json", run.verify.json.dump(2) + "\n");
+    } catch (...) {
+        io::rethrow_if_interrupted();
+        run.verify.failure = classify(std::current_exception(), "verify");
+        err << run.verify.failure.message << '\n';
+    }
+}
+
+// The run's outcome: its exit status and the stages that failed, for the completeness line of
+// report.md and the `complete`, `status` keys of report.json.
+void settle_outcome(PaperRun& run) {
+    for (const auto& sys : run.systems) {
+        for (const auto& st : sys.stages) {
+            if (st.failure.status == ok) continue;
+            run.status = std::max(run.status, st.failure.status);
+            run.failed.push_back(sys.name + " " + st.name);
+        }
+    }
+    for (const Stage* st : {&run.verify, &run.figures_stage}) {
+        if (st->failure.status == ok) continue;
+        run.status = std::max(run.status, st->failure.status);
+        run.failed.push_back(st->name);
+    }
+}
+
+// ---- report.md: the summary tables first, then the figures, then each system in full.
+
+std::string claims_cell(const PaperRun& run, const SystemReport& s) {
+    std::string claims = "(not the paper's)";
+    for (const auto& v : run.verified.systems) {
+        if (v.name != s.name) continue;
+        const VerdictCounts c = count_verdicts({v});
+        claims = v.error ? "not verified: " + v.error->str()
+                         : std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
+        if (!v.error && c.uncertified > 0) claims += ", " + std::to_string(c.uncertified) + " hold uncertified";
+    }
+    return claims;
+}
+
+std::string certification_cell(const SystemReport& s) {
+    if (!s.certification) return status_word(s.stage("certify"));
+    const auto& r = s.certification->result;
+    return std::string(to_string(r.verdict)) + " (order " + fixed(r.fitted_order, 2) + ", expected " + (r.expected_is_lower_bound ? ">= " : "") +
+           fixed(r.expected_order, 0) + ", with the phase " + fixed(r.phase_fitted_order, 2) + "; largest error with the phase " +
+           fixed(r.largest_error, 3) + ", tolerance " + fixed(r.max_error, 3) +
+           // A looser bound than the default is the spec's statement: the reader sees it.
+           (r.max_error > numeric::certify_default_max_error ? " as the spec states" : "") + ")";
+}
+
+std::string comparison_cell(const SystemReport& s) {
+    if (!s.comparison) return s.paper ? status_word(s.stage("compare")) : "(no hand-written code)";
+    int agree = 0;
+    for (const auto& f : s.comparison->comparison.functions) agree += f.agree ? 1 : 0;
+    return std::to_string(agree) + " of " + std::to_string(s.comparison->comparison.functions.size()) + " functions agree";
+}
+
+// The title, whether the run is complete, the summary table, the systems that do not certify,
+// the stage times.
+std::string summary_markdown(const PaperRun& run) {
+    std::ostringstream md;
+    md << "# The paper, regenerated by secular\n\n"
+       << "*Parametric resonance in a conservative system of coupled nonlinear oscillators* (Maddi, Coste,\n"
+       << "Saint Jean): its three systems, from the specs in `" << run.derivations.string() << "`, by `secular paper` (secular " << version
+       << ") in " << fixed(run.seconds, 1) << " s. Every expression below is derived by the engine on this run; every number is "
+       << "measured on this run.\n\n";
+    if (run.status == ok) {
+        md << "**Run complete**: every stage ran and succeeded (exit status 0).\n\n";
+    } else {
+        md << "**Run complete with failures**: every stage ran; these failed: ";
+        for (std::size_t i = 0; i < run.failed.size(); ++i) md << (i ? ", " : "") << run.failed[i];
+        md << " (exit status " << run.status << "; each failed section below says why).\n\n";
+    }
+
+    md << "## Summary\n\n| system | derive | analyze | claims (hold / equivalent / fail) | certification | compare |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const auto& s : run.systems) {
+        md << "| " << s.name << " | " << status_word(s.stage("derive")) << " | " << status_word(s.stage("analyze")) << " | " << claims_cell(run, s)
+           << " | " << certification_cell(s) << " | " << comparison_cell(s) << " |\n";
+    }
+    for (const auto& s : run.systems) {
+        if (!s.certification || s.certification->result.verdict == numeric::Certification::certified) continue;
+        const auto& r = s.certification->result;
+        md << "\n**" << s.name << " does not certify**: its amplitude equations, as the engine derives them from the spec's "
+           << "expansion, do not follow the full equations at the expected rate (fitted order " << fixed(r.fitted_order, 2)
+           << " against " << (r.expected_is_lower_bound ? ">= " : "") << fixed(r.expected_order, 0)
+           << "). A claim of this system that holds, holds as algebra from that expansion.\n";
+    }
+    md << "\nStage times (s): ";
+    for (const auto& s : run.systems) {
+        md << s.name << " ";
+        for (std::size_t i = 0; i < s.stages.size(); ++i) md << (i ? "/" : "") << s.stages[i].name << " " << fixed(s.stages[i].seconds, 2);
+        md << "; ";
+    }
+    md << "verify " << fixed(run.verify.seconds, 2) << "; figures " << fixed(run.figures_stage.seconds, 2) << ".\n\n";
+    md << "`dimer_sliding_phase` is not in the paper: it is the sliding dimer expanded consistently (the rotor phase "
+          "Theta(T2) as a slow unknown), which the tool adds because the paper's expansion does not certify "
+          "(docs/findings.md).\n\n";
+    return md.str();
+}
+
+// The claims' table, failures first, and the account of the paper's labels.
+std::string claims_markdown(const PaperRun& run) {
+    const VerdictCounts counts = count_verdicts(run.verified.systems);
+    std::ostringstream md;
+    md << "## The paper's claims: " << counts.total() << " claims, " << counts.holds << " hold, " << counts.equivalent
+       << " equivalent, " << counts.fails << " fail\n\n";
+    if (run.verify.failure.status != ok) {
+        md << failed_markdown(run.verify) << "\n";
+    } else {
+        md << "Failures first, with the form the engine derives; each claim in full, with how it was decided, in "
+              "[`claims.md`](claims.md) (`claims.json`).\n\n"
+           << verification_table_markdown(run.verified.systems) << "\n";
+    }
+    if (const auto& coverage = run.verified.coverage) {
+        md << "Every label of the paper's source: " << coverage->labels.size() << " labels, " << coverage->count(LabelStatus::checked)
+           << " checked, " << coverage->count(LabelStatus::input) << " input, " << coverage->count(LabelStatus::not_checkable)
+           << " not checkable" << (coverage->unaccounted() ? ", " + std::to_string(coverage->unaccounted()) + " unaccounted" : std::string())
+           << "; " << coverage->problems.size() << " problems of the source as a document (the table: [`claims.md`](claims.md)).\n\n";
+        for (const auto& p : coverage->problems) md << "- " << p << "\n";
+        md << "\n";
+    }
+    return md.str();
+}
+
+std::string report_markdown(const PaperRun& run) {
+    std::ostringstream md;
+    md << summary_markdown(run) << claims_markdown(run);
+
+    md << "## Certification of the amplitude equations\n\n"
+       << "Each system's amplitude equations are integrated against its full equations of motion for each eps; the error is "
+          "that of the slow amplitude over the horizon, relative to the amplitude; the expected order is found by carrying the "
+          "expansion further (`secular certify`).\n\n"
+       << certification_table(run.systems) << "\n";
+    if (run.certification_plot) md << figure_panel_markdown(*run.certification_plot, "figures");
+
+    md << "## Generated code against the paper's printed equations\n\n"
+       << "The code generated from the derivation against the functions typed by hand from the paper's equations "
+          "(`paper/handwritten/`), at random points (`secular compare`).\n\n"
+       << comparison_tables(run.systems) << "\n";
+
+    md << "## The paper's figures\n\n";
+    if (run.figures_stage.failure.status != ok) md << failed_markdown(run.figures_stage) << "\n";
+    md << "Drawn again from data computed on this run (`figures/`, PNG and SVG, with each panel's data, gnuplot script and "
+          "JSON sidecar; `figures/figures.json`). Under each caption, as printed: the numbers it and the text give, measured.\n\n"
+       << figures_markdown(run.drawn.figures, "figures", true);
+    md << "## Beyond the paper\n\n" << figures_markdown(run.drawn.figures, "figures", false);
+    for (const auto& s : run.drawn.skipped) md << "- not drawn: " << s << "\n";
+    md << "\n";
+
+    md << "## The systems in full\n\n";
+    for (const auto& sys : run.systems) {
+        md << "### " << (sys.title.empty() ? sys.name : sys.title) << "\n\n"
+           << "Spec `" << sys.spec << "`" << (sys.source.empty() ? "" : " (" + sys.source + ")") << ".\n\n";
+        for (const auto& st : sys.stages) {
+            md << "#### " << st.name << " (" << fixed(st.seconds, 2) << " s)\n\n"
+               << (st.failure.status != ok ? failed_markdown(st) : st.markdown) << "\n";
+        }
+    }
+    return md.str();
+}
+
+// ---- report.json: everything, by stage.
+nlohmann::json report_json(const PaperRun& run) {
+    nlohmann::json j;
+    j["version"] = version;
+    // Every stage ran (`complete`), and how it ended (`status`, the exit status;
+    // `failed_stages`). An unfinished run's report.json has complete: false and `state`.
+    j["complete"] = true;
+    j["state"] = "complete";
+    j["status"] = run.status;
+    j["failed_stages"] = run.failed;
+    j["seconds"] = run.seconds;
+    j["systems"] = nlohmann::json::array();
+    for (const auto& sys : run.systems) {
+        nlohmann::json s{{"name", sys.name}, {"title", sys.title}, {"spec", sys.spec}, {"paper", sys.paper}};
+        for (const auto& st : sys.stages) {
+            s[st.name] = st.failure.status == ok ? st.json : nlohmann::json{{"error", st.failure.message}};
+            s["seconds"][st.name] = st.seconds;
+        }
+        j["systems"].push_back(std::move(s));
+    }
+    for (const Stage* st : {&run.verify, &run.figures_stage}) {
+        j[st->name] = st->failure.status == ok ? st->json : nlohmann::json{{"error", st->failure.message}};
+        j["seconds_" + st->name] = st->seconds;
+    }
+    if (run.certification_plot) j["certification_figure"] = run.certification_plot->name;
+    return j;
+}
+
+// The output folder made and taken (one run at a time in a folder: a second one is refused,
+// exit 2); then what a run killed with SIGKILL left: its temporaries, and its report is
+// replaced at once by one that says the run has not finished.
+void take_output(const fs::path& output, std::optional<io::FolderLock>& lock) {
+    if (std::error_code ec; !fs::create_directories(output, ec) && ec) throw io::WriteError(output, ec.message());
+    lock.emplace(output);
+    io::remove_stale_temporaries(output);
+    mark_incomplete(output, "running", "secular paper (pid " + std::to_string(getpid()) + ") has not finished writing into this folder.");
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& command, std::ostream& err) {
@@ -309,358 +700,37 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
     fs::path output;
     bool marked = false;  // report.md says incomplete from here on
     try {
-        const fs::path derivations = command.derivations;
-        if (!fs::is_directory(derivations)) {
-            throw InputError({derivations.string(), 0, 0}, "no such directory; run from the repository root or pass --derivations DIR");
+        PaperRun run;
+        run.derivations = command.derivations;
+        if (!fs::is_directory(run.derivations)) {
+            throw InputError({run.derivations.string(), 0, 0}, "no such directory; run from the repository root or pass --derivations DIR");
         }
         // The figure captions from the paper's own source, when given (the project keeps no
         // copy of its sentences).
-        const std::map<std::string, std::string> captions = command.tex.empty() ? std::map<std::string, std::string>{} : read_captions(command.tex);
-        output = command.output;
-        if (std::error_code ec; !fs::create_directories(output, ec) && ec) throw io::WriteError(output, ec.message());
-        // One run at a time in a folder (a second one is refused, exit 2); then what a run
-        // killed with SIGKILL left: its temporaries, and its report is replaced at once.
-        lock.emplace(output);
-        io::remove_stale_temporaries(output);
-        mark_incomplete(output, "running",
-                        "secular paper (pid " + std::to_string(getpid()) + ") has not finished writing into this folder.");
+        if (!command.tex.empty()) run.captions = read_captions(command.tex);
+        output = run.output = command.output;
+        take_output(output, lock);
         marked = true;
         const auto start = std::chrono::steady_clock::now();
 
-        // 1. Each system: derive, analyze, certify, compare.
-        std::vector<SystemReport> systems;
-        const std::size_t total = std::size(report_systems);
-        for (std::size_t i = 0; i < total; ++i) {
-            SystemReport sys;
-            sys.name = report_systems[i].name;
-            sys.paper = report_systems[i].paper;
-            sys.spec = (derivations / (sys.name + ".yaml")).string();
-            const std::string tag = "[" + std::to_string(i + 1) + "/" + std::to_string(total) + "] " + sys.name;
-            // One study per system: loaded and derived once, handed to every stage.
-            std::optional<Study> study;
-            const Derivation* derivation = nullptr;
-
-            err << "secular paper: " << tag << ": derive" << std::endl;
-            sys.stages.push_back(run_stage("derive", sys.spec, err, [&](Stage& st) {
-                study = Study::load(sys.spec, command.study);
-                sys.title = study->spec().title;
-                sys.source = study->spec().source;
-                derivation = &study->derivation();
-                st.json = to_json(*derivation);
-                io::write_file(output / (sys.name + ".txt"), format_text(*derivation));
-                io::write_file(output / (sys.name + ".tex"), format_latex(*derivation));
-                io::write_file(output / (sys.name + ".json"), st.json.dump(2) + "\n");
-                st.markdown = "Amplitude equations (full output with the corrections and the self-checks of each order: `" + sys.name +
-                              ".txt`, `.tex`, `.json`):\n\n" + code_block("text", format_text_amplitude_equations(*derivation)) + "\n" +
-                              code_block("latex", format_latex_amplitude_equations(*derivation));
-            }));
-            if (!derivation) {
-                systems.push_back(std::move(sys));
-                continue;
-            }
-
-            err << "secular paper: " << tag << ": analyze" << std::endl;
-            sys.stages.push_back(run_stage("analyze", sys.spec, err, [&](Stage& st) {
-                const Analysis& a = study->analysis();
-                st.json = to_json(a);
-                const std::string text = format_text(a, sys.title);
-                io::write_file(output / (sys.name + ".analysis.txt"), text);
-                io::write_file(output / (sys.name + ".analysis.json"), st.json.dump(2) + "\n");
-                std::ostringstream md;
-                md << "Analysis (full output: `" << sys.name << ".analysis.txt`):\n\n";
-                for (const auto& t : a.tongues) {
-                    md << "- instability tongue about the " << (t.about == "trivial state" ? t.about : "state " + t.about) << ": $"
-                       << to_latex(t.lower) << " < " << t.parameter << " < " << to_latex(t.upper) << "$\n";
-                }
-                for (const auto& inv : a.invariants) {
-                    md << "- constant of motion " << inv.name << " (" << inv.origin << "), checked: $" << to_latex(a.autonomous.to_public(inv.expression))
-                       << "$\n";
-                }
-                md << "- " << a.fixed_points.size() << " fixed points, with their linearisation and type, in the full output\n";
-                st.markdown = md.str();
-            }));
-
-            err << "secular paper: " << tag << ": certify" << std::endl;
-            sys.stages.push_back(run_stage("certify", sys.spec, err, [&](Stage& st) {
-                CertifyOutcome o = certify(*study);
-                st.json = o.json;
-                io::write_file(output / (sys.name + ".certify.json"), o.json.dump(2) + "\n");
-                st.markdown = "Certification (`" + sys.name + ".certify.json`):\n\n" + code_block("text", format_certification(sys.name, o));
-                sys.certification = std::move(o);
-            }));
-
-            if (sys.paper) {
-                err << "secular paper: " << tag << ": compare" << std::endl;
-                sys.stages.push_back(run_stage("compare", sys.spec, err, [&](Stage& st) {
-                    CompareOutcome o = compare_with_paper(*study);
-                    st.json = o.json;
-                    io::write_file(output / (sys.name + ".compare.json"), o.json.dump(2) + "\n");
-                    io::write_file(output / (sys.name + ".compare.txt"), numeric::format_text(o.comparison));
-                    st.markdown = "Generated code against the paper's printed equations (`" + sys.name + ".compare.txt`): " +
-                                  (o.comparison.all_agree() ? "all agree" : "**some disagree**") + "; table in the summary above.\n";
-                    sys.comparison = std::move(o);
-                }));
-            }
-            sys.study = std::move(study);
-            systems.push_back(std::move(sys));
+        for (std::size_t i = 0; i < std::size(report_systems); ++i) {
+            run.systems.push_back(run_system(report_systems[i], i + 1, run.derivations, output, command.study, err));
         }
-        // The studies, for the stages that take specs by path: nothing is loaded or derived twice.
-        PreparedSpecs prepared;
-        for (const auto& s : systems) {
-            if (!s.study) continue;
-            try {
-                prepared[fs::path(s.spec).lexically_normal().string()] = s.study->prepared();
-            } catch (...) {
-                io::rethrow_if_interrupted();
-                // Its analysis failed (the analyze stage says so); the stages load it themselves.
-            }
-        }
-
-        // 2. The paper's claims.
-        err << "secular paper: verify the claims of " << (derivations / "*.claims.yaml").string() << std::endl;
-        std::vector<SystemVerification> verification;
-        std::optional<LabelCoverage> coverage;
-        Stage verify = run_stage("verify", derivations.string(), err, [&](Stage& st) {
-            // A spec of derivations/ that is not one of the systems above gets its study here, with the same options.
-            std::map<std::string, Study> others;
-            const SpecPreparer prepare = [&](const std::string& spec_path) {
-                if (const auto it = prepared.find(spec_path); it != prepared.end()) return it->second;
-                err << "secular paper: " << spec_path << ": deriving and analysing for the claims" << std::endl;
-                return others.try_emplace(spec_path, Study::load(spec_path, command.study)).first->second.prepared();
-            };
-            verification = run_verification({derivations.string()}, &err, prepare);
-            // A claim that holds on an expansion which does not certify is kept apart from holds.
-            std::map<std::string, CertificationSummary> certified;
-            for (const auto& s : systems) {
-                if (s.certification) certified[s.name] = certification_summary(*s.certification, s.name + ".certify.json");
-            }
-            apply_certification(verification, certified);
-            st.json = verification_json(verification);  // claims.md and claims.json after the figures (their rows are claims too)
-        });
-
-        // 3. The figures, and the certification figure.
-        err << "secular paper: figures" << std::endl;
-        const fs::path figures_dir = output / "figures";
-        figures::FiguresResult drawn;
-        std::optional<figures::FigureRecord> certification_plot;
-        Stage figures_stage = run_stage("figures", derivations.string(), err, [&](Stage& st) {
-            figures::FiguresOptions options;
-            options.output = figures_dir;
-            options.drivers = {figure_driver()};
-            options.captions = captions;
-            options.prepared = prepared;
-            options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
-            drawn = figures::make_figures(figures::spec_files(derivations), options);
-            std::vector<figures::ErrorSeries> series;
-            for (const auto& s : systems) {
-                if (!s.certification) continue;
-                figures::ErrorSeries e;
-                e.system = s.name;
-                for (const auto& run : s.certification->result.runs) {
-                    e.eps.push_back(run.eps);
-                    e.error.push_back(run.error);
-                    e.phase_error.push_back(run.phase_error);
-                }
-                e.expected_order = s.certification->result.expected_order;
-                e.lower_bound = s.certification->result.expected_is_lower_bound;
-                e.fitted_order = s.certification->result.fitted_order;
-                e.verdict = s.certification->result.verdict;
-                series.push_back(std::move(e));
-            }
-            if (!series.empty()) certification_plot = figures::certification_figure(series, options);
-            st.json = drawn.to_json();
-            if (!drawn.rendered) {
-                throw std::runtime_error("gnuplot did not produce every image (" + std::to_string(drawn.missing.size()) + " missing): " +
-                                         drawn.render_message);
-            }
-        });
-        // 4. One table of every verdict: the figure rows that disagree with the paper are claims
-        // too; then every label of the paper accounted for, when its source is given.
-        if (verify.failure.status == ok) {
-            add_figure_claims(verification, drawn);
-            verify.json = verification_json(verification);
-            try {
-                if (!command.tex.empty()) {
-                    const std::string notes_file = find_label_notes(derivations);
-                    const TexSource source = read_tex(command.tex);
-                    quote_from_source(verification, source);
-                    coverage = account_labels(source, verification,
-                                              notes_file.empty() ? std::map<std::string, LabelNote>{} : load_label_notes(notes_file), notes_file);
-                    verify.json["labels"] = labels_json(*coverage);
-                    verify.json["tex_problems"] = coverage->problems;
-                }
-                io::write_file(output / "claims.md", verification_markdown(verification) + (coverage ? "\n" + labels_markdown(*coverage) : std::string()));
-                io::write_file(output / "claims.json", verify.json.dump(2) + "\n");
-            } catch (...) {
-                io::rethrow_if_interrupted();
-                verify.failure = classify(std::current_exception(), "verify");
-                err << verify.failure.message << '\n';
-            }
-        }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-        // The run's outcome: its exit status and the stages that failed, for the completeness
-        // line of report.md and the `complete`, `status` keys of report.json.
-        int status = ok;
-        std::vector<std::string> failed;
-        for (const auto& sys : systems) {
-            for (const auto& st : sys.stages) {
-                if (st.failure.status == ok) continue;
-                status = std::max(status, st.failure.status);
-                failed.push_back(sys.name + " " + st.name);
-            }
-        }
-        for (const Stage* st : {&verify, &figures_stage}) {
-            if (st->failure.status == ok) continue;
-            status = std::max(status, st->failure.status);
-            failed.push_back(st->name);
-        }
+        run.verify = verify_stage(run, command.study, err);
+        run.figures_stage = figures_stage(run, err);
+        write_claims(run, command.tex, err);
+        run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        settle_outcome(run);
         io::check_interrupted();  // the last chance before the report: none is written after a signal
 
-        // report.md: the summary tables first, then the figures, then each system in full.
-        const VerdictCounts counts = count_verdicts(verification);
-        std::ostringstream md;
-        md << "# The paper, regenerated by secular\n\n"
-           << "*Parametric resonance in a conservative system of coupled nonlinear oscillators* (Maddi, Coste,\n"
-           << "Saint Jean): its three systems, from the specs in `" << derivations.string() << "`, by `secular paper` (secular " << version
-           << ") in " << fixed(seconds, 1) << " s. Every expression below is derived by the engine on this run; every number is "
-           << "measured on this run.\n\n";
-        if (status == ok) {
-            md << "**Run complete**: every stage ran and succeeded (exit status 0).\n\n";
-        } else {
-            md << "**Run complete with failures**: every stage ran; these failed: ";
-            for (std::size_t i = 0; i < failed.size(); ++i) md << (i ? ", " : "") << failed[i];
-            md << " (exit status " << status << "; each failed section below says why).\n\n";
-        }
-
-        md << "## Summary\n\n| system | derive | analyze | claims (hold / equivalent / fail) | certification | compare |\n"
-           << "|---|---|---|---|---|---|\n";
-        for (const auto& s : systems) {
-            std::string claims = "(not the paper's)";
-            for (const auto& v : verification) {
-                if (v.name != s.name) continue;
-                const VerdictCounts c = count_verdicts({v});
-                claims = v.error ? "not verified: " + v.error->str()
-                                 : std::to_string(c.holds) + " / " + std::to_string(c.equivalent) + " / " + std::to_string(c.fails);
-                if (!v.error && c.uncertified > 0) claims += ", " + std::to_string(c.uncertified) + " hold uncertified";
-            }
-            std::string cert = status_word(s.stage("certify"));
-            if (s.certification) {
-                const auto& r = s.certification->result;
-                cert = std::string(to_string(r.verdict)) + " (order " + fixed(r.fitted_order, 2) + ", expected " + (r.expected_is_lower_bound ? ">= " : "") +
-                       fixed(r.expected_order, 0) + ", with the phase " + fixed(r.phase_fitted_order, 2) + "; largest error with the phase " +
-                       fixed(r.largest_error, 3) + ", tolerance " + fixed(r.max_error, 3) +
-                       // A looser bound than the default is the spec's statement: the reader sees it.
-                       (r.max_error > numeric::certify_default_max_error ? " as the spec states" : "") + ")";
-            }
-            std::string cmp = s.paper ? status_word(s.stage("compare")) : "(no hand-written code)";
-            if (s.comparison) {
-                int agree = 0;
-                for (const auto& f : s.comparison->comparison.functions) agree += f.agree ? 1 : 0;
-                cmp = std::to_string(agree) + " of " + std::to_string(s.comparison->comparison.functions.size()) + " functions agree";
-            }
-            md << "| " << s.name << " | " << status_word(s.stage("derive")) << " | " << status_word(s.stage("analyze")) << " | " << claims
-               << " | " << cert << " | " << cmp << " |\n";
-        }
-        for (const auto& s : systems) {
-            if (!s.certification || s.certification->result.verdict == numeric::Certification::certified) continue;
-            const auto& r = s.certification->result;
-            md << "\n**" << s.name << " does not certify**: its amplitude equations, as the engine derives them from the spec's "
-               << "expansion, do not follow the full equations at the expected rate (fitted order " << fixed(r.fitted_order, 2)
-               << " against " << (r.expected_is_lower_bound ? ">= " : "") << fixed(r.expected_order, 0)
-               << "). A claim of this system that holds, holds as algebra from that expansion.\n";
-        }
-        md << "\nStage times (s): ";
-        for (const auto& s : systems) {
-            md << s.name << " ";
-            for (std::size_t i = 0; i < s.stages.size(); ++i) md << (i ? "/" : "") << s.stages[i].name << " " << fixed(s.stages[i].seconds, 2);
-            md << "; ";
-        }
-        md << "verify " << fixed(verify.seconds, 2) << "; figures " << fixed(figures_stage.seconds, 2) << ".\n\n";
-        md << "`dimer_sliding_phase` is not in the paper: it is the sliding dimer expanded consistently (the rotor phase "
-              "Theta(T2) as a slow unknown), which the tool adds because the paper's expansion does not certify "
-              "(docs/findings.md).\n\n";
-
-        md << "## The paper's claims: " << counts.total() << " claims, " << counts.holds << " hold, " << counts.equivalent
-           << " equivalent, " << counts.fails << " fail\n\n";
-        if (verify.failure.status != ok) {
-            md << failed_markdown(verify) << "\n";
-        } else {
-            md << "Failures first, with the form the engine derives; each claim in full, with how it was decided, in "
-                  "[`claims.md`](claims.md) (`claims.json`).\n\n"
-               << verification_table_markdown(verification) << "\n";
-        }
-        if (coverage) {
-            md << "Every label of the paper's source: " << coverage->labels.size() << " labels, " << coverage->count(LabelStatus::checked)
-               << " checked, " << coverage->count(LabelStatus::input) << " input, " << coverage->count(LabelStatus::not_checkable)
-               << " not checkable" << (coverage->unaccounted() ? ", " + std::to_string(coverage->unaccounted()) + " unaccounted" : std::string())
-               << "; " << coverage->problems.size() << " problems of the source as a document (the table: [`claims.md`](claims.md)).\n\n";
-            for (const auto& p : coverage->problems) md << "- " << p << "\n";
-            md << "\n";
-        }
-
-        md << "## Certification of the amplitude equations\n\n"
-           << "Each system's amplitude equations are integrated against its full equations of motion for each eps; the error is "
-              "that of the slow amplitude over the horizon, relative to the amplitude; the expected order is found by carrying the "
-              "expansion further (`secular certify`).\n\n"
-           << certification_table(systems) << "\n";
-        if (certification_plot) md << figure_panel_markdown(*certification_plot, "figures");
-
-        md << "## Generated code against the paper's printed equations\n\n"
-           << "The code generated from the derivation against the functions typed by hand from the paper's equations "
-              "(`paper/handwritten/`), at random points (`secular compare`).\n\n"
-           << comparison_tables(systems) << "\n";
-
-        md << "## The paper's figures\n\n";
-        if (figures_stage.failure.status != ok) md << failed_markdown(figures_stage) << "\n";
-        md << "Drawn again from data computed on this run (`figures/`, PNG and SVG, with each panel's data, gnuplot script and "
-              "JSON sidecar; `figures/figures.json`). Under each caption, as printed: the numbers it and the text give, measured.\n\n"
-           << figures_markdown(drawn.figures, "figures", true);
-        md << "## Beyond the paper\n\n" << figures_markdown(drawn.figures, "figures", false);
-        for (const auto& s : drawn.skipped) md << "- not drawn: " << s << "\n";
-        md << "\n";
-
-        md << "## The systems in full\n\n";
-        for (const auto& sys : systems) {
-            md << "### " << (sys.title.empty() ? sys.name : sys.title) << "\n\n"
-               << "Spec `" << sys.spec << "`" << (sys.source.empty() ? "" : " (" + sys.source + ")") << ".\n\n";
-            for (const auto& st : sys.stages) {
-                md << "#### " << st.name << " (" << fixed(st.seconds, 2) << " s)\n\n"
-                   << (st.failure.status != ok ? failed_markdown(st) : st.markdown) << "\n";
-            }
-        }
-
-        // report.json: everything, by stage.
-        nlohmann::json j;
-        j["version"] = version;
-        // Every stage ran (`complete`), and how it ended (`status`, the exit status;
-        // `failed_stages`). An unfinished run's report.json has complete: false and `state`.
-        j["complete"] = true;
-        j["state"] = "complete";
-        j["status"] = status;
-        j["failed_stages"] = failed;
-        j["seconds"] = seconds;
-        j["systems"] = nlohmann::json::array();
-        for (const auto& sys : systems) {
-            nlohmann::json s{{"name", sys.name}, {"title", sys.title}, {"spec", sys.spec}, {"paper", sys.paper}};
-            for (const auto& st : sys.stages) {
-                s[st.name] = st.failure.status == ok ? st.json : nlohmann::json{{"error", st.failure.message}};
-                s["seconds"][st.name] = st.seconds;
-            }
-            j["systems"].push_back(std::move(s));
-        }
-        for (const Stage* st : {&verify, &figures_stage}) {
-            j[st->name] = st->failure.status == ok ? st->json : nlohmann::json{{"error", st->failure.message}};
-            j["seconds_" + st->name] = st->seconds;
-        }
-        if (certification_plot) j["certification_figure"] = certification_plot->name;
+        const std::string md = report_markdown(run);
         // report.md the very last: whatever kills the run, a report.md that says complete
         // stands only beside everything else of its run.
-        io::write_file(output / "report.json", j.dump(2) + "\n");
-        io::write_file(output / "report.md", md.str());
+        io::write_file(output / "report.json", report_json(run).dump(2) + "\n");
+        io::write_file(output / "report.md", md);
         io::check_interrupted();  // a signal during the writing: the report is marked incomplete
-        err << "secular paper: report in " << (output / "report.md").string() << " (" << fixed(seconds, 1) << " s)" << std::endl;
-        return status;
+        err << "secular paper: report in " << (output / "report.md").string() << " (" << fixed(run.seconds, 1) << " s)" << std::endl;
+        return run.status;
     } catch (...) {
         const Failure f = classify(std::current_exception(), "");
         err << f.message << '\n';

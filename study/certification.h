@@ -6,7 +6,6 @@
 
 #include "numeric/certify.h"
 #include "study/study.h"
-#include "symbolic/verify/report.h"
 
 #include <nlohmann/json.hpp>
 
@@ -93,8 +92,12 @@ std::vector<double> certify_initial_state(const Study& study, double eps);
 // Text summary of a certification (the `secular certify` output).
 std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
 
-// What a claim resting on the expansion is told of its certification (symbolic/verify/report.h
+// What a claim resting on the expansion is told of its certification (verify/verdict_report.h
 // apply_certification): certified or not, and the numbers, naming `record` (the JSON written).
+struct CertificationSummary {
+    bool certified = false;
+    std::string detail;  // the numbers: expected and fitted order, the eps, the errors
+};
 CertificationSummary certification_summary(const CertifyOutcome& outcome, const std::string& record);
 
 }  // namespace secular

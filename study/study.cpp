@@ -70,6 +70,4 @@ const numeric::CompiledSystem& Study::compiled_once() const {
 
 bool Study::has_compiled() const { return state_->compiled.has_value(); }
 
-PreparedSpec Study::prepared() const { return {&spec(), &derivation(), &analysis()}; }
-
 }  // namespace secular

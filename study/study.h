@@ -16,7 +16,6 @@
 #include "symbolic/derivation.h"
 #include "symbolic/error_order.h"
 #include "symbolic/multiple_scales.h"
-#include "symbolic/prepared.h"
 #include "symbolic/spec.h"
 
 #include <filesystem>
@@ -72,9 +71,6 @@ public:
     // whole, so a rank on a shared file system never sees half of one). A rank that read another
     // spec text than rank 0 stops with a message.
     [[nodiscard]] const numeric::CompiledSystem& compiled_once() const;
-    // Spec, derivation and analysis for the stages that take them by path (derives and
-    // analyses now if not done yet).
-    [[nodiscard]] PreparedSpec prepared() const;
 
     struct State;
 

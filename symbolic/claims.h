@@ -4,7 +4,7 @@
 // A claim holds what the paper says (its statement, as GiNaC-parsable text, and the
 // printed LaTeX), the definitions it is made under, and the kind of check that decides
 // it. It never holds a verdict: `secular verify` computes one on every run
-// (symbolic/verify/verify.h). Loading checks the structure, the kinds and the syntax of every
+// (verify/verify.h). Loading checks the structure, the kinds and the syntax of every
 // expression; a problem is an InputError naming the file and the line.
 #pragma once
 

@@ -3,7 +3,7 @@
 // labels file, and the run on the paper itself when its source is at hand.
 #include "symbolic/markdown.h"
 #include "symbolic/tex_source.h"
-#include "symbolic/verify/labels.h"
+#include "verify/labels.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -265,7 +265,7 @@ TEST(LabelCoverage, TheRepositoryHoldsNoCopyOfThePapersText) {
     const std::string text = folded(paper);
     std::vector<std::string> windows;
     for (std::size_t i = 0; i + 100 < text.size(); i += 20) windows.push_back(text.substr(i, 100));
-    for (const char* dir : {"derivations", "symbolic", "numeric", "study", "paper", "cli", "docs"}) {
+    for (const char* dir : {"derivations", "symbolic", "numeric", "study", "verify", "paper", "cli", "docs"}) {
         for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
             if (!e.is_regular_file()) continue;
             const std::string body = folded(e.path());

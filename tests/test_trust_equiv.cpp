@@ -12,8 +12,8 @@
 #include "symbolic/expression_reader.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/spec.h"
-#include "symbolic/verify/internal.h"
-#include "symbolic/verify/verify.h"
+#include "verify/internal.h"
+#include "verify/verify.h"
 
 #include <gtest/gtest.h>
 

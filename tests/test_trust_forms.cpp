@@ -9,7 +9,7 @@
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/spec.h"
-#include "symbolic/verify/verify.h"
+#include "verify/verify.h"
 
 #include <gtest/gtest.h>
 

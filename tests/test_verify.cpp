@@ -11,9 +11,9 @@
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
-#include "symbolic/verify/verify.h"
-#include "symbolic/verify/labels.h"
-#include "symbolic/verify/report.h"
+#include "verify/verify.h"
+#include "verify/labels.h"
+#include "verify/verdict_report.h"
 
 #include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>

@@ -1,16 +1,17 @@
-// Internals of `secular verify` shared by symbolic/verify/*.cpp: a pool of symbols by
+// Internals of `secular verify` shared by verify/*.cpp: a pool of symbols by
 // name, the parsing of claim expressions, numerical zero tests at sample points, and
 // the derived slow flow carried through a claim's definitions (restrictions,
 // linearisation, prescribed solutions, changes of variables).
 //
-// Not a public interface: symbolic/verify/verify.h is.
+// Not a public interface: verify/verify.h is.
 #pragma once
 
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
-#include "symbolic/verify/verify.h"
+#include "symbolic/symbol_tex_name.h"
+#include "verify/verify.h"
 
 #include <ginac/ginac.h>
 
@@ -58,10 +59,6 @@ private:
     std::map<std::string, GiNaC::symbol> public_;
     std::map<std::string, std::pair<std::string, std::string>> display_;  // placeholder -> (name, tex)
 };
-
-// The TeX name of a symbol: the spec's own name for it (`names`, from `tex:`) or, for the
-// name's head before trailing digits, a Greek letter, eps as \varepsilon; digits a subscript.
-std::string tex_name(const std::string& name, const std::map<std::string, std::string>& names = {});
 
 // Sample values by symbol name: reals uniform in their range, complex pairs x + I y and
 // its conjugate. Deterministic (the seed comes from the claim's label).
@@ -229,7 +226,7 @@ struct EquivalenceSearch {
 EquivalenceSearch complex_equivalence(Context& c, const std::vector<std::string>& names, const std::vector<ex>& stated,
                                       const std::vector<ex>& derived);
 
-// The kind checks (one function per kind), in symbolic/verify/*.cpp.
+// The kind checks (one function per kind), in verify/*.cpp.
 ClaimVerdict check_amplitude_equation(Context& c);
 ClaimVerdict check_change_of_variables(Context& c);
 ClaimVerdict check_identity(Context& c);

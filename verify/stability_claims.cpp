@@ -1,6 +1,6 @@
 // Claims about fixed points, linearisations, eigenvalues, tongues, extrema, signs and
 // implications over a domain, and open/closed trajectories.
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include "symbolic/canonical_order.h"
 #include "symbolic/slow_flow.h"

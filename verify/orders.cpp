@@ -3,7 +3,7 @@
 // the spec's equations expanded here, independently of the engine: each unknown of the expansion
 // and its derivatives in the time scales are plain symbols, d/dt = sum eps^k d/dTk, and the
 // residual q'' - rhs is a series in eps.
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include <algorithm>
 #include <numeric>

@@ -1,7 +1,7 @@
 // `secular verify`: dispatches each claim to the check of its kind (verify_*.cpp).
-#include "symbolic/verify/verify.h"
+#include "verify/verify.h"
 
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include <functional>
 #include <map>

@@ -3,7 +3,7 @@
 // stability and frequency. Each is decided against analyze's own results (symbolic/
 // steady_states.cpp), never by re-deriving them here.
 #include "symbolic/polynomial_system.h"
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include <cmath>
 #include <optional>

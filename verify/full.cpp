@@ -1,7 +1,7 @@
 // Claims about the spec's full equations of motion (Taylor expansions, potentials,
 // changes of coordinates, energy rates), about the expansion itself (corrections, rotor
 // rates, reconstruction of the physical solution), averages and printed numbers.
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include "symbolic/slow_flow.h"
 

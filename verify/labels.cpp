@@ -1,4 +1,4 @@
-#include "symbolic/verify/labels.h"
+#include "verify/labels.h"
 
 #include "symbolic/yaml_source.h"
 

@@ -16,7 +16,7 @@
 #pragma once
 
 #include "symbolic/tex_source.h"
-#include "symbolic/verify/report.h"
+#include "verify/verdict_report.h"
 
 #include <nlohmann/json.hpp>
 

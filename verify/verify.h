@@ -19,7 +19,7 @@
 namespace secular {
 
 // The closed set of verdicts; text only where printed (to_string: the JSON and report name).
-// The two `_uncertified` ones are given by apply_certification (symbolic/verify/report.h) to a
+// The two `_uncertified` ones are given by apply_certification (verify/verdict_report.h) to a
 // claim that holds, or is equivalent, on an expansion whose certification does not hold.
 enum class Verdict { holds, equivalent, fails, holds_uncertified, equivalent_uncertified };
 std::string_view to_string(Verdict verdict);

@@ -1,10 +1,11 @@
 // Reports of `secular verify`: Markdown for a referee (the paper's form and the derived
 // form side by side, failures first, then equivalents, then what holds) and JSON for
 // scripts (design.md: `claims`: [{label, kind, verdict, statement, derived, detail}]).
+// The run that makes the verdicts is verify/verify_session.h.
 #pragma once
 
-#include "symbolic/prepared.h"
-#include "symbolic/verify/verify.h"
+#include "study/certification.h"
+#include "verify/verify.h"
 
 #include <nlohmann/json.hpp>
 
@@ -46,26 +47,12 @@ struct VerdictCounts {
 };
 VerdictCounts count_verdicts(const std::vector<SystemVerification>& systems);
 
-// Everything `secular verify` does before printing: each input is a claims file, a spec
-// (its claims file beside it) or a folder (every *.claims.yaml in it); each spec is derived
-// and analysed once, every claim gets its verdict. An input that does not exist, or a folder
-// without claims files, throws InputError before any work; a claims file or spec that cannot
-// be loaded, derived, analysed or verified gets its SystemVerification::error and the run goes
-// on. Progress lines (and each error, with its file and line) go to `progress` if given.
-// Each spec comes from `prepare` when given (the caller's studies, derived with its options),
-// else it is loaded, derived with the default DeriveOptions and analysed here.
-std::vector<SystemVerification> run_verification(const std::vector<std::string>& inputs, std::ostream* progress = nullptr,
-                                                 const SpecPreparer& prepare = {});
-
 // Verdicts that know what certified (docs/claims.md). A claim that holds (or is equivalent) and
 // rests on the expansion of a system whose certification does not hold becomes
 // `holds_uncertified` (`equivalent_uncertified`), the certification's numbers appended to its
 // detail; counted apart from holds everywhere. Kinds about the full equations or plain
 // formulas (taylor, potential, full_equations, energy_rate, average) do not rest on it.
-struct CertificationSummary {
-    bool certified = false;
-    std::string detail;  // the numbers: expected and fitted order, the eps, the errors
-};
+// CertificationSummary: study/certification.h, which makes it.
 void apply_certification(std::vector<SystemVerification>& systems, const std::map<std::string, CertificationSummary>& by_system);
 bool rests_on_expansion(const std::string& kind);
 

@@ -1,6 +1,6 @@
 // Claims about the derived slow flow: amplitude equations, changes of variables,
 // identities along the flow, constants of motion, Lagrangians, solutions.
-#include "symbolic/verify/internal.h"
+#include "verify/internal.h"
 
 #include "symbolic/polynomial_system.h"
 #include "symbolic/slow_flow.h"
