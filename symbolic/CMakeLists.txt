@@ -5,7 +5,7 @@
 #   analysis/  the slow flow: fixed points, stability, tongues, invariants, frequency response
 #   print/     text, LaTeX, JSON and the SymPy/Mathematica/Maple exports of the results
 #   codegen/   C++ from a spec and its derivation
-# verify/: the verdicts on a paper's claims (`secular verify`), one file per family of claim kinds.
+# The verdicts on a paper's claims stand above the study, in verify/ at the top.
 file(GLOB SECULAR_SYMBOLIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_library(secular_symbolic STATIC ${SECULAR_SYMBOLIC_SOURCES})
 target_include_directories(secular_symbolic PUBLIC ${PROJECT_SOURCE_DIR})

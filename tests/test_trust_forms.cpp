@@ -9,7 +9,7 @@
 #include "symbolic/spec/claims.h"
 #include "symbolic/engine/multiple_scales.h"
 #include "symbolic/spec/spec.h"
-#include "symbolic/verify/verify.h"
+#include "verify/verify.h"
 
 #include <gtest/gtest.h>
 
