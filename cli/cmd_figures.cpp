@@ -1,12 +1,12 @@
 // `secular figures [SPEC|DIR] -o DIR`: the paper's figures drawn again from the tool's data
-// (numeric/figures.h). Progress on `err`; a summary of the panels on `out`.
+// (plot/figures.h). Progress on `err`; a summary of the panels on `out`.
 #include "cli/commands.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
 
-#include "numeric/figures.h"
+#include "plot/figures.h"
 #include "paper/figures/paper_figures.h"
-#include "study/figures.h"
+#include "study/study_figures.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Every spec with a `certify` section, the paper's or a user's: its envelope and its error
-// against eps, from the runs of its certification (study/figures.h).
+// against eps, from the runs of its certification (study/study_figures.h).
 void add_certification_figures(const std::vector<fs::path>& files, const std::vector<Study>& studies, const figures::FiguresOptions& options,
                                figures::FiguresResult& result, std::ostream& err) {
     for (std::size_t i = 0; i < files.size(); ++i) {

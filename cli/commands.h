@@ -3,7 +3,7 @@
 #pragma once
 
 #include "numeric/certify.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "study/failure.h"
 #include "study/study.h"
 #include "symbolic/error_order.h"

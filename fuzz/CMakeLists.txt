@@ -39,7 +39,7 @@ add_library(secular_fuzz_inject_units STATIC
   ${PROJECT_SOURCE_DIR}/symbolic/polar.cpp
   ${PROJECT_SOURCE_DIR}/symbolic/potential.cpp
   ${PROJECT_SOURCE_DIR}/symbolic/slow_flow.cpp
-  ${PROJECT_SOURCE_DIR}/numeric/gnuplot.cpp)
+  ${PROJECT_SOURCE_DIR}/plot/gnuplot.cpp)
 target_include_directories(secular_fuzz_inject_units PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(secular_fuzz_inject_units PUBLIC secular_fuzz_loaders secular_io)
 target_compile_options(secular_fuzz_inject_units PRIVATE ${SECULAR_WARNINGS} ${SECULAR_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)

@@ -21,7 +21,7 @@
 #include "symbolic/codegen.h"
 #include "symbolic/export_printers.h"
 #include "symbolic/spec.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>

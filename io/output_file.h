@@ -65,7 +65,7 @@ private:
 };
 
 // A fresh temporary name for `target` in its own folder (".NAME.secular-tmp.PID.N"), for a
-// file another program writes (gnuplot's images, numeric/gnuplot.cpp) before it is renamed
+// file another program writes (gnuplot's images, plot/gnuplot.cpp) before it is renamed
 // onto `target`. Nothing is created.
 std::filesystem::path temporary_path(const std::filesystem::path& target);
 

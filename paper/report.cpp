@@ -12,7 +12,7 @@
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
-#include "numeric/figures.h"
+#include "plot/figures.h"
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/markdown.h"

@@ -2,8 +2,8 @@
 
 #include "io/output_file.h"
 #include "numeric/certify.h"
-#include "numeric/figures_contour.h"
-#include "numeric/figures_internal.h"
+#include "plot/contour.h"
+#include "plot/toolkit.h"
 #include "study/certification.h"
 #include "study/map_common.h"
 #include "study/simulation.h"

@@ -17,7 +17,7 @@
 // amplitude and phase it has, or "other" when none is near.
 #pragma once
 
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "parallel/grid.h"
 #include "study/study.h"
 

@@ -1,5 +1,5 @@
 #include "io/output_file.h"
-#include "numeric/figures_internal.h"
+#include "plot/toolkit.h"
 #include "numeric/generated_integrate.h"
 #include "study/atlas.h"
 #include "study/map_common.h"

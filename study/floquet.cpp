@@ -4,8 +4,8 @@
 
 #include "io/output_file.h"
 #include "numeric/floquet_system.h"
-#include "numeric/figures_internal.h"
-#include "numeric/gnuplot.h"
+#include "plot/toolkit.h"
+#include "plot/gnuplot.h"
 #include "symbolic/ginac_util.h"
 
 #include <algorithm>

@@ -10,7 +10,7 @@
 // expansion's eps scaling, taken from the code model's reconstruction (codegen::Model).
 #pragma once
 
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "study/study.h"
 
 #include <nlohmann/json.hpp>

@@ -1,14 +1,14 @@
-// The figures (numeric/figures.h): the numeric pieces (expression evaluation, contours,
+// The figures (plot/figures.h): the numeric pieces (expression evaluation, contours,
 // roots, demodulation) against known answers, and the figures' data against what the
 // captions claim: the separatrices pass through the derived saddles, the Tonguenonlin maxima
 // increase with delta1 (and do not for a hardening spring), the slow period diverges at the
 // separatrix of the dimer in a well, only eta = 1/2 is amplified in DimereSlidingRP.
-#include "numeric/figures.h"
-#include "numeric/figures_contour.h"
+#include "plot/figures.h"
+#include "plot/contour.h"
 #include "numeric/figures_eval.h"
-#include "numeric/figures_internal.h"
+#include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <gtest/gtest.h>
 

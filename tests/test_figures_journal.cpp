@@ -6,7 +6,7 @@
 // each requested image exists; every data table is also a CSV that a CSV reader takes. The
 // slow portrait of van der Pol follows its start over the whole certify horizon. A hostile
 // `tex:` name cannot run a gnuplot command.
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "shell.h"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 // these it fails).
 #include "child_process.h"
 #include "shell.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

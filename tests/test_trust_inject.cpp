@@ -5,7 +5,7 @@
 // as names), N8 (numbers beyond a double) and N9 (a 250-character name).
 #include "shell.h"
 
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <gtest/gtest.h>
 

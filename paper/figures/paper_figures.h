@@ -1,12 +1,12 @@
-// The paper's figures (a wing of its own: the library, numeric/figures.h, names no system of
+// The paper's figures (a wing of its own: the library, plot/figures.h, names no system of
 // the paper). figure_driver() is the FigureDriver that draws the figures of the paper's three
 // systems from their specs (derivations/parametric_duffing, dimer_well, dimer_sliding), and
 // read_captions() reads the figure captions from the paper's LaTeX source (`--tex`): the
 // project holds no copy of the paper's sentences.
 #pragma once
 
-#include "numeric/figures.h"
-#include "numeric/figures_internal.h"
+#include "plot/figures.h"
+#include "plot/toolkit.h"
 
 #include <filesystem>
 #include <map>

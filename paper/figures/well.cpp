@@ -5,7 +5,7 @@
 // analyze at N = 1, the invariant J built from the derived Hamiltonian H and Noether charge N
 // (App. A: J = (N^2/2 - 2 Kt N - H)/2 with the engine's H, which is minus the paper's
 // eq:constW), the derived fixed points, and the spec's full equations.
-#include "numeric/figures_internal.h"
+#include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
 
 #include "symbolic/slow_flow.h"

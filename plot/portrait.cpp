@@ -1,5 +1,5 @@
-// Phase portraits as level curves of a derived invariant (numeric/figures_internal.h).
-#include "numeric/figures_internal.h"
+// Phase portraits as level curves of a derived invariant (plot/toolkit.h).
+#include "plot/toolkit.h"
 
 #include <algorithm>
 #include <cmath>

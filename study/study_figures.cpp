@@ -1,7 +1,7 @@
-#include "study/figures.h"
+#include "study/study_figures.h"
 
-#include "numeric/figures_internal.h"
-#include "numeric/gnuplot.h"
+#include "plot/toolkit.h"
+#include "plot/gnuplot.h"
 #include "symbolic/verify/internal.h"
 
 #include <Eigen/Dense>

@@ -1,5 +1,5 @@
-// The shared pieces of the figures (numeric/figures_internal.h) and make_figures().
-#include "numeric/figures_internal.h"
+// The shared pieces of the figures (plot/toolkit.h) and make_figures().
+#include "plot/toolkit.h"
 
 #include "io/interrupt.h"
 #include "io/output_file.h"

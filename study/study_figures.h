@@ -4,7 +4,7 @@
 // (errors_<name>).
 #pragma once
 
-#include "numeric/figures.h"
+#include "plot/figures.h"
 #include "study/certification.h"
 #include "study/study.h"
 

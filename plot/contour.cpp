@@ -1,4 +1,4 @@
-#include "numeric/figures_contour.h"
+#include "plot/contour.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include "io/interrupt.h"
 #include "io/output_file.h"

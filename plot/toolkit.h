@@ -1,4 +1,4 @@
-// Shared pieces of the figures (numeric/figures.h): the loaded system, numeric fixed points,
+// Shared pieces of the figures (plot/figures.h): the loaded system, numeric fixed points,
 // integration and demodulation helpers, plotting helpers, and the per-system builders.
 //
 // Threading: GiNaC is not thread-safe, so every builder does its symbolic work (derived
@@ -6,11 +6,11 @@
 // and returns Tasks that touch only plain numbers; the tasks run in parallel.
 #pragma once
 
-#include "numeric/figures.h"
+#include "plot/figures.h"
 #include "numeric/floquet.h"
-#include "numeric/figures_contour.h"
+#include "plot/contour.h"
 #include "numeric/figures_eval.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "numeric/integrator.h"
 #include "symbolic/analysis.h"
 #include "symbolic/derivation.h"

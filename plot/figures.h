@@ -15,11 +15,11 @@
 //
 // A spec no driver knows gets a generic phase portrait when its slow flow has one amplitude
 // and a Hamiltonian (contours of H in the polar plane), and is otherwise listed as skipped;
-// the envelope and error figures of any spec with a `certify` section are study/figures.h's.
+// the envelope and error figures of any spec with a `certify` section are study/study_figures.h's.
 #pragma once
 
 #include "numeric/certify.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 #include "symbolic/prepared.h"
 
 #include <nlohmann/json.hpp>
