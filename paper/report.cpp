@@ -12,6 +12,7 @@
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "plot/certification_plot.h"
 #include "plot/figures.h"
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"

@@ -1,7 +1,9 @@
-// The certification figure of `secular paper` (plot/figures.h, certification_figure):
+// The certification figure of `secular paper` (plot/certification_plot.h, certification_figure):
 // the error of the slow amplitude against eps on log-log axes, one series per certified
 // system, each with a dashed line of the slope of its expected order through its point at
 // the smallest eps, so that a fitted order that misses the expected one shows as a fan.
+#include "plot/certification_plot.h"
+
 #include "plot/toolkit.h"
 
 #include <algorithm>

@@ -15,10 +15,10 @@
 //
 // A spec no driver knows gets a generic phase portrait when its slow flow has one amplitude
 // and a Hamiltonian (contours of H in the polar plane), and is otherwise listed as skipped;
-// the envelope and error figures of any spec with a `certify` section are study/study_figures.h's.
+// the envelope and error figures of any spec with a `certify` section are study/study_figures.h's
+// (drawn by plot/certification_plot.h).
 #pragma once
 
-#include "numeric/certify.h"
 #include "plot/gnuplot.h"
 #include "symbolic/prepared.h"
 
@@ -108,38 +108,6 @@ struct FiguresResult {
     [[nodiscard]] nlohmann::json to_json() const;
     [[nodiscard]] const FigureRecord* find(const std::string& name) const;
 };
-
-// The error of the slow amplitude against eps of one certified system (`secular certify`),
-// for the certification figure of `secular paper`.
-struct ErrorSeries {
-    std::string system;
-    std::vector<double> eps;
-    std::vector<double> error;
-    double expected_order = 0;
-    bool lower_bound = false;  // expected order is "at least"
-    double fitted_order = 0;
-    numeric::Certification verdict = numeric::Certification::not_certified;
-    // The error with the phase (amplitude and phase of the reconstruction), per eps, or empty:
-    // the verdict rests on it as on the modulus error, so the figure shows both.
-    std::vector<double> phase_error;
-};
-
-// certification_errors.{png,svg,gp,json} and data/ in options.output: log-log error against
-// eps, one series per system, with the slope of the expected order through the smallest eps
-// drawn dashed beside each. Renders when options.render.
-// `name` is the file stem (several specs in one folder each get their own).
-FigureRecord certification_figure(const std::vector<ErrorSeries>& series, const FiguresOptions& options,
-                                  const std::string& name = "certification_errors");
-
-// envelope_<system>.{png,svg,gp,json}: the slow amplitude of the full solution (measured) and
-// of the amplitude equations against the slow time, one pair of curves per eps of a
-// certification (the same runs as `secular certify`). Renders when options.render.
-struct EnvelopeSeries {
-    double eps = 0;
-    int slow_timescale = 1;  // t is drawn as eps^k t
-    std::vector<double> t, r_full, r_slow;
-};
-FigureRecord envelope_figure(const std::string& system, const std::vector<EnvelopeSeries>& runs, const FiguresOptions& options);
 
 // The spec files of `spec_or_dir` (a file, or every *.yaml of a folder except *.claims.yaml,
 // sorted). Throws InputError when it is neither.

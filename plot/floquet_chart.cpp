@@ -1,6 +1,8 @@
 // Beyond the paper: Floquet stability charts of the full equations linearised about the
 // paper's basic states (numeric/floquet.h), with the amplitude equations' tongue overlaid,
 // and the gap between the asymptotic and the exact tongue edges as eps grows.
+#include "plot/floquet_chart.h"
+
 #include "plot/toolkit.h"
 
 #include "numeric/certify.h"

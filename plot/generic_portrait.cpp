@@ -1,6 +1,8 @@
 // Specs that are not the paper's: a phase portrait of the slow flow when it has one amplitude
 // and a Hamiltonian (level curves of H in the polar plane, the derived fixed points and the
 // flow's direction), at the parameter values of the spec's `certify` section.
+#include "plot/generic_portrait.h"
+
 #include "plot/toolkit.h"
 
 #include <algorithm>

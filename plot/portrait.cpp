@@ -1,4 +1,6 @@
-// Phase portraits as level curves of a derived invariant (plot/toolkit.h).
+// Phase portraits as level curves of a derived invariant (plot/portrait.h).
+#include "plot/portrait.h"
+
 #include "plot/toolkit.h"
 
 #include <algorithm>
@@ -102,6 +104,49 @@ std::vector<double> seed_levels(const std::function<double(double, double)>& f, 
         if (ok) out.push_back(x);
     }
     return out;
+}
+
+std::pair<double, double> level_range(const std::vector<LevelCurve>& curves) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& c : curves) {
+        lo = std::min(lo, c.level);
+        hi = std::max(hi, c.level);
+    }
+    return {lo, hi};
+}
+
+nlohmann::json level_range_json(const std::vector<LevelCurve>& curves) {
+    const auto [lo, hi] = level_range(curves);
+    return curves.empty() ? nlohmann::json(nullptr) : nlohmann::json::array({lo, hi});
+}
+
+std::string level_curves_text(const std::vector<LevelCurve>& curves, const std::string& kind, const std::string& invariant) {
+    if (curves.empty()) return "no " + kind + " curve";
+    const auto [lo, hi] = level_range(curves);
+    return std::to_string(curves.size()) + " " + kind + " curves, " + invariant + " in [" + num(lo, 4) + ", " + num(hi, 4) + "]";
+}
+
+void add_distinct_level(std::vector<double>& levels, double level) {
+    bool dup = false;
+    for (double s : levels) dup = dup || std::abs(s - level) < 1e-12;
+    if (!dup) levels.push_back(level);
+}
+
+void add_portrait_curve_plots(std::vector<std::string>& plots, const std::string& name, const PortraitCurves& curves,
+                              const std::string& separatrix_style) {
+    auto d = [&](const std::string& suffix) { return quoted_panel_data(name, suffix); };
+    if (!curves.open.empty()) {
+        plots.push_back(d("open") + " using 1:2 with lines lc 'black' lw 1.2 title 'open'");
+        plots.push_back(arrows_plot(d("arrows_open"), "black"));
+    }
+    if (!curves.closed.empty()) {
+        plots.push_back(d("closed") + " using 1:2 with lines lc 'blue' lw 1.2 title 'closed'");
+        plots.push_back(arrows_plot(d("arrows_closed"), "blue"));
+    }
+    if (!curves.separatrix.empty()) {
+        plots.push_back(d("sep") + " using 1:2 with lines lc 'red' " + separatrix_style);
+        plots.push_back(arrows_plot(d("arrows_sep"), "red"));
+    }
 }
 
 }  // namespace secular::figures::detail

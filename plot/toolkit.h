@@ -1,14 +1,19 @@
-// Shared pieces of the figures (plot/figures.h): the loaded system, numeric fixed points,
-// integration and demodulation helpers, plotting helpers, and the per-system builders.
+// The plotting toolkit's face: what a figure driver (the generic portrait, the Floquet charts,
+// the paper's drivers in paper/figures/) and a command that draws (study/) build their panels
+// with. The loaded system, numeric fixed points, integration and demodulation helpers, data
+// and script helpers, the paper's numbers against the tool's, and a panel's sidecar and script
+// (finish). Phase portraits are plot/portrait.h's, the figure records and their index
+// plot/figures.h's.
 //
 // Threading: GiNaC is not thread-safe, so every builder does its symbolic work (derived
-// expressions compiled with figures_eval.h, fixed points evaluated) in the calling thread
-// and returns Tasks that touch only plain numbers; the tasks run in parallel.
+// expressions compiled with numeric/figures_eval.h, fixed points evaluated) in the calling
+// thread and returns Tasks that touch only plain numbers; the tasks run in parallel.
 #pragma once
 
 #include "plot/figures.h"
 #include "numeric/floquet.h"
 #include "plot/contour.h"
+#include "plot/portrait.h"
 #include "numeric/figures_eval.h"
 #include "plot/gnuplot.h"
 #include "numeric/integrator.h"
@@ -221,86 +226,5 @@ void write_plot_command(std::ostream& gp, const std::vector<std::string>& plots)
 // The axes of a plot in the polar plane: the labels phase phi and amplitude R, x over
 // [-pi, pi] with pi_tics(), y over [y0, y1].
 void write_phase_plane_axes(std::ostream& gp, double y0, double y1);
-
-// ---- phase portraits as level curves of an invariant --------------------------------------
-
-struct PortraitInput {
-    std::function<double(double, double)> invariant;                     // f(x, y)
-    std::function<std::pair<double, double>(double, double)> flow;       // (dx/dT, dy/dT)
-    double x0 = -3.141592653589793, x1 = 3.141592653589793, y0 = 0, y1 = 1;
-    int nx = 481, ny = 321;
-    std::vector<double> levels;             // ordinary trajectories
-    std::vector<double> separatrix_levels;  // drawn in red
-    std::vector<double> highlight_levels;   // drawn apart (e.g. the green trajectory)
-    double aspect = 0.62;                   // plot height / width, for the arrows
-};
-
-struct LevelCurve {
-    double level = 0;
-    Polyline line;
-};
-
-struct PortraitCurves {
-    std::vector<LevelCurve> closed, open, separatrix, highlight;
-    Grid grid;
-};
-
-// Contours of the invariant at the levels, classified by shape: closed loops and open
-// curves (ending on the border); separatrix and highlighted levels kept apart.
-PortraitCurves trace_portrait(const PortraitInput& in);
-
-// Writes STEM_{closed,open,sep,hl}.dat and STEM_arrows_{...}.dat (arrows at 30% and 70% of
-// each curve's length, direction from the flow); returns the files written (names only).
-std::vector<std::string> write_portrait(const fs::path& data_dir, const std::string& stem, const PortraitInput& in,
-                                        const PortraitCurves& curves);
-
-// The lowest and highest level of the curves (1e300, -1e300 when there are none).
-std::pair<double, double> level_range(const std::vector<LevelCurve>& curves);
-// The same for a sidecar: [lowest, highest], null when there are no curves.
-nlohmann::json level_range_json(const std::vector<LevelCurve>& curves);
-// "no closed curve", or "3 closed curves, H in [lo, hi]" (kind "closed", invariant "H").
-std::string level_curves_text(const std::vector<LevelCurve>& curves, const std::string& kind, const std::string& invariant);
-// Appends `level` unless it is within 1e-12 of one already there (saddles on one separatrix).
-void add_distinct_level(std::vector<double>& levels, double level);
-// The plots of write_portrait's curves and their arrows: open (black) and closed (blue),
-// line width 1.2, and the separatrix (red) with `separatrix_style` (its width and title).
-void add_portrait_curve_plots(std::vector<std::string>& plots, const std::string& name, const PortraitCurves& curves,
-                              const std::string& separatrix_style);
-
-// Levels from seed points: the invariant at each seed, sorted, with levels closer than
-// `min_gap` (relative to their range) to each other or to an `avoid` level dropped.
-std::vector<double> seed_levels(const std::function<double(double, double)>& f, const std::vector<Point>& seeds,
-                                const std::vector<double>& avoid, double min_gap);
-
-// ---- the systems -------------------------------------------------------------------------
-// The figures of a paper's systems come from drivers (FiguresOptions::drivers, e.g.
-// paper/figures/paper_figures.h); any other spec gets these.
-
-// Any other spec: a phase portrait when the slow flow has one amplitude and a Hamiltonian.
-// Returns false (nothing added) otherwise, with the reason.
-bool generic_tasks(const SystemModel& m, std::vector<Task>& tasks, std::string& why_not);
-
-// Floquet charts (numeric/floquet.h), with the derived tongue of the amplitude equations
-// overlaid: tongue_lower/upper in the row parameter as functions of eps.
-struct FloquetPlot {
-    std::string system;
-    floquet::Family family;  // the linearised equation (its asymptotic tongue is replaced by the one below)
-    std::string name;    // file stem
-    std::string parameter_label;  // gnuplot text for the row axis
-    std::string tongue_text;      // how the asymptotic tongue was obtained (for the key)
-    std::function<double(double)> tongue_lower, tongue_upper;
-    double p_min = -1, p_max = 1, eps_min = 0, eps_max = 1;
-    int grid = 200;
-    std::string reference_text;   // a known next-order correction of the edges, if any
-    std::function<double(double)> reference_lower, reference_upper;  // the edges' gap, predicted
-    double centre = 0;                 // the derived tongue's centre (its parameter at eps -> 0)
-    double growth_centre = 0;          // the amplitude equation's growth rate there, sqrt(-det)
-    double time_power = 1;             // the slow time T_k of the amplitude equation
-    std::string display;               // the linearised equation, for the title (gnuplot text)
-    std::string eps_label = "forcing ε (dimensionless)";
-    std::string extra_text;            // another boundary to draw, p = extra_line(eps)
-    std::function<double(double)> extra_line;
-};
-std::vector<FigureRecord> floquet_figures(Context& ctx, const FloquetPlot& plot);
 
 }  // namespace secular::figures::detail

@@ -4,7 +4,7 @@
 // (errors_<name>).
 #pragma once
 
-#include "plot/figures.h"
+#include "plot/certification_plot.h"
 #include "study/certification.h"
 #include "study/study.h"
 

@@ -3,6 +3,7 @@
 // captions claim: the separatrices pass through the derived saddles, the Tonguenonlin maxima
 // increase with delta1 (and do not for a hardening spring), the slow period diverges at the
 // separatrix of the dimer in a well, only eta = 1/2 is amplified in DimereSlidingRP.
+#include "plot/certification_plot.h"
 #include "plot/figures.h"
 #include "plot/contour.h"
 #include "numeric/figures_eval.h"
