@@ -20,7 +20,7 @@ constexpr double pi = std::numbers::pi;
 
 struct GenericModel {
     std::string system, title, slow_time;
-    CompiledExpr H, dR, dphi;  // (phi, R)
+    numeric::LambdifiedExpr H, dR, dphi;  // (phi, R)
     std::vector<FixedPointValue> fixed;
     std::string H_text, values_text;
 };
@@ -140,9 +140,9 @@ bool generic_tasks(const SystemModel& sm, std::vector<Task>& tasks, std::string&
     const std::vector<GiNaC::ex> vars{phi, R};
     try {
         const GiNaC::ex Hp = polar_real(a.autonomous, h->expression, R, phi).subs(values);
-        m->H = CompiledExpr(Hp, vars);
-        m->dR = CompiledExpr(eR.subs(values), vars);
-        m->dphi = CompiledExpr(ephi.subs(values), vars);
+        m->H = numeric::LambdifiedExpr(Hp, vars);
+        m->dR = numeric::LambdifiedExpr(eR.subs(values), vars);
+        m->dphi = numeric::LambdifiedExpr(ephi.subs(values), vars);
         m->H_text = ex_text(Hp);
     } catch (const std::exception& e) {
         std::string what = e.what();

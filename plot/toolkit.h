@@ -6,7 +6,7 @@
 // plot/figures.h's.
 //
 // Threading: GiNaC is not thread-safe, so every builder does its symbolic work (derived
-// expressions compiled with numeric/figures_eval.h, fixed points evaluated) in the calling
+// expressions compiled with numeric/lambdify.h, fixed points evaluated) in the calling
 // thread and returns Tasks that touch only plain numbers; the tasks run in parallel.
 #pragma once
 
@@ -14,7 +14,7 @@
 #include "numeric/floquet.h"
 #include "plot/contour.h"
 #include "plot/portrait.h"
-#include "numeric/figures_eval.h"
+#include "numeric/lambdify.h"
 #include "plot/gnuplot.h"
 #include "numeric/integrator.h"
 #include "symbolic/analysis.h"
@@ -69,7 +69,7 @@ struct SystemModel {
     Analysis analysis;
     // The full equations in first-order form: state (q1, q1', q2, q2', ...), parameters
     // (eps, then the spec's parameters in order), time the spec's.
-    CompiledSystem full;
+    numeric::LambdifiedSystem full;
     std::vector<std::string> state_names;
     std::vector<std::string> parameter_names;  // eps first
 };
@@ -120,10 +120,10 @@ double tongue_growth_at_centre(const Tongue& t, const GiNaC::ex& parameter);
 
 // ---- numerics ----------------------------------------------------------------------------
 
-numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name);
+numeric::OdeSystem ode_of(const numeric::LambdifiedSystem& s, std::vector<double> p, const std::string& name);
 
 // The state at n equally spaced times from 0 to t_end (rkf78, rtol/atol given).
-numeric::Trajectory integrate_uniform(const CompiledSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
+numeric::Trajectory integrate_uniform(const numeric::LambdifiedSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
                                       double t_end, std::size_t n, double rtol = 1e-10, double atol = 1e-13,
                                       const std::string& name = "");
 

@@ -6,7 +6,7 @@
 #include "plot/certification_plot.h"
 #include "plot/figures.h"
 #include "plot/contour.h"
-#include "numeric/figures_eval.h"
+#include "numeric/lambdify.h"
 #include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
 #include "plot/gnuplot.h"
@@ -63,7 +63,7 @@ TEST(FiguresEval, AgreesWithGinacEvalf) {
     const GiNaC::realsymbol x("x"), y("y");
     const GiNaC::ex e = GiNaC::sin(x) * GiNaC::pow(y, 3) - GiNaC::numeric(3, 7) * GiNaC::exp(x / 2) + GiNaC::sqrt(1 + y * y) / (x * x + 2) +
                         GiNaC::cos(2 * x - y) * GiNaC::pow(x * x + 1, GiNaC::numeric(-3, 2)) + GiNaC::pow(y, -2) + GiNaC::Pi * x;
-    const fg::CompiledExpr c(e, {x, y});
+    const secular::numeric::LambdifiedExpr c(e, {x, y});
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> U(0.3, 2);
     for (int k = 0; k < 50; ++k) {
@@ -75,9 +75,9 @@ TEST(FiguresEval, AgreesWithGinacEvalf) {
 
 TEST(FiguresEval, RejectsWhatItCannotEvaluate) {
     const GiNaC::realsymbol x("x"), z("z");
-    EXPECT_THROW(fg::CompiledExpr(x + z, {x}), std::invalid_argument);                    // z has no value
-    EXPECT_THROW(fg::CompiledExpr(x + GiNaC::I, {x}), std::invalid_argument);             // complex
-    EXPECT_THROW(fg::CompiledExpr(GiNaC::zeta(x), {x}), std::invalid_argument);           // unknown function
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(x + z, {x}), std::invalid_argument);                    // z has no value
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(x + GiNaC::I, {x}), std::invalid_argument);             // complex
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(GiNaC::zeta(x), {x}), std::invalid_argument);           // unknown function
 }
 
 TEST(FiguresContour, CircleIsOneClosedCurve) {

@@ -296,7 +296,7 @@ std::string figure_data(const std::string& exe, const std::string& args, const f
 }
 
 // GiNaC orders the terms of a sum by hashes seeded with addresses; the compiled expressions of
-// the figures (numeric/figures_eval.h) and of the continuation (numeric/lambdify.h) summed them
+// the figures and of the continuation (numeric/lambdify.h, then two evaluators) summed them
 // in that order, so the rounding followed the layout of the binary: the dimer's phase portrait
 // (integrations of its full equations, 1 s) and the JSON of a frequency response (17 digits,
 // 0.3 s) differed between `secular` and its layout probe (every address moved, randomisation

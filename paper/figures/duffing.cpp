@@ -28,10 +28,10 @@ constexpr double pi = std::numbers::pi;
 
 struct DuffingModel {
     std::string system;
-    CompiledExpr H;         // H(phi, R, delta1)
-    CompiledExpr dR, dphi;  // the polar flow, same variables
-    CompiledSystem polar;   // state (R, phi), parameter delta1
-    CompiledSystem full;    // state (u, u'), parameters (eps, delta1)
+    numeric::LambdifiedExpr H;         // H(phi, R, delta1)
+    numeric::LambdifiedExpr dR, dphi;  // the polar flow, same variables
+    numeric::LambdifiedSystem polar;   // state (R, phi), parameter delta1
+    numeric::LambdifiedSystem full;    // state (u, u'), parameters (eps, delta1)
     std::string H_text, dR_text, dphi_text;
     double tongue_lower = 0, tongue_upper = 0;  // in delta1
     std::string tongue_text;
@@ -666,11 +666,11 @@ void duffing_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     const std::vector<GiNaC::ex> vars{phi, R, d1};
     const GiNaC::ex Hp = polar_real(a.autonomous, invariant(a, "H").expression, R, phi);
     m->system = sm.spec.name;
-    m->H = CompiledExpr(Hp, vars);
+    m->H = numeric::LambdifiedExpr(Hp, vars);
     const auto [eR, ephi] = polar_rates(a, R, phi);
-    m->dR = CompiledExpr(eR, vars);
-    m->dphi = CompiledExpr(ephi, vars);
-    m->polar = CompiledSystem({eR, ephi}, {R, phi}, {d1});
+    m->dR = numeric::LambdifiedExpr(eR, vars);
+    m->dphi = numeric::LambdifiedExpr(ephi, vars);
+    m->polar = numeric::LambdifiedSystem({eR, ephi}, {R, phi}, {d1});
     m->full = sm.full;
     m->H_text = ex_text(Hp);
     m->dR_text = ex_text(eR);

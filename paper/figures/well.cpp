@@ -26,10 +26,10 @@ constexpr double pi = std::numbers::pi;
 
 struct WellModel {
     std::string system;
-    CompiledExpr J;              // J(theta, chi, Kt)
-    CompiledExpr dchi, dtheta;   // the reduced flow at N = 1, same variables
-    CompiledSystem reduced;      // state (chi, theta), parameter Kt
-    CompiledSystem full;         // state (x, x', y, y'), parameters (eps, Kt)
+    numeric::LambdifiedExpr J;              // J(theta, chi, Kt)
+    numeric::LambdifiedExpr dchi, dtheta;   // the reduced flow at N = 1, same variables
+    numeric::LambdifiedSystem reduced;      // state (chi, theta), parameter Kt
+    numeric::LambdifiedSystem full;         // state (x, x', y, y'), parameters (eps, Kt)
     std::string J_text, dchi_text, dtheta_text;
     bool J_matches_paper = false;  // J - eq:valJ == 0 symbolically
     std::map<double, std::vector<FixedPointValue>> fixed;  // by Kt
@@ -646,9 +646,9 @@ void well_tasks(const SystemModel& sm, std::vector<Task>& tasks) {
         if (eq.symbol.is_equal(theta)) etheta = rhs;
     }
     m->system = sm.spec.name;
-    m->dchi = CompiledExpr(echi, vars);
-    m->dtheta = CompiledExpr(etheta, vars);
-    m->reduced = CompiledSystem({echi, etheta}, {chi, theta}, {kt});
+    m->dchi = numeric::LambdifiedExpr(echi, vars);
+    m->dtheta = numeric::LambdifiedExpr(etheta, vars);
+    m->reduced = numeric::LambdifiedSystem({echi, etheta}, {chi, theta}, {kt});
     m->full = sm.full;
     // J from the derived H and N = 2|A|^2 + 2|B|^2 (analyze's Noether charge, weight 2):
     // on a^2 = 1 - chi, b^2 = chi (the paper's N = a^2 + b^2 = 1), phi_A = 0, phi_B = theta / k_B.
@@ -667,7 +667,7 @@ void well_tasks(const SystemModel& sm, std::vector<Task>& tasks) {
     J = J.real_part().expand();
     const GiNaC::ex paper = GiNaC::numeric(1, 8) - chi * (1 - chi) * (1 + GiNaC::cos(theta)) / 4 - kt * (1 - chi);
     m->J_matches_paper = (J - paper).expand().is_zero();
-    m->J = CompiledExpr(J, vars);
+    m->J = numeric::LambdifiedExpr(J, vars);
     m->J_text = ex_text(J);
     m->dchi_text = ex_text(echi);
     m->dtheta_text = ex_text(etheta);
