@@ -1,14 +1,12 @@
 // `secular figures [SPEC|DIR] -o DIR`: the paper's figures drawn again from the tool's data
-// (plot/figures.h). Progress on `err`; a summary of the panels on `out`.
+// (figures::draw, study/study_figures.h). Progress on `err`; a summary of the panels on `out`.
 #include "cli/commands.h"
-#include "io/interrupt.h"
 #include "io/output_file.h"
 
-#include "plot/figures.h"
 #include "paper/figures/paper_figures.h"
+#include "plot/figures.h"
 #include "study/study_figures.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -19,29 +17,6 @@
 namespace secular::cli {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// Every spec with a `certify` section, the paper's or a user's: its envelope and its error
-// against eps, from the runs of its certification (study/study_figures.h).
-void add_certification_figures(const std::vector<fs::path>& files, const std::vector<Study>& studies, const figures::FiguresOptions& options,
-                               figures::FiguresResult& result, std::ostream& err) {
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        const auto& file = files[i];
-        const Study& study = studies[i];
-        if (!study.spec().certify) continue;
-        err << "figures: " << study.name() << ": certification runs for the envelope and the error figures" << std::endl;
-        for (auto& record : certification_figures(study, options)) result.figures.push_back(std::move(record));
-        for (auto& record : slow_portrait_figures(study, options)) result.figures.push_back(std::move(record));
-        for (const auto& note : study.compiled().notes()) err << "figures: " << note << '\n';
-        if (std::find(result.systems.begin(), result.systems.end(), study.name()) == result.systems.end()) {
-            result.systems.push_back(study.name());
-            std::erase_if(result.skipped, [&file](const std::string& s) { return s.rfind(file.string(), 0) == 0; });
-        }
-    }
-}
-
-}  // namespace
 
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
@@ -57,28 +32,13 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         options.drivers = {paper::figure_driver()};
         if (!tex.empty()) options.captions = paper::read_captions(tex);
         options.progress = [&err](const std::string& line) { err << line << '\n' << std::flush; };
-        // figures.json is written below, once the certification figures are drawn too.
-        options.final_index = false;
         const auto files = figures::spec_files(source);
-        // Each spec loaded, derived and analysed once, for make_figures and the figures below.
+        // Each spec loaded, derived and analysed once, for its figures and its certification's.
         std::vector<Study> studies;
-        for (const auto& file : files) {
-            studies.push_back(load_study(file.string(), study_options));
-            try {
-                options.prepared[file.lexically_normal().string()] = studies.back().prepared();
-            } catch (...) {
-                // make_figures derives it again and reports the failure with its place.
-            }
-        }
-        figures::FiguresResult result = figures::make_figures(files, options);
-        try {
-            add_certification_figures(files, studies, options, result, err);
-            figures::write_figures_index(output, result);
-            io::check_interrupted();  // a signal as it was written: the index says interrupted
-        } catch (...) {
-            figures::mark_index_incomplete(output);
-            throw;
-        }
+        for (const auto& file : files) studies.push_back(load_study(file.string(), study_options));
+        std::vector<figures::StudyToDraw> specs;
+        for (std::size_t i = 0; i < files.size(); ++i) specs.push_back({files[i], &studies[i]});
+        const figures::FiguresResult result = figures::draw(specs, options).result;
 
         for (const auto& f : result.figures) {
             out << f.name << ": " << f.shows << '\n';

@@ -12,8 +12,8 @@
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
-#include "plot/certification_plot.h"
 #include "plot/figures.h"
+#include "study/study_figures.h"
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/markdown.h"
@@ -449,26 +449,24 @@ int run_paper(const PaperOptions& command, std::ostream& err) {
             options.output = figures_dir;
             options.drivers = {figure_driver()};
             options.captions = captions;
-            options.prepared = prepared;
             options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
-            drawn = figures::make_figures(figures::spec_files(derivations), options);
-            std::vector<figures::ErrorSeries> series;
-            for (const auto& s : systems) {
-                if (!s.certification) continue;
-                figures::ErrorSeries e;
-                e.system = s.name;
-                for (const auto& run : s.certification->result.runs) {
-                    e.eps.push_back(run.eps);
-                    e.error.push_back(run.error);
-                    e.phase_error.push_back(run.phase_error);
+            // Every spec of the folder, with the study of its system when it has one; the
+            // certifications of the certify stages drawn as one figure, in the systems' order.
+            std::vector<figures::StudyToDraw> specs;
+            for (const auto& file : figures::spec_files(derivations)) {
+                figures::StudyToDraw spec{file, nullptr};
+                for (const auto& s : systems) {
+                    if (s.study && fs::path(s.spec).lexically_normal() == file.lexically_normal()) spec.study = &*s.study;
                 }
-                e.expected_order = s.certification->result.expected_order;
-                e.lower_bound = s.certification->result.expected_is_lower_bound;
-                e.fitted_order = s.certification->result.fitted_order;
-                e.verdict = s.certification->result.verdict;
-                series.push_back(std::move(e));
+                specs.push_back(spec);
             }
-            if (!series.empty()) certification_plot = figures::certification_figure(series, options);
+            figures::CertificationFigures certifications{true, {}};
+            for (const auto& s : systems) {
+                if (s.certification) certifications.runs.emplace_back(s.name, &*s.certification);
+            }
+            figures::Drawing drawing = figures::draw(specs, options, certifications);
+            drawn = std::move(drawing.result);
+            certification_plot = std::move(drawing.combined);
             st.json = drawn.to_json();
             if (!drawn.rendered) {
                 throw std::runtime_error("gnuplot did not produce every image (" + std::to_string(drawn.missing.size()) + " missing): " +

@@ -1,7 +1,8 @@
 #include "study/study_figures.h"
 
-#include "plot/toolkit.h"
+#include "io/interrupt.h"
 #include "plot/gnuplot.h"
+#include "plot/toolkit.h"
 #include "symbolic/verify/internal.h"
 
 #include <Eigen/Dense>
@@ -28,23 +29,11 @@ std::vector<figures::FigureRecord> certification_figures(const Study& study, con
         own = certify(study);
         done = &*own;
     }
-    const auto& result = done->result;
     std::vector<figures::EnvelopeSeries> runs;
-    figures::ErrorSeries errors;
-    errors.system = study.name();
-    errors.expected_order = result.expected_order;
-    errors.lower_bound = result.expected_is_lower_bound;
-    errors.fitted_order = result.fitted_order;
-    errors.verdict = result.verdict;
-    for (const auto& run : result.runs) {
-        runs.push_back({run.eps, done->predicted.flow_timescale, run.t, run.r_full, run.r_slow});
-        errors.eps.push_back(run.eps);
-        errors.error.push_back(run.error);
-        errors.phase_error.push_back(run.phase_error);
-    }
+    for (const auto& run : done->result.runs) runs.push_back({run.eps, done->predicted.flow_timescale, run.t, run.r_full, run.r_slow});
     std::vector<figures::FigureRecord> out;
     out.push_back(figures::envelope_figure(study.name(), runs, options));
-    out.push_back(figures::certification_figure({errors}, options, "errors_" + study.name()));
+    out.push_back(figures::certification_figure({figures::error_series(study.name(), *done)}, options, "errors_" + study.name()));
     return out;
 }
 
@@ -306,3 +295,83 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
 }
 
 }  // namespace secular
+
+namespace secular::figures {
+
+ErrorSeries error_series(const std::string& system, const CertifyOutcome& outcome) {
+    const auto& result = outcome.result;
+    ErrorSeries errors;
+    errors.system = system;
+    errors.expected_order = result.expected_order;
+    errors.lower_bound = result.expected_is_lower_bound;
+    errors.fitted_order = result.fitted_order;
+    errors.verdict = result.verdict;
+    for (const auto& run : result.runs) {
+        errors.eps.push_back(run.eps);
+        errors.error.push_back(run.error);
+        errors.phase_error.push_back(run.phase_error);
+    }
+    return errors;
+}
+
+namespace {
+
+// Each study with a `certify` section: its envelope, its errors and its slow portrait, added to
+// the result (and the spec listed as drawn, no longer as skipped).
+void add_each_certification(const std::vector<StudyToDraw>& specs, const FiguresOptions& options, FiguresResult& result) {
+    const auto say = [&options](const std::string& line) {
+        if (options.progress) options.progress(line);
+    };
+    for (const auto& spec : specs) {
+        const Study* study = spec.study;
+        if (study == nullptr || !study->spec().certify) continue;
+        say("figures: " + study->name() + ": certification runs for the envelope and the error figures");
+        for (auto& record : certification_figures(*study, options)) result.figures.push_back(std::move(record));
+        for (auto& record : slow_portrait_figures(*study, options)) result.figures.push_back(std::move(record));
+        for (const auto& note : study->compiled().notes()) say("figures: " + note);
+        if (std::find(result.systems.begin(), result.systems.end(), study->name()) == result.systems.end()) {
+            result.systems.push_back(study->name());
+            const std::string file = spec.file.string();
+            std::erase_if(result.skipped, [&file](const std::string& s) { return s.rfind(file, 0) == 0; });
+        }
+    }
+}
+
+}  // namespace
+
+Drawing draw(const std::vector<StudyToDraw>& specs, FiguresOptions options, const CertificationFigures& certification) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& [file, study] : specs) {
+        files.push_back(file);
+        if (study == nullptr) continue;
+        try {
+            options.prepared[file.lexically_normal().string()] = study->prepared();
+        } catch (...) {
+            io::rethrow_if_interrupted();
+            // Its analysis failed: make_figures derives it again and reports the failure with its place.
+        }
+    }
+    // figures.json is written below, once the certification figures are drawn too.
+    options.final_index = false;
+    Drawing drawing;
+    drawing.result = make_figures(files, options);
+    try {
+        if (certification.combined) {
+            std::vector<ErrorSeries> series;
+            for (const auto& [system, outcome] : certification.runs) {
+                if (outcome != nullptr) series.push_back(error_series(system, *outcome));
+            }
+            if (!series.empty()) drawing.combined = certification_figure(series, options);
+        } else {
+            add_each_certification(specs, options, drawing.result);
+        }
+        write_figures_index(options.output, drawing.result);
+        io::check_interrupted();  // a signal as it was written: the index says interrupted
+    } catch (...) {
+        mark_index_incomplete(options.output);
+        throw;
+    }
+    return drawing;
+}
+
+}  // namespace secular::figures
