@@ -13,7 +13,12 @@ file(GLOB SECULAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE secular_paper GTest::gtest_main)
+  # A floor's own test links that floor's library only: a layering fault then fails to link.
+  set(test_library secular_paper)
+  if(test_name STREQUAL "test_plot_floor")
+    set(test_library secular_plot)
+  endif()
+  target_link_libraries(${test_name} PRIVATE ${test_library} GTest::gtest_main)
   target_compile_options(${test_name} PRIVATE ${SECULAR_WARNINGS})
   # Tests read derivations/ and tests/specs/ from the source tree.
   target_compile_definitions(${test_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
