@@ -131,7 +131,7 @@ void LambdifiedExpr::emit(const GiNaC::ex& e, const std::vector<GiNaC::ex>& vari
 }
 
 double LambdifiedExpr::operator()(const double* x) const {
-    std::array<double, 64> small{};
+    std::array<double, 64> small;  // not zeroed: only what the program pushes is read (zeroing cost half the time of a small flow)
     std::vector<double> big;
     double* s = small.data();
     if (max_depth_ > 64) {
@@ -219,7 +219,7 @@ LambdifiedSystem::LambdifiedSystem(const std::vector<GiNaC::ex>& rhs, const std:
 }
 
 void LambdifiedSystem::operator()(double t, const double* x, double* dxdt, const std::vector<double>& p) const {
-    std::array<double, 48> small{};
+    std::array<double, 48> small;  // not zeroed: every entry read is written first
     std::vector<double> big;
     const std::size_t n = (has_time_ ? 1 : 0) + static_cast<std::size_t>(nstate_) + p.size();
     double* v = small.data();
