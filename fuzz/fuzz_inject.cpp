@@ -21,7 +21,7 @@
 #include "symbolic/codegen/codegen.h"
 #include "symbolic/print/export_printers.h"
 #include "symbolic/spec/spec.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>

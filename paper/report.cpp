@@ -11,6 +11,8 @@
 #include "io/folder_lock.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "plot/figures.h"
+#include "study/study_figures.h"
 #include "symbolic/print/analysis_printers.h"
 #include "symbolic/print/markdown.h"
 #include "symbolic/engine/multiple_scales.h"
@@ -227,55 +229,36 @@ Stage verify_stage(PaperRun& run, const StudyOptions& options, std::ostream& err
 
 // ---- 3. The figures, and the certification figure.
 
-// The studies, for make_figures, which takes specs by path: nothing is loaded or derived twice.
-PreparedSpecs figure_inputs(const std::vector<SystemReport>& systems) {
-    PreparedSpecs prepared;
-    for (const auto& s : systems) {
-        if (!s.study) continue;
-        try {
-            prepared[fs::path(s.spec).lexically_normal().string()] = {&s.study->spec(), &s.study->derivation(), &s.study->analysis()};
-        } catch (...) {
-            io::rethrow_if_interrupted();
-            // Its analysis failed (the analyze stage says so); make_figures loads it itself.
+// Every spec of the folder, with the study of its system when it has one: nothing is loaded or
+// derived twice.
+std::vector<figures::StudyToDraw> figure_inputs(const PaperRun& run) {
+    std::vector<figures::StudyToDraw> specs;
+    for (const auto& file : figures::spec_files(run.derivations)) {
+        figures::StudyToDraw spec{file, nullptr};
+        for (const auto& s : run.systems) {
+            if (s.study && fs::path(s.spec).lexically_normal() == file.lexically_normal()) spec.study = &*s.study;
         }
+        specs.push_back(spec);
     }
-    return prepared;
-}
-
-// Each certified system's errors against eps, for the certification figure.
-std::vector<figures::ErrorSeries> error_series(const std::vector<SystemReport>& systems) {
-    std::vector<figures::ErrorSeries> series;
-    for (const auto& s : systems) {
-        if (!s.certification) continue;
-        figures::ErrorSeries e;
-        e.system = s.name;
-        for (const auto& run : s.certification->result.runs) {
-            e.eps.push_back(run.eps);
-            e.error.push_back(run.error);
-            e.phase_error.push_back(run.phase_error);
-        }
-        e.expected_order = s.certification->result.expected_order;
-        e.lower_bound = s.certification->result.expected_is_lower_bound;
-        e.fitted_order = s.certification->result.fitted_order;
-        e.verdict = s.certification->result.verdict;
-        series.push_back(std::move(e));
-    }
-    return series;
+    return specs;
 }
 
 Stage figures_stage(PaperRun& run, std::ostream& err) {
-    const PreparedSpecs prepared = figure_inputs(run.systems);
     err << "secular paper: figures" << std::endl;
     return run_stage("figures", run.derivations.string(), err, [&](Stage& st) {
         figures::FiguresOptions options;
         options.output = run.output / "figures";
         options.drivers = {figure_driver()};
         options.captions = run.captions;
-        options.prepared = prepared;
         options.progress = [&err](const std::string& line) { err << "secular paper: " << line << '\n' << std::flush; };
-        run.drawn = figures::make_figures(figures::spec_files(run.derivations), options);
-        const std::vector<figures::ErrorSeries> series = error_series(run.systems);
-        if (!series.empty()) run.certification_plot = figures::certification_figure(series, options);
+        // The certifications of the certify stages drawn as one figure, in the systems' order.
+        figures::CertificationFigures certifications{true, {}};
+        for (const auto& s : run.systems) {
+            if (s.certification) certifications.runs.emplace_back(s.name, &*s.certification);
+        }
+        figures::Drawing drawing = figures::draw(figure_inputs(run), options, certifications);
+        run.drawn = std::move(drawing.result);
+        run.certification_plot = std::move(drawing.combined);
         st.json = run.drawn.to_json();
         if (!run.drawn.rendered) {
             throw std::runtime_error("gnuplot did not produce every image (" + std::to_string(run.drawn.missing.size()) + " missing): " +

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "paper/paper.h"
-#include "numeric/figures.h"
+#include "plot/figures.h"
 #include "study/certification.h"
 #include "study/failure.h"
 #include "verify/verify_session.h"

@@ -1,14 +1,15 @@
-// The figures (numeric/figures.h): the numeric pieces (expression evaluation, contours,
+// The figures (plot/figures.h): the numeric pieces (expression evaluation, contours,
 // roots, demodulation) against known answers, and the figures' data against what the
 // captions claim: the separatrices pass through the derived saddles, the Tonguenonlin maxima
 // increase with delta1 (and do not for a hardening spring), the slow period diverges at the
 // separatrix of the dimer in a well, only eta = 1/2 is amplified in DimereSlidingRP.
-#include "numeric/figures.h"
-#include "numeric/figures_contour.h"
-#include "numeric/figures_eval.h"
-#include "numeric/figures_internal.h"
+#include "plot/certification_plot.h"
+#include "plot/figures.h"
+#include "plot/contour.h"
+#include "numeric/lambdify.h"
+#include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
-#include "numeric/gnuplot.h"
+#include "plot/gnuplot.h"
 
 #include <gtest/gtest.h>
 
@@ -62,7 +63,7 @@ TEST(FiguresEval, AgreesWithGinacEvalf) {
     const GiNaC::realsymbol x("x"), y("y");
     const GiNaC::ex e = GiNaC::sin(x) * GiNaC::pow(y, 3) - GiNaC::numeric(3, 7) * GiNaC::exp(x / 2) + GiNaC::sqrt(1 + y * y) / (x * x + 2) +
                         GiNaC::cos(2 * x - y) * GiNaC::pow(x * x + 1, GiNaC::numeric(-3, 2)) + GiNaC::pow(y, -2) + GiNaC::Pi * x;
-    const fg::CompiledExpr c(e, {x, y});
+    const secular::numeric::LambdifiedExpr c(e, {x, y});
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> U(0.3, 2);
     for (int k = 0; k < 50; ++k) {
@@ -74,9 +75,9 @@ TEST(FiguresEval, AgreesWithGinacEvalf) {
 
 TEST(FiguresEval, RejectsWhatItCannotEvaluate) {
     const GiNaC::realsymbol x("x"), z("z");
-    EXPECT_THROW(fg::CompiledExpr(x + z, {x}), std::invalid_argument);                    // z has no value
-    EXPECT_THROW(fg::CompiledExpr(x + GiNaC::I, {x}), std::invalid_argument);             // complex
-    EXPECT_THROW(fg::CompiledExpr(GiNaC::zeta(x), {x}), std::invalid_argument);           // unknown function
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(x + z, {x}), std::invalid_argument);                    // z has no value
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(x + GiNaC::I, {x}), std::invalid_argument);             // complex
+    EXPECT_THROW(secular::numeric::LambdifiedExpr(GiNaC::zeta(x), {x}), std::invalid_argument);           // unknown function
 }
 
 TEST(FiguresContour, CircleIsOneClosedCurve) {
