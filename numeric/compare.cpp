@@ -1,5 +1,6 @@
 #include "numeric/compare.h"
 
+#include "io/text.h"
 #include "numeric/integrator.h"
 
 #include <algorithm>
@@ -100,11 +101,7 @@ Range range_of(StateKind k) {
     return {-1, 1};
 }
 
-std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
-    return s;
-}
+using text::join;
 
 // max_i |g_i - h_i| / max(max_i |g_i|, max_i |h_i|); 0 where both vanish; inf where only one is finite.
 double difference(const std::vector<double>& g, const std::vector<double>& h, double floor = 0) {
@@ -377,15 +374,9 @@ Comparison compare(const GeneratedSystem& s, std::span<const HandSide> hands, co
 
 namespace {
 
-std::string number(double x, int digits = 3) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << x;
-    return os.str();
-}
-
 std::string vector_text(const std::vector<double>& v, int digits = 6) {
     std::string s;
-    for (double x : v) s += (s.empty() ? "" : ", ") + number(x, digits);
+    for (double x : v) s += (s.empty() ? "" : ", ") + text::number(x, digits);
     return "(" + s + ")";
 }
 
@@ -464,23 +455,23 @@ std::string format_text(const Comparison& c) {
     std::ostringstream os;
     os << "Generated code against the functions typed by hand from the printed equations: " << c.system << "\n"
        << c.points << " random points per function (seed " << c.seed << "); difference = " << difference_definition
-       << "; agree when <= " << number(c.tolerance) << ".\nSampled: ";
+       << "; agree when <= " << text::number(c.tolerance, 3) << ".\nSampled: ";
     for (std::size_t i = 0; i < c.parameter_names.size(); ++i) {
-        os << c.parameter_names[i] << " in [" << number(c.parameter_ranges[i].lo) << ", " << number(c.parameter_ranges[i].hi) << "], ";
+        os << c.parameter_names[i] << " in [" << text::number(c.parameter_ranges[i].lo, 3) << ", " << text::number(c.parameter_ranges[i].hi, 3) << "], ";
     }
     os << "amplitudes and coordinates in [-1, 1], radii in [0.05, 1], angles in [-pi, pi], chi in [0, 1], time in [0, 1000].\n\n";
     os << std::left << std::setw(22) << "function" << std::setw(27) << "label" << std::setw(7) << "agree" << std::right << std::setw(13)
        << "max rel diff" << std::setw(10) << "ns gen" << std::setw(10) << "ns hand" << "\n";
     for (const auto& f : c.functions) {
         os << std::left << std::setw(22) << f.name << std::setw(27) << f.label << std::setw(7) << (f.agree ? "yes" : "NO") << std::right
-           << std::setw(13) << number(f.max_rel_diff) << std::setw(10) << std::fixed << std::setprecision(1) << f.ns_generated
+           << std::setw(13) << text::number(f.max_rel_diff, 3) << std::setw(10) << std::fixed << std::setprecision(1) << f.ns_generated
            << std::setw(10) << f.ns_handwritten << std::defaultfloat << "\n";
         os << "    printed:   " << f.printed << "\n    variables: " << f.mapping;
         if (!f.fixed.empty()) os << "; held fixed: " << join(f.fixed);
         os << "\n";
-        if (!f.tolerance_reason.empty()) os << "    tolerance: " << number(f.tolerance) << ", since " << f.tolerance_reason << "\n";
+        if (!f.tolerance_reason.empty()) os << "    tolerance: " << text::number(f.tolerance, 3) << ", since " << f.tolerance_reason << "\n";
         if (f.trajectory_points > 0)
-            os << "    along a trajectory: " << f.trajectory_points << " points more, max rel diff " << number(f.trajectory_max_rel_diff) << "\n";
+            os << "    along a trajectory: " << f.trajectory_points << " points more, max rel diff " << text::number(f.trajectory_max_rel_diff, 3) << "\n";
         if (!f.problem.empty()) os << "    NOT COMPARED: " << f.problem << "\n";
     }
     if (!c.integrations.empty()) {
@@ -488,15 +479,15 @@ std::string format_text(const Comparison& c) {
            << vector_text(c.integration_parameters) << ":\n";
     }
     for (const auto& r : c.integrations) {
-        os << "  " << r.name << " (" << r.label << ") over [0, " << number(r.t_end, 6) << "], state (" << join(r.state) << ")\n";
+        os << "  " << r.name << " (" << r.label << ") over [0, " << text::number(r.t_end, 6) << "], state (" << join(r.state) << ")\n";
         if (!r.problem.empty()) {
             os << "    FAILED: " << r.problem << "\n";
             continue;
         }
         os << "    initial      " << vector_text(r.initial, 8) << "\n    generated    " << vector_text(r.final_generated, 12)
-           << "\n    hand-written " << vector_text(r.final_handwritten, 12) << "\n    max |difference| " << number(r.max_abs_diff)
-           << " (relative " << number(r.max_rel_diff) << "); steps " << r.steps_generated << " / " << r.steps_handwritten << "; wall "
-           << number(r.wall_generated_s) << " s / " << number(r.wall_handwritten_s) << " s\n";
+           << "\n    hand-written " << vector_text(r.final_handwritten, 12) << "\n    max |difference| " << text::number(r.max_abs_diff, 3)
+           << " (relative " << text::number(r.max_rel_diff, 3) << "); steps " << r.steps_generated << " / " << r.steps_handwritten << "; wall "
+           << text::number(r.wall_generated_s, 3) << " s / " << text::number(r.wall_handwritten_s, 3) << " s\n";
     }
     std::vector<const FunctionComparison*> findings;
     for (const auto& f : c.functions) {
@@ -510,7 +501,7 @@ std::string format_text(const Comparison& c) {
             os << ": " << f->problem << "\n";
             continue;
         }
-        os << ": largest relative difference " << number(f->max_rel_diff) << " at time " << number(f->worst_time, 6) << ", input "
+        os << ": largest relative difference " << text::number(f->max_rel_diff, 3) << " at time " << text::number(f->worst_time, 6) << ", input "
            << vector_text(f->worst_input) << ", parameters " << vector_text(f->worst_parameters) << ":\n    generated    "
            << vector_text(f->worst_generated, 12) << "\n    hand-written " << vector_text(f->worst_handwritten, 12) << "\n";
     }

@@ -2,6 +2,7 @@
 
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "io/text.h"
 #include "io/process.h"
 
 #include <dlfcn.h>
@@ -85,11 +86,7 @@ void collect_symbols(const ex& e, std::set<std::string>& out) {
     for (std::size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
 }
 
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
+using text::join;
 
 // The C source of the right-hand side is bounded: u^1e30 would print without end.
 constexpr std::size_t max_source_bytes = std::size_t{64} << 20;

@@ -69,12 +69,6 @@ std::string label(const Spec& spec, const std::string& name) {
     return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex));
 }
 
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
-
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes) {
     std::map<std::string, std::string> out;
     for (const auto& text : set) {

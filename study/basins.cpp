@@ -1,4 +1,5 @@
 #include "io/output_file.h"
+#include "io/text.h"
 #include "numeric/figures_internal.h"
 #include "numeric/generated_integrate.h"
 #include "study/atlas.h"
@@ -22,7 +23,6 @@ namespace {
 using map_detail::label;
 using std::numbers::pi;
 
-std::string num(double v, int digits = 4) { return figures::detail::num(v, digits); }
 
 double wrap(double phase) {
     const double w = std::remainder(phase, 2 * pi);
@@ -100,7 +100,7 @@ void fixed_points(const Study& study, const std::map<std::string, double>& value
     }
     for (auto* list : {&stable, &unstable})
         std::sort(list->begin(), list->end(), [](const Attractor& x, const Attractor& y) { return x.amplitude < y.amplitude; });
-    notes.push_back("fixed points of the slow flow by continuation in " + parameter + " over [" + num(r.lo, 8) + ", " + num(r.hi, 8) + "] (secular response)");
+    notes.push_back("fixed points of the slow flow by continuation in " + parameter + " over [" + text::finite_number(r.lo, 8) + ", " + text::finite_number(r.hi, 8) + "] (secular response)");
 }
 
 // The full equations from one initial state to a settled state: whole periods of the rotating
@@ -240,10 +240,10 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     }
     for (std::size_t k = 0; k < attractors.size(); ++k) {
         auto& a = attractors[k];
-        a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + num(a.amplitude, 3) +
-                 (a.phase ? ", phase " + num(*a.phase, 3) + " rad" : std::string());
-        a.key = (a.kind == "fixed_point" ? "" : "limit cycle, ") + std::string("amplitude ") + num(a.amplitude, 3) +
-                (a.phase ? ", phase " + num(*a.phase, 3) + " rad" : std::string());
+        a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + text::finite_number(a.amplitude, 3) +
+                 (a.phase ? ", phase " + text::finite_number(*a.phase, 3) + " rad" : std::string());
+        a.key = (a.kind == "fixed_point" ? "" : "limit cycle, ") + std::string("amplitude ") + text::finite_number(a.amplitude, 3) +
+                (a.phase ? ", phase " + text::finite_number(*a.phase, 3) + " rad" : std::string());
     }
     if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
 
@@ -314,7 +314,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         }
     }
     if (unsettled > 0)
-        notes.push_back(std::to_string(unsettled) + " initial state(s) not settled within " + num(in.max_time) + " (400 slow times): counted as other");
+        notes.push_back(std::to_string(unsettled) + " initial state(s) not settled within " + text::finite_number(in.max_time, 4) + " (400 slow times): counted as other");
 
     MapOutcome out;
     auto& j = out.json;
@@ -369,8 +369,8 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         g << "set encoding utf8\n";
         if (r.figure.size == figures::FigureSize::screen) {
             std::string v;
-            for (const auto& [name, value] : values) v += (v.empty() ? "" : ", ") + name + " = " + num(value);
-            g << "set title " << figures::quote("Basins of attraction of " + spec.name + " (" + spec.small_name + " = " + num(eps) + ", " + v + ")") << " noenhanced\n";
+            for (const auto& [name, value] : values) v += (v.empty() ? "" : ", ") + name + " = " + text::finite_number(value, 4);
+            g << "set title " << figures::quote("Basins of attraction of " + spec.name + " (" + spec.small_name + " = " + text::finite_number(eps, 4) + ", " + v + ")") << " noenhanced\n";
         }
         g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
         const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);

@@ -1,6 +1,7 @@
 #include "study/certification.h"
 
 #include "io/digest.h"
+#include "io/text.h"
 #include "parallel/cluster.h"
 #include "study/simulation.h"
 #include "symbolic/codegen.h"
@@ -31,12 +32,6 @@ double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::str
         throw InputError(spec.certify->where, os.str());
     }
     return x;
-}
-
-std::string format_number(double x) {
-    std::ostringstream os;
-    os << std::setprecision(6) << x;
-    return os.str();
 }
 
 // The eps given and the horizon, against the run-time limit of numeric::certify (about 1e6
@@ -120,13 +115,13 @@ void check_certify_eps(const std::vector<double>& eps, const SourceLocation& whe
         // NaN fails the comparison too.
         if (!(eps[i] > 0 && eps[i] <= numeric::certify_max_eps)) {
             std::ostringstream os;
-            os << "eps must be a number in (0, " << numeric::certify_max_eps << "], got " << format_number(eps[i])
+            os << "eps must be a number in (0, " << numeric::certify_max_eps << "], got " << text::number(eps[i])
                << ": the expansion is asymptotic in a small eps, and above " << numeric::certify_max_eps
                << " its next term is no longer small against the last (docs/numerics.md, The verdict)";
             throw InputError(where, os.str());
         }
         for (std::size_t j = 0; j < i; ++j) {
-            if (eps[j] == eps[i]) throw InputError(where, "eps " + format_number(eps[i]) + " is given twice: the order is fitted on distinct values");
+            if (eps[j] == eps[i]) throw InputError(where, "eps " + text::number(eps[i]) + " is given twice: the order is fitted on distinct values");
         }
     }
     if (eps.size() < 2) throw InputError(where, "give at least two values of eps: an order is fitted on them");
@@ -135,7 +130,7 @@ void check_certify_eps(const std::vector<double>& eps, const SourceLocation& whe
 void check_certify_tolerance(double tolerance, const SourceLocation& where) {
     if (!(tolerance > 0 && tolerance <= 1)) {
         throw InputError(where, "the tolerance on the largest error with the phase (relative to the slow amplitude) must be a number in (0, 1], got " +
-                                    format_number(tolerance));
+                                    text::number(tolerance));
     }
 }
 

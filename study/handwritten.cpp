@@ -1,5 +1,6 @@
 #include "study/handwritten.h"
 
+#include "io/text.h"
 #include "numeric/generated_integrate.h"
 #include "numeric/integrator.h"
 #include "numeric/jit/compiled_system.h"
@@ -24,11 +25,7 @@ using Function = numeric::CompiledHandwritten::Function;
 
 std::vector<std::string> names(std::span<const std::string_view> v) { return {v.begin(), v.end()}; }
 
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
+using text::join;
 
 // position[j]: where the j-th generated name sits in `user`; throws when the two differ as sets.
 std::vector<std::size_t> positions(const std::vector<std::string>& generated_names, const std::vector<std::string>& user, const std::string& what) {
@@ -70,12 +67,6 @@ std::function<void(double, const double*, double*, const double*)> adapter(Funct
     };
 }
 
-std::string number(double x, int digits = 3) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << x;
-    return os.str();
-}
-
 // The resolved values: eps and the parameters, each held or drawn, and the values of the
 // trajectory and the side-by-side integration.
 struct Values {
@@ -95,7 +86,7 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
     if (eps_list.empty()) eps_list = {0.01, 0.1};
     if (r.eps) {
         if (!std::isfinite(*r.eps) || !(*r.eps > 0))
-            throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number, got " + number(*r.eps, 17));
+            throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number, got " + text::number(*r.eps, 17));
         eps_list = {*r.eps};
     }
     const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
@@ -268,7 +259,7 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
     // JSON: design.md's keys (agree, functions with name, agree, max_rel_diff, points, and the
     // time per evaluation of each side), and where the largest difference is.
     const nlohmann::json base = numeric::to_json(c);
-    const std::string difference_text = "max_i |g_i - h_i| / max(max_i |g_i|, max_i |h_i|, " + number(relative_floor) +
+    const std::string difference_text = "max_i |g_i - h_i| / max(max_i |g_i|, max_i |h_i|, " + text::number(relative_floor, 3) +
                                         " * the median of max_i |g_i| over the random points) at each point";
     nlohmann::ordered_json j;
     j["spec"] = spec.file;
@@ -328,12 +319,12 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
     os << "The hand-written " << file << " against the code generated from " << spec.file << " (" << c.system << ")\n"
        << c.points << " random points per function (seed " << c.seed << ")";
     if (!options.trajectory_points.empty()) os << " and " << request.trajectory_points << " along a trajectory of the generated flow";
-    os << "; difference = " << difference_text << "; agree when <= " << number(c.tolerance) << ".\n";
+    os << "; difference = " << difference_text << "; agree when <= " << text::number(c.tolerance, 3) << ".\n";
     os << "Parameters: ";
     for (std::size_t i = 0; i < generated_parameters.size(); ++i) {
         os << (i ? ", " : "") << generated_parameters[i];
-        if (values.held.count(i)) os << " = " << number(values.held.at(i), 6) << " (" << values.sources[i] << ")";
-        else os << " in [" << number(values.ranges[i].lo) << ", " << number(values.ranges[i].hi) << "] (" << values.sources[i] << ")";
+        if (values.held.count(i)) os << " = " << text::number(values.held.at(i), 6) << " (" << values.sources[i] << ")";
+        else os << " in [" << text::number(values.ranges[i].lo, 3) << ", " << text::number(values.ranges[i].hi, 3) << "] (" << values.sources[i] << ")";
     }
     os << "\n\n"
        << std::left << std::setw(20) << "function" << std::setw(7) << "agree" << std::right << std::setw(14) << "max rel diff" << std::setw(9)
@@ -341,27 +332,27 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
     for (std::size_t k = 0; k < c.functions.size(); ++k) {
         const auto& f = c.functions[k];
         os << std::left << std::setw(20) << ("secular_" + f.name) << std::setw(7) << (f.agree ? "yes" : "NO") << std::right << std::setw(14)
-           << number(f.max_rel_diff) << std::setw(9) << (f.points + f.trajectory_points) << std::setw(11) << std::fixed << std::setprecision(1)
+           << text::number(f.max_rel_diff, 3) << std::setw(9) << (f.points + f.trajectory_points) << std::setw(11) << std::fixed << std::setprecision(1)
            << f.ns_generated << std::setw(11) << f.ns_handwritten << std::defaultfloat << "\n";
         os << "    layout: " << f.mapping << "\n";
         if (f.trajectory_points > 0)
-            os << "    along the trajectory (" << f.trajectory_points << " points): max rel diff " << number(f.trajectory_max_rel_diff) << "\n";
+            os << "    along the trajectory (" << f.trajectory_points << " points): max rel diff " << text::number(f.trajectory_max_rel_diff, 3) << "\n";
         if (!f.problem.empty()) os << "    NOT COMPARED: " << f.problem << "\n";
         if (!f.agree && f.problem.empty() && !f.worst_input.empty()) {
-            os << "    worst at t = " << number(f.worst_time, 6);
-            for (std::size_t i = 0; i < f.inputs.size(); ++i) os << ", " << f.inputs[i] << " = " << number(f.worst_input[i], 6);
-            for (std::size_t i = 0; i < generated_parameters.size(); ++i) os << ", " << generated_parameters[i] << " = " << number(f.worst_parameters[i], 6);
+            os << "    worst at t = " << text::number(f.worst_time, 6);
+            for (std::size_t i = 0; i < f.inputs.size(); ++i) os << ", " << f.inputs[i] << " = " << text::number(f.worst_input[i], 6);
+            for (std::size_t i = 0; i < generated_parameters.size(); ++i) os << ", " << generated_parameters[i] << " = " << text::number(f.worst_parameters[i], 6);
             os << "\n      generated   ";
-            for (std::size_t i = 0; i < f.outputs.size(); ++i) os << (i ? ", " : "") << f.outputs[i] << " = " << number(f.worst_generated[i], 12);
+            for (std::size_t i = 0; i < f.outputs.size(); ++i) os << (i ? ", " : "") << f.outputs[i] << " = " << text::number(f.worst_generated[i], 12);
             os << "\n      hand-written";
-            for (std::size_t i = 0; i < f.outputs.size(); ++i) os << (i ? ", " : " ") << f.outputs[i] << " = " << number(f.worst_handwritten[i], 12);
+            for (std::size_t i = 0; i < f.outputs.size(); ++i) os << (i ? ", " : " ") << f.outputs[i] << " = " << text::number(f.worst_handwritten[i], 12);
             os << "\n";
         }
     }
     if (!c.integrations.empty()) os << "\nIntegrated side by side (the same integrator on both sides, from certify.initial):\n";
     for (const auto& r : c.integrations) {
-        os << "  " << std::left << std::setw(18) << ("secular_" + r.name) << std::right << " over [0, " << number(r.t_end, 6)
-           << "]: final states differ by " << number(r.max_abs_diff) << " (relative " << number(r.max_rel_diff) << ")";
+        os << "  " << std::left << std::setw(18) << ("secular_" + r.name) << std::right << " over [0, " << text::number(r.t_end, 6)
+           << "]: final states differ by " << text::number(r.max_abs_diff, 3) << " (relative " << text::number(r.max_rel_diff, 3) << ")";
         if (!r.problem.empty()) os << "; FAILED: " << r.problem;
         os << "\n";
     }

@@ -1,6 +1,7 @@
 // What study/atlas.cpp and study/basins.cpp share (not installed: no part of the interface).
 #pragma once
 
+#include "io/text.h"
 #include "parallel/grid.h"
 #include "study/atlas.h"
 #include "symbolic/spec.h"
@@ -18,7 +19,7 @@ namespace secular::map_detail {
 nlohmann::ordered_json workers_json(const parallel::GridRun& run);
 // A name as gnuplot enhanced text, from the spec's tex: names (sigma -> σ).
 std::string label(const Spec& spec, const std::string& name);
-std::string join(const std::vector<std::string>& v);
+using text::join;  // io/text.h
 // --set P=V items by name (V as text: a number or an expression in eps); a parameter that is
 // one of the axes is refused.
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes);

@@ -2,6 +2,7 @@
 
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "io/text.h"
 #include "numeric/continuation.h"
 #include "numeric/figures_internal.h"
 #include "numeric/generated_integrate.h"
@@ -26,13 +27,7 @@ namespace {
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
-
-std::string num(double v, int digits = 6) { return figures::detail::num(v, digits); }
+using text::join;
 
 double real_value(const ex& e, const std::string& what) {
     const ex v = GiNaC::evalf(e);
@@ -55,7 +50,7 @@ Setup resolve(const Spec& spec, const ResponseRequest& r) {
     if (std::find(ps.begin(), ps.end(), r.parameter) == ps.end())
         throw InputError(where, "--parameter " + r.parameter + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
     if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || !(r.lo < r.hi))
-        throw InputError({"--range", 0, 0}, "the range " + num(r.lo) + ":" + num(r.hi) + " must be finite with LO < HI");
+        throw InputError({"--range", 0, 0}, "the range " + text::finite_number(r.lo) + ":" + text::finite_number(r.hi) + " must be finite with LO < HI");
     if (r.points < 2) throw InputError({"--points", 0, 0}, "at least 2 grid points");
     Setup s;
     if (r.eps) {
@@ -584,7 +579,7 @@ std::vector<FoldCurve> trace_fold_curves(const Analysis& a, const Spec& spec, co
     if (std::find(ps.begin(), ps.end(), r.curve) == ps.end())
         throw InputError({"--curve", 0, 0}, "--curve " + r.curve + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
     if (!std::isfinite(r.curve_lo) || !std::isfinite(r.curve_hi) || !(r.curve_lo < r.curve_hi))
-        throw InputError({"--curve", 0, 0}, "the range of " + r.curve + " " + num(r.curve_lo) + ":" + num(r.curve_hi) + " must be finite with LO < HI");
+        throw InputError({"--curve", 0, 0}, "the range of " + r.curve + " " + text::finite_number(r.curve_lo) + ":" + text::finite_number(r.curve_hi) + " must be finite with LO < HI");
     Setup free = s;
     free.numbers.erase(spec.symbols.at(r.curve));
     const SlowSystem sys = slow_system(a, spec, free, r.parameter, order, r.curve);
@@ -666,8 +661,8 @@ std::vector<FoldCurve> trace_fold_curves(const Analysis& a, const Spec& spec, co
         }
         out.push_back(std::move(fc));
     }
-    if (out.empty()) notes.push_back("fold curves: no fold of the response in " + r.parameter + " over [" + num(r.lo) + ", " + num(r.hi) + "] at any of " +
-                                     std::to_string(o.samples) + " values of " + r.curve + " in [" + num(r.curve_lo) + ", " + num(r.curve_hi) + "]: no hysteresis there");
+    if (out.empty()) notes.push_back("fold curves: no fold of the response in " + r.parameter + " over [" + text::finite_number(r.lo) + ", " + text::finite_number(r.hi) + "] at any of " +
+                                     std::to_string(o.samples) + " values of " + r.curve + " in [" + text::finite_number(r.curve_lo) + ", " + text::finite_number(r.curve_hi) + "]: no hysteresis there");
     return out;
 }
 
@@ -987,8 +982,8 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     g << "set encoding utf8\n";
     if (r.size == figures::FigureSize::screen) {  // a journal's figure has its caption instead
         std::string values;
-        for (const auto& [name, v] : out.values) values += (values.empty() ? "" : ", ") + name + " = " + num(v, 4);
-        g << "set title " << figures::quote("Response of " + spec.name + " (" + spec.small_name + " = " + num(out.eps, 4) + (values.empty() ? "" : ", " + values) + ")")
+        for (const auto& [name, v] : out.values) values += (values.empty() ? "" : ", ") + name + " = " + text::finite_number(v, 4);
+        g << "set title " << figures::quote("Response of " + spec.name + " (" + spec.small_name + " = " + text::finite_number(out.eps, 4) + (values.empty() ? "" : ", " + values) + ")")
           << " font ',12' noenhanced" << (axis ? " offset 0,1" : "") << "\n";
     }
     // Axis labels from the spec's TeX names (its `tex:`, else sigma -> σ, delta1 -> δ_1), as
@@ -1003,7 +998,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     g << "set xrange [" << x0 << ":" << x1 << "]\nset yrange [" << (at_zero ? -0.03 * top : 0.0) << ":" << 1.1 * top << "]\nset grid lc rgb '#dddddd'\n";
     if (axis) {
         // The mapping in the label: "forcing frequency 1 + 0.05σ".
-        const std::string mapping = num(axis->at_zero, 6) + (axis->slope < 0 ? " − " : " + ") + num(std::abs(axis->slope), 6) + label(r.parameter);
+        const std::string mapping = text::finite_number(axis->at_zero, 6) + (axis->slope < 0 ? " − " : " + ") + text::finite_number(std::abs(axis->slope), 6) + label(r.parameter);
         g << "set xtics nomirror\nset x2tics\nset x2range [" << axis->at(x0) << ":" << axis->at(x1) << "]\nset x2label "
           << figures::quote("forcing frequency " + mapping) << "\n";
     }
@@ -1066,7 +1061,7 @@ void write_fold_figure(const Study& study, const ResponseRequest& r, ResponseOut
         }
     }
     if (value != out.values.end()) {
-        auto& level = add("level", "using 1:2 with lines lc rgb '#7f7f7f' lw 1.5 dt 2", "the response figure's " + r.curve + " = " + num(value->second, 4));
+        auto& level = add("level", "using 1:2 with lines lc rgb '#7f7f7f' lw 1.5 dt 2", "the response figure's " + r.curve + " = " + text::finite_number(value->second, 4));
         level.row({r.lo, value->second});
         level.row({r.hi, value->second});
     }
@@ -1149,7 +1144,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
         rate = std::max(rates[rates.size() / 2], 1e-3);
     }
     ctx.decay_time = 1 / (std::pow(s.eps, study.analysis().autonomous.timescale) * rate);
-    out.notes.push_back("sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " + num(ctx.decay_time, 4) +
+    out.notes.push_back("sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " + text::finite_number(ctx.decay_time, 4) +
                         " in " + spec.time_name + ")");
 
     std::vector<double> grid;
@@ -1193,7 +1188,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
                 try {
                     run = settle(ctx, p, y, amplitudes);
                 } catch (const std::exception& e) {
-                    throw NumericalFailure("response: the full equations at " + r.parameter + " = " + num(p) + " (sweep " + which + "): " + e.what());
+                    throw NumericalFailure("response: the full equations at " + r.parameter + " = " + text::finite_number(p) + " (sweep " + which + "): " + e.what());
                 }
                 run.time += point.time;
                 run.seeded = point.seeded;
@@ -1228,15 +1223,15 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
                 for (std::size_t k = 0; k < y.size(); ++k) y[k] += d[k];
                 point.seeded = true;
             }
-            if (point.unstable) unstable.push_back(num(p, 5));
-            else if (point.held) held.push_back(num(p, 5));
-            else if (point.seeded) left.push_back(num(p, 5));
+            if (point.unstable) unstable.push_back(text::finite_number(p, 5));
+            else if (point.held) held.push_back(text::finite_number(p, 5));
+            else if (point.seeded) left.push_back(text::finite_number(p, 5));
             sweep.push_back(point);
-            if (!point.settled) out.notes.push_back("sweep " + which + ": not settled at " + r.parameter + " = " + num(p));
-            say("sweep " + which + ": " + r.parameter + " = " + num(p, 4) + ", amplitude " + num(point.amplitude, 5) + (point.seeded ? " (seeded)" : "") +
+            if (!point.settled) out.notes.push_back("sweep " + which + ": not settled at " + r.parameter + " = " + text::finite_number(p));
+            say("sweep " + which + ": " + r.parameter + " = " + text::finite_number(p, 4) + ", amplitude " + text::finite_number(point.amplitude, 5) + (point.seeded ? " (seeded)" : "") +
                 (point.unstable ? " (on an unstable state)" : ""));
         }
-        const std::string seed_words = "seed " + std::to_string(r.seed) + ", amplitude " + num(seed_amplitude, 4);
+        const std::string seed_words = "seed " + std::to_string(r.seed) + ", amplitude " + text::finite_number(seed_amplitude, 4);
         if (!left.empty())
             out.notes.push_back("sweep " + which + ": left a state the slow flow calls unstable with a seed perturbation (" + seed_words + ") at " +
                                 r.parameter + " = " + join(left));
@@ -1284,7 +1279,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     out.values = s.values;
     out.notes = cont.notes;
     if (axis)
-        out.notes.push_back("the top axis: the forcing frequency " + num(axis->at_zero, 8) + (axis->slope < 0 ? " - " : " + ") + num(std::abs(axis->slope), 8) +
+        out.notes.push_back("the top axis: the forcing frequency " + text::finite_number(axis->at_zero, 8) + (axis->slope < 0 ? " - " : " + ") + text::finite_number(std::abs(axis->slope), 8) +
                             "*" + r.parameter + " (in 1/" + spec.time_name + ")");
     if (order == 1 && a.reconstituted.orders > 1)
         out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +

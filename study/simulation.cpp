@@ -3,6 +3,7 @@
 // monitored when the system is conservative (numeric/energy.h).
 #include "study/simulation.h"
 
+#include "io/text.h"
 #include "symbolic/frequencies.h"
 
 #include "numeric/energy.h"
@@ -34,11 +35,7 @@ namespace {
 namespace fs = std::filesystem;
 using numeric::IntegrationError;
 
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
+using text::join;
 
 // A number, or an expression in epsilon (2*eps*sqrt(0.52), Pi/4).
 double evaluate(const std::string& text, const Spec& spec, double eps, const std::string& what) {

@@ -3,6 +3,7 @@
 // InputError at the file, line and column of the offending node.
 #pragma once
 
+#include "io/text.h"
 #include "symbolic/spec.h"
 
 #include <yaml-cpp/yaml.h>
@@ -21,7 +22,7 @@ using Entry = std::pair<YAML::Node, YAML::Node>;  // key, value
 // Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 
-std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
+using text::join;  // io/text.h
 
 // " (did you mean 'x'?)" when a candidate is within `within` edits of word (the first
 // nearest), " (<label>: a, b, c)" otherwise.
