@@ -1,6 +1,7 @@
 #include "numeric/certify.h"
 
 #include "io/interrupt.h"
+#include "numeric/envelope.h"
 #include "numeric/generated_integrate.h"
 
 #include <Eigen/Dense>
@@ -24,18 +25,6 @@ using cplx = std::complex<double>;
 
 // Centred average over one window of `w` intervals (w + 1 samples, trapezoid rule, exact
 // for the harmonics of the window's period), at indices w/2 .. n - 1 - w/2.
-std::vector<cplx> window_average(const std::vector<cplx>& z, std::size_t w) {
-    std::vector<cplx> out;
-    if (z.size() <= w) return out;
-    const std::size_t h = w / 2;
-    for (std::size_t i = h; i + h < z.size(); ++i) {
-        cplx s = 0.5 * (z[i - h] + z[i + h]);
-        for (std::size_t k = i - h + 1; k < i + h; ++k) s += z[k];
-        out.push_back(s / static_cast<double>(2 * h));
-    }
-    return out;
-}
-
 // The position and velocity of coordinate c in a full state y of dimension ny: its own, or
 // with a projection P (CertifyInput::projection) the modal sum_i P[c][i] q_i.
 std::pair<double, double> observe(const double* y, std::size_t ny, int c, const std::vector<double>& projection) {
@@ -303,17 +292,17 @@ CertifyRun certify_run(const CertifyInput& in, double eps, const std::vector<dou
         const std::size_t n = sys.full().dimension();
         for (std::size_t i = 0; i < times.size(); ++i) {
             const auto [q, v] = observe(full.state(i), n, amp.coordinate, projection);
-            zf[i] = cplx(q, -v / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+            zf[i] = slow_phasor(times[i], q, v, amp.frequency, scale);
             if (reconstructed.empty()) {
                 zs[i] = cplx(slow.at(i, amp.slow_re), slow.at(i, amp.slow_im));
             } else {
                 const auto [qs, vs] = observe(&reconstructed[i * n], n, amp.coordinate, projection);
-                zs[i] = cplx(qs, -vs / amp.frequency) * std::exp(cplx(0, -amp.frequency * times[i])) / scale;
+                zs[i] = slow_phasor(times[i], qs, vs, amp.frequency, scale);
             }
             if (k == 0) run.amplitude_max = std::max(run.amplitude_max, std::abs(q));
         }
-        const auto af = window_average(zf, per_window);
-        const auto as = window_average(zs, per_window);
+        const auto af = period_averages(zf, per_window);
+        const auto as = period_averages(zs, per_window);
         double m = 0;
         for (const auto& z : as) m = std::max(m, std::abs(z));
         rmax = std::max(rmax, m);

@@ -86,6 +86,22 @@ std::vector<double> EnvelopeSeries::phase() const {
     return out;
 }
 
+std::complex<double> slow_phasor(double t, double q, double dq, double w, double scale) {
+    return cd(q, -dq / w) * std::exp(cd(0, -w * t)) / scale;
+}
+
+std::vector<cd> period_averages(const std::vector<cd>& z, std::size_t per_period) {
+    std::vector<cd> out;
+    if (z.size() <= per_period) return out;
+    const std::size_t h = per_period / 2;
+    for (std::size_t i = h; i + h < z.size(); ++i) {
+        cd s = 0.5 * (z[i - h] + z[i + h]);
+        for (std::size_t k = i - h + 1; k < i + h; ++k) s += z[k];
+        out.push_back(s / static_cast<double>(2 * h));
+    }
+    return out;
+}
+
 std::vector<double> fast_period_times(double w, double t0, double t1, int per_period) {
     if (!(w > 0) || !(t1 > t0) || per_period < 4) throw std::invalid_argument("fast_period_times: bad arguments");
     const double h = 2 * M_PI / w / per_period;
@@ -107,7 +123,7 @@ EnvelopeSeries envelope_state(const CoordinateSamples& s, double w, const Envelo
     check(s, w);
     if (s.dq.empty()) throw std::invalid_argument("envelope_state: needs dq/dt");
     const double period = 2 * M_PI / w;
-    auto z = [&](std::size_t i) { return cd(s.q[i], -s.dq[i] / w) * std::polar(0.5, -w * s.t[i]); };
+    auto z = [&](std::size_t i) { return slow_phasor(s.t[i], s.q[i], s.dq[i], w, 2.0); };
     EnvelopeSeries out;
     out.t = slow_grid(s, w, o);
     // Z = A - (i/2w)(A' + conj(A') e^{-2iwt}) + harmonics k != 1 of the corrections. Its box

@@ -15,6 +15,11 @@
 //
 // Averages are trapezoid sums over the samples in [t - T/2, t + T/2] (exact for the harmonics
 // when the samples divide the period: use fast_period_times for the output times).
+//
+// The one demodulator of the tree: slow_phasor is Z at one sample, period_averages its
+// averages over one period on samples that divide it (certify's measured amplitudes, the
+// figures' demodulated envelopes); envelope_state adds the windows between samples and the
+// drift correction.
 #pragma once
 
 #include <complex>
@@ -44,6 +49,16 @@ struct EnvelopeOptions {
     // -(i/2w) A', first order in the slow rate).
     bool drift_correction = true;
 };
+
+// Z = (q - i q'/w) e^{-i w t} / scale at one sample (scale 2: the amplitude A itself).
+std::complex<double> slow_phasor(double t, double q, double dq, double w, double scale);
+
+// The trapezoid averages of z over windows of per_period + 1 consecutive samples (per_period
+// intervals: one fast period when the samples divide it), centred at the samples h .. n-1-h,
+// h = per_period / 2; empty when there are no more than per_period samples. Each window is
+// summed afresh (no running sum), so that an average does not carry the rounding of the
+// samples before it.
+std::vector<std::complex<double>> period_averages(const std::vector<std::complex<double>>& z, std::size_t per_period);
 
 // Output times with exactly `per_period` samples per fast period 2 pi / w from t0 up to t1.
 std::vector<double> fast_period_times(double w, double t0, double t1, int per_period = 32);
