@@ -1,5 +1,8 @@
 #include "numeric/continuation.h"
 
+#include "io/text.h"
+#include "symbolic/analysis.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -12,13 +15,6 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
-std::string num(double v) {
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
 
 // F and its Jacobian on z = (x, p), counted.
 class Curve {
@@ -122,20 +118,17 @@ private:
     mutable std::vector<double> jx_, jp_;
 };
 
-// The stability of a point from the eigenvalues of dF/dx.
+// The stability of a point from the eigenvalues of dF/dx, by the one classifier of fixed
+// points (symbolic/analysis.h): a centre or a degenerate point is neither.
 void classify(const Curve& c, CurvePoint& pt) {
     VectorXd z(c.last() + 1);
     z << pt.x, pt.p;
     const MatrixXd j = c.jacobian(z).leftCols(c.last());
     const Eigen::EigenSolver<MatrixXd> es(j, false);
     pt.eigenvalues.clear();
-    double top = -INFINITY;
-    for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
-        pt.eigenvalues.push_back(es.eigenvalues()[i]);
-        top = std::max(top, es.eigenvalues()[i].real());
-    }
-    const double tol = 1e-9 * (1 + j.cwiseAbs().maxCoeff());
-    pt.stability = top < -tol ? 1 : (top > tol ? -1 : 0);
+    for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) pt.eigenvalues.push_back(es.eigenvalues()[i]);
+    const std::optional<bool> stable = is_stable(fixed_point_type(pt.eigenvalues));
+    pt.stability = stable ? (*stable ? 1 : -1) : 0;
 }
 
 double max_real(const Curve& c, const VectorXd& z) {
@@ -215,7 +208,7 @@ public:
             if (!ok) {
                 h /= 2;
                 if (h < 1e-9 * h_max_) {
-                    notes_.push_back("a curve stopped at " + where(z) + ": the step size fell below " + num(h));
+                    notes_.push_back("a curve stopped at " + where(z) + ": the step size fell below " + text::number(h));
                     return out;
                 }
                 continue;
@@ -239,7 +232,7 @@ public:
                 return out;
             }
             if (z.head(m).norm() > 1e6 * o.scale) {
-                notes_.push_back("a curve diverges: |x| > " + num(1e6 * o.scale) + " at " + where(z));
+                notes_.push_back("a curve diverges: |x| > " + text::number(1e6 * o.scale) + " at " + where(z));
                 return out;
             }
         }
@@ -248,7 +241,7 @@ public:
     }
 
 private:
-    std::string where(const VectorXd& z) const { return "p = " + num(z[c_.last()]); }
+    std::string where(const VectorXd& z) const { return "p = " + text::number(z[c_.last()]); }
 
     // Where a step passes a sample value, the root there on this curve, so that start roots on
     // it are recognised. Found by bisection along the curve (the corrector keeps to it): a Newton
@@ -382,7 +375,7 @@ std::vector<Segment> split(const std::vector<CurvePoint>& points) {
 void check(const ContinuationProblem& problem, const ContinuationOptions& o) {
     if (problem.dim == 0 || !problem.residual || !problem.jacobian) throw std::invalid_argument("continuation: an empty problem");
     if (!std::isfinite(o.lo) || !std::isfinite(o.hi) || !(o.lo < o.hi))
-        throw std::invalid_argument("continuation: the range [" + num(o.lo) + ", " + num(o.hi) + "] is empty or not finite");
+        throw std::invalid_argument("continuation: the range [" + text::number(o.lo) + ", " + text::number(o.hi) + "] is empty or not finite");
     if (!(o.scale > 0) || !std::isfinite(o.scale)) throw std::invalid_argument("continuation: the scale must be positive");
 }
 
@@ -450,7 +443,7 @@ ContinuationResult continue_solutions(const ContinuationProblem& problem, const 
             const Eigen::JacobiSVD<MatrixXd> svd(c.jacobian(z0), Eigen::ComputeFullV);
             const auto& sv = svd.singularValues();
             if (sv[m - 1] < 1e-9 * std::max(1.0, sv[0])) {
-                out.notes.push_back("the solution at p = " + num(samples[i]) +
+                out.notes.push_back("the solution at p = " + text::number(samples[i]) +
                                     " is not on a single curve (dF/d(x,p) has rank < " + std::to_string(m) + "): not traced");
                 continue;
             }

@@ -3,6 +3,8 @@
 
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "io/text.h"
+#include "numeric/envelope.h"
 
 #include "symbolic/multiple_scales.h"
 #include "symbolic/slow_flow.h"
@@ -88,16 +90,6 @@ const Invariant& invariant(const Analysis& a, const std::string& name) {
     throw std::runtime_error("figures: analyze found no invariant " + name);
 }
 
-std::string classify_numeric(double trace, double det) {
-    const double scale = std::max({std::abs(trace) * std::abs(trace), std::abs(det), 1e-300});
-    if (std::abs(det) <= 1e-12 * std::max(scale, 1.0)) return "degenerate";
-    if (det < 0) return "saddle";
-    const double disc = trace * trace - 4 * det;
-    if (std::abs(trace) <= 1e-12 * std::sqrt(std::abs(det))) return "centre";
-    const std::string kind = trace < 0 ? "stable " : "unstable ";
-    return kind + (disc < 0 ? "focus" : "node");
-}
-
 namespace {
 
 // A number from an expression that should be numeric at the point; NaN when not real.
@@ -128,7 +120,7 @@ std::vector<FixedPointValue> evaluate_fixed_points(const std::vector<FixedPoint>
         }
         v.trace = real_value(fp.trace, at);
         v.det = real_value(fp.determinant, at);
-        v.kind = (std::isfinite(v.trace) && std::isfinite(v.det)) ? classify_numeric(v.trace, v.det) : "undetermined";
+        v.kind = (std::isfinite(v.trace) && std::isfinite(v.det)) ? fixed_point_type(planar_eigenvalues(v.trace, v.det)) : FixedPointType::undetermined;
         out.push_back(std::move(v));
     }
     return out;
@@ -200,21 +192,10 @@ Demodulated demodulate(const numeric::Trajectory& tr, int coordinate, double w, 
     const std::size_t n = tr.t.size();
     if (n <= per_period) return d;
     std::vector<cplx> z(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double q = tr.at(i, 2 * coordinate);
-        const double v = tr.at(i, 2 * coordinate + 1);
-        z[i] = cplx(q, -v / w) * std::exp(cplx(0, -w * tr.t[i])) / scale;
-    }
+    for (std::size_t i = 0; i < n; ++i) z[i] = numeric::slow_phasor(tr.t[i], tr.at(i, 2 * coordinate), tr.at(i, 2 * coordinate + 1), w, scale);
+    d.z = numeric::period_averages(z, per_period);
     const std::size_t h = per_period / 2;
-    // Running trapezoid sums over the window [i - h, i + h].
-    cplx s = 0;
-    for (std::size_t k = 0; k <= 2 * h && k < n; ++k) s += z[k];
-    for (std::size_t i = h; i + h < n; ++i) {
-        if (i > h) s += z[i + h] - z[i - h - 1];
-        const cplx trap = s - 0.5 * (z[i - h] + z[i + h]);
-        d.t.push_back(tr.t[i]);
-        d.z.push_back(trap / static_cast<double>(2 * h));
-    }
+    for (std::size_t i = 0; i < d.z.size(); ++i) d.t.push_back(tr.t[i + h]);
     return d;
 }
 
@@ -356,12 +337,7 @@ std::string pi_tics(const char* axis) {
     return std::string("set ") + axis + "tics ('-π' -pi, '-π/2' -pi/2, '0' 0, 'π/2' pi/2, 'π' pi)\n";
 }
 
-std::string num(double v, int digits) {
-    if (!std::isfinite(v)) return "nan";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
+std::string num(double v, int digits) { return text::finite_number(v, digits); }
 
 std::string esc(const std::string& s) {
     std::string out;

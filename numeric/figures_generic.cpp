@@ -33,7 +33,7 @@ FigureRecord generic_portrait(Context& ctx, const GenericModel& m) {
     r.caption = "Phase portrait of the amplitude equation of " + m.title + " (" + m.values_text + "): level curves of the derived Hamiltonian in the polar plane (phi, R); separatrices red, closed trajectories blue, open black; saddles red, centres blue; arrows from the derived flow.";
     struct P {
         double R, phi, H;
-        std::string kind;
+        FixedPointType kind;
     };
     std::vector<P> pts;
     std::vector<double> sep;
@@ -44,7 +44,7 @@ FigureRecord generic_portrait(Context& ctx, const GenericModel& m) {
         const double R = std::hypot(x, y), phi = R > 0 ? std::atan2(y, x) : 0;
         pts.push_back({R, phi, m.H({phi, R}), fp.kind});
         rfix = std::max(rfix, R);
-        if (fp.kind == "saddle") sep.push_back(pts.back().H);
+        if (fp.kind == FixedPointType::saddle) sep.push_back(pts.back().H);
     }
     const double r_top = rfix > 0 ? 1.4 * rfix : 1.0;
     auto H = [&](double phi, double R) { return m.H({phi, R}); };
@@ -67,8 +67,8 @@ FigureRecord generic_portrait(Context& ctx, const GenericModel& m) {
     DataTable ds({"phi", "R"}), dc({"phi", "R"});
     nlohmann::json jfp = nlohmann::json::array();
     for (const auto& p : pts) {
-        (p.kind == "saddle" ? ds : dc).row({p.phi, p.R});
-        jfp.push_back({{"R", p.R}, {"phi", p.phi}, {"H", p.H}, {"kind", p.kind}});
+        (p.kind == FixedPointType::saddle ? ds : dc).row({p.phi, p.R});
+        jfp.push_back({{"R", p.R}, {"phi", p.phi}, {"H", p.H}, {"kind", to_string(p.kind)}});
     }
     ds.write(ctx.data / (name + "_saddles.dat"));
     dc.write(ctx.data / (name + "_centres.dat"));

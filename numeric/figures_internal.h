@@ -82,11 +82,10 @@ struct FixedPointValue {
     std::map<std::string, double> values;  // x, y (Cartesian) or chi, cos_theta, sin_theta
     bool exists = true;                    // real, and its conditions hold
     double trace = 0, det = 0;
-    std::string kind;                      // saddle, centre, node, focus, degenerate
+    FixedPointType kind = FixedPointType::undetermined;  // from trace and det (undetermined when not finite)
     std::string symbolic;                  // analyze's classification
 };
 std::vector<FixedPointValue> evaluate_fixed_points(const std::vector<FixedPoint>& points, const GiNaC::exmap& at);
-std::string classify_numeric(double trace, double det);
 
 // The polar form of a derived single-amplitude invariant: A = R exp(I phi) substituted
 // into an expression in the internal amplitude symbols; the result must be real.

@@ -70,31 +70,21 @@ struct PlaneFlow {
 struct FixedPointFound {
     double x = 0, y = 0;
     std::complex<double> l1, l2;
-    std::string type;
+    FixedPointType type = FixedPointType::undetermined;
+    bool circle = false;  // one of a circle of fixed points (then `type` is degenerate)
     std::optional<bool> stable;
+    [[nodiscard]] std::string type_text() const { return circle ? "circle" : to_string(type); }
 };
 
-// The type from the eigenvalues of the 2x2 Jacobian (trace, determinant, discriminant).
+// The type from the eigenvalues of the 2x2 Jacobian (the one classifier, symbolic/analysis.h);
+// a centre or a degenerate point leaves the stability undecided.
 void classify(FixedPointFound& fp, const std::array<double, 4>& j) {
-    const double tr = j[0] + j[3], det = j[0] * j[3] - j[1] * j[2], disc = tr * tr - 4 * det;
-    const std::complex<double> root = std::sqrt(std::complex<double>(disc, 0));
-    fp.l1 = (tr + root) / 2.0;
-    fp.l2 = (tr - root) / 2.0;
-    const double scale = std::max({std::abs(j[0]), std::abs(j[1]), std::abs(j[2]), std::abs(j[3]), 1e-300});
-    const double eps_tr = 1e-9 * scale, eps_det = 1e-12 * scale * scale;
-    if (det < -eps_det) {
-        fp.type = "saddle";
-        fp.stable = false;
-    } else if (std::abs(tr) <= eps_tr && det > eps_det) {
-        fp.type = "centre";
-        fp.stable = std::nullopt;  // linear stability does not decide
-    } else if (std::abs(det) <= eps_det) {
-        fp.type = "degenerate";
-        fp.stable = std::nullopt;
-    } else {
-        fp.type = std::string(tr < 0 ? "stable " : "unstable ") + (disc < 0 ? "focus" : "node");
-        fp.stable = tr < 0;
-    }
+    const double tr = j[0] + j[3], det = j[0] * j[3] - j[1] * j[2];
+    const auto l = planar_eigenvalues(tr, det);
+    fp.l1 = l[0];
+    fp.l2 = l[1];
+    fp.type = fixed_point_type(l);
+    fp.stable = is_stable(fp.type);
 }
 
 }  // namespace
@@ -141,19 +131,19 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
                     }
                 }
                 if (!converged) continue;
-                FixedPointFound fp{x, y, {}, {}, {}, {}};
+                FixedPointFound fp{x, y, {}, {}, {}, false, {}};
                 classify(fp, pf.jac(x, y));
                 // A circle of fixed points (the phase is free: a limit cycle of the full
                 // equations): one entry per circle, by its radius.
-                const bool circle = fp.type == "degenerate" && std::abs(fp.l2) > 1e-6 && std::hypot(x, y) > 1e-9;
+                const bool circle = fp.type == FixedPointType::degenerate && std::abs(fp.l2) > 1e-6 && std::hypot(x, y) > 1e-9;
                 if (circle) {
-                    fp.type = "circle";
+                    fp.circle = true;
                     fp.stable = fp.l2.real() < 0;
                 }
                 bool seen = false;
                 for (const auto& q : fixed) {
                     seen = seen || std::hypot(q.x - x, q.y - y) < 1e-7 * std::max(1.0, reach) ||
-                           (circle && q.type == "circle" && std::abs(std::hypot(q.x, q.y) - std::hypot(x, y)) < 1e-7 * std::max(1.0, reach));
+                           (circle && q.circle && std::abs(std::hypot(q.x, q.y) - std::hypot(x, y)) < 1e-7 * std::max(1.0, reach));
                 }
                 if (!seen) fixed.push_back(fp);
             }
@@ -230,15 +220,15 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     nlohmann::json fps = nlohmann::json::array();
     figures::DataTable circles({"x", "y", "stable"});
     for (const auto& q : fixed) {
-        if (q.type == "circle") {
+        if (q.circle) {
             const double rad = std::hypot(q.x, q.y);
             for (int k = 0; k <= 200; ++k) circles.row({rad * std::cos(2 * M_PI * k / 200), rad * std::sin(2 * M_PI * k / 200), *q.stable ? 0.0 : 1.0});
             circles.gap();
         } else {  // a circle is drawn as one, not as the point of it Newton met
             points.row({q.x, q.y, q.stable.has_value() ? (*q.stable ? 0.0 : 1.0) : 2.0});
         }
-        fps.push_back({{"re", q.x}, {"im", q.y}, {"modulus", std::hypot(q.x, q.y)}, {"type", q.type},
-                       {"note", q.type == "circle" ? "every point at this modulus is fixed: a limit cycle of the full equations" : ""},
+        fps.push_back({{"re", q.x}, {"im", q.y}, {"modulus", std::hypot(q.x, q.y)}, {"type", q.type_text()},
+                       {"note", q.circle ? "every point at this modulus is fixed: a limit cycle of the full equations" : ""},
                        {"stable", q.stable ? nlohmann::json(*q.stable) : nlohmann::json(nullptr)},
                        {"eigenvalues", {{{"re", q.l1.real()}, {"im", q.l1.imag()}}, {{"re", q.l2.real()}, {"im", q.l2.imag()}}}}});
     }
@@ -254,7 +244,7 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     int kinds[3] = {0, 0, 0};
     int circle_count = 0;
     for (const auto& q : fixed) {
-        if (q.type == "circle") {
+        if (q.circle) {
             ++circle_count;
         } else {
             ++kinds[q.stable.has_value() ? (*q.stable ? 0 : 1) : 2];

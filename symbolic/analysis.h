@@ -9,8 +9,11 @@
 
 #include <ginac/ginac.h>
 
+#include <array>
+#include <complex>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -131,6 +134,21 @@ inline FixedPointType fixed_point_type(const GiNaC::ex& trace, const GiNaC::ex& 
 }
 std::optional<bool> is_stable(FixedPointType type);
 std::string to_string(FixedPointType type);
+
+// The one tolerance of every numeric classification of a fixed point (the slow flows of
+// analyze, verify's type claims, the figures' portraits, the continuation's stability): a
+// real or imaginary part of an eigenvalue is zero when within fixed_point_tolerance * (1 + the
+// largest |eigenvalue|) of zero. Absolute near zero so that rounding about a vanishing
+// Jacobian gives "degenerate", relative beyond so that the scale of the flow does not matter.
+inline constexpr double fixed_point_tolerance = 1e-9;
+// The type of a fixed point of any dimension from the eigenvalues of its Jacobian (numbers):
+// saddle (real parts of both signs), node (all real) or focus (a complex pair) of one sign,
+// centre (a purely imaginary pair and no real part of either sign), degenerate (a zero
+// eigenvalue, none positive; with a positive one it is an unstable node).
+FixedPointType fixed_point_type(std::span<const std::complex<double>> eigenvalues);
+// The two eigenvalues (tr + sqrt(tr^2 - 4 det))/2, (tr - sqrt(tr^2 - 4 det))/2 of a 2 x 2
+// Jacobian from numbers.
+std::array<std::complex<double>, 2> planar_eigenvalues(double trace, double determinant);
 // The eigenvalues tr/2 -+ sqrt(tr^2/4 - det) of a 2 x 2 linearisation.
 std::vector<GiNaC::ex> planar_eigenvalues(const GiNaC::ex& trace, const GiNaC::ex& determinant);
 // Fills type, stable and eigenvalues from the trace and determinant (`proxy`: an expression

@@ -160,29 +160,6 @@ bool newton(const System& s, Eigen::VectorXd& x) {
     return false;
 }
 
-// The type of a fixed point of any dimension from its eigenvalues: saddle (of both signs),
-// node (all real) or focus (a complex pair) of one sign, centre (a purely imaginary pair and no
-// real part of either sign), degenerate (a zero eigenvalue, none positive).
-FixedPointType type_of(const Eigen::VectorXcd& l) {
-    double size = 0;
-    for (const auto& v : l) size = std::max(size, std::abs(v));
-    const double tol = 1e-9 * (1 + size);
-    int pos = 0, neg = 0, zero_real = 0, zero = 0;
-    bool complex = false;
-    for (const auto& v : l) {
-        if (v.real() > tol) ++pos;
-        else if (v.real() < -tol) ++neg;
-        else if (std::abs(v.imag()) > tol) ++zero_real;
-        else ++zero;
-        complex = complex || std::abs(v.imag()) > tol;
-    }
-    if (pos > 0 && neg > 0) return FixedPointType::saddle;
-    if (zero > 0) return pos > 0 ? FixedPointType::unstable_node : FixedPointType::degenerate;
-    if (zero_real > 0) return pos > 0 ? FixedPointType::unstable_focus : FixedPointType::centre;
-    if (pos > 0) return complex ? FixedPointType::unstable_focus : FixedPointType::unstable_node;
-    return complex ? FixedPointType::stable_focus : FixedPointType::stable_node;
-}
-
 // The certify value of every parameter (eps at the first of certify.eps); the names without one.
 GiNaC::exmap values_of(const Spec& spec, const std::vector<ex>& exprs, std::vector<std::string>& missing, std::map<std::string, ex>& used) {
     GiNaC::exmap m;
@@ -389,7 +366,7 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
         FixedPoint fp;
         const Eigen::MatrixXd j = sys.jacobian(x);
         const Eigen::VectorXcd l = Eigen::EigenSolver<Eigen::MatrixXd>(j, false).eigenvalues();
-        fp.type = type_of(l);
+        fp.type = fixed_point_type(std::span<const std::complex<double>>(l.data(), static_cast<std::size_t>(l.size())));
         fp.stable = is_stable(fp.type);
         fp.classification = to_string(fp.type);
         fp.jacobian = GiNaC::matrix(static_cast<unsigned>(dim), static_cast<unsigned>(dim));

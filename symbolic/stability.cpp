@@ -5,6 +5,7 @@
 #include "symbolic/polynomial_system.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -89,6 +90,31 @@ std::string to_string(FixedPointType type) {
         case FixedPointType::undetermined: return "undetermined";
     }
     return "undetermined";
+}
+
+FixedPointType fixed_point_type(std::span<const std::complex<double>> eigenvalues) {
+    double size = 0;
+    for (const auto& v : eigenvalues) size = std::max(size, std::abs(v));
+    const double tol = fixed_point_tolerance * (1 + size);
+    int pos = 0, neg = 0, zero_real = 0, zero = 0;
+    bool complex = false;
+    for (const auto& v : eigenvalues) {
+        if (v.real() > tol) ++pos;
+        else if (v.real() < -tol) ++neg;
+        else if (std::abs(v.imag()) > tol) ++zero_real;
+        else ++zero;
+        complex = complex || std::abs(v.imag()) > tol;
+    }
+    if (pos > 0 && neg > 0) return FixedPointType::saddle;
+    if (zero > 0) return pos > 0 ? FixedPointType::unstable_node : FixedPointType::degenerate;
+    if (zero_real > 0) return pos > 0 ? FixedPointType::unstable_focus : FixedPointType::centre;
+    if (pos > 0) return complex ? FixedPointType::unstable_focus : FixedPointType::unstable_node;
+    return complex ? FixedPointType::stable_focus : FixedPointType::stable_node;
+}
+
+std::array<std::complex<double>, 2> planar_eigenvalues(double trace, double determinant) {
+    const std::complex<double> root = std::sqrt(std::complex<double>(trace * trace - 4 * determinant, 0));
+    return {(trace + root) / 2.0, (trace - root) / 2.0};
 }
 
 std::vector<ex> planar_eigenvalues(const ex& trace, const ex& determinant) {

@@ -44,7 +44,7 @@ struct DuffingModel {
 
 struct PolarPoint {
     double R = 0, phi = 0;
-    std::string kind;
+    FixedPointType kind = FixedPointType::undetermined;
     double H = 0;
     double det = 0;
 };
@@ -65,7 +65,7 @@ std::vector<PolarPoint> polar_points(const DuffingModel& m, double d1) {
     return out;
 }
 
-std::string gp_color(const std::string& kind) { return kind == "saddle" ? "red" : "blue"; }
+std::string gp_color(FixedPointType kind) { return kind == FixedPointType::saddle ? "red" : "blue"; }
 
 // The largest root R of H(R, phi) = level at each phi: the branch R_+(phi).
 std::vector<Point> upper_branch(const DuffingModel& m, double d1, double level, double r_max, int n) {
@@ -90,7 +90,7 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
     std::vector<double> sep_levels;
     std::vector<PolarPoint> saddles, centres;
     for (const auto& p : pts) {
-        if (p.kind == "saddle") {
+        if (p.kind == FixedPointType::saddle) {
             saddles.push_back(p);
             add_distinct_level(sep_levels, p.H);
         } else {
@@ -128,13 +128,15 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
     std::vector<std::string> files = write_portrait(ctx.data, name, in, curves);
 
     DataTable fs_saddle({"phi", "R"}), fs_centre({"phi", "R"}), origin({"phi", "R"});
-    std::string origin_kind;
+    std::string origin_kind;  // printed, and compared with the paper's word
+    std::optional<FixedPointType> origin_type;
     for (const auto& p : pts) {
         if (p.R < 1e-12) {
-            origin_kind = p.kind;
+            origin_kind = to_string(p.kind);
+            origin_type = p.kind;
             continue;
         }
-        DataTable& t = p.kind == "saddle" ? fs_saddle : fs_centre;
+        DataTable& t = p.kind == FixedPointType::saddle ? fs_saddle : fs_centre;
         t.row({p.phi, p.R});
         if (std::abs(std::abs(p.phi) - pi) < 1e-9) t.row({-p.phi, p.R});
     }
@@ -150,13 +152,13 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
     // Measurements: where the separatrix passes, the H ranges of closed and open curves.
     nlohmann::json jfp = nlohmann::json::array();
     for (const auto& p : pts) {
-        nlohmann::json f{{"R", p.R}, {"phi", p.phi}, {"H", p.H}, {"kind", p.kind}};
+        nlohmann::json f{{"R", p.R}, {"phi", p.phi}, {"H", p.H}, {"kind", to_string(p.kind)}};
         double dist = 1e300;
         for (const auto& s : curves.separatrix) {
             if (p.R < 1e-12) dist = std::min(dist, s.line.min_y() / r_top);
             else dist = std::min(dist, distance_to(s.line, {p.phi, p.R}, 2 * pi, r_top));
         }
-        if (!curves.separatrix.empty() && p.kind == "saddle") f["separatrix_distance"] = dist;
+        if (!curves.separatrix.empty() && p.kind == FixedPointType::saddle) f["separatrix_distance"] = dist;
         jfp.push_back(f);
     }
     r.measured["delta1"] = d1;
@@ -187,7 +189,7 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
             }
         }
         for (const auto& c : centres) {
-            if (c.R > 1e-12 && c.phi > 0) r.differences.push_back("the paper's 'nodal points' at phi = pi/2 and 3pi/2 are " + c.kind + "s of the derived flow (trace 0, det " + num(c.det, 4) + " > 0); 3pi/2 is drawn as -pi/2 on [-pi, pi]");
+            if (c.R > 1e-12 && c.phi > 0) r.differences.push_back("the paper's 'nodal points' at phi = pi/2 and 3pi/2 are " + to_string(c.kind) + "s of the derived flow (trace 0, det " + num(c.det, 4) + " > 0); 3pi/2 is drawn as -pi/2 on [-pi, pi]");
         }
     } else {
         paper = {{"saddle_points", {{"R", std::sqrt((d1 - 0.5) / 3)}, {"phi", {"0", "pi"}}, {"H_SP", hsp}}},
@@ -221,8 +223,8 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
         auto kinds = [&](const std::vector<PolarPoint>& v) {
             std::string s;
             for (const auto& p : v) {
-                if (p.R < 1e-12 || s.find(p.kind) != std::string::npos) continue;
-                s += (s.empty() ? "" : ", ") + p.kind;
+                if (p.R < 1e-12 || s.find(to_string(p.kind)) != std::string::npos) continue;
+                s += (s.empty() ? "" : ", ") + to_string(p.kind);
             }
             return s.empty() ? std::string("none") : s;
         };
@@ -296,8 +298,8 @@ FigureRecord portrait(Context& ctx, const DuffingModel& m, double d1, const std:
         plots.push_back(d("hl") + " using 1:2 with lines lc '#00a000' lw 1.8 title 'H = 10^{-4}/6'");
         plots.push_back(arrows_plot(d("arrows_hl"), "#009900"));
     }
-    if (!origin_kind.empty()) {
-        plots.push_back(d("origin") + " using 1:2 with lines lc '" + gp_color(origin_kind) + "' lw 6 title 'A = 0 (R = 0): " + origin_kind + "'");
+    if (origin_type) {
+        plots.push_back(d("origin") + " using 1:2 with lines lc '" + gp_color(*origin_type) + "' lw 6 title 'A = 0 (R = 0): " + origin_kind + "'");
     }
     if (fs_saddle.rows()) plots.push_back(ringed_points_plot(d("saddles"), "2.5", "1.7", "red", "'saddle points'"));
     if (fs_centre.rows()) plots.push_back(ringed_points_plot(d("centres"), "2.5", "1.7", "blue", "\"centres (paper: 'nodal points')\""));

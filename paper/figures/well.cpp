@@ -42,7 +42,7 @@ struct WellModel {
 
 struct ChiPoint {
     double chi = 0, theta = 0, J = 0, det = 0;
-    std::string kind;
+    FixedPointType kind = FixedPointType::undetermined;
 };
 
 std::vector<ChiPoint> chi_points(const WellModel& m, double kt) {
@@ -74,7 +74,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
     auto J = [&](double th, double chi) { return m.j(th, chi, kt); };
     std::vector<double> sep;
     for (const auto& p : pts) {
-        if (p.kind == "saddle") add_distinct_level(sep, p.J);
+        if (p.kind == FixedPointType::saddle) add_distinct_level(sep, p.J);
     }
     PortraitInput in;
     in.invariant = J;
@@ -110,7 +110,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
     }
     chi0line.write(ctx.data / (name + "_chi0.dat"));
     files.push_back(name + "_chi0.dat");
-    for (const auto& p : pts) (p.kind == "saddle" ? saddles : centres).row({p.theta, p.chi});
+    for (const auto& p : pts) (p.kind == FixedPointType::saddle ? saddles : centres).row({p.theta, p.chi});
     zero.write(ctx.data / (name + "_dtheta0.dat"));
     saddles.write(ctx.data / (name + "_saddles.dat"));
     centres.write(ctx.data / (name + "_centres.dat"));
@@ -120,8 +120,8 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
 
     nlohmann::json jfp = nlohmann::json::array();
     for (const auto& p : all) {
-        nlohmann::json f{{"chi", p.chi}, {"theta", p.theta}, {"J", p.J}, {"kind", p.kind}, {"in_[0,1]", p.chi >= 0 && p.chi <= 1}};
-        if (p.kind == "saddle" && !curves.separatrix.empty()) {
+        nlohmann::json f{{"chi", p.chi}, {"theta", p.theta}, {"J", p.J}, {"kind", to_string(p.kind)}, {"in_[0,1]", p.chi >= 0 && p.chi <= 1}};
+        if (p.kind == FixedPointType::saddle && !curves.separatrix.empty()) {
             double d = 1e300;
             for (const auto& s : curves.separatrix) d = std::min(d, distance_to(s.line, {p.theta, p.chi}, 2 * pi, 1));
             f["separatrix_distance"] = d;
@@ -141,7 +141,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
                   {"paper", ap ? nlohmann::json{{"separatrix_J", 0.125 - kt}, {"node_J", -kt * (kt + 1) / 2}, {"node_chi", 0.5 - kt}, {"closed", {-kt * (kt + 1) / 2, 0.125 - kt}}, {"open", {0.125 - kt, 0.125}}}
                                : nlohmann::json{{"open", {0.125 - kt, 0.125}}, {"all_open", true}}}};
     for (const auto& p : pts) {
-        if (p.kind == "centre") r.differences.push_back("the paper calls the fixed point (chi = " + num(p.chi, 4) + ", theta = 0) a node; the derived linearisation has trace 0 and det " + num(p.det, 4) + " > 0: a centre");
+        if (p.kind == FixedPointType::centre) r.differences.push_back("the paper calls the fixed point (chi = " + num(p.chi, 4) + ", theta = 0) a node; the derived linearisation has trace 0 and det " + num(p.det, 4) + " > 0: a centre");
     }
     {
         const auto [clo, chi_] = level_range(curves.closed);
@@ -152,7 +152,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
         const double jsep = 0.125 - kt, jnode = -kt * (kt + 1) / 2;
         if (ap) {
             std::vector<ChiPoint> sad, cen;
-            for (const auto& p : pts) (p.kind == "saddle" ? sad : cen).push_back(p);
+            for (const auto& p : pts) (p.kind == FixedPointType::saddle ? sad : cen).push_back(p);
             std::string sad_text, cen_text, cen_kinds;
             bool sad_ok = !sad.empty(), cen_ok = cen.size() == 1;
             for (const auto& p : sad) {
@@ -161,7 +161,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
             }
             for (const auto& p : cen) {
                 cen_text += (cen_text.empty() ? "" : ", ") + std::string("(chi = ") + num(p.chi, 4) + ", theta = " + num(p.theta, 4) + ", J = " + num(p.J, 5) + ")";
-                if (cen_kinds.find(p.kind) == std::string::npos) cen_kinds += (cen_kinds.empty() ? "" : ", ") + p.kind;
+                if (cen_kinds.find(to_string(p.kind)) == std::string::npos) cen_kinds += (cen_kinds.empty() ? "" : ", ") + to_string(p.kind);
                 cen_ok = cen_ok && std::abs(p.J - jnode) < 1e-9 && std::abs(p.chi - (0.5 - kt)) < 1e-9 && std::abs(p.theta) < 1e-9;
             }
             compare(r, "saddle points on the separatrix" + k, "J = 1/8 - K̃ = " + num(jsep, 4), sad_text.empty() ? "none" : sad_text, sad_ok);
@@ -179,7 +179,7 @@ FigureRecord portrait(Context& ctx, const WellModel& m, double kt, const std::st
                     curves.closed.empty() && !curves.open.empty() && olo > jsep && ohi < 0.125);
         }
     }
-    for (const auto& p : outside) r.notes.push_back("the derived " + p.kind + " at chi = " + num(p.chi, 4) + " lies outside [0, 1]: not drawn");
+    for (const auto& p : outside) r.notes.push_back("the derived " + to_string(p.kind) + " at chi = " + num(p.chi, 4) + " lies outside [0, 1]: not drawn");
     if (!ap && !curves.closed.empty()) r.differences.push_back("closed trajectories found in the NR case");
     r.notes.push_back("trajectories: level curves of the derived J(chi, theta) (from analyze's H and N), marching squares on 481 x 321; closed/open from each curve's shape");
     r.notes.push_back("the dotted curve is the zero level of the derived dtheta/dT2");
@@ -305,7 +305,7 @@ std::vector<FigureRecord> calc_and_evol(Context& ctx, const WellModel& m) {
     const std::vector<double> paper_J{0.013, -0.047, -0.082, -0.091, -0.075, -0.034};
     double j_sep = NAN;
     for (const auto& p : chi_points(m, kt)) {
-        if (p.kind == "saddle" && p.chi >= 0 && p.chi <= 1) j_sep = p.J;
+        if (p.kind == FixedPointType::saddle && p.chi >= 0 && p.chi <= 1) j_sep = p.J;
     }
     // The separatrix's largest chi (on theta = 0).
     const double chi_sep_max = upper_root([&](double c) { return m.j(0, c, kt); }, j_sep, 1 - 1e-9);

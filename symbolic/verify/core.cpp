@@ -18,22 +18,6 @@ namespace secular::verify_detail {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-std::string number(double v, int digits) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    return os.str();
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& sep) {
-    std::string out;
-    for (const auto& s : items) {
-        if (!out.empty()) out += sep;
-        out += s;
-    }
-    return out;
-}
-
 // ---------------------------------------------------------------------------------------
 // Pool
 
@@ -1434,12 +1418,19 @@ GiNaC::matrix jacobian_at(Context& c, const std::vector<ex>& vars, const GiNaC::
     return j;
 }
 
-std::string classify_numeric(double trace, double det) {
-    const double scale = 1e-9 * (1 + std::abs(trace) + std::abs(det));
-    if (det < -scale) return "saddle";
-    if (std::abs(det) <= scale) return "degenerate";
-    if (std::abs(trace) <= scale) return "centre";
-    return trace * trace - 4 * det >= 0 ? "node" : "focus";
+FixedPointType planar_type(double trace, double det) {
+    const auto l = planar_eigenvalues(trace, det);
+    return fixed_point_type(l);
+}
+
+std::string claim_word(FixedPointType type) {
+    switch (type) {
+        case FixedPointType::stable_node:
+        case FixedPointType::unstable_node: return "node";
+        case FixedPointType::stable_focus:
+        case FixedPointType::unstable_focus: return "focus";
+        default: return to_string(type);
+    }
 }
 
 }  // namespace secular::verify_detail

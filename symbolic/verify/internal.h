@@ -6,6 +6,7 @@
 // Not a public interface: symbolic/verify/verify.h is.
 #pragma once
 
+#include "io/text.h"
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/derivation.h"
@@ -266,11 +267,12 @@ ClaimVerdict check_reconstruction(Context& c);
 std::vector<GiNaC::exmap> parse_points(Context& c, const ClaimField& field);
 // Jacobian of the flow restricted to `vars` at a point.
 GiNaC::matrix jacobian_at(Context& c, const std::vector<ex>& vars, const GiNaC::exmap& at);
-// "saddle", "centre", "node", "focus", "degenerate" from numbers.
-std::string classify_numeric(double trace, double det);
+// The type of a planar fixed point from the numbers of its Jacobian (the one classifier,
+// symbolic/analysis.h), and the word a claim uses for it: "node" and "focus" of either stability.
+FixedPointType planar_type(double trace, double det);
+std::string claim_word(FixedPointType type);
 
-std::string join(const std::vector<std::string>& items, const std::string& sep);
-// v with `digits` significant digits, for the verdicts' details.
-std::string number(double v, int digits = 6);
+using text::join;    // io/text.h
+using text::number;  // io/text.h: 6 significant digits by default, for the verdicts' details
 
 }  // namespace secular::verify_detail

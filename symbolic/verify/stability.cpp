@@ -147,7 +147,8 @@ ClaimVerdict check_fixed_point(Context& c) {
     }
     if (const ClaimField* t = c.claim.field("type")) {
         if (vars.size() != 2) c.bad(t->where, "type needs a planar system (2 variables), give 'system'");
-        std::set<std::string> kinds;
+        std::set<std::string> kinds;  // the claim's words, one per type found
+        bool centre = true;
         std::string example;
         for (const auto& pt : points) {
             const GiNaC::matrix J = jacobian_at(c, vars, pt);
@@ -157,7 +158,9 @@ ClaimVerdict check_fixed_point(Context& c) {
                 const auto tv = evaluate(tr, s);
                 const auto dv = evaluate(det, s);
                 if (!tv || !dv) continue;
-                kinds.insert(classify_numeric(tv->real(), dv->real()));
+                const FixedPointType found = planar_type(tv->real(), dv->real());
+                kinds.insert(claim_word(found));
+                centre = centre && found == FixedPointType::centre;
                 if (example.empty()) example = "trace " + number(tv->real()) + ", det " + number(dv->real());
             }
         }
@@ -168,7 +171,7 @@ ClaimVerdict check_fixed_point(Context& c) {
         derived = type;
         derived_latex = "\\text{" + type + "}: \\operatorname{tr} J = " + c.latex(tr) + ",\\ \\det J = " + c.latex(det);
         detail += "; Jacobian trace " + c.text(tr) + ", determinant " + c.text(det) + " (e.g. " + example + ")";
-        if (type == "centre") detail += ": purely imaginary eigenvalues +-I*sqrt(det), a centre (elliptic point), not a node";
+        if (kinds.size() == 1 && centre) detail += ": purely imaginary eigenvalues +-I*sqrt(det), a centre (elliptic point), not a node";
         if (canonical_type(t->scalar.text) != type) {
             ok = false;
             detail += "; the claim says " + t->scalar.text + ", the linearisation gives " + type;
