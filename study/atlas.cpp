@@ -7,7 +7,7 @@
 #include "study/certification.h"
 #include "study/map_common.h"
 #include "study/simulation.h"
-#include "symbolic/verify/internal.h"
+#include "symbolic/tex_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,7 +66,7 @@ std::string label(const Spec& spec, const std::string& name) {
         if (const auto comma = inside.find(','); comma != std::string::npos)
             return "d" + label(spec, inside.substr(0, comma)) + "/d" + label(spec, inside.substr(comma + 1));
     }
-    return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex));
+    return figures::tex_to_enhanced(tex_name(name, spec.tex));
 }
 
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes) {

@@ -2,7 +2,7 @@
 
 #include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
-#include "symbolic/verify/internal.h"
+#include "symbolic/tex_names.h"
 
 #include <Eigen/Dense>
 
@@ -252,7 +252,7 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
     }
     const std::string re = std::string(flow->state[0]), im = std::string(flow->state[1]);
     const std::string amplitude = std::string(flow->state[0]).substr(0, 3) == "Re(" && re.back() == ')' ? re.substr(3, re.size() - 4) : "";
-    const auto tex = [&study](const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, study.spec().tex)); };
+    const auto tex = [&study](const std::string& name) { return figures::tex_to_enhanced(tex_name(name, study.spec().tex)); };
     std::ostringstream g;
     g << "set encoding utf8\nset title " << figures::quote("Slow flow of " + study.name() + " in its rotating frame (" + std::string(flow->time) +
                                                           "), eps = " + figures::detail::num(eps, 4) + ": trajectories, fixed points")

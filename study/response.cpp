@@ -11,7 +11,7 @@
 #include "symbolic/ginac_util.h"
 #include "study/seed.h"
 #include "study/simulation.h"
-#include "symbolic/verify/internal.h"
+#include "symbolic/tex_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -939,7 +939,7 @@ std::vector<figures::Curve> response_curves(const ResponseRequest& r, const Resp
 }
 
 // A name as gnuplot enhanced text, from the spec's tex: names (sigma -> σ).
-std::string tex_label(const Spec& spec, const std::string& name) { return figures::tex_to_enhanced(verify_detail::tex_name(name, spec.tex)); }
+std::string tex_label(const Spec& spec, const std::string& name) { return figures::tex_to_enhanced(tex_name(name, spec.tex)); }
 
 // The key outside the data, below the plot, in as many columns as it needs; the plot of the
 // curves; and their data beside the figure, each curve as .dat (gnuplot's) and .csv.

@@ -1,5 +1,7 @@
 #include "symbolic/printers.h"
 
+#include "symbolic/tex_names.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -538,35 +540,6 @@ std::string header(const Derivation& d) { return d.title.empty() ? d.name : d.na
 
 namespace {
 
-// The TeX name papers use for a symbol name: Greek letters get a backslash, trailing
-// digits become a subscript, eps is \varepsilon (kappa4 -> \kappa_4, T1 -> T_1).
-std::string tex_name_of(const std::string& name) {
-    static constexpr const char* greek[] = {
-        "alpha", "beta",  "gamma", "delta", "epsilon", "varepsilon", "zeta",  "eta",     "theta", "vartheta",
-        "iota",  "kappa", "lambda", "mu",   "nu",      "xi",         "pi",    "varpi",   "rho",   "sigma",
-        "tau",   "upsilon", "phi", "varphi", "chi",    "psi",        "omega", "Gamma",   "Delta", "Theta",
-        "Lambda", "Xi",   "Pi",    "Sigma", "Upsilon", "Phi",        "Psi",   "Omega"};
-    // phi_A -> \phi_{A}, c_theta -> c_{\theta}: both sides named, braces where the base has a
-    // subscript of its own (delta1_A -> {\delta_1}_{A}, never a double subscript).
-    const std::size_t underscore = name.find('_');
-    if (underscore != std::string::npos && underscore > 0 && underscore + 1 < name.size()) {
-        const std::string head = tex_name_of(name.substr(0, underscore));
-        const std::string sub = tex_name_of(name.substr(underscore + 1));
-        return (head.find('_') != std::string::npos ? "{" + head + "}" : head) + "_{" + sub + "}";
-    }
-    std::size_t cut = name.size();
-    while (cut > 0 && std::isdigit(static_cast<unsigned char>(name[cut - 1])) != 0) --cut;
-    std::string base = name.substr(0, cut);
-    const std::string digits = name.substr(cut);
-    if (base == "eps") {
-        base = "\\varepsilon";
-    } else if (std::find(std::begin(greek), std::end(greek), base) != std::end(greek)) {
-        base = "\\" + base;
-    }
-    if (digits.empty() || base.empty()) return base.empty() ? name : base;
-    return base + (digits.size() == 1 ? "_" + digits : "_{" + digits + "}");
-}
-
 // Symbols without a TeX name of their own, renamed for printing only (GiNaC would print
 // kappa4 as `kappa4`). Symbols whose TeX name was set are left alone.
 ex with_tex_names(const ex& e) {
@@ -576,7 +549,7 @@ ex with_tex_names(const ex& e) {
         const auto& s = GiNaC::ex_to<GiNaC::symbol>(*it);
         const std::string current = s.get_TeX_name();
         if (current != s.get_name() && current != "\\" + s.get_name()) continue;  // set explicitly
-        const std::string wanted = tex_name_of(s.get_name());
+        const std::string wanted = tex_symbol_name(s.get_name());
         if (wanted == current) continue;
         switch (s.get_domain()) {
             case GiNaC::domain::positive: renames[*it] = GiNaC::possymbol(s.get_name(), wanted); break;

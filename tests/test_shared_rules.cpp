@@ -1,10 +1,11 @@
 // The jobs written once for the whole tree (issue 25): the join and number printers
 // (io/text.h), the fixed-point classifier with its one tolerance (symbolic/analysis.h) and
-// the demodulator (numeric/envelope.h). Each test pins the rule, so that a change of the
+// the demodulator (numeric/envelope.h) and the TeX namer (symbolic/tex_names.h). Each test pins the rule, so that a change of the
 // tolerance, the digits or the window fails here before it changes an output elsewhere.
 #include "io/text.h"
 #include "numeric/envelope.h"
 #include "symbolic/analysis.h"
+#include "symbolic/tex_names.h"
 
 #include <gtest/gtest.h>
 
@@ -96,6 +97,26 @@ TEST(Demodulator, PeriodAveragesGiveTheAmplitudeAndDropTheHarmonics) {
         EXPECT_NEAR(v.imag(), a * std::sin(phi), 1e-13);
     }
     EXPECT_TRUE(secular::numeric::period_averages(std::vector<cd>(per), per).empty());
+}
+
+TEST(TexNames, OneLetterTableTwoSubscriptConventions) {
+    EXPECT_EQ(secular::tex_letter("sigma"), "\\sigma");
+    EXPECT_EQ(secular::tex_letter("Omega"), "\\Omega");
+    EXPECT_EQ(secular::tex_letter("eps"), "\\varepsilon");
+    EXPECT_EQ(secular::tex_letter("x"), "x");
+    // Labels and verdicts: braced subscripts, the spec's tex: first, perturbations, _s.
+    EXPECT_EQ(secular::tex_name("kappa4"), "\\kappa_{4}");
+    EXPECT_EQ(secular::tex_name("sigma", {{"sigma", "\\tilde\\sigma"}}), "\\tilde\\sigma");
+    EXPECT_EQ(secular::tex_name("dchi"), "\\delta \\chi");
+    EXPECT_EQ(secular::tex_name("dAr"), "\\delta A_r");
+    EXPECT_EQ(secular::tex_name("theta_s"), "\\theta^*");
+    EXPECT_EQ(secular::tex_name("delta1"), "\\delta_{1}");
+    // Inside printed expressions (derive's golden LaTeX): one digit unbraced, underscores named.
+    EXPECT_EQ(secular::tex_symbol_name("kappa4"), "\\kappa_4");
+    EXPECT_EQ(secular::tex_symbol_name("omega12"), "\\omega_{12}");
+    EXPECT_EQ(secular::tex_symbol_name("phi_A"), "\\phi_{A}");
+    EXPECT_EQ(secular::tex_symbol_name("delta1_A"), "{\\delta_1}_{A}");
+    EXPECT_EQ(secular::tex_symbol_name("eps"), "\\varepsilon");
 }
 
 }  // namespace

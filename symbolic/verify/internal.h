@@ -11,6 +11,7 @@
 #include "symbolic/claims.h"
 #include "symbolic/derivation.h"
 #include "symbolic/spec.h"
+#include "symbolic/tex_names.h"
 #include "symbolic/verify/verify.h"
 
 #include <ginac/ginac.h>
@@ -60,9 +61,7 @@ private:
     std::map<std::string, std::pair<std::string, std::string>> display_;  // placeholder -> (name, tex)
 };
 
-// The TeX name of a symbol: the spec's own name for it (`names`, from `tex:`) or, for the
-// name's head before trailing digits, a Greek letter, eps as \varepsilon; digits a subscript.
-std::string tex_name(const std::string& name, const std::map<std::string, std::string>& names = {});
+using secular::tex_name;  // symbolic/tex_names.h
 
 // Sample values by symbol name: reals uniform in their range, complex pairs x + I y and
 // its conjugate. Deterministic (the seed comes from the claim's label).
