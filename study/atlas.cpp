@@ -7,7 +7,7 @@
 #include "study/certification.h"
 #include "study/map_common.h"
 #include "study/simulation.h"
-#include "symbolic/print/symbol_tex_name.h"
+#include "symbolic/print/tex_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,12 +67,6 @@ std::string label(const Spec& spec, const std::string& name) {
             return "d" + label(spec, inside.substr(0, comma)) + "/d" + label(spec, inside.substr(comma + 1));
     }
     return figures::tex_to_enhanced(tex_name(name, spec.tex));
-}
-
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
 }
 
 std::map<std::string, std::string> set_values(const Spec& spec, const std::vector<std::string>& set, const std::vector<const MapAxis*>& axes) {

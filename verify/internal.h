@@ -6,11 +6,12 @@
 // Not a public interface: verify/verify.h is.
 #pragma once
 
+#include "io/text.h"
 #include "symbolic/analysis/analysis.h"
 #include "symbolic/spec/claims.h"
 #include "symbolic/engine/derivation.h"
 #include "symbolic/spec/spec.h"
-#include "symbolic/print/symbol_tex_name.h"
+#include "symbolic/print/tex_names.h"
 #include "verify/verify.h"
 
 #include <ginac/ginac.h>
@@ -59,6 +60,8 @@ private:
     std::map<std::string, GiNaC::symbol> public_;
     std::map<std::string, std::pair<std::string, std::string>> display_;  // placeholder -> (name, tex)
 };
+
+using secular::tex_name;  // symbolic/print/tex_names.h
 
 // Sample values by symbol name: reals uniform in their range, complex pairs x + I y and
 // its conjugate. Deterministic (the seed comes from the claim's label).
@@ -263,11 +266,12 @@ ClaimVerdict check_reconstruction(Context& c);
 std::vector<GiNaC::exmap> parse_points(Context& c, const ClaimField& field);
 // Jacobian of the flow restricted to `vars` at a point.
 GiNaC::matrix jacobian_at(Context& c, const std::vector<ex>& vars, const GiNaC::exmap& at);
-// "saddle", "centre", "node", "focus", "degenerate" from numbers.
-std::string classify_numeric(double trace, double det);
+// The type of a planar fixed point from the numbers of its Jacobian (the one classifier,
+// symbolic/analysis/analysis.h), and the word a claim uses for it: "node" and "focus" of either stability.
+FixedPointType planar_type(double trace, double det);
+std::string claim_word(FixedPointType type);
 
-std::string join(const std::vector<std::string>& items, const std::string& sep);
-// v with `digits` significant digits, for the verdicts' details.
-std::string number(double v, int digits = 6);
+using text::join;    // io/text.h
+using text::number;  // io/text.h: 6 significant digits by default, for the verdicts' details
 
 }  // namespace secular::verify_detail
