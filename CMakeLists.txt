@@ -48,6 +48,11 @@ if(SECULAR_STATIC_GINAC AND SECULAR_GINAC_ARCHIVE AND SECULAR_CLN_ARCHIVE AND SE
 else()
   target_link_libraries(secular_ginac INTERFACE PkgConfig::GINAC)
 endif()
+# Exported with the libraries that link it (cmake/secular_install.cmake): an installed program
+# takes the shared libraries unless it sets SECULAR_STATIC_GINAC too.
+include(${PROJECT_SOURCE_DIR}/cmake/secular_install.cmake)
+set_target_properties(secular_ginac PROPERTIES EXPORT_NAME ginac)
+install(TARGETS secular_ginac EXPORT secularTargets)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 QUIET CONFIG)
@@ -111,6 +116,8 @@ add_subdirectory(parallel)
 add_subdirectory(symbolic)
 add_subdirectory(numeric)
 add_subdirectory(study)
+# The public face and the installed package (find_package(secular): secular::secular).
+add_subdirectory(include)
 add_subdirectory(paper)
 add_subdirectory(cli)
 if(SECULAR_FUZZ)

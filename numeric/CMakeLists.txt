@@ -22,10 +22,11 @@ add_custom_command(OUTPUT ${SECULAR_JIT_EMBEDDED}
                    VERBATIM)
 
 add_library(secular_numeric STATIC ${SECULAR_NUMERIC_SOURCES} ${SECULAR_JIT_EMBEDDED})
-target_include_directories(secular_numeric PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(secular_numeric PUBLIC ${SECULAR_INCLUDE_DIRS})
 target_link_libraries(secular_numeric PUBLIC secular_symbolic secular_parallel Eigen3::Eigen
                       SUNDIALS::cvode_shared SUNDIALS::arkode_shared Boost::headers ${CMAKE_DL_LIBS})
 target_compile_options(secular_numeric PRIVATE ${SECULAR_WARNINGS})
+secular_install_library(secular_numeric)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/jit/compiled_system.cpp PROPERTIES COMPILE_DEFINITIONS
                             "SECULAR_DEFAULT_CXX=\"${CMAKE_CXX_COMPILER}\";SECULAR_PREBUILT_CACHE=\"${SECULAR_PREBUILT_CACHE}\"")
 

@@ -2,6 +2,7 @@
 # certification). Stands on the symbolic and numeric modules; the CLI stands on it.
 file(GLOB SECULAR_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(secular_study STATIC ${SECULAR_STUDY_SOURCES})
-target_include_directories(secular_study PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(secular_study PUBLIC ${SECULAR_INCLUDE_DIRS})
 target_link_libraries(secular_study PUBLIC secular_symbolic secular_numeric secular_parallel)
 target_compile_options(secular_study PRIVATE ${SECULAR_WARNINGS})
+secular_install_library(secular_study)

@@ -179,3 +179,17 @@ if(Python_EXECUTABLE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(grid_workers_spec_mismatch PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
 endif()
+
+# The installed package (docs/library.md): an install of this build into a fresh prefix, the
+# example examples/cpp built against it alone, its derivations byte for byte those of
+# `secular derive --format json` (tests/library_package.cmake). Installing is a copy of what
+# the build made; the example is one file (compiled through the build's launcher, ccache).
+add_test(NAME library_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK=${SECULAR_TEST_TMP}/library_package -DSECULAR=$<TARGET_FILE:secular>
+                 "-DSPECS=derivations/parametric_duffing.yaml;tests/specs/textbook/forced_duffing.yaml;tests/specs/textbook/internal_resonance.yaml"
+                 -DCERTIFY_SPEC=derivations/parametric_duffing.yaml
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/library_package.cmake
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(library_package PROPERTIES ENVIRONMENT "${SECULAR_TEST_ENV}")
