@@ -189,7 +189,8 @@ add_test(NAME library_package
                  -DWORK=${SECULAR_TEST_TMP}/library_package -DSECULAR=$<TARGET_FILE:secular>
                  "-DSPECS=derivations/parametric_duffing.yaml;tests/specs/textbook/forced_duffing.yaml;tests/specs/textbook/internal_resonance.yaml"
                  -DCERTIFY_SPEC=derivations/parametric_duffing.yaml
-                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/library_package.cmake
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(library_package PROPERTIES ENVIRONMENT "${SECULAR_TEST_ENV}")

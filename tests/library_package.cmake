@@ -9,7 +9,10 @@
 # build on its compile lines, no library of the build on its link line.
 #
 #   cmake -DSOURCE_DIR=... -DBUILD_DIR=... -DWORK=... -DSECULAR=... -DSPECS=a;b -DCERTIFY_SPEC=...
-#         [-DCXX=...] [-DLAUNCHER=...] -P tests/library_package.cmake
+#         [-DCXX=...] [-DLAUNCHER=...] [-DBUILD_TYPE=...] [-DCXX_FLAGS=...] [-DLINKER_FLAGS=...]
+#         -P tests/library_package.cmake
+# The example is compiled and linked as the build was (its type and flags: a sanitized build's
+# libraries need the sanitizers' run time in the program that links them, scripts/sanitize).
 foreach(v SOURCE_DIR BUILD_DIR WORK SECULAR SPECS CERTIFY_SPEC)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "library_package: -D${v}=... missing")
@@ -34,8 +37,12 @@ foreach(f include/secular/secular.h lib/cmake/secular/secularConfig.cmake lib/cm
   endif()
 endforeach()
 
-set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/cpp -B ${WORK}/example -DCMAKE_BUILD_TYPE=Release
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+if(NOT BUILD_TYPE)
+  set(BUILD_TYPE Release)
+endif()
+set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/cpp -B ${WORK}/example -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
 if(CXX)
   list(APPEND configure -DCMAKE_CXX_COMPILER=${CXX})
 endif()
