@@ -4,6 +4,7 @@
 # below; the study, the paper's figure drivers and the commands stand on it.
 file(GLOB SECULAR_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(secular_plot STATIC ${SECULAR_PLOT_SOURCES})
-target_include_directories(secular_plot PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(secular_plot PUBLIC ${SECULAR_INCLUDE_DIRS})
 target_link_libraries(secular_plot PUBLIC secular_numeric secular_symbolic secular_io)
 target_compile_options(secular_plot PRIVATE ${SECULAR_WARNINGS})
+secular_install_library(secular_plot)
