@@ -1,14 +1,30 @@
 // `secular analyze SPEC`: the analysis of the slow flow (symbolic/analysis.h).
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "symbolic/analysis.h"
 #include "symbolic/analysis_printers.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/printers.h"
 
+#include <CLI/CLI.hpp>
+
 #include <ostream>
 
 namespace secular::cli {
+
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
+    CLI::App* sub = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    OutputOptions output;
+    output.format = &c.format;
+    output.formats = derive_formats();
+    output.format_help = "Output format (sympy, mathematica, maple: a file that loads in that system)";
+    output.json = &c.json;
+    add_output_options(*sub, output);
+    sub->add_flag("--standalone", c.standalone, "With --format latex: a complete document for pdflatex");
+    return sub;
+}
 
 int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
@@ -16,10 +32,14 @@ int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options
         const Spec& spec = study.spec();
         const Analysis& analysis = study.analysis();
         const std::string title = spec.title.empty() ? spec.name : spec.title + " (" + spec.name + ")";
-        if (command.format == "json") {
+        const auto json = [&] {
             nlohmann::json j = to_json(analysis);
             j["name"] = spec.name;
-            out << j.dump(2) << '\n';
+            return j;
+        };
+        if (!command.json.empty()) write_json_file(command.json, json());
+        if (command.format == "json") {
+            out << json().dump(2) << '\n';
         } else if (command.format == "latex") {
             out << (command.standalone ? latex_standalone(title, format_latex(analysis, title)) : format_latex(analysis, title));
         } else if (const auto format = export_format_named(command.format)) {

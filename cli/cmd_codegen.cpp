@@ -1,10 +1,13 @@
 // `secular codegen SPEC -o DIR`: the generated C++ of one spec (symbolic/codegen.h), the same
 // files the build generates from derivations/*.yaml (numeric/generated.cmake).
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "symbolic/codegen.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/spec.h"
+
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <ostream>
@@ -13,7 +16,19 @@ namespace secular::cli {
 
 namespace fs = std::filesystem;
 
-int run_codegen(const std::string& spec_path, const std::string& output, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+CLI::App* add_codegen_command(CLI::App& app, CodegenCommand& c) {
+    CLI::App* sub = app.add_subcommand("codegen", "Generated C++ right-hand sides, Jacobians, maps");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    OutputOptions output;
+    output.folder = &c.output;
+    output.folder_required = true;
+    add_output_options(*sub, output);
+    return sub;
+}
+
+int run_codegen(const CodegenCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+    const std::string& spec_path = command.spec;
+    const std::string& output = command.output;
     try {
         const Study study = load_study(spec_path, study_options);  // a missing spec, or a folder, is refused there
         if (fs::exists(output) && !fs::is_directory(output)) throw InputError({output, 0, 0}, "exists and is not a directory");

@@ -4,12 +4,15 @@
 // list), and so does the side-by-side integration (the largest eps, the whole horizon).
 // With --handwritten FILE.cpp: the user's own functions instead (study/handwritten.h).
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "numeric/compare.h"
 #include "paper/paper.h"
 #include "study/handwritten.h"
 #include "symbolic/codegen.h"
 #include "symbolic/spec.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +33,7 @@ int run_handwritten(const CompareCommand& c, const Study& study, std::ostream& o
     request.eps = c.eps;
     const HandwrittenOutcome outcome = compare_handwritten(study, request);
     for (const auto& note : outcome.notes) err << "secular compare: " << note << "\n";
+    write_json_file(c.json, outcome.json);
     if (c.format == "json") {
         out << outcome.json.dump(2) << '\n';
     } else {
@@ -41,6 +45,22 @@ int run_handwritten(const CompareCommand& c, const Study& study, std::ostream& o
 
 }  // namespace
 
+CLI::App* add_compare_command(CLI::App& app, CompareCommand& c) {
+    CLI::App* sub = app.add_subcommand("compare", "Generated against hand-written right-hand sides");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    OutputOptions output;
+    output.format = &c.format;
+    output.formats = {"text", "json"};
+    output.json = &c.json;
+    add_output_options(*sub, output);
+    sub->add_option("--handwritten", c.handwritten,
+                    "A C++ file of your own defining, with C linkage, secular_full_rhs and/or secular_slow_rhs (layouts in docs/codegen.md)");
+    sub->add_option("--set", c.set, "With --handwritten: hold a parameter at P=V, V a number or an expression in eps (repeatable)");
+    sub->add_option("--eps", c.eps, "With --handwritten: hold the small parameter at this value (default: over certify.eps)");
+    sub->add_flag("--strict", c.strict, "Exit 1 when a function does not agree with the generated code");
+    return sub;
+}
+
 int run_compare(const CompareCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         if (c.handwritten.empty() && (!c.set.empty() || c.eps)) {
@@ -51,6 +71,7 @@ int run_compare(const CompareCommand& c, const StudyOptions& study_options, std:
         if (!c.handwritten.empty()) return run_handwritten(c, study, out, err);
         const paper::CompareOutcome outcome = paper::compare_with_paper(study);
         for (const auto& note : study.compiled().notes()) err << "secular compare: " << note << "\n";
+        write_json_file(c.json, outcome.json);
         if (c.format == "json") {
             out << outcome.json.dump(2) << '\n';
         } else {

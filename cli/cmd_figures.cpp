@@ -1,12 +1,15 @@
 // `secular figures [SPEC|DIR] -o DIR`: the paper's figures drawn again from the tool's data
 // (numeric/figures.h). Progress on `err`; a summary of the panels on `out`.
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "io/interrupt.h"
 #include "io/output_file.h"
 
 #include "numeric/figures.h"
 #include "paper/figures/paper_figures.h"
 #include "study/figures.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -42,6 +45,31 @@ void add_certification_figures(const std::vector<fs::path>& files, const std::ve
 }
 
 }  // namespace
+
+CLI::App* add_figures_command(CLI::App& app, FiguresCommand& c) {
+    CLI::App* sub = app.add_subcommand("figures", "Figures from the tool's data (PNG, SVG, JSON): the paper's for its specs, envelope and error for any spec with a certify section");
+    sub->add_option("spec", c.spec, "Spec file or folder (default: derivations/)");
+    OutputOptions output;
+    output.folder = &c.output;
+    output.folder_required = true;
+    add_output_options(*sub, output);
+    sub->add_flag("--no-render", c.no_render, "Write the data, gnuplot scripts and sidecars only");
+    sub->add_option("--tex", c.tex, "The paper's LaTeX source: quote its figure captions")->check(CLI::ExistingFile);
+    sub->add_option("--size", c.size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
+    sub->add_option("--images", c.images, "Image formats, of png,svg,pdf")->capture_default_str();
+    sub->add_option("--only", c.only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
+    return sub;
+}
+
+int run_figures(const FiguresCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+    FigureLook look;
+    try {
+        look = figure_look(c.size, c.images);
+    } catch (...) {
+        return report_failure(std::current_exception(), "figures", err);
+    }
+    return run_figures(c.spec, c.output, c.tex, c.no_render, c.only, look, study_options, out, err);
+}
 
 int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
                 const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {

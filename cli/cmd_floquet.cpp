@@ -1,5 +1,6 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
-//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR`: parses, runs study/floquet.h, prints a summary.
+//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR [--format text|json] [--json F]`: parses, runs
+//  study/floquet.h, prints a summary or the JSON.
 #include "cli/commands.h"
 #include "cli/options.h"
 
@@ -23,6 +24,20 @@ FloquetAxis axis(const std::string& text, const std::string& option) {
     return {text.substr(0, a), finite_number(text.substr(a + 1, b - a - 1), option), finite_number(text.substr(b + 1), option)};
 }
 
+// The text of `secular floquet`: the chart's ranges, its unstable share, the tongues drawn and the files.
+void print_summary(const std::string& name, const FloquetRequest& r, const std::string& output, const FloquetOutcome& o, std::ostream& out) {
+    const auto& j = o.json;
+    out << name << ": Floquet chart over " << r.x.name << " in [" << r.x.lo << ", " << r.x.hi << "] and " << r.y.name << " in ["
+        << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s on "
+        << j.at("workers").at("count").get<int>() << " " << (j.at("workers").at("kind") == "mpi" ? "ranks" : "threads") << "\n";
+    out << "  unstable: " << 100 * j.at("unstable_fraction").get<double>() << "% of the cells\n";
+    for (const auto& t : j.at("tongues")) out << "  drawn over it: " << t.at("text").get<std::string>() << '\n';
+    for (const auto& n : j.at("notes")) out << "  note: " << n.get<std::string>() << '\n';
+    out << "  files in " << output << ": ";
+    for (const auto& f : o.files) out << f << ' ';
+    out << '\n';
+}
+
 }  // namespace
 
 CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
@@ -37,7 +52,14 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     sub->add_option("--steps", c.steps, "Runge-Kutta steps per period")->capture_default_str()->check(CLI::Range(8, 100000));
     sub->add_option("--method", c.method, "Integration of the variational equations: rk4 (fixed steps, --steps); taylor is refused")
         ->capture_default_str();
-    sub->add_option("-o,--output", c.output, "Output folder")->required();
+    OutputOptions output;
+    output.format = &c.format;
+    output.formats = {"text", "json"};
+    output.format_help = "What is printed: a summary (text) or the JSON";
+    output.json = &c.json;
+    output.folder = &c.output;
+    output.folder_required = true;
+    add_output_options(*sub, output);
     sub->add_option("--threads", c.threads, "Threads computing the cells (per rank under mpirun -n N, which spreads the cells over the ranks); "
                                             "0: every core. The output is the same whatever the workers")
         ->capture_default_str()
@@ -74,15 +96,12 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         const FloquetOutcome o = floquet_chart(study, r);
         for (const auto& note : study.compiled().notes()) err << "secular floquet: " << note << '\n';
         const auto& j = o.json;
-        out << study.name() << ": Floquet chart over " << r.x.name << " in [" << r.x.lo << ", " << r.x.hi << "] and " << r.y.name << " in ["
-            << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s on "
-            << j.at("workers").at("count").get<int>() << " " << (j.at("workers").at("kind") == "mpi" ? "ranks" : "threads") << "\n";
-        out << "  unstable: " << 100 * j.at("unstable_fraction").get<double>() << "% of the cells\n";
-        for (const auto& t : j.at("tongues")) out << "  drawn over it: " << t.at("text").get<std::string>() << '\n';
-        for (const auto& n : j.at("notes")) out << "  note: " << n.get<std::string>() << '\n';
-        out << "  files in " << c.output << ": ";
-        for (const auto& f : o.files) out << f << ' ';
-        out << '\n';
+        write_json_file(c.json, j);
+        if (c.format == "json") {
+            out << j.dump(2) << '\n';
+        } else {
+            print_summary(study.name(), r, c.output, o, out);
+        }
         if (r.render && !o.rendered) {
             err << "secular floquet: gnuplot did not render: " << o.render_message << '\n';
             return internal_failure;

@@ -18,8 +18,14 @@ namespace {
 void add_common(CLI::App* sub, MapCommand& c) {
     sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
     sub->add_option("--set", c.set, "Parameter value P=V, V a number or an expression in eps (repeatable; default: the spec's certify section)");
-    sub->add_option("-o,--output", c.output, "Output folder (the image as PNG, SVG and PDF, the JSON, the CSV)");
-    sub->add_option("--format", c.format, "What is printed: a summary (text) or the JSON")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
+    OutputOptions output;
+    output.folder = &c.output;
+    output.folder_help = "Output folder (the image as PNG, SVG and PDF, the JSON, the CSV)";
+    output.format = &c.format;
+    output.formats = {"text", "json"};
+    output.format_help = "What is printed: a summary (text) or the JSON";
+    output.json = &c.json;
+    add_output_options(*sub, output);
     sub->add_option("--size", c.size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
     sub->add_option("--images", c.images, "Image formats, of png,svg,pdf")->capture_default_str();
     sub->add_option("--threads", c.threads, "Workers on this machine (0: every core); the output is the same for any number")
@@ -84,6 +90,7 @@ int run_atlas(const MapCommand& c, const StudyOptions& study_options, std::ostre
         const Study study = load_study(c.spec, study_options);
         const MapOutcome o = atlas(study, r);
         const auto& j = o.json;
+        write_json_file(c.json, j);
         if (c.format == "json") {
             out << j.dump(2) << '\n';
         } else {
@@ -126,6 +133,7 @@ int run_basins(const MapCommand& c, const StudyOptions& study_options, std::ostr
         const Study study = load_study(c.spec, study_options);
         const MapOutcome o = basins(study, r);
         const auto& j = o.json;
+        write_json_file(c.json, j);
         if (c.format == "json") {
             out << j.dump(2) << '\n';
         } else {

@@ -17,6 +17,7 @@ struct MapCommand {
     std::string spec, x, y, eps, output, tolerance;
     std::vector<std::string> set, initial;
     std::string format = "text";      // text | json
+    std::string json;                 // also the JSON to this file
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg,pdf";
     int threads = 0;                  // 0: every core

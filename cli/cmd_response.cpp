@@ -121,9 +121,14 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     sub->add_option("--order", c.order, "Slow scales of the flow continued: 1 (the first order), or all the spec carries (the default)")
         ->check(CLI::Range(1, 1000));
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
-    sub->add_option("-o,--output", c.output, "Output folder: JSON, data, gnuplot script, PNG and SVG");
+    OutputOptions output;
+    output.folder = &c.output;
+    output.folder_help = "Output folder: JSON, data, gnuplot script, PNG and SVG";
+    output.format = &c.format;
+    output.formats = {"text", "json"};
+    output.json = &c.json;
+    add_output_options(*sub, output);
     sub->add_flag("--no-render", c.no_render, "With -o: write the data, script and JSON only");
-    sub->add_option("--format", c.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
     sub->add_option("--size", c.size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
     sub->add_option("--images", c.images, "Image formats, of png,svg,pdf")->capture_default_str();
     sub->add_flag("--physical-axis", c.physical_axis, "A second x axis in the physical forcing frequency");
@@ -177,6 +182,7 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         r.message = [&err](const std::string& m) { err << "secular response: " << m << '\n'; };
         const Study study = load_study(c.spec, study_options);
         const ResponseOutcome o = frequency_response(study, r);
+        write_json_file(c.json, o.json);
         if (c.format == "json") {
             out << o.json.dump(2) << '\n';
         } else {

@@ -31,9 +31,11 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     sub->add_option("--method", c.method, "Integration method (auto: dop853 for small systems; see docs/numerics.md)")
         ->capture_default_str()
         ->check(CLI::IsMember(numeric::method_names()));
-    sub->add_option("--format", c.format, "Output format: json (final state, counts) or csv (trajectory)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"json", "csv"}));
+    OutputOptions output;
+    output.format = &c.format;
+    output.formats = {"json", "csv"};
+    output.format_help = "Output format: json (final state, counts) or csv (trajectory)";
+    add_output_options(*sub, output);
     sub->add_option("--samples", c.samples, "Output points (csv) or energy checks (json); default ~20 per fast period")
         ->check(CLI::Range(std::size_t{2}, std::size_t{10'000'000}));
     return sub;

@@ -1,12 +1,15 @@
 // `secular verify [SPEC|DIR ...] [--report F.md] [--json F] [--strict] [--tex F] [--no-certify]`: a computed verdict on
 // every claim (symbolic/verify/verify.h); the work is symbolic/verify/report.h's run_verification.
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "io/output_file.h"
 #include "study/certification.h"
 #include "study/study.h"
 #include "symbolic/verify/labels.h"
 #include "symbolic/verify/report.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -59,6 +62,28 @@ void consult_certification(std::vector<SystemVerification>& systems, const std::
 }
 
 }  // namespace
+
+CLI::App* add_verify_command(CLI::App& app, VerifyCommand& c) {
+    CLI::App* sub = app.add_subcommand("verify", "A computed verdict on every claim of the paper");
+    sub->add_option("specs", c.inputs, "Spec files, claims files or folders (default: derivations/)");
+    sub->add_option("--report", c.report, "Write the verdicts as Markdown to this file");
+    OutputOptions output;
+    output.json = &c.json;
+    output.json_help = "Write the verdicts as JSON to this file";
+    add_output_options(*sub, output);
+    sub->add_flag("--strict", c.strict, "Exit 1 when a claim fails");
+    sub->add_flag("--no-certify", c.no_certify,
+                  "Do not certify the systems against their full equations first (by default a claim resting on an expansion that "
+                  "does not certify is holds_uncertified, not holds: docs/claims.md)");
+    sub->add_option("--tex", c.tex, "The paper's LaTeX source: account for every \\label (checked, input, not_checkable)")->check(CLI::ExistingFile);
+    sub->add_option("--labels", c.labels, "The reasons for labels no claim checks (default: the *.labels.yaml beside the claims)")
+        ->check(CLI::ExistingFile);
+    return sub;
+}
+
+int run_verify(const VerifyCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+    return run_verify(c.inputs, c.report, c.json, c.strict, c.tex, c.labels, !c.no_certify, study_options, out, err);
+}
 
 int run_verify(const std::vector<std::string>& given, const std::string& report, const std::string& json, bool strict, const std::string& tex,
                const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {

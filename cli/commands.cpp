@@ -1,4 +1,5 @@
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include "symbolic/derivation.h"
 #include "symbolic/export_printers.h"
@@ -7,6 +8,7 @@
 #include "symbolic/spec.h"
 #include "numeric/jit/compiled_system.h"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -51,12 +53,31 @@ int report_failure(const std::exception_ptr& error, const std::string& context, 
     return f.status;
 }
 
+const std::vector<std::string>& derive_formats() {
+    static const std::vector<std::string> formats{"text", "latex", "json", "sympy", "mathematica", "maple"};
+    return formats;
+}
+
+CLI::App* add_derive_command(CLI::App& app, DeriveCommand& c) {
+    CLI::App* sub = app.add_subcommand("derive", "Amplitude equations and corrections");
+    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+    OutputOptions output;
+    output.format = &c.format;
+    output.formats = derive_formats();
+    output.format_help = "Output format (sympy, mathematica, maple: a file that loads in that system)";
+    output.json = &c.json;
+    add_output_options(*sub, output);
+    sub->add_flag("--standalone", c.standalone, "With --format latex: a complete document for pdflatex");
+    return sub;
+}
+
 int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         const Study study = load_study(command.spec, study_options);
         const Derivation& d = study.derivation();
         // On stderr too: the LaTeX and export formats have no place for them.
         for (const auto& w : d.warnings) err << "secular derive: warning: " << w << '\n';
+        if (!command.json.empty()) write_json_file(command.json, to_json(d));
         if (command.format == "json") {
             out << to_json(d).dump(2) << '\n';
         } else if (command.format == "latex") {

@@ -1,5 +1,7 @@
-// The bodies of the `secular` subcommands; cli/main.cpp holds only the command-line
-// grammar. The library does the work; these functions load, call and print.
+// The `secular` subcommands: each one's options (add_*_command, bound to its struct below)
+// and its body (run_*); cli/command_table.cpp lists them, cli/main.cpp parses and runs the
+// one given. The library does the work; these functions load, call and print. The output
+// options are declared in one place for all (cli/options.h, add_output_options).
 #pragma once
 
 #include "numeric/certify.h"
@@ -17,6 +19,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace secular::cli {
 
 using secular::version;
@@ -28,17 +34,34 @@ using secular::findings;
 using secular::bad_input;
 using secular::internal_failure;
 
+// One subcommand of the table: its options registered on the app (bound to state the
+// entry owns) and its body, run on the global options main() made.
+struct CommandEntry {
+    CLI::App* app = nullptr;
+    bool grid = false;  // a grid command: under mpirun every rank takes part (parallel/cluster.h)
+    std::function<int(const StudyOptions& study_options, std::ostream& out, std::ostream& err)> run;
+};
+
+// Every subcommand on `app`, in the order --help lists them (cli/command_table.cpp).
+std::vector<CommandEntry> add_commands(CLI::App& app);
+
 struct DeriveCommand {
     std::string spec;
     std::string format = "text";  // text | latex | json | sympy | mathematica | maple
+    std::string json;             // also the JSON to this file
     bool standalone = false;      // latex: a complete document
 };
+CLI::App* add_derive_command(CLI::App& app, DeriveCommand& command);
+// --format of derive and analyze: text, latex, json and the export formats (sympy, mathematica, maple).
+const std::vector<std::string>& derive_formats();
 
 struct AnalyzeCommand {
     std::string spec;
     std::string format = "text";  // text | latex | json | sympy | mathematica | maple
+    std::string json;             // also the JSON to this file
     bool standalone = false;      // latex: a complete document
 };
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& command);
 
 // `secular analyze SPEC`: polar form, frames, invariants, fixed points, tongues.
 int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
@@ -46,6 +69,7 @@ int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options
 struct CertifyCommand {
     std::string spec;
     std::string eps;   // comma-separated override of the spec's list
+    std::string format = "text";      // text | json, on stdout
     std::string json;  // write the JSON here
     std::string tolerance;            // the largest error allowed (CertifyOptions::tolerance); empty: the spec's
     std::string amplitude_equations;  // stated equations in place of the derived ones
@@ -53,6 +77,7 @@ struct CertifyCommand {
     int threads = 0;                  // threads for the eps (per rank under mpirun); 0: every core
     bool strict = false;
 };
+CLI::App* add_certify_command(CLI::App& app, CertifyCommand& command);
 
 // The spec at `path` loaded as a study (a missing file or a folder is an InputError). Every
 // command's studies take the options main() made from the global options (--max-order-seconds).
@@ -60,6 +85,8 @@ Study load_study(const std::string& path, const StudyOptions& options);
 
 struct FloquetCommand {
     std::string spec, x, y, eps, output;
+    std::string format = "text";  // text | json, on stdout
+    std::string json;             // also the JSON to this file
     std::vector<std::string> about, set;
     int grid = 100;
     int steps = 256;
@@ -67,6 +94,7 @@ struct FloquetCommand {
     int threads = 0;  // the grid's threads (per rank under mpirun); 0: every core
     bool no_render = false;
 };
+CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
 int run_floquet(const FloquetCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 struct ResponseCommand {
@@ -76,6 +104,7 @@ struct ResponseCommand {
     std::string seed_amplitude, seed;     // empty: the defaults
     std::string curve;                    // Q:LO:HI, the fold curves in (parameter, Q); empty: none
     std::string format = "text";  // text | json
+    std::string json;             // also the JSON to this file
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg";   // of png, svg, pdf
     int points = 40;
@@ -91,6 +120,7 @@ struct FigureLook {
     std::vector<std::string> formats;
 };
 FigureLook figure_look(const std::string& size, const std::string& images);
+CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
 int run_response(const ResponseCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // A progress bar on `err` for long runs: "NAME [#####     ]  50% what".
@@ -102,11 +132,13 @@ int run_certify(const CertifyCommand& command, const StudyOptions& study_options
 struct CompareCommand {
     std::string spec;
     std::string format = "text";  // text | json
+    std::string json;             // also the JSON to this file
     std::string handwritten;      // the user's C++ file; empty: the paper's functions
     std::vector<std::string> set;  // P=V (with --handwritten)
     std::optional<double> eps;     // (with --handwritten)
     bool strict = false;           // exit 1 when a function does not agree
 };
+CLI::App* add_compare_command(CLI::App& app, CompareCommand& command);
 int run_compare(const CompareCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 struct PaperCommand {
@@ -114,6 +146,39 @@ struct PaperCommand {
     std::string derivations = "derivations";  // relative to the current directory
     std::string tex;                          // the paper's LaTeX source (--tex)
 };
+CLI::App* add_paper_command(CLI::App& app, PaperCommand& command);
+
+// `secular codegen SPEC -o DIR` (cli/cmd_codegen.cpp).
+struct CodegenCommand {
+    std::string spec, output;
+};
+CLI::App* add_codegen_command(CLI::App& app, CodegenCommand& command);
+int run_codegen(const CodegenCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+
+// `secular verify [SPEC|DIR ...]` (cli/cmd_verify.cpp).
+struct VerifyCommand {
+    std::vector<std::string> inputs;  // empty: derivations/
+    std::string report, json, tex, labels;
+    bool strict = false;
+    bool no_certify = false;
+};
+CLI::App* add_verify_command(CLI::App& app, VerifyCommand& command);
+int run_verify(const VerifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
+               const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+
+// `secular figures [SPEC|DIR] -o DIR` (cli/cmd_figures.cpp).
+struct FiguresCommand {
+    std::string spec, output, tex;
+    std::string size = "screen";     // screen | single | double
+    std::string images = "png,svg";  // of png, svg, pdf
+    std::vector<std::string> only;
+    bool no_render = false;
+};
+CLI::App* add_figures_command(CLI::App& app, FiguresCommand& command);
+int run_figures(const FiguresCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
+int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
+                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // `secular derive SPEC`: the derivation printed to `out`.
 int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);

@@ -1,14 +1,12 @@
-// `secular`: the command-line grammar of design.md. The command bodies are in
-// cli/commands.cpp; exit statuses: 0 ok, 1 findings with --strict, 2 bad input or
+// `secular`: the command-line grammar of design.md: the global options here, the
+// subcommands from the table (cli/command_table.cpp), each one's options and body in its
+// cli/cmd_*.cpp; exit statuses: 0 ok, 1 findings with --strict, 2 bad input or
 // usage, 3 internal or numerical failure (or an output that cannot be written), 130 / 143
 // interrupted by SIGINT / SIGTERM (io/interrupt.h).
-#include "cli/cmd_maps.h"
-#include "cli/cmd_simulate.h"
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "io/interrupt.h"
 #include "io/standard_output.h"
-#include "numeric/integrator.h"
 #include "parallel/cluster.h"
 #include "symbolic/canonical_order.h"
 #include "symbolic/multiple_scales.h"
@@ -23,21 +21,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-// Bodies in cli/cmd_codegen.cpp and cli/cmd_compare.cpp.
-namespace secular::cli {
-int run_codegen(const std::string& spec, const std::string& output, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-// Body in cli/cmd_floquet.cpp.
-CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& command);
-// Body in cli/cmd_response.cpp.
-CLI::App* add_response_command(CLI::App& app, ResponseCommand& command);
-// Body in cli/cmd_figures.cpp.
-int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-// Body in cli/cmd_verify.cpp.
-int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-}  // namespace secular::cli
 
 namespace {
 
@@ -62,107 +45,8 @@ int run(int argc, char** argv, const secular::parallel::Cluster* cluster) {
                    "Stop an analysis (analyze, and what analyses: response, verify, figures, paper) that takes longer than this "
                    "(0: no limit; default " + std::to_string(static_cast<int>(secular::default_max_analysis_seconds)) + ")");
 
-    secular::cli::DeriveCommand derive;
-    CLI::App* derive_app = app.add_subcommand("derive", "Amplitude equations and corrections");
-    derive_app->add_option("spec", derive.spec, "Spec file (YAML)")->required();
-    derive_app->add_option("--format", derive.format, "Output format (sympy, mathematica, maple: a file that loads in that system)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"text", "latex", "json", "sympy", "mathematica", "maple"}));
-    derive_app->add_flag("--standalone", derive.standalone, "With --format latex: a complete document for pdflatex");
-
-    secular::cli::AnalyzeCommand analyze;
-    CLI::App* analyze_app = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
-    analyze_app->add_option("spec", analyze.spec, "Spec file (YAML)")->required();
-    analyze_app->add_option("--format", analyze.format, "Output format (sympy, mathematica, maple: a file that loads in that system)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"text", "latex", "json", "sympy", "mathematica", "maple"}));
-    analyze_app->add_flag("--standalone", analyze.standalone, "With --format latex: a complete document for pdflatex");
-
-    std::string codegen_spec, codegen_output;
-    CLI::App* codegen_app = app.add_subcommand("codegen", "Generated C++ right-hand sides, Jacobians, maps");
-    codegen_app->add_option("spec", codegen_spec, "Spec file (YAML)")->required();
-    codegen_app->add_option("-o,--output", codegen_output, "Output folder")->required();
-
-    secular::cli::CompareCommand compare;
-    CLI::App* compare_app = app.add_subcommand("compare", "Generated against hand-written right-hand sides");
-    compare_app->add_option("spec", compare.spec, "Spec file (YAML)")->required();
-    compare_app->add_option("--format", compare.format, "Output format")->capture_default_str()->check(CLI::IsMember({"text", "json"}));
-    compare_app->add_option("--handwritten", compare.handwritten,
-                            "A C++ file of your own defining, with C linkage, secular_full_rhs and/or secular_slow_rhs (layouts in docs/codegen.md)");
-    compare_app->add_option("--set", compare.set, "With --handwritten: hold a parameter at P=V, V a number or an expression in eps (repeatable)");
-    compare_app->add_option("--eps", compare.eps, "With --handwritten: hold the small parameter at this value (default: over certify.eps)");
-    compare_app->add_flag("--strict", compare.strict, "Exit 1 when a function does not agree with the generated code");
-
-    secular::cli::CertifyCommand certify;
-    CLI::App* certify_app = app.add_subcommand("certify", "Numerical certification of the amplitude equations");
-    certify_app->add_option("spec", certify.spec, "Spec file (YAML) with a `certify` section")->required();
-    certify_app->add_option("--eps", certify.eps, "Comma-separated list of epsilon (default: the spec's)");
-    certify_app->add_option("--json", certify.json, "Write the certification as JSON to this file");
-    certify_app->add_option("--tolerance", certify.tolerance,
-                            "The largest error with the phase (relative to the slow amplitude) a certified run may have (default: the spec's "
-                            "certify.tolerance, else 0.1)");
-    certify_app->add_option("--amplitude-equations", certify.amplitude_equations,
-                            "Certify the amplitude equations stated in this YAML file (amplitude_equations: [\"diff(A,T1) = ...\"]) in place "
-                            "of the derived ones");
-    certify_app->add_flag("--strict", certify.strict, "Exit 1 when the certification does not hold");
-    certify_app->add_option("--threads", certify.threads, "Threads computing the runs, one per eps (per rank under mpirun -n N, which spreads "
-                                                          "the runs over the ranks); 0: every core. The output is the same whatever the workers")
-        ->capture_default_str()
-        ->check(CLI::Range(0, 1024));
-    certify_app->add_option("--method", certify.method, "Integration method of the full and amplitude equations (auto: dop853; taylor: "
-                                                        "Taylor's method on recurrences generated from the spec; docs/numerics.md)")
-        ->capture_default_str()
-        ->check(CLI::IsMember(secular::numeric::method_names()));
-
-    std::vector<std::string> verify_inputs;
-    std::string verify_report, verify_json;
-    bool verify_strict = false;
-    CLI::App* verify_app = app.add_subcommand("verify", "A computed verdict on every claim of the paper");
-    verify_app->add_option("specs", verify_inputs, "Spec files, claims files or folders (default: derivations/)");
-    verify_app->add_option("--report", verify_report, "Write the verdicts as Markdown to this file");
-    verify_app->add_option("--json", verify_json, "Write the verdicts as JSON to this file");
-    verify_app->add_flag("--strict", verify_strict, "Exit 1 when a claim fails");
-    bool verify_no_certify = false;
-    verify_app->add_flag("--no-certify", verify_no_certify,
-                         "Do not certify the systems against their full equations first (by default a claim resting on an expansion that "
-                         "does not certify is holds_uncertified, not holds: docs/claims.md)");
-    std::string verify_tex, verify_labels;
-    verify_app->add_option("--tex", verify_tex, "The paper's LaTeX source: account for every \\label (checked, input, not_checkable)")
-        ->check(CLI::ExistingFile);
-    verify_app->add_option("--labels", verify_labels, "The reasons for labels no claim checks (default: the *.labels.yaml beside the claims)")
-        ->check(CLI::ExistingFile);
-
-    secular::cli::SimulateCommand simulate;  // body in cli/cmd_simulate.cpp
-    CLI::App* simulate_app = secular::cli::add_simulate_command(app, simulate);
-
-    std::string figures_spec, figures_output, figures_tex, figures_size = "screen", figures_images = "png,svg";
-    bool figures_no_render = false;
-    std::vector<std::string> figures_only;
-    CLI::App* figures_app = app.add_subcommand("figures", "Figures from the tool's data (PNG, SVG, JSON): the paper's for its specs, envelope and error for any spec with a certify section");
-    figures_app->add_option("spec", figures_spec, "Spec file or folder (default: derivations/)");
-    figures_app->add_option("-o,--output", figures_output, "Output folder")->required();
-    figures_app->add_flag("--no-render", figures_no_render, "Write the data, gnuplot scripts and sidecars only");
-    figures_app->add_option("--tex", figures_tex, "The paper's LaTeX source: quote its figure captions")->check(CLI::ExistingFile);
-    figures_app->add_option("--size", figures_size, "Figure size: screen, single (8.6 cm, one journal column) or double (17.8 cm)")->capture_default_str();
-    figures_app->add_option("--images", figures_images, "Image formats, of png,svg,pdf")->capture_default_str();
-    figures_app->add_option("--only", figures_only, "Only the panels whose name starts with these (e.g. portraitmathieu,compaMathieu)")->delimiter(',');
-
-    secular::cli::FloquetCommand floquet;
-    CLI::App* floquet_app = secular::cli::add_floquet_command(app, floquet);
-
-    secular::cli::ResponseCommand response;
-    CLI::App* response_app = secular::cli::add_response_command(app, response);
-
-    secular::cli::MapCommand atlas;  // body in cli/cmd_maps.cpp
-    CLI::App* atlas_app = secular::cli::add_atlas_command(app, atlas);
-    secular::cli::MapCommand basins;  // body in cli/cmd_maps.cpp
-    CLI::App* basins_app = secular::cli::add_basins_command(app, basins);
-
-    secular::cli::PaperCommand paper;
-    CLI::App* paper_app = app.add_subcommand("paper", "The whole paper: derive, analyze, verify, certify, compare and figures for its systems; report in out/paper/report.md");
-    paper_app->add_option("-o,--output", paper.output, "Output folder")->capture_default_str();
-    paper_app->add_option("--derivations", paper.derivations, "Folder of the specs")->capture_default_str();
-    paper_app->add_option("--tex", paper.tex, "The paper's LaTeX source: its figure captions are quoted in the report")->check(CLI::ExistingFile);
+    // Every subcommand, its options and its body (cli/command_table.cpp).
+    const std::vector<secular::cli::CommandEntry> commands = secular::cli::add_commands(app);
 
     try {
         app.parse(argc, argv);
@@ -189,33 +73,11 @@ int run(int argc, char** argv, const secular::parallel::Cluster* cluster) {
     limits.progress = [](const std::string& line) { std::cerr << "secular: " << line << std::endl; };
     // Under mpirun the ranks other than 0 take part in the grid commands only (their grids
     // are spread over the ranks); any other command is rank 0's alone, on its own cores.
-    const std::vector<const CLI::App*> grid_commands{floquet_app, certify_app, atlas_app, basins_app};
-    const bool grid_command = std::any_of(grid_commands.begin(), grid_commands.end(), [](const CLI::App* a) { return a->parsed(); });
-    if (grid_command) study_options.cluster = cluster;
-    if (cluster != nullptr && !cluster->root() && !grid_command) return ExitStatus::ok;
-
-    if (derive_app->parsed()) return secular::cli::run_derive(derive, study_options, std::cout, std::cerr);
-    if (certify_app->parsed()) return secular::cli::run_certify(certify, study_options, std::cout, std::cerr);
-    if (analyze_app->parsed()) return secular::cli::run_analyze(analyze, study_options, std::cout, std::cerr);
-    if (paper_app->parsed()) return secular::cli::run_paper(paper, study_options, std::cerr);
-    if (codegen_app->parsed()) return secular::cli::run_codegen(codegen_spec, codegen_output, study_options, std::cout, std::cerr);
-    if (compare_app->parsed()) return secular::cli::run_compare(compare, study_options, std::cout, std::cerr);
-    if (verify_app->parsed()) return secular::cli::run_verify(verify_inputs, verify_report, verify_json, verify_strict, verify_tex, verify_labels, !verify_no_certify, study_options, std::cout, std::cerr);
-    if (simulate_app->parsed()) return secular::cli::run_simulate(simulate, study_options, std::cout, std::cerr);
-    if (floquet_app->parsed()) return secular::cli::run_floquet(floquet, study_options, std::cout, std::cerr);
-    if (response_app->parsed()) return secular::cli::run_response(response, study_options, std::cout, std::cerr);
-    if (atlas_app->parsed()) return secular::cli::run_atlas(atlas, study_options, std::cout, std::cerr);
-    if (basins_app->parsed()) return secular::cli::run_basins(basins, study_options, std::cout, std::cerr);
-    if (figures_app->parsed()) {
-        secular::cli::FigureLook look;
-        try {
-            look = secular::cli::figure_look(figures_size, figures_images);
-        } catch (...) {
-            return secular::cli::report_failure(std::current_exception(), "figures", std::cerr);
-        }
-        return secular::cli::run_figures(figures_spec, figures_output, figures_tex, figures_no_render, figures_only, look, study_options, std::cout, std::cerr);
-    }
-    return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
+    const auto given = std::find_if(commands.begin(), commands.end(), [](const secular::cli::CommandEntry& c) { return c.app->parsed(); });
+    if (given == commands.end()) return secular::cli::no_command(std::cerr);  // require_subcommand prevents this
+    if (given->grid) study_options.cluster = cluster;
+    if (cluster != nullptr && !cluster->root() && !given->grid) return ExitStatus::ok;
+    return given->run(study_options, std::cout, std::cerr);
 }
 
 // On an MPI rank other than 0: what the command prints goes nowhere (stdout) or is kept

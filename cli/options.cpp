@@ -2,6 +2,8 @@
 
 #include "symbolic/spec.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cmath>
 #include <exception>
 
@@ -38,6 +40,16 @@ std::map<std::string, double> assignments(const std::vector<std::string>& items,
         out[item.substr(0, eq)] = finite_number(item.substr(eq + 1), option + " " + item.substr(0, eq));
     }
     return out;
+}
+
+void add_output_options(CLI::App& command, const OutputOptions& o) {
+    if (o.format != nullptr) command.add_option("--format", *o.format, o.format_help)->capture_default_str()->check(CLI::IsMember(o.formats));
+    if (o.json != nullptr) command.add_option("--json", *o.json, o.json_help);
+    if (o.folder != nullptr) {
+        CLI::Option* folder = command.add_option("-o,--output", *o.folder, o.folder_help);
+        if (o.folder_required) folder->required();
+        if (o.folder_default_shown) folder->capture_default_str();
+    }
 }
 
 }  // namespace secular::cli
