@@ -4,12 +4,13 @@
 //   one is (tests/specs/claims/*.claims.yaml; the expected verdict is in the label).
 // - Verdicts on the paper's claims are pinned (derivations/*.claims.yaml).
 // - Malformed claims files are rejected with file:line.
-// - Every claim of the paper that does not hold is checked by a second route here:
-//   plain numbers at sample points, finite differences, or a short integration with
-//   Boost.Odeint of the amplitude equations.
+// - Every claim of the paper that does not hold is checked by a second route here: the
+//   tool's verdict and what it derived, against plain numbers at sample points, finite
+//   differences, or a short integration with Boost.Odeint of the amplitude equations.
 #include "shell.h"
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
+#include "symbolic/expression_reader.h"
 #include "symbolic/multiple_scales.h"
 #include "symbolic/verify/verify.h"
 #include "symbolic/verify/labels.h"
@@ -30,11 +31,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #ifndef SECULAR_SOURCE_DIR
 #define SECULAR_SOURCE_DIR "."
@@ -326,9 +330,14 @@ TEST(VerifyClaimsFile, ExpressionsAreRewrittenExactly) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Second routes for the paper's claims that do not hold.
+// Second routes for the paper's claims that do not hold: each takes the tool's verdict on
+// the claim and what it derived (the expression, the value, the kind of point), and checks
+// it by another route than the verifier's: a short integration, finite differences, plain
+// numbers. A change of the verifier's answer fails them.
 
 using State2 = std::array<double, 2>;
+using C = std::complex<double>;
+using Values = std::map<std::string, C>;
 
 // Integrates s from 0 to t_end with fixed RK4 steps dt, observing each step.
 template <class Rhs, class Observer = boost::numeric::odeint::null_observer>
@@ -349,10 +358,65 @@ std::pair<double, double> distance_range(const Rhs& rhs, State2 s, double t_end,
     return {min_r, max_r};
 }
 
-// eq:fpnode and the Duffing "nodal points": centres, not nodes. Integrating the flow from
-// near the fixed point, the distance neither decays nor grows: it oscillates about its
-// initial size and comes back (a node would approach or leave monotonically).
+// The tool's verdict on the claim `label` of derivations/<system>.claims.yaml, expected to be `verdict`.
+const ClaimVerdict& tool_verdict(const std::string& system, const std::string& label, const std::string& verdict) {
+    const ClaimVerdict& v = verdict_of(paper(system), label);
+    EXPECT_EQ(secular::to_string(v.verdict), verdict) << label << ": " << v.derived << " | " << v.detail;
+    return v;
+}
+
+// The parts of the tool's text `text` between `separator`s ("lhs = rhs; lhs = rhs").
+std::vector<std::string> split_text(const std::string& text, const std::string& separator) {
+    std::vector<std::string> parts;
+    std::size_t from = 0;
+    for (auto at = text.find(separator); at != std::string::npos; at = text.find(separator, from)) {
+        parts.push_back(text.substr(from, at - from));
+        from = at + separator.size();
+    }
+    parts.push_back(text.substr(from));
+    return parts;
+}
+
+// The right-hand side of "lhs = rhs" as the tool printed it.
+std::string rhs_of(const std::string& equation) {
+    const auto parts = split_text(equation, " = ");
+    EXPECT_EQ(parts.size(), 2U) << equation;
+    return parts.back();
+}
+
+// z as a GiNaC number (a floating-point one: the expressions are evaluated, not simplified).
+GiNaC::ex number(C z) { return GiNaC::numeric(z.real()) + GiNaC::numeric(z.imag()) * GiNaC::I; }
+
+// The expression the tool printed, as a function of the complex variable `variable`, its
+// other names at `values` (a name left over is a failure naming it).
+std::function<C(C)> tool_function(const std::string& text, const std::string& variable, const Values& values) {
+    GiNaC::symtab table;
+    GiNaC::ex e = read_expression_adding(text, table);
+    GiNaC::exmap given;
+    for (const auto& [name, value] : values) {
+        if (table.count(name)) given[table.at(name)] = number(value);
+    }
+    e = e.subs(given);
+    const GiNaC::ex x = table.count(variable) ? table.at(variable) : GiNaC::ex(GiNaC::symbol(variable));
+    return [e, x, text](C z) {
+        const GiNaC::ex v = e.subs(x == number(z)).evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(v)) {
+            ADD_FAILURE() << "not a number: " << v << " (from the tool's " << text << ")";
+            return C(std::nan(""), 0);
+        }
+        const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(v);
+        return C(GiNaC::real(n).to_double(), GiNaC::imag(n).to_double());
+    };
+}
+
+// The expression the tool printed at `values` (every name given).
+C tool_value(const std::string& text, const Values& values) { return tool_function(text, "", values)(C(0, 0)); }
+
+// eq:fpnode and the Duffing "nodal points": the tool says centres, not nodes. Integrating the
+// flow from near the fixed point, the distance neither decays nor grows: it oscillates about
+// its initial size and comes back (a node would approach or leave monotonically).
 TEST(SecondRoute, FpnodeIsACentreByIntegration) {
+    EXPECT_EQ(tool_verdict("dimer_well", "eq:fpnode", "fails").derived, "centre");
     const double K = 0.2;
     auto rhs = [K](const State2& s, State2& d, double) {
         const double chi = s[0], th = s[1];
@@ -369,6 +433,7 @@ TEST(SecondRoute, FpnodeIsACentreByIntegration) {
 }
 
 TEST(SecondRoute, DuffingNodalPointIsACentreByIntegration) {
+    EXPECT_EQ(tool_verdict("parametric_duffing", "sec:mathieuamplitude#nodal-point-half-pi", "fails").derived, "centre");
     const double d1 = 0.25;
     auto rhs = [d1](const State2& s, State2& d, double) {
         d[0] = -s[0] / 4 * std::sin(2 * s[1]);
@@ -382,9 +447,10 @@ TEST(SecondRoute, DuffingNodalPointIsACentreByIntegration) {
 }
 
 // sec:mathieuamplitude#A0-node-*: outside the tongue, A = 0 of eq:amplitudeparametric is
-// surrounded by closed orbits (a centre): a small orbit keeps its size.
+// surrounded by closed orbits (a centre, as the tool says): a small orbit keeps its size.
 TEST(SecondRoute, DuffingOriginOutsideTheTongueIsACentre) {
-    using C = std::complex<double>;
+    EXPECT_EQ(tool_verdict("parametric_duffing", "sec:mathieuamplitude#A0-node-above", "fails").derived, "centre");
+    EXPECT_EQ(tool_verdict("parametric_duffing", "sec:mathieuamplitude#A0-node-below", "fails").derived, "centre");
     for (const double d1 : {0.8, -0.8}) {
         auto rhs = [d1](const State2& s, State2& d, double) {
             const C A(s[0], s[1]);
@@ -398,8 +464,11 @@ TEST(SecondRoute, DuffingOriginOutsideTheTongueIsACentre) {
     }
 }
 
-// eq:stabfpsepa: finite differences of the (chi, theta) flow at chi = 0, cos theta = 4K - 1.
+// eq:stabfpsepa: the tool's linearisation at chi = 0, cos theta = 4K - 1 against finite
+// differences of the (chi, theta) flow there.
 TEST(SecondRoute, StabfpsepaByFiniteDifferences) {
+    const auto equations = split_text(tool_verdict("dimer_well", "eq:stabfpsepa", "fails").derived, "; ");
+    ASSERT_EQ(equations.size(), 2U);
     const double K = 0.2;
     const double th = std::acos(4 * K - 1);
     auto f = [K](double chi, double t, int i) {
@@ -409,104 +478,150 @@ TEST(SecondRoute, StabfpsepaByFiniteDifferences) {
     const double dth_dth = (f(0, th + h, 1) - f(0, th - h, 1)) / (2 * h);
     const double dth_dchi = (f(h, th, 1) - f(-h, th, 1)) / (2 * h);
     const double dchi_dchi = (f(h, th, 0) - f(-h, th, 0)) / (2 * h);
-    EXPECT_NEAR(dchi_dchi, -0.5 * std::sin(th), 1e-8);   // as printed
-    EXPECT_NEAR(dth_dth, 0.5 * std::sin(th), 1e-8);      // printed: sin(theta*)
+    const double dchi_dth = (f(0, th + h, 0) - f(0, th - h, 0)) / (2 * h);
+    // The tool's coefficients: each right-hand side at (dchi, dtheta) = (1, 0) and (0, 1).
+    const auto coefficient = [&](int row, double dchi, double dtheta) {
+        return tool_value(rhs_of(equations[static_cast<std::size_t>(row)]), {{"Kt", K}, {"theta", th}, {"dchi", dchi}, {"dtheta", dtheta}}).real();
+    };
+    EXPECT_NEAR(coefficient(0, 1, 0), dchi_dchi, 1e-8);
+    EXPECT_NEAR(coefficient(0, 0, 1), dchi_dth, 1e-8);
+    EXPECT_NEAR(coefficient(1, 1, 0), dth_dchi, 1e-6);  // 4 Kt: the printed linearisation drops it
+    EXPECT_NEAR(coefficient(1, 0, 1), dth_dth, 1e-8);   // sin(theta)/2: printed sin(theta)
     EXPECT_GT(std::abs(dth_dth - std::sin(th)), 0.1);
-    EXPECT_NEAR(dth_dchi, 4 * K, 1e-6);                  // the printed linearisation drops it
 }
 
 // eq:parametricD: B from the amplitude equation with A = a0 exp(-i a0^2 T/4), integrated;
-// D = B exp(i a0^2 T/4) follows the derived equation, whose conj(D) term is -i a0^2/4.
+// D = B exp(i a0^2 T/4) follows the tool's equation for D (its conj(D) term -i a0^2/4), not
+// the printed one (+i a0^2/4), which the tool calls equivalent under D -> i D.
 TEST(SecondRoute, ParametricDByIntegration) {
-    using C = std::complex<double>;
-    using State = std::array<double, 2>;
+    const ClaimVerdict& v = tool_verdict("dimer_well", "eq:parametricD", "equivalent");
+    EXPECT_TRUE(contains(v.detail, "D_derived = exp(I*Pi/2)*D_stated")) << v.detail;
     const double K = 0.1, a0 = 0.8;
-    auto b_rhs = [=](const State& s, State& d, double T) {
+    const std::function<C(C)> derived = tool_function(rhs_of(v.derived), "D", {{"Kt", K}, {"a0", a0}});
+    auto b_rhs = [=](const State2& s, State2& d, double T) {
         const C B(s[0], s[1]);
         const C A = a0 * std::exp(C(0, -a0 * a0 * T / 4));
         const C dB = (-2 * K * B + 0.5 * std::norm(B) * B + std::norm(A) * B + 0.5 * A * A * std::conj(B)) / C(0, 2);
         d[0] = dB.real();
         d[1] = dB.imag();
     };
-    auto d_rhs = [=](const State& s, State& d, double, double sign) {
-        const C D(s[0], s[1]);
-        const C dD = C(0, 1) * (K - a0 * a0 / 4) * D + sign * C(0, 1) * (a0 * a0 / 4) * std::conj(D) - C(0, 0.25) * std::norm(D) * D;
+    auto d_rhs = [&derived](const State2& s, State2& d, double) {
+        const C dD = derived(C(s[0], s[1]));
         d[0] = dD.real();
         d[1] = dD.imag();
     };
-    State b{0.3, 0.1};
-    State dd{0.3, 0.1};
-    State dp{0.3, 0.1};
+    auto printed_rhs = [=](const State2& s, State2& d, double) {
+        const C D(s[0], s[1]);
+        const C dD = C(0, 1) * (K - a0 * a0 / 4) * D + C(0, 1) * (a0 * a0 / 4) * std::conj(D) - C(0, 0.25) * std::norm(D) * D;
+        d[0] = dD.real();
+        d[1] = dD.imag();
+    };
+    State2 b{0.3, 0.1};
+    State2 dd{0.3, 0.1};
+    State2 dp{0.3, 0.1};
     const double T = 5;
     rk4(b_rhs, b, T, 1e-3);
-    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, -1.0); }, dd, T, 1e-3);
-    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dp, T, 1e-3);
+    rk4(d_rhs, dd, T, 1e-3);
+    rk4(printed_rhs, dp, T, 1e-3);
     const C D_from_B = C(b[0], b[1]) * std::exp(C(0, a0 * a0 * T / 4));
-    EXPECT_LT(std::abs(D_from_B - C(dd[0], dd[1])), 1e-8);   // derived: -i a0^2/4 conj(D)
-    EXPECT_GT(std::abs(D_from_B - C(dp[0], dp[1])), 1e-2);   // printed: +i a0^2/4 conj(D)
-    // ... and the printed one is the derived one for i D (a constant phase rotation by pi/2).
-    State dq{0.1, -0.3};  // -i * (0.3 + 0.1 i)
-    rk4([&](const State& s, State& d, double t) { d_rhs(s, d, t, +1.0); }, dq, T, 1e-3);
+    EXPECT_LT(std::abs(D_from_B - C(dd[0], dd[1])), 1e-8);  // the tool's equation
+    EXPECT_GT(std::abs(D_from_B - C(dp[0], dp[1])), 1e-2);  // printed: +i a0^2/4 conj(D)
+    // ... and the printed one is the derived one for i D (the tool's constant phase rotation by pi/2).
+    State2 dq{0.1, -0.3};  // -i * (0.3 + 0.1 i)
+    rk4(printed_rhs, dq, T, 1e-3);
     EXPECT_LT(std::abs(C(0, 1) * C(dq[0], dq[1]) - D_from_B), 1e-8);
 }
 
-// sec:wellparametric#B-solution: 4 i dB/dT2 = -4 K B + |B|^2 B integrated from b0 e^{i psi0}.
+// sec:wellparametric#B-solution: 4 i dB/dT2 = -4 K B + |B|^2 B integrated from b0 e^{i psi0}
+// ends where the tool's solution is at T, not where the printed one is.
 TEST(SecondRoute, BSolutionByIntegration) {
-    using C = std::complex<double>;
-    using State = std::array<double, 2>;
+    const ClaimVerdict& v = tool_verdict("dimer_well", "sec:wellparametric#B-solution", "fails");
     const double K = 0.3, b0 = 0.5, psi0 = 0.4, T = 3;
-    auto rhs = [=](const State& s, State& d, double) {
+    auto rhs = [=](const State2& s, State2& d, double) {
         const C B(s[0], s[1]);
         const C dB = (-4 * K * B + std::norm(B) * B) / C(0, 4);
         d[0] = dB.real();
         d[1] = dB.imag();
     };
-    State s{b0 * std::cos(psi0), b0 * std::sin(psi0)};
+    State2 s{b0 * std::cos(psi0), b0 * std::sin(psi0)};
     rk4(rhs, s, T, 1e-3);
     const C B(s[0], s[1]);
     const C printed = b0 * std::exp(C(0, -1) * ((K - b0 * b0 / 4) * T + psi0));
-    const C derived = b0 * std::exp(C(0, 1) * ((K - b0 * b0 / 4) * T + psi0));
+    const C derived = tool_value(rhs_of(v.derived), {{"b0", b0}, {"psi0", psi0}, {"Kt", K}, {"T2", T}});
     EXPECT_LT(std::abs(B - derived), 1e-9);
     EXPECT_GT(std::abs(B - printed), 0.1);
 }
 
-// The J of the captions from eq:valJ (Kt = 0.158, theta0 = 0) in plain arithmetic, and the
-// open/closed classification against J_sep = 1/8 - Kt.
+// The J of the captions from eq:valJ (Kt = 0.158, theta0 = 0) in plain arithmetic against the
+// tool's values, and the open/closed classification against J_sep = 1/8 - Kt against the tool's.
 TEST(SecondRoute, CaptionValuesOfJ) {
     const double K = 0.158;
     auto J = [K](double chi) { return 0.125 - 0.5 * chi * (1 - chi) - K * (1 - chi); };
+    // The value the tool computed: "J = -0.033 (-0.0333415)", the full number in parentheses.
+    const auto tool_J = [](const std::string& label, const std::string& verdict) {
+        const std::string derived = tool_verdict("dimer_well", label, verdict).derived;
+        const auto open = derived.rfind('(');
+        EXPECT_NE(open, std::string::npos) << label << ": " << derived;
+        return open == std::string::npos ? std::nan("") : std::stod(derived.substr(open + 1));
+    };
+    for (const auto& [label, chi, verdict] : std::vector<std::tuple<std::string, double, std::string>>{
+             {"fig:PortraitPhaseCalc#chi0-0.8-J", 0.8, "holds"},
+             {"fig:PortraitPhaseCalc#chi0-0.64-J", 0.64, "holds"},
+             {"fig:PortraitPhaseCalc#chi0-0.48-J", 0.48, "holds"},
+             {"fig:PortraitPhaseCalc#chi0-0.32-J", 0.32, "holds"},
+             {"fig:PortraitPhaseCalc#chi0-0.16-J", 0.16, "holds"},
+             {"fig:PortraitPhaseCalc#chi0-0.001-J", 0.001, "fails"},  // printed -0.034
+             {"fig:evoltimedata#chi0-J", 0.52, "fails"},              // printed -0.082 (that is J(0.48))
+             {"fig:evoltimedata#chi0-J-bottom", 0.999, "fails"},      // printed -0.034 (that is about J(0.001))
+         }) {
+        EXPECT_NEAR(tool_J(label, verdict), J(chi), 1e-6) << label;
+    }
     EXPECT_NEAR(J(0.8), 0.013, 5e-4);
-    EXPECT_NEAR(J(0.64), -0.047, 5e-4);
-    EXPECT_NEAR(J(0.48), -0.082, 5e-4);
-    EXPECT_NEAR(J(0.32), -0.091, 5e-4);
-    EXPECT_NEAR(J(0.16), -0.075, 5e-4);
-    EXPECT_NEAR(J(0.001), -0.0333, 1e-4);      // printed -0.034
-    EXPECT_NEAR(J(0.52), -0.0756, 1e-4);       // printed -0.082 (that is J(0.48))
-    EXPECT_NEAR(J(0.999), 0.1243, 1e-4);       // printed -0.034 (that is about J(0.001))
+    EXPECT_NEAR(J(0.001), -0.0333, 1e-4);
     const double sep = 0.125 - K;
-    EXPECT_LT(J(0.52), sep);                   // closed, printed "open"
-    EXPECT_GT(J(0.999), sep);                  // open, printed "closed"
-    EXPECT_LT(J(0.001), sep);                  // chi0 = 0.001 is (barely) closed
+    EXPECT_LT(J(0.52), sep);  // closed, printed "open"
+    EXPECT_EQ(tool_verdict("dimer_well", "fig:evoltimedata#open", "fails").derived, "closed");
+    EXPECT_GT(J(0.999), sep);  // open, printed "closed"
+    EXPECT_EQ(tool_verdict("dimer_well", "fig:evoltimedata#closed", "fails").derived, "open");
+    EXPECT_LT(J(0.001), sep);  // chi0 = 0.001 is (barely) closed
 }
 
-// eq:solchiplusmoins#condition: chi_-^+ >= 0 goes with J <= 1/8 - Kt.
+// eq:solchiplusmoins#condition: chi_-^+ >= 0 goes with J <= 1/8 - Kt, the tool's implication.
 TEST(SecondRoute, ChiMinusConditionByNumbers) {
+    const ClaimVerdict& v = tool_verdict("dimer_well", "eq:solchiplusmoins#condition", "fails");
+    const Relation derived = split_relation(v.derived);
+    ASSERT_EQ(derived.ops, std::vector<std::string>{"<="}) << v.derived;
     const double K = 0.2;
     auto chi_minus = [K](double J) { return 0.5 - K - std::sqrt((K + 0.5) * (K + 0.5) - 0.25 + 2 * J); };
+    const auto tool_says = [&](double J) {
+        const Values at{{"J", J}, {"Kt", K}};
+        return tool_value(derived.parts[0], at).real() <= tool_value(derived.parts[1], at).real();
+    };
+    // J where chi_-^+ is real ((Kt + 1/2)^2 - 1/4 + 2 J >= 0: J >= -0.12), on both sides of 1/8 - Kt = -0.075.
+    for (const double J : {-0.11, 0.125 - K - 0.01, 0.125 - K + 0.01, 0.05}) {
+        EXPECT_EQ(chi_minus(J) >= 0, tool_says(J)) << "J = " << J;
+    }
     EXPECT_GE(chi_minus(0.125 - K - 0.01), 0.0);
     EXPECT_LT(chi_minus(0.125 - K + 0.01), 0.0);
 }
 
-// sec:wellportrait#theta-increases: dtheta/dT2 < 0 near chi = 0, theta = 0 in the AP regime.
+// sec:wellportrait#theta-increases: dtheta/dT2 < 0 near chi = 0, theta = 0 in the AP regime;
+// the tool's dtheta/dT2 is the (chi, theta) flow's there, and negative.
 TEST(SecondRoute, ThetaDecreasesSomewhere) {
-    const double K = 0.2;
-    const double dtheta = 2 * K + 0.5 * (2 * 0.1 - 1) * (1 + std::cos(0.0));
+    const ClaimVerdict& v = tool_verdict("dimer_well", "sec:wellportrait#theta-increases", "fails");
+    const auto sides = split_text(v.derived, " > ");
+    ASSERT_EQ(sides.size(), 2U) << v.derived;
+    EXPECT_TRUE(contains(v.detail, "is violated at")) << v.detail;
+    const double K = 0.2, chi = 0.1, theta = 0;
+    const double dtheta = 2 * K + 0.5 * (2 * chi - 1) * (1 + std::cos(theta));
     EXPECT_LT(dtheta, 0);
+    EXPECT_NEAR(tool_value(sides[0], {{"Kt", K}, {"chi", chi}, {"theta", theta}}).real(), dtheta, 1e-12);
 }
 
 // sec:wellportrait#J-local-minimum: around chi = 0, cos theta* = 4K - 1, J takes values
-// below and above J_sep = 1/8 - K (a saddle of J, not a minimum).
+// below and above J_sep = 1/8 - K: a saddle of J, as the tool says, not a minimum.
 TEST(SecondRoute, JIsNotMinimalOnTheSeparatrixPoints) {
+    EXPECT_EQ(tool_verdict("dimer_well", "sec:wellportrait#J-local-minimum", "fails").derived, "saddle");
     const double K = 0.2;
     const double th = std::acos(4 * K - 1);
     auto J = [K](double chi, double t) { return 0.125 - 0.25 * chi * (1 - chi) * (1 + std::cos(t)) - K * (1 - chi); };
@@ -517,35 +632,43 @@ TEST(SecondRoute, JIsNotMinimalOnTheSeparatrixPoints) {
 }
 
 // sec:wellparametric#dA-prime: the part of 2i dA/dT2 (eq:Amplitude) linear in A, with
-// B = b0 exp(i psi), at a small random A: b0^2 A + (b0^2/2) e^{2 i psi} conj(A), not the printed
-// b0^2/4 A + (a b0^2/2) e^{2 i psi} conj(A).
+// B = b0 exp(i psi), at a small A: the tool's b0^2 A + (b0^2/2) e^{2 i psi} conj(A), not the
+// printed b0^2/4 A + (a b0^2/2) e^{2 i psi} conj(A).
 TEST(SecondRoute, LinearisedAEquationByNumbers) {
-    using C = std::complex<double>;
+    const ClaimVerdict& v = tool_verdict("dimer_well", "sec:wellparametric#dA-prime", "fails");
     const double b0 = 0.7, psi = 0.3, a = 0.9;
     const C B = b0 * std::exp(C(0, psi));
     const C A(1e-7, -2e-7);
     const C full = 0.5 * std::norm(A) * A + std::norm(B) * A + 0.5 * B * B * std::conj(A);
-    const C derived = b0 * b0 * A + 0.5 * b0 * b0 * std::exp(C(0, 2 * psi)) * std::conj(A);
+    const C derived = tool_value(rhs_of(v.derived), {{"b0", b0}, {"psi", psi}, {"dAp", A}});
     const C printed = b0 * b0 / 4 * A + a * b0 * b0 / 2 * std::exp(C(0, 2 * psi)) * std::conj(A);
     EXPECT_LT(std::abs(full - derived), 1e-6 * std::abs(full));
     EXPECT_GT(std::abs(full - printed), 0.1 * std::abs(full));
 }
 
-// eq:potadim: -grad U by finite differences is twice the right-hand side of eq:FuscoExact.
+// eq:potadim: -grad U by finite differences is the tool's -dU/dq, twice the right-hand side
+// of eq:FuscoExact (the tool's equivalence: mass 2 per normal mode).
 TEST(SecondRoute, PotentialGradientIsTwiceTheForce) {
-    const double K = 0.05;
+    const ClaimVerdict& v = tool_verdict("dimer_well", "eq:potadim", "equivalent");
+    const auto gradient = split_text(v.derived, "; ");
+    ASSERT_EQ(gradient.size(), 2U) << v.derived;
+    const double K = 0.05;  // K = eps^2 Kt
     auto U = [K](double x, double y) { return 2 * (1 - std::cos(x) * std::cos(y) + K * y * y); };
     const double x = 0.3, y = -0.2, h = 1e-6;
     const double fx = -(U(x + h, y) - U(x - h, y)) / (2 * h);
     const double fy = -(U(x, y + h) - U(x, y - h)) / (2 * h);
+    const Values at{{"x", x}, {"y", y}, {"Kt", K}, {"eps", 1}};
+    EXPECT_NEAR(tool_value(rhs_of(gradient[0]), at).real(), fx, 1e-8);
+    EXPECT_NEAR(tool_value(rhs_of(gradient[1]), at).real(), fy, 1e-8);
     EXPECT_NEAR(fx, 2 * (-std::sin(x) * std::cos(y)), 1e-8);
     EXPECT_NEAR(fy, 2 * (-2 * K * y - std::cos(x) * std::sin(y)), 1e-8);
 }
 
 // eq:constW: with the stated convention -H = sum qdot dL/dqdot - L, the Lagrangian's energy
-// function is +V; the printed H is -V. Numbers at a point.
+// function is +V, the tool's invariant; the printed H is -V (the tool: H = -H_derived).
 TEST(SecondRoute, ConstWSign) {
-    using C = std::complex<double>;
+    const ClaimVerdict& v = tool_verdict("dimer_well", "eq:constW", "equivalent");
+    EXPECT_TRUE(contains(v.detail, "H = -H_derived")) << v.detail;
     const double K = 0.2;
     const C A(0.3, -0.2), B(0.1, 0.4);
     const double V = (std::pow(std::norm(A), 2) + std::pow(std::norm(B), 2)) / 4 + std::norm(A) * std::norm(B) - 2 * K * std::norm(B) +
@@ -554,6 +677,7 @@ TEST(SecondRoute, ConstWSign) {
     // and -H = -V gives H = V.
     const double printed = 2 * K * std::norm(B) - std::norm(A) * std::norm(B) - (std::pow(std::norm(A), 2) + std::pow(std::norm(B), 2)) / 4 -
                            ((B * B * std::conj(A) * std::conj(A) + A * A * std::conj(B) * std::conj(B)) / 4.0).real();
+    EXPECT_NEAR(tool_value(rhs_of(v.derived), {{"A", A}, {"B", B}, {"Kt", K}}).real(), V, 1e-14);
     EXPECT_NEAR(printed, -V, 1e-14);
 }
 
