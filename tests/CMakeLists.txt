@@ -9,11 +9,66 @@ set(SECULAR_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${SECULAR_TEST_TMP})
 set(SECULAR_TEST_ENV "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache;TMPDIR=${SECULAR_TEST_TMP}")
 
+# Tests by layer: each test links the libraries of the folders its #include lines name (and
+# those of the tests/*.h it includes), nothing above them. A test of symbolic/ links
+# secular_symbolic alone, so the day symbolic/ needs numeric/, that test fails to link. The
+# layers, from the bottom: io, parallel, symbolic, numeric, study, paper (each links the ones
+# below it that it uses, */CMakeLists.txt). The CLI's object library (cli/) holds main(): no
+# test links it; the tests of the command line run the built program (SECULAR_EXE below).
+set(SECULAR_TEST_LAYERS io parallel symbolic numeric study paper)
+# An included folder that is no layer above (a new stage not yet in the list): the top
+# library, which links every stage, so that a new test links before it is placed.
+set(SECULAR_TEST_DEFAULT_LAYER secular_paper)
+# The table of tests that need another layer than their #includes say, as
+# set(SECULAR_TEST_LAYER_<test_name> <libraries>): none today.
+
+# The folders of the project that `file` includes ("symbolic/spec.h": symbolic), with those of
+# the tests/ headers it includes.
+function(secular_included_folders file out)
+  set(folders "")
+  set(pending ${file})
+  set(seen "")
+  while(pending)
+    list(POP_FRONT pending current)
+    list(APPEND seen ${current})
+    file(STRINGS ${current} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*" "\\1" included "${line}")
+      if(included MATCHES "^([A-Za-z0-9_]+)/")
+        list(APPEND folders ${CMAKE_MATCH_1})
+      elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${included} AND NOT ${CMAKE_CURRENT_SOURCE_DIR}/${included} IN_LIST seen)
+        list(APPEND pending ${CMAKE_CURRENT_SOURCE_DIR}/${included})
+      endif()
+    endforeach()
+  endwhile()
+  list(REMOVE_DUPLICATES folders)
+  set(${out} ${folders} PARENT_SCOPE)
+  # A test that starts including another folder is placed again at the next build.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${seen})
+endfunction()
+
 file(GLOB SECULAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(test_source IN LISTS SECULAR_TEST_SOURCES)
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE secular_paper GTest::gtest_main)
+  if(DEFINED SECULAR_TEST_LAYER_${test_name})
+    set(test_layers ${SECULAR_TEST_LAYER_${test_name}})
+  else()
+    secular_included_folders(${test_source} test_folders)
+    set(test_layers "")
+    foreach(folder IN LISTS test_folders)
+      if(folder IN_LIST SECULAR_TEST_LAYERS)
+        list(APPEND test_layers secular_${folder})
+      elseif(NOT folder STREQUAL "gtest")
+        list(APPEND test_layers ${SECULAR_TEST_DEFAULT_LAYER})
+      endif()
+    endforeach()
+  endif()
+  # For the report of who links what (cmake -DSECULAR_TEST_LAYER_REPORT=ON).
+  if(SECULAR_TEST_LAYER_REPORT)
+    message(STATUS "test layer: ${test_name}: ${test_layers}")
+  endif()
+  target_link_libraries(${test_name} PRIVATE ${test_layers} GTest::gtest_main)
   target_compile_options(${test_name} PRIVATE ${SECULAR_WARNINGS})
   # Tests read derivations/ and tests/specs/ from the source tree.
   target_compile_definitions(${test_name} PRIVATE SECULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -50,7 +105,7 @@ endif()
 # test_verify and test_tex_labels also run `secular verify` end to end (exit statuses, reports);
 # test_trust_cache runs `secular certify` on planted, damaged and shared caches; test_trust_certify
 # runs `secular certify` (its options, exit statuses).
-foreach(test_name test_verify test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
+foreach(test_name test_verify test_command_style test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
                   test_trust_inputs test_trust_inject test_functions test_sweeps test_figures_journal test_messages test_taylor
                   test_atlas test_basins test_continuation2)
   if(TARGET ${test_name})
