@@ -10,6 +10,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -131,5 +132,19 @@ struct Derivation {
 
     [[nodiscard]] const AmplitudeEquation* equation(const std::string& amplitude, int timescale) const;
 };
+
+struct Spec;  // symbolic/spec.h
+
+// The physical amplitude of an oscillator amplitude: the coordinate whose expansion leads with
+// its unknown, u = eps^p (u0 + ...), u0 = A e^{i w T0} + c.c., so half the peak-to-peak of the
+// leading-order solution is a = scale |A|, scale = 2 eps^p. The one place that says so for the
+// limit cycles, the reconstituted flow, the frequency response and the multi-amplitude fixed points.
+struct PhysicalScale {
+    std::string coordinate;
+    GiNaC::ex scale;  // a = scale * |A|
+    GiNaC::ex frequency;
+};
+// None for a rotor, or an amplitude whose unknown no coordinate's expansion leads with.
+std::optional<PhysicalScale> physical_scale(const Spec& spec, const Derivation& d, const std::string& amplitude);
 
 }  // namespace secular

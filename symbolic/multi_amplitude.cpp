@@ -221,23 +221,6 @@ std::optional<double> number(const ex& e) {
     return std::isfinite(d) ? std::optional<double>(d) : std::nullopt;
 }
 
-// The physical amplitude of the coordinate that amplitude j leads, per unit |A_j|: 2 eps^p.
-struct Scale {
-    std::string coordinate;
-    ex factor;
-    ex frequency;
-};
-std::optional<Scale> scale_of(const Spec& spec, const Derivation& d, const std::string& amplitude) {
-    for (const auto& info : d.amplitudes) {
-        if (info.name != amplitude || info.rotor) continue;
-        for (const auto& c : spec.coordinates) {
-            if (c.expansion.empty() || c.expansion.front().unknown != info.unknown) continue;
-            return Scale{c.name, 2 * pow(d.small, c.expansion.front().power), info.frequency};
-        }
-    }
-    return std::nullopt;
-}
-
 // The flow in Cartesian form, A_j = x_j + I y_j: two real equations per amplitude.
 struct Cartesian {
     std::vector<GiNaC::realsymbol> vars;  // x_1, y_1, x_2, ...
@@ -349,9 +332,9 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
     const auto symmetries = sign_symmetries(flow);
     std::vector<Eigen::VectorXd> kept;
     std::vector<double> frequency(n, 0);
-    std::vector<std::optional<Scale>> scales(n);
+    std::vector<std::optional<PhysicalScale>> scales(n);  // of the coordinate amplitude j leads, per unit |A_j|
     for (std::size_t j = 0; j < n; ++j) {
-        scales[j] = scale_of(spec, d, d.amplitudes.size() == n ? d.amplitudes[j].name : flow.amps[j].name);
+        scales[j] = physical_scale(spec, d, d.amplitudes.size() == n ? d.amplitudes[j].name : flow.amps[j].name);
         if (scales[j]) frequency[j] = number(scales[j]->frequency.subs(values)).value_or(0);
     }
     for (const auto& x : roots) {
@@ -419,7 +402,7 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
             fp.values[rn] = GiNaC::numeric(r);
             if (r > 0) fp.values[pn] = GiNaC::numeric(std::atan2(im, re));
             if (scales[k]) {
-                if (const auto f = number(scales[k]->factor.subs(values))) fp.values["amplitude of " + scales[k]->coordinate] = GiNaC::numeric(*f * r);
+                if (const auto f = number(scales[k]->scale.subs(values))) fp.values["amplitude of " + scales[k]->coordinate] = GiNaC::numeric(*f * r);
             }
             (r > 0 ? on : zero) += std::string((r > 0 ? on : zero).empty() ? "" : ", ") + flow.amps[k].name;
         }
@@ -477,8 +460,8 @@ std::vector<Pitchfork> pitchforks(const Spec& spec, const Derivation& d, const S
         }
         if (nonzero.size() != 1) continue;  // the excited amplitude alone: one forced state (a linear equation), else not handled here
         const ex xs = nonzero.front()->values.at("x"), ys = nonzero.front()->values.at("y");
-        const auto scale = scale_of(spec, d, d.amplitudes.size() == n ? d.amplitudes[e].name : ex_amp.name);
-        const ex factor = scale ? scale->factor : ex(2);
+        const auto scale = physical_scale(spec, d, d.amplitudes.size() == n ? d.amplitudes[e].name : ex_amp.name);
+        const ex factor = scale ? scale->scale : ex(2);
         pf.coordinate = scale ? scale->coordinate : ex_amp.name;
         pf.semi_trivial = (factor * sqrt((xs * xs + ys * ys).normal())).normal();
         // The zeroed amplitude's linearisation on the semi-trivial state (A = u + I v, linear in u, v).

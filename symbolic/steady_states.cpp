@@ -33,26 +33,6 @@ ex to_double_number(const ex& e) {
 
 namespace {
 
-// The physical amplitude of an oscillator amplitude: the coordinate whose expansion leads with
-// its unknown, u = eps^p (u0 + ...), u0 = A e^{i w T0} + c.c., so half the peak-to-peak of the
-// leading-order solution is 2 eps^p |A|.
-struct PhysicalScale {
-    std::string coordinate;
-    ex scale;  // a = scale * |A|
-    ex frequency;
-};
-
-std::optional<PhysicalScale> physical_scale(const Spec& spec, const Derivation& d, const std::string& amplitude) {
-    for (const auto& info : d.amplitudes) {
-        if (info.name != amplitude || info.rotor) continue;
-        for (const auto& c : spec.coordinates) {
-            if (c.expansion.empty() || c.expansion.front().unknown != info.unknown) continue;
-            return PhysicalScale{c.name, 2 * pow(d.small, c.expansion.front().power), info.frequency};
-        }
-    }
-    return std::nullopt;
-}
-
 // "a", or "a_u" when the spec already has a symbol a.
 GiNaC::realsymbol amplitude_symbol(const Spec& spec, const std::string& coordinate) {
     const bool taken = spec.symbols.contains("a");
