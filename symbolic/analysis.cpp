@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 namespace secular {
@@ -26,23 +27,11 @@ std::vector<RealEquation> cartesian(const SlowFlow& flow) {
     return out;
 }
 
-// The tongue of the reconstituted flow, edge by edge from the first-order ones.
-void reconstituted_tongue(const Derivation& d, const SlowFlow& flow, const TongueRequest& request, Tongue& t) {
-    const auto equations = reconstitute(d);
-    int orders = 0;
-    std::vector<ex> publics;
-    for (const auto& info : d.amplitudes) {
-        if (!info.rotor) publics.push_back(info.symbol);
-    }
-    SlowFlow whole = flow;
-    for (auto& amp : whole.amps) {
-        for (const auto& eq : equations) {
-            if (eq.amplitude != amp.name) continue;
-            if (eq.timescale != flow.timescale) return;  // moves first on another scale
-            amp.rhs = flow.internal(eq.rhs, publics).expand();
-            orders = std::max(orders, eq.orders);
-        }
-    }
+// The tongue of the reconstituted flow (`summed`, whole_flow), edge by edge from the first-order ones.
+void reconstituted_tongue(const Derivation& d, const WholeFlow& summed, const TongueRequest& request, Tongue& t) {
+    if (!summed.note.empty()) return;  // an amplitude moves first on another scale
+    const SlowFlow& whole = summed.flow;
+    const int orders = summed.orders;
     if (orders < 2) return;
     try {
         TongueRequest bare = request;
@@ -179,6 +168,13 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
     } else {
         out.fixed_points_skipped = "the slow flow depends on the slow time in every rotating frame the engine finds: it has no fixed points";
     }
+    // The reconstitution, done once when first needed: the tongues' series and the
+    // reconstituted flow both stand on it (out.flow does not change in between).
+    std::optional<WholeFlow> whole_once;
+    const auto whole = [&]() -> const WholeFlow& {
+        if (!whole_once) whole_once = whole_flow(derivation, out.flow);
+        return *whole_once;
+    };
     stage = "the tongues";
     check();
     for (const auto& request : spec.tongues) {
@@ -192,13 +188,13 @@ Analysis analyze(const Spec& spec, const Derivation& derivation, const AnalyzeLi
         } catch (const ExpansionError& e) {
             throw TongueError(request.where, e.what());
         }
-        reconstituted_tongue(derivation, out.flow, request, out.tongues.back());
+        reconstituted_tongue(derivation, whole(), request, out.tongues.back());
     }
     // Steady states beyond the conservative case: limit cycles, the frequency response of a
     // forced flow, and its fixed points where they have no closed form.
     stage = "the reconstituted flow";
     check();
-    if (closed) out.reconstituted = reconstituted_flow(spec, derivation, out.flow);
+    if (closed) out.reconstituted = reconstituted_flow(spec, derivation, out.flow, whole());
     if (closed && autonomous && out.autonomous.amps.size() == 1) {
         stage = "the limit cycles";
         check();

@@ -287,8 +287,19 @@ std::vector<FixedPoint> multi_amplitude_fixed_points(const Spec& spec, const Der
 std::vector<std::vector<int>> sign_symmetries(const SlowFlow& flow);
 std::vector<Pitchfork> pitchforks(const Spec& spec, const Derivation& derivation, const SlowFlow& flow, const SolveLimits& limits = {});
 
-// The stages of analyze() for damped, forced and self-excited flows (symbolic/steady_states.cpp).
-ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& derivation, const SlowFlow& flow);
+// The flow with each amplitude's equation summed over every slow scale the derivation carries
+// (reconstitute, symbolic/reconstitution.h), on the flow's own scale: what the tongues' series
+// and the reconstituted flow both stand on, so analyze() reconstitutes once.
+struct WholeFlow {
+    SlowFlow flow;
+    int orders = 0;    // the most equations summed for one amplitude
+    std::string note;  // why there is none (an amplitude moves first on another scale): then `flow` is not set
+};
+WholeFlow whole_flow(const Derivation& derivation, const SlowFlow& flow);
+
+// The stages of analyze() for damped, forced and self-excited flows (symbolic/steady_states.cpp);
+// `whole` is whole_flow(derivation, flow).
+ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& derivation, const SlowFlow& flow, const WholeFlow& whole);
 // limit_cycles appends what it could not solve to `unsolved` (when given).
 std::vector<LimitCycle> limit_cycles(const Spec& spec, const Derivation& derivation, const Analysis& analysis, const SolveLimits& limits = {},
                                      std::vector<std::string>* unsolved = nullptr);

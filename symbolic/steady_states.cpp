@@ -151,32 +151,43 @@ bool explicit_time(const SlowFlow& flow) {
 
 }  // namespace
 
-ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& d, const SlowFlow& flow) {
-    ReconstitutedFlow out;
+WholeFlow whole_flow(const Derivation& d, const SlowFlow& flow) {
+    WholeFlow out;
     const auto equations = reconstitute(d);
     std::vector<ex> publics;
     for (const auto& info : d.amplitudes) {
         if (!info.rotor) publics.push_back(info.symbol);
     }
-    if (!flow.states.empty()) {
-        out.note = "the flow has real states (" + flow.state_names() + "), whose own orders are not reconstituted";
-        return out;
-    }
     SlowFlow whole = flow;
-    int orders = 0;
     for (auto& amp : whole.amps) {
         for (const auto& eq : equations) {
             if (eq.amplitude != amp.name) continue;
             if (eq.timescale != flow.timescale) {
                 out.note = amp.name + " moves first on T" + std::to_string(eq.timescale) + ", not on the flow's T" +
                            std::to_string(flow.timescale);
+                out.orders = 0;
                 return out;
             }
             amp.rhs = flow.internal(eq.rhs, publics).expand();
-            orders = std::max(orders, eq.orders);
+            out.orders = std::max(out.orders, eq.orders);
         }
     }
-    out.orders = orders;
+    out.flow = std::move(whole);
+    return out;
+}
+
+ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& d, const SlowFlow& flow, const WholeFlow& summed) {
+    ReconstitutedFlow out;
+    if (!flow.states.empty()) {
+        out.note = "the flow has real states (" + flow.state_names() + "), whose own orders are not reconstituted";
+        return out;
+    }
+    if (!summed.note.empty()) {
+        out.note = summed.note;
+        return out;
+    }
+    const SlowFlow& whole = summed.flow;
+    out.orders = summed.orders;
     out.flow = whole;
     out.flow.notes.clear();
     out.frame = find_rotating_frame(whole);
