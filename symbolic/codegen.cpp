@@ -382,24 +382,442 @@ GiNaC::lst allowed_symbols(const Model& m, const ex& time, const std::vector<GiN
     return l;
 }
 
-}  // namespace
+// What the sections of build_model share: the spec, its derivation, the real parts, the
+// slow symbols and the time scales T_k -> eps^k t.
+struct ModelParts {
+    const Spec& spec;
+    const Derivation& d;
+    GiNaC::realsymbol eps, t;
+    const RealParts& split;
+    const SlowSymbols& slow;
+    GiNaC::exmap to_state;                              // internal -> Cartesian state symbols
+    GiNaC::exmap scales;                                // T_k -> eps^k t
+    std::vector<std::pair<int, GiNaC::realsymbol>> T;  // (k, T_k)
+};
 
-Model build_model(const Spec& spec, const Derivation& d, const Options& options) {
+// The model's name, title and stamp.
+Model model_header(const Spec& spec, const Options& options) {
     Model m;
     m.name = identifier(spec.name);
     m.title = spec.title;
     m.spec_file = spec.file;
     if (!spec.text.empty()) m.spec_hash = hash_text(spec.text);  // stamps the descriptor
     m.quadrature_points = options.quadrature_points;
-    const GiNaC::realsymbol eps = spec.small();
-    const RealParts split(d, eps);
+    return m;
+}
+
+// The parameters of the code, the small parameter first.
+void add_parameters(const Spec& spec, Model& m) {
     m.parameter_names.push_back(spec.small_name);
-    m.parameters.push_back(eps);
+    m.parameters.push_back(spec.small());
     for (const auto& p : spec.parameters) {
         m.parameter_names.push_back(p);
         m.parameters.push_back(spec.symbols.at(p));
     }
+}
 
+// Full equations, first-order form.
+void add_full_flow(const Spec& spec, const GiNaC::realsymbol& t, Model& m) {
+    Flow f;
+    f.name = "full";
+    f.time_name = spec.time_name;
+    f.time = t;
+    f.description = "the equations of motion in first-order form, y = (q, dq/d" + spec.time_name + ", ...)";
+    // The physical equations also with normal modes: the modal ones are the engine's.
+    for (const auto& c : spec.physical_coordinates()) {
+        f.state_names.push_back(c.name);
+        f.state_names.push_back("diff(" + c.name + "," + spec.time_name + ")");
+        f.kinds.push_back(Kind::coordinate);
+        f.kinds.push_back(Kind::velocity);
+        f.state.push_back(spec.symbols.at(c.name));
+        f.state.push_back(spec.symbols.at(c.derivative_name));
+        f.rhs.push_back(spec.symbols.at(c.derivative_name));
+        f.rhs.push_back(c.rhs);
+    }
+    const auto allowed = allowed_symbols(m, t, f.state);
+    for (std::size_t i = 0; i < f.rhs.size(); ++i) check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/dt");
+    m.flows.push_back(std::move(f));
+}
+
+// Amplitude equations in the physical time: dA/dt = sum_k eps^k dA/dT_k (T_j = eps^j t).
+void add_slow_flow_in_t(const ModelParts& c, Model& m) {
+    const Spec& spec = c.spec;
+    const GiNaC::realsymbol& eps = c.eps;
+    const GiNaC::realsymbol& t = c.t;
+    const RealParts& split = c.split;
+    const SlowSymbols& slow = c.slow;
+    const GiNaC::exmap& to_state = c.to_state;
+    const GiNaC::exmap& scales = c.scales;
+    Flow f;
+    f.name = "slow";
+    f.time_name = spec.time_name;
+    f.time = t;
+    f.description = "the amplitude equations in real Cartesian form, dA/dt = sum_k eps^k dA/dT_k at T_k = eps^k t";
+    for (const auto& s : slow.amps()) {
+        ex total = 0;
+        for (const auto& [k, rhs] : s.rhs) total += pow(eps, k) * rhs;
+        total = total.subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
+        if (s.info->rotor) {
+            if (!s.state) {
+                m.rate_names.push_back(s.info->name);
+                m.rates.push_back(s.rate);
+                continue;
+            }
+            const auto [re, im] = split(total);
+            if (!im.is_zero()) throw EngineError("codegen: the equation of the rotor rate " + s.info->name + " is not real: " + to_string(total));
+            f.state_names.push_back(s.info->name);
+            f.kinds.push_back(Kind::rate);
+            f.state.push_back(s.re);
+            f.rhs.push_back(re);
+            continue;
+        }
+        const auto [re, im] = split(total);
+        f.state_names.push_back("Re(" + s.info->name + ")");
+        f.state_names.push_back("Im(" + s.info->name + ")");
+        f.kinds.push_back(Kind::amplitude_re);
+        f.kinds.push_back(Kind::amplitude_im);
+        f.state.push_back(s.re);
+        f.state.push_back(s.im);
+        f.rhs.push_back(re);
+        f.rhs.push_back(im);
+    }
+    const auto allowed = allowed_symbols(m, t, f.state);
+    for (std::size_t i = 0; i < f.rhs.size(); ++i) check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/dt");
+    for (const auto& r : m.rates) check_real_code(r, allowed_symbols(m, t, {}), "a rotor rate");
+    m.flows.push_back(std::move(f));
+}
+
+// Reconstruction: q = sum eps^p u_p, dq/dt = sum eps^p sum_k eps^k d u_p/dT_k (p + k up to
+// the last power of the expansion: higher terms would be incomplete).
+void add_reconstruction(const ModelParts& parts, Model& m) {
+    const Spec& spec = parts.spec;
+    const Derivation& d = parts.d;
+    const GiNaC::realsymbol& eps = parts.eps;
+    const GiNaC::realsymbol& t = parts.t;
+    const RealParts& split = parts.split;
+    const SlowSymbols& slow = parts.slow;
+    const GiNaC::exmap& to_state = parts.to_state;
+    const GiNaC::exmap& scales = parts.scales;
+    const auto& T = parts.T;
+    const Flow& full = m.flows[0];
+    const Flow& slow_flow_t = m.flows[1];
+    std::map<std::string, ex> unknowns;
+    for (const auto& [name, value] : d.leading_solutions) unknowns[name] = slow.internal(value);
+    for (const auto& c : d.corrections) unknowns[c.unknown] = slow.internal(c.value);
+    const auto allowed = allowed_symbols(m, t, slow_flow_t.state);
+    std::vector<ex> positions, velocities;  // of the spec's (the engine's) coordinates
+    for (const auto& c : spec.coordinates) {
+        // dq/dt to the order of the expansion: eps^(p+k) with p + k <= the last power.
+        const numeric last = c.expansion.empty() ? numeric(0) : c.expansion.back().power;
+        ex q = 0, v = 0;
+        for (const auto& term : c.expansion) {
+            auto it = unknowns.find(term.unknown);
+            if (it == unknowns.end()) {
+                m.notes.push_back("reconstruct: " + term.unknown + " is not solved by the derivation; taken as 0");
+                continue;
+            }
+            const ex& u = it->second;
+            ex du = 0;
+            for (const auto& [k, Tk] : T) {
+                if (term.power + k > last) continue;
+                ex dk = u.diff(Tk);
+                if (k > 0) dk += slow.chain(u, k);
+                du += pow(eps, k) * dk;
+            }
+            q += pow(eps, term.power) * u;
+            v += pow(eps, term.power) * du;
+        }
+        for (ex* e : {&q, &v}) {
+            const ex physical = e->subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
+            const auto [re, im] = split(physical);
+            if (!im.is_zero() && !im.normal().is_zero()) {
+                throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + to_string(physical));
+            }
+            check_real_code(re, allowed, "the reconstruction of " + c.name);
+            (e == &q ? positions : velocities).push_back(re);
+        }
+    }
+    // Normal modes: the full state is physical, q = Phi eta.
+    if (spec.normal_modes) {
+        positions = spec.normal_modes->to_physical(positions);
+        velocities = spec.normal_modes->to_physical(velocities);
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            positions[i] = positions[i].expand();
+            velocities[i] = velocities[i].expand();
+            check_real_code(positions[i], allowed, "the reconstruction of " + full.state_names[2 * i]);
+            check_real_code(velocities[i], allowed, "the reconstruction of " + full.state_names[2 * i + 1]);
+        }
+    }
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        m.reconstruct.push_back(positions[i]);
+        m.reconstruct.push_back(velocities[i]);
+    }
+}
+
+// Initial amplitudes from the leading order at t = 0: q = eps^p u0, dq/dt = eps^p du0/dT0.
+void add_initial_amplitudes(const ModelParts& parts, Model& m) {
+    const Spec& spec = parts.spec;
+    const Derivation& d = parts.d;
+    const GiNaC::realsymbol& eps = parts.eps;
+    const GiNaC::realsymbol& t = parts.t;
+    const RealParts& split = parts.split;
+    const SlowSymbols& slow = parts.slow;
+    const GiNaC::exmap& to_state = parts.to_state;
+    const auto& T = parts.T;
+    const Flow& full = m.flows[0];
+    const auto& T0 = T.front().second;
+    std::map<std::string, std::size_t> coordinate_index;
+    for (std::size_t i = 0; i < spec.coordinates.size(); ++i) coordinate_index[spec.coordinates[i].name] = i;
+    GiNaC::exmap at_zero;
+    for (const auto& [k, Tk] : T) at_zero[Tk] = 0;
+    const auto allowed = allowed_symbols(m, t, full.state);
+    // The spec's coordinates in the full state: with normal modes, the projection
+    // eta = Phi^-1 q of the physical state.
+    std::vector<ex> positions, velocities;
+    for (std::size_t i = 0; 2 * i + 1 < full.state.size(); ++i) {
+        positions.push_back(full.state[2 * i]);
+        velocities.push_back(full.state[2 * i + 1]);
+    }
+    if (spec.normal_modes) {
+        positions = spec.normal_modes->to_modal(positions);
+        velocities = spec.normal_modes->to_modal(velocities);
+    }
+    for (const auto& s : slow.amps()) {
+        if (!s.state) continue;
+        const std::size_t ci = coordinate_index.at(s.info->coordinate);
+        const Coordinate& c = spec.coordinates[ci];
+        numeric power = 0;
+        for (const auto& term : c.expansion) power = term.unknown == s.info->unknown ? term.power : power;
+        const ex u = slow.internal(d.leading_solutions.at(s.info->unknown));
+        const ex scale = pow(eps, power);
+        const ex q0 = (scale * u.subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
+        const ex v0 = (scale * u.diff(T0).subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
+        const ex q = positions.at(ci), v = velocities.at(ci);
+        GiNaC::lst eqs, unknowns;
+        // A slow phase's rate starts where the rotor's initial velocity puts it.
+        const RotorRate* start = nullptr;
+        for (const auto& r : d.rotor_rates) start = r.amplitude == s.info->name + "(0)" ? &r : start;
+        if (s.info->rotor && start) {
+            m.initial_amplitudes.push_back(start->expansion);
+            continue;
+        }
+        if (s.info->rotor && !v0.has(s.re)) {
+            // A slow phase: X0 = r0*T0 + value + phase, fixed by the position.
+            eqs.append(split(q0).first == q);
+            unknowns.append(s.re);
+        } else if (s.info->rotor) {
+            eqs.append(split(v0).first == v);
+            unknowns.append(s.re);
+        } else {
+            eqs.append(split(q0).first == q);
+            eqs.append(split(v0).first == v);
+            unknowns.append(s.re);
+            unknowns.append(s.im);
+        }
+        ex sol;
+        try {
+            sol = GiNaC::lsolve(eqs, unknowns);
+        } catch (const std::exception& e) {
+            throw EngineError("codegen: cannot invert the leading order of " + c.name + " at t = 0: " + e.what());
+        }
+        if (sol.nops() != unknowns.nops()) throw EngineError("codegen: the leading order of " + c.name + " does not fix " + s.info->name + " at t = 0");
+        for (std::size_t i = 0; i < sol.nops(); ++i) {
+            const ex value = sol.op(i).rhs().expand();
+            check_real_code(value, allowed, "the initial value of " + s.info->name);
+            m.initial_amplitudes.push_back(value);
+        }
+    }
+}
+
+// Energy of a conservative system: q'' = f(q) with a symmetric Jacobian.
+void add_energy(const Spec& spec, const GiNaC::realsymbol& t, Model& m) {
+    const Flow& full = m.flows[0];
+    std::vector<ex> f;
+    std::vector<ex> q;
+    bool conservative = true;
+    std::string why;
+    for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) {
+        f.push_back(full.rhs[2 * i + 1]);
+        q.push_back(full.state[2 * i]);
+        if (f.back().has(t)) conservative = false, why = "explicit time dependence";
+        for (const auto& c : spec.physical_coordinates()) {
+            if (f.back().has(spec.symbols.at(c.derivative_name))) conservative = false, why = "velocity dependence";
+        }
+    }
+    for (std::size_t i = 0; conservative && i < f.size(); ++i) {
+        for (std::size_t j = i + 1; conservative && j < f.size(); ++j) {
+            const ex asym = (f[i].diff(GiNaC::ex_to<GiNaC::symbol>(q[j])) - f[j].diff(GiNaC::ex_to<GiNaC::symbol>(q[i]))).expand();
+            if (!asym.is_zero() && !asym.normal().is_zero()) conservative = false, why = "the force is not a gradient";
+        }
+    }
+    if (conservative) {
+        m.force = f;
+        m.potential = closed_form_potential(f, q);
+        // Real code only: a potential left with complex exponentials (arguments not known
+        // to be real) goes to the quadrature.
+        const auto has_complex = [](const ex& e) {
+            for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+                if (GiNaC::is_a<GiNaC::numeric>(*it) && !GiNaC::ex_to<GiNaC::numeric>(*it).is_real()) return true;
+            }
+            return false;
+        };
+        if (m.potential && has_complex(*m.potential)) m.potential.reset();
+        if (!m.potential) m.notes.push_back("energy: no closed-form potential found, V(q) by Gauss-Legendre quadrature of the force");
+    } else {
+        m.notes.push_back("no energy: " + why);
+    }
+}
+
+// A flow of the analysis' forms, left out with a note when an equation is no real code.
+void add_checked_flow(Model& m, Flow f) {
+    const auto allowed = allowed_symbols(m, f.time, f.state);
+    for (std::size_t i = 0; i < f.rhs.size(); ++i) {
+        try {
+            check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/d" + f.time_name);
+        } catch (const EngineError& e) {
+            m.notes.push_back(f.name + " left out: " + e.what());
+            return;
+        }
+    }
+    m.flows.push_back(std::move(f));
+}
+
+// The slow flow in the frame that makes it autonomous, in real Cartesian form (none without one).
+void add_slow_autonomous(const SlowFlow& flow, const SlowFlow& autonomous, const std::string& frame_text, const RealParts& split, Model& m) {
+    const std::string Tname = GiNaC::ex_to<GiNaC::symbol>(flow.T).get_name();
+    bool is_autonomous = true;
+    for (const auto& a : autonomous.amps) is_autonomous = is_autonomous && !a.rhs.has(flow.T);
+    if (!is_autonomous) {
+        m.notes.push_back("no rotating frame makes the flow on " + Tname + " autonomous: no slow_autonomous");
+        return;
+    }
+    Flow f;
+    f.name = "slow_autonomous";
+    f.time_name = Tname;
+    f.time = flow.T;
+    f.description = "d/d" + Tname + " of the amplitudes, real Cartesian form" +
+                    (frame_text.empty() ? std::string(" (autonomous as derived)") : " in the rotating frame " + frame_text);
+    GiNaC::exmap cart;
+    for (const auto& a : autonomous.amps) {
+        const GiNaC::realsymbol re("Re(" + a.name + ")"), im("Im(" + a.name + ")");
+        f.state_names.push_back("Re(" + a.name + ")");
+        f.state_names.push_back("Im(" + a.name + ")");
+        f.kinds.push_back(Kind::amplitude_re);
+        f.kinds.push_back(Kind::amplitude_im);
+        f.state.push_back(re);
+        f.state.push_back(im);
+        cart[a.a] = re + GiNaC::I * im;
+        cart[a.ab] = re - GiNaC::I * im;
+    }
+    for (const auto& a : autonomous.amps) {
+        const auto [fr, fi] = split(a.rhs.subs(cart, GiNaC::subs_options::no_pattern));
+        f.rhs.push_back(fr);
+        f.rhs.push_back(fi);
+    }
+    add_checked_flow(m, std::move(f));
+}
+
+void add_slow_polar(const SlowFlow& flow, const PolarForm& polar, const std::string& frame_text, Model& m) {
+    const std::string Tname = GiNaC::ex_to<GiNaC::symbol>(flow.T).get_name();
+    Flow f;
+    f.name = "slow_polar";
+    f.time_name = Tname;
+    f.time = flow.T;
+    f.description = "polar form A = R*exp(I*phi) of the amplitude equations on " + Tname +
+                    (frame_text.empty() ? std::string() : " in the rotating frame " + frame_text);
+    for (std::size_t j = 0; j < polar.radius.size(); ++j) {
+        f.state_names.push_back(polar.radius[j].get_name());
+        f.state_names.push_back(polar.phase[j].get_name());
+        f.kinds.push_back(Kind::radius);
+        f.kinds.push_back(Kind::angle);
+        f.state.push_back(polar.radius[j]);
+        f.state.push_back(polar.phase[j]);
+    }
+    for (const auto& eq : polar.equations) f.rhs.push_back(eq.rhs);
+    add_checked_flow(m, std::move(f));
+}
+
+// The radii and the reduced phase, and on the invariant N the share chi (when the phases reduce).
+void add_slow_reduced(const SlowFlow& flow, const SlowFlow& autonomous, const PolarForm& polar, Model& m) {
+    const ReducedForm reduced = reduce_phases(autonomous, polar);
+    if (!reduced.found) return;
+    const std::string Tname = GiNaC::ex_to<GiNaC::symbol>(flow.T).get_name();
+    std::string theta = "theta = ";
+    for (std::size_t j = 0; j < reduced.theta_coefficients.size(); ++j) {
+        const int c = reduced.theta_coefficients[j];
+        if (c == 0) continue;
+        theta += (c < 0 ? "-" : (theta.back() == ' ' ? "" : "+")) + (std::abs(c) == 1 ? "" : std::to_string(std::abs(c)) + "*") +
+                 polar.phase[j].get_name();
+    }
+    Flow f;
+    f.name = "slow_reduced";
+    f.time_name = Tname;
+    f.time = flow.T;
+    f.description = "radii and the reduced phase " + theta + " on " + Tname;
+    for (const auto& eq : reduced.equations) {
+        f.state_names.push_back(eq.variable);
+        f.kinds.push_back(eq.symbol.is_equal(reduced.theta) ? Kind::angle : Kind::radius);
+        f.state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(eq.symbol));
+        f.rhs.push_back(eq.rhs);
+    }
+    add_checked_flow(m, std::move(f));
+    if (!reduced.has_chi) return;
+    Flow g;
+    g.name = "slow_chi";
+    g.time_name = Tname;
+    g.time = flow.T;
+    g.description = "chi = (share of the second amplitude in the conserved N) and " + theta + " on " + Tname + "; N constant";
+    for (const auto& eq : reduced.chi_equations) {
+        g.state_names.push_back(eq.variable);
+        g.kinds.push_back(eq.symbol.is_equal(reduced.theta) ? Kind::angle : Kind::fraction);
+        g.state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(eq.symbol));
+        g.rhs.push_back(eq.rhs);
+    }
+    g.state_names.push_back("N");
+    g.kinds.push_back(Kind::norm);
+    g.state.push_back(reduced.norm);
+    g.rhs.push_back(0);
+    add_checked_flow(m, std::move(g));
+}
+
+// The analysis' forms, in the slow time of the flow: Cartesian in the rotating frame, polar, reduced.
+void add_analysis_flows(const ModelParts& parts, Model& m) {
+    const SlowFlow flow = slow_flow(parts.d);
+    m.slow_timescale = flow.timescale;
+    if (flow.amps.empty()) {
+        m.notes.push_back("no oscillator amplitude: no polar form");
+        return;
+    }
+    const RotatingFrame frame = find_rotating_frame(flow);
+    SlowFlow autonomous = (frame.needed && frame.found) ? apply_frame(flow, frame) : flow;
+    // Constant rotor rates by their value.
+    GiNaC::exmap rates;
+    for (const auto& s : parts.slow.amps()) {
+        if (s.info->rotor && !s.state) rates[s.a] = s.rate;
+    }
+    for (auto& a : autonomous.amps) a.rhs = a.rhs.subs(rates, GiNaC::subs_options::no_pattern);
+    std::string frame_text;
+    if (frame.needed && frame.found) {
+        for (std::size_t j = 0; j < flow.amps.size(); ++j) {
+            if (frame.omega[j].is_zero()) continue;
+            frame_text += (frame_text.empty() ? "" : ", ") + flow.amps[j].name + " = " + frame.new_names[j] + "*" +
+                          to_string(exp(GiNaC::I * frame.omega[j] * flow.T));
+        }
+    }
+    add_slow_autonomous(flow, autonomous, frame_text, parts.split, m);
+    const PolarForm polar = polar_form(autonomous);
+    add_slow_polar(flow, polar, frame_text, m);
+    add_slow_reduced(flow, autonomous, polar, m);
+    for (const auto& note : flow.notes) m.notes.push_back(note);
+}
+
+}  // namespace
+
+Model build_model(const Spec& spec, const Derivation& d, const Options& options) {
+    Model m = model_header(spec, options);
+    const GiNaC::realsymbol eps = spec.small();
+    const RealParts split(d, eps);
+    add_parameters(spec, m);
     // The time scales: T_k -> eps^k t.
     const GiNaC::realsymbol t = spec.time();
     GiNaC::exmap scales;
@@ -409,361 +827,14 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
         T.emplace_back(spec.timescales[i], Tk);
         scales[Tk] = pow(eps, spec.timescales[i]) * t;
     }
-
-    // Full equations, first-order form.
-    {
-        Flow f;
-        f.name = "full";
-        f.time_name = spec.time_name;
-        f.time = t;
-        f.description = "the equations of motion in first-order form, y = (q, dq/d" + spec.time_name + ", ...)";
-        // The physical equations also with normal modes: the modal ones are the engine's.
-        for (const auto& c : spec.physical_coordinates()) {
-            f.state_names.push_back(c.name);
-            f.state_names.push_back("diff(" + c.name + "," + spec.time_name + ")");
-            f.kinds.push_back(Kind::coordinate);
-            f.kinds.push_back(Kind::velocity);
-            f.state.push_back(spec.symbols.at(c.name));
-            f.state.push_back(spec.symbols.at(c.derivative_name));
-            f.rhs.push_back(spec.symbols.at(c.derivative_name));
-            f.rhs.push_back(c.rhs);
-        }
-        const auto allowed = allowed_symbols(m, t, f.state);
-        for (std::size_t i = 0; i < f.rhs.size(); ++i) check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/dt");
-        m.flows.push_back(std::move(f));
-    }
-
-    // Amplitude equations in the physical time: dA/dt = sum_k eps^k dA/dT_k (T_j = eps^j t).
+    add_full_flow(spec, t, m);
     const SlowSymbols slow(d);
-    const GiNaC::exmap to_state = slow.to_state();
-    {
-        Flow f;
-        f.name = "slow";
-        f.time_name = spec.time_name;
-        f.time = t;
-        f.description = "the amplitude equations in real Cartesian form, dA/dt = sum_k eps^k dA/dT_k at T_k = eps^k t";
-        for (const auto& s : slow.amps()) {
-            ex total = 0;
-            for (const auto& [k, rhs] : s.rhs) total += pow(eps, k) * rhs;
-            total = total.subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
-            if (s.info->rotor) {
-                if (!s.state) {
-                    m.rate_names.push_back(s.info->name);
-                    m.rates.push_back(s.rate);
-                    continue;
-                }
-                const auto [re, im] = split(total);
-                if (!im.is_zero()) throw EngineError("codegen: the equation of the rotor rate " + s.info->name + " is not real: " + to_string(total));
-                f.state_names.push_back(s.info->name);
-                f.kinds.push_back(Kind::rate);
-                f.state.push_back(s.re);
-                f.rhs.push_back(re);
-                continue;
-            }
-            const auto [re, im] = split(total);
-            f.state_names.push_back("Re(" + s.info->name + ")");
-            f.state_names.push_back("Im(" + s.info->name + ")");
-            f.kinds.push_back(Kind::amplitude_re);
-            f.kinds.push_back(Kind::amplitude_im);
-            f.state.push_back(s.re);
-            f.state.push_back(s.im);
-            f.rhs.push_back(re);
-            f.rhs.push_back(im);
-        }
-        const auto allowed = allowed_symbols(m, t, f.state);
-        for (std::size_t i = 0; i < f.rhs.size(); ++i) check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/dt");
-        for (const auto& r : m.rates) check_real_code(r, allowed_symbols(m, t, {}), "a rotor rate");
-        m.flows.push_back(std::move(f));
-    }
-    const Flow& full = m.flows[0];
-    const Flow& slow_flow_t = m.flows[1];
-
-    // Reconstruction: q = sum eps^p u_p, dq/dt = sum eps^p sum_k eps^k d u_p/dT_k (p + k up to
-    // the last power of the expansion: higher terms would be incomplete).
-    {
-        std::map<std::string, ex> unknowns;
-        for (const auto& [name, value] : d.leading_solutions) unknowns[name] = slow.internal(value);
-        for (const auto& c : d.corrections) unknowns[c.unknown] = slow.internal(c.value);
-        const auto allowed = allowed_symbols(m, t, slow_flow_t.state);
-        std::vector<ex> positions, velocities;  // of the spec's (the engine's) coordinates
-        for (const auto& c : spec.coordinates) {
-            // dq/dt to the order of the expansion: eps^(p+k) with p + k <= the last power.
-            const numeric last = c.expansion.empty() ? numeric(0) : c.expansion.back().power;
-            ex q = 0, v = 0;
-            for (const auto& term : c.expansion) {
-                auto it = unknowns.find(term.unknown);
-                if (it == unknowns.end()) {
-                    m.notes.push_back("reconstruct: " + term.unknown + " is not solved by the derivation; taken as 0");
-                    continue;
-                }
-                const ex& u = it->second;
-                ex du = 0;
-                for (const auto& [k, Tk] : T) {
-                    if (term.power + k > last) continue;
-                    ex dk = u.diff(Tk);
-                    if (k > 0) dk += slow.chain(u, k);
-                    du += pow(eps, k) * dk;
-                }
-                q += pow(eps, term.power) * u;
-                v += pow(eps, term.power) * du;
-            }
-            for (ex* e : {&q, &v}) {
-                const ex physical = e->subs(scales, GiNaC::subs_options::no_pattern).subs(to_state, GiNaC::subs_options::no_pattern);
-                const auto [re, im] = split(physical);
-                if (!im.is_zero() && !im.normal().is_zero()) {
-                    throw EngineError("codegen: the reconstruction of " + c.name + " is not real: " + to_string(physical));
-                }
-                check_real_code(re, allowed, "the reconstruction of " + c.name);
-                (e == &q ? positions : velocities).push_back(re);
-            }
-        }
-        // Normal modes: the full state is physical, q = Phi eta.
-        if (spec.normal_modes) {
-            positions = spec.normal_modes->to_physical(positions);
-            velocities = spec.normal_modes->to_physical(velocities);
-            for (std::size_t i = 0; i < positions.size(); ++i) {
-                positions[i] = positions[i].expand();
-                velocities[i] = velocities[i].expand();
-                check_real_code(positions[i], allowed, "the reconstruction of " + full.state_names[2 * i]);
-                check_real_code(velocities[i], allowed, "the reconstruction of " + full.state_names[2 * i + 1]);
-            }
-        }
-        for (std::size_t i = 0; i < positions.size(); ++i) {
-            m.reconstruct.push_back(positions[i]);
-            m.reconstruct.push_back(velocities[i]);
-        }
-    }
-
-    // Initial amplitudes from the leading order at t = 0: q = eps^p u0, dq/dt = eps^p du0/dT0.
-    {
-        const auto& T0 = T.front().second;
-        std::map<std::string, std::size_t> coordinate_index;
-        for (std::size_t i = 0; i < spec.coordinates.size(); ++i) coordinate_index[spec.coordinates[i].name] = i;
-        GiNaC::exmap at_zero;
-        for (const auto& [k, Tk] : T) at_zero[Tk] = 0;
-        const auto allowed = allowed_symbols(m, t, full.state);
-        // The spec's coordinates in the full state: with normal modes, the projection
-        // eta = Phi^-1 q of the physical state.
-        std::vector<ex> positions, velocities;
-        for (std::size_t i = 0; 2 * i + 1 < full.state.size(); ++i) {
-            positions.push_back(full.state[2 * i]);
-            velocities.push_back(full.state[2 * i + 1]);
-        }
-        if (spec.normal_modes) {
-            positions = spec.normal_modes->to_modal(positions);
-            velocities = spec.normal_modes->to_modal(velocities);
-        }
-        for (const auto& s : slow.amps()) {
-            if (!s.state) continue;
-            const std::size_t ci = coordinate_index.at(s.info->coordinate);
-            const Coordinate& c = spec.coordinates[ci];
-            numeric power = 0;
-            for (const auto& term : c.expansion) power = term.unknown == s.info->unknown ? term.power : power;
-            const ex u = slow.internal(d.leading_solutions.at(s.info->unknown));
-            const ex scale = pow(eps, power);
-            const ex q0 = (scale * u.subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
-            const ex v0 = (scale * u.diff(T0).subs(at_zero, GiNaC::subs_options::no_pattern)).subs(to_state, GiNaC::subs_options::no_pattern);
-            const ex q = positions.at(ci), v = velocities.at(ci);
-            GiNaC::lst eqs, unknowns;
-            // A slow phase's rate starts where the rotor's initial velocity puts it.
-            const RotorRate* start = nullptr;
-            for (const auto& r : d.rotor_rates) start = r.amplitude == s.info->name + "(0)" ? &r : start;
-            if (s.info->rotor && start) {
-                m.initial_amplitudes.push_back(start->expansion);
-                continue;
-            }
-            if (s.info->rotor && !v0.has(s.re)) {
-                // A slow phase: X0 = r0*T0 + value + phase, fixed by the position.
-                eqs.append(split(q0).first == q);
-                unknowns.append(s.re);
-            } else if (s.info->rotor) {
-                eqs.append(split(v0).first == v);
-                unknowns.append(s.re);
-            } else {
-                eqs.append(split(q0).first == q);
-                eqs.append(split(v0).first == v);
-                unknowns.append(s.re);
-                unknowns.append(s.im);
-            }
-            ex sol;
-            try {
-                sol = GiNaC::lsolve(eqs, unknowns);
-            } catch (const std::exception& e) {
-                throw EngineError("codegen: cannot invert the leading order of " + c.name + " at t = 0: " + e.what());
-            }
-            if (sol.nops() != unknowns.nops()) throw EngineError("codegen: the leading order of " + c.name + " does not fix " + s.info->name + " at t = 0");
-            for (std::size_t i = 0; i < sol.nops(); ++i) {
-                const ex value = sol.op(i).rhs().expand();
-                check_real_code(value, allowed, "the initial value of " + s.info->name);
-                m.initial_amplitudes.push_back(value);
-            }
-        }
-    }
-
-    // Energy of a conservative system: q'' = f(q) with a symmetric Jacobian.
-    {
-        std::vector<ex> f;
-        std::vector<ex> q;
-        bool conservative = true;
-        std::string why;
-        for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) {
-            f.push_back(full.rhs[2 * i + 1]);
-            q.push_back(full.state[2 * i]);
-            if (f.back().has(t)) conservative = false, why = "explicit time dependence";
-            for (const auto& c : spec.physical_coordinates()) {
-                if (f.back().has(spec.symbols.at(c.derivative_name))) conservative = false, why = "velocity dependence";
-            }
-        }
-        for (std::size_t i = 0; conservative && i < f.size(); ++i) {
-            for (std::size_t j = i + 1; conservative && j < f.size(); ++j) {
-                const ex asym = (f[i].diff(GiNaC::ex_to<GiNaC::symbol>(q[j])) - f[j].diff(GiNaC::ex_to<GiNaC::symbol>(q[i]))).expand();
-                if (!asym.is_zero() && !asym.normal().is_zero()) conservative = false, why = "the force is not a gradient";
-            }
-        }
-        if (conservative) {
-            m.force = f;
-            m.potential = closed_form_potential(f, q);
-            // Real code only: a potential left with complex exponentials (arguments not known
-            // to be real) goes to the quadrature.
-            const auto has_complex = [](const ex& e) {
-                for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
-                    if (GiNaC::is_a<GiNaC::numeric>(*it) && !GiNaC::ex_to<GiNaC::numeric>(*it).is_real()) return true;
-                }
-                return false;
-            };
-            if (m.potential && has_complex(*m.potential)) m.potential.reset();
-            if (!m.potential) m.notes.push_back("energy: no closed-form potential found, V(q) by Gauss-Legendre quadrature of the force");
-        } else {
-            m.notes.push_back("no energy: " + why);
-        }
-    }
-
-    // The analysis' forms, in the slow time of the flow.
-    const SlowFlow flow = slow_flow(d);
-    m.slow_timescale = flow.timescale;
-    if (flow.amps.empty()) {
-        m.notes.push_back("no oscillator amplitude: no polar form");
-        return m;
-    }
-    const RotatingFrame frame = find_rotating_frame(flow);
-    SlowFlow autonomous = (frame.needed && frame.found) ? apply_frame(flow, frame) : flow;
-    // Constant rotor rates by their value.
-    GiNaC::exmap rates;
-    for (const auto& s : slow.amps()) {
-        if (s.info->rotor && !s.state) rates[s.a] = s.rate;
-    }
-    for (auto& a : autonomous.amps) a.rhs = a.rhs.subs(rates, GiNaC::subs_options::no_pattern);
-    const std::string Tname = GiNaC::ex_to<GiNaC::symbol>(flow.T).get_name();
-    std::string frame_text;
-    if (frame.needed && frame.found) {
-        for (std::size_t j = 0; j < flow.amps.size(); ++j) {
-            if (frame.omega[j].is_zero()) continue;
-            frame_text += (frame_text.empty() ? "" : ", ") + flow.amps[j].name + " = " + frame.new_names[j] + "*" +
-                          to_string(exp(GiNaC::I * frame.omega[j] * flow.T));
-        }
-    }
-    auto add_flow = [&](Flow f) {
-        const auto allowed = allowed_symbols(m, f.time, f.state);
-        for (std::size_t i = 0; i < f.rhs.size(); ++i) {
-            try {
-                check_real_code(f.rhs[i], allowed, "d" + f.state_names[i] + "/d" + f.time_name);
-            } catch (const EngineError& e) {
-                m.notes.push_back(f.name + " left out: " + e.what());
-                return;
-            }
-        }
-        m.flows.push_back(std::move(f));
-    };
-    bool is_autonomous = true;
-    for (const auto& a : autonomous.amps) is_autonomous = is_autonomous && !a.rhs.has(flow.T);
-    if (is_autonomous) {
-        Flow f;
-        f.name = "slow_autonomous";
-        f.time_name = Tname;
-        f.time = flow.T;
-        f.description = "d/d" + Tname + " of the amplitudes, real Cartesian form" +
-                        (frame_text.empty() ? std::string(" (autonomous as derived)") : " in the rotating frame " + frame_text);
-        GiNaC::exmap cart;
-        for (const auto& a : autonomous.amps) {
-            const GiNaC::realsymbol re("Re(" + a.name + ")"), im("Im(" + a.name + ")");
-            f.state_names.push_back("Re(" + a.name + ")");
-            f.state_names.push_back("Im(" + a.name + ")");
-            f.kinds.push_back(Kind::amplitude_re);
-            f.kinds.push_back(Kind::amplitude_im);
-            f.state.push_back(re);
-            f.state.push_back(im);
-            cart[a.a] = re + GiNaC::I * im;
-            cart[a.ab] = re - GiNaC::I * im;
-        }
-        for (const auto& a : autonomous.amps) {
-            const auto [fr, fi] = split(a.rhs.subs(cart, GiNaC::subs_options::no_pattern));
-            f.rhs.push_back(fr);
-            f.rhs.push_back(fi);
-        }
-        add_flow(std::move(f));
-    } else {
-        m.notes.push_back("no rotating frame makes the flow on " + Tname + " autonomous: no slow_autonomous");
-    }
-    const PolarForm polar = polar_form(autonomous);
-    {
-        Flow f;
-        f.name = "slow_polar";
-        f.time_name = Tname;
-        f.time = flow.T;
-        f.description = "polar form A = R*exp(I*phi) of the amplitude equations on " + Tname +
-                        (frame_text.empty() ? std::string() : " in the rotating frame " + frame_text);
-        for (std::size_t j = 0; j < polar.radius.size(); ++j) {
-            f.state_names.push_back(polar.radius[j].get_name());
-            f.state_names.push_back(polar.phase[j].get_name());
-            f.kinds.push_back(Kind::radius);
-            f.kinds.push_back(Kind::angle);
-            f.state.push_back(polar.radius[j]);
-            f.state.push_back(polar.phase[j]);
-        }
-        for (const auto& eq : polar.equations) f.rhs.push_back(eq.rhs);
-        add_flow(std::move(f));
-    }
-    const ReducedForm reduced = reduce_phases(autonomous, polar);
-    if (reduced.found) {
-        std::string theta = "theta = ";
-        for (std::size_t j = 0; j < reduced.theta_coefficients.size(); ++j) {
-            const int c = reduced.theta_coefficients[j];
-            if (c == 0) continue;
-            theta += (c < 0 ? "-" : (theta.back() == ' ' ? "" : "+")) + (std::abs(c) == 1 ? "" : std::to_string(std::abs(c)) + "*") +
-                     polar.phase[j].get_name();
-        }
-        Flow f;
-        f.name = "slow_reduced";
-        f.time_name = Tname;
-        f.time = flow.T;
-        f.description = "radii and the reduced phase " + theta + " on " + Tname;
-        for (const auto& eq : reduced.equations) {
-            f.state_names.push_back(eq.variable);
-            f.kinds.push_back(eq.symbol.is_equal(reduced.theta) ? Kind::angle : Kind::radius);
-            f.state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(eq.symbol));
-            f.rhs.push_back(eq.rhs);
-        }
-        add_flow(std::move(f));
-        if (reduced.has_chi) {
-            Flow g;
-            g.name = "slow_chi";
-            g.time_name = Tname;
-            g.time = flow.T;
-            g.description = "chi = (share of the second amplitude in the conserved N) and " + theta + " on " + Tname + "; N constant";
-            for (const auto& eq : reduced.chi_equations) {
-                g.state_names.push_back(eq.variable);
-                g.kinds.push_back(eq.symbol.is_equal(reduced.theta) ? Kind::angle : Kind::fraction);
-                g.state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(eq.symbol));
-                g.rhs.push_back(eq.rhs);
-            }
-            g.state_names.push_back("N");
-            g.kinds.push_back(Kind::norm);
-            g.state.push_back(reduced.norm);
-            g.rhs.push_back(0);
-            add_flow(std::move(g));
-        }
-    }
-    for (const auto& note : flow.notes) m.notes.push_back(note);
+    const ModelParts parts{spec, d, eps, t, split, slow, slow.to_state(), scales, T};
+    add_slow_flow_in_t(parts, m);
+    add_reconstruction(parts, m);
+    add_initial_amplitudes(parts, m);
+    add_energy(spec, t, m);
+    add_analysis_flows(parts, m);
     return m;
 }
 
