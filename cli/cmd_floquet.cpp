@@ -1,9 +1,9 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
-//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR`: parses, runs study/floquet.h, prints a summary.
+//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR`: parses, runs study/floquet_chart.h, prints a summary.
 #include "cli/commands.h"
 #include "cli/options.h"
 
-#include "study/floquet.h"
+#include "study/floquet_chart.h"
 
 #include <CLI/CLI.hpp>
 

@@ -16,7 +16,7 @@
 #include "symbolic/analysis_printers.h"
 #include "symbolic/ginac_util.h"
 #include "symbolic/multiple_scales.h"
-#include "study/floquet.h"
+#include "study/floquet_chart.h"
 #include "study/response.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "study/floquet.h"
+#include "study/floquet_chart.h"
 
 #include "symbolic/frequencies.h"
 
