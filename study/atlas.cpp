@@ -1,4 +1,5 @@
 #include "study/atlas.h"
+#include "study/numbers.h"
 
 #include "io/output_file.h"
 #include "numeric/certify.h"
@@ -178,7 +179,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
             o.single_eps = true;
             o.eps_where = {eps_x ? "--x" : eps_y ? "--y" : "--eps", 0, 0};
             o.tolerance = r.tolerance;
-            for (const auto& [name, value] : set) o.parameters[name] = option_value(value, spec, eps, "--set " + name);
+            for (const auto& [name, value] : set) o.parameters[name] = study.at(eps).option_value(value, "--set " + name);
             if (!eps_x) o.parameters[r.x.name] = xs[i];
             if (!eps_y) o.parameters[r.y.name] = ys[j];
             o.initial = r.initial;

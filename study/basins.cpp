@@ -2,6 +2,7 @@
 #include "numeric/figures_internal.h"
 #include "numeric/generated_integrate.h"
 #include "study/atlas.h"
+#include "study/numbers.h"
 #include "study/map_common.h"
 #include "study/response.h"
 #include "study/simulation.h"
@@ -209,10 +210,11 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     double eps = r.eps.value_or(spec.certify && !spec.certify->eps.empty() ? spec.certify->eps.front() : 0.1);
     if (!std::isfinite(eps) || !(eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
     // The parameters: certify's, --set over them.
+    const StudyNumbers numbers_at = study.at(eps);
     std::map<std::string, double> values;
     if (spec.certify)
-        for (const auto& [name, value] : spec.certify->parameters) values[name] = certify_value(value, spec, eps, "certify.parameters." + name);
-    for (const auto& [name, value] : map_detail::set_values(spec, r.set, {})) values[name] = option_value(value, spec, eps, "--set " + name);
+        for (const auto& [name, value] : spec.certify->parameters) values[name] = numbers_at.value(value, "the parameter " + name);
+    for (const auto& [name, value] : map_detail::set_values(spec, r.set, {})) values[name] = numbers_at.option_value(value, "--set " + name);
     for (const auto& name : spec.parameters)
         if (values.count(name) == 0) throw InputError({"--set", 0, 0}, "no value for the parameter '" + name + "': give --set " + name + "=V");
     GiNaC::exmap numbers{{spec.small(), eps}};
@@ -275,7 +277,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     in.omega = w + std::pow(eps, k) * frame;
     if (!(in.omega > 0)) throw InputError({spec.file, 0, 0}, "basins: the frequency of the rotating frame is not positive at these parameters");
     in.max_time = 400 / std::pow(eps, k);
-    const std::vector<double> base = initial_state(spec, eps, r.initial, 0.0);
+    const std::vector<double> base = numbers_at.initial_state(r.initial, 0.0);
     std::vector<double> start(in.full->dimension(), 0.0);
     for (std::size_t i = 0; i < coords.size(); ++i) {
         start[index_of(coords[i].name)] = base[2 * i];

@@ -2,6 +2,7 @@
 
 #include "io/digest.h"
 #include "parallel/cluster.h"
+#include "study/numbers.h"
 #include "study/simulation.h"
 #include "symbolic/codegen.h"
 #include "symbolic/frequencies.h"
@@ -17,21 +18,6 @@
 namespace secular {
 
 namespace {
-
-double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::string& what) {
-    const GiNaC::ex v = GiNaC::evalf(e.subs(spec.small() == eps));
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        throw InputError(spec.certify->where, what + " does not evaluate to a real number: " + to_string(e));
-    }
-    const double x = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-    // 1e309 or 1e308*10 is a CLN float but no double: the integrator would fail at t = 0.
-    if (!std::isfinite(x)) {
-        std::ostringstream os;
-        os << what << " is " << to_string(v) << " at eps = " << eps << ", beyond the range of a double";
-        throw InputError(spec.certify->where, os.str());
-    }
-    return x;
-}
 
 std::string format_number(double x) {
     std::ostringstream os;
@@ -141,46 +127,47 @@ void check_certify_tolerance(double tolerance, const SourceLocation& where) {
 
 namespace {
 
-// The parameter array of `sys` (eps, then the spec's parameters in its order) at eps: the
-// certify section's values, with `over` (numbers) over them.
-std::vector<double> parameters_of(const Spec& spec, const generated::GeneratedSystem& sys, double eps, const std::map<std::string, double>& over = {}) {
-    if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no parameter values");
-    const auto& certify = *spec.certify;
-    std::vector<double> p;
-    for (std::size_t i = 0; i < sys.parameters.size(); ++i) {
-        const std::string name(sys.parameters[i]);
-        if (i == 0) {
-            p.push_back(eps);
-            continue;
+// The frequency of each amplitude at every eps (StudyNumbers::frequencies), the same at all of
+// them: parameters in a frequency must not depend on eps, one demodulation frequency serves
+// every run. The values at the last eps; InputError at the certify section where one moves.
+std::vector<double> frequencies_free_of_eps(const Study& study, const std::vector<double>& eps, const std::map<std::string, double>& over) {
+    const Spec& spec = study.spec();
+    const Derivation& d = study.derivation();
+    std::vector<double> frequencies;
+    for (const double e : eps) {
+        const std::vector<double> here = study.at(e).frequencies(over);
+        for (std::size_t a = 0; a < here.size() && !frequencies.empty(); ++a) {
+            if (std::abs(here[a] - frequencies[a]) > 1e-12 * std::abs(frequencies[a]))
+                throw InputError(spec.certify->where, "the frequency " + to_string(amplitude_frequency(spec, d.amplitudes[a])) + " of " + d.amplitudes[a].name +
+                                                          " changes with eps through the certify parameters; give its parameters values free of eps");
         }
-        if (const auto o = over.find(name); o != over.end()) {
-            p.push_back(o->second);
-            continue;
-        }
-        auto it = certify.parameters.find(name);
-        if (it == certify.parameters.end()) throw InputError(certify.where, "no value for the parameter " + name);
-        p.push_back(evaluate(it->second, spec, eps, "the parameter " + name));
+        frequencies = here;
     }
-    return p;
+    return frequencies;
+}
+
+// The code of stated amplitude equations (`stated_spec`: the spec under the text that keys its
+// cache folder and stamps its code), generated and compiled as the study's is.
+numeric::CompiledSystem compile_stated(const Study& study, const StatedEquations& stated, const Spec& stated_spec) {
+    // Built now, so that stated equations the generator cannot print as real code are the
+    // file's error (exit 2), not an engine failure at compile time.
+    std::optional<codegen::Model> model;
+    try {
+        model = codegen::build_model(stated_spec, stated.derivation);
+    } catch (const EngineError& e) {
+        throw InputError(stated.where, std::string("the stated amplitude equations cannot be generated as code: ") + e.what());
+    }
+    std::optional<numeric::CompiledSystem> code;
+    const auto load = [&] { code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile); };
+    // Under MPI compiled once, as Study::compiled_once() does.
+    if (const parallel::Cluster* cluster = study.options().cluster; cluster != nullptr && cluster->size() > 1)
+        cluster->root_first(load, io::sha256_hex(stated_spec.text));
+    else
+        load();
+    return std::move(*code);
 }
 
 }  // namespace
-
-std::vector<double> certify_parameters(const Study& study, double eps) { return parameters_of(study.spec(), study.compiled().system(), eps); }
-
-std::vector<double> certify_initial_state(const Study& study, double eps) {
-    const Spec& spec = study.spec();
-    if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: no initial state");
-    const auto& certify = *spec.certify;
-    std::vector<double> y;
-    for (const auto& c : spec.physical_coordinates()) {  // the physical state also with normal modes
-        auto it = certify.initial.find(c.name);
-        if (it == certify.initial.end()) throw InputError(certify.where, "no initial condition for " + c.name);
-        y.push_back(evaluate(it->second.value, spec, eps, "the initial value of " + c.name));
-        y.push_back(evaluate(it->second.rate, spec, eps, "the initial rate of " + c.name));
-    }
-    return y;
-}
 
 CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     const Spec& spec = study.spec();
@@ -202,60 +189,13 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     } else {
         check_certify_eps(eps, eps_option.value_or(spec.certify->eps_where));
     }
-    // Frequencies with parameters take the certify values (parameters in them must not depend on
-    // eps: one demodulation frequency serves every run).
-    std::vector<std::map<std::string, double>> values_at;
-    for (const double e : eps) {
-        std::map<std::string, double> values{{spec.small_name, e}};
-        for (const auto& [name, value] : spec.certify->parameters) {
-            if (options.parameters.count(name) != 0) continue;
-            if (const auto x = frequency_value(value.subs(spec.small() == e), values)) values[name] = *x;
-        }
-        for (const auto& [name, value] : options.parameters) values[name] = value;
-        values_at.push_back(std::move(values));
-    }
-    std::vector<double> frequency_values;  // per amplitude (0 for a rotor)
-    std::vector<GiNaC::numeric> freqs;
-    bool rational = true;
-    for (const auto& info : d.amplitudes) {
-        const GiNaC::ex f = info.rotor ? spec.leading_of(info.unknown)->initial ? spec.leading_of(info.unknown)->initial->rate : GiNaC::ex(0) : info.frequency;
-        rational = rational && GiNaC::is_a<GiNaC::numeric>(f) && GiNaC::ex_to<GiNaC::numeric>(f).is_rational();
-        if (rational) freqs.push_back(GiNaC::ex_to<GiNaC::numeric>(f));
-        std::optional<double> value;
-        for (const auto& values : values_at) {
-            const auto v = frequency_value(f, values);
-            if (!v || !(*v >= 0)) throw InputError(spec.certify->where, "the frequency " + to_string(f) + " of " + info.name + " does not evaluate to a positive number with the certify parameters");
-            if (value && std::abs(*v - *value) > 1e-12 * std::abs(*value))
-                throw InputError(spec.certify->where, "the frequency " + to_string(f) + " of " + info.name + " changes with eps through the certify parameters; give its parameters values free of eps");
-            value = v;
-        }
-        frequency_values.push_back(value.value_or(0));
-    }
-    // A hard forcing's response is part of the leading order: the window spans its period too.
-    std::vector<double> forced_values;
-    for (const auto& f : d.forced) {
-        const auto value = values_at.empty() ? std::optional<double>() : frequency_value(f.frequency, values_at.front());
-        if (!value || !(*value > 0)) throw InputError(spec.certify->where, "the forcing frequency " + to_string(f.frequency) + " of " + f.unknown + " does not evaluate to a positive number with the certify parameters");
-        rational = rational && GiNaC::is_a<GiNaC::numeric>(f.frequency) && GiNaC::ex_to<GiNaC::numeric>(f.frequency).is_rational();
-        if (rational) freqs.push_back(GiNaC::ex_to<GiNaC::numeric>(f.frequency));
-        forced_values.push_back(*value);
-    }
-    // The averaging window: the base period; with irrational or symbolic frequencies there is no
-    // common period, and the window of the slowest oscillator serves (the full and the
-    // asymptotic solutions are demodulated alike, so its bias cancels in their difference).
-    double period = 0;
-    if (rational) {
-        period = 2 * M_PI / rational_gcd(freqs).to_double();
-    } else {
-        double slowest = 0;
-        for (const std::vector<double>* values : {&frequency_values, &forced_values})
-            for (const double w : *values)
-                if (w > 0) slowest = slowest > 0 ? std::min(slowest, w) : w;
-        period = 2 * M_PI / (slowest > 0 ? slowest : 1.0);
-    }
+    const std::vector<double> frequency_values = frequencies_free_of_eps(study, eps, options.parameters);
+    // The averaging window (a hard forcing's response is part of the leading order: the window
+    // spans its period too).
+    const double period = study.at(eps.front()).period(options.parameters);
     // Divisors with parameters (a symbolic frequency, leading or forcing) at the values of each eps.
-    for (const auto& values : values_at)
-        for (auto& w : near_resonances(d.divisors, values))
+    for (const double e : eps)
+        for (auto& w : near_resonances(d.divisors, study.at(e).known_values(options.parameters)))
             if (std::find(outcome.warnings.begin(), outcome.warnings.end(), w) == outcome.warnings.end()) outcome.warnings.push_back(std::move(w));
     check_run_lengths(spec, eps, eps_option, outcome.predicted.flow_timescale, period);
     double max_error = spec.certify->tolerance.value_or(numeric::certify_default_max_error);
@@ -265,12 +205,11 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     }
     // The values of the certify section at every eps, also before compiling: one that is no
     // finite real number is the spec's error, not the integrator's.
-    const auto initial_at = [&study, initial = options.initial](double e) {
-        return initial.empty() ? certify_initial_state(study, e) : initial_state(study.spec(), e, initial);
-    };
+    const auto initial_at = [&study, initial = options.initial](double e) { return study.at(e).initial_state(initial); };
     for (const double e : eps) {
+        const StudyNumbers at = study.at(e);
         for (const auto& [name, value] : spec.certify->parameters)
-            if (options.parameters.count(name) == 0) evaluate(value, spec, e, "the parameter " + name);
+            if (options.parameters.count(name) == 0) (void)at.value(value, "the parameter " + name);
         initial_at(e);
     }
     // Stated amplitude equations: the derivation with its equations replaced, generated and
@@ -283,20 +222,7 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
         stated = load_stated_equations(options.amplitude_equations, spec, d);
         stated_spec = spec;
         stated_spec.text = spec.text + stated->key_text();
-        // Built now, so that stated equations the generator cannot print as real code are the
-        // file's error (exit 2), not an engine failure at compile time.
-        std::optional<codegen::Model> model;
-        try {
-            model = codegen::build_model(stated_spec, stated->derivation);
-        } catch (const EngineError& e) {
-            throw InputError(stated->where, std::string("the stated amplitude equations cannot be generated as code: ") + e.what());
-        }
-        const auto load = [&] { stated_code = numeric::CompiledSystem::load(stated_spec, [&model] { return *model; }, study.options().compile); };
-        // Under MPI compiled once, as Study::compiled_once() does.
-        if (const parallel::Cluster* cluster = study.options().cluster; cluster != nullptr && cluster->size() > 1)
-            cluster->root_first(load, io::sha256_hex(stated_spec.text));
-        else
-            load();
+        stated_code = compile_stated(study, *stated, stated_spec);
     }
     outcome.stated_code = stated_code;
     const numeric::CompiledSystem& compiled = stated_code ? *stated_code : study.compiled_once();
@@ -335,47 +261,15 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     }
     in.max_error = max_error;
 
-    in.parameters = [&spec, sys, over = options.parameters](double e) { return parameters_of(spec, *sys, e, over); };
+    in.parameters = [&study, over = options.parameters](double e) { return study.at(e).parameters(over); };
     in.initial_state = initial_at;
     if (spec.normal_modes) {
         // The amplitudes are the modes': measured on eta = Phi^-1 q of the physical states.
-        in.projection = [&spec, over = options.parameters](double e) {
-            GiNaC::exmap values;
-            for (const auto& [name, value] : spec.certify->parameters) values[spec.symbols.at(name)] = value;
-            for (const auto& [name, value] : over) values[spec.symbols.at(name)] = value;
-            std::vector<double> out;
-            for (const auto& row : spec.normal_modes->inverse)
-                for (const auto& entry : row) out.push_back(evaluate(entry.subs(values, GiNaC::subs_options::no_pattern), spec, e, "the modal projection Phi^-1"));
-            return out;
-        };
+        in.projection = [&study, over = options.parameters](double e) { return study.at(e).projection(over); };
     }
 
     // The oscillator amplitudes, their coordinates and their place in the slow state.
-    std::vector<int> re_slots;
-    std::vector<int> im_slots;
-    const auto& slow = sys->slow();
-    for (std::size_t i = 0; i < slow.dimension(); ++i) {
-        if (slow.kinds[i] == generated::StateKind::amplitude_re) re_slots.push_back(static_cast<int>(i));
-        if (slow.kinds[i] == generated::StateKind::amplitude_im) im_slots.push_back(static_cast<int>(i));
-    }
-    std::size_t k = 0;
-    for (const auto& info : d.amplitudes) {
-        if (info.rotor) continue;
-        if (k >= re_slots.size() || k >= im_slots.size()) throw EngineError("certify: the slow state of " + spec.name + " has fewer amplitudes than the derivation");
-        numeric::CertifiedAmplitude amp;
-        amp.name = info.name;
-        for (std::size_t c = 0; c < spec.coordinates.size(); ++c) {
-            if (spec.coordinates[c].name == info.coordinate) {
-                amp.coordinate = static_cast<int>(c);
-                amp.power = GiNaC::ex_to<GiNaC::numeric>(spec.coordinates[c].expansion.front().power).to_double();
-            }
-        }
-        amp.frequency = frequency_values[static_cast<std::size_t>(&info - d.amplitudes.data())];
-        amp.slow_re = re_slots[k];
-        amp.slow_im = im_slots[k];
-        ++k;
-        in.amplitudes.push_back(amp);
-    }
+    in.amplitudes = study.at(eps.back()).amplitudes(*sys, frequency_values);
     in.period = period;
     in.progress = options.progress;
     in.threads = options.threads;

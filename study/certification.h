@@ -85,11 +85,6 @@ void check_certify_tolerance(double tolerance, const SourceLocation& where);
 // evaluate, numeric::CompileError when its code does not compile, IntegrationError.
 CertifyOutcome certify(const Study& study, const CertifyOptions& options = {});
 
-// The parameter array of the study's generated code at `eps` (eps first, then the spec's
-// parameters from its certify section) and the full initial state of its certify section.
-std::vector<double> certify_parameters(const Study& study, double eps);
-std::vector<double> certify_initial_state(const Study& study, double eps);
-
 // Text summary of a certification (the `secular certify` output).
 std::string format_certification(const std::string& name, const CertifyOutcome& outcome);
 

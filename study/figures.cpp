@@ -1,4 +1,5 @@
 #include "study/figures.h"
+#include "study/numbers.h"
 
 #include "numeric/figures_internal.h"
 #include "numeric/gnuplot.h"
@@ -107,10 +108,11 @@ std::vector<figures::FigureRecord> slow_portrait_figures(const Study& study, con
         study.spec().certify->eps.empty())
         return {};
     const double eps = study.spec().certify->eps.front();
-    const std::vector<double> p = certify_parameters(study, eps);
+    const StudyNumbers at = study.at(eps);
+    const std::vector<double> p = at.parameters();
     const PlaneFlow pf{*flow, p};
     // The certify start in the slow state (the frame is the identity at T = 0).
-    const std::vector<double> y0 = certify_initial_state(study, eps);
+    const std::vector<double> y0 = at.initial_state();
     std::vector<double> a0(sys.slow().dimension(), 0.0);
     sys.initial_amplitudes(y0.data(), a0.data(), p.data());
     const double sx = a0.size() >= 2 ? a0[0] : 0, sy = a0.size() >= 2 ? a0[1] : 0;

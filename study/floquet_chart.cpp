@@ -1,4 +1,5 @@
 #include "study/floquet_chart.h"
+#include "study/numbers.h"
 
 #include "symbolic/frequencies.h"
 
@@ -161,11 +162,12 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     }
     const double eps_reference = eps_axis ? (ix == 0 ? 0.5 * (r.x.lo + r.x.hi) : 0.5 * (r.y.lo + r.y.hi)) : eps;
     std::map<std::string, double> values{{spec.small_name, eps_reference}};
+    const StudyNumbers reference = study.at(eps_reference);
     for (const auto& p : spec.parameters) {
         if (const auto it = r.set.find(p); it != r.set.end()) {
             values[p] = it->second;
         } else if (spec.certify && spec.certify->parameters.count(p)) {
-            values[p] = value_by_name(spec.certify->parameters.at(p), values, "the certify value of " + p);
+            values[p] = reference.value(spec.certify->parameters.at(p), "the parameter " + p);
         } else if (p != r.x.name && p != r.y.name) {
             throw InputError({"--set", 0, 0}, "no value for the parameter '" + p + "': give --set " + p + "=V");
         }

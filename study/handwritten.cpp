@@ -1,4 +1,5 @@
 #include "study/handwritten.h"
+#include "study/numbers.h"
 
 #include "numeric/generated_integrate.h"
 #include "numeric/integrator.h"
@@ -85,7 +86,8 @@ struct Values {
     std::vector<std::string> sources;          // "--set", "--eps", "certify", "default"
 };
 
-Values resolve(const Spec& spec, const GeneratedSystem& system, const HandwrittenRequest& r) {
+Values resolve(const Study& study, const GeneratedSystem& system, const HandwrittenRequest& r) {
+    const Spec& spec = study.spec();
     Values v;
     const std::size_t n = system.parameters.size();
     v.ranges.resize(n);
@@ -114,7 +116,7 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
     for (std::size_t i = 1; i < n; ++i) {
         const std::string name(system.parameters[i]);
         if (const auto it = set.find(name); it != set.end()) {
-            const double value = option_value(it->second, spec, eps_hi, "--set " + name);
+            const double value = study.at(eps_hi).option_value(it->second, "--set " + name);
             v.ranges[i] = {value, value};
             v.held[i] = value;
             v.at[i] = value;
@@ -124,8 +126,8 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
         // Around the certify value as the paper's comparison does: c +- max(|c|, 1)/2.
         double c = 0;
         if (spec.certify && spec.certify->parameters.count(name)) {
-            c = certify_value(spec.certify->parameters.at(name), spec, eps_mid, "certify.parameters." + name);
-            v.at[i] = certify_value(spec.certify->parameters.at(name), spec, eps_hi, "certify.parameters." + name);
+            c = study.at(eps_mid).value(spec.certify->parameters.at(name), "the parameter " + name);
+            v.at[i] = study.at(eps_hi).value(spec.certify->parameters.at(name), "the parameter " + name);
             v.sources[i] = "certify";
         } else {
             v.sources[i] = "default";
@@ -176,7 +178,7 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
     outcome.notes = user.notes();
     for (const auto& note : study.compiled().notes()) outcome.notes.push_back(note);
 
-    const Values values = resolve(spec, system, request);
+    const Values values = resolve(study, system, request);
     const auto generated_parameters = names(system.parameters);
     std::vector<std::string> user_parameters{spec.small_name};
     user_parameters.insert(user_parameters.end(), spec.parameters.begin(), spec.parameters.end());
@@ -238,11 +240,12 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
         for (const auto& x : values.at) p.push_back(*x);
         const double eps = p[0];
         std::vector<double> y0(system.full().dimension(), 0.0);
+        const StudyNumbers at = study.at(eps);
         for (const auto& [coordinate, ic] : spec.certify->initial) {
             for (std::size_t i = 0; i + 1 < full_state.size(); ++i) {
                 if (full_state[i] == coordinate) {
-                    y0[i] = certify_value(ic.value, spec, eps, "certify.initial." + coordinate + ".value");
-                    y0[i + 1] = certify_value(ic.rate, spec, eps, "certify.initial." + coordinate + ".rate");
+                    y0[i] = at.value(ic.value, "the initial value of " + coordinate);
+                    y0[i + 1] = at.value(ic.rate, "the initial rate of " + coordinate);
                 }
             }
         }

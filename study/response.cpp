@@ -1,4 +1,5 @@
 #include "study/response.h"
+#include "study/numbers.h"
 
 #include "io/interrupt.h"
 #include "io/output_file.h"
@@ -49,7 +50,8 @@ struct Setup {
     std::size_t coordinate = 0;
 };
 
-Setup resolve(const Spec& spec, const ResponseRequest& r) {
+Setup resolve(const Study& study, const ResponseRequest& r) {
+    const Spec& spec = study.spec();
     const SourceLocation where{spec.file, 0, 0};
     const auto& ps = spec.parameters;
     if (std::find(ps.begin(), ps.end(), r.parameter) == ps.end())
@@ -64,10 +66,10 @@ Setup resolve(const Spec& spec, const ResponseRequest& r) {
         s.eps = spec.certify->eps.front();
     }
     if (!std::isfinite(s.eps) || !(s.eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
-    const GiNaC::exmap at_eps{{spec.small(), GiNaC::numeric(s.eps)}};
+    const StudyNumbers at = study.at(s.eps);
     if (spec.certify) {
         for (const auto& [name, value] : spec.certify->parameters) {
-            if (name != r.parameter) s.values[name] = real_value(value.subs(at_eps), "certify.parameters." + name);
+            if (name != r.parameter) s.values[name] = at.value(value, "the parameter " + name);
         }
     }
     for (const auto& [name, value] : r.set) {
@@ -1155,7 +1157,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
     std::vector<double> grid;
     for (int i = 0; i < r.points; ++i) grid.push_back(r.lo + (r.hi - r.lo) * i / (r.points - 1));
     // The up sweep's first state: certify.initial and --initial, rest where neither says.
-    const std::vector<double> start = initial_state(spec, s.eps, r.initial, 0.0);
+    const std::vector<double> start = study.at(s.eps).initial_state(r.initial, 0.0);
     std::vector<double> y(ctx.full->dimension(), 0.0);
     for (std::size_t i = 0; i < ctx.full->dimension(); ++i) {
         std::size_t k = 0;
@@ -1256,7 +1258,7 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
 
 ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r) {
     const Spec& spec = study.spec();
-    const Setup s = resolve(spec, r);
+    const Setup s = resolve(study, r);
     // Checked before the work: a request for an axis that cannot be drawn is a bad request.
     std::optional<ForcingAxis> axis;
     if (r.physical_axis) axis = forcing_axis(spec, s, r);

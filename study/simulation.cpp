@@ -12,7 +12,7 @@
 #include "numeric/jit/compiled_system.h"
 #include "numeric/runtime_rhs.h"
 #include "symbolic/spec.h"
-#include "symbolic/expression_reader.h"
+#include "study/numbers.h"
 #include "study/seed.h"
 
 #include <ginac/ginac.h>
@@ -40,53 +40,6 @@ std::string join(const std::vector<std::string>& v) {
     return s;
 }
 
-// A number, or an expression in epsilon (2*eps*sqrt(0.52), Pi/4).
-double evaluate(const std::string& text, const Spec& spec, double eps, const std::string& what) {
-    const SourceLocation where{spec.file, 0, 0};
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    GiNaC::ex e;
-    try {
-        GiNaC::symtab table;
-        table[spec.small_name] = spec.small();
-        table["Pi"] = GiNaC::Pi;
-        table["pi"] = GiNaC::Pi;
-        e = read_expression(text, table);  // strict: unknown names are errors
-    } catch (const std::exception& ex) {
-        throw InputError(where, what + ": cannot read '" + text + "' as a number or an expression in " + spec.small_name +
-                                    " (" + ex.what() + ")");
-    }
-    const GiNaC::ex v = e.subs(spec.small() == GiNaC::numeric(eps)).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        throw InputError(where, what + ": '" + text + "' is not a real number");
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
-double evaluate(const GiNaC::ex& e, const Spec& spec, double eps, const std::string& what) {
-    const GiNaC::ex v = e.subs(spec.small() == GiNaC::numeric(eps)).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        std::ostringstream os;
-        os << what << " = " << e << " is not a real number at " << spec.small_name << " = " << eps;
-        throw InputError(spec.certify ? spec.certify->where : SourceLocation{spec.file, 0, 0}, os.str());
-    }
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
-std::pair<std::string, std::string> split_assignment(const std::string& text, const std::string& option, const Spec& spec) {
-    const auto eq = text.rfind('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        throw InputError({spec.file, 0, 0}, option + " '" + text + "': expected NAME=VALUE");
-    auto trim = [](std::string s) {
-        const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-        return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-    };
-    return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
-}
-
 }  // namespace
 
 std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec) {
@@ -95,45 +48,6 @@ std::pair<std::string, std::string> parameter_assignment(const std::string& text
         throw InputError({spec.file, 0, 0}, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
                                                 (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
     return {name, value};
-}
-
-double option_value(const std::string& text, const Spec& spec, double eps, const std::string& what) { return evaluate(text, spec, eps, what); }
-
-double certify_value(const GiNaC::ex& value, const Spec& spec, double eps, const std::string& what) { return evaluate(value, spec, eps, what); }
-
-std::vector<double> initial_state(const Spec& spec, double eps, const std::vector<std::string>& initial, std::optional<double> missing) {
-    const SourceLocation where{spec.file, 0, 0};
-    // initial conditions: (coordinate index, 0 position / 1 velocity) -> value
-    std::map<std::string, std::size_t> slot;  // state name -> index in y
-    std::vector<std::string> names;
-    for (const auto& coordinate : spec.physical_coordinates()) {  // the physical state also with normal modes
-        slot[coordinate.name] = names.size();
-        names.push_back(coordinate.name);
-        slot[coordinate.derivative_name] = names.size();
-        names.push_back(coordinate.derivative_name);
-    }
-    std::vector<std::optional<double>> y(names.size());
-    if (spec.certify) {
-        for (const auto& [name, ic] : spec.certify->initial) {
-            y[slot.at(name)] = evaluate(ic.value, spec, eps, "certify.initial." + name + ".value");
-            y[slot.at(name) + 1] = evaluate(ic.rate, spec, eps, "certify.initial." + name + ".rate");
-        }
-    }
-    for (const auto& text : initial) {
-        auto [name, value] = split_assignment(text, "--initial", spec);
-        name.erase(std::remove(name.begin(), name.end(), ' '), name.end());
-        const auto it = slot.find(name);
-        if (it == slot.end())
-            throw InputError(where, "--initial " + text + ": '" + name + "' is neither a coordinate nor the derivative of one (" +
-                                        join(names) + ")");
-        y[it->second] = evaluate(value, spec, eps, "--initial " + name);
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        if (!y[i] && !missing) throw InputError(where, "no initial value for '" + names[i] + "': give --initial \"" + names[i] + "=V\"");
-        out.push_back(y[i] ? *y[i] : *missing);
-    }
-    return out;
 }
 
 std::string csv_name(const std::string& state_name) {
@@ -191,7 +105,8 @@ void check_step_budget(const Spec& spec, double t_end, const SourceLocation& whe
     throw InputError(where, os.str());
 }
 
-Setup resolve(const SimulationRequest& c, const Spec& spec) {
+Setup resolve(const SimulationRequest& c, const Study& study) {
+    const Spec& spec = study.spec();
     const SourceLocation where{spec.file, 0, 0};
     Setup s;
     // epsilon
@@ -206,18 +121,18 @@ Setup resolve(const SimulationRequest& c, const Spec& spec) {
     if (!std::isfinite(s.eps) || !(s.eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number, got " + std::to_string(s.eps));
 
     // parameters
+    const StudyNumbers at = study.at(s.eps);
     if (spec.certify)
-        for (const auto& [name, value] : spec.certify->parameters)
-            s.parameters[name] = evaluate(value, spec, s.eps, "certify.parameters." + name);
+        for (const auto& [name, value] : spec.certify->parameters) s.parameters[name] = at.value(value, "the parameter " + name);
     for (const auto& text : c.set) {
         const auto [name, value] = parameter_assignment(text, spec);
-        s.parameters[name] = evaluate(value, spec, s.eps, "--set " + name);
+        s.parameters[name] = at.option_value(value, "--set " + name);
     }
     for (const auto& name : spec.parameters)
         if (s.parameters.count(name) == 0)
             throw InputError(where, "no value for the parameter '" + name + "': give --set " + name + "=V");
 
-    s.y0 = initial_state(spec, s.eps, c.initial);
+    s.y0 = at.initial_state(c.initial);
     if (c.seed && !c.seed_amplitude)
         throw InputError({"--seed", 0, 0}, "--seed chooses the direction of a seed perturbation: give its size with --seed-amplitude A");
     if (c.seed_amplitude) {
@@ -290,7 +205,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         if (c.message) c.message(line);
     };
     const Spec& spec = study.spec();
-    const Setup s = resolve(c, spec);
+    const Setup s = resolve(c, study);
     SimulationResult result;
     // The run-time rhs without its own compilation: it serves the energy check (and is
     // integrated only when the generated code is not available).

@@ -47,22 +47,13 @@ SimulationResult simulate(const Study& study, const SimulationRequest& request);
 // The seed of the perturbations when none is given (simulate and response say which they used).
 inline constexpr std::uint64_t default_seed = 1;
 
-// The full state at t = 0 (q, diff(q,t) for each of the spec's physical coordinates, in order):
-// certify.initial, with `initial` (Q=V or diff(Q,t)=V, V a number or an expression in eps) over
-// it; a value that neither gives is `missing` when that is set, else an InputError names it.
-std::vector<double> initial_state(const Spec& spec, double eps, const std::vector<std::string>& initial,
-                                  std::optional<double> missing = std::nullopt);
-
 // The CSV name of a state variable: `diff(u,t)` becomes `du_dt` (a name without commas or
 // parentheses, which every CSV reader, numpy.genfromtxt(names=True) included, takes as is).
 std::string csv_name(const std::string& state_name);
 
-// The pieces of the options other commands share (`compare --handwritten --set`):
-// a value, a number or an expression in eps (2*eps*sqrt(0.52), Pi/4), at eps;
-double option_value(const std::string& text, const Spec& spec, double eps, const std::string& what);
-// a certify value (it may contain eps) at eps;
-double certify_value(const GiNaC::ex& value, const Spec& spec, double eps, const std::string& what);
-// --set P=V: (P, V) with P checked against the spec's parameters. All throw InputError.
+// --set P=V, an option other commands share (`compare --handwritten --set`): (P, V) with P
+// checked against the spec's parameters (V is read by StudyNumbers::option_value, study/numbers.h).
+// Throws InputError.
 std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec);
 
 }  // namespace secular

@@ -29,6 +29,8 @@ class Cluster;  // parallel/cluster.h
 
 namespace secular {
 
+class StudyNumbers;  // study/numbers.h
+
 // The tool's version (the build defines SECULAR_VERSION; the fallback keeps a source buildable alone).
 #ifdef SECULAR_VERSION
 inline constexpr const char* version = SECULAR_VERSION;
@@ -72,6 +74,9 @@ public:
     // whole, so a rank on a shared file system never sees half of one). A rank that read another
     // spec text than rank 0 stops with a message.
     [[nodiscard]] const numeric::CompiledSystem& compiled_once() const;
+    // The study's numbers at `eps` (study/numbers.h): the certify section's parameter values and
+    // initial state, the frequencies, the base period, the amplitudes' slots in the code.
+    [[nodiscard]] StudyNumbers at(double eps) const;
     // Spec, derivation and analysis for the stages that take them by path (derives and
     // analyses now if not done yet).
     [[nodiscard]] PreparedSpec prepared() const;
