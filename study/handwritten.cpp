@@ -103,7 +103,7 @@ Values resolve(const Study& study, const GeneratedSystem& system, const Handwrit
     const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
     const double eps_hi = *std::max_element(eps_list.begin(), eps_list.end());
     const double eps_mid = (eps_lo + eps_hi) / 2;
-    // eps as the paper's comparison draws it (paper/compare.cpp): over the certify list.
+    // eps as the paper's comparison draws it (paper/paper_compare.cpp): over the certify list.
     v.ranges[0] = {eps_lo == eps_hi && !r.eps ? eps_lo / 2 : eps_lo, eps_hi};
     if (r.eps) v.held[0] = *r.eps;
     v.at[0] = eps_hi;

@@ -4,6 +4,7 @@
 #include "paper/paper.h"
 
 #include "paper/handwritten/handwritten.h"
+#include "study/numbers.h"
 #include "symbolic/spec.h"
 
 #include <algorithm>
@@ -11,20 +12,6 @@
 #include <sstream>
 
 namespace secular::paper {
-
-namespace {
-
-double value_at(const GiNaC::ex& e, const GiNaC::realsymbol& eps, double eps_value, const std::string& what) {
-    const GiNaC::ex v = GiNaC::evalf(e.subs(eps == eps_value));
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
-        std::ostringstream os;
-        os << e;
-        throw InputError({}, "the certify value of " + what + " is not a real number: " + os.str());
-    }
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-}
-
-}  // namespace
 
 CompareOutcome compare_with_paper(const Study& study) {
     const Spec& spec = study.spec();
@@ -39,7 +26,6 @@ CompareOutcome compare_with_paper(const Study& study) {
     const auto* system = &study.compiled().system();
 
     numeric::CompareOptions options;
-    const GiNaC::realsymbol eps = spec.small();
     std::vector<double> eps_list = spec.certify ? spec.certify->eps : std::vector<double>{};
     if (eps_list.empty()) eps_list = {0.01, 0.1};
     const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
@@ -54,7 +40,7 @@ CompareOutcome compare_with_paper(const Study& study) {
         }
         double c = 0;
         if (spec.certify && spec.certify->parameters.count(std::string(name))) {
-            c = value_at(spec.certify->parameters.at(std::string(name)), eps, eps_mid, std::string(name));
+            c = study.at(eps_mid).value(spec.certify->parameters.at(std::string(name)), "the parameter " + std::string(name));
         }
         const double w = std::max(std::abs(c), 1.0) / 2;
         options.parameter_ranges.push_back({c - w, c + w});
@@ -63,11 +49,12 @@ CompareOutcome compare_with_paper(const Study& study) {
     // The side-by-side integration: the largest eps, the certify initial conditions.
     std::vector<std::string> notes;
     if (spec.certify) {
+        const StudyNumbers at = study.at(eps_hi);
         options.parameters.push_back(eps_hi);
         for (std::size_t i = 1; i < system->parameters.size(); ++i) {
             const std::string name(system->parameters[i]);
             options.parameters.push_back(spec.certify->parameters.count(name)
-                                             ? value_at(spec.certify->parameters.at(name), eps, eps_hi, name)
+                                             ? at.value(spec.certify->parameters.at(name), "the parameter " + name)
                                              : 0.0);
         }
         const auto& full = system->full();
@@ -75,8 +62,8 @@ CompareOutcome compare_with_paper(const Study& study) {
         for (const auto& [coordinate, ic] : spec.certify->initial) {
             for (std::size_t i = 0; i < full.dimension(); ++i) {
                 if (full.state[i] == coordinate) {
-                    options.initial[i] = value_at(ic.value, eps, eps_hi, coordinate);
-                    options.initial[i + 1] = value_at(ic.rate, eps, eps_hi, "diff(" + coordinate + ")");
+                    options.initial[i] = at.value(ic.value, "the initial value of " + coordinate);
+                    options.initial[i + 1] = at.value(ic.rate, "the initial rate of " + coordinate);
                 }
             }
         }
