@@ -382,8 +382,8 @@ GiNaC::lst allowed_symbols(const Model& m, const ex& time, const std::vector<GiN
     return l;
 }
 
-// What the sections of build_model share: the spec, its derivation, the real parts, the
-// slow symbols and the time scales T_k -> eps^k t.
+// What the sections of build_model share (the spec, its derivation, the real parts, the slow
+// symbols and the time scales T_k -> eps^k t), with the sections that need them.
 struct ModelParts {
     const Spec& spec;
     const Derivation& d;
@@ -393,6 +393,10 @@ struct ModelParts {
     GiNaC::exmap to_state;                              // internal -> Cartesian state symbols
     GiNaC::exmap scales;                                // T_k -> eps^k t
     std::vector<std::pair<int, GiNaC::realsymbol>> T;  // (k, T_k)
+
+    void add_slow_flow_in_t(Model& m) const;
+    void add_reconstruction(Model& m) const;
+    void add_initial_amplitudes(Model& m) const;
 };
 
 // The model's name, title and stamp.
@@ -440,14 +444,7 @@ void add_full_flow(const Spec& spec, const GiNaC::realsymbol& t, Model& m) {
 }
 
 // Amplitude equations in the physical time: dA/dt = sum_k eps^k dA/dT_k (T_j = eps^j t).
-void add_slow_flow_in_t(const ModelParts& c, Model& m) {
-    const Spec& spec = c.spec;
-    const GiNaC::realsymbol& eps = c.eps;
-    const GiNaC::realsymbol& t = c.t;
-    const RealParts& split = c.split;
-    const SlowSymbols& slow = c.slow;
-    const GiNaC::exmap& to_state = c.to_state;
-    const GiNaC::exmap& scales = c.scales;
+void ModelParts::add_slow_flow_in_t(Model& m) const {
     Flow f;
     f.name = "slow";
     f.time_name = spec.time_name;
@@ -489,16 +486,7 @@ void add_slow_flow_in_t(const ModelParts& c, Model& m) {
 
 // Reconstruction: q = sum eps^p u_p, dq/dt = sum eps^p sum_k eps^k d u_p/dT_k (p + k up to
 // the last power of the expansion: higher terms would be incomplete).
-void add_reconstruction(const ModelParts& parts, Model& m) {
-    const Spec& spec = parts.spec;
-    const Derivation& d = parts.d;
-    const GiNaC::realsymbol& eps = parts.eps;
-    const GiNaC::realsymbol& t = parts.t;
-    const RealParts& split = parts.split;
-    const SlowSymbols& slow = parts.slow;
-    const GiNaC::exmap& to_state = parts.to_state;
-    const GiNaC::exmap& scales = parts.scales;
-    const auto& T = parts.T;
+void ModelParts::add_reconstruction(Model& m) const {
     const Flow& full = m.flows[0];
     const Flow& slow_flow_t = m.flows[1];
     std::map<std::string, ex> unknowns;
@@ -555,15 +543,7 @@ void add_reconstruction(const ModelParts& parts, Model& m) {
 }
 
 // Initial amplitudes from the leading order at t = 0: q = eps^p u0, dq/dt = eps^p du0/dT0.
-void add_initial_amplitudes(const ModelParts& parts, Model& m) {
-    const Spec& spec = parts.spec;
-    const Derivation& d = parts.d;
-    const GiNaC::realsymbol& eps = parts.eps;
-    const GiNaC::realsymbol& t = parts.t;
-    const RealParts& split = parts.split;
-    const SlowSymbols& slow = parts.slow;
-    const GiNaC::exmap& to_state = parts.to_state;
-    const auto& T = parts.T;
+void ModelParts::add_initial_amplitudes(Model& m) const {
     const Flow& full = m.flows[0];
     const auto& T0 = T.front().second;
     std::map<std::string, std::size_t> coordinate_index;
@@ -830,9 +810,9 @@ Model build_model(const Spec& spec, const Derivation& d, const Options& options)
     add_full_flow(spec, t, m);
     const SlowSymbols slow(d);
     const ModelParts parts{spec, d, eps, t, split, slow, slow.to_state(), scales, T};
-    add_slow_flow_in_t(parts, m);
-    add_reconstruction(parts, m);
-    add_initial_amplitudes(parts, m);
+    parts.add_slow_flow_in_t(m);
+    parts.add_reconstruction(m);
+    parts.add_initial_amplitudes(m);
     add_energy(spec, t, m);
     add_analysis_flows(parts, m);
     return m;
