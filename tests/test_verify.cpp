@@ -8,6 +8,7 @@
 //   plain numbers at sample points, finite differences, or a short integration with
 //   Boost.Odeint of the amplitude equations.
 #include "shell.h"
+#include "study/study.h"
 #include "symbolic/analysis.h"
 #include "symbolic/claims.h"
 #include "symbolic/multiple_scales.h"
@@ -46,30 +47,18 @@ using namespace secular;
 
 std::string source(const std::string& relative) { return std::string(SECULAR_SOURCE_DIR) + "/" + relative; }
 
-// A spec derived and analysed once per test run.
-struct Prepared {
-    Spec spec;
-    Derivation derivation;
-    Analysis analysis;
-};
-
-const Prepared& prepared(const std::string& spec_path) {
-    static std::map<std::string, std::unique_ptr<Prepared>> cache;
+// A spec derived and analysed once per test run: a study (study/study.h) per path.
+const Study& prepared(const std::string& spec_path) {
+    static std::map<std::string, Study> cache;
     auto it = cache.find(spec_path);
-    if (it == cache.end()) {
-        auto p = std::make_unique<Prepared>();
-        p->spec = load_spec(spec_path);
-        p->derivation = derive(p->spec);
-        p->analysis = analyze(p->spec, p->derivation);
-        it = cache.emplace(spec_path, std::move(p)).first;
-    }
-    return *it->second;
+    if (it == cache.end()) it = cache.emplace(spec_path, Study::load(spec_path)).first;
+    return it->second;
 }
 
 std::vector<ClaimVerdict> verify_file(const std::string& claims_path) {
     const ClaimsFile claims = load_claims(claims_path);
-    const Prepared& p = prepared(claims.spec.lexically_normal().string());
-    return verify_claims(p.spec, p.derivation, p.analysis, claims);
+    const Study& p = prepared(claims.spec.lexically_normal().string());
+    return verify_claims(p.spec(), p.derivation(), p.analysis(), claims);
 }
 
 const std::vector<ClaimVerdict>& paper(const std::string& name) {
