@@ -45,6 +45,14 @@ std::pair<std::string, std::string> split_assignment(const std::string& text, co
     return {trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
 }
 
+std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec) {
+    auto [name, value] = split_assignment(text, "--set", spec);
+    if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
+        throw InputError({spec.file, 0, 0}, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
+                                                (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
+    return {name, value};
+}
+
 double StudyNumbers::value(const GiNaC::ex& e, const std::string& what) const {
     const Spec& spec = study_.spec();
     const GiNaC::ex v = GiNaC::evalf(e.subs(spec.small() == eps_));

@@ -85,5 +85,8 @@ GiNaC::ex amplitude_frequency(const Spec& spec, const AmplitudeInfo& info);
 // NAME=VALUE (an item of `option`, e.g. --initial), both trimmed. Throws InputError at the
 // spec's file when it is not of that form.
 std::pair<std::string, std::string> split_assignment(const std::string& text, const std::string& option, const Spec& spec);
+// --set P=V, an option several commands share (simulate, atlas, `compare --handwritten`): (P, V)
+// with P checked against the spec's parameters (V is read by StudyNumbers::option_value). Throws InputError.
+std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec);
 
 }  // namespace secular

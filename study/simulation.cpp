@@ -27,29 +27,6 @@
 
 namespace secular {
 
-
-
-namespace {
-
-namespace fs = std::filesystem;
-using numeric::IntegrationError;
-
-std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
-
-}  // namespace
-
-std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec) {
-    auto [name, value] = split_assignment(text, "--set", spec);
-    if (std::find(spec.parameters.begin(), spec.parameters.end(), name) == spec.parameters.end())
-        throw InputError({spec.file, 0, 0}, "--set " + text + ": unknown parameter '" + name + "' (the parameters are: " +
-                                                (spec.parameters.empty() ? "none" : join(spec.parameters)) + ")");
-    return {name, value};
-}
-
 std::string csv_name(const std::string& state_name) {
     // diff(q,t) -> dq_dt; anything else as it is (coordinates are identifiers).
     if (state_name.starts_with("diff(") && state_name.ends_with(")")) {

@@ -51,9 +51,4 @@ inline constexpr std::uint64_t default_seed = 1;
 // parentheses, which every CSV reader, numpy.genfromtxt(names=True) included, takes as is).
 std::string csv_name(const std::string& state_name);
 
-// --set P=V, an option other commands share (`compare --handwritten --set`): (P, V) with P
-// checked against the spec's parameters (V is read by StudyNumbers::option_value, study/numbers.h).
-// Throws InputError.
-std::pair<std::string, std::string> parameter_assignment(const std::string& text, const Spec& spec);
-
 }  // namespace secular
