@@ -67,7 +67,7 @@ SystemModel load_model(const fs::path& file, const PreparedSpec* prepared) {
         params.push_back(m.spec.symbols.at(p));
         m.parameter_names.push_back(p);
     }
-    m.full = ExpressionSystem(rhs, state, params, m.spec.time());
+    m.full = CompiledSystem(rhs, state, params, m.spec.time());
     return m;
 }
 
@@ -178,7 +178,7 @@ double tongue_growth_at_centre(const Tongue& t, const GiNaC::ex& parameter) {
     return std::sqrt(-ex_double(det));
 }
 
-numeric::OdeSystem ode_of(const ExpressionSystem& s, std::vector<double> p, const std::string& name) {
+numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name) {
     numeric::OdeSystem o;
     o.dim = s.dim();
     o.name = name;
@@ -186,7 +186,7 @@ numeric::OdeSystem ode_of(const ExpressionSystem& s, std::vector<double> p, cons
     return o;
 }
 
-numeric::Trajectory integrate_uniform(const ExpressionSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
+numeric::Trajectory integrate_uniform(const CompiledSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
                                       double t_end, std::size_t n, double rtol, double atol, const std::string& name) {
     numeric::IntegratorOptions opt;
     opt.method = "rkf78";

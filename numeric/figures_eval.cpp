@@ -197,7 +197,7 @@ double CompiledExpr::operator()(const double* x) const {
     return top == 0 ? s[0] : std::nan("");
 }
 
-ExpressionSystem::ExpressionSystem(const std::vector<GiNaC::ex>& rhs, const std::vector<GiNaC::ex>& state,
+CompiledSystem::CompiledSystem(const std::vector<GiNaC::ex>& rhs, const std::vector<GiNaC::ex>& state,
                                const std::vector<GiNaC::ex>& parameters, const GiNaC::ex& time) {
     std::vector<GiNaC::ex> vars;
     has_time_ = !time.is_zero() && GiNaC::is_a<GiNaC::symbol>(time);
@@ -208,7 +208,7 @@ ExpressionSystem::ExpressionSystem(const std::vector<GiNaC::ex>& rhs, const std:
     for (const auto& e : rhs) rhs_.emplace_back(e, vars);
 }
 
-void ExpressionSystem::operator()(double t, const double* x, double* dxdt, const std::vector<double>& p) const {
+void CompiledSystem::operator()(double t, const double* x, double* dxdt, const std::vector<double>& p) const {
     std::array<double, 48> small{};
     std::vector<double> big;
     const std::size_t n = (has_time_ ? 1 : 0) + static_cast<std::size_t>(nstate_) + p.size();

@@ -41,12 +41,11 @@ private:
 };
 
 // A real system dx/dT = f(x; p) compiled from expressions in the state and parameter
-// symbols (the variable array is state then parameters) into postfix programs; not the
-// generated code compiled at run time (numeric::CompiledSystem, numeric/jit/).
-class ExpressionSystem {
+// symbols (the variable array is state then parameters).
+class CompiledSystem {
 public:
-    ExpressionSystem() = default;
-    ExpressionSystem(const std::vector<GiNaC::ex>& rhs, const std::vector<GiNaC::ex>& state,
+    CompiledSystem() = default;
+    CompiledSystem(const std::vector<GiNaC::ex>& rhs, const std::vector<GiNaC::ex>& state,
                    const std::vector<GiNaC::ex>& parameters, const GiNaC::ex& time = GiNaC::ex());
     [[nodiscard]] int dim() const { return static_cast<int>(rhs_.size()); }
     // p: the parameter values, in the order given to the constructor.

@@ -64,7 +64,7 @@ struct SystemModel {
     Analysis analysis;
     // The full equations in first-order form: state (q1, q1', q2, q2', ...), parameters
     // (eps, then the spec's parameters in order), time the spec's.
-    ExpressionSystem full;
+    CompiledSystem full;
     std::vector<std::string> state_names;
     std::vector<std::string> parameter_names;  // eps first
 };
@@ -115,10 +115,10 @@ double tongue_growth_at_centre(const Tongue& t, const GiNaC::ex& parameter);
 
 // ---- numerics ----------------------------------------------------------------------------
 
-numeric::OdeSystem ode_of(const ExpressionSystem& s, std::vector<double> p, const std::string& name);
+numeric::OdeSystem ode_of(const CompiledSystem& s, std::vector<double> p, const std::string& name);
 
 // The state at n equally spaced times from 0 to t_end (rkf78, rtol/atol given).
-numeric::Trajectory integrate_uniform(const ExpressionSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
+numeric::Trajectory integrate_uniform(const CompiledSystem& s, const std::vector<double>& p, const std::vector<double>& y0,
                                       double t_end, std::size_t n, double rtol = 1e-10, double atol = 1e-13,
                                       const std::string& name = "");
 

@@ -29,8 +29,8 @@ struct DuffingModel {
     std::string system;
     CompiledExpr H;         // H(phi, R, delta1)
     CompiledExpr dR, dphi;  // the polar flow, same variables
-    ExpressionSystem polar;   // state (R, phi), parameter delta1
-    ExpressionSystem full;    // state (u, u'), parameters (eps, delta1)
+    CompiledSystem polar;   // state (R, phi), parameter delta1
+    CompiledSystem full;    // state (u, u'), parameters (eps, delta1)
     std::string H_text, dR_text, dphi_text;
     double tongue_lower = 0, tongue_upper = 0;  // in delta1
     std::string tongue_text;
@@ -669,7 +669,7 @@ void duffing_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     const auto [eR, ephi] = polar_rates(a, R, phi);
     m->dR = CompiledExpr(eR, vars);
     m->dphi = CompiledExpr(ephi, vars);
-    m->polar = ExpressionSystem({eR, ephi}, {R, phi}, {d1});
+    m->polar = CompiledSystem({eR, ephi}, {R, phi}, {d1});
     m->full = sm.full;
     m->H_text = ex_text(Hp);
     m->dR_text = ex_text(eR);

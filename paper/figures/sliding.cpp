@@ -33,8 +33,8 @@ constexpr double pi = std::numbers::pi;
 
 struct SlidingModel {
     std::string system;
-    ExpressionSystem polar;  // state (R, phi), parameters (eta, kappa3, kappa4)
-    ExpressionSystem full;   // state (x, x', y, y'), parameters (eps, eta, kappa3, kappa4)
+    CompiledSystem polar;  // state (R, phi), parameters (eta, kappa3, kappa4)
+    CompiledSystem full;   // state (x, x', y, y'), parameters (eps, eta, kappa3, kappa4)
     std::string dR_text, dphi_text, frame_text, H_text;
     double kappa = 1;      // the derived coefficient of R^2 in dphi/dT2 at (kappa3, kappa4)
     double kappa3 = 0, kappa4 = 1.0 / 3;
@@ -386,7 +386,7 @@ void sliding_tasks(const SystemModel& sm, std::vector<Task>& tasks, bool floquet
     const GiNaC::ex eta = sm.spec.symbols.at("eta"), k3 = sm.spec.symbols.at("kappa3"), k4 = sm.spec.symbols.at("kappa4");
     const auto [eR, ephi] = polar_rates(a, R, phi);
     m->system = sm.spec.name;
-    m->polar = ExpressionSystem({eR, ephi}, {R, phi}, {eta, k3, k4});
+    m->polar = CompiledSystem({eR, ephi}, {R, phi}, {eta, k3, k4});
     m->full = sm.full;
     m->dR_text = ex_text(eR);
     m->dphi_text = ex_text(ephi);

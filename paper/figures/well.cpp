@@ -28,8 +28,8 @@ struct WellModel {
     std::string system;
     CompiledExpr J;              // J(theta, chi, Kt)
     CompiledExpr dchi, dtheta;   // the reduced flow at N = 1, same variables
-    ExpressionSystem reduced;      // state (chi, theta), parameter Kt
-    ExpressionSystem full;         // state (x, x', y, y'), parameters (eps, Kt)
+    CompiledSystem reduced;      // state (chi, theta), parameter Kt
+    CompiledSystem full;         // state (x, x', y, y'), parameters (eps, Kt)
     std::string J_text, dchi_text, dtheta_text;
     bool J_matches_paper = false;  // J - eq:valJ == 0 symbolically
     std::map<double, std::vector<FixedPointValue>> fixed;  // by Kt
@@ -648,7 +648,7 @@ void well_tasks(const SystemModel& sm, std::vector<Task>& tasks) {
     m->system = sm.spec.name;
     m->dchi = CompiledExpr(echi, vars);
     m->dtheta = CompiledExpr(etheta, vars);
-    m->reduced = ExpressionSystem({echi, etheta}, {chi, theta}, {kt});
+    m->reduced = CompiledSystem({echi, etheta}, {chi, theta}, {kt});
     m->full = sm.full;
     // J from the derived H and N = 2|A|^2 + 2|B|^2 (analyze's Noether charge, weight 2):
     // on a^2 = 1 - chi, b^2 = chi (the paper's N = a^2 + b^2 = 1), phi_A = 0, phi_B = theta / k_B.
