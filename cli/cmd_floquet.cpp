@@ -1,10 +1,10 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
 //  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR [--format text|json] [--json F]`: parses, runs
-//  study/floquet.h, prints a summary or the JSON.
+//  study/floquet_chart.h, prints a summary or the JSON.
 #include "cli/commands.h"
 #include "cli/options.h"
 
-#include "study/floquet.h"
+#include "study/floquet_chart.h"
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,5 @@
 #include "study/handwritten.h"
+#include "study/numbers.h"
 
 #include "io/text.h"
 #include "numeric/generated_integrate.h"
@@ -76,7 +77,8 @@ struct Values {
     std::vector<std::string> sources;          // "--set", "--eps", "certify", "default"
 };
 
-Values resolve(const Spec& spec, const GeneratedSystem& system, const HandwrittenRequest& r) {
+Values resolve(const Study& study, const GeneratedSystem& system, const HandwrittenRequest& r) {
+    const Spec& spec = study.spec();
     Values v;
     const std::size_t n = system.parameters.size();
     v.ranges.resize(n);
@@ -92,7 +94,7 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
     const double eps_lo = *std::min_element(eps_list.begin(), eps_list.end());
     const double eps_hi = *std::max_element(eps_list.begin(), eps_list.end());
     const double eps_mid = (eps_lo + eps_hi) / 2;
-    // eps as the paper's comparison draws it (paper/compare.cpp): over the certify list.
+    // eps as the paper's comparison draws it (paper/paper_compare.cpp): over the certify list.
     v.ranges[0] = {eps_lo == eps_hi && !r.eps ? eps_lo / 2 : eps_lo, eps_hi};
     if (r.eps) v.held[0] = *r.eps;
     v.at[0] = eps_hi;
@@ -105,7 +107,7 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
     for (std::size_t i = 1; i < n; ++i) {
         const std::string name(system.parameters[i]);
         if (const auto it = set.find(name); it != set.end()) {
-            const double value = option_value(it->second, spec, eps_hi, "--set " + name);
+            const double value = study.at(eps_hi).option_value(it->second, "--set " + name);
             v.ranges[i] = {value, value};
             v.held[i] = value;
             v.at[i] = value;
@@ -115,8 +117,8 @@ Values resolve(const Spec& spec, const GeneratedSystem& system, const Handwritte
         // Around the certify value as the paper's comparison does: c +- max(|c|, 1)/2.
         double c = 0;
         if (spec.certify && spec.certify->parameters.count(name)) {
-            c = certify_value(spec.certify->parameters.at(name), spec, eps_mid, "certify.parameters." + name);
-            v.at[i] = certify_value(spec.certify->parameters.at(name), spec, eps_hi, "certify.parameters." + name);
+            c = study.at(eps_mid).value(spec.certify->parameters.at(name), "the parameter " + name);
+            v.at[i] = study.at(eps_hi).value(spec.certify->parameters.at(name), "the parameter " + name);
             v.sources[i] = "certify";
         } else {
             v.sources[i] = "default";
@@ -167,7 +169,7 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
     outcome.notes = user.notes();
     for (const auto& note : study.compiled().notes()) outcome.notes.push_back(note);
 
-    const Values values = resolve(spec, system, request);
+    const Values values = resolve(study, system, request);
     const auto generated_parameters = names(system.parameters);
     std::vector<std::string> user_parameters{spec.small_name};
     user_parameters.insert(user_parameters.end(), spec.parameters.begin(), spec.parameters.end());
@@ -229,11 +231,12 @@ HandwrittenOutcome compare_handwritten(const Study& study, const HandwrittenRequ
         for (const auto& x : values.at) p.push_back(*x);
         const double eps = p[0];
         std::vector<double> y0(system.full().dimension(), 0.0);
+        const StudyNumbers at = study.at(eps);
         for (const auto& [coordinate, ic] : spec.certify->initial) {
             for (std::size_t i = 0; i + 1 < full_state.size(); ++i) {
                 if (full_state[i] == coordinate) {
-                    y0[i] = certify_value(ic.value, spec, eps, "certify.initial." + coordinate + ".value");
-                    y0[i + 1] = certify_value(ic.rate, spec, eps, "certify.initial." + coordinate + ".rate");
+                    y0[i] = at.value(ic.value, "the initial value of " + coordinate);
+                    y0[i + 1] = at.value(ic.rate, "the initial rate of " + coordinate);
                 }
             }
         }

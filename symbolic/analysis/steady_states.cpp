@@ -33,26 +33,6 @@ ex to_double_number(const ex& e) {
 
 namespace {
 
-// The physical amplitude of an oscillator amplitude: the coordinate whose expansion leads with
-// its unknown, u = eps^p (u0 + ...), u0 = A e^{i w T0} + c.c., so half the peak-to-peak of the
-// leading-order solution is 2 eps^p |A|.
-struct PhysicalScale {
-    std::string coordinate;
-    ex scale;  // a = scale * |A|
-    ex frequency;
-};
-
-std::optional<PhysicalScale> physical_scale(const Spec& spec, const Derivation& d, const std::string& amplitude) {
-    for (const auto& info : d.amplitudes) {
-        if (info.name != amplitude || info.rotor) continue;
-        for (const auto& c : spec.coordinates) {
-            if (c.expansion.empty() || c.expansion.front().unknown != info.unknown) continue;
-            return PhysicalScale{c.name, 2 * pow(d.small, c.expansion.front().power), info.frequency};
-        }
-    }
-    return std::nullopt;
-}
-
 // "a", or "a_u" when the spec already has a symbol a.
 GiNaC::realsymbol amplitude_symbol(const Spec& spec, const std::string& coordinate) {
     const bool taken = spec.symbols.contains("a");
@@ -171,32 +151,43 @@ bool explicit_time(const SlowFlow& flow) {
 
 }  // namespace
 
-ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& d, const SlowFlow& flow) {
-    ReconstitutedFlow out;
+WholeFlow whole_flow(const Derivation& d, const SlowFlow& flow) {
+    WholeFlow out;
     const auto equations = reconstitute(d);
     std::vector<ex> publics;
     for (const auto& info : d.amplitudes) {
         if (!info.rotor) publics.push_back(info.symbol);
     }
-    if (!flow.states.empty()) {
-        out.note = "the flow has real states (" + flow.state_names() + "), whose own orders are not reconstituted";
-        return out;
-    }
     SlowFlow whole = flow;
-    int orders = 0;
     for (auto& amp : whole.amps) {
         for (const auto& eq : equations) {
             if (eq.amplitude != amp.name) continue;
             if (eq.timescale != flow.timescale) {
                 out.note = amp.name + " moves first on T" + std::to_string(eq.timescale) + ", not on the flow's T" +
                            std::to_string(flow.timescale);
+                out.orders = 0;
                 return out;
             }
             amp.rhs = flow.internal(eq.rhs, publics).expand();
-            orders = std::max(orders, eq.orders);
+            out.orders = std::max(out.orders, eq.orders);
         }
     }
-    out.orders = orders;
+    out.flow = std::move(whole);
+    return out;
+}
+
+ReconstitutedFlow reconstituted_flow(const Spec& spec, const Derivation& d, const SlowFlow& flow, const WholeFlow& summed) {
+    ReconstitutedFlow out;
+    if (!flow.states.empty()) {
+        out.note = "the flow has real states (" + flow.state_names() + "), whose own orders are not reconstituted";
+        return out;
+    }
+    if (!summed.note.empty()) {
+        out.note = summed.note;
+        return out;
+    }
+    const SlowFlow& whole = summed.flow;
+    out.orders = summed.orders;
     out.flow = whole;
     out.flow.notes.clear();
     out.frame = find_rotating_frame(whole);
