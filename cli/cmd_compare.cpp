@@ -2,13 +2,13 @@
 // system against the functions typed by hand from the paper (numeric/compare.h). Sampling
 // ranges come from the spec's `certify` section (parameters around its values, eps over its
 // list), and so does the side-by-side integration (the largest eps, the whole horizon).
-// With --handwritten FILE.cpp: the user's own functions instead (study/handwritten.h).
+// With --handwritten FILE.cpp: the user's own functions instead (study/handwritten_compare.h).
 #include "cli/commands.h"
 #include "cli/options.h"
 
 #include "numeric/compare.h"
 #include "paper/paper.h"
-#include "study/handwritten.h"
+#include "study/handwritten_compare.h"
 #include "symbolic/codegen/codegen.h"
 #include "symbolic/spec/spec.h"
 

@@ -128,7 +128,7 @@ std::function<void(double fraction, const std::string& what)> progress_bar(const
 int run_certify(const CertifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // `secular compare SPEC [--format text|json]` (the paper's hand-written functions), or with
-// --handwritten FILE.cpp a user's own (study/handwritten.h).
+// --handwritten FILE.cpp a user's own (study/handwritten_compare.h).
 struct CompareCommand {
     std::string spec;
     std::string format = "text";  // text | json

@@ -1,6 +1,6 @@
 // Hand-written functions, each adapted to the variables of one generated function, for
 // `secular compare` (numeric/compare.h): the interface. A case study supplies its table (the
-// paper's: paper/handwritten/handwritten.h).
+// paper's: paper/handwritten/paper_adapters.h).
 //
 // An adapter takes what the generated function takes (its time, its inputs in the engine's
 // order, the engine's parameters in the order of GeneratedSystem::parameters), maps them to

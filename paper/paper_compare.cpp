@@ -3,7 +3,7 @@
 // integration from the spec's `certify` section (numeric/compare.h).
 #include "paper/paper.h"
 
-#include "paper/handwritten/handwritten.h"
+#include "paper/handwritten/paper_adapters.h"
 #include "study/numbers.h"
 #include "symbolic/spec/spec.h"
 

@@ -6,7 +6,7 @@
 #include "io/interrupt.h"
 #include "study/certification.h"
 #include "study/failure.h"
-#include "study/handwritten.h"
+#include "study/handwritten_compare.h"
 #include "study/response.h"
 #include "study/simulation.h"
 #include "study/study.h"

@@ -6,7 +6,8 @@
 #include "study/numbers.h"
 #include "study/simulation.h"
 #include "symbolic/codegen/codegen.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
+#include "symbolic/engine/resonances.h"
 #include "symbolic/engine/harmonics.h"
 #include "symbolic/print/printers.h"
 #include "symbolic/engine/stated_equations.h"
@@ -19,8 +20,6 @@
 namespace secular {
 
 namespace {
-
-}
 
 // The eps given and the horizon, against the run-time limit of numeric::certify (about 1e6
 // samples a run), before any code is compiled or integrated: a horizon of 1e9 allocated until

@@ -69,7 +69,7 @@ struct CertifyOutcome {
     // the cache): the spec's code, or that of the stated amplitude equations.
     std::vector<std::string> code_notes;
     // Near-resonances of the frequencies' values at the certify parameters (symbolic or
-    // irrational frequencies: symbolic/engine/frequencies.h near_resonances), in the order found.
+    // irrational frequencies: symbolic/engine/resonances.h), in the order found.
     std::vector<std::string> warnings;
 };
 

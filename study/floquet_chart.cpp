@@ -1,7 +1,7 @@
 #include "study/floquet_chart.h"
 #include "study/numbers.h"
 
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
 
 #include "io/output_file.h"
 #include "numeric/floquet_system.h"

@@ -4,7 +4,7 @@
 
 #include "io/text.h"
 #include "symbolic/algebra/expression_reader.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
 #include "symbolic/engine/harmonics.h"
 #include "symbolic/print/printers.h"
 

@@ -4,7 +4,7 @@
 #include "study/simulation.h"
 
 #include "io/text.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
 
 #include "numeric/energy.h"
 #include "numeric/generated_integrate.h"

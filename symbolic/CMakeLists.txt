@@ -1,6 +1,8 @@
 # The symbolic core, one folder a stage, each standing only on those before it:
-#   algebra/   GiNaC helpers every stage shares (canonical printing order, radicals, the parser)
-#   spec/      reading a spec, its claims and a paper's LaTeX source into validated models
+#   algebra/   GiNaC helpers every stage shares (canonical printing order, radicals, the parser,
+#              exponential and trigonometric forms, frequencies and their generators)
+#   spec/      reading a spec, its claims and a paper's LaTeX source into validated models (with
+#              its accelerations solved and its normal modes, the modal form of a spec)
 #   engine/    the multiple-scales expansion: spec -> amplitude equations and corrections
 #   analysis/  the slow flow: fixed points, stability, tongues, invariants, frequency response
 #   print/     text, LaTeX, JSON and the SymPy/Mathematica/Maple exports of the results

@@ -4,7 +4,7 @@
 #include "shell.h"
 #include "numeric/compare.h"
 #include "numeric/generated_registry.h"
-#include "paper/handwritten/handwritten.h"
+#include "paper/handwritten/paper_adapters.h"
 #include "paper/handwritten/paper_equations.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Frequencies beyond the rationals (symbolic/engine/frequencies.h, docs/spec.md): the generators of a
+// Frequencies beyond the rationals (symbolic/algebra/frequencies.h, docs/spec.md): the generators of a
 // set of frequencies, the textbook cases with a symbolic and an irrational frequency against
 // their known answers, exactly, their certification, the refusals, and the near-resonance of
 // the values the numerical commands give.
@@ -6,7 +6,8 @@
 
 #include "study/certification.h"
 #include "study/study.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
+#include "symbolic/engine/resonances.h"
 #include "symbolic/algebra/ginac_util.h"
 
 #include <gtest/gtest.h>

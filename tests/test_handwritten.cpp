@@ -1,4 +1,4 @@
-// `secular compare SPEC --handwritten FILE.cpp` (study/handwritten.h): a user's own right-hand
+// `secular compare SPEC --handwritten FILE.cpp` (study/handwritten_compare.h): a user's own right-hand
 // sides, in tests/specs/handwritten/, against the generated code. The right ones agree; each
 // wrong one (a sign, a missing term, a parameter in the wrong slot) is caught, naming the
 // function, with a large difference; a file the compiler refuses, or that defines neither

@@ -1,4 +1,4 @@
-// Normal modes (leading: {modes: [A, B, ...]}, symbolic/engine/normal_modes.h): the modes found, the
+// Normal modes (leading: {modes: [A, B, ...]}, symbolic/spec/normal_modes.h): the modes found, the
 // modes' amplitude equations against the answers derived by hand in the specs' comments
 // (tests/specs/textbook/coupled_pendula*.yaml, pendulum_spring_13.yaml), the second order
 // against the single pendulum of each mode, the certification against the full equations, and
@@ -14,7 +14,7 @@
 #include "study/certification.h"
 #include "study/simulation.h"
 #include "study/study.h"
-#include "symbolic/engine/normal_modes.h"
+#include "symbolic/spec/normal_modes.h"
 
 #include <gtest/gtest.h>
 

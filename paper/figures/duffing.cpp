@@ -5,7 +5,7 @@
 // Everything comes from the derivation of derivations/parametric_duffing.yaml: the polar
 // form dR/dT1, dphi/dT1 and the Hamiltonian H of analyze (in polar form), its fixed points
 // and their classification, its tongue in delta1, and the spec's full equation.
-#include "plot/floquet_chart.h"
+#include "plot/floquet_figures.h"
 #include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
 #include "paper/floquet_families.h"

@@ -7,7 +7,7 @@
 // |B| = R), its tongue in eta, and the spec's full equations. Beside them in fig:DimereSliding,
 // the consistent expansion derivations/dimer_sliding_phase.yaml (the rotor phase Theta(T2) a
 // slow unknown) through its generated code (numeric/generated_registry.h), when compiled in.
-#include "plot/floquet_chart.h"
+#include "plot/floquet_figures.h"
 #include "plot/toolkit.h"
 #include "paper/figures/paper_figures.h"
 #include "paper/floquet_families.h"

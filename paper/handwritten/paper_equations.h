@@ -1,7 +1,7 @@
 // The paper's equations typed by hand, literally as printed (typos included), in the paper's
 // own variables and parameters. Each function carries the paper's label. They are compared
 // with the generated code by `secular compare` (numeric/compare.h) through the adapters of
-// paper/handwritten/handwritten.cpp, which map the engine's variables to the paper's.
+// paper/handwritten/paper_adapters.cpp, which map the engine's variables to the paper's.
 //
 // Nothing here is derived or corrected: where the printed form is wrong, `compare` reports it.
 #pragma once

@@ -27,19 +27,6 @@ const std::vector<numeric>* Scales::exponents_of(const ex& frequency) const {
     return nullptr;
 }
 
-numeric rational_gcd(const std::vector<numeric>& values) {
-    numeric num_gcd = 0;
-    numeric den_lcm = 1;
-    for (const auto& v : values) {
-        if (v.is_zero()) continue;
-        const numeric a = abs(v);
-        num_gcd = num_gcd.is_zero() ? a.numer() : gcd(num_gcd, a.numer());
-        den_lcm = lcm(den_lcm, a.denom());
-    }
-    if (num_gcd.is_zero()) return 1;
-    return num_gcd / den_lcm;
-}
-
 namespace {
 
 // Adds the exponent of one factor to the key; returns false if the factor is slow.

@@ -2,6 +2,7 @@
 // monomials in z (and the rotor drifts P), with slow coefficients.
 #pragma once
 
+#include "symbolic/algebra/frequencies.h"  // rational_gcd
 #include "symbolic/engine/scales.h"
 
 #include <ginac/ginac.h>
@@ -11,8 +12,6 @@
 
 namespace secular {
 
-// gcd of positive rationals: the largest w such that every input is an integer multiple.
-GiNaC::numeric rational_gcd(const std::vector<GiNaC::numeric>& values);
 
 // Exponents of one monomial: each z_j (one per generator), each rotor drift P, and T0.
 struct HarmonicKey {

@@ -1,5 +1,4 @@
 #include "symbolic/engine/multiple_scales.h"
-#include "symbolic/engine/normal_modes.h"
 #include "symbolic/algebra/radicals.h"
 
 #include "symbolic/algebra/ginac_util.h"
@@ -23,6 +22,38 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
+
+// The modes and the physical unknowns q_k = Phi eta_k, added to a derivation of a modal spec
+// (symbolic/spec/normal_modes.h; nothing for other specs).
+void add_physical(const Spec& spec, Derivation& d) {
+    if (!spec.normal_modes) return;
+    const NormalModes& nm = *spec.normal_modes;
+    for (const auto& mode : nm.modes) {
+        ModeSummary summary{mode.amplitude, mode.frequency, {}};
+        for (std::size_t i = 0; i < nm.physical.size(); ++i) summary.shape.emplace_back(nm.physical[i].name, mode.shape[i]);
+        d.modes.push_back(std::move(summary));
+    }
+    std::map<std::string, ex> modal;
+    for (const auto& [unknown, value] : d.leading_solutions) modal[unknown] = value;
+    for (const auto& c : d.corrections) modal[c.unknown] = c.value;
+    for (std::size_t i = 0; i < nm.physical.size(); ++i) {
+        const Coordinate& q = nm.physical[i];
+        for (std::size_t k = 0; k < q.expansion.size(); ++k) {
+            ex value = 0;
+            bool known = true;
+            for (std::size_t j = 0; j < nm.modes.size(); ++j) {
+                const auto it = modal.find(nm.modes[j].coordinate + std::to_string(k));
+                if (it == modal.end()) {
+                    known = false;
+                    break;
+                }
+                value += nm.modes[j].shape[i] * it->second;
+            }
+            if (known) d.physical.push_back({q.expansion[k].unknown, value.expand()});
+        }
+    }
+}
+
 
 std::string eps_order(const numeric& p, const std::string& eps) {
     if (p.is_zero()) return "order one";
@@ -1179,7 +1210,7 @@ Derivation derive(const Spec& spec, const DeriveOptions& options) {
     if (to.empty()) {
         Engine engine(spec, options);
         Derivation d = engine.run();
-        normal_modes::add_physical(spec, d);  // nothing unless leading: {modes: [...]}
+        add_physical(spec, d);  // nothing unless leading: {modes: [...]}
         return d;
     }
     const PositiveParameters positive(to);
@@ -1207,7 +1238,7 @@ Derivation derive(const Spec& spec, const DeriveOptions& options) {
         back(f.slow_phase);
     }
     d.positive = positive;
-    normal_modes::add_physical(spec, d);
+    add_physical(spec, d);
     return d;
 }
 

@@ -1,7 +1,7 @@
 #include "symbolic/engine/order_equations.h"
 
 #include "symbolic/engine/derivation.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
 #include "symbolic/algebra/ginac_util.h"
 #include "symbolic/engine/harmonics.h"
 

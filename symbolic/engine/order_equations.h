@@ -54,7 +54,7 @@ struct OrderEquations {
     int max_order = 0;
 };
 
-// The generators of the frequencies (symbolic/engine/frequencies.h), eps = mu^d, time-scale and rotor
+// The generators of the frequencies (symbolic/algebra/frequencies.h), eps = mu^d, time-scale and rotor
 // symbols. Throws InputError for frequencies whose independence cannot be decided, forcing
 // frequencies that are not expressions of the parameters, or time scales missing for a
 // detuned forcing.

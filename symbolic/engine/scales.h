@@ -1,7 +1,7 @@
 // The symbols of a multiple-scales expansion, shared by the engine's modules.
 //
 // Fast time dependence is carried by Laurent monomials in z_j = exp(I*wb_j*T0), one per
-// generator of the frequencies (symbolic/engine/frequencies.h: independent over the integers; with
+// generator of the frequencies (symbolic/algebra/frequencies.h: independent over the integers; with
 // rational frequencies alone one, wb_0 their gcd, z_0 printed z) and, per rotor, by
 // P = exp(I*(A0 - r0)*T0), the slow drift of the rotor phase away from its order-one rate
 // r0. An explicit T0 only comes from a rotor X0 = A0*T0 and must cancel.

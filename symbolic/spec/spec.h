@@ -61,7 +61,7 @@ struct LeadingMode {
     ModeKind kind = ModeKind::oscillator;
     // oscillator: positive for every positive value of the parameters in it, a number (1, 3/2,
     // sqrt(2)) or an expression of the parameters (w0, sqrt(k/m)); rotor: 0. Its generators:
-    // symbolic/engine/frequencies.h.
+    // symbolic/algebra/frequencies.h.
     GiNaC::ex frequency;
     std::string amplitude;     // A (complex, oscillator) or A0 (real rate, rotor)
     std::optional<RotorInitial> initial;  // rotor only
@@ -119,7 +119,7 @@ struct CertifyRequest {
     SourceLocation tolerance_where;
 };
 
-// `leading: {modes: [A, B, ...]}` (symbolic/engine/normal_modes.h): the spec's coordinates are then
+// `leading: {modes: [A, B, ...]}` (symbolic/spec/normal_modes.h): the spec's coordinates are then
 // the modal ones (etaA, ...), which the engine derives from, and this records the physical
 // system they come from, which the numerics integrate (Spec::physical_coordinates).
 struct NormalMode {

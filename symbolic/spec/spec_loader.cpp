@@ -7,10 +7,11 @@
 // into exact rationals, and keeps GiNaC from crashing on calls like sin().
 #include "symbolic/spec/spec.h"
 #include "symbolic/spec/accelerations.h"
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
+#include "symbolic/engine/derivation.h"  // EngineError, which the modal rewrite throws
 #include "symbolic/algebra/expression_reader.h"
 #include "symbolic/algebra/ginac_util.h"
-#include "symbolic/engine/normal_modes.h"
+#include "symbolic/spec/normal_modes.h"
 #include "symbolic/spec/yaml_source.h"
 
 #include <yaml-cpp/yaml.h>
@@ -997,7 +998,7 @@ private:
     }
 
     // An oscillator frequency: a positive number (1, 3/2, sqrt(2)) or an expression of the
-    // parameters, positive for every positive value of them (symbolic/engine/frequencies.h). Read with
+    // parameters, positive for every positive value of them (symbolic/algebra/frequencies.h). Read with
     // every name of the equations, so that a coordinate or eps in it is named as such.
     [[nodiscard]] ex frequency(const Entry& entry, const std::string& what) const {
         const std::string hint = "a positive number such as 1, 3/2 or sqrt(2), or an expression of the parameters such as w0 or sqrt(k/m)";
@@ -1046,7 +1047,7 @@ private:
     }
 
     // leading: {modes: [A, B, ...]}: the amplitudes of the normal modes, by increasing frequency
-    // (symbolic/engine/normal_modes.h builds the modal spec once the rest is read).
+    // (symbolic/spec/normal_modes.h builds the modal spec once the rest is read).
     void read_modes(const Entry& leading, const Entry& modes) {
         check_keys(leading.second, {"modes"}, "leading (with modes, nothing else)");
         expect_list(modes, "leading.modes");
@@ -1264,7 +1265,7 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file) {
         return spec;
     } catch (const InputError&) {
         throw;
-    } catch (const EngineError&) {  // a self-check of the modal rewrite (symbolic/engine/normal_modes.cpp): exit 3
+    } catch (const EngineError&) {  // a self-check of the modal rewrite (symbolic/spec/normal_modes.cpp): exit 3
         throw;
     } catch (const YAML::Exception& e) {
         throw InputError(yaml::location(file, e.mark), "YAML: " + e.msg);

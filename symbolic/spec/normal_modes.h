@@ -11,7 +11,6 @@
 // equations' solution to them by the same q = Phi eta (NormalModes::to_physical).
 #pragma once
 
-#include "symbolic/engine/derivation.h"
 #include "symbolic/spec/spec.h"
 
 #include <ginac/ginac.h>
@@ -49,9 +48,5 @@ struct ModeRequest {
 // Throws InputError at request.where: no closed form, repeated or non-positive frequencies,
 // order-one damping, different expansions, a mode count that differs from the coordinates'.
 Spec modal_spec(Spec physical, const ModeRequest& request);
-
-// The modes and the physical unknowns q_k = Phi eta_k, added to a derivation of a modal spec
-// (nothing for other specs).
-void add_physical(const Spec& spec, Derivation& d);
 
 }  // namespace secular::normal_modes

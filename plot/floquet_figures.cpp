@@ -1,7 +1,7 @@
 // Beyond the paper: Floquet stability charts of the full equations linearised about the
 // paper's basic states (numeric/floquet.h), with the amplitude equations' tongue overlaid,
 // and the gap between the asymptotic and the exact tongue edges as eps grows.
-#include "plot/floquet_chart.h"
+#include "plot/floquet_figures.h"
 
 #include "plot/toolkit.h"
 

@@ -22,7 +22,6 @@
 // set of frequencies call frequency_basis(); positive_frequency() is the loader's check.
 #pragma once
 
-#include "symbolic/engine/derivation.h"
 
 #include <ginac/ginac.h>
 
@@ -34,6 +33,9 @@
 #include <vector>
 
 namespace secular {
+
+// gcd of positive rationals: the largest w such that every input is an integer multiple.
+GiNaC::numeric rational_gcd(const std::vector<GiNaC::numeric>& values);
 
 // A set of frequencies that frequency_basis() cannot write over independent generators;
 // `index` is the frequency (in the order given) the reason concerns, for its place in the spec.
@@ -74,10 +76,5 @@ std::optional<std::string> positive_frequency(GiNaC::ex& frequency, const std::v
 // among them); nothing when one has no value or the value is no finite real number.
 std::optional<double> frequency_value(const GiNaC::ex& frequency, const std::map<std::string, double>& values);
 
-// The near-resonances of the values (docs/spec.md, Frequencies): one warning per divisor
-// w^2 - omega^2 of the derivation (Derivation::divisors) that is below a hundredth of w^2 at
-// these values, in the words of the engine's own warning for numeric frequencies. A divisor
-// with a parameter that has no value is skipped.
-std::vector<std::string> near_resonances(const std::vector<SmallDivisor>& divisors, const std::map<std::string, double>& values);
 
 }  // namespace secular

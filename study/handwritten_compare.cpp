@@ -1,4 +1,4 @@
-#include "study/handwritten.h"
+#include "study/handwritten_compare.h"
 #include "study/numbers.h"
 
 #include "io/text.h"

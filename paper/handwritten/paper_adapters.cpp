@@ -1,7 +1,7 @@
 // Adapters from the engine's variables to the paper's (see handwritten.h). The parameter
 // relations used here are the paper's own: delta = eps delta1 (eq:devechmul), K = eps^2 Kt
 // (sec:wellcalc), eq:devpara for the sliding dimer, T_k = eps^k t for the physical time.
-#include "paper/handwritten/handwritten.h"
+#include "paper/handwritten/paper_adapters.h"
 
 #include "paper/handwritten/paper_equations.h"
 

@@ -1,8 +1,9 @@
 // Normal modes of the order-one linear part, and the spec rewritten in modal coordinates
-// (symbolic/engine/normal_modes.h; docs/spec.md, "Normal modes").
-#include "symbolic/engine/normal_modes.h"
+// (symbolic/spec/normal_modes.h; docs/spec.md, "Normal modes").
+#include "symbolic/spec/normal_modes.h"
 
-#include "symbolic/engine/frequencies.h"
+#include "symbolic/algebra/frequencies.h"
+#include "symbolic/engine/derivation.h"  // EngineError: the modal rewrite checks itself (exit 3)
 #include "symbolic/algebra/ginac_util.h"
 
 #include <algorithm>
@@ -293,7 +294,7 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
     } catch (const std::exception& e) {  // GiNaC's, e.g. a pole of the stiffness at the sample values
         refuse(request, std::string("the normal modes cannot be computed: ") + e.what());
     }
-    // The engine takes algebraic and symbolic frequencies (symbolic/engine/frequencies.h) if they are
+    // The engine takes algebraic and symbolic frequencies (symbolic/algebra/frequencies.h) if they are
     // positive for every positive value of the parameters, as an oscillator's must be.
     for (auto& w : modes.frequencies) {
         if (auto why = positive_frequency(w, parameters)) refuse(request, "the frequency " + to_string(w) + " of a normal mode " + *why);
@@ -392,35 +393,6 @@ Spec modal_spec(Spec spec, const ModeRequest& request) {
     spec.leading = std::move(leading);
     spec.normal_modes = std::move(record);
     return spec;
-}
-
-void add_physical(const Spec& spec, Derivation& d) {
-    if (!spec.normal_modes) return;
-    const NormalModes& nm = *spec.normal_modes;
-    for (const auto& mode : nm.modes) {
-        ModeSummary summary{mode.amplitude, mode.frequency, {}};
-        for (std::size_t i = 0; i < nm.physical.size(); ++i) summary.shape.emplace_back(nm.physical[i].name, mode.shape[i]);
-        d.modes.push_back(std::move(summary));
-    }
-    std::map<std::string, ex> modal;
-    for (const auto& [unknown, value] : d.leading_solutions) modal[unknown] = value;
-    for (const auto& c : d.corrections) modal[c.unknown] = c.value;
-    for (std::size_t i = 0; i < nm.physical.size(); ++i) {
-        const Coordinate& q = nm.physical[i];
-        for (std::size_t k = 0; k < q.expansion.size(); ++k) {
-            ex value = 0;
-            bool known = true;
-            for (std::size_t j = 0; j < nm.modes.size(); ++j) {
-                const auto it = modal.find(nm.modes[j].coordinate + std::to_string(k));
-                if (it == modal.end()) {
-                    known = false;
-                    break;
-                }
-                value += nm.modes[j].shape[i] * it->second;
-            }
-            if (known) d.physical.push_back({q.expansion[k].unknown, value.expand()});
-        }
-    }
 }
 
 }  // namespace secular::normal_modes
