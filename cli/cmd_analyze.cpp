@@ -14,16 +14,8 @@
 namespace secular::cli {
 
 CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
-    CLI::App* sub = app.add_subcommand("analyze", "Polar form, invariants, fixed points, stability, tongues");
-    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
-    OutputOptions output;
-    output.format = &c.format;
-    output.formats = derive_formats();
-    output.format_help = "Output format (sympy, mathematica, maple: a file that loads in that system)";
-    output.json = &c.json;
-    add_output_options(*sub, output);
-    sub->add_flag("--standalone", c.standalone, "With --format latex: a complete document for pdflatex");
-    return sub;
+    return add_printing_command(app, "analyze", "Polar form, invariants, fixed points, stability, tongues",
+                                {&c.spec, &c.format, &c.json, &c.standalone});
 }
 
 int run_analyze(const AnalyzeCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {

@@ -58,17 +58,22 @@ const std::vector<std::string>& derive_formats() {
     return formats;
 }
 
-CLI::App* add_derive_command(CLI::App& app, DeriveCommand& c) {
-    CLI::App* sub = app.add_subcommand("derive", "Amplitude equations and corrections");
-    sub->add_option("spec", c.spec, "Spec file (YAML)")->required();
+// derive and analyze read one spec and print their result in the same formats.
+CLI::App* add_printing_command(CLI::App& app, const std::string& name, const std::string& description, PrintedResult printed) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    sub->add_option("spec", *printed.spec, "Spec file (YAML)")->required();
     OutputOptions output;
-    output.format = &c.format;
+    output.format = printed.format;
     output.formats = derive_formats();
     output.format_help = "Output format (sympy, mathematica, maple: a file that loads in that system)";
-    output.json = &c.json;
+    output.json = printed.json;
     add_output_options(*sub, output);
-    sub->add_flag("--standalone", c.standalone, "With --format latex: a complete document for pdflatex");
+    sub->add_flag("--standalone", *printed.standalone, "With --format latex: a complete document for pdflatex");
     return sub;
+}
+
+CLI::App* add_derive_command(CLI::App& app, DeriveCommand& c) {
+    return add_printing_command(app, "derive", "Amplitude equations and corrections", {&c.spec, &c.format, &c.json, &c.standalone});
 }
 
 int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {

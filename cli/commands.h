@@ -54,6 +54,15 @@ struct DeriveCommand {
 CLI::App* add_derive_command(CLI::App& app, DeriveCommand& command);
 // --format of derive and analyze: text, latex, json and the export formats (sympy, mathematica, maple).
 const std::vector<std::string>& derive_formats();
+// The options of a command that prints one spec's result (derive, analyze): the spec, --format,
+// --json FILE and --standalone, bound to these fields.
+struct PrintedResult {
+    std::string* spec;
+    std::string* format;
+    std::string* json;
+    bool* standalone;
+};
+CLI::App* add_printing_command(CLI::App& app, const std::string& name, const std::string& description, PrintedResult printed);
 
 struct AnalyzeCommand {
     std::string spec;
