@@ -2,6 +2,7 @@
 
 #include "io/interrupt.h"
 #include "parallel/cluster.h"
+#include "parallel/tasks.h"
 
 #include <algorithm>
 #include <atomic>
@@ -33,13 +34,10 @@ RankFailed::RankFailed(int rank, int status, const std::string& what)
 
 int grid_workers(std::size_t count, const GridOptions& options) {
     int wanted = options.threads;
-    if (wanted <= 0) {
-        wanted = static_cast<int>(std::thread::hardware_concurrency());
-        // The ranks on one machine share its cores.
-        if (options.cluster != nullptr) wanted /= std::max(options.cluster->local_size(), 1);
-    }
-    const auto most = static_cast<int>(std::min<std::size_t>(count, static_cast<std::size_t>(std::numeric_limits<int>::max())));
-    return std::clamp(wanted, 1, std::max(most, 1));
+    // The ranks on one machine share its cores.
+    if (wanted <= 0 && options.cluster != nullptr)
+        wanted = std::max(static_cast<int>(std::thread::hardware_concurrency()) / std::max(options.cluster->local_size(), 1), 1);
+    return task_threads(count, wanted);
 }
 
 namespace {
@@ -83,10 +81,10 @@ std::variant<PointResult, std::pair<std::string, std::exception_ptr>> attempt(co
 }
 
 // Computes the points `take` hands out until it has none, on `threads` threads (the calling
-// one among them when `with_caller`).
+// one among them).
 template <typename Take, typename Store, typename Fail>
-void local_pool(int threads, bool with_caller, const PointFunction& point, Take take, Store store, Fail fail) {
-    auto work = [&] {
+void local_pool(int threads, const PointFunction& point, Take take, Store store, Fail fail) {
+    on_threads(threads, [&] {
         for (std::optional<std::size_t> i = take(); i; i = take()) {
             // A worker thread cannot throw: after a signal or a failure it stops taking points,
             // and the calling thread reports either once every worker has joined.
@@ -95,11 +93,19 @@ void local_pool(int threads, bool with_caller, const PointFunction& point, Take 
             if (auto* ok = std::get_if<PointResult>(&r)) store(*i, std::move(*ok));
             else fail(*i, std::get<1>(r));
         }
-    };
-    std::vector<std::jthread> pool;
-    for (int t = with_caller ? 1 : 0; t < threads; ++t) pool.emplace_back(work);
-    if (with_caller) work();
-}  // joined here
+    });
+}
+
+// What an exception says.
+std::string message_of(const std::exception_ptr& e) {
+    try {
+        std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+        return x.what();
+    } catch (...) {
+        return "unknown exception";
+    }
+}
 
 GridRun local_run(std::size_t count, const PointFunction& point, const GridOptions& options) {
     const auto start = clock::now();
@@ -108,23 +114,8 @@ GridRun local_run(std::size_t count, const PointFunction& point, const GridOptio
     run.workers = grid_workers(count, options);
     run.threads = run.workers;
     run.kind = run.workers > 1 ? "threads" : "serial";
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    FirstFailure failure;
-    local_pool(
-        run.workers, true, point,
-        [&]() -> std::optional<std::size_t> {
-            if (failed.load()) return std::nullopt;
-            const std::size_t i = next++;
-            return i < count ? std::optional(i) : std::nullopt;
-        },
-        [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
-        [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
-            failure.note(i, -1, why.first, why.second);
-            failed = true;
-        });
-    io::check_interrupted();
-    if (failure.index) throw PointFailed(*failure.index, failure.what, failure.cause);
+    const auto failure = run_tasks(count, run.workers, [&](std::size_t i) { run.results[i] = point(i); });
+    if (failure) throw PointFailed(failure->index, message_of(failure->error), failure->error);
     run.wall_s = std::chrono::duration<double>(clock::now() - start).count();
     return run;
 }
@@ -204,7 +195,7 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
         active = run.threads;
         std::jthread workers([&] {
             local_pool(
-                run.threads, true, point, take, [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
+                run.threads, point, take, [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
                 [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
                     failure.note(i, 0, why.first, nullptr);
                     stop = true;
@@ -307,7 +298,7 @@ constexpr double look_ahead_s = 0.02;
     {
         std::jthread workers([&] {
             local_pool(
-                threads, true, timed, take, [&](std::size_t i, PointResult r) { post({i, std::move(r), std::nullopt}); },
+                threads, timed, take, [&](std::size_t i, PointResult r) { post({i, std::move(r), std::nullopt}); },
                 [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) { post({i, {}, why.first}); });
         });
         // Destroyed before `workers` joins them, also when a send throws: no worker waits on.

@@ -5,6 +5,6 @@
 file(GLOB SECULAR_PLOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(secular_plot STATIC ${SECULAR_PLOT_SOURCES})
 target_include_directories(secular_plot PUBLIC ${SECULAR_INCLUDE_DIRS})
-target_link_libraries(secular_plot PUBLIC secular_numeric secular_symbolic secular_io)
+target_link_libraries(secular_plot PUBLIC secular_numeric secular_symbolic secular_parallel secular_io)
 target_compile_options(secular_plot PRIVATE ${SECULAR_WARNINGS})
 secular_install_library(secular_plot)

@@ -7,13 +7,12 @@
 
 #include "io/interrupt.h"
 #include "io/output_file.h"
+#include "parallel/tasks.h"
 #include "symbolic/spec/spec.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <exception>
-#include <thread>
 
 namespace secular::figures {
 nlohmann::json FiguresResult::to_json() const {
@@ -137,30 +136,13 @@ FiguresResult draw_figures(const std::vector<std::filesystem::path>& specs, cons
     const auto t1 = clock::now();
     result.symbolic_s = std::chrono::duration<double>(t1 - t0).count();
 
-    // Numeric stage: the tasks in parallel.
-    int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(tasks.size())));
+    // Numeric stage: the tasks in parallel (parallel/tasks.h: the first failing task is reported,
+    // and after Ctrl-C the remaining tasks are not started).
+    const int threads = parallel::task_threads(tasks.size(), options.threads);
     result.threads = threads;
     std::vector<std::vector<FigureRecord>> produced(tasks.size());
-    std::vector<std::exception_ptr> errors(tasks.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i = next++; i < tasks.size(); i = next++) {
-            try {
-                io::check_interrupted();  // the remaining tasks are not started
-                produced[i] = tasks[i].run(ctx);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    for (const auto& e : errors) {
-        if (e) std::rethrow_exception(e);
-    }
+    if (const auto failure = parallel::run_tasks(tasks.size(), threads, [&](std::size_t i) { produced[i] = tasks[i].run(ctx); }))
+        std::rethrow_exception(failure->error);
     for (auto& p : produced) {
         for (auto& r : p) result.figures.push_back(std::move(r));
     }

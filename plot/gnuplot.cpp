@@ -3,6 +3,7 @@
 #include "io/interrupt.h"
 #include "io/output_file.h"
 #include "io/process.h"
+#include "parallel/tasks.h"
 
 #include <cerrno>
 #include <cmath>
@@ -11,11 +12,9 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <atomic>
 #include <exception>
 #include <functional>
 #include <optional>
-#include <thread>
 #include <algorithm>
 #include <cctype>
 
@@ -461,32 +460,16 @@ RenderResult render(const fs::path& dir, const std::vector<std::string>& names, 
         for (const char* ext : image_extensions) fs::remove(dir / (name + "." + ext), ignored);
     };
     // One gnuplot process per script (an error in one does not stop the others), `jobs` at once.
-    jobs = std::max(1, std::min<int>(jobs, static_cast<int>(names.size())));
     std::vector<io::ProcessResult> runs(names.size());
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(jobs));
-    std::atomic<std::size_t> next{0};
-    auto work = [&](std::exception_ptr& error) {
+    const auto failure = parallel::run_tasks(names.size(), std::max(jobs, 1), [&](std::size_t i) {
         try {
-            for (std::size_t i = next++; i < names.size(); i = next++) {
-                try {
-                    runs[i] = draw(dir, names[i], gnuplot);
-                } catch (...) {
-                    remove_images(names[i]);  // interrupted while it drew them
-                    throw;
-                }
-            }
+            runs[i] = draw(dir, names[i], gnuplot);
         } catch (...) {
-            error = std::current_exception();
-            next = names.size();  // the other workers stop after their current script
+            remove_images(names[i]);  // interrupted while it drew them
+            throw;
         }
-    };
-    std::vector<std::thread> workers;
-    for (std::size_t b = 1; b < errors.size(); ++b) workers.emplace_back(work, std::ref(errors[b]));
-    work(errors[0]);
-    for (auto& w : workers) w.join();
-    for (const auto& e : errors) {
-        if (e) std::rethrow_exception(e);
-    }
+    });
+    if (failure) std::rethrow_exception(failure->error);
     std::string messages;
     for (std::size_t i = 0; i < names.size(); ++i) {
         if (!runs[i].output.empty()) messages += names[i] + ".gp: " + runs[i].output;
