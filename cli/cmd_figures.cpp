@@ -1,4 +1,4 @@
-// `secular figures [SPEC|DIR] -o DIR`: the paper's figures drawn again from the tool's data
+// `secular figures [SPEC|DIR] -o DIR [--format text|json] [--json F]`: the paper's figures drawn again from the tool's data
 // (figures::draw, study/study_figures.h). Progress on `err`; a summary of the panels on `out`.
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -25,6 +25,10 @@ CLI::App* add_figures_command(CLI::App& app, FiguresCommand& c) {
     CLI::App* sub = app.add_subcommand("figures", "Figures from the tool's data (PNG, SVG, JSON): the paper's for its specs, envelope and error for any spec with a certify section");
     sub->add_option("spec", c.spec, "Spec file or folder (default: derivations/)");
     OutputOptions output;
+    output.format = &c.format;
+    output.formats = {"text", "json"};
+    output.format_help = "What is printed: a line a panel (text), or the index the folder gets (json, figures.json)";
+    output.json = &c.json;
     output.folder = &c.output;
     output.folder_required = true;
     add_output_options(*sub, output);
@@ -37,28 +41,18 @@ CLI::App* add_figures_command(CLI::App& app, FiguresCommand& c) {
 }
 
 int run_figures(const FiguresCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
-    FigureLook look;
     try {
-        look = figure_look(c.size, c.images);
-    } catch (...) {
-        return report_failure(std::current_exception(), "figures", err);
-    }
-    return run_figures(c.spec, c.output, c.tex, c.no_render, c.only, look, study_options, out, err);
-}
-
-int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
-    try {
-        const std::string source = spec.empty() ? std::string("derivations") : spec;
+        const FigureLook look = figure_look(c.size, c.images);
+        const std::string source = c.spec.empty() ? std::string("derivations") : c.spec;
         figures::FiguresOptions options;
-        options.output = output;
-        options.render = !no_render;
-        options.only = only;
+        options.output = c.output;
+        options.render = !c.no_render;
+        options.only = c.only;
         options.size = look.size;
         options.formats = look.formats;
         // The paper's specs get its figures (paper/figures/), with its captions when its source is given.
         options.drivers = {paper::figure_driver()};
-        if (!tex.empty()) options.captions = paper::read_captions(tex);
+        if (!c.tex.empty()) options.captions = paper::read_captions(c.tex);
         options.progress = [&err](const std::string& line) { err << line << '\n' << std::flush; };
         const auto files = figures::spec_files(source);
         // Each spec loaded, derived and analysed once, for its figures and its certification's.
@@ -68,14 +62,19 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         for (std::size_t i = 0; i < files.size(); ++i) specs.push_back({files[i], &studies[i]});
         const figures::FiguresResult result = figures::draw(specs, options).result;
 
-        for (const auto& f : result.figures) {
-            out << f.name << ": " << f.shows << '\n';
-            for (const auto& d : f.differences) out << "  differs from the paper: " << d << '\n';
+        write_json_file(c.json, result.to_json());
+        if (c.format == "json") {
+            out << result.to_json().dump(2) << '\n';
+        } else {
+            for (const auto& f : result.figures) {
+                out << f.name << ": " << f.shows << '\n';
+                for (const auto& d : f.differences) out << "  differs from the paper: " << d << '\n';
+            }
+            for (const auto& s : result.skipped) out << "skipped " << s << '\n';
+            out << result.figures.size() << " panels in " << c.output << "/ (figures.json); " << result.wall_s << " s (symbolic "
+                << result.symbolic_s << " s, numerics " << result.compute_s << " s on " << result.threads << " threads, gnuplot "
+                << result.render_s << " s)\n";
         }
-        for (const auto& s : result.skipped) out << "skipped " << s << '\n';
-        out << result.figures.size() << " panels in " << output << "/ (figures.json); " << result.wall_s << " s (symbolic "
-            << result.symbolic_s << " s, numerics " << result.compute_s << " s on " << result.threads << " threads, gnuplot "
-            << result.render_s << " s)\n";
         out.flush();
         if (options.render && !result.rendered) {
             err << "secular figures: images were not produced";
@@ -85,7 +84,7 @@ int run_figures(const std::string& spec, const std::string& output, const std::s
         }
         return ok;
     } catch (...) {
-        return report_failure(std::current_exception(), spec.empty() ? "figures" : spec, err);
+        return report_failure(std::current_exception(), c.spec.empty() ? "figures" : c.spec, err);
     }
 }
 

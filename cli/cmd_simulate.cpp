@@ -35,6 +35,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommand& c) {
     output.format = &c.format;
     output.formats = {"json", "csv"};
     output.format_help = "Output format: json (final state, counts) or csv (trajectory)";
+    output.json = &c.json;
     add_output_options(*sub, output);
     sub->add_option("--samples", c.samples, "Output points (csv) or energy checks (json); default ~20 per fast period")
         ->check(CLI::Range(std::size_t{2}, std::size_t{10'000'000}));
@@ -64,6 +65,7 @@ int run_simulate(const SimulateCommand& c, const StudyOptions& study_options, st
             err << "secular simulate: " << c.spec << ": numerical failure: " << e.what() << '\n';
             return internal_failure;
         }
+        write_json_file(c.json, result.json);
         if (c.format == "csv") {
             out << result.csv;
             err << "secular simulate: " << result.stats.method << ", " << result.stats.rhs_evals << " rhs evaluations, "

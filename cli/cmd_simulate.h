@@ -26,6 +26,7 @@ struct SimulateCommand {
     double atol = 1e-12;
     std::string method = "auto";
     std::string format = "json";  // json | csv
+    std::string json;             // --json FILE: the JSON there, whatever --format
     std::size_t samples = 0;      // output points (csv) / energy checks (json); 0: automatic
 };
 

@@ -168,17 +168,17 @@ int run_codegen(const CodegenCommand& command, const StudyOptions& study_options
 struct VerifyCommand {
     std::vector<std::string> inputs;  // empty: derivations/
     std::string report, json, tex, labels;
+    std::string format = "text";  // text | json (what stdout shows)
     bool strict = false;
     bool no_certify = false;
 };
 CLI::App* add_verify_command(CLI::App& app, VerifyCommand& command);
 int run_verify(const VerifyCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-int run_verify(const std::vector<std::string>& inputs, const std::string& report, const std::string& json, bool strict, const std::string& tex,
-               const std::string& labels, bool certify_expansions, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // `secular figures [SPEC|DIR] -o DIR` (cli/cmd_figures.cpp).
 struct FiguresCommand {
-    std::string spec, output, tex;
+    std::string spec, output, tex, json;
+    std::string format = "text";     // text | json (the index, figures.json)
     std::string size = "screen";     // screen | single | double
     std::string images = "png,svg";  // of png, svg, pdf
     std::vector<std::string> only;
@@ -186,8 +186,6 @@ struct FiguresCommand {
 };
 CLI::App* add_figures_command(CLI::App& app, FiguresCommand& command);
 int run_figures(const FiguresCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
-int run_figures(const std::string& spec, const std::string& output, const std::string& tex, bool no_render, const std::vector<std::string>& only,
-                const FigureLook& look, const StudyOptions& study_options, std::ostream& out, std::ostream& err);
 
 // `secular derive SPEC`: the derivation printed to `out`.
 int run_derive(const DeriveCommand& command, const StudyOptions& study_options, std::ostream& out, std::ostream& err);

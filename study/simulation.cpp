@@ -295,14 +295,12 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
         say(os.str());
     }
 
-    if (energy)
-    for (std::size_t k = 0; k + names.size() <= n_observed; k += names.size()) energy->observe(&observed[k]);
-
-    if (energy) result.energy_drift = energy->max_relative_drift();
-    if (csv) {
-        result.csv = table.str();
-        return result;
+    if (energy) {
+        for (std::size_t k = 0; k + names.size() <= n_observed; k += names.size()) energy->observe(&observed[k]);
+        result.energy_drift = energy->max_relative_drift();
     }
+    // The JSON also beside the CSV (simulate --format csv --json FILE).
+    if (csv) result.csv = table.str();
 
     nlohmann::ordered_json j;
     j["spec"] = spec.file;

@@ -34,7 +34,7 @@ struct SimulationRequest {
 };
 
 struct SimulationResult {
-    nlohmann::ordered_json json;  // format json: what `secular simulate` prints
+    nlohmann::ordered_json json;  // what `secular simulate` prints with format json (built for csv too: --json FILE)
     std::string csv;              // format csv: the trajectory (header: t and the csv_name of each state)
     std::vector<std::string> names;  // the state's names (u, diff(u,t), ...), as in the JSON
     numeric::IntegrationStats stats;

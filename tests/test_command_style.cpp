@@ -64,9 +64,9 @@ TEST(CommandStyle, EveryCommandTakesTheOutputOptionsOfItsResult) {
         {"codegen", {"-o", "--output"}},
         {"compare", {"--format", "--json"}},
         {"certify", {"--format", "--json"}},
-        {"verify", {"--json"}},
-        {"simulate", {"--format"}},
-        {"figures", {"-o", "--output"}},
+        {"verify", {"--format", "--json"}},
+        {"simulate", {"--format", "--json"}},
+        {"figures", {"--format", "--json", "-o", "--output"}},
         {"floquet", {"--format", "--json", "-o", "--output"}},
         {"response", {"--format", "--json", "-o", "--output"}},
         {"atlas", {"--format", "--json", "-o", "--output"}},
@@ -114,6 +114,36 @@ TEST(CommandStyle, TheJsonFileIsWhatFormatJsonPrints) {
     expect_json_file_is_format_json("response " + spec + " --parameter delta1 --range -1:1 --points 5", dir);
     expect_json_file_is_format_json("atlas " + spec + " --x delta1:-0.4:0.4:2 --y eps:0.02:0.04:2", dir);
     expect_json_file_is_format_json("basins " + spec + " --set delta1=0.3 --x u:-0.1:0.1:2 --y \"diff(u,t):-0.1:0.1:2\"", dir);
+    expect_json_file_is_format_json("verify " + spec + " --no-certify", dir);
+    expect_json_file_is_format_json("simulate " + spec + " --t-end 20", dir);
+    expect_json_file_is_format_json("figures tests/specs/textbook/forced_duffing.yaml --no-render -o " + secular::test::quoted((dir / "figures").string()),
+                                    dir);
+}
+
+// figures --format json prints the index the folder gets (figures.json), byte for byte.
+TEST(CommandStyle, FiguresPrintsTheIndexOfItsFolder) {
+    const fs::path dir = scratch();
+    const CliRun r = secular("figures tests/specs/textbook/forced_duffing.yaml --no-render --format json -o " + secular::test::quoted((dir / "f").string()), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, secular::test::slurp(dir / "f" / "figures.json"));
+    EXPECT_TRUE(nlohmann::json::parse(r.out).at("complete").get<bool>());
+}
+
+// simulate --format csv --json F: the trajectory on stdout as without --json, the JSON in F
+// (what --format json prints).
+TEST(CommandStyle, SimulateWritesItsJsonBesideTheCsv) {
+    const fs::path dir = scratch();
+    const std::string run = "simulate derivations/parametric_duffing.yaml --t-end 20 --samples 50";
+    const CliRun csv = secular(run + " --format csv", dir);
+    ASSERT_EQ(csv.status, 0) << csv.err;
+    const CliRun both = secular(run + " --format csv --json " + secular::test::quoted((dir / "s.json").string()), dir);
+    ASSERT_EQ(both.status, 0) << both.err;
+    EXPECT_EQ(both.out, csv.out);
+    const CliRun json = secular(run + " --format json", dir);
+    ASSERT_EQ(json.status, 0) << json.err;
+    const nlohmann::json written = nlohmann::json::parse(secular::test::slurp(dir / "s.json"));
+    EXPECT_EQ(without_times(written), without_times(nlohmann::json::parse(json.out)));
+    EXPECT_TRUE(written.contains("final")) << written.dump();
 }
 
 // certify's JSON on stdout is the one --json writes (the old spelling, kept).
