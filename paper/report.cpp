@@ -277,8 +277,7 @@ void write_claims(PaperRun& run, const fs::path& tex, std::ostream& err) {
     try {
         if (!tex.empty()) {
             run.verified.read_source(tex, labels_file_for({run.derivations.string()}, ""));
-            run.verify.json["labels"] = labels_json(*run.verified.coverage);
-            run.verify.json["tex_problems"] = run.verified.coverage->problems;
+            run.verify.json = run.verified.json();  // what `secular verify --tex --json` writes: labels, tex, summary.labels
         }
         io::write_file(run.output / "claims.md", run.verified.markdown());
         io::write_file(run.output / "claims.json", run.verify.json.dump(2) + "\n");
