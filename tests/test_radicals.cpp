@@ -37,6 +37,53 @@ TEST(Radicals, PowersOfTheRadicalReduceModuloItsSquare) {
     EXPECT_TRUE(secular::vanishes(pow(k, ex(2) / 3) / pow(k, ex(-1) / 3) - k));
 }
 
+// The squares out of the roots (take_squares_out_of_roots), for printing closed forms: the
+// absorber's pitchfork threshold as the solver gives it, and as a reader would write it.
+TEST(Radicals, SquaresComeOutOfTheRootsOfAClosedForm) {
+    const GiNaC::realsymbol a1("a1"), mu1("mu1"), mu2("mu2"), sigma("sigma"), F("F");
+    const ex threshold = ex(1) / 2 * pow(a1, -2) *
+                         sqrt(1024 * a1 * a1 * mu1 * mu1 * mu2 * mu2 + 1024 * a1 * a1 * mu1 * mu1 * sigma * sigma +
+                              256 * a1 * a1 * mu2 * mu2 * sigma * sigma + 256 * a1 * a1 * pow(sigma, 4));
+    EXPECT_EQ(secular::to_string(secular::take_squares_out_of_roots(threshold)), "8*abs(a1)^(-1)*sqrt((4*mu1^2+sigma^2)*(mu2^2+sigma^2))");
+    EXPECT_EQ(secular::to_string(secular::take_squares_out_of_roots(sqrt(F * F / (mu2 * mu2 + sigma * sigma)) / 4)),
+              "1/4*(mu2^2+sigma^2)^(-1/2)*abs(F)");
+    // Nothing to take out: unchanged.
+    const ex plain = sqrt(1 + 2 * mu1) + mu2;
+    EXPECT_TRUE(secular::take_squares_out_of_roots(plain).is_equal(plain));
+}
+
+// The same value for every real value of the symbols, of either sign, and on either side of a
+// root's branch cut (sqrt(N/D) is not sqrt(N)/sqrt(D) for N > 0 > D: the rest stays one root).
+TEST(Radicals, TakingSquaresOutKeepsTheValueForEverySign) {
+    const GiNaC::realsymbol x("x"), y("y"), z("z");
+    const std::vector<ex> cases{
+        sqrt(4 * x * x * y),
+        pow(x * x * pow(y, 3), ex(-1) / 2),
+        sqrt(ex(9) / 4 * (x * x + y * y)) * pow(x, -2),
+        pow(x, -2) * sqrt(x * x * z) * y,
+        sqrt(-4 * x * x),
+        sqrt(x * x * y / (z * z * (1 + y))),
+        sqrt(ex(8) / 27 * pow(x + y, 2) * z) + sqrt(x * x),
+        sqrt(12 * pow(x, 4) * pow(y, 3) / (18 * z)),
+    };
+    const std::vector<double> values{-2.5, -1.3, -0.3, 0.7, 1.9};
+    for (const auto& e : cases) {
+        const ex t = secular::take_squares_out_of_roots(e);
+        for (const double vx : values) {
+            for (const double vy : values) {
+                for (const double vz : values) {
+                    const GiNaC::exmap at{{x, vx}, {y, vy}, {z, vz}};
+                    const ex before = e.subs(at).evalf(), after = t.subs(at).evalf();
+                    const ex d = abs(before - after).evalf();
+                    ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(d)) << e << " -> " << t;
+                    EXPECT_LT(GiNaC::ex_to<GiNaC::numeric>(d).to_double(), 1e-12 * (1 + GiNaC::ex_to<GiNaC::numeric>(abs(before).evalf()).to_double()))
+                        << e << " -> " << t << " at x = " << vx << ", y = " << vy << ", z = " << vz;
+                }
+            }
+        }
+    }
+}
+
 TEST(Radicals, WhatIsNotZeroIsNot) {
     const GiNaC::realsymbol k("k"), m("m");
     EXPECT_FALSE(secular::vanishes(sqrt(1 + 2 * k) - 1));

@@ -17,4 +17,14 @@ namespace secular {
 // reduced: false.
 bool vanishes(const GiNaC::ex& e);
 
+// e with the squares taken out of its square roots, for printing closed forms a reader can
+// check by eye: each sqrt(b), b rational in real symbols, becomes sqrt of b's factors (GiNaC's
+// factor(), numerator and denominator apart) with the square ones outside, sqrt(f^2) = abs(f)
+// and sqrt(c^2 r) = c sqrt(r) for an integer content; then a^(2k) beside abs(a) is abs(a)^(2k),
+// so that they combine:
+//   1/2*a1^(-2)*sqrt(1024*a1^2*mu1^2*mu2^2+...+256*a1^2*sigma^4)
+//     -> 8*abs(a1)^(-1)*sqrt((4*mu1^2+sigma^2)*(mu2^2+sigma^2)).
+// Equal to e for every real value of its symbols (tested at random points of either sign).
+GiNaC::ex take_squares_out_of_roots(const GiNaC::ex& e);
+
 }  // namespace secular

@@ -4,6 +4,7 @@
 // give it, the states with one amplitude excited (the semi-trivial ones, on an invariant
 // subspace), the pitchfork where they lose stability to the coupled states, and the saturation
 // of the excited amplitude on those.
+#include "symbolic/algebra/radicals.h"
 #include "symbolic/analysis/analysis.h"
 
 #include "symbolic/algebra/ginac_util.h"
@@ -514,6 +515,10 @@ std::vector<Pitchfork> pitchforks(const Spec& spec, const Derivation& d, const S
             }
         }
         for (const auto& [k, val] : used) pf.at[k] = val;
+        // Printed: the squares out of the roots (sqrt(256*a1^2*...) -> 16*abs(a1)*sqrt(...)).
+        pf.semi_trivial = take_squares_out_of_roots(pf.semi_trivial);
+        pf.threshold = take_squares_out_of_roots(pf.threshold);
+        pf.saturation = take_squares_out_of_roots(pf.saturation);
         out.push_back(std::move(pf));
     }
     return out;
