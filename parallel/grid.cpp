@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -32,6 +33,16 @@ PointFailed::PointFailed(std::size_t index, int rank, int ranks, const std::stri
 RankFailed::RankFailed(int rank, int status, const std::string& what)
     : std::runtime_error("rank " + std::to_string(rank) + " stopped (exit status " + std::to_string(status) + "): " + what), rank_(rank), status_(status) {}
 
+std::string progress_text(std::size_t done, std::size_t count, double elapsed_s, const std::string& points) {
+    const auto whole = [](double x) { return std::to_string(static_cast<long long>(std::llround(x))); };
+    std::string text = std::to_string(done) + " of " + std::to_string(count) + " " + points;
+    if (count > 0) text += " (" + whole(100.0 * static_cast<double>(done) / static_cast<double>(count)) + "%)";
+    text += ", " + whole(elapsed_s) + " s";
+    // The points so far at their mean cost: a guess (costs differ along a map), said as one.
+    if (done > 0 && done < count) text += ", about " + whole(elapsed_s * static_cast<double>(count - done) / static_cast<double>(done)) + " s to go";
+    return text;
+}
+
 int grid_workers(std::size_t count, const GridOptions& options) {
     int wanted = options.threads;
     // The ranks on one machine share its cores.
@@ -43,6 +54,34 @@ int grid_workers(std::size_t count, const GridOptions& options) {
 namespace {
 
 using clock = std::chrono::steady_clock;
+
+// GridOptions::progress: counts the points done and calls it now and then.
+class Progress {
+public:
+    Progress(const GridOptions& options, std::size_t count)
+        : report_(options.progress), interval_(options.progress_interval_s), count_(count), start_(clock::now()), next_(interval_) {}
+
+    // Thread-safe; cheap when there is nothing to report (an atomic increment and a clock read).
+    void add(std::size_t points = 1) {
+        if (!report_) return;
+        const std::size_t done = done_ += points;
+        const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
+        if (elapsed < next_.load() || done >= count_) return;
+        const std::unique_lock<std::mutex> hold(lock_, std::try_to_lock);
+        if (!hold.owns_lock() || elapsed < next_.load()) return;  // another thread is reporting
+        next_ = elapsed + interval_;
+        report_(done, count_, elapsed);
+    }
+
+private:
+    const std::function<void(std::size_t, std::size_t, double)>& report_;
+    double interval_;
+    std::size_t count_;
+    clock::time_point start_;
+    std::atomic<std::size_t> done_{0};
+    std::atomic<double> next_;
+    std::mutex lock_;
+};
 
 // How often an idle rank looks at its messages: rank 0 from every 50 us while messages come to
 // every millisecond when none does, another rank every millisecond (it keeps look_ahead_s of
@@ -109,12 +148,16 @@ std::string message_of(const std::exception_ptr& e) {
 
 GridRun local_run(std::size_t count, const PointFunction& point, const GridOptions& options) {
     const auto start = clock::now();
+    Progress progress(options, count);
     GridRun run;
     run.results.resize(count);
     run.workers = grid_workers(count, options);
     run.threads = run.workers;
     run.kind = run.workers > 1 ? "threads" : "serial";
-    const auto failure = run_tasks(count, run.workers, [&](std::size_t i) { run.results[i] = point(i); });
+    const auto failure = run_tasks(count, run.workers, [&](std::size_t i) {
+        run.results[i] = point(i);
+        progress.add();
+    });
     if (failure) throw PointFailed(failure->index, message_of(failure->error), failure->error);
     run.wall_s = std::chrono::duration<double>(clock::now() - start).count();
     return run;
@@ -129,6 +172,7 @@ enum class End : char { complete, failed, interrupted };
 GridRun root_run(std::size_t count, const PointFunction& point, const GridOptions& options, const Cluster& cluster) {
     const auto start = clock::now();
     const std::uint64_t grid = cluster.next_grid();
+    Progress progress(options, count);
     GridRun run;
     run.results.resize(count);
     run.threads = grid_workers(count, options);
@@ -181,6 +225,7 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
                 run.results.at(i) = u.get_doubles();
                 --mine;
             }
+            progress.add(static_cast<std::size_t>(n));
             hand_out(m.source, wanted);
         } else if (m.tag == Cluster::failed) {
             const auto i = static_cast<std::size_t>(u.get<std::uint64_t>());
@@ -195,7 +240,11 @@ GridRun root_run(std::size_t count, const PointFunction& point, const GridOption
         active = run.threads;
         std::jthread workers([&] {
             local_pool(
-                run.threads, point, take, [&](std::size_t i, PointResult r) { run.results[i] = std::move(r); },
+                run.threads, point, take,
+                [&](std::size_t i, PointResult r) {
+                    run.results[i] = std::move(r);
+                    progress.add();
+                },
                 [&](std::size_t i, const std::pair<std::string, std::exception_ptr>& why) {
                     failure.note(i, 0, why.first, nullptr);
                     stop = true;

@@ -37,7 +37,16 @@ struct GridOptions {
     // Under mpirun: the points are spread over the ranks (rank 0 computes too) and gathered on
     // rank 0; run_grid then returns on rank 0 only (FollowRoot elsewhere). Null: this process.
     const Cluster* cluster = nullptr;
+    // The points done so far, for a long grid's progress line: called at most once every
+    // progress_interval_s seconds and never before the first has passed (a short grid says
+    // nothing), one call at a time, from whichever thread finished a point (on rank 0 only
+    // under MPI, counting every rank's points). Empty: silent. It does not change the results.
+    std::function<void(std::size_t done, std::size_t count, double elapsed_s)> progress{};
+    double progress_interval_s = 5;
 };
+
+// "1200 of 40000 points (3%), 6 s, about 194 s to go": the line a command prints with progress.
+[[nodiscard]] std::string progress_text(std::size_t done, std::size_t count, double elapsed_s, const std::string& points = "points");
 
 struct GridRun {
     std::vector<PointResult> results;  // results[i] is point i's

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 #include <thread>
+#include <atomic>
+#include <chrono>
+#include <vector>
 
 namespace {
 
@@ -96,6 +99,50 @@ TEST(Grid, AFailureKeepsThePointsOwnException) {
         ASSERT_TRUE(e.cause());
         EXPECT_THROW(std::rethrow_exception(e.cause()), Mine);
     }
+}
+
+}  // namespace
+
+namespace {
+
+// A long grid reports its progress now and then, one call at a time, the counts growing; a
+// short one says nothing; the results are the same with and without it.
+TEST(Grid, ALongGridReportsItsProgressAndAShortOneDoesNot) {
+    auto slow = [](std::size_t i) -> PointResult {
+        std::this_thread::sleep_for(std::chrono::milliseconds(3));
+        return {static_cast<double>(i) * 0.5};
+    };
+    for (const int threads : {1, 3}) {
+        std::vector<std::size_t> seen;
+        std::atomic<int> inside{0};
+        bool overlapped = false;
+        GridOptions o{.threads = threads};
+        o.progress_interval_s = 0.02;
+        o.progress = [&](std::size_t done, std::size_t count, double elapsed) {
+            overlapped = overlapped || ++inside > 1;
+            EXPECT_EQ(count, 60U);
+            EXPECT_GE(elapsed, 0.02);
+            seen.push_back(done);
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            --inside;
+        };
+        const auto run = run_grid(60, slow, o);
+        EXPECT_FALSE(overlapped) << threads << " threads";
+        ASSERT_GE(seen.size(), 2U) << threads << " threads";
+        for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_GT(seen[k], seen[k - 1]);
+        EXPECT_LT(seen.back(), 60U);
+        EXPECT_EQ(run.results, run_grid(60, slow, GridOptions{.threads = threads}).results);
+    }
+    int calls = 0;
+    GridOptions quiet{.threads = 2};
+    quiet.progress = [&](std::size_t, std::size_t, double) { ++calls; };
+    (void)run_grid(40, uneven, quiet);
+    EXPECT_EQ(calls, 0) << "a grid shorter than the interval reported";
+}
+
+TEST(Grid, TheProgressLineSaysHowFarAndAGuessOfTheRest) {
+    EXPECT_EQ(secular::parallel::progress_text(1200, 40000, 6.2, "cells"), "1200 of 40000 cells (3%), 6 s, about 200 s to go");
+    EXPECT_EQ(secular::parallel::progress_text(0, 10, 5), "0 of 10 points (0%), 5 s");
 }
 
 }  // namespace
