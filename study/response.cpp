@@ -285,22 +285,25 @@ struct SweepContext {
     std::size_t coordinate = 0;      // index in the full state
     std::vector<std::size_t> positions;  // index in the full state of every physical coordinate
     double decay_time = 0;           // of the slow flow, in t
-    const Spec* spec = nullptr;
-    GiNaC::exmap numbers;
-    GiNaC::ex parameter_symbol;  // of the continued parameter
 };
+
+// The period of the lowest forcing frequency at p (of the lowest leading frequency where the
+// equations are autonomous): the sweeps run whole periods of it. GiNaC: computed before the
+// sweeps, never inside a grid point.
+double forcing_period(const Spec& spec, GiNaC::exmap numbers, const GiNaC::ex& parameter, double p) {
+    numbers[parameter] = p;
+    const std::vector<double> w = forcing_frequencies(spec, numbers);
+    const double omega = w.empty() ? lowest_leading_frequency(spec, numbers) : *std::min_element(w.begin(), w.end());
+    return 2 * std::numbers::pi / omega;
+}
 
 // One grid value: whole forcing periods from t = 0, chunk by chunk, until the amplitude over
 // the last periods of a chunk changes by less than 1e-5 of itself (at most 60 decay times).
 // `amplitudes`: the same measure for every physical coordinate, over the last chunk's window.
-SweepPoint settle(const SweepContext& ctx, double p, std::vector<double>& y, std::vector<double>& amplitudes) {
+// Numbers only (no GiNaC): safe on a grid's worker threads.
+SweepPoint settle(const SweepContext& ctx, double p, double period, std::vector<double>& y, std::vector<double>& amplitudes) {
     std::vector<double> params = ctx.parameters;
     params[ctx.slot] = p;
-    GiNaC::exmap numbers = ctx.numbers;
-    numbers[ctx.parameter_symbol] = p;
-    const std::vector<double> w = forcing_frequencies(*ctx.spec, numbers);
-    const double omega = w.empty() ? lowest_leading_frequency(*ctx.spec, numbers) : *std::min_element(w.begin(), w.end());
-    const double period = 2 * std::numbers::pi / omega;
     const double periods_per_chunk = std::max(20.0, std::ceil(ctx.decay_time / period));
     const double chunk = periods_per_chunk * period;
     constexpr int window_periods = 10, per_period = 64;
@@ -707,22 +710,32 @@ bool same_state(const std::vector<double>& a, const std::vector<double>& b, doub
     return std::abs(pa - pb) <= 1e-7 * (1 + std::abs(pa)) && std::sqrt(d) <= 1e-6 * (1 + std::sqrt(n));
 }
 
-std::string flipped_names(const SlowFlow& flow, const std::vector<int>& s) {
+std::vector<std::string> amplitude_names(const SlowFlow& flow) {
+    std::vector<std::string> names;
+    for (const auto& amp : flow.amps) names.push_back(amp.name);
+    return names;
+}
+
+std::string flipped_names(const std::vector<std::string>& names, const std::vector<int>& s) {
     std::string t;
-    for (std::size_t j = 0; j < s.size() && j < flow.amps.size(); ++j)
-        if (s[j] < 0) t += (t.empty() ? "" : ", ") + flow.amps[j].name + " -> -" + flow.amps[j].name;
+    for (std::size_t j = 0; j < s.size() && j < names.size(); ++j)
+        if (s[j] < 0) t += (t.empty() ? "" : ", ") + names[j] + " -> -" + names[j];
     return t;
 }
 
+std::string flipped_names(const SlowFlow& flow, const std::vector<int>& s) { return flipped_names(amplitude_names(flow), s); }
+
 // Branches and folds that are the mirror images of others under a sign symmetry of the flow
-// (the absorber's D -> -D: the same physical states, the same amplitudes) are dropped, with a note.
-void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
-    const auto symmetries = sign_symmetries(flow);
+// (the absorber's D -> -D: the same physical states, the same amplitudes) are dropped, with a
+// note. The symmetries (sign_symmetries, GiNaC) and the amplitudes' names found before: numbers
+// only here, so that a grid point can do it too.
+void drop_mirror_images(const std::vector<std::vector<int>>& symmetries, const std::vector<std::string>& names, std::vector<ResponseBranch>& branches,
+                        std::vector<ResponsePoint>& folds_in, std::vector<std::string>& notes) {
     if (symmetries.empty()) return;
     std::vector<ResponseBranch> kept;
     std::size_t dropped = 0;
     std::string which;
-    for (auto& b : out.branches) {
+    for (auto& b : branches) {
         bool mirror = false;
         for (const auto& k : kept) {
             for (const auto& s : symmetries) {
@@ -733,7 +746,7 @@ void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
                 const bool backward = same_state(f, kl.state, b.points.front().parameter, kl.parameter) && same_state(l, kf.state, b.points.back().parameter, kf.parameter);
                 if ((forward || backward) && b.points.size() > 1) {
                     mirror = true;
-                    which = flipped_names(flow, s);
+                    which = flipped_names(names, s);
                     break;
                 }
             }
@@ -745,19 +758,23 @@ void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
             kept.push_back(std::move(b));
         }
     }
-    out.branches = std::move(kept);
+    branches = std::move(kept);
     std::vector<ResponsePoint> folds;
-    for (auto& f : out.folds) {
+    for (auto& f : folds_in) {
         bool mirror = false;
         for (const auto& g : folds)
             for (const auto& s : symmetries) mirror = mirror || same_state(mirrored(f.state, s), g.state, f.parameter, g.parameter);
         if (!mirror) folds.push_back(std::move(f));
     }
-    const std::size_t fold_copies = out.folds.size() - folds.size();
-    out.folds = std::move(folds);
+    const std::size_t fold_copies = folds_in.size() - folds.size();
+    folds_in = std::move(folds);
     if (dropped > 0 || fold_copies > 0)
-        out.notes.push_back("symmetric copies listed once: " + std::to_string(dropped) + " branch" + (dropped == 1 ? "" : "es") + " and " + std::to_string(fold_copies) + " fold" +
-                            (fold_copies == 1 ? "" : "s") + " are the mirror images (" + which + ") of others, the same steady motions half a period of the flipped amplitude later");
+        notes.push_back("symmetric copies listed once: " + std::to_string(dropped) + " branch" + (dropped == 1 ? "" : "es") + " and " + std::to_string(fold_copies) + " fold" +
+                        (fold_copies == 1 ? "" : "s") + " are the mirror images (" + which + ") of others, the same steady motions half a period of the flipped amplitude later");
+}
+
+void drop_mirror_images(const SlowFlow& flow, ResponseOutcome& out) {
+    drop_mirror_images(sign_symmetries(flow), amplitude_names(flow), out.branches, out.folds, out.notes);
 }
 
 // The refined changes of stability that are not folds, named from the eigenvalue that crosses.
@@ -1103,19 +1120,46 @@ struct SweepChecks {
     std::vector<std::vector<double>> factors;
 };
 
-void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, const SlowSystem& sys, const numeric::ContinuationResult& cont,
-                const SweepChecks& checks, ResponseOutcome& out) {
-    const auto say = [&r](const std::string& m) {
-        if (r.message) r.message(m);
-    };
+// Everything a pair of sweeps needs but the slow flow's branches, as numbers and compiled
+// functions: made on the thread that holds the study (GiNaC), then used by any thread.
+struct SweepInputs {
+    SweepContext ctx;                // decay_time left 0: from the continuation (decay_time_of)
+    std::vector<double> grid;        // the parameter's values, up
+    std::vector<double> periods;     // of the forcing at each grid value
+    std::vector<double> start;       // the up sweep's first state, in the order of the generated system
+    double slow_scale = 1;           // eps^timescale: slow time per t
+    std::size_t dim = 0;             // of the slow state
+    double unit = 1;                 // the physical amplitude of a unit slow amplitude, the largest over the coordinates
+    double seed_amplitude = 0;
+    std::uint64_t seed = 1;
+};
+
+// The slow decay time, in t: from the median over the stable points of -trace/dim, in the slow time.
+double decay_time_of(const numeric::ContinuationResult& cont, std::size_t dim, double slow_scale) {
+    std::vector<double> rates;
+    for (const auto& seg : cont.segments) {
+        if (seg.stability != 1) continue;
+        for (const auto& pt : seg.points) {
+            double tr = 0;
+            for (const auto& l : pt.eigenvalues) tr += l.real();
+            rates.push_back(-tr / static_cast<double>(dim));
+        }
+    }
+    double rate = 1;
+    if (!rates.empty()) {
+        std::nth_element(rates.begin(), rates.begin() + static_cast<std::ptrdiff_t>(rates.size() / 2), rates.end());
+        rate = std::max(rates[rates.size() / 2], 1e-3);
+    }
+    return 1 / (slow_scale * rate);
+}
+
+// The sweeps' inputs at these values (s.numbers: every parameter but the swept one, and eps).
+SweepInputs sweep_inputs(const Study& study, const numeric::CompiledSystem& compiled, const ResponseRequest& r, const Setup& s, std::size_t dim,
+                         const std::vector<std::vector<double>>& factors) {
     const Spec& spec = study.spec();
-    const numeric::CompiledSystem& compiled = study.compiled();
-    for (const auto& note : compiled.notes()) say(note);
-    SweepContext ctx;
+    SweepInputs in;
+    SweepContext& ctx = in.ctx;
     ctx.full = &compiled.system().full();
-    ctx.spec = &spec;
-    ctx.numbers = s.numbers;
-    ctx.parameter_symbol = spec.symbols.at(r.parameter);
     ctx.coordinate = 2 * s.coordinate;
     for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) ctx.positions.push_back(2 * i);
     const auto& names = compiled.system().parameters;
@@ -1130,56 +1174,58 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
             ctx.parameters.push_back(s.values.at(n));
         }
     }
-    // The slow decay rate: the median over the stable points of -trace/dim, in the slow time.
-    std::vector<double> rates;
-    for (const auto& seg : cont.segments) {
-        if (seg.stability != 1) continue;
-        for (const auto& pt : seg.points) {
-            double tr = 0;
-            for (const auto& l : pt.eigenvalues) tr += l.real();
-            rates.push_back(-tr / static_cast<double>(sys.dim()));
-        }
+    in.slow_scale = std::pow(s.eps, study.analysis().autonomous.timescale);
+    in.dim = dim;
+    const GiNaC::ex symbol = spec.symbols.at(r.parameter);
+    for (int i = 0; i < r.points; ++i) {
+        in.grid.push_back(r.lo + (r.hi - r.lo) * i / (r.points - 1));
+        in.periods.push_back(forcing_period(spec, s.numbers, symbol, in.grid.back()));
     }
-    double rate = 1;
-    if (!rates.empty()) {
-        std::nth_element(rates.begin(), rates.begin() + static_cast<std::ptrdiff_t>(rates.size() / 2), rates.end());
-        rate = std::max(rates[rates.size() / 2], 1e-3);
-    }
-    ctx.decay_time = 1 / (std::pow(s.eps, study.analysis().autonomous.timescale) * rate);
-    out.notes.push_back("sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " + text::finite_number(ctx.decay_time, 4) +
-                        " in " + spec.time_name + ")");
-
-    std::vector<double> grid;
-    for (int i = 0; i < r.points; ++i) grid.push_back(r.lo + (r.hi - r.lo) * i / (r.points - 1));
     // The up sweep's first state: certify.initial and --initial, rest where neither says.
     const std::vector<double> start = study.at(s.eps).initial_state(r.initial, 0.0);
-    std::vector<double> y(ctx.full->dimension(), 0.0);
+    in.start.assign(ctx.full->dimension(), 0.0);
     for (std::size_t i = 0; i < ctx.full->dimension(); ++i) {
         std::size_t k = 0;
         while (k < spec.physical_coordinates().size() && spec.physical_coordinates()[k].name != ctx.full->state[i] &&
                spec.physical_coordinates()[k].derivative_name != ctx.full->state[i])
             ++k;
         if (k == spec.physical_coordinates().size()) throw EngineError("response: the generated full state has " + std::string(ctx.full->state[i]) + ", not a coordinate");
-        y[i] = start.at(2 * k + (spec.physical_coordinates()[k].name == ctx.full->state[i] ? 0 : 1));
+        in.start[i] = start.at(2 * k + (spec.physical_coordinates()[k].name == ctx.full->state[i] ? 0 : 1));
     }
-    const std::vector<std::vector<double>>& factors = checks.factors;
-    double unit = 0;  // the physical amplitude of a unit slow amplitude, the largest over the coordinates
+    double unit = 0;
     for (const auto& f : factors)
         for (const double v : f) unit = std::max(unit, v);
-    if (!(unit > 0)) unit = 1;
-    const double seed_amplitude = r.seed_amplitude.value_or(1e-4 * unit);
-    out.seed_amplitude = seed_amplitude;
-    out.seed = r.seed;
-    SeedStream seeds(r.seed);
+    in.unit = unit > 0 ? unit : 1;
+    in.seed_amplitude = r.seed_amplitude.value_or(1e-4 * in.unit);
+    in.seed = r.seed;
+    return in;
+}
+
+struct Sweeps {
+    std::vector<SweepPoint> up, down;
+};
+
+// The up and the down sweep: numbers only (no GiNaC, nothing shared that changes), so that a
+// grid point of `response --over` runs it on any thread; `say` may be empty.
+Sweeps sweep_both(const SweepInputs& in, double decay_time, const SweepChecks& checks, const std::vector<ResponseBranch>& branches, const std::string& parameter,
+                  const std::function<void(const std::string&)>& say) {
+    SweepContext ctx = in.ctx;
+    ctx.decay_time = decay_time;
+    const std::vector<std::vector<double>>& factors = checks.factors;
+    const double seed_amplitude = in.seed_amplitude;
+    std::vector<double> y = in.start;
+    SeedStream seeds(in.seed);
     std::vector<double> amplitudes, before;
+    Sweeps out;
+    const std::size_t n = in.grid.size();
     for (int direction = 0; direction < 2; ++direction) {
         auto& sweep = direction == 0 ? out.up : out.down;
         const std::string which = direction == 0 ? "up" : "down";
-        std::vector<std::string> left, held, unstable;
-        for (std::size_t i = 0; i < grid.size(); ++i) {
-            const double p = direction == 0 ? grid[i] : grid[grid.size() - 1 - i];
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t at = direction == 0 ? i : n - 1 - i;
+            const double p = in.grid[at];
             io::check_interrupted();  // a Ctrl-C stops the sweeps here (each grid value takes milliseconds)
-            const std::vector<FixedPointAt> fps = fixed_points_at(*checks.problem, *checks.options, out.branches, factors, p);
+            const std::vector<FixedPointAt> fps = fixed_points_at(*checks.problem, *checks.options, branches, factors, p);
             SweepPoint point;
             // A state that the slow flow calls unstable is left with a seed perturbation: the
             // trivial state inside a Mathieu tongue is invariant, and the full equations started
@@ -1188,16 +1234,16 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
             for (int attempt = 0;; ++attempt) {
                 SweepPoint run;
                 try {
-                    run = settle(ctx, p, y, amplitudes);
+                    run = settle(ctx, p, in.periods[at], y, amplitudes);
                 } catch (const std::exception& e) {
-                    throw NumericalFailure("response: the full equations at " + r.parameter + " = " + text::finite_number(p) + " (sweep " + which + "): " + e.what());
+                    throw NumericalFailure("response: the full equations at " + parameter + " = " + text::finite_number(p) + " (sweep " + which + "): " + e.what());
                 }
                 run.time += point.time;
                 run.seeded = point.seeded;
                 point = run;
                 double largest = 0;
                 for (const double a : amplitudes) largest = std::max(largest, a);
-                point.at_rest = largest <= 1e-6 * unit;
+                point.at_rest = largest <= 1e-6 * in.unit;
                 const FixedPointAt* near = nearest(fps, amplitudes, factors);
                 if (near != nullptr && near->stability != 0) point.slow_flow_stable = near->stability > 0;
                 // Only a settled state is checked: a run still moving at the time limit (a
@@ -1225,26 +1271,64 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
                 for (std::size_t k = 0; k < y.size(); ++k) y[k] += d[k];
                 point.seeded = true;
             }
+            sweep.push_back(point);
+            if (say)
+                say("sweep " + which + ": " + parameter + " = " + text::finite_number(p, 4) + ", amplitude " + text::finite_number(point.amplitude, 5) +
+                    (point.seeded ? " (seeded)" : "") + (point.unstable ? " (on an unstable state)" : ""));
+        }
+    }
+    return out;
+}
+
+// The notes and warnings of a pair of sweeps, from their points' flags: the points not settled,
+// the states left with a seed, those held, those not left. `where`: "" or "k = 0.3: ".
+void sweep_notes(const Sweeps& sweeps, const std::string& parameter, std::uint64_t seed, double seed_amplitude, const std::string& where,
+                 std::vector<std::string>& notes, std::vector<std::string>& warnings) {
+    for (int direction = 0; direction < 2; ++direction) {
+        const auto& sweep = direction == 0 ? sweeps.up : sweeps.down;
+        const std::string which = where + "sweep " + (direction == 0 ? "up" : "down");
+        std::vector<std::string> left, held, unstable;
+        for (const auto& point : sweep) {
+            const double p = point.parameter;
             if (point.unstable) unstable.push_back(text::finite_number(p, 5));
             else if (point.held) held.push_back(text::finite_number(p, 5));
             else if (point.seeded) left.push_back(text::finite_number(p, 5));
-            sweep.push_back(point);
-            if (!point.settled) out.notes.push_back("sweep " + which + ": not settled at " + r.parameter + " = " + text::finite_number(p));
-            say("sweep " + which + ": " + r.parameter + " = " + text::finite_number(p, 4) + ", amplitude " + text::finite_number(point.amplitude, 5) + (point.seeded ? " (seeded)" : "") +
-                (point.unstable ? " (on an unstable state)" : ""));
+            if (!point.settled) notes.push_back(which + ": not settled at " + parameter + " = " + text::finite_number(p));
         }
-        const std::string seed_words = "seed " + std::to_string(r.seed) + ", amplitude " + text::finite_number(seed_amplitude, 4);
+        const std::string seed_words = "seed " + std::to_string(seed) + ", amplitude " + text::finite_number(seed_amplitude, 4);
         if (!left.empty())
-            out.notes.push_back("sweep " + which + ": left a state the slow flow calls unstable with a seed perturbation (" + seed_words + ") at " +
-                                r.parameter + " = " + join(left));
+            notes.push_back(which + ": left a state the slow flow calls unstable with a seed perturbation (" + seed_words + ") at " + parameter + " = " + join(left));
         if (!held.empty())
-            out.notes.push_back("sweep " + which + ": the slow flow's nearest fixed point is unstable, but a perturbed rerun (" + seed_words +
-                                ") came back: kept as a state the full equations hold, at " + r.parameter + " = " + join(held));
+            notes.push_back(which + ": the slow flow's nearest fixed point is unstable, but a perturbed rerun (" + seed_words +
+                            ") came back: kept as a state the full equations hold, at " + parameter + " = " + join(held));
         if (!unstable.empty())
-            out.warnings.push_back("sweep " + which + ": settled on a state the slow flow calls unstable" +
-                                   (seed_amplitude == 0 ? std::string(" (no seed: --seed-amplitude 0)") : " (two seed perturbations did not leave it, " + seed_words + ")") +
-                                   " at " + r.parameter + " = " + join(unstable) + ": these points are not the full equations' attractors");
+            warnings.push_back(which + ": settled on a state the slow flow calls unstable" +
+                               (seed_amplitude == 0 ? std::string(" (no seed: --seed-amplitude 0)") : " (two seed perturbations did not leave it, " + seed_words + ")") +
+                               " at " + parameter + " = " + join(unstable) + ": these points are not the full equations' attractors");
     }
+}
+
+std::string decay_note(double decay_time, const Spec& spec) {
+    return "sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " + text::finite_number(decay_time, 4) + " in " +
+           spec.time_name + ")";
+}
+
+void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, const SlowSystem& sys, const numeric::ContinuationResult& cont,
+                const SweepChecks& checks, ResponseOutcome& out) {
+    const auto say = [&r](const std::string& m) {
+        if (r.message) r.message(m);
+    };
+    const numeric::CompiledSystem& compiled = study.compiled();
+    for (const auto& note : compiled.notes()) say(note);
+    const SweepInputs in = sweep_inputs(study, compiled, r, s, sys.dim(), checks.factors);
+    const double decay_time = decay_time_of(cont, sys.dim(), in.slow_scale);
+    out.notes.push_back(decay_note(decay_time, study.spec()));
+    out.seed_amplitude = in.seed_amplitude;
+    out.seed = r.seed;
+    Sweeps sweeps = sweep_both(in, decay_time, checks, out.branches, r.parameter, say);
+    sweep_notes(sweeps, r.parameter, r.seed, in.seed_amplitude, "", out.notes, out.warnings);
+    out.up = std::move(sweeps.up);
+    out.down = std::move(sweeps.down);
     out.up_jump = largest_jump(out.up, out.folds);
     out.down_jump = largest_jump(out.down, out.folds);
 }
