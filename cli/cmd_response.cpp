@@ -1,8 +1,11 @@
 // `secular response SPEC --parameter NAME --range LO:HI [--set P=V ...] [--eps E] [--full]
-//  [--points N] [--initial Q=V ...] [--seed-amplitude A] [--seed N] [-o DIR] [--format text|json]`: parses, runs study/response.h, prints.
+//  [--over Q:LO:HI:N] [--points N] [--initial Q=V ...] [--seed-amplitude A] [--seed N] [-o DIR] [--format text|json]`:
+//  parses, runs study/response.h, prints.
 #include "cli/commands.h"
 #include "cli/options.h"
 
+#include "parallel/cluster.h"
+#include "study/atlas.h"
 #include "study/response.h"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +33,48 @@ std::string g(double v) {
     std::ostringstream os;
     os << std::setprecision(5) << v;
     return os.str();
+}
+
+// The hysteresis map (--over): per value of Q, where the sweeps differ, against the slow flow's folds there.
+void print_map_text(const ResponseOutcome& o, const ResponseRequest& r, const std::string& name, std::ostream& out) {
+    const auto& w = o.json.at("workers");
+    out << name << ": hysteresis of the full equations in (" << o.parameter << ", " << r.over << "), " << o.parameter << " over [" << g(r.lo) << ", " << g(r.hi)
+        << "] (" << r.points << " values, up and down), " << r.over << " over [" << g(r.over_lo) << ", " << g(r.over_hi) << "] (" << r.over_n
+        << " values), amplitude of " << o.coordinate << ", eps = " << g(o.eps);
+    for (const auto& [p, v] : o.values) out << ", " << p << " = " << g(v);
+    out << "\n  " << o.json.at("hysteresis_cells").get<std::size_t>() << " of " << r.points * r.over_n << " cells with hysteresis (the sweeps' amplitudes differ by more than "
+        << g(o.hysteresis_tolerance) << " of the larger); " << g(o.grid.wall_s) << " s on " << w.at("count").get<int>() << " "
+        << (w.at("kind") == "mpi" ? "ranks" : "threads") << "\n";
+    const double step = (r.hi - r.lo) / (r.points - 1);
+    for (const auto& row : o.rows) {
+        out << "    " << r.over << " = " << g(row.value) << ": ";
+        double lo = INFINITY, hi = -INFINITY;
+        for (std::size_t i = 0; i < row.hysteresis.size(); ++i) {
+            if (!row.hysteresis[i]) continue;
+            lo = std::min(lo, r.lo + step * static_cast<double>(i));
+            hi = std::max(hi, r.lo + step * static_cast<double>(i));
+        }
+        if (lo <= hi) {
+            out << "hysteresis at " << o.parameter << " in [" << g(lo) << ", " << g(hi) << "]";
+        } else {
+            out << "no hysteresis";
+        }
+        out << "; slow flow's folds: ";
+        if (row.folds.empty()) out << "none";
+        for (std::size_t k = 0; k < row.folds.size(); ++k) out << (k ? ", " : "") << g(row.folds[k]);
+        out << '\n';
+    }
+    out << "  fold curves of the slow flow in (" << o.parameter << ", " << r.over << ") (" << o.fold_curves.size() << ")";
+    for (const auto& c : o.fold_curves)
+        if (c.cusp) out << "; cusp at " << o.parameter << " = " << std::setprecision(10) << c.cusp->p << ", " << r.over << " = " << c.cusp->q;
+    out << '\n';
+    for (const auto& w2 : o.warnings) out << "  warning: " << w2 << '\n';
+    for (const auto& n : o.notes) out << "  note: " << n << '\n';
+    if (!o.files.empty()) {
+        out << "  files in " << r.output.string() << ":";
+        for (const auto& f : o.files) out << ' ' << f;
+        out << '\n';
+    }
 }
 
 void print_text(const ResponseOutcome& o, const ResponseRequest& r, const std::string& name, std::ostream& out) {
@@ -118,6 +163,12 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
     sub->add_option("--seed", c.seed, "With --full: the seed of the perturbations' random directions (a whole number; default 1)");
     sub->add_option("--curve", c.curve,
                     "Q:LO:HI: the fold curves in the plane of the parameter and Q (the two-parameter fold condition continued in Q, to the cusps)");
+    sub->add_option("--over", c.over,
+                    "Q:LO:HI:N, with --full: the sweeps at N values of Q, the map of the hysteresis in the plane of the parameter and Q against the slow "
+                    "flow's fold curves (one grid point a value of Q: all the cores, and the ranks under mpirun)");
+    sub->add_option("--threads", c.threads, "With --over: workers on this machine (0: every core); the output is the same for any number")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 4096));
     sub->add_option("--order", c.order, "Slow scales of the flow continued: 1 (the first order), or all the spec carries (the default)")
         ->check(CLI::Range(1, 1000));
     sub->add_option("--points", c.points, "Grid of the sweeps")->capture_default_str()->check(CLI::Range(2, 100000));
@@ -147,6 +198,8 @@ FigureLook figure_look(const std::string& size, const std::string& images) {
 }
 
 int run_response(const ResponseCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
+    // Under mpirun the other ranks take part in --over's grid only; the rest is rank 0's.
+    if (c.over.empty() && study_options.cluster != nullptr && !study_options.cluster->root()) return ok;
     try {
         ResponseRequest r;
         r.parameter = c.parameter;
@@ -173,6 +226,18 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
                 throw InputError({"--curve", 0, 0}, "expected Q:LO:HI (a parameter and its range, e.g. k:0:1), got '" + c.curve + "'");
             }
         }
+        if (!c.over.empty()) {
+            if (!c.full) throw InputError({"--over", 0, 0}, "--over maps the sweeps of the full equations: give --full");
+            const MapAxis axis = parse_map_axis(c.over, "--over");
+            r.over = axis.name;
+            r.over_lo = axis.lo;
+            r.over_hi = axis.hi;
+            r.over_n = axis.n;
+            r.grid.threads = c.threads;
+            r.grid.cluster = study_options.cluster;  // under mpirun: the ranks
+        } else if (c.threads != 0) {
+            throw InputError({"--threads", 0, 0}, "--threads sets the workers of --over's map: give --over (a sweep alone is serial: each value starts from the last)");
+        }
         r.output = c.output;
         r.render = !c.no_render;
         const FigureLook look = figure_look(c.size, c.images);
@@ -185,6 +250,8 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         write_json_file(c.json, o.json);
         if (c.format == "json") {
             out << o.json.dump(2) << '\n';
+        } else if (!r.over.empty()) {
+            print_map_text(o, r, study.name(), out);
         } else {
             print_text(o, r, study.name(), out);
         }

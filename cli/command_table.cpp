@@ -46,7 +46,7 @@ std::vector<CommandEntry> add_commands(CLI::App& app) {
     table.push_back(entry<SimulateCommand>(app, add_simulate_command, run_simulate));
     table.push_back(entry<FiguresCommand>(app, add_figures_command, run_figures));
     table.push_back(entry<FloquetCommand>(app, add_floquet_command, run_floquet, true));
-    table.push_back(entry<ResponseCommand>(app, add_response_command, run_response));
+    table.push_back(entry<ResponseCommand>(app, add_response_command, run_response, true));  // --over only
     table.push_back(entry<MapCommand>(app, add_atlas_command, run_atlas, true));
     table.push_back(entry<MapCommand>(app, add_basins_command, run_basins, true));
     table.push_back(entry<PaperCommand>(app, add_paper_command, run_paper_command));

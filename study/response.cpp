@@ -10,6 +10,7 @@
 #include "plot/gnuplot.h"
 #include "numeric/lambdify.h"
 #include "symbolic/algebra/ginac_util.h"
+#include "study/map_common.h"
 #include "study/seed.h"
 #include "study/simulation.h"
 #include "symbolic/print/tex_names.h"
@@ -54,6 +55,11 @@ Setup resolve(const Study& study, const ResponseRequest& r) {
     if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || !(r.lo < r.hi))
         throw InputError({"--range", 0, 0}, "the range " + text::finite_number(r.lo) + ":" + text::finite_number(r.hi) + " must be finite with LO < HI");
     if (r.points < 2) throw InputError({"--points", 0, 0}, "at least 2 grid points");
+    if (!r.over.empty()) {
+        if (std::find(ps.begin(), ps.end(), r.over) == ps.end())
+            throw InputError({"--over", 0, 0}, "--over " + r.over + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
+        if (r.over == r.parameter) throw InputError({"--over", 0, 0}, "--over " + r.over + ": it is the parameter of the range; give another");
+    }
     Setup s;
     if (r.eps) {
         s.eps = *r.eps;
@@ -64,18 +70,19 @@ Setup resolve(const Study& study, const ResponseRequest& r) {
     const StudyNumbers at = study.at(s.eps);
     if (spec.certify) {
         for (const auto& [name, value] : spec.certify->parameters) {
-            if (name != r.parameter) s.values[name] = at.value(value, "the parameter " + name);
+            if (name != r.parameter && name != r.over) s.values[name] = at.value(value, "the parameter " + name);
         }
     }
     for (const auto& [name, value] : r.set) {
         if (std::find(ps.begin(), ps.end(), name) == ps.end())
             throw InputError({"--set", 0, 0}, "--set " + name + ": unknown parameter (the parameters are: " + (ps.empty() ? "none" : join(ps)) + ")");
         if (name == r.parameter) throw InputError({"--set", 0, 0}, "--set " + name + ": it is the parameter of the range");
+        if (name == r.over) throw InputError({"--set", 0, 0}, "--set " + name + ": it is the parameter of --over, which gives its values");
         if (!std::isfinite(value)) throw InputError({"--set", 0, 0}, "--set " + name + ": not a finite number");
         s.values[name] = value;
     }
     for (const auto& name : ps) {
-        if (name != r.parameter && s.values.count(name) == 0)
+        if (name != r.parameter && name != r.over && s.values.count(name) == 0)
             throw InputError(where, "no value for the parameter '" + name + "': give --set " + name + "=V");
     }
     for (const auto& [name, value] : s.values) s.numbers[spec.symbols.at(name)] = value;
@@ -1333,11 +1340,356 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
     out.down_jump = largest_jump(out.down, out.folds);
 }
 
+// The slow flow with the second parameter left free (slow_system's `second`) at one value of
+// it, as the one-parameter problem in the swept parameter (buffers of its own: one a point).
+numeric::ContinuationProblem problem_at(const SlowSystem& sys, double q) {
+    numeric::ContinuationProblem pb;
+    pb.dim = sys.dim();
+    const std::size_t m = pb.dim;
+    auto buffer = std::make_shared<std::vector<double>>(m + 2);
+    auto jbuf = std::make_shared<std::vector<double>>(m * (m + 2));
+    auto f = sys.f;
+    auto jac = sys.jacobian;
+    pb.residual = [f, buffer, m, q](const double* x, double p, double* out) {
+        std::copy(x, x + m, buffer->begin());
+        (*buffer)[m] = p;
+        (*buffer)[m + 1] = q;
+        (*f)(buffer->data(), out);
+    };
+    pb.jacobian = [jac, buffer, jbuf, m, q](const double* x, double p, double* jx, double* jp) {
+        std::copy(x, x + m, buffer->begin());
+        (*buffer)[m] = p;
+        (*buffer)[m + 1] = q;
+        (*jac)(buffer->data(), jbuf->data());
+        for (std::size_t r = 0; r < m; ++r) {
+            for (std::size_t c = 0; c < m; ++c) jx[r * m + c] = (*jbuf)[r * (m + 2) + c];
+            jp[r] = (*jbuf)[r * (m + 2) + m];
+        }
+    };
+    return pb;
+}
+
+// A sweep point as numbers (a grid point's result) and back.
+constexpr std::size_t sweep_point_size = 9;
+void pack(const SweepPoint& p, std::vector<double>& out) {
+    out.insert(out.end(), {p.parameter, p.amplitude, p.time, p.settled ? 1.0 : 0.0, p.slow_flow_stable ? (*p.slow_flow_stable ? 1.0 : 0.0) : NAN,
+                           p.seeded ? 1.0 : 0.0, p.held ? 1.0 : 0.0, p.unstable ? 1.0 : 0.0, p.at_rest ? 1.0 : 0.0});
+}
+SweepPoint unpack(const double* v) {
+    SweepPoint p;
+    p.parameter = v[0];
+    p.amplitude = v[1];
+    p.time = v[2];
+    p.settled = v[3] != 0;
+    if (!std::isnan(v[4])) p.slow_flow_stable = v[4] != 0;
+    p.seeded = v[5] != 0;
+    p.held = v[6] != 0;
+    p.unstable = v[7] != 0;
+    p.at_rest = v[8] != 0;
+    return p;
+}
+
+// The up and the down sweep differ at a grid value: by more than this fraction of the larger
+// amplitude. Two sweeps on one attractor agree to the settling test's 1e-5 (a few times that
+// where the decay is slow); two attractors differ by far more, but near a cusp by little: there
+// the map shows less hysteresis than the slow flow's folds enclose.
+constexpr double hysteresis_tolerance = 1e-2;
+
+bool differ(const SweepPoint& up, const SweepPoint& down, double unit) {
+    if (up.at_rest && down.at_rest) return false;
+    const double larger = std::max(std::abs(up.amplitude), std::abs(down.amplitude));
+    return std::abs(up.amplitude - down.amplitude) > hysteresis_tolerance * larger && larger > 1e-6 * unit;
+}
+
+// The map's figure: the cells where the sweeps differ shaded, the slow flow's fold curves and
+// their cusps over them. Its data beside it.
+void write_hysteresis_figure(const Study& study, const ResponseRequest& r, const std::vector<double>& ps, const std::vector<double>& qs, ResponseOutcome& out,
+                             const std::string& stem) {
+    const Spec& spec = study.spec();
+    fs::create_directories(r.output / "data");
+    figures::DataTable cells({r.parameter, r.over, "hysteresis"});
+    for (std::size_t j = 0; j < qs.size(); ++j) {
+        for (std::size_t i = 0; i < ps.size(); ++i) cells.row({ps[i], qs[j], out.rows[j].hysteresis[i] ? 1.0 : 0.0});
+        cells.gap();
+    }
+    cells.write(r.output / "data" / (stem + "_cells.dat"));
+    out.files.push_back("data/" + stem + "_cells.dat");
+    out.files.push_back("data/" + stem + "_cells.csv");
+    figures::DataTable lines({r.parameter, r.over}), cusps({r.parameter, r.over});
+    for (const auto& fc : out.fold_curves) {
+        for (const auto& p : fc.points) lines.row({p.p, p.q});
+        lines.gap();
+        if (fc.cusp) cusps.row({fc.cusp->p, fc.cusp->q});
+    }
+    const auto keep = [&](const figures::DataTable& t, const std::string& suffix) {
+        if (t.rows() == 0) return;  // gnuplot refuses an empty file: the key says so instead
+        t.write(r.output / "data" / (stem + "_" + suffix + ".dat"));
+        out.files.push_back("data/" + stem + "_" + suffix + ".dat");
+        out.files.push_back("data/" + stem + "_" + suffix + ".csv");
+    };
+    keep(lines, "fold_curves");
+    keep(cusps, "cusps");
+    std::size_t differing = 0;
+    for (const auto& row : out.rows) differing += static_cast<std::size_t>(std::count(row.hysteresis.begin(), row.hysteresis.end(), true));
+
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    if (r.size == figures::FigureSize::screen)
+        g << "set title " << figures::quote("Hysteresis of " + spec.name + ": the full equations' sweeps up and down in " + r.parameter + " against the slow flow's folds")
+          << " font ',12' noenhanced\n";
+    const auto label = [&spec](const std::string& name) { return tex_label(spec, name); };
+    g << "set xlabel " << figures::quote(label(r.parameter)) << "\nset ylabel " << figures::quote(label(r.over)) << "\n";
+    // Each cell centred on its grid value, the image's edges half a cell beyond the extremes.
+    const double hx = 0.5 * (ps.back() - ps.front()) / static_cast<double>(ps.size() - 1), hy = 0.5 * (qs.back() - qs.front()) / static_cast<double>(qs.size() - 1);
+    g << "set xrange [" << ps.front() - hx << ":" << ps.back() + hx << "]\nset yrange [" << qs.front() - hy << ":" << qs.back() + hy << "]\n";
+    g << "set cbrange [0:1]\nunset colorbox\nset palette defined (0 '#ffffff', 1 '#9ecae1')\nset tics out\n";
+    g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5" << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "")
+      << "\n";
+    g << "plot " << figures::quote("data/" + stem + "_cells.dat") << " using 1:2:3 with image notitle, \\\n     NaN with boxes fs solid 1.0 fc rgb '#9ecae1' title "
+      << figures::quote(differing > 0 ? "full equations: the sweeps up and down differ (hysteresis)" : "full equations: the sweeps up and down agree everywhere (no hysteresis)");
+    if (lines.rows() > 0) {
+        g << ", \\\n     " << figures::quote("data/" + stem + "_fold_curves.dat") << " using 1:2 with lines lc rgb 'black' lw 2 title "
+          << figures::quote("slow flow: folds (the bistable region between them)");
+    } else {
+        g << ", \\\n     NaN with lines lc rgb 'black' lw 2 title " << figures::quote("slow flow: no fold in this plane");
+    }
+    if (cusps.rows() > 0) g << ", \\\n     " << figures::quote("data/" + stem + "_cusps.dat") << " using 1:2 with points pt 7 ps 1.8 lc rgb '#d62728' title " << figures::quote("cusp");
+    g << "\n";
+    figures::PlotScript script{stem, 1000, 700, g.str()};
+    script.size = r.size;
+    script.formats = r.formats;
+    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    out.rendered = rr.ok;
+    out.render_message = rr.message;
+}
+
+// `response --full --over Q:LO:HI:N`: the sweeps at each value of Q, one grid point each.
+ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, const Setup& s) {
+    const Spec& spec = study.spec();
+    const SourceLocation over_option{"--over", 0, 0};
+    if (!r.full) throw InputError(over_option, "--over maps the sweeps of the full equations: give --full");
+    if (!r.curve.empty()) throw InputError(over_option, "--over traces the fold curves in (" + r.parameter + ", " + r.over + ") itself: leave out --curve");
+    if (r.physical_axis) throw InputError(over_option, "--physical-axis draws the response figure, which --over does not: leave it out");
+    if (r.over_n < 2 || !std::isfinite(r.over_lo) || !std::isfinite(r.over_hi) || !(r.over_lo < r.over_hi))
+        throw InputError(over_option, "the values of " + r.over + " must be at least 2, in a finite range with LO < HI");
+    if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
+        throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0 (0: never seed)");
+    const auto say = [&r](const std::string& m) {
+        if (r.message) r.message(m);
+    };
+    const Analysis& a = study.analysis();
+    const int order = flow_order(a, spec, r.order);
+    const SlowFlow& flow = order > 1 ? a.reconstituted.autonomous : a.autonomous;
+    // Everything symbolic here, once, on this thread: the slow flow with Q an input, its sign
+    // symmetries, and per value of Q the amplitude factors and the forcing periods.
+    const SlowSystem sys = slow_system(a, spec, s, r.parameter, order, r.over);
+    const std::vector<std::vector<int>> symmetries = sign_symmetries(flow);
+    const std::vector<std::string> names = amplitude_names(flow);
+    const numeric::CompiledSystem& compiled = study.compiled_once();  // under mpirun: rank 0 compiles, the others load
+    for (const auto& note : compiled.notes()) say(note);
+    MapAxis axis;
+    axis.name = r.over;
+    axis.lo = r.over_lo;
+    axis.hi = r.over_hi;
+    axis.n = r.over_n;
+    axis.option = "--over";
+    const std::vector<double> qs = axis.values();
+    struct Row {
+        SweepInputs in;
+        std::vector<double> factors;               // of the coordinate
+        std::vector<std::vector<double>> checks;   // of every coordinate (empty: not one harmonic)
+    };
+    std::vector<Row> rows;
+    rows.reserve(qs.size());
+    const GiNaC::ex q_symbol = spec.symbols.at(r.over);
+    for (const double q : qs) {
+        Setup at = s;
+        at.values[r.over] = q;
+        at.numbers[q_symbol] = q;
+        Row row;
+        row.factors = amplitude_factors(study, a, at);
+        for (std::size_t c = 0; c < spec.physical_coordinates().size(); ++c) {
+            Setup other = at;
+            other.coordinate = c;
+            try {
+                row.checks.push_back(c == s.coordinate ? row.factors : amplitude_factors(study, a, other));
+            } catch (const InputError&) {
+                row.checks.emplace_back();
+            }
+        }
+        row.in = sweep_inputs(study, compiled, r, at, sys.dim(), row.checks);
+        rows.push_back(std::move(row));
+    }
+    const std::size_t n = static_cast<std::size_t>(r.points);
+    say("the hysteresis map, " + std::to_string(qs.size()) + " values of " + r.over + ", each a sweep up and down in " + r.parameter + " over " + std::to_string(n) + " values");
+    const std::vector<double>& ps = rows.front().in.grid;
+    // A point: the continuation in P at its Q and the two sweeps, numbers only. Its result: the
+    // decay time, the folds' count and places, then every point of the up and the down sweep.
+    const parallel::PointFunction point = [&](std::size_t j) {
+        const Row& row = rows[j];
+        numeric::ContinuationOptions o;
+        o.lo = r.lo;
+        o.hi = r.hi;
+        o.samples = r.samples;
+        const numeric::ContinuationProblem pb = problem_at(sys, qs[j]);
+        numeric::ContinuationResult cont;
+        try {
+            cont = numeric::continue_solutions(pb, o);
+        } catch (const std::exception& e) {
+            throw NumericalFailure(std::string("response: the continuation in ") + r.parameter + " failed: " + e.what());
+        }
+        std::vector<ResponseBranch> branches;
+        for (const auto& seg : cont.segments) {
+            ResponseBranch b;
+            if (seg.stability != 0) b.stable = seg.stability > 0;
+            for (const auto& pt : seg.points) b.points.push_back({pt.p, amplitude_of(pt.x, row.factors), std::vector<double>(pt.x.data(), pt.x.data() + pt.x.size())});
+            branches.push_back(std::move(b));
+        }
+        std::vector<ResponsePoint> folds;
+        for (const auto& f : cont.folds) folds.push_back({f.p, amplitude_of(f.x, row.factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
+        std::sort(folds.begin(), folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+        std::vector<std::string> unused;
+        drop_mirror_images(symmetries, names, branches, folds, unused);
+        const SweepChecks checks{&pb, &o, row.checks};
+        const double decay_time = decay_time_of(cont, sys.dim(), row.in.slow_scale);
+        const Sweeps sweeps = sweep_both(row.in, decay_time, checks, branches, r.parameter, {});
+        parallel::PointResult result{decay_time, static_cast<double>(folds.size())};
+        for (const auto& f : folds) result.push_back(f.parameter);
+        for (const auto& sp : sweeps.up) pack(sp, result);
+        for (const auto& sp : sweeps.down) pack(sp, result);
+        return result;
+    };
+    // The rows as the grid's y axis, P its x: a failure is named "at sigma = .., k = ..".
+    parallel::GridRun run;
+    try {
+        run = parallel::run_grid(qs.size(), point, r.grid);
+    } catch (const parallel::PointFailed& e) {
+        // The row's value added; the rank (under MPI) and the point's own exception kept.
+        const std::string why = "at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8) + ": " + e.reason();
+        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
+        throw parallel::PointFailed(e.index(), why, e.cause());
+    }
+
+    // Everything below from run.results alone, on rank 0: one place writes every output.
+    ResponseOutcome out;
+    out.parameter = r.parameter;
+    out.coordinate = spec.physical_coordinates()[s.coordinate].name;
+    out.eps = s.eps;
+    out.order = order;
+    out.values = s.values;
+    out.seed = r.seed;
+    out.seed_amplitude = rows.front().in.seed_amplitude;
+    out.hysteresis_tolerance = hysteresis_tolerance;
+    if (order == 1 && a.reconstituted.orders > 1)
+        out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
+                            std::to_string(a.reconstituted.orders) + " slow scales");
+    double shortest = INFINITY, longest = 0;
+    for (std::size_t j = 0; j < qs.size(); ++j) {
+        const std::vector<double>& v = run.results[j];
+        HysteresisRow row;
+        row.value = qs[j];
+        row.decay_time = v.at(0);
+        const auto count = static_cast<std::size_t>(v.at(1));
+        row.folds.assign(v.begin() + 2, v.begin() + 2 + static_cast<std::ptrdiff_t>(count));
+        const std::size_t first = 2 + count;
+        if (v.size() != first + 2 * n * sweep_point_size) throw EngineError("response --over: the result of row " + std::to_string(j) + " has the wrong size");
+        for (std::size_t i = 0; i < n; ++i) row.up.push_back(unpack(v.data() + first + i * sweep_point_size));
+        for (std::size_t i = 0; i < n; ++i) row.down.push_back(unpack(v.data() + first + (n + i) * sweep_point_size));
+        std::vector<ResponsePoint> folds;
+        for (const double f : row.folds) folds.push_back({f, 0, {}});
+        row.up_jump = largest_jump(row.up, folds);
+        row.down_jump = largest_jump(row.down, folds);
+        for (std::size_t i = 0; i < n; ++i) row.hysteresis.push_back(differ(row.up[i], row.down[n - 1 - i], rows[j].in.unit));
+        shortest = std::min(shortest, row.decay_time);
+        longest = std::max(longest, row.decay_time);
+        sweep_notes({row.up, row.down}, r.parameter, r.seed, rows[j].in.seed_amplitude, r.over + " = " + text::finite_number(qs[j], 6) + ": ", out.notes, out.warnings);
+        out.rows.push_back(std::move(row));
+    }
+    out.notes.insert(out.notes.begin(), "sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " +
+                                            text::finite_number(shortest, 4) + (longest > shortest ? " to " + text::finite_number(longest, 4) : std::string()) + " in " +
+                                            spec.time_name + ")");
+    // The slow flow's prediction: the fold curves in (P, Q) over Q's range, as --curve traces them.
+    ResponseRequest fold_request = r;
+    fold_request.curve = r.over;
+    fold_request.curve_lo = r.over_lo;
+    fold_request.curve_hi = r.over_hi;
+    try {
+        out.fold_curves = trace_fold_curves(a, spec, s, fold_request, order, rows.front().factors, out.notes);
+    } catch (const NumericalFailure& e) {
+        out.notes.push_back(std::string("fold curves not drawn: ") + e.what());
+    }
+
+    auto& j = out.json;
+    j["spec"] = spec.file;
+    j["name"] = spec.name;
+    j["parameter"] = r.parameter;
+    j["range"] = {r.lo, r.hi};
+    j["values"] = ps;
+    j["coordinate"] = out.coordinate;
+    j["eps"] = s.eps;
+    j["order"] = order;
+    j["parameters"] = s.values;
+    j["over"] = {{"name", r.over}, {"values", qs}};
+    // One row per value of Q, one column per value of P (increasing): the up sweep's amplitude,
+    // the down sweep's at the same P, and whether they differ.
+    nlohmann::ordered_json up = nlohmann::ordered_json::array(), down = nlohmann::ordered_json::array(), hysteresis = nlohmann::ordered_json::array(),
+                           sweeps = nlohmann::ordered_json::array();
+    std::size_t cells = 0;
+    for (const auto& row : out.rows) {
+        std::vector<double> u, d;
+        for (std::size_t i = 0; i < n; ++i) {
+            u.push_back(row.up[i].amplitude);
+            d.push_back(row.down[n - 1 - i].amplitude);
+        }
+        up.push_back(u);
+        down.push_back(d);
+        hysteresis.push_back(row.hysteresis);
+        cells += static_cast<std::size_t>(std::count(row.hysteresis.begin(), row.hysteresis.end(), true));
+        sweeps.push_back({{r.over, row.value}, {"up", sweep_json(row.up)}, {"down", sweep_json(row.down)},
+                          {"jumps", {{"up", jump_json(row.up_jump)}, {"down", jump_json(row.down_jump)}}}, {"folds", row.folds}, {"decay_time", row.decay_time}});
+    }
+    j["up"] = up;
+    j["down"] = down;
+    j["hysteresis"] = hysteresis;
+    j["hysteresis_tolerance"] = hysteresis_tolerance;
+    j["hysteresis_cells"] = cells;
+    j["sweeps"] = sweeps;
+    j["curve"] = {{"parameter", r.over}, {"range", {r.over_lo, r.over_hi}}};
+    j["fold_curves"] = fold_curves_json(fold_request, out.fold_curves);
+    j["seed"] = {{"seed", out.seed}, {"amplitude", out.seed_amplitude}};
+    j["warnings"] = out.warnings;
+    j["notes"] = out.notes;
+    j["workers"] = map_detail::workers_json(run);
+    j["wall_s"] = run.wall_s;
+    run.results.clear();
+    out.grid = std::move(run);
+    if (!r.output.empty()) {
+        const std::string stem = "response_" + spec.name + "_over_" + r.over;
+        fs::create_directories(r.output);
+        // Every cell beside the figure: both amplitudes, whether they differ, whether each settled.
+        figures::DataTable csv({r.parameter, r.over, "up", "down", "hysteresis", "up_settled", "down_settled"});
+        for (const auto& row : out.rows)
+            for (std::size_t i = 0; i < n; ++i) {
+                const SweepPoint& u = row.up[i];
+                const SweepPoint& d = row.down[n - 1 - i];
+                csv.row({ps[i], row.value, u.amplitude, d.amplitude, row.hysteresis[i] ? 1.0 : 0.0, u.settled ? 1.0 : 0.0, d.settled ? 1.0 : 0.0});
+            }
+        csv.write_csv(r.output / (stem + ".csv"));
+        out.files.push_back(stem + ".csv");
+        write_hysteresis_figure(study, r, ps, qs, out, stem);
+        out.files.push_back(stem + ".json");
+        j["files"] = out.files;
+        io::write_file(r.output / (stem + ".json"), j.dump(2) + "\n");
+    }
+    return out;
+}
+
 }  // namespace
 
 ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r) {
     const Spec& spec = study.spec();
     const Setup s = resolve(study, r);
+    if (!r.over.empty()) return hysteresis_map(study, r, s);
     // Checked before the work: a request for an axis that cannot be drawn is a bad request.
     std::optional<ForcingAxis> axis;
     if (r.physical_axis) axis = forcing_axis(spec, s, r);

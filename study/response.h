@@ -10,6 +10,7 @@
 // expansion's eps scaling, taken from the code model's reconstruction (codegen::Model).
 #pragma once
 
+#include "parallel/grid.h"
 #include "plot/gnuplot.h"
 #include "study/study.h"
 
@@ -57,6 +58,14 @@ struct ResponseRequest {
     std::string curve;
     double curve_lo = 0, curve_hi = 1;
     int curve_samples = 7;  // values of `curve` whose one-parameter folds start the fold curves
+    // With full: the map of the hysteresis in the plane (parameter, over): the up and down
+    // sweeps at each of over_n values of the second parameter `over` in [over_lo, over_hi],
+    // each value one point of the grid runner (parallel/grid.h); the fold curves in that plane
+    // traced as for `curve`. Empty: the one pair of sweeps.
+    std::string over;
+    double over_lo = 0, over_hi = 1;
+    int over_n = 0;
+    parallel::GridOptions grid;  // the map's threads, and under mpirun the ranks
     std::function<void(const std::string&)> message;  // progress; may be empty
 };
 
@@ -122,6 +131,17 @@ struct FoldCurve {
     std::optional<PlaneCount> inside;   // between the two folds that meet at the cusp
 };
 
+// One value of the second parameter of a hysteresis map (`over`): its two sweeps, the slow
+// flow's folds in the parameter there, and per grid value whether the sweeps differ.
+struct HysteresisRow {
+    double value = 0;                 // of the second parameter
+    std::vector<SweepPoint> up, down;  // down in the order swept (from the top of the range)
+    std::vector<double> folds;         // of the slow flow at this value, in the parameter
+    std::optional<Jump> up_jump, down_jump;
+    std::vector<bool> hysteresis;      // at grid value i (increasing): the up and the down sweep differ
+    double decay_time = 0;
+};
+
 struct ResponseOutcome {
     std::string parameter, coordinate;
     double eps = 0;
@@ -139,6 +159,9 @@ struct ResponseOutcome {
     std::uint64_t seed = 1;
     std::vector<std::string> warnings;  // with full: sweeps that settled on states the slow flow calls unstable
     std::vector<std::string> notes;
+    std::vector<HysteresisRow> rows;  // with over: one per value of the second parameter
+    double hysteresis_tolerance = 0;  // with over: the relative difference of the sweeps' amplitudes called hysteresis
+    parallel::GridRun grid;           // with over: who computed the rows (its results dropped)
     nlohmann::ordered_json json;     // design.md's keys and a few more
     std::vector<std::string> files;  // written, relative to the output folder
     bool rendered = false;
