@@ -107,7 +107,7 @@ endif()
 # runs `secular certify` (its options, exit statuses).
 foreach(test_name test_verify test_command_style test_tex_labels test_outputs test_trust_cache test_trust_certify test_handwritten
                   test_trust_inputs test_trust_inject test_functions test_sweeps test_figures_journal test_messages test_taylor
-                  test_atlas test_basins test_continuation2)
+                  test_atlas test_basins test_continuation2 test_response_map)
   if(TARGET ${test_name})
     target_compile_definitions(${test_name} PRIVATE SECULAR_EXE="$<TARGET_FILE:secular>")
     add_dependencies(${test_name} secular)
@@ -199,6 +199,7 @@ set(SECULAR_GRID_COMMANDS
   "certify|certify derivations/parametric_duffing.yaml --eps 0.08,0.04,0.02,0.01 --json {out}/certify.json"
   "atlas|atlas tests/specs/textbook/forced_duffing_hysteresis.yaml --x sigma:-1:3:9 --y eps:0.02:0.2:5 --no-render -o {out}"
   "basins|basins tests/specs/textbook/forced_duffing_hysteresis.yaml --set sigma=0.6 --x u:-2:2:8 --y diff(u,t):-2:2:8 --no-render -o {out}"
+  "response|response tests/specs/textbook/forced_duffing_hysteresis.yaml --parameter sigma --range -1:3 --eps 0.05 --full --points 10 --over k:0.1:0.5:4 --no-render -o {out}"
 )
 if(Python_EXECUTABLE)
   foreach(entry IN LISTS SECULAR_GRID_COMMANDS)
