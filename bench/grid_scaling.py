@@ -27,6 +27,10 @@ MAPS = {
                            "--no-render", "-o", "{out}"], 200 * 200, "floquet_dimer_sliding.json"),
     "certify_duffing_8eps": (["certify", "derivations/parametric_duffing.yaml", "--eps", "0.01,0.008,0.006,0.005,0.004,0.003,0.0025,0.002",
                               "--json", "{out}/certify.json"], 8, None),
+    # One point a value of k: the continuation in sigma and the two sweeps of 40 values there.
+    "response_duffing_40x16": (["response", "tests/specs/textbook/forced_duffing_hysteresis.yaml", "--parameter", "sigma", "--range", "-1:3",
+                                "--eps", "0.05", "--full", "--points", "40", "--over", "k:0.02:0.8:16", "--no-render", "-o", "{out}"], 16,
+                               "response_forced_duffing_hysteresis_over_k.json"),
 }
 
 
