@@ -3,7 +3,9 @@
 // continuation (numeric/continuation.h) of the fixed points of the slow flow in its rotating
 // frame (Analysis::autonomous, in Cartesian form D_j = x_j + I y_j), with their stability and
 // folds; optionally checked against the full equations (the spec's code compiled at run time)
-// in an upward and a downward sweep of the parameter, each run starting from the last state.
+// in an upward and a downward sweep of the parameter, each run starting from the last state;
+// with a second parameter (`over`), those sweeps at each of its values, one grid point each
+// (parallel/grid.h), and the map of where they differ against the slow flow's fold curves.
 //
 // The amplitude is that of design.md's `limit_cycles`: the leading-order amplitude of the
 // coordinate in physical units, half the peak-to-peak of its leading-order solution with the
