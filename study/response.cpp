@@ -1446,12 +1446,12 @@ void write_hysteresis_figure(const Study& study, const ResponseRequest& r, const
     g << "set key outside below center horizontal Left reverse noopaque nobox width 1 samplen 2.5" << (r.size == figures::FigureSize::single ? " font ',7' spacing 0.9" : "")
       << "\n";
     g << "plot " << figures::quote("data/" + stem + "_cells.dat") << " using 1:2:3 with image notitle, \\\n     NaN with boxes fs solid 1.0 fc rgb '#9ecae1' title "
-      << figures::quote(differing > 0 ? "full equations: the sweeps up and down differ (hysteresis)" : "full equations: the sweeps up and down agree everywhere (no hysteresis)");
+      << figures::quote(differing > 0 ? "hysteresis: the full equations' sweeps differ" : "no hysteresis: the full equations' sweeps agree");
     if (lines.rows() > 0) {
         g << ", \\\n     " << figures::quote("data/" + stem + "_fold_curves.dat") << " using 1:2 with lines lc rgb 'black' lw 2 title "
-          << figures::quote("slow flow: folds (the bistable region between them)");
+          << figures::quote("folds of the slow flow");
     } else {
-        g << ", \\\n     NaN with lines lc rgb 'black' lw 2 title " << figures::quote("slow flow: no fold in this plane");
+        g << ", \\\n     NaN with lines lc rgb 'black' lw 2 title " << figures::quote("no fold of the slow flow here");
     }
     if (cusps.rows() > 0) g << ", \\\n     " << figures::quote("data/" + stem + "_cusps.dat") << " using 1:2 with points pt 7 ps 1.8 lc rgb '#d62728' title " << figures::quote("cusp");
     g << "\n";
