@@ -226,6 +226,11 @@ if(Python_EXECUTABLE)
                    "floquet derivations/dimer_sliding.yaml --x eta:-1:1 --y eps:0.01:0.5 --grid 600 --no-render -o {out}"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(grid_workers_interrupted PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
+  add_test(NAME grid_workers_response_interrupted
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grid_workers.py $<TARGET_FILE:secular> --interrupt
+                   "response tests/specs/textbook/forced_duffing_hysteresis.yaml --parameter sigma --range -1:3 --full --points 40 --over k:0.02:0.8:48 --no-render -o {out}"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(grid_workers_response_interrupted PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${SECULAR_TEST_ENV}")
 endif()
 # Under mpirun every rank reads the spec: a rank that read another text stops the run (exit 3).
 if(Python_EXECUTABLE)

@@ -173,10 +173,10 @@ def interrupted(secular, template):
             out = os.path.join(scratch, "out")
             cmd = command(secular, template, out, workers)
             p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            # Stopped once the grid has started: its line says so ("the chart, ...").
+            # Stopped once the grid has started: its line says so ("the chart, ...", "the hysteresis map, ...").
             start = time.monotonic()
             seen = ""
-            while "the chart" not in seen and time.monotonic() - start < 120:
+            while "the chart" not in seen and "the hysteresis map" not in seen and time.monotonic() - start < 120:
                 line = p.stderr.readline()
                 if not line:
                     break
