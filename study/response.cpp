@@ -1562,7 +1562,12 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     // The rows as the grid's y axis, P its x: a failure is named "at sigma = .., k = ..".
     parallel::GridRun run;
     try {
-        run = parallel::run_grid(qs.size(), point, r.grid);
+        parallel::GridOptions grid = r.grid;
+        if (r.message && !grid.progress)
+            grid.progress = [&r](std::size_t done, std::size_t count, double elapsed) {
+                r.message("the hysteresis map: " + parallel::progress_text(done, count, elapsed, "rows"));
+            };
+        run = parallel::run_grid(qs.size(), point, grid);
     } catch (const parallel::PointFailed& e) {
         // The row's value added; the rank (under MPI) and the point's own exception kept.
         const std::string why = "at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8) + ": " + e.reason();
