@@ -1,5 +1,5 @@
 // `secular floquet SPEC --x NAME:LO:HI --y NAME:LO:HI [--about Q=V ...] [--set P=V ...]
-//  [--eps E] [--grid N] [--steps N] [--method rk4] -o DIR [--format text|json] [--json F]`: parses, runs
+//  [--eps E] [--grid N] [--method rk4|taylor] [--steps N] [--tolerance T] -o DIR [--format text|json] [--json F]`: parses, runs
 //  study/floquet_chart.h, prints a summary or the JSON.
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -30,6 +30,13 @@ void print_summary(const std::string& name, const FloquetRequest& r, const std::
     out << name << ": Floquet chart over " << r.x.name << " in [" << r.x.lo << ", " << r.x.hi << "] and " << r.y.name << " in ["
         << r.y.lo << ", " << r.y.hi << "], " << r.grid << " x " << r.grid << " cells, " << j.at("wall_s").get<double>() << " s on "
         << j.at("workers").at("count").get<int>() << " " << (j.at("workers").at("kind") == "mpi" ? "ranks" : "threads") << "\n";
+    if (j.at("method") == "taylor") {
+        const auto& steps = j.at("taylor_steps_per_period");
+        out << "  monodromy: taylor at tolerance " << j.at("tolerance").get<double>() << ", " << steps.at("min").get<long>() << " to "
+            << steps.at("max").get<long>() << " steps a period\n";
+    } else {
+        out << "  monodromy: rk4, " << j.at("steps_per_period").get<int>() << " steps a period\n";
+    }
     out << "  unstable: " << 100 * j.at("unstable_fraction").get<double>() << "% of the cells\n";
     for (const auto& t : j.at("tongues")) out << "  drawn over it: " << t.at("text").get<std::string>() << '\n';
     for (const auto& n : j.at("notes")) out << "  note: " << n.get<std::string>() << '\n';
@@ -49,9 +56,14 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     sub->add_option("--set", c.set, "Parameter value P=V (default: the spec's certify section)");
     sub->add_option("--eps", c.eps, "eps when it is not an axis (default: the first of certify.eps)");
     sub->add_option("--grid", c.grid, "Cells a side")->capture_default_str()->check(CLI::Range(2, 2000));
-    sub->add_option("--steps", c.steps, "Runge-Kutta steps per period")->capture_default_str()->check(CLI::Range(8, 100000));
-    sub->add_option("--method", c.method, "Integration of the variational equations: rk4 (fixed steps, --steps); taylor is refused")
+    sub->add_option("--method", c.method, "Integration of the variational equations over one period: rk4 (fixed steps, --steps) or "
+                                          "taylor (Taylor's method on recurrences generated from the spec, --tolerance; docs/taylor.md)")
         ->capture_default_str();
+    sub->add_option("--steps", c.steps, "rk4: Runge-Kutta steps per period")
+        ->capture_default_str()
+        ->check(CLI::Range(8, 100000))
+        ->each([&c](const std::string&) { c.steps_given = true; });
+    sub->add_option("--tolerance", c.tolerance, "taylor: its relative and absolute tolerance (default 1e-12)");
     OutputOptions output;
     output.format = &c.format;
     output.formats = {"text", "json"};
@@ -71,16 +83,21 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
 int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std::ostream& out, std::ostream& err) {
     try {
         // The monodromy integrates the variational equations Phi' = J(t, y(t)) Phi beside the
-        // state: a Taylor method needs the recurrences of J's entries along the solution,
-        // which the code generator does not emit (it emits the flows' right-hand sides'
-        // only, docs/taylor.md). Refused rather than run by another method under its name.
-        if (c.method == "taylor") {
-            throw InputError({"--method", 0, 0},
-                             "floquet cannot integrate by Taylor's method: the variational equations (the Jacobian along the solution) "
-                             "have no generated Taylor recurrences; use --method rk4 (the default, --steps fixed steps a period)");
-        }
-        if (c.method != "rk4") throw InputError({"--method", 0, 0}, "floquet integrates with rk4 (fixed steps, --steps), got '" + c.method + "'");
+        // state: by rk4 on fixed steps, or by Taylor's method on the recurrences the code
+        // generator emits for them (numeric/floquet_system.h). Each takes its own option.
+        if (c.method != "rk4" && c.method != "taylor")
+            throw InputError({"--method", 0, 0}, "floquet integrates with rk4 (fixed steps, --steps) or taylor (--tolerance), got '" + c.method + "'");
+        if (c.method == "taylor" && c.steps_given)
+            throw InputError({"--steps", 0, 0}, "the Runge-Kutta steps of --method rk4; taylor chooses its steps from --tolerance");
+        if (c.method == "rk4" && !c.tolerance.empty())
+            throw InputError({"--tolerance", 0, 0}, "the tolerance of --method taylor; rk4 takes fixed steps (--steps)");
         FloquetRequest r;
+        r.method = c.method;
+        if (!c.tolerance.empty()) {
+            r.tolerance = finite_number(c.tolerance, "--tolerance");
+            if (!(r.tolerance >= 1e-16 && r.tolerance <= 1e-3))
+                throw InputError({"--tolerance", 0, 0}, "must lie in [1e-16, 1e-3], got " + c.tolerance);
+        }
         r.x = axis(c.x, "--x");
         r.y = axis(c.y, "--y");
         r.about = assignments(c.about, "--about");

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "numeric/integrator.h"
 #include "study/atlas.h"
 
 #include <CLI/CLI.hpp>
@@ -34,6 +35,14 @@ void add_common(CLI::App* sub, MapCommand& c) {
     sub->add_flag("--no-render", c.no_render, "Write the data, gnuplot script, JSON and CSV only");
 }
 
+// --method, certify's values and meaning; `what`: the equations it integrates.
+void add_method(CLI::App* sub, MapCommand& c, const std::string& what) {
+    sub->add_option("--method", c.method, "Integration method of " + what + ", as certify's (auto: dop853; taylor: "
+                                          "Taylor's method on recurrences generated from the spec; docs/numerics.md)")
+        ->capture_default_str()
+        ->check(CLI::IsMember(numeric::method_names()));
+}
+
 MapFigure figure_of(const MapCommand& c) {
     MapFigure f;
     f.output = c.output;
@@ -60,6 +69,7 @@ CLI::App* add_atlas_command(CLI::App& app, MapCommand& c) {
     sub->add_option("--initial", c.initial, "Initial condition Q=V or \"diff(Q,t)=V\" (repeatable; default certify.initial)");
     sub->add_option("--tolerance", c.tolerance, "The error drawn as the edge of validity (default: certify.tolerance, else 0.1)");
     sub->add_option("--eps", c.eps, "eps when it is not an axis (default: the first of certify.eps)");
+    add_method(sub, c, "the full and the amplitude equations");
     add_common(sub, c);
     return sub;
 }
@@ -70,6 +80,7 @@ CLI::App* add_basins_command(CLI::App& app, MapCommand& c) {
     sub->add_option("--y", c.y, "The vertical axis COORD:LO:HI:N")->required();
     sub->add_option("--initial", c.initial, "The other state components Q=V (default certify.initial, else 0)");
     sub->add_option("--eps", c.eps, "The small parameter (default: the first of certify.eps)");
+    add_method(sub, c, "the full equations");
     add_common(sub, c);
     return sub;
 }
@@ -81,6 +92,7 @@ int run_atlas(const MapCommand& c, const StudyOptions& study_options, std::ostre
         r.y = parse_map_axis(c.y, "--y");
         r.set = c.set;
         r.initial = c.initial;
+        r.method = c.method;
         if (!c.tolerance.empty()) r.tolerance = finite_number(c.tolerance, "--tolerance");
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.figure = figure_of(c);
@@ -125,6 +137,7 @@ int run_basins(const MapCommand& c, const StudyOptions& study_options, std::ostr
         r.y = parse_map_axis(c.y, "--y");
         r.set = c.set;
         r.initial = c.initial;
+        r.method = c.method;
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.figure = figure_of(c);
         r.grid.threads = c.threads;

@@ -20,6 +20,7 @@ struct MapCommand {
     std::string json;                 // also the JSON to this file
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg,pdf";
+    std::string method = "auto";      // the integration method, as certify's
     int threads = 0;                  // 0: every core
     bool no_render = false;
 };

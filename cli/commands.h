@@ -99,7 +99,9 @@ struct FloquetCommand {
     std::vector<std::string> about, set;
     int grid = 100;
     int steps = 256;
-    std::string method = "rk4";  // rk4 only: taylor is refused (cmd_floquet.cpp says why)
+    bool steps_given = false;     // --steps given (rk4's only)
+    std::string method = "rk4";   // rk4 | taylor (the generated variational recurrences)
+    std::string tolerance;        // taylor's rtol = atol; empty: 1e-12
     int threads = 0;  // the grid's threads (per rank under mpirun); 0: every core
     bool no_render = false;
 };

@@ -67,11 +67,20 @@ struct GeneratedFlow {
     // (tan, a power with a variable exponent, ...), and taylor_refusal then says which.
     IntegrateFunction integrate_taylor = nullptr;
     std::string_view taylor_refusal;
+    // Taylor's method on the variational equations of the full flow (numeric/floquet_system.h):
+    // the state is y and then Phi, row-major (n + n^2 numbers), y' = f(t, y), Phi' = J(t, y) Phi
+    // with J the flow's Jacobian (the recurrences of its entries generated beside f's). Null for
+    // the other flows or when an operation of f or J has no recurrence; variational_refusal says why.
+    IntegrateFunction integrate_variational_taylor = nullptr;
+    std::string_view variational_refusal;
     [[nodiscard]] constexpr bool has_compiled_integrator() const {
         return integrate_dop853 != nullptr && rhs != nullptr && rhs == integrated_rhs;
     }
     [[nodiscard]] constexpr bool has_taylor() const {
         return integrate_taylor != nullptr && rhs != nullptr && rhs == integrated_rhs;
+    }
+    [[nodiscard]] constexpr bool has_variational_taylor() const {
+        return integrate_variational_taylor != nullptr && rhs != nullptr && rhs == integrated_rhs;
     }
 
     [[nodiscard]] constexpr std::size_t dimension() const { return state.size(); }

@@ -3,6 +3,7 @@
 
 #include "io/output_file.h"
 #include "numeric/certify.h"
+#include "numeric/integrator.h"
 #include "plot/contour.h"
 #include "plot/toolkit.h"
 #include "study/certification.h"
@@ -137,6 +138,9 @@ void check_axis(const Spec& spec, const MapAxis& a) {
 
 MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     const Spec& spec = study.spec();
+    // The method by name first: an unknown one is the request's error, not a grid point's.
+    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
+        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: the atlas integrates over its horizon from its initial state");
     check_axis(spec, r.x);
     check_axis(spec, r.y);
@@ -177,6 +181,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
             if (!eps_x) o.parameters[r.x.name] = xs[i];
             if (!eps_y) o.parameters[r.y.name] = ys[j];
             o.initial = r.initial;
+            o.method = r.method;
             CertifySetup s = certify_setup(study, o);
             if (points.empty()) {
                 predicted = s.predicted;
@@ -270,6 +275,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
         lines.push_back(pts);
     }
     j["edge"] = lines;
+    j["method"] = r.method;
     j["workers"] = map_detail::workers_json(run);
     j["summary"] = {{"largest_error", counted > 0 ? largest : NAN}, {"smallest_error", counted > 0 ? smallest : NAN}, {"points", nx * ny}};
 

@@ -57,6 +57,9 @@ struct AtlasRequest {
     std::vector<std::string> initial;  // Q=V or diff(Q,t)=V over certify.initial
     std::optional<double> tolerance;   // none: certify.tolerance, else numeric::certify_default_max_error
     std::optional<double> eps;         // when eps is no axis; none: the first of certify.eps
+    // The integration method of the full and the amplitude equations at each point, as
+    // certify's (CertifyOptions::method): auto (dop853), taylor, or any of numeric::method_names().
+    std::string method = "auto";
     MapFigure figure;
     parallel::GridOptions grid;
     std::function<void(const std::string&)> message;  // progress lines; may be empty
@@ -78,6 +81,8 @@ struct BasinsRequest {
     std::vector<std::string> set;      // P=V over certify.parameters
     std::vector<std::string> initial;  // the other state components, over certify.initial (0 where neither gives one)
     std::optional<double> eps;         // none: the first of certify.eps
+    // The full equations' integration method, as certify's: auto (dop853, as before), taylor, ...
+    std::string method = "auto";
     MapFigure figure;
     parallel::GridOptions grid;
     std::function<void(const std::string&)> message;

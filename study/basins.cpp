@@ -120,13 +120,14 @@ struct Integration {
     std::size_t position = 0, velocity = 1;  // of the first coordinate in the full state
     double omega = 1;                        // the frame's frequency of the first amplitude, in 1/t
     double max_time = 0;
+    std::string method = "dop853";  // of the full equations (auto: dop853, as it always was here)
 };
 
 Settled settle(const Integration& in, std::vector<double> y) {
     const double period = 2 * pi / in.omega;
     constexpr int window = 10, per_period = 64, chunk_periods = 20;
     numeric::IntegratorOptions options;
-    options.method = "dop853";
+    options.method = in.method;
     options.rtol = 1e-10;
     options.atol = 1e-12;
     Settled out;
@@ -196,6 +197,9 @@ constexpr const char* other_colour = "#c8c8c8";
 
 MapOutcome basins(const Study& study, const BasinsRequest& r) {
     const Spec& spec = study.spec();
+    // The method by name first: an unknown one is the request's error, not a grid point's.
+    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
+        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
     const auto& coords = spec.physical_coordinates();
     std::vector<std::string> components;
     for (const auto& c : coords) {
@@ -255,6 +259,10 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         if (r.message) r.message(note);
     Integration in;
     in.full = &compiled.system().full();
+    in.method = r.method == "auto" ? "dop853" : r.method;
+    if (in.method == "taylor" && !in.full->has_taylor())
+        throw InputError({"--method", 0, 0}, "taylor cannot integrate the full equations of " + spec.name + ": " + std::string(in.full->taylor_refusal) +
+                                                 "; use --method dop853");
     for (const auto& name : compiled.system().parameters) {
         const std::string n(name);
         in.parameters.push_back(n == spec.small_name ? eps : values.at(n));
@@ -345,6 +353,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     j["amplitude"] = amplitude;
     j["phase"] = phase;
     j["tolerances"] = {{"amplitude", 0.1}, {"phase", 0.3}};
+    j["method"] = r.method;
     j["workers"] = map_detail::workers_json(run);
     j["notes"] = notes;
 

@@ -189,6 +189,14 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         about[static_cast<std::size_t>(it - full.state.begin())] = value;
     }
 
+    // The monodromy's integration, checked before any cell.
+    const floquet::MonodromyMethod monodromy{.method = r.method, .steps = r.steps, .tolerance = r.tolerance};
+    try {
+        floquet::check_monodromy(full, monodromy);
+    } catch (const std::invalid_argument& e) {
+        throw InputError({"--method", 0, 0}, std::string(e.what()) + " of " + spec.name + (r.method == "taylor" ? "; use --method rk4" : ""));
+    }
+
     // The period of each cell.
     double lowest = 0;
     for (const auto& l : spec.leading) {
@@ -203,7 +211,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     o.y = linspace(r.y.lo, r.y.hi, r.grid);
     o.parameters = parameters;
     o.about = about;
-    o.steps = r.steps;
+    o.monodromy = monodromy;
     o.threads = r.threads;
     o.cluster = study.options().cluster;
     // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
@@ -347,7 +355,14 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
                  : r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
     j["period"] = td.frequencies.empty() ? "2 pi / " + figures::detail::num(lowest > 0 ? lowest : 1.0, 4) + " (autonomous: the lowest leading frequency)"
                                          : std::string("2 pi / gcd of the forcing frequencies");
-    j["steps_per_period"] = r.steps;
+    j["method"] = r.method;
+    if (r.method == "taylor") {
+        // Taylor's steps are its own, from the tolerance: the fewest and the most a period took.
+        j["tolerance"] = r.tolerance;
+        j["taylor_steps_per_period"] = {{"min", ch.min_steps}, {"max", ch.max_steps}};
+    } else {
+        j["steps_per_period"] = r.steps;
+    }
     j["exponent"] = ch.exponent;  // row-major, y outer
     j["max_abs_multiplier"] = ch.max_abs;
     j["unstable_fraction"] = counted > 0 ? static_cast<double>(unstable) / static_cast<double>(counted) : 0.0;

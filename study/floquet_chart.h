@@ -29,7 +29,9 @@ struct FloquetAxis {
 struct FloquetRequest {
     FloquetAxis x, y;
     int grid = 100;                          // n x n cells
-    int steps = 256;                         // Runge-Kutta steps per period
+    std::string method = "rk4";              // the monodromy's integration: rk4 | taylor (numeric/floquet_system.h)
+    int steps = 256;                         // rk4: Runge-Kutta steps per period
+    double tolerance = 1e-12;                // taylor: rtol = atol
     std::map<std::string, double> set;       // parameter values (default: the certify section)
     double eps = std::numeric_limits<double>::quiet_NaN();  // when eps is not an axis (default: certify's first)
     std::map<std::string, double> about;     // "u" or "diff(u,t)" -> value at t = 0 (default 0)
@@ -47,7 +49,8 @@ struct FloquetOutcome {
 };
 
 // Throws InputError for a bad request (an unknown parameter, a missing value, a time
-// dependence that is not periodic), numeric::CompileError when the code does not compile.
+// dependence that is not periodic, taylor on a spec whose variational equations have no
+// generated Taylor recurrences), numeric::CompileError when the code does not compile.
 FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& request);
 
 }  // namespace secular

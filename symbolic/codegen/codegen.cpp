@@ -982,11 +982,20 @@ struct Spelling {
 // names are generated (u0, u1, ...), never taken from the spec (docs/trust.md).
 class TaylorJet {
 public:
-    TaylorJet(const Flow& f, const GiNaC::exmap& printing) : flow_(f), printing_(printing), constants_("tc") {
-        for (std::size_t i = 0; i < f.state.size(); ++i) {
+    // variational: the jet of the extended system (y, Phi), y' = f(t, y), Phi' = J(t, y) Phi with
+    // J = df/dy (the entries the Jacobian function has), Phi row-major after y (rows n..n+n^2-1
+    // of w), for the monodromy of `secular floquet` (GeneratedFlow::integrate_variational_taylor).
+    // J's entries are nodes of the same DAG as f's, so what they share with f (sin y, cos y, y^2)
+    // is computed once; Phi's n columns are n linear systems with the same J, one loop over
+    // the column in the generated code (its size grows with J's non-zero entries, not with n^3).
+    TaylorJet(const Flow& f, const GiNaC::exmap& printing, bool variational = false)
+        : flow_(f), printing_(printing), constants_("tc"), variational_(variational) {
+        const std::size_t n = f.state.size();
+        for (std::size_t i = 0; i < n; ++i) {
             memo_[f.state[i]] = static_cast<int>(i);
             ++nodes_;
         }
+        if (variational) nodes_ += static_cast<int>(n * n);  // Phi's rows, after the states
         if (f.state.empty()) {
             why_ = "the flow has no state";
             return;
@@ -995,6 +1004,10 @@ public:
         // by the figures through integrate() (each entry costs compile time, ~0.1 s a flow).
         if (f.name != "full" && f.name != "slow") {
             why_ = "Taylor recurrences are generated for the full and slow flows only";
+            return;
+        }
+        if (variational && f.name != "full") {
+            why_ = "the variational equations' Taylor recurrences are generated for the full flow only (floquet's)";
             return;
         }
         try {
@@ -1007,6 +1020,7 @@ public:
                     finals_.push_back(target + " = " + row(node(r)) + "[k] / (k + 1);");
                 }
             }
+            if (variational) add_variational();
         } catch (const Unsupported& u) {
             why_ = u.what;
         }
@@ -1014,18 +1028,35 @@ public:
     // Empty when every operation has a recurrence here; otherwise the first that has none.
     [[nodiscard]] const std::string& unsupported() const { return why_; }
     [[nodiscard]] int nodes() const { return nodes_; }
+    // The states the driver integrates: n, or n + n^2 for the variational jet.
+    [[nodiscard]] std::size_t dimension() const {
+        const std::size_t n = flow_.state.size();
+        return variational_ ? n + n * n : n;
+    }
 
     // The jet function's body: constants, rows, the loop.
     [[nodiscard]] std::string body(const std::string& in) const {
         std::ostringstream c;
+        const int n = static_cast<int>(flow_.state.size());
+        const int reserved = variational_ ? n * n : 0;
         c << "    constexpr int N = secular::numeric::taylor_detail::coefficients;\n";
         for (const auto& line : constants_.temporaries()) c << "    " << line << "\n";
         for (const auto& line : scalars_) c << "    " << line << "\n";
-        for (int n = 0; n < nodes_; ++n) c << "    double* const " << row(n) << " = w + " << n << " * N;\n";
+        for (int r = 0; r < nodes_; ++r) {
+            if (r >= n && r < n + reserved) continue;  // Phi's rows: through phi0.. below
+            c << "    double* const " << row(r) << " = w + " << r << " * N;\n";
+        }
+        for (int i = 0; i < (variational_ ? n : 0); ++i) c << "    double* const phi" << i << " = w + " << n + i * n << " * N;  // Phi(" << i << ", 0); column c at + c * N\n";
         for (std::size_t i = 0; i < flow_.state.size(); ++i) c << "    " << row(static_cast<int>(i)) << "[0] = " << in << "[" << i << "];\n";
+        if (variational_) c << "    for (int r = 0; r < " << n * n << "; ++r) w[(" << n << " + r) * N] = " << in << "[" << n << " + r];\n";
         c << "    for (int k = 0; k < order; ++k) {\n";
         for (const auto& line : loop_) c << "        " << line << "\n";
         for (const auto& line : finals_) c << "        " << line << "\n";
+        if (!phi_.empty()) {
+            c << "        for (int o = 0; o < " << n << " * N; o += N) {\n";
+            for (const auto& line : phi_) c << "            " << line << "\n";
+            c << "        }\n";
+        }
         c << "    }\n";
         return c.str();
     }
@@ -1163,6 +1194,9 @@ private:
             auto [c, rest] = split_constant(e);
             const std::string scale = c.is_equal(1) ? "1" : scalar(c);
             if (!GiNaC::is_a<GiNaC::mul>(rest)) return linear(e, {{scale, node(rest)}}, "");
+            // The variational jet meets one product under several constants (-eps^2 cos x cos y
+            // in two entries of J, cos x cos y in a third): the product once, each multiple a term.
+            if (variational_ && scale != "1") return linear(e, {{scale, node(rest)}}, "");
             const std::vector<ex> factors = canonical_operands(rest);
             ex partial = factors[0];
             int acc = node(partial);
@@ -1226,9 +1260,38 @@ private:
         return it == printing_.end() ? flow_.time.get_name() : to_string(it->second);
     }
 
+    // Phi(i, c)^[k+1] = sum_l (J_il Phi(l, c))^[k] / (k + 1): a constant J_il multiplies
+    // Phi(l, c)^[k], another is a Cauchy product with J_il's node; zeros are dropped.
+    void add_variational() {
+        const std::size_t n = flow_.state.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            std::string cauchy, scaled;
+            for (std::size_t l = 0; l < n; ++l) {
+                const ex e = flow_.rhs[i].diff(flow_.state[l]);
+                if (e.is_zero()) continue;
+                const std::string phi = "phi" + std::to_string(l);
+                if (constant(e)) {
+                    scaled += " + " + (e.is_equal(1) ? "" : scalar(e) + " * ") + phi + "[o + k]";
+                } else {
+                    cauchy += std::string(cauchy.empty() ? "" : " + ") + row(node(e)) + "[m] * " + phi + "[o + k - m]";
+                }
+            }
+            const std::string target = "phi" + std::to_string(i) + "[o + k + 1]";
+            if (cauchy.empty() && scaled.empty()) {
+                phi_.push_back(target + " = 0.0;");
+            } else if (cauchy.empty()) {
+                phi_.push_back(target + " = (" + scaled.substr(3) + ") / (k + 1);");
+            } else {
+                phi_.push_back("{ double s = 0; for (int m = 0; m <= k; ++m) s += " + cauchy + "; " + target + " = (s" + scaled + ") / (k + 1); }");
+            }
+        }
+    }
+
     const Flow& flow_;
     const GiNaC::exmap& printing_;
     Block constants_;
+    bool variational_ = false;
+    std::vector<std::string> phi_;
     std::vector<std::string> scalars_;
     std::map<ex, std::string, GiNaC::ex_is_less> scalar_memo_;
     std::map<ex, int, GiNaC::ex_is_less> memo_;
@@ -1269,6 +1332,14 @@ std::string integrator_signature(const Flow& f) {
 std::string taylor_signature(const Flow& f) {
     return "secular::numeric::IntegrationStats " + f.name +
            "_integrate_taylor(const double* p, double t0, double t_end, std::vector<double>& y, "
+           "const secular::numeric::IntegratorOptions& options, const std::vector<double>& times, "
+           "const secular::numeric::Sampler& sampler)";
+}
+
+// The full flow's variational entry (GeneratedFlow::integrate_variational_taylor), in namespace erased.
+std::string variational_signature(const Flow& f) {
+    return "secular::numeric::IntegrationStats " + f.name +
+           "_integrate_variational_taylor(const double* p, double t0, double t_end, std::vector<double>& y, "
            "const secular::numeric::IntegratorOptions& options, const std::vector<double>& times, "
            "const secular::numeric::Sampler& sampler)";
 }
@@ -1357,6 +1428,16 @@ Files emit(const Model& m, const std::string& basename) {
         taylor_refusals.push_back(TaylorJet(f, sp.map).unsupported());
         if (taylor_refusals.back().empty()) h << taylor_signature(f) << ";\n";
     }
+    // Taylor's method on the full flow's variational equations (y, Phi), for floquet.
+    std::vector<std::string> variational_refusals;
+    for (const auto& f : m.flows) {
+        Spelling sp;
+        sp.parameters(m, fields);
+        sp.state(f.state, flow_names(f).in);
+        sp.time(f.time, flow_names(f).time);
+        variational_refusals.push_back(TaylorJet(f, sp.map, true).unsupported());
+        if (variational_refusals.back().empty()) h << variational_signature(f) << ";\n";
+    }
     if (!m.rate_names.empty()) h << "void rotor_rates(const double* p, double* rates);\n";
     h << "void initial_amplitudes(const double* y, double* a, const double* p);\n";
     h << "void reconstruct(double t, const double* a, double* y, const double* p);\n";
@@ -1380,11 +1461,19 @@ Files emit(const Model& m, const std::string& basename) {
           << ",\n     .state = " << f.name << "_state, .kinds = " << f.name << "_kinds, .rhs = &erased::" << f.name
           << "_rhs, .jacobian = &erased::" << f.name << "_jacobian,\n     .integrate_dop853 = &erased::" << f.name
           << "_integrate_dop853, .integrated_rhs = &erased::" << f.name << "_rhs,\n     .integrate_taylor = ";
-        const std::string& refusal = taylor_refusals[static_cast<std::size_t>(&f - m.flows.data())];
+        const std::size_t index = static_cast<std::size_t>(&f - m.flows.data());
+        const std::string& refusal = taylor_refusals[index];
         if (refusal.empty()) {
-            h << "&erased::" << f.name << "_integrate_taylor, .taylor_refusal = \"\"},\n";
+            h << "&erased::" << f.name << "_integrate_taylor, .taylor_refusal = \"\",\n";
         } else {
-            h << "nullptr, .taylor_refusal = " << quoted(refusal) << "},\n";
+            h << "nullptr, .taylor_refusal = " << quoted(refusal) << ",\n";
+        }
+        const std::string& variational = variational_refusals[index];
+        h << "     .integrate_variational_taylor = ";
+        if (variational.empty()) {
+            h << "&erased::" << f.name << "_integrate_variational_taylor, .variational_refusal = \"\"},\n";
+        } else {
+            h << "nullptr, .variational_refusal = " << quoted(variational) << "},\n";
         }
     }
     h << "};\n";
@@ -1530,6 +1619,26 @@ Files emit(const Model& m, const std::string& basename) {
           << "    auto jet = [&q](double time, const double* x, int order, double* w) { " << f.name << "_taylor_jet(time, x, order, w, q); };\n"
           << "    auto sample = [&sampler](double time, const double* x) {\n        if (sampler) sampler(time, x);\n    };\n"
           << "    return secular::numeric::integrate_taylor_fixed<" << f.state.size() << ">(jet, t0, t_end, y, options, times, sample, work.data());\n}\n";
+    }
+    for (const auto& f : m.flows) {
+        Spelling sp;
+        sp.parameters(m, fields);
+        sp.state(f.state, "x");
+        sp.time(f.time, "time");
+        const TaylorJet jet(f, sp.map, true);
+        if (!jet.unsupported().empty()) {
+            if (f.name == "full") c << "// " << f.name << ": no variational Taylor entry: " << comment_text(jet.unsupported()) << "\n";
+            continue;
+        }
+        // y and Phi (row-major, after y) in one state of n + n^2: the driver's step control sees both.
+        c << "namespace {\ninline void " << f.name << "_variational_jet([[maybe_unused]] double time, const double* x, int order, double* w, "
+          << "[[maybe_unused]] const Parameters& p) {\n" << jet.body("x") << "}\n}  // namespace\n";
+        c << variational_signature(f) << " {\n"
+          << "    const Parameters q = parameters_from(p);\n"
+          << "    std::vector<double> work(" << jet.nodes() << " * secular::numeric::taylor_detail::coefficients);\n"
+          << "    auto jet = [&q](double time, const double* x, int order, double* w) { " << f.name << "_variational_jet(time, x, order, w, q); };\n"
+          << "    auto sample = [&sampler](double time, const double* x) {\n        if (sampler) sampler(time, x);\n    };\n"
+          << "    return secular::numeric::integrate_taylor_fixed<" << jet.dimension() << ">(jet, t0, t_end, y, options, times, sample, work.data());\n}\n";
     }
     if (!m.rate_names.empty()) {
         c << "void rotor_rates(const double* p, double* rates) {\n";
