@@ -56,8 +56,9 @@ CLI::App* add_floquet_command(CLI::App& app, FloquetCommand& c) {
     sub->add_option("--set", c.set, "Parameter value P=V (default: the spec's certify section)");
     sub->add_option("--eps", c.eps, "eps when it is not an axis (default: the first of certify.eps)");
     sub->add_option("--grid", c.grid, "Cells a side")->capture_default_str()->check(CLI::Range(2, 2000));
-    sub->add_option("--method", c.method, "Integration of the variational equations over one period: rk4 (fixed steps, --steps) or "
-                                          "taylor (Taylor's method on recurrences generated from the spec, --tolerance; docs/taylor.md)")
+    sub->add_option("--method", c.method, "Integration of the variational equations over one period: rk4 (fixed steps, --steps), "
+                                          "taylor (Taylor's method on recurrences generated from the spec, --tolerance; docs/taylor.md) or "
+                                          "auto (rk4 when --steps is given, else taylor where the spec has the recurrences, else rk4)")
         ->capture_default_str();
     sub->add_option("--steps", c.steps, "rk4: Runge-Kutta steps per period")
         ->capture_default_str()
@@ -85,14 +86,16 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         // The monodromy integrates the variational equations Phi' = J(t, y(t)) Phi beside the
         // state: by rk4 on fixed steps, or by Taylor's method on the recurrences the code
         // generator emits for them (numeric/floquet_system.h). Each takes its own option.
-        if (c.method != "rk4" && c.method != "taylor")
-            throw InputError({"--method", 0, 0}, "floquet integrates with rk4 (fixed steps, --steps) or taylor (--tolerance), got '" + c.method + "'");
+        if (c.method != "auto" && c.method != "rk4" && c.method != "taylor")
+            throw InputError({"--method", 0, 0}, "floquet integrates with rk4 (fixed steps, --steps), taylor (--tolerance) or auto, got '" + c.method + "'");
+        if (c.method == "auto" && c.steps_given && !c.tolerance.empty())
+            throw InputError({"--tolerance", 0, 0}, "--steps asks for rk4, --tolerance for taylor: give one, or --method");
         if (c.method == "taylor" && c.steps_given)
             throw InputError({"--steps", 0, 0}, "the Runge-Kutta steps of --method rk4; taylor chooses its steps from --tolerance");
         if (c.method == "rk4" && !c.tolerance.empty())
             throw InputError({"--tolerance", 0, 0}, "the tolerance of --method taylor; rk4 takes fixed steps (--steps)");
         FloquetRequest r;
-        r.method = c.method;
+        r.method = c.method == "auto" && !c.tolerance.empty() ? "taylor" : c.method;
         if (!c.tolerance.empty()) {
             r.tolerance = finite_number(c.tolerance, "--tolerance");
             if (!(r.tolerance >= 1e-16 && r.tolerance <= 1e-3))
@@ -104,7 +107,7 @@ int run_floquet(const FloquetCommand& c, const StudyOptions& study_options, std:
         r.set = assignments(c.set, "--set");
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
         r.grid = c.grid;
-        r.steps = c.steps;
+        r.steps = c.steps_given ? c.steps : 0;
         r.threads = c.threads;
         r.output = c.output;
         r.render = !c.no_render;

@@ -100,7 +100,7 @@ struct FloquetCommand {
     int grid = 100;
     int steps = 256;
     bool steps_given = false;     // --steps given (rk4's only)
-    std::string method = "rk4";   // rk4 | taylor (the generated variational recurrences)
+    std::string method = "auto";  // auto | rk4 | taylor (the generated variational recurrences)
     std::string tolerance;        // taylor's rtol = atol; empty: 1e-12
     int threads = 0;  // the grid's threads (per rank under mpirun); 0: every core
     bool no_render = false;

@@ -189,12 +189,22 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         about[static_cast<std::size_t>(it - full.state.begin())] = value;
     }
 
-    // The monodromy's integration, checked before any cell.
-    const floquet::MonodromyMethod monodromy{.method = r.method, .steps = r.steps, .tolerance = r.tolerance};
+    // The monodromy's integration, resolved and checked before any cell.
+    std::vector<std::string> notes;
+    floquet::MonodromyMethod monodromy{.method = r.method, .steps = r.steps > 0 ? r.steps : 256, .tolerance = r.tolerance};
+    if (r.method == "auto") {
+        monodromy.method = r.steps > 0 || !full.has_variational_taylor() ? "rk4" : "taylor";
+        if (r.steps <= 0 && !full.has_variational_taylor())
+            notes.push_back("the monodromy by rk4: the variational equations have no Taylor recurrences (" + std::string(full.variational_refusal) + ")");
+    }
+    if (monodromy.method == "taylor" && !full.has_variational_taylor()) {
+        const std::string why = full.integrate_variational_taylor == nullptr ? std::string(full.variational_refusal) : "its right-hand side was replaced";
+        throw InputError({"--method", 0, 0}, "taylor cannot integrate the variational equations of " + spec.name + ": " + why + "; use --method rk4");
+    }
     try {
         floquet::check_monodromy(full, monodromy);
     } catch (const std::invalid_argument& e) {
-        throw InputError({"--method", 0, 0}, std::string(e.what()) + " of " + spec.name + (r.method == "taylor" ? "; use --method rk4" : ""));
+        throw InputError({"--method", 0, 0}, e.what());
     }
 
     // The period of each cell.
@@ -248,7 +258,6 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         std::vector<double> other, lower, upper;
     };
     std::vector<Overlay> overlays;
-    std::vector<std::string> notes;
     if (r.about.empty() && !forced_orbit) {
         try {
             for (const auto& t : study.analysis().tongues) {
@@ -355,13 +364,13 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
                  : r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
     j["period"] = td.frequencies.empty() ? "2 pi / " + figures::detail::num(lowest > 0 ? lowest : 1.0, 4) + " (autonomous: the lowest leading frequency)"
                                          : std::string("2 pi / gcd of the forcing frequencies");
-    j["method"] = r.method;
-    if (r.method == "taylor") {
+    j["method"] = monodromy.method;
+    if (monodromy.method == "taylor") {
         // Taylor's steps are its own, from the tolerance: the fewest and the most a period took.
-        j["tolerance"] = r.tolerance;
+        j["tolerance"] = monodromy.tolerance;
         j["taylor_steps_per_period"] = {{"min", ch.min_steps}, {"max", ch.max_steps}};
     } else {
-        j["steps_per_period"] = r.steps;
+        j["steps_per_period"] = monodromy.steps;
     }
     j["exponent"] = ch.exponent;  // row-major, y outer
     j["max_abs_multiplier"] = ch.max_abs;

@@ -29,8 +29,11 @@ struct FloquetAxis {
 struct FloquetRequest {
     FloquetAxis x, y;
     int grid = 100;                          // n x n cells
-    std::string method = "rk4";              // the monodromy's integration: rk4 | taylor (numeric/floquet_system.h)
-    int steps = 256;                         // rk4: Runge-Kutta steps per period
+    // The monodromy's integration (numeric/floquet_system.h): rk4 | taylor | auto. auto is rk4
+    // when `steps` is given (> 0), else taylor where the full flow has the generated variational
+    // recurrences (faster and more accurate on every chart measured, docs/taylor.md), else rk4.
+    std::string method = "auto";
+    int steps = 0;                           // rk4: Runge-Kutta steps per period; 0: 256
     double tolerance = 1e-12;                // taylor: rtol = atol
     std::map<std::string, double> set;       // parameter values (default: the certify section)
     double eps = std::numeric_limits<double>::quiet_NaN();  // when eps is not an axis (default: certify's first)

@@ -196,6 +196,7 @@ endif()
 # a command: NAME|ARGUMENTS, {out} the run's own output folder.
 set(SECULAR_GRID_COMMANDS
   "floquet|floquet derivations/parametric_duffing.yaml --x delta1:-1.5:1.5 --y eps:0:0.3 --grid 41 --no-render -o {out}"
+  "floquet_taylor|floquet derivations/dimer_sliding.yaml --x eta:-1:1 --y eps:0.01:0.5 --about diff(x,tau)=1 --grid 21 --method taylor --no-render -o {out}"
   "certify|certify derivations/parametric_duffing.yaml --eps 0.08,0.04,0.02,0.01 --json {out}/certify.json"
   "atlas|atlas tests/specs/textbook/forced_duffing_hysteresis.yaml --x sigma:-1:3:9 --y eps:0.02:0.2:5 --no-render -o {out}"
   "basins|basins tests/specs/textbook/forced_duffing_hysteresis.yaml --set sigma=0.6 --x u:-2:2:8 --y diff(u,t):-2:2:8 --no-render -o {out}"

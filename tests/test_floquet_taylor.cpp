@@ -3,16 +3,20 @@
 // closed forms (the harmonic oscillator's Phi(t) is a rotation; Liouville's det Phi =
 // exp(int tr J)), against rk4 at many steps on the damped Mathieu equation (Nayfeh & Mook 1979,
 // sec. 5.4.2) and on the sliding dimer along a solution that moves (so that J's entries vary
-// along it), a chart whose unstable cells and tongue edges are rk4's, and the refusals.
+// along it), a chart whose unstable cells and tongue edges are rk4's, and the refusals. And
+// atlas and basins with --method (certify's): taylor's maps are dop853's to the integration's
+// accuracy, auto's are dop853's bit for bit (as before the option).
 #include "numeric/floquet_system.h"
 #include "numeric/jit/compiled_system.h"
 #include "symbolic/codegen/codegen.h"
 #include "symbolic/engine/multiple_scales.h"
 #include "symbolic/spec/spec.h"
+#include "study/atlas.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -229,6 +233,86 @@ TEST(FloquetTaylorRefusal, TheGeneratorSaysWhy) {
     EXPECT_NE(g.header.find(".integrate_variational_taylor = nullptr, .variational_refusal = \"the variational equations' Taylor recurrences are "
                             "generated for the full flow only (floquet's)\""),
               std::string::npos);
+}
+
+// The forced Duffing oscillator of tests/test_atlas.cpp (Nayfeh & Mook 1979, sec. 4.1.4): 12
+// points over (sigma, eps), each the asymptotics' error against the full equations.
+const Study& hysteresis() {
+    static const Study s = Study::load(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/forced_duffing_hysteresis.yaml");
+    return s;
+}
+
+std::vector<double> atlas_errors(const std::string& method, const nlohmann::ordered_json** json = nullptr) {
+    AtlasRequest r;
+    r.x = parse_map_axis("sigma:0.2:1.8:3", "--x");
+    r.y = parse_map_axis("eps:0.025:0.1:4", "--y");
+    r.tolerance = 0.04;
+    r.grid.threads = 2;
+    r.method = method;
+    static std::deque<MapOutcome> kept;  // the JSON outlives the call (a deque: no reallocation)
+    kept.push_back(atlas(hysteresis(), r));
+    if (json) *json = &kept.back().json;
+    std::vector<double> out;
+    for (const auto& row : kept.back().json.at("error")) {
+        for (const auto& e : row) out.push_back(e.get<double>());
+    }
+    return out;
+}
+
+TEST(MapsMethod, AtlasByTaylorIsDop853sToTheIntegrationsAccuracy) {
+    const nlohmann::ordered_json* jt = nullptr;
+    const std::vector<double> t = atlas_errors("taylor", &jt), d = atlas_errors("dop853"), a = atlas_errors("auto");
+    ASSERT_EQ(t.size(), 12U);
+    EXPECT_EQ(jt->at("method"), "taylor");
+    double worst = 0, spread = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        worst = std::max(worst, std::abs(t[i] - d[i]) / d[i]);
+        spread = std::max(spread, std::abs(d[i] - d[(i + 1) % d.size()]) / d[i]);
+        EXPECT_EQ(a[i], d[i]) << "auto is dop853, bit for bit";
+    }
+    std::printf("  atlas: taylor against dop853, largest relative difference of the errors %.1e\n", worst);
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_GT(spread, 1e-2);  // the points' errors differ by far more: the comparison sees a wrong map
+}
+
+TEST(MapsMethod, BasinsByTaylorAreDop853s) {
+    std::vector<nlohmann::ordered_json> maps;
+    for (const std::string method : {"taylor", "dop853", "auto"}) {
+        BasinsRequest r;
+        r.set = {"sigma=0.6"};
+        r.x = parse_map_axis("u:-2:2:6", "--x");
+        r.y = parse_map_axis("diff(u,t):-2:2:4", "--y");
+        r.grid.threads = 2;
+        r.method = method;
+        maps.push_back(basins(hysteresis(), r).json);
+    }
+    EXPECT_EQ(maps[0].at("method"), "taylor");
+    EXPECT_EQ(maps[0].at("basin"), maps[1].at("basin"));
+    ASSERT_EQ(maps[0].at("attractors").size(), 2U);
+    double worst = 0;
+    const auto& at = maps[0].at("amplitude");
+    const auto& ad = maps[1].at("amplitude");
+    for (std::size_t j = 0; j < at.size(); ++j) {
+        for (std::size_t i = 0; i < at[j].size(); ++i) worst = std::max(worst, std::abs(at[j][i].get<double>() - ad[j][i].get<double>()));
+    }
+    std::printf("  basins: taylor against dop853, largest difference of the settled amplitudes %.1e\n", worst);
+    EXPECT_LT(worst, 1e-6);
+    maps[2].erase("method");
+    maps[1].erase("method");
+    EXPECT_EQ(maps[2].dump(), maps[1].dump()) << "auto is dop853";
+}
+
+TEST(MapsMethod, UnknownMethodIsTheRequestsError) {
+    AtlasRequest r;
+    r.x = parse_map_axis("sigma:0.2:1.8:3", "--x");
+    r.y = parse_map_axis("eps:0.025:0.1:4", "--y");
+    r.method = "rk4";
+    try {
+        (void)atlas(hysteresis(), r);
+        ADD_FAILURE() << "no refusal";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown integration method 'rk4' (one of: auto, dop853"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

@@ -276,26 +276,52 @@ TEST(TaylorCertify, VanDerPolKeepsItsVerdict) {
     EXPECT_NE(r.out.find("verdict: certified"), std::string::npos) << r.out;
 }
 
-// floquet --method taylor: refused with the reason, exit 2 (its variational equations have no
-// recurrences), before any work; rk4 is the method it has, anything else is named.
+// floquet --method taylor: the monodromy by the generated variational recurrences (JSON: the
+// method and its tolerance); refused with the reason, exit 2 and no JSON, on a spec with a power
+// of variable exponent (no recurrence), which auto charts by rk4 instead; each method's option
+// refused with the other; a method floquet has not named.
 TEST(TaylorRefusal, FloquetRefusesTaylorWithTheReason) {
     const fs::path tmp = fs::temp_directory_path();
-    const std::string spec = test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/mathieu_first_tongue.yaml");
     const fs::path out = tmp / "taylor_floquet_refused";
-    const std::string chart = "floquet " + spec + " --x delta1:-0.5:0.5 --y eps:0:0.3 --set F=1 --grid 4 --steps 64 --no-render -o " + test::quoted(out.string());
-    const test::CliRun taylor = test::run_cli(SECULAR_EXE, chart + " --method taylor", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
-    EXPECT_EQ(taylor.status, 2);
-    const std::string why = test::slurp(tmp / "taylor_floquet.err");
-    EXPECT_NE(why.find("--method: floquet cannot integrate by Taylor's method: the variational equations (the Jacobian along the solution) "
-                       "have no generated Taylor recurrences; use --method rk4"),
+    const fs::path err = tmp / "taylor_floquet.err";
+    const auto chart = [&](const std::string& spec, const std::string& axes) {
+        return "floquet " + test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/" + spec + ".yaml") + " " + axes + " --grid 4 --no-render -o " +
+               test::quoted(out.string());
+    };
+    const auto json = [&](const std::string& name) { return test::slurp(out / ("floquet_" + name + ".json")); };
+    const std::string power = chart("taylor/power_exponent_mathieu", "--x delta1:-0.5:0.5 --y F:0:1 --set mu=0.1 --eps 0.05");
+    fs::remove_all(out);
+    const test::CliRun refused = test::run_cli(SECULAR_EXE, power + " --method taylor", SECULAR_SOURCE_DIR, err, 120);
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(test::slurp(err).find("--method: taylor cannot integrate the variational equations of power_exponent_mathieu: a power with a "
+                                    "non-constant exponent, 2^(eps*u); use --method rk4"),
               std::string::npos)
-        << why;
-    EXPECT_FALSE(fs::exists(out / "floquet_mathieu_first_tongue.json"));
-    const test::CliRun other = test::run_cli(SECULAR_EXE, chart + " --method dop853", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
-    EXPECT_EQ(other.status, 2);
-    EXPECT_NE(test::slurp(tmp / "taylor_floquet.err").find("floquet integrates with rk4 (fixed steps, --steps), got 'dop853'"), std::string::npos);
-    const test::CliRun rk4 = test::run_cli(SECULAR_EXE, chart + " --method rk4", SECULAR_SOURCE_DIR, tmp / "taylor_floquet.err", 60);
-    EXPECT_EQ(rk4.status, 0) << test::slurp(tmp / "taylor_floquet.err");
+        << test::slurp(err);
+    EXPECT_FALSE(fs::exists(out / "floquet_power_exponent_mathieu.json"));
+    const test::CliRun fallback = test::run_cli(SECULAR_EXE, power, SECULAR_SOURCE_DIR, err, 120);
+    ASSERT_EQ(fallback.status, 0) << test::slurp(err);
+    EXPECT_NE(json("power_exponent_mathieu").find("\"method\": \"rk4\""), std::string::npos);
+    EXPECT_NE(json("power_exponent_mathieu").find("the monodromy by rk4: the variational equations have no Taylor recurrences"), std::string::npos);
+
+    const std::string mathieu = chart("textbook/mathieu_first_tongue", "--x delta1:-0.5:0.5 --y eps:0:0.3 --set F=1");
+    const test::CliRun taylor = test::run_cli(SECULAR_EXE, mathieu + " --method taylor --tolerance 1e-11", SECULAR_SOURCE_DIR, err, 60);
+    ASSERT_EQ(taylor.status, 0) << test::slurp(err);
+    EXPECT_NE(json("mathieu_first_tongue").find("\"method\": \"taylor\""), std::string::npos);
+    EXPECT_NE(json("mathieu_first_tongue").find("\"tolerance\": 1e-11"), std::string::npos);
+    EXPECT_EQ(json("mathieu_first_tongue").find("steps_per_period\": 256"), std::string::npos);
+    const test::CliRun rk4 = test::run_cli(SECULAR_EXE, mathieu + " --steps 64", SECULAR_SOURCE_DIR, err, 60);  // --steps: rk4
+    ASSERT_EQ(rk4.status, 0) << test::slurp(err);
+    EXPECT_NE(json("mathieu_first_tongue").find("\"method\": \"rk4\""), std::string::npos);
+    EXPECT_NE(json("mathieu_first_tongue").find("\"steps_per_period\": 64"), std::string::npos);
+    for (const auto& [options, why] : std::vector<std::pair<std::string, std::string>>{
+             {"--method taylor --steps 64", "--steps: the Runge-Kutta steps of --method rk4; taylor chooses its steps from --tolerance"},
+             {"--method rk4 --tolerance 1e-10", "--tolerance: the tolerance of --method taylor; rk4 takes fixed steps (--steps)"},
+             {"--method taylor --tolerance 0.5", "--tolerance: must lie in [1e-16, 1e-3], got 0.5"},
+             {"--method dop853", "floquet integrates with rk4 (fixed steps, --steps), taylor (--tolerance) or auto, got 'dop853'"}}) {
+        const test::CliRun bad = test::run_cli(SECULAR_EXE, mathieu + " " + options, SECULAR_SOURCE_DIR, err, 60);
+        EXPECT_EQ(bad.status, 2) << options;
+        EXPECT_NE(test::slurp(err).find(why), std::string::npos) << options << ": " << test::slurp(err);
+    }
     fs::remove_all(out);
 }
 
