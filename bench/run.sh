@@ -19,6 +19,9 @@
 #                                            # $PYTHON (default python3) runs it
 #   bench/run.sh grid [--rounds=N] [--only=NAME]  # the grid commands on 1 thread, 2 threads and
 #                                            # mpirun -n 2 (bench/grid_scaling.py, docs/scaling.md)
+#   bench/run.sh floquet [--rounds=N] [--only=NAME]  # floquet's monodromy by rk4 and taylor on
+#                                            # the tests' charts, against rk4 at 8192 steps
+#                                            # (bench/floquet_methods.py, docs/taylor.md)
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -56,6 +59,15 @@ if [[ ${1:-} == grid ]]; then
     fi
     echo "== the grid commands' workers: bench/grid_scaling.py $build/secular $*"
     exec python3 bench/grid_scaling.py "$build/secular" "$@"
+fi
+if [[ ${1:-} == floquet ]]; then
+    shift
+    if ! cmake --build "$build" -j"$jobs" --target secular; then
+        echo "bench/run.sh: cannot build secular" >&2
+        exit 3
+    fi
+    echo "== floquet's methods: bench/floquet_methods.py $build/secular $*"
+    exec python3 bench/floquet_methods.py "$build/secular" "$@"
 fi
 if [[ ${1:-} == integrate ]]; then
     shift
