@@ -138,9 +138,9 @@ namespace {
 
 // Newton on y(P) - y(0) = 0 from y0: (Phi - I) dy = y(0) - y(P), a step halved until the gap
 // falls (a step that never does ends the search).
-Multipliers shoot(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period, const MonodromyMethod& steps) {
+Multipliers shoot(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period, const MonodromyMethod& how) {
     const auto n = static_cast<Eigen::Index>(flow.dimension());
-    Multipliers m = multipliers(flow, p, y0, period, steps);
+    Multipliers m = multipliers(flow, p, y0, period, how);
     for (int iter = 0; iter < 30 && m.orbit_gap > 1e-11 && std::isfinite(m.orbit_gap); ++iter) {
         Eigen::MatrixXd a(n, n);
         Eigen::VectorXd r(n);
@@ -153,7 +153,7 @@ Multipliers shoot(const generated::GeneratedFlow& flow, const std::vector<double
         for (double scale = 1; scale > 1e-3 && !better; scale /= 2) {
             std::vector<double> y = y0;
             for (Eigen::Index i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] += scale * dy(i);
-            Multipliers next = multipliers(flow, p, y, period, steps);
+            Multipliers next = multipliers(flow, p, y, period, how);
             if (next.orbit_gap < m.orbit_gap) {
                 better = true;
                 y0 = std::move(y);
@@ -168,20 +168,20 @@ Multipliers shoot(const generated::GeneratedFlow& flow, const std::vector<double
 }  // namespace
 
 Multipliers periodic_multipliers(const generated::GeneratedFlow& flow, const std::vector<double>& p, std::vector<double> y0, double period,
-                                 const MonodromyMethod& steps) {
+                                 const MonodromyMethod& how) {
     // From y0, one Newton step solves the linear forced response, the weak nonlinearity takes a
     // few more. Near a resonance Phi - I is nearly singular and the search may stall far from
     // an orbit: then the flow itself is followed for 60 periods (a damped system nears its
     // attracting orbit) and the search starts again from there.
-    Multipliers m = shoot(flow, p, y0, period, steps);
+    Multipliers m = shoot(flow, p, y0, period, how);
     if (m.orbit_gap <= 1e-9 || !std::isfinite(m.orbit_gap)) return m;
     std::vector<double> y = std::move(y0);
     for (int k = 0; k < 60; ++k) {
-        const Multipliers once = multipliers(flow, p, y, period, steps);
+        const Multipliers once = multipliers(flow, p, y, period, how);
         if (!std::isfinite(once.orbit_gap)) return m;
         y = once.end;
     }
-    Multipliers again = shoot(flow, p, y, period, steps);
+    Multipliers again = shoot(flow, p, y, period, how);
     return again.orbit_gap < m.orbit_gap ? again : m;
 }
 
