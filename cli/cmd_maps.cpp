@@ -1,6 +1,7 @@
 // `secular atlas SPEC --x P:LO:HI:N --y Q:LO:HI:N [--set P=V ...] [--initial Q=V ...]
-//  [--tolerance T] [--eps E] [-o DIR] [--format text|json]` and `secular basins SPEC --set P=V ...
-//  --x COORD:LO:HI:N --y COORD:LO:HI:N [-o DIR]`: parse, run study/atlas.h, print a summary.
+//  [--tolerance T] [--eps E] [--method M] [-o DIR] [--format text|json]` and `secular basins SPEC
+//  --set P=V ... --x COORD:LO:HI:N --y COORD:LO:HI:N [--method M] [-o DIR]`: parse, run
+//  study/atlas.h, print a summary.
 #include "cli/cmd_maps.h"
 
 #include "cli/commands.h"
