@@ -208,7 +208,7 @@ SystemChart compute_system_chart(const generated::GeneratedFlow& flow, const Sys
                                                : multipliers(flow, p, o.about, o.periods[c], o.monodromy);
         return {m.max_abs, m.exponent, m.orbit_gap, static_cast<double>(m.steps)};
     };
-    const parallel::GridRun run = parallel::run_grid(cells, cell, parallel::GridOptions{.threads = o.threads, .cluster = o.cluster});
+    const parallel::GridRun run = parallel::run_grid(cells, cell, parallel::GridOptions{.threads = o.threads, .cluster = o.cluster, .progress = o.progress});
     std::vector<double> gaps(cells, 0.0);
     bool first = true;
     for (std::size_t c = 0; c < cells; ++c) {

@@ -18,6 +18,7 @@
 #include "parallel/grid.h"
 
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,8 @@ struct SystemChartOptions {
     MonodromyMethod monodromy;  // rk4 with its steps, or taylor with its tolerance
     int threads = 0;  // 0: hardware concurrency
     const parallel::Cluster* cluster = nullptr;  // under mpirun: the cells spread over the ranks (parallel/grid.h)
+    // A long chart's progress (parallel::GridOptions::progress); empty: silent.
+    std::function<void(std::size_t done, std::size_t count, double elapsed_s)> progress{};
     // Linearise about the periodic orbit found from `about` by Newton's method on y(P) = y(0)
     // (shooting, per cell), not about `about` itself: a hard forcing's response (no trivial state).
     bool periodic_orbit = false;

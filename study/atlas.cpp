@@ -96,9 +96,13 @@ void write_map_figure_and_json(const std::filesystem::path& dir, const std::stri
 }
 
 parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& point, const parallel::GridOptions& options, const MapAxis& x,
-                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys) {
+                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys,
+                          const std::function<void(const std::string&)>& message, const std::string& map_name) {
+    parallel::GridOptions grid = options;
+    if (message && !grid.progress)
+        grid.progress = [&](std::size_t done, std::size_t total, double elapsed) { message(map_name + ": " + parallel::progress_text(done, total, elapsed)); };
     try {
-        return parallel::run_grid(count, point, options);
+        return parallel::run_grid(count, point, grid);
     } catch (const parallel::PointFailed& e) {
         const std::size_t i = e.index() % xs.size(), j = e.index() / xs.size();
         const std::string why = "at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8) + ": " + e.reason();
@@ -199,7 +203,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
             const numeric::CertifyRun c = numeric::certify_run(pt.input, pt.eps, pt.p, pt.y0, pt.projection);
             return parallel::PointResult{c.phase_error, c.error};
         },
-        r.grid, r.x, xs, r.y, ys);
+        r.grid, r.x, xs, r.y, ys, r.message, "the atlas");
 
     // Everything below from run.results alone: one place writes every output.
     std::vector<std::vector<double>> error(ny, std::vector<double>(nx)), modulus(ny, std::vector<double>(nx));

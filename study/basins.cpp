@@ -304,7 +304,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
             const Settled s = settle(in, y);
             return parallel::PointResult{s.amplitude, s.phase, s.settled ? 1.0 : 0.0, s.time, s.drift};
         },
-        r.grid, r.x, xs, r.y, ys);
+        r.grid, r.x, xs, r.y, ys, r.message, "the basins");
 
     // Every output from run.results, in one place.
     std::vector<std::vector<int>> basin(ny, std::vector<int>(nx));

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,8 +31,10 @@ void write_map_figure_and_json(const std::filesystem::path& dir, const std::stri
                                const MapFigure& figure, MapOutcome& out);
 
 // run_grid, with a point's failure named by its place on the axes as well as its index:
-// "grid point 7: at sigma = 1, eps = 0.05: <why>".
+// "grid point 7: at sigma = 1, eps = 0.05: <why>"; and a long map's progress to `message`
+// ("the atlas: 1200 of 40000 points (3%), 6 s, ..."), unless the options have their own.
 parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& point, const parallel::GridOptions& options, const MapAxis& x,
-                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys);
+                          const std::vector<double>& xs, const MapAxis& y, const std::vector<double>& ys,
+                          const std::function<void(const std::string&)>& message, const std::string& map_name);
 
 }  // namespace secular::map_detail
