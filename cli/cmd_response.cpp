@@ -3,6 +3,7 @@
 //  parses, runs study/response.h, prints.
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "numeric/integrator.h"
 
 #include "parallel/cluster.h"
 #include "study/atlas.h"
@@ -161,6 +162,10 @@ CLI::App* add_response_command(CLI::App& app, ResponseCommand& c) {
                     "With --full: the size of the seed perturbation that leaves a state the slow flow calls unstable (default 1e-4 of a unit slow "
                     "amplitude's; 0: never seed, only flag)");
     sub->add_option("--seed", c.seed, "With --full: the seed of the perturbations' random directions (a whole number; default 1)");
+    sub->add_option("--method", c.method, "With --full: integration method of the sweeps, as certify's (auto: dop853; taylor: Taylor's method on "
+                                          "recurrences generated from the spec; docs/numerics.md)")
+        ->capture_default_str()
+        ->check(CLI::IsMember(numeric::method_names()));
     sub->add_option("--curve", c.curve,
                     "Q:LO:HI: the fold curves in the plane of the parameter and Q (the two-parameter fold condition continued in Q, to the cusps)");
     sub->add_option("--over", c.over,
@@ -213,8 +218,9 @@ int run_response(const ResponseCommand& c, const StudyOptions& study_options, st
         r.initial = c.initial;
         if (!c.seed_amplitude.empty()) r.seed_amplitude = finite_number(c.seed_amplitude, "--seed-amplitude");
         if (!c.seed.empty()) r.seed = seed_number(c.seed, "--seed");
-        if (!c.full && (!c.initial.empty() || !c.seed_amplitude.empty() || !c.seed.empty()))
-            throw InputError({"--full", 0, 0}, "--initial, --seed-amplitude and --seed set up the sweeps of the full equations: give --full");
+        r.method = c.method;
+        if (!c.full && (!c.initial.empty() || !c.seed_amplitude.empty() || !c.seed.empty() || c.method != "auto"))
+            throw InputError({"--full", 0, 0}, "--initial, --seed-amplitude, --seed and --method set up the sweeps of the full equations: give --full");
         if (!c.curve.empty()) {
             const auto colon = c.curve.find(':');
             if (colon == std::string::npos || colon == 0)

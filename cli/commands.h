@@ -113,6 +113,7 @@ struct ResponseCommand {
     std::vector<std::string> set;
     std::vector<std::string> initial;     // Q=V: the sweeps' first state
     std::string seed_amplitude, seed;     // empty: the defaults
+    std::string method = "auto";          // of the sweeps' integrations
     std::string curve;                    // Q:LO:HI, the fold curves in (parameter, Q); empty: none
     std::string over;                     // Q:LO:HI:N, with --full: the hysteresis map in (parameter, Q); empty: none
     int threads = 0;                      // --over's threads (per rank under mpirun); 0: every core

@@ -292,6 +292,7 @@ struct SweepContext {
     std::size_t coordinate = 0;      // index in the full state
     std::vector<std::size_t> positions;  // index in the full state of every physical coordinate
     double decay_time = 0;           // of the slow flow, in t
+    std::string method = "dop853";   // of the integrations (ResponseRequest::method, auto resolved)
 };
 
 // The period of the lowest forcing frequency at p (of the lowest leading frequency where the
@@ -315,7 +316,7 @@ SweepPoint settle(const SweepContext& ctx, double p, double period, std::vector<
     const double chunk = periods_per_chunk * period;
     constexpr int window_periods = 10, per_period = 64;
     numeric::IntegratorOptions options;
-    options.method = "dop853";
+    options.method = ctx.method;
     options.rtol = 1e-10;
     options.atol = 1e-12;
     SweepPoint out;
@@ -1167,6 +1168,14 @@ SweepInputs sweep_inputs(const Study& study, const numeric::CompiledSystem& comp
     SweepInputs in;
     SweepContext& ctx = in.ctx;
     ctx.full = &compiled.system().full();
+    ctx.method = r.method == "auto" ? "dop853" : r.method;
+    // Refused here, before any sweep or grid point: a method by name, and taylor on a flow with an
+    // operation that has no recurrence.
+    if (const auto& methods = numeric::method_names(); std::find(methods.begin(), methods.end(), r.method) == methods.end())
+        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + text::join(methods) + ")");
+    if (ctx.method == "taylor" && !ctx.full->has_taylor())
+        throw InputError({"--method", 0, 0}, "taylor cannot integrate the full equations of " + spec.name + ": " + std::string(ctx.full->taylor_refusal) +
+                                                 "; use --method dop853");
     ctx.coordinate = 2 * s.coordinate;
     for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) ctx.positions.push_back(2 * i);
     const auto& names = compiled.system().parameters;
@@ -1662,6 +1671,7 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     j["curve"] = {{"parameter", r.over}, {"range", {r.over_lo, r.over_hi}}};
     j["fold_curves"] = fold_curves_json(fold_request, out.fold_curves);
     j["seed"] = {{"seed", out.seed}, {"amplitude", out.seed_amplitude}};
+    j["method"] = r.method;  // of the sweeps' integrations
     j["warnings"] = out.warnings;
     j["notes"] = out.notes;
     j["workers"] = map_detail::workers_json(run);
@@ -1794,6 +1804,7 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
         // null: no stable branch at any grid value (a conservative flow), nothing to compare with.
         j["max_distance_to_stable"] = out.compared_to_stable ? nlohmann::ordered_json(out.max_distance_to_stable) : nlohmann::ordered_json(nullptr);
         j["seed"] = {{"seed", out.seed}, {"amplitude", out.seed_amplitude}};
+        j["method"] = r.method;  // of the sweeps' integrations
         j["warnings"] = out.warnings;
     }
     j["curves"] = cont.curves;

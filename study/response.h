@@ -47,6 +47,8 @@ struct ResponseRequest {
     // amplitude (|A| = 1); 0: never seed (such states are then only flagged).
     std::optional<double> seed_amplitude;
     std::uint64_t seed = 1;             // of the perturbations' random directions (study/seed.h)
+    // The sweeps' integration method, of numeric::method_names(); auto: the compiled-in DOP853.
+    std::string method = "auto";
     int samples = 9;                    // parameter values searched for start roots
     std::filesystem::path output;       // empty: no files
     bool render = true;

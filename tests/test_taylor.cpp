@@ -12,9 +12,12 @@
 #include "shell.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -274,6 +277,51 @@ TEST(TaylorCertify, VanDerPolKeepsItsVerdict) {
     const test::CliRun r = test::run_cli(SECULAR_EXE, "certify " + spec + " --method taylor --strict", SECULAR_SOURCE_DIR, tmp / "taylor_certify.err", 120);
     EXPECT_EQ(r.status, 0) << test::slurp(tmp / "taylor_certify.err");
     EXPECT_NE(r.out.find("verdict: certified"), std::string::npos) << r.out;
+}
+
+// response --full --method taylor: the sweeps by Taylor's method give dop853's amplitudes to the
+// integration's accuracy (auto is dop853, bit for bit), and the method is in the JSON; taylor
+// refused before any sweep on a spec with an operation that has no recurrence, and --method
+// without --full.
+TEST(TaylorResponse, TheSweepsAgreeWithDop853AndTheRefusalsComeFirst) {
+    const fs::path tmp = fs::temp_directory_path();
+    const fs::path err = tmp / "taylor_response.err";
+    const std::string run = "response " + test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/textbook/forced_duffing_hysteresis.yaml") +
+                            " --parameter sigma --range -0.5:1.5 --eps 0.05 --full --points 8 --format json --method ";
+    std::map<std::string, nlohmann::json> j;
+    for (const char* m : {"auto", "dop853", "taylor"}) {
+        const test::CliRun r = test::run_cli(SECULAR_EXE, run + m, SECULAR_SOURCE_DIR, err, 120);
+        ASSERT_EQ(r.status, 0) << test::slurp(err);
+        j[m] = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j[m].at("method"), m);
+    }
+    double largest = 0;
+    for (const char* way : {"up", "down"}) {
+        const auto& a = j["auto"].at("full").at(way);
+        const auto& d = j["dop853"].at("full").at(way);
+        const auto& t = j["taylor"].at("full").at(way);
+        ASSERT_EQ(a.size(), 8U);
+        ASSERT_EQ(t.size(), 8U);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(a[i].at("amplitude").get<double>(), d[i].at("amplitude").get<double>()) << way << " " << i;
+            const double x = d[i].at("amplitude").get<double>(), y = t[i].at("amplitude").get<double>();
+            largest = std::max(largest, std::abs(x - y) / std::max(std::abs(x), 1e-12));
+        }
+    }
+    EXPECT_LT(largest, 1e-7);
+    EXPECT_GT(largest, 0) << "taylor gave dop853's numbers bit for bit: was it run?";
+    const std::string power = "response " + test::quoted(std::string(SECULAR_SOURCE_DIR) + "/tests/specs/taylor/power_exponent_mathieu.yaml") +
+                              " --parameter delta1 --range -1:1 --set mu=0.1 --set F=1 --points 5";
+    const test::CliRun refused = test::run_cli(SECULAR_EXE, power + " --full --method taylor", SECULAR_SOURCE_DIR, err, 120);
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_NE(test::slurp(err).find("--method: taylor cannot integrate the full equations of power_exponent_mathieu: a power with a non-constant "
+                                    "exponent, 2^(eps*u); use --method dop853"),
+              std::string::npos)
+        << test::slurp(err);
+    EXPECT_EQ(test::slurp(err).find("sweep up"), std::string::npos) << "a sweep ran before the refusal";
+    const test::CliRun alone = test::run_cli(SECULAR_EXE, power + " --method taylor", SECULAR_SOURCE_DIR, err, 120);
+    EXPECT_EQ(alone.status, 2);
+    EXPECT_NE(test::slurp(err).find("give --full"), std::string::npos) << test::slurp(err);
 }
 
 // floquet --method taylor: the monodromy by the generated variational recurrences (JSON: the
