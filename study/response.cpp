@@ -530,28 +530,28 @@ numeric::ContinuationProblem fold_problem(const FoldSystem& fs) {
     return pb;
 }
 
-// F at a fixed q, as the one-parameter problem in p.
-numeric::ContinuationProblem fixed_curve_problem(const FoldSystem& fs, double q) {
+// The one-parameter problem in p of a function of (x, p, q) at a fixed q: `f` gives `rows`
+// values of which the first m are the residual, `jacobian` their derivatives, `rows` x (m + 2)
+// row-major (the columns x, p, q). Buffers of its own: one problem a thread.
+numeric::ContinuationProblem at_fixed_second(const std::shared_ptr<numeric::Lambdified>& f, const std::shared_ptr<numeric::Lambdified>& jacobian,
+                                             std::size_t m, std::size_t rows, double q) {
     numeric::ContinuationProblem pb;
-    const std::size_t m = fs.m;
     pb.dim = m;
     auto in = std::make_shared<std::vector<double>>(m + 2);
-    auto vals = std::make_shared<std::vector<double>>(m + 1);
-    auto out = std::make_shared<std::vector<double>>((m + 1) * (m + 2));
-    auto g = fs.g;
-    auto jac = fs.jacobian;
-    pb.residual = [g, in, vals, m, q](const double* x, double p, double* f) {
+    auto vals = std::make_shared<std::vector<double>>(rows);
+    auto out = std::make_shared<std::vector<double>>(rows * (m + 2));
+    pb.residual = [f, in, vals, m, q](const double* x, double p, double* r) {
         std::copy(x, x + m, in->begin());
         (*in)[m] = p;
         (*in)[m + 1] = q;
-        (*g)(in->data(), vals->data());
-        std::copy(vals->begin(), vals->begin() + static_cast<std::ptrdiff_t>(m), f);
+        (*f)(in->data(), vals->data());
+        std::copy(vals->begin(), vals->begin() + static_cast<std::ptrdiff_t>(m), r);
     };
-    pb.jacobian = [jac, in, out, m, q](const double* x, double p, double* jx, double* jp) {
+    pb.jacobian = [jacobian, in, out, m, q](const double* x, double p, double* jx, double* jp) {
         std::copy(x, x + m, in->begin());
         (*in)[m] = p;
         (*in)[m + 1] = q;
-        (*jac)(in->data(), out->data());
+        (*jacobian)(in->data(), out->data());
         for (std::size_t r = 0; r < m; ++r) {
             for (std::size_t c = 0; c < m; ++c) jx[r * m + c] = (*out)[r * (m + 2) + c];
             jp[r] = (*out)[r * (m + 2) + m];
@@ -559,6 +559,9 @@ numeric::ContinuationProblem fixed_curve_problem(const FoldSystem& fs, double q)
     };
     return pb;
 }
+
+// F at a fixed q, as the one-parameter problem in p.
+numeric::ContinuationProblem fixed_curve_problem(const FoldSystem& fs, double q) { return at_fixed_second(fs.g, fs.jacobian, fs.m, fs.m + 1, q); }
 
 // "branch point" where [dF/dx dF/dp] is singular too (two branches cross), else "fold".
 std::string fold_kind(const numeric::ContinuationProblem& fixed, const Eigen::VectorXd& x, double p) {
@@ -982,6 +985,17 @@ void plot_and_write_curves(std::ostream& g, const ResponseRequest& r, const std:
     }
 }
 
+// A figure of the response, 1000 x 700 on screen: its script written and rendered as the request
+// asks (size, formats), its files listed in `files`.
+figures::RenderResult write_response_figure(const ResponseRequest& r, const std::string& stem, const std::string& script_text,
+                                            std::vector<std::string>& files) {
+    figures::PlotScript script{stem, 1000, 700, script_text};
+    script.size = r.size;
+    script.formats = r.formats;
+    return figures::write_figure(r.output, script, r.render, files);
+}
+
+
 void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, const std::optional<ForcingAxis>& axis, ResponseOutcome& out) {
     const Spec& spec = study.spec();
     const std::string stem = "response_" + spec.name;
@@ -1039,10 +1053,7 @@ void write_figure(const Study& study, const Setup& s, const ResponseRequest& r, 
     }
     all.write_csv(r.output / (stem + ".csv"));
     out.files.push_back(stem + ".csv");
-    figures::PlotScript script{stem, 1000, 700, g.str()};
-    script.size = r.size;
-    script.formats = r.formats;
-    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    const figures::RenderResult rr = write_response_figure(r, stem, g.str(), out.files);
     out.rendered = rr.ok;
     out.render_message = rr.message;
 }
@@ -1110,10 +1121,7 @@ void write_fold_figure(const Study& study, const ResponseRequest& r, ResponseOut
         for (const auto& p : out.fold_curves[k].points) csv << p.p << "," << p.q << "," << p.amplitude << "," << figures::csv_field(p.kind) << "," << k << "\n";
     io::write_file(r.output / (stem + ".csv"), csv.str());
     out.files.push_back(stem + ".csv");
-    figures::PlotScript script{stem, 1000, 700, g.str()};
-    script.size = r.size;
-    script.formats = r.formats;
-    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    const figures::RenderResult rr = write_response_figure(r, stem, g.str(), out.files);
     if (!rr.ok && out.rendered) {
         out.rendered = false;
         out.render_message = rr.message;
@@ -1349,34 +1357,28 @@ void run_sweeps(const Study& study, const ResponseRequest& r, const Setup& s, co
     out.down_jump = largest_jump(out.down, out.folds);
 }
 
+// What every outcome of a response starts with: the parameter, the coordinate, eps, the order
+// continued and the other parameters' values.
+ResponseOutcome outcome_of(const ResponseRequest& r, const Spec& spec, const Setup& s, int order) {
+    ResponseOutcome out;
+    out.parameter = r.parameter;
+    out.coordinate = spec.physical_coordinates()[s.coordinate].name;
+    out.eps = s.eps;
+    out.order = order;
+    out.values = s.values;
+    return out;
+}
+
+// Where the first order is continued of a spec that carries more slow scales: a note says so, and why.
+void first_order_note(const Analysis& a, const ResponseRequest& r, int order, std::vector<std::string>& notes) {
+    if (order == 1 && a.reconstituted.orders > 1)
+        notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
+                        std::to_string(a.reconstituted.orders) + " slow scales");
+}
+
 // The slow flow with the second parameter left free (slow_system's `second`) at one value of
 // it, as the one-parameter problem in the swept parameter (buffers of its own: one a point).
-numeric::ContinuationProblem problem_at(const SlowSystem& sys, double q) {
-    numeric::ContinuationProblem pb;
-    pb.dim = sys.dim();
-    const std::size_t m = pb.dim;
-    auto buffer = std::make_shared<std::vector<double>>(m + 2);
-    auto jbuf = std::make_shared<std::vector<double>>(m * (m + 2));
-    auto f = sys.f;
-    auto jac = sys.jacobian;
-    pb.residual = [f, buffer, m, q](const double* x, double p, double* out) {
-        std::copy(x, x + m, buffer->begin());
-        (*buffer)[m] = p;
-        (*buffer)[m + 1] = q;
-        (*f)(buffer->data(), out);
-    };
-    pb.jacobian = [jac, buffer, jbuf, m, q](const double* x, double p, double* jx, double* jp) {
-        std::copy(x, x + m, buffer->begin());
-        (*buffer)[m] = p;
-        (*buffer)[m + 1] = q;
-        (*jac)(buffer->data(), jbuf->data());
-        for (std::size_t r = 0; r < m; ++r) {
-            for (std::size_t c = 0; c < m; ++c) jx[r * m + c] = (*jbuf)[r * (m + 2) + c];
-            jp[r] = (*jbuf)[r * (m + 2) + m];
-        }
-    };
-    return pb;
-}
+numeric::ContinuationProblem problem_at(const SlowSystem& sys, double q) { return at_fixed_second(sys.f, sys.jacobian, sys.dim(), sys.dim(), q); }
 
 // A sweep point as numbers (a grid point's result) and back.
 constexpr std::size_t sweep_point_size = 9;
@@ -1464,10 +1466,7 @@ void write_hysteresis_figure(const Study& study, const ResponseRequest& r, const
     }
     if (cusps.rows() > 0) g << ", \\\n     " << figures::quote("data/" + stem + "_cusps.dat") << " using 1:2 with points pt 7 ps 1.8 lc rgb '#d62728' title " << figures::quote("cusp");
     g << "\n";
-    figures::PlotScript script{stem, 1000, 700, g.str()};
-    script.size = r.size;
-    script.formats = r.formats;
-    const figures::RenderResult rr = figures::write_figure(r.output, script, r.render, out.files);
+    const figures::RenderResult rr = write_response_figure(r, stem, g.str(), out.files);
     out.rendered = rr.ok;
     out.render_message = rr.message;
 }
@@ -1585,18 +1584,11 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     }
 
     // Everything below from run.results alone, on rank 0: one place writes every output.
-    ResponseOutcome out;
-    out.parameter = r.parameter;
-    out.coordinate = spec.physical_coordinates()[s.coordinate].name;
-    out.eps = s.eps;
-    out.order = order;
-    out.values = s.values;
+    ResponseOutcome out = outcome_of(r, spec, s, order);
     out.seed = r.seed;
     out.seed_amplitude = rows.front().in.seed_amplitude;
     out.hysteresis_tolerance = hysteresis_tolerance;
-    if (order == 1 && a.reconstituted.orders > 1)
-        out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
-                            std::to_string(a.reconstituted.orders) + " slow scales");
+    first_order_note(a, r, order, out.notes);
     double shortest = INFINITY, longest = 0;
     for (std::size_t j = 0; j < qs.size(); ++j) {
         const std::vector<double>& v = run.results[j];
@@ -1724,19 +1716,12 @@ ResponseOutcome frequency_response(const Study& study, const ResponseRequest& r)
     }
     const std::vector<double> factors = amplitude_factors(study, a, s);
 
-    ResponseOutcome out;
-    out.parameter = r.parameter;
-    out.coordinate = spec.physical_coordinates()[s.coordinate].name;
-    out.eps = s.eps;
-    out.order = order;
-    out.values = s.values;
+    ResponseOutcome out = outcome_of(r, spec, s, order);
     out.notes = cont.notes;
     if (axis)
         out.notes.push_back("the top axis: the forcing frequency " + text::finite_number(axis->at_zero, 8) + (axis->slope < 0 ? " - " : " + ") + text::finite_number(std::abs(axis->slope), 8) +
                             "*" + r.parameter + " (in 1/" + spec.time_name + ")");
-    if (order == 1 && a.reconstituted.orders > 1)
-        out.notes.push_back(std::string("the first order only") + (r.order == 1 ? " (--order 1)" : ": " + a.reconstituted.note) + "; the spec carries " +
-                            std::to_string(a.reconstituted.orders) + " slow scales");
+    first_order_note(a, r, order, out.notes);
     for (const auto& seg : cont.segments) {
         ResponseBranch b;
         if (seg.stability != 0) b.stable = seg.stability > 0;

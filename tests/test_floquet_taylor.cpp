@@ -12,6 +12,7 @@
 #include "symbolic/engine/multiple_scales.h"
 #include "symbolic/spec/spec.h"
 #include "study/atlas.h"
+#include "tan_model.h"
 
 #include <gtest/gtest.h>
 
@@ -202,24 +203,7 @@ TEST(FloquetTaylorRefusal, UnknownMethodAndAFlowWithoutTheEntry) {
 // The generator: a model with an operation without recurrence (tan) gets no variational entry
 // and the reason; the slow flow none either (the full flow's only).
 TEST(FloquetTaylorRefusal, TheGeneratorSaysWhy) {
-    codegen::Model m;
-    m.name = "refusal";
-    m.parameter_names = {"eps"};
-    m.parameters = {GiNaC::realsymbol("eps")};
-    codegen::Flow full, slow;
-    full.name = "full";
-    full.time_name = "t";
-    full.state_names = {"u", "diff(u,t)"};
-    full.kinds = {codegen::Kind::coordinate, codegen::Kind::velocity};
-    full.state = {GiNaC::realsymbol("u"), GiNaC::realsymbol("du")};
-    full.rhs = {full.state[1], -GiNaC::tan(full.state[0]) * m.parameters[0]};
-    slow.name = "slow";
-    slow.time_name = "t";
-    slow.state_names = {"Re(A)"};
-    slow.kinds = {codegen::Kind::amplitude_re};
-    slow.state = {GiNaC::realsymbol("a")};
-    slow.rhs = {-slow.state[0] * m.parameters[0]};
-    m.flows = {full, slow};
+    codegen::Model m = test::tan_model();
     const codegen::Files f = codegen::emit(m);
     EXPECT_NE(f.header.find(".integrate_variational_taylor = nullptr, .variational_refusal = \"tan (no Taylor recurrence here), in tan(u)\""),
               std::string::npos)
@@ -227,7 +211,7 @@ TEST(FloquetTaylorRefusal, TheGeneratorSaysWhy) {
     EXPECT_NE(f.source.find("// full: no variational Taylor entry: tan"), std::string::npos);
     EXPECT_EQ(f.source.find("_variational_jet"), std::string::npos);
     // With cos in place of tan the full flow has its entry, the slow flow still none.
-    m.flows[0].rhs[1] = -GiNaC::cos(full.state[0]) * m.parameters[0];
+    m.flows[0].rhs[1] = -GiNaC::cos(m.flows[0].state[0]) * m.parameters[0];
     const codegen::Files g = codegen::emit(m);
     EXPECT_NE(g.header.find(".integrate_variational_taylor = &erased::full_integrate_variational_taylor"), std::string::npos) << g.header;
     EXPECT_NE(g.header.find(".integrate_variational_taylor = nullptr, .variational_refusal = \"the variational equations' Taylor recurrences are "

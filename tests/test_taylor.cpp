@@ -10,6 +10,7 @@
 #include "symbolic/engine/multiple_scales.h"
 #include "symbolic/spec/spec.h"
 #include "shell.h"
+#include "tan_model.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -376,24 +377,7 @@ TEST(TaylorRefusal, FloquetRefusesTaylorWithTheReason) {
 // An operation without a recurrence (tan: no spec may use it today, so a model built by hand):
 // no Taylor entry, and the refusal names it; the other flow keeps its entry.
 TEST(TaylorRefusal, AnOperationWithoutRecurrenceHasNoEntry) {
-    codegen::Model m;
-    m.name = "refusal";
-    m.parameter_names = {"eps"};
-    m.parameters = {GiNaC::realsymbol("eps")};
-    codegen::Flow full, slow;
-    full.name = "full";
-    full.time_name = "t";
-    full.state_names = {"u", "diff(u,t)"};
-    full.kinds = {codegen::Kind::coordinate, codegen::Kind::velocity};
-    full.state = {GiNaC::realsymbol("u"), GiNaC::realsymbol("du")};
-    full.rhs = {full.state[1], -GiNaC::tan(full.state[0]) * m.parameters[0]};
-    slow.name = "slow";
-    slow.time_name = "t";
-    slow.state_names = {"Re(A)"};
-    slow.kinds = {codegen::Kind::amplitude_re};
-    slow.state = {GiNaC::realsymbol("a")};
-    slow.rhs = {-slow.state[0] * m.parameters[0]};
-    m.flows = {full, slow};
+    codegen::Model m = test::tan_model();
     const codegen::Files f = codegen::emit(m);
     EXPECT_NE(f.header.find(".integrate_taylor = nullptr, .taylor_refusal = \"tan (no Taylor recurrence here), in tan(u)\""), std::string::npos)
         << f.header;
