@@ -126,71 +126,75 @@ std::vector<double> linspace(double lo, double hi, int n) {
 }
 
 
-}  // namespace
+// The chart's parameters: the axes' places in the generated code's parameter array (eps first,
+// then the spec's), and every other parameter's value (--set, else the certify section at the
+// reference eps: the middle of its axis when eps is one).
+struct ChartSetup {
+    std::vector<std::string> names;
+    std::size_t ix = 0, iy = 0;
+    std::map<std::string, double> values;
+    std::vector<double> parameters;  // in the order of `names`, the axes' entries 0
+};
 
-FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
+ChartSetup chart_setup(const Study& study, const FloquetRequest& r) {
     const Spec& spec = study.spec();
-    const SourceLocation where{spec.file, 0, 0};
-    // The parameter array of the generated code: eps first, then the spec's parameters.
-    std::vector<std::string> names{spec.small_name};
-    names.insert(names.end(), spec.parameters.begin(), spec.parameters.end());
+    ChartSetup c;
+    c.names = {spec.small_name};
+    c.names.insert(c.names.end(), spec.parameters.begin(), spec.parameters.end());
     auto index_of = [&](const std::string& name, const std::string& option) {
-        const auto it = std::find(names.begin(), names.end(), name);
-        if (it == names.end()) {
+        const auto it = std::find(c.names.begin(), c.names.end(), name);
+        if (it == c.names.end()) {
             std::string known;
-            for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+            for (const auto& n : c.names) known += (known.empty() ? "" : ", ") + n;
             throw InputError({option, 0, 0}, "'" + name + "' is not a parameter of " + spec.file + " (its parameters: " + known + ")");
         }
-        return static_cast<std::size_t>(it - names.begin());
+        return static_cast<std::size_t>(it - c.names.begin());
     };
-    const std::size_t ix = index_of(r.x.name, "--x"), iy = index_of(r.y.name, "--y");
-    if (ix == iy) throw InputError({"--y", 0, 0}, "the two axes must be different parameters");
+    c.ix = index_of(r.x.name, "--x");
+    c.iy = index_of(r.y.name, "--y");
+    if (c.ix == c.iy) throw InputError({"--y", 0, 0}, "the two axes must be different parameters");
     if (!(r.x.hi > r.x.lo) || !(r.y.hi > r.y.lo)) throw InputError({"--x", 0, 0}, "each axis needs LO < HI");
     if (r.grid < 2 || r.grid > 2000) throw InputError({"--grid", 0, 0}, "the grid must have 2 to 2000 cells a side");
     for (const auto& [name, value] : r.set) {
         (void)index_of(name, "--set");
         if (!std::isfinite(value)) throw InputError({"--set", 0, 0}, "the value of " + name + " is not finite");
     }
-
-    // The fixed values: --set, else the certify section at the reference eps.
-    const bool eps_axis = ix == 0 || iy == 0;
+    const bool eps_axis = c.ix == 0 || c.iy == 0;
     double eps = r.eps;
     if (!eps_axis && std::isnan(eps)) {
         if (const auto it = r.set.find(spec.small_name); it != r.set.end()) eps = it->second;
         else if (spec.certify && !spec.certify->eps.empty()) eps = spec.certify->eps.front();
         else throw InputError({"--eps", 0, 0}, "give eps (--eps, or --set " + spec.small_name + "=V): the spec has no certify section");
     }
-    const double eps_reference = eps_axis ? (ix == 0 ? 0.5 * (r.x.lo + r.x.hi) : 0.5 * (r.y.lo + r.y.hi)) : eps;
-    std::map<std::string, double> values{{spec.small_name, eps_reference}};
+    const double eps_reference = eps_axis ? (c.ix == 0 ? 0.5 * (r.x.lo + r.x.hi) : 0.5 * (r.y.lo + r.y.hi)) : eps;
+    c.values = {{spec.small_name, eps_reference}};
     const StudyNumbers reference = study.at(eps_reference);
     for (const auto& p : spec.parameters) {
         if (const auto it = r.set.find(p); it != r.set.end()) {
-            values[p] = it->second;
+            c.values[p] = it->second;
         } else if (spec.certify && spec.certify->parameters.count(p)) {
-            values[p] = reference.value(spec.certify->parameters.at(p), "the parameter " + p);
+            c.values[p] = reference.value(spec.certify->parameters.at(p), "the parameter " + p);
         } else if (p != r.x.name && p != r.y.name) {
             throw InputError({"--set", 0, 0}, "no value for the parameter '" + p + "': give --set " + p + "=V");
         }
     }
-    std::vector<double> parameters;
-    for (const auto& n : names) parameters.push_back(values.count(n) ? values.at(n) : 0.0);
+    for (const auto& n : c.names) c.parameters.push_back(c.values.count(n) ? c.values.at(n) : 0.0);
+    return c;
+}
 
-    // The time dependence first: a spec that is not periodic in time is refused before it is
-    // derived and compiled.
-    const TimeDependence td = time_dependence(spec);
-
-    // The state linearised about.
-    const auto& compiled = study.compiled_once();
-    const auto& full = compiled.system().full();
+// The full state at t = 0 linearised about: --about over the trivial state.
+std::vector<double> about_state(const generated::GeneratedFlow& full, const FloquetRequest& r, const Spec& spec) {
     std::vector<double> about(full.dimension(), 0.0);
     for (const auto& [name, value] : r.about) {
         const auto it = std::find(full.state.begin(), full.state.end(), name);
         if (it == full.state.end()) throw InputError({"--about", 0, 0}, "'" + name + "' is not a coordinate or velocity of " + spec.file);
         about[static_cast<std::size_t>(it - full.state.begin())] = value;
     }
+    return about;
+}
 
-    // The monodromy's integration, resolved and checked before any cell.
-    std::vector<std::string> notes;
+// The monodromy's integration, resolved (auto) and checked before any cell.
+floquet::MonodromyMethod monodromy_of(const generated::GeneratedFlow& full, const FloquetRequest& r, const Spec& spec, std::vector<std::string>& notes) {
     floquet::MonodromyMethod monodromy{.method = r.method, .steps = r.steps > 0 ? r.steps : 256, .tolerance = r.tolerance};
     if (r.method == "auto") {
         monodromy.method = r.steps > 0 || !full.has_variational_taylor() ? "rk4" : "taylor";
@@ -206,101 +210,100 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     } catch (const std::invalid_argument& e) {
         throw InputError({"--method", 0, 0}, e.what());
     }
+    return monodromy;
+}
 
-    // The period of each cell.
+// The lowest leading frequency at these values (0: none is an oscillator's).
+double lowest_leading_frequency(const Spec& spec, const std::map<std::string, double>& values) {
     double lowest = 0;
     for (const auto& l : spec.leading) {
         const double w = l.kind == ModeKind::oscillator ? frequency_value(l.frequency, values).value_or(0) : 0;
         if (w > 0) lowest = lowest > 0 ? std::min(lowest, w) : w;
     }
-    const double autonomous_period = 2 * std::numbers::pi / (lowest > 0 ? lowest : 1.0);
-    floquet::SystemChartOptions o;
-    o.x_index = ix;
-    o.y_index = iy;
-    o.x = linspace(r.x.lo, r.x.hi, r.grid);
-    o.y = linspace(r.y.lo, r.y.hi, r.grid);
-    o.parameters = parameters;
-    o.about = about;
-    o.monodromy = monodromy;
-    o.threads = r.threads;
-    o.cluster = study.options().cluster;
-    if (r.message) o.progress = [&r](std::size_t done, std::size_t count, double elapsed) { r.message("the chart: " + parallel::progress_text(done, count, elapsed, "cells")); };
-    // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
-    // periodic orbit linearised about, found per cell by shooting from the trivial state.
-    const bool forced_orbit = r.about.empty() && !study.derivation().forced.empty();
-    o.periodic_orbit = forced_orbit;
-    o.periods.resize(o.x.size() * o.y.size());
+    return lowest;
+}
+
+// The period of each cell (row-major, y outer): that of the forcing frequencies there, once
+// when they do not move with the axes; NaN where they are incommensurate (the cell is skipped),
+// and an error where they are everywhere.
+std::vector<double> cell_periods(const Spec& spec, const FloquetRequest& r, const TimeDependence& td, const std::map<std::string, double>& values,
+                                 const std::vector<double>& xs, const std::vector<double>& ys, double autonomous_period) {
+    std::vector<double> periods(xs.size() * ys.size());
     bool frequencies_vary = false;
     for (const auto& w : td.frequencies) frequencies_vary = frequencies_vary || w.has(spec.symbols.at(r.x.name)) || w.has(spec.symbols.at(r.y.name));
     std::size_t incommensurate = 0;
-    for (std::size_t c = 0; c < o.periods.size(); ++c) {
+    for (std::size_t c = 0; c < periods.size(); ++c) {
         if (c > 0 && !frequencies_vary) {
-            o.periods[c] = o.periods[0];
+            periods[c] = periods[0];
             continue;
         }
         std::map<std::string, double> v = values;
-        v[r.x.name] = o.x[c % o.x.size()];
-        v[r.y.name] = o.y[c / o.x.size()];
+        v[r.x.name] = xs[c % xs.size()];
+        v[r.y.name] = ys[c / xs.size()];
         std::vector<double> w;
         for (const auto& f : td.frequencies) w.push_back(value_by_name(f, v, "the forcing frequency " + to_string(f)));
-        o.periods[c] = period_of(w, autonomous_period);
-        if (!std::isfinite(o.periods[c])) ++incommensurate;
+        periods[c] = period_of(w, autonomous_period);
+        if (!std::isfinite(periods[c])) ++incommensurate;
     }
-    if (incommensurate == o.periods.size())
-        throw InputError(where, "floquet: the forcing frequencies are incommensurate: the equations have no period");
-    if (r.message) r.message("the chart, " + std::to_string(o.x.size()) + " x " + std::to_string(o.y.size()) + " cells");
-    const floquet::SystemChart ch = floquet::compute_system_chart(full, o);
+    if (incommensurate == periods.size())
+        throw InputError({spec.file, 0, 0}, "floquet: the forcing frequencies are incommensurate: the equations have no period");
+    return periods;
+}
 
-    // The tongues of the amplitude equations about the trivial state, in the chart's axes.
-    struct Overlay {
-        std::string parameter, text;
-        bool along_x = true;  // the tongue parameter is the x axis
-        int order = 1;        // slow scales of the flow the edges come from
-        std::vector<double> other, lower, upper;
-    };
+// A tongue of the amplitude equations about the trivial state, in the chart's axes.
+struct Overlay {
+    std::string parameter, text;
+    bool along_x = true;  // the tongue parameter is the x axis
+    int order = 1;        // slow scales of the flow the edges come from
+    std::vector<double> other, lower, upper;
+};
+
+// The first order's edges of each tongue in one of the axes, then (a spec of several slow
+// scales) the reconstituted flow's; none drawn, with a note, when the analysis fails.
+std::vector<Overlay> tongue_overlays(const Study& study, const FloquetRequest& r, const std::map<std::string, double>& values,
+                                     const std::vector<double>& xs, const std::vector<double>& ys, std::vector<std::string>& notes) {
     std::vector<Overlay> overlays;
-    if (r.about.empty() && !forced_orbit) {
-        try {
-            for (const auto& t : study.analysis().tongues) {
-                if (t.about != "trivial state" || (t.parameter != r.x.name && t.parameter != r.y.name)) continue;
-                // The first order's edges, then (a spec of several slow scales) the reconstituted flow's.
-                for (int pass = 0; pass < (t.orders > 1 ? 2 : 1); ++pass) {
-                    const ex& lower = pass == 0 ? t.lower : t.lower_series;
-                    const ex& upper = pass == 0 ? t.upper : t.upper_series;
-                    Overlay ov;
-                    ov.parameter = t.parameter;
-                    ov.along_x = t.parameter == r.x.name;
-                    ov.order = pass == 0 ? 1 : t.orders;
-                    ov.text = "amplitude equations, order " + std::to_string(ov.order) + ": " + to_string(lower) + " < " + t.parameter + " < " + to_string(upper);
-                    const std::string other = ov.along_x ? r.y.name : r.x.name;
-                    for (const double v : ov.along_x ? o.y : o.x) {
-                        std::map<std::string, double> at = values;
-                        at[other] = v;
-                        ov.other.push_back(v);
-                        // A damped tongue closes: beyond, its edges are not real (NaN: not drawn).
-                        const auto edge = [&](const ex& e, const char* what) {
-                            try {
-                                return value_by_name(e, at, what);
-                            } catch (const InputError&) {
-                                return std::numeric_limits<double>::quiet_NaN();
-                            }
-                        };
-                        ov.lower.push_back(edge(lower, "the tongue's lower edge"));
-                        ov.upper.push_back(edge(upper, "the tongue's upper edge"));
-                    }
-                    overlays.push_back(std::move(ov));
+    try {
+        for (const auto& t : study.analysis().tongues) {
+            if (t.about != "trivial state" || (t.parameter != r.x.name && t.parameter != r.y.name)) continue;
+            for (int pass = 0; pass < (t.orders > 1 ? 2 : 1); ++pass) {
+                const ex& lower = pass == 0 ? t.lower : t.lower_series;
+                const ex& upper = pass == 0 ? t.upper : t.upper_series;
+                Overlay ov;
+                ov.parameter = t.parameter;
+                ov.along_x = t.parameter == r.x.name;
+                ov.order = pass == 0 ? 1 : t.orders;
+                ov.text = "amplitude equations, order " + std::to_string(ov.order) + ": " + to_string(lower) + " < " + t.parameter + " < " + to_string(upper);
+                const std::string other = ov.along_x ? r.y.name : r.x.name;
+                for (const double v : ov.along_x ? ys : xs) {
+                    std::map<std::string, double> at = values;
+                    at[other] = v;
+                    ov.other.push_back(v);
+                    // A damped tongue closes: beyond, its edges are not real (NaN: not drawn).
+                    const auto edge = [&](const ex& e, const char* what) {
+                        try {
+                            return value_by_name(e, at, what);
+                        } catch (const InputError&) {
+                            return std::numeric_limits<double>::quiet_NaN();
+                        }
+                    };
+                    ov.lower.push_back(edge(lower, "the tongue's lower edge"));
+                    ov.upper.push_back(edge(upper, "the tongue's upper edge"));
                 }
+                overlays.push_back(std::move(ov));
             }
-        } catch (const std::exception& e) {
-            notes.push_back(std::string("no tongue drawn: ") + e.what());
         }
+    } catch (const std::exception& e) {
+        notes.push_back(std::string("no tongue drawn: ") + e.what());
     }
+    return overlays;
+}
 
-    // Files: data, script, images, JSON.
+// The chart's data (the cells, each tongue) under data/, its gnuplot script and images.
+void write_chart_figure(const Spec& spec, const FloquetRequest& r, const floquet::SystemChart& ch, const std::vector<Overlay>& overlays,
+                        const std::string& about_words, const std::string& stem, FloquetOutcome& out) {
     namespace fs = std::filesystem;
-    const std::string stem = "floquet_" + spec.name;
     fs::create_directories(r.output / "data");
-    FloquetOutcome out;
     {
         figures::DataTable grid({r.x.name, r.y.name, "exponent", "max_abs_multiplier"});
         for (std::size_t j = 0; j < ch.y.size(); ++j) {
@@ -323,17 +326,12 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
         out.files.push_back("data/" + stem + "_tongue" + std::to_string(k) + ".csv");
     }
     double top = 0;
-    std::size_t unstable = 0, counted = 0;
-    for (std::size_t c = 0; c < ch.exponent.size(); ++c) {
-        if (!std::isfinite(ch.exponent[c])) continue;
-        ++counted;
-        top = std::max(top, ch.exponent[c]);
-        if (ch.max_abs[c] > 1 + 1e-8) ++unstable;
+    for (const double e : ch.exponent) {
+        if (std::isfinite(e)) top = std::max(top, e);
     }
     std::ostringstream g;
     g << "set encoding utf8\n";
-    g << "set title " << figures::quote("Floquet chart of " + spec.name + " linearised about " + (forced_orbit ? std::string("the forced response") : r.about.empty() ? std::string("the trivial state") : std::string("the given state")) +
-                                     ": exponent log|λ|/P of the largest multiplier (white: stable)")
+    g << "set title " << figures::quote("Floquet chart of " + spec.name + " linearised about " + about_words + ": exponent log|λ|/P of the largest multiplier (white: stable)")
       << " font ',11' noenhanced\n";
     g << "set xlabel " << figures::quote(r.x.name) << "\nset ylabel " << figures::quote(r.y.name) << "\n";
     g << "set xrange [" << r.x.lo << ":" << r.x.hi << "]\nset yrange [" << r.y.lo << ":" << r.y.hi << "]\n";
@@ -354,24 +352,67 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     const figures::RenderResult rr = figures::write_figure(r.output, figures::PlotScript{stem, 1000, 700, g.str()}, r.render, out.files);
     out.rendered = rr.ok;
     out.render_message = rr.message;
+}
 
+}  // namespace
+
+FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
+    const Spec& spec = study.spec();
+    const ChartSetup setup = chart_setup(study, r);
+    // The time dependence first: a spec that is not periodic in time is refused before it is
+    // derived and compiled.
+    const TimeDependence td = time_dependence(spec);
+    const auto& compiled = study.compiled_once();
+    const auto& full = compiled.system().full();
+    std::vector<std::string> notes;
+    floquet::SystemChartOptions o;
+    o.about = about_state(full, r, spec);
+    o.monodromy = monodromy_of(full, r, spec, notes);
+    const double lowest = lowest_leading_frequency(spec, setup.values);
+    o.x_index = setup.ix;
+    o.y_index = setup.iy;
+    o.x = linspace(r.x.lo, r.x.hi, r.grid);
+    o.y = linspace(r.y.lo, r.y.hi, r.grid);
+    o.parameters = setup.parameters;
+    o.threads = r.threads;
+    o.cluster = study.options().cluster;
+    if (r.message) o.progress = [&r](std::size_t done, std::size_t count, double elapsed) { r.message("the chart: " + parallel::progress_text(done, count, elapsed, "cells")); };
+    // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
+    // periodic orbit linearised about, found per cell by shooting from the trivial state.
+    const bool forced_orbit = r.about.empty() && !study.derivation().forced.empty();
+    o.periodic_orbit = forced_orbit;
+    o.periods = cell_periods(spec, r, td, setup.values, o.x, o.y, 2 * std::numbers::pi / (lowest > 0 ? lowest : 1.0));
+    if (r.message) r.message("the chart, " + std::to_string(o.x.size()) + " x " + std::to_string(o.y.size()) + " cells");
+    const floquet::SystemChart ch = floquet::compute_system_chart(full, o);
+
+    const std::vector<Overlay> overlays = r.about.empty() && !forced_orbit ? tongue_overlays(study, r, setup.values, o.x, o.y, notes) : std::vector<Overlay>{};
+    const std::string stem = "floquet_" + spec.name;
+    FloquetOutcome out;
+    write_chart_figure(spec, r, ch, overlays, forced_orbit ? "the forced response" : r.about.empty() ? "the trivial state" : "the given state", stem, out);
+
+    std::size_t unstable = 0, counted = 0;
+    for (std::size_t c = 0; c < ch.exponent.size(); ++c) {
+        if (!std::isfinite(ch.exponent[c])) continue;
+        ++counted;
+        if (ch.max_abs[c] > 1 + 1e-8) ++unstable;
+    }
     nlohmann::json j;
     j["spec"] = spec.file;
     j["name"] = spec.name;
     j["x"] = {{"name", r.x.name}, {"lo", r.x.lo}, {"hi", r.x.hi}, {"values", ch.x}};
     j["y"] = {{"name", r.y.name}, {"lo", r.y.lo}, {"hi", r.y.hi}, {"values", ch.y}};
-    j["parameters"] = values;
+    j["parameters"] = setup.values;
     j["about"] = forced_orbit ? nlohmann::json("forced response (periodic orbit, by shooting)")
                  : r.about.empty() ? nlohmann::json("trivial state") : nlohmann::json(r.about);
     j["period"] = td.frequencies.empty() ? "2 pi / " + figures::detail::num(lowest > 0 ? lowest : 1.0, 4) + " (autonomous: the lowest leading frequency)"
                                          : std::string("2 pi / gcd of the forcing frequencies");
-    j["method"] = monodromy.method;
-    if (monodromy.method == "taylor") {
+    j["method"] = o.monodromy.method;
+    if (o.monodromy.method == "taylor") {
         // Taylor's steps are its own, from the tolerance: the fewest and the most a period took.
-        j["tolerance"] = monodromy.tolerance;
+        j["tolerance"] = o.monodromy.tolerance;
         j["taylor_steps_per_period"] = {{"min", ch.min_steps}, {"max", ch.max_steps}};
     } else {
-        j["steps_per_period"] = monodromy.steps;
+        j["steps_per_period"] = o.monodromy.steps;
     }
     j["exponent"] = ch.exponent;  // row-major, y outer
     j["max_abs_multiplier"] = ch.max_abs;
