@@ -1472,8 +1472,8 @@ void write_hysteresis_figure(const Study& study, const ResponseRequest& r, const
 }
 
 // `response --full --over Q:LO:HI:N`: the sweeps at each value of Q, one grid point each.
-ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, const Setup& s) {
-    const Spec& spec = study.spec();
+// What --over refuses before any work: options it does not draw, a bad range, a bad seed.
+void check_map_request(const ResponseRequest& r) {
     const SourceLocation over_option{"--over", 0, 0};
     if (!r.full) throw InputError(over_option, "--over maps the sweeps of the full equations: give --full");
     if (!r.curve.empty()) throw InputError(over_option, "--over traces the fold curves in (" + r.parameter + ", " + r.over + ") itself: leave out --curve");
@@ -1482,39 +1482,27 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
         throw InputError(over_option, "the values of " + r.over + " must be at least 2, in a finite range with LO < HI");
     if (r.seed_amplitude && (!std::isfinite(*r.seed_amplitude) || *r.seed_amplitude < 0))
         throw InputError({"--seed-amplitude", 0, 0}, "the seed amplitude must be a finite number >= 0 (0: never seed)");
-    const auto say = [&r](const std::string& m) {
-        if (r.message) r.message(m);
-    };
+}
+
+// A row of the map before the grid: its sweeps' inputs and the amplitude factors, GiNaC's work.
+struct MapRow {
+    SweepInputs in;
+    std::vector<double> factors;              // of the coordinate
+    std::vector<std::vector<double>> checks;  // of every coordinate (empty: not one harmonic)
+};
+
+std::vector<MapRow> map_rows(const Study& study, const numeric::CompiledSystem& compiled, const ResponseRequest& r, const Setup& s, std::size_t dim,
+                             const std::vector<double>& qs) {
+    const Spec& spec = study.spec();
     const Analysis& a = study.analysis();
-    const int order = flow_order(a, spec, r.order);
-    const SlowFlow& flow = order > 1 ? a.reconstituted.autonomous : a.autonomous;
-    // Everything symbolic here, once, on this thread: the slow flow with Q an input, its sign
-    // symmetries, and per value of Q the amplitude factors and the forcing periods.
-    const SlowSystem sys = slow_system(a, spec, s, r.parameter, order, r.over);
-    const std::vector<std::vector<int>> symmetries = sign_symmetries(flow);
-    const std::vector<std::string> names = amplitude_names(flow);
-    const numeric::CompiledSystem& compiled = study.compiled_once();  // under mpirun: rank 0 compiles, the others load
-    for (const auto& note : compiled.notes()) say(note);
-    MapAxis axis;
-    axis.name = r.over;
-    axis.lo = r.over_lo;
-    axis.hi = r.over_hi;
-    axis.n = r.over_n;
-    axis.option = "--over";
-    const std::vector<double> qs = axis.values();
-    struct Row {
-        SweepInputs in;
-        std::vector<double> factors;               // of the coordinate
-        std::vector<std::vector<double>> checks;   // of every coordinate (empty: not one harmonic)
-    };
-    std::vector<Row> rows;
+    std::vector<MapRow> rows;
     rows.reserve(qs.size());
     const GiNaC::ex q_symbol = spec.symbols.at(r.over);
     for (const double q : qs) {
         Setup at = s;
         at.values[r.over] = q;
         at.numbers[q_symbol] = q;
-        Row row;
+        MapRow row;
         row.factors = amplitude_factors(study, a, at);
         for (std::size_t c = 0; c < spec.physical_coordinates().size(); ++c) {
             Setup other = at;
@@ -1525,70 +1513,59 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
                 row.checks.emplace_back();
             }
         }
-        row.in = sweep_inputs(study, compiled, r, at, sys.dim(), row.checks);
+        row.in = sweep_inputs(study, compiled, r, at, dim, row.checks);
         rows.push_back(std::move(row));
     }
-    const std::size_t n = static_cast<std::size_t>(r.points);
-    say("the hysteresis map, " + std::to_string(qs.size()) + " values of " + r.over + ", each a sweep up and down in " + r.parameter + " over " + std::to_string(n) + " values");
-    const std::vector<double>& ps = rows.front().in.grid;
-    // A point: the continuation in P at its Q and the two sweeps, numbers only. Its result: the
-    // decay time, the folds' count and places, then every point of the up and the down sweep.
-    const parallel::PointFunction point = [&](std::size_t j) {
-        const Row& row = rows[j];
-        numeric::ContinuationOptions o;
-        o.lo = r.lo;
-        o.hi = r.hi;
-        o.samples = r.samples;
-        const numeric::ContinuationProblem pb = problem_at(sys, qs[j]);
-        numeric::ContinuationResult cont;
-        try {
-            cont = numeric::continue_solutions(pb, o);
-        } catch (const std::exception& e) {
-            throw NumericalFailure(std::string("response: the continuation in ") + r.parameter + " failed: " + e.what());
-        }
-        std::vector<ResponseBranch> branches;
-        for (const auto& seg : cont.segments) {
-            ResponseBranch b;
-            if (seg.stability != 0) b.stable = seg.stability > 0;
-            for (const auto& pt : seg.points) b.points.push_back({pt.p, amplitude_of(pt.x, row.factors), std::vector<double>(pt.x.data(), pt.x.data() + pt.x.size())});
-            branches.push_back(std::move(b));
-        }
-        std::vector<ResponsePoint> folds;
-        for (const auto& f : cont.folds) folds.push_back({f.p, amplitude_of(f.x, row.factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
-        std::sort(folds.begin(), folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
-        std::vector<std::string> unused;
-        drop_mirror_images(symmetries, names, branches, folds, unused);
-        const SweepChecks checks{&pb, &o, row.checks};
-        const double decay_time = decay_time_of(cont, sys.dim(), row.in.slow_scale);
-        const Sweeps sweeps = sweep_both(row.in, decay_time, checks, branches, r.parameter, {});
-        parallel::PointResult result{decay_time, static_cast<double>(folds.size())};
-        for (const auto& f : folds) result.push_back(f.parameter);
-        for (const auto& sp : sweeps.up) pack(sp, result);
-        for (const auto& sp : sweeps.down) pack(sp, result);
-        return result;
-    };
-    // The rows as the grid's y axis, P its x: a failure is named "at sigma = .., k = ..".
-    parallel::GridRun run;
-    try {
-        parallel::GridOptions grid = r.grid;
-        if (r.message && !grid.progress)
-            grid.progress = [&r](std::size_t done, std::size_t count, double elapsed) {
-                r.message("the hysteresis map: " + parallel::progress_text(done, count, elapsed, "rows"));
-            };
-        run = parallel::run_grid(qs.size(), point, grid);
-    } catch (const parallel::PointFailed& e) {
-        // The row's value added; the rank (under MPI) and the point's own exception kept.
-        const std::string why = "at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8) + ": " + e.reason();
-        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
-        throw parallel::PointFailed(e.index(), why, e.cause());
-    }
+    return rows;
+}
 
-    // Everything below from run.results alone, on rank 0: one place writes every output.
-    ResponseOutcome out = outcome_of(r, spec, s, order);
-    out.seed = r.seed;
-    out.seed_amplitude = rows.front().in.seed_amplitude;
-    out.hysteresis_tolerance = hysteresis_tolerance;
-    first_order_note(a, r, order, out.notes);
+// What a grid point needs besides its row: the slow flow with Q an input and its symmetries.
+struct MapFlow {
+    const SlowSystem* sys = nullptr;
+    std::vector<std::vector<int>> symmetries;
+    std::vector<std::string> names;
+};
+
+// A point of the map, numbers only: the continuation in P at its Q and the two sweeps. Its
+// result: the decay time, the folds' count and places, then every point of the up and the down sweep.
+parallel::PointResult map_point(const MapRow& row, double q, const MapFlow& flow, const ResponseRequest& r) {
+    numeric::ContinuationOptions o;
+    o.lo = r.lo;
+    o.hi = r.hi;
+    o.samples = r.samples;
+    const numeric::ContinuationProblem pb = problem_at(*flow.sys, q);
+    numeric::ContinuationResult cont;
+    try {
+        cont = numeric::continue_solutions(pb, o);
+    } catch (const std::exception& e) {
+        throw NumericalFailure(std::string("response: the continuation in ") + r.parameter + " failed: " + e.what());
+    }
+    std::vector<ResponseBranch> branches;
+    for (const auto& seg : cont.segments) {
+        ResponseBranch b;
+        if (seg.stability != 0) b.stable = seg.stability > 0;
+        for (const auto& pt : seg.points) b.points.push_back({pt.p, amplitude_of(pt.x, row.factors), std::vector<double>(pt.x.data(), pt.x.data() + pt.x.size())});
+        branches.push_back(std::move(b));
+    }
+    std::vector<ResponsePoint> folds;
+    for (const auto& f : cont.folds) folds.push_back({f.p, amplitude_of(f.x, row.factors), std::vector<double>(f.x.data(), f.x.data() + f.x.size())});
+    std::sort(folds.begin(), folds.end(), [](const auto& x, const auto& y) { return x.parameter < y.parameter; });
+    std::vector<std::string> unused;
+    drop_mirror_images(flow.symmetries, flow.names, branches, folds, unused);
+    const SweepChecks checks{&pb, &o, row.checks};
+    const double decay_time = decay_time_of(cont, flow.sys->dim(), row.in.slow_scale);
+    const Sweeps sweeps = sweep_both(row.in, decay_time, checks, branches, r.parameter, {});
+    parallel::PointResult result{decay_time, static_cast<double>(folds.size())};
+    for (const auto& f : folds) result.push_back(f.parameter);
+    for (const auto& sp : sweeps.up) pack(sp, result);
+    for (const auto& sp : sweeps.down) pack(sp, result);
+    return result;
+}
+
+// The rows from the grid's results (on rank 0), with their jumps, hysteresis and notes.
+void unpack_rows(const parallel::GridRun& run, const std::vector<MapRow>& rows, const std::vector<double>& qs, const ResponseRequest& r,
+                 const Spec& spec, ResponseOutcome& out) {
+    const std::size_t n = static_cast<std::size_t>(r.points);
     double shortest = INFINITY, longest = 0;
     for (std::size_t j = 0; j < qs.size(); ++j) {
         const std::vector<double>& v = run.results[j];
@@ -1614,17 +1591,12 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     out.notes.insert(out.notes.begin(), "sweeps: each grid value integrated in whole forcing periods until the amplitude settles (decay time " +
                                             text::finite_number(shortest, 4) + (longest > shortest ? " to " + text::finite_number(longest, 4) : std::string()) + " in " +
                                             spec.time_name + ")");
-    // The slow flow's prediction: the fold curves in (P, Q) over Q's range, as --curve traces them.
-    ResponseRequest fold_request = r;
-    fold_request.curve = r.over;
-    fold_request.curve_lo = r.over_lo;
-    fold_request.curve_hi = r.over_hi;
-    try {
-        out.fold_curves = trace_fold_curves(a, spec, s, fold_request, order, rows.front().factors, out.notes);
-    } catch (const NumericalFailure& e) {
-        out.notes.push_back(std::string("fold curves not drawn: ") + e.what());
-    }
+}
 
+// The map's JSON (design.md's keys of a response where they apply, and the map's own).
+void map_json(const Spec& spec, const ResponseRequest& r, const Setup& s, int order, const std::vector<double>& ps, const std::vector<double>& qs,
+              const ResponseRequest& fold_request, const parallel::GridRun& run, ResponseOutcome& out) {
+    const std::size_t n = ps.size();
     auto& j = out.json;
     j["spec"] = spec.file;
     j["name"] = spec.name;
@@ -1668,26 +1640,93 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     j["notes"] = out.notes;
     j["workers"] = map_detail::workers_json(run);
     j["wall_s"] = run.wall_s;
+}
+
+// The map's files: every cell as CSV (both amplitudes, whether they differ, whether each
+// settled), the figure, and the JSON.
+void write_map_files(const Study& study, const ResponseRequest& r, const std::vector<double>& ps, const std::vector<double>& qs, ResponseOutcome& out) {
+    const std::size_t n = ps.size();
+    const std::string stem = "response_" + study.spec().name + "_over_" + r.over;
+    fs::create_directories(r.output);
+    figures::DataTable csv({r.parameter, r.over, "up", "down", "hysteresis", "up_settled", "down_settled"});
+    for (const auto& row : out.rows)
+        for (std::size_t i = 0; i < n; ++i) {
+            const SweepPoint& u = row.up[i];
+            const SweepPoint& d = row.down[n - 1 - i];
+            csv.row({ps[i], row.value, u.amplitude, d.amplitude, row.hysteresis[i] ? 1.0 : 0.0, u.settled ? 1.0 : 0.0, d.settled ? 1.0 : 0.0});
+        }
+    csv.write_csv(r.output / (stem + ".csv"));
+    out.files.push_back(stem + ".csv");
+    write_hysteresis_figure(study, r, ps, qs, out, stem);
+    out.files.push_back(stem + ".json");
+    out.json["files"] = out.files;
+    io::write_file(r.output / (stem + ".json"), out.json.dump(2) + "\n");
+}
+
+// `response --full --over Q:LO:HI:N`: the sweeps at each value of Q, one grid point each.
+ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, const Setup& s) {
+    const Spec& spec = study.spec();
+    check_map_request(r);
+    const auto say = [&r](const std::string& m) {
+        if (r.message) r.message(m);
+    };
+    const Analysis& a = study.analysis();
+    const int order = flow_order(a, spec, r.order);
+    const SlowFlow& slow = order > 1 ? a.reconstituted.autonomous : a.autonomous;
+    // Everything symbolic here, once, on this thread: the slow flow with Q an input, its sign
+    // symmetries, and per value of Q the amplitude factors and the forcing periods.
+    const SlowSystem sys = slow_system(a, spec, s, r.parameter, order, r.over);
+    const MapFlow flow{&sys, sign_symmetries(slow), amplitude_names(slow)};
+    const numeric::CompiledSystem& compiled = study.compiled_once();  // under mpirun: rank 0 compiles, the others load
+    for (const auto& note : compiled.notes()) say(note);
+    MapAxis axis;
+    axis.name = r.over;
+    axis.lo = r.over_lo;
+    axis.hi = r.over_hi;
+    axis.n = r.over_n;
+    axis.option = "--over";
+    const std::vector<double> qs = axis.values();
+    const std::vector<MapRow> rows = map_rows(study, compiled, r, s, sys.dim(), qs);
+    say("the hysteresis map, " + std::to_string(qs.size()) + " values of " + r.over + ", each a sweep up and down in " + r.parameter + " over " +
+        std::to_string(r.points) + " values");
+    const std::vector<double>& ps = rows.front().in.grid;
+    // The rows as the grid's points: a failure is named "at k = ..".
+    parallel::GridRun run;
+    try {
+        parallel::GridOptions grid = r.grid;
+        if (r.message && !grid.progress)
+            grid.progress = [&r](std::size_t done, std::size_t count, double elapsed) {
+                r.message("the hysteresis map: " + parallel::progress_text(done, count, elapsed, "rows"));
+            };
+        run = parallel::run_grid(qs.size(), [&](std::size_t j) { return map_point(rows[j], qs[j], flow, r); }, grid);
+    } catch (const parallel::PointFailed& e) {
+        // The row's value added; the rank (under MPI) and the point's own exception kept.
+        const std::string why = "at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8) + ": " + e.reason();
+        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
+        throw parallel::PointFailed(e.index(), why, e.cause());
+    }
+
+    // Everything below from run.results alone, on rank 0: one place writes every output.
+    ResponseOutcome out = outcome_of(r, spec, s, order);
+    out.seed = r.seed;
+    out.seed_amplitude = rows.front().in.seed_amplitude;
+    out.hysteresis_tolerance = hysteresis_tolerance;
+    first_order_note(a, r, order, out.notes);
+    unpack_rows(run, rows, qs, r, spec, out);
+    // The slow flow's prediction: the fold curves in (P, Q) over Q's range, as --curve traces them.
+    ResponseRequest fold_request = r;
+    fold_request.curve = r.over;
+    fold_request.curve_lo = r.over_lo;
+    fold_request.curve_hi = r.over_hi;
+    try {
+        out.fold_curves = trace_fold_curves(a, spec, s, fold_request, order, rows.front().factors, out.notes);
+    } catch (const NumericalFailure& e) {
+        out.notes.push_back(std::string("fold curves not drawn: ") + e.what());
+    }
+    map_json(spec, r, s, order, ps, qs, fold_request, run, out);
     run.results.clear();
     out.grid = std::move(run);
-    if (!r.output.empty()) {
-        const std::string stem = "response_" + spec.name + "_over_" + r.over;
-        fs::create_directories(r.output);
-        // Every cell beside the figure: both amplitudes, whether they differ, whether each settled.
-        figures::DataTable csv({r.parameter, r.over, "up", "down", "hysteresis", "up_settled", "down_settled"});
-        for (const auto& row : out.rows)
-            for (std::size_t i = 0; i < n; ++i) {
-                const SweepPoint& u = row.up[i];
-                const SweepPoint& d = row.down[n - 1 - i];
-                csv.row({ps[i], row.value, u.amplitude, d.amplitude, row.hysteresis[i] ? 1.0 : 0.0, u.settled ? 1.0 : 0.0, d.settled ? 1.0 : 0.0});
-            }
-        csv.write_csv(r.output / (stem + ".csv"));
-        out.files.push_back(stem + ".csv");
-        write_hysteresis_figure(study, r, ps, qs, out, stem);
-        out.files.push_back(stem + ".json");
-        j["files"] = out.files;
-        io::write_file(r.output / (stem + ".json"), j.dump(2) + "\n");
-    }
+    if (!r.output.empty()) write_map_files(study, r, ps, qs, out);
     return out;
 }
 
