@@ -138,6 +138,151 @@ void check_axis(const Spec& spec, const MapAxis& a) {
     }
 }
 
+// Where eps is on the atlas: an axis, or the one value of every point.
+struct EpsPlace {
+    bool x = false, y = false;
+    double fixed = 0;
+    [[nodiscard]] bool axis() const { return x || y; }
+};
+
+EpsPlace eps_place(const Spec& spec, const AtlasRequest& r) {
+    EpsPlace e{r.x.name == spec.small_name, r.y.name == spec.small_name, 0};
+    if (e.axis() && r.eps) throw InputError({"--eps", 0, 0}, spec.small_name + " is the axis of " + (e.x ? r.x.option : r.y.option) + ", which gives its values");
+    if (!e.axis()) e.fixed = r.eps ? *r.eps : spec.certify->eps.empty() ? 0.1 : spec.certify->eps.front();
+    return e;
+}
+
+// Each point's run, set up here on this thread (GiNaC evaluates the values), as plain numbers
+// that the grid's workers integrate; the first point's predicted order and tolerance.
+struct AtlasSetup {
+    std::vector<AtlasPoint> points;
+    PredictedOrder predicted;
+    double tolerance = 0;
+};
+
+AtlasSetup atlas_setup(const Study& study, const AtlasRequest& r, const EpsPlace& at, const std::map<std::string, std::string>& set,
+                       const std::vector<double>& xs, const std::vector<double>& ys) {
+    AtlasSetup out;
+    out.points.reserve(xs.size() * ys.size());
+    for (std::size_t j = 0; j < ys.size(); ++j) {
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+            const double eps = at.x ? xs[i] : at.y ? ys[j] : at.fixed;
+            CertifyOptions o;
+            o.eps = {eps};
+            o.single_eps = true;
+            o.eps_where = {at.x ? "--x" : at.y ? "--y" : "--eps", 0, 0};
+            o.tolerance = r.tolerance;
+            for (const auto& [name, value] : set) o.parameters[name] = study.at(eps).option_value(value, "--set " + name);
+            if (!at.x) o.parameters[r.x.name] = xs[i];
+            if (!at.y) o.parameters[r.y.name] = ys[j];
+            o.initial = r.initial;
+            o.method = r.method;
+            CertifySetup s = certify_setup(study, o);
+            if (out.points.empty()) {
+                out.predicted = s.predicted;
+                out.tolerance = s.input.max_error;
+                if (r.message) {
+                    for (const auto& note : s.code_notes) r.message(note);
+                }
+            }
+            out.points.push_back({std::move(s.input), eps, std::move(s.parameters.front()), std::move(s.initial.front()), std::move(s.projection.front())});
+        }
+    }
+    return out;
+}
+
+// The order along eps, as certify fits it (least squares of log error on log eps), for each
+// value of the other axis.
+std::vector<double> orders_along_eps(const EpsPlace& at, const std::vector<std::vector<double>>& error, const std::vector<double>& xs,
+                                     const std::vector<double>& ys) {
+    std::vector<double> order;
+    const std::size_t lines = at.y ? xs.size() : ys.size();
+    for (std::size_t l = 0; l < lines; ++l) {
+        std::vector<double> e, pe;
+        for (std::size_t k = 0; k < (at.y ? ys.size() : xs.size()); ++k) {
+            const std::size_t i = at.y ? l : k, j = at.y ? k : l;
+            e.push_back(at.y ? ys[j] : xs[i]);
+            pe.push_back(std::max(error[j][i], 1e-300));
+        }
+        order.push_back(numeric::fit_power(e, pe));
+    }
+    return order;
+}
+
+// The atlas's data (the cells, the edge) and its figure: the log10 error as an image, the
+// edge of validity over it.
+void write_atlas_figure(const Spec& spec, const AtlasRequest& r, const std::vector<double>& xs, const std::vector<double>& ys,
+                        const std::vector<std::vector<double>>& error, const std::vector<std::vector<double>>& modulus, const figures::Grid& grid,
+                        const std::vector<figures::Polyline>& edge, double tolerance, bool all_within, MapOutcome& out) {
+    const std::size_t nx = xs.size(), ny = ys.size();
+    const double level = std::log10(tolerance);
+    const fs::path& dir = r.figure.output;
+    fs::create_directories(dir / "data");
+    figures::DataTable cells({r.x.name, r.y.name, "log10_error"});
+    figures::DataTable csv({r.x.name, r.y.name, "error", "modulus_error"});
+    for (std::size_t jj = 0; jj < ny; ++jj) {
+        for (std::size_t i = 0; i < nx; ++i) {
+            cells.row({xs[i], ys[jj], grid.at(static_cast<int>(i), static_cast<int>(jj))});
+            csv.row({xs[i], ys[jj], error[jj][i], modulus[jj][i]});
+        }
+        cells.gap();
+    }
+    cells.write(dir / "data" / "atlas_grid.dat");
+    csv.write_csv(dir / "atlas.csv");
+    figures::DataTable edges({r.x.name, r.y.name});
+    for (const auto& line : edge) {
+        for (const auto& p : line.points) edges.row({p.x, p.y});
+        edges.gap();
+    }
+    edges.write(dir / "data" / "atlas_edge.dat");
+    out.files = {"atlas.csv", "data/atlas_grid.dat", "data/atlas_grid.csv", "data/atlas_edge.dat", "data/atlas_edge.csv"};
+
+    std::ostringstream g;
+    const std::string tol = figures::detail::num(tolerance, 3);
+    g << "set encoding utf8\n";
+    if (r.figure.size == figures::FigureSize::screen)
+        g << "set title " << figures::quote("Validity of the asymptotics of " + spec.name + ": largest relative error over the horizon") << " noenhanced\n";
+    g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
+    // Each cell centred on its point, the image's edges half a cell beyond the extreme points.
+    const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
+    g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
+    double lo = INFINITY, hi = -INFINITY;
+    for (const double v : grid.v) {
+        if (v < 299) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    }
+    if (!(lo < hi)) {
+        lo = level - 1;
+        hi = level + 1;
+    }
+    g << "set cbrange [" << std::floor(lo * 4) / 4 << ":" << std::ceil(hi * 4) / 4 << "]\n";
+    g << "set cblabel " << figures::quote("log_{10} relative error") << "\n";
+    // Dark where the asymptotics hold, light where they fail: readable in grey too.
+    g << "set palette defined (0 '#0d0887', 0.25 '#6a00a8', 0.5 '#b12a90', 0.75 '#e16462', 1 '#fca636')\n";
+    // The key in a margin of its own below the x label (gnuplot's `below` ran into it).
+    // At a journal's column width the text is larger against the figure: wider margins
+    // (at 8.6 cm the key hid the x label and the colour bar's label was cut off).
+    const bool journal = r.figure.size != figures::FigureSize::screen;
+    g << "set bmargin at screen " << (journal ? 0.25 : 0.17) << "\nset rmargin at screen " << (journal ? 0.74 : 0.84)
+      << "\nset key at screen 0.5, screen " << (journal ? 0.05 : 0.035) << " center center horizontal noopaque nobox\n";
+    g << "set tics out\n";
+    g << "plot " << figures::quote("data/atlas_grid.dat") << " using 1:2:3 with image notitle";
+    if (edge.empty()) {
+        // No level curve to draw (gnuplot refuses an empty file): the key says why.
+        g << ", \\\n     NaN with lines lc rgb 'black' lw 2 title "
+          << figures::quote(std::string("the error stays ") + (all_within ? "below" : "above") + " the tolerance " + tol + " everywhere");
+    } else {
+        // White under black: the edge reads on the dark and the light colours alike.
+        g << ", \\\n     " << figures::quote("data/atlas_edge.dat") << " using 1:2 with lines lc rgb 'white' lw 4 notitle, \\\n     "
+          << figures::quote("data/atlas_edge.dat") << " using 1:2 with lines lc rgb 'black' lw 2 title "
+          << figures::quote("error = tolerance " + tol + " (edge of validity)");
+    }
+    g << "\n";
+    map_detail::write_map_figure_and_json(dir, "atlas", 1000, 700, g.str(), r.figure, out);
+}
+
 }  // namespace
 
 MapOutcome atlas(const Study& study, const AtlasRequest& r) {
@@ -150,55 +295,15 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     check_axis(spec, r.y);
     if (r.x.name == r.y.name) throw InputError({"--y", 0, 0}, "'" + r.y.name + "' is the axis of --x too: give two different axes");
     const std::map<std::string, std::string> set = map_detail::set_values(spec, r.set, {&r.x, &r.y});
-    const bool eps_x = r.x.name == spec.small_name, eps_y = r.y.name == spec.small_name;
-    double fixed_eps = 0;
-    if ((eps_x || eps_y) && r.eps)
-        throw InputError({"--eps", 0, 0}, spec.small_name + " is the axis of " + (eps_x ? r.x.option : r.y.option) + ", which gives its values");
-    if (!eps_x && !eps_y) {
-        if (r.eps) {
-            fixed_eps = *r.eps;
-        } else {
-            fixed_eps = spec.certify->eps.empty() ? 0.1 : spec.certify->eps.front();
-        }
-    }
+    const EpsPlace at = eps_place(spec, r);
     const std::vector<double> xs = r.x.values(), ys = r.y.values();
     const std::size_t nx = xs.size(), ny = ys.size();
-    const auto say = [&r](const std::string& m) {
-        if (r.message) r.message(m);
-    };
-
-    // Each point's run set up here, on this thread (GiNaC evaluates the values), as plain
-    // numbers that the grid's workers integrate.
-    std::vector<AtlasPoint> points;
-    points.reserve(nx * ny);
-    PredictedOrder predicted;
-    double tolerance = 0;
-    for (std::size_t j = 0; j < ny; ++j) {
-        for (std::size_t i = 0; i < nx; ++i) {
-            const double eps = eps_x ? xs[i] : eps_y ? ys[j] : fixed_eps;
-            CertifyOptions o;
-            o.eps = {eps};
-            o.single_eps = true;
-            o.eps_where = {eps_x ? "--x" : eps_y ? "--y" : "--eps", 0, 0};
-            o.tolerance = r.tolerance;
-            for (const auto& [name, value] : set) o.parameters[name] = study.at(eps).option_value(value, "--set " + name);
-            if (!eps_x) o.parameters[r.x.name] = xs[i];
-            if (!eps_y) o.parameters[r.y.name] = ys[j];
-            o.initial = r.initial;
-            o.method = r.method;
-            CertifySetup s = certify_setup(study, o);
-            if (points.empty()) {
-                predicted = s.predicted;
-                tolerance = s.input.max_error;
-                for (const auto& note : s.code_notes) say(note);
-            }
-            points.push_back({std::move(s.input), eps, std::move(s.parameters.front()), std::move(s.initial.front()), std::move(s.projection.front())});
-        }
-    }
-    say("the atlas, " + std::to_string(nx) + " x " + std::to_string(ny) + " points");
+    const AtlasSetup setup = atlas_setup(study, r, at, set, xs, ys);
+    const double tolerance = setup.tolerance;
+    if (r.message) r.message("the atlas, " + std::to_string(nx) + " x " + std::to_string(ny) + " points");
     const parallel::GridRun run = map_detail::run_map(
-        points.size(),
-        [&points](std::size_t k) {
+        setup.points.size(),
+        [&points = setup.points](std::size_t k) {
             const AtlasPoint& pt = points[k];
             const numeric::CertifyRun c = numeric::certify_run(pt.input, pt.eps, pt.p, pt.y0, pt.projection);
             return parallel::PointResult{c.phase_error, c.error};
@@ -211,23 +316,6 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
         for (std::size_t i = 0; i < nx; ++i) {
             error[j][i] = run.results[j * nx + i].at(0);
             modulus[j][i] = run.results[j * nx + i].at(1);
-        }
-    }
-    // The order along eps, as certify fits it (least squares of log error on log eps), for each
-    // value of the other axis.
-    std::vector<double> order, modulus_order;
-    if (eps_x || eps_y) {
-        const std::size_t lines = eps_y ? nx : ny;
-        for (std::size_t l = 0; l < lines; ++l) {
-            std::vector<double> e, pe, me;
-            for (std::size_t k = 0; k < (eps_y ? ny : nx); ++k) {
-                const std::size_t i = eps_y ? l : k, j = eps_y ? k : l;
-                e.push_back(eps_y ? ys[j] : xs[i]);
-                pe.push_back(std::max(error[j][i], 1e-300));
-                me.push_back(std::max(modulus[j][i], 1e-300));
-            }
-            order.push_back(numeric::fit_power(e, pe));
-            modulus_order.push_back(numeric::fit_power(e, me));
         }
     }
     // The edge of validity: the level curve error = tolerance of log10(error), on the grid.
@@ -246,8 +334,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
             smallest = std::min(smallest, e);
         }
     }
-    const double level = std::log10(tolerance);
-    const std::vector<figures::Polyline> edge = figures::contour(grid, level);
+    const std::vector<figures::Polyline> edge = figures::contour(grid, std::log10(tolerance));
 
     MapOutcome out;
     auto& j = out.json;
@@ -259,17 +346,17 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     j["modulus_error"] = modulus;
     j["tolerance"] = tolerance;
     j["within_tolerance"] = counted > 0 ? static_cast<double>(within) / static_cast<double>(counted) : 0.0;
-    if (eps_x || eps_y) {
-        j["order"] = order;
-        j["modulus_order"] = modulus_order;
-        j["order_along"] = eps_y ? "y" : "x";
+    if (at.axis()) {
+        j["order"] = orders_along_eps(at, error, xs, ys);
+        j["modulus_order"] = orders_along_eps(at, modulus, xs, ys);
+        j["order_along"] = at.y ? "y" : "x";
     } else {
-        j["eps"] = fixed_eps;
+        j["eps"] = at.fixed;
     }
-    j["expected_order"] = GiNaC::ex_to<GiNaC::numeric>(predicted.order).to_double();
-    j["expected_order_is_lower_bound"] = predicted.lower_bound;
+    j["expected_order"] = GiNaC::ex_to<GiNaC::numeric>(setup.predicted.order).to_double();
+    j["expected_order_is_lower_bound"] = setup.predicted.lower_bound;
     j["horizon"] = spec.certify->horizon;
-    j["slow_timescale"] = "T" + std::to_string(predicted.flow_timescale);
+    j["slow_timescale"] = "T" + std::to_string(setup.predicted.flow_timescale);
     j["set"] = set;
     j["initial"] = r.initial;
     nlohmann::ordered_json lines = nlohmann::ordered_json::array();
@@ -282,74 +369,7 @@ MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     j["method"] = r.method;
     j["workers"] = map_detail::workers_json(run);
     j["summary"] = {{"largest_error", counted > 0 ? largest : NAN}, {"smallest_error", counted > 0 ? smallest : NAN}, {"points", nx * ny}};
-
-    if (!r.figure.output.empty()) {
-        const fs::path& dir = r.figure.output;
-        fs::create_directories(dir / "data");
-        figures::DataTable cells({r.x.name, r.y.name, "log10_error"});
-        figures::DataTable csv({r.x.name, r.y.name, "error", "modulus_error"});
-        for (std::size_t jj = 0; jj < ny; ++jj) {
-            for (std::size_t i = 0; i < nx; ++i) {
-                cells.row({xs[i], ys[jj], grid.at(static_cast<int>(i), static_cast<int>(jj))});
-                csv.row({xs[i], ys[jj], error[jj][i], modulus[jj][i]});
-            }
-            cells.gap();
-        }
-        cells.write(dir / "data" / "atlas_grid.dat");
-        csv.write_csv(dir / "atlas.csv");
-        figures::DataTable edges({r.x.name, r.y.name});
-        for (const auto& line : edge) {
-            for (const auto& p : line.points) edges.row({p.x, p.y});
-            edges.gap();
-        }
-        edges.write(dir / "data" / "atlas_edge.dat");
-        out.files = {"atlas.csv", "data/atlas_grid.dat", "data/atlas_grid.csv", "data/atlas_edge.dat", "data/atlas_edge.csv"};
-
-        std::ostringstream g;
-        const std::string tol = figures::detail::num(tolerance, 3);
-        g << "set encoding utf8\n";
-        if (r.figure.size == figures::FigureSize::screen)
-            g << "set title " << figures::quote("Validity of the asymptotics of " + spec.name + ": largest relative error over the horizon") << " noenhanced\n";
-        g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
-        // Each cell centred on its point, the image's edges half a cell beyond the extreme points.
-        const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
-        g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
-        double lo = INFINITY, hi = -INFINITY;
-        for (const double v : grid.v) {
-            if (v < 299) {
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
-            }
-        }
-        if (!(lo < hi)) {
-            lo = level - 1;
-            hi = level + 1;
-        }
-        g << "set cbrange [" << std::floor(lo * 4) / 4 << ":" << std::ceil(hi * 4) / 4 << "]\n";
-        g << "set cblabel " << figures::quote("log_{10} relative error") << "\n";
-        // Dark where the asymptotics hold, light where they fail: readable in grey too.
-        g << "set palette defined (0 '#0d0887', 0.25 '#6a00a8', 0.5 '#b12a90', 0.75 '#e16462', 1 '#fca636')\n";
-        // The key in a margin of its own below the x label (gnuplot's `below` ran into it).
-        // At a journal's column width the text is larger against the figure: wider margins
-        // (at 8.6 cm the key hid the x label and the colour bar's label was cut off).
-        const bool journal = r.figure.size != figures::FigureSize::screen;
-        g << "set bmargin at screen " << (journal ? 0.25 : 0.17) << "\nset rmargin at screen " << (journal ? 0.74 : 0.84)
-          << "\nset key at screen 0.5, screen " << (journal ? 0.05 : 0.035) << " center center horizontal noopaque nobox\n";
-        g << "set tics out\n";
-        g << "plot " << figures::quote("data/atlas_grid.dat") << " using 1:2:3 with image notitle";
-        if (edge.empty()) {
-            // No level curve to draw (gnuplot refuses an empty file): the key says why.
-            g << ", \\\n     NaN with lines lc rgb 'black' lw 2 title "
-              << figures::quote(std::string("the error stays ") + (within == counted ? "below" : "above") + " the tolerance " + tol + " everywhere");
-        } else {
-            // White under black: the edge reads on the dark and the light colours alike.
-            g << ", \\\n     " << figures::quote("data/atlas_edge.dat") << " using 1:2 with lines lc rgb 'white' lw 4 notitle, \\\n     "
-              << figures::quote("data/atlas_edge.dat") << " using 1:2 with lines lc rgb 'black' lw 2 title "
-              << figures::quote("error = tolerance " + tol + " (edge of validity)");
-        }
-        g << "\n";
-        map_detail::write_map_figure_and_json(dir, "atlas", 1000, 700, g.str(), r.figure, out);
-    }
+    if (!r.figure.output.empty()) write_atlas_figure(spec, r, xs, ys, error, modulus, grid, edge, tolerance, within == counted, out);
     return out;
 }
 
