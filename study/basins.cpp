@@ -193,16 +193,10 @@ int identify(const Settled& s, const std::vector<Attractor>& attractors) {
 const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 constexpr const char* other_colour = "#c8c8c8";
 
-}  // namespace
-
-MapOutcome basins(const Study& study, const BasinsRequest& r) {
-    const Spec& spec = study.spec();
-    // The method by name first: an unknown one is the request's error, not a grid point's.
-    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
-        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
-    const auto& coords = spec.physical_coordinates();
+// The axes: two different state components of the spec (q or diff(q,t)).
+void check_basin_axes(const Spec& spec, const BasinsRequest& r) {
     std::vector<std::string> components;
-    for (const auto& c : coords) {
+    for (const auto& c : spec.physical_coordinates()) {
         components.push_back(c.name);
         components.push_back(c.derivative_name);
     }
@@ -211,25 +205,26 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
             throw InputError({a->option, 0, 0}, "'" + a->name + "' is not a state component of " + spec.name + " (" + map_detail::join(components) + ")");
     }
     if (r.x.name == r.y.name) throw InputError({"--y", 0, 0}, "'" + r.y.name + "' is the axis of --x too: give two different components");
-    double eps = r.eps.value_or(spec.certify && !spec.certify->eps.empty() ? spec.certify->eps.front() : 0.1);
-    if (!std::isfinite(eps) || !(eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
-    // The parameters: certify's, --set over them.
-    const StudyNumbers numbers_at = study.at(eps);
+}
+
+// The parameters: certify's, --set over them; every one must have a value.
+std::map<std::string, double> basin_values(const Spec& spec, const BasinsRequest& r, const StudyNumbers& numbers_at) {
     std::map<std::string, double> values;
     if (spec.certify)
         for (const auto& [name, value] : spec.certify->parameters) values[name] = numbers_at.value(value, "the parameter " + name);
     for (const auto& [name, value] : map_detail::set_values(spec, r.set, {})) values[name] = numbers_at.option_value(value, "--set " + name);
     for (const auto& name : spec.parameters)
         if (values.count(name) == 0) throw InputError({"--set", 0, 0}, "no value for the parameter '" + name + "': give --set " + name + "=V");
-    GiNaC::exmap numbers{{spec.small(), eps}};
-    for (const auto& [name, value] : values) numbers[spec.symbols.at(name)] = value;
+    return values;
+}
 
-    // The attractors.
-    std::vector<Attractor> attractors, saddles;
-    std::vector<std::string> notes;
+// The slow flow's attractors at these values: its stable fixed points (and the unstable ones,
+// drawn apart) and its stable limit cycles that exist there, each with its text and key.
+void find_attractors(const Study& study, const std::map<std::string, double>& values, double eps, const GiNaC::exmap& numbers,
+                     std::vector<Attractor>& attractors, std::vector<Attractor>& saddles, std::vector<std::string>& notes) {
+    const auto& coords = study.spec().physical_coordinates();
     fixed_points(study, values, eps, attractors, saddles, notes);
-    const Analysis& analysis = study.analysis();
-    for (const auto& cycle : analysis.limit_cycles) {
+    for (const auto& cycle : study.analysis().limit_cycles) {
         if (!cycle.stable || !*cycle.stable) continue;
         const auto it = cycle.amplitude.find(coords.front().name);
         if (it == cycle.amplitude.end()) continue;
@@ -244,19 +239,28 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
             // not real at these values: no cycle here
         }
     }
-    for (std::size_t k = 0; k < attractors.size(); ++k) {
-        auto& a = attractors[k];
+    for (auto& a : attractors) {
         a.text = std::string(a.kind == "fixed_point" ? "fixed point" : "limit cycle") + ", amplitude " + text::finite_number(a.amplitude, 3) +
                  (a.phase ? ", phase " + text::finite_number(*a.phase, 3) + " rad" : std::string());
         a.key = (a.kind == "fixed_point" ? "" : "limit cycle, ") + std::string("amplitude ") + text::finite_number(a.amplitude, 3) +
                 (a.phase ? ", phase " + text::finite_number(*a.phase, 3) + " rad" : std::string());
     }
     if (attractors.empty()) notes.push_back("the slow flow has no stable fixed point or limit cycle at these parameters: every point is other");
+}
 
-    // The full equations: the parameter array, the frame's frequency, the base state.
-    const auto& compiled = study.compiled_once();  // under MPI: rank 0 compiles, the others load
-    for (const auto& note : compiled.notes())
-        if (r.message) r.message(note);
+// The index of a named component in the generated full state.
+std::size_t state_index(const generated::GeneratedFlow& full, const std::string& name) {
+    const auto it = std::find(full.state.begin(), full.state.end(), name);
+    if (it == full.state.end()) throw EngineError("basins: the generated full state has no " + name);
+    return static_cast<std::size_t>(it - full.state.begin());
+}
+
+// The full equations' integration: the method (taylor refused here, before any point, where the
+// flow has no recurrences), the parameter array, the rotating frame's frequency, the horizon.
+Integration basin_integration(const Study& study, const numeric::CompiledSystem& compiled, const BasinsRequest& r, double eps,
+                              const std::map<std::string, double>& values, const GiNaC::exmap& numbers) {
+    const Spec& spec = study.spec();
+    const Analysis& analysis = study.analysis();
     Integration in;
     in.full = &compiled.system().full();
     in.method = r.method == "auto" ? "dop853" : r.method;
@@ -267,13 +271,9 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         const std::string n(name);
         in.parameters.push_back(n == spec.small_name ? eps : values.at(n));
     }
-    const auto index_of = [&](const std::string& name) {
-        const auto it = std::find(in.full->state.begin(), in.full->state.end(), name);
-        if (it == in.full->state.end()) throw EngineError("basins: the generated full state has no " + name);
-        return static_cast<std::size_t>(it - in.full->state.begin());
-    };
-    in.position = index_of(coords.front().name);
-    in.velocity = index_of(coords.front().derivative_name);
+    const auto& coords = spec.physical_coordinates();
+    in.position = state_index(*in.full, coords.front().name);
+    in.velocity = state_index(*in.full, coords.front().derivative_name);
     double w = 1;
     for (const auto& m : spec.leading)
         if (m.kind == ModeKind::oscillator) {
@@ -285,13 +285,162 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     in.omega = w + std::pow(eps, k) * frame;
     if (!(in.omega > 0)) throw InputError({spec.file, 0, 0}, "basins: the frequency of the rotating frame is not positive at these parameters");
     in.max_time = 400 / std::pow(eps, k);
+    return in;
+}
+
+// The map's cells from the grid's results: each one's attractor (-1 other), amplitude and phase.
+struct BasinCells {
+    std::vector<std::vector<int>> basin;
+    std::vector<std::vector<double>> amplitude, phase;
+    std::vector<int> counts;  // per attractor
+    int others = 0, unsettled = 0;
+};
+
+BasinCells basin_cells(const parallel::GridRun& run, std::size_t nx, std::size_t ny, const std::vector<Attractor>& attractors) {
+    BasinCells c;
+    c.basin.assign(ny, std::vector<int>(nx));
+    c.amplitude.assign(ny, std::vector<double>(nx));
+    c.phase.assign(ny, std::vector<double>(nx));
+    c.counts.assign(attractors.size(), 0);
+    for (std::size_t j = 0; j < ny; ++j) {
+        for (std::size_t i = 0; i < nx; ++i) {
+            const auto& res = run.results[j * nx + i];
+            Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0, res.at(4)};
+            c.amplitude[j][i] = s.amplitude;
+            c.phase[j][i] = s.phase;
+            c.basin[j][i] = identify(s, attractors);
+            c.unsettled += !s.settled;
+            if (c.basin[j][i] < 0) ++c.others;
+            else ++c.counts[static_cast<std::size_t>(c.basin[j][i])];
+        }
+    }
+    return c;
+}
+
+// The map's data and figure: each cell in its attractor's colour, each fixed point's orbit at
+// leading order over its basin where the axes are the first coordinate and its rate, the key.
+void write_basins_figure(const Spec& spec, const BasinsRequest& r, double eps, const std::map<std::string, double>& values, double omega,
+                         const std::vector<double>& xs, const std::vector<double>& ys, const BasinCells& cells_of, const std::vector<Attractor>& attractors,
+                         MapOutcome& out) {
+    const std::size_t nx = xs.size(), ny = ys.size();
+    const auto& coords = spec.physical_coordinates();
+    const fs::path& dir = r.figure.output;
+    fs::create_directories(dir / "data");
+    figures::DataTable cells({r.x.name, r.y.name, "red", "green", "blue", "attractor"});
+    // simulate's column names: du_dt for diff(u,t), which every CSV reader takes as it is.
+    figures::DataTable csv({csv_name(r.x.name), csv_name(r.y.name), "attractor", "amplitude", "phase"});
+    for (std::size_t jj = 0; jj < ny; ++jj) {
+        for (std::size_t i = 0; i < nx; ++i) {
+            const int b = cells_of.basin[jj][i];
+            const std::string c = b < 0 ? other_colour : colours[static_cast<std::size_t>(b) % std::size(colours)];
+            const auto hex = [&c](int at) { return static_cast<double>(std::stoi(c.substr(static_cast<std::size_t>(at), 2), nullptr, 16)); };
+            cells.row({xs[i], ys[jj], hex(1), hex(3), hex(5), static_cast<double>(b)});
+            csv.row({xs[i], ys[jj], static_cast<double>(b), cells_of.amplitude[jj][i], cells_of.phase[jj][i]});
+        }
+        cells.gap();
+    }
+    cells.write(dir / "data" / "basins_grid.dat");
+    csv.write_csv(dir / "basins.csv");
+    out.files = {"basins.csv", "data/basins_grid.dat", "data/basins_grid.csv"};
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    if (r.figure.size == figures::FigureSize::screen) {
+        std::string v;
+        for (const auto& [name, value] : values) v += (v.empty() ? "" : ", ") + name + " = " + text::finite_number(value, 4);
+        g << "set title " << figures::quote("Basins of attraction of " + spec.name + " (" + spec.small_name + " = " + text::finite_number(eps, 4) + ", " + v + ")") << " noenhanced\n";
+    }
+    g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
+    const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
+    g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
+    // The key below the map in a margin of its own, one attractor a line, its amplitude (of the
+    // first coordinate) and phase (against the forcing, in the rotating frame) from the slow
+    // flow. (To the right it squeezed the map to a third of the width.)
+    // At a journal's column width the text is larger against the figure: a line of the key
+    // takes more of its height (at 8.6 cm the key ran into the x label).
+    const bool journal = r.figure.size != figures::FigureSize::screen;
+    const double key_height = (journal ? 0.062 : 0.045) * static_cast<double>(attractors.size() + 3);
+    g << "set tics out\nset bmargin at screen " << 0.1 + key_height << "\nset key at screen 0.5, screen 0.015 center bottom vertical Left reverse noopaque nobox title "
+      << figures::quote("attractors of the slow flow, amplitude of " + label(spec, coords.front().name)) << "\n";
+    // Each fixed point's orbit, q = a cos(W t + phase), over its basin, and its state at t = 0,
+    // where the axes are the first coordinate and its rate.
+    const std::string q = coords.front().name, dq = coords.front().derivative_name;
+    const bool phase_plane = (r.x.name == q && r.y.name == dq) || (r.x.name == dq && r.y.name == q);
+    std::vector<figures::DataTable> orbits;
+    if (phase_plane) {
+        for (std::size_t a = 0; a < attractors.size(); ++a) {
+            figures::DataTable t({r.x.name, r.y.name});
+            const auto& at = attractors[a];
+            if (at.phase) {
+                for (int s = 0; s <= 200; ++s) {
+                    const double th = *at.phase + 2 * pi * s / 200;
+                    const double u = at.amplitude * std::cos(th), v = -at.amplitude * omega * std::sin(th);
+                    t.row(r.x.name == q ? std::vector<double>{u, v} : std::vector<double>{v, u});
+                }
+            }
+            const std::string file = "data/basins_orbit" + std::to_string(a + 1) + ".dat";
+            t.write(dir / file);
+            out.files.push_back(file);
+            out.files.push_back("data/basins_orbit" + std::to_string(a + 1) + ".csv");
+            orbits.push_back(std::move(t));
+        }
+    }
+    g << "plot " << figures::quote("data/basins_grid.dat") << " using 1:2:3:4:5 with rgbimage notitle";
+    for (std::size_t a = 0; a < orbits.size(); ++a) {
+        if (orbits[a].rows() == 0) continue;
+        const std::string file = figures::quote("data/basins_orbit" + std::to_string(a + 1) + ".dat");
+        g << ", \\\n     " << file << " using 1:2 with lines lc rgb 'white' lw 5 notitle, \\\n     " << file << " using 1:2 with lines lc rgb 'black' lw 1.5 dt 1 notitle"
+          << ", \\\n     " << file << " every ::0::0 using 1:2 with points pt 7 ps 1.6 lc rgb 'black' notitle";
+    }
+    // The key: one entry per attractor, its amplitude and phase from the slow flow.
+    for (std::size_t a = 0; a < attractors.size(); ++a)
+        g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].key);
+    g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'";
+    if (phase_plane && !orbits.empty()) g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'orbit at leading order (dot: t = 0)'";
+    g << "\n";
+    map_detail::write_map_figure_and_json(dir, "basins", 1000, 750, g.str(), r.figure, out);
+}
+
+nlohmann::ordered_json attractor_json(const Attractor& a, int index, int points) {
+    nlohmann::ordered_json o{{"index", index}, {"kind", a.kind}, {"amplitude", a.amplitude}};
+    o["phase"] = a.phase ? nlohmann::ordered_json(*a.phase) : nlohmann::ordered_json(nullptr);
+    o["state"] = a.state;
+    if (points >= 0) o["points"] = points;
+    o["text"] = a.text;
+    return o;
+}
+
+}  // namespace
+
+MapOutcome basins(const Study& study, const BasinsRequest& r) {
+    const Spec& spec = study.spec();
+    // The method by name first: an unknown one is the request's error, not a grid point's.
+    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
+        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
+    check_basin_axes(spec, r);
+    const auto& coords = spec.physical_coordinates();
+    double eps = r.eps.value_or(spec.certify && !spec.certify->eps.empty() ? spec.certify->eps.front() : 0.1);
+    if (!std::isfinite(eps) || !(eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
+    const StudyNumbers numbers_at = study.at(eps);
+    const std::map<std::string, double> values = basin_values(spec, r, numbers_at);
+    GiNaC::exmap numbers{{spec.small(), eps}};
+    for (const auto& [name, value] : values) numbers[spec.symbols.at(name)] = value;
+
+    std::vector<Attractor> attractors, saddles;
+    std::vector<std::string> notes;
+    find_attractors(study, values, eps, numbers, attractors, saddles, notes);
+
+    // The full equations: the parameter array, the frame's frequency, the base state.
+    const auto& compiled = study.compiled_once();  // under MPI: rank 0 compiles, the others load
+    for (const auto& note : compiled.notes())
+        if (r.message) r.message(note);
+    const Integration in = basin_integration(study, compiled, r, eps, values, numbers);
     const std::vector<double> base = numbers_at.initial_state(r.initial, 0.0);
     std::vector<double> start(in.full->dimension(), 0.0);
     for (std::size_t i = 0; i < coords.size(); ++i) {
-        start[index_of(coords[i].name)] = base[2 * i];
-        start[index_of(coords[i].derivative_name)] = base[2 * i + 1];
+        start[state_index(*in.full, coords[i].name)] = base[2 * i];
+        start[state_index(*in.full, coords[i].derivative_name)] = base[2 * i + 1];
     }
-    const std::size_t ix = index_of(r.x.name), iy = index_of(r.y.name);
+    const std::size_t ix = state_index(*in.full, r.x.name), iy = state_index(*in.full, r.y.name);
     const std::vector<double> xs = r.x.values(), ys = r.y.values();
     const std::size_t nx = xs.size(), ny = ys.size();
     if (r.message) r.message("the basins, " + std::to_string(nx) + " x " + std::to_string(ny) + " initial states");
@@ -307,24 +456,9 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         r.grid, r.x, xs, r.y, ys, r.message, "the basins");
 
     // Every output from run.results, in one place.
-    std::vector<std::vector<int>> basin(ny, std::vector<int>(nx));
-    std::vector<std::vector<double>> amplitude(ny, std::vector<double>(nx)), phase(ny, std::vector<double>(nx));
-    std::vector<int> counts(attractors.size(), 0);
-    int others = 0, unsettled = 0;
-    for (std::size_t j = 0; j < ny; ++j) {
-        for (std::size_t i = 0; i < nx; ++i) {
-            const auto& res = run.results[j * nx + i];
-            Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0, res.at(4)};
-            amplitude[j][i] = s.amplitude;
-            phase[j][i] = s.phase;
-            basin[j][i] = identify(s, attractors);
-            unsettled += !s.settled;
-            if (basin[j][i] < 0) ++others;
-            else ++counts[static_cast<std::size_t>(basin[j][i])];
-        }
-    }
-    if (unsettled > 0)
-        notes.push_back(std::to_string(unsettled) + " initial state(s) not settled within " + text::finite_number(in.max_time, 4) + " (400 slow times): counted as other");
+    const BasinCells cells = basin_cells(run, nx, ny, attractors);
+    if (cells.unsettled > 0)
+        notes.push_back(std::to_string(cells.unsettled) + " initial state(s) not settled within " + text::finite_number(in.max_time, 4) + " (400 slow times): counted as other");
 
     MapOutcome out;
     auto& j = out.json;
@@ -336,104 +470,19 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     j["frame_frequency"] = in.omega;
     j["x"] = {{"name", r.x.name}, {"values", xs}};
     j["y"] = {{"name", r.y.name}, {"values", ys}};
-    const auto attractor_json = [](const Attractor& a, int index, int points) {
-        nlohmann::ordered_json o{{"index", index}, {"kind", a.kind}, {"amplitude", a.amplitude}};
-        o["phase"] = a.phase ? nlohmann::ordered_json(*a.phase) : nlohmann::ordered_json(nullptr);
-        o["state"] = a.state;
-        if (points >= 0) o["points"] = points;
-        o["text"] = a.text;
-        return o;
-    };
     j["attractors"] = nlohmann::ordered_json::array();
-    for (std::size_t a = 0; a < attractors.size(); ++a) j["attractors"].push_back(attractor_json(attractors[a], static_cast<int>(a), counts[a]));
+    for (std::size_t a = 0; a < attractors.size(); ++a) j["attractors"].push_back(attractor_json(attractors[a], static_cast<int>(a), cells.counts[a]));
     j["unstable_fixed_points"] = nlohmann::ordered_json::array();
     for (const auto& s : saddles) j["unstable_fixed_points"].push_back(attractor_json(s, -1, -1));
-    j["basin"] = basin;  // one row per y value; the attractor's index, -1 other
-    j["other_points"] = others;
-    j["amplitude"] = amplitude;
-    j["phase"] = phase;
+    j["basin"] = cells.basin;  // one row per y value; the attractor's index, -1 other
+    j["other_points"] = cells.others;
+    j["amplitude"] = cells.amplitude;
+    j["phase"] = cells.phase;
     j["tolerances"] = {{"amplitude", 0.1}, {"phase", 0.3}};
     j["method"] = r.method;
     j["workers"] = map_detail::workers_json(run);
     j["notes"] = notes;
-
-    if (!r.figure.output.empty()) {
-        const fs::path& dir = r.figure.output;
-        fs::create_directories(dir / "data");
-        figures::DataTable cells({r.x.name, r.y.name, "red", "green", "blue", "attractor"});
-        // simulate's column names: du_dt for diff(u,t), which every CSV reader takes as it is.
-        figures::DataTable csv({csv_name(r.x.name), csv_name(r.y.name), "attractor", "amplitude", "phase"});
-        for (std::size_t jj = 0; jj < ny; ++jj) {
-            for (std::size_t i = 0; i < nx; ++i) {
-                const int b = basin[jj][i];
-                const std::string c = b < 0 ? other_colour : colours[static_cast<std::size_t>(b) % std::size(colours)];
-                const auto hex = [&c](int at) { return static_cast<double>(std::stoi(c.substr(static_cast<std::size_t>(at), 2), nullptr, 16)); };
-                cells.row({xs[i], ys[jj], hex(1), hex(3), hex(5), static_cast<double>(b)});
-                csv.row({xs[i], ys[jj], static_cast<double>(b), amplitude[jj][i], phase[jj][i]});
-            }
-            cells.gap();
-        }
-        cells.write(dir / "data" / "basins_grid.dat");
-        csv.write_csv(dir / "basins.csv");
-        out.files = {"basins.csv", "data/basins_grid.dat", "data/basins_grid.csv"};
-        std::ostringstream g;
-        g << "set encoding utf8\n";
-        if (r.figure.size == figures::FigureSize::screen) {
-            std::string v;
-            for (const auto& [name, value] : values) v += (v.empty() ? "" : ", ") + name + " = " + text::finite_number(value, 4);
-            g << "set title " << figures::quote("Basins of attraction of " + spec.name + " (" + spec.small_name + " = " + text::finite_number(eps, 4) + ", " + v + ")") << " noenhanced\n";
-        }
-        g << "set xlabel " << figures::quote(label(spec, r.x.name)) << "\nset ylabel " << figures::quote(label(spec, r.y.name)) << "\n";
-        const double hx = 0.5 * (xs.back() - xs.front()) / static_cast<double>(nx - 1), hy = 0.5 * (ys.back() - ys.front()) / static_cast<double>(ny - 1);
-        g << "set xrange [" << xs.front() - hx << ":" << xs.back() + hx << "]\nset yrange [" << ys.front() - hy << ":" << ys.back() + hy << "]\n";
-        // The key below the map in a margin of its own, one attractor a line, its amplitude (of the
-        // first coordinate) and phase (against the forcing, in the rotating frame) from the slow
-        // flow. (To the right it squeezed the map to a third of the width.)
-        // At a journal's column width the text is larger against the figure: a line of the key
-        // takes more of its height (at 8.6 cm the key ran into the x label).
-        const bool journal = r.figure.size != figures::FigureSize::screen;
-        const double key_height = (journal ? 0.062 : 0.045) * static_cast<double>(attractors.size() + 3);
-        g << "set tics out\nset bmargin at screen " << 0.1 + key_height << "\nset key at screen 0.5, screen 0.015 center bottom vertical Left reverse noopaque nobox title "
-          << figures::quote("attractors of the slow flow, amplitude of " + label(spec, coords.front().name)) << "\n";
-        // Each fixed point's orbit, q = a cos(W t + phase), over its basin, and its state at t = 0,
-        // where the axes are the first coordinate and its rate.
-        const std::string q = coords.front().name, dq = coords.front().derivative_name;
-        const bool phase_plane = (r.x.name == q && r.y.name == dq) || (r.x.name == dq && r.y.name == q);
-        std::vector<figures::DataTable> orbits;
-        if (phase_plane) {
-            for (std::size_t a = 0; a < attractors.size(); ++a) {
-                figures::DataTable t({r.x.name, r.y.name});
-                const auto& at = attractors[a];
-                if (at.phase) {
-                    for (int s = 0; s <= 200; ++s) {
-                        const double th = *at.phase + 2 * pi * s / 200;
-                        const double u = at.amplitude * std::cos(th), v = -at.amplitude * in.omega * std::sin(th);
-                        t.row(r.x.name == q ? std::vector<double>{u, v} : std::vector<double>{v, u});
-                    }
-                }
-                const std::string file = "data/basins_orbit" + std::to_string(a + 1) + ".dat";
-                t.write(dir / file);
-                out.files.push_back(file);
-                out.files.push_back("data/basins_orbit" + std::to_string(a + 1) + ".csv");
-                orbits.push_back(std::move(t));
-            }
-        }
-        g << "plot " << figures::quote("data/basins_grid.dat") << " using 1:2:3:4:5 with rgbimage notitle";
-        for (std::size_t a = 0; a < orbits.size(); ++a) {
-            if (orbits[a].rows() == 0) continue;
-            const std::string file = figures::quote("data/basins_orbit" + std::to_string(a + 1) + ".dat");
-            g << ", \\\n     " << file << " using 1:2 with lines lc rgb 'white' lw 5 notitle, \\\n     " << file << " using 1:2 with lines lc rgb 'black' lw 1.5 dt 1 notitle"
-              << ", \\\n     " << file << " every ::0::0 using 1:2 with points pt 7 ps 1.6 lc rgb 'black' notitle";
-        }
-        // The key: one entry per attractor, its amplitude and phase from the slow flow.
-        for (std::size_t a = 0; a < attractors.size(); ++a)
-            g << ", \\\n     NaN with boxes fs solid lc rgb '" << colours[a % std::size(colours)] << "' title " << figures::quote(std::to_string(a + 1) + ": " + attractors[a].key);
-        g << ", \\\n     NaN with boxes fs solid lc rgb '" << other_colour << "' title 'other'";
-        if (phase_plane && !orbits.empty())
-            g << ", \\\n     NaN with linespoints lc rgb 'black' lw 1.5 pt 7 title 'orbit at leading order (dot: t = 0)'";
-        g << "\n";
-        map_detail::write_map_figure_and_json(dir, "basins", 1000, 750, g.str(), r.figure, out);
-    }
+    if (!r.figure.output.empty()) write_basins_figure(spec, r, eps, values, in.omega, xs, ys, cells, attractors, out);
     return out;
 }
 
