@@ -81,6 +81,9 @@ CLI::App* add_basins_command(CLI::App& app, MapCommand& c) {
     sub->add_option("--y", c.y, "The vertical axis COORD:LO:HI:N")->required();
     sub->add_option("--initial", c.initial, "The other state components Q=V (default certify.initial, else 0)");
     sub->add_option("--eps", c.eps, "The small parameter (default: the first of certify.eps)");
+    sub->add_option("--match", c.match,
+                    "A:PHASE, how near a settled state must be to an attractor to reach it: in amplitude a fraction of the largest "
+                    "attractor's, in phase radians (default 0.1:0.3)");
     add_method(sub, c, "the full equations");
     add_common(sub, c);
     return sub;
@@ -140,6 +143,12 @@ int run_basins(const MapCommand& c, const StudyOptions& study_options, std::ostr
         r.initial = c.initial;
         r.method = c.method;
         if (!c.eps.empty()) r.eps = finite_number(c.eps, "--eps");
+        if (!c.match.empty()) {
+            const auto colon = c.match.find(':');
+            if (colon == std::string::npos) throw InputError({"--match", 0, 0}, "expected A:PHASE, e.g. 0.05:0.2, got '" + c.match + "'");
+            r.match_amplitude = finite_number(c.match.substr(0, colon), "--match");
+            r.match_phase = finite_number(c.match.substr(colon + 1), "--match");
+        }
         r.figure = figure_of(c);
         r.grid.threads = c.threads;
         r.grid.cluster = study_options.cluster;  // under mpirun: the ranks

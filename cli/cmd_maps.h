@@ -21,6 +21,7 @@ struct MapCommand {
     std::string size = "screen";      // screen | single | double
     std::string images = "png,svg,pdf";
     std::string method = "auto";      // the integration method, as certify's
+    std::string match;                // basins: A:PHASE, how near an attractor counts (empty: 0.1:0.3)
     int threads = 0;                  // 0: every core
     bool no_render = false;
 };

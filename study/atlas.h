@@ -83,6 +83,10 @@ struct BasinsRequest {
     std::optional<double> eps;         // none: the first of certify.eps
     // The full equations' integration method, as certify's: auto (dop853, as before), taylor, ...
     std::string method = "auto";
+    // How near a settled state must be to an attractor to count as reaching it: in amplitude, a
+    // fraction of the largest attractor's; in phase (a fixed point's, against the forcing), radians.
+    double match_amplitude = 0.1;
+    double match_phase = 0.3;
     MapFigure figure;
     parallel::GridOptions grid;
     std::function<void(const std::string&)> message;

@@ -167,8 +167,9 @@ Settled settle(const Integration& in, std::vector<double> y) {
 }
 
 // The attractor a settled state has reached: the nearest in amplitude (relative to the largest
-// attractor's) and phase, within 10 % and 0.3 rad; -1 (other) when none is that near.
-int identify(const Settled& s, const std::vector<Attractor>& attractors) {
+// attractor's) and phase, within the request's match (10 % and 0.3 rad by default); -1 (other)
+// when none is that near.
+int identify(const Settled& s, const std::vector<Attractor>& attractors, double match_amplitude, double match_phase) {
     if (!s.settled) return -1;
     double scale = 0;
     for (const auto& a : attractors) scale = std::max(scale, a.amplitude);
@@ -177,10 +178,10 @@ int identify(const Settled& s, const std::vector<Attractor>& attractors) {
     double best_d = INFINITY;
     for (std::size_t k = 0; k < attractors.size(); ++k) {
         const auto& a = attractors[k];
-        const double da = std::abs(s.amplitude - a.amplitude) / (0.1 * scale);
+        const double da = std::abs(s.amplitude - a.amplitude) / (match_amplitude * scale);
         // A fixed point is a state locked to the forcing: its phase stands still.
         if (a.phase && std::abs(s.drift) > 1e-3) continue;
-        const double dp = a.phase ? std::abs(wrap(s.phase - *a.phase)) / 0.3 : 0.0;
+        const double dp = a.phase ? std::abs(wrap(s.phase - *a.phase)) / match_phase : 0.0;
         const double d = std::max(da, dp);
         if (d <= 1 && d < best_d) {
             best_d = d;
@@ -296,7 +297,7 @@ struct BasinCells {
     int others = 0, unsettled = 0;
 };
 
-BasinCells basin_cells(const parallel::GridRun& run, std::size_t nx, std::size_t ny, const std::vector<Attractor>& attractors) {
+BasinCells basin_cells(const parallel::GridRun& run, std::size_t nx, std::size_t ny, const std::vector<Attractor>& attractors, const BasinsRequest& r) {
     BasinCells c;
     c.basin.assign(ny, std::vector<int>(nx));
     c.amplitude.assign(ny, std::vector<double>(nx));
@@ -308,7 +309,7 @@ BasinCells basin_cells(const parallel::GridRun& run, std::size_t nx, std::size_t
             Settled s{res.at(0), res.at(1), res.at(3), res.at(2) > 0, res.at(4)};
             c.amplitude[j][i] = s.amplitude;
             c.phase[j][i] = s.phase;
-            c.basin[j][i] = identify(s, attractors);
+            c.basin[j][i] = identify(s, attractors, r.match_amplitude, r.match_phase);
             c.unsettled += !s.settled;
             if (c.basin[j][i] < 0) ++c.others;
             else ++c.counts[static_cast<std::size_t>(c.basin[j][i])];
@@ -417,6 +418,8 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
         throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
     check_basin_axes(spec, r);
+    if (!std::isfinite(r.match_amplitude) || !(r.match_amplitude > 0) || !std::isfinite(r.match_phase) || !(r.match_phase > 0))
+        throw InputError({"--match", 0, 0}, "the match of an attractor must be two positive numbers, amplitude (a fraction) and phase (radians)");
     const auto& coords = spec.physical_coordinates();
     double eps = r.eps.value_or(spec.certify && !spec.certify->eps.empty() ? spec.certify->eps.front() : 0.1);
     if (!std::isfinite(eps) || !(eps > 0)) throw InputError({"--eps", 0, 0}, spec.small_name + " must be a finite positive number");
@@ -456,7 +459,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
         r.grid, r.x, xs, r.y, ys, r.message, "the basins");
 
     // Every output from run.results, in one place.
-    const BasinCells cells = basin_cells(run, nx, ny, attractors);
+    const BasinCells cells = basin_cells(run, nx, ny, attractors, r);
     if (cells.unsettled > 0)
         notes.push_back(std::to_string(cells.unsettled) + " initial state(s) not settled within " + text::finite_number(in.max_time, 4) + " (400 slow times): counted as other");
 
@@ -478,7 +481,7 @@ MapOutcome basins(const Study& study, const BasinsRequest& r) {
     j["other_points"] = cells.others;
     j["amplitude"] = cells.amplitude;
     j["phase"] = cells.phase;
-    j["tolerances"] = {{"amplitude", 0.1}, {"phase", 0.3}};
+    j["tolerances"] = {{"amplitude", r.match_amplitude}, {"phase", r.match_phase}};
     j["method"] = r.method;
     j["workers"] = map_detail::workers_json(run);
     j["notes"] = notes;

@@ -197,6 +197,29 @@ TEST(Basins, BadAxesAreUsageErrors) {
     EXPECT_NE(cli.out.find("'sigma' is not a state component"), std::string::npos) << cli.out;
 }
 
+// --match A:PHASE: how near a settled state must be to an attractor. The default (0.1 of the
+// amplitude, 0.3 rad) finds every state of the bistable map an attractor; a match far tighter
+// than the settling's own accuracy finds none, every state other; the JSON says the match; a
+// bad one is a usage error.
+TEST(Basins, TheMatchDecidesWhatReachesAnAttractor) {
+    EXPECT_EQ(outcome().json.at("other_points").get<int>(), 0);
+    EXPECT_EQ(outcome().json.at("tolerances").at("amplitude").get<double>(), 0.1);
+    BasinsRequest r = request();
+    r.match_amplitude = 1e-12;
+    r.match_phase = 1e-12;
+    const secular::MapOutcome tight = secular::basins(study(), r);
+    EXPECT_EQ(tight.json.at("other_points").get<int>(), 24);
+    EXPECT_EQ(tight.json.at("tolerances").at("phase").get<double>(), 1e-12);
+    // The states themselves are the same: only their naming moved.
+    EXPECT_EQ(tight.json.at("amplitude"), outcome().json.at("amplitude"));
+    const auto cli = run("basins " + spec_file + " --set sigma=0.6 --x u:-2:2:3 --y \"diff(u,t):-2:2:3\" --match 0.1");
+    EXPECT_EQ(cli.status, 2) << cli.out;
+    EXPECT_NE(cli.out.find("--match: expected A:PHASE"), std::string::npos) << cli.out;
+    const auto negative = run("basins " + spec_file + " --set sigma=0.6 --x u:-2:2:3 --y \"diff(u,t):-2:2:3\" --match 0.1:-1");
+    EXPECT_EQ(negative.status, 2) << negative.out;
+    EXPECT_NE(negative.out.find("--match: the match of an attractor must be two positive numbers"), std::string::npos) << negative.out;
+}
+
 // Van der Pol (Nayfeh 1981, sec. 6.1.4; tests/specs/textbook/van_der_pol.yaml): the slow flow's
 // stable limit cycle, amplitude 2, attracts every state but the one at rest, which stays there
 // and is no attractor's: other.
