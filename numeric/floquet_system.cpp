@@ -1,5 +1,6 @@
 #include "numeric/floquet_system.h"
 
+#include "numeric/generated_integrate.h"
 #include "numeric/integrator.h"
 
 #include <Eigen/Dense>
@@ -85,9 +86,7 @@ void check_monodromy(const generated::GeneratedFlow& flow, const MonodromyMethod
     }
     if (how.method != "taylor") throw std::invalid_argument("floquet: the monodromy is integrated by rk4 or taylor, not '" + how.method + "'");
     if (!(how.tolerance > 0) || !(how.tolerance < 1)) throw std::invalid_argument("floquet: the Taylor tolerance must lie in (0, 1)");
-    if (!flow.has_variational_taylor()) {
-        std::string why = flow.integrate_variational_taylor == nullptr ? std::string(flow.variational_refusal) : "its right-hand side was replaced";
-        if (why.empty()) why = "the flow has no generated Taylor recurrences of its variational equations";
+    if (const std::string why = numeric::variational_taylor_refusal(flow); !why.empty()) {
         throw std::invalid_argument("taylor cannot integrate the variational equations of the " + std::string(flow.name) + " flow: " + why);
     }
 }

@@ -1,6 +1,7 @@
 #include "numeric/generated_integrate.h"
 
 #include "io/interrupt.h"
+#include "symbolic/spec/spec.h"
 
 #include <stdexcept>
 #include <utility>
@@ -45,8 +46,7 @@ generated::IntegrateFunction compiled_entry(const generated::GeneratedFlow& flow
                                             const std::string& name) {
     if (options.method == "taylor") {
         if (flow.has_taylor()) return flow.integrate_taylor;
-        std::string why = flow.integrate_taylor == nullptr ? std::string(flow.taylor_refusal) : "its right-hand side was replaced";
-        if (why.empty()) why = "the flow has no generated Taylor recurrences";
+        const std::string why = taylor_refusal(flow);
         throw std::invalid_argument("--method taylor: the " + std::string(flow.name) + " equations" + (name.empty() ? "" : " of " + name) +
                                     " cannot be integrated by Taylor's method: " + why + " (use --method dop853)");
     }
@@ -54,6 +54,23 @@ generated::IntegrateFunction compiled_entry(const generated::GeneratedFlow& flow
 }
 
 }  // namespace
+
+std::string taylor_refusal(const generated::GeneratedFlow& flow) {
+    if (flow.has_taylor()) return "";
+    if (flow.integrate_taylor != nullptr) return "its right-hand side was replaced";
+    return flow.taylor_refusal.empty() ? "the flow has no generated Taylor recurrences" : std::string(flow.taylor_refusal);
+}
+
+std::string variational_taylor_refusal(const generated::GeneratedFlow& flow) {
+    if (flow.has_variational_taylor()) return "";
+    if (flow.integrate_variational_taylor != nullptr) return "its right-hand side was replaced";
+    return flow.variational_refusal.empty() ? "the flow has no generated Taylor recurrences of its variational equations" : std::string(flow.variational_refusal);
+}
+
+void check_taylor(const generated::GeneratedFlow& flow, const std::string& system_name) {
+    if (const std::string why = taylor_refusal(flow); !why.empty())
+        throw InputError({"--method", 0, 0}, "taylor cannot integrate the " + std::string(flow.name) + " equations of " + system_name + ": " + why + "; use --method dop853");
+}
 
 bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOptions& options) {
     if (!flow.has_compiled_integrator()) return false;  // none, or the rhs was replaced

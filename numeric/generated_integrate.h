@@ -23,6 +23,18 @@ namespace secular::numeric {
 // The flow as an OdeSystem (rhs, and jacobian when there is one), the parameters copied.
 OdeSystem ode_of(const generated::GeneratedFlow& flow, std::vector<double> parameters, const std::string& name = "");
 
+// Why the flow cannot be integrated by Taylor's method: the operation without a recurrence that
+// the generator named, or a right-hand side replaced after generation; empty when it can. The
+// one rule every --method taylor refusal reads (integrate_flow's, and the commands' checks
+// before any run).
+std::string taylor_refusal(const generated::GeneratedFlow& flow);
+// The same for its variational equations (floquet's monodromy).
+std::string variational_taylor_refusal(const generated::GeneratedFlow& flow);
+
+// --method taylor refused before any run, as an InputError on --method: "taylor cannot integrate
+// the full equations of NAME: <why>; use --method dop853". Nothing when the flow can.
+void check_taylor(const generated::GeneratedFlow& flow, const std::string& system_name);
+
 // Whether integrate_flow() takes the flow's compiled-in DOP853 for these options.
 bool uses_compiled_in(const generated::GeneratedFlow& flow, const IntegratorOptions& options);
 

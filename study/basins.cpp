@@ -265,9 +265,7 @@ Integration basin_integration(const Study& study, const numeric::CompiledSystem&
     Integration in;
     in.full = &compiled.system().full();
     in.method = r.method == "auto" ? "dop853" : r.method;
-    if (in.method == "taylor" && !in.full->has_taylor())
-        throw InputError({"--method", 0, 0}, "taylor cannot integrate the full equations of " + spec.name + ": " + std::string(in.full->taylor_refusal) +
-                                                 "; use --method dop853");
+    if (in.method == "taylor") numeric::check_taylor(*in.full, spec.name);
     for (const auto& name : compiled.system().parameters) {
         const std::string n(name);
         in.parameters.push_back(n == spec.small_name ? eps : values.at(n));

@@ -1,5 +1,7 @@
 #include "study/certification.h"
 
+#include "numeric/generated_integrate.h"
+
 #include "io/digest.h"
 #include "io/text.h"
 #include "parallel/cluster.h"
@@ -248,12 +250,7 @@ CertifySetup certify_setup(const Study& study, const CertifyOptions& options) {
     in.full_options.method = options.method;
     in.slow_options.method = options.method;
     if (options.method == "taylor") {
-        for (const auto* flow : {&sys->full(), &sys->slow()}) {
-            if (!flow->has_taylor()) {
-                throw InputError({"--method", 0, 0}, "taylor cannot integrate the " + std::string(flow->name) + " equations of " + spec.name + ": " +
-                                                         std::string(flow->taylor_refusal) + "; use --method dop853");
-            }
-        }
+        for (const auto* flow : {&sys->full(), &sys->slow()}) numeric::check_taylor(*flow, spec.name);
     }
     in.max_error = max_error;
 

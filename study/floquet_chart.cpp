@@ -5,6 +5,7 @@
 
 #include "io/output_file.h"
 #include "numeric/floquet_system.h"
+#include "numeric/generated_integrate.h"
 #include "plot/toolkit.h"
 #include "plot/gnuplot.h"
 #include "symbolic/algebra/ginac_util.h"
@@ -199,10 +200,9 @@ floquet::MonodromyMethod monodromy_of(const generated::GeneratedFlow& full, cons
     if (r.method == "auto") {
         monodromy.method = r.steps > 0 || !full.has_variational_taylor() ? "rk4" : "taylor";
         if (r.steps <= 0 && !full.has_variational_taylor())
-            notes.push_back("the monodromy by rk4: the variational equations have no Taylor recurrences (" + std::string(full.variational_refusal) + ")");
+            notes.push_back("the monodromy by rk4: the variational equations have no Taylor recurrences (" + numeric::variational_taylor_refusal(full) + ")");
     }
-    if (monodromy.method == "taylor" && !full.has_variational_taylor()) {
-        const std::string why = full.integrate_variational_taylor == nullptr ? std::string(full.variational_refusal) : "its right-hand side was replaced";
+    if (const std::string why = numeric::variational_taylor_refusal(full); monodromy.method == "taylor" && !why.empty()) {
         throw InputError({"--method", 0, 0}, "taylor cannot integrate the variational equations of " + spec.name + ": " + why + "; use --method rk4");
     }
     try {

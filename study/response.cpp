@@ -1181,9 +1181,7 @@ SweepInputs sweep_inputs(const Study& study, const numeric::CompiledSystem& comp
     // operation that has no recurrence.
     if (const auto& methods = numeric::method_names(); std::find(methods.begin(), methods.end(), r.method) == methods.end())
         throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + text::join(methods) + ")");
-    if (ctx.method == "taylor" && !ctx.full->has_taylor())
-        throw InputError({"--method", 0, 0}, "taylor cannot integrate the full equations of " + spec.name + ": " + std::string(ctx.full->taylor_refusal) +
-                                                 "; use --method dop853");
+    if (ctx.method == "taylor") numeric::check_taylor(*ctx.full, spec.name);
     ctx.coordinate = 2 * s.coordinate;
     for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) ctx.positions.push_back(2 * i);
     const auto& names = compiled.system().parameters;

@@ -276,7 +276,7 @@ SimulationResult simulate(const Study& study, const SimulationRequest& c) {
     if (c.method == "taylor" && (compiled == nullptr || !compiled->has_taylor())) {
         // Taylor's method runs on recurrences generated from the spec (numeric/taylor.h).
         const std::string why = compiled == nullptr ? "the spec has no generated code here (" + not_compiled + ")"
-                                                    : std::string(compiled->taylor_refusal);
+                                                    : numeric::taylor_refusal(*compiled);
         throw InputError({"--method", 0, 0}, "taylor cannot integrate " + spec.name + ": " + why + "; use --method dop853");
     }
     std::vector<double> y = s.y0;
