@@ -1,8 +1,10 @@
 #include "numeric/generated_integrate.h"
 
 #include "io/interrupt.h"
+#include "io/text.h"
 #include "symbolic/spec/spec.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -65,6 +67,12 @@ std::string variational_taylor_refusal(const generated::GeneratedFlow& flow) {
     if (flow.has_variational_taylor()) return "";
     if (flow.integrate_variational_taylor != nullptr) return "its right-hand side was replaced";
     return flow.variational_refusal.empty() ? "the flow has no generated Taylor recurrences of its variational equations" : std::string(flow.variational_refusal);
+}
+
+void check_method(const std::string& method) {
+    const auto& names = method_names();
+    if (std::find(names.begin(), names.end(), method) != names.end()) return;
+    throw InputError({"--method", 0, 0}, "unknown integration method '" + method + "' (one of: " + text::join(names) + ")");
 }
 
 void check_taylor(const generated::GeneratedFlow& flow, const std::string& system_name) {

@@ -31,6 +31,10 @@ std::string taylor_refusal(const generated::GeneratedFlow& flow);
 // The same for its variational equations (floquet's monodromy).
 std::string variational_taylor_refusal(const generated::GeneratedFlow& flow);
 
+// A --method of none of method_names(), refused before any run as an InputError on --method:
+// "unknown integration method 'M' (one of: auto, dop853, ...)".
+void check_method(const std::string& method);
+
 // --method taylor refused before any run, as an InputError on --method: "taylor cannot integrate
 // the full equations of NAME: <why>; use --method dop853". Nothing when the flow can.
 void check_taylor(const generated::GeneratedFlow& flow, const std::string& system_name);

@@ -3,6 +3,7 @@
 
 #include "io/output_file.h"
 #include "numeric/certify.h"
+#include "numeric/generated_integrate.h"
 #include "numeric/integrator.h"
 #include "plot/contour.h"
 #include "plot/toolkit.h"
@@ -288,8 +289,7 @@ void write_atlas_figure(const Spec& spec, const AtlasRequest& r, const std::vect
 MapOutcome atlas(const Study& study, const AtlasRequest& r) {
     const Spec& spec = study.spec();
     // The method by name first: an unknown one is the request's error, not a grid point's.
-    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
-        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
+    numeric::check_method(r.method);
     if (!spec.certify) throw InputError({spec.file, 0, 0}, "no `certify` section: the atlas integrates over its horizon from its initial state");
     check_axis(spec, r.x);
     check_axis(spec, r.y);

@@ -413,8 +413,7 @@ nlohmann::ordered_json attractor_json(const Attractor& a, int index, int points)
 MapOutcome basins(const Study& study, const BasinsRequest& r) {
     const Spec& spec = study.spec();
     // The method by name first: an unknown one is the request's error, not a grid point's.
-    if (const auto& names = numeric::method_names(); std::find(names.begin(), names.end(), r.method) == names.end())
-        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + map_detail::join(names) + ")");
+    numeric::check_method(r.method);
     check_basin_axes(spec, r);
     if (!std::isfinite(r.match_amplitude) || !(r.match_amplitude > 0) || !std::isfinite(r.match_phase) || !(r.match_phase > 0))
         throw InputError({"--match", 0, 0}, "the match of an attractor must be two positive numbers, amplitude (a fraction) and phase (radians)");

@@ -1179,8 +1179,7 @@ SweepInputs sweep_inputs(const Study& study, const numeric::CompiledSystem& comp
     ctx.method = r.method == "auto" ? "dop853" : r.method;
     // Refused here, before any sweep or grid point: a method by name, and taylor on a flow with an
     // operation that has no recurrence.
-    if (const auto& methods = numeric::method_names(); std::find(methods.begin(), methods.end(), r.method) == methods.end())
-        throw InputError({"--method", 0, 0}, "unknown integration method '" + r.method + "' (one of: " + text::join(methods) + ")");
+    numeric::check_method(r.method);
     if (ctx.method == "taylor") numeric::check_taylor(*ctx.full, spec.name);
     ctx.coordinate = 2 * s.coordinate;
     for (std::size_t i = 0; i < spec.physical_coordinates().size(); ++i) ctx.positions.push_back(2 * i);
