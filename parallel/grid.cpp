@@ -30,6 +30,11 @@ PointFailed::PointFailed(std::size_t index, int rank, int ranks, const std::stri
       ranks_(ranks),
       reason_(what) {}
 
+PointFailed PointFailed::at(const std::string& place) const {
+    const std::string why = place + ": " + reason_;
+    return rank_ >= 0 ? PointFailed(index_, rank_, ranks_, why) : PointFailed(index_, why, cause_);
+}
+
 RankFailed::RankFailed(int rank, int status, const std::string& what)
     : std::runtime_error("rank " + std::to_string(rank) + " stopped (exit status " + std::to_string(status) + "): " + what), rank_(rank), status_(status) {}
 

@@ -74,6 +74,9 @@ public:
     [[nodiscard]] int ranks() const noexcept { return ranks_; }  // 0: no MPI
     [[nodiscard]] const std::exception_ptr& cause() const noexcept { return cause_; }
     [[nodiscard]] const std::string& reason() const noexcept { return reason_; }
+    // The same failure with the point's place said first ("at sigma = 1, eps = 0.05: <reason>"),
+    // its index, rank and cause kept: what a map knows of its points that the runner does not.
+    [[nodiscard]] PointFailed at(const std::string& place) const;
 
 private:
     std::size_t index_;

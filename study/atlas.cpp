@@ -106,10 +106,7 @@ parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& poin
         return parallel::run_grid(count, point, grid);
     } catch (const parallel::PointFailed& e) {
         const std::size_t i = e.index() % xs.size(), j = e.index() / xs.size();
-        const std::string why = "at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8) + ": " + e.reason();
-        // The place on the axes added; the rank (under MPI) and the point's own exception kept.
-        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
-        throw parallel::PointFailed(e.index(), why, e.cause());
+        throw e.at("at " + x.name + " = " + figures::detail::num(xs[i], 8) + ", " + y.name + " = " + figures::detail::num(ys[j], 8));
     }
 }
 

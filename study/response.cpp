@@ -1697,10 +1697,7 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
             };
         run = parallel::run_grid(qs.size(), [&](std::size_t j) { return map_point(rows[j], qs[j], flow, r); }, grid);
     } catch (const parallel::PointFailed& e) {
-        // The row's value added; the rank (under MPI) and the point's own exception kept.
-        const std::string why = "at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8) + ": " + e.reason();
-        if (e.rank() >= 0) throw parallel::PointFailed(e.index(), e.rank(), e.ranks(), why);
-        throw parallel::PointFailed(e.index(), why, e.cause());
+        throw e.at("at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8));  // the row's value; rank and cause kept
     }
 
     // Everything below from run.results alone, on rank 0: one place writes every output.

@@ -146,3 +146,23 @@ TEST(Grid, TheProgressLineSaysHowFarAndAGuessOfTheRest) {
 }
 
 }  // namespace
+
+namespace {
+
+// PointFailed::at: the place said first, the index, the rank and the point's own exception kept.
+TEST(Grid, AFailureAtItsPlaceKeepsItsIndexRankAndCause) {
+    const secular::parallel::PointFailed local(7, "no convergence", std::make_exception_ptr(std::invalid_argument("why")));
+    const auto placed = local.at("at sigma = 1");
+    EXPECT_EQ(placed.index(), 7U);
+    EXPECT_EQ(placed.reason(), "at sigma = 1: no convergence");
+    EXPECT_EQ(std::string(placed.what()), "grid point 7: at sigma = 1: no convergence");
+    EXPECT_EQ(placed.rank(), -1);
+    EXPECT_THROW(std::rethrow_exception(placed.cause()), std::invalid_argument);
+    const secular::parallel::PointFailed remote(3, 1, 2, "step size underflow");
+    const auto there = remote.at("at k = 0.5");
+    EXPECT_EQ(std::string(there.what()), "grid point 3 (rank 1 of 2): at k = 0.5: step size underflow");
+    EXPECT_EQ(there.ranks(), 2);
+    EXPECT_FALSE(there.cause());
+}
+
+}  // namespace
