@@ -48,6 +48,11 @@ std::string progress_text(std::size_t done, std::size_t count, double elapsed_s,
     return text;
 }
 
+std::function<void(std::size_t, std::size_t, double)> progress_lines(const std::function<void(const std::string&)>& message, const std::string& map,
+                                                                     const std::string& points) {
+    return [&message, map, points](std::size_t done, std::size_t count, double elapsed) { message(map + ": " + progress_text(done, count, elapsed, points)); };
+}
+
 int grid_workers(std::size_t count, const GridOptions& options) {
     int wanted = options.threads;
     // The ranks on one machine share its cores.

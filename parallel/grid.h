@@ -48,6 +48,10 @@ struct GridOptions {
 // "1200 of 40000 points (3%), 6 s, about 194 s to go": the line a command prints with progress.
 [[nodiscard]] std::string progress_text(std::size_t done, std::size_t count, double elapsed_s, const std::string& points = "points");
 
+// A GridOptions::progress that says "MAP: <progress_text>" to `message` (which must outlive the grid).
+[[nodiscard]] std::function<void(std::size_t, std::size_t, double)> progress_lines(const std::function<void(const std::string&)>& message,
+                                                                                   const std::string& map, const std::string& points = "points");
+
 struct GridRun {
     std::vector<PointResult> results;  // results[i] is point i's
     int workers = 1;                   // how many computed them: threads, or under MPI ranks

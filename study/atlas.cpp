@@ -101,7 +101,7 @@ parallel::GridRun run_map(std::size_t count, const parallel::PointFunction& poin
                           const std::function<void(const std::string&)>& message, const std::string& map_name) {
     parallel::GridOptions grid = options;
     if (message && !grid.progress)
-        grid.progress = [&](std::size_t done, std::size_t total, double elapsed) { message(map_name + ": " + parallel::progress_text(done, total, elapsed)); };
+        grid.progress = parallel::progress_lines(message, map_name);
     try {
         return parallel::run_grid(count, point, grid);
     } catch (const parallel::PointFailed& e) {

@@ -376,7 +376,7 @@ FloquetOutcome floquet_chart(const Study& study, const FloquetRequest& r) {
     o.parameters = setup.parameters;
     o.threads = r.threads;
     o.cluster = study.options().cluster;
-    if (r.message) o.progress = [&r](std::size_t done, std::size_t count, double elapsed) { r.message("the chart: " + parallel::progress_text(done, count, elapsed, "cells")); };
+    if (r.message) o.progress = parallel::progress_lines(r.message, "the chart", "cells");
     // A hard forcing (Derivation::forced) leaves no trivial state: its forced response is the
     // periodic orbit linearised about, found per cell by shooting from the trivial state.
     const bool forced_orbit = r.about.empty() && !study.derivation().forced.empty();

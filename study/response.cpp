@@ -1691,10 +1691,7 @@ ResponseOutcome hysteresis_map(const Study& study, const ResponseRequest& r, con
     parallel::GridRun run;
     try {
         parallel::GridOptions grid = r.grid;
-        if (r.message && !grid.progress)
-            grid.progress = [&r](std::size_t done, std::size_t count, double elapsed) {
-                r.message("the hysteresis map: " + parallel::progress_text(done, count, elapsed, "rows"));
-            };
+        if (r.message && !grid.progress) grid.progress = parallel::progress_lines(r.message, "the hysteresis map", "rows");
         run = parallel::run_grid(qs.size(), [&](std::size_t j) { return map_point(rows[j], qs[j], flow, r); }, grid);
     } catch (const parallel::PointFailed& e) {
         throw e.at("at " + r.over + " = " + text::finite_number(qs.at(e.index()), 8));  // the row's value; rank and cause kept
